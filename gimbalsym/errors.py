@@ -7,6 +7,10 @@ class GimbalsymError(Exception):
     """Base class of all gimbalsym errors."""
 
 
+class InputError(GimbalsymError, ValueError):
+    """A user-supplied value is invalid; the message names it and its valid range."""
+
+
 class ModelNotFoundError(GimbalsymError, KeyError):
     """An unknown model name was requested."""
 

@@ -1,0 +1,165 @@
+"""One validator for every user-facing value, with one message format.
+
+Every message names the value, what was given, its unit and the valid range::
+
+    frequency_hz = -1 Hz is out of range; valid range (0, inf) Hz
+
+:func:`collect` gathers every problem of one call before raising, so a user fixes all
+of them at once::
+
+    with collect() as v:
+        f = v.number("frequency_hz", f, "Hz", lower=0.0, lower_inclusive=False)
+        a = v.number("amplitude_m", a, "m", lower=0.0)
+    # raises InputError("frequency_hz = ...; amplitude_m = ...") on leaving the block
+
+Booleans and strings are never numbers here (``True`` and ``"0.5"`` are refused).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
+from typing import Any
+
+from .errors import InputError
+
+__all__ = ["Collector", "collect", "check_number", "check_choice", "check_integer",
+           "format_range"]
+
+
+def _fmt(x: float) -> str:
+    return f"{x:g}"
+
+
+def format_range(lower: float | None, upper: float | None, *, lower_inclusive: bool = True,
+                 upper_inclusive: bool = True) -> str:
+    """Interval text such as ``(0, inf)`` or ``[0, 1]``."""
+    lo = "-inf" if lower is None else _fmt(lower)
+    hi = "inf" if upper is None else _fmt(upper)
+    left = "[" if (lower is not None and lower_inclusive) else "("
+    right = "]" if (upper is not None and upper_inclusive) else ")"
+    return f"{left}{lo}, {hi}{right}"
+
+
+def _unit(unit: str) -> str:
+    return f" {unit}" if unit and unit != "-" else ""
+
+
+def check_number(name: str, value: Any, unit: str = "", *, lower: float | None = None,
+                 upper: float | None = None, lower_inclusive: bool = True,
+                 upper_inclusive: bool = True) -> float:
+    """Return ``value`` as a finite float inside the range, else raise :class:`InputError`.
+
+    Parameters
+    ----------
+    name
+        The name the user knows the value by (an option, keyword or parameter name).
+    value
+        What was given.  Real numbers (Python, numpy 0-d) are accepted; ``bool``,
+        strings, ``None`` and non-finite values are not.
+    unit
+        SI unit for the message (``""`` or ``"-"`` for dimensionless).
+    lower, upper
+        Bounds; ``None`` is unbounded on that side.
+    lower_inclusive, upper_inclusive
+        Whether the bound itself is valid.
+    """
+    rng = format_range(lower, upper, lower_inclusive=lower_inclusive,
+                       upper_inclusive=upper_inclusive)
+    u = _unit(unit)
+    v = _real(value)
+    if v is None:
+        raise InputError(f"{name} must be a real number{' in' + u if u else ''}, got {value!r}; "
+                         f"valid range {rng}{u}")
+    bad = not math.isfinite(v)
+    if lower is not None:
+        bad |= v < lower or (v == lower and not lower_inclusive)
+    if upper is not None:
+        bad |= v > upper or (v == upper and not upper_inclusive)
+    if bad:
+        raise InputError(f"{name} = {_fmt(v)}{u} is out of range; valid range {rng}{u}")
+    return v
+
+
+def check_integer(name: str, value: Any, *, lower: int | None = None,
+                  upper: int | None = None) -> int:
+    """Return ``value`` as an ``int`` in ``[lower, upper]``, else raise :class:`InputError`."""
+    rng = format_range(lower, upper)
+    ok = isinstance(value, numbers.Integral) and not isinstance(value, bool)
+    if not ok:
+        raise InputError(f"{name} must be an integer, got {value!r}; valid range {rng}")
+    v = int(value)
+    if (lower is not None and v < lower) or (upper is not None and v > upper):
+        raise InputError(f"{name} = {v} is out of range; valid range {rng}")
+    return v
+
+
+def check_choice(name: str, value: Any, choices: Iterable[Any]) -> Any:
+    """Return ``value`` if it is one of ``choices``, else raise :class:`InputError`."""
+    options = tuple(choices)
+    if value not in options:
+        listed = ", ".join(repr(c) for c in options)
+        raise InputError(f"{name} = {value!r} is not valid; choose one of {listed}")
+    return value
+
+
+def _real(value: Any) -> float | None:
+    if isinstance(value, bool) or value is None or isinstance(value, str | bytes):
+        return None
+    if isinstance(value, numbers.Real):
+        return float(value)
+    # numpy 0-d arrays and scalars that are not registered as numbers.Real
+    try:
+        import numpy as np
+
+        arr = np.asarray(value)
+    except Exception:  # noqa: BLE001 - anything unconvertible is "not a number"
+        return None
+    if arr.ndim == 0 and arr.dtype.kind in "iuf":
+        return float(arr)
+    return None
+
+
+class Collector:
+    """Collects validation errors of one call; see :func:`collect`."""
+
+    def __init__(self) -> None:
+        self.errors: list[str] = []
+
+    def _run(self, fn, *args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except InputError as exc:
+            self.errors.append(str(exc))
+            return None
+
+    def number(self, name: str, value: Any, unit: str = "", **bounds: Any) -> float | None:
+        """:func:`check_number`, recording a failure instead of raising (returns ``None``)."""
+        return self._run(check_number, name, value, unit, **bounds)
+
+    def integer(self, name: str, value: Any, **bounds: Any) -> int | None:
+        """:func:`check_integer`, recording a failure instead of raising."""
+        return self._run(check_integer, name, value, **bounds)
+
+    def choice(self, name: str, value: Any, choices: Iterable[Any]) -> Any:
+        """:func:`check_choice`, recording a failure instead of raising."""
+        return self._run(check_choice, name, value, choices)
+
+    def fail(self, message: str) -> None:
+        """Record a problem found by the caller's own check."""
+        self.errors.append(message)
+
+    def raise_if_any(self) -> None:
+        """Raise one :class:`InputError` listing every recorded problem."""
+        if self.errors:
+            raise InputError("; ".join(self.errors))
+
+
+@contextmanager
+def collect() -> Iterator[Collector]:
+    """Context manager yielding a :class:`Collector`; raises on exit if anything failed."""
+    c = Collector()
+    yield c
+    c.raise_if_any()
