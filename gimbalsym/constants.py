@@ -20,3 +20,12 @@ RHO_SEAWATER: float = 1025.0
 
 RHO_FRESHWATER: float = 1000.0
 """Density of fresh water [kg/m^3] (the towing-tank experiments of Chapter 6)."""
+
+NU_SEAWATER_15C: float = 1.1883e-6
+"""Kinematic viscosity of sea water at 15 degC [m^2/s] (ITTC 2011, as Holtrop & Mennen use)."""
+
+NU_FRESHWATER_15C: float = 1.1386e-6
+"""Kinematic viscosity of fresh water at 15 degC [m^2/s] (ITTC 2011; towing-tank models)."""
+
+KNOT: float = 1852.0 / 3600.0
+"""One knot [m/s]."""
