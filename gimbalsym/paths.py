@@ -2,7 +2,9 @@
 
 In an installed package they are the sub-packages ``gimbalsym.derivations`` and
 ``gimbalsym.generated``; in a source checkout (``import gimbalsym`` from the
-repository root) they are the top-level ``derivations/`` and ``generated/``.
+repository root, or an editable install) they are the top-level ``derivations/`` and
+``generated/``.  Only a source tree is ever rewritten by ``gimbalsym regenerate``: a
+non-editable install keeps copies in site-packages that the repository never sees.
 """
 
 from __future__ import annotations
@@ -37,6 +39,45 @@ def generated_dir() -> Path:
     """Directory of the checked-in generated artefacts (``GIMBALSYM_GENERATED_DIR`` overrides)."""
     env = os.environ.get("GIMBALSYM_GENERATED_DIR")
     return Path(env) if env else _package_dir("generated")
+
+
+def source_root() -> Path | None:
+    """Repository root that this gimbalsym runs from, or ``None`` for a non-editable install.
+
+    A source tree is a folder holding ``pyproject.toml`` next to the imported ``gimbalsym/``
+    package, whose ``derivations/`` and ``generated/`` are the ones in use.
+    """
+    root = PACKAGE_DIR.parent
+    if not (root / "pyproject.toml").is_file():
+        return None
+    for sub in ("derivations", "generated"):
+        if _package_dir(sub).resolve() != (root / sub).resolve():
+            return None
+    return root
+
+
+def regenerate_dir() -> Path:
+    """Directory ``gimbalsym regenerate`` rewrites by default: the source tree's ``generated/``.
+
+    ``GIMBALSYM_GENERATED_DIR`` overrides it, as for reading.
+
+    Raises
+    ------
+    FileNotFoundError
+        This gimbalsym is a non-editable install (no source tree to act on); the one-line
+        message says how to get one.
+    """
+    env = os.environ.get("GIMBALSYM_GENERATED_DIR")
+    if env:
+        return Path(env)
+    root = source_root()
+    if root is None:
+        raise FileNotFoundError(
+            f"regenerate rewrites the repository's generated/, but this gimbalsym is a "
+            f"non-editable install ({PACKAGE_DIR}) whose derivations and artefacts are copies: "
+            f"run `pip install -e .` in the repository, or write elsewhere with --out DIR"
+        )
+    return root / "generated"
 
 
 def import_derivation(name: str) -> ModuleType:
