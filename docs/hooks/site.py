@@ -1,0 +1,83 @@
+"""MkDocs hook: API reference pages and executed notebooks, generated at build time.
+
+- One API page per package under ``gimbalsym/`` (found on disk, so a new sub-package appears
+  without editing anything), rendered by mkdocstrings from the numpy-style docstrings.
+- The notebooks in ``notebooks/`` are executed top to bottom (in a temporary working directory,
+  with the repository on ``PYTHONPATH`` and the inline matplotlib backend, so their figures are
+  embedded) and handed to mkdocs-jupyter, which renders them with their outputs.  A failing
+  cell fails the build.  ``GIMBALSYM_NOTEBOOK_QUICK=1`` in the environment selects the
+  notebooks' short settings, as the test suite does.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+from mkdocs.plugins import event_priority
+from mkdocs.structure.files import File, Files
+
+REPO = Path(__file__).resolve().parents[2]
+NOTEBOOK_TIMEOUT_S = 600
+
+_tmp: list[Path] = []
+
+
+def api_packages() -> list[str]:
+    """``gimbalsym`` and its direct sub-packages (each page also renders everything below it)."""
+    root = REPO / "gimbalsym"
+    subs = sorted(p.parent.name for p in root.glob("*/__init__.py"))
+    return ["gimbalsym", *(f"gimbalsym.{s}" for s in subs)]
+
+
+def _api_page(package: str) -> str:
+    if package == "gimbalsym":  # the face only: its sub-packages have their own pages
+        return "# The package face (`import gimbalsym`)\n\n::: gimbalsym\n"
+    return f"# `{package}`\n\n::: {package}\n    options:\n      show_submodules: true\n"
+
+
+def _execute(path: Path, out_dir: Path) -> Path:
+    import nbclient
+    import nbformat
+
+    workdir = out_dir / f"run-{path.stem}"
+    workdir.mkdir()
+    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO), env.get("PYTHONPATH")]))
+    nb = nbformat.read(path, as_version=4)
+    client = nbclient.NotebookClient(nb, timeout=NOTEBOOK_TIMEOUT_S, kernel_name="python3",
+                                     resources={"metadata": {"path": str(workdir)}})
+    client.execute(env=env)
+    target = out_dir / "notebooks" / path.name
+    target.parent.mkdir(exist_ok=True)
+    nbformat.write(nb, target)
+    return target
+
+
+def on_config(config):
+    nav = config.get("nav")
+    if nav is not None:  # the API section is appended here, so it lists every package
+        nav.append({"API reference": [f"api/{p}.md" for p in api_packages()]})
+    return config
+
+
+@event_priority(100)  # before mkdocs-jupyter's on_files, which picks up the .ipynb files
+def on_files(files: Files, config) -> Files:
+    for package in api_packages():
+        files.append(File.generated(config, f"api/{package}.md", content=_api_page(package)))
+    out_dir = Path(tempfile.mkdtemp(prefix="gimbalsym-docs-"))
+    _tmp.append(out_dir)
+    for path in sorted((REPO / "notebooks").glob("*.ipynb")):
+        _execute(path, out_dir)
+        # A real file under a temporary src_dir (mkdocs-jupyter wraps it and reads its path).
+        files.append(File(f"notebooks/{path.name}", src_dir=str(out_dir),
+                          dest_dir=config["site_dir"],
+                          use_directory_urls=config["use_directory_urls"]))
+    return files
+
+
+def on_post_build(config) -> None:
+    while _tmp:
+        shutil.rmtree(_tmp.pop(), ignore_errors=True)

@@ -1,0 +1,70 @@
+# Documentation site: `pip install ".[docs]" && mkdocs build --strict` (tests/test_docs_site.py
+# builds it the same way, warnings as errors).  API pages and executed notebooks are generated
+# by docs/hooks/site.py.
+site_name: gimbalsym
+site_description: Symbolic-to-numeric multibody modelling of gimballed pendulum wave-energy harvesters on ships
+docs_dir: docs
+strict: true  # warnings are errors, also for a plain `mkdocs build`
+exclude_docs: |
+  hooks/
+  *.py
+theme:
+  name: material
+  features:
+    - navigation.sections
+# The topic files are collected into ERRATA.md; they stay reachable by its links.
+not_in_nav: |
+  errata/*.md
+hooks:
+  - docs/hooks/site.py
+markdown_extensions:
+  - tables
+  - toc:
+      permalink: true
+  - admonition
+  - pymdownx.arithmatex:
+      generic: true
+extra_javascript:
+  - https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js
+plugins:
+  - search
+  - mkdocstrings:
+      default_handler: python
+      handlers:
+        python:
+          paths: [.]
+          options:
+            docstring_style: numpy
+            show_source: false
+            show_root_heading: true
+            show_if_no_docstring: false
+            members_order: source
+            merge_init_into_class: true
+  - mkdocs-jupyter:
+      include: ["*.ipynb"]
+      execute: false
+      allow_errors: false
+      include_source: true
+      cache: false
+validation:
+  omitted_files: warn
+  absolute_links: warn
+  # ERRATA.md links the errata/ folder (a directory listing on a forge): mkdocs' default level.
+  unrecognized_links: info
+  anchors: warn
+nav:
+  - Home: index.md
+  - Guides:
+      - The full gimbal: full_gimbal.md
+      - Waves and sea states: waves.md
+      - Ship power: ship_power.md
+      - Hydrodynamics (BEM): hydro.md
+      - Simulation: simulation.md
+      - 2-DOF vs full gimbal: comparison.md
+      - PTO design: pto_design.md
+      - Thesis errata: ERRATA.md
+  - Notebooks:
+      - Chapter 4 ship power: notebooks/chapter4_ship_power.ipynb
+      - Chapter 5 gimbal experiments: notebooks/chapter5_gimbal_experiments.ipynb
+      - PTO design: notebooks/pto_design.ipynb
+  # API reference: appended by docs/hooks/site.py (one page per package).

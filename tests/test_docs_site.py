@@ -1,0 +1,100 @@
+"""The documentation site builds from the repository, warnings as errors (mkdocs --strict).
+
+API reference from the docstrings, every docs/ page, and the notebooks executed and rendered
+with their figures inline.  The notebooks run with their short settings, as in
+tests/test_notebooks.py.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="module")
+def site(tmp_path_factory) -> tuple[Path, str]:
+    out = tmp_path_factory.mktemp("site")
+    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
+    env |= {"GIMBALSYM_NOTEBOOK_QUICK": "1", "NO_MKDOCS_2_WARNING": "1",
+            "GIMBALSYM_CACHE_DIR": str(out.parent / "gimbalsym-cache")}
+    r = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--clean",
+                        "-f", str(REPO / "mkdocs.yml"), "-d", str(out / "site")],
+                       cwd=out, env=env, capture_output=True, text=True, timeout=1200)
+    assert r.returncode == 0, r.stderr[-5000:]
+    return out / "site", r.stderr
+
+
+@pytest.mark.slow
+def test_site_builds_without_warnings(site):
+    _, log = site
+    warnings = [line for line in log.splitlines() if line.startswith(("WARNING", "ERROR"))]
+    assert warnings == []
+
+
+@pytest.mark.slow
+def test_every_docs_page_is_rendered(site):
+    root, _ = site
+    assert (root / "index.html").is_file()
+    for page in (REPO / "docs").glob("*.md"):
+        target = root / "index.html" if page.stem == "index" else root / page.stem / "index.html"
+        assert target.is_file(), page.name
+    assert (root / "img" / "full_gimbal_axes.png").is_file()
+    assert not list(root.rglob("*.py")), "scripts and hooks are not published"
+
+
+@pytest.mark.slow
+def test_api_reference_comes_from_the_docstrings(site):
+    root, _ = site
+    packages = sorted(p.parent.name for p in (REPO / "gimbalsym").glob("*/__init__.py"))
+    for name in ["gimbalsym", *(f"gimbalsym.{p}" for p in packages)]:
+        assert (root / "api" / name / "index.html").is_file(), name
+    face = (root / "api" / "gimbalsym" / "index.html").read_text(encoding="utf-8")
+    assert "Load a catalogue model from its checked-in generated artefact" in face
+    numeric = (root / "api" / "gimbalsym.numeric" / "index.html").read_text(encoding="utf-8")
+    assert "NumericModel" in numeric
+    # numpy-style sections are parsed, not shown as raw text
+    assert "Parameters:" in numeric or "Parameters</" in numeric
+    assert "\n    ----------" not in numeric
+
+
+@pytest.mark.slow
+def test_notebooks_are_executed_and_rendered_with_inline_figures(site):
+    import nbformat
+
+    root, _ = site
+    for nb in sorted((REPO / "notebooks").glob("*.ipynb")):
+        page = root / "notebooks" / nb.stem
+        executed = nbformat.read(page / nb.name, as_version=4)  # the published copy
+        code = [c for c in executed.cells if c.cell_type == "code"]
+        assert code and all(c.execution_count for c in code), nb.name
+        assert not [o for c in code for o in c.outputs if o.output_type == "error"]
+        produced = sum("image/png" in o.get("data", {}) for c in code for o in c.outputs)
+        html = (page / "index.html").read_text(encoding="utf-8")
+        shown = len(re.findall(r'<img[^>]+src="data:image/png;base64,', html))
+        assert shown == produced, (nb.name, shown, produced)
+    # The chapter 5 notebook draws its figures inline (no Agg backend of its own).
+    ch5 = nbformat.read(REPO / "notebooks" / "chapter5_gimbal_experiments.ipynb", as_version=4)
+    assert "matplotlib.use" not in "".join(c.source for c in ch5.cells)
+    html = (root / "notebooks" / "chapter5_gimbal_experiments" / "index.html").read_text()
+    assert len(re.findall(r'<img[^>]+src="data:image/png;base64,', html)) >= 2
+
+
+def test_docs_extra_is_part_of_the_test_extra():
+    # The site test must never be skipped for a missing dependency: `.[test]` installs it.
+    import tomllib
+
+    extras = tomllib.loads((REPO / "pyproject.toml").read_text())["project"][
+        "optional-dependencies"]
+    name = re.compile(r"^[A-Za-z0-9_.-]+")
+    docs = {name.match(r).group(0).lower() for r in extras["docs"]}
+    test = {name.match(r).group(0).lower() for r in extras["test"]}
+    assert docs <= test, docs - test
+    assert docs <= {name.match(r).group(0).lower() for r in extras["all"]}
+    assert {"mkdocs", "mkdocstrings", "mkdocs-jupyter"} <= docs
