@@ -7,49 +7,44 @@ The pipeline is visible in the package layout::
         -> gimbalsym.codegen  (write generated/ artefacts)
         -> gimbalsym.numeric  (load CasADi functions; no sympy at run time)
 
-Importing this package is cheap: sympy is only imported when a model is derived
-or regenerated.
+Importing this package is cheap: the public functions below are the real ones, imported
+on first access (module ``__getattr__``), so sympy is only imported when a model is derived
+or regenerated, and CasADi when a model is loaded.
 """
 
 from __future__ import annotations
 
+import importlib
 from typing import TYPE_CHECKING, Any
 
-__version__ = "0.1.0"
+from ._version import __version__
 
 __all__ = ["__version__", "derive", "generate", "list_models", "load_model"]
 
+# Public name -> module defining it (imported lazily; the attribute *is* that function, so
+# help() and inspect.signature() show its real signature and docstring).
+_LAZY = {
+    "derive": "gimbalsym.symbolic.eom",
+    "generate": "gimbalsym.codegen.generate",
+    "list_models": "gimbalsym.catalogue",
+    "load_model": "gimbalsym.numeric.loader",
+}
+
 if TYPE_CHECKING:  # pragma: no cover
-    from .numeric.model import NumericModel
-    from .symbolic.eom import EquationsOfMotion
+    from .catalogue import list_models
+    from .codegen.generate import generate
+    from .numeric.loader import load_model
+    from .symbolic.eom import derive
 
 
-def load_model(name: str, *, compiled: bool | None = None, directory=None) -> NumericModel:
-    """Load a catalogue model from its checked-in generated artefact (no sympy).
-
-    See :func:`gimbalsym.numeric.loader.load_model`.
-    """
-    from .numeric.loader import load_model as _load
-
-    return _load(name, compiled=compiled, directory=directory)
-
-
-def list_models() -> dict[str, str]:
-    """Catalogue model names mapped to one-line descriptions."""
-    from .catalogue import list_models as _list
-
-    return _list()
+def __getattr__(name: str) -> Any:
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'gimbalsym' has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value  # later lookups bypass __getattr__
+    return value
 
 
-def derive(*args: Any, **kwargs: Any) -> EquationsOfMotion:
-    """Derive equations of motion from Lagrangian(s); see :func:`gimbalsym.symbolic.derive`."""
-    from .symbolic.eom import derive as _derive
-
-    return _derive(*args, **kwargs)
-
-
-def generate(*args: Any, **kwargs: Any) -> NumericModel:
-    """Generate CasADi functions for a model; see :func:`gimbalsym.codegen.generate`."""
-    from .codegen.generate import generate as _generate
-
-    return _generate(*args, **kwargs)
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

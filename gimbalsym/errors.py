@@ -36,3 +36,15 @@ class MissingArtefactError(ArtefactError):
 
 class ModelEvaluationError(GimbalsymError, ValueError):
     """A model was evaluated outside its domain of validity."""
+
+
+class IntegrationError(GimbalsymError, RuntimeError):
+    """A time integration failed (non-finite state or solver failure)."""
+
+
+class PeriodicOrbitError(GimbalsymError, RuntimeError):
+    """Newton's method for a periodic orbit failed."""
+
+
+class HydroCacheWarning(RuntimeWarning):
+    """A hydro cache file was unreadable, stale or corrupt and has been recomputed."""

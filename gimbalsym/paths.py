@@ -59,10 +59,30 @@ def import_derivation(name: str) -> ModuleType:
     return importlib.import_module(f"{pkg}.{name}")
 
 
+CACHE_ENV_VAR = "GIMBALSYM_CACHE_DIR"
+"""Environment variable overriding the cache root of every gimbalsym cache."""
+
+
 def cache_dir() -> Path:
-    """User cache directory (``GIMBALSYM_CACHE_DIR`` overrides), not created here."""
-    env = os.environ.get("GIMBALSYM_CACHE_DIR")
+    """The one gimbalsym cache root; not created here (only when a file is written).
+
+    Returns
+    -------
+    pathlib.Path
+        ``$GIMBALSYM_CACHE_DIR`` if that environment variable is set, otherwise the user cache
+        directory of the platform: ``$XDG_CACHE_HOME/gimbalsym`` (default
+        ``~/.cache/gimbalsym``) on Linux and other POSIX systems,
+        ``~/Library/Caches/gimbalsym`` on macOS, ``%LOCALAPPDATA%\\gimbalsym\\Cache`` on
+        Windows.  Each cache uses a sub-directory (``compiled``, ``hydro``).
+    """
+    env = os.environ.get(CACHE_ENV_VAR)
     if env:
-        return Path(env)
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "gimbalsym"
+        return Path(env).expanduser()
+    if sys.platform.startswith("win"):
+        base = Path(os.environ.get("LOCALAPPDATA") or Path.home() / "AppData" / "Local")
+        return base / "gimbalsym" / "Cache"
+    if sys.platform == "darwin":
+        return Path.home() / "Library" / "Caches" / "gimbalsym"
+    xdg = os.environ.get("XDG_CACHE_HOME")
+    base = Path(xdg).expanduser() if xdg else Path.home() / ".cache"
+    return base / "gimbalsym"

@@ -12,7 +12,7 @@ from __future__ import annotations
 import hashlib
 from pathlib import Path
 
-from . import __version__
+from ._version import __version__
 from .paths import PACKAGE_DIR, derivations_dir
 
 HEADER_PREFIX = "# gimbalsym-artefact"

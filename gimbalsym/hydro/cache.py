@@ -21,7 +21,6 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import sys
 import tempfile
 import warnings
 from collections.abc import Mapping
@@ -29,6 +28,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+from ..errors import HydroCacheWarning
+from ..paths import CACHE_ENV_VAR, cache_dir
 
 if TYPE_CHECKING:  # pragma: no cover
     import xarray as xr
@@ -43,8 +45,6 @@ __all__ = [
     "store_cached",
 ]
 
-#: Environment variable overriding the cache root (``$GIMBALSYM_CACHE_DIR/hydro`` is used).
-CACHE_ENV_VAR = "GIMBALSYM_CACHE_DIR"
 #: Bumped when the layout of cached datasets changes (part of the cache key).
 CACHE_FORMAT_VERSION = 1
 
@@ -54,33 +54,17 @@ _FORMAT_ATTR = "gimbalsym_cache_format"
 _CHECKSUM_ATTR = "gimbalsym_data_checksum"
 
 
-class HydroCacheWarning(RuntimeWarning):
-    """A cache file was unreadable, stale or corrupt and has been recomputed."""
-
-
 def default_cache_dir() -> Path:
-    """Directory of the BEM cache.
+    """Directory of the BEM cache: ``hydro`` under :func:`gimbalsym.paths.cache_dir`.
 
     Returns
     -------
     pathlib.Path
-        ``$GIMBALSYM_CACHE_DIR/hydro`` if that environment variable is set, otherwise the
-        user cache directory of the platform: ``$XDG_CACHE_HOME/gimbalsym/hydro`` (default
-        ``~/.cache/gimbalsym/hydro``) on Linux, ``~/Library/Caches/gimbalsym/hydro`` on macOS,
-        ``%LOCALAPPDATA%\\gimbalsym\\Cache\\hydro`` on Windows.  The directory is not created
-        here (only when a file is written).
+        ``$GIMBALSYM_CACHE_DIR/hydro`` if that environment variable is set, otherwise
+        ``hydro`` in the platform's user cache directory (see
+        :func:`gimbalsym.paths.cache_dir`).  Not created here (only when a file is written).
     """
-    env = os.environ.get(CACHE_ENV_VAR)
-    if env:
-        return Path(env).expanduser() / "hydro"
-    if sys.platform.startswith("win"):
-        base = Path(os.environ.get("LOCALAPPDATA", Path.home() / "AppData" / "Local"))
-        return base / "gimbalsym" / "Cache" / "hydro"
-    if sys.platform == "darwin":
-        return Path.home() / "Library" / "Caches" / "gimbalsym" / "hydro"
-    xdg = os.environ.get("XDG_CACHE_HOME")
-    base = Path(xdg).expanduser() if xdg else Path.home() / ".cache"
-    return base / "gimbalsym" / "hydro"
+    return cache_dir() / "hydro"
 
 
 def canonical_json(inputs: Mapping[str, Any]) -> str:

@@ -23,7 +23,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from ..errors import GimbalsymError
+from ..errors import PeriodicOrbitError
 from ..numeric.model import NumericModel
 
 _AXES = ("X", "Y", "Z")
@@ -185,10 +185,6 @@ class PeriodicOrbit:
         """Maximum ``|qd|`` of each coordinate over the period [rad/s]."""
         n = self.x.shape[1] // 2
         return np.abs(self.x[:, n:]).max(axis=0)
-
-
-class PeriodicOrbitError(GimbalsymError, RuntimeError):
-    """Newton's method for a periodic orbit failed."""
 
 
 def periodic_orbit(

@@ -413,9 +413,6 @@ def plot_validity(comparisons: Sequence[ValidityComparison], *, path: str | None
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
     fig, axs = plt.subplots(1, 3, figsize=(13, 4))

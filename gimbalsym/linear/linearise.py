@@ -472,10 +472,6 @@ def plot_tilt_sweep(sweeps: Sequence[TiltSweep], *, path: str | None = None, ax:
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib
-
-    if ax is None:
-        matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
     if ax is None:

@@ -77,12 +77,12 @@ def _summary(r: PTOOptimum) -> dict[str, Any]:
 def _solve_heading(args) -> tuple[int, list[tuple[int, dict[str, Any]]]]:
     """Worker: one heading column, frequencies in order with optional warm starts."""
     (j, model_name, kwargs, freqs, heading, amplitude, warm) = args
-    import gimbalsym
+    from ..numeric.loader import load_model
 
     key = (model_name, tuple(sorted(kwargs.items())))
     prob = _PROBLEMS.get(key)
     if prob is None:  # one build per process (the IPOPT set-up dominates small maps)
-        prob = _PROBLEMS[key] = PTOProblem(gimbalsym.load_model(model_name), **kwargs)
+        prob = _PROBLEMS[key] = PTOProblem(load_model(model_name), **kwargs)
     out = []
     prev = None
     for i, f in enumerate(freqs):
@@ -205,9 +205,6 @@ def plot_map(pmap: PTOMap, *, path: str | None = None):
     path
         Save the figure there (PNG) if given.
     """
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
     panels = [("power", pmap.power, "mean power [W]")] + [
@@ -291,9 +288,6 @@ def plot_power_curves(curves: Mapping[str, tuple[np.ndarray, np.ndarray]],
     path
         Save the figure (PNG) if given.
     """
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
     fig, axs = plt.subplots(1, len(curves), figsize=(5 * len(curves), 3.8), squeeze=False)

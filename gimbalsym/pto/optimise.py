@@ -53,7 +53,6 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from ..errors import GimbalsymError
 from ..numeric.model import NumericModel
 from ..prototype import MAXON_DCX22L
 
@@ -62,10 +61,6 @@ OBJECTIVES = ("mechanical", "electrical")
 _ACTIVE_RTOL = 1e-3
 _FEAS_TOL = 1e-6
 _PENALTY = 1.0e3
-
-
-class PTOOptimisationError(GimbalsymError, RuntimeError):
-    """The PTO optimisation could not produce a result."""
 
 
 def _check_limit(name: str, value: float | None, unit: str) -> float | None:

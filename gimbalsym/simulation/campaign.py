@@ -177,12 +177,12 @@ def case_system(case: Case | str, model_name: str, *, energy: bool = True,
     terminal resistance (``n_gen = 1``, ``R_load = 0``); ``"thesis"`` - no generator in
     the dynamics (``n_gen = 0``), the with-PTO Coulomb torques only.
     """
-    import gimbalsym
+    from ..numeric.loader import load_model
 
     case = get_case(case) if isinstance(case, str) else case
     check_model_name(model_name)
     n_gen = 1.0 if check_pto_mode(pto_mode) == "connected" else 0.0
-    model = gimbalsym.load_model(model_name)
+    model = load_model(model_name)
     if model_name == "driven_pendulum":
         if case.locked is None:
             raise ValueError(f"driven_pendulum is 1-DOF: it runs the locked cases A1, A2, B1, "

@@ -31,7 +31,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from ..errors import GimbalsymError
+from ..errors import IntegrationError
 from .excitation import Excitation
 from .system import QUADRATURES, System
 
@@ -46,10 +46,6 @@ DEFAULT_FIXED_STEP = THESIS_STEP / DEFAULT_SUBSTEPS
 
 MIN_STEPS_PER_PERIOD = 10
 """Coarsest accepted output step: this many steps per excitation period."""
-
-
-class IntegrationError(GimbalsymError, RuntimeError):
-    """A time integration failed (non-finite state or solver failure)."""
 
 
 @dataclass(frozen=True, eq=False)

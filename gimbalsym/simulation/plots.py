@@ -1,7 +1,7 @@
 """Plots of a campaign dataset like thesis Figures 5.17/5.25, 5.43-5.45 and the time histories.
 
-matplotlib (Agg backend) is imported inside the functions; every figure is written
-atomically.
+matplotlib is imported inside the functions (the backend is the caller's choice); every
+figure is written atomically.
 """
 
 from __future__ import annotations
@@ -16,9 +16,6 @@ from .results import atomic_write
 
 
 def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
     return plt

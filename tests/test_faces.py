@@ -1,0 +1,139 @@
+"""The house rules that can be read from the source: clean faces, one home per concept."""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import gimbalsym
+from gimbalsym import errors, paths
+
+PKG = Path(gimbalsym.__file__).resolve().parent
+
+
+def _modules(*, skip: tuple[str, ...] = ()) -> list[tuple[str, ast.Module]]:
+    out = []
+    for p in sorted(PKG.rglob("*.py")):
+        rel = p.relative_to(PKG).as_posix()
+        if rel.startswith(skip):
+            continue
+        out.append((rel, ast.parse(p.read_text(encoding="utf-8"))))
+    return out
+
+
+def test_face_exposes_the_real_functions():
+    from gimbalsym.catalogue import list_models
+    from gimbalsym.codegen.generate import generate
+    from gimbalsym.numeric.loader import load_model
+    from gimbalsym.symbolic.eom import derive
+
+    assert gimbalsym.derive is derive
+    assert gimbalsym.generate is generate
+    assert gimbalsym.load_model is load_model
+    assert gimbalsym.list_models is list_models
+    assert "coordinates" in inspect.signature(gimbalsym.derive).parameters
+    assert gimbalsym.generate.__doc__ == generate.__doc__
+    with pytest.raises(AttributeError, match="no attribute 'nonsense'"):
+        gimbalsym.nonsense  # noqa: B018
+
+
+def test_importing_the_face_is_cheap():
+    code = (
+        "import sys, gimbalsym; gimbalsym.__version__;"
+        "bad = [m for m in ('sympy', 'casadi', 'numpy', 'matplotlib') if m in sys.modules];"
+        "assert not bad, bad"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_no_inner_module_imports_the_face():
+    offenders = []
+    for rel, tree in _modules(skip=("cli/", "__main__.py", "__init__.py")):
+        depth = rel.count("/")  # relative level that reaches the package face
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom):
+                face = (node.level == depth + 1 and node.module is None) or (
+                    node.level == 0 and node.module == "gimbalsym")
+                if face:
+                    offenders.append(f"{rel}:{node.lineno}")
+            elif isinstance(node, ast.Import) and any(a.name == "gimbalsym" for a in node.names):
+                offenders.append(f"{rel}:{node.lineno}")
+    assert not offenders, offenders
+
+
+def test_library_code_never_chooses_the_matplotlib_backend():
+    offenders = []
+    for rel, tree in _modules(skip=("cli/",)):
+        for node in ast.walk(tree):
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                    and node.func.attr == "use" and isinstance(node.func.value, ast.Name)
+                    and node.func.value.id in ("matplotlib", "mpl")):
+                offenders.append(f"{rel}:{node.lineno}")
+    assert not offenders, offenders
+
+
+def _is_exception_class(node: ast.ClassDef) -> bool:
+    names = {getattr(b, "id", getattr(b, "attr", "")) for b in node.bases}
+    return any(n.endswith(("Error", "Exception", "Warning")) for n in names)
+
+
+def test_every_exception_class_lives_in_errors():
+    elsewhere = [
+        f"{rel}:{node.name}"
+        for rel, tree in _modules(skip=("errors.py",))
+        for node in ast.walk(tree)
+        if isinstance(node, ast.ClassDef) and _is_exception_class(node)
+    ]
+    assert not elsewhere, elsewhere
+
+
+def _raised_names() -> set[str]:
+    """Names used in ``raise X``/``raise X(...)`` or passed to ``warnings.warn``."""
+    names: set[str] = set()
+    for _rel, tree in _modules():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Raise) and node.exc is not None:
+                exc = node.exc.func if isinstance(node.exc, ast.Call) else node.exc
+                names.add(getattr(exc, "id", getattr(exc, "attr", "")))
+            elif (isinstance(node, ast.Call) and getattr(node.func, "attr", "") == "warn"):
+                names |= {getattr(a, "id", getattr(a, "attr", ""))
+                          for a in [*node.args, *(k.value for k in node.keywords)]}
+    return names
+
+
+def test_every_exception_in_errors_is_raised_or_a_base_of_one():
+    classes = [c for c in vars(errors).values() if isinstance(c, type)
+               and issubclass(c, BaseException) and c.__module__ == errors.__name__]
+    raised = {c for c in classes if c.__name__ in _raised_names()}
+    bases = {b for c in raised for b in c.__mro__}
+    unused = [c.__name__ for c in classes if c not in bases]
+    assert not unused, unused
+
+
+def test_one_cache_directory(monkeypatch, tmp_path):
+    from gimbalsym.hydro import default_cache_dir
+
+    monkeypatch.setenv(paths.CACHE_ENV_VAR, str(tmp_path / "c"))
+    assert paths.cache_dir() == tmp_path / "c"
+    assert default_cache_dir() == tmp_path / "c" / "hydro"
+    monkeypatch.delenv(paths.CACHE_ENV_VAR)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    monkeypatch.setattr(sys, "platform", "linux")
+    assert paths.cache_dir() == tmp_path / "xdg" / "gimbalsym"
+    assert default_cache_dir() == tmp_path / "xdg" / "gimbalsym" / "hydro"
+    monkeypatch.setattr(sys, "platform", "darwin")
+    assert paths.cache_dir().parts[-3:] == ("Library", "Caches", "gimbalsym")
+    monkeypatch.setattr(sys, "platform", "win32")
+    monkeypatch.setenv("LOCALAPPDATA", str(tmp_path / "local"))
+    assert paths.cache_dir() == tmp_path / "local" / "gimbalsym" / "Cache"
+
+
+def test_version_has_one_home():
+    from gimbalsym import _version, provenance
+
+    assert gimbalsym.__version__ == _version.__version__ == provenance.__version__
