@@ -25,8 +25,8 @@ from typing import Any
 
 from .errors import InputError
 
-__all__ = ["Collector", "collect", "check_number", "check_choice", "check_integer",
-           "format_range"]
+__all__ = ["Collector", "collect", "check_array", "check_number", "check_choice",
+           "check_integer", "format_range"]
 
 
 def _fmt(x: float) -> str:
@@ -105,6 +105,52 @@ def check_choice(name: str, value: Any, choices: Iterable[Any]) -> Any:
     return value
 
 
+def check_array(name: str, value: Any, unit: str = "", *, lower: float | None = None,
+                upper: float | None = None, lower_inclusive: bool = True,
+                upper_inclusive: bool = True, allow_empty: bool = False,
+                unique: bool = False):
+    """Return ``value`` as a 1-D float array inside the range, else raise :class:`InputError`.
+
+    A scalar becomes a one-element array.  Same message format as :func:`check_number`,
+    naming the first offending entries.
+
+    Parameters
+    ----------
+    name, unit, lower, upper, lower_inclusive, upper_inclusive
+        As for :func:`check_number`, applied to every entry.
+    allow_empty
+        Accept an empty sequence.
+    unique
+        Refuse duplicate entries.
+    """
+    import numpy as np
+
+    rng = format_range(lower, upper, lower_inclusive=lower_inclusive,
+                       upper_inclusive=upper_inclusive)
+    u = _unit(unit)
+    try:
+        arr = np.atleast_1d(np.asarray(value, dtype=float))
+    except (TypeError, ValueError):
+        arr = None
+    if arr is None or isinstance(value, str | bytes) or arr.ndim != 1:
+        what = f"a number or 1-D sequence of numbers{' in' + u if u else ''}"
+        raise InputError(f"{name} must be {what}, got {value!r}; valid range {rng}{u}")
+    if arr.size == 0 and not allow_empty:
+        raise InputError(f"{name} must contain at least one value, got an empty sequence; "
+                         f"valid range {rng}{u}")
+    bad = ~np.isfinite(arr)
+    if lower is not None:
+        bad |= (arr < lower) | ((arr == lower) & (not lower_inclusive))
+    if upper is not None:
+        bad |= (arr > upper) | ((arr == upper) & (not upper_inclusive))
+    if np.any(bad):
+        shown = ", ".join(_fmt(x) for x in arr[bad][:3])
+        raise InputError(f"{name} = [{shown}]{u} is out of range; valid range {rng}{u}")
+    if unique and np.unique(arr).size != arr.size:
+        raise InputError(f"{name} contains duplicate values: {[_fmt(x) for x in arr]}")
+    return arr
+
+
 def _real(value: Any) -> float | None:
     if isinstance(value, bool) or value is None or isinstance(value, str | bytes):
         return None
@@ -142,6 +188,10 @@ class Collector:
     def integer(self, name: str, value: Any, **bounds: Any) -> int | None:
         """:func:`check_integer`, recording a failure instead of raising."""
         return self._run(check_integer, name, value, **bounds)
+
+    def array(self, name: str, value: Any, unit: str = "", **bounds: Any) -> Any:
+        """:func:`check_array`, recording a failure instead of raising (returns ``None``)."""
+        return self._run(check_array, name, value, unit, **bounds)
 
     def choice(self, name: str, value: Any, choices: Iterable[Any]) -> Any:
         """:func:`check_choice`, recording a failure instead of raising."""

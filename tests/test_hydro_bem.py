@@ -16,6 +16,7 @@ import pytest
 from gimbalsym.hydro import (  # importing gimbalsym.hydro does not need capytaine
     HullForm,
     bem,
+    problem,
     rao_per_wave_slope,
     roll_natural_frequency,
     solve_ship_raos,
@@ -220,7 +221,7 @@ def test_finite_depth_and_default_panel_size():
                         omega=[0.2, 1.4], wave_direction=[np.pi], water_depth=30.0,
                         use_cache=False)  # fmt: skip
     lam = 2 * np.pi / float(d["wavenumber"].sel(omega=1.4))
-    expected = bem.default_panel_size(length=45.023, omega_max=1.4, g=G, water_depth=30.0)
+    expected = problem.default_panel_size(length=45.023, omega_max=1.4, g=G, water_depth=30.0)
     assert expected == pytest.approx(min(45.023 / 40, lam / 8), rel=1e-9)
     assert d.attrs["panel_size"] == pytest.approx(expected, rel=1e-12)
     assert float(d["water_depth"]) == 30.0
@@ -305,10 +306,10 @@ def test_lid_is_automatic_only_near_irregular_frequencies():
     ],
 )
 def test_invalid_input_is_rejected_before_solving(override, name, monkeypatch):
-    def boom(_params):  # pragma: no cover - must not be reached
+    def boom(_problem, _progress=None):  # pragma: no cover - must not be reached
         raise AssertionError("BEM was run for invalid input")
 
-    monkeypatch.setattr(bem, "_compute_ship_raos", boom)
+    monkeypatch.setattr(bem, "_compute", boom)
     kwargs = {**SHIP, "omega": [0.3], "wave_direction": [0.0], "use_cache": False, **override}
     with pytest.raises(ValueError, match=name):
         solve_ship_raos(**kwargs)
@@ -329,11 +330,11 @@ def test_import_gimbalsym_does_not_import_capytaine():
 
 
 def test_missing_capytaine_names_the_extra(monkeypatch):
-    from gimbalsym.hydro import hull
+    from gimbalsym.hydro import adapters
 
     monkeypatch.setitem(sys.modules, "capytaine", None)  # makes `import capytaine` fail
     with pytest.raises(ImportError, match=r"pip install gimbalsym\[hydro\]"):
-        hull.require_capytaine()
+        adapters.require_capytaine()
     with pytest.raises(ImportError, match=r"pip install gimbalsym\[hydro\]"):
         solve_ship_raos(**SHIP, omega=[0.3], wave_direction=[0.0], use_cache=False)
 

@@ -26,13 +26,13 @@ SMALL = dict(
 def counted(monkeypatch):
     """Count the BEM runs (the real computation is still done)."""
     calls = []
-    real = bem._compute_ship_raos
+    real = bem._compute
 
-    def wrapper(params):
-        calls.append(params)
-        return real(params)
+    def wrapper(problem, progress=None):
+        calls.append(problem)
+        return real(problem, progress)
 
-    monkeypatch.setattr(bem, "_compute_ship_raos", wrapper)
+    monkeypatch.setattr(bem, "_compute", wrapper)
     return calls
 
 

@@ -7,7 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from gimbalsym.hydro.hull import HullForm, mesh_hull
+from gimbalsym.hydro.hull import HullForm
+from gimbalsym.hydro.mesh import mesh_hull
 
 cpt = pytest.importorskip("capytaine")
 

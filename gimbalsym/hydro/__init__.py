@@ -1,8 +1,15 @@
 """Ship hydrodynamics from Capytaine (optional extra ``gimbalsym[hydro]``).
 
-* :mod:`gimbalsym.hydro.hull` -- parametric hull matched to L, B, T, C_B and its panel mesh;
-* :mod:`gimbalsym.hydro.bem` -- :func:`solve_ship_raos`: radiation/diffraction with Capytaine,
-  heave/roll/pitch RAOs, cached as netCDF.
+One concept per module:
+
+* :mod:`~gimbalsym.hydro.hull` -- the analytic parametric hull form (L, B, T, C_B, C_M);
+* :mod:`~gimbalsym.hydro.mesh` -- its quarter panel mesh, volume-matched;
+* :mod:`~gimbalsym.hydro.adapters` -- Capytaine import and mesh conversion;
+* :mod:`~gimbalsym.hydro.problem` -- :class:`BEMProblem`, the frozen description of a solve;
+* :mod:`~gimbalsym.hydro.body` -- the Capytaine floating body of a problem;
+* :mod:`~gimbalsym.hydro.bem` -- :func:`solve` (with progress) and its netCDF cache;
+* :mod:`~gimbalsym.hydro.postpro` -- viscous roll damping, RAOs, transfer functions;
+* :mod:`~gimbalsym.hydro.cache` -- the cache files and their integrity checks.
 
 Importing this package does not import Capytaine or xarray; they are imported by the
 functions that need them (``pip install gimbalsym[hydro]``).
@@ -10,11 +17,16 @@ functions that need them (``pip install gimbalsym[hydro]``).
 
 from __future__ import annotations
 
-from .bem import rao_per_wave_slope, roll_natural_frequency, solve_ship_raos
-from .cache import HydroCacheWarning, default_cache_dir
-from .hull import HullForm, HullMesh, mesh_hull
+from ..errors import HydroCacheWarning
+from .bem import solve, solve_ship_raos
+from .cache import default_cache_dir
+from .hull import HullForm
+from .mesh import HullMesh, mesh_hull
+from .postpro import rao_per_wave_slope, roll_natural_frequency
+from .problem import BEMProblem
 
 __all__ = [
+    "BEMProblem",
     "HullForm",
     "HullMesh",
     "HydroCacheWarning",
@@ -22,5 +34,6 @@ __all__ = [
     "mesh_hull",
     "rao_per_wave_slope",
     "roll_natural_frequency",
+    "solve",
     "solve_ship_raos",
 ]

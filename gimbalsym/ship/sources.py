@@ -4,7 +4,7 @@
   (:mod:`gimbalsym.ship.analytic`), roll from the hydrostatics of Appendix B.2
   (:mod:`gimbalsym.ship.roll`).
 * ``"bem"`` (needs Capytaine): heave and pitch from the panel method of
-  :func:`gimbalsym.hydro.bem.solve_ship_raos`; roll from Appendix B.2 by default, or from
+  :func:`gimbalsym.hydro.bem.solve`; roll from Appendix B.2 by default, or from
   the BEM with the ship's damping ratio as extra viscous damping (``roll="bem"``).  The
   default combination mirrors the thesis, which took heave/pitch from strip theory and roll
   from hydrostatics (Section 4.3.3).
@@ -91,7 +91,7 @@ def bem_raos(
     g: float = GRAVITY,
     **kwargs: Any,
 ) -> xr.DataArray:
-    """``Ship`` -> Capytaine adapter around :func:`gimbalsym.hydro.bem.solve_ship_raos`.
+    """``Ship`` -> Capytaine adapter: :meth:`BEMProblem.from_ship` solved by :func:`hydro.solve`.
 
     Parameters
     ----------
@@ -110,33 +110,32 @@ def bem_raos(
         ``omega``.  Default range: up to the frequency of waves ``L_WL/4`` long
         (:data:`SHORTEST_WAVE_PER_LENGTH`); heave and pitch are zero above the solved range.
     panel_size
-        Panel size [m] (default of ``solve_ship_raos``).
+        Panel size [m] (default of :class:`~gimbalsym.hydro.problem.BEMProblem`).
     cache_dir
-        Cache directory of ``solve_ship_raos``.
+        Cache directory of :func:`gimbalsym.hydro.bem.solve`.
     roll
         ``"hydrostatic"`` (default: Appendix B.2 roll on ``omega``) or ``"bem"`` (BEM roll with
         the ship's ``roll_damping_ratio`` as extra viscous damping).
     match_gm
-        Pass ``ship.gm_t`` to ``solve_ship_raos`` so that the hull's midship coefficient
+        Pass ``ship.gm_t`` to the BEM problem so that the hull's midship coefficient
         reproduces it (may fail for unusual VCGs).
     g
         Gravitational acceleration [m/s^2].
     **kwargs
-        Passed to ``solve_ship_raos`` (e.g. ``use_cache``, ``lid``).
+        Solver options ``use_cache`` and ``progress`` (a ``progress(done, total)``
+        callback) of :func:`gimbalsym.hydro.bem.solve`; any other
+        :class:`~gimbalsym.hydro.problem.BEMProblem` field (e.g. ``lid``).
 
     Returns
     -------
     xarray.DataArray
         RAO container with Heave, Roll, Pitch; ``attrs["source"] = "bem"``.
     """
-    from ..hydro.bem import solve_ship_raos
+    from ..hydro.bem import solve
+    from ..hydro.problem import BEMProblem
 
     if roll not in ("hydrostatic", "bem"):
         raise ValueError(f"roll must be 'hydrostatic' or 'bem', got {roll!r}")
-    if ship.speed != 0.0:
-        raise ValueError(
-            f"the BEM source is zero-speed only; ship.speed must be 0, got {ship.speed}"
-        )
     w = np.atleast_1d(np.asarray(omega, dtype=float)).ravel()
     w_cut = float(np.sqrt(2.0 * np.pi * g / (ship.length_wl / SHORTEST_WAVE_PER_LENGTH)))
     if bem_omega is not None:
@@ -156,29 +155,13 @@ def bem_raos(
     # solve only one side: beta in [0, pi] (the mirror gives the other)
     half = unique_directions(np.where(beta > np.pi, 2 * np.pi - beta, beta))
     dofs = ("Heave", "Roll", "Pitch") if roll == "bem" else ("Heave", "Pitch")
-    extra: dict[str, Any] = dict(kwargs)
+    solver = {k: kwargs.pop(k) for k in ("use_cache", "progress") if k in kwargs}
     if roll == "bem":
-        extra.setdefault("roll_damping_ratio", ship.roll_damping_ratio)
-    if match_gm:
-        extra.setdefault("transverse_metacentric_height", ship.gm_t)
-    ds = solve_ship_raos(
-        length=ship.length_wl,
-        beam=ship.beam,
-        draft=ship.draft,
-        block_coefficient=ship.block_coefficient,
-        vcg=ship.vcg,
-        kxx=ship.kxx,
-        kyy=ship.kyy,
-        kzz=ship.kzz,
-        omega=np.unique(wb),
-        wave_direction=half,
-        panel_size=panel_size,
-        cache_dir=cache_dir,
-        rho=ship.rho,
-        g=g,
-        dofs=dofs,
-        **extra,
-    )
+        kwargs.setdefault("roll_damping_ratio", ship.roll_damping_ratio)
+    problem = BEMProblem.from_ship(ship, omega=np.unique(wb), wave_direction=half,
+                                   match_gm=match_gm, panel_size=panel_size, g=g, dofs=dofs,
+                                   **kwargs)
+    ds = solve(problem, cache_dir=cache_dir, **solver)
     rao = ds["rao"].transpose("omega", "wave_direction", "radiating_dof")
     da = make_raos(
         rao.values,
