@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from gimbalsym.errors import InputError
 from gimbalsym.ship.rao_io import (
     load_hydrodynamics,
     load_raos,
@@ -96,7 +97,7 @@ def test_bad_paths_and_options(tmp_path):
     odd = _write(tmp_path / "raos.xlsx", "x")
     with pytest.raises(ValueError, match="unknown file type '.xlsx'"):
         load_raos(odd)
-    with pytest.raises(ValueError, match="rotation_unit must be one of"):
+    with pytest.raises(InputError, match="rotation_unit = 'deg' is not valid; choose one of"):
         load_raos(odd, rotation_unit="deg")
     garbage = _write(tmp_path / "garbage.nc", "this is not netCDF")
     with pytest.raises(ValueError, match="not a readable netCDF file"):

@@ -9,9 +9,14 @@ Section 6.2 (model tests).  One concept per module:
 * :mod:`.catalogue` -- the thesis ships (Tables 4.1-4.3, 6.1-6.3) by name;
 * :mod:`.roll` -- roll from hydrostatics (Appendix B.2);
 * :mod:`.analytic` -- closed-form heave/pitch (Froude-Krylov box strips) + roll;
-* :mod:`.responses` -- RAO container (Capytaine conventions), heading convention,
-  thesis transfer functions (Eqs. 3.45-3.50);
-* :mod:`.rao_io` -- CSV / netCDF import and export of RAOs and hydrodynamic coefficients;
+* :mod:`.headings` -- thesis heading mu <-> Capytaine wave direction beta (Eq. 3.29);
+* :mod:`.raos` -- the RAO container (Capytaine conventions) and its port-starboard mirror;
+* :mod:`.interpolation` -- RAOs at other frequencies and directions;
+* :mod:`.transfer` -- thesis transfer functions (Eqs. 3.45-3.50);
+* :mod:`.responses` -- the face of the four above;
+* :mod:`.csv_tables`, :mod:`.netcdf_io` -- file parsing; :mod:`.motion_equation` -- RAOs
+  from hydrodynamic coefficients (Eq. 3.38);
+* :mod:`.rao_io` -- public import and export of RAOs and hydrodynamic coefficients;
 * :mod:`.sources` -- RAO sources: analytic (default), Capytaine BEM adapter, file;
 * :mod:`.model_tests` -- swing and decay tests (Eqs. 6.16-6.19, 5.23);
 * :mod:`.power` -- motion mechanical power, capture width, efficiency, power spectra and
@@ -44,16 +49,16 @@ _EXPORTS = {
     "roll_transfer_function": "roll",
     "roll_rao": "roll",
     "analytic_raos": "analytic",
-    "DOF_NAMES": "responses",
-    "heading_to_wave_direction": "responses",
-    "wave_direction_to_heading": "responses",
-    "make_raos": "responses",
-    "transfer_functions": "responses",
-    "raos_at": "responses",
+    "DOF_NAMES": "raos",
+    "heading_to_wave_direction": "headings",
+    "wave_direction_to_heading": "headings",
+    "make_raos": "raos",
+    "transfer_functions": "transfer",
+    "raos_at": "interpolation",
     "load_raos": "rao_io",
     "save_raos": "rao_io",
     "load_hydrodynamics": "rao_io",
-    "raos_from_hydrodynamics": "rao_io",
+    "raos_from_hydrodynamics": "motion_equation",
     "bem_raos": "sources",
     "ship_raos": "sources",
     "radius_of_gyration_from_swing": "model_tests",
