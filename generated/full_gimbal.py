@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: 6865a89573a296e62cfea32b8167db32ff3555defb157dc69ae30059d243d735
+# source-sha256: 2d83e667862bdd209427d670ccfee57555cd02545a55a82f17604dd97d4491b2
 # content-sha256: 97252dcee37e79989a0546d864f2899f51e80bdbc4f5de4d0425b8abf2541c73
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 

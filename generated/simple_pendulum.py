@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: 35f891d1186bc7d42a4354aed89e4913a8895344ce82a8a190eb0387c4888f0f
+# source-sha256: 0a7a0f3b1d4a2ca8f2eae1e579b7e7d6d9af35a06b6c75efb606a7ebdb4cd3d8
 # content-sha256: 790d5986adc0f2c55cdc1c6b5558e71cb2231de6de5e78407c0685c0e30e4bc9
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 

@@ -10,9 +10,10 @@ import math
 from dataclasses import dataclass
 from types import MappingProxyType
 
-G = 9.81
-"""Gravitational acceleration [m/s^2] used by the thesis (reproduces Table 5.1's
-natural frequencies to all printed digits; 9.80665 does not)."""
+from .constants import G
+
+__all__ = ["G", "MAXON_DCX22L", "PlaneData", "full_gimbal_parameters", "gimbal_2dof_parameters",
+           "plane"]
 
 
 @dataclass(frozen=True)

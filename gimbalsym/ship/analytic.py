@@ -42,7 +42,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy import special
 
-from .particulars import GRAVITY, Ship
+from ..constants import G
+from .particulars import Ship
 from .responses import heading_to_wave_direction, make_raos, unique_directions
 from .roll import natural_roll_frequency
 
@@ -58,7 +59,7 @@ def equivalent_box_breadth(ship: Ship) -> float:
     return ship.volume / (ship.length_wl * ship.draft)
 
 
-def heave_natural_frequency(ship: Ship, *, g: float = GRAVITY) -> float:
+def heave_natural_frequency(ship: Ship, *, g: float = G) -> float:
     """Undamped heave natural frequency of the equivalent box [rad/s]."""
     be = equivalent_box_breadth(ship)
     a33 = ship.rho * np.pi * be**2 / 8.0 * ship.length_wl
@@ -87,7 +88,7 @@ def analytic_raos(
     omega: ArrayLike,
     heading_deg: ArrayLike | None = None,
     wave_direction: ArrayLike | None = None,
-    g: float = GRAVITY,
+    g: float = G,
 ) -> xr.DataArray:
     """Heave, roll and pitch RAOs of ``ship`` from closed forms (module docstring).
 

@@ -27,8 +27,9 @@ from __future__ import annotations
 import math
 from types import MappingProxyType
 
+from ..constants import RHO_FRESHWATER, RHO_SEAWATER
 from ._validation import positive
-from .particulars import RHO_FRESHWATER, RHO_SEAWATER, Ship
+from .particulars import Ship
 
 #: Reference waterline length of the thesis (Table 4.2, ``L_WL,mean = 1.00 lambda_mean``) [m].
 REFERENCE_LENGTH_WL = 180.093

@@ -19,12 +19,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..constants import G
 from ._validation import positive
-from .particulars import GRAVITY
 
 
 def radius_of_gyration_from_swing(
-    *, period: float, pivot_distance: float, g: float = GRAVITY
+    *, period: float, pivot_distance: float, g: float = G
 ) -> float:
     """Radius of gyration about the centre of gravity from a swing test (Eq. 6.19).
 
@@ -61,7 +61,7 @@ def radius_of_gyration_from_swing(
     return float(np.sqrt(k2))
 
 
-def swing_period(*, radius_of_gyration: float, pivot_distance: float, g: float = GRAVITY) -> float:
+def swing_period(*, radius_of_gyration: float, pivot_distance: float, g: float = G) -> float:
     """Swing period of the compound-pendulum rig, inverse of Eq. 6.19 [s].
 
     Parameters
@@ -80,7 +80,7 @@ def swing_period(*, radius_of_gyration: float, pivot_distance: float, g: float =
 
 
 def moment_of_inertia_from_swing(
-    *, mass: float, period: float, pivot_distance: float, g: float = GRAVITY
+    *, mass: float, period: float, pivot_distance: float, g: float = G
 ) -> float:
     """Moment of inertia about the centre of gravity ``m k^2`` from a swing test [kg m^2].
 

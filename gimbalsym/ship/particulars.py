@@ -14,15 +14,9 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
+from ..constants import RHO_SEAWATER
 from . import _validation as v
 from .scaling import scale_factor
-
-#: Sea-water density used by the thesis (Table 4.1: 28 028 000 kg / 27 344.078 m^3) [kg/m^3].
-RHO_SEAWATER = 1025.0
-#: Fresh-water density (towing-tank model of Table 6.1) [kg/m^3].
-RHO_FRESHWATER = 1000.0
-#: Gravitational acceleration used throughout the thesis [m/s^2].
-GRAVITY = 9.81
 
 #: Coefficients of the radius-of-gyration estimates, Eqs. 3.33-3.35 [-].
 KXX_PER_BEAM = 0.30

@@ -36,8 +36,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..constants import G
 from ._validation import finite_array
-from .particulars import GRAVITY, Ship
+from .particulars import Ship
 from .responses import (
     ROTATIONS,
     heading_to_wave_direction,
@@ -147,7 +148,7 @@ def encounter_frequencies(
     speed: float,
     heading_deg: ArrayLike,
     depth: float = np.inf,
-    g: float = GRAVITY,
+    g: float = G,
 ) -> NDArray[np.float64]:
     """Encounter frequency ``|omega - k U cos(mu)|`` (Eq. 3.27) [rad/s], (omega, heading)."""
     from ..waves.dispersion import wavenumber
@@ -313,7 +314,7 @@ def assess_power(
     dofs: tuple[str, ...] = POWER_DOFS,
     sea_state: str = "",
     depth: float = np.inf,
-    g: float = GRAVITY,
+    g: float = G,
 ) -> ShipPower:
     """Available mechanical power of the ship's motions in a sea state (Eqs. 4.1-4.11).
 
@@ -405,7 +406,7 @@ def regular_wave_efficiency(
     heading_deg: ArrayLike,
     dofs: tuple[str, ...] = POWER_DOFS,
     depth: float = np.inf,
-    g: float = GRAVITY,
+    g: float = G,
 ) -> NDArray[np.float64]:
     """Wave-power conversion efficiency of Eq. 4.9 alone, ``(n_omega, n_heading, n_dof)`` [-].
 

@@ -23,8 +23,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..constants import G
 from ._validation import positive
-from .particulars import GRAVITY, Ship
+from .particulars import Ship
 
 
 def roll_added_inertia(ship: Ship) -> float:
@@ -32,7 +33,7 @@ def roll_added_inertia(ship: Ship) -> float:
     return ship.roll_added_inertia_ratio * ship.ixx
 
 
-def roll_restoring_coefficient(ship: Ship, *, g: float = GRAVITY) -> float:
+def roll_restoring_coefficient(ship: Ship, *, g: float = G) -> float:
     """Roll hydrostatic restoring coefficient ``c_44 = GM_T V rho g`` (Eq. B.24) [N m/rad].
 
     Parameters
@@ -45,20 +46,20 @@ def roll_restoring_coefficient(ship: Ship, *, g: float = GRAVITY) -> float:
     return ship.gm_t * ship.displacement * positive("g", g, "m/s^2")
 
 
-def natural_roll_frequency(ship: Ship, *, g: float = GRAVITY) -> float:
+def natural_roll_frequency(ship: Ship, *, g: float = G) -> float:
     """Undamped natural roll frequency ``omega_*4 = sqrt(c_44/(I_xx + a_44))`` (B.21) [rad/s]."""
     return float(
         np.sqrt(roll_restoring_coefficient(ship, g=g) / (ship.ixx + roll_added_inertia(ship)))
     )
 
 
-def natural_roll_period(ship: Ship, *, g: float = GRAVITY) -> float:
+def natural_roll_period(ship: Ship, *, g: float = G) -> float:
     """Natural roll period ``2 pi / omega_*4`` [s]."""
     return float(2.0 * np.pi / natural_roll_frequency(ship, g=g))
 
 
 def roll_damping_coefficient(
-    ship: Ship, *, damping_ratio: float | None = None, g: float = GRAVITY
+    ship: Ship, *, damping_ratio: float | None = None, g: float = G
 ) -> float:
     """Dimensional roll damping ``B_44 = 2 zeta sqrt(c_44 (I_xx + a_44))`` [N m s/rad].
 
@@ -94,7 +95,7 @@ def roll_transfer_function(
     *,
     omega_e: ArrayLike,
     heading_deg: ArrayLike = 90.0,
-    g: float = GRAVITY,
+    g: float = G,
 ) -> NDArray[np.float64]:
     """Roll transfer function per wave slope, Eqs. B.25-B.26.
 
@@ -131,7 +132,7 @@ def roll_transfer_function(
     return s / np.sqrt((1.0 - r**2) ** 2 + 4.0 * zeta**2 * r**2)
 
 
-def roll_phase_lag(ship: Ship, *, omega_e: ArrayLike, g: float = GRAVITY) -> NDArray[np.float64]:
+def roll_phase_lag(ship: Ship, *, omega_e: ArrayLike, g: float = G) -> NDArray[np.float64]:
     """Phase lag of roll behind the roll moment, corrected Eq. B.22 [rad], in [0, pi].
 
     ``epsilon = arctan2(2 zeta r, 1 - r^2)`` (B.22 prints the ratio without the arctan).
@@ -147,7 +148,7 @@ def roll_rao(
     omega: ArrayLike,
     wave_direction: ArrayLike,
     depth: float = np.inf,
-    g: float = GRAVITY,
+    g: float = G,
 ) -> NDArray[np.complex128]:
     """Complex roll RAO per wave *amplitude* in Capytaine's conventions [rad/m].
 

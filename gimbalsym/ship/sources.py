@@ -20,8 +20,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..constants import G
 from .analytic import analytic_raos
-from .particulars import GRAVITY, Ship
+from .particulars import Ship
 from .responses import (
     combine_raos,
     heading_to_wave_direction,
@@ -88,7 +89,7 @@ def bem_raos(
     cache_dir: str | Path | None = None,
     roll: str = "hydrostatic",
     match_gm: bool = False,
-    g: float = GRAVITY,
+    g: float = G,
     **kwargs: Any,
 ) -> xr.DataArray:
     """``Ship`` -> Capytaine adapter: :meth:`BEMProblem.from_ship` solved by :func:`hydro.solve`.
@@ -192,7 +193,7 @@ def ship_raos(
     omega: ArrayLike,
     heading_deg: ArrayLike,
     path: str | Path | None = None,
-    g: float = GRAVITY,
+    g: float = G,
     **kwargs: Any,
 ) -> xr.DataArray:
     """RAOs of ``ship`` from the chosen source (module table).

@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..constants import RHO_SEAWATER, G
 from ._validate import depth_value, frequency_array, positive_scalar
 
 __all__ = [
@@ -29,10 +30,8 @@ __all__ = [
     "wavenumber",
 ]
 
-#: Gravitational acceleration used throughout the thesis [m/s^2].
-G: float = 9.81
-#: Sea-water density used throughout the thesis [kg/m^3].
-RHO: float = 1025.0
+#: Sea-water density [kg/m^3]: alias of :data:`gimbalsym.constants.RHO_SEAWATER`.
+RHO: float = RHO_SEAWATER
 
 _NEWTON_ITERATIONS = 8
 
