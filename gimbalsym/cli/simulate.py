@@ -99,7 +99,8 @@ def build_system(args: argparse.Namespace):
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..simulation import HarmonicExcitation, simulate
+    from ..excitation import HarmonicExcitation
+    from ..simulation import simulate
     from ..simulation.audit import audit
     from ..simulation.campaign import thesis_power, thesis_power_factor
     from ..simulation.integrators import DEFAULT_SUBSTEPS

@@ -2,8 +2,8 @@
 
 One concept per module:
 
-- :mod:`.excitation` - prescribed pivot motion (harmonic with heading, eqs 5.28-5.31;
-  sampled time series) producing every input channel;
+- :mod:`gimbalsym.excitation` (one floor below) - prescribed excitations (harmonic
+  base motion, eqs 5.28-5.31; sampled time series); re-exported here;
 - :mod:`.system` - a model with locked coordinates, excitation mapping and energy
   quadratures, as one CasADi right-hand side;
 - :mod:`.integrators` - fixed-step RK4 (``mapaccum``, batched with ``map``) and
@@ -23,8 +23,8 @@ the functions that need them.
 
 from __future__ import annotations
 
-from .excitation import (
-    CHANNELS,
+from ..excitation import (
+    PIVOT_CHANNELS,
     Excitation,
     HarmonicExcitation,
     SampledExcitation,
@@ -39,6 +39,9 @@ from .integrators import (
     simulate_batch,
 )
 from .system import System
+
+CHANNELS = PIVOT_CHANNELS
+"""The nine pivot channels (alias of :data:`gimbalsym.excitation.PIVOT_CHANNELS`)."""
 
 __all__ = [
     "CHANNELS",

@@ -54,9 +54,9 @@ from typing import Any
 
 import numpy as np
 
+from ..excitation import HarmonicExcitation
 from ..prototype import full_gimbal_parameters, gimbal_2dof_parameters, plane
 from .audit import audit
-from .excitation import HarmonicExcitation
 from .integrators import DEFAULT_SUBSTEPS, THESIS_STEP, check_step, simulate_batch
 from .results import STEADY_WINDOW, _mean, _window, load_netcdf, save_netcdf, steady_state
 from .system import System, plane_channel_map

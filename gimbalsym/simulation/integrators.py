@@ -32,7 +32,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import GimbalsymError
-from .excitation import Excitation
+from ..excitation import Excitation
 from .system import QUADRATURES, System
 
 THESIS_STEP = 0.01

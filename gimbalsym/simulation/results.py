@@ -16,11 +16,12 @@ import json
 import os
 import tempfile
 from collections.abc import Callable
-from dataclasses import asdict, is_dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from ..excitation import excitation_record
 
 STEADY_WINDOW = 30.0
 """Averaging window of the thesis's steady-state measures (last 30 s) [s]."""
@@ -36,15 +37,6 @@ def _unit(name: str, model) -> str:
         if name.startswith(prefix):
             return unit
     return ""
-
-
-def excitation_record(excitation) -> dict[str, Any]:
-    """JSON-able description of an excitation."""
-    if is_dataclass(excitation):
-        rec = {"kind": type(excitation).__name__.replace("Excitation", "").lower()}
-        rec |= {k: float(v) for k, v in asdict(excitation).items()}
-        return rec
-    return {"kind": type(excitation).__name__}
 
 
 def to_dataset(sim) -> Any:

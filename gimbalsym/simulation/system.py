@@ -6,10 +6,14 @@ right-hand side ``zdot = f(z, t, theta, p)`` with
 - ``z = [x, W_base, W_friction, W_pto, W_elec]``: the model state plus the running
   integrals [J] of the base power, the friction dissipation, the mechanical PTO power
   and the electrical power (integrated with the state, so energy audits are as accurate
-  as the trajectory);
-- ``u = excitation(t, theta)`` mapped onto the model's inputs by name (or by an
-  explicit channel map, e.g. driving ``driven_pendulum``'s ``X_p`` with ``Y_p`` for the
-  phi_p plane);
+  as the trajectory).  A model without one of the outputs ``P_base``, ``P_friction``,
+  ``P_pto``, ``P_elec`` (a fixed pivot, no PTO, a user model) still simulates: that
+  integral stays zero and :attr:`System.missing_powers` names it;
+- ``u = excitation(t, theta)`` mapped onto the model's inputs by
+  :class:`~gimbalsym.excitation.InputMap` (same name, or an explicit channel map, e.g.
+  driving ``driven_pendulum``'s ``X_p`` with ``Y_p`` for the phi_p plane).  An input no
+  channel drives is an error (or a warning with ``undriven="warn"``), never a silent
+  zero;
 - *locked* coordinates (Table 5.2's 1-DOF cases) pinned to zero: their accelerations
   are zero and the free accelerations solve the reduced system ``M_ff qdd_f = f_f``
   (exact, also with inertial coupling between the axes).
@@ -17,20 +21,23 @@ right-hand side ``zdot = f(z, t, theta, p)`` with
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from types import MappingProxyType
 from typing import Any
 
 import casadi as ca
 import numpy as np
 
-from .excitation import CHANNELS, Excitation
+from ..errors import InputError
+from ..excitation import PIVOT_CHANNELS, Excitation, InputMap
+from ..validation import check_choice
 
 QUADRATURES: tuple[str, ...] = ("W_base", "W_friction", "W_pto", "W_elec")
 """Names of the energy integrals appended to the state [J]."""
 
-_QUAD_OUTPUTS = ("P_base", "P_friction", "P_pto", "P_elec")
+POWER_OUTPUTS: tuple[str, ...] = ("P_base", "P_friction", "P_pto", "P_elec")
+"""Model outputs [W] integrated into :data:`QUADRATURES` (same order); any may be absent."""
 
 
 def _vm(model):
@@ -44,10 +51,10 @@ def plane_channel_map(axis: str) -> dict[str, str]:
     ``plane_channel_map("y")`` maps ``X_p, X_p_dot, X_p_ddot`` onto ``Y_p, ...``: use
     it to run ``driven_pendulum`` as the phi_p plane of the gimbal.
     """
-    ax = axis.upper()
-    if ax not in ("X", "Y", "Z"):
-        raise ValueError(f"axis must be 'x', 'y' or 'z', got {axis!r}")
-    return {f"X_p{s}": f"{ax}_p{s}" for s in ("", "_dot", "_ddot")}
+    from ..excitation import follow
+
+    ax = check_choice("axis", str(axis).lower(), ("x", "y", "z")).upper()
+    return follow("X_p", f"{ax}_p")
 
 
 @dataclass(frozen=True, eq=False)
@@ -65,14 +72,30 @@ class System:
         the cost of a step (campaigns); the energy integrals are then computed from the
         sampled powers afterwards.
     channel_map
-        Model input name -> excitation channel (default: same name; model inputs that
-        are not excitation channels and not mapped are zero).
+        Model input name -> excitation channel for inputs whose name is not a channel
+        (e.g. ``gimbalsym.excitation.follow("X", "X_p")`` for a user model whose pivot
+        input is ``X``).  Default: each input is driven by the channel of its name.
+    channels
+        The channel set of the excitations this system will be driven by (default the
+        nine pivot channels; wave-force or ship-motion families bring their own).
+    undriven
+        What an input that no channel drives does: ``"raise"`` (default, an
+        :class:`~gimbalsym.errors.InputError` naming it) or ``"warn"`` (a warning, and
+        the input stays zero).
+
+    Raises
+    ------
+    InputError
+        Unknown locked coordinates, a bad channel map, or undriven inputs.
     """
 
     model: Any
     locked: tuple[str, ...] = field(default=(), kw_only=True)
     channel_map: Mapping[str, str] = field(default_factory=dict, kw_only=True)
     energy: bool = field(default=True, kw_only=True)
+    channels: tuple[str, ...] = field(default=PIVOT_CHANNELS, kw_only=True)
+    undriven: str = field(default="raise", kw_only=True)
+    input_map: InputMap = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         m = _vm(self.model)
@@ -80,18 +103,19 @@ class System:
         locked = tuple(self.locked)
         bad = [c for c in locked if c not in m.coordinates]
         if bad:
-            raise ValueError(f"cannot lock {bad}: model {m.name!r} has coordinates "
+            raise InputError(f"cannot lock {bad}: model {m.name!r} has coordinates "
                              f"{m.coordinates}")
         object.__setattr__(self, "locked", locked)
-        cmap = dict(self.channel_map)
-        for k, v in cmap.items():
-            if k not in m.inputs:
-                raise ValueError(f"channel_map key {k!r} is not an input of {m.name!r} "
-                                 f"{m.inputs}")
-            if v not in CHANNELS:
-                raise ValueError(f"channel_map value {v!r} is not an excitation channel "
-                                 f"{CHANNELS}")
-        object.__setattr__(self, "channel_map", MappingProxyType(cmap))
+        check_choice("undriven", self.undriven, ("raise", "warn"))
+        imap = InputMap(m.inputs, tuple(self.channels), dict(self.channel_map))
+        object.__setattr__(self, "channels", imap.channels)
+        object.__setattr__(self, "channel_map", imap.channel_map)
+        object.__setattr__(self, "input_map", imap)
+        if imap.undriven:
+            if self.undriven == "raise":
+                imap.require_driven(f"model {m.name!r}")
+            warnings.warn(f"inputs {', '.join(imap.undriven)} of model {m.name!r} are driven "
+                          f"by no excitation channel and stay zero", stacklevel=3)
         object.__setattr__(self, "_fns", self._build_functions())
 
     # -- layout ----------------------------------------------------------------------
@@ -111,15 +135,27 @@ class System:
     def free(self) -> tuple[str, ...]:
         return tuple(c for c in self.model.coordinates if c not in self.locked)
 
+    @property
+    def power_outputs(self) -> tuple[str, ...]:
+        """Those of :data:`POWER_OUTPUTS` the model has (integrated with the state)."""
+        return tuple(o for o in POWER_OUTPUTS if o in self.model.outputs)
+
+    @property
+    def missing_powers(self) -> tuple[str, ...]:
+        """Those of :data:`POWER_OUTPUTS` the model lacks (their integrals stay zero)."""
+        return tuple(o for o in POWER_OUTPUTS if o not in self.model.outputs)
+
     def selection(self) -> np.ndarray:
-        """Matrix ``S`` (n_u x 9) with ``u = S @ channels``."""
-        m = self.model
-        S = np.zeros((m.n_u, len(CHANNELS)))
-        for i, name in enumerate(m.inputs):
-            ch = self.channel_map.get(name, name)
-            if ch in CHANNELS:
-                S[i, CHANNELS.index(ch)] = 1.0
-        return S
+        """Matrix ``S`` (n_u x n_channels) with ``u = S @ channels``."""
+        return self.input_map.selection()
+
+    def check_excitation(self, excitation: Excitation) -> None:
+        """Raise :class:`InputError` unless ``excitation`` has this system's channels."""
+        if tuple(excitation.channels) != self.channels:
+            raise InputError(
+                f"{type(excitation).__name__} has channels {tuple(excitation.channels)}, but "
+                f"{self.name} was built for channels {self.channels}; build the System with "
+                f"channels=excitation.channels")
 
     def initial_state(self, x0: Sequence[float] | None = None) -> np.ndarray:
         """Augmented initial state ``z0`` (quadratures zero); locked entries must be 0."""
@@ -141,7 +177,7 @@ class System:
         m = self.model
         n, nx = m.n_q, m.n_x
         z = ca.SX.sym("z", self.n_z)
-        ch = ca.SX.sym("channels", len(CHANNELS))
+        ch = ca.SX.sym("channels", len(self.channels))
         p = ca.SX.sym("p", m.n_p)
         x = z[:nx]
         u = ca.mtimes(ca.DM(self.selection()), ch) if m.n_u else ca.SX(0, 1)
@@ -165,8 +201,9 @@ class System:
                 [qdd[i] for i in range(n)], [u[i] for i in range(m.n_u)],
                 [p[i] for i in range(m.n_p)])
             y = ca.vertcat(*parts["outputs"])
-        idx = [m.outputs.index(o) for o in _QUAD_OUTPUTS]
-        zdot = ca.vertcat(xdot, *[y[i] for i in idx]) if self.energy else xdot
+        # absent powers integrate zero: the state layout is the same for every model
+        quad = [y[m.outputs.index(o)] if o in m.outputs else ca.SX(0) for o in POWER_OUTPUTS]
+        zdot = ca.vertcat(xdot, *quad) if self.energy else xdot
         T, V = m.energy(x, u, p)
         args, names = [z, ch, p], ["z", "channels", "p"]
         return {
@@ -176,7 +213,7 @@ class System:
 
     @property
     def rhs(self) -> ca.Function:
-        """``(z, channels, p) -> zdot`` (channels = the nine excitation channels)."""
+        """``(z, channels, p) -> zdot`` (``channels`` in the order of :attr:`channels`)."""
         return self._fns["rhs"]
 
     @property
@@ -186,6 +223,7 @@ class System:
 
     def rhs_of_time(self, excitation: Excitation) -> ca.Function:
         """``(z, t, theta, p) -> zdot`` with the excitation inlined as a CasADi expression."""
+        self.check_excitation(excitation)
         z = ca.SX.sym("z", self.n_z)
         t = ca.SX.sym("t")
         th = ca.SX.sym("theta", excitation.theta.size)

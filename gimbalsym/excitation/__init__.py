@@ -1,0 +1,37 @@
+"""Excitations: what drives a model's inputs, below simulation, linear analysis and PTO design.
+
+One concept per module:
+
+- :mod:`.channels` - channel names (the nine pivot channels) and :class:`InputMap`,
+  the one mapping of excitation channels onto a model's inputs;
+- :mod:`.base` - the :class:`Excitation` interface (numpy ``values(t)``, CasADi
+  ``expression(t, theta)`` with a family parameter vector) and :class:`ZeroExcitation`;
+- :mod:`.harmonic` - :class:`HarmonicExcitation`, thesis eqs 5.28-5.31, with phasors;
+- :mod:`.sampled` - :class:`SampledExcitation`, spline-interpolated time series;
+- :mod:`.records` - JSON records of excitations and their reconstruction.
+
+Nothing here imports :mod:`gimbalsym.simulation`, :mod:`gimbalsym.linear` or
+:mod:`gimbalsym.pto`.
+"""
+
+from __future__ import annotations
+
+from .base import Excitation, ZeroExcitation
+from .channels import CHANNEL_UNITS, DERIVATIVE_SUFFIXES, PIVOT_CHANNELS, InputMap, follow
+from .harmonic import HarmonicExcitation
+from .records import excitation_from_record, excitation_record
+from .sampled import SampledExcitation
+
+__all__ = [
+    "CHANNEL_UNITS",
+    "DERIVATIVE_SUFFIXES",
+    "PIVOT_CHANNELS",
+    "Excitation",
+    "HarmonicExcitation",
+    "InputMap",
+    "SampledExcitation",
+    "ZeroExcitation",
+    "excitation_from_record",
+    "excitation_record",
+    "follow",
+]
