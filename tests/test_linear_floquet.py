@@ -30,7 +30,7 @@ def test_monodromy_matches_finite_differences(dp):
     orb = periodic_orbit(dp, PARS, frequency_hz=0.8, amplitude=0.01)
     from gimbalsym.linear.floquet import _flow
 
-    _, step, _ = _flow(dp, 2 * np.pi * 0.8, 0.01, 0.0, 0.0, 1e-10, 1e-12, 200)
+    _, step, _ = _flow(dp, orb.excitation, (), 1e-10, 1e-12, 200)
     eps = 1e-6
     fd = np.column_stack([
         (np.asarray(step(orb.x0 + eps * e, orb.parameters)[0]).ravel()
@@ -65,3 +65,54 @@ def test_validation(dp):
         periodic_orbit(dp, frequency_hz=0.0, amplitude=0.01)
     with pytest.raises(ValueError, match="amplitude"):
         periodic_orbit(dp, frequency_hz=1.0, amplitude=-1.0)
+
+
+def test_excitation_object_and_shorthand_agree(dp):
+    from gimbalsym.excitation import HarmonicExcitation
+
+    exc = HarmonicExcitation(amplitude=0.005, frequency_hz=0.7, heading_deg=20.0)
+    a = periodic_orbit(dp, PARS, excitation=exc)
+    b = periodic_orbit(dp, PARS, frequency_hz=0.7, amplitude=0.005, heading_deg=20.0)
+    np.testing.assert_array_equal(a.x0, b.x0)
+    assert a.excitation == b.excitation == exc
+    assert (a.frequency_hz, a.amplitude, a.heading_deg) == (0.7, 0.005, 20.0)
+
+
+def test_excitation_errors(dp):
+    from gimbalsym.errors import InputError
+    from gimbalsym.excitation import HarmonicExcitation, ZeroExcitation
+
+    exc = HarmonicExcitation(amplitude=0.005, frequency_hz=0.7)
+    with pytest.raises(InputError, match="not both"):
+        periodic_orbit(dp, excitation=exc, frequency_hz=0.7, amplitude=0.005)
+    with pytest.raises(InputError, match="not periodic"):
+        periodic_orbit(dp, excitation=ZeroExcitation())
+    with pytest.raises(InputError, match="needs excitation"):
+        periodic_orbit(dp)
+    with pytest.raises(InputError, match="transient_periods = -1"):
+        periodic_orbit(dp, excitation=exc, transient_periods=-1)
+
+
+def test_harmonic_inputs_numeric_symbolic_and_mapped(dp):
+    import casadi as ca
+
+    from gimbalsym.errors import InputError
+    from gimbalsym.excitation import HarmonicExcitation, ZeroExcitation
+    from gimbalsym.linear import harmonic_inputs
+
+    exc = HarmonicExcitation(amplitude=0.01, frequency_hz=0.9, vertical_amplitude=0.002)
+    u = harmonic_inputs(dp, 0.3, exc)
+    ch = dict(zip(exc.channels, exc.values(0.3)[0]))
+    np.testing.assert_array_equal(u, [ch[n] for n in dp.inputs])
+    assert harmonic_inputs(dp, [0.1, 0.3], exc).shape == (2, len(dp.inputs))
+    t = ca.SX.sym("t")
+    f = ca.Function("f", [t], [harmonic_inputs(dp, t, exc)])
+    np.testing.assert_allclose(np.asarray(f(0.3)).ravel(), u, atol=1e-15)
+    # the Y_p plane drives the planar model's X_p inputs
+    mapped = harmonic_inputs(dp, 0.3, HarmonicExcitation(amplitude=0.01, frequency_hz=0.9,
+                                                         heading_deg=90.0),
+                             channel_map={"X_p": "Y_p", "X_p_dot": "Y_p_dot",
+                                          "X_p_ddot": "Y_p_ddot"})
+    np.testing.assert_allclose(mapped[:3], u[:3], atol=1e-15)
+    with pytest.raises(InputError, match="driven by no excitation channel"):
+        harmonic_inputs(dp, 0.3, ZeroExcitation(channels=("F3",)))

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import gimbalsym
+from gimbalsym.excitation import HarmonicExcitation
 from gimbalsym.linear import (
     compare_nonlinear,
     frequency_response,
@@ -24,8 +25,8 @@ def fg():
 
 
 def test_phasor_convention():
-    U = harmonic_input_phasor(("X_p", "X_p_dot", "X_p_ddot", "Y_p"), omega=2.0,
-                              heading=np.radians(30), amplitude=0.5)
+    exc = HarmonicExcitation(amplitude=0.5, frequency_hz=1.0 / np.pi, heading_deg=30.0)
+    U = harmonic_input_phasor(("X_p", "X_p_dot", "X_p_ddot", "Y_p"), exc)
     t = 0.37
     x = (U * np.exp(2j * t)).real
     assert x[0] == pytest.approx(0.5 * np.cos(np.radians(30)) * np.sin(2 * t))

@@ -1,100 +1,96 @@
-"""Periodic steady states under harmonic base excitation and their Floquet multipliers.
+"""Periodic steady states under a periodic excitation and their Floquet multipliers.
 
-The one-period flow map ``x(T) = Phi(x(0))`` is a CASADI CVODES integrator with the
-time-dependent harmonic pivot motion of thesis eqs. 5.28-5.31,
-
-    X_p = X_o sin(W t) cos(mu),   Y_p = X_o sin(W t) sin(mu),   Z_p = Z_o sin(W t),
-
-and the model's outputs as quadratures (their period means are the steady-state mean
-powers).  A periodic orbit solves ``Phi(x0) - x0 = 0`` by Newton's method with the
-monodromy matrix ``dPhi/dx0`` from CVODES forward sensitivities; the eigenvalues of the
-monodromy matrix are the Floquet multipliers.  All multipliers inside the unit circle:
+The one-period flow map ``x(T) = Phi(x(0))`` is a CASADI CVODES integrator driven by a
+periodic :class:`~gimbalsym.excitation.Excitation` - typically the harmonic base motion
+of thesis eqs. 5.28-5.31 (:class:`~gimbalsym.excitation.HarmonicExcitation`) - with the
+model's outputs as quadratures (their period means are the steady-state mean powers).
+A periodic orbit solves ``Phi(x0) - x0 = 0`` by Newton's method with the monodromy
+matrix ``dPhi/dx0`` from CVODES forward sensitivities; the eigenvalues of the monodromy
+matrix are the Floquet multipliers.  All multipliers inside the unit circle:
 asymptotically stable; any outside: unstable (a small disturbance grows every period).
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import lru_cache
+from types import MappingProxyType
 from typing import Any
 
 import casadi as ca
 import numpy as np
 
-from ..errors import GimbalsymError
+from ..errors import GimbalsymError, InputError
+from ..excitation import Excitation, HarmonicExcitation, InputMap
 from ..numeric.model import NumericModel
-
-_AXES = ("X", "Y", "Z")
+from ..validation import check_integer
 
 
 def harmonic_inputs(
     model: NumericModel,
     t: Any,
+    excitation: Excitation,
     *,
-    amplitude: Any,
-    omega: Any,
-    heading: Any = 0.0,
-    vertical_amplitude: Any = 0.0,
+    theta: Any = None,
+    channel_map: Mapping[str, str] | None = None,
 ) -> Any:
-    """Input vector of ``model`` for harmonic base motion at time ``t`` (eqs. 5.28-5.31).
+    """Input vector of ``model`` driven by ``excitation`` at time ``t``.
 
-    Works with floats, numpy arrays and CasADi symbols alike.
+    Numeric times give a numpy array (``(n_u,)`` for a scalar time, ``(n_t, n_u)`` for a
+    vector); a CasADi time or ``theta`` gives a CasADi column.
 
     Parameters
     ----------
     model
-        The model whose input order is produced (missing axes are ignored).
+        The model whose input order is produced.
     t
-        Time [s].
-    amplitude
-        Horizontal base displacement amplitude ``X_o`` [m].
-    omega
-        Excitation angular frequency ``W`` [rad/s].
-    heading
-        Heading ``mu`` [rad] of the base motion from the ``x_p`` axis.
-    vertical_amplitude
-        Vertical amplitude ``Z_o`` [m].
+        Time [s]: float, 1-D array or CasADi symbol.
+    excitation
+        The excitation (e.g. :class:`~gimbalsym.excitation.HarmonicExcitation`).
+    theta
+        Family parameter vector (possibly symbolic) replacing ``excitation.theta``.
+    channel_map
+        Model input -> excitation channel for inputs not named as a channel.
 
-    Returns
-    -------
-    casadi.SX/MX or numpy.ndarray
-        Inputs in the order of ``model.inputs``.
+    Raises
+    ------
+    InputError
+        A model input that no channel of the excitation drives.
     """
-    sym = isinstance(t, (ca.SX, ca.MX)) or any(
-        isinstance(v, (ca.SX, ca.MX)) for v in (amplitude, omega, heading, vertical_amplitude))
-    sin, cos = (ca.sin, ca.cos) if sym else (np.sin, np.cos)
-    s, c = sin(omega * t), cos(omega * t)
-    amp = {"X": amplitude * cos(heading), "Y": amplitude * sin(heading),
-           "Z": vertical_amplitude}
-    values = []
-    for name in model.inputs:
-        axis, _, deriv = name.partition("_p")
-        if axis not in _AXES:
-            raise ValueError(f"model {model.name!r} has a non-pivot input {name!r}")
-        a = amp[axis]
-        if deriv == "":
-            values.append(a * s)
-        elif deriv == "_dot":
-            values.append(a * omega * c)
-        elif deriv == "_ddot":
-            values.append(-a * omega * omega * s)
-        else:
-            raise ValueError(f"model {model.name!r} has an unexpected input {name!r}")
-    if sym:
-        return ca.vertcat(*values) if values else ca.SX(0, 1)
-    return np.array(values, dtype=float)
+    imap = InputMap(model.inputs, excitation.channels, dict(channel_map or {}))
+    imap.require_driven(f"model {model.name!r}")
+    if isinstance(t, (ca.SX, ca.MX)) or isinstance(theta, (ca.SX, ca.MX)):
+        th = excitation.theta if theta is None else theta
+        return imap.apply(excitation.expression(t, th))
+    if theta is not None:
+        f = excitation.function()
+        tt = np.atleast_1d(np.asarray(t, dtype=float))
+        vals = np.column_stack([np.asarray(f(ti, theta)).ravel() for ti in tt]).T
+    else:
+        vals = excitation.values(t)
+    u = imap.apply(vals)
+    return u[0] if np.ndim(t) == 0 else u
+
+
+def _periodic(excitation: Any) -> float:
+    if not isinstance(excitation, Excitation):
+        raise InputError(f"excitation must be a gimbalsym.excitation.Excitation, got "
+                         f"{type(excitation).__name__}")
+    T = excitation.period_s
+    if T is None:
+        raise InputError(f"{type(excitation).__name__} is not periodic (period_s is None); a "
+                         "periodic orbit needs a periodic excitation")
+    return float(T)
 
 
 @lru_cache(maxsize=64)
-def _flow(model: NumericModel, omega: float, amplitude: float, heading: float,
-          vertical_amplitude: float, rtol: float, atol: float, n_grid: int) -> ca.Function:
+def _flow(model: NumericModel, excitation: Excitation, channel_map: tuple, rtol: float,
+          atol: float, n_grid: int) -> tuple[ca.Function, ca.Function, ca.Function]:
     """``(x0, p) -> (xf, monodromy, mean outputs)`` and sampled trajectory, cached."""
     x, p, t = ca.SX.sym("x", model.n_x), ca.SX.sym("p", model.n_p), ca.SX.sym("t")
-    u = harmonic_inputs(model, t, amplitude=amplitude, omega=omega, heading=heading,
-                        vertical_amplitude=vertical_amplitude)
-    T = 2 * math.pi / omega
+    u = harmonic_inputs(model, t, excitation, channel_map=dict(channel_map))
+    T = _periodic(excitation)
     dae = {"x": x, "p": p, "t": t, "ode": model.ode(x, u, p), "quad": model.output(x, u, p)}
     opts = {"abstol": atol, "reltol": rtol, "max_num_steps": 200000}
     F = ca.integrator("period", "cvodes", dae, 0.0, T, opts)
@@ -117,8 +113,8 @@ class PeriodicOrbit:
     ----------
     model_name
         Model name.
-    frequency_hz, amplitude, heading_deg, vertical_amplitude
-        Excitation (Hz, m, deg, m).
+    excitation
+        The periodic excitation (its period is the orbit's).
     x0
         State at ``t = 0`` (phase of ``sin(W t)``) on the orbit.
     monodromy
@@ -140,10 +136,7 @@ class PeriodicOrbit:
     """
 
     model_name: str
-    frequency_hz: float
-    amplitude: float
-    heading_deg: float
-    vertical_amplitude: float
+    excitation: Excitation
     x0: np.ndarray
     monodromy: np.ndarray
     multipliers: np.ndarray
@@ -154,6 +147,26 @@ class PeriodicOrbit:
     residual: float
     newton_iterations: int
     parameters: np.ndarray
+
+    @property
+    def frequency_hz(self) -> float:
+        """Excitation frequency ``1 / period`` [Hz]."""
+        return 1.0 / float(self.excitation.period_s)
+
+    @property
+    def amplitude(self) -> float | None:
+        """Horizontal base amplitude ``X_o`` [m] of a harmonic excitation (else ``None``)."""
+        return getattr(self.excitation, "amplitude", None)
+
+    @property
+    def heading_deg(self) -> float | None:
+        """Base-motion direction ``mu`` [deg] of a harmonic excitation (else ``None``)."""
+        return getattr(self.excitation, "heading_deg", None)
+
+    @property
+    def vertical_amplitude(self) -> float | None:
+        """Vertical amplitude ``Z_o`` [m] of a harmonic excitation (else ``None``)."""
+        return getattr(self.excitation, "vertical_amplitude", None)
 
     @property
     def spectral_radius(self) -> float:
@@ -195,10 +208,12 @@ def periodic_orbit(
     model: NumericModel,
     parameters: Mapping[str, float] | np.ndarray | None = None,
     *,
-    frequency_hz: float,
-    amplitude: float,
+    excitation: Excitation | None = None,
+    frequency_hz: float | None = None,
+    amplitude: float | None = None,
     heading_deg: float = 0.0,
     vertical_amplitude: float = 0.0,
+    channel_map: Mapping[str, str] | None = None,
     x_guess: np.ndarray | None = None,
     transient_periods: int = 10,
     tol: float = 1e-9,
@@ -213,17 +228,17 @@ def periodic_orbit(
     Parameters
     ----------
     model
-        A model with pivot inputs.
+        A model whose inputs the excitation drives.
     parameters
         Parameter overrides or a full vector.
-    frequency_hz
-        Excitation frequency [Hz] (> 0).
-    amplitude
-        Horizontal base amplitude ``X_o`` [m] (>= 0).
-    heading_deg
-        Heading ``mu`` [deg].
-    vertical_amplitude
-        Vertical base amplitude ``Z_o`` [m] (>= 0).
+    excitation
+        The periodic excitation, e.g.
+        ``HarmonicExcitation(amplitude=0.01, frequency_hz=0.9, heading_deg=45)``.
+    frequency_hz, amplitude, heading_deg, vertical_amplitude
+        Shorthand for ``excitation=HarmonicExcitation(...)`` with these keywords
+        [Hz, m, deg, m] (not together with ``excitation``).
+    channel_map
+        Model input -> excitation channel for inputs not named as a channel.
     x_guess
         Initial state; default rest.  Transient periods are integrated from it first
         (use ``transient_periods=0`` to converge onto an unstable orbit).
@@ -241,24 +256,25 @@ def periodic_orbit(
         Raise :class:`PeriodicOrbitError` if Newton does not converge (else return the
         unconverged orbit with ``converged=False``).
     """
-    if not (math.isfinite(frequency_hz) and frequency_hz > 0):
-        raise ValueError(f"frequency_hz must be finite and > 0 Hz, got {frequency_hz}")
-    if not (math.isfinite(amplitude) and amplitude >= 0):
-        raise ValueError(f"amplitude must be finite and >= 0 m, got {amplitude}")
-    if not (math.isfinite(vertical_amplitude) and vertical_amplitude >= 0):
-        raise ValueError(f"vertical_amplitude must be >= 0 m, got {vertical_amplitude}")
-    if transient_periods < 0:
-        raise ValueError(f"transient_periods must be >= 0, got {transient_periods}")
+    if excitation is None:
+        if frequency_hz is None or amplitude is None:
+            raise InputError("periodic_orbit needs excitation=... (or frequency_hz and "
+                             "amplitude for a harmonic base motion)")
+        excitation = HarmonicExcitation(frequency_hz=frequency_hz, amplitude=amplitude,
+                                        heading_deg=heading_deg,
+                                        vertical_amplitude=vertical_amplitude)
+    elif frequency_hz is not None or amplitude is not None:
+        raise InputError("give either excitation or frequency_hz/amplitude, not both")
+    period = _periodic(excitation)
+    transient_periods = check_integer("transient_periods", transient_periods, lower=0)
     if isinstance(parameters, np.ndarray):
         p = np.array(parameters, dtype=float).ravel()
         if p.size != model.n_p:
-            raise ValueError(f"parameter vector must have {model.n_p} entries, got {p.size}")
+            raise InputError(f"parameter vector must have {model.n_p} entries, got {p.size}")
     else:
         p = model.parameter_vector(dict(parameters or {}))
-    omega = 2 * math.pi * frequency_hz
-    mono, step, traj = _flow(model, float(omega), float(amplitude),
-                             float(math.radians(heading_deg)), float(vertical_amplitude),
-                             float(rtol), float(atol), int(n_grid))
+    cmap = tuple(sorted(dict(channel_map or {}).items()))
+    mono, step, traj = _flow(model, excitation, cmap, float(rtol), float(atol), int(n_grid))
     x = np.zeros(model.n_x) if x_guess is None else np.asarray(x_guess, dtype=float).ravel()
     if x.size != model.n_x:
         raise ValueError(f"x_guess must have {model.n_x} entries, got {x.size}")
@@ -283,23 +299,18 @@ def periodic_orbit(
     converged = res < max(tol, 10 * tol)
     if not converged and raise_on_failure:
         raise PeriodicOrbitError(
-            f"model {model.name!r}: no periodic orbit found at {frequency_hz} Hz, X_o="
-            f"{amplitude} m (periodicity residual {res:.3g} after {max_newton} Newton steps)"
+            f"model {model.name!r}: no periodic orbit found under {excitation} (periodicity "
+            f"residual {res:.3g} after {max_newton} Newton steps)"
         )
     mult = np.linalg.eigvals(J)
     mult = mult[np.argsort(-np.abs(mult))]
     xs = np.asarray(traj(x, p)).T
-    T = 1.0 / frequency_hz
-    t = np.concatenate([[0.0], np.linspace(0.0, T, n_grid + 1)[1:]])
+    t = np.concatenate([[0.0], np.linspace(0.0, period, n_grid + 1)[1:]])
     xs = np.vstack([x, xs])
     for a in (x, J, mult, xs, p, t):
         a.setflags(write=False)
-    from types import MappingProxyType
-
     return PeriodicOrbit(
-        model_name=model.name, frequency_hz=float(frequency_hz), amplitude=float(amplitude),
-        heading_deg=float(heading_deg), vertical_amplitude=float(vertical_amplitude),
-        x0=x, monodromy=J, multipliers=mult,
+        model_name=model.name, excitation=excitation, x0=x, monodromy=J, multipliers=mult,
         mean_outputs=MappingProxyType(dict(zip(model.outputs, qmean.ravel().tolist()))),
         t=t, x=xs, converged=bool(converged), residual=res, newton_iterations=int(it),
         parameters=p,

@@ -1,8 +1,9 @@
 """Linear frequency response to harmonic base motion and to a base-motion spectrum.
 
 Convention: a harmonic signal is ``s(t) = Re(S e^{i W t})``.  The base motion of
-thesis eqs. 5.28-5.31, ``X_B = X_o sin(W t)`` along heading ``mu``, has the input
-phasor ``U`` built by :func:`harmonic_input_phasor`; the linear state response is
+thesis eqs. 5.28-5.31, ``X_B = X_o sin(W t)`` along heading ``mu``, has the channel
+phasors of :meth:`gimbalsym.excitation.HarmonicExcitation.phasors`, mapped onto the
+model's inputs by :func:`harmonic_input_phasor`; the linear state response is
 
     X(W) = (i W I - A)^{-1} B U,
 
@@ -29,7 +30,10 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import InputError
+from ..excitation import HarmonicExcitation, InputMap
 from ..numeric.model import NumericModel
+from ..validation import collect
 from .linearise import LinearModel, linearise
 
 #: Outputs whose period mean is reported (quadratic in the rates).
@@ -44,37 +48,30 @@ def _readonly(a: Any) -> np.ndarray:
 
 def harmonic_input_phasor(
     inputs: Sequence[str],
+    excitation: HarmonicExcitation,
     *,
-    omega: float,
-    heading: float = 0.0,
-    amplitude: float = 1.0,
-    vertical_amplitude: float = 0.0,
+    channel_map: Mapping[str, str] | None = None,
 ) -> np.ndarray:
-    """Complex input phasor ``U`` of harmonic base motion ``X_o sin(W t)`` (eqs. 5.28-5.31).
+    """Complex input phasor ``U`` (``u(t) = Re(U e^{i W t})``) of a harmonic excitation.
 
     Parameters
     ----------
     inputs
-        Input names (``X_p``, ``X_p_dot``, ``X_p_ddot``, ``Y_p``, ...).
-    omega
-        Angular frequency ``W`` [rad/s].
-    heading
-        Heading ``mu`` [rad].
-    amplitude
-        Horizontal displacement amplitude ``X_o`` [m].
-    vertical_amplitude
-        Vertical displacement amplitude ``Z_o`` [m] (in phase with the horizontal).
+        Model input names (e.g. ``lin.inputs``).
+    excitation
+        The harmonic excitation (eqs. 5.28-5.31), see
+        :meth:`~gimbalsym.excitation.HarmonicExcitation.phasors`.
+    channel_map
+        Input name -> excitation channel for inputs not named as a channel.
+
+    Raises
+    ------
+    InputError
+        An input that no channel of the excitation drives.
     """
-    amp = {"X": amplitude * np.cos(heading), "Y": amplitude * np.sin(heading),
-           "Z": vertical_amplitude}
-    factor = {"": 1.0, "_dot": 1j * omega, "_ddot": -(omega**2)}
-    out = np.zeros(len(inputs), dtype=complex)
-    for k, name in enumerate(inputs):
-        axis, _, deriv = name.partition("_p")
-        if axis not in amp or deriv not in factor:
-            raise ValueError(f"input {name!r} is not a pivot displacement/velocity/acceleration")
-        out[k] = -1j * amp[axis] * factor[deriv]  # sin(Wt) = Re(-i e^{iWt})
-    return out
+    imap = InputMap(tuple(inputs), excitation.channels, dict(channel_map or {}))
+    imap.require_driven("the model")
+    return imap.apply(excitation.phasor_vector())
 
 
 def _as_linear(model: NumericModel | LinearModel, parameters, **kw) -> LinearModel:
@@ -85,20 +82,32 @@ def _as_linear(model: NumericModel | LinearModel, parameters, **kw) -> LinearMod
     return linearise(model, parameters=parameters, **kw)
 
 
-def _responses(lin: LinearModel, omega: np.ndarray, heading: np.ndarray):
-    """State phasors per unit acceleration, shape (n_w, n_mu, n_x), and input phasors."""
+def _responses(lin: LinearModel, frequency_hz: np.ndarray, heading_deg: np.ndarray):
+    """State phasors per unit acceleration, shape (n_f, n_mu, n_x), and input phasors."""
     n = lin.A.shape[0]
-    X = np.empty((omega.size, heading.size, n), dtype=complex)
-    U = np.empty((omega.size, heading.size, len(lin.inputs)), dtype=complex)
+    X = np.empty((frequency_hz.size, heading_deg.size, n), dtype=complex)
+    U = np.empty((frequency_hz.size, heading_deg.size, len(lin.inputs)), dtype=complex)
     eye = np.eye(n)
-    for i, w in enumerate(omega):
-        if w <= 0:
-            raise ValueError(f"frequencies must be > 0, got {w / (2 * np.pi)} Hz")
-        Ui = np.stack([harmonic_input_phasor(lin.inputs, omega=w, heading=h,
-                                             amplitude=1.0 / w**2) for h in heading])
+    for i, f in enumerate(frequency_hz):
+        # unit acceleration amplitude: X_o = 1 / W^2
+        excs = [HarmonicExcitation(amplitude=1.0, frequency_hz=float(f), heading_deg=float(h))
+                for h in heading_deg]
+        w = excs[0].omega
+        Ui = np.stack([harmonic_input_phasor(lin.inputs, e) for e in excs]) / w**2
         U[i] = Ui
         X[i] = np.linalg.solve(1j * w * eye - lin.A, lin.B @ Ui.T).T
     return X, U
+
+
+def _grid(name: str, values: Any, unit: str, **bounds: Any) -> np.ndarray:
+    """A validated 1-D float grid (every entry through :func:`check_number`)."""
+    arr = np.atleast_1d(np.asarray(values, dtype=object)).ravel()
+    with collect() as v:
+        out = [v.number(f"{name}[{i}]" if arr.size > 1 else name, x, unit, **bounds)
+               for i, x in enumerate(arr)]
+    if not out:
+        raise InputError(f"{name} needs at least one value")
+    return np.array(out, dtype=float)
 
 
 def _quadratic_means(lin: LinearModel, X: np.ndarray, U: np.ndarray) -> dict[str, np.ndarray]:
@@ -182,12 +191,10 @@ def frequency_response(
     hold
         Joints locked at rest (only with a catalogue model).
     """
-    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
-    mu = np.atleast_1d(np.asarray(heading_deg, dtype=float))
-    if np.any(~np.isfinite(f)) or np.any(f <= 0):
-        raise ValueError(f"frequency_hz must be finite and > 0 Hz, got {f}")
+    f = _grid("frequency_hz", frequency_hz, "Hz", lower=0.0, lower_inclusive=False)
+    mu = _grid("heading_deg", heading_deg, "deg")
     lin = _as_linear(model, parameters, hold=hold)
-    X, U = _responses(lin, 2 * np.pi * f, np.radians(mu))
+    X, U = _responses(lin, f, mu)
     powers = _quadratic_means(lin, X, U)
     return FrequencyResponse(
         model_name=lin.model_name, frequency_hz=_readonly(f), heading_deg=_readonly(mu),
@@ -289,7 +296,7 @@ def spectral_response(
         raise ValueError("omega must be an increasing 1-D grid of positive values [rad/s]")
     lin = _as_linear(model, parameters)
     sa = acceleration_spectrum(spectrum, w, rao=rao)
-    X, U = _responses(lin, w, np.radians([heading_deg]))
+    X, U = _responses(lin, w / (2 * np.pi), _grid("heading_deg", heading_deg, "deg"))
     X, U = X[:, 0], U[:, 0]
     powers = _quadratic_means(lin, X, U)
     trap = np.trapezoid if hasattr(np, "trapezoid") else np.trapz  # noqa: NPY201
@@ -383,8 +390,9 @@ def compare_nonlinear(
     nl_ang, nl_p, stab = [], [], []
     x = None
     for i, fi in enumerate(f):
-        orb = periodic_orbit(model, parameters, frequency_hz=fi, amplitude=amplitude,
-                             heading_deg=heading_deg, x_guess=x,
+        exc = HarmonicExcitation(amplitude=amplitude, frequency_hz=float(fi),
+                                 heading_deg=heading_deg)
+        orb = periodic_orbit(model, parameters, excitation=exc, x_guess=x,
                              transient_periods=transient_periods if i == 0 else 3,
                              raise_on_failure=False)
         x = orb.x0

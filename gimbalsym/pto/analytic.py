@@ -189,6 +189,7 @@ class OneDOFPendulum:
             Heading of the base acceleration [deg]; ``F_a`` is the torque per unit
             acceleration *along the heading*.
         """
+        from ..excitation import HarmonicExcitation
         from ..linear.frequency_response import harmonic_input_phasor
         from ..linear.linearise import linearise
 
@@ -206,8 +207,8 @@ class OneDOFPendulum:
         cint = float(lin.damping[0, 0]) * inertia
         # Torque per unit acceleration: B times the input phasor of unit acceleration.
         w = 1.0
-        U = harmonic_input_phasor(lin.inputs, omega=w, heading=math.radians(heading_deg),
-                                  amplitude=1.0 / w**2)
+        U = harmonic_input_phasor(lin.inputs, HarmonicExcitation(
+            amplitude=1.0 / w**2, frequency_hz=w / (2 * math.pi), heading_deg=heading_deg))
         # Acceleration phasor is +i (a = -X_o W^2 sin -> Re(i e^{iWt}) for X_o W^2 = 1).
         # Displacement/velocity inputs do not enter a pendulum's dynamics at rest.
         torque = complex(lin.B[1] @ U) * inertia / 1j

@@ -381,10 +381,12 @@ def _collocation(degree: int, scheme: str):
 
 
 def _sym_inputs(model, t, omega, amp, heading, zamp):
-    from ..linear.floquet import harmonic_inputs
+    from ..excitation import PIVOT_CHANNELS, HarmonicExcitation, InputMap
 
-    return harmonic_inputs(model, t, amplitude=amp, omega=omega, heading=heading,
-                           vertical_amplitude=zamp)
+    theta = HarmonicExcitation.family_theta(amplitude=amp, omega=omega, heading_rad=heading,
+                                            vertical_amplitude=zamp)
+    return InputMap(model.inputs, PIVOT_CHANNELS).apply(
+        HarmonicExcitation.family_expression(t, theta))
 
 
 class PTOProblem:
@@ -731,6 +733,7 @@ class PTOProblem:
         return np.array(vals, dtype=float)
 
     def _linear_guess(self, sc: Scenario, pvec: np.ndarray, reactive_torque: bool):
+        from ..excitation import HarmonicExcitation
         from ..linear.frequency_response import harmonic_input_phasor
         from ..linear.linearise import linearise
 
@@ -741,8 +744,9 @@ class PTOProblem:
                 if f"c_pto_{a}" in pvd:
                     pvd[f"c_pto_{a}"] = 0.2
         lin = linearise(m, parameters=pvd, outputs=())
-        U = harmonic_input_phasor(lin.inputs, omega=sc.omega, heading=math.radians(
-            sc.heading_deg), amplitude=sc.amplitude, vertical_amplitude=sc.vertical_amplitude)
+        U = harmonic_input_phasor(lin.inputs, HarmonicExcitation(
+            amplitude=sc.amplitude, frequency_hz=sc.frequency_hz, heading_deg=sc.heading_deg,
+            vertical_amplitude=sc.vertical_amplitude))
         Xp = np.linalg.solve(1j * sc.omega * np.eye(m.n_x) - lin.A, lin.B @ U)
         t = self._times(sc)
         X = (Xp[:, None] * np.exp(1j * sc.omega * t)[None, :]).real
