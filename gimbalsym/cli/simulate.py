@@ -157,15 +157,15 @@ def run(args: argparse.Namespace) -> int:
             continue
         print(f"  {c}: RMS {math.degrees(ss[f'rms_{c}']):.4f} deg, peak "
               f"{math.degrees(ss[f'peak_{c}']):.4f} deg, average peak "
-              f"{math.degrees(ss[f'avg_peak_{c}']):.4f} deg, mean P_pto "
-              f"{1e3 * ss[f'mean_P_pto_{c}']:.4f} mW, mean P_elec "
-              f"{1e3 * ss[f'mean_P_elec_{c}']:.4f} mW"
+              f"{math.degrees(ss[f'avg_peak_{c}']):.4f} deg"
+              + "".join(f", mean {k} {1e3 * ss[f'mean_{k}_{c}']:.4f} mW"
+                        for k in ("P_pto", "P_elec") if f"mean_{k}_{c}" in ss)
               + (f", thesis post-hoc P {1e3 * ss[f'mean_P_thesis_{c}']:.4f} mW"
                  if f"mean_P_thesis_{c}" in ss else ""))
-    print(f"  total mean P_pto {1e3 * ss['mean_P_pto']:.4f} mW, P_elec "
-          f"{1e3 * ss['mean_P_elec']:.4f} mW, P_friction {1e3 * ss['mean_P_friction']:.4f} mW")
+    print("  total mean " + ", ".join(f"{k} {1e3 * ss[f'mean_{k}']:.4f} mW" for k in (
+        "P_pto", "P_elec", "P_friction") if f"mean_{k}" in ss))
     a = summary["energy_audit"]
     print(f"  energy audit: base work {a['base_work']:.6g} J = dE {a['delta_energy']:.6g} J + "
           f"friction {a['friction']:.6g} J + PTO {a['pto']:.6g} J; relative residual "
-          f"{a['relative_closure']:.2e}")
+          f"{a['relative_closure']:.2e}" + (f" ({a['note']})" if a["note"] else ""))
     return 0

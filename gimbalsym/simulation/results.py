@@ -108,7 +108,8 @@ def steady_state(sim, *, window: float = STEADY_WINDOW) -> dict[str, float]:
         ``rms_<q>`` [rad], ``peak_<q>`` [rad] (max ``|q|``), ``avg_peak_<q>`` [rad],
         ``rms_<q>_dot`` [rad/s], ``mean_P_pto_<q>`` / ``mean_P_elec_<q>`` [W] per axis and
         ``mean_P_pto`` / ``mean_P_elec`` / ``mean_P_friction`` / ``mean_P_base`` [W] totals
-        (totals from the energy integrals, exact to the integration accuracy).
+        (totals from the energy integrals, exact to the integration accuracy).  Powers
+        the model has no output for are left out.
     """
     sel = _window(sim.t, window)
     t = sim.t[sel]
@@ -121,15 +122,18 @@ def steady_state(sim, *, window: float = STEADY_WINDOW) -> dict[str, float]:
         out[f"avg_peak_{c}"] = average_peak(q)
         out[f"rms_{c}_dot"] = rms(sim.x[sel, m.n_q + i])
     sig = sim.signals()
-    for c in m.coordinates:
-        out[f"mean_P_pto_{c}"] = _mean(t, np.asarray(sig[f"P_pto_{c}"]).ravel()[sel])
-        out[f"mean_P_elec_{c}"] = _mean(t, np.asarray(sig[f"P_elec_{c}"]).ravel()[sel])
+    for c in m.coordinates:  # per-axis powers the model has
+        for name in (f"P_pto_{c}", f"P_elec_{c}"):
+            if name in sig:
+                out[f"mean_{name}"] = _mean(t, np.asarray(sig[name]).ravel()[sel])
     k0 = int(np.argmax(sel))
     dur = sim.t[-1] - sim.t[k0]
-    for key, w in (("base", "W_base"), ("friction", "W_friction"), ("pto", "W_pto"),
-                   ("elec", "W_elec")):
-        W = sim.work[w]
-        out[f"mean_P_{key}"] = float((W[-1] - W[k0]) / dur)
+    present = set(sim.system.power_outputs)
+    for key, w, pname in (("base", "W_base", "P_base"), ("friction", "W_friction", "P_friction"),
+                          ("pto", "W_pto", "P_pto"), ("elec", "W_elec", "P_elec")):
+        if pname in present:
+            W = sim.work[w]
+            out[f"mean_P_{key}"] = float((W[-1] - W[k0]) / dur)
     return out
 
 

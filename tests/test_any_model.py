@@ -1,0 +1,167 @@
+"""Every catalogue model and a user model built through the public API simulates.
+
+The simulator uses the power outputs a model has (the audit names the ones it lacks),
+maps excitation channels onto inputs by name or by ``channel_map``, and refuses inputs
+that no channel drives.  The README's python blocks run as written.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import gimbalsym
+from gimbalsym.errors import InputError
+from gimbalsym.excitation import Excitation, HarmonicExcitation, ZeroExcitation, follow
+from gimbalsym.simulation import System, simulate
+from gimbalsym.simulation.audit import audit
+from gimbalsym.simulation.results import steady_state
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# initial states away from the spherical models' pole (their azimuth is undefined there)
+X0 = {"spherical_pendulum": [0.5, 0.0, 0.0, 6.3],
+      "driven_spherical_pendulum": [0.5, 0.0, 0.0, 6.3]}
+
+
+@pytest.mark.parametrize("name", gimbalsym.list_models())
+def test_every_catalogue_model_simulates(name):
+    m = gimbalsym.load_model(name)
+    system = System(m)
+    x0 = X0.get(name, [0.2] + [0.0] * (m.n_x - 1))
+    exc = HarmonicExcitation(amplitude=0.002, frequency_hz=0.8, heading_deg=30.0)
+    sim = simulate(system, exc, duration=30.0, x0=x0, method="cvodes", rtol=1e-10,
+                   atol=1e-12)
+    ss = steady_state(sim)
+    assert all(np.isfinite(v) for v in ss.values())
+    assert f"rms_{m.coordinates[0]}" in ss
+    a = audit(sim)
+    assert set(a.missing) == {o for o in ("P_base", "P_friction", "P_pto", "P_elec")
+                              if o not in m.outputs}
+    if a.single_lagrangian:
+        assert a.closes, a
+    if not m.inputs:
+        assert "P_base" in a.missing and a.base_work == 0.0
+
+
+def _readme_model():
+    import sympy as sp
+
+    from gimbalsym.symbolic import Frame, LinearPTO, PointMass
+
+    t = sp.Symbol("t")
+    theta, X = sp.Function("theta")(t), sp.Function("X")(t)
+    m, l, c, g = sp.symbols("m l c g", positive=True)
+    arm = Frame.translating((X, 0, 0), t).rotated("y", -theta)
+    bob = PointMass("bob", m, arm, (0, 0, -l))
+    eom = gimbalsym.derive(bob.kinetic_energy() - bob.potential_energy(g), [theta],
+                           forces=[LinearPTO(theta, c)], inputs=[X])
+    return gimbalsym.generate(eom, name="my_pendulum",
+                              parameters={"m": 1.0, "l": 0.5, "c": 0.02, "g": 9.81})
+
+
+@pytest.fixture(scope="module")
+def user_model():
+    return _readme_model()
+
+
+def test_undriven_inputs_raise_or_warn(user_model):
+    with pytest.raises(InputError, match="inputs X, X_dot, X_ddot of model 'my_pendulum' "
+                                         "are driven by no excitation channel"):
+        System(user_model)
+    with pytest.warns(UserWarning, match="X, X_dot, X_ddot .* stay zero"):
+        System(user_model, undriven="warn")
+    with pytest.raises(InputError, match="undriven = 'ignore' is not valid"):
+        System(user_model, undriven="ignore")
+    with pytest.raises(InputError, match="channel_map value 'W_p'"):
+        System(user_model, channel_map={"X": "W_p"})
+
+
+def test_user_model_matches_the_catalogue_planar_pendulum(user_model):
+    """The README model is a point mass on a massless arm: its response is the linear
+    oscillator's at small amplitude, and nonzero (the input is driven)."""
+    system = System(user_model, channel_map=follow("X", "X_p"))
+    exc = HarmonicExcitation(amplitude=0.001, frequency_hz=0.5)
+    sim = simulate(system, exc, duration=200.0, method="cvodes", rtol=1e-10, atol=1e-12)
+    w, wn2 = exc.omega, 9.81 / 0.5
+    # I th'' + c th' + m g l th = m l a_base:  amplitude m l X_o w^2 / |k - I w^2 + i c w|
+    amp = 0.5 * 0.001 * w**2 / abs(0.25 * (wn2 - w**2) + 0.02j * w)
+    ss = steady_state(sim)
+    assert ss["rms_theta"] == pytest.approx(amp / np.sqrt(2), rel=2e-3)
+    a = audit(sim)
+    assert set(a.missing) == {"P_friction", "P_pto", "P_elec"} and not a.closes
+    # the missing term is exactly the PTO dissipation c int theta_dot^2 dt
+    qd = sim.x[:, 1]
+    pto = np.trapezoid(0.02 * qd**2, sim.t)
+    assert a.residual == pytest.approx(pto, rel=1e-4)
+
+
+class _Renamed(Excitation):
+    """The harmonic motion under other channel names (any channel set works)."""
+
+    channels = ("A", "A_dot", "A_ddot")
+
+    def __init__(self, h: HarmonicExcitation) -> None:
+        self.h = h
+
+    @property
+    def theta(self):
+        return self.h.theta
+
+    @property
+    def family(self):
+        return ("renamed",)
+
+    @property
+    def max_frequency_hz(self):
+        return self.h.frequency_hz
+
+    def values(self, t):
+        return self.h.values(t)[:, :3]
+
+    def expression(self, t, theta):
+        return self.h.expression(t, theta)[:3]
+
+
+def test_arbitrary_channel_sets_simulate(user_model):
+    h = HarmonicExcitation(amplitude=0.002, frequency_hz=0.6)
+    ref = simulate(System(user_model, channel_map=follow("X", "X_p")), h, duration=5.0)
+    exc = _Renamed(h)
+    s = System(user_model, channels=exc.channels, channel_map=follow("X", "A"))
+    got = simulate(s, exc, duration=5.0)
+    np.testing.assert_allclose(got.z, ref.z, rtol=0, atol=1e-14)
+    got_cv = simulate(s, exc, duration=5.0, method="cvodes")
+    assert np.abs(got_cv.x - ref.x).max() < 1e-6
+    with pytest.raises(InputError, match="was built for channels"):
+        s.check_excitation(h)
+    with pytest.raises(InputError, match="was built for channels"):
+        simulate(s, h, duration=1.0, method="cvodes")
+    # a model without inputs under a foreign channel set
+    free = System(gimbalsym.load_model("simple_pendulum"), channels=("F3", "F4", "F5"))
+    sim = simulate(free, ZeroExcitation(channels=("F3", "F4", "F5")), duration=2.0,
+                   x0=[0.3, 0.0])
+    assert audit(sim).closes
+
+
+def test_readme_python_blocks_run_as_written(tmp_path):
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
+    assert len(blocks) >= 3
+    env = dict(os.environ)
+    env.setdefault("MPLBACKEND", "Agg")
+    res = subprocess.run([sys.executable, "-c", "\n".join(blocks)], cwd=tmp_path, env=env,
+                         capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stderr[-3000:]
+    m = re.search(r"theta RMS ([\d.]+) deg; mean base power ([\d.]+) mW = mean PTO power "
+                  r"c theta_dot\^2 ([\d.]+) mW", res.stdout)
+    assert m, res.stdout
+    rms, base, pto = map(float, m.groups())
+    assert rms > 0.5 and base == pto > 0  # driven, and the base power reaches the damper
+    assert "has no P_friction, P_pto, P_elec outputs" in res.stdout
+    assert list(tmp_path.iterdir()) == []  # nothing written
