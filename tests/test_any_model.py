@@ -165,3 +165,26 @@ def test_readme_python_blocks_run_as_written(tmp_path):
     assert rms > 0.5 and base == pto > 0  # driven, and the base power reaches the damper
     assert "has no P_friction, P_pto, P_elec outputs" in res.stdout
     assert list(tmp_path.iterdir()) == []  # nothing written
+
+
+def test_irregular_excitation_reproduces_the_pto_time_domain_check():
+    """IrregularExcitation through the simulator = pto.spectral.simulate_irregular."""
+    from gimbalsym.excitation import IrregularExcitation
+    from gimbalsym.pto.spectral import random_phase_realisation, simulate_irregular
+
+    m = gimbalsym.load_model("driven_pendulum")
+    pv = {"tau_c_theta_p": 0.0, "c_visc_theta_p": 0.005, "c_pto_theta_p": 0.05}
+    real = random_phase_realisation(lambda w: 0.02 * np.exp(-((w - 5.5) ** 2)),
+                                    omega_min=3.0, omega_max=8.0, n_components=20, seed=3)
+    ref = simulate_irregular(m, real, parameters=pv, heading_deg=0.0, transient=20.0,
+                             duration=real.repeat_period, rtol=1e-10, atol=1e-12)
+    exc = IrregularExcitation(omega=real.omega, acceleration_amplitude=real.amplitude,
+                              phase=real.phase, period_s=real.repeat_period)
+    T = real.repeat_period
+    n = int(round((20.0 + T) / 0.01))
+    sim = simulate(System(m), exc, duration=n * 0.01, parameters=pv, method="cvodes",
+                   rtol=1e-10, atol=1e-12)
+    W = sim.work["W_pto"]
+    k0 = int(round(20.0 / 0.01))
+    mean = (W[-1] - W[k0]) / (sim.t[-1] - sim.t[k0])
+    assert mean == pytest.approx(ref["P_pto"], rel=1e-3)

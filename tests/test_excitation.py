@@ -212,3 +212,49 @@ def test_record_errors_and_legacy_record():
                                 "colour": 3})
     with pytest.raises(InputError, match="frequency_hz = -1 Hz"):
         excitation_from_record({"kind": "harmonic", "amplitude": 0.01, "frequency_hz": -1.0})
+
+
+def _irregular(**kw):
+    from gimbalsym.excitation import IrregularExcitation
+
+    rng = np.random.default_rng(7)
+    w = 2 * np.pi * np.linspace(0.5, 1.2, 8)
+    return IrregularExcitation(omega=w, acceleration_amplitude=rng.uniform(0, 0.2, 8),
+                               phase=rng.uniform(0, 2 * np.pi, 8), **kw)
+
+
+def test_irregular_channels_are_exact_integrals_and_match_casadi():
+    exc = _irregular(heading_deg=30.0)
+    t = np.linspace(0.0, 20.0, 20001)
+    u = exc.values(t)
+    a = np.sum(exc.acceleration_amplitude * np.cos(exc.omega * t[:, None] + exc.phase), axis=1)
+    np.testing.assert_allclose(u[:, CHANNELS.index("X_p_ddot")], a * np.cos(np.radians(30)),
+                               atol=1e-14)
+    np.testing.assert_allclose(u[:, CHANNELS.index("Y_p_ddot")], a * np.sin(np.radians(30)),
+                               atol=1e-14)
+    # d/dt of displacement is velocity, of velocity is acceleration (central differences)
+    dt = t[1] - t[0]
+    for k in (0, 3):
+        np.testing.assert_allclose(np.gradient(u[:, k], dt)[1:-1], u[1:-1, k + 1], atol=1e-6)
+        np.testing.assert_allclose(np.gradient(u[:, k + 1], dt)[1:-1], u[1:-1, k + 2],
+                                   atol=1e-5)
+    assert np.all(u[:, 6:] == 0)
+    f = exc.function()
+    np.testing.assert_allclose(np.asarray(f(3.7, exc.theta)).ravel(), exc.values(3.7)[0],
+                               atol=1e-14)
+    assert excitation_from_record(json.loads(json.dumps(excitation_record(exc)))) == exc
+    assert hash(_irregular(heading_deg=30.0)) == hash(exc)
+
+
+def test_irregular_validation():
+    from gimbalsym.excitation import IrregularExcitation
+
+    with pytest.raises(InputError, match=r"omega\[1\] = -1 rad/s is out of range"):
+        IrregularExcitation(omega=[1.0, -1.0], acceleration_amplitude=[1, 1], phase=[0, 0])
+    with pytest.raises(InputError, match="one value per component"):
+        IrregularExcitation(omega=[1.0, 2.0], acceleration_amplitude=[1], phase=[0, 0])
+    with pytest.raises(InputError, match=r"acceleration_amplitude\[0\] = -1"):
+        IrregularExcitation(omega=[1.0], acceleration_amplitude=[-1], phase=[0])
+    with pytest.raises(InputError, match="heading_deg = inf"):
+        IrregularExcitation(omega=[1.0], acceleration_amplitude=[1], phase=[0],
+                            heading_deg=float("inf"))

@@ -8,6 +8,8 @@ One concept per module:
   ``expression(t, theta)`` with a family parameter vector) and :class:`ZeroExcitation`;
 - :mod:`.harmonic` - :class:`HarmonicExcitation`, thesis eqs 5.28-5.31, with phasors;
 - :mod:`.sampled` - :class:`SampledExcitation`, spline-interpolated time series;
+- :mod:`.irregular` - :class:`IrregularExcitation`, a sum of harmonic accelerations
+  (random-phase realisation of a spectrum);
 - :mod:`.records` - JSON records of excitations and their reconstruction.
 
 Nothing here imports :mod:`gimbalsym.simulation`, :mod:`gimbalsym.linear` or
@@ -19,6 +21,7 @@ from __future__ import annotations
 from .base import Excitation, ZeroExcitation
 from .channels import CHANNEL_UNITS, DERIVATIVE_SUFFIXES, PIVOT_CHANNELS, InputMap, follow
 from .harmonic import HarmonicExcitation
+from .irregular import IrregularExcitation
 from .records import excitation_from_record, excitation_record
 from .sampled import SampledExcitation
 
@@ -29,6 +32,7 @@ __all__ = [
     "Excitation",
     "HarmonicExcitation",
     "InputMap",
+    "IrregularExcitation",
     "SampledExcitation",
     "ZeroExcitation",
     "excitation_from_record",
