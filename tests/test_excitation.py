@@ -258,3 +258,19 @@ def test_irregular_validation():
     with pytest.raises(InputError, match="heading_deg = inf"):
         IrregularExcitation(omega=[1.0], acceleration_amplitude=[1], phase=[0],
                             heading_deg=float("inf"))
+
+
+def test_unit_acceleration_phasor_grid_equals_the_objects():
+    f, mu = np.array([0.3, 0.9, 2.0]), np.array([0.0, 45.0, 200.0])
+    grid = HarmonicExcitation.unit_acceleration_phasors(f, mu)
+    for i, fi in enumerate(f):
+        for j, mj in enumerate(mu):
+            e = HarmonicExcitation(amplitude=1.0 / (2 * np.pi * fi) ** 2, frequency_hz=fi,
+                                   heading_deg=mj)
+            np.testing.assert_allclose(grid[i, j], e.phasor_vector(), rtol=1e-14,
+                                       atol=1e-16)
+    assert abs(grid[1, 1, CHANNELS.index("X_p_ddot")]) == pytest.approx(np.cos(np.pi / 4))
+    with pytest.raises(InputError, match=r"frequency_hz\[1\] = 0 Hz is out of range"):
+        HarmonicExcitation.unit_acceleration_phasors([1.0, 0.0], 0.0)
+    with pytest.raises(InputError, match="heading_deg must be a real number"):
+        HarmonicExcitation.unit_acceleration_phasors(1.0, True)

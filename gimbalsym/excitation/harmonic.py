@@ -32,6 +32,35 @@ _FIELDS = ("amplitude", "frequency_hz", "heading_deg", "vertical_amplitude", "ph
            "vertical_phase")
 
 
+def _radians(deg: Any) -> Any:
+    """Degrees -> radians: the one conversion of base-motion directions."""
+    return np.deg2rad(deg)
+
+
+def _grid(name: str, values: Any, unit: str, **bounds: Any) -> np.ndarray:
+    """A validated 1-D float grid; the first bad entry is reported by ``check_number``."""
+    arr = np.atleast_1d(np.asarray(values, dtype=object)).ravel()
+    if arr.size == 0:
+        raise InputError(f"{name} needs at least one value")
+    try:
+        out = arr.astype(float)
+        ok = bool(np.all(np.isfinite(out))) and all(
+            not isinstance(x, (bool, np.bool_, str)) for x in arr)
+    except (TypeError, ValueError):
+        ok = False
+    if ok:
+        lo, hi = bounds.get("lower"), bounds.get("upper")
+        if lo is not None:
+            ok &= bool(np.all(out >= lo if bounds.get("lower_inclusive", True) else out > lo))
+        if hi is not None:
+            ok &= bool(np.all(out <= hi if bounds.get("upper_inclusive", True) else out < hi))
+    if not ok:
+        with collect() as v:
+            for i, x in enumerate(arr):
+                v.number(f"{name}[{i}]" if arr.size > 1 else name, x, unit, **bounds)
+    return out
+
+
 @dataclass(frozen=True)
 class HarmonicExcitation(Excitation):
     """Horizontal harmonic base motion along direction ``mu``, thesis eqs 5.28-5.31.
@@ -101,7 +130,7 @@ class HarmonicExcitation(Excitation):
     @property
     def heading_rad(self) -> float:
         """Direction ``mu`` [rad]."""
-        return math.radians(self.heading_deg)
+        return float(_radians(self.heading_deg))
 
     @property
     def acceleration_amplitude(self) -> float:
@@ -197,6 +226,29 @@ class HarmonicExcitation(Excitation):
         for axis in ("X", "Y", "Z"):
             for suffix in DERIVATIVE_SUFFIXES:
                 out[f"{axis}_p{suffix}"] = complex(pos[axis] * factor[suffix])
+        return out
+
+    @staticmethod
+    def unit_acceleration_phasors(frequency_hz: Any, heading_deg: Any) -> np.ndarray:
+        """Channel phasors on a frequency x heading grid, per unit acceleration amplitude.
+
+        The same as :meth:`phasor_vector` of ``HarmonicExcitation(amplitude=1 / Omega^2,
+        frequency_hz=f, heading_deg=mu)`` (base acceleration amplitude 1 m/s^2) for every
+        ``f`` [Hz] and ``mu`` [deg], vectorised: shape ``(n_f, n_mu, 9)``, complex.
+        """
+        f = _grid("frequency_hz", frequency_hz, "Hz", lower=0.0, lower_inclusive=False)
+        mu = _radians(_grid("heading_deg", heading_deg, "deg"))
+        w = 2.0 * np.pi * f
+        dirs = np.stack([np.cos(mu), np.sin(mu), np.zeros_like(mu)], axis=-1)  # (n_mu, 3)
+        pos = (-1j / w**2)[:, None, None] * dirs[None, :, :]
+        factor = {"": 1.0, "_dot": 1j * w, "_ddot": -(w**2)}
+        out = np.empty((f.size, mu.size, 9), dtype=complex)
+        k = 0
+        for axis in range(3):
+            for suffix in DERIVATIVE_SUFFIXES:
+                fac = np.broadcast_to(np.asarray(factor[suffix]), w.shape)
+                out[:, :, k] = pos[:, :, axis] * fac[:, None]
+                k += 1
         return out
 
     def phasor_vector(self) -> np.ndarray:

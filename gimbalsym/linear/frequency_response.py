@@ -30,10 +30,8 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InputError
-from ..excitation import HarmonicExcitation, InputMap
+from ..excitation import PIVOT_CHANNELS, HarmonicExcitation, InputMap
 from ..numeric.model import NumericModel
-from ..validation import collect
 from .linearise import LinearModel, linearise
 
 #: Outputs whose period mean is reported (quadratic in the rates).
@@ -82,32 +80,20 @@ def _as_linear(model: NumericModel | LinearModel, parameters, **kw) -> LinearMod
     return linearise(model, parameters=parameters, **kw)
 
 
-def _responses(lin: LinearModel, frequency_hz: np.ndarray, heading_deg: np.ndarray):
-    """State phasors per unit acceleration, shape (n_f, n_mu, n_x), and input phasors."""
+def _responses(lin: LinearModel, frequency_hz: np.ndarray, channel_phasors: np.ndarray):
+    """State phasors per unit acceleration, shape (n_f, n_mu, n_x), and input phasors.
+
+    ``channel_phasors`` (n_f, n_mu, 9) from
+    :meth:`~gimbalsym.excitation.HarmonicExcitation.unit_acceleration_phasors`.
+    """
+    imap = InputMap(lin.inputs, PIVOT_CHANNELS)
+    imap.require_driven(f"model {lin.model_name!r}")
+    U = channel_phasors @ imap.selection().T  # (n_f, n_mu, n_u)
+    w = 2 * np.pi * np.asarray(frequency_hz, dtype=float)
     n = lin.A.shape[0]
-    X = np.empty((frequency_hz.size, heading_deg.size, n), dtype=complex)
-    U = np.empty((frequency_hz.size, heading_deg.size, len(lin.inputs)), dtype=complex)
-    eye = np.eye(n)
-    for i, f in enumerate(frequency_hz):
-        # unit acceleration amplitude: X_o = 1 / W^2
-        excs = [HarmonicExcitation(amplitude=1.0, frequency_hz=float(f), heading_deg=float(h))
-                for h in heading_deg]
-        w = excs[0].omega
-        Ui = np.stack([harmonic_input_phasor(lin.inputs, e) for e in excs]) / w**2
-        U[i] = Ui
-        X[i] = np.linalg.solve(1j * w * eye - lin.A, lin.B @ Ui.T).T
+    K = 1j * w[:, None, None] * np.eye(n)[None] - lin.A[None]  # (n_f, n, n)
+    X = np.linalg.solve(K, np.einsum("ij,fmj->fim", lin.B, U)).transpose(0, 2, 1)
     return X, U
-
-
-def _grid(name: str, values: Any, unit: str, **bounds: Any) -> np.ndarray:
-    """A validated 1-D float grid (every entry through :func:`check_number`)."""
-    arr = np.atleast_1d(np.asarray(values, dtype=object)).ravel()
-    with collect() as v:
-        out = [v.number(f"{name}[{i}]" if arr.size > 1 else name, x, unit, **bounds)
-               for i, x in enumerate(arr)]
-    if not out:
-        raise InputError(f"{name} needs at least one value")
-    return np.array(out, dtype=float)
 
 
 def _quadratic_means(lin: LinearModel, X: np.ndarray, U: np.ndarray) -> dict[str, np.ndarray]:
@@ -191,10 +177,12 @@ def frequency_response(
     hold
         Joints locked at rest (only with a catalogue model).
     """
-    f = _grid("frequency_hz", frequency_hz, "Hz", lower=0.0, lower_inclusive=False)
-    mu = _grid("heading_deg", heading_deg, "deg")
+    # validated (and the phasors built) before the linearisation is paid for
+    U_ch = HarmonicExcitation.unit_acceleration_phasors(frequency_hz, heading_deg)
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float)).ravel()
+    mu = np.atleast_1d(np.asarray(heading_deg, dtype=float)).ravel()
     lin = _as_linear(model, parameters, hold=hold)
-    X, U = _responses(lin, f, mu)
+    X, U = _responses(lin, f, U_ch)
     powers = _quadratic_means(lin, X, U)
     return FrequencyResponse(
         model_name=lin.model_name, frequency_hz=_readonly(f), heading_deg=_readonly(mu),
@@ -296,7 +284,8 @@ def spectral_response(
         raise ValueError("omega must be an increasing 1-D grid of positive values [rad/s]")
     lin = _as_linear(model, parameters)
     sa = acceleration_spectrum(spectrum, w, rao=rao)
-    X, U = _responses(lin, w / (2 * np.pi), _grid("heading_deg", heading_deg, "deg"))
+    f = w / (2 * np.pi)
+    X, U = _responses(lin, f, HarmonicExcitation.unit_acceleration_phasors(f, heading_deg))
     X, U = X[:, 0], U[:, 0]
     powers = _quadratic_means(lin, X, U)
     trap = np.trapezoid if hasattr(np, "trapezoid") else np.trapz  # noqa: NPY201
