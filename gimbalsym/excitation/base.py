@@ -22,7 +22,12 @@ import numpy as np
 from ..errors import InputError
 from .channels import CHANNEL_UNITS, PIVOT_CHANNELS
 
-__all__ = ["Excitation", "ZeroExcitation", "as_times"]
+__all__ = ["Excitation", "ZeroExcitation", "as_times", "direction_rad"]
+
+
+def direction_rad(heading_deg: Any) -> Any:
+    """Base-motion direction ``mu`` [deg] -> [rad]: the package's one conversion."""
+    return np.deg2rad(heading_deg)
 
 
 def as_times(t: Any) -> np.ndarray:

@@ -23,18 +23,13 @@ import numpy as np
 
 from ..errors import InputError
 from ..validation import collect
-from .base import Excitation, as_times
+from .base import Excitation, as_times, direction_rad
 from .channels import DERIVATIVE_SUFFIXES
 
 __all__ = ["HarmonicExcitation"]
 
 _FIELDS = ("amplitude", "frequency_hz", "heading_deg", "vertical_amplitude", "phase",
            "vertical_phase")
-
-
-def _radians(deg: Any) -> Any:
-    """Degrees -> radians: the one conversion of base-motion directions."""
-    return np.deg2rad(deg)
 
 
 def _grid(name: str, values: Any, unit: str, **bounds: Any) -> np.ndarray:
@@ -130,7 +125,7 @@ class HarmonicExcitation(Excitation):
     @property
     def heading_rad(self) -> float:
         """Direction ``mu`` [rad]."""
-        return float(_radians(self.heading_deg))
+        return float(direction_rad(self.heading_deg))
 
     @property
     def acceleration_amplitude(self) -> float:
@@ -237,7 +232,7 @@ class HarmonicExcitation(Excitation):
         ``f`` [Hz] and ``mu`` [deg], vectorised: shape ``(n_f, n_mu, 9)``, complex.
         """
         f = _grid("frequency_hz", frequency_hz, "Hz", lower=0.0, lower_inclusive=False)
-        mu = _radians(_grid("heading_deg", heading_deg, "deg"))
+        mu = direction_rad(_grid("heading_deg", heading_deg, "deg"))
         w = 2.0 * np.pi * f
         dirs = np.stack([np.cos(mu), np.sin(mu), np.zeros_like(mu)], axis=-1)  # (n_mu, 3)
         pos = (-1j / w**2)[:, None, None] * dirs[None, :, :]

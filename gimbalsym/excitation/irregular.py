@@ -21,7 +21,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..validation import check_number
-from .base import Excitation, as_times
+from .base import Excitation, as_times, direction_rad
 
 __all__ = ["IrregularExcitation"]
 
@@ -116,7 +116,7 @@ class IrregularExcitation(Excitation):
 
     @property
     def theta(self) -> np.ndarray:
-        mu = math.radians(self._mu_deg)
+        mu = float(direction_rad(self._mu_deg))
         return np.concatenate([self._a * math.cos(mu), self._a * math.sin(mu), self._w,
                                self._ph])
 
