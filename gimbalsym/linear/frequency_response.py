@@ -1,8 +1,9 @@
 """Linear frequency response to harmonic base motion and to a base-motion spectrum.
 
 Convention: a harmonic signal is ``s(t) = Re(S e^{i W t})``.  The base motion of
-thesis eqs. 5.28-5.31, ``X_B = X_o sin(W t)`` along heading ``mu``, has the input
-phasor ``U`` built by :func:`harmonic_input_phasor`; the linear state response is
+thesis eqs. 5.28-5.31, ``X_B = X_o sin(W t)`` along heading ``mu``, has the channel
+phasors of :meth:`gimbalsym.excitation.HarmonicExcitation.phasors`, mapped onto the
+model's inputs by :func:`harmonic_input_phasor`; the linear state response is
 
     X(W) = (i W I - A)^{-1} B U,
 
@@ -29,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from ..excitation import PIVOT_CHANNELS, HarmonicExcitation, InputMap
 from ..numeric.model import NumericModel
 from .linearise import LinearModel, linearise
 
@@ -44,37 +46,30 @@ def _readonly(a: Any) -> np.ndarray:
 
 def harmonic_input_phasor(
     inputs: Sequence[str],
+    excitation: HarmonicExcitation,
     *,
-    omega: float,
-    heading: float = 0.0,
-    amplitude: float = 1.0,
-    vertical_amplitude: float = 0.0,
+    channel_map: Mapping[str, str] | None = None,
 ) -> np.ndarray:
-    """Complex input phasor ``U`` of harmonic base motion ``X_o sin(W t)`` (eqs. 5.28-5.31).
+    """Complex input phasor ``U`` (``u(t) = Re(U e^{i W t})``) of a harmonic excitation.
 
     Parameters
     ----------
     inputs
-        Input names (``X_p``, ``X_p_dot``, ``X_p_ddot``, ``Y_p``, ...).
-    omega
-        Angular frequency ``W`` [rad/s].
-    heading
-        Heading ``mu`` [rad].
-    amplitude
-        Horizontal displacement amplitude ``X_o`` [m].
-    vertical_amplitude
-        Vertical displacement amplitude ``Z_o`` [m] (in phase with the horizontal).
+        Model input names (e.g. ``lin.inputs``).
+    excitation
+        The harmonic excitation (eqs. 5.28-5.31), see
+        :meth:`~gimbalsym.excitation.HarmonicExcitation.phasors`.
+    channel_map
+        Input name -> excitation channel for inputs not named as a channel.
+
+    Raises
+    ------
+    InputError
+        An input that no channel of the excitation drives.
     """
-    amp = {"X": amplitude * np.cos(heading), "Y": amplitude * np.sin(heading),
-           "Z": vertical_amplitude}
-    factor = {"": 1.0, "_dot": 1j * omega, "_ddot": -(omega**2)}
-    out = np.zeros(len(inputs), dtype=complex)
-    for k, name in enumerate(inputs):
-        axis, _, deriv = name.partition("_p")
-        if axis not in amp or deriv not in factor:
-            raise ValueError(f"input {name!r} is not a pivot displacement/velocity/acceleration")
-        out[k] = -1j * amp[axis] * factor[deriv]  # sin(Wt) = Re(-i e^{iWt})
-    return out
+    imap = InputMap(tuple(inputs), excitation.channels, dict(channel_map or {}))
+    imap.require_driven("the model")
+    return imap.apply(excitation.phasor_vector())
 
 
 def _as_linear(model: NumericModel | LinearModel, parameters, **kw) -> LinearModel:
@@ -85,19 +80,19 @@ def _as_linear(model: NumericModel | LinearModel, parameters, **kw) -> LinearMod
     return linearise(model, parameters=parameters, **kw)
 
 
-def _responses(lin: LinearModel, omega: np.ndarray, heading: np.ndarray):
-    """State phasors per unit acceleration, shape (n_w, n_mu, n_x), and input phasors."""
+def _responses(lin: LinearModel, frequency_hz: np.ndarray, channel_phasors: np.ndarray):
+    """State phasors per unit acceleration, shape (n_f, n_mu, n_x), and input phasors.
+
+    ``channel_phasors`` (n_f, n_mu, 9) from
+    :meth:`~gimbalsym.excitation.HarmonicExcitation.unit_acceleration_phasors`.
+    """
+    imap = InputMap(lin.inputs, PIVOT_CHANNELS)
+    imap.require_driven(f"model {lin.model_name!r}")
+    U = channel_phasors @ imap.selection().T  # (n_f, n_mu, n_u)
+    w = 2 * np.pi * np.asarray(frequency_hz, dtype=float)
     n = lin.A.shape[0]
-    X = np.empty((omega.size, heading.size, n), dtype=complex)
-    U = np.empty((omega.size, heading.size, len(lin.inputs)), dtype=complex)
-    eye = np.eye(n)
-    for i, w in enumerate(omega):
-        if w <= 0:
-            raise ValueError(f"frequencies must be > 0, got {w / (2 * np.pi)} Hz")
-        Ui = np.stack([harmonic_input_phasor(lin.inputs, omega=w, heading=h,
-                                             amplitude=1.0 / w**2) for h in heading])
-        U[i] = Ui
-        X[i] = np.linalg.solve(1j * w * eye - lin.A, lin.B @ Ui.T).T
+    K = 1j * w[:, None, None] * np.eye(n)[None] - lin.A[None]  # (n_f, n, n)
+    X = np.linalg.solve(K, np.einsum("ij,fmj->fim", lin.B, U)).transpose(0, 2, 1)
     return X, U
 
 
@@ -182,12 +177,12 @@ def frequency_response(
     hold
         Joints locked at rest (only with a catalogue model).
     """
-    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
-    mu = np.atleast_1d(np.asarray(heading_deg, dtype=float))
-    if np.any(~np.isfinite(f)) or np.any(f <= 0):
-        raise ValueError(f"frequency_hz must be finite and > 0 Hz, got {f}")
+    # validated (and the phasors built) before the linearisation is paid for
+    U_ch = HarmonicExcitation.unit_acceleration_phasors(frequency_hz, heading_deg)
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float)).ravel()
+    mu = np.atleast_1d(np.asarray(heading_deg, dtype=float)).ravel()
     lin = _as_linear(model, parameters, hold=hold)
-    X, U = _responses(lin, 2 * np.pi * f, np.radians(mu))
+    X, U = _responses(lin, f, U_ch)
     powers = _quadratic_means(lin, X, U)
     return FrequencyResponse(
         model_name=lin.model_name, frequency_hz=_readonly(f), heading_deg=_readonly(mu),
@@ -289,7 +284,8 @@ def spectral_response(
         raise ValueError("omega must be an increasing 1-D grid of positive values [rad/s]")
     lin = _as_linear(model, parameters)
     sa = acceleration_spectrum(spectrum, w, rao=rao)
-    X, U = _responses(lin, w, np.radians([heading_deg]))
+    f = w / (2 * np.pi)
+    X, U = _responses(lin, f, HarmonicExcitation.unit_acceleration_phasors(f, heading_deg))
     X, U = X[:, 0], U[:, 0]
     powers = _quadratic_means(lin, X, U)
     trap = np.trapezoid if hasattr(np, "trapezoid") else np.trapz  # noqa: NPY201
@@ -383,8 +379,9 @@ def compare_nonlinear(
     nl_ang, nl_p, stab = [], [], []
     x = None
     for i, fi in enumerate(f):
-        orb = periodic_orbit(model, parameters, frequency_hz=fi, amplitude=amplitude,
-                             heading_deg=heading_deg, x_guess=x,
+        exc = HarmonicExcitation(amplitude=amplitude, frequency_hz=float(fi),
+                                 heading_deg=heading_deg)
+        orb = periodic_orbit(model, parameters, excitation=exc, x_guess=x,
                              transient_periods=transient_periods if i == 0 else 3,
                              raise_on_failure=False)
         x = orb.x0
