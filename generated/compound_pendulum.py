@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: 15e984a9ca120b040148574293967f35c5409ed0490ba27fdffaaeb3f332a53a
+# source-sha256: 6485c0e1dffcb2b0db826a6731c9c97d703997760a7dd28b4c2600fd4f6bc37c
 # content-sha256: a73c1f955169ae0f3a76411f564cb927f6156441d93ce2ea43322959c4227597
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 

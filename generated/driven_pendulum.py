@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_pendulum`
-# source-sha256: ac5c2658a33f1cfdf7adf2ac5d686af428b6ea3cff43c3e381cfd9c8c0e79539
+# source-sha256: cdc7fbeda48d792172aceaeca30682b4494476a7afb8b5f20d2cf30dcd19e251
 # content-sha256: 6ca9e53dc12887310feba728aa3d8af5947a1d98dfd41f7c26953b86a2950be6
 """Generated CasADi artefact of model 'driven_pendulum': compound pendulum with a pivot moving in X_p, Z_p.
 

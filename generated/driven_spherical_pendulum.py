@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_spherical_pendulum`
-# source-sha256: 5c092cfad8f07ec7ac4b306039226d8de4fc7a03cf17a8fe501120e9375eabce
+# source-sha256: 116cf91bddc5e323ffc78ff2c73baf4dec5bdad4959a60cb61dfe05f1ec17b86
 # content-sha256: 7f1e5cfdbc95f0747526146038ca93e3a2ff0068a1eebb1bb6cd73145c898571
 """Generated CasADi artefact of model 'driven_spherical_pendulum': spherical pendulum with a pivot moving in X_p, Y_p, Z_p.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: 6865a89573a296e62cfea32b8167db32ff3555defb157dc69ae30059d243d735
+# source-sha256: c504554e29b138a4103774f9cf4c107425adeaecbbeb542f9b7cb6942677d77f
 # content-sha256: 97252dcee37e79989a0546d864f2899f51e80bdbc4f5de4d0425b8abf2541c73
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate gimbal_2dof`
-# source-sha256: dc26b82067998baf1b368918d6346332a0f58c53bb02636e5a34d418441cb23e
+# source-sha256: 3c88237175d3bfcfc9e2f7acc939688a826f20309eed32b81c53870fab15f0f0
 # content-sha256: 66251438ed08a8c3fd3bc7349ec9edde5d5d58bd7c32de7cd1f67e5b863b2d62
 """Generated CasADi artefact of model 'gimbal_2dof': thesis 2-DOF gimballed pendulum (per-plane Lagrangians, eqs 5.15-5.16).
 

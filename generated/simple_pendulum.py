@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: 35f891d1186bc7d42a4354aed89e4913a8895344ce82a8a190eb0387c4888f0f
+# source-sha256: 58b5db60e4d3da0053e548c7c0be25b503250420e044658cd8db2c513ed1f028
 # content-sha256: 790d5986adc0f2c55cdc1c6b5558e71cb2231de6de5e78407c0685c0e30e4bc9
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate spherical_pendulum`
-# source-sha256: 658ac63554afdf7dc89bae170ccac76529c92c162987a39233b392caa3b380bd
+# source-sha256: 8c6086839bf114d3598250abcd1b97fde8ece356bac8e72f7045278731c946b8
 # content-sha256: 37018e796259231f161cd31e174e570e2c8cf02620f11dc9549bad0fb4010767
 """Generated CasADi artefact of model 'spherical_pendulum': point-mass spherical pendulum about a fixed pivot.
 

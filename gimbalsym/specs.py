@@ -7,13 +7,10 @@ them); they import neither sympy nor casadi.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Any
 
-
-def _fmt(x: float) -> str:
-    return f"{x:g}"
+from .validation import check_number, format_range
 
 
 @dataclass(frozen=True)
@@ -54,31 +51,18 @@ class ParameterSpec:
 
     def valid_range(self) -> str:
         """Human-readable valid range, e.g. ``(0, inf)`` or ``[0, 1]``."""
-        lo = "-inf" if self.lower is None else _fmt(self.lower)
-        hi = "inf" if self.upper is None else _fmt(self.upper)
-        left = "[" if (self.lower is not None and self.lower_inclusive) else "("
-        right = "]" if (self.upper is not None and self.upper_inclusive) else ")"
-        return f"{left}{lo}, {hi}{right}"
+        return format_range(self.lower, self.upper, lower_inclusive=self.lower_inclusive,
+                            upper_inclusive=self.upper_inclusive)
 
-    def check(self, value: float) -> float:
-        """Return ``value`` as float, or raise ``ValueError`` naming the parameter."""
-        try:
-            v = float(value)
-        except (TypeError, ValueError):
-            raise ValueError(
-                f"parameter {self.name!r} must be a real number, got {value!r}"
-            ) from None
-        bad = not math.isfinite(v)
-        if self.lower is not None:
-            bad |= v < self.lower or (v == self.lower and not self.lower_inclusive)
-        if self.upper is not None:
-            bad |= v > self.upper or (v == self.upper and not self.upper_inclusive)
-        if bad:
-            raise ValueError(
-                f"parameter {self.name!r} = {value!r} {self.unit} is outside its valid range "
-                f"{self.valid_range()} ({self.description})"
-            )
-        return v
+    def check(self, value: Any) -> float:
+        """Return ``value`` as float, or raise :class:`~gimbalsym.errors.InputError`.
+
+        The message has the one format of :mod:`gimbalsym.validation` (name, value,
+        unit, valid range); ``bool``, strings, ``None`` and non-finite values are refused.
+        """
+        return check_number(self.name, value, self.unit, lower=self.lower, upper=self.upper,
+                            lower_inclusive=self.lower_inclusive,
+                            upper_inclusive=self.upper_inclusive)
 
     def to_dict(self) -> dict[str, Any]:
         return {

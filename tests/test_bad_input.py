@@ -14,15 +14,15 @@ from gimbalsym.errors import ModelEvaluationError
 @pytest.mark.parametrize(
     ("model", "name", "value", "match"),
     [
-        ("simple_pendulum", "m_p", -1.0, r"'m_p' = -1.0 kg is outside its valid range \(0, inf\)"),
-        ("simple_pendulum", "m_p", 0.0, r"'m_p'.*\(0, inf\)"),
-        ("compound_pendulum", "l_p", 0.0, r"'l_p'.*\(0, inf\)"),
-        ("compound_pendulum", "I_p", -0.1, r"'I_p'"),
-        ("full_gimbal", "Ixx_pend", -1e-3, r"'Ixx_pend'.*\[0, inf\)"),
-        ("full_gimbal", "m_pend", 0.0, r"'m_pend'"),
-        ("gimbal_2dof", "tau_c_theta_p", -0.01, r"'tau_c_theta_p'.*\[0, inf\)"),
-        ("gimbal_2dof", "eta_gear", 1.5, r"'eta_gear'.*\(0, 1\]"),
-        ("gimbal_2dof", "g", math.nan, r"'g'"),
+        ("simple_pendulum", "m_p", -1.0, r"^m_p = -1 kg is out of range; valid range \(0, inf\)"),
+        ("simple_pendulum", "m_p", 0.0, r"\bm_p\b.*\(0, inf\)"),
+        ("compound_pendulum", "l_p", 0.0, r"\bl_p\b.*\(0, inf\)"),
+        ("compound_pendulum", "I_p", -0.1, r"\bI_p\b"),
+        ("full_gimbal", "Ixx_pend", -1e-3, r"\bIxx_pend\b.*\[0, inf\)"),
+        ("full_gimbal", "m_pend", 0.0, r"\bm_pend\b"),
+        ("gimbal_2dof", "tau_c_theta_p", -0.01, r"\btau_c_theta_p\b.*\[0, inf\)"),
+        ("gimbal_2dof", "eta_gear", 1.5, r"\beta_gear\b.*\(0, 1\]"),
+        ("gimbal_2dof", "g", math.nan, r"\bg\b"),
     ],
 )
 def test_out_of_range_parameter_is_named(model, name, value, match):

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+import math
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
@@ -10,8 +11,9 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from ..errors import ModelEvaluationError
+from ..errors import InputError, ModelEvaluationError
 from ..specs import ConstraintSpec, ParameterSpec, SignalSpec
+from ..validation import Collector, collect
 
 # Relative floor on det(M) / prod(diag(M)) below which the mass matrix counts as singular.
 _SINGULAR_RTOL = 1e-10
@@ -77,6 +79,15 @@ def _solve_small(M: ca.SX, f: ca.SX) -> ca.SX:
         det = a * d - b * c
         return ca.vertcat((d * f[0] - b * f[1]) / det, (a * f[1] - c * f[0]) / det)
     return ca.solve(M, f)
+
+
+def _checked(collector: Collector, spec: ParameterSpec, value: Any) -> float:
+    """``spec.check(value)``, recording a failure in ``collector`` (then NaN)."""
+    try:
+        return spec.check(value)
+    except InputError as exc:
+        collector.fail(str(exc))
+        return math.nan
 
 
 class NumericModel:
@@ -247,39 +258,76 @@ class NumericModel:
         return tuple(self._fns)
 
     # -- parameters ---------------------------------------------------------------------
-    def parameter_vector(self, values: Mapping[str, float] | None = None, **overrides: float
-                         ) -> np.ndarray:
-        """Validated parameter vector: defaults updated by ``values`` and ``overrides``.
+    def parameter_vector(self, values: Mapping[str, float] | np.ndarray | Sequence[float]
+                         | None = None, **overrides: float) -> np.ndarray:
+        """Validated parameter vector from a mapping, a raw vector or the defaults.
+
+        This is the one path from user parameters to a parameter vector: every entry,
+        however given, is checked by its :class:`~gimbalsym.specs.ParameterSpec` and the
+        relations between parameters are checked by the model's constraints.
+
+        Parameters
+        ----------
+        values
+            ``{name: value}`` overrides of the defaults; or a complete parameter vector
+            (``n_p`` real entries in the order of :attr:`parameters`); or ``None`` (the
+            defaults).
+        **overrides
+            Further ``name=value`` overrides (with a mapping or ``None`` only).
 
         Raises
         ------
-        ValueError
-            Naming the parameter and its valid range, for unknown names, missing
-            values, values out of range, or violated relations between parameters.
+        InputError
+            A ``ValueError`` naming every offending parameter and its valid range:
+            unknown names, missing values, non-numbers (``True``, ``"0.5"``, ``None``),
+            values out of range, or violated relations between parameters.
         """
-        given = dict(values or {}) | overrides
-        unknown = sorted(set(given) - set(self._specs))
+        if values is not None and not isinstance(values, Mapping):
+            if overrides:
+                raise InputError("pass either a parameter vector or name=value overrides, "
+                                 "not both")
+            vec = self._vector_from_array(values)
+        else:
+            vec = self._vector_from_mapping(dict(values or {}) | overrides)
+        self._check_constraints(vec)
+        return vec
+
+    def _vector_from_mapping(self, given: dict[str, Any]) -> np.ndarray:
+        unknown = sorted(map(str, set(given) - set(self._specs)))
         if unknown:
-            raise ValueError(
+            raise InputError(
                 f"model {self.name!r} has no parameter(s) {unknown}; parameters are "
                 f"{list(self._specs)}"
             )
         vec = np.empty(self.n_p)
-        for i, (name, spec) in enumerate(self._specs.items()):
-            v = given.get(name, spec.default)
-            if v is None:
-                raise ValueError(
-                    f"parameter {name!r} of model {self.name!r} has no default; pass {name}=..."
-                )
-            vec[i] = spec.check(v)
-        g = np.asarray(self._fns["constraint"](vec)).ravel()
-        for gi, c in zip(g, self._meta.constraints):
-            if not gi >= -_CONSTRAINT_ATOL:
-                raise ValueError(
-                    f"model {self.name!r}: parameters violate {c.description} "
-                    f"(value {gi:.6g} < 0; involves {', '.join(c.parameters)})"
-                )
+        with collect() as v:
+            for i, (name, spec) in enumerate(self._specs.items()):
+                if name not in given and spec.default is None:
+                    v.fail(f"parameter {name!r} of model {self.name!r} has no default; "
+                           f"pass {name}=...")
+                    continue
+                vec[i] = _checked(v, spec, given[name] if name in given else spec.default)
         return vec
+
+    def _vector_from_array(self, values: Any) -> np.ndarray:
+        arr = np.asarray(values)
+        if arr.dtype.kind not in "iuf" or arr.ndim != 1 or arr.size != self.n_p:
+            raise InputError(
+                f"a parameter vector of model {self.name!r} must be {self.n_p} real numbers "
+                f"{tuple(self._specs)}, got {arr.dtype} array of shape {arr.shape}")
+        arr = arr.astype(float)
+        with collect() as v:
+            for x, spec in zip(arr, self._specs.values()):
+                _checked(v, spec, x)
+        return arr.copy()
+
+    def _check_constraints(self, vec: np.ndarray) -> None:
+        g = np.asarray(self._fns["constraint"](vec)).ravel()
+        with collect() as v:
+            for gi, c in zip(g, self._meta.constraints):
+                if not gi >= -_CONSTRAINT_ATOL:
+                    v.fail(f"model {self.name!r}: parameters violate {c.description} "
+                           f"(value {gi:.6g} < 0; involves {', '.join(c.parameters)})")
 
     def parameter_dict(self, vector: np.ndarray) -> dict[str, float]:
         return dict(zip(self._specs, np.asarray(vector, dtype=float).ravel()))
@@ -292,9 +340,7 @@ class NumericModel:
         u = np.zeros(self.n_u) if u is None else np.asarray(u, dtype=float).ravel()
         if u.size != self.n_u:
             raise ValueError(f"input must have {self.n_u} entries {self.inputs}, got {u.size}")
-        p = self.parameter_vector() if p is None else np.asarray(p, dtype=float).ravel()
-        if p.size != self.n_p:
-            raise ValueError(f"parameter vector must have {self.n_p} entries, got {p.size}")
+        p = self.parameter_vector(None if p is None else np.asarray(p, dtype=float).ravel())
         return x, u, p
 
     def _state_text(self, x: np.ndarray) -> str:

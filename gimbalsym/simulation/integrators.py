@@ -31,7 +31,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from ..errors import GimbalsymError
+from ..errors import GimbalsymError, InputError
 from .excitation import Excitation
 from .system import QUADRATURES, System
 
@@ -306,6 +306,20 @@ def call_buffered(f: ca.Function, args: Sequence[np.ndarray], n_out: int) -> np.
     return out
 
 
+def _parameter_matrix(system: System, parameters, n_runs: int) -> np.ndarray:
+    """``(n_p, n_runs)`` validated parameters: each run's vector through the model's specs."""
+    if parameters is None or isinstance(parameters, Mapping):
+        return np.tile(system.parameter_vector(parameters)[:, None], (1, n_runs))
+    arr = np.asarray(parameters)
+    n_p = system.model.n_p
+    if arr.ndim == 1:
+        return np.tile(system.parameter_vector(arr)[:, None], (1, n_runs))
+    if arr.shape != (n_runs, n_p):
+        raise InputError(f"parameters must be one vector of {n_p} entries or one per run "
+                         f"({n_runs}), got shape {arr.shape}")
+    return np.stack([system.parameter_vector(row) for row in arr], axis=1)
+
+
 def _thetas(excitations: Sequence[Excitation]) -> np.ndarray:
     fam = {e.family for e in excitations}
     if len(fam) != 1:
@@ -372,18 +386,7 @@ def simulate_batch(
     substeps = int(substeps)
     n_steps = _n_steps(duration, dt)
     n_runs = len(excitations)
-    if parameters is None:
-        P = np.tile(system.parameter_vector()[:, None], (1, n_runs))
-    else:
-        arr = np.asarray(parameters, dtype=float)
-        if arr.ndim == 1:
-            arr = np.tile(arr[:, None], (1, n_runs))
-        else:
-            arr = arr.T
-        if arr.shape != (system.model.n_p, n_runs):
-            raise ValueError(f"parameters must be one vector of {system.model.n_p} entries or "
-                             f"one per run ({n_runs}), got shape {np.shape(parameters)}")
-        P = arr
+    P = _parameter_matrix(system, parameters, n_runs)
     z0 = system.initial_state(x0)
     thetas = _thetas(excitations)
     shared = bool(np.all(P == P[:, :1]))
@@ -504,15 +507,7 @@ def simulate(
     compiled
         Compile the RK4 run function to C.
     """
-    if isinstance(parameters, Mapping):
-        p = system.parameter_vector(parameters)
-    elif parameters is None:
-        p = system.parameter_vector()
-    else:
-        p = np.asarray(parameters, dtype=float).ravel()
-        if p.size != system.model.n_p:
-            raise ValueError(f"parameter vector must have {system.model.n_p} entries, "
-                             f"got {p.size}")
+    p = system.parameter_vector(parameters)
     duration = _positive("duration", duration, "s")
     dt = check_step(dt, excitation)
     if method == "rk4":
