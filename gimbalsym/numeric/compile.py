@@ -1,8 +1,19 @@
 """Compile CasADi functions to C and load them back, cached by content hash.
 
 The cache lives outside the source tree (``GIMBALSYM_CACHE_DIR`` or the user cache
-directory); entries are keyed by the SHA-256 of the generated C source and the
-compiler command, and written atomically.
+directory, :func:`gimbalsym.paths.cache_dir`); entries are keyed by the SHA-256 of the
+generated C source and the compiler command.
+
+Integrity
+---------
+* Every shared object ``<name>.so`` has a sidecar ``<name>.so.sha256`` with the SHA-256
+  of its bytes, written (fsync'ed, atomically) before the object itself.  An object is
+  loaded only when its bytes match the sidecar: a truncated object (which would crash
+  the process with SIGBUS inside ``dlopen``) or a bit-flipped one (which would give
+  silently different numbers) is deleted and rebuilt, with a one-line notice.
+* A cache directory that cannot be created or written (read-only, below a regular
+  file, no permission) is never fatal: the functions run on the CasADi VM with a
+  one-line notice, as without a C compiler.
 """
 
 from __future__ import annotations
@@ -21,6 +32,11 @@ import casadi as ca
 from ..paths import cache_dir as default_cache_dir
 
 _FLAGS = ["-O2", "-shared", "-fPIC"]
+_SIDECAR = ".sha256"
+
+
+class CompileCacheWarning(RuntimeWarning):
+    """A compiled-cache entry was damaged (rebuilt) or the cache was unusable (VM used)."""
 
 
 def find_compiler(compiler: str | None = None) -> str | None:
@@ -30,11 +46,88 @@ def find_compiler(compiler: str | None = None) -> str | None:
     return None
 
 
+def file_sha256(path: Path) -> str:
+    """SHA-256 (hex) of a file's bytes."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def sidecar(so: Path) -> Path:
+    """Path of the hash file stored beside a cached shared object."""
+    return so.with_name(so.name + _SIDECAR)
+
+
+def verify_object(so: Path) -> bool:
+    """Whether ``so`` exists and its bytes match the SHA-256 stored beside it."""
+    try:
+        expected = sidecar(so).read_text(encoding="ascii").strip()
+        return len(expected) == 64 and file_sha256(so) == expected
+    except (OSError, UnicodeDecodeError):
+        return False
+
+
+def _fsync_replace(tmp: str, final: Path) -> None:
+    with open(tmp, "rb+") as fh:  # the bytes are on disk before the rename
+        os.fsync(fh.fileno())
+    os.replace(tmp, final)
+
+
+def _write_text_atomic(path: Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="ascii") as fh:
+            fh.write(text)
+        _fsync_replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _usable_dir(root: Path) -> str | None:
+    """``None`` if ``root`` is (made) a writable directory, else the reason it is not."""
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        return f"{type(exc).__name__}: {exc.strerror or exc}"
+    if not os.access(root, os.W_OK | os.X_OK):
+        return "not writable"
+    return None
+
+
+def _vm(functions, prefix: str, why: str) -> tuple[dict[str, ca.Function], str]:
+    warnings.warn(f"gimbalsym: {why}; model {prefix!r} runs on the CasADi VM",
+                  CompileCacheWarning, stacklevel=4)
+    return dict(functions), "casadi-vm"
+
+
+def _build(cc: str, c_path: Path, so: Path) -> str | None:
+    """Compile ``c_path`` into ``so`` (hash sidecar first); the error text on failure."""
+    fd, tmp_so = tempfile.mkstemp(dir=so.parent, prefix=f".{so.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        subprocess.run([cc, *_FLAGS, str(c_path), "-o", tmp_so, "-lm"], check=True,
+                       capture_output=True, text=True)
+        _write_text_atomic(sidecar(so), file_sha256(Path(tmp_so)) + "\n")
+        _fsync_replace(tmp_so, so)
+    except (subprocess.CalledProcessError, OSError) as exc:
+        Path(tmp_so).unlink(missing_ok=True)
+        return (getattr(exc, "stderr", "") or str(exc)).strip()[:200]
+    return None
+
+
 def compile_functions(
     functions: Mapping[str, ca.Function], prefix: str, *, cache_dir=None,
-    compiler: str | None = None, _retry: bool = True,
+    compiler: str | None = None,
 ) -> tuple[dict[str, ca.Function], str]:
-    """Return (functions, backend) with every function compiled to one shared library."""
+    """Return (functions, backend) with every function compiled to one shared library.
+
+    ``backend`` is ``"compiled-c"``, or ``"casadi-vm"`` (with a one-line
+    :class:`CompileCacheWarning` or ``UserWarning``) when there is no compiler, the
+    compilation fails or the cache directory cannot be written.
+    """
     cc = find_compiler(compiler)
     if cc is None:
         warnings.warn(f"gimbalsym: no C compiler found; model {prefix!r} runs on the CasADi VM",
@@ -44,33 +137,29 @@ def compile_functions(
     gen = ca.CodeGenerator(f"{cname}.c", {"with_header": False})
     for f in functions.values():
         gen.add(f)
+    root = Path(cache_dir) if cache_dir else default_cache_dir() / "compiled"
     with tempfile.TemporaryDirectory() as tmp:
         c_path = Path(gen.generate(tmp + os.sep))
         source = c_path.read_bytes()
         key = hashlib.sha256(source + " ".join([cc, *_FLAGS]).encode()).hexdigest()[:24]
-        root = Path(cache_dir) if cache_dir else default_cache_dir() / "compiled"
         so = root / f"{cname}_{key}.so"
-        if not so.is_file():
-            root.mkdir(parents=True, exist_ok=True)
-            fd, tmp_so = tempfile.mkstemp(dir=root, suffix=".so.tmp")
-            os.close(fd)
-            try:
-                subprocess.run([cc, *_FLAGS, str(c_path), "-o", tmp_so, "-lm"], check=True,
-                               capture_output=True, text=True)
-                os.replace(tmp_so, so)
-            except (subprocess.CalledProcessError, OSError) as exc:
-                Path(tmp_so).unlink(missing_ok=True)
-                msg = getattr(exc, "stderr", "") or str(exc)
-                warnings.warn(f"gimbalsym: C compilation of {prefix!r} failed "
-                              f"({msg.strip()[:200]}); using the CasADi VM", stacklevel=3)
-                return dict(functions), "casadi-vm"
+        if not verify_object(so):
+            if so.exists() or sidecar(so).exists():
+                warnings.warn(f"gimbalsym: compiled cache entry {so} fails its integrity "
+                              f"check (truncated or modified); rebuilding it",
+                              CompileCacheWarning, stacklevel=3)
+            why = _usable_dir(root)
+            if why is not None:
+                return _vm(functions, prefix, f"compiled-code cache {root} is unusable ({why})")
+            for stale in (so, sidecar(so)):
+                stale.unlink(missing_ok=True)
+            err = _build(cc, c_path, so)
+            if err is not None:
+                return _vm(functions, prefix, f"C compilation of {prefix!r} failed ({err})")
+            if not verify_object(so):  # e.g. another process replaced it meanwhile
+                return _vm(functions, prefix, f"compiled object {so} changed while loading")
     try:
         out = {name: ca.external(f.name(), str(so)) for name, f in functions.items()}
-    except RuntimeError:
-        # A damaged cache entry (e.g. truncated by a crash): drop it and build afresh once.
-        so.unlink(missing_ok=True)
-        if _retry:
-            return compile_functions(functions, prefix, cache_dir=cache_dir, compiler=compiler,
-                                     _retry=False)
-        raise
+    except RuntimeError as exc:
+        return _vm(functions, prefix, f"cannot load compiled object {so} ({str(exc)[:120]})")
     return out, "compiled-c"
