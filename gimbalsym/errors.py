@@ -36,3 +36,27 @@ class MissingArtefactError(ArtefactError):
 
 class ModelEvaluationError(GimbalsymError, ValueError):
     """A model was evaluated outside its domain of validity."""
+
+
+class StorageError(GimbalsymError, OSError):
+    """A file-system problem the user must fix (CLI exit code 3)."""
+
+
+class OutputLockedError(StorageError):
+    """Another process is writing to the same output (a sweep holds its lock)."""
+
+
+class InsufficientSpaceError(StorageError):
+    """Not enough free disk space for a result that is about to be written."""
+
+
+class GimbalsymWarning(UserWarning):
+    """Base class of gimbalsym's one-line notices."""
+
+
+class CompileCacheWarning(GimbalsymWarning, RuntimeWarning):
+    """A compiled-cache entry was damaged (rebuilt) or the cache was unusable (VM used)."""
+
+
+class SweepPartWarning(GimbalsymWarning):
+    """A finished sweep part was damaged or belongs to another run; it is recomputed."""

@@ -166,11 +166,12 @@ def test_modes_do_not_resume_into_each_other(tmp_path):
     s_thes = cp.CampaignSettings(frequencies_hz=(0.9, 1.2), headings_deg=(0.0,),
                                  duration=30.0, pto_mode="thesis")
     assert s_conn.key("B1", "full_gimbal") != s_thes.key("B1", "full_gimbal")
-    # connected-mode parts written before the modes existed keep their hash
-    legacy = {k: v for k, v in s_conn.as_dict().items() if k not in ("n_threads", "pto_mode")}
-    legacy |= {"case": "B1", "model": "m", "parameters": {}}
-    assert s_conn.key("B1", "m") == hashlib.sha256(
-        json.dumps(legacy, sort_keys=True).encode()).hexdigest()[:12]
+    # the key hashes the full run record (model content hash and versions included)
+    rec = s_conn.record("B1", "m", model_hash="abc")
+    assert rec["model_sha256"] == "abc" and "n_threads" not in rec and "casadi" in rec
+    assert s_conn.key("B1", "m", model_hash="abc") == hashlib.sha256(
+        json.dumps(rec, sort_keys=True).encode()).hexdigest()[:16]
+    assert s_conn.key("B1", "m", model_hash="abc") != s_conn.key("B1", "m", model_hash="abd")
 
     class Stop(Exception):
         pass

@@ -29,14 +29,11 @@ from pathlib import Path
 
 import casadi as ca
 
+from ..errors import CompileCacheWarning
 from ..paths import cache_dir as default_cache_dir
 
 _FLAGS = ["-O2", "-shared", "-fPIC"]
 _SIDECAR = ".sha256"
-
-
-class CompileCacheWarning(RuntimeWarning):
-    """A compiled-cache entry was damaged (rebuilt) or the cache was unusable (VM used)."""
 
 
 def find_compiler(compiler: str | None = None) -> str | None:
@@ -144,9 +141,13 @@ def compile_functions(
         key = hashlib.sha256(source + " ".join([cc, *_FLAGS]).encode()).hexdigest()[:24]
         so = root / f"{cname}_{key}.so"
         if not verify_object(so):
-            if so.exists() or sidecar(so).exists():
+            if sidecar(so).exists():
                 warnings.warn(f"gimbalsym: compiled cache entry {so} fails its integrity "
                               f"check (truncated or modified); rebuilding it",
+                              CompileCacheWarning, stacklevel=3)
+            elif so.exists():
+                warnings.warn(f"gimbalsym: compiled cache entry {so} has no stored hash "
+                              f"(older gimbalsym or interrupted build); rebuilding it",
                               CompileCacheWarning, stacklevel=3)
             why = _usable_dir(root)
             if why is not None:

@@ -26,7 +26,20 @@ def _fix(name: str) -> str:
 
 
 def read_artefact(name: str, directory: Path | None = None) -> tuple[dict[str, Any], Any]:
-    """Verify and execute ``generated/<name>.py``.
+    """Verify and execute ``generated/<name>.py``; return its ``METADATA`` and ``build``.
+
+    Raises
+    ------
+    MissingArtefactError, CorruptArtefactError, StaleArtefactError
+        Each message names the model and the command that fixes it.
+    """
+    meta, build, _ = read_artefact_stamped(name, directory)
+    return meta, build
+
+
+def read_artefact_stamped(name: str, directory: Path | None = None
+                          ) -> tuple[dict[str, Any], Any, str]:
+    """:func:`read_artefact` plus the artefact's verified content SHA-256.
 
     Raises
     ------
@@ -56,7 +69,7 @@ def read_artefact(name: str, directory: Path | None = None) -> tuple[dict[str, A
             f"{_fix(name)}"
         )
     try:
-        return exec_artefact_body(body, str(path))
+        return (*exec_artefact_body(body, str(path)), fields["content-sha256"])
     except Exception as exc:  # a verified body should always run
         raise CorruptArtefactError(f"artefact {path} of model {name!r} failed to load: {exc}; "
                                    f"{_fix(name)}") from exc
@@ -65,8 +78,8 @@ def read_artefact(name: str, directory: Path | None = None) -> tuple[dict[str, A
 @functools.lru_cache(maxsize=64)
 def _load_cached(name: str, directory: str, stamp: tuple[int, int], compiled: bool
                  ) -> NumericModel:
-    meta, build = read_artefact(name, Path(directory))
-    model = NumericModel(ModelMetadata.from_dict(meta), build)
+    meta, build, digest = read_artefact_stamped(name, Path(directory))
+    model = NumericModel(ModelMetadata.from_dict(meta), build, artefact_hash=digest)
     return model.compiled() if compiled else model
 
 

@@ -127,8 +127,10 @@ class NumericModel:
         *,
         functions: Mapping[str, ca.Function] | None = None,
         backend: str = "casadi-vm",
+        artefact_hash: str | None = None,
     ) -> None:
         self._meta = metadata
+        self._artefact_hash = artefact_hash
         self._build = build
         self._backend = backend
         self._fns = dict(functions) if functions is not None else self._make_functions(build)
@@ -190,6 +192,25 @@ class NumericModel:
     def backend(self) -> str:
         """``"casadi-vm"`` or ``"compiled-c"``."""
         return self._backend
+
+    @property
+    def content_hash(self) -> str:
+        """SHA-256 identifying the model's equations and metadata.
+
+        The verified content hash of the generated artefact for catalogue models (it
+        changes whenever ``gimbalsym regenerate`` changes the model); for models built
+        in memory, a hash of the metadata and the serialised CasADi functions.
+        """
+        if self._artefact_hash is None:
+            import hashlib
+            import json
+
+            h = hashlib.sha256(json.dumps(self._meta.to_dict(), sort_keys=True).encode())
+            vm = self.traceable()
+            for name in sorted(vm.function_names):
+                h.update(vm.function(name).serialize().encode())
+            self._artefact_hash = h.hexdigest()
+        return self._artefact_hash
 
     @property
     def coordinates(self) -> tuple[str, ...]:
@@ -398,7 +419,7 @@ class NumericModel:
         """
         if self._backend == "casadi-vm":
             return self
-        return NumericModel(self._meta, self._build)
+        return NumericModel(self._meta, self._build, artefact_hash=self._artefact_hash)
 
     # -- backends -----------------------------------------------------------------------
     def compiled(self, *, cache_dir=None, compiler: str | None = None) -> NumericModel:
@@ -407,4 +428,5 @@ class NumericModel:
 
         fns, backend = compile_functions(self._fns, self._meta.name, cache_dir=cache_dir,
                                          compiler=compiler)
-        return NumericModel(self._meta, self._build, functions=fns, backend=backend)
+        return NumericModel(self._meta, self._build, functions=fns, backend=backend,
+                            artefact_hash=self._artefact_hash)

@@ -36,18 +36,18 @@ plane's ``m, l, I, tau_c`` (the phi_p plane's excitation ``Y_p`` drives its ``X_
 :func:`run_campaign` runs a case one frequency at a time (one batched, compiled RK4
 call per frequency), writes each finished frequency atomically to a parts directory,
 and resumes from there after an interruption; the final netCDF file is written
-atomically and the parts are removed.  The parts are keyed by the settings (including the
-PTO mode), case, model and parameters, and a thesis-mode run writes its own file
+atomically and the parts are removed.  The parts are keyed by everything that determines
+them (settings including the PTO mode, case, model content hash, parameters, gimbalsym
+and CasADi versions; see :mod:`.store` for the integrity checks, the output lock and
+the free-space check), and a thesis-mode run writes its own file
 ``<case>_<model>_thesis.nc``: runs of different modes never resume into each other.
 """
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
-import shutil
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -58,8 +58,10 @@ from ..prototype import full_gimbal_parameters, gimbal_2dof_parameters, plane
 from .audit import audit
 from .excitation import HarmonicExcitation
 from .integrators import DEFAULT_SUBSTEPS, THESIS_STEP, check_step, simulate_batch
-from .results import STEADY_WINDOW, _mean, _window, load_netcdf, save_netcdf, steady_state
+from .results import STEADY_WINDOW, save_netcdf, steady_state
+from .store import PartStore, output_lock, record_key, remove_stale_temporaries
 from .system import System, plane_channel_map
+from .thesis_pto import thesis_power, thesis_power_factor  # noqa: F401 - public here too
 
 FREQUENCIES_HZ: tuple[float, ...] = (0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.3)
 """Table 5.2 excitation frequencies [Hz]."""
@@ -84,38 +86,6 @@ def check_pto_mode(mode: str) -> str:
     if mode not in PTO_MODES:
         raise ValueError(f"unknown pto_mode {mode!r}; valid modes are {', '.join(PTO_MODES)}")
     return mode
-
-
-def thesis_power_factor(parameters: Mapping[str, float]) -> float:
-    """``(k_e N)^2 / R_t`` [W*s^2/rad^2] of eqs 5.18-5.19 (``P = factor * qd^2``).
-
-    ``V = n u / k_n`` with ``n = 60 qd / (2 pi)`` [rpm] and ``u = N`` gives
-    ``V = k_e N qd`` with ``k_e = 60 / (2 pi k_n)``; ``P = V^2 / R_t``.  ``parameters``
-    is a model parameter mapping with ``k_n`` [rpm/V], ``N_gear`` [-] and ``R_t`` [ohm].
-    """
-    k_e = 60.0 / (2.0 * math.pi * float(parameters["k_n"]))
-    return (k_e * float(parameters["N_gear"])) ** 2 / float(parameters["R_t"])
-
-
-def thesis_power(sim, *, window: float = STEADY_WINDOW) -> dict[str, float]:
-    """The thesis's post-hoc generated power of a run (eqs 5.18-5.19).
-
-    Returns ``mean_P_thesis_<q>`` per coordinate and the total ``mean_P_thesis`` [W]:
-    the mean over the last ``window`` seconds of ``(k_e N qd)^2 / R_t`` computed from the
-    simulated speed, with ``k_n``, ``N_gear``, ``R_t`` from the run's parameters.  It is
-    *not* an energy flow of the simulated dynamics unless the generator torque is in
-    them (``pto_mode="connected"``, where it equals ``mean_P_elec_<q>``).
-    """
-    m = sim.system.model
-    factor = thesis_power_factor(m.parameter_dict(sim.p))
-    sel = _window(sim.t, window)
-    t = sim.t[sel]
-    out: dict[str, float] = {}
-    for i, c in enumerate(m.coordinates):
-        qd = sim.x[sel, m.n_q + i]
-        out[f"mean_P_thesis_{c}"] = _mean(t, factor * qd * qd)
-    out["mean_P_thesis"] = float(sum(out[f"mean_P_thesis_{c}"] for c in m.coordinates))
-    return out
 
 
 @dataclass(frozen=True)
@@ -280,13 +250,35 @@ class CampaignSettings:
     def as_dict(self) -> dict[str, Any]:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
 
-    def key(self, case: str, model: str, parameters: dict[str, float] | None = None) -> str:
-        """Hash identifying finished parts of a run (settings, case, model, parameters)."""
-        rec = self.as_dict() | {"case": case, "model": model, "parameters": parameters or {}}
+    def record(self, case: str, model: str, parameters: dict[str, float] | None = None, *,
+               model_hash: str = "") -> dict[str, Any]:
+        """Everything that determines a run's numbers (the resume key's content).
+
+        Settings (without ``n_threads``, which does not change the numbers), case, model
+        name and content hash (:attr:`NumericModel.content_hash`: changes with
+        ``gimbalsym regenerate``), parameters and the gimbalsym and CasADi versions.
+        """
+        import casadi
+
+        from ..provenance import __version__
+
+        rec = self.as_dict() | {"case": case, "model": model, "parameters": parameters or {},
+                                "model_sha256": model_hash, "gimbalsym": __version__,
+                                "casadi": casadi.__version__, "part_format": PART_FORMAT}
         rec.pop("n_threads")
-        if rec["pto_mode"] == "connected":
-            rec.pop("pto_mode")  # hashes of parts written before the modes existed stay valid
-        return hashlib.sha256(json.dumps(rec, sort_keys=True).encode()).hexdigest()[:12]
+        return rec
+
+    def key(self, case: str, model: str, parameters: dict[str, float] | None = None, *,
+            model_hash: str = "") -> str:
+        """Hash of :meth:`record`: identifies the finished parts of a run."""
+        return record_key(self.record(case, model, parameters, model_hash=model_hash))
+
+
+PART_FORMAT = 2
+"""Layout version of sweep parts (part of the resume key)."""
+
+PLOT_SUFFIXES: tuple[str, ...] = ("_rms.png", "_power.png", "_history.png")
+"""Suffixes of the plot files written beside a result ``<stem>.nc`` by ``gimbalsym sweep``."""
 
 
 _MEASURE_UNITS = {"rms_": "rad", "peak_": "rad", "avg_peak_": "rad", "mean_P": "W"}
@@ -373,9 +365,17 @@ def run_campaign(
         :class:`CampaignSettings` (default: Table 5.2, 60 s, converged RK4).
     out_dir
         Write :func:`result_path` (``<out_dir>/<case>_<model>.nc``, ``..._thesis.nc`` in
-        thesis PTO mode; atomic) and resume from finished frequencies of the same
-        settings, PTO mode, case and parameters in ``<out_dir>/.<file stem>.parts/``;
-        ``None``: in memory only.
+        thesis PTO mode; atomic, fsync'ed) and resume from finished frequencies in
+        ``<out_dir>/.<file stem>.parts/<key>/``.  The key covers everything that
+        determines the numbers (:meth:`CampaignSettings.record`: settings, PTO mode,
+        case, model content hash, parameters, gimbalsym and CasADi versions); parts of
+        another key, damaged parts (checksum) and unreadable parts are recomputed with
+        a one-line :class:`~gimbalsym.errors.SweepPartWarning`.  The result is locked
+        while the sweep runs (a second sweep into it raises
+        :class:`~gimbalsym.errors.OutputLockedError`); temporaries left by a killed run
+        are removed; :class:`~gimbalsym.errors.InsufficientSpaceError` is raised before
+        a write the disk cannot take (finished parts are kept).  ``None``: in memory
+        only.
     progress
         Show a tqdm progress bar (one tick per frequency).
     on_block
@@ -389,19 +389,37 @@ def run_campaign(
         mode the B cases add ``mean_P_thesis_<q>`` and ``mean_P_thesis`` [W];
         ``attrs["pto_mode"]`` records the mode.
     """
-    import xarray as xr
 
     case = get_case(case) if isinstance(case, str) else case
     check_model_name(model)
     s = settings or CampaignSettings()
     system, params = case_system(case, model, pto_mode=s.pto_mode)
-    parts_dir = final = None
-    if out_dir is not None:
-        final = result_path(out_dir, case.name, model, s.pto_mode)
-        parts_dir = final.parent / f".{final.stem}.parts" / s.key(case.name, model, params)
-        parts_dir.mkdir(parents=True, exist_ok=True)
+    if out_dir is None:
+        blocks = _run_blocks(system, params, case, model, s, None, progress, on_block)
+        return _merge(blocks, case, model, s, params)
+    final = result_path(out_dir, case.name, model, s.pto_mode)
+    with output_lock(final):
+        store = PartStore(final, s.record(case.name, model, params,
+                                          model_hash=system.model.content_hash))
+        remove_stale_temporaries(final.parent, [final.name] + [final.stem + x
+                                                               for x in PLOT_SUFFIXES],
+                                 store.root)
+        store.prepare()
+        blocks = _run_blocks(system, params, case, model, s, store, progress, on_block)
+        ds = _merge(blocks, case, model, s, params)
+        save_netcdf(ds, final)
+        store.discard()
+    return ds
+
+
+def _part_name(f_hz: float) -> str:
+    return f"f_{f_hz!r}"  # repr: two distinct frequencies never share a part
+
+
+def _run_blocks(system: System, params: dict[str, float], case: Case, model: str,
+                s: CampaignSettings, store: PartStore | None, progress: bool,
+                on_block: Callable[[float], None] | None) -> list[Any]:
     blocks: list[Any] = []
-    iterator: Sequence[float] | Any = s.frequencies_hz
     bar = None
     if progress:
         from tqdm.auto import tqdm
@@ -409,15 +427,15 @@ def run_campaign(
         desc = f"{case.name} {model}" + ("" if s.pto_mode == "connected" else f" ({s.pto_mode})")
         bar = tqdm(total=len(s.frequencies_hz), desc=desc, unit="freq")
     try:
-        for f_hz in iterator:
-            part = None if parts_dir is None else parts_dir / f"f_{f_hz:.6g}.nc"
-            if part is not None and part.is_file():
-                blocks.append(load_netcdf(part))
-            else:
+        for f_hz in s.frequencies_hz:
+            block = None
+            if store is not None:
+                block = store.load(_part_name(f_hz), check=_same_grid(f_hz, s))
+            if block is None:
                 block = _frequency_block(system, params, case, model, f_hz, s)
-                if part is not None:
-                    save_netcdf(block, part)
-                blocks.append(block)
+                if store is not None:
+                    store.save(_part_name(f_hz), block)
+            blocks.append(block)
             if bar is not None:
                 bar.update(1)
             if on_block is not None:
@@ -425,6 +443,24 @@ def run_campaign(
     finally:
         if bar is not None:
             bar.close()
+    return blocks
+
+
+def _same_grid(f_hz: float, s: CampaignSettings) -> Callable[[Any], str | None]:
+    def check(ds) -> str | None:
+        f = ds["frequency"].values if "frequency" in ds.coords else []
+        h = ds["heading"].values if "heading" in ds.coords else []
+        if list(f) != [f_hz] or tuple(float(x) for x in h) != s.headings_deg:
+            return f"its grid is not frequency {f_hz!r} Hz x headings {s.headings_deg}"
+        return None
+
+    return check
+
+
+def _merge(blocks: list[Any], case: Case, model: str, s: CampaignSettings,
+           params: dict[str, float]) -> Any:
+    import xarray as xr
+
     ds = xr.concat(blocks, dim="frequency")
     ds["frequency"].attrs["units"] = "Hz"
     ds.attrs.update({
@@ -435,7 +471,4 @@ def run_campaign(
         "integrator": f"RK4, output step {s.dt:g} s, internal step {s.dt / s.substeps:g} s",
         "source": "gimbalsym.simulation.campaign (thesis Table 5.2)",
     })
-    if final is not None:
-        save_netcdf(ds, final)
-        shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)
     return ds

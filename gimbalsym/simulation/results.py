@@ -145,7 +145,10 @@ def steady_state(sim, *, window: float = STEADY_WINDOW) -> dict[str, float]:
 def atomic_write(path: str | os.PathLike, writer: Callable[[Path], None]) -> Path:
     """Write a file atomically: ``writer(tmp_path)`` then ``os.replace`` onto ``path``.
 
-    An interrupted write leaves no partial file at ``path`` (only a removed temp file).
+    An interrupted write leaves no partial file at ``path``: the temporary file
+    ``.<name>.<random>.tmp`` is removed (or, after SIGKILL, left for
+    :func:`~.store.remove_stale_temporaries`).  The bytes are fsync'ed before the rename
+    and the directory after it, so a crash never leaves a renamed but empty file.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -157,11 +160,27 @@ def atomic_write(path: str | os.PathLike, writer: Callable[[Path], None]) -> Pat
     try:
         writer(tmp_path)
         os.chmod(tmp_path, 0o666 & ~umask)
+        with open(tmp_path, "rb+") as fh:
+            os.fsync(fh.fileno())
         os.replace(tmp_path, path)
     except BaseException:
         tmp_path.unlink(missing_ok=True)
         raise
+    _fsync_dir(path.parent)
     return path
+
+
+def _fsync_dir(directory: Path) -> None:
+    try:
+        fd = os.open(directory, os.O_RDONLY)
+    except OSError:  # e.g. platforms without directory handles
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
 
 
 def _engine() -> str:
@@ -176,7 +195,18 @@ def _engine() -> str:
 
 
 def save_netcdf(ds: Any, path: str | os.PathLike) -> Path:
-    """Save a dataset as netCDF-4 (zlib-compressed), atomically."""
+    """Save a dataset as netCDF-4 (zlib-compressed), atomically.
+
+    Raises
+    ------
+    InsufficientSpaceError
+        The disk cannot take the (uncompressed) dataset; nothing is written.
+    """
+    from .store import check_free_space, estimated_size
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    check_free_space(path.parent, estimated_size(ds), str(path))
     enc = {v: {"zlib": True, "complevel": 4} for v in ds.data_vars
            if np.issubdtype(ds[v].dtype, np.number)}
     engine = _engine()

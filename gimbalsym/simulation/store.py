@@ -1,0 +1,281 @@
+"""Durable result files of a sweep: integrity stamps, an output lock, stale-file cleanup
+and a free-space check.
+
+A resumable sweep writes one *part* per finished frequency.  Each part carries the key of
+the run that produced it (``gimbalsym_part_key``: a hash of everything that determines
+its numbers) and a SHA-256 of its stored content (``gimbalsym_checksum``); a part that is
+unreadable, from another key, or whose content does not match its checksum is
+recomputed, never merged.  One process at a time writes a result (an advisory
+``flock`` on ``.<stem>.lock`` beside it); files a killed process left half-written
+(``.<name>.<random>.tmp``) are removed by the next run that holds the lock.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import errno
+import fcntl
+import glob
+import hashlib
+import json
+import os
+import shutil
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import InsufficientSpaceError, OutputLockedError
+
+KEY_ATTR = "gimbalsym_part_key"
+CHECKSUM_ATTR = "gimbalsym_checksum"
+
+SPACE_MARGIN = 1.25
+"""Free space required before a write, as a multiple of the uncompressed size."""
+
+SPACE_RESERVE = 16 * 2**20
+"""Extra free space always kept before a write [bytes] (file-system headroom)."""
+
+
+def dataset_checksum(ds: Any) -> str:
+    """SHA-256 of a dataset's variables: names, dtypes, shapes, bytes and attributes.
+
+    Dataset attributes named :data:`KEY_ATTR` / :data:`CHECKSUM_ATTR` are excluded (they
+    are the stamp itself); everything else that a reader would see is covered.
+    """
+    h = hashlib.sha256()
+    for name in sorted(map(str, [*ds.data_vars, *ds.coords])):
+        var = ds[name].variable
+        arr = np.ascontiguousarray(var.values)
+        h.update(f"{name}|{arr.dtype.str}|{var.dims}|{arr.shape}|".encode())
+        h.update(json.dumps(var.attrs, sort_keys=True, default=str).encode())
+        h.update(arr.tobytes() if arr.dtype.kind in "biufc" else repr(arr.tolist()).encode())
+    attrs = {k: v for k, v in ds.attrs.items() if k not in (KEY_ATTR, CHECKSUM_ATTR)}
+    h.update(json.dumps(attrs, sort_keys=True, default=str).encode())
+    return h.hexdigest()
+
+
+def stamp(ds: Any, key: str) -> Any:
+    """A copy of ``ds`` carrying ``key`` and its content checksum."""
+    out = ds.copy()
+    out.attrs[KEY_ATTR] = key
+    out.attrs[CHECKSUM_ATTR] = dataset_checksum(out)
+    return out
+
+
+def unstamp(ds: Any) -> Any:
+    """``ds`` without the stamp attributes (as it was before :func:`stamp`)."""
+    out = ds.copy()
+    for k in (KEY_ATTR, CHECKSUM_ATTR):
+        out.attrs.pop(k, None)
+    return out
+
+
+def stamp_problem(ds: Any, key: str) -> str | None:
+    """Why a loaded part must not be used (``None``: it is intact and of ``key``)."""
+    got = ds.attrs.get(KEY_ATTR)
+    if got != key:
+        return f"it belongs to another run (key {got!r}, expected {key!r})"
+    if ds.attrs.get(CHECKSUM_ATTR) != dataset_checksum(ds):
+        return "its content does not match its checksum (modified or damaged)"
+    return None
+
+
+def lock_path(result: Path) -> Path:
+    """``<dir>/.<stem>.lock``: the lock file of a result file."""
+    return result.parent / f".{result.stem}.lock"
+
+
+@contextlib.contextmanager
+def output_lock(result: str | os.PathLike) -> Iterator[Path]:
+    """Hold the exclusive write lock of ``result`` (non-blocking).
+
+    Raises
+    ------
+    OutputLockedError
+        Another process holds it ("another sweep is writing here").
+
+    The lock file is removed on release; a process killed while holding it leaves the
+    file behind, which is harmless (the kernel releases ``flock`` locks of dead
+    processes).  After locking, the file is checked to still be the one at the path,
+    so a lock taken on a file that its holder just removed is retried.
+    """
+    result = Path(result)
+    path = lock_path(result)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    while True:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError as exc:
+            os.close(fd)
+            if exc.errno in (errno.EWOULDBLOCK, errno.EAGAIN, errno.EACCES):
+                raise OutputLockedError(
+                    f"another sweep is writing here: {result} is locked by {path} (held by "
+                    f"a running process); wait for it to finish or choose another output "
+                    f"directory") from None
+            raise
+        try:
+            same = os.stat(path).st_ino == os.fstat(fd).st_ino
+        except FileNotFoundError:
+            same = False
+        if same:
+            break
+        os.close(fd)  # its holder removed it between our open and flock: try again
+    try:
+        os.ftruncate(fd, 0)
+        os.write(fd, f"{os.getpid()}\n".encode())
+        yield path
+    finally:
+        with contextlib.suppress(OSError):
+            path.unlink()
+        os.close(fd)
+
+
+def remove_stale_temporaries(directory: str | os.PathLike, names: Sequence[str],
+                             parts_root: str | os.PathLike | None = None) -> list[Path]:
+    """Delete temporaries ``.<name>.<random>.tmp`` a killed writer left behind.
+
+    ``names`` are the file names written in ``directory`` (the result and its plots);
+    every ``.*.tmp`` below ``parts_root`` is removed too.  Only call it while holding
+    :func:`output_lock` of the result: then no live process owns such a file.
+    Returns the removed paths.
+    """
+    root = Path(directory)
+    found: list[Path] = []
+    if root.is_dir():
+        for n in names:
+            found += root.glob(f".{glob.escape(n)}.*.tmp")
+    if parts_root is not None and Path(parts_root).is_dir():
+        found += Path(parts_root).rglob(".*.tmp")
+    removed = []
+    for p in found:
+        with contextlib.suppress(OSError):
+            p.unlink()
+            removed.append(p)
+    return removed
+
+
+def estimated_size(ds: Any) -> int:
+    """Upper bound of a dataset's file size [bytes] (uncompressed bytes + 1 MiB headers)."""
+    return int(sum(v.nbytes for v in ds.variables.values())) + 2**20
+
+
+def check_free_space(directory: str | os.PathLike, nbytes: int, what: str) -> None:
+    """Raise :class:`InsufficientSpaceError` unless ``directory`` can take ``nbytes``.
+
+    Requires ``SPACE_MARGIN * nbytes + SPACE_RESERVE`` free bytes, so a write never
+    reaches a full disk (where the HDF5 library may crash instead of failing cleanly).
+    """
+    d = Path(directory)
+    while not d.exists() and d != d.parent:
+        d = d.parent
+    free = shutil.disk_usage(d).free
+    need = int(SPACE_MARGIN * nbytes) + SPACE_RESERVE
+    if free < need:
+        raise InsufficientSpaceError(
+            f"not enough free disk space in {directory} to write {what}: needs about "
+            f"{need / 2**20:.1f} MiB, {free / 2**20:.1f} MiB free; free some space and run "
+            f"again (finished results are kept and resumed)")
+
+
+def record_key(record: dict[str, Any]) -> str:
+    """Hash (16 hex digits) of a JSON-able run record."""
+    return hashlib.sha256(json.dumps(record, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def _notice(message: str) -> None:
+    import warnings
+
+    from ..errors import SweepPartWarning
+
+    warnings.warn(message, SweepPartWarning, stacklevel=3)
+
+
+class PartStore:
+    """Finished parts of one resumable result ``<dir>/<stem>.nc``.
+
+    Parts live in ``<dir>/.<stem>.parts/<key>/``, where ``key`` hashes ``record`` (the
+    run's full description, also stored there as ``key.json``).  Use it inside
+    :func:`output_lock` of the result.
+
+    Parameters
+    ----------
+    final
+        The result file the parts will be merged into.
+    record
+        Everything that determines the parts' numbers (settings, case, model content
+        hash, parameters, gimbalsym and CasADi versions).
+    """
+
+    def __init__(self, final: str | os.PathLike, record: dict[str, Any]) -> None:
+        self.final = Path(final)
+        self.record = dict(record)
+        self.key = record_key(self.record)
+        self.root = self.final.parent / f".{self.final.stem}.parts"
+        self.dir = self.root / self.key
+
+    def prepare(self) -> None:
+        """Create the part directory; drop (with a notice) parts of any other run record."""
+        self.root.mkdir(parents=True, exist_ok=True)
+        for other in sorted(p for p in self.root.iterdir() if p.name != self.key):
+            n = len(list(other.glob("*.nc"))) if other.is_dir() else 0
+            if n:
+                _notice(f"{n} finished part(s) in {other} were computed for a different run "
+                        f"({self._difference(other)}); recomputing them")
+            shutil.rmtree(other, ignore_errors=True) if other.is_dir() else other.unlink()
+        self.dir.mkdir(exist_ok=True)
+        rec = self.dir / "key.json"
+        if not rec.is_file():
+            from .results import atomic_write
+
+            text = json.dumps(self.record, sort_keys=True, indent=1)
+            atomic_write(rec, lambda p: p.write_text(text, encoding="utf-8"))
+
+    def _difference(self, other: Path) -> str:
+        try:
+            old = json.loads((other / "key.json").read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            return "written by an older gimbalsym without a run record"
+        new = json.loads(json.dumps(self.record))  # as stored (tuples become lists)
+        keys = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k))
+        return "changed: " + ", ".join(keys) if keys else "unknown difference"
+
+    def path(self, name: str) -> Path:
+        return self.dir / f"{name}.nc"
+
+    def load(self, name: str, check: Any = None) -> Any | None:
+        """The intact part ``name`` (stamp removed), or ``None`` (recompute it).
+
+        A part that cannot be read, is from another key, fails its checksum or fails
+        ``check(ds) -> reason | None`` is deleted with a one-line notice.
+        """
+        from .results import load_netcdf
+
+        path = self.path(name)
+        if not path.is_file():
+            return None
+        try:
+            ds = load_netcdf(path)
+        except Exception as exc:  # noqa: BLE001 - any reader error means a damaged part
+            reason = f"unreadable ({type(exc).__name__}: {' '.join(str(exc).split())[:120]})"
+        else:
+            reason = stamp_problem(ds, self.key) or (check(ds) if check else None)
+        if reason is None:
+            return unstamp(ds)
+        _notice(f"finished part {path} is {reason}; recomputing it"
+                if reason.startswith("unreadable") else
+                f"finished part {path} is not used: {reason}; recomputing it")
+        path.unlink(missing_ok=True)
+        return None
+
+    def save(self, name: str, ds: Any) -> None:
+        """Write part ``name`` atomically (fsync'ed) with its key and checksum."""
+        from .results import save_netcdf
+
+        save_netcdf(stamp(ds, self.key), self.path(name))
+
+    def discard(self) -> None:
+        """Remove every part (after the result has been written)."""
+        shutil.rmtree(self.root, ignore_errors=True)
