@@ -22,187 +22,26 @@ error above 0.1 % (worst 18 %) against CVODES (rtol 1e-10).  :data:`DEFAULT_SUBS
 
 from __future__ import annotations
 
-import math
-import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
-from typing import Any
 
 import casadi as ca
 import numpy as np
 
-from ..errors import GimbalsymError, InputError
+from ..errors import InputError
+from .cvodes import _cvodes
 from .excitation import Excitation
-from .system import QUADRATURES, System
-
-THESIS_STEP = 0.01
-"""Time step of the thesis's RK4 (Section 5.3.1) [s]."""
-
-DEFAULT_SUBSTEPS = 10
-"""RK4 sub-steps per output step of the converged default (0.001 s)."""
-
-DEFAULT_FIXED_STEP = THESIS_STEP / DEFAULT_SUBSTEPS
-"""Internal RK4 step of the converged default [s]."""
-
-MIN_STEPS_PER_PERIOD = 10
-"""Coarsest accepted output step: this many steps per excitation period."""
-
-
-class IntegrationError(GimbalsymError, RuntimeError):
-    """A time integration failed (non-finite state or solver failure)."""
-
-
-@dataclass(frozen=True, eq=False)
-class Simulation:
-    """One simulated run: the sampled augmented state and how it was obtained.
-
-    Attributes
-    ----------
-    system
-        The simulated :class:`~.system.System`.
-    excitation
-        The pivot motion.
-    t
-        Sample times [s], shape ``(n_t,)``.
-    z
-        Augmented state ``[x, W_base, W_friction, W_pto, W_elec]`` at ``t``,
-        shape ``(n_t, n_z)`` (angles rad, rates rad/s, energies J).
-    p
-        Model parameter vector.
-    method
-        ``"rk4"`` or ``"cvodes"``.
-    settings
-        Integrator settings (step, substeps, tolerances).
-    """
-
-    system: System
-    excitation: Excitation
-    t: np.ndarray
-    z: np.ndarray
-    p: np.ndarray
-    method: str
-    settings: Mapping[str, Any] = field(default_factory=dict)
-    _cache: dict = field(default_factory=dict, repr=False, compare=False)
-
-    def __post_init__(self) -> None:
-        for name in ("t", "z", "p"):
-            arr = np.array(getattr(self, name), dtype=float)
-            arr.setflags(write=False)
-            object.__setattr__(self, name, arr)
-
-    @property
-    def x(self) -> np.ndarray:
-        """Model state ``[q, qd]`` at :attr:`t`, shape ``(n_t, n_x)``."""
-        return self.z[:, : self.system.n_x]
-
-    @property
-    def work(self) -> dict[str, np.ndarray]:
-        """Running energy integrals [J]: base work, friction, PTO and electrical energy.
-
-        Integrated with the state when ``system.energy`` (exact to the integration
-        accuracy); otherwise the cumulative trapezoidal integral of the sampled powers.
-        """
-        nx = self.system.n_x
-        if self.system.energy:
-            return {k: self.z[:, nx + i] for i, k in enumerate(QUADRATURES)}
-        sig = self.signals()
-        out = {}
-        for k, pname in zip(QUADRATURES, ("P_base", "P_friction", "P_pto", "P_elec")):
-            pw = np.asarray(sig[pname], dtype=float).ravel()
-            inc = 0.5 * (pw[1:] + pw[:-1]) * np.diff(self.t)
-            out[k] = np.concatenate([[0.0], np.cumsum(inc)])
-        return out
-
-    @property
-    def energy_exact(self) -> bool:
-        """Whether :attr:`work` was integrated with the state."""
-        return bool(self.system.energy)
-
-    def signals(self) -> dict[str, np.ndarray]:
-        """Outputs, energies and inputs evaluated along the trajectory (vectorised, cached)."""
-        if "signals" in self._cache:
-            return self._cache["signals"]
-        chans = self.excitation.values(self.t).T
-        f = self.system.outputs.map(self.t.size)
-        y, T, V, u = (np.asarray(a) for a in f(self.z.T, chans, self.p))
-        m = self.system.model
-        out = {name: y[i] for i, name in enumerate(m.outputs)}
-        out |= {"kinetic": T.ravel(), "potential": V.ravel()}
-        out |= {name: u[i] for i, name in enumerate(m.inputs)}
-        for arr in out.values():
-            arr.setflags(write=False)
-        self._cache["signals"] = out
-        return out
-
-    def to_dataset(self):
-        """Labelled :class:`xarray.Dataset` of this run (see :mod:`.results`)."""
-        from .results import to_dataset
-
-        return to_dataset(self)
-
-
-# -- validation -------------------------------------------------------------------------
-def _positive(name: str, value: float, unit: str) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number [{unit}], got {value!r}") from None
-    if not (math.isfinite(v) and v > 0):
-        raise ValueError(f"{name} = {v!r} {unit} is out of range; valid range (0, inf) {unit}")
-    return v
-
-
-def check_step(dt: float, excitation: Excitation | Sequence[Excitation]) -> float:
-    """Validate an output step ``dt`` [s] against the excitation period(s)."""
-    dt = _positive("dt", dt, "s")
-    excs = [excitation] if isinstance(excitation, Excitation) else list(excitation)
-    fmax = max((e.max_frequency_hz or 0.0) for e in excs) if excs else 0.0
-    if fmax > 0:
-        limit = 1.0 / (MIN_STEPS_PER_PERIOD * fmax)
-        if dt > limit * (1 + 1e-12):
-            raise ValueError(
-                f"dt = {dt:g} s is too coarse for excitation frequency {fmax:g} Hz; valid range "
-                f"(0, {limit:g}] s (at least {MIN_STEPS_PER_PERIOD} steps per period)")
-    return dt
-
-
-def _n_steps(duration: float, dt: float) -> int:
-    n = round(duration / dt)
-    if n < 1 or abs(n * dt - duration) > 1e-9 * max(1.0, duration):
-        raise ValueError(f"duration = {duration:g} s must be a positive whole multiple of "
-                         f"dt = {dt:g} s")
-    return int(n)
-
-
-def _state_text(system: System, x: np.ndarray) -> str:
-    return "{" + ", ".join(f"{n}: {float(v):.6g}" for n, v in zip(system.model.states, x)) + "}"
-
-
-def _diagnosis(system: System, excitation: Excitation, t: float, x: np.ndarray,
-               p: np.ndarray) -> str:
-    """The model's singularity message at a state, or a step/width hint."""
-    from ..errors import ModelEvaluationError
-
-    u = system.selection() @ excitation.values([t])[0]
-    try:
-        system.model.check_state(x, u, p)
-    except ModelEvaluationError as exc:
-        return f" ({exc})"
-    return "; reduce the step or widen friction_width"
-
-
-def _raise_if_nonfinite(system: System, excitation: Excitation, t: np.ndarray, z: np.ndarray,
-                        p: np.ndarray, label: str) -> None:
-    bad = ~np.all(np.isfinite(z), axis=1)
-    if np.any(bad):
-        k = int(np.argmax(bad))
-        j = max(k - 1, 0)
-        last = z[j, : system.n_x]
-        raise IntegrationError(
-            f"{label}: {system.name} became non-finite at t = {t[k]:.6g} s; last finite state "
-            f"at t = {t[j]:.6g} s: {_state_text(system, last)}"
-            f"{_diagnosis(system, excitation, float(t[j]), last, p)}")
-
+from .steps import (  # noqa: F401 - part of this module's interface
+    DEFAULT_FIXED_STEP,
+    DEFAULT_SUBSTEPS,
+    MIN_STEPS_PER_PERIOD,
+    THESIS_STEP,
+    _n_steps,
+    _positive,
+    _raise_if_nonfinite,
+    check_step,
+)
+from .system import System
+from .trajectory import IntegrationError, Simulation
 
 # -- fixed-step RK4 -----------------------------------------------------------------------
 _RUN_CACHE: dict[tuple, tuple] = {}
@@ -407,62 +246,6 @@ def simulate_batch(
         _raise_if_nonfinite(system, exc, t, z, P[:, r], f"RK4 run {r}")
         sims.append(Simulation(system, exc, t, z, P[:, r].copy(), "rk4", settings))
     return sims
-
-
-# -- adaptive CVODES ---------------------------------------------------------------------
-def _cvodes(system: System, excitation: Excitation, *, duration: float, p: np.ndarray,
-            x0, dt: float, rtol: float, atol: float, max_steps: int, chunk: float
-            ) -> Simulation:
-    rhs_t = system.rhs_of_time(excitation)
-    z = ca.SX.sym("z", system.n_z)
-    tau = ca.SX.sym("t")
-    th = ca.SX.sym("theta", excitation.theta.size)
-    pp = ca.SX.sym("p", system.model.n_p)
-    t_off = ca.SX.sym("t_off")
-    ode = rhs_t(z, tau + t_off, th, pp)
-    n_steps = _n_steps(duration, dt)
-    per_chunk = max(1, min(n_steps, round(chunk / dt)))
-    grid = np.arange(1, per_chunk + 1) * dt
-    opts = {"reltol": rtol, "abstol": atol, "max_num_steps": int(max_steps)}
-    dae = {"x": z, "t": tau, "p": ca.vertcat(th, pp, t_off), "ode": ode}
-    F = ca.integrator("F", "cvodes", dae, 0.0, grid, opts)
-    zk = system.initial_state(x0)
-    zs = [zk[None, :]]
-    done = 0
-    theta = excitation.theta
-    while done < n_steps:
-        k = min(per_chunk, n_steps - done)
-        t0 = done * dt
-        try:
-            res = F(x0=zk, p=np.concatenate([theta, p, [t0]]))
-        except RuntimeError as exc:
-            msg = " ".join(str(exc).split())
-            code = re.search(r'CVode returned "([^"]+)"', msg)
-            at = f"CVode returned {code.group(1)}" if code else msg[-300:]
-            # locate the failing output step: re-integrate the chunk one step at a time
-            F1 = ca.integrator("F1", "cvodes", dae, 0.0, [dt], opts)
-            t_ok, z_ok = t0, zk
-            for j in range(k):
-                try:
-                    z_next = np.asarray(F1(x0=z_ok, p=np.concatenate(
-                        [theta, p, [t0 + j * dt]]))["xf"]).ravel()
-                except RuntimeError:
-                    break
-                t_ok, z_ok = t0 + (j + 1) * dt, z_next
-            x_k = z_ok[: system.n_x]
-            raise IntegrationError(
-                f"CVODES failed for {system.name} between t = {t_ok:.6g} s and "
-                f"t = {t_ok + dt:.6g} s, from state {_state_text(system, x_k)}: {at.strip()}"
-                f"{_diagnosis(system, excitation, t_ok, x_k, p)}") from None
-        block = np.asarray(res["xf"]).T[:k]
-        zs.append(block)
-        zk = block[-1]
-        done += k
-    t = np.arange(n_steps + 1) * dt
-    zz = np.concatenate(zs, axis=0)
-    _raise_if_nonfinite(system, excitation, t, zz, p, "CVODES")
-    return Simulation(system, excitation, t, zz, p, "cvodes",
-                      {"dt": dt, "rtol": rtol, "atol": atol, "max_steps": max_steps})
 
 
 def simulate(

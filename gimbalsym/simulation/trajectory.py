@@ -1,0 +1,108 @@
+"""The result of a time integration: :class:`Simulation`, and :class:`IntegrationError`."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..errors import GimbalsymError
+from .excitation import Excitation
+from .system import QUADRATURES, System
+
+
+class IntegrationError(GimbalsymError, RuntimeError):
+    """A time integration failed (non-finite state or solver failure)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Simulation:
+    """One simulated run: the sampled augmented state and how it was obtained.
+
+    Attributes
+    ----------
+    system
+        The simulated :class:`~.system.System`.
+    excitation
+        The pivot motion.
+    t
+        Sample times [s], shape ``(n_t,)``.
+    z
+        Augmented state ``[x, W_base, W_friction, W_pto, W_elec]`` at ``t``,
+        shape ``(n_t, n_z)`` (angles rad, rates rad/s, energies J).
+    p
+        Model parameter vector.
+    method
+        ``"rk4"`` or ``"cvodes"``.
+    settings
+        Integrator settings (step, substeps, tolerances).
+    """
+
+    system: System
+    excitation: Excitation
+    t: np.ndarray
+    z: np.ndarray
+    p: np.ndarray
+    method: str
+    settings: Mapping[str, Any] = field(default_factory=dict)
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        for name in ("t", "z", "p"):
+            arr = np.array(getattr(self, name), dtype=float)
+            arr.setflags(write=False)
+            object.__setattr__(self, name, arr)
+
+    @property
+    def x(self) -> np.ndarray:
+        """Model state ``[q, qd]`` at :attr:`t`, shape ``(n_t, n_x)``."""
+        return self.z[:, : self.system.n_x]
+
+    @property
+    def work(self) -> dict[str, np.ndarray]:
+        """Running energy integrals [J]: base work, friction, PTO and electrical energy.
+
+        Integrated with the state when ``system.energy`` (exact to the integration
+        accuracy); otherwise the cumulative trapezoidal integral of the sampled powers.
+        """
+        nx = self.system.n_x
+        if self.system.energy:
+            return {k: self.z[:, nx + i] for i, k in enumerate(QUADRATURES)}
+        sig = self.signals()
+        out = {}
+        for k, pname in zip(QUADRATURES, ("P_base", "P_friction", "P_pto", "P_elec")):
+            pw = np.asarray(sig[pname], dtype=float).ravel()
+            inc = 0.5 * (pw[1:] + pw[:-1]) * np.diff(self.t)
+            out[k] = np.concatenate([[0.0], np.cumsum(inc)])
+        return out
+
+    @property
+    def energy_exact(self) -> bool:
+        """Whether :attr:`work` was integrated with the state."""
+        return bool(self.system.energy)
+
+    def signals(self) -> dict[str, np.ndarray]:
+        """Outputs, energies and inputs evaluated along the trajectory (vectorised, cached)."""
+        if "signals" in self._cache:
+            return self._cache["signals"]
+        chans = self.excitation.values(self.t).T
+        f = self.system.outputs.map(self.t.size)
+        y, T, V, u = (np.asarray(a) for a in f(self.z.T, chans, self.p))
+        m = self.system.model
+        out = {name: y[i] for i, name in enumerate(m.outputs)}
+        out |= {"kinetic": T.ravel(), "potential": V.ravel()}
+        out |= {name: u[i] for i, name in enumerate(m.inputs)}
+        for arr in out.values():
+            arr.setflags(write=False)
+        self._cache["signals"] = out
+        return out
+
+    def to_dataset(self):
+        """Labelled :class:`xarray.Dataset` of this run (see :mod:`.results`)."""
+        from .results import to_dataset
+
+        return to_dataset(self)
+
+
