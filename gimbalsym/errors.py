@@ -46,5 +46,29 @@ class PeriodicOrbitError(GimbalsymError, RuntimeError):
     """Newton's method for a periodic orbit failed."""
 
 
-class HydroCacheWarning(RuntimeWarning):
+class StorageError(GimbalsymError, OSError):
+    """A file-system problem the user must fix (CLI exit code 3)."""
+
+
+class OutputLockedError(StorageError):
+    """Another process is writing to the same output (a sweep holds its lock)."""
+
+
+class InsufficientSpaceError(StorageError):
+    """Not enough free disk space for a result that is about to be written."""
+
+
+class GimbalsymWarning(UserWarning):
+    """Base class of gimbalsym's one-line notices."""
+
+
+class CompileCacheWarning(GimbalsymWarning, RuntimeWarning):
+    """A compiled-cache entry was damaged (rebuilt) or the cache was unusable (VM used)."""
+
+
+class HydroCacheWarning(GimbalsymWarning, RuntimeWarning):
     """A hydro cache file was unreadable, stale or corrupt and has been recomputed."""
+
+
+class SweepPartWarning(GimbalsymWarning):
+    """A finished sweep part was damaged or belongs to another run; it is recomputed."""
