@@ -22,6 +22,10 @@ MODELS = MappingProxyType(
         "gimbal_2dof": "thesis 2-DOF gimballed pendulum, per-plane Lagrangians (5.15-5.16)",
         "full_gimbal": "two rigid bodies on a 2-axis universal joint, 3-D pivot motion "
         "(beyond the thesis)",
+        "ship_3dof": "bare hull in heave, roll and pitch with added mass, radiation damping "
+        "and hydrostatics (thesis 6.1-6.3 without feedback)",
+        "ship_full_gimbal": "ship rigid body + the two full_gimbal bodies in one Lagrangian, "
+        "wave-driven (beyond the thesis)",
     }
 )
 
