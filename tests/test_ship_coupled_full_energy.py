@@ -177,3 +177,38 @@ def test_configurations_compare_as_physics_says():
     qd_th = runs["pto_thesis"].x[steady][:, [8, 9]]
     p_thesis = float(np.mean(factor * np.sum(qd_th**2, axis=1)))
     assert p_thesis > p_elec > 0  # without the generator torque the swing is larger
+
+
+def _harmonic_fit(t, y, w):
+    """Complex amplitude ``Y`` of ``y ~ Re(Y exp(i w t))`` (least squares, with offset)."""
+    A = np.column_stack([np.cos(w * t), -np.sin(w * t), np.ones_like(t)])
+    c, *_ = np.linalg.lstsq(A, y, rcond=None)
+    return c[0] + 1j * c[1]
+
+
+@pytest.mark.parametrize("freq_hz", [0.6, 0.9, 1.2])
+def test_bare_hull_steady_state_equals_the_frequency_domain_rao(freq_hz):
+    """Time domain (last 30 s of 60 s) = (C - w^2 M + i w B)^-1 F: 0.5 % and 1 degree.
+
+    At 0.01 m wave amplitude; at 0.035 m the exact rigid-body kinematics (roll-pitch
+    gyroscopic terms at ~10 degrees of roll near 1.2 Hz) already shift pitch by ~0.5 %.
+    """
+    sysm, _ = configuration("bare", energy=False)
+    m = sysm.model
+    over = {"a35": 2.0, "a53": 2.0, "b35": 15.0, "b53": 15.0, "c35": -60.0, "c53": -60.0}
+    d = m.parameter_dict(m.parameter_vector(over))
+    exc = wave_at(freq_hz, 150.0, amplitude=0.01)
+    sim = simulate(sysm, exc, duration=60.0, parameters=over, dt=0.005, method="rk4",
+                   substeps=2)
+    w = 2 * math.pi * freq_hz
+    mat = {k: np.array([[d[f"{k}33"], 0, d[f"{k}35"]], [0, d[f"{k}44"], 0],
+                        [d[f"{k}53"], 0, d[f"{k}55"]]]) for k in "abc"}
+    M = mat["a"] + np.diag([d["m_ship"], d["I44"], d["I55"]])
+    th = exc.theta
+    F = th[1:4] * np.exp(1j * th[4:7])
+    X = np.linalg.solve(mat["c"] - w * w * M + 1j * w * mat["b"], F)
+    sel = sim.t >= 30.0
+    for i in range(3):
+        Y = _harmonic_fit(sim.t[sel], sim.x[sel, i], w)
+        assert abs(Y) == pytest.approx(abs(X[i]), rel=5e-3)
+        assert abs(math.degrees(np.angle(Y / X[i]))) < 1.0
