@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: c8292dc8f5dad0f314e6d4a898c04cbc342a610b361289893a3cb5237f00020c
+# source-sha256: cf961f58bbf05ea808cc01edf2a856fb2974a2d9c9d4322f1ffc87208b31720f
 # content-sha256: a73c1f955169ae0f3a76411f564cb927f6156441d93ce2ea43322959c4227597
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 

@@ -1,8 +1,9 @@
 """Stamps of generated artefacts: what produced them, and an integrity hash.
 
-An artefact's *source hash* covers the derivation module, the shared derivation
-helpers, the symbolic engine and code generator sources, the gimbalsym version
-and the CasADi minor version.  Any change to those makes the artefact stale.  Its
+An artefact's *source hash* covers the derivation module, the derivation modules it
+imports (transitively: ``ship_full_gimbal`` builds on ``ship_3dof``), the shared derivation
+helpers, the symbolic engine, code generator, specs, prototype and constants sources, the
+gimbalsym version and the CasADi minor version.  Any change to those makes the artefact stale.  Its
 *content hash* covers the artefact body, so corruption is detected before loading.
 No sympy is needed to check either.
 """
@@ -10,6 +11,7 @@ No sympy is needed to check either.
 from __future__ import annotations
 
 import hashlib
+import re
 from pathlib import Path
 
 from ._version import __version__
@@ -17,7 +19,23 @@ from .paths import PACKAGE_DIR, derivations_dir
 
 HEADER_PREFIX = "# gimbalsym-artefact"
 # Engine sources whose changes can change generated output.
-_ENGINE_GLOBS = ("symbolic/*.py", "codegen/*.py", "specs.py", "prototype.py")
+_ENGINE_GLOBS = ("symbolic/*.py", "codegen/*.py", "specs.py", "prototype.py", "constants.py")
+# A derivation importing a sibling: ``from .ship_3dof import`` or ``from gimbalsym.derivations.x``.
+_SIBLING = re.compile(r"^\s*from\s+(?:\.|gimbalsym\.derivations\.)(\w+)\s+import", re.M)
+
+
+def _derivation_sources(ddir: Path, model: str) -> list[Path]:
+    """The model's derivation module and every sibling module it imports, transitively."""
+    found: dict[str, Path] = {}
+    todo = [model]
+    while todo:
+        name = todo.pop()
+        path = ddir / f"{name}.py"
+        if name in found or not path.is_file():
+            continue
+        found[name] = path
+        todo.extend(_SIBLING.findall(path.read_text(encoding="utf-8")))
+    return [found[n] for n in sorted(found)]
 
 
 def casadi_minor_version() -> str:
@@ -41,9 +59,9 @@ def source_hash(model: str) -> str:
     engine = sorted({p for g in _ENGINE_GLOBS for p in PACKAGE_DIR.glob(g)})
     _digest_files(h, engine, PACKAGE_DIR)
     ddir = derivations_dir()
-    src = ddir / f"{model}.py"
-    helpers = sorted(p for p in ddir.glob("_*.py") if p.name != "__init__.py")
-    _digest_files(h, [*helpers, src], ddir)
+    helpers = {p for p in ddir.glob("_*.py") if p.name != "__init__.py"}
+    sources = set(_derivation_sources(ddir, model)) | helpers
+    _digest_files(h, sorted(sources), ddir)
     return h.hexdigest()
 
 

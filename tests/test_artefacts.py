@@ -95,6 +95,22 @@ def test_stale_artefact_after_derivation_change(artefacts, monkeypatch, tmp_path
     loader.read_artefact("compound_pendulum", artefacts)
 
 
+def test_artefact_is_stale_when_a_derivation_it_imports_changes(artefacts, monkeypatch,
+                                                               tmp_path):
+    # ship_full_gimbal builds on ship_3dof and full_gimbal: editing either makes it stale.
+    from gimbalsym import paths, provenance
+
+    for imported in ("ship_3dof", "full_gimbal"):
+        ddir = tmp_path / imported
+        shutil.copytree(paths.derivations_dir(), ddir)
+        src = ddir / f"{imported}.py"
+        src.write_text(src.read_text() + "\n# a change\n")
+        monkeypatch.setattr(provenance, "derivations_dir", lambda d=ddir: d)
+        with pytest.raises(StaleArtefactError, match=r"ship_full_gimbal.*gimbalsym regenerate"):
+            loader.read_artefact("ship_full_gimbal", artefacts)
+        loader.read_artefact("simple_pendulum", artefacts)
+
+
 def test_unknown_model_lists_the_catalogue():
     with pytest.raises(ModelNotFoundError) as info:
         gimbalsym.load_model("double_pendulum")
