@@ -14,13 +14,13 @@ import casadi as ca
 import numpy as np
 import pytest
 from conftest import integrate, loss_free
+from gimbalsym.simulation.excitation import CHANNELS, Excitation
 
 import gimbalsym
 from gimbalsym.prototype import full_gimbal_parameters
 from gimbalsym.simulation import System, simulate
 from gimbalsym.simulation.audit import audit
 from gimbalsym.simulation.campaign import thesis_power_factor
-from gimbalsym.simulation.excitation import CHANNELS, Excitation
 
 ROUTE = {"F3": "X_p", "F4": "Y_p", "F5": "Z_p"}
 SHIP = ("z_s", "phi_s", "theta_s")
