@@ -22,6 +22,8 @@ MODELS = MappingProxyType(
         "gimbal_2dof": "thesis 2-DOF gimballed pendulum, per-plane Lagrangians (5.15-5.16)",
         "full_gimbal": "two rigid bodies on a 2-axis universal joint, 3-D pivot motion "
         "(beyond the thesis)",
+        "ship_gimbal_2dof": "thesis coupled ship heave-roll-pitch + 2-DOF gimbal, feedback "
+        "moments (6.1-6.15)",
     }
 )
 
