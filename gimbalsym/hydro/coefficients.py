@@ -1,0 +1,458 @@
+r"""Heave-roll-pitch hydrodynamic coefficients at the wave frequency: :class:`ShipHydrodynamics`.
+
+The thesis (eqs 3.41-3.43, 6.1-6.3) solves the ship in regular waves with constant
+coefficients at the wave frequency.  :class:`ShipHydrodynamics` holds them on a grid of
+frequencies and headings, in the DOF order (heave, roll, pitch):
+
+* ``added_mass`` ``A(omega)`` and ``damping`` ``B(omega)`` (3 x 3, rows = force, columns =
+  motion; ``damping`` includes the viscous roll damping), ``restoring`` ``C`` (3 x 3),
+  ``inertia`` (the rigid-body ``diag(m, I44, I55)``);
+* ``excitation`` ``F(omega, heading)`` per metre of wave amplitude, complex, in the
+  **thesis phase convention** ``F_j(t) = zeta_a Re(F_j e^{+i omega t}) = zeta_a |F_j|
+  cos(omega t + eps_j)`` (eq 3.36), phases relative to the wave elevation
+  ``zeta = zeta_a cos(omega t)`` at the origin (midships, on the centre line).  Capytaine's
+  amplitudes use ``e^{-i omega t}``: the thesis amplitude is their complex conjugate.
+
+:meth:`ShipHydrodynamics.at` gives the parameters of the coupled models (``a33`` ...
+``c55``, :mod:`derivations.ship_gimbal_2dof`) and the excitation at one frequency and
+heading, interpolating linearly inside the data and refusing anything outside it
+(:class:`~gimbalsym.errors.InputError` naming the value and the valid range).
+:meth:`ShipHydrodynamics.rao` solves ``[-omega^2 (M + A) + i omega B + C] xi = F`` for the
+frequency-domain RAO of the bare hull (same convention; m/m, rad/m).
+
+Sources: :func:`from_capytaine` (BEM on the parametric hull, cached by
+:func:`gimbalsym.hydro.bem.solve_ship_raos`), :func:`from_analytic` (the closed forms of
+:mod:`gimbalsym.ship.analytic`) and :func:`from_csv` (tables; columns in
+:data:`CSV_COLUMNS`).  Roll viscous damping: ``b44_v = 2 xi44 sqrt(c44 (I44 + a44))``
+(Table 6.3, ``xi44`` = the ship's ``roll_damping_ratio``).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..errors import InputError
+from ..validation import check_number
+
+if TYPE_CHECKING:  # pragma: no cover
+    import xarray as xr
+
+    from ..ship.particulars import Ship
+
+__all__ = ["CSV_COLUMNS", "DOFS", "HydroPoint", "ShipHydrodynamics", "from_analytic",
+           "from_capytaine", "from_csv", "viscous_roll_damping"]
+
+#: Degrees of freedom, in matrix order.
+DOFS: tuple[str, str, str] = ("heave", "roll", "pitch")
+_INDEX = {"3": 0, "4": 1, "5": 2}
+#: The coefficient names of the coupled models and their matrix entries.
+PAIRS: tuple[str, ...] = ("33", "35", "53", "44", "55")
+_TOL = 1e-9
+
+
+def _entry(ij: str) -> tuple[int, int]:
+    return _INDEX[ij[0]], _INDEX[ij[1]]
+
+
+def _grid(name: str, values: ArrayLike, unit: str) -> NDArray[np.float64]:
+    arr = np.atleast_1d(np.asarray(values, dtype=float)).ravel()
+    if arr.size == 0 or not np.all(np.isfinite(arr)):
+        raise InputError(f"{name} must be a non-empty array of finite values [{unit}]")
+    if arr.size > 1 and np.any(np.diff(arr) <= 0.0):
+        raise InputError(f"{name} must be strictly increasing [{unit}]")
+    return arr
+
+
+def _weights(name: str, grid: NDArray[np.float64], value: Any, unit: str
+             ) -> tuple[int, int, float]:
+    """Bracketing indices and weight of ``value`` in ``grid``; InputError outside it."""
+    lo, hi = float(grid[0]), float(grid[-1])
+    span = max(abs(hi), 1.0) * _TOL  # grid values recomputed by the caller still match
+    # the data's own range is the valid range: no extrapolation
+    v = check_number(name, value, unit, lower=lo - span, upper=hi + span)
+    if grid.size == 1:
+        return 0, 0, 0.0
+    k = int(np.clip(np.searchsorted(grid, v) - 1, 0, grid.size - 2))
+    w = (v - grid[k]) / (grid[k + 1] - grid[k])
+    return k, k + 1, float(np.clip(w, 0.0, 1.0))
+
+
+@dataclass(frozen=True)
+class HydroPoint:
+    """Coefficients at one wave frequency and heading.
+
+    Attributes
+    ----------
+    omega
+        Wave frequency [rad/s].
+    heading_deg
+        Ship heading relative to the waves [deg] (180 = head seas).
+    parameters
+        ``a33 ... c55`` (names and units of ship_contract: kg, kg*m, kg*m^2, kg/s, ...).
+    inertia_parameters
+        ``m_ship`` [kg], ``I44``, ``I55`` [kg*m^2] of the data.
+    excitation
+        Complex ``(F3, F4, F5)`` per metre of wave amplitude [N/m, N*m/m], thesis
+        convention ``F_j(t) = zeta_a Re(F_j e^{i omega t})``.
+    """
+
+    omega: float
+    heading_deg: float
+    parameters: dict[str, float]
+    inertia_parameters: dict[str, float]
+    excitation: NDArray[np.complex128]
+
+    def forces(self, wave_amplitude: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Amplitudes ``|F_j|`` [N, N*m] and phases ``eps_j`` [rad] for ``zeta_a`` [m]."""
+        za = check_number("wave_amplitude_m", wave_amplitude, "m", lower=0.0)
+        f = za * self.excitation
+        return np.abs(f), np.angle(f)
+
+
+@dataclass(frozen=True)
+class ShipHydrodynamics:
+    """Frequency-domain heave-roll-pitch hydrodynamics of a ship (module docstring).
+
+    Parameters
+    ----------
+    omega
+        Wave frequencies [rad/s], strictly increasing, shape ``(n,)``.
+    heading_deg
+        Headings [deg] (180 = head seas), strictly increasing, shape ``(h,)``.
+    added_mass, damping
+        ``(n, 3, 3)`` [kg, kg*m, kg*m^2] and [kg/s, kg*m/s, kg*m^2/s]; ``damping``
+        includes the viscous roll damping.
+    restoring
+        ``(3, 3)`` [N/m, N, N*m/rad].
+    inertia
+        ``(3, 3)`` rigid-body mass matrix [kg, kg*m^2].
+    excitation
+        ``(n, h, 3)`` complex, per metre of wave amplitude, thesis convention.
+    source
+        Where the data came from (``"capytaine"``, ``"analytic"``, ``"table"``).
+    """
+
+    omega: NDArray[np.float64]
+    heading_deg: NDArray[np.float64]
+    added_mass: NDArray[np.float64]
+    damping: NDArray[np.float64]
+    restoring: NDArray[np.float64]
+    inertia: NDArray[np.float64]
+    excitation: NDArray[np.complex128]
+    source: str = ""
+    dofs: tuple[str, ...] = field(default=DOFS)
+
+    def __post_init__(self) -> None:
+        w = _grid("omega", self.omega, "rad/s")
+        if w[0] <= 0.0:
+            raise InputError(f"omega = {w[0]:g} rad/s is out of range; valid range (0, inf) rad/s")
+        h = _grid("heading_deg", self.heading_deg, "deg")
+        n, nh = w.size, h.size
+        arrays = {
+            "added_mass": (np.asarray(self.added_mass, dtype=float), (n, 3, 3)),
+            "damping": (np.asarray(self.damping, dtype=float), (n, 3, 3)),
+            "restoring": (np.asarray(self.restoring, dtype=float), (3, 3)),
+            "inertia": (np.asarray(self.inertia, dtype=float), (3, 3)),
+            "excitation": (np.asarray(self.excitation, dtype=complex), (n, nh, 3)),
+        }
+        for name, (arr, shape) in arrays.items():
+            if arr.shape != shape:
+                raise InputError(f"{name} must have shape {shape}, got {arr.shape}")
+            if not np.all(np.isfinite(arr)):
+                raise InputError(f"{name} must be finite")
+            arr.setflags(write=False)
+            object.__setattr__(self, name, arr)
+        for name, arr in (("omega", w), ("heading_deg", h)):
+            arr.setflags(write=False)
+            object.__setattr__(self, name, arr)
+        if tuple(self.dofs) != DOFS:
+            raise InputError(f"dofs must be {DOFS}, got {tuple(self.dofs)}")
+
+    # ------------------------------------------------------------------ queries
+    def at(self, omega: float, heading_deg: float) -> HydroPoint:
+        """Coefficients at ``omega`` [rad/s] and ``heading_deg`` [deg] (linear interpolation)."""
+        i0, i1, wi = _weights("omega", self.omega, omega, "rad/s")
+        j0, j1, wj = _weights("heading_deg", self.heading_deg, heading_deg, "deg")
+        A = (1 - wi) * self.added_mass[i0] + wi * self.added_mass[i1]
+        B = (1 - wi) * self.damping[i0] + wi * self.damping[i1]
+        F = self.excitation
+        Fw = ((1 - wi) * ((1 - wj) * F[i0, j0] + wj * F[i0, j1])
+              + wi * ((1 - wj) * F[i1, j0] + wj * F[i1, j1]))
+        params: dict[str, float] = {}
+        for kind, mat in (("a", A), ("b", B), ("c", self.restoring)):
+            for ij in PAIRS:
+                params[f"{kind}{ij}"] = float(mat[_entry(ij)])
+        inertia = {"m_ship": float(self.inertia[0, 0]), "I44": float(self.inertia[1, 1]),
+                   "I55": float(self.inertia[2, 2])}
+        return HydroPoint(float(omega), float(heading_deg), params, inertia,
+                          np.array(Fw, dtype=complex))
+
+    def impedance(self, omega: float) -> NDArray[np.complex128]:
+        """``-omega^2 (M + A) + i omega B + C`` at ``omega`` [rad/s] (thesis convention)."""
+        p = self.at(omega, float(self.heading_deg[0]))
+        A, B = np.zeros((3, 3)), np.zeros((3, 3))
+        for ij in PAIRS:
+            A[_entry(ij)], B[_entry(ij)] = p.parameters[f"a{ij}"], p.parameters[f"b{ij}"]
+        return -(omega**2) * (self.inertia + A) + 1j * omega * B + self.restoring
+
+    def rao(self, omega: ArrayLike | None = None, heading_deg: ArrayLike | None = None
+            ) -> NDArray[np.complex128]:
+        """Bare-hull RAO ``(n, h, 3)`` [m/m, rad/m], thesis convention (default: data grid)."""
+        ws = self.omega if omega is None else np.atleast_1d(np.asarray(omega, dtype=float))
+        hs = (self.heading_deg if heading_deg is None
+              else np.atleast_1d(np.asarray(heading_deg, dtype=float)))
+        out = np.empty((ws.size, hs.size, 3), dtype=complex)
+        for i, w in enumerate(ws):
+            Z = self.impedance(float(w))
+            for j, h in enumerate(hs):
+                out[i, j] = np.linalg.solve(Z, self.at(float(w), float(h)).excitation)
+        return out
+
+    def with_viscous_roll_damping(self, b44_viscous: float) -> ShipHydrodynamics:
+        """A copy with ``b44_viscous`` [kg*m^2/s] added to every ``b44``."""
+        b = check_number("b44_viscous", b44_viscous, "kg*m^2/s", lower=0.0)
+        B = np.array(self.damping)
+        B[:, 1, 1] += b
+        return replace(self, damping=B)
+
+    # ------------------------------------------------------------------ tables
+    def to_csv(self, path: str | Path) -> Path:
+        """Write the data as a table with the columns :data:`CSV_COLUMNS`."""
+        path = Path(path)
+        with path.open("w", newline="", encoding="utf-8") as fh:
+            w = csv.writer(fh)
+            w.writerow(CSV_COLUMNS)
+            for i, om in enumerate(self.omega):
+                for j, hd in enumerate(self.heading_deg):
+                    row: list[float] = [om, hd]
+                    for mat in (self.added_mass[i], self.damping[i], self.restoring):
+                        row += [mat[_entry(ij)] for ij in PAIRS]
+                    row += [self.inertia[0, 0], self.inertia[1, 1], self.inertia[2, 2]]
+                    for f in self.excitation[i, j]:
+                        row += [f.real, f.imag]
+                    w.writerow([repr(float(x)) for x in row])
+        return path
+
+
+#: Columns of the table format (one row per frequency and heading; units in the names'
+#: docs: omega_rad_s, heading_deg, a/b/c as in ship_contract, m_ship kg, I44/I55 kg*m^2,
+#: F3 N/m, F4/F5 N*m/m per metre of wave amplitude, thesis phase convention).
+CSV_COLUMNS: tuple[str, ...] = (
+    "omega_rad_s", "heading_deg",
+    *(f"{k}{ij}" for k in "abc" for ij in PAIRS),
+    "m_ship", "I44", "I55",
+    "F3_re", "F3_im", "F4_re", "F4_im", "F5_re", "F5_im",
+)
+
+
+def from_csv(path: str | Path) -> ShipHydrodynamics:
+    """Read a table written by :meth:`ShipHydrodynamics.to_csv` (columns :data:`CSV_COLUMNS`).
+
+    Every (frequency, heading) pair of the grid must be present once; a and b must not
+    depend on the heading, c and the inertia on nothing.
+    """
+    path = Path(path)
+    try:
+        with path.open(newline="", encoding="utf-8") as fh:
+            rows = list(csv.DictReader(fh))
+    except OSError as exc:
+        raise InputError(f"cannot read hydrodynamic table {path}: {exc.strerror}") from None
+    if not rows:
+        raise InputError(f"hydrodynamic table {path} has no rows")
+    missing = [c for c in CSV_COLUMNS if c not in rows[0]]
+    if missing:
+        raise InputError(f"hydrodynamic table {path} lacks columns {missing}; "
+                         f"expected {list(CSV_COLUMNS)}")
+    try:
+        data = np.array([[float(r[c]) for c in CSV_COLUMNS] for r in rows])
+    except ValueError as exc:
+        raise InputError(f"hydrodynamic table {path}: {exc}") from None
+    col = {c: data[:, k] for k, c in enumerate(CSV_COLUMNS)}
+    w, h = np.unique(col["omega_rad_s"]), np.unique(col["heading_deg"])
+    if data.shape[0] != w.size * h.size:
+        raise InputError(f"hydrodynamic table {path} must have one row per (omega, heading): "
+                         f"{w.size} x {h.size} = {w.size * h.size} rows, got {data.shape[0]}")
+    A, B = np.zeros((w.size, 3, 3)), np.zeros((w.size, 3, 3))
+    C, M = np.zeros((3, 3)), np.zeros((3, 3))
+    F = np.zeros((w.size, h.size, 3), dtype=complex)
+    seen = np.zeros((w.size, h.size), dtype=bool)
+    for r in range(data.shape[0]):
+        i = int(np.searchsorted(w, col["omega_rad_s"][r]))
+        j = int(np.searchsorted(h, col["heading_deg"][r]))
+        if seen[i, j]:
+            raise InputError(f"hydrodynamic table {path}: duplicate row for omega = {w[i]:g} "
+                             f"rad/s, heading = {h[j]:g} deg")
+        seen[i, j] = True
+        for ij in PAIRS:
+            A[(i, *_entry(ij))], B[(i, *_entry(ij))] = col[f"a{ij}"][r], col[f"b{ij}"][r]
+            C[_entry(ij)] = col[f"c{ij}"][r]
+        M[0, 0], M[1, 1], M[2, 2] = col["m_ship"][r], col["I44"][r], col["I55"][r]
+        F[i, j] = [complex(col[f"F{d}_re"][r], col[f"F{d}_im"][r]) for d in "345"]
+    return ShipHydrodynamics(omega=w, heading_deg=h, added_mass=A, damping=B, restoring=C,
+                             inertia=M, excitation=F, source=f"table:{path.name}")
+
+
+# ---------------------------------------------------------------------------- sources
+def viscous_roll_damping(*, c44: float, i44: float, a44: float, ratio: float) -> float:
+    """Table 6.3: ``b44 = 2 xi44 sqrt(c44 (I44 + a44))`` [kg*m^2/s]."""
+    c = check_number("c44", c44, "N*m/rad", lower=0.0, lower_inclusive=False)
+    i = check_number("I44", i44, "kg*m^2", lower=0.0, lower_inclusive=False)
+    a = check_number("a44", a44, "kg*m^2", lower=0.0)
+    xi = check_number("roll_damping_ratio", ratio, "-", lower=0.0, upper=1.0)
+    return 2.0 * xi * math.sqrt(c * (i + a))
+
+
+def _headings(heading_deg: ArrayLike) -> NDArray[np.float64]:
+    h = _grid("heading_deg", np.sort(np.atleast_1d(np.asarray(heading_deg, dtype=float))), "deg")
+    if np.any((h < 0.0) | (h > 360.0)):
+        raise InputError(f"heading_deg must be in [0, 360] deg, got {h.tolist()}")
+    return h
+
+
+def from_analytic(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
+                  g: float = 9.81) -> ShipHydrodynamics:
+    """The coefficients of the analytic RAO source (:mod:`gimbalsym.ship.analytic`).
+
+    Heave and pitch: displacement-equivalent box strips (Froude-Krylov excitation,
+    Haskind damping, semicircle added mass), uncoupled; roll: Appendix B.2 with
+    ``a44 = roll_added_inertia_ratio I44``, total damping from the damping ratio and
+    wave-slope excitation ``F4 = c44 k sin(mu)``.  Zero speed only.
+    """
+    from scipy import special
+
+    from ..ship.responses import heading_to_wave_direction
+    from ..ship.roll import roll_added_inertia, roll_restoring_coefficient
+
+    if ship.speed != 0.0:
+        raise InputError(f"speed = {ship.speed:g} m/s is out of range; the hydrodynamic "
+                         "coefficients are zero-speed only; valid range [0, 0] m/s")
+    w = _grid("omega", omega, "rad/s")
+    h = _headings(heading_deg)
+    beta = heading_to_wave_direction(h)
+    rho, L, d, V = ship.rho, ship.length_wl, ship.draft, ship.volume
+    be = V / (L * d)
+    k = w**2 / g
+    cb, sb = np.cos(beta)[None, :], np.sin(beta)[None, :]
+    kk = k[:, None]
+    att, tr = np.exp(-kk * d), special.spherical_jn(0, kk * be * sb / 2.0)
+    half = kk * L * cb / 2.0
+    f3 = rho * g * att * L * be * special.spherical_jn(0, half) * tr
+    f5 = -1j * rho * g * att * be * (L**2 / 2.0) * special.spherical_jn(1, half) * tr
+    x = kk * d
+    z_moment = -(-np.expm1(-x) - x * np.exp(-x)) / kk**2
+    z_area = d * (-np.expm1(-x) / x)
+    f5 = f5 - 2j * np.sin(half) * rho * g * be * tr * (z_moment - (ship.vcg - d) * z_area)
+    c44 = roll_restoring_coefficient(ship, g=g)
+    f4 = 1j * kk * sb * c44 + 0 * f3
+    # Capytaine-like e^{-i omega t} amplitudes above -> thesis convention (conjugate)
+    F = np.conj(np.stack([f3, f4, f5], axis=-1))
+    amp = 2.0 * np.sin(k * be / 2.0) * np.exp(-k * d)
+    a33 = rho * np.pi * be**2 / 8.0 * L
+    b33 = rho * g**2 * amp**2 / w**3 * L
+    lever = L**2 / 12.0
+    a44 = roll_added_inertia(ship)
+    A, B = np.zeros((w.size, 3, 3)), np.zeros((w.size, 3, 3))
+    A[:, 0, 0], A[:, 1, 1], A[:, 2, 2] = a33, a44, lever * a33
+    B[:, 0, 0], B[:, 2, 2] = b33, lever * b33
+    B[:, 1, 1] = viscous_roll_damping(c44=c44, i44=ship.ixx, a44=a44,
+                                      ratio=ship.roll_damping_ratio)
+    C = np.diag([rho * g * L * be, c44, rho * g * (L**3 * be / 12.0 + V * (d / 2.0 - ship.vcg))])
+    M = np.diag([ship.mass, ship.ixx, ship.iyy])
+    return ShipHydrodynamics(omega=w, heading_deg=h, added_mass=A, damping=B, restoring=C,
+                             inertia=M, excitation=F, source="analytic")
+
+
+def from_dataset(ds: xr.Dataset, *, heading_deg: ArrayLike, viscous_b44: float = 0.0
+                 ) -> ShipHydrodynamics:
+    """Convert a :func:`~gimbalsym.hydro.bem.solve_ship_raos` dataset (Heave, Roll, Pitch).
+
+    ``heading_deg`` are the thesis headings of the dataset's ``wave_direction``
+    (``beta = -mu``); the excitation is conjugated to the thesis convention; the
+    dataset's ``additional_damping`` (viscous roll) is included, plus ``viscous_b44``.
+    """
+    from ..ship.responses import heading_to_wave_direction
+
+    names = ["Heave", "Roll", "Pitch"]
+    h = _headings(heading_deg)
+    beta = heading_to_wave_direction(h)
+
+    def mat(var: str) -> np.ndarray:
+        da = ds[var].sel(influenced_dof=names, radiating_dof=names)
+        dims = ("omega", "influenced_dof", "radiating_dof") if "omega" in da.dims else (
+            "influenced_dof", "radiating_dof")
+        return np.asarray(da.transpose(*dims).values, dtype=float)
+
+    A = mat("added_mass")
+    B = mat("radiation_damping")
+    if "additional_damping" in ds:
+        extra = mat("additional_damping")
+        B = B + (extra[None, ...] if extra.ndim == 2 else extra)
+    C, M = mat("hydrostatic_stiffness"), mat("inertia_matrix")
+    exc = ds["excitation_force"].sel(influenced_dof=names)
+    dirs = np.asarray(ds["wave_direction"].values, dtype=float)
+    F = np.empty((ds.sizes["omega"], h.size, 3), dtype=complex)
+    for j, b in enumerate(beta):
+        d = np.abs(np.angle(np.exp(1j * (dirs - b))))
+        if d.min() > 1e-9:
+            raise InputError(f"heading_deg = {h[j]:g} deg is not in the BEM data (wave "
+                             f"directions {np.round(np.rad2deg(dirs), 6).tolist()} deg)")
+        sel = exc.isel(wave_direction=int(np.argmin(d)))
+        F[:, j, :] = np.conj(sel.transpose("omega", "influenced_dof").values)
+    out = ShipHydrodynamics(omega=np.asarray(ds["omega"].values, dtype=float), heading_deg=h,
+                            added_mass=A, damping=B, restoring=C, inertia=M, excitation=F,
+                            source="capytaine")
+    return out.with_viscous_roll_damping(viscous_b44) if viscous_b44 else out
+
+
+def from_capytaine(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
+                   panel_size: float | None = None, cache_dir: str | Path | None = None,
+                   roll_restoring: str = "particulars", g: float = 9.81, **kwargs: Any
+                   ) -> ShipHydrodynamics:
+    """Capytaine on the parametric hull of ``ship`` (cached), heave-roll-pitch restrained.
+
+    Surge, sway and yaw are restrained (``free_floating=False``), as the thesis's tow post
+    does (Section 6.2.4).  ``roll_restoring="particulars"`` (default) takes
+    ``c44 = rho g V GM_T`` from the ship's particulars, as the thesis does for roll
+    (Section 6.1.3: roll "estimation based on the ship's hydrostatic property"); the
+    parametric hull of the Queen Mary model cannot reach its GM_T = 0.274 m at VCG = 0.112 m
+    (its range is about [-0.014, 0.093] m).  ``"bem"`` keeps the panelled hull's value.
+    The viscous roll damping ``2 xi44 sqrt(c44 (I44 + a44))`` (Table 6.3, ``xi44`` = the
+    ship's ``roll_damping_ratio``) is added to the radiation damping at every frequency,
+    with ``a44`` at the data frequency nearest the roll natural frequency.  Zero speed only.
+    """
+    from ..ship.responses import heading_to_wave_direction
+    from ..ship.roll import roll_restoring_coefficient
+    from ..validation import check_choice
+    from .bem import solve_ship_raos
+
+    check_choice("roll_restoring", roll_restoring, ("particulars", "bem"))
+    if ship.speed != 0.0:
+        raise InputError(f"speed = {ship.speed:g} m/s is out of range; the BEM coefficients "
+                         "are zero-speed only; valid range [0, 0] m/s")
+    w = _grid("omega", omega, "rad/s")
+    h = _headings(heading_deg)
+    ds = solve_ship_raos(
+        length=ship.length_wl, beam=ship.beam, draft=ship.draft,
+        block_coefficient=ship.block_coefficient, vcg=ship.vcg, kxx=ship.kxx, kyy=ship.kyy,
+        kzz=ship.kzz, omega=w, wave_direction=np.unique(heading_to_wave_direction(h)),
+        panel_size=panel_size, rho=ship.rho, g=g, cache_dir=cache_dir,
+        dofs=("Heave", "Roll", "Pitch"), free_floating=False, **kwargs)
+    hydro = from_dataset(ds, heading_deg=h)
+    if roll_restoring == "particulars":
+        C = np.array(hydro.restoring)
+        C[1, 1] = roll_restoring_coefficient(ship, g=g)
+        hydro = replace(hydro, restoring=C, source="capytaine+particulars_c44")
+    c44, i44 = float(hydro.restoring[1, 1]), float(hydro.inertia[1, 1])
+    a44 = hydro.added_mass[:, 1, 1]
+    w_roll = np.sqrt(c44 / (i44 + a44))  # per data frequency
+    k = int(np.argmin(np.abs(hydro.omega - w_roll)))
+    b_v = viscous_roll_damping(c44=c44, i44=i44, a44=float(a44[k]),
+                               ratio=ship.roll_damping_ratio)
+    return hydro.with_viscous_roll_damping(b_v)
