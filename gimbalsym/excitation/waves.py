@@ -1,0 +1,159 @@
+"""Regular-wave force excitation of a ship: channels ``F3, F4, F5`` (thesis eq 3.36).
+
+::
+
+    F_j(t) = zeta_a |F_j(omega, mu)| cos(omega t + eps_j) = Re(zeta_a F_j e^{i omega t}),
+
+with ``F_j`` the complex excitation per metre of wave amplitude of a
+:class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics` (thesis phase convention) at
+the wave frequency and heading; zero speed, so the encounter frequency is the wave
+frequency.  The hydrodynamic coefficients of the same frequency are
+:attr:`RegularWaveForces.parameters` (set them on the coupled model for the run).
+
+:class:`PhasorExcitation` is the family both this module and :mod:`.ship` use: any set
+of channels ``s_c(t) = Re(S_c e^{i omega t})``, one CasADi expression for every member.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Hashable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import casadi as ca
+import numpy as np
+
+from ..validation import collect
+from .base import Excitation, as_times
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ..hydro.coefficients import HydroPoint, ShipHydrodynamics
+
+__all__ = ["WAVE_FORCE_CHANNELS", "PhasorExcitation", "RegularWaveForces"]
+
+#: Channels of the wave-force family and their units.
+WAVE_FORCE_CHANNELS: tuple[str, str, str] = ("F3", "F4", "F5")
+_WAVE_UNITS = {"F3": "N", "F4": "N*m", "F5": "N*m"}
+
+
+class PhasorExcitation(Excitation):
+    """Channels ``s_c(t) = Re(S_c e^{i omega t})`` (subclasses set channels and phasors).
+
+    Family parameter vector ``theta = [omega, Re S_1 .. Re S_n, Im S_1 .. Im S_n]``.
+    """
+
+    @property
+    def omega(self) -> float:
+        """Angular frequency [rad/s]."""
+        raise NotImplementedError
+
+    def phasor_vector(self) -> np.ndarray:
+        """Complex amplitudes ``S`` in the order of :attr:`channels`."""
+        raise NotImplementedError
+
+    def phasors(self) -> dict[str, complex]:
+        """``{channel: S}`` with ``s(t) = Re(S e^{i omega t})``."""
+        return {c: complex(s) for c, s in zip(self.channels, self.phasor_vector(), strict=True)}
+
+    @property
+    def theta(self) -> np.ndarray:
+        s = self.phasor_vector()
+        return np.concatenate([[self.omega], s.real, s.imag]).astype(float)
+
+    @property
+    def family(self) -> Hashable:
+        return ("phasor", tuple(self.channels))
+
+    @property
+    def max_frequency_hz(self) -> float:
+        return self.omega / (2.0 * math.pi)
+
+    @property
+    def period_s(self) -> float:
+        return 2.0 * math.pi / self.omega
+
+    def _split(self, theta: Any) -> tuple[Any, list[Any], list[Any]]:
+        n = len(self.channels)
+        return theta[0], [theta[1 + k] for k in range(n)], [theta[1 + n + k] for k in range(n)]
+
+    def values(self, t: Any) -> np.ndarray:
+        tt = as_times(t)
+        w, re, im = self._split(self.theta)
+        c, s = np.cos(w * tt), np.sin(w * tt)
+        return np.stack([a * c - b * s for a, b in zip(re, im, strict=True)], axis=1)
+
+    def expression(self, t: Any, theta: Any) -> Any:
+        w, re, im = self._split(theta)
+        c, s = ca.cos(w * t), ca.sin(w * t)
+        return ca.vertcat(*[a * c - b * s for a, b in zip(re, im, strict=True)])
+
+    def expression_grid(self, t: Any, theta: Any, step: float, n: int) -> list[Any]:
+        """Channels at ``t + k * step`` by rotating one (cos, sin) pair."""
+        w, re, im = self._split(theta)
+        cd, sd = ca.cos(w * step), ca.sin(w * step)
+        c, s = ca.cos(w * t), ca.sin(w * t)
+        out = []
+        for _k in range(n + 1):
+            out.append(ca.vertcat(*[a * c - b * s for a, b in zip(re, im, strict=True)]))
+            c, s = c * cd - s * sd, s * cd + c * sd
+        return out
+
+
+@dataclass(frozen=True, eq=False)
+class RegularWaveForces(PhasorExcitation):
+    """Wave excitation ``F3`` [N], ``F4``, ``F5`` [N*m] of a regular wave on a ship.
+
+    Parameters
+    ----------
+    hydrodynamics
+        The ship's :class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics`.
+    frequency_hz
+        Wave frequency [Hz] (inside the data; no extrapolation).
+    heading_deg
+        Ship heading relative to the waves [deg] (180 = head seas; the CLI's
+        ``--wave-heading-deg``).
+    wave_amplitude
+        Wave amplitude ``zeta_a`` [m] (>= 0); the thesis's experiment uses 0.035 m.
+    """
+
+    hydrodynamics: ShipHydrodynamics = field(kw_only=True, repr=False)
+    frequency_hz: float = field(kw_only=True)
+    heading_deg: float = field(kw_only=True)
+    wave_amplitude: float = field(kw_only=True)
+    point: HydroPoint = field(init=False, repr=False)
+
+    channels = WAVE_FORCE_CHANNELS
+
+    def __post_init__(self) -> None:
+        with collect() as v:
+            f = v.number("frequency_hz", self.frequency_hz, "Hz", lower=0.0,
+                         lower_inclusive=False)
+            h = v.number("wave_heading_deg", self.heading_deg, "deg")
+            a = v.number("wave_amplitude_m", self.wave_amplitude, "m", lower=0.0)
+        object.__setattr__(self, "frequency_hz", f)
+        object.__setattr__(self, "heading_deg", h)
+        object.__setattr__(self, "wave_amplitude", a)
+        object.__setattr__(self, "point", self.hydrodynamics.at(2.0 * math.pi * f, h))
+
+    @property
+    def channel_units(self) -> dict[str, str]:
+        return dict(_WAVE_UNITS)
+
+    @property
+    def omega(self) -> float:
+        return 2.0 * math.pi * self.frequency_hz
+
+    def phasor_vector(self) -> np.ndarray:
+        return self.wave_amplitude * np.asarray(self.point.excitation, dtype=complex)
+
+    @property
+    def parameters(self) -> dict[str, float]:
+        """Coupled-model parameters at this frequency: ``a33 ... c55``, ``m_ship``, ``I44``,
+        ``I55`` of the hydrodynamic data."""
+        return {**self.point.parameters, **self.point.inertia_parameters}
+
+    def record(self) -> dict[str, Any]:
+        return {"kind": "regular_wave_forces", "frequency_hz": self.frequency_hz,
+                "heading_deg": self.heading_deg, "wave_amplitude": self.wave_amplitude,
+                "source": self.hydrodynamics.source}
