@@ -347,3 +347,53 @@ def test_head_seas_symmetry_roll_and_phi_p_stay_zero():
         assert _vanishes(f[row].subs(_off(e)))
         for col in (0, 2, 3):
             assert _vanishes(M[row, col])
+
+
+# ---------------------------------------------------------------------------------------
+# what the thesis model leaves out (documented in docs/ship_coupled.md, not misprints)
+# ---------------------------------------------------------------------------------------
+
+
+def _linear_rows(keep: dict):
+    """M and K of the linearised model at rest with ``keep`` substituted (generators off)."""
+    e = eom()
+    off = _off(e)
+    res = _full_residual(e).subs(keep)
+    acc, crd = list(e.accelerations), list(e.coordinates)
+    zero = {v: 0 for v in (*e.state, *e.accelerations, *e.inputs)}
+    M = res.jacobian(acc).subs(zero).subs(off)
+    K = res.jacobian(crd).subs(zero).subs(off)
+    return M.applyfunc(sp.simplify), K.applyfunc(sp.simplify)
+
+
+def test_locked_pendulum_adds_inertia_and_removes_stiffness():
+    # Pendulum locked (theta_p = phi_p = 0): the feedback adds m z_pp (z_pp - l) of inertia
+    # and -m g (z_pp - l) of stiffness to roll (pitch: + m x_pp^2, and a z-coupling
+    # -m x_pp) - on top of the measured I44, c44 that already contain the harvester.
+    x = s()
+    M, K = _linear_rows({x.y_pp: 0})
+    m, l = x.m_phi_p, x.l_phi_p
+    assert _vanishes(M[1, 1] - (x.I44 + x.a44 + m * x.z_pp * (x.z_pp - l)))
+    assert _vanishes(K[1, 1] - (x.c44 - m * x.g * (x.z_pp - l)))
+    m, l = x.m_theta_p, x.l_theta_p
+    assert _vanishes(M[2, 2] - (x.I55 + x.a55 + m * x.z_pp * (x.z_pp - l) + m * x.x_pp**2))
+    assert _vanishes(M[2, 0] - (x.a53 - m * x.x_pp))
+    assert _vanishes(M[0, 2] - x.a35)  # no heave feedback (6.1)
+    assert _vanishes(K[2, 2] - (x.c55 - m * x.g * (x.z_pp - l)))
+
+
+def test_pendulum_rows_miss_the_ships_angular_acceleration():
+    # 6.6-6.14 feed the pendulum the pivot's translation and the tilted gravity, not the
+    # rotation of the ship under it: a plane pendulum whose absolute angle is
+    # theta_p - theta_s (phi_p + phi_s) has I_theta_p theta_s_ddot (I_phi_p phi_s_ddot) more.
+    x = s()
+    M, K = _linear_rows({})
+    assert _vanishes(M[3, 2] - x.m_theta_p * x.l_theta_p * x.z_pp)           # thesis
+    rigid_theta = x.m_theta_p * x.l_theta_p * x.z_pp - x.I_theta_p            # kinematics
+    assert _nonzero(M[3, 2] - rigid_theta)
+    assert _vanishes(M[4, 1] + x.m_phi_p * x.l_phi_p * x.z_pp)
+    rigid_phi = x.I_phi_p - x.m_phi_p * x.l_phi_p * x.z_pp
+    assert _nonzero(M[4, 1] - rigid_phi)
+    # the gravity coupling is the rigid-body one: m g l (theta_p - theta_s), (phi_p + phi_s)
+    assert _vanishes(K[3, 2] + x.m_theta_p * x.g * x.l_theta_p)
+    assert _vanishes(K[4, 1] - x.m_phi_p * x.g * x.l_phi_p)
