@@ -39,7 +39,7 @@ from gimbalsym.ship.roll import (
     roll_restoring_coefficient,
 )
 from gimbalsym.specs import ParameterSpec, SignalSpec, nonnegative, positive
-from gimbalsym.symbolic import Constraint, Singularity, build_model, derive
+from gimbalsym.symbolic import Constraint, Output, Singularity, build_model, derive
 
 from ._common import GRAVITY, coordinate, g, joint_elements, symbol, t
 from .gimbal_2dof import plane_lagrangian
@@ -226,11 +226,22 @@ def define():
         specs[I.name] = positive(I.name, "kg*m^2",
                                  f"moment of inertia about the {lab} pivot", d.inertia)
     th, ph = eom.coordinates[3:]
+    P_wave = eom.plain(F3 * zd + F4 * phd + F5 * thd)
+    P_rad = eom.plain(p["b33"] * zd**2 + (p["b35"] + p["b53"]) * zd * thd
+                      + p["b44"] * phd**2 + p["b55"] * thd**2)
+    outputs = [
+        Output(SignalSpec("P_wave", "W", "power of the wave excitation on the ship"), P_wave),
+        Output(SignalSpec("P_radiation", "W",
+                          "power dissipated by radiation and viscous roll damping"), P_rad),
+        # the energy audit's "base": the net power the water delivers
+        Output(SignalSpec("P_base", "W", "net power delivered by the water "
+                          "(P_wave - P_radiation)"), sp.expand(P_wave - P_rad)),
+    ]
     return build_model(
         name=NAME,
         description="thesis coupled ship (heave, roll, pitch) + 2-DOF gimballed pendulum "
         "(6.1-6.15 with 5.15-5.16)",
-        eom=eom, parameters=specs, inputs=wave_inputs(), forces=f_t + f_f,
+        eom=eom, parameters=specs, inputs=wave_inputs(), forces=f_t + f_f, outputs=outputs,
         references="6.1-6.15, 5.15-5.16",
         constraints=[
             Constraint("I_theta_p >= m_theta_p*l_theta_p**2 (parallel-axis theorem)",

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=ship_gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_gimbal_2dof`
-# source-sha256: e60de67cf9ebbecce27e7b02e3abbde7256a3fe88eec5191ae480cbc3a3220bf
-# content-sha256: 936d33c03f23a2ec1b1baf4f48f2c4e83f1389c8d8af3d527c5f5040e1f3cadf
+# source-sha256: 7b442e67faed97a26deda4be55a14baf6b826d6213f3a86f3f28ad66f4285ab3
+# content-sha256: b036993a73532ff098d1379e55f46084f9dfdf62a324b54d7deb08d964847f30
 """Generated CasADi artefact of model 'ship_gimbal_2dof': thesis coupled ship (heave, roll, pitch) + 2-DOF gimballed pendulum (6.1-6.15 with 5.15-5.16).
 
 Produced from derivations/ship_gimbal_2dof.py by gimbalsym's code generator; the
@@ -416,7 +416,16 @@ METADATA = {'name': 'ship_gimbal_2dof',
               'description': 'electrical power delivered to the load resistance (all joints)'},
              {'name': 'P_friction',
               'unit': 'W',
-              'description': 'power dissipated by joint friction (all joints)'}],
+              'description': 'power dissipated by joint friction (all joints)'},
+             {'name': 'P_wave',
+              'unit': 'W',
+              'description': 'power of the wave excitation on the ship'},
+             {'name': 'P_radiation',
+              'unit': 'W',
+              'description': 'power dissipated by radiation and viscous roll damping'},
+             {'name': 'P_base',
+              'unit': 'W',
+              'description': 'net power delivered by the water (P_wave - P_radiation)'}],
  'constraints': [{'description': 'I_theta_p >= m_theta_p*l_theta_p**2 (parallel-axis theorem)',
                   'parameters': ['I_theta_p', 'l_theta_p', 'm_theta_p']},
                  {'description': 'I_phi_p >= m_phi_p*l_phi_p**2 (parallel-axis theorem)',
@@ -533,63 +542,69 @@ def build(q, qd, qdd, u, p):
     _x36 = _x35*x_pp
     _x37 = I_phi_p*_x1**2
     _x38 = _x33*n_gen_phi_p
-    _x39 = c35*theta_s
-    _x40 = phi_p_dot**2
-    _x41 = l_phi_p**2
-    _x42 = phi_p_dot*theta_p_dot
-    _x43 = _x17*_x42
-    _x44 = l_phi_p*m_phi_p
-    _x45 = _x10*g
-    _x46 = _x12*_x45
-    _x47 = _x35*g + _x46*phi_s
-    _x48 = c53*z_s
-    _x49 = _x20*g
-    _x50 = _x29*g
-    _x51 = _x1*_x50
-    _x52 = _x51*theta_s
-    _x53 = _x16*l_theta_p
-    _x54 = l_theta_p**2*m_theta_p
-    _x55 = theta_p_dot**2
-    _x56 = phi_p_dot*theta_s_dot
-    _x57 = 900*_x32/(pi**2*k_n**2)
-    _x58 = _x57/eta_gear
-    _x59 = n_gen_theta_p/(R_load_theta_p + R_t)
-    _x60 = _x58*_x59
-    _x61 = c_visc_theta_p*theta_p_dot + tau_c_theta_p*smooth_sign(theta_p_dot, friction_width)
-    _x62 = _x44*theta_p_dot
-    _x63 = n_gen_phi_p/(R_load_phi_p + R_t)
-    _x64 = _x58*_x63
-    _x65 = c_visc_phi_p*phi_p_dot + tau_c_phi_p*smooth_sign(phi_p_dot, friction_width)
-    _x66 = theta_s_dot*z_s_dot
-    _x67 = (1/2)*_x66
-    _x68 = phi_s_dot*z_s_dot
-    _x69 = m_phi_p*y_pp
-    _x70 = (1/2)*phi_s_dot**2
-    _x71 = (1/2)*theta_s_dot**2
-    _x72 = (1/2)*z_s_dot**2
-    _x73 = m_phi_p*x_pp
-    _x74 = phi_s_dot*theta_s_dot
-    _x75 = (1/2)*_x40
-    _x76 = (1/2)*_x55
-    _x77 = phi_p_dot*phi_s_dot
-    _x78 = theta_p_dot*theta_s_dot
-    _x79 = g*z_s
-    _x80 = g*phi_s
-    _x81 = g*theta_s
-    _x82 = _x60 + c_pto_theta_p
-    _x83 = _x55*_x82
-    _x84 = _x55*_x57
-    _x85 = _x59*_x84
-    _x86 = R_t**2
-    _x87 = 2*R_t
-    _x88 = R_load_theta_p*_x84*n_gen_theta_p/(R_load_theta_p**2 + R_load_theta_p*_x87 + _x86)
-    _x89 = _x61*theta_p_dot
-    _x90 = _x64 + c_pto_phi_p
-    _x91 = _x40*_x90
-    _x92 = _x40*_x57
-    _x93 = _x63*_x92
-    _x94 = R_load_phi_p*_x92*n_gen_phi_p/(R_load_phi_p**2 + R_load_phi_p*_x87 + _x86)
-    _x95 = _x65*phi_p_dot
+    _x39 = b35*theta_s_dot
+    _x40 = c35*theta_s
+    _x41 = phi_p_dot**2
+    _x42 = l_phi_p**2
+    _x43 = phi_p_dot*theta_p_dot
+    _x44 = _x17*_x43
+    _x45 = l_phi_p*m_phi_p
+    _x46 = _x10*g
+    _x47 = _x12*_x46
+    _x48 = _x35*g + _x47*phi_s
+    _x49 = b53*z_s_dot
+    _x50 = c53*z_s
+    _x51 = _x20*g
+    _x52 = _x29*g
+    _x53 = _x1*_x52
+    _x54 = _x53*theta_s
+    _x55 = _x16*l_theta_p
+    _x56 = l_theta_p**2*m_theta_p
+    _x57 = theta_p_dot**2
+    _x58 = phi_p_dot*theta_s_dot
+    _x59 = 900*_x32/(pi**2*k_n**2)
+    _x60 = _x59/eta_gear
+    _x61 = n_gen_theta_p/(R_load_theta_p + R_t)
+    _x62 = _x60*_x61
+    _x63 = c_visc_theta_p*theta_p_dot + tau_c_theta_p*smooth_sign(theta_p_dot, friction_width)
+    _x64 = _x45*theta_p_dot
+    _x65 = n_gen_phi_p/(R_load_phi_p + R_t)
+    _x66 = _x60*_x65
+    _x67 = c_visc_phi_p*phi_p_dot + tau_c_phi_p*smooth_sign(phi_p_dot, friction_width)
+    _x68 = theta_s_dot*z_s_dot
+    _x69 = (1/2)*_x68
+    _x70 = phi_s_dot*z_s_dot
+    _x71 = m_phi_p*y_pp
+    _x72 = phi_s_dot**2
+    _x73 = (1/2)*_x72
+    _x74 = theta_s_dot**2
+    _x75 = (1/2)*_x74
+    _x76 = z_s_dot**2
+    _x77 = (1/2)*_x76
+    _x78 = m_phi_p*x_pp
+    _x79 = phi_s_dot*theta_s_dot
+    _x80 = (1/2)*_x41
+    _x81 = (1/2)*_x57
+    _x82 = phi_p_dot*phi_s_dot
+    _x83 = theta_p_dot*theta_s_dot
+    _x84 = g*z_s
+    _x85 = g*phi_s
+    _x86 = g*theta_s
+    _x87 = _x62 + c_pto_theta_p
+    _x88 = _x57*_x87
+    _x89 = _x57*_x59
+    _x90 = _x61*_x89
+    _x91 = R_t**2
+    _x92 = 2*R_t
+    _x93 = R_load_theta_p*_x89*n_gen_theta_p/(R_load_theta_p**2 + R_load_theta_p*_x92 + _x91)
+    _x94 = _x63*theta_p_dot
+    _x95 = _x66 + c_pto_phi_p
+    _x96 = _x41*_x95
+    _x97 = _x41*_x59
+    _x98 = _x65*_x97
+    _x99 = R_load_phi_p*_x97*n_gen_phi_p/(R_load_phi_p**2 + R_load_phi_p*_x92 + _x91)
+    _x100 = _x67*phi_p_dot
+    _x101 = _x72*b44 + _x74*b55 + _x76*b33
     return {
         "mass_matrix": [
             [a33 + m_ship, 0, a35, 0, 0],
@@ -600,35 +615,38 @@ def build(q, qd, qdd, u, p):
         ],
         "forcing":
         [
-            F3 - _x39 - b33*z_s_dot - b35*theta_s_dot - c33*z_s,  # z_s
-            F4 + _x0*_x17*l_phi_p*m_phi_p*phi_p_dot*theta_p_dot*y_pp + _x1*_x17*_x41*m_phi_p*phi_p_dot*theta_p_dot - _x10*_x12*_x40*y_pp - _x13*_x43*_x44 - _x35*_x40*z_pp - _x47 - b44*phi_s_dot - c44*phi_s + g*m_phi_p*phi_s*z_pp,  # phi_s
-            F5 + _x0*_x1*l_theta_p*m_theta_p*phi_p_dot*theta_p_dot*z_pp - _x0*_x12*_x42*_x54 - _x0*_x43*_x53 + _x1*_x12*_x55*l_theta_p*m_theta_p*x_pp + _x12*_x17*_x55*l_theta_p*m_theta_p*z_pp - _x48 + _x49 - _x52 - b53*z_s_dot - b55*theta_s_dot - c55*theta_s + g*m_theta_p*theta_s*z_pp,  # theta_s
-            2*I_theta_p*_x0*_x12*phi_p_dot*theta_p_dot + _x0*_x1*l_theta_p*m_theta_p*phi_p_dot*theta_s_dot*z_pp - _x0*_x17*_x53*_x56 + _x0*_x17*l_theta_p*m_theta_p*phi_p_dot*phi_s_dot*y_pp + _x0*_x17*l_theta_p*m_theta_p*phi_p_dot*z_s_dot - _x49 + _x52 - _x60*theta_p_dot - _x61 - c_pto_theta_p*theta_p_dot,  # theta_p
-            2*I_phi_p*_x1*_x17*phi_p_dot*theta_p_dot + _x0*_x17*l_phi_p*m_phi_p*phi_s_dot*theta_p_dot*y_pp + _x0*_x17*l_phi_p*m_phi_p*theta_p_dot*z_s_dot - _x0*_x27*_x62*theta_s_dot - _x13*_x17*_x62*phi_s_dot - _x47 - _x64*phi_p_dot - _x65 - c_pto_phi_p*phi_p_dot,  # phi_p
+            F3 - _x39 - _x40 - b33*z_s_dot - c33*z_s,  # z_s
+            F4 + _x0*_x17*l_phi_p*m_phi_p*phi_p_dot*theta_p_dot*y_pp + _x1*_x17*_x42*m_phi_p*phi_p_dot*theta_p_dot - _x10*_x12*_x41*y_pp - _x13*_x44*_x45 - _x35*_x41*z_pp - _x48 - b44*phi_s_dot - c44*phi_s + g*m_phi_p*phi_s*z_pp,  # phi_s
+            F5 + _x0*_x1*l_theta_p*m_theta_p*phi_p_dot*theta_p_dot*z_pp - _x0*_x12*_x43*_x56 - _x0*_x44*_x55 + _x1*_x12*_x57*l_theta_p*m_theta_p*x_pp + _x12*_x17*_x57*l_theta_p*m_theta_p*z_pp - _x49 - _x50 + _x51 - _x54 - b55*theta_s_dot - c55*theta_s + g*m_theta_p*theta_s*z_pp,  # theta_s
+            2*I_theta_p*_x0*_x12*phi_p_dot*theta_p_dot + _x0*_x1*l_theta_p*m_theta_p*phi_p_dot*theta_s_dot*z_pp - _x0*_x17*_x55*_x58 + _x0*_x17*l_theta_p*m_theta_p*phi_p_dot*phi_s_dot*y_pp + _x0*_x17*l_theta_p*m_theta_p*phi_p_dot*z_s_dot - _x51 + _x54 - _x62*theta_p_dot - _x63 - c_pto_theta_p*theta_p_dot,  # theta_p
+            2*I_phi_p*_x1*_x17*phi_p_dot*theta_p_dot + _x0*_x17*l_phi_p*m_phi_p*phi_s_dot*theta_p_dot*y_pp + _x0*_x17*l_phi_p*m_phi_p*theta_p_dot*z_s_dot - _x0*_x27*_x64*theta_s_dot - _x13*_x17*_x64*phi_s_dot - _x48 - _x66*phi_p_dot - _x67 - c_pto_phi_p*phi_p_dot,  # phi_p
         ],
-        "kinetic_energy": I44*_x70 + I55*_x71 + _x11*_x77 - _x14*_x77 - _x16*_x66 - _x16*_x74*y_pp + _x20*theta_p_dot*z_s_dot + _x21*_x68 + _x22*_x71*m_phi_p + _x23*_x71 + _x24*_x71 - _x25*_x78 + _x26*_x78 + _x30*phi_s_dot*theta_p_dot + _x31*_x76 + _x34*_x76 + _x35*phi_p_dot*z_s_dot - _x36*_x56 + _x37*_x75 + _x38*_x75 + _x5*_x70*m_theta_p + _x6*_x70 - _x66*_x73 + _x67*a35 + _x67*a53 + _x68*_x69 - _x69*_x74*x_pp + _x70*_x8 + _x70*a44 + _x71*a55 + _x72*a33 + _x72*m_phi_p + _x72*m_ship + _x72*m_theta_p,
-        "potential_energy": -_x16*_x81 - _x20*_x81 + _x21*_x80 + _x35*_x80 + (1/2)*_x39*z_s + _x45 - _x46 + (1/2)*_x48*theta_s + _x50 - _x51 - _x73*_x81 + _x79*m_phi_p + _x79*m_theta_p + (1/2)*c33*z_s**2 + (1/2)*c44*phi_s**2 + (1/2)*c55*theta_s**2 + g*m_phi_p*phi_s*y_pp,
+        "kinetic_energy": I44*_x73 + I55*_x75 + _x11*_x82 - _x14*_x82 - _x16*_x68 - _x16*_x79*y_pp + _x20*theta_p_dot*z_s_dot + _x21*_x70 + _x22*_x75*m_phi_p + _x23*_x75 + _x24*_x75 - _x25*_x83 + _x26*_x83 + _x30*phi_s_dot*theta_p_dot + _x31*_x81 + _x34*_x81 + _x35*phi_p_dot*z_s_dot - _x36*_x58 + _x37*_x80 + _x38*_x80 + _x5*_x73*m_theta_p + _x6*_x73 - _x68*_x78 + _x69*a35 + _x69*a53 + _x70*_x71 - _x71*_x79*x_pp + _x73*_x8 + _x73*a44 + _x75*a55 + _x77*a33 + _x77*m_phi_p + _x77*m_ship + _x77*m_theta_p,
+        "potential_energy": -_x16*_x86 - _x20*_x86 + _x21*_x85 + _x35*_x85 + (1/2)*_x40*z_s + _x46 - _x47 + (1/2)*_x50*theta_s + _x52 - _x53 - _x78*_x86 + _x84*m_phi_p + _x84*m_theta_p + (1/2)*c33*z_s**2 + (1/2)*c44*phi_s**2 + (1/2)*c55*theta_s**2 + g*m_phi_p*phi_s*y_pp,
         "outputs":
         [
-            -_x82*theta_p_dot,  # tau_pto_theta_p
-            _x83,  # P_pto_theta_p
-            _x85,  # P_elec_theta_p
-            _x88,  # P_load_theta_p
-            _x89,  # P_friction_theta_p
-            -_x90*phi_p_dot,  # tau_pto_phi_p
-            _x91,  # P_pto_phi_p
-            _x93,  # P_elec_phi_p
-            _x94,  # P_load_phi_p
-            _x95,  # P_friction_phi_p
-            _x83 + _x91,  # P_pto
-            _x85 + _x93,  # P_elec
-            _x88 + _x94,  # P_load
-            _x89 + _x95,  # P_friction
+            -_x87*theta_p_dot,  # tau_pto_theta_p
+            _x88,  # P_pto_theta_p
+            _x90,  # P_elec_theta_p
+            _x93,  # P_load_theta_p
+            _x94,  # P_friction_theta_p
+            -_x95*phi_p_dot,  # tau_pto_phi_p
+            _x96,  # P_pto_phi_p
+            _x98,  # P_elec_phi_p
+            _x99,  # P_load_phi_p
+            _x100,  # P_friction_phi_p
+            _x88 + _x96,  # P_pto
+            _x90 + _x98,  # P_elec
+            _x93 + _x99,  # P_load
+            _x100 + _x94,  # P_friction
+            F3*z_s_dot + F4*phi_s_dot + F5*theta_s_dot,  # P_wave
+            _x101 + _x68*(b35 + b53),  # P_radiation
+            F3*z_s_dot + F4*phi_s_dot + F5*theta_s_dot - _x101 - _x39*z_s_dot - _x49*theta_s_dot,  # P_base
         ],
         "constraints":
         [
-            I_theta_p - _x54,
-            I_phi_p - _x41*m_phi_p,
+            I_theta_p - _x56,
+            I_phi_p - _x42*m_phi_p,
         ],
         "singularities":
         [

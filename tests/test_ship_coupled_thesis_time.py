@@ -227,3 +227,44 @@ def test_one_way_coupling_equals_two_way_when_the_reaction_vanishes(model, analy
 
 def motion_history(X: np.ndarray, omega: float, t: np.ndarray) -> np.ndarray:
     return np.real(X[None, :] * np.exp(1j * omega * t[:, None]))
+
+
+def test_records_rebuild_both_families(analytic):
+    import json
+
+    from gimbalsym.excitation import excitation_from_record
+
+    waves = RegularWaveForces(hydrodynamics=analytic, frequency_hz=0.9, heading_deg=165.0,
+                              wave_amplitude=ZETA)
+    motion = ShipMotionExcitation.from_hydrodynamics(analytic, frequency_hz=0.9,
+                                                     heading_deg=165.0, wave_amplitude=ZETA)
+    t = np.linspace(0.0, 2.0, 41)
+    for e in (waves, motion):
+        back = excitation_from_record(json.loads(json.dumps(e.record())))
+        assert type(back) is type(e)
+        np.testing.assert_allclose(back.values(t), e.values(t), rtol=1e-12, atol=1e-15)
+    assert excitation_from_record(waves.record()).parameters == waves.parameters
+    with pytest.raises(InputError, match="unknown keys"):
+        excitation_from_record({**motion.record(), "speed": 1.0})
+
+
+def test_energy_audit_closes_for_the_bare_hull_and_not_for_the_thesis_coupling(model,
+                                                                              analytic):
+    # P_base = P_wave - P_radiation (the water's net power).  Bare hull (pendulum locked and
+    # massless): wave work = radiation/viscous losses + change of energy.  With the
+    # harvester the thesis's per-row feedback has no energy theorem: the audit is off.
+    from gimbalsym.simulation.audit import audit
+    from gimbalsym.simulation.integrators import simulate
+
+    waves = RegularWaveForces(hydrodynamics=analytic, frequency_hz=0.9, heading_deg=165.0,
+                              wave_amplitude=ZETA)
+    bare = System(model, locked=("theta_p", "phi_p"), channels=WAVE_FORCE_CHANNELS)
+    sim = simulate(bare, waves, duration=30.0, parameters={**waves.parameters, **massless()},
+                   method="cvodes", rtol=1e-11, atol=1e-13, dt=0.01)
+    a = audit(sim)
+    assert a.base_work > 0.1 and abs(a.relative_closure) < 1e-6, a
+    free = System(model, channels=WAVE_FORCE_CHANNELS)
+    params = {**waves.parameters, "c_pto_theta_p": 0.05, "c_pto_phi_p": 0.05}
+    sim = simulate(free, waves, duration=30.0, parameters=params, method="cvodes",
+                   rtol=1e-9, atol=1e-11, dt=0.01)
+    assert abs(audit(sim).relative_closure) > 0.05

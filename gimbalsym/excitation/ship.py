@@ -19,6 +19,7 @@ the ship (compare ``ship_gimbal_2dof`` for the two-way coupling).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -68,6 +69,7 @@ class ShipMotionExcitation(PhasorExcitation):
     g: float = field(default=G, kw_only=True)
 
     channels = PIVOT_CHANNELS
+    record_kind = "ship_motion"
 
     def __post_init__(self) -> None:
         with collect() as v:
@@ -139,6 +141,21 @@ class ShipMotionExcitation(PhasorExcitation):
         return cls(frequency_hz=f, motion=tuple(a * m for m in motion), **kwargs)
 
     def record(self) -> dict[str, Any]:
-        return {"kind": "ship_motion", "frequency_hz": self.frequency_hz,
+        return {"kind": self.record_kind, "frequency_hz": self.frequency_hz,
                 "motion": [[m.real, m.imag] for m in self.motion], "pivot": list(self.pivot),
                 "tilt_gravity": self.tilt_gravity, "g": self.g}
+
+    @classmethod
+    def from_record(cls, record: Mapping[str, Any]) -> ShipMotionExcitation:
+        """Rebuild from :meth:`record`."""
+        extra = sorted(set(record) - {"frequency_hz", "motion", "pivot", "tilt_gravity", "g"})
+        if extra:
+            raise InputError(f"ship_motion record has unknown keys {extra}")
+        try:
+            motion = tuple(complex(a, b) for a, b in record["motion"])
+        except (KeyError, TypeError, ValueError):
+            raise InputError("ship_motion record needs 'motion' as three [re, im] pairs") from None
+        kw = {k: record[k] for k in ("pivot", "tilt_gravity", "g") if k in record}
+        if "pivot" in kw:
+            kw["pivot"] = tuple(kw["pivot"])
+        return cls(frequency_hz=record.get("frequency_hz"), motion=motion, **kw)

@@ -17,13 +17,14 @@ of channels ``s_c(t) = Re(S_c e^{i omega t})``, one CasADi expression for every 
 from __future__ import annotations
 
 import math
-from collections.abc import Hashable
+from collections.abc import Hashable, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import casadi as ca
 import numpy as np
 
+from ..errors import InputError
 from ..validation import collect
 from .base import Excitation, as_times
 
@@ -124,6 +125,7 @@ class RegularWaveForces(PhasorExcitation):
     point: HydroPoint = field(init=False, repr=False)
 
     channels = WAVE_FORCE_CHANNELS
+    record_kind = "regular_wave_forces"
 
     def __post_init__(self) -> None:
         with collect() as v:
@@ -154,6 +156,28 @@ class RegularWaveForces(PhasorExcitation):
         return {**self.point.parameters, **self.point.inertia_parameters}
 
     def record(self) -> dict[str, Any]:
-        return {"kind": "regular_wave_forces", "frequency_hz": self.frequency_hz,
+        """JSON-able record with the coefficients of this frequency (rebuildable)."""
+        p = self.point
+        return {"kind": self.record_kind, "frequency_hz": self.frequency_hz,
                 "heading_deg": self.heading_deg, "wave_amplitude": self.wave_amplitude,
-                "source": self.hydrodynamics.source}
+                "source": self.hydrodynamics.source, "omega_rad_s": p.omega,
+                "parameters": dict(p.parameters), "inertia_parameters": dict(p.inertia_parameters),
+                "excitation_per_m": [[f.real, f.imag] for f in p.excitation]}
+
+    @classmethod
+    def from_record(cls, record: Mapping[str, Any]) -> RegularWaveForces:
+        """Rebuild from :meth:`record` (one-frequency hydrodynamic data)."""
+        from ..hydro.coefficients import HydroPoint, from_point
+
+        need = ("frequency_hz", "heading_deg", "wave_amplitude", "omega_rad_s", "parameters",
+                "inertia_parameters", "excitation_per_m")
+        missing = [k for k in need if k not in record]
+        if missing:
+            raise InputError(f"regular_wave_forces record lacks keys {missing}")
+        point = HydroPoint(float(record["omega_rad_s"]), float(record["heading_deg"]),
+                           {k: float(v) for k, v in record["parameters"].items()},
+                           {k: float(v) for k, v in record["inertia_parameters"].items()},
+                           np.array([complex(a, b) for a, b in record["excitation_per_m"]]))
+        hydro = from_point(point, source=str(record.get("source", "record")))
+        return cls(hydrodynamics=hydro, frequency_hz=record["frequency_hz"],
+                   heading_deg=record["heading_deg"], wave_amplitude=record["wave_amplitude"])

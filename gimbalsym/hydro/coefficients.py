@@ -47,7 +47,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..ship.particulars import Ship
 
 __all__ = ["CSV_COLUMNS", "DOFS", "HydroPoint", "ShipHydrodynamics", "from_analytic",
-           "from_capytaine", "from_csv", "viscous_roll_damping"]
+           "from_capytaine", "from_csv", "from_dataset", "from_point", "viscous_roll_damping"]
 
 #: Degrees of freedom, in matrix order.
 DOFS: tuple[str, str, str] = ("heave", "roll", "pitch")
@@ -300,6 +300,21 @@ def from_csv(path: str | Path) -> ShipHydrodynamics:
 
 
 # ---------------------------------------------------------------------------- sources
+def from_point(point: HydroPoint, *, source: str = "point") -> ShipHydrodynamics:
+    """Data of one frequency and heading (e.g. rebuilt from a result file's record)."""
+    A, B, C = np.zeros((1, 3, 3)), np.zeros((1, 3, 3)), np.zeros((3, 3))
+    for ij in PAIRS:
+        A[(0, *_entry(ij))] = point.parameters[f"a{ij}"]
+        B[(0, *_entry(ij))] = point.parameters[f"b{ij}"]
+        C[_entry(ij)] = point.parameters[f"c{ij}"]
+    ip = point.inertia_parameters
+    M = np.diag([ip["m_ship"], ip["I44"], ip["I55"]])
+    return ShipHydrodynamics(omega=[point.omega], heading_deg=[point.heading_deg],
+                             added_mass=A, damping=B, restoring=C, inertia=M,
+                             excitation=np.asarray(point.excitation).reshape(1, 1, 3),
+                             source=source)
+
+
 def viscous_roll_damping(*, c44: float, i44: float, a44: float, ratio: float) -> float:
     """Table 6.3: ``b44 = 2 xi44 sqrt(c44 (I44 + a44))`` [kg*m^2/s]."""
     c = check_number("c44", c44, "N*m/rad", lower=0.0, lower_inclusive=False)
