@@ -160,6 +160,9 @@ def test_wave_forces_bad_input(analytic):
                                          r" \[150, 180\]"):
         RegularWaveForces(hydrodynamics=analytic, frequency_hz=0.9, heading_deg=90.0,
                           wave_amplitude=0.035)
+    with pytest.raises(InputError, match="hydrodynamics must be a ShipHydrodynamics"):
+        RegularWaveForces(hydrodynamics={"a33": 1.0}, frequency_hz=0.9, heading_deg=180.0,
+                          wave_amplitude=0.035)
 
 
 # ---------------------------------------------------------------------- ship motion
@@ -196,6 +199,13 @@ def test_ship_motion_from_raos_matches_from_hydrodynamics(analytic):
                                          r" \[0\.5, 1\.2\] Hz"):
         ShipMotionExcitation.from_raos(raos, frequency_hz=2.0, heading_deg=165.0,
                                        wave_amplitude=ZETA)
+    with pytest.raises(InputError, match=r"wave_heading_deg = 90 deg is out of range; valid "
+                                         r"range \[165, 165\] deg"):
+        ShipMotionExcitation.from_raos(raos, frequency_hz=0.9, heading_deg=90.0,
+                                       wave_amplitude=ZETA)
+    mirror = ShipMotionExcitation.from_raos(raos, frequency_hz=0.9, heading_deg=195.0,
+                                            wave_amplitude=ZETA)
+    np.testing.assert_allclose(np.array(mirror.motion) * [1, -1, 1], a.motion, rtol=1e-9)
     with pytest.raises(InputError, match="motion must be 3 finite"):
         ShipMotionExcitation(frequency_hz=0.9, motion=(1.0, 2.0))
 

@@ -135,6 +135,16 @@ class ShipMotionExcitation(PhasorExcitation):
             raise InputError(f"frequency_hz = {f:g} Hz is out of range; valid range "
                              f"[{grid.min() / (2 * math.pi):g}, {grid.max() / (2 * math.pi):g}]"
                              f" Hz (the RAO data)")
+        # headings: port-starboard mirror images are data too; nothing outside them
+        from ..ship.responses import wave_direction_to_heading
+
+        folded = wave_direction_to_heading(np.asarray(raos["wave_direction"].values))
+        folded = np.minimum(folded, 360.0 - folded)
+        want = min(h % 360.0, 360.0 - h % 360.0)
+        if not folded.min() - 1e-6 <= want <= folded.max() + 1e-6:
+            raise InputError(f"wave_heading_deg = {h:g} deg is out of range; valid range "
+                             f"[{folded.min():g}, {folded.max():g}] deg (or its mirror image; "
+                             f"the RAO data)")
         at = raos_at(raos, omega=[min(max(w, grid.min()), grid.max())], heading_deg=[h])
         motion = [complex(np.conj(at.sel(radiating_dof=d).values.ravel()[0]))
                   for d in ("Heave", "Roll", "Pitch")]

@@ -128,6 +128,11 @@ class RegularWaveForces(PhasorExcitation):
     record_kind = "regular_wave_forces"
 
     def __post_init__(self) -> None:
+        from ..hydro.coefficients import ShipHydrodynamics
+
+        if not isinstance(self.hydrodynamics, ShipHydrodynamics):
+            raise InputError(f"hydrodynamics must be a ShipHydrodynamics, got "
+                             f"{type(self.hydrodynamics).__name__}")
         with collect() as v:
             f = v.number("frequency_hz", self.frequency_hz, "Hz", lower=0.0,
                          lower_inclusive=False)
