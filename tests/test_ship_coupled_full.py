@@ -92,7 +92,7 @@ def test_ship_3dof_rows_are_a_rigid_body_beyond_linear_order(bare):
 def test_locked_pendulum_is_the_bare_ship_at_any_state(full, bare):
     """Harvester mass counted once: locked at rest, the full model's ship rows = ship_3dof."""
     rng = np.random.default_rng(9)
-    sysf = System(full, locked=PEND, energy=False)
+    sysf = System(full, locked=PEND, energy=False, channels=("F3", "F4", "F5"))
     pf = full.parameter_vector(HYDRO)
     pb = bare.parameter_vector(HYDRO)
     for _ in range(5):
