@@ -71,35 +71,38 @@ def steady_amplitudes(sim, omega: float, columns, start: float = 30.0) -> np.nda
     return coef[0] - 1j * coef[1]
 
 
-def run_grid(model, hydro, *, extra=None):
-    system = System(model, locked=("theta_p", "phi_p"), channels=WAVE_FORCE_CHANNELS,
-                    energy=False)
+def run_grid(model, hydro, *, extra=None, zeta=ZETA):
+    """The grid on ``ship_gimbal_2dof`` (pendulum locked and massless) or ``ship_3dof``."""
+    pendulum = "theta_p" in model.coordinates
+    system = System(model, locked=("theta_p", "phi_p") if pendulum else (),
+                    channels=WAVE_FORCE_CHANNELS, energy=False)
     exc, P = [], []
     for f in GRID_HZ:
         for h in HEADINGS:
             e = RegularWaveForces(hydrodynamics=hydro, frequency_hz=f, heading_deg=h,
-                                  wave_amplitude=ZETA)
+                                  wave_amplitude=zeta)
             exc.append(e)
-            P.append(system.parameter_vector({**e.parameters, **massless(), **(extra or {})}))
+            values = {**e.parameters, **(massless() if pendulum else {}), **(extra or {})}
+            P.append(system.parameter_vector(values))
     sims = simulate_batch(system, exc, duration=60.0, parameters=np.array(P), dt=0.01,
                           substeps=4)
     return exc, sims
 
 
-def assert_matches_rao(exc, sims, hydro):
+def assert_matches_rao(exc, sims, hydro, *, zeta=ZETA, amplitude=0.005, phase_deg=1.0):
     rao = hydro.rao(omega=2 * np.pi * GRID_HZ, heading_deg=HEADINGS)
     worst_amp = worst_phase = 0.0
     for k, (e, sim) in enumerate(zip(exc, sims, strict=True)):
         i, j = divmod(k, len(HEADINGS))
         got = steady_amplitudes(sim, e.omega, range(3))
-        want = ZETA * rao[i, j]
+        want = zeta * rao[i, j]
         for d in range(3):
             if abs(want[d]) < 1e-12:  # head seas: no roll
                 assert abs(got[d]) < 1e-9
                 continue
             worst_amp = max(worst_amp, abs(abs(got[d]) / abs(want[d]) - 1.0))
             worst_phase = max(worst_phase, abs(math.degrees(np.angle(got[d] / want[d]))))
-    assert worst_amp < 0.005 and worst_phase < 1.0, (worst_amp, worst_phase)
+    assert worst_amp < amplitude and worst_phase < phase_deg, (worst_amp, worst_phase)
     return worst_amp, worst_phase
 
 
@@ -121,12 +124,39 @@ def test_bare_hull_time_domain_equals_rao_with_heave_pitch_coupling(model, analy
     assert np.max(np.abs(hydro.rao() - analytic.rao())) > 1e-3
 
 
-def test_bare_hull_time_domain_equals_rao_capytaine_source(model, tmp_path_factory):
+@pytest.fixture(scope="module")
+def capytaine(tmp_path_factory):
     pytest.importorskip("capytaine")
-    hydro = from_capytaine(SHIP, omega=2 * np.pi * GRID_HZ, heading_deg=HEADINGS,
-                           panel_size=0.12, cache_dir=tmp_path_factory.mktemp("bem"))
-    exc, sims = run_grid(model, hydro)
+    return from_capytaine(SHIP, omega=2 * np.pi * GRID_HZ, heading_deg=HEADINGS,
+                          panel_size=0.12, cache_dir=tmp_path_factory.mktemp("bem"))
+
+
+def test_bare_hull_time_domain_equals_rao_capytaine_source(model, capytaine):
+    exc, sims = run_grid(model, capytaine)
+    assert_matches_rao(exc, sims, capytaine)
+
+
+@pytest.mark.parametrize("source", ["analytic", "capytaine"])
+def test_ship_3dof_time_domain_equals_rao(source, request):
+    # shipfull's bare hull (exact rigid-body kinematics, linear hydrodynamics) driven by the
+    # same wave forces: the steady state is the frequency-domain RAO on the whole grid
+    # (measured: 0.44 % / 0.45 deg analytic, 0.055 % / 0.02 deg Capytaine; the rest is the
+    # second-order kinematics I44 cos^2(theta) + I66 sin^2(theta) of the pitching hull)
+    hydro = request.getfixturevalue(source)
+    exc, sims = run_grid(gimbalsym.load_model("ship_3dof"), hydro)
     assert_matches_rao(exc, sims, hydro)
+
+
+def test_ship_3dof_heave_pitch_couplings_in_the_linear_limit(analytic):
+    # hand-set a35 != a53, b35 != b53, c35: at zeta_a = 0.035 m the larger pitch of this
+    # data makes ship_3dof's second-order roll kinematics 0.73 %; the deviation is
+    # quadratic in the amplitude (1/100 at zeta_a / 10), the thesis model's is not there
+    hydro = coupled(analytic)
+    model = gimbalsym.load_model("ship_3dof")
+    big = assert_matches_rao(*run_grid(model, hydro), hydro, amplitude=0.01)[0]
+    small = assert_matches_rao(*run_grid(model, hydro, zeta=ZETA / 10), hydro,
+                               zeta=ZETA / 10, amplitude=5e-4)[0]
+    assert big > 0.005 and small < big / 50
 
 
 # ---------------------------------------------------------------------- wave forces
