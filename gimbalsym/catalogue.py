@@ -24,6 +24,8 @@ MODELS = MappingProxyType(
         "(beyond the thesis)",
         "ship_3dof": "bare hull in heave, roll and pitch with added mass, radiation damping "
         "and hydrostatics (thesis 6.1-6.3 without feedback)",
+        "ship_gimbal_2dof": "thesis coupled ship heave-roll-pitch + 2-DOF gimbal, feedback "
+        "moments (6.1-6.15)",
         "ship_full_gimbal": "ship rigid body + the two full_gimbal bodies in one Lagrangian, "
         "wave-driven (beyond the thesis)",
     }
