@@ -14,9 +14,10 @@ import casadi as ca
 import numpy as np
 import pytest
 from conftest import integrate, loss_free
-from gimbalsym.simulation.excitation import CHANNELS, Excitation
 
 import gimbalsym
+from gimbalsym.excitation import PIVOT_CHANNELS as CHANNELS
+from gimbalsym.excitation import Excitation
 from gimbalsym.prototype import full_gimbal_parameters
 from gimbalsym.simulation import System, simulate
 from gimbalsym.simulation.audit import audit
