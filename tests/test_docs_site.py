@@ -98,3 +98,45 @@ def test_docs_extra_is_part_of_the_test_extra():
     assert docs <= test, docs - test
     assert docs <= {name.match(r).group(0).lower() for r in extras["all"]}
     assert {"mkdocs", "mkdocstrings", "mkdocs-jupyter"} <= docs
+
+
+_NUMPY_SECTIONS = ("Parameters", "Other Parameters", "Returns", "Yields", "Receives", "Raises",
+                   "Warns", "Warnings", "See Also", "Notes", "References", "Examples",
+                   "Attributes", "Methods")
+_OTHER_STYLES = re.compile(
+    r"^\s*(Args|Arguments|Keyword Args|Returns|Raises|Yields|Attributes|Examples?|Notes?):\s*$"
+    r"|:param\b|:type\b|:returns?:|:rtype:|:raises\b", re.M)
+
+
+def _docstrings() -> list[tuple[str, str]]:
+    import ast
+
+    out = []
+    for root in ("gimbalsym", "derivations"):
+        for path in sorted((REPO / root).rglob("*.py")):
+            tree = ast.parse(path.read_text(encoding="utf-8"))
+            for node in ast.walk(tree):
+                if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef,
+                                     ast.AsyncFunctionDef)):
+                    doc = ast.get_docstring(node, clean=True)
+                    if doc:
+                        where = f"{path.relative_to(REPO)}:{getattr(node, 'lineno', 1)}"
+                        out.append((where, doc))
+    return out
+
+
+def test_one_docstring_convention_numpy():
+    """The API reference parses numpy style: no Google or Sphinx field lists, and every
+    numpy section header is underlined with exactly its own length."""
+    docs = _docstrings()
+    assert len(docs) > 300
+    other = [w for w, d in docs if _OTHER_STYLES.search(d)]
+    assert other == [], f"Google/Sphinx-style docstrings (use numpy sections): {other}"
+    bad = []
+    for where, doc in docs:
+        lines = doc.splitlines()
+        for head, under in zip(lines, lines[1:]):
+            if head.strip() in _NUMPY_SECTIONS and re.fullmatch(r"\s*-+\s*", under):
+                if len(under.strip()) != len(head.strip()):
+                    bad.append(f"{where} {head.strip()!r}")
+    assert bad == [], f"numpy section underlines of the wrong length: {bad}"
