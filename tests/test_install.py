@@ -182,3 +182,31 @@ def test_readme_first_command_on_a_fresh_venv(tmp_path):
     assert r.returncode == 3 and "pip install -e ." in r.stderr, (r.stdout, r.stderr)
     assert _snapshot(generated) == before
     assert _snapshot(src / "generated") == _snapshot(REPO / "generated")
+
+
+@pytest.mark.parametrize("pytest_exit", [0, 1, 5])
+def test_ci_script_fails_unless_pytest_passes(tmp_path, pytest_exit):
+    # .ci/run with stand-ins for pip and python: pytest's exit code, including 5 ("no tests
+    # collected"), decides; ruff runs only after a passing suite, and its findings fail CI.
+    (tmp_path / ".ci").mkdir()
+    shutil.copy2(REPO / ".ci" / "run", tmp_path / ".ci" / "run")
+    stubs = tmp_path / "stubs"
+    stubs.mkdir()
+    log = tmp_path / "calls.log"
+    (stubs / "pip").write_text(f'#!/bin/sh\necho "pip $*" >> {log}\n')
+    (stubs / "python").write_text(
+        f'#!/bin/sh\necho "python $*" >> {log}\n'
+        f'case "$2" in pytest) exit {pytest_exit};; ruff) exit 1;; esac\n')
+    for stub in stubs.iterdir():
+        stub.chmod(0o755)
+    env = dict(os.environ, PATH=str(stubs) + os.pathsep + os.environ["PATH"])
+    r = subprocess.run(["bash", str(tmp_path / ".ci" / "run")], env=env, capture_output=True,
+                       text=True, timeout=60, stdin=subprocess.DEVNULL)
+    calls = log.read_text().splitlines()
+    assert calls[0] == 'pip install .[test]' and calls[1] == "python -m pytest"
+    if pytest_exit:
+        assert r.returncode == pytest_exit and len(calls) == 2
+    else:  # the suite passed, then ruff ran (over the whole code base) and its finding failed
+        assert r.returncode == 1
+        assert calls[2] == "python -m ruff check gimbalsym tests derivations benchmarks " \
+                           "setup.py docs/hooks"
