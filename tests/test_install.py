@@ -183,6 +183,18 @@ def test_readme_first_command_on_a_fresh_venv(tmp_path):
     assert _snapshot(generated) == before
     assert _snapshot(src / "generated") == _snapshot(REPO / "generated")
 
+    # The README's test command: its install half resolves in the same fresh venv.  A dry run
+    # (resolution only, ~1 min) -- installing the whole test stack would double this test, and
+    # running the suite from inside the suite would recurse.
+    test_install = readme_setup_commands()[1].split("&&")[0].strip()
+    assert test_install == 'pip install ".[test]"'
+    t0 = time.perf_counter()
+    r = subprocess.run(["bash", "-c", test_install.replace("pip install", "pip install --dry-run")],
+                       cwd=src, env=env, capture_output=True, text=True, timeout=900)
+    print(f"dry run of `{test_install}`: {time.perf_counter() - t0:.1f} s")
+    assert r.returncode == 0, r.stderr[-3000:]
+    assert "Would install" in r.stdout and "pytest" in r.stdout and "mkdocs" in r.stdout
+
 
 @pytest.mark.parametrize("pytest_exit", [0, 1, 5])
 def test_ci_script_fails_unless_pytest_passes(tmp_path, pytest_exit):
