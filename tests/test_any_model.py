@@ -33,9 +33,14 @@ X0 = {"spherical_pendulum": [0.5, 0.0, 0.0, 6.3],
 @pytest.mark.parametrize("name", gimbalsym.list_models())
 def test_every_catalogue_model_simulates(name):
     m = gimbalsym.load_model(name)
-    system = System(m)
     x0 = X0.get(name, [0.2] + [0.0] * (m.n_x - 1))
-    exc = HarmonicExcitation(amplitude=0.002, frequency_hz=0.8, heading_deg=30.0)
+    if "F3" in m.inputs:  # ship models are driven by wave forces
+        exc = _wave_forces()
+        system = System(m, channels=exc.channels)
+        x0 = [0.0] * m.n_x
+    else:
+        exc = HarmonicExcitation(amplitude=0.002, frequency_hz=0.8, heading_deg=30.0)
+        system = System(m)
     sim = simulate(system, exc, duration=30.0, x0=x0, method="cvodes", rtol=1e-10,
                    atol=1e-12)
     ss = steady_state(sim)
@@ -48,6 +53,17 @@ def test_every_catalogue_model_simulates(name):
         assert a.closes, a
     if not m.inputs:
         assert "P_base" in a.missing and a.base_work == 0.0
+
+
+def _wave_forces():
+    from gimbalsym.excitation.waves import RegularWaveForces
+    from gimbalsym.hydro.coefficients import from_analytic
+    from gimbalsym.ship.catalogue import get_ship
+
+    hydro = from_analytic(get_ship("hms_queen_mary_model"), omega=2 * np.pi * np.array([0.7, 0.9]),
+                          heading_deg=[150.0, 180.0])
+    return RegularWaveForces(hydrodynamics=hydro, frequency_hz=0.8, heading_deg=165.0,
+                             wave_amplitude=0.01)
 
 
 def _readme_model():

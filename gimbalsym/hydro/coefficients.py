@@ -38,6 +38,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..constants import G
 from ..errors import InputError
 from ..validation import check_number
 
@@ -332,7 +333,7 @@ def _headings(heading_deg: ArrayLike) -> NDArray[np.float64]:
 
 
 def from_analytic(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
-                  g: float = 9.81) -> ShipHydrodynamics:
+                  g: float = G) -> ShipHydrodynamics:
     """The coefficients of the analytic RAO source (:mod:`gimbalsym.ship.analytic`).
 
     Heave and pitch: displacement-equivalent box strips (Froude-Krylov excitation,
@@ -428,7 +429,7 @@ def from_dataset(ds: xr.Dataset, *, heading_deg: ArrayLike, viscous_b44: float =
 
 def from_capytaine(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
                    panel_size: float | None = None, cache_dir: str | Path | None = None,
-                   roll_restoring: str = "particulars", g: float = 9.81, **kwargs: Any
+                   roll_restoring: str = "particulars", g: float = G, **kwargs: Any
                    ) -> ShipHydrodynamics:
     """Capytaine on the parametric hull of ``ship`` (cached), heave-roll-pitch restrained.
 
