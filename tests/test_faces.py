@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import dataclasses
 import inspect
 import subprocess
 import sys
@@ -137,3 +138,39 @@ def test_version_has_one_home():
     from gimbalsym import _version, provenance
 
     assert gimbalsym.__version__ == _version.__version__ == provenance.__version__
+
+
+def test_table_5_2_grid_and_dof_names_are_defined_once():
+    from gimbalsym import dofs, experiment
+    from gimbalsym.hydro import bem
+    from gimbalsym.pto import maps
+    from gimbalsym.ship import raos
+    from gimbalsym.simulation import campaign
+
+    assert campaign.FREQUENCIES_HZ is maps.TABLE_5_2_FREQUENCIES_HZ is experiment.FREQUENCIES_HZ
+    assert campaign.HEADINGS_DEG is maps.TABLE_5_2_HEADINGS_DEG is experiment.HEADINGS_DEG
+    # thesis Table 5.2 footnotes a and b, X_o = 0.01 m
+    assert experiment.FREQUENCIES_HZ == (0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.3)
+    assert experiment.HEADINGS_DEG == tuple(float(h) for h in range(0, 91, 15))
+    assert campaign.AMPLITUDE == experiment.AMPLITUDE_M == 0.01
+    assert raos.DOF_NAMES is bem.RIGID_BODY_DOFS is dofs.RIGID_BODY_DOFS
+
+
+def test_physical_constants_are_defined_once():
+    from gimbalsym import constants, prototype
+    from gimbalsym.hydro import BEMProblem
+    from gimbalsym.ship import particulars
+    from gimbalsym.waves import dispersion
+
+    assert prototype.G is dispersion.G is constants.G
+    assert dispersion.RHO is constants.RHO_SEAWATER
+    fields = {f.name: f.default for f in dataclasses.fields(BEMProblem)}
+    assert fields["g"] is constants.G and fields["rho"] is constants.RHO_SEAWATER
+    ship_rho = {f.name: f.default for f in dataclasses.fields(particulars.Ship)}
+    assert ship_rho["rho"] is constants.RHO_SEAWATER
+    literal = []
+    for rel, tree in _modules(skip=("constants.py",)):
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Constant) and node.value in (9.81, 1025.0):
+                literal.append(f"{rel}:{node.lineno}")
+    assert not literal, literal

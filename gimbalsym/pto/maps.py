@@ -10,11 +10,9 @@ from typing import Any
 
 import numpy as np
 
+from ..experiment import FREQUENCIES_HZ as TABLE_5_2_FREQUENCIES_HZ
+from ..experiment import HEADINGS_DEG as TABLE_5_2_HEADINGS_DEG
 from .optimise import Limits, PTOOptimum, PTOProblem, Scenario
-
-#: Table 5.2 excitation frequencies [Hz] and headings [deg].
-TABLE_5_2_FREQUENCIES_HZ = (0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.3)
-TABLE_5_2_HEADINGS_DEG = (0.0, 15.0, 30.0, 45.0, 60.0, 75.0, 90.0)
 
 
 @dataclass(frozen=True)

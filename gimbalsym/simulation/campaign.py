@@ -54,6 +54,7 @@ from typing import Any
 
 import numpy as np
 
+from ..experiment import AMPLITUDE_M, FREQUENCIES_HZ, HEADINGS_DEG
 from ..prototype import full_gimbal_parameters, gimbal_2dof_parameters, plane
 from .audit import audit
 from .excitation import HarmonicExcitation
@@ -61,14 +62,8 @@ from .integrators import DEFAULT_SUBSTEPS, THESIS_STEP, check_step, simulate_bat
 from .results import STEADY_WINDOW, _mean, _window, load_netcdf, save_netcdf, steady_state
 from .system import System, plane_channel_map
 
-FREQUENCIES_HZ: tuple[float, ...] = (0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.3)
-"""Table 5.2 excitation frequencies [Hz]."""
-
-HEADINGS_DEG: tuple[float, ...] = (0.0, 15.0, 30.0, 45.0, 60.0, 75.0, 90.0)
-"""Table 5.2 heading angles [deg]."""
-
-AMPLITUDE = 0.01
-"""Table 5.2 base amplitude ``X_o`` [m]."""
+AMPLITUDE = AMPLITUDE_M
+"""Table 5.2 base amplitude ``X_o`` [m] (:data:`gimbalsym.experiment.AMPLITUDE_M`)."""
 
 DURATION = 60.0
 """Default simulated time per run [s] (the last 30 s are averaged)."""
