@@ -25,8 +25,8 @@ from typing import Any
 
 from .errors import InputError
 
-__all__ = ["Collector", "collect", "check_array", "check_number", "check_choice",
-           "check_integer", "format_range"]
+__all__ = ["Collector", "collect", "check_array", "check_number", "check_positive",
+           "check_choice", "check_integer", "format_range"]
 
 
 def _fmt(x: float) -> str:
@@ -64,7 +64,8 @@ def check_number(name: str, value: Any, unit: str = "", *, lower: float | None =
     lower, upper
         Bounds; ``None`` is unbounded on that side.
     lower_inclusive, upper_inclusive
-        Whether the bound itself is valid.
+        Whether the bound itself is valid.  An inclusive infinite bound admits that
+        infinity (``upper=math.inf`` for "deep water"); otherwise infinities are refused.
     """
     rng = format_range(lower, upper, lower_inclusive=lower_inclusive,
                        upper_inclusive=upper_inclusive)
@@ -73,7 +74,9 @@ def check_number(name: str, value: Any, unit: str = "", *, lower: float | None =
     if v is None:
         raise InputError(f"{name} must be a real number{' in' + u if u else ''}, got {value!r}; "
                          f"valid range {rng}{u}")
-    bad = not math.isfinite(v)
+    bad = math.isnan(v) or (math.isinf(v) and not _infinity_allowed(v, lower, upper,
+                                                                      lower_inclusive,
+                                                                      upper_inclusive))
     if lower is not None:
         bad |= v < lower or (v == lower and not lower_inclusive)
     if upper is not None:
@@ -105,10 +108,22 @@ def check_choice(name: str, value: Any, choices: Iterable[Any]) -> Any:
     return value
 
 
+def _infinity_allowed(v: float, lower: float | None, upper: float | None,
+                      lower_inclusive: bool, upper_inclusive: bool) -> bool:
+    if v > 0:
+        return upper == math.inf and upper_inclusive
+    return lower == -math.inf and lower_inclusive
+
+
+def check_positive(name: str, value: Any, unit: str = "") -> float:
+    """:func:`check_number` with the range ``(0, inf)``: a finite value > 0."""
+    return check_number(name, value, unit, lower=0.0, lower_inclusive=False)
+
+
 def check_array(name: str, value: Any, unit: str = "", *, lower: float | None = None,
                 upper: float | None = None, lower_inclusive: bool = True,
                 upper_inclusive: bool = True, allow_empty: bool = False,
-                unique: bool = False):
+                unique: bool = False, any_shape: bool = False):
     """Return ``value`` as a 1-D float array inside the range, else raise :class:`InputError`.
 
     A scalar becomes a one-element array.  Same message format as :func:`check_number`,
@@ -122,6 +137,8 @@ def check_array(name: str, value: Any, unit: str = "", *, lower: float | None = 
         Accept an empty sequence.
     unique
         Refuse duplicate entries.
+    any_shape
+        Accept and keep any shape (scalars stay 0-d); else the result is 1-D.
     """
     import numpy as np
 
@@ -129,23 +146,30 @@ def check_array(name: str, value: Any, unit: str = "", *, lower: float | None = 
                        upper_inclusive=upper_inclusive)
     u = _unit(unit)
     try:
-        arr = np.atleast_1d(np.asarray(value, dtype=float))
+        arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         arr = None
-    if arr is None or isinstance(value, str | bytes) or arr.ndim != 1:
+    if arr is not None and not any_shape:
+        arr = np.atleast_1d(arr)
+    if arr is None or isinstance(value, str | bytes) or (arr.ndim != 1 and not any_shape):
         what = f"a number or 1-D sequence of numbers{' in' + u if u else ''}"
         raise InputError(f"{name} must be {what}, got {value!r}; valid range {rng}{u}")
     if arr.size == 0 and not allow_empty:
         raise InputError(f"{name} must contain at least one value, got an empty sequence; "
                          f"valid range {rng}{u}")
-    bad = ~np.isfinite(arr)
+    bad = np.isnan(arr)
+    bad |= (arr == math.inf) & (not _infinity_allowed(1.0, lower, upper, lower_inclusive,
+                                                       upper_inclusive))
+    bad |= (arr == -math.inf) & (not _infinity_allowed(-1.0, lower, upper, lower_inclusive,
+                                                        upper_inclusive))
     if lower is not None:
         bad |= (arr < lower) | ((arr == lower) & (not lower_inclusive))
     if upper is not None:
         bad |= (arr > upper) | ((arr == upper) & (not upper_inclusive))
     if np.any(bad):
-        shown = ", ".join(_fmt(x) for x in arr[bad][:3])
-        raise InputError(f"{name} = [{shown}]{u} is out of range; valid range {rng}{u}")
+        shown = ", ".join(_fmt(x) for x in np.ravel(arr[bad])[:3])
+        what = _fmt(float(arr)) if arr.ndim == 0 else f"[{shown}]"
+        raise InputError(f"{name} = {what}{u} is out of range; valid range {rng}{u}")
     if unique and np.unique(arr).size != arr.size:
         raise InputError(f"{name} contains duplicate values: {[_fmt(x) for x in arr]}")
     return arr
@@ -188,6 +212,10 @@ class Collector:
     def integer(self, name: str, value: Any, **bounds: Any) -> int | None:
         """:func:`check_integer`, recording a failure instead of raising."""
         return self._run(check_integer, name, value, **bounds)
+
+    def positive(self, name: str, value: Any, unit: str = "") -> float | None:
+        """:func:`check_positive`, recording a failure instead of raising."""
+        return self._run(check_positive, name, value, unit)
 
     def array(self, name: str, value: Any, unit: str = "", **bounds: Any) -> Any:
         """:func:`check_array`, recording a failure instead of raising (returns ``None``)."""

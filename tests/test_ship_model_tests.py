@@ -89,11 +89,12 @@ def test_decay_slope_recovers_damping_from_a_synthetic_record():
 
 
 def test_invalid_inputs():
-    with pytest.raises(ValueError, match=r"period must be in \(1.59"):
+    with pytest.raises(ValueError, match=r"period = 1 s is out of range; valid range \(1.59"):
         radius_of_gyration_from_swing(period=1.0, pivot_distance=H_PIVOT)
-    with pytest.raises(ValueError, match="slope must be in"):
+    with pytest.raises(ValueError, match=r"slope = 0.9 is out of range; valid range \(1, inf\)"):
         damping_ratio_from_decay(0.9)
     with pytest.raises(ValueError, match="at least 2"):
         decay_slope([1.0])
-    with pytest.raises(ValueError, match="pivot_distance must be in"):
+    with pytest.raises(ValueError,
+                       match=r"pivot_distance = -1 m is out of range; valid range \(0, inf\) m"):
         radius_of_gyration_from_swing(period=1.0, pivot_distance=-1.0)

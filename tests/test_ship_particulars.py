@@ -85,18 +85,18 @@ def test_from_main_dimensions_uses_block_coefficient_and_estimates():
 @pytest.mark.parametrize(
     ("field", "value", "fragment"),
     [
-        ("gm_t", 0.0, "gm_t must be in (0, inf)"),
-        ("gm_t", -0.2, "gm_t must be in (0, inf)"),
-        ("length_wl", -1.0, "length_wl must be in (0, inf)"),
-        ("beam", 0.0, "beam must be in (0, inf)"),
-        ("draft", float("nan"), "draft must be finite"),
-        ("block_coefficient", 0.0, "block_coefficient must be in (0, 1]"),
-        ("block_coefficient", 1.2, "block_coefficient must be in (0, 1]"),
-        ("kxx", 20.0, "kxx must be in (0, beam=15]"),
-        ("speed", -1.0, "speed must be in [0, inf)"),
-        ("roll_damping_ratio", 1.0, "roll_damping_ratio must be in (0, 1)"),
-        ("rho", 0.0, "rho must be in (0, inf)"),
-        ("name", "", "name must be a non-empty string"),
+        ("gm_t", 0.0, "gm_t = 0 m is out of range; valid range (0, inf) m"),
+        ("gm_t", -0.2, "gm_t = -0.2 m is out of range; valid range (0, inf) m"),
+        ("length_wl", -1.0, "length_wl = -1 m is out of range; valid range (0, inf) m"),
+        ("beam", 0.0, "beam = 0 m is out of range; valid range (0, inf) m"),
+        ("draft", float("nan"), "draft = nan m is out of range; valid range (0, inf) m"),
+        ("block_coefficient", 0.0, "block_coefficient = 0 is out of range; valid range (0, 1]"),
+        ("block_coefficient", 1.2, "block_coefficient = 1.2 is out of range; valid range (0, 1]"),
+        ("kxx", 20.0, "kxx = 20 m is out of range; valid range (0, 15] m"),
+        ("speed", -1.0, "speed = -1 m/s is out of range; valid range [0, inf) m/s"),
+        ("roll_damping_ratio", 1.0, "roll_damping_ratio = 1 is out of range; valid range (0, 1)"),
+        ("rho", 0.0, "rho = 0 kg/m^3 is out of range; valid range (0, inf) kg/m^3"),
+        ("name", "", "name = '' is not valid; give a non-empty string"),
     ],
 )
 def test_invalid_parameters_are_named_with_their_range(field, value, fragment):
@@ -108,7 +108,7 @@ def test_invalid_parameters_are_named_with_their_range(field, value, fragment):
 def test_displacement_in_tonnes_is_caught():
     """Table 4.1 labels 28 028 000 'tonnes'; a value in tonnes is 1000x off and rejected."""
     ref = get_ship("reference")
-    with pytest.raises(ValueError, match="displacement must be in"):
+    with pytest.raises(ValueError, match="displacement = 28028 kg is out of range; valid range"):
         ref.replace(displacement=28_028.0)
 
 
@@ -171,7 +171,7 @@ def test_froude_scaling_of_particulars():
     back = s.scaled(1.0 / r, name=ship.name)
     assert back.length_wl == pytest.approx(ship.length_wl)
     assert back.ixx == pytest.approx(ship.ixx)
-    with pytest.raises(ValueError, match="ratio must be in"):
+    with pytest.raises(ValueError, match=r"ratio = 0 is out of range; valid range \(0, inf\)"):
         ship.scaled(0.0)
 
 

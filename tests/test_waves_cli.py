@@ -50,7 +50,7 @@ def test_jonswap_finite_depth(tmp_path, capsys):
 @pytest.mark.parametrize(
     ("argv", "match"),
     [
-        (["--area", "0"], r"\[1, 104\], got 0"),
+        (["--area", "0"], r"sea-area number = 0 is out of range; valid range \[1, 104\]"),
         (["--hs", "-1", "--tz", "5"], r"hs must be finite and > 0 m, got -1\.0"),
         (["--hs", "1", "--tz", "0"], r"tz must be finite and > 0 s"),
         (["--hs", "1"], r"--hs requires --tz"),

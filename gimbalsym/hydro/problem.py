@@ -204,13 +204,9 @@ class BEMProblem:
             self._set("dofs", dofs)
 
     def _check_depth(self, v: Any) -> None:
-        d = self.water_depth
-        if isinstance(d, float | int | np.floating) and float(d) == math.inf:
-            self._set("water_depth", math.inf)  # deep water
-            return
         draft = self.draft if isinstance(self.draft, float) else 0.0
-        depth = v.number("water_depth", d, "m", lower=draft,
-                         lower_inclusive=False)
+        depth = v.number("water_depth", self.water_depth, "m", lower=draft, upper=math.inf,
+                         lower_inclusive=False)  # inf: deep water
         if depth is not None:
             self._set("water_depth", depth)
 

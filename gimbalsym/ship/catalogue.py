@@ -28,7 +28,7 @@ import math
 from types import MappingProxyType
 
 from ..constants import RHO_FRESHWATER, RHO_SEAWATER
-from ._validation import positive
+from ..validation import check_positive
 from .particulars import Ship
 
 #: Reference waterline length of the thesis (Table 4.2, ``L_WL,mean = 1.00 lambda_mean``) [m].
@@ -237,7 +237,7 @@ def thesis_dimension_ratio(*, sea_state: str = "mean", fraction: float = 1.0) ->
         raise ValueError(
             f"sea_state must be one of {sorted(PEAK_POWER_WAVELENGTHS)}, got {sea_state!r}"
         ) from None
-    return REFERENCE_LENGTH_WL / (positive("fraction", fraction) * lam)
+    return REFERENCE_LENGTH_WL / (check_positive("fraction", fraction) * lam)
 
 
 def thesis_ship(name: str, *, sea_state: str = "mean", fraction: float = 1.0) -> Ship:

@@ -20,7 +20,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..constants import G
-from ._validation import positive
+from ..errors import InputError
+from ..validation import check_array, check_number, check_positive
 
 
 def radius_of_gyration_from_swing(
@@ -48,15 +49,15 @@ def radius_of_gyration_from_swing(
         If the period is not longer than that of a point mass at ``h``,
         ``2 pi sqrt(h/g)`` (no real radius of gyration).
     """
-    t = positive("period", period, "s")
-    h = positive("pivot_distance", pivot_distance, "m")
-    gg = positive("g", g, "m/s^2")
+    t = check_positive("period", period, "s")
+    h = check_positive("pivot_distance", pivot_distance, "m")
+    gg = check_positive("g", g, "m/s^2")
     k2 = gg * h * t**2 / (4.0 * np.pi**2) - h**2
     if k2 <= 0.0:
         tmin = 2.0 * np.pi * np.sqrt(h / gg)
-        raise ValueError(
-            f"period must be in ({tmin:.6g}, inf) s for pivot_distance={h:g} m "
-            f"(a point mass swings with 2*pi*sqrt(h/g)), got {t:g}"
+        raise InputError(
+            f"period = {t:g} s is out of range; valid range ({tmin:.6g}, inf) s for "
+            f"pivot_distance = {h:g} m (a point mass swings with 2*pi*sqrt(h/g))"
         )
     return float(np.sqrt(k2))
 
@@ -73,9 +74,9 @@ def swing_period(*, radius_of_gyration: float, pivot_distance: float, g: float =
     g
         Gravitational acceleration [m/s^2].
     """
-    k = positive("radius_of_gyration", radius_of_gyration, "m")
-    h = positive("pivot_distance", pivot_distance, "m")
-    gg = positive("g", g, "m/s^2")
+    k = check_positive("radius_of_gyration", radius_of_gyration, "m")
+    h = check_positive("pivot_distance", pivot_distance, "m")
+    gg = check_positive("g", g, "m/s^2")
     return float(2.0 * np.pi * np.sqrt((k**2 + h**2) / (gg * h)))
 
 
@@ -92,7 +93,7 @@ def moment_of_inertia_from_swing(
         As for :func:`radius_of_gyration_from_swing`.
     """
     k = radius_of_gyration_from_swing(period=period, pivot_distance=pivot_distance, g=g)
-    return positive("mass", mass, "kg") * k**2
+    return check_positive("mass", mass, "kg") * k**2
 
 
 def damping_ratio_from_decay(slope: float, *, exact: bool = False) -> float:
@@ -112,9 +113,7 @@ def damping_ratio_from_decay(slope: float, *, exact: bool = False) -> float:
     float
         Damping ratio ``xi`` [-].
     """
-    s = positive("slope", slope)
-    if s <= 1.0:
-        raise ValueError(f"slope must be in (1, inf) for a decaying motion, got {s:g}")
+    s = check_number("slope", slope, "-", lower=1.0, lower_inclusive=False)  # decaying
     delta = float(np.log(s))
     if exact:
         return delta / float(np.sqrt(np.pi**2 + delta**2))
@@ -135,9 +134,9 @@ def decay_slope(peaks: ArrayLike) -> float:
     float
         Geometric mean of ``|x_n| / |x_{n+1}|`` (the exponential-envelope fit).
     """
-    p = np.abs(np.asarray(peaks, dtype=float).ravel())
+    p = np.abs(check_array("peaks", np.ravel(peaks)))
     if p.size < 2:
-        raise ValueError(f"peaks must hold at least 2 successive extrema, got {p.size}")
-    if not np.all(np.isfinite(p)) or np.any(p <= 0.0):
-        raise ValueError("peaks must be finite and non-zero")
+        raise InputError(f"peaks must hold at least 2 successive extrema, got {p.size}")
+    if np.any(p <= 0.0):
+        raise InputError("peaks must be non-zero (successive extrema of a decay)")
     return float(np.exp(np.mean(np.log(p[:-1] / p[1:]))))

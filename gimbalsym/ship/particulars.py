@@ -15,7 +15,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..constants import RHO_SEAWATER
-from . import _validation as v
+from ..errors import InputError
+from ..validation import check_number, check_positive, collect
 from .scaling import scale_factor
 
 #: Coefficients of the radius-of-gyration estimates, Eqs. 3.33-3.35 [-].
@@ -40,7 +41,7 @@ def estimate_kxx(*, beam: float) -> float:
     float
         ``k_xx`` [m].
     """
-    return KXX_PER_BEAM * v.positive("beam", beam, "m")
+    return KXX_PER_BEAM * check_positive("beam", beam, "m")
 
 
 def estimate_kyy(*, length_wl: float) -> float:
@@ -56,7 +57,7 @@ def estimate_kyy(*, length_wl: float) -> float:
     float
         ``k_yy`` [m].
     """
-    return KYY_PER_LENGTH * v.positive("length_wl", length_wl, "m")
+    return KYY_PER_LENGTH * check_positive("length_wl", length_wl, "m")
 
 
 def estimate_kzz(*, length_wl: float) -> float:
@@ -72,7 +73,7 @@ def estimate_kzz(*, length_wl: float) -> float:
     float
         ``k_zz`` [m].
     """
-    return KZZ_PER_LENGTH * v.positive("length_wl", length_wl, "m")
+    return KZZ_PER_LENGTH * check_positive("length_wl", length_wl, "m")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -150,64 +151,58 @@ class Ship:
     description: str = ""
 
     def __post_init__(self) -> None:
-        name = self.name
-        if not isinstance(name, str) or not name.strip():
-            raise ValueError(f"name must be a non-empty string, got {name!r}")
-        values: dict[str, Any] = {
-            "name": name,
-            "length_wl": v.positive("length_wl", self.length_wl, "m"),
-            "beam": v.positive("beam", self.beam, "m"),
-            "draft": v.positive("draft", self.draft, "m"),
-            "displacement": v.positive("displacement", self.displacement, "kg"),
-            "block_coefficient": v.in_range("block_coefficient", self.block_coefficient, 0.0, 1.0),
-            "vcg": v.positive("vcg", self.vcg, "m"),
-            "gm_t": v.positive("gm_t", self.gm_t, "m"),
-            "kxx": v.positive("kxx", self.kxx, "m"),
-            "kyy": v.positive("kyy", self.kyy, "m"),
-            "kzz": v.positive("kzz", self.kzz, "m"),
-            "speed": v.non_negative("speed", self.speed, "m/s"),
-            "roll_damping_ratio": v.in_range(
-                "roll_damping_ratio", self.roll_damping_ratio, 0.0, 1.0, upper_inclusive=False
-            ),
-            "roll_added_inertia_ratio": v.non_negative(
-                "roll_added_inertia_ratio", self.roll_added_inertia_ratio
-            ),
-            "rho": v.positive("rho", self.rho, "kg/m^3"),
-            "length_overall": _optional_positive("length_overall", self.length_overall),
-            "beam_overall": _optional_positive("beam_overall", self.beam_overall),
-            "depth": _optional_positive("depth", self.depth),
-            "lcg": v.finite("lcg", self.lcg, "m"),
-            "description": str(self.description),
-        }
+        with collect() as c:
+            if not isinstance(self.name, str) or not self.name.strip():
+                c.fail(f"name = {self.name!r} is not valid; give a non-empty string")
+            values: dict[str, Any] = {
+                "length_wl": c.positive("length_wl", self.length_wl, "m"),
+                "beam": c.positive("beam", self.beam, "m"),
+                "draft": c.positive("draft", self.draft, "m"),
+                "displacement": c.positive("displacement", self.displacement, "kg"),
+                "block_coefficient": c.number("block_coefficient", self.block_coefficient, "-",
+                                              lower=0.0, upper=1.0, lower_inclusive=False),
+                "vcg": c.positive("vcg", self.vcg, "m"),
+                "gm_t": c.positive("gm_t", self.gm_t, "m"),
+                "kxx": c.positive("kxx", self.kxx, "m"),
+                "kyy": c.positive("kyy", self.kyy, "m"),
+                "kzz": c.positive("kzz", self.kzz, "m"),
+                "speed": c.number("speed", self.speed, "m/s", lower=0.0),
+                "roll_damping_ratio": c.number("roll_damping_ratio", self.roll_damping_ratio,
+                                               "-", lower=0.0, upper=1.0, lower_inclusive=False,
+                                               upper_inclusive=False),
+                "roll_added_inertia_ratio": c.number("roll_added_inertia_ratio",
+                                                     self.roll_added_inertia_ratio, "-",
+                                                     lower=0.0),
+                "rho": c.positive("rho", self.rho, "kg/m^3"),
+                "lcg": c.number("lcg", self.lcg, "m"),
+                "description": str(self.description),
+            }
+            for key in ("length_overall", "beam_overall", "depth"):
+                value = getattr(self, key)
+                values[key] = None if value is None else c.positive(key, value, "m")
         for key, value in values.items():
             object.__setattr__(self, key, value)
         self._check_consistency()
 
     # ------------------------------------------------------------------ validation
     def _check_consistency(self) -> None:
-        if self.kxx > self.beam:
-            raise ValueError(
-                f"kxx must be in (0, beam={self.beam:g}] m for this hull, got {self.kxx:g}"
-            )
-        for key in ("kyy", "kzz"):
-            value = getattr(self, key)
-            if value > self.length_wl:
-                raise ValueError(
-                    f"{key} must be in (0, length_wl={self.length_wl:g}] m, got {value:g}"
-                )
-        if self.draft >= self.length_wl:
-            raise ValueError(
-                f"draft must be in (0, length_wl={self.length_wl:g}) m, got {self.draft:g}"
-            )
+        with collect() as c:
+            c.number("kxx", self.kxx, "m", lower=0.0, upper=self.beam,
+                     lower_inclusive=False)
+            for key in ("kyy", "kzz"):
+                c.number(key, getattr(self, key), "m", lower=0.0,
+                         upper=self.length_wl, lower_inclusive=False)
+            c.number("draft", self.draft, "m", lower=0.0,
+                     upper=self.length_wl, lower_inclusive=False, upper_inclusive=False)
         box = self.rho * self.block_coefficient * self.length_wl * self.beam * self.draft
         rel = abs(self.displacement - box) / box
         if rel > DISPLACEMENT_TOLERANCE:
             lo = box * (1.0 - DISPLACEMENT_TOLERANCE)
             hi = box * (1.0 + DISPLACEMENT_TOLERANCE)
-            raise ValueError(
-                f"displacement must be in [{lo:.6g}, {hi:.6g}] kg (rho*C_B*L_WL*B_WL*d = "
-                f"{box:.6g} kg within {DISPLACEMENT_TOLERANCE:.0%}), got {self.displacement:.6g};"
-                " is it in tonnes instead of kg, or is rho wrong?"
+            raise InputError(
+                f"displacement = {self.displacement:.6g} kg is out of range; valid range "
+                f"[{lo:.6g}, {hi:.6g}] kg (rho*C_B*L_WL*B_WL*d = {box:.6g} kg within "
+                f"{DISPLACEMENT_TOLERANCE:.0%}); is it in tonnes instead of kg, or is rho wrong?"
             )
 
     # ------------------------------------------------------------------ constructors
@@ -243,11 +238,12 @@ class Ship:
         """
         displacement = kwargs.pop(
             "displacement",
-            v.positive("rho", rho)
-            * v.in_range("block_coefficient", block_coefficient, 0.0, 1.0)
-            * v.positive("length_wl", length_wl, "m")
-            * v.positive("beam", beam, "m")
-            * v.positive("draft", draft, "m"),
+            check_positive("rho", rho, "kg/m^3")
+            * check_number("block_coefficient", block_coefficient, "-", lower=0.0, upper=1.0,
+                           lower_inclusive=False)
+            * check_positive("length_wl", length_wl, "m")
+            * check_positive("beam", beam, "m")
+            * check_positive("draft", draft, "m"),
         )
         kwargs.setdefault("kxx", estimate_kxx(beam=beam))
         kwargs.setdefault("kyy", estimate_kyy(length_wl=length_wl))
@@ -334,7 +330,7 @@ class Ship:
         -------
         Ship
         """
-        r = v.positive("ratio", ratio)
+        r = check_positive("ratio", ratio)
         lf = scale_factor("length", r)
 
         def _len(x: float | None) -> float | None:
@@ -365,9 +361,3 @@ class Ship:
         d = dataclasses.asdict(self)
         d.update(volume=self.volume, ixx=self.ixx, iyy=self.iyy, izz=self.izz)
         return d
-
-
-def _optional_positive(name: str, value: float | None) -> float | None:
-    if value is None:
-        return None
-    return v.positive(name, value, "m")

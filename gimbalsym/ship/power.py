@@ -37,7 +37,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..constants import G
-from ._validation import finite_array
+from ..validation import check_array
 from .particulars import Ship
 from .responses import (
     ROTATIONS,
@@ -345,7 +345,7 @@ def assess_power(
     """
     from ..waves.dispersion import group_velocity, wavenumber
 
-    mu = finite_array("heading_deg", heading_deg, "deg")
+    mu = check_array("heading_deg", heading_deg, "deg")
     da = validate_raos(raos)
     labels = [str(x) for x in da["radiating_dof"].values]
     missing = [d for d in dofs if d not in labels]

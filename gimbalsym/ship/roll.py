@@ -24,7 +24,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..constants import G
-from ._validation import positive
+from ..validation import check_positive
 from .particulars import Ship
 
 
@@ -43,7 +43,7 @@ def roll_restoring_coefficient(ship: Ship, *, g: float = G) -> float:
     g
         Gravitational acceleration [m/s^2].
     """
-    return ship.gm_t * ship.displacement * positive("g", g, "m/s^2")
+    return ship.gm_t * ship.displacement * check_positive("g", g, "m/s^2")
 
 
 def natural_roll_frequency(ship: Ship, *, g: float = G) -> float:
@@ -81,7 +81,7 @@ def roll_damping_coefficient(
     zeta = (
         ship.roll_damping_ratio
         if damping_ratio is None
-        else positive("damping_ratio", damping_ratio)
+        else check_positive("damping_ratio", damping_ratio)
     )
     return float(
         2.0

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from types import MappingProxyType
 
-from ._validation import positive
+from ..validation import check_positive
 
 #: Exponent ``e`` with ``target = reference * R**(-e)`` for each quantity of Table C.1.
 FROUDE_EXPONENTS = MappingProxyType(
@@ -59,7 +59,7 @@ def scale_factor(quantity: str, ratio: float) -> float:
     float
         ``R**(-e)`` [-].
     """
-    r = positive("ratio", ratio)
+    r = check_positive("ratio", ratio)
     try:
         exponent = FROUDE_EXPONENTS[quantity]
     except KeyError:
@@ -83,6 +83,6 @@ def dimension_ratio(*, reference_length: float, target_length: float) -> float:
     float
         ``R = reference_length / target_length`` [-].
     """
-    return positive("reference_length", reference_length, "m") / positive(
+    return check_positive("reference_length", reference_length, "m") / check_positive(
         "target_length", target_length, "m"
     )

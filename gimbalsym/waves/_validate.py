@@ -1,4 +1,7 @@
-"""Input validation shared by the :mod:`gimbalsym.waves` modules.
+"""Input validation of :mod:`gimbalsym.waves.spectra` (its last user).
+
+The other waves modules use :mod:`gimbalsym.validation` (one message format); this module
+goes when spectra migrates too.
 
 Every check raises :class:`ValueError` naming the parameter, the offending value and the
 valid range; none uses ``assert`` (which ``python -O`` strips).

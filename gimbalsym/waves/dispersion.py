@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..constants import RHO_SEAWATER, G
-from ._validate import depth_value, frequency_array, positive_scalar
+from ..validation import check_array, check_positive
 
 __all__ = [
     "G",
@@ -34,6 +34,12 @@ __all__ = [
 RHO: float = RHO_SEAWATER
 
 _NEWTON_ITERATIONS = 8
+
+
+def _depth(depth: ArrayLike) -> NDArray[np.float64]:
+    """Water depth [m] in (0, inf]; ``np.inf`` is deep water.  Any shape."""
+    return check_array("depth", depth, "m", lower=0.0, upper=np.inf, lower_inclusive=False,
+                       any_shape=True)
 
 
 def _sech2(x: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -90,9 +96,9 @@ def wavenumber(
     ValueError
         For negative/non-finite ``omega`` or non-positive/NaN ``depth``.
     """
-    w = frequency_array("omega", omega)
-    h = depth_value(depth)
-    g = positive_scalar("g", g, "m/s^2")
+    w = check_array("omega", omega, "rad/s", lower=0.0, any_shape=True)
+    h = _depth(depth)
+    g = check_positive("g", g, "m/s^2")
     w, h = np.broadcast_arrays(w, h)
     k = np.array(w**2 / g, dtype=float)
     finite = np.isfinite(h)
@@ -129,11 +135,8 @@ def deep_water_wavelength(period: ArrayLike, *, g: float = G) -> NDArray[np.floa
     g : float, optional
         Gravitational acceleration [m/s^2].
     """
-    T = np.asarray(period, dtype=float)
-    bad = ~np.isfinite(T) | (T <= 0.0)
-    if np.any(bad):
-        raise ValueError(f"period must be finite and > 0 s, got {T[bad] if T.ndim else T}")
-    g = positive_scalar("g", g, "m/s^2")
+    T = check_array("period", period, "s", lower=0.0, lower_inclusive=False, any_shape=True)
+    g = check_positive("g", g, "m/s^2")
     return g * T**2 / (2.0 * np.pi)
 
 
@@ -153,8 +156,8 @@ def phase_velocity(
     g : float, optional
         Gravitational acceleration [m/s^2].
     """
-    w = frequency_array("omega", omega)
-    h = depth_value(depth)
+    w = check_array("omega", omega, "rad/s", lower=0.0, any_shape=True)
+    h = _depth(depth)
     w, h = np.broadcast_arrays(w, h)
     k = wavenumber(w, h, g=g)
     safe_k = np.where(k > 0.0, k, 1.0)
@@ -177,8 +180,8 @@ def group_velocity(
     g : float, optional
         Gravitational acceleration [m/s^2].
     """
-    w = frequency_array("omega", omega)
-    h = depth_value(depth)
+    w = check_array("omega", omega, "rad/s", lower=0.0, any_shape=True)
+    h = _depth(depth)
     w, h = np.broadcast_arrays(w, h)
     c = phase_velocity(w, h, g=g)
     k = wavenumber(w, h, g=g)
@@ -205,12 +208,9 @@ def regular_wave_energy_density(
     g : float, optional
         Gravitational acceleration [m/s^2].
     """
-    H = np.asarray(height, dtype=float)
-    bad = ~np.isfinite(H) | (H <= 0.0)
-    if np.any(bad):
-        raise ValueError(f"height must be finite and > 0 m, got {H[bad] if H.ndim else H}")
-    rho = positive_scalar("rho", rho, "kg/m^3")
-    g = positive_scalar("g", g, "m/s^2")
+    H = check_array("height", height, "m", lower=0.0, lower_inclusive=False, any_shape=True)
+    rho = check_positive("rho", rho, "kg/m^3")
+    g = check_positive("g", g, "m/s^2")
     return rho * g * H**2 / 8.0
 
 
@@ -239,9 +239,6 @@ def regular_wave_power(
     g : float, optional
         Gravitational acceleration [m/s^2].
     """
-    T = np.asarray(period, dtype=float)
-    bad = ~np.isfinite(T) | (T <= 0.0)
-    if np.any(bad):
-        raise ValueError(f"period must be finite and > 0 s, got {T[bad] if T.ndim else T}")
+    T = check_array("period", period, "s", lower=0.0, lower_inclusive=False, any_shape=True)
     E = regular_wave_energy_density(height=height, rho=rho, g=g)
     return E * group_velocity(2.0 * np.pi / T, depth, g=g)

@@ -41,7 +41,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validate import frequency_array, heading, nonnegative_scalar, positive_scalar
+from ..validation import check_array, check_choice, check_number, check_positive
 from .dispersion import G, wavenumber
 from .spectra import WaveSpectrum
 
@@ -54,14 +54,20 @@ __all__ = [
 ]
 
 
+def _heading_rad(heading_deg: float) -> float:
+    """Ship heading relative to the waves, [0, 360) deg, in rad."""
+    return math.radians(check_number("heading_deg", heading_deg, "deg", lower=0.0, upper=360.0,
+                                     upper_inclusive=False))
+
+
 def _coefficient(speed: float, heading_deg: float, g: float) -> float:
     """a = U cos(mu) / g [s/rad] of the deep-water relation omega_e = omega - a omega^2."""
-    U = nonnegative_scalar("speed", speed, "m/s")
-    mu = math.radians(heading(heading_deg))
+    U = check_number("speed", speed, "m/s", lower=0.0)
+    mu = _heading_rad(heading_deg)
     c = math.cos(mu)
     if abs(c) < 1e-15:  # beam seas: cos(90 deg) is 6e-17 in floating point
         c = 0.0
-    return U * c / positive_scalar("g", g, "m/s^2")
+    return U * c / check_positive("g", g, "m/s^2")
 
 
 def encounter_frequency(
@@ -96,9 +102,9 @@ def encounter_frequency(
     numpy.ndarray
         Encounter frequency [rad/s].
     """
-    w = frequency_array("omega", omega)
-    U = nonnegative_scalar("speed", speed, "m/s")
-    c = math.cos(math.radians(heading(heading_deg)))
+    w = check_array("omega", omega, "rad/s", lower=0.0, any_shape=True)
+    U = check_number("speed", speed, "m/s", lower=0.0)
+    c = math.cos(_heading_rad(heading_deg))
     if abs(c) < 1e-15:
         c = 0.0
     we = w - wavenumber(w, depth, g=g) * U * c
@@ -124,7 +130,7 @@ def wave_frequencies(
     NaN. For :math:`U\cos\mu \le 0` only the first is finite (the unique root); in following
     seas see the module docstring.
     """
-    we = frequency_array("omega_e", omega_e)
+    we = check_array("omega_e", omega_e, "rad/s", lower=0.0, any_shape=True)
     a = _coefficient(speed, heading_deg, g)
     nan = np.full_like(we, np.nan)
     if a == 0.0:
@@ -153,7 +159,7 @@ def encounter_variance_cumulative(
     seas), or :math:`[0,\omega_1]\cup[\omega_2,\omega_3]` / :math:`[0,\omega_3]` (following
     seas below / above :math:`1/(4a)`).
     """
-    we = frequency_array("omega_e", omega_e)
+    we = check_array("omega_e", omega_e, "rad/s", lower=0.0, any_shape=True)
     w1, w2, w3 = wave_frequencies(we, speed=speed, heading_deg=heading_deg, g=g)
     a = _coefficient(speed, heading_deg, g)
     if a <= 0.0:
@@ -232,14 +238,14 @@ def encounter_spectrum(
     numpy.ndarray
         Encounter spectral density at ``omega_e`` [m^2 s/rad].
     """
-    we = frequency_array("omega_e", omega_e)
+    we = check_array("omega_e", omega_e, "rad/s", lower=0.0, any_shape=True)
     a = _coefficient(speed, heading_deg, g)
+    check_choice("method", method, ("auto", "cell", "point"))
     if method == "auto":
         method = "cell" if a > 0.0 else "point"
     if method == "point":
         return _pointwise(spectrum, we, a)
-    if method != "cell":
-        raise ValueError(f"method must be 'auto', 'cell' or 'point', got {method!r}")
+    check_choice("method", method, ("cell", "point"))
     if we.ndim != 1 or we.size < 2 or np.any(np.diff(we) <= 0.0):
         raise ValueError(
             "omega_e must be a 1-D strictly increasing array of >= 2 frequencies (rad/s) "

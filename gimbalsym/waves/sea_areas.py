@@ -20,11 +20,13 @@ from __future__ import annotations
 import csv
 import io
 import math
-import operator
 from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
+
+from ..errors import InputError
+from ..validation import check_choice, check_integer, collect
 
 __all__ = [
     "GlobalSeaStates",
@@ -80,12 +82,11 @@ class SeaState:
         """
         from .spectra import Bretschneider, Jonswap
 
-        kind = kind.lower()
-        if kind in ("bretschneider", "ittc", "piersonmoskowitz", "pm"):
-            return Bretschneider(hs=self.hs, tz=self.tz, **kwargs)  # type: ignore[arg-type]
+        kind = check_choice("kind", str(kind).lower(),
+                            ("bretschneider", "ittc", "piersonmoskowitz", "pm", "jonswap"))
         if kind == "jonswap":
             return Jonswap.from_zero_crossing_period(self.hs, self.tz, **kwargs)
-        raise ValueError(f"kind must be 'bretschneider' or 'jonswap', got {kind!r}")
+        return Bretschneider(hs=self.hs, tz=self.tz, **kwargs)  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True)
@@ -134,14 +135,10 @@ class SeaArea(SeaState):
 
 
 def _check_lat_lon(lat: float, lon: float) -> tuple[float, float]:
-    try:
-        lat_f, lon_f = float(lat), float(lon)
-    except (TypeError, ValueError):
-        raise ValueError(f"lat and lon must be numbers in degrees, got {lat!r}, {lon!r}") from None
-    if not (-90.0 <= lat_f <= 90.0):
-        raise ValueError(f"lat must be in [-90, 90] deg (north positive), got {lat_f!r}")
-    if not (-180.0 <= lon_f <= 180.0):
-        raise ValueError(f"lon must be in [-180, 180] deg (east positive), got {lon_f!r}")
+    """Latitude (north positive) and longitude (east positive) [deg], both errors at once."""
+    with collect() as c:
+        lat_f = c.number("lat", lat, "deg", lower=-90.0, upper=90.0)
+        lon_f = c.number("lon", lon, "deg", lower=-180.0, upper=180.0)
     return lat_f, lon_f
 
 
@@ -182,18 +179,11 @@ def sea_area(number: int) -> SeaArea:
         If ``number`` is not an integer in [1, 104].
     """
     try:
-        if isinstance(number, bool):
-            raise TypeError
-        n = operator.index(number)
-    except TypeError:
-        if isinstance(number, float) and number.is_integer():
-            n = int(number)
-        else:
-            raise ValueError(
-                f"sea-area number must be an integer in [1, {N_AREAS}], got {number!r}"
-            ) from None
-    if not 1 <= n <= N_AREAS:
-        raise ValueError(f"sea-area number must be in [1, {N_AREAS}], got {n}")
+        n = check_integer("sea-area number", number, lower=1, upper=N_AREAS)
+    except InputError:
+        if not (isinstance(number, float) and number.is_integer()):
+            raise
+        n = check_integer("sea-area number", int(number), lower=1, upper=N_AREAS)
     return sea_areas()[n - 1]
 
 

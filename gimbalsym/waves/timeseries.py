@@ -23,7 +23,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validate import depth_value, positive_scalar
+from ..validation import check_array, check_choice, check_number, check_positive
 from .dispersion import G, wavenumber
 from .spectra import WaveSpectrum
 
@@ -41,14 +41,14 @@ def component_frequencies(
     the discarded high-frequency variance is below 1e-6 of the total (at least 8 omega_p).
     """
     wp = spectrum.peak_frequency
-    dw = wp / 200.0 if domega is None else positive_scalar("domega", domega, "rad/s")
+    dw = wp / 200.0 if domega is None else check_positive("domega", domega, "rad/s")
     if omega_max is None:
         wmax = 8.0 * wp
         total = spectrum.variance
         while total - float(spectrum.cumulative(wmax)) > 1e-6 * total and wmax < 1e3 * wp:
             wmax *= 1.5
     else:
-        wmax = positive_scalar("omega_max", omega_max, "rad/s")
+        wmax = check_positive("omega_max", omega_max, "rad/s")
     n = max(int(math.ceil(wmax / dw)), 1)
     return dw * np.arange(1, n + 1)
 
@@ -95,14 +95,12 @@ def realisation(
     numpy.ndarray
         Time series shaped like ``t`` [m or rad].
     """
-    if quantity not in _QUANTITIES:
-        raise ValueError(f"quantity must be one of {_QUANTITIES}, got {quantity!r}")
-    h = float(depth_value(depth))
+    check_choice("quantity", quantity, _QUANTITIES)
+    h = check_number("depth", depth, "m", lower=0.0, upper=np.inf, lower_inclusive=False)
     tt = np.asarray(t, dtype=float)
     if tt.size == 0:
         return np.zeros(tt.shape)
-    if not np.all(np.isfinite(tt)):
-        raise ValueError("t must contain finite times [s]")
+    check_array("t", tt.ravel(), "s")
     rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
     flat = tt.ravel()
 
@@ -114,7 +112,7 @@ def realisation(
         uniform = dt > 0 and bool(np.allclose(steps, dt, rtol=1e-9, atol=1e-12 * abs(dt)))
 
     wp = spectrum.peak_frequency
-    dw = wp / 200.0 if domega is None else positive_scalar("domega", domega, "rad/s")
+    dw = wp / 200.0 if domega is None else check_positive("domega", domega, "rad/s")
     if uniform:
         n_fft = int(math.ceil(2.0 * math.pi / (dw * dt) - 1e-9))
         n_fft = max(n_fft + (n_fft % 2), 2 * ((flat.size + 1) // 2))
