@@ -173,8 +173,7 @@ class HullMesh:
             If ``z`` is not in (-draft, 0].
         """
         t = self.hull.draft
-        if not (math.isfinite(z) and -t < z <= 0.0):
-            raise ValueError(f"lid height z must be in (-{t}, 0] m, got {z!r}")
+        z = check_number("z", z, "m", lower=-t, upper=0.0, lower_inclusive=False)  # lid height
         grid = self.vertices.reshape(self.n_length + 1, self.n_girth + 1, 3)
         x = grid[:, 0, 0]
         # girth polyline goes from the waterline (z = 0) down to the keel (z = -T)

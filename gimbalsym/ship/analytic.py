@@ -43,6 +43,7 @@ from numpy.typing import ArrayLike
 from scipy import special
 
 from ..constants import G
+from ..validation import check_array
 from .particulars import Ship
 from .responses import heading_to_wave_direction, make_raos, unique_directions
 from .roll import natural_roll_frequency
@@ -110,9 +111,7 @@ def analytic_raos(
         RAO container (dims ``omega, wave_direction, radiating_dof``; Heave m/m, Roll and
         Pitch rad/m), ``attrs["source"] = "analytic"``.
     """
-    w = np.atleast_1d(np.asarray(omega, dtype=float)).ravel()
-    if w.size == 0 or np.any(~np.isfinite(w)) or np.any(w <= 0.0):
-        raise ValueError("omega must be a non-empty 1-D array of values in (0, inf) rad/s")
+    w = check_array("omega", np.ravel(omega), "rad/s", lower=0.0, lower_inclusive=False)
     beta = _directions(heading_deg, wave_direction)
     rho, length, d = ship.rho, ship.length_wl, ship.draft
     be = equivalent_box_breadth(ship)

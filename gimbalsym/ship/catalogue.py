@@ -28,7 +28,7 @@ import math
 from types import MappingProxyType
 
 from ..constants import RHO_FRESHWATER, RHO_SEAWATER
-from ..validation import check_positive
+from ..validation import check_choice, check_positive
 from .particulars import Ship
 
 #: Reference waterline length of the thesis (Table 4.2, ``L_WL,mean = 1.00 lambda_mean``) [m].
@@ -231,12 +231,7 @@ def thesis_dimension_ratio(*, sea_state: str = "mean", fraction: float = 1.0) ->
     float
         ``R = 180.093 m / (fraction * lambda_i)`` [-].
     """
-    try:
-        lam = PEAK_POWER_WAVELENGTHS[sea_state]
-    except KeyError:
-        raise ValueError(
-            f"sea_state must be one of {sorted(PEAK_POWER_WAVELENGTHS)}, got {sea_state!r}"
-        ) from None
+    lam = PEAK_POWER_WAVELENGTHS[check_choice("sea_state", sea_state, PEAK_POWER_WAVELENGTHS)]
     return REFERENCE_LENGTH_WL / (check_positive("fraction", fraction) * lam)
 
 

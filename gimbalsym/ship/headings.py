@@ -20,6 +20,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..validation import check_array
+
 __all__ = ["heading_to_wave_direction", "unique_directions", "wave_direction_to_heading"]
 
 TWO_PI = 2.0 * np.pi
@@ -27,27 +29,21 @@ TWO_PI = 2.0 * np.pi
 
 def heading_to_wave_direction(heading_deg: ArrayLike) -> NDArray[np.float64]:
     """Thesis heading ``mu`` [deg] -> Capytaine wave direction ``beta = -mu`` in [0, 2 pi) [rad]."""
-    mu = np.asarray(heading_deg, dtype=float)
-    if np.any(~np.isfinite(mu)):
-        raise ValueError("heading_deg must be finite (degrees)")
+    mu = check_array("heading_deg", heading_deg, "deg", any_shape=True)
     beta = np.mod(-np.deg2rad(mu), TWO_PI)
     return np.where(np.isclose(beta, TWO_PI, rtol=0.0, atol=1e-12), 0.0, beta)
 
 
 def wave_direction_to_heading(wave_direction: ArrayLike) -> NDArray[np.float64]:
     """Capytaine wave direction ``beta`` [rad] -> thesis heading ``mu = -beta`` in [0, 360) deg."""
-    beta = np.asarray(wave_direction, dtype=float)
-    if np.any(~np.isfinite(beta)):
-        raise ValueError("wave_direction must be finite (radians)")
+    beta = check_array("wave_direction", wave_direction, "rad", any_shape=True)
     mu = np.mod(-np.rad2deg(beta), 360.0)
     return np.where(np.isclose(mu, 360.0, rtol=0.0, atol=1e-9), 0.0, mu)
 
 
 def unique_directions(wave_direction: ArrayLike, *, atol: float = 1e-9) -> NDArray[np.float64]:
     """Sorted distinct wave directions in [0, 2 pi) [rad]; 0 and 2 pi coincide (tolerance atol)."""
-    beta = np.mod(np.atleast_1d(np.asarray(wave_direction, dtype=float)).ravel(), TWO_PI)
-    if np.any(~np.isfinite(beta)):
-        raise ValueError("wave_direction must be finite (radians)")
+    beta = np.mod(check_array("wave_direction", np.ravel(wave_direction), "rad"), TWO_PI)
     beta = np.where(np.isclose(beta, TWO_PI, rtol=0.0, atol=atol), 0.0, np.sort(beta))
     beta = np.sort(beta)
     keep = np.concatenate([[True], np.diff(beta) > atol])

@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..constants import G
+from ..validation import check_array
 from .headings import TWO_PI, heading_to_wave_direction
 from .raos import RAO_DIMS, ROTATIONS, canonical_dof, mirror_raos, validate_raos
 
@@ -101,9 +102,7 @@ def raos_at(
     else:
         b_new = b_nodes
     if omega is not None:
-        w_new = np.atleast_1d(np.asarray(omega, dtype=float)).ravel()
-        if np.any(~np.isfinite(w_new)) or np.any(w_new <= 0.0):
-            raise ValueError("omega must contain only values in (0, inf) rad/s")
+        w_new = check_array("omega", np.ravel(omega), "rad/s", lower=0.0, lower_inclusive=False)
         outside = (w_new < w_nodes[0] * (1 - 1e-12)) | (w_new > w_nodes[-1] * (1 + 1e-12))
         if np.any(outside) and fill_value is None:
             raise ValueError(

@@ -37,7 +37,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..constants import G
-from ..validation import check_array
+from ..validation import check_array, collect
 from .particulars import Ship
 from .responses import (
     ROTATIONS,
@@ -76,11 +76,10 @@ def capture_width(*, length_wl: float, beam: float, heading_deg: ArrayLike) -> N
         ``B_WL |cos mu| + L_WL |sin mu|`` [m] (the width of the ship's projection on the
         wave crest line).
     """
-    mu = np.deg2rad(np.asarray(heading_deg, dtype=float))
-    if np.any(~np.isfinite(mu)):
-        raise ValueError("heading_deg must be finite")
-    if not (length_wl > 0 and beam > 0):
-        raise ValueError(f"length_wl and beam must be in (0, inf) m, got {length_wl}, {beam}")
+    mu = np.deg2rad(check_array("heading_deg", heading_deg, "deg", any_shape=True))
+    with collect() as c:
+        c.positive("length_wl", length_wl, "m")
+        c.positive("beam", beam, "m")
     return beam * np.abs(np.cos(mu)) + length_wl * np.abs(np.sin(mu))
 
 

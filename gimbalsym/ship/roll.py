@@ -24,7 +24,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..constants import G
-from ..validation import check_positive
+from ..validation import check_array, check_positive, collect
 from .particulars import Ship
 
 
@@ -119,12 +119,8 @@ def roll_transfer_function(
         ``phi_a / alpha_a`` [rad/rad] (an amplitude ratio; the complex, phase-resolved
         response per wave amplitude is :func:`roll_rao`).
     """
-    w = np.asarray(omega_e, dtype=float)
-    if np.any(~np.isfinite(w)) or np.any(w < 0.0):
-        raise ValueError("omega_e must contain only finite values in [0, inf) rad/s")
-    mu = np.deg2rad(np.asarray(heading_deg, dtype=float))
-    if np.any(~np.isfinite(mu)):
-        raise ValueError("heading_deg must be finite")
+    w = check_array("omega_e", omega_e, "rad/s", lower=0.0, any_shape=True)
+    mu = np.deg2rad(check_array("heading_deg", heading_deg, "deg", any_shape=True))
     r = w / natural_roll_frequency(ship, g=g)
     zeta = ship.roll_damping_ratio
     s = np.abs(np.sin(mu))
@@ -177,12 +173,9 @@ def roll_rao(
     """
     from ..waves.dispersion import wavenumber
 
-    w = np.atleast_1d(np.asarray(omega, dtype=float))
-    beta = np.atleast_1d(np.asarray(wave_direction, dtype=float))
-    if w.ndim != 1 or beta.ndim != 1:
-        raise ValueError("omega and wave_direction must be 1-D")
-    if np.any(~np.isfinite(w)) or np.any(w <= 0.0):
-        raise ValueError("omega must contain only values in (0, inf) rad/s")
+    with collect() as c:
+        w = c.array("omega", omega, "rad/s", lower=0.0, lower_inclusive=False)
+        beta = c.array("wave_direction", wave_direction, "rad")
     k = np.asarray(wavenumber(w, depth, g=g), dtype=float)
     r = w / natural_roll_frequency(ship, g=g)
     h = 1.0 / (1.0 - r**2 - 2j * ship.roll_damping_ratio * r)

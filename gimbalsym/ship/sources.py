@@ -21,6 +21,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..constants import G
+from ..errors import InputError
+from ..validation import check_choice, collect
 from .analytic import analytic_raos
 from .particulars import Ship
 from .responses import (
@@ -70,10 +72,11 @@ def default_omega_grid(
     lower, upper
         Limits as multiples of the peak frequency [-].
     """
-    if int(n) < 2:
-        raise ValueError(f"n must be in [2, inf), got {n}")
-    if not (0.0 < lower < upper):
-        raise ValueError(f"need 0 < lower < upper, got lower={lower}, upper={upper}")
+    with collect() as c:
+        c.integer("n", n, lower=2)
+        lower = c.positive("lower", lower)
+        if lower is not None:
+            c.number("upper", upper, "-", lower=lower, lower_inclusive=False)
     wp = float(spectrum.peak_frequency)
     return np.linspace(lower * wp, upper * wp, int(n))
 
@@ -135,8 +138,7 @@ def bem_raos(
     from ..hydro.bem import solve
     from ..hydro.problem import BEMProblem
 
-    if roll not in ("hydrostatic", "bem"):
-        raise ValueError(f"roll must be 'hydrostatic' or 'bem', got {roll!r}")
+    check_choice("roll", roll, ("hydrostatic", "bem"))
     w = np.atleast_1d(np.asarray(omega, dtype=float)).ravel()
     w_cut = float(np.sqrt(2.0 * np.pi * g / (ship.length_wl / SHORTEST_WAVE_PER_LENGTH)))
     if bem_omega is not None:
@@ -215,16 +217,15 @@ def ship_raos(
     **kwargs
         Passed to :func:`bem_raos` or :func:`gimbalsym.ship.rao_io.load_raos`.
     """
+    check_choice("source", source, RAO_SOURCES)
     if source == "analytic":
         if kwargs:
             raise ValueError(f"unexpected options for the analytic source: {sorted(kwargs)}")
         return analytic_raos(ship, omega=omega, heading_deg=heading_deg, g=g)
     if source == "bem":
         return bem_raos(ship, omega=omega, heading_deg=heading_deg, g=g, **kwargs)
-    if source == "file":
-        if path is None:
-            raise ValueError("source='file' needs path=<RAO file>")
-        from .rao_io import load_raos
+    if path is None:  # source == "file"
+        raise InputError("source='file' needs path=<RAO file>")
+    from .rao_io import load_raos
 
-        return load_raos(path, g=g, **kwargs)
-    raise ValueError(f"source must be one of {', '.join(RAO_SOURCES)}, got {source!r}")
+    return load_raos(path, g=g, **kwargs)
