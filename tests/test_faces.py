@@ -174,3 +174,86 @@ def test_physical_constants_are_defined_once():
             if isinstance(node, ast.Constant) and node.value in (9.81, 1025.0):
                 literal.append(f"{rel}:{node.lineno}")
     assert not literal, literal
+
+
+def _import_graph() -> dict[str, set[str]]:
+    """Module -> modules it imports anywhere (top level, functions, TYPE_CHECKING)."""
+    files = {}
+    for p in PKG.rglob("*.py"):
+        parts = [x for x in p.relative_to(PKG).with_suffix("").parts if x != "__init__"]
+        files[".".join(["gimbalsym", *parts])] = p
+
+    def resolve(name: str) -> str | None:
+        while name and name not in files:
+            name = name.rpartition(".")[0]
+        return name or None
+
+    graph: dict[str, set[str]] = {m: set() for m in files}
+    for m, p in files.items():
+        base = m if p.name == "__init__.py" else m.rpartition(".")[0]
+        for node in ast.walk(ast.parse(p.read_text(encoding="utf-8"))):
+            targets: list[str] = []
+            if isinstance(node, ast.Import):
+                targets = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                b = base
+                for _ in range(max(node.level - 1, 0)):
+                    b = b.rpartition(".")[0]
+                mod = (f"{b}.{node.module}" if node.module else b) if node.level else node.module
+                targets = [f"{mod}.{a.name}" if f"{mod}.{a.name}" in files else mod
+                           for a in node.names]
+            for t in targets:
+                r = resolve(t or "")
+                if r and r != m and r.startswith("gimbalsym"):
+                    graph[m].add(r)
+    return graph
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """Strongly connected components with more than one module (Tarjan)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on: set[str] = set()
+    out: list[list[str]] = []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_no_import_circle():
+    assert _cycles(_import_graph()) == []
+    # the test can fail: a circle planted in a copy of the graph is found
+    g = _import_graph()
+    g["gimbalsym.ship.raos"].add("gimbalsym.ship.rao_io")
+    assert any({"gimbalsym.ship.rao_io", "gimbalsym.ship.raos"} <= set(c) for c in _cycles(g))
+
+
+@pytest.mark.parametrize("package", ["hydro", "ship"])
+def test_rooms_are_small(package):
+    big = {p.name: n for p in (PKG / package).glob("*.py")
+           if (n := len(p.read_text(encoding="utf-8").splitlines())) > 500}
+    assert not big, big
