@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..validation import collect
 from .catalogue import THESIS_FRACTIONS, get_ship, thesis_dimension_ratio
 from .particulars import Ship
 from .power import POWER_DOFS, ShipPower, assess_power
@@ -250,10 +251,9 @@ def _sweep(
     import xarray as xr
 
     base = [get_ship(s) if isinstance(s, str) else s for s in ships]
-    fr = np.asarray(fractions, dtype=float)
-    mu = np.asarray(heading_deg, dtype=float)
-    if fr.size == 0 or np.any(fr <= 0.0):
-        raise ValueError("fractions must be a non-empty sequence of values in (0, inf)")
+    with collect() as c:
+        fr = c.array("fractions", fractions, "-", lower=0.0, lower_inclusive=False)
+        mu = c.array("heading_deg", heading_deg, "deg")
     peak = np.empty((len(sea_states), len(base), fr.size, mu.size, len(POWER_DOFS)))
     volume = np.empty((len(sea_states), len(base), fr.size))
     ratio = np.empty((len(sea_states), fr.size))
