@@ -88,9 +88,10 @@ def test_progress_counts_every_problem_and_matches_the_batch_solve():
     p = BEMProblem(**SMALL)
     calls: list[tuple[int, int]] = []
     ds = solve(p, use_cache=False, progress=lambda done, total: calls.append((done, total)))
-    # 2 omega x 2 directions diffraction + 2 omega x 6 dofs radiation problems
+    # 2 omega x 2 directions diffraction + 2 omega x 6 dofs radiation problems, reported
+    # after each frequency
     total = 2 * 2 + 2 * 6
-    assert calls == [(i, total) for i in range(total + 1)]
+    assert calls == [(0, total), (8, total), (16, total)]
 
     # one problem at a time gives what Capytaine's batch fill_dataset gives
     import xarray as xr

@@ -99,8 +99,8 @@ def solve(
         Read and write the netCDF cache, keyed by every input (default True).
     progress : callable or None
         Called as ``progress(done, total)`` with the number of radiation/diffraction
-        problems solved so far and in all: once with ``done = 0`` before the first and after
-        each one.  Not called on a cache hit.
+        problems solved so far and in all: once with ``done = 0``, then after each wave
+        frequency (all its problems).  Not called on a cache hit.
 
     Returns
     -------
@@ -204,11 +204,14 @@ def _solve_problems(body: ShipBody, problem: BEMProblem, progress: Progress | No
     total = len(problems)
     if progress is not None:
         progress(0, total)
+    # One frequency at a time: its problems share the influence matrices, so this is as fast
+    # as one batch while reporting progress after each frequency.
     results = []
-    for done, pb in enumerate(problems, start=1):
-        results.extend(solver.solve_all([pb], progress_bar=False))
+    for omega in problem.omega:
+        group = [pb for pb in problems if pb.omega == omega]
+        results.extend(solver.solve_all(group, progress_bar=False))
         if progress is not None:
-            progress(done, total)
+            progress(len(results), total)
     return assemble_dataset(results, attrs=attrs)
 
 
