@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import dataclasses
 import inspect
 import subprocess
 import sys
@@ -137,3 +138,122 @@ def test_version_has_one_home():
     from gimbalsym import _version, provenance
 
     assert gimbalsym.__version__ == _version.__version__ == provenance.__version__
+
+
+def test_table_5_2_grid_and_dof_names_are_defined_once():
+    from gimbalsym import dofs, experiment
+    from gimbalsym.hydro import bem
+    from gimbalsym.pto import maps
+    from gimbalsym.ship import raos
+    from gimbalsym.simulation import campaign
+
+    assert campaign.FREQUENCIES_HZ is maps.TABLE_5_2_FREQUENCIES_HZ is experiment.FREQUENCIES_HZ
+    assert campaign.HEADINGS_DEG is maps.TABLE_5_2_HEADINGS_DEG is experiment.HEADINGS_DEG
+    # thesis Table 5.2 footnotes a and b, X_o = 0.01 m
+    assert experiment.FREQUENCIES_HZ == (0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.3)
+    assert experiment.HEADINGS_DEG == tuple(float(h) for h in range(0, 91, 15))
+    assert campaign.AMPLITUDE == experiment.AMPLITUDE_M == 0.01
+    assert raos.DOF_NAMES is bem.RIGID_BODY_DOFS is dofs.RIGID_BODY_DOFS
+
+
+def test_physical_constants_are_defined_once():
+    from gimbalsym import constants, prototype
+    from gimbalsym.hydro import BEMProblem
+    from gimbalsym.ship import particulars
+    from gimbalsym.waves import dispersion
+
+    assert prototype.G is dispersion.G is constants.G
+    assert dispersion.RHO is constants.RHO_SEAWATER
+    fields = {f.name: f.default for f in dataclasses.fields(BEMProblem)}
+    assert fields["g"] is constants.G and fields["rho"] is constants.RHO_SEAWATER
+    ship_rho = {f.name: f.default for f in dataclasses.fields(particulars.Ship)}
+    assert ship_rho["rho"] is constants.RHO_SEAWATER
+    literal = []
+    for rel, tree in _modules(skip=("constants.py",)):
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Constant) and node.value in (9.81, 1025.0):
+                literal.append(f"{rel}:{node.lineno}")
+    assert not literal, literal
+
+
+def _import_graph() -> dict[str, set[str]]:
+    """Module -> modules it imports anywhere (top level, functions, TYPE_CHECKING)."""
+    files = {}
+    for p in PKG.rglob("*.py"):
+        parts = [x for x in p.relative_to(PKG).with_suffix("").parts if x != "__init__"]
+        files[".".join(["gimbalsym", *parts])] = p
+
+    def resolve(name: str) -> str | None:
+        while name and name not in files:
+            name = name.rpartition(".")[0]
+        return name or None
+
+    graph: dict[str, set[str]] = {m: set() for m in files}
+    for m, p in files.items():
+        base = m if p.name == "__init__.py" else m.rpartition(".")[0]
+        for node in ast.walk(ast.parse(p.read_text(encoding="utf-8"))):
+            targets: list[str] = []
+            if isinstance(node, ast.Import):
+                targets = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                b = base
+                for _ in range(max(node.level - 1, 0)):
+                    b = b.rpartition(".")[0]
+                mod = (f"{b}.{node.module}" if node.module else b) if node.level else node.module
+                targets = [f"{mod}.{a.name}" if f"{mod}.{a.name}" in files else mod
+                           for a in node.names]
+            for t in targets:
+                r = resolve(t or "")
+                if r and r != m and r.startswith("gimbalsym"):
+                    graph[m].add(r)
+    return graph
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """Strongly connected components with more than one module (Tarjan)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on: set[str] = set()
+    out: list[list[str]] = []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_no_import_circle():
+    assert _cycles(_import_graph()) == []
+    # the test can fail: a circle planted in a copy of the graph is found
+    g = _import_graph()
+    g["gimbalsym.ship.raos"].add("gimbalsym.ship.rao_io")
+    assert any({"gimbalsym.ship.rao_io", "gimbalsym.ship.raos"} <= set(c) for c in _cycles(g))
+
+
+@pytest.mark.parametrize("package", ["hydro", "ship"])
+def test_rooms_are_small(package):
+    big = {p.name: n for p in (PKG / package).glob("*.py")
+           if (n := len(p.read_text(encoding="utf-8").splitlines())) > 500}
+    assert not big, big
