@@ -20,7 +20,8 @@ from gimbalsym.simulation import store
 from gimbalsym.simulation.results import load_netcdf, save_netcdf
 
 FREQS = (0.9, 1.2, 1.3)
-SMALL = {"frequencies_hz": FREQS, "headings_deg": (0.0, 45.0), "duration": 30.0}
+SMALL = {"frequencies_hz": FREQS, "headings_deg": (0.0, 45.0), "duration": 6.0,
+         "window": 5.0}
 CASE, MODEL = "B3", "full_gimbal"
 
 
@@ -85,6 +86,9 @@ def test_resume_is_bitwise_identical(settings, reference, tmp_path):
     ds, notes = _resume(settings, tmp_path)
     assert notes == []
     assert_bitwise_equal(ds, reference)
+    assert int(ds["trusted"].sum()) == 6 and ds.attrs["n_untrusted"] == 0
+    assert ds.attrs["trust_summary"].startswith("all 6 runs trusted")
+    assert 0 < float(ds["accuracy_estimate"].max()) < 1e-4
     assert sorted(p.name for p in tmp_path.iterdir()) == [f"{CASE}_{MODEL}.nc"]
 
 
@@ -160,7 +164,7 @@ def test_second_writer_gets_a_clear_error(settings, tmp_path):
 def test_concurrent_sweeps_in_two_processes(settings, tmp_path, repo, reference):
     code = ("import sys; from gimbalsym.simulation import campaign as cp\n"
             f"s = cp.CampaignSettings(frequencies_hz={FREQS!r}, headings_deg=(0.0, 45.0), "
-            "duration=30.0)\n"
+            "duration=6.0, window=5.0)\n"
             "from gimbalsym.errors import OutputLockedError\n"
             "try:\n"
             f"    cp.run_campaign({CASE!r}, {MODEL!r}, settings=s, out_dir=sys.argv[1], "
@@ -208,7 +212,7 @@ def test_full_disk_fails_clearly_and_loses_nothing(settings, reference, tmp_path
 
 def test_near_frequencies_never_share_a_part(tmp_path):
     s1 = cp.CampaignSettings(frequencies_hz=(0.9, 0.9000001), headings_deg=(30.0,),
-                             duration=30.0)
+                             duration=6.0, window=5.0)
     ds = cp.run_campaign("A1", "driven_pendulum", settings=s1, out_dir=tmp_path,
                          progress=False)
     assert ds.sizes["frequency"] == 2
@@ -219,7 +223,8 @@ _SIGNAL_CHILD = """
 import os, signal, sys
 from gimbalsym.simulation import campaign as cp
 sig, after = int(sys.argv[2]), int(sys.argv[3])
-s = cp.CampaignSettings(frequencies_hz={freqs!r}, headings_deg=(0.0, 45.0), duration=30.0)
+s = cp.CampaignSettings(frequencies_hz={freqs!r}, headings_deg=(0.0, 45.0), duration=6.0,
+                       window=5.0)
 n = []
 def hook(f_hz):
     n.append(f_hz)

@@ -103,10 +103,10 @@ def test_failure_names_time_and_state():
 
 
 @pytest.mark.parametrize("kw, match", [
-    ({"duration": 0.0}, r"duration = 0.0 s is out of range"),
+    ({"duration": 0.0}, r"duration = 0 s is out of range; valid range \(0, inf\) s"),
     ({"duration": 10.0, "dt": 0.2}, r"dt = 0.2 s is too coarse .* valid range \(0, 0.111111\]"),
     ({"duration": 10.0, "substeps": 0}, r"substeps = 0"),
-    ({"duration": 10.0, "method": "euler"}, r"method must be 'rk4' or 'cvodes'"),
+    ({"duration": 10.0, "method": "euler"}, r"method = .euler. is not valid; choose one of .rk4."),
     ({"duration": 10.005}, r"whole multiple of dt"),
 ])
 def test_bad_settings(driven, kw, match):

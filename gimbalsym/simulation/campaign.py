@@ -55,6 +55,7 @@ from typing import Any
 import numpy as np
 
 from ..prototype import full_gimbal_parameters, gimbal_2dof_parameters, plane
+from ..validation import check_integer
 from .audit import audit
 from .excitation import HarmonicExcitation
 from .integrators import DEFAULT_SUBSTEPS, THESIS_STEP, check_step, simulate_batch
@@ -62,6 +63,7 @@ from .results import STEADY_WINDOW, save_netcdf, steady_state
 from .store import PartStore, output_lock, record_key, remove_stale_temporaries
 from .system import System, plane_channel_map
 from .thesis_pto import thesis_power, thesis_power_factor  # noqa: F401 - public here too
+from .trust import dataset_summary
 
 FREQUENCIES_HZ: tuple[float, ...] = (0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.3)
 """Table 5.2 excitation frequencies [Hz]."""
@@ -200,6 +202,9 @@ class CampaignSettings:
         B cases: ``"connected"`` (generators in the dynamics, default) or ``"thesis"``
         (Coulomb friction only, post-hoc power ``mean_P_thesis_<q>``); see
         :data:`PTO_MODES`.
+    accuracy_sample
+        Runs per frequency (the most vigorous) whose RK4 error is estimated by step
+        doubling (:mod:`.trust`); ``0`` skips the estimate.
     """
 
     frequencies_hz: tuple[float, ...] = field(default=FREQUENCIES_HZ, kw_only=True)
@@ -211,6 +216,7 @@ class CampaignSettings:
     window: float = field(default=STEADY_WINDOW, kw_only=True)
     n_threads: int = field(default=2, kw_only=True)
     pto_mode: str = field(default="connected", kw_only=True)
+    accuracy_sample: int = field(default=1, kw_only=True)
 
     def __post_init__(self) -> None:
         freqs = tuple(float(f) for f in self.frequencies_hz)
@@ -238,6 +244,8 @@ class CampaignSettings:
         if int(self.n_threads) < 1:
             raise ValueError(f"n_threads = {self.n_threads!r}; valid range 1, 2, ...")
         check_pto_mode(self.pto_mode)
+        check_integer("accuracy_sample", self.accuracy_sample, lower=0,
+                      upper=len(heads))
         object.__setattr__(self, "frequencies_hz", freqs)
         object.__setattr__(self, "headings_deg", heads)
         object.__setattr__(self, "amplitude", amp)
@@ -302,11 +310,14 @@ def _frequency_block(system: System, params: dict[str, float], case: Case, model
     excs = [HarmonicExcitation(amplitude=s.amplitude, frequency_hz=f_hz, heading_deg=mu)
             for mu in s.headings_deg]
     sims = simulate_batch(system, excs, duration=s.duration, parameters=p, dt=s.dt,
-                          substeps=s.substeps, n_threads=s.n_threads)
-    measures = [steady_state(sim, window=s.window) for sim in sims]
-    if case.pto and s.pto_mode == "thesis":
-        measures = [mm | thesis_power(sim, window=s.window) for mm, sim in zip(measures, sims)]
-    audits = [audit(sim) for sim in sims]
+                          substeps=s.substeps, n_threads=s.n_threads,
+                          accuracy_sample=s.accuracy_sample, nonfinite="flag")
+    with np.errstate(all="ignore"):  # a diverged run's measures are NaN (missing)
+        measures = [steady_state(sim, window=s.window) for sim in sims]
+        if case.pto and s.pto_mode == "thesis":
+            measures = [mm | thesis_power(sim, window=s.window)
+                        for mm, sim in zip(measures, sims)]
+        audits = [audit(sim) for sim in sims]
     m = system.model
     data: dict[str, Any] = {}
     for key in measures[0]:
@@ -315,11 +326,21 @@ def _frequency_block(system: System, params: dict[str, float], case: Case, model
     data["energy_closure"] = (("heading",), np.array([a.relative_closure for a in audits]),
                               {"units": "-", "long_name": "relative energy-audit residual"})
     data["base_work"] = (("heading",), np.array([a.base_work for a in audits]), {"units": "J"})
+    data["trusted"] = (("heading",), np.array([sim.trusted for sim in sims], dtype=np.int8),
+                       {"units": "-", "long_name": "1: the run passed every check of "
+                        "gimbalsym.simulation.trust; 0: see failure"})
+    data["failure"] = (("heading",), np.array(["; ".join(sim.reasons) for sim in sims],
+                                              dtype=object),
+                       {"long_name": "why the run cannot be trusted (empty if trusted)"})
+    est = [sim.error_estimate for sim in sims if sim.error_estimate is not None]
+    data["accuracy_estimate"] = ((), float(max(est)) if est else 0.0, {
+        "units": "-", "long_name": f"largest RK4 step-doubling error estimate of the "
+        f"{s.accuracy_sample} most vigorous run(s) at this frequency (0: none sampled)"})
     for i, name in enumerate(m.states):
         unit = "rad/s" if name.endswith("_dot") else "rad"
-        data[name] = (("heading", "time"),
-                      np.stack([sim.x[:, i] for sim in sims]).astype(np.float32),
-                      {"units": unit})
+        with np.errstate(over="ignore"):  # only a failed (flagged) run exceeds float32
+            hist = np.stack([sim.x[:, i] for sim in sims]).astype(np.float32)
+        data[name] = (("heading", "time"), hist, {"units": unit})
     ds = xr.Dataset(data, coords={"heading": ("heading", np.array(s.headings_deg),
                                               {"units": "deg"}),
                                   "time": ("time", sims[0].t, {"units": "s"})})
@@ -470,5 +491,8 @@ def _merge(blocks: list[Any], case: Case, model: str, s: CampaignSettings,
         "settings": json.dumps(s.as_dict()), "parameters": json.dumps(params),
         "integrator": f"RK4, output step {s.dt:g} s, internal step {s.dt / s.substeps:g} s",
         "source": "gimbalsym.simulation.campaign (thesis Table 5.2)",
+        "n_untrusted": int((ds["trusted"] == 0).sum()),
+        "trust_summary": dataset_summary(ds),
     })
     return ds
+

@@ -22,23 +22,29 @@ error above 0.1 % (worst 18 %) against CVODES (rtol 1e-10).  :data:`DEFAULT_SUBS
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 
 import casadi as ca
 import numpy as np
 
 from ..errors import InputError
+from ..validation import check_choice, check_integer
+from . import trust
 from .cvodes import _cvodes
 from .excitation import Excitation
 from .steps import (  # noqa: F401 - part of this module's interface
     DEFAULT_FIXED_STEP,
+    DEFAULT_LIMITS,
     DEFAULT_SUBSTEPS,
     MIN_STEPS_PER_PERIOD,
     THESIS_STEP,
+    WorkLimits,
     _n_steps,
     _positive,
     _raise_if_nonfinite,
     check_step,
+    check_substeps,
 )
 from .system import System
 from .trajectory import IntegrationError, Simulation
@@ -180,6 +186,10 @@ def simulate_batch(
     n_threads: int = 2,
     compiled: bool = True,
     fold_parameters: bool = True,
+    assess: bool = True,
+    accuracy_sample: int = 0,
+    limits: WorkLimits | None = None,
+    nonfinite: str = "raise",
 ) -> list[Simulation]:
     """Fixed-step RK4 of many runs at once (no Python loop over time or runs).
 
@@ -207,11 +217,26 @@ def simulate_batch(
     fold_parameters
         When all runs share one parameter vector, fold it into the graph as constants
         (about 3x fewer operations; one compilation per parameter set).
+    assess
+        Mark every run ``"ok"`` or ``"failed"`` (:func:`.trust.assess`: energy audit,
+        singular states); ``False`` leaves them ``"unchecked"``.
+    accuracy_sample
+        Number of runs (the most vigorous: largest state magnitude) whose RK4 error is
+        estimated by step doubling (each costs a second run at twice the sub-steps);
+        their :attr:`~Simulation.error_estimate` is set and checked.
+    limits
+        :class:`~.steps.WorkLimits` (default :data:`~.steps.DEFAULT_LIMITS`), checked
+        before any work.
+    nonfinite
+        ``"raise"``: a run that becomes non-finite raises :class:`IntegrationError`;
+        ``"flag"``: it is returned as ``"failed"`` with the same message as its reason
+        (its state is NaN from the first non-finite sample on), and the other runs
+        are kept (sweeps).
 
     Raises
     ------
-    ValueError
-        Bad duration, step or parameters.
+    InputError
+        Bad duration, step or parameters, or work beyond ``limits``.
     IntegrationError
         A run became non-finite (names the run, time and state).
     """
@@ -220,11 +245,11 @@ def simulate_batch(
         raise ValueError("simulate_batch needs at least one excitation")
     duration = _positive("duration", duration, "s")
     dt = check_step(dt, excitations)
-    if int(substeps) != substeps or substeps < 1:
-        raise ValueError(f"substeps = {substeps!r} is out of range; valid range 1, 2, 3, ...")
-    substeps = int(substeps)
-    n_steps = _n_steps(duration, dt)
+    lim = limits or DEFAULT_LIMITS
+    substeps = check_substeps(substeps, lim)
     n_runs = len(excitations)
+    n_steps = _n_steps(duration, dt)
+    lim.check(n_steps=n_steps, n_z=system.n_z, n_runs=n_runs, substeps=substeps)
     P = _parameter_matrix(system, parameters, n_runs)
     z0 = system.initial_state(x0)
     thetas = _thetas(excitations)
@@ -240,12 +265,28 @@ def simulate_batch(
     t = np.arange(n_steps + 1) * dt
     settings = {"dt": dt, "substeps": substeps, "internal_step": dt / substeps,
                 "compiled": bool(compiled)}
-    sims = []
+    check_choice("nonfinite", nonfinite, ("raise", "flag"))
+    sims, broken = [], {}
     for r, exc in enumerate(excitations):
         z = np.concatenate([z0[None, :], out[r]], axis=0)
-        _raise_if_nonfinite(system, exc, t, z, P[:, r], f"RK4 run {r}")
+        try:
+            _raise_if_nonfinite(system, exc, t, z, P[:, r], f"RK4 run {r}")
+        except IntegrationError as err:
+            if nonfinite == "raise":
+                raise
+            broken[r] = str(err)
+            z[int(np.argmax(~np.all(np.isfinite(z), axis=1))):] = np.nan
         sims.append(Simulation(system, exc, t, z, P[:, r].copy(), "rk4", settings))
-    return sims
+    if not assess:
+        return sims
+    vigour = [-float(np.max(np.abs(s.x))) if r not in broken else math.inf
+              for r, s in enumerate(sims)]
+    sample = {int(r) for r in np.argsort(vigour)[:accuracy_sample] if int(r) not in broken}
+    return [trust.failed(s, broken[r]) if r in broken else
+            trust.assess(s, error_estimate=trust.step_doubling_error(
+                s, n_threads=n_threads, fold_parameters=fold_parameters, limits=limits)
+                if r in sample else None)
+            for r, s in enumerate(sims)]
 
 
 def simulate(
@@ -262,6 +303,8 @@ def simulate(
     atol: float = 1e-10,
     max_steps: int = 1_000_000,
     compiled: bool = False,
+    check_accuracy: bool = True,
+    limits: WorkLimits | None = None,
 ) -> Simulation:
     """Simulate one run.
 
@@ -289,16 +332,33 @@ def simulate(
         CVODES step limit per output chunk.
     compiled
         Compile the RK4 run function to C.
+    check_accuracy
+        RK4: estimate the error by step doubling (a second run at twice the sub-steps)
+        and mark the run failed above :data:`.trust.ACCURACY_TOLERANCE`.
+    limits
+        :class:`~.steps.WorkLimits` checked before any work (default
+        :data:`~.steps.DEFAULT_LIMITS`).
+
+    Returns
+    -------
+    Simulation
+        Assessed (:mod:`.trust`): ``sim.trusted`` is ``False`` - and ``sim.reasons``
+        says why - when the energy audit does not close, the run reaches a singular
+        state or (RK4) its estimated error is above the tolerance.
     """
     p = system.parameter_vector(parameters)
     duration = _positive("duration", duration, "s")
     dt = check_step(dt, excitation)
+    method = check_choice("method", method, ("rk4", "cvodes"))
+    lim = limits or DEFAULT_LIMITS
     if method == "rk4":
         return simulate_batch(system, [excitation], duration=duration, parameters=p, x0=x0,
-                              dt=dt, substeps=substeps, compiled=compiled)[0]
-    if method == "cvodes":
-        rtol = _positive("rtol", rtol, "-")
-        atol = _positive("atol", atol, "-")
-        return _cvodes(system, excitation, duration=duration, p=p, x0=x0, dt=dt, rtol=rtol,
-                       atol=atol, max_steps=max_steps, chunk=10.0)
-    raise ValueError(f"method must be 'rk4' or 'cvodes', got {method!r}")
+                              dt=dt, substeps=substeps, compiled=compiled, limits=limits,
+                              accuracy_sample=1 if check_accuracy else 0)[0]
+    rtol = _positive("rtol", rtol, "-")
+    atol = _positive("atol", atol, "-")
+    max_steps = check_integer("max_steps", max_steps, lower=1)
+    lim.check(n_steps=_n_steps(duration, dt), n_z=system.n_z, n_runs=1)
+    sim = _cvodes(system, excitation, duration=duration, p=p, x0=x0, dt=dt, rtol=rtol,
+                  atol=atol, max_steps=max_steps, chunk=10.0)
+    return trust.assess(sim)

@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Sequence
+from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..errors import InputError
+from ..validation import check_integer, check_number
 from .excitation import Excitation
 from .system import System
 from .trajectory import IntegrationError
@@ -26,13 +30,18 @@ MIN_STEPS_PER_PERIOD = 10
 
 # -- validation -------------------------------------------------------------------------
 def _positive(name: str, value: float, unit: str) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number [{unit}], got {value!r}") from None
-    if not (math.isfinite(v) and v > 0):
-        raise ValueError(f"{name} = {v!r} {unit} is out of range; valid range (0, inf) {unit}")
-    return v
+    return check_number(name, value, unit, lower=0.0, lower_inclusive=False)
+
+
+def check_substeps(substeps, limits: WorkLimits | None = None) -> int:
+    """Validate RK4 ``substeps`` (a whole number in ``[1, limits.max_substeps]``)."""
+    lim = limits or DEFAULT_LIMITS
+    ok = (not isinstance(substeps, bool | str | bytes) and isinstance(substeps, numbers.Real)
+          and math.isfinite(substeps) and int(substeps) == substeps)
+    if not ok:
+        raise InputError(f"substeps must be a whole number, got {substeps!r}; valid range "
+                         f"[1, {lim.max_substeps}]")
+    return check_integer("substeps", int(substeps), lower=1, upper=lim.max_substeps)
 
 
 def check_step(dt: float, excitation: Excitation | Sequence[Excitation]) -> float:
@@ -87,3 +96,56 @@ def _raise_if_nonfinite(system: System, excitation: Excitation, t: np.ndarray, z
             f"{_diagnosis(system, excitation, float(t[j]), last, p)}")
 
 
+
+
+@dataclass(frozen=True)
+class WorkLimits:
+    """Bounds on the work and memory of one integration call (checked before it starts).
+
+    Attributes
+    ----------
+    max_substeps
+        Largest RK4 ``substeps`` (they are unrolled into one expression graph, whose
+        construction and compilation grow with it; a finer step is a smaller ``dt``).
+    max_memory_bytes
+        Largest estimated memory of the sampled trajectories [bytes] (default 2 GiB).
+    max_steps
+        Largest number of integrator steps over all runs (RK4: output steps x
+        ``substeps`` x runs; default 2e9, tens of minutes).
+
+    Pass ``limits=WorkLimits(...)`` (or :meth:`unlimited`) to the integrators to lift
+    them explicitly.
+    """
+
+    max_substeps: int = field(default=1000, kw_only=True)
+    max_memory_bytes: float = field(default=2.0 * 2**30, kw_only=True)
+    max_steps: float = field(default=2e9, kw_only=True)
+
+    @classmethod
+    def unlimited(cls) -> WorkLimits:
+        return cls(max_substeps=2**62, max_memory_bytes=math.inf, max_steps=math.inf)
+
+    def check(self, *, n_steps: int, n_z: int, n_runs: int, substeps: int = 1) -> None:
+        """Raise :class:`~gimbalsym.errors.InputError` for work beyond the limits."""
+        hint = "pass limits=WorkLimits(...) to override"
+        if substeps > self.max_substeps:
+            raise InputError(f"substeps = {substeps} is out of range; valid range "
+                             f"[1, {self.max_substeps}] (for a finer step reduce dt; {hint})")
+        # samples are held about three times (solver output, per-run copies, signals)
+        memory = 3.0 * 8.0 * n_z * (n_steps + 1) * n_runs
+        if memory > self.max_memory_bytes:
+            raise InputError(
+                f"{n_runs} run(s) of {n_steps:.4g} output steps need about "
+                f"{memory / 2**30:.3g} GiB of memory, above the limit of "
+                f"{self.max_memory_bytes / 2**30:.3g} GiB; shorten the duration or raise "
+                f"dt ({hint})")
+        steps = float(n_steps) * substeps * n_runs
+        if steps > self.max_steps:
+            raise InputError(
+                f"{steps:.3g} integrator steps ({n_runs} run(s) x {n_steps} output steps x "
+                f"{substeps} substeps) exceed the limit of {self.max_steps:.3g}; shorten the "
+                f"duration, raise dt or use fewer substeps ({hint})")
+
+
+DEFAULT_LIMITS = WorkLimits()
+"""The documented default :class:`WorkLimits`."""

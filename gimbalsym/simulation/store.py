@@ -48,9 +48,11 @@ def dataset_checksum(ds: Any) -> str:
     for name in sorted(map(str, [*ds.data_vars, *ds.coords])):
         var = ds[name].variable
         arr = np.ascontiguousarray(var.values)
-        h.update(f"{name}|{arr.dtype.str}|{var.dims}|{arr.shape}|".encode())
+        numeric = arr.dtype.kind in "biufc"
+        kind = arr.dtype.str if numeric else "str"  # text reads back as object arrays
+        h.update(f"{name}|{kind}|{var.dims}|{arr.shape}|".encode())
         h.update(json.dumps(var.attrs, sort_keys=True, default=str).encode())
-        h.update(arr.tobytes() if arr.dtype.kind in "biufc" else repr(arr.tolist()).encode())
+        h.update(arr.tobytes() if numeric else repr([str(v) for v in arr.ravel()]).encode())
     attrs = {k: v for k, v in ds.attrs.items() if k not in (KEY_ATTR, CHECKSUM_ATTR)}
     h.update(json.dumps(attrs, sort_keys=True, default=str).encode())
     return h.hexdigest()

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -38,6 +38,14 @@ class Simulation:
         ``"rk4"`` or ``"cvodes"``.
     settings
         Integrator settings (step, substeps, tolerances).
+    status
+        ``"ok"`` (every check of :mod:`.trust` passed), ``"failed"`` (the answer cannot
+        be trusted: see :attr:`reasons`) or ``"unchecked"`` (no assessment was made).
+    reasons
+        One line per failed check (energy audit, valid range, accuracy estimate).
+    error_estimate
+        Estimated maximum relative error of the sampled state (RK4 step doubling), or
+        ``None`` when not estimated.
     """
 
     system: System
@@ -47,6 +55,9 @@ class Simulation:
     p: np.ndarray
     method: str
     settings: Mapping[str, Any] = field(default_factory=dict)
+    status: str = field(default="unchecked", kw_only=True)
+    reasons: tuple[str, ...] = field(default=(), kw_only=True)
+    error_estimate: float | None = field(default=None, kw_only=True)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -54,6 +65,19 @@ class Simulation:
             arr = np.array(getattr(self, name), dtype=float)
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
+
+    @property
+    def trusted(self) -> bool:
+        """Whether the run was assessed and passed every check (``status == "ok"``)."""
+        return self.status == "ok"
+
+    def assessed(self, status: str, reasons: tuple[str, ...] = (),
+                 error_estimate: float | None = None) -> Simulation:
+        """A copy with an assessment (the trajectory and cached signals are shared)."""
+        if status not in ("ok", "failed", "unchecked"):
+            raise ValueError(f"status must be 'ok', 'failed' or 'unchecked', got {status!r}")
+        return replace(self, status=status, reasons=tuple(reasons),
+                       error_estimate=error_estimate, _cache=self._cache)
 
     @property
     def x(self) -> np.ndarray:

@@ -1,0 +1,127 @@
+"""Whether a simulated answer can be trusted: energy audit, valid range, accuracy.
+
+A run is marked ``"failed"`` (:attr:`Simulation.status`, one line per reason in
+:attr:`Simulation.reasons`) when
+
+* its energy balance (models with an energy theorem, energy integrated with the state)
+  leaves a residual above :data:`AUDIT_TOLERANCE` of a scale that exists for every run:
+  the largest of the base work, the friction + PTO losses and the ranges of kinetic and
+  potential energy over the run (a free conservative run has no flows, but its energy
+  still moves between ``T`` and ``V``);
+* its trajectory reaches a singular state of the model (the margins of
+  ``NumericModel.check_state``: e.g. gimbal lock, a singular mass matrix);
+* the estimated error of a fixed-step RK4 run exceeds :data:`ACCURACY_TOLERANCE`.
+  The estimate is *step doubling*: the run is repeated with twice the sub-steps and the
+  difference, scaled by Richardson's ``16/15`` for a fourth-order method, is taken
+  relative to each state's largest magnitude (plus :data:`ACCURACY_ATOL`).  Near gimbal
+  lock (``x0 = [pi/2 - 1e-9, 0, 0, 5]``, 5 s) the default RK4 gives max
+  ``|phi_p|`` = 1.094 rad against 0.0147 rad under CVODES (rtol 1e-10): its estimate
+  is of order 70, far above the tolerance; converged Table 5.2 runs estimate ~1e-6.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import ModelEvaluationError
+
+AUDIT_TOLERANCE = 1e-2
+"""Largest accepted relative energy-audit residual of a trusted run."""
+
+ACCURACY_TOLERANCE = 1e-3
+"""Largest accepted estimated relative error (max over time and states) of an RK4 run."""
+
+ACCURACY_ATOL = 1e-6
+"""Absolute floor [rad, rad/s] of the accuracy scale (states that stay ~0)."""
+
+
+def energy_closure(sim) -> float:
+    """``|residual|`` of the energy audit over a scale that exists for every run."""
+    from .audit import audit
+
+    a = audit(sim)
+    sig = sim.signals()
+    T, V = np.asarray(sig["kinetic"]).ravel(), np.asarray(sig["potential"]).ravel()
+    scale = max(abs(a.base_work), abs(a.delta_energy), abs(a.friction) + abs(a.pto),
+                float(np.ptp(T)), float(np.ptp(V)), 1e-300)
+    return abs(a.residual) / scale
+
+
+def singular_state(sim) -> str | None:
+    """The first sampled state at a singularity of the model (message), else ``None``."""
+    m, system = sim.system.model, sim.system
+    u = (system.selection() @ sim.excitation.values(sim.t).T)
+    margins = np.asarray(m.singularity.map(sim.t.size)(sim.x.T, u, sim.p))
+    from ..numeric.model import _SINGULAR_RTOL, _SINGULARITY_ATOL
+
+    bad = ~(np.abs(margins[0]) > _SINGULAR_RTOL)
+    if margins.shape[0] > 1:
+        bad |= np.any(~(np.abs(margins[1:]) > _SINGULARITY_ATOL), axis=0)
+    if not np.any(bad):
+        return None
+    k = int(np.argmax(bad))
+    try:
+        m.check_state(sim.x[k], u[:, k], sim.p)
+    except ModelEvaluationError as exc:
+        return f"reaches a singular state at t = {sim.t[k]:.6g} s ({exc})"
+    return f"reaches a singular state at t = {sim.t[k]:.6g} s"
+
+
+def relative_difference(x: np.ndarray, ref: np.ndarray) -> float:
+    """``max |x - ref| / (max |ref| + ACCURACY_ATOL)`` per state, maximised over states."""
+    scale = np.max(np.abs(ref), axis=0) + ACCURACY_ATOL
+    return float(np.max(np.max(np.abs(x - ref), axis=0) / scale))
+
+
+def step_doubling_error(sim, **run_options) -> float:
+    """Estimated max relative error of an RK4 run (re-run with twice the sub-steps)."""
+    from .integrators import simulate_batch
+
+    st = sim.settings
+    fine = simulate_batch(sim.system, [sim.excitation], duration=float(sim.t[-1] - sim.t[0]),
+                          parameters=sim.p, x0=sim.x[0], dt=st["dt"],
+                          substeps=2 * int(st["substeps"]), compiled=st.get("compiled", False),
+                          assess=False, accuracy_sample=0, **run_options)[0]
+    return 16.0 / 15.0 * relative_difference(sim.x, fine.x)
+
+
+def failed(sim, reason: str):
+    """``sim`` marked ``"failed"`` for ``reason`` (no further checks: e.g. non-finite)."""
+    return sim.assessed("failed", (reason,))
+
+
+def assess(sim, *, error_estimate: float | None = None):
+    """``sim`` with :attr:`~Simulation.status` ``"ok"`` or ``"failed"`` and its reasons."""
+    reasons = []
+    model = sim.system.model
+    if not np.all(np.isfinite(sim.z)):
+        reasons.append("the state became non-finite")
+    else:
+        if sim.energy_exact and model.metadata.single_lagrangian:
+            c = energy_closure(sim)
+            if not c <= AUDIT_TOLERANCE:
+                reasons.append(f"energy audit does not close: relative residual {c:.3g} > "
+                               f"{AUDIT_TOLERANCE:g}")
+        where = singular_state(sim)
+        if where is not None:
+            reasons.append(where)
+    if error_estimate is not None and not error_estimate <= ACCURACY_TOLERANCE:
+        reasons.append(f"estimated RK4 error {error_estimate:.3g} > {ACCURACY_TOLERANCE:g} "
+                       f"(step doubling); use more substeps or method='cvodes'")
+    return sim.assessed("failed" if reasons else "ok", tuple(reasons), error_estimate)
+
+
+def dataset_summary(ds) -> str:
+    """One line: how many runs of a sweep dataset (``trusted``, ``failure``,
+    ``accuracy_estimate`` on frequency x heading) are trusted, and why not."""
+    n = int(ds["trusted"].size)
+    worst = float(ds["accuracy_estimate"].max())
+    bad = [(float(f), float(h), str(ds["failure"].sel(frequency=f, heading=h).item()))
+           for f in ds["frequency"].values for h in ds["heading"].values
+           if int(ds["trusted"].sel(frequency=f, heading=h)) == 0]
+    acc = f"worst RK4 step-doubling estimate {worst:.2g}"
+    if not bad:
+        return f"all {n} runs trusted ({acc})"
+    first = "; ".join(f"{f:g} Hz, mu = {h:g} deg: {why}" for f, h, why in bad[:3])
+    more = f"; ... and {len(bad) - 3} more" if len(bad) > 3 else ""
+    return f"{len(bad)} of {n} runs NOT trusted ({acc}): {first}{more}"
