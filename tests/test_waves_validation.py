@@ -20,7 +20,7 @@ B = spectra.Bretschneider(hs=2.0, tz=7.0)
         (lambda: spectra.Bretschneider.from_peak_period(2.0, -3.0), r"tp .*-3\.0"),
         (lambda: spectra.Bretschneider.from_mean_period(2.0, 0), r"t1 .*0"),
         (lambda: spectra.Jonswap(hs=2.0, tp=-1.0), r"tp .*-1\.0"),
-        (lambda: spectra.Jonswap(hs=2.0, tp=8.0, gamma=0.5), r"gamma .*>= 1.*0\.5"),
+        (lambda: spectra.Jonswap(hs=2.0, tp=8.0, gamma=0.5), r"gamma = 0.5 is out of range"),
         (lambda: spectra.Jonswap(hs=2.0, tp=8.0, sigma_a=0.0), r"sigma_a .*> 0"),
         (lambda: spectra.Jonswap(hs=2.0, tp=8.0, gamma=2.0, normalisation="thesis"),
          r"gamma = 3\.3"),

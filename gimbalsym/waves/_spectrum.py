@@ -13,6 +13,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import integrate, optimize
 
+from ..errors import InputError
+from ..validation import check_number
 from ._validate import depth_value, frequency_array, positive_scalar
 from .dispersion import RHO, G, group_velocity, wavenumber
 
@@ -24,6 +26,37 @@ THESIS_TP_OVER_T1: float = 1.296
 #: T1/Tz implied exactly by the spectral moments of eq. (3.18) with its constant 691:
 #: 691^(1/4) pi^(1/4) / (2 pi) = 1.086396. Use it for a self-consistent ``tz``.
 EXACT_T1_OVER_TZ: float = (691.0 * math.pi) ** 0.25 / (2.0 * math.pi)
+
+
+HEIGHT_RANGE_M: tuple[float, float] = (1e-6, 1e3)
+"""Valid significant wave heights [m]: beyond them the moments under- or overflow."""
+
+PERIOD_RANGE_S: tuple[float, float] = (1e-2, 1e3)
+"""Valid wave periods (T_z, T_1, T_p) [s]: ``T^4`` and ``T^-4`` stay finite and nonzero."""
+
+
+def check_ranged(name: str, value: float, unit: str, lower: float, upper: float) -> float:
+    """A real number > 0 in ``[lower, upper]``; ``bool`` and strings are refused.
+
+    Raises :class:`~gimbalsym.errors.InputError` (a ``ValueError``) naming the value.
+    """
+    if isinstance(value, bool | str | bytes) or value is None:
+        check_number(name, value, unit, lower=lower, upper=upper)
+    try:
+        v = positive_scalar(name, value, unit)
+    except ValueError as exc:  # the waves' own message, as the project's InputError
+        raise InputError(str(exc)) from None
+    return check_number(name, v, unit, lower=lower, upper=upper)
+
+
+def check_height(name: str, value: float) -> float:
+    """A wave height [m] in :data:`HEIGHT_RANGE_M`."""
+    return check_ranged(name, value, "m", *HEIGHT_RANGE_M)
+
+
+def check_period(name: str, value: float) -> float:
+    """A wave period [s] in :data:`PERIOD_RANGE_S`."""
+    return check_ranged(name, value, "s", *PERIOD_RANGE_S)
 
 
 class WaveSpectrum:

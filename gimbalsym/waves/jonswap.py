@@ -10,10 +10,24 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import integrate, optimize
 
-from ._spectrum import THESIS_TP_OVER_T1, WaveSpectrum, _check_omega
-from ._validate import positive_scalar
+from ..errors import InputError
+from ..validation import check_choice
+from ._spectrum import (
+    THESIS_TP_OVER_T1,
+    WaveSpectrum,
+    _check_omega,
+    check_height,
+    check_period,
+    check_ranged,
+)
 
 _JONSWAP_NORMALISATIONS = ("goda", "thesis", "exact")
+
+GODA_GAMMA_MAX = 7.0
+"""Largest gamma of the ``"goda"`` normalisation (m0 within 0.9 % of Hs^2/16)."""
+
+EXACT_GAMMA_MAX = 50.0
+"""Largest gamma of the ``"exact"`` normalisation (its quadrature resolves the peak)."""
 
 
 @dataclass(frozen=True)
@@ -32,22 +46,27 @@ class Jonswap(WaveSpectrum):
     docs/errata/waves.md.) ``normalisation`` selects the constants:
 
     * ``"goda"`` (default): :math:`C = \tfrac{5}{16}(2\pi)^4 (1 - 0.287\ln\gamma)`,
-      :math:`D = \tfrac{5}{4}(2\pi)^4` (Goda 1988; DNV-RP-C205 Sec. 3.5.5). Valid for any
-      gamma; m0 = Hs^2/16 within about 1 % for 1 <= gamma <= 7.
+      :math:`D = \tfrac{5}{4}(2\pi)^4` (Goda 1988; DNV-RP-C205 Sec. 3.5.5).  An
+      approximation, m0 = Hs^2/16 within 0.9 % for 1 <= gamma <= 7
+      (:data:`GODA_GAMMA_MAX`); beyond it the error grows (H_m0 = 1.56 m for H_s = 2 m at
+      gamma = 20, negative densities from gamma = 32.6), so larger gamma is rejected.
     * ``"thesis"``: eq. (3.20) verbatim, C = 320, D = 1950. These constants embed
       gamma = 3.3, so any other gamma is rejected. m0 = Hs^2/16 within 0.5 %.
-    * ``"exact"``: the Goda shape rescaled numerically so that 4 sqrt(m0) == hs exactly.
+    * ``"exact"``: the same shape rescaled numerically so that 4 sqrt(m0) == hs exactly,
+      for 1 <= gamma <= :data:`EXACT_GAMMA_MAX` (the scale does not use Goda's factor,
+      so it stays positive).
 
     Parameters
     ----------
     hs : float
-        Significant wave height [m], > 0.
+        Significant wave height [m], in :data:`~._spectrum.HEIGHT_RANGE_M`.
     tp : float
-        Peak period T_p [s], > 0.
+        Peak period T_p [s], in :data:`~._spectrum.PERIOD_RANGE_S`.
     gamma : float, optional
-        Peak-enhancement factor [-], >= 1 (3.3 in the thesis).
+        Peak-enhancement factor [-], >= 1 (3.3 in the thesis); at most
+        :data:`GODA_GAMMA_MAX` for ``"goda"``, :data:`EXACT_GAMMA_MAX` for ``"exact"``.
     sigma_a, sigma_b : float, optional
-        Spectral width parameters below/above the peak [-], > 0.
+        Spectral width parameters below/above the peak [-], in [0.01, 0.5].
     normalisation : {"goda", "thesis", "exact"}, optional
         Choice of constants (see above).
     """
@@ -61,25 +80,21 @@ class Jonswap(WaveSpectrum):
     _scale: float = field(default=1.0, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "hs", positive_scalar("hs", self.hs, "m"))
-        object.__setattr__(self, "tp", positive_scalar("tp", self.tp, "s"))
-        g = float(self.gamma)
-        if not (math.isfinite(g) and g >= 1.0):
-            raise ValueError(f"gamma must be finite and >= 1, got {self.gamma!r}")
+        object.__setattr__(self, "hs", check_height("hs", self.hs))
+        object.__setattr__(self, "tp", check_period("tp", self.tp))
+        norm = check_choice("normalisation", self.normalisation, _JONSWAP_NORMALISATIONS)
+        gmax = {"goda": GODA_GAMMA_MAX, "exact": EXACT_GAMMA_MAX, "thesis": 3.3}[norm]
+        g = check_ranged("gamma", self.gamma, "", 1.0, gmax)
         object.__setattr__(self, "gamma", g)
-        object.__setattr__(self, "sigma_a", positive_scalar("sigma_a", self.sigma_a))
-        object.__setattr__(self, "sigma_b", positive_scalar("sigma_b", self.sigma_b))
-        if self.normalisation not in _JONSWAP_NORMALISATIONS:
-            raise ValueError(
-                f"normalisation must be one of {_JONSWAP_NORMALISATIONS}, "
-                f"got {self.normalisation!r}"
-            )
-        if self.normalisation == "thesis" and g != 3.3:
-            raise ValueError(
+        for name in ("sigma_a", "sigma_b"):
+            object.__setattr__(self, name, check_ranged(name, getattr(self, name), "", 0.01,
+                                                        0.5))
+        if norm == "thesis" and g != 3.3:
+            raise InputError(
                 "normalisation='thesis' uses eq. (3.20)'s constants 320 and 1950, which are "
                 f"only valid for gamma = 3.3; got gamma={g!r} (use 'goda' or 'exact')"
             )
-        if self.normalisation == "exact":
+        if norm == "exact":
             raw = WaveSpectrum.moment(self, 0)
             object.__setattr__(self, "_scale", (self.hs**2 / 16.0) / raw)
 
@@ -90,7 +105,7 @@ class Jonswap(WaveSpectrum):
         Note: 1.296 is the ratio of the Bretschneider shape; for gamma = 3.3 the JONSWAP
         shape's own ratio Tp/T1 is about 1.20 (see docs/errata/waves.md).
         """
-        t1 = positive_scalar("t1", t1, "s")
+        t1 = check_period("t1", t1)
         return cls(hs=hs, tp=THESIS_TP_OVER_T1 * t1, **kwargs)  # type: ignore[arg-type]
 
     @classmethod
@@ -100,7 +115,7 @@ class Jonswap(WaveSpectrum):
         T_z is proportional to T_p for fixed shape parameters, so T_p = tz / (T_z/T_p)
         computed once for the shape (Tp/Tz = 1.2854 for gamma = 3.3).
         """
-        tz = positive_scalar("tz", tz, "s")
+        tz = check_period("tz", tz)
         ratio = cls(hs=1.0, tp=1.0, **kwargs).zero_crossing_period  # type: ignore[arg-type]
         return cls(hs=hs, tp=tz / ratio, **kwargs)  # type: ignore[arg-type]
 
@@ -108,7 +123,9 @@ class Jonswap(WaveSpectrum):
     def _constants(self) -> tuple[float, float]:
         if self.normalisation == "thesis":
             return 320.0, 1950.0
-        c = 5.0 / 16.0 * (2.0 * math.pi) ** 4 * (1.0 - 0.287 * math.log(self.gamma))
+        c = 5.0 / 16.0 * (2.0 * math.pi) ** 4
+        if self.normalisation == "goda":
+            c *= 1.0 - 0.287 * math.log(self.gamma)
         return c, 1.25 * (2.0 * math.pi) ** 4
 
     @property

@@ -38,8 +38,10 @@ from ._spectrum import (  # noqa: F401 - the public face of the spectra
     THESIS_TP_OVER_T1,
     WaveSpectrum,
     _check_omega,
+    check_height,
+    check_period,
+    check_ranged,
 )
-from ._validate import positive_scalar
 from .jonswap import Jonswap
 from .tabulated import TabulatedSpectrum
 
@@ -79,11 +81,13 @@ class Bretschneider(WaveSpectrum):
     Parameters
     ----------
     hs : float
-        Significant wave height H_1/3 (= Hm0 for this spectrum) [m], > 0.
+        Significant wave height H_1/3 (= Hm0 for this spectrum) [m], in
+        :data:`HEIGHT_RANGE_M` (1e-6 ... 1e3 m).
     tz : float
-        Mean zero-crossing period T_z [s], > 0.
+        Mean zero-crossing period T_z [s], in :data:`PERIOD_RANGE_S` (0.01 ... 1000 s).
     t1_over_tz : float, optional
-        Ratio T1/Tz used to obtain the mean period T-bar of eq. (3.18) from ``tz``.
+        Ratio T1/Tz used to obtain the mean period T-bar of eq. (3.18) from ``tz``
+        (0.5 ... 2).
     """
 
     hs: float
@@ -94,9 +98,10 @@ class Bretschneider(WaveSpectrum):
     B_COEFF: ClassVar[float] = 691.0
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "hs", positive_scalar("hs", self.hs, "m"))
-        object.__setattr__(self, "tz", positive_scalar("tz", self.tz, "s"))
-        object.__setattr__(self, "t1_over_tz", positive_scalar("t1_over_tz", self.t1_over_tz))
+        object.__setattr__(self, "hs", check_height("hs", self.hs))
+        object.__setattr__(self, "tz", check_period("tz", self.tz))
+        object.__setattr__(self, "t1_over_tz",
+                           check_ranged("t1_over_tz", self.t1_over_tz, "", 0.5, 2.0))
 
     @classmethod
     def from_mean_period(
@@ -113,8 +118,8 @@ class Bretschneider(WaveSpectrum):
         t1_over_tz : float, optional
             Conversion used for the stored ``tz`` (eq. 3.19).
         """
-        t1 = positive_scalar("t1", t1, "s")
-        r = positive_scalar("t1_over_tz", t1_over_tz)
+        t1 = check_period("t1", t1)
+        r = check_ranged("t1_over_tz", t1_over_tz, "", 0.5, 2.0)
         return cls(hs=hs, tz=t1 / r, t1_over_tz=r)
 
     @classmethod
@@ -132,7 +137,7 @@ class Bretschneider(WaveSpectrum):
         t1_over_tz : float, optional
             Conversion used for the stored ``tz`` (eq. 3.19).
         """
-        tp = positive_scalar("tp", tp, "s")
+        tp = check_period("tp", tp)
         return cls.from_mean_period(hs, tp / THESIS_TP_OVER_T1, t1_over_tz=t1_over_tz)
 
     @property
