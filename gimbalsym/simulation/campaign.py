@@ -46,7 +46,6 @@ the free-space check), and a thesis-mode run writes its own file
 from __future__ import annotations
 
 import json
-import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -54,14 +53,25 @@ from typing import Any
 
 import numpy as np
 
-from ..prototype import full_gimbal_parameters, gimbal_2dof_parameters, plane
-from ..validation import check_integer
+from ..errors import InputError
+from ..validation import collect
 from .audit import audit
+from .cases import (  # noqa: F401 - part of the campaign interface
+    CASES,
+    MODELS,
+    PTO_MODES,
+    Case,
+    case_system,
+    check_model_name,
+    check_pto_mode,
+    get_case,
+)
 from .excitation import HarmonicExcitation
 from .integrators import DEFAULT_SUBSTEPS, THESIS_STEP, check_step, simulate_batch
 from .results import STEADY_WINDOW, save_netcdf, steady_state
+from .steps import check_substeps
 from .store import PartStore, output_lock, record_key, remove_stale_temporaries
-from .system import System, plane_channel_map
+from .system import System
 from .thesis_pto import thesis_power, thesis_power_factor  # noqa: F401 - public here too
 from .trust import dataset_summary
 
@@ -77,103 +87,15 @@ AMPLITUDE = 0.01
 DURATION = 60.0
 """Default simulated time per run [s] (the last 30 s are averaged)."""
 
-MODELS: tuple[str, ...] = ("gimbal_2dof", "full_gimbal", "driven_pendulum")
-
-PTO_MODES: tuple[str, ...] = ("connected", "thesis")
-"""PTO modes of the B cases: generators in the dynamics, or the thesis's post-hoc power."""
-
-
-def check_pto_mode(mode: str) -> str:
-    """Validate a PTO mode (``ValueError`` naming the valid modes)."""
-    if mode not in PTO_MODES:
-        raise ValueError(f"unknown pto_mode {mode!r}; valid modes are {', '.join(PTO_MODES)}")
-    return mode
-
-
-@dataclass(frozen=True)
-class Case:
-    """One row of Table 5.2.
-
-    Attributes
-    ----------
-    name
-        ``"A1"`` ... ``"B3"``.
-    pto
-        With PTO units (with-PTO Table 5.1 values; generators as set by the PTO mode).
-    locked
-        Locked coordinate (``"phi_p"``, ``"theta_p"``) or ``None`` (coupled).
-    """
-
-    name: str
-    pto: bool
-    locked: str | None
-
-    @property
-    def free(self) -> tuple[str, ...]:
-        return tuple(c for c in ("theta_p", "phi_p") if c != self.locked)
-
-    @property
-    def description(self) -> str:
-        dof = "coupled 2-DOF" if self.locked is None else f"1-DOF ({self.free[0]} free)"
-        return f"case {self.name}: {dof}, {'with' if self.pto else 'without'} PTO units"
-
-
-CASES: dict[str, Case] = {
-    "A1": Case("A1", False, "phi_p"), "A2": Case("A2", False, "theta_p"),
-    "A3": Case("A3", False, None),
-    "B1": Case("B1", True, "phi_p"), "B2": Case("B2", True, "theta_p"),
-    "B3": Case("B3", True, None),
-}
-
-
-def get_case(name: str) -> Case:
-    """Table 5.2 case by name (``ValueError`` naming the valid cases)."""
-    key = str(name).upper()
-    if key not in CASES:
-        raise ValueError(f"unknown case {name!r}; valid cases are {', '.join(CASES)}")
-    return CASES[key]
-
-
-def check_model_name(model: str) -> str:
-    if model not in MODELS:
-        raise ValueError(f"unknown model {model!r} for the Table 5.2 matrix; valid models are "
-                         f"{', '.join(MODELS)}")
-    return model
-
-
-def case_system(case: Case | str, model_name: str, *, energy: bool = True,
-                pto_mode: str = "connected") -> tuple[System, dict[str, float]]:
-    """The :class:`System` and parameter overrides of a Table 5.2 case on a model.
-
-    ``pto_mode`` (B cases): ``"connected"`` - one generator per axis shorted through its
-    terminal resistance (``n_gen = 1``, ``R_load = 0``); ``"thesis"`` - no generator in
-    the dynamics (``n_gen = 0``), the with-PTO Coulomb torques only.
-    """
-    import gimbalsym
-
-    case = get_case(case) if isinstance(case, str) else case
-    check_model_name(model_name)
-    n_gen = 1.0 if check_pto_mode(pto_mode) == "connected" else 0.0
-    model = gimbalsym.load_model(model_name)
-    if model_name == "driven_pendulum":
-        if case.locked is None:
-            raise ValueError(f"driven_pendulum is 1-DOF: it runs the locked cases A1, A2, B1, "
-                             f"B2, not {case.name}")
-        free = case.free[0]
-        d = plane(free, pto=case.pto)
-        params = {"m_p": d.mass, "l_p": d.length, "I_p": d.inertia,
-                  "tau_c_theta_p": d.coulomb_torque}
-        if case.pto:
-            params |= {"n_gen_theta_p": n_gen, "R_load_theta_p": 0.0}
-        cmap = plane_channel_map("x" if free == "theta_p" else "y")
-        return System(model, channel_map=cmap, energy=energy), params
-    base = (gimbal_2dof_parameters if model_name == "gimbal_2dof" else full_gimbal_parameters)
-    params = dict(base(pto=case.pto))
-    if case.pto:
-        params |= {"n_gen_theta_p": n_gen, "n_gen_phi_p": n_gen,
-                   "R_load_theta_p": 0.0, "R_load_phi_p": 0.0}
-    locked = () if case.locked is None else (case.locked,)
-    return System(model, locked=locked, energy=energy), params
+def _sequence(v, name: str, values) -> tuple:
+    """``values`` as a non-empty tuple (a failure recorded in ``v`` otherwise)."""
+    if isinstance(values, str | bytes) or not hasattr(values, "__iter__"):
+        v.fail(f"{name} must be a non-empty sequence of numbers, got {values!r}")
+        return ()
+    out = tuple(values)
+    if not out:
+        v.fail(f"{name} must not be empty")
+    return out
 
 
 @dataclass(frozen=True)
@@ -219,33 +141,31 @@ class CampaignSettings:
     accuracy_sample: int = field(default=1, kw_only=True)
 
     def __post_init__(self) -> None:
-        freqs = tuple(float(f) for f in self.frequencies_hz)
-        if not freqs:
-            raise ValueError("frequencies_hz must not be empty")
-        for f in freqs:
-            if not (math.isfinite(f) and f > 0):
-                raise ValueError(f"frequency {f!r} Hz is out of range; valid range (0, inf) Hz")
-        heads = tuple(float(h) for h in self.headings_deg)
-        if not heads or not all(math.isfinite(h) for h in heads):
-            raise ValueError("headings_deg must be a non-empty list of finite angles [deg]")
-        amp = float(self.amplitude)
-        if not (math.isfinite(amp) and amp >= 0):
-            raise ValueError(f"amplitude = {self.amplitude!r} m is out of range; valid range "
-                             f"[0, inf) m")
-        dur, win = float(self.duration), float(self.window)
-        if not (math.isfinite(win) and win > 0):
-            raise ValueError(f"window = {self.window!r} s is out of range; valid range (0, inf) s")
-        if not (math.isfinite(dur) and dur >= win):
-            raise ValueError(f"duration = {self.duration!r} s is shorter than the {win:g} s "
-                             f"averaging window; valid range [{win:g}, inf) s")
+        with collect() as v:  # every problem at once, in the validator's format
+            freqs = tuple(v.number(f"frequencies_hz[{i}]", f, "Hz", lower=0.0,
+                                   lower_inclusive=False)
+                          for i, f in enumerate(_sequence(v, "frequencies_hz",
+                                                          self.frequencies_hz)))
+            heads = tuple(v.number(f"headings_deg[{i}]", h, "deg")
+                          for i, h in enumerate(_sequence(v, "headings_deg",
+                                                          self.headings_deg)))
+            amp = v.number("amplitude", self.amplitude, "m", lower=0.0)
+            win = v.number("window", self.window, "s", lower=0.0, lower_inclusive=False)
+            dur = v.number("duration", self.duration, "s", lower=0.0, lower_inclusive=False)
+            v.number("dt", self.dt, "s", lower=0.0, lower_inclusive=False)
+            v.integer("n_threads", self.n_threads, lower=1)
+            v.integer("accuracy_sample", self.accuracy_sample, lower=0,
+                      upper=max(len(heads), 1))
+            for check, value in ((check_pto_mode, self.pto_mode),
+                                 (check_substeps, self.substeps)):
+                try:
+                    check(value)
+                except ValueError as exc:
+                    v.fail(str(exc))
+        if not dur >= win:
+            raise InputError(f"duration = {dur:g} s is shorter than the {win:g} s averaging "
+                             f"window; valid range [{win:g}, inf) s")
         check_step(self.dt, [HarmonicExcitation(amplitude=amp, frequency_hz=f) for f in freqs])
-        if int(self.substeps) != self.substeps or self.substeps < 1:
-            raise ValueError(f"substeps = {self.substeps!r} is out of range; valid range 1, 2, ...")
-        if int(self.n_threads) < 1:
-            raise ValueError(f"n_threads = {self.n_threads!r}; valid range 1, 2, ...")
-        check_pto_mode(self.pto_mode)
-        check_integer("accuracy_sample", self.accuracy_sample, lower=0,
-                      upper=len(heads))
         object.__setattr__(self, "frequencies_hz", freqs)
         object.__setattr__(self, "headings_deg", heads)
         object.__setattr__(self, "amplitude", amp)
@@ -257,6 +177,7 @@ class CampaignSettings:
 
     def as_dict(self) -> dict[str, Any]:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
 
     def record(self, case: str, model: str, parameters: dict[str, float] | None = None, *,
                model_hash: str = "") -> dict[str, Any]:
