@@ -70,7 +70,12 @@ def to_dataset(sim) -> Any:
         "settings": json.dumps(dict(sim.settings)),
         "excitation": json.dumps(excitation_record(sim.excitation)),
         "parameters": json.dumps(m.parameter_dict(sim.p)),
+        "status": sim.status,
+        "trusted": int(sim.trusted),
+        "reasons": "; ".join(sim.reasons),
     }
+    if sim.error_estimate is not None:
+        attrs["error_estimate"] = float(sim.error_estimate)
     return xr.Dataset(data, coords={"time": ("time", sim.t, {"units": "s"})}, attrs=attrs)
 
 
