@@ -160,3 +160,25 @@ def test_default_cache_dir_comes_from_paths(monkeypatch, tmp_path):
     f.write_text("x")
     monkeypatch.setenv("GIMBALSYM_CACHE_DIR", str(f))
     _vm_with_notice(None)
+
+
+def test_sweep_with_an_unusable_cache_runs_on_the_vm(tmp_path, monkeypatch):
+    """Was: OSError [Errno 30] / NotADirectoryError and an empty .parts/ folder."""
+    from gimbalsym.errors import CompileCacheWarning
+    from gimbalsym.simulation import campaign as cp
+    from gimbalsym.simulation import integrators
+
+    f = tmp_path / "file"
+    f.write_text("x")
+    monkeypatch.setenv("GIMBALSYM_CACHE_DIR", str(f / "below"))
+    monkeypatch.setattr(integrators, "_RUN_CACHE", {})  # no run function from earlier tests
+    s = cp.CampaignSettings(frequencies_hz=(0.9,), headings_deg=(0.0, 30.0), duration=6.0,
+                            window=5.0, accuracy_sample=0)
+    out = tmp_path / "out"
+    with warnings.catch_warnings(record=True) as rec:
+        warnings.simplefilter("always")
+        ds = cp.run_campaign("A1", "driven_pendulum", settings=s, out_dir=out, progress=False)
+    notes = [str(w.message) for w in rec if issubclass(w.category, CompileCacheWarning)]
+    assert notes and all("CasADi VM" in n and "\n" not in n for n in notes)
+    assert ds["trusted"].values.all()
+    assert sorted(p.name for p in out.iterdir()) == ["A1_driven_pendulum.nc"]
