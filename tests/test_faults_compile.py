@@ -182,3 +182,17 @@ def test_sweep_with_an_unusable_cache_runs_on_the_vm(tmp_path, monkeypatch):
     assert notes and all("CasADi VM" in n and "\n" not in n for n in notes)
     assert ds["trusted"].values.all()
     assert sorted(p.name for p in out.iterdir()) == ["A1_driven_pendulum.nc"]
+
+
+def test_abandoned_build_temporaries_are_removed(built, tmp_path, repo):
+    """A build killed by SIGKILL leaves ``.<name>.so.<random>.tmp``; old ones are removed."""
+    name = built[2]
+    old = [tmp_path / f".{name}.k1ll3d.tmp", tmp_path / f".{name}.sha256.x.tmp"]
+    fresh = tmp_path / f".{name}.bu1ld1ng.tmp"  # may belong to a running build: kept
+    for p in [*old, fresh]:
+        p.write_bytes(b"\0" * 100)
+    for p in old:
+        os.utime(p, (p.stat().st_atime - 2 * comp.STALE_TMP_AGE,) * 2)
+    backend, v, ref, _ = _child(tmp_path, repo)
+    assert backend == "compiled-c" and v == ref
+    assert not any(p.exists() for p in old) and fresh.exists()

@@ -100,8 +100,26 @@ def _vm(functions, prefix: str, why: str) -> tuple[dict[str, ca.Function], str]:
     return dict(functions), "casadi-vm"
 
 
+STALE_TMP_AGE = 3600.0
+"""Age [s] after which a build temporary ``.<name>.so.<random>.tmp`` counts as abandoned."""
+
+
+def _remove_abandoned(so: Path) -> None:
+    """Delete build temporaries of ``so`` a killed process left (older than an hour)."""
+    import time
+
+    now = time.time()
+    for p in [*so.parent.glob(f".{so.name}.*.tmp"), *so.parent.glob(f".{so.name}{_SIDECAR}.*.tmp")]:
+        try:
+            if now - p.stat().st_mtime > STALE_TMP_AGE:
+                p.unlink()
+        except OSError:
+            pass
+
+
 def _build(cc: str, c_path: Path, so: Path) -> str | None:
     """Compile ``c_path`` into ``so`` (hash sidecar first); the error text on failure."""
+    _remove_abandoned(so)
     fd, tmp_so = tempfile.mkstemp(dir=so.parent, prefix=f".{so.name}.", suffix=".tmp")
     os.close(fd)
     try:
