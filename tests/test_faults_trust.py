@@ -142,3 +142,15 @@ def test_bad_substeps(fg, bad):
     exc = HarmonicExcitation(amplitude=0.01, frequency_hz=0.9)
     with pytest.raises(InputError, match="substeps"):
         simulate(fg, exc, duration=1.0, substeps=bad)
+
+
+def test_zero_amplitude_at_an_absurd_frequency_is_refused(fg):
+    """amplitude = 0, frequency_hz = 1e308 gave NaN inputs; a simulation refuses its step."""
+    exc = HarmonicExcitation(amplitude=0.0, frequency_hz=1e308)
+    with pytest.raises(InputError, match=r"^excitation frequency 1e\+308 Hz cannot be "
+                                         r"resolved by any time step"):
+        simulate(fg, exc, duration=1.0)
+    exc = HarmonicExcitation(amplitude=0.0, frequency_hz=1e5)
+    with pytest.raises(InputError, match=r"^dt = 0.01 s is too coarse for excitation "
+                                         r"frequency 100000 Hz; valid range \(0, 1e-06\] s"):
+        simulate(fg, exc, duration=1.0)

@@ -51,8 +51,11 @@ def check_step(dt: float, excitation: Excitation | Sequence[Excitation]) -> floa
     fmax = max((e.max_frequency_hz or 0.0) for e in excs) if excs else 0.0
     if fmax > 0:
         limit = 1.0 / (MIN_STEPS_PER_PERIOD * fmax)
+        if not limit > 0.0:  # 10 fmax overflows: no step resolves it
+            raise InputError(f"excitation frequency {fmax:g} Hz cannot be resolved by any "
+                             f"time step; use a finite frequency below 1e+300 Hz")
         if dt > limit * (1 + 1e-12):
-            raise ValueError(
+            raise InputError(
                 f"dt = {dt:g} s is too coarse for excitation frequency {fmax:g} Hz; valid range "
                 f"(0, {limit:g}] s (at least {MIN_STEPS_PER_PERIOD} steps per period)")
     return dt
