@@ -46,7 +46,6 @@ the free-space check), and a thesis-mode run writes its own file
 from __future__ import annotations
 
 import json
-import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -54,15 +53,28 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import InputError
 from ..excitation import HarmonicExcitation
 from ..experiment import AMPLITUDE_M, FREQUENCIES_HZ, HEADINGS_DEG
-from ..prototype import full_gimbal_parameters, gimbal_2dof_parameters, plane
+from ..validation import collect
 from .audit import audit
+from .cases import (  # noqa: F401 - part of the campaign interface
+    CASES,
+    MODELS,
+    PTO_MODES,
+    Case,
+    case_system,
+    check_model_name,
+    check_pto_mode,
+    get_case,
+)
 from .integrators import DEFAULT_SUBSTEPS, THESIS_STEP, check_step, simulate_batch
 from .results import STEADY_WINDOW, save_netcdf, steady_state
+from .steps import check_substeps
 from .store import PartStore, output_lock, record_key, remove_stale_temporaries
-from .system import System, plane_channel_map
+from .system import System
 from .thesis_pto import thesis_power, thesis_power_factor  # noqa: F401 - public here too
+from .trust import dataset_summary
 
 AMPLITUDE = AMPLITUDE_M
 """Table 5.2 base amplitude ``X_o`` [m] (:data:`gimbalsym.experiment.AMPLITUDE_M`)."""
@@ -70,103 +82,15 @@ AMPLITUDE = AMPLITUDE_M
 DURATION = 60.0
 """Default simulated time per run [s] (the last 30 s are averaged)."""
 
-MODELS: tuple[str, ...] = ("gimbal_2dof", "full_gimbal", "driven_pendulum")
-
-PTO_MODES: tuple[str, ...] = ("connected", "thesis")
-"""PTO modes of the B cases: generators in the dynamics, or the thesis's post-hoc power."""
-
-
-def check_pto_mode(mode: str) -> str:
-    """Validate a PTO mode (``ValueError`` naming the valid modes)."""
-    if mode not in PTO_MODES:
-        raise ValueError(f"unknown pto_mode {mode!r}; valid modes are {', '.join(PTO_MODES)}")
-    return mode
-
-
-@dataclass(frozen=True)
-class Case:
-    """One row of Table 5.2.
-
-    Attributes
-    ----------
-    name
-        ``"A1"`` ... ``"B3"``.
-    pto
-        With PTO units (with-PTO Table 5.1 values; generators as set by the PTO mode).
-    locked
-        Locked coordinate (``"phi_p"``, ``"theta_p"``) or ``None`` (coupled).
-    """
-
-    name: str
-    pto: bool
-    locked: str | None
-
-    @property
-    def free(self) -> tuple[str, ...]:
-        return tuple(c for c in ("theta_p", "phi_p") if c != self.locked)
-
-    @property
-    def description(self) -> str:
-        dof = "coupled 2-DOF" if self.locked is None else f"1-DOF ({self.free[0]} free)"
-        return f"case {self.name}: {dof}, {'with' if self.pto else 'without'} PTO units"
-
-
-CASES: dict[str, Case] = {
-    "A1": Case("A1", False, "phi_p"), "A2": Case("A2", False, "theta_p"),
-    "A3": Case("A3", False, None),
-    "B1": Case("B1", True, "phi_p"), "B2": Case("B2", True, "theta_p"),
-    "B3": Case("B3", True, None),
-}
-
-
-def get_case(name: str) -> Case:
-    """Table 5.2 case by name (``ValueError`` naming the valid cases)."""
-    key = str(name).upper()
-    if key not in CASES:
-        raise ValueError(f"unknown case {name!r}; valid cases are {', '.join(CASES)}")
-    return CASES[key]
-
-
-def check_model_name(model: str) -> str:
-    if model not in MODELS:
-        raise ValueError(f"unknown model {model!r} for the Table 5.2 matrix; valid models are "
-                         f"{', '.join(MODELS)}")
-    return model
-
-
-def case_system(case: Case | str, model_name: str, *, energy: bool = True,
-                pto_mode: str = "connected") -> tuple[System, dict[str, float]]:
-    """The :class:`System` and parameter overrides of a Table 5.2 case on a model.
-
-    ``pto_mode`` (B cases): ``"connected"`` - one generator per axis shorted through its
-    terminal resistance (``n_gen = 1``, ``R_load = 0``); ``"thesis"`` - no generator in
-    the dynamics (``n_gen = 0``), the with-PTO Coulomb torques only.
-    """
-    from ..numeric.loader import load_model
-
-    case = get_case(case) if isinstance(case, str) else case
-    check_model_name(model_name)
-    n_gen = 1.0 if check_pto_mode(pto_mode) == "connected" else 0.0
-    model = load_model(model_name)
-    if model_name == "driven_pendulum":
-        if case.locked is None:
-            raise ValueError(f"driven_pendulum is 1-DOF: it runs the locked cases A1, A2, B1, "
-                             f"B2, not {case.name}")
-        free = case.free[0]
-        d = plane(free, pto=case.pto)
-        params = {"m_p": d.mass, "l_p": d.length, "I_p": d.inertia,
-                  "tau_c_theta_p": d.coulomb_torque}
-        if case.pto:
-            params |= {"n_gen_theta_p": n_gen, "R_load_theta_p": 0.0}
-        cmap = plane_channel_map("x" if free == "theta_p" else "y")
-        return System(model, channel_map=cmap, energy=energy), params
-    base = (gimbal_2dof_parameters if model_name == "gimbal_2dof" else full_gimbal_parameters)
-    params = dict(base(pto=case.pto))
-    if case.pto:
-        params |= {"n_gen_theta_p": n_gen, "n_gen_phi_p": n_gen,
-                   "R_load_theta_p": 0.0, "R_load_phi_p": 0.0}
-    locked = () if case.locked is None else (case.locked,)
-    return System(model, locked=locked, energy=energy), params
+def _sequence(v, name: str, values) -> tuple:
+    """``values`` as a non-empty tuple (a failure recorded in ``v`` otherwise)."""
+    if isinstance(values, str | bytes) or not hasattr(values, "__iter__"):
+        v.fail(f"{name} must be a non-empty sequence of numbers, got {values!r}")
+        return ()
+    out = tuple(values)
+    if not out:
+        v.fail(f"{name} must not be empty")
+    return out
 
 
 @dataclass(frozen=True)
@@ -195,6 +119,9 @@ class CampaignSettings:
         B cases: ``"connected"`` (generators in the dynamics, default) or ``"thesis"``
         (Coulomb friction only, post-hoc power ``mean_P_thesis_<q>``); see
         :data:`PTO_MODES`.
+    accuracy_sample
+        Runs per frequency (the most vigorous) whose RK4 error is estimated by step
+        doubling (:mod:`.trust`); ``0`` skips the estimate.
     """
 
     frequencies_hz: tuple[float, ...] = field(default=FREQUENCIES_HZ, kw_only=True)
@@ -206,33 +133,34 @@ class CampaignSettings:
     window: float = field(default=STEADY_WINDOW, kw_only=True)
     n_threads: int = field(default=2, kw_only=True)
     pto_mode: str = field(default="connected", kw_only=True)
+    accuracy_sample: int = field(default=1, kw_only=True)
 
     def __post_init__(self) -> None:
-        freqs = tuple(float(f) for f in self.frequencies_hz)
-        if not freqs:
-            raise ValueError("frequencies_hz must not be empty")
-        for f in freqs:
-            if not (math.isfinite(f) and f > 0):
-                raise ValueError(f"frequency {f!r} Hz is out of range; valid range (0, inf) Hz")
-        heads = tuple(float(h) for h in self.headings_deg)
-        if not heads or not all(math.isfinite(h) for h in heads):
-            raise ValueError("headings_deg must be a non-empty list of finite angles [deg]")
-        amp = float(self.amplitude)
-        if not (math.isfinite(amp) and amp >= 0):
-            raise ValueError(f"amplitude = {self.amplitude!r} m is out of range; valid range "
-                             f"[0, inf) m")
-        dur, win = float(self.duration), float(self.window)
-        if not (math.isfinite(win) and win > 0):
-            raise ValueError(f"window = {self.window!r} s is out of range; valid range (0, inf) s")
-        if not (math.isfinite(dur) and dur >= win):
-            raise ValueError(f"duration = {self.duration!r} s is shorter than the {win:g} s "
-                             f"averaging window; valid range [{win:g}, inf) s")
+        with collect() as v:  # every problem at once, in the validator's format
+            freqs = tuple(v.number(f"frequencies_hz[{i}]", f, "Hz", lower=0.0,
+                                   lower_inclusive=False)
+                          for i, f in enumerate(_sequence(v, "frequencies_hz",
+                                                          self.frequencies_hz)))
+            heads = tuple(v.number(f"headings_deg[{i}]", h, "deg")
+                          for i, h in enumerate(_sequence(v, "headings_deg",
+                                                          self.headings_deg)))
+            amp = v.number("amplitude", self.amplitude, "m", lower=0.0)
+            win = v.number("window", self.window, "s", lower=0.0, lower_inclusive=False)
+            dur = v.number("duration", self.duration, "s", lower=0.0, lower_inclusive=False)
+            v.number("dt", self.dt, "s", lower=0.0, lower_inclusive=False)
+            v.integer("n_threads", self.n_threads, lower=1)
+            v.integer("accuracy_sample", self.accuracy_sample, lower=0,
+                      upper=max(len(heads), 1))
+            for check, value in ((check_pto_mode, self.pto_mode),
+                                 (check_substeps, self.substeps)):
+                try:
+                    check(value)
+                except ValueError as exc:
+                    v.fail(str(exc))
+        if not dur >= win:
+            raise InputError(f"duration = {dur:g} s is shorter than the {win:g} s averaging "
+                             f"window; valid range [{win:g}, inf) s")
         check_step(self.dt, [HarmonicExcitation(amplitude=amp, frequency_hz=f) for f in freqs])
-        if int(self.substeps) != self.substeps or self.substeps < 1:
-            raise ValueError(f"substeps = {self.substeps!r} is out of range; valid range 1, 2, ...")
-        if int(self.n_threads) < 1:
-            raise ValueError(f"n_threads = {self.n_threads!r}; valid range 1, 2, ...")
-        check_pto_mode(self.pto_mode)
         object.__setattr__(self, "frequencies_hz", freqs)
         object.__setattr__(self, "headings_deg", heads)
         object.__setattr__(self, "amplitude", amp)
@@ -244,6 +172,7 @@ class CampaignSettings:
 
     def as_dict(self) -> dict[str, Any]:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
 
     def record(self, case: str, model: str, parameters: dict[str, float] | None = None, *,
                model_hash: str = "") -> dict[str, Any]:
@@ -297,11 +226,14 @@ def _frequency_block(system: System, params: dict[str, float], case: Case, model
     excs = [HarmonicExcitation(amplitude=s.amplitude, frequency_hz=f_hz, heading_deg=mu)
             for mu in s.headings_deg]
     sims = simulate_batch(system, excs, duration=s.duration, parameters=p, dt=s.dt,
-                          substeps=s.substeps, n_threads=s.n_threads)
-    measures = [steady_state(sim, window=s.window) for sim in sims]
-    if case.pto and s.pto_mode == "thesis":
-        measures = [mm | thesis_power(sim, window=s.window) for mm, sim in zip(measures, sims)]
-    audits = [audit(sim) for sim in sims]
+                          substeps=s.substeps, n_threads=s.n_threads,
+                          accuracy_sample=s.accuracy_sample, nonfinite="flag")
+    with np.errstate(all="ignore"):  # a diverged run's measures are NaN (missing)
+        measures = [steady_state(sim, window=s.window) for sim in sims]
+        if case.pto and s.pto_mode == "thesis":
+            measures = [mm | thesis_power(sim, window=s.window)
+                        for mm, sim in zip(measures, sims)]
+        audits = [audit(sim) for sim in sims]
     m = system.model
     data: dict[str, Any] = {}
     for key in measures[0]:
@@ -310,11 +242,21 @@ def _frequency_block(system: System, params: dict[str, float], case: Case, model
     data["energy_closure"] = (("heading",), np.array([a.relative_closure for a in audits]),
                               {"units": "-", "long_name": "relative energy-audit residual"})
     data["base_work"] = (("heading",), np.array([a.base_work for a in audits]), {"units": "J"})
+    data["trusted"] = (("heading",), np.array([sim.trusted for sim in sims], dtype=np.int8),
+                       {"units": "-", "long_name": "1: the run passed every check of "
+                        "gimbalsym.simulation.trust; 0: see failure"})
+    data["failure"] = (("heading",), np.array(["; ".join(sim.reasons) for sim in sims],
+                                              dtype=object),
+                       {"long_name": "why the run cannot be trusted (empty if trusted)"})
+    est = [sim.error_estimate for sim in sims if sim.error_estimate is not None]
+    data["accuracy_estimate"] = ((), float(max(est)) if est else 0.0, {
+        "units": "-", "long_name": f"largest RK4 step-doubling error estimate of the "
+        f"{s.accuracy_sample} most vigorous run(s) at this frequency (0: none sampled)"})
     for i, name in enumerate(m.states):
         unit = "rad/s" if name.endswith("_dot") else "rad"
-        data[name] = (("heading", "time"),
-                      np.stack([sim.x[:, i] for sim in sims]).astype(np.float32),
-                      {"units": unit})
+        with np.errstate(over="ignore"):  # only a failed (flagged) run exceeds float32
+            hist = np.stack([sim.x[:, i] for sim in sims]).astype(np.float32)
+        data[name] = (("heading", "time"), hist, {"units": unit})
     ds = xr.Dataset(data, coords={"heading": ("heading", np.array(s.headings_deg),
                                               {"units": "deg"}),
                                   "time": ("time", sims[0].t, {"units": "s"})})
@@ -465,5 +407,8 @@ def _merge(blocks: list[Any], case: Case, model: str, s: CampaignSettings,
         "settings": json.dumps(s.as_dict()), "parameters": json.dumps(params),
         "integrator": f"RK4, output step {s.dt:g} s, internal step {s.dt / s.substeps:g} s",
         "source": "gimbalsym.simulation.campaign (thesis Table 5.2)",
+        "n_untrusted": int((ds["trusted"] == 0).sum()),
+        "trust_summary": dataset_summary(ds),
     })
     return ds
+
