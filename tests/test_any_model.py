@@ -204,3 +204,30 @@ def test_irregular_excitation_reproduces_the_pto_time_domain_check():
     k0 = int(round(20.0 / 0.01))
     mean = (W[-1] - W[k0]) / (sim.t[-1] - sim.t[k0])
     assert mean == pytest.approx(ref["P_pto"], rel=1e-3)
+
+
+def test_sampled_work_of_a_model_without_power_outputs():
+    # energy=False integrates the sampled powers; a model lacking them gets zero work, no KeyError
+    m = gimbalsym.load_model("simple_pendulum")
+    sim = simulate(System(m, energy=False), ZeroExcitation(), duration=2.0, x0=[0.3, 0.0],
+                   method="cvodes", rtol=1e-10, atol=1e-12)
+    from gimbalsym.simulation.system import POWER_OUTPUTS, QUADRATURES
+
+    system = sim.system
+    assert system.missing_powers  # the point of the test
+    work = sim.work
+    assert tuple(work) == QUADRATURES
+    for q, p in zip(QUADRATURES, POWER_OUTPUTS):
+        assert np.all(np.isfinite(work[q]))
+        if p in system.missing_powers:
+            assert np.all(work[q] == 0.0)
+
+
+def test_rk4_refuses_an_excitation_with_other_channels():
+    from gimbalsym.excitation.waves import WAVE_FORCE_CHANNELS
+
+    m = gimbalsym.load_model("ship_3dof")
+    system = System(m, channels=WAVE_FORCE_CHANNELS)
+    with pytest.raises(InputError, match="was built for channels"):
+        simulate(system, HarmonicExcitation(amplitude=0.01, frequency_hz=0.9, heading_deg=0.0),
+                 duration=1.0)

@@ -61,6 +61,7 @@ def _rk4_run_function(system: System, excitation: Excitation, dt: float, substep
     With ``p_fixed`` the parameters are folded into the graph as constants (zero
     products vanish; ~3x fewer operations) and the ``p`` input is ignored.
     """
+    system.check_excitation(excitation)  # a clear message instead of a CasADi size error
     pkey = None if p_fixed is None else np.asarray(p_fixed, dtype=float).tobytes()
     key = (id(system), excitation.family, excitation.theta.size, dt, substeps, n_steps,
            compiled, pkey)

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from ..excitation import Excitation
-from .system import QUADRATURES, System
+from .system import POWER_OUTPUTS, QUADRATURES, System
 
 
 @dataclass(frozen=True, eq=False)
@@ -91,7 +91,10 @@ class Simulation:
             return {k: self.z[:, nx + i] for i, k in enumerate(QUADRATURES)}
         sig = self.signals()
         out = {}
-        for k, pname in zip(QUADRATURES, ("P_base", "P_friction", "P_pto", "P_elec")):
+        for k, pname in zip(QUADRATURES, POWER_OUTPUTS):
+            if pname not in sig:  # the model lacks this power (System.missing_powers)
+                out[k] = np.zeros(self.t.shape)
+                continue
             pw = np.asarray(sig[pname], dtype=float).ravel()
             inc = 0.5 * (pw[1:] + pw[:-1]) * np.diff(self.t)
             out[k] = np.concatenate([[0.0], np.cumsum(inc)])
