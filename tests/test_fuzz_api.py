@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 import gimbalsym
 from gimbalsym.errors import InputError
 from gimbalsym.simulation import HarmonicExcitation, System, simulate
-from gimbalsym.simulation.trajectory import IntegrationError
+from gimbalsym.errors import IntegrationError
 from gimbalsym.waves import encounter, sea_areas
 from gimbalsym.waves.spectra import Bretschneider, Jonswap
 
