@@ -16,9 +16,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import gimbalsym
-from gimbalsym.errors import InputError
+from gimbalsym.errors import InputError, IntegrationError
 from gimbalsym.simulation import HarmonicExcitation, System, simulate
-from gimbalsym.errors import IntegrationError
 from gimbalsym.waves import encounter, sea_areas
 from gimbalsym.waves.spectra import Bretschneider, Jonswap
 
