@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate gimbal_2dof`
-# source-sha256: 4398aeebe01f963200a822a9c32bcfb600dfd5bb9c0415cb0a7d03cbc3045418
+# source-sha256: ca5785b0a87e8d01233182e7e231d6d54db028ac61eabcf287a3caabd7b4d5a7
 # content-sha256: 66251438ed08a8c3fd3bc7349ec9edde5d5d58bd7c32de7cd1f67e5b863b2d62
 """Generated CasADi artefact of model 'gimbal_2dof': thesis 2-DOF gimballed pendulum (per-plane Lagrangians, eqs 5.15-5.16).
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: de5ee667ae17a5b3e42274b3e1858f79dbe921d67124d6062917aba07ea5a712
+# source-sha256: 54b7498b5591f6fb727933307734b1ec63974d43255fc84b3ed1c691f34aebc0
 # content-sha256: 60290fc75982b6f9f00c35f80f8361e2cae182739134e23bfd28e0aea398346c
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 

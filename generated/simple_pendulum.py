@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: 84f6fc491cbe2437e893698ee93967b467b14fc73a95afb78a05e5d07cb533be
+# source-sha256: f0188450585fb45ebae767018bcae3e847e97df60c2df34a3286ec81813e0a34
 # content-sha256: 790d5986adc0f2c55cdc1c6b5558e71cb2231de6de5e78407c0685c0e30e4bc9
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 

@@ -43,9 +43,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ..files import atomic_write_text
     from ..simulation.campaign import CampaignSettings
     from ..simulation.compare import compare_models, report_markdown
-    from ..simulation.results import atomic_write
 
     if not 0 < args.tolerance < 1:
         raise ValueError(f"tolerance = {args.tolerance!r} is out of range; valid range (0, 1)")
@@ -64,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
         parts.append(report_markdown(cmp, tolerance=args.tolerance))
     text = "\n".join(parts)
     path = args.report or (args.out / "comparison.md")
-    atomic_write(path, lambda p: p.write_text(text, encoding="utf-8"))
+    atomic_write_text(path, text)
     print(text)
     print(f"wrote {path}")
     return 0

@@ -6,8 +6,6 @@ Separate steps, as in pydy's codegen: *print* (:mod:`.writer`, :mod:`.latex`),
 
 from __future__ import annotations
 
-import os
-import tempfile
 import time
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -16,6 +14,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..catalogue import MODELS, check_name
+from ..files import atomic_write_text
 from ..numeric.loader import exec_artefact_body
 from ..numeric.model import ModelMetadata, NumericModel
 from ..paths import generated_dir, import_derivation
@@ -25,18 +24,6 @@ from ..symbolic.eom import EquationsOfMotion
 from ..symbolic.model import ModelDefinition, build_model
 from .latex import equations_markdown
 from .writer import artefact_body, metadata_dict
-
-
-def _atomic_write(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 @dataclass(frozen=True)
@@ -66,8 +53,8 @@ def write_artefact(defn: ModelDefinition, directory: Path, *, source: str) -> Ge
     md = equations_markdown(defn, "<!-- " + header.splitlines()[2].lstrip("# ") + " -->")
     seconds = time.perf_counter() - t0
     directory = Path(directory)
-    _atomic_write(directory / f"{defn.name}.py", header + body)
-    _atomic_write(directory / f"{defn.name}.md", md)
+    atomic_write_text(directory / f"{defn.name}.py", header + body)
+    atomic_write_text(directory / f"{defn.name}.md", md)
     return GeneratedFiles(defn.name, directory / f"{defn.name}.py",
                           directory / f"{defn.name}.md", seconds)
 
@@ -86,7 +73,7 @@ def regenerate(names: Iterable[str] | None = None, directory: Path | None = None
                                   time.perf_counter() - t0))
     init = directory / "__init__.py"
     if not init.exists():
-        _atomic_write(init, '"""Checked-in generated artefacts (do not edit by hand)."""\n')
+        atomic_write_text(init, '"""Checked-in generated artefacts (do not edit by hand)."""\n')
     return out
 
 

@@ -21,7 +21,6 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import tempfile
 import warnings
 from collections.abc import Mapping
 from pathlib import Path
@@ -30,6 +29,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..errors import HydroCacheWarning
+from ..files import atomic_write
 from ..paths import CACHE_ENV_VAR, cache_dir
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -142,20 +142,8 @@ def store_cached(path: Path, ds: xr.Dataset) -> None:
     """
     from capytaine.io.xarray import save_dataset_as_netcdf
 
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.stem + ".", suffix=".tmp")
-    os.close(fd)
-    try:
-        save_dataset_as_netcdf(tmp, ds)  # Capytaine's export (splits complex values)
-        with open(tmp, "rb+") as fh:  # make sure the bytes are on disk before the rename
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    # Capytaine's export (splits complex values), fsync'ed and renamed atomically
+    atomic_write(path, lambda p: save_dataset_as_netcdf(str(p), ds))
 
 
 def load_cached(path: Path, *, key: str) -> xr.Dataset | None:

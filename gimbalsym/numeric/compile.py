@@ -30,6 +30,7 @@ from pathlib import Path
 import casadi as ca
 
 from ..errors import CompileCacheWarning
+from ..files import atomic_write, atomic_write_text
 from ..paths import cache_dir as default_cache_dir
 
 _FLAGS = ["-O2", "-shared", "-fPIC"]
@@ -64,23 +65,6 @@ def verify_object(so: Path) -> bool:
         return len(expected) == 64 and file_sha256(so) == expected
     except (OSError, UnicodeDecodeError):
         return False
-
-
-def _fsync_replace(tmp: str, final: Path) -> None:
-    with open(tmp, "rb+") as fh:  # the bytes are on disk before the rename
-        os.fsync(fh.fileno())
-    os.replace(tmp, final)
-
-
-def _write_text_atomic(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="ascii") as fh:
-            fh.write(text)
-        _fsync_replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def _usable_dir(root: Path) -> str | None:
@@ -120,15 +104,14 @@ def _remove_abandoned(so: Path) -> None:
 def _build(cc: str, c_path: Path, so: Path) -> str | None:
     """Compile ``c_path`` into ``so`` (hash sidecar first); the error text on failure."""
     _remove_abandoned(so)
-    fd, tmp_so = tempfile.mkstemp(dir=so.parent, prefix=f".{so.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        subprocess.run([cc, *_FLAGS, str(c_path), "-o", tmp_so, "-lm"], check=True,
+    def build(tmp_so: Path) -> None:
+        subprocess.run([cc, *_FLAGS, str(c_path), "-o", str(tmp_so), "-lm"], check=True,
                        capture_output=True, text=True)
-        _write_text_atomic(sidecar(so), file_sha256(Path(tmp_so)) + "\n")
-        _fsync_replace(tmp_so, so)
+        atomic_write_text(sidecar(so), file_sha256(tmp_so) + "\n")  # sidecar before object
+
+    try:
+        atomic_write(so, build)
     except (subprocess.CalledProcessError, OSError) as exc:
-        Path(tmp_so).unlink(missing_ok=True)
         return (getattr(exc, "stderr", "") or str(exc)).strip()[:200]
     return None
 

@@ -284,7 +284,7 @@ def simulate_batch(
               for r, s in enumerate(sims)]
     sample = {int(r) for r in np.argsort(vigour)[:accuracy_sample] if int(r) not in broken}
     return [trust.failed(s, broken[r]) if r in broken else
-            trust.assess(s, error_estimate=trust.step_doubling_error(
+            trust.assess(s, error_estimate=_step_doubling_error(
                 s, n_threads=n_threads, fold_parameters=fold_parameters, limits=limits)
                 if r in sample else None)
             for r, s in enumerate(sims)]
@@ -363,3 +363,13 @@ def simulate(
     sim = _cvodes(system, excitation, duration=duration, p=p, x0=x0, dt=dt, rtol=rtol,
                   atol=atol, max_steps=max_steps, chunk=10.0)
     return trust.assess(sim)
+
+
+def _step_doubling_error(sim, **run_options) -> float:
+    """Estimated max relative error of an RK4 run (re-run with twice the sub-steps)."""
+    st = sim.settings
+    fine = simulate_batch(sim.system, [sim.excitation], duration=float(sim.t[-1] - sim.t[0]),
+                          parameters=sim.p, x0=sim.x[0], dt=st["dt"],
+                          substeps=2 * int(st["substeps"]), compiled=st.get("compiled", False),
+                          assess=False, accuracy_sample=0, **run_options)[0]
+    return 16.0 / 15.0 * trust.relative_difference(sim.x, fine.x)

@@ -14,14 +14,13 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from ..excitation import excitation_record
+from ..files import atomic_write, check_free_space
 
 STEADY_WINDOW = 30.0
 """Averaging window of the thesis's steady-state measures (last 30 s) [s]."""
@@ -143,47 +142,6 @@ def steady_state(sim, *, window: float = STEADY_WINDOW) -> dict[str, float]:
 
 
 # -- files -------------------------------------------------------------------------------
-def atomic_write(path: str | os.PathLike, writer: Callable[[Path], None]) -> Path:
-    """Write a file atomically: ``writer(tmp_path)`` then ``os.replace`` onto ``path``.
-
-    An interrupted write leaves no partial file at ``path``: the temporary file
-    ``.<name>.<random>.tmp`` is removed (or, after SIGKILL, left for
-    :func:`~.store.remove_stale_temporaries`).  The bytes are fsync'ed before the rename
-    and the directory after it, so a crash never leaves a renamed but empty file.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    tmp_path = Path(tmp)
-    umask = os.umask(0)
-    os.umask(umask)
-    try:
-        writer(tmp_path)
-        os.chmod(tmp_path, 0o666 & ~umask)
-        with open(tmp_path, "rb+") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp_path, path)
-    except BaseException:
-        tmp_path.unlink(missing_ok=True)
-        raise
-    _fsync_dir(path.parent)
-    return path
-
-
-def _fsync_dir(directory: Path) -> None:
-    try:
-        fd = os.open(directory, os.O_RDONLY)
-    except OSError:  # e.g. platforms without directory handles
-        return
-    try:
-        os.fsync(fd)
-    except OSError:
-        pass
-    finally:
-        os.close(fd)
-
-
 def _engine() -> str:
     """netCDF engine: ``netcdf4`` if installed, else ``h5netcdf``."""
     import importlib.util
@@ -195,6 +153,11 @@ def _engine() -> str:
                       "(pip install 'gimbalsym[results]')")
 
 
+def estimated_size(ds: Any) -> int:
+    """Upper bound of a dataset's file size [bytes] (uncompressed bytes + 1 MiB headers)."""
+    return int(sum(v.nbytes for v in ds.variables.values())) + 2**20
+
+
 def save_netcdf(ds: Any, path: str | os.PathLike) -> Path:
     """Save a dataset as netCDF-4 (zlib-compressed), atomically.
 
@@ -203,8 +166,6 @@ def save_netcdf(ds: Any, path: str | os.PathLike) -> Path:
     InsufficientSpaceError
         The disk cannot take the (uncompressed) dataset; nothing is written.
     """
-    from .store import check_free_space, estimated_size
-
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     check_free_space(path.parent, estimated_size(ds), str(path))

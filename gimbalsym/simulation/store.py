@@ -26,16 +26,12 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InsufficientSpaceError, OutputLockedError
+from ..errors import OutputLockedError
+from ..files import atomic_write_text
 
 KEY_ATTR = "gimbalsym_part_key"
 CHECKSUM_ATTR = "gimbalsym_checksum"
 
-SPACE_MARGIN = 1.25
-"""Free space required before a write, as a multiple of the uncompressed size."""
-
-SPACE_RESERVE = 16 * 2**20
-"""Extra free space always kept before a write [bytes] (file-system headroom)."""
 
 
 def dataset_checksum(ds: Any) -> str:
@@ -159,29 +155,6 @@ def remove_stale_temporaries(directory: str | os.PathLike, names: Sequence[str],
     return removed
 
 
-def estimated_size(ds: Any) -> int:
-    """Upper bound of a dataset's file size [bytes] (uncompressed bytes + 1 MiB headers)."""
-    return int(sum(v.nbytes for v in ds.variables.values())) + 2**20
-
-
-def check_free_space(directory: str | os.PathLike, nbytes: int, what: str) -> None:
-    """Raise :class:`InsufficientSpaceError` unless ``directory`` can take ``nbytes``.
-
-    Requires ``SPACE_MARGIN * nbytes + SPACE_RESERVE`` free bytes, so a write never
-    reaches a full disk (where the HDF5 library may crash instead of failing cleanly).
-    """
-    d = Path(directory)
-    while not d.exists() and d != d.parent:
-        d = d.parent
-    free = shutil.disk_usage(d).free
-    need = int(SPACE_MARGIN * nbytes) + SPACE_RESERVE
-    if free < need:
-        raise InsufficientSpaceError(
-            f"not enough free disk space in {directory} to write {what}: needs about "
-            f"{need / 2**20:.1f} MiB, {free / 2**20:.1f} MiB free; free some space and run "
-            f"again (finished results are kept and resumed)")
-
-
 def record_key(record: dict[str, Any]) -> str:
     """Hash (16 hex digits) of a JSON-able run record."""
     return hashlib.sha256(json.dumps(record, sort_keys=True).encode()).hexdigest()[:16]
@@ -230,10 +203,7 @@ class PartStore:
         self.dir.mkdir(exist_ok=True)
         rec = self.dir / "key.json"
         if not rec.is_file():
-            from .results import atomic_write
-
-            text = json.dumps(self.record, sort_keys=True, indent=1)
-            atomic_write(rec, lambda p: p.write_text(text, encoding="utf-8"))
+            atomic_write_text(rec, json.dumps(self.record, sort_keys=True, indent=1))
 
     def _difference(self, other: Path) -> str:
         try:

@@ -73,18 +73,6 @@ def relative_difference(x: np.ndarray, ref: np.ndarray) -> float:
     return float(np.max(np.max(np.abs(x - ref), axis=0) / scale))
 
 
-def step_doubling_error(sim, **run_options) -> float:
-    """Estimated max relative error of an RK4 run (re-run with twice the sub-steps)."""
-    from .integrators import simulate_batch
-
-    st = sim.settings
-    fine = simulate_batch(sim.system, [sim.excitation], duration=float(sim.t[-1] - sim.t[0]),
-                          parameters=sim.p, x0=sim.x[0], dt=st["dt"],
-                          substeps=2 * int(st["substeps"]), compiled=st.get("compiled", False),
-                          assess=False, accuracy_sample=0, **run_options)[0]
-    return 16.0 / 15.0 * relative_difference(sim.x, fine.x)
-
-
 def failed(sim, reason: str):
     """``sim`` marked ``"failed"`` for ``reason`` (no further checks: e.g. non-finite)."""
     return sim.assessed("failed", (reason,))
