@@ -36,3 +36,7 @@ class MissingArtefactError(ArtefactError):
 
 class ModelEvaluationError(GimbalsymError, ValueError):
     """A model was evaluated outside its domain of validity."""
+
+
+class OutputError(GimbalsymError, OSError):
+    """An output location cannot be written (not a directory, not writable, name too long)."""

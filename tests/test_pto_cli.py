@@ -9,17 +9,18 @@ from gimbalsym.cli import main
 
 def test_single_point_json_and_plot(tmp_path, capsys):
     rc = main(["optimise-pto", "--model", "driven_pendulum", "--freq-hz", "0.8",
-               "--amplitude", "0.01", "--out", str(tmp_path), "--json"])
+               "--amplitude-m", "0.01", "--out", str(tmp_path), "--json"])
     out = json.loads(capsys.readouterr().out)
     assert rc == 0
-    assert out["success"] and out["damping"]["theta_p"] > 0
+    assert out["success"] and out["damping_n_m_s_rad"]["theta_p"] > 0
     assert out["stability"] == "stable"
     assert (tmp_path / "pto_power_driven_pendulum_0.8Hz_0deg.png").stat().st_size > 1000
+    assert (tmp_path / "pto_power_driven_pendulum_0.8Hz_0deg.nc").is_file()
 
 
 def test_text_report_electrical(tmp_path, capsys):
     rc = main(["optimise-pto", "--model", "full_gimbal", "--freq-hz", "0.8",
-               "--heading-deg", "45", "--amplitude", "0.01", "--objective", "electrical",
+               "--base-angle-deg", "45", "--amplitude-m", "0.01", "--objective", "electrical",
                "--out", str(tmp_path), "--no-verify"])
     text = capsys.readouterr().out
     assert rc == 0
@@ -28,10 +29,10 @@ def test_text_report_electrical(tmp_path, capsys):
 
 def test_infeasible_is_reported_not_a_traceback(tmp_path, capsys):
     rc = main(["optimise-pto", "--model", "driven_pendulum", "--freq-hz", "0.9",
-               "--amplitude", "0.01", "--objective", "electrical", "--max-angle-deg", "0.5",
+               "--amplitude-m", "0.01", "--objective", "electrical", "--max-angle-deg", "0.5",
                "--out", str(tmp_path)])
     cap = capsys.readouterr()
-    assert rc == 3
+    assert rc == 1
     assert "INFEASIBLE" in cap.out and "max_angle[theta_p]" in cap.out
     assert "violated by" in cap.out and "Traceback" not in cap.err
 
@@ -39,7 +40,7 @@ def test_infeasible_is_reported_not_a_traceback(tmp_path, capsys):
 def test_bad_argument_is_a_clean_error(capsys):
     rc = main(["optimise-pto", "--model", "driven_pendulum", "--freq-hz", "-1"])
     assert rc == 2
-    assert "frequency_hz" in capsys.readouterr().err
+    assert "--freq-hz = -1 Hz" in capsys.readouterr().err
 
 
 def test_map_small_grid(tmp_path):
@@ -56,11 +57,12 @@ def test_map_small_grid(tmp_path):
 
 
 def test_cli_map_two_jobs(tmp_path, capsys):
-    rc = main(["optimise-pto", "--model", "driven_pendulum", "--amplitude", "0.01", "--map",
-               "--freqs", "0.8", "0.9", "--headings", "0", "60", "--jobs", "2",
+    rc = main(["optimise-pto", "--model", "driven_pendulum", "--amplitude-m", "0.01", "--map",
+               "--freq-hz", "0.8", "0.9", "--base-angle-deg", "0", "60", "--threads", "2",
                "--out", str(tmp_path), "--json"])
     out = json.loads(capsys.readouterr().out)
     assert rc == 0
-    assert len(out["power"]) == 2 and len(out["power"][0]) == 2
+    assert len(out["power_w"]) == 2 and len(out["power_w"][0]) == 2
     assert all(all(r) for r in out["success"])
     assert (tmp_path / "pto_map_driven_pendulum_mechanical.png").stat().st_size > 1000
+    assert (tmp_path / "pto_map_driven_pendulum_mechanical.nc").is_file()

@@ -74,7 +74,7 @@ def test_simulate_cli_json(capsys):
                "--amplitude", "0.01", "--duration", "30", "--pto", "--json"])
     assert rc == 0
     s = json.loads(capsys.readouterr().out)
-    assert s["pto"] and s["steady_state"]["mean_P_elec"] > 0
+    assert s["pto"] and s["steady_state"]["mean_P_elec_w"] > 0
     assert s["energy_audit"]["relative_closure"] < 1e-6
     rc = main(["simulate", "--model", "driven_pendulum", "--plane", "phi_p", "--freq-hz", "0.9",
                "--duration", "30"])
@@ -97,7 +97,7 @@ def test_simulate_cli_json(capsys):
     (["sweep", "--case", "A1", "--model", "full_gimbal", "--duration", "10"],
      "shorter than the 30 s averaging window"),
     (["sweep", "--case", "A1", "--model", "full_gimbal", "--freq", "-1"],
-     r"frequency -1.0 Hz is out of range"),
+     r"--freq-hz = -1 Hz is out of range"),
 ])
 def test_bad_input_exits_2_with_clear_message(argv, match, capsys):
     assert main(argv) == 2

@@ -201,8 +201,8 @@ def test_cli_pto_mode(tmp_path, capsys):
                "--duration", "30", "--pto", "--pto-mode", "thesis", "--json"])
     assert rc == 0
     s = json.loads(capsys.readouterr().out)
-    assert s["pto_mode"] == "thesis" and s["steady_state"]["mean_P_elec"] == 0.0
-    assert s["steady_state"]["mean_P_thesis_theta_p"] > 0.1
+    assert s["pto_mode"] == "thesis" and s["steady_state"]["mean_P_elec_w"] == 0.0
+    assert s["steady_state"]["mean_P_thesis_theta_p_w"] > 0.1
     assert main(["simulate", "--model", "full_gimbal", "--freq-hz", "0.9",
                  "--pto-mode", "thesis"]) == 2
     assert "add --pto" in capsys.readouterr().err
@@ -212,7 +212,7 @@ def test_cli_pto_mode(tmp_path, capsys):
     assert rc == 0
     summary = json.loads(capsys.readouterr().out)
     assert summary["pto_mode"] == "thesis"
-    assert summary["max_mean_P_thesis_theta_p_at"]["frequency_hz"] == 0.9
+    assert summary["max_mean_P_thesis_theta_p_at"]["freq_hz"] == 0.9
     assert sorted(p.name for p in tmp_path.iterdir()) == [
         "B1_driven_pendulum_thesis.nc", "B1_driven_pendulum_thesis_history.png",
         "B1_driven_pendulum_thesis_power.png", "B1_driven_pendulum_thesis_rms.png"]

@@ -1,8 +1,13 @@
-"""The ``gimbalsym`` command line.
+"""The ``gimbalsym`` command line (the contract: docs/cli.md).
 
 Each sub-command lives in its own module of this package and exposes
 ``add_parser(subparsers)``; the module's heavy imports happen inside its handler so
-that ``gimbalsym --help`` starts fast.
+that ``gimbalsym --help`` starts fast.  Shared option definitions are in
+:mod:`._options`, JSON and output checks in :mod:`._io`, Ctrl-C handling in
+:mod:`._interrupt`.
+
+Exit codes: 0 success; 1 ran, but the result cannot be trusted; 2 bad input or usage;
+3 environment or file-system problem; 130 interrupted.
 """
 
 from __future__ import annotations
@@ -11,6 +16,8 @@ import argparse
 import importlib
 import sys
 from collections.abc import Sequence
+
+EXIT_OK, EXIT_UNTRUSTED, EXIT_USAGE, EXIT_ENVIRONMENT, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 
 # Sub-command modules, in the order they are listed by ``gimbalsym --help``.
 _COMMAND_MODULES: tuple[str, ...] = (
@@ -26,31 +33,75 @@ _COMMAND_MODULES: tuple[str, ...] = (
 )
 
 
+class _Parser(argparse.ArgumentParser):
+    """Usage errors as one line on stderr (exit 2), pointing at ``--help``."""
+
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _version() -> str:
+    from .. import __version__
+
+    return f"gimbalsym {__version__}"
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="gimbalsym",
-        description="Symbolic-to-numeric modelling of gimballed pendulum energy harvesters.",
+        description="Symbolic-to-numeric modelling of gimballed pendulum energy harvesters. "
+                    "Options, units, JSON keys and exit codes: docs/cli.md.",
     )
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    parser.add_argument("--version", action="version", version=_version())
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     for name in _COMMAND_MODULES:
         importlib.import_module(f"{__name__}.{name}").add_parser(sub)
     return parser
 
 
+def _one_line(exc: BaseException) -> str:
+    text = " ".join(str(exc).split())
+    return text or type(exc).__name__
+
+
+def _os_message(exc: OSError) -> str:
+    if exc.strerror and exc.filename:
+        return f"{exc.strerror}: {exc.filename!s}"
+    return _one_line(exc)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    from ..errors import GimbalsymError
+    from ..errors import ArtefactError, GimbalsymError
+    from . import _interrupt
 
     parser = build_parser()
     args = parser.parse_args(argv)
-    try:
-        return int(args.handler(args) or 0)
-    except (GimbalsymError, ValueError) as exc:
-        print(f"gimbalsym {args.command}: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print(f"gimbalsym {args.command}: interrupted", file=sys.stderr)
-        return 130
+    prog = f"gimbalsym {args.command}"
+    with _interrupt.handling():
+        try:
+            return int(args.handler(args) or 0)
+        except KeyboardInterrupt:
+            code, msg = EXIT_INTERRUPTED, "interrupted"
+        except BaseException as exc:  # noqa: BLE001 - mapped to the exit-code table below
+            if _interrupt.requested():
+                # CasADi's SWIG layer turns an interrupt into unrelated exceptions
+                code, msg = EXIT_INTERRUPTED, "interrupted"
+            elif isinstance(exc, SystemExit):
+                raise
+            elif isinstance(exc, ArtefactError):
+                code, msg = EXIT_ENVIRONMENT, _one_line(exc)
+            elif isinstance(exc, OSError):
+                code, msg = EXIT_ENVIRONMENT, _os_message(exc)
+            elif isinstance(exc, ImportError):
+                code, msg = EXIT_ENVIRONMENT, (f"missing optional dependency "
+                                               f"{exc.name or ''}: {_one_line(exc)}").strip()
+            elif isinstance(exc, GimbalsymError | ValueError):
+                code, msg = EXIT_USAGE, _one_line(exc)
+            else:
+                raise
+    print(f"{prog}: {'error: ' if code != EXIT_INTERRUPTED else ''}{msg}", file=sys.stderr)
+    return code
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -1,23 +1,260 @@
-"""Command-line options shared by several sub-commands."""
+"""The CLI contract's option definitions, shared by every sub-command (docs/cli.md).
+
+One function per option family, so that a name, unit, default and help text is written
+once.  Values are checked here, at the CLI edge, before any work starts; the checks
+raise :class:`gimbalsym.errors.InputError` (exit 2).
+
+Superseded spellings (``--freq``, ``--heading``, ``--amplitude``, ``--duration``,
+``--dt``, ``--jobs``, ...) are still accepted, hidden from ``--help``, and print a one-line
+note naming the new option.
+"""
 
 from __future__ import annotations
 
 import argparse
+import math
+import sys
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
+
+from ..errors import InputError
+from ..validation import check_integer, check_number, collect
+
+_NOTED: set[str] = set()
 
 
-def add_harmonic_options(parser: argparse.ArgumentParser, *,
-                         freq_default: float | None) -> None:
-    """``--freq-hz``, ``--heading-deg``, ``--amplitude``: the base motion of eqs 5.28-5.31.
+class _Deprecated(argparse.Action):
+    """Store under the new option's ``dest`` and print a one-line note once."""
 
-    ``freq_default=None`` makes ``--freq-hz`` required.
+    def __init__(self, option_strings, dest, *, new: str, **kwargs: Any) -> None:
+        self.new = new
+        super().__init__(option_strings, dest, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None) -> None:
+        if option_string not in _NOTED:
+            _NOTED.add(option_string)
+            print(f"{parser.prog}: note: {option_string} is deprecated; use {self.new}",
+                  file=sys.stderr)
+        setattr(namespace, self.dest, True if self.nargs == 0 else values)
+
+
+def _alias(parser: argparse.ArgumentParser, old: str, new: str, dest: str, **kwargs: Any
+           ) -> None:
+    parser.add_argument(old, dest=dest, action=_Deprecated, new=new, help=argparse.SUPPRESS,
+                        default=argparse.SUPPRESS, **kwargs)
+
+
+# -- model and case ---------------------------------------------------------------------
+def add_model(parser: argparse.ArgumentParser, *, default: str | None = None,
+              help: str = "catalogue model name (see `gimbalsym models`)") -> None:
+    """``--model NAME``."""
+    parser.add_argument("--model", required=default is None, default=default, metavar="NAME",
+                        help=help + ("" if default is None else f" (default {default})"))
+
+
+def add_case(parser: argparse.ArgumentParser, *, nargs: str | None = None,
+             default: Any = None) -> None:
+    """``--case NAME`` (Table 5.2: A1, A2, A3, B1, B2, B3)."""
+    parser.add_argument("--case", nargs=nargs, required=default is None, default=default,
+                        metavar="NAME", help="Table 5.2 case: A1, A2, A3, B1, B2 or B3"
+                        + ("" if default is None else f" (default {' '.join(default)})"))
+
+
+# -- excitation -------------------------------------------------------------------------
+def add_freq(parser: argparse.ArgumentParser, *, many: bool, default: Any = None,
+             required: bool = False, help: str = "excitation frequency") -> None:
+    """``--freq-hz F [F ...]`` (``many``) or ``--freq-hz F``."""
+    nargs = "+" if many else None
+    text = f"{help} [Hz] (> 0)"
+    if default is not None:
+        text += f" (default {default:g})" if not many else ""
+    parser.add_argument("--freq-hz", dest="freq_hz", type=float, nargs=nargs, default=default,
+                        required=required, metavar="F", help=text)
+    _alias(parser, "--freq", "--freq-hz", "freq_hz", type=float, nargs=nargs)
+    if many:
+        _alias(parser, "--freqs", "--freq-hz", "freq_hz", type=float, nargs=nargs)
+
+
+def add_base_angle(parser: argparse.ArgumentParser, *, many: bool, default: Any = None
+                   ) -> None:
+    """``--base-angle-deg A [A ...]``: direction mu of the base motion (Chapter 5)."""
+    nargs = "+" if many else None
+    text = ("direction mu of the prescribed base motion in the pivot's x-y plane [deg] "
+            "(Chapter 5; 0 = along x_p, 90 = along y_p; valid range [0, 360))")
+    if default is not None and not many:
+        text += f" (default {default:g})"
+    parser.add_argument("--base-angle-deg", dest="base_angle_deg", type=float, nargs=nargs,
+                        default=default, metavar="A", help=text)
+    for old in ("--heading", "--heading-deg") + (("--headings",) if many else ()):
+        _alias(parser, old, "--base-angle-deg", "base_angle_deg", type=float, nargs=nargs)
+
+
+def add_wave_heading(parser: argparse.ArgumentParser, *, default: float | None) -> None:
+    """``--wave-heading-deg H``: ship heading relative to the waves (180 = head seas)."""
+    parser.add_argument("--wave-heading-deg", dest="wave_heading_deg", type=float,
+                        default=default, metavar="H",
+                        help="ship heading relative to the waves [deg] (Chapters 4, 6, 7; "
+                             "0 following, 90 beam, 180 head seas; valid range [0, 360))"
+                             + ("" if default is None else f" (default {default:g})"))
+    _alias(parser, "--heading", "--wave-heading-deg", "wave_heading_deg", type=float)
+
+
+def add_amplitude(parser: argparse.ArgumentParser, *, default: float = 0.01) -> None:
+    """``--amplitude-m X``: base-motion amplitude X_o [m]."""
+    parser.add_argument("--amplitude-m", dest="amplitude_m", type=float, default=default,
+                        metavar="X", help=f"base-motion amplitude X_o [m] (>= 0; default "
+                                          f"{default:g})")
+    _alias(parser, "--amplitude", "--amplitude-m", "amplitude_m", type=float)
+
+
+# -- time ------------------------------------------------------------------------------
+def add_duration(parser: argparse.ArgumentParser, *, default: float = 60.0) -> None:
+    """``--duration-s T``."""
+    parser.add_argument("--duration-s", dest="duration_s", type=float, default=default,
+                        metavar="T", help=f"simulated time per run [s] (default {default:g}; "
+                                          ">= the 30 s averaging window)")
+    _alias(parser, "--duration", "--duration-s", "duration_s", type=float)
+
+
+def add_dt(parser: argparse.ArgumentParser, *, default: float | None = None) -> None:
+    """``--dt-s DT``: output step."""
+    parser.add_argument("--dt-s", dest="dt_s", type=float, default=default, metavar="DT",
+                        help="output step [s] (default 0.01, the thesis's step; at least 10 "
+                             "steps per excitation period)")
+    _alias(parser, "--dt", "--dt-s", "dt_s", type=float)
+
+
+def add_substeps(parser: argparse.ArgumentParser) -> None:
+    """``--substeps N``: RK4 steps per output step."""
+    parser.add_argument("--substeps", type=int, default=None, metavar="N",
+                        help="RK4 steps per output step (default 10, converged; 1 = thesis "
+                             f"settings; valid range [1, {MAX_SUBSTEPS}])")
+
+
+# -- execution and output ---------------------------------------------------------------
+def add_threads(parser: argparse.ArgumentParser, *, default: int = 2) -> None:
+    """``--threads N`` (in-process parallelism)."""
+    parser.add_argument("--threads", type=int, default=default, metavar="N",
+                        help=f"threads of the batched evaluation (default {default})")
+    _alias(parser, "--jobs", "--threads", "threads", type=int)
+
+
+def add_out(parser: argparse.ArgumentParser, *, what: str, default: str | None = None
+            ) -> None:
+    """``--out DIR``: nothing is written unless it is given (or has a documented default)."""
+    tail = f" (default {default})" if default is not None else \
+        " (nothing is written without it)"
+    parser.add_argument("--out", default=default, metavar="DIR", help=f"{what}{tail}")
+
+
+def add_json(parser: argparse.ArgumentParser) -> None:
+    """``--json``: one JSON document on stdout, keys suffixed by unit, NaN as null."""
+    parser.add_argument("--json", action="store_true",
+                        help="print the result as JSON (keys suffixed by unit; null for "
+                             "missing or non-finite values)")
+
+
+def add_progress(parser: argparse.ArgumentParser) -> None:
+    """``--no-progress``."""
+    parser.add_argument("--no-progress", action="store_true",
+                        help="no progress bar or status lines")
+
+
+def add_set(parser: argparse.ArgumentParser) -> None:
+    """``--set NAME=VALUE`` (repeatable) parameter overrides."""
+    parser.add_argument("--set", dest="set", action="append", default=[], metavar="NAME=VALUE",
+                        help="override a model parameter (SI units, repeatable); checked "
+                             "against the model's parameter specs (`gimbalsym show MODEL`)")
+
+
+# -- checks ----------------------------------------------------------------------------
+MAX_SUBSTEPS = 1000
+"""Largest ``--substeps`` accepted (10 is converged; 1000 is already 100x the work)."""
+
+MAX_STEPS = 50_000_000
+"""Largest number of RK4 steps (all runs together) a command starts without complaint."""
+
+
+def check_values(name: str, values: Sequence[float] | None, unit: str, *,
+                 lower: float | None = None, upper: float | None = None,
+                 lower_inclusive: bool = True, upper_inclusive: bool = True,
+                 unique: bool = True) -> tuple[float, ...] | None:
+    """Validate a list option: every value finite and in range, no repeats."""
+    if values is None:
+        return None
+    with collect() as v:
+        out = [v.number(name, x, unit, lower=lower, upper=upper,
+                        lower_inclusive=lower_inclusive, upper_inclusive=upper_inclusive)
+               for x in values]
+        if unique:
+            dup = sorted({x for x in values if list(values).count(x) > 1})
+            if dup:
+                v.fail(f"{name} lists {', '.join(f'{x:g}' for x in dup)} more than once; "
+                       "give each value once")
+    return tuple(out)  # type: ignore[arg-type]
+
+
+def check_angle(name: str, value: float) -> float:
+    """An angle in [0, 360) deg (720 or -30 are refused rather than wrapped silently)."""
+    return check_number(name, value, "deg", lower=0.0, upper=360.0, upper_inclusive=False)
+
+
+def check_angles(name: str, values: Sequence[float] | None) -> tuple[float, ...] | None:
+    return check_values(name, values, "deg", lower=0.0, upper=360.0, upper_inclusive=False)
+
+
+def check_substeps(value: int | None) -> int | None:
+    if value is None:
+        return None
+    return check_integer("--substeps", value, lower=1, upper=MAX_SUBSTEPS)
+
+
+def check_threads(value: int) -> int:
+    return check_integer("--threads", value, lower=1, upper=256)
+
+
+def check_work(steps: float) -> None:
+    """Refuse a run of more than :data:`MAX_STEPS` RK4 steps before starting it."""
+    if not steps <= MAX_STEPS:
+        raise InputError(f"the requested runs need {steps:.3g} integration steps; the limit "
+                         f"is {MAX_STEPS:.3g} (shorten --duration-s or use fewer --substeps, "
+                         "frequencies or angles)")
+
+
+def parse_set(items: Iterable[str]) -> dict[str, float]:
+    """``["m_p=1.2", ...]`` -> ``{"m_p": 1.2}``; numbers only, each name once."""
+    out: dict[str, float] = {}
+    with collect() as v:
+        for item in items:
+            name, sep, text = item.partition("=")
+            name = name.strip()
+            if not sep or not name.isidentifier():
+                v.fail(f"--set {item!r} must be NAME=VALUE, e.g. --set m_p=1.2")
+                continue
+            try:
+                value = float(text)
+            except ValueError:
+                v.fail(f"--set {name}={text!r}: the value must be a real number (SI units)")
+                continue
+            if name in out:
+                v.fail(f"--set {name} is given more than once")
+            elif not math.isfinite(value):
+                v.fail(f"--set {name} = {text} is not finite")
+            else:
+                out[name] = value
+    return out
+
+
+def check_set(model: Any, overrides: Mapping[str, float],
+              base: Mapping[str, float] | None = None) -> dict[str, float]:
+    """Validate ``--set`` overrides on top of ``base`` against the model's parameter specs.
+
+    Returns the merged parameter mapping (``base`` updated by ``overrides``).
     """
-    if freq_default is None:
-        parser.add_argument("--freq-hz", type=float, required=True, metavar="HZ",
-                            help="excitation frequency [Hz] (> 0)")
-    else:
-        parser.add_argument("--freq-hz", type=float, default=freq_default, metavar="HZ",
-                            help=f"excitation frequency [Hz] (default {freq_default:g})")
-    parser.add_argument("--heading-deg", type=float, default=0.0, metavar="DEG",
-                        help="heading mu of the base motion [deg] (default 0)")
-    parser.add_argument("--amplitude", type=float, default=0.01, metavar="M",
-                        help="base displacement amplitude X_o [m] (default 0.01)")
+    merged = dict(base or {}) | dict(overrides)
+    if overrides:
+        try:
+            model.parameter_vector(merged)
+        except ValueError as exc:
+            raise InputError(f"--set: {exc}") from None
+    return merged

@@ -2,21 +2,21 @@
 
 Examples::
 
-    gimbalsym optimise-pto --model full_gimbal --freq-hz 0.9 --heading-deg 45 --amplitude 0.01
-    gimbalsym optimise-pto --model full_gimbal --freq-hz 0.9 --heading-deg 45 \\
-        --amplitude 0.01 --objective electrical --max-angle-deg 30 --json
-    gimbalsym optimise-pto --model full_gimbal --amplitude 0.01 --map --jobs 2 --out figs/
+    gimbalsym optimise-pto --model full_gimbal --freq-hz 0.9 --base-angle-deg 45 \\
+        --amplitude-m 0.01
+    gimbalsym optimise-pto --model full_gimbal --freq-hz 0.9 --base-angle-deg 45 \\
+        --objective electrical --max-angle-deg 30 --json
+    gimbalsym optimise-pto --model full_gimbal --map --threads 2 --out figs/
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 from typing import Any
 
-from ._options import add_harmonic_options
+from . import _options as opt
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -29,14 +29,21 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "base motion (thesis eqs. 5.28-5.31) by choosing the PTO damping of each axis "
             "(or, with --objective electrical / --pto generator, the load resistance of the "
             "Maxon DCX22L generator), subject to the swing-angle limit and the Appendix F "
-            "generator-speed and gearhead-torque limits.  Writes a power-vs-damping PNG "
-            "with the optimum marked; --map solves the Table 5.2 grid and writes a heat map."
+            "generator-speed and gearhead-torque limits.  With --out, writes the result "
+            "(netCDF) and a power-vs-design PNG with the optimum marked; --map solves the "
+            "Table 5.2 grid and writes a heat map.  Exit 1 when no feasible optimum is "
+            "found or the NLP did not converge."
         ),
     )
-    parser.add_argument("--model", default="full_gimbal", help="catalogue model name")
-    add_harmonic_options(parser, freq_default=0.9)
+    opt.add_model(parser, default="full_gimbal")
+    opt.add_freq(parser, many=True, default=None,
+                 help="excitation frequency (one; with --map the list, default Table 5.2; "
+                      "single point default 0.9)")
+    opt.add_base_angle(parser, many=True, default=None)
+    opt.add_amplitude(parser)
     parser.add_argument("--max-angle-deg", type=float, default=60.0, metavar="DEG",
-                        help="swing-angle limit [deg] (default 60; 0 = none)")
+                        help="swing-angle limit [deg] (default 60; 0 = none; valid range "
+                             "[0, 180])")
     parser.add_argument("--no-generator-limits", action="store_true",
                         help="drop the Appendix F speed and torque limits")
     parser.add_argument("--objective", choices=("mechanical", "electrical"),
@@ -45,48 +52,111 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         help="decision: linear damping or generator load resistance "
                              "(default: generator for --objective electrical, else linear)")
     parser.add_argument("--friction-width", type=float, default=0.05, metavar="RAD_S",
-                        help="smooth Coulomb sign width [rad/s] (default 0.05)")
-    parser.add_argument("--intervals", type=int, default=40,
-                        help="collocation intervals per period (default 40)")
-    parser.add_argument("--starts", type=int, default=3,
+                        help="smooth Coulomb sign width [rad/s] (default 0.05; valid range "
+                             f"[{MIN_FRICTION_WIDTH:g}, 10])")
+    parser.add_argument("--intervals", type=int, default=40, metavar="N",
+                        help="collocation intervals per period (default 40; valid range "
+                             "[4, 400])")
+    parser.add_argument("--starts", type=int, default=3, metavar="N",
                         help="initial designs tried per point (non-convex near resonance; "
-                             "default 3, --map uses 1)")
+                             "default 3, --map uses 1; valid range [1, 20])")
     parser.add_argument("--map", action="store_true",
-                        help="optimise over the Table 5.2 grid (8 frequencies x 7 headings)")
-    parser.add_argument("--jobs", type=int, default=1, help="worker processes for --map")
-    parser.add_argument("--freqs", type=float, nargs="+", metavar="HZ", default=None,
-                        help="--map frequencies [Hz] (default Table 5.2: 0.7 ... 1.3)")
-    parser.add_argument("--headings", type=float, nargs="+", metavar="DEG", default=None,
-                        help="--map headings [deg] (default Table 5.2: 0, 15, ..., 90)")
+                        help="optimise over a grid (default Table 5.2: 8 frequencies x 7 "
+                             "base angles)")
+    opt.add_threads(parser, default=1)
     parser.add_argument("--warm-start", action="store_true",
                         help="--map: warm-start each frequency from its neighbour (default: "
                              "cold start from the linear response, fewer iterations in total)")
     parser.add_argument("--no-verify", action="store_true",
                         help="skip the shooting re-simulation / Floquet stability check")
-    parser.add_argument("--out", type=Path, default=Path("."), metavar="DIR",
-                        help="directory for the PNG (default: current directory)")
-    parser.add_argument("--json", action="store_true", help="print the result as JSON")
+    opt.add_set(parser)
+    opt.add_out(parser, what="directory of the result netCDF and PNG")
+    opt.add_progress(parser)
+    opt.add_json(parser)
     parser.set_defaults(handler=run)
     return parser
+
+
+MIN_FRICTION_WIDTH = 1e-3
+"""Smallest smooth-sign width [rad/s] the collocation NLP is offered (narrower ones stall)."""
 
 
 def _limits(args: argparse.Namespace):
     from ..pto import Limits
 
-    ang = args.max_angle_deg if args.max_angle_deg and args.max_angle_deg > 0 else None
+    ang = args.max_angle_deg if args.max_angle_deg > 0 else None
     if args.no_generator_limits:
         return Limits(max_angle_deg=ang, max_motor_speed_rpm=None, max_peak_torque=None,
                       max_rms_torque=None)
     return Limits(max_angle_deg=ang)
 
 
-def _problem_options(args: argparse.Namespace) -> dict[str, Any]:
+def _check(args: argparse.Namespace) -> tuple[Any, dict[str, float], Path | None]:
+    """Every input check before any work."""
+    import gimbalsym
+
+    from ..errors import InputError
+    from ..validation import collect
+    from ._io import check_out_dir
+
+    with collect() as v:
+        v.number("--max-angle-deg", args.max_angle_deg, "deg", lower=0.0, upper=180.0)
+        v.number("--friction-width", args.friction_width, "rad/s", lower=MIN_FRICTION_WIDTH,
+                 upper=10.0)
+        v.integer("--intervals", args.intervals, lower=4, upper=400)
+        v.integer("--starts", args.starts, lower=1, upper=20)
+        v.integer("--threads", args.threads, lower=1, upper=256)
+        v.number("--amplitude-m", args.amplitude_m, "m", lower=0.0)
+    freqs = opt.check_values("--freq-hz", args.freq_hz, "Hz", lower=0.0, lower_inclusive=False)
+    angles = opt.check_angles("--base-angle-deg", args.base_angle_deg)
+    if not args.map:
+        for name, values in (("--freq-hz", freqs), ("--base-angle-deg", angles)):
+            if values is not None and len(values) != 1:
+                raise InputError(f"{name} takes one value for a single point (a list needs "
+                                 "--map)")
+    args.freq_hz, args.base_angle_deg = freqs, angles
+    model = gimbalsym.load_model(args.model)
+    if not model.inputs:
+        raise InputError(f"model {args.model!r} has no pivot inputs: nothing excites it")
+    overrides = opt.check_set(model, opt.parse_set(args.set))
+    return model, overrides, check_out_dir(args.out)
+
+
+def _problem_options(args: argparse.Namespace, overrides: dict[str, float]) -> dict[str, Any]:
     pto = args.pto or ("generator" if args.objective == "electrical" else "linear")
-    return {"pto": pto, "objective": args.objective, "limits": _limits(args),
-            "friction_width": args.friction_width, "n_intervals": args.intervals}
+    out = {"pto": pto, "objective": args.objective, "limits": _limits(args),
+           "friction_width": args.friction_width, "n_intervals": args.intervals}
+    if overrides:
+        out["parameters"] = overrides
+    return out
 
 
-def _run_map(args: argparse.Namespace) -> int:
+def _atomic_netcdf(ds, path: Path) -> None:
+    from ..simulation.results import save_netcdf
+
+    save_netcdf(ds, path)
+
+
+def _map_dataset(pmap) -> Any:
+    import numpy as np
+    import xarray as xr
+
+    dims = ("freq_hz", "base_angle_deg")
+    data = {"power": (dims, np.asarray(pmap.power, float), {"units": "W"}),
+            "feasible": (dims, np.asarray(pmap.feasible, np.int8)),
+            "success": (dims, np.asarray(pmap.success, np.int8)),
+            "iterations": (dims, np.asarray(pmap.iterations, np.int32))}
+    for k, v in pmap.design.items():
+        data[f"design_{k}"] = (dims, np.asarray(v, float))
+    return xr.Dataset(data, coords={"freq_hz": ("freq_hz", pmap.frequency_hz, {"units": "Hz"}),
+                                    "base_angle_deg": ("base_angle_deg", pmap.heading_deg,
+                                                       {"units": "deg"})},
+                      attrs={"model": pmap.model_name, "pto": pmap.pto,
+                             "objective": pmap.objective, "amplitude_m": pmap.amplitude,
+                             "source": "gimbalsym optimise-pto --map"})
+
+
+def _run_map(args: argparse.Namespace, overrides: dict[str, float], out: Path | None) -> int:
     import numpy as np
 
     from ..pto.maps import (
@@ -95,83 +165,134 @@ def _run_map(args: argparse.Namespace) -> int:
         optimise_map,
         plot_map,
     )
+    from ._io import make_dir, print_json
 
-    pmap = optimise_map(args.model, amplitude=args.amplitude, n_jobs=args.jobs,
-                        frequency_hz=args.freqs or TABLE_5_2_FREQUENCIES_HZ,
-                        heading_deg=args.headings or TABLE_5_2_HEADINGS_DEG,
-                        warm_start=args.warm_start, progress=not args.json,
-                        problem_options=_problem_options(args))
-    args.out.mkdir(parents=True, exist_ok=True)
-    png = args.out / f"pto_map_{args.model}_{args.objective}.png"
-    plot_map(pmap, path=str(png))
+    pmap = optimise_map(args.model, amplitude=args.amplitude_m, n_jobs=args.threads,
+                        frequency_hz=args.freq_hz or TABLE_5_2_FREQUENCIES_HZ,
+                        heading_deg=args.base_angle_deg or TABLE_5_2_HEADINGS_DEG,
+                        warm_start=args.warm_start,
+                        progress=not (args.json or args.no_progress),
+                        problem_options=_problem_options(args, overrides))
+    files = []
+    if out is not None:
+        make_dir(out)
+        stem = f"pto_map_{args.model}_{args.objective}"
+        nc, png = out / f"{stem}.nc", out / f"{stem}.png"
+        _atomic_netcdf(_map_dataset(pmap), nc)
+        plot_map(pmap, path=str(png))
+        files = [str(nc), str(png)]
+    bad = int((~pmap.success).sum())
     if args.json:
-        print(json.dumps({
-            "model": pmap.model_name, "frequency_hz": pmap.frequency_hz.tolist(),
-            "heading_deg": pmap.heading_deg.tolist(),
-            "power": np.where(np.isfinite(pmap.power), pmap.power, None).tolist(),
-            "design": {k: np.where(np.isfinite(v), v, None).tolist()
-                       for k, v in pmap.design.items()},
-            "feasible": pmap.feasible.tolist(), "success": pmap.success.tolist(),
-            "iterations": pmap.iterations.tolist(), "total_time_s": pmap.total_time,
-            "plot": str(png)}, indent=2))
+        print_json({
+            "model": pmap.model_name, "pto": pmap.pto, "objective": pmap.objective,
+            "amplitude_m": pmap.amplitude, "freq_hz": pmap.frequency_hz,
+            "base_angle_deg": pmap.heading_deg, "power_w": pmap.power,
+            "design": dict(pmap.design), "feasible": pmap.feasible, "success": pmap.success,
+            "iterations": pmap.iterations, "total_time_s": pmap.total_time, "files": files})
     else:
         print(f"{pmap.model_name}: optimum {pmap.pto} PTO ({pmap.objective}), "
-              f"X_o = {pmap.amplitude} m")
+              f"X_o = {pmap.amplitude} m; mean power [W]")
         print("f [Hz] \\ mu [deg]  " + " ".join(f"{h:>9g}" for h in pmap.heading_deg))
         for i, f in enumerate(pmap.frequency_hz):
             row = " ".join(f"{p:9.4g}" if np.isfinite(p) else "  infeas." for p in pmap.power[i])
             print(f"{f:>17g}  {row}")
-        bad = int((~pmap.success).sum())
         print(f"{pmap.feasible.size - bad} of {pmap.feasible.size} points solved; "
               f"{pmap.total_time:.1f} s; median {np.median(pmap.iterations):.0f} IPOPT "
-              f"iterations; plot: {png}")
+              f"iterations")
+        for f in files:
+            print(f"  wrote {f}")
+    if bad:
+        print(f"gimbalsym optimise-pto: {bad} grid points did not solve (marked infeasible)",
+              file=sys.stderr)
+        return 1
     return 0
+
+
+_RENAME = {"damping": "damping_n_m_s_rad", "load_resistance": "load_resistance_ohm",
+           "power": "power_w", "mean_powers": "mean_powers_w", "solve_time": "solve_time_s",
+           "verified_power": "verified_power_w"}
+
+
+def result_json(d: dict[str, Any]) -> dict[str, Any]:
+    """``PTOOptimum.to_dict()`` with unit-suffixed keys."""
+    out = {_RENAME.get(k, k): v for k, v in d.items()}
+    out["scenarios"] = [{{"frequency_hz": "freq_hz", "amplitude": "amplitude_m",
+                          "heading_deg": "base_angle_deg",
+                          "vertical_amplitude": "vertical_amplitude_m"}.get(k, k): v
+                         for k, v in s.items()} for s in d.get("scenarios", [])]
+    return out
+
+
+def _result_dataset(res, curves) -> Any:
+    import numpy as np
+    import xarray as xr
+
+    data: dict[str, Any] = {}
+    for axis, (x, p) in curves.items():
+        data[f"curve_design_{axis}"] = ((f"point_{axis}",), np.asarray(x, float))
+        data[f"curve_power_{axis}"] = ((f"point_{axis}",), np.asarray(p, float),
+                                       {"units": "W"})
+    attrs: dict[str, Any] = {
+        "model": res.model_name, "pto": res.pto, "objective": res.objective,
+        "status": res.status, "feasible": int(res.feasible), "success": int(res.success),
+        "power_w": float(res.power) if res.power is not None else float("nan"),
+        "stability": str(res.stability), "source": "gimbalsym optimise-pto"}
+    for k, v in dict(res.design).items():
+        attrs[f"design_{k}"] = float(v)
+    return xr.Dataset(data, attrs=attrs)
 
 
 def run(args: argparse.Namespace) -> int:
     """Handler of ``gimbalsym optimise-pto``."""
-    import gimbalsym
-
     from ..pto import PTOProblem, Scenario
-    from ..pto.maps import plot_power_curves, power_curves
+    from ._io import make_dir, print_json
 
+    model, overrides, out = _check(args)
     if args.map:
-        return _run_map(args)
-    model = gimbalsym.load_model(args.model)
-    if not model.inputs:
-        raise ValueError(f"model {args.model!r} has no pivot inputs: nothing excites it")
-    prob = PTOProblem(model, **_problem_options(args))
-    res = prob.solve(Scenario(frequency_hz=args.freq_hz, amplitude=args.amplitude,
-                              heading_deg=args.heading_deg),
+        return _run_map(args, overrides, out)
+    f_hz = (args.freq_hz or (0.9,))[0]
+    mu = (args.base_angle_deg or (0.0,))[0]
+    prob = PTOProblem(model, **_problem_options(args, overrides))
+    if not (args.json or args.no_progress):
+        print(f"optimising the PTO of {args.model} at {f_hz:g} Hz, mu = {mu:g} deg "
+              f"({args.starts} start{'s' if args.starts > 1 else ''}) ...", file=sys.stderr)
+    res = prob.solve(Scenario(frequency_hz=f_hz, amplitude=args.amplitude_m, heading_deg=mu),
                      verify=not args.no_verify, n_starts=args.starts)
-    png = None
-    if res.feasible:
-        args.out.mkdir(parents=True, exist_ok=True)
-        png = args.out / (f"pto_power_{args.model}_{args.freq_hz:g}Hz_"
-                          f"{args.heading_deg:g}deg.png")
-        plot_power_curves(power_curves(model, res), res, path=str(png))
+    files = []
+    if res.feasible and out is not None:
+        from ..pto.maps import plot_power_curves, power_curves
+
+        make_dir(out)
+        stem = f"pto_power_{args.model}_{f_hz:g}Hz_{mu:g}deg"
+        nc, png = out / f"{stem}.nc", out / f"{stem}.png"
+        curves = power_curves(model, res)
+        _atomic_netcdf(_result_dataset(res, curves), nc)
+        plot_power_curves(curves, res, path=str(png))
+        files = [str(nc), str(png)]
     if args.json:
-        d = res.to_dict()
-        d["plot"] = None if png is None else str(png)
-        print(json.dumps(d, indent=2, default=float))
+        d = result_json(res.to_dict())
+        d["files"] = files
+        print_json(d)
     else:
         print(res.report())
-        if png is not None:
-            print(f"  plot: {png}")
+        for f in files:
+            print(f"  wrote {f}")
     if not res.feasible and res.status == "Infeasible_Constraints":
         print("gimbalsym optimise-pto: the constraints are infeasible (see above)",
               file=sys.stderr)
-        return 3
+        return 1
     if not res.feasible:
         print(f"gimbalsym optimise-pto: NLP failed ({res.status}) without a feasible point",
               file=sys.stderr)
-        return 4
+        return 1
     if not res.success:
         print(f"gimbalsym optimise-pto: NLP failed ({res.status}); the best feasible point "
               "is shown", file=sys.stderr)
-        return 4
+        return 1
     if res.stability == "unstable":
+        import numpy as np
+
         print("gimbalsym optimise-pto: warning: the optimal periodic orbit is UNSTABLE "
-              f"(largest Floquet multiplier {abs(res.multipliers).max():.4g})",
+              f"(largest Floquet multiplier {np.abs(res.multipliers).max():.4g})",
               file=sys.stderr)
     return 0

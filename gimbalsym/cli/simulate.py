@@ -2,8 +2,8 @@
 
 Examples::
 
-    gimbalsym simulate --model full_gimbal --freq-hz 0.9 --heading-deg 45 --amplitude 0.01 \\
-        --duration 60 --pto
+    gimbalsym simulate --model full_gimbal --freq-hz 0.9 --base-angle-deg 45 \\
+        --amplitude-m 0.01 --duration-s 60 --pto
     gimbalsym simulate --model full_gimbal --freq-hz 0.9 --lock phi_p --pto --pto-mode thesis
     gimbalsym simulate --model driven_pendulum --plane phi_p --freq-hz 0.9 --json
     gimbalsym simulate --model gimbal_2dof --freq-hz 1.0 --lock phi_p --method cvodes
@@ -12,11 +12,17 @@ Examples::
 from __future__ import annotations
 
 import argparse
-import json
-from pathlib import Path
+import math
+import sys
 from typing import Any
 
-from ._options import add_harmonic_options
+from . import _options as opt
+
+CLOSURE_LIMIT = 1e-3
+"""Relative energy-audit residual above which a run is reported as untrusted (exit 1)."""
+
+STATUS_STEPS = 2_000_000
+"""RK4 steps above which a status line is printed before the run (roughly > 2 s)."""
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -25,19 +31,21 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "simulate",
         help="simulate one harmonic base-excitation run and print its steady-state summary",
         description=(
-            "Simulate a model under the thesis's harmonic base motion with heading "
+            "Simulate a model under the thesis's harmonic base motion of direction mu "
             "(eqs 5.28-5.31) and print the steady-state measures of the last 30 s (RMS, "
             "peaks, mean mechanical and electrical PTO power per axis) and the energy "
             "audit. --pto uses the with-PTO Table 5.1 values and connects the generators; "
             "with --pto-mode thesis the generators are left out of the dynamics (Coulomb "
             "friction only, as the thesis) and the power (k_e N qd)^2/R_t (eqs 5.18-5.19) "
-            "is computed from the speed afterwards."
+            "is computed from the speed afterwards. Exit 1 when the energy audit does not "
+            "close or a measure is not finite."
         ),
     )
-    parser.add_argument("--model", required=True, help="catalogue model name")
-    add_harmonic_options(parser, freq_default=None)
-    parser.add_argument("--duration", type=float, default=60.0, metavar="T",
-                        help="simulated time [s] (default 60; >= 30 s averaging window)")
+    opt.add_model(parser)
+    opt.add_freq(parser, many=False, required=True)
+    opt.add_base_angle(parser, many=False, default=0.0)
+    opt.add_amplitude(parser)
+    opt.add_duration(parser)
     parser.add_argument("--pto", action="store_true",
                         help="with PTO units: Table 5.1 with-PTO values, generators connected")
     parser.add_argument("--pto-mode", choices=("connected", "thesis"), default=None,
@@ -46,19 +54,23 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                              "post-hoc power P = V^2/R_t")
     parser.add_argument("--lock", choices=("theta_p", "phi_p"), default=None,
                         help="lock one gimbal axis (1-DOF cases of Table 5.2)")
-    parser.add_argument("--plane", choices=("theta_p", "phi_p"), default="theta_p",
-                        help="driven_pendulum only: which Table 5.1 plane it represents")
+    parser.add_argument("--plane", choices=("theta_p", "phi_p"), default=None,
+                        help="driven_pendulum only: which Table 5.1 plane it represents "
+                             "(default theta_p)")
     parser.add_argument("--method", choices=("rk4", "cvodes"), default="rk4",
                         help="integrator (default rk4, converged default step)")
-    parser.add_argument("--dt", type=float, default=0.01, metavar="S",
-                        help="output step [s] (default 0.01)")
-    parser.add_argument("--substeps", type=int, default=None, metavar="N",
-                        help="RK4 steps per output step (default 10; 1 = thesis settings)")
-    parser.add_argument("--rtol", type=float, default=1e-8, help="CVODES relative tolerance")
-    parser.add_argument("--atol", type=float, default=1e-10, help="CVODES absolute tolerance")
-    parser.add_argument("--save", type=Path, default=None, metavar="FILE",
-                        help="also write the time history (.nc or .csv)")
-    parser.add_argument("--json", action="store_true", help="print the summary as JSON")
+    opt.add_dt(parser, default=0.01)
+    opt.add_substeps(parser)
+    parser.add_argument("--rtol", type=float, default=1e-8,
+                        help="CVODES relative tolerance (default 1e-8; valid range (0, 0.1])")
+    parser.add_argument("--atol", type=float, default=1e-10,
+                        help="CVODES absolute tolerance (default 1e-10; valid range (0, 0.1])")
+    opt.add_set(parser)
+    opt.add_out(parser, what="directory for the time history <out>/<run>.nc")
+    parser.add_argument("--save", default=None, metavar="FILE",
+                        help="write the time history to this file (.nc or .csv)")
+    opt.add_progress(parser)
+    opt.add_json(parser)
     parser.set_defaults(handler=run)
     return parser
 
@@ -82,10 +94,14 @@ def build_system(args: argparse.Namespace):
     if args.model not in known:
         raise ValueError(f"unknown model {args.model!r}; valid models are {', '.join(known)}")
     mode = pto_mode(args)
+    if args.plane is not None and args.model != "driven_pendulum":
+        raise ValueError(f"--plane applies to driven_pendulum only, not {args.model!r} "
+                         "(lock an axis of a gimbal with --lock)")
     if args.model == "driven_pendulum":
         if args.lock is not None:
             raise ValueError("--lock does not apply to driven_pendulum (use --plane)")
-        name = ("B" if args.pto else "A") + ("1" if args.plane == "theta_p" else "2")
+        plane = args.plane or "theta_p"
+        name = ("B" if args.pto else "A") + ("1" if plane == "theta_p" else "2")
         return cp.case_system(name, args.model, pto_mode=mode)
     if args.model in ("gimbal_2dof", "full_gimbal"):
         name = ("B" if args.pto else "A") + {None: "3", "phi_p": "1", "theta_p": "2"}[args.lock]
@@ -94,40 +110,95 @@ def build_system(args: argparse.Namespace):
     if args.pto:
         raise ValueError(f"--pto is defined for {', '.join(cp.MODELS)} (Table 5.1), not for "
                          f"{args.model!r}")
+    if args.lock is not None and args.lock not in model.coordinates:
+        raise ValueError(f"--lock {args.lock}: model {args.model!r} has the coordinates "
+                         f"{', '.join(model.coordinates)}")
     locked = () if args.lock is None else (args.lock,)
     return System(model, locked=locked), {}
 
 
+def measures_json(ss: dict[str, float]) -> dict[str, float]:
+    """Steady-state measures with unit-suffixed keys (angles in deg, powers in W)."""
+    out: dict[str, float] = {}
+    for key, value in ss.items():
+        if key.endswith("_dot"):
+            out[f"{key}_rad_s"] = value
+        elif key.startswith(("rms_", "peak_", "avg_peak_")):
+            out[f"{key}_deg"] = math.degrees(value)
+        elif key.startswith("mean_P"):
+            out[f"{key}_w"] = value
+        else:
+            out[key] = value
+    return out
+
+
+def audit_json(a: dict[str, Any]) -> dict[str, Any]:
+    """Energy-audit record with ``_j`` on the energies."""
+    return {(f"{k}_j" if isinstance(v, float) and k != "relative_closure" else k): v
+            for k, v in a.items()}
+
+
+def _check(args: argparse.Namespace) -> tuple[Any, Any, Any, Any, Any]:
+    """Every input check before any work: returns (excitation, system, params, out, save)."""
+    from ..simulation import HarmonicExcitation
+    from ..simulation.results import STEADY_WINDOW
+    from ..validation import check_number
+    from ._io import check_out_dir, check_out_file
+
+    exc = HarmonicExcitation(amplitude=args.amplitude_m, frequency_hz=args.freq_hz,
+                             heading_deg=opt.check_angle("--base-angle-deg",
+                                                         args.base_angle_deg))
+    if not args.duration_s >= STEADY_WINDOW:
+        raise ValueError(f"duration = {args.duration_s!r} s is shorter than the "
+                         f"{STEADY_WINDOW:g} s averaging window; valid range "
+                         f"[{STEADY_WINDOW:g}, inf) s")
+    check_number("--duration-s", args.duration_s, "s", lower=STEADY_WINDOW)
+    opt.check_substeps(args.substeps)
+    if args.method == "cvodes":
+        check_number("--rtol", args.rtol, lower=0.0, upper=0.1, lower_inclusive=False)
+        check_number("--atol", args.atol, lower=0.0, upper=0.1, lower_inclusive=False)
+    system, params = build_system(args)
+    params = opt.check_set(system.model, opt.parse_set(args.set), params)
+    if args.method == "rk4":
+        from ..simulation.integrators import DEFAULT_SUBSTEPS
+
+        opt.check_work(args.duration_s / args.dt_s * (args.substeps or DEFAULT_SUBSTEPS))
+    out = check_out_dir(args.out)
+    save = check_out_file(args.save, "--save", (".nc", ".csv"))
+    return exc, system, params, out, save
+
+
 def run(args: argparse.Namespace) -> int:
-    from ..simulation import HarmonicExcitation, simulate
+    from ..simulation import simulate
     from ..simulation.audit import audit
     from ..simulation.campaign import thesis_power, thesis_power_factor
     from ..simulation.integrators import DEFAULT_SUBSTEPS
     from ..simulation.results import STEADY_WINDOW, save_csv, save_netcdf, steady_state
+    from . import _interrupt
+    from ._io import make_dir, print_json
 
-    exc = HarmonicExcitation(amplitude=args.amplitude, frequency_hz=args.freq_hz,
-                             heading_deg=args.heading_deg)
-    if not args.duration >= STEADY_WINDOW:
-        raise ValueError(f"duration = {args.duration!r} s is shorter than the "
-                         f"{STEADY_WINDOW:g} s averaging window; valid range "
-                         f"[{STEADY_WINDOW:g}, inf) s")
-    system, params = build_system(args)
+    exc, system, params, out, save = _check(args)
     mode = pto_mode(args)
-    sim = simulate(system, exc, duration=args.duration, parameters=params, method=args.method,
-                   dt=args.dt, substeps=args.substeps or DEFAULT_SUBSTEPS, rtol=args.rtol,
+    substeps = args.substeps or DEFAULT_SUBSTEPS
+    steps = args.duration_s / args.dt_s * substeps
+    if not args.no_progress and args.method == "rk4" and steps > STATUS_STEPS:
+        print(f"simulating {args.duration_s:g} s of {system.name} ({steps:.3g} RK4 steps) ...",
+              file=sys.stderr)
+    sim = simulate(system, exc, duration=args.duration_s, parameters=params,
+                   method=args.method, dt=args.dt_s, substeps=substeps, rtol=args.rtol,
                    atol=args.atol, compiled=args.method == "rk4")
-    summary: dict[str, Any] = {
-        "model": system.model.name, "locked": list(system.locked), "pto": bool(args.pto),
-        "pto_mode": mode if args.pto else None,
-        "frequency_hz": exc.frequency_hz, "heading_deg": exc.heading_deg,
-        "amplitude_m": exc.amplitude, "duration_s": args.duration, "method": sim.method,
-        "settings": dict(sim.settings),
-    }
-    summary["steady_state"] = steady_state(sim)
+    _interrupt.check()
+    ss = steady_state(sim)
     if args.pto and mode == "thesis":
-        summary["steady_state"] |= thesis_power(sim)
-    summary["energy_audit"] = audit(sim).as_dict()
-    if args.save is not None:
+        ss |= thesis_power(sim)
+    a = audit(sim).as_dict()
+    files = []
+    targets = [] if save is None else [save]
+    if out is not None:
+        stem = (f"{system.name}_{exc.frequency_hz:g}Hz_{exc.heading_deg:g}deg"
+                .replace(" ", "_").replace("/", "_"))
+        targets.append(make_dir(out) / f"{stem}.nc")
+    if targets:
         ds = sim.to_dataset()
         if args.pto and mode == "thesis":
             factor = thesis_power_factor(system.model.parameter_dict(sim.p))
@@ -137,20 +208,41 @@ def run(args: argparse.Namespace) -> int:
                     "units": "W", "long_name": f"thesis post-hoc generated power of {c}, "
                     "(k_e N qd)^2 / R_t (eqs 5.18-5.19), not in the dynamics"}
             ds.attrs["pto_mode"] = mode
-        if args.save.suffix.lower() == ".csv":
-            save_csv(ds, args.save)
-        else:
-            save_netcdf(ds, args.save)
-        summary["saved"] = str(args.save)
+        for target in targets:
+            (save_csv if target.suffix.lower() == ".csv" else save_netcdf)(ds, target)
+            files.append(str(target))
+    untrusted = _untrusted(ss, a)
     if args.json:
-        print(json.dumps(summary, indent=2))
-        return 0
-    ss = summary["steady_state"]
-    print(f"{system.name}: X_o = {exc.amplitude:g} m, {exc.frequency_hz:g} Hz, "
-          f"mu = {exc.heading_deg:g} deg, {args.duration:g} s ({sim.method}); last "
-          f"{STEADY_WINDOW:g} s:")
-    import math
+        print_json({
+            "model": system.model.name, "locked": list(system.locked), "pto": bool(args.pto),
+            "pto_mode": mode if args.pto else None, "freq_hz": exc.frequency_hz,
+            "base_angle_deg": exc.heading_deg, "amplitude_m": exc.amplitude,
+            "duration_s": args.duration_s, "method": sim.method,
+            "settings": dict(sim.settings), "parameters_set": opt.parse_set(args.set),
+            "steady_state": measures_json(ss), "energy_audit": audit_json(a),
+            "trusted": untrusted is None, "files": files})
+    else:
+        _print_text(system, exc, args, sim, ss, a, files, STEADY_WINDOW)
+    if untrusted:
+        print(f"gimbalsym simulate: result cannot be trusted: {untrusted}", file=sys.stderr)
+        return 1
+    return 0
 
+
+def _untrusted(ss: dict[str, float], a: dict[str, Any]) -> str | None:
+    bad = sorted(k for k, v in ss.items() if not math.isfinite(v))
+    if bad:
+        return f"non-finite measures {', '.join(bad)}"
+    if a["single_lagrangian"] and a["integrated"] and not a["relative_closure"] <= CLOSURE_LIMIT:
+        return (f"the energy audit does not close (relative residual "
+                f"{a['relative_closure']:.2e} > {CLOSURE_LIMIT:g})")
+    return None
+
+
+def _print_text(system, exc, args, sim, ss, a, files, window) -> None:
+    print(f"{system.name}: X_o = {exc.amplitude:g} m, {exc.frequency_hz:g} Hz, "
+          f"mu = {exc.heading_deg:g} deg, {args.duration_s:g} s ({sim.method}); last "
+          f"{window:g} s:")
     for c in system.model.coordinates:
         if c in system.locked:
             continue
@@ -163,8 +255,8 @@ def run(args: argparse.Namespace) -> int:
                  if f"mean_P_thesis_{c}" in ss else ""))
     print(f"  total mean P_pto {1e3 * ss['mean_P_pto']:.4f} mW, P_elec "
           f"{1e3 * ss['mean_P_elec']:.4f} mW, P_friction {1e3 * ss['mean_P_friction']:.4f} mW")
-    a = summary["energy_audit"]
     print(f"  energy audit: base work {a['base_work']:.6g} J = dE {a['delta_energy']:.6g} J + "
           f"friction {a['friction']:.6g} J + PTO {a['pto']:.6g} J; relative residual "
           f"{a['relative_closure']:.2e}")
-    return 0
+    for f in files:
+        print(f"  wrote {f}")

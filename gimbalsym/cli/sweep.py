@@ -1,31 +1,35 @@
-"""``gimbalsym sweep``: run a Table 5.2 case over frequency x heading and plot it.
+"""``gimbalsym sweep``: run a Table 5.2 case over frequency x base angle and plot it.
 
 Examples::
 
     gimbalsym sweep --case B3 --model full_gimbal --out results
-    gimbalsym sweep --case A1 --model driven_pendulum --duration 40 --no-plots
-    gimbalsym sweep --case A3 --model gimbal_2dof --freq 0.8 0.9 --heading 0 45
-    gimbalsym sweep --case B1 --model full_gimbal --pto-mode thesis   # as the thesis did
+    gimbalsym sweep --case A1 --model driven_pendulum --duration-s 40 --no-plots
+    gimbalsym sweep --case A3 --model gimbal_2dof --freq-hz 0.8 0.9 --base-angle-deg 0 45
+    gimbalsym sweep --case B3 --model full_gimbal --pto-mode thesis   # as the thesis did
 """
 
 from __future__ import annotations
 
 import argparse
-import json
-from pathlib import Path
 from typing import Any
+
+from . import _options as opt
+
+RMS_FIGURE = {"A1": "5.17", "A2": "5.21", "A3": "5.25", "B1": "5.29", "B2": "5.33",
+              "B3": "5.37"}
+"""Thesis figure of each case's RMS-vs-frequency plot."""
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     """Register the ``sweep`` sub-command on an argparse sub-parsers object."""
     parser = subparsers.add_parser(
         "sweep",
-        help="run a Table 5.2 case (A1-B3) over frequency x heading, write netCDF + plots",
+        help="run a Table 5.2 case (A1-B3) over frequency x base angle, write netCDF + plots",
         description=(
             "Simulate one case of the thesis's experiment matrix (Table 5.2) on one model "
-            "over the excitation frequencies and heading angles, write the steady-state "
+            "over the excitation frequencies and base-motion angles, write the steady-state "
             "measures (RMS and mean power of the last 30 s) and the time histories to "
-            "<out>/<case>_<model>.nc and plot them like Figures 5.17/5.25 (RMS), 5.43-5.45 "
+            "<out>/<case>_<model>.nc and plot them like Figures 5.17-5.37 (RMS), 5.43-5.45 "
             "(mean power) and a time history. An interrupted sweep leaves no partial files "
             "and resumes from the finished frequencies. --pto-mode thesis runs the B cases "
             "as the thesis did (with-PTO Coulomb friction only, generator torque not fed "
@@ -33,45 +37,40 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "<out>/<case>_<model>_thesis.nc."
         ),
     )
-    parser.add_argument("--case", required=True, metavar="CASE", help="A1, A2, A3, B1, B2 or B3")
-    parser.add_argument("--model", required=True, metavar="MODEL",
-                        help="gimbal_2dof, full_gimbal or driven_pendulum (locked cases)")
-    parser.add_argument("--out", type=Path, default=Path("results"), metavar="DIR",
-                        help="output directory (default: results)")
-    parser.add_argument("--duration", type=float, default=60.0, metavar="S",
-                        help="simulated time per run [s] (default 60; >= 30 s window)")
-    parser.add_argument("--dt", type=float, default=None, metavar="S",
-                        help="output step [s] (default 0.01, the thesis's step)")
-    parser.add_argument("--substeps", type=int, default=None, metavar="N",
-                        help="RK4 steps per output step (default: converged, 10; 1 = thesis)")
-    parser.add_argument("--amplitude", type=float, default=0.01, metavar="M",
-                        help="base amplitude X_o [m] (default 0.01)")
-    parser.add_argument("--freq", type=float, nargs="+", default=None, metavar="HZ",
-                        help="frequencies [Hz] (default: Table 5.2)")
-    parser.add_argument("--heading", type=float, nargs="+", default=None, metavar="DEG",
-                        help="headings [deg] (default: Table 5.2)")
-    parser.add_argument("--history", type=float, nargs=2, default=(0.9, 45.0),
-                        metavar=("HZ", "DEG"),
-                        help="(frequency, heading) of the time-history plot (default 0.9 45)")
+    opt.add_case(parser)
+    opt.add_model(parser, help="gimbal_2dof, full_gimbal or driven_pendulum (locked cases)")
+    opt.add_out(parser, what="output directory of the netCDF and plots", default="results")
+    opt.add_duration(parser)
+    opt.add_dt(parser)
+    opt.add_substeps(parser)
+    opt.add_amplitude(parser)
+    opt.add_freq(parser, many=True, help="frequencies (default: Table 5.2)")
+    opt.add_base_angle(parser, many=True)
+    parser.add_argument("--history", type=float, nargs=2, default=None,
+                        metavar=("F_HZ", "A_DEG"),
+                        help="(frequency [Hz], base angle [deg]) of the time-history plot, "
+                             "one of the swept pairs (default 0.9 45, or the middle of the "
+                             "grid)")
     parser.add_argument("--pto-mode", choices=("connected", "thesis"), default="connected",
                         help="B cases: 'connected' = generators shorted through R_t act back "
                              "on the pendulum (default, energy-consistent); 'thesis' = "
                              "Coulomb friction only, post-hoc power P = V^2/R_t")
-    parser.add_argument("--threads", type=int, default=2, help="threads (default 2)")
+    opt.add_set(parser)
+    opt.add_threads(parser)
     parser.add_argument("--no-plots", action="store_true", help="do not write PNG plots")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
-    parser.add_argument("--json", action="store_true", help="print a JSON summary")
+    opt.add_progress(parser)
+    opt.add_json(parser)
     parser.set_defaults(handler=run)
     return parser
 
 
 def _print_grid(ds, var: str, title: str, scale) -> None:
-    """A frequency x heading table of one steady-state measure."""
+    """A frequency x base-angle table of one steady-state measure."""
     import numpy as np
 
-    headings = [float(h) for h in ds["heading"].values]
+    angles = [float(h) for h in ds["heading"].values]
     print(f"\n  {title}")
-    print("  f [Hz]" + "".join(f"{f'mu={h:g}':>10}" for h in headings))
+    print("  f [Hz]" + "".join(f"{f'mu={h:g}':>10}" for h in angles))
     values = scale(ds[var].values)
     values = np.where(np.abs(values) > 1e-9 * np.abs(values).max(), values, 0.0)  # round-off
     for i, f in enumerate(ds["frequency"].values):
@@ -79,78 +78,135 @@ def _print_grid(ds, var: str, title: str, scale) -> None:
     print()
 
 
+def resonance_note(case: str, model: str, pto_mode: str) -> str | None:
+    """One line explaining the missing resonance of the connected B cases, or ``None``."""
+    if not case.startswith("B") or pto_mode != "connected":
+        return None
+    fig = RMS_FIGURE[case]
+    return (f"note: with the generators connected (default) their back-EMF damps the pendulum "
+            f"(damping ratio ~0.6), so there is no resonance peak; the thesis's Fig. {fig} "
+            f"(peak near 0.9 Hz) left it out: gimbalsym sweep --case {case} --model {model} "
+            f"--pto-mode thesis")
+
+
+def _settings(args: argparse.Namespace, cp) -> Any:
+    kw: dict[str, Any] = {"amplitude": args.amplitude_m, "duration": args.duration_s,
+                          "n_threads": args.threads, "pto_mode": args.pto_mode}
+    if args.dt_s is not None:
+        kw["dt"] = args.dt_s
+    if args.substeps is not None:
+        kw["substeps"] = opt.check_substeps(args.substeps)
+    freqs = opt.check_values("--freq-hz", args.freq_hz, "Hz", lower=0.0,
+                             lower_inclusive=False)
+    angles = opt.check_angles("--base-angle-deg", args.base_angle_deg)
+    if freqs:
+        kw["frequencies_hz"] = freqs
+    if angles:
+        kw["headings_deg"] = angles
+    opt.check_threads(args.threads)
+    return cp.CampaignSettings(**kw)
+
+
+def _history(args: argparse.Namespace, s) -> tuple[float, float]:
+    """The swept (frequency, angle) pair of the time-history plot."""
+    from ..errors import InputError
+
+    freqs, angles = s.frequencies_hz, s.headings_deg
+    if args.history is None:
+        f = 0.9 if 0.9 in freqs else freqs[len(freqs) // 2]
+        a = 45.0 if 45.0 in angles else angles[len(angles) // 2]
+        return f, a
+    f, a = (float(v) for v in args.history)
+    if f not in freqs or a not in angles:
+        raise InputError(f"--history {f:g} {a:g} is not a swept pair; frequencies "
+                         f"{', '.join(f'{x:g}' for x in freqs)} Hz, base angles "
+                         f"{', '.join(f'{x:g}' for x in angles)} deg")
+    return f, a
+
+
 def run(args: argparse.Namespace) -> int:
+    import sys
+
     import numpy as np
 
     from ..simulation import campaign as cp
-    from ..simulation import plots
+    from . import _interrupt
+    from ._io import check_out_dir, print_json
 
+    # every check before any work: case, model, settings, overrides, output, work
     case = cp.get_case(args.case)
     model = cp.check_model_name(args.model)
-    kw: dict[str, Any] = {"amplitude": args.amplitude, "duration": args.duration,
-                          "n_threads": args.threads, "pto_mode": args.pto_mode}
-    if args.dt is not None:
-        kw["dt"] = args.dt
-    if args.substeps is not None:
-        kw["substeps"] = args.substeps
-    if args.freq:
-        kw["frequencies_hz"] = tuple(args.freq)
-    if args.heading:
-        kw["headings_deg"] = tuple(args.heading)
-    settings = cp.CampaignSettings(**kw)
-    # validate the case/model pair before any work
-    cp.case_system(case, model, pto_mode=args.pto_mode)
-    ds = cp.run_campaign(case, model, settings=settings, out_dir=args.out,
-                         progress=not args.no_progress)
-    path = cp.result_path(args.out, case.name, model, args.pto_mode)
+    settings = _settings(args, cp)
+    history = _history(args, settings)
+    system, base = cp.case_system(case, model, pto_mode=args.pto_mode)
+    overrides = opt.parse_set(args.set)
+    opt.check_set(system.model, overrides, base)
+    opt.check_work(len(settings.frequencies_hz) * len(settings.headings_deg)
+                   * settings.duration / settings.dt * settings.substeps)
+    out = check_out_dir(args.out)
+    path = cp.result_path(out, case.name, model, args.pto_mode)
+    parts = path.parent / f".{path.stem}.parts"
+    if not args.no_progress and parts.is_dir() and any(parts.rglob("f_*.nc")):
+        print(f"resuming the sweep from the finished frequencies in {parts}", file=sys.stderr)
+    ds = cp.run_campaign(case, model, settings=settings, out_dir=out,
+                         progress=not args.no_progress, on_block=_interrupt.check,
+                         **({"parameters": overrides} if overrides else {}))
     power = "thesis" if args.pto_mode == "thesis" else "elec"
     files = [str(path)]
     if not args.no_plots:
+        from ..simulation import plots
+
         stem = path.with_suffix("")
         files.append(str(plots.plot_rms(ds, f"{stem}_rms.png")))
         if case.pto:
             files.append(str(plots.plot_power(ds, f"{stem}_power.png", kind=power)))
         files.append(str(plots.plot_history(ds, f"{stem}_history.png",
-                                            frequency_hz=args.history[0],
-                                            heading_deg=args.history[1])))
+                                            frequency_hz=history[0], heading_deg=history[1])))
     worst = float(ds["energy_closure"].max())
-    summary = {"case": case.name, "model": model, "runs": int(ds.sizes["frequency"]
-                                                              * ds.sizes["heading"]),
-               "pto_mode": args.pto_mode, "files": files, "max_energy_closure": worst}
+    summary: dict[str, Any] = {
+        "case": case.name, "model": model,
+        "runs": int(ds.sizes["frequency"] * ds.sizes["heading"]),
+        "pto_mode": args.pto_mode, "parameters_set": overrides, "files": files,
+        "max_energy_closure": worst}
     for c in ds.attrs["free"].split(","):
         r = ds[f"rms_{c}"]
         idx = np.unravel_index(int(np.argmax(r.values)), r.shape)
         summary[f"max_rms_{c}_deg"] = float(np.degrees(r.max()))
-        summary[f"max_rms_{c}_at"] = {"frequency_hz": float(ds["frequency"][idx[0]]),
-                                      "heading_deg": float(ds["heading"][idx[1]])}
+        summary[f"max_rms_{c}_at"] = {"freq_hz": float(ds["frequency"][idx[0]]),
+                                      "base_angle_deg": float(ds["heading"][idx[1]])}
         if case.pto:
             pw = ds[f"mean_P_{power}_{c}"]
             idx = np.unravel_index(int(np.argmax(pw.values)), pw.shape)
-            summary[f"max_mean_P_{power}_{c}_W"] = float(pw.max())
+            summary[f"max_mean_P_{power}_{c}_w"] = float(pw.max())
             summary[f"max_mean_P_{power}_{c}_at"] = {
-                "frequency_hz": float(ds["frequency"][idx[0]]),
-                "heading_deg": float(ds["heading"][idx[1]])}
+                "freq_hz": float(ds["frequency"][idx[0]]),
+                "base_angle_deg": float(ds["heading"][idx[1]])}
+    note = resonance_note(case.name, model, args.pto_mode)
+    summary["note"] = note
     if args.json:
-        print(json.dumps(summary, indent=2))
-    else:
-        mode = f", PTO mode {args.pto_mode}" if case.pto else ""
-        print(f"{case.description} on {model}{mode}: {summary['runs']} runs")
-        for c in ds.attrs["free"].split(","):
-            _print_grid(ds, f"rms_{c}", f"RMS {c} [deg] (last 30 s)", np.degrees)
+        print_json(summary)
+        return 0
+    mode = f", PTO mode {args.pto_mode}" if case.pto else ""
+    print(f"{case.description} on {model}{mode}: {summary['runs']} runs")
+    for c in ds.attrs["free"].split(","):
+        _print_grid(ds, f"rms_{c}", f"RMS {c} [deg] (last 30 s; cf. Fig. "
+                    f"{RMS_FIGURE[case.name]})", np.degrees)
+    if case.pto:
+        _print_grid(ds, f"mean_P_{power}", f"mean P_{power}, all joints [mW]",
+                    lambda v: 1e3 * v)
+    for c in ds.attrs["free"].split(","):
+        at = summary[f"max_rms_{c}_at"]
+        print(f"  max RMS {c}: {summary[f'max_rms_{c}_deg']:.3f} deg at "
+              f"{at['freq_hz']:g} Hz, mu = {at['base_angle_deg']:g} deg")
         if case.pto:
-            _print_grid(ds, f"mean_P_{power}", f"mean P_{power}, all joints [mW]",
-                        lambda v: 1e3 * v)
-        for c in ds.attrs["free"].split(","):
-            at = summary[f"max_rms_{c}_at"]
-            print(f"  max RMS {c}: {summary[f'max_rms_{c}_deg']:.3f} deg at "
-                  f"{at['frequency_hz']:g} Hz, mu = {at['heading_deg']:g} deg")
-            if case.pto:
-                at = summary[f"max_mean_P_{power}_{c}_at"]
-                print(f"  max mean P_{power} {c}: "
-                      f"{1e3 * summary[f'max_mean_P_{power}_{c}_W']:.4g} mW at "
-                      f"{at['frequency_hz']:g} Hz, mu = {at['heading_deg']:g} deg")
-        print(f"  energy audit: max relative residual {worst:.2e}"
-              + ("" if model != "gimbal_2dof" else " (gimbal_2dof has no energy theorem)"))
-        for f in files:
-            print(f"  wrote {f}")
+            at = summary[f"max_mean_P_{power}_{c}_at"]
+            print(f"  max mean P_{power} {c}: "
+                  f"{1e3 * summary[f'max_mean_P_{power}_{c}_w']:.4g} mW at "
+                  f"{at['freq_hz']:g} Hz, mu = {at['base_angle_deg']:g} deg")
+    print(f"  energy audit: max relative residual {worst:.2e}"
+          + ("" if model != "gimbal_2dof" else " (gimbal_2dof has no energy theorem)"))
+    if note:
+        print(f"  {note}")
+    for f in files:
+        print(f"  wrote {f}")
     return 0

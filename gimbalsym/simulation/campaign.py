@@ -360,6 +360,7 @@ def run_campaign(
     out_dir: str | Path | None = None,
     progress: bool = True,
     on_block: Callable[[float], None] | None = None,
+    parameters: Mapping[str, float] | None = None,
 ) -> Any:
     """Run one Table 5.2 case on one model over the frequency x heading matrix.
 
@@ -380,6 +381,8 @@ def run_campaign(
         Show a tqdm progress bar (one tick per frequency).
     on_block
         Called with each finished frequency [Hz] (tests use it to interrupt).
+    parameters
+        Model-parameter overrides [SI] on top of the case's values (part of the parts key).
 
     Returns
     -------
@@ -395,6 +398,7 @@ def run_campaign(
     check_model_name(model)
     s = settings or CampaignSettings()
     system, params = case_system(case, model, pto_mode=s.pto_mode)
+    params = params | dict(parameters or {})
     parts_dir = final = None
     if out_dir is not None:
         final = result_path(out_dir, case.name, model, s.pto_mode)

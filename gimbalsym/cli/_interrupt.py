@@ -1,0 +1,54 @@
+"""Ctrl-C: one line, exit 130, no traceback, no partial files.
+
+A KeyboardInterrupt raised while CasADi's SWIG layer converts arguments surfaces as an
+unrelated exception (``NotImplementedError: Wrong number or type of arguments ...``,
+``SystemError: ... returned a result with an exception set``), and a swallowed one lets a
+sweep run on.  So the SIGINT handler records the request before raising: the command's
+top level treats *any* exception after a request as the interrupt, and long loops call
+:func:`check` between CasADi calls to stop at the next safe point.  Further SIGINTs are
+ignored while the cleanup (removing temporary files) runs.
+"""
+
+from __future__ import annotations
+
+import signal
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Any
+
+_requested = False
+
+
+def requested() -> bool:
+    """Whether SIGINT arrived since :func:`handling` started."""
+    return _requested
+
+
+def _handler(signum: int, frame: Any) -> None:
+    global _requested
+    if _requested:
+        return  # second Ctrl-C: let the first one's cleanup finish
+    _requested = True
+    raise KeyboardInterrupt
+
+
+def check(*_: Any) -> None:
+    """Raise KeyboardInterrupt if SIGINT arrived (call it between CasADi calls)."""
+    if _requested:
+        raise KeyboardInterrupt
+
+
+@contextmanager
+def handling() -> Iterator[None]:
+    """Install the SIGINT handler for the duration of a command (main thread only)."""
+    global _requested
+    _requested = False
+    try:
+        previous = signal.signal(signal.SIGINT, _handler)
+    except ValueError:  # not the main thread (e.g. called from a worker): leave as is
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)

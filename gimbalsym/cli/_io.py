@@ -1,0 +1,130 @@
+"""What the CLI writes: valid JSON on stdout, and output locations checked before work.
+
+Output locations are checked before any computation so that a bad ``--out`` costs
+nothing: :func:`check_out_dir` and :func:`check_out_file` raise
+:class:`gimbalsym.errors.OutputError` (exit 3) for a location that cannot be written and
+:class:`gimbalsym.errors.InputError` (exit 2) for a file name of the wrong type.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+from ..errors import InputError, OutputError
+
+NAME_MAX = 255
+"""Longest file-name component most file systems accept [bytes]."""
+
+
+def jsonable(obj: Any) -> Any:
+    """``obj`` with numpy values as Python ones and NaN/inf as ``None`` (valid JSON)."""
+    if isinstance(obj, dict):
+        return {str(k): jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [jsonable(v) for v in obj]
+    if isinstance(obj, bool) or obj is None or isinstance(obj, str):
+        return obj
+    if isinstance(obj, Path):
+        return str(obj)
+    if isinstance(obj, int):
+        return obj
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    try:
+        import numpy as np
+    except ImportError:  # pragma: no cover - numpy is a core dependency
+        return str(obj)
+    if isinstance(obj, np.ndarray):
+        return jsonable(obj.tolist())
+    if isinstance(obj, np.bool_):
+        return bool(obj)
+    if isinstance(obj, np.integer):
+        return int(obj)
+    if isinstance(obj, np.floating):
+        return jsonable(float(obj))
+    if isinstance(obj, complex | np.complexfloating):
+        return {"real": jsonable(float(obj.real)), "imag": jsonable(float(obj.imag))}
+    return str(obj)
+
+
+def dumps(obj: Any) -> str:
+    """Strict JSON text (never ``NaN``) of :func:`jsonable` ``(obj)``."""
+    return json.dumps(jsonable(obj), indent=2, allow_nan=False)
+
+
+def print_json(obj: Any) -> None:
+    print(dumps(obj))
+
+
+def _existing_ancestor(path: Path) -> Path:
+    p = path
+    while not p.exists():
+        if p.parent == p:
+            break
+        p = p.parent
+    return p
+
+
+def _check_names(option: str, path: Path) -> None:
+    for part in path.parts:
+        if len(os.fsencode(part)) > NAME_MAX:
+            raise OutputError(f"{option} {str(path)[:60]!r}...: a file name is longer than "
+                              f"{NAME_MAX} bytes")
+
+
+def _check_parent(option: str, path: Path, target: Path) -> None:
+    anc = _existing_ancestor(target)
+    if not anc.is_dir():
+        raise OutputError(f"{option} {str(path)!r}: {str(anc)!r} is a file, not a directory")
+    if not os.access(anc, os.W_OK | os.X_OK):
+        raise OutputError(f"{option} {str(path)!r}: {str(anc)!r} is not writable")
+
+
+def check_out_dir(path: str | os.PathLike | None, option: str = "--out") -> Path | None:
+    """A directory that exists or can be created and written; ``None`` passes through."""
+    if path is None:
+        return None
+    if str(path) == "":
+        raise OutputError(f"{option} is empty; give a directory name")
+    p = Path(path)
+    _check_names(option, p)
+    if p.exists():
+        if not p.is_dir():
+            raise OutputError(f"{option} {str(p)!r} is a file, not a directory")
+        if not os.access(p, os.W_OK | os.X_OK):
+            raise OutputError(f"{option} {str(p)!r} is not writable")
+        return p
+    _check_parent(option, p, p)
+    return p
+
+
+def check_out_file(path: str | os.PathLike | None, option: str,
+                   suffixes: Iterable[str]) -> Path | None:
+    """A file that can be written, with one of ``suffixes`` (``".nc"``, ...)."""
+    if path is None:
+        return None
+    if str(path) == "":
+        raise OutputError(f"{option} is empty; give a file name")
+    p = Path(path)
+    _check_names(option, p)
+    allowed = tuple(s.lower() for s in suffixes)
+    if p.is_dir() or str(path).endswith(os.sep):
+        raise OutputError(f"{option} {str(p)!r} is a directory; give a file name")
+    if p.suffix.lower() not in allowed:
+        raise InputError(f"{option} {str(p)!r}: the file type must be one of "
+                         f"{', '.join(allowed)}")
+    if p.exists() and not os.access(p, os.W_OK):
+        raise OutputError(f"{option} {str(p)!r} is not writable")
+    _check_parent(option, p, p.parent)
+    return p
+
+
+def make_dir(path: Path) -> Path:
+    """Create a checked output directory (parents too)."""
+    path.mkdir(parents=True, exist_ok=True)
+    return path
