@@ -11,7 +11,7 @@ from gimbalsym.cli import main
 
 
 def test_text_output_and_figures(tmp_path, capsys):
-    code = main(["ship-power", "--ship", "reference", "--sea", "mean", "--heading", "90",
+    code = main(["ship-power", "--ship", "reference", "--sea", "mean", "--wave-heading-deg", "90",
                  "--n-omega", "200", "--heading-step", "15", "--out", str(tmp_path)])  # fmt: skip
     out = capsys.readouterr().out
     assert code == 0
@@ -22,20 +22,27 @@ def test_text_output_and_figures(tmp_path, capsys):
     assert all(p.stat().st_size > 10_000 for p in tmp_path.glob("*.png"))
 
 
+def test_nothing_written_without_out(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert main(["ship-power", "--n-omega", "100", "--heading-step", "45"]) == 0
+    assert list(tmp_path.iterdir()) == []
+
+
 def test_json_output_is_consistent(capsys):
-    code = main(["ship-power", "--ship", "narrow", "--sea", "max", "--heading", "45", "--json",
+    code = main(["ship-power", "--ship", "narrow", "--sea", "max", "--wave-heading-deg", "45",
+                 "--json",
                  "--no-plots", "--n-omega", "200", "--heading-step", "45"])  # fmt: skip
     assert code == 0
     payload = json.loads(capsys.readouterr().out)
-    p = payload["power_W"]
-    assert p["total_peak_W"] == pytest.approx(
-        p["heave_peak_W"] + p["pitch_peak_W"] + p["roll_peak_W"]
+    p = payload["power_w"]
+    assert p["total_peak_w"] == pytest.approx(
+        p["heave_peak_w"] + p["pitch_peak_w"] + p["roll_peak_w"]
     )
-    assert p["roll_average_W"] == pytest.approx(0.5 * p["roll_peak_W"])
+    assert p["roll_average_w"] == pytest.approx(0.5 * p["roll_peak_w"])
     assert payload["ship"] == "narrow" and payload["rao_source"] == "analytic"
     assert payload["files"] == []
     i = payload["power_vs_heading"]["heading_deg"].index(45.0)
-    assert payload["power_vs_heading"]["peak_power_W"]["Roll"][i] == pytest.approx(p["roll_peak_W"])
+    assert payload["power_vs_heading"]["peak_power_w"]["Roll"][i] == pytest.approx(p["roll_peak_w"])
 
 
 def test_scale_sweep_maps(tmp_path, capsys):
@@ -45,6 +52,8 @@ def test_scale_sweep_maps(tmp_path, capsys):
     payload = json.loads(capsys.readouterr().out)
     assert payload["sweep"]["dims"] == ["ship", "fraction", "heading_deg", "dof"]
     assert len(list(tmp_path.glob("ship_power_sweep_scales_*.png"))) == 8
+    assert (tmp_path / "ship_power_sweep_scales.nc").is_file()
+    assert str(tmp_path / "ship_power_sweep_scales.nc") in payload["files"]
 
 
 def test_file_rao_source(tmp_path, capsys):
@@ -58,12 +67,13 @@ def test_file_rao_source(tmp_path, capsys):
     omega = default_omega_grid(resolve_sea_state("mean")[1], n=300)  # the CLI's grid
     raos = analytic_raos(ship, omega=omega, heading_deg=np.arange(0, 360, 15))
     path = save_raos(raos, tmp_path / "raos.csv")
-    args = ["ship-power", "--heading", "90", "--json", "--no-plots", "--heading-step", "15"]
+    args = ["ship-power", "--wave-heading-deg", "90", "--json", "--no-plots",
+            "--heading-step", "15"]
     assert main([*args, "--rao-source", "file", str(path)]) == 0
-    from_file = json.loads(capsys.readouterr().out)["power_W"]
+    from_file = json.loads(capsys.readouterr().out)["power_w"]
     assert main([*args, "--n-omega", "300"]) == 0
-    analytic = json.loads(capsys.readouterr().out)["power_W"]
-    assert from_file["total_peak_W"] == pytest.approx(analytic["total_peak_W"], rel=1e-9)
+    analytic = json.loads(capsys.readouterr().out)["power_w"]
+    assert from_file["total_peak_w"] == pytest.approx(analytic["total_peak_w"], rel=1e-9)
 
 
 @pytest.mark.parametrize(
@@ -75,6 +85,8 @@ def test_file_rao_source(tmp_path, capsys):
         (["--rao-source", "magic"], "--rao-source must be"),
         (["--fraction", "0.5", "--sea", "area:5"], "--fraction needs --sea"),
         (["--heading-step", "0"], "--heading-step must be"),
+        (["--wave-heading-deg", "720"], "--wave-heading-deg = 720 deg is out of range"),
+        (["--n-omega", "0"], "--n-omega = 0 is out of range"),
     ],
 )
 def test_errors_exit_2_with_message(argv, fragment, capsys):

@@ -34,9 +34,17 @@ def test_hs_tz_json(tmp_path, capsys):
                  "--out", str(tmp_path)]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["hm0_m"] == pytest.approx(2.42646, rel=1e-9)
-    assert d["power_per_crest_kW_m"] == pytest.approx(25.43, abs=0.01)
-    assert d["power_peak_frequency_hz"] == pytest.approx(0.09311, abs=8e-5)
-    assert {"tz_s", "tp_s", "te_s", "plot"} <= d.keys()
+    assert d["power_per_crest_kw_m"] == pytest.approx(25.43, abs=0.01)
+    assert d["power_peak_freq_hz"] == pytest.approx(0.09311, abs=8e-5)
+    assert {"tz_s", "tp_s", "te_s", "files"} <= d.keys()
+    assert d["files"] == [str(tmp_path / "seastate_hs2.42646_tz7.28406_bretschneider.png")]
+
+
+def test_nothing_written_without_out(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert _run(["seastate", "--area", "99", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["files"] == []
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_jonswap_finite_depth(tmp_path, capsys):
@@ -68,10 +76,7 @@ def test_registered_in_main(tmp_path, capsys):
     from gimbalsym import cli
 
     assert "seastate" in cli._COMMAND_MODULES
-    try:
-        cli.build_parser()
-    except ImportError as exc:  # other sub-commands are built concurrently by other engineers
-        pytest.skip(f"CLI not complete yet: {exc}")
+    cli.build_parser()
     assert cli.main(["seastate", "--area", "0", "--out", str(tmp_path)]) == 2
     assert "seastate: error" in capsys.readouterr().err
     assert cli.main(["seastate", "--area", "38", "--out", str(tmp_path)]) == 0

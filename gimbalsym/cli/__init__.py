@@ -81,6 +81,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     with _interrupt.handling():
         try:
             return int(args.handler(args) or 0)
+        except BrokenPipeError:  # stdout closed early (e.g. `| head`): nothing left to say
+            import os
+
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            return EXIT_OK
         except KeyboardInterrupt:
             code, msg = EXIT_INTERRUPTED, "interrupted"
         except BaseException as exc:  # noqa: BLE001 - mapped to the exit-code table below

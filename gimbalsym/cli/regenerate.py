@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
-from pathlib import Path
+from . import _options as opt
 
 
 def add_parser(sub) -> None:
     p = sub.add_parser("regenerate", help="re-derive models and rewrite generated/")
     p.add_argument("models", nargs="*", help="catalogue models (default: all)")
-    p.add_argument("--out", type=Path, default=None,
+    p.add_argument("--out", default=None, metavar="DIR",
                    help="output directory (default: the package's generated/ folder)")
+    opt.add_json(p)
     p.set_defaults(handler=run)
 
 
@@ -18,11 +19,21 @@ def run(args) -> int:
 
     from ..catalogue import check_name
     from ..codegen.generate import regenerate
+    from ._io import check_out_dir, print_json
 
     for name in args.models:
         check_name(name)
+    out = check_out_dir(args.out)
     t0 = time.perf_counter()
-    for files in regenerate(args.models or None, args.out):
-        print(f"{files.name:<28} {files.seconds:6.2f} s  -> {files.artefact}")
-    print(f"total {time.perf_counter() - t0:.2f} s")
+    rows = []
+    for files in regenerate(args.models or None, out):
+        rows.append({"model": files.name, "time_s": files.seconds,
+                     "artefact": str(files.artefact)})
+        if not args.json:
+            print(f"{files.name:<28} {files.seconds:6.2f} s  -> {files.artefact}")
+    total = time.perf_counter() - t0
+    if args.json:
+        print_json({"models": rows, "total_time_s": total})
+    else:
+        print(f"total {total:.2f} s")
     return 0

@@ -3,17 +3,18 @@
 Examples::
 
     gimbalsym seastate --area 99
-    gimbalsym seastate --hs 2.42646 --tz 7.28406 --out figs/
+    gimbalsym seastate --hs 2.42646 --tz 7.28406 --out figs/   # also writes the plot
     gimbalsym seastate --area 16 --spectrum jonswap --gamma 3.3 --json
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import math
 from pathlib import Path
 from typing import Any
+
+from . import _options as opt
 
 _SPECTRA = ("bretschneider", "jonswap")
 
@@ -26,7 +27,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         description=(
             "Print the integral parameters (Hs, Tz, Tp, Te, Hm0, wave power per metre of "
             "crest) of a sea state's spectrum and write a plot of the wave spectrum and the "
-            "wave-power spectrum (thesis Figure 4.4). The sea state is one of the 104 sea "
+            "wave-power spectrum (thesis Figure 4.4) into --out. The sea state is one of "
+            "the 104 sea "
             "areas of the global wave statistics (--area) or given by --hs and --tz."
         ),
     )
@@ -46,11 +48,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--depth", type=float, default=math.inf, metavar="M",
         help="water depth [m] for the wave power (default: deep water)",
     )
-    parser.add_argument(
-        "--out", type=Path, default=Path("."), metavar="DIR",
-        help="directory for the plot (default: current directory)",
-    )
-    parser.add_argument("--json", action="store_true", help="print the summary as JSON")
+    opt.add_out(parser, what="directory for the plot")
+    opt.add_json(parser)
     parser.set_defaults(handler=run)
     return parser
 
@@ -96,57 +95,60 @@ def _summary(spec, hs: float, tz: float, label: str, depth: float) -> dict[str, 
         "tp_s": spec.peak_period,
         "te_s": spec.energy_period,
         "depth_m": None if math.isinf(depth) else depth,
-        "power_per_crest_kW_m": spec.power_per_crest(depth) / 1e3,
-        "power_peak_frequency_hz": wpk / (2 * math.pi),
+        "power_per_crest_kw_m": spec.power_per_crest(depth) / 1e3,
+        "power_peak_freq_hz": wpk / (2 * math.pi),
         "power_peak_deep_water_wavelength_m": float(deep_water_wavelength(2 * math.pi / wpk)),
     }
 
 
 def _plot(spec, summary: dict[str, Any], depth: float, path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    """Wave spectrum and wave-power spectrum, both as densities per Hz on a Hz axis."""
     import numpy as np
+    from matplotlib.figure import Figure
 
-    from ..waves.dispersion import RHO, G
+    from ..constants import RHO_SEAWATER, G
+    from ..simulation.results import atomic_write
 
     w = np.linspace(1e-3, 6.0 * spec.peak_frequency, 2000)
     f = w / (2 * np.pi)
-    fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(7, 6), constrained_layout=True)
-    ax1.plot(f, spec.density(w))
-    ax1.set_ylabel(r"$S_\zeta(\omega)$ [m$^2$ s/rad]")
+    # S(f) = 2 pi S(omega): the same variance per unit of the plotted axis
+    s_f = 2 * np.pi * np.asarray(spec.density(w))
+    p_f = 2 * np.pi * RHO_SEAWATER * G * np.asarray(spec.power_density(w, depth)) / 1e3
+    fig = Figure(figsize=(7, 6), constrained_layout=True)
+    ax1, ax2 = fig.subplots(2, 1, sharex=True)
+    ax1.plot(f, s_f)
+    ax1.set_ylabel(r"$S_\zeta(f)$ [m$^2$/Hz]")
     ax1.set_title(
         f"{summary['sea_state']}: $H_{{m0}}$={summary['hm0_m']:.3f} m, "
-        f"$T_p$={summary['tp_s']:.2f} s, $P$={summary['power_per_crest_kW_m']:.1f} kW/m"
+        f"$T_p$={summary['tp_s']:.2f} s, $P$={summary['power_per_crest_kw_m']:.1f} kW/m"
     )
-    ax2.plot(f, RHO * G * spec.power_density(w, depth) / 1e3, color="C1")
-    ax2.axvline(summary["power_peak_frequency_hz"], color="0.5", ls="--", lw=0.8)
-    ax2.set_ylabel(r"$\rho g\, c_g S_\zeta$ [kW/m per rad/s]")
-    ax2.set_xlabel("wave frequency [Hz]")
+    ax2.plot(f, p_f, color="C1")
+    ax2.axvline(summary["power_peak_freq_hz"], color="0.5", ls="--", lw=0.8)
+    ax2.set_ylabel(r"$\rho g\, c_g(f)\, S_\zeta(f)$ [kW/m per Hz]")
+    ax2.set_xlabel("wave frequency $f$ [Hz]")
     for ax in (ax1, ax2):
         ax.grid(alpha=0.3)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=120))
 
 
 def run(args: argparse.Namespace) -> int:
     """Handler of ``gimbalsym seastate``; raises ValueError on bad input."""
+    from ._io import check_out_dir, make_dir, print_json
+
     depth = float(args.depth)
     if math.isnan(depth) or depth <= 0:
         raise ValueError(f"--depth must be > 0 m (omit it for deep water), got {args.depth!r}")
     spec, hs, tz, label = _build_spectrum(args)
     summary = _summary(spec, hs, tz, label, depth)
-    out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"--out must be a directory, got the file {str(out)!r}")
-    out.mkdir(parents=True, exist_ok=True)
-    stem = f"area{args.area:03d}" if args.area is not None else f"hs{hs:g}_tz{tz:g}"
-    path = out / f"seastate_{stem}_{args.spectrum}.png"
-    _plot(spec, summary, depth, path)
-    summary["plot"] = str(path)
+    out = check_out_dir(args.out)
+    path = None
+    if out is not None:
+        stem = f"area{args.area:03d}" if args.area is not None else f"hs{hs:g}_tz{tz:g}"
+        path = make_dir(out) / f"seastate_{stem}_{args.spectrum}.png"
+        _plot(spec, summary, depth, path)
+    summary["files"] = [] if path is None else [str(path)]
     if args.json:
-        print(json.dumps(summary, indent=2))
+        print_json(summary)
     else:
         print(f"Sea state          : {label} ({summary['spectrum']} spectrum)")
         print(f"Hs (input)         : {hs:.5g} m")
@@ -155,10 +157,11 @@ def run(args: argparse.Namespace) -> int:
         print(f"Te (energy period) : {summary['te_s']:.5g} s")
         print(f"Hm0                : {summary['hm0_m']:.5g} m")
         where = "deep water" if math.isinf(depth) else f"depth {depth:g} m"
-        print(f"Wave power         : {summary['power_per_crest_kW_m']:.4g} kW/m of crest ({where})")
+        print(f"Wave power         : {summary['power_per_crest_kw_m']:.4g} kW/m of crest ({where})")
         print(
-            f"Power-spectrum peak: {summary['power_peak_frequency_hz']:.5f} Hz "
+            f"Power-spectrum peak: {summary['power_peak_freq_hz']:.5f} Hz "
             f"(deep-water wavelength {summary['power_peak_deep_water_wavelength_m']:.3f} m)"
         )
-        print(f"Plot               : {path}")
+        if path is not None:
+            print(f"Plot               : {path}")
     return 0

@@ -2,9 +2,9 @@
 
 Examples::
 
-    gimbalsym ship-power --ship reference --sea mean --heading 90
-    gimbalsym ship-power --ship narrow --sea area:99 --json --no-plots
-    gimbalsym ship-power --ship reference --sweep scales --out figs/
+    gimbalsym ship-power --ship reference --sea mean --wave-heading-deg 90
+    gimbalsym ship-power --ship narrow --sea area:99 --json
+    gimbalsym ship-power --ship reference --sweep scales --out figs/   # netCDF + maps
     gimbalsym ship-power --ship reference --rao-source file raos.csv
 
 The default RAO source is ``analytic`` (no BEM): Froude-Krylov box strips for heave and pitch
@@ -15,9 +15,11 @@ and the hydrostatic roll model of Appendix B.2; ``--rao-source bem`` uses Capyta
 from __future__ import annotations
 
 import argparse
-import json
+import sys
 from pathlib import Path
 from typing import Any
+
+from . import _options as opt
 
 _SWEEPS = ("headings", "scales", "seastates")
 
@@ -29,7 +31,8 @@ def add_parser(sub: Any) -> None:
         help="available mechanical power of ship motions in a sea state (Chapter 4)",
         description=(
             "Heave, pitch and roll mechanical power (Eqs. 4.1-4.11) of a catalogue ship in a "
-            "global sea state; prints peak and average power and writes Figs. 4.11-4.14."
+            "global sea state; prints peak and average power and, with --out, writes Figs. "
+            "4.11-4.14 and the data of a --sweep (netCDF)."
         ),
     )
     p.add_argument(
@@ -43,13 +46,7 @@ def add_parser(sub: Any) -> None:
         default="mean",
         help="sea state: mean, min, max, area:N (1-104) or hs=H,tz=T (default mean)",
     )
-    p.add_argument(
-        "--heading",
-        type=float,
-        default=90.0,
-        help="heading mu in deg for the printed powers (0 following, 90 beam, "
-        "180 head; default 90)",
-    )
+    opt.add_wave_heading(p, default=90.0)
     p.add_argument(
         "--scale",
         type=float,
@@ -91,9 +88,10 @@ def add_parser(sub: Any) -> None:
         help="also produce maps: headings (Fig. 4.14), scales (Figs. 4.22-4.25) or "
         "seastates (Figs. 4.27-4.30)",
     )
-    p.add_argument("--out", type=Path, default=Path("."), help="output directory for plots")
-    p.add_argument("--no-plots", action="store_true", help="do not write figures")
-    p.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    opt.add_out(p, what="directory of the figures and the --sweep netCDF")
+    p.add_argument("--no-plots", action="store_true", help="with --out: do not write figures")
+    opt.add_progress(p)
+    opt.add_json(p)
     p.add_argument("--cache-dir", type=Path, default=None, help="BEM cache directory")
     p.set_defaults(handler=run)  # fmt: skip
 
@@ -133,21 +131,33 @@ def run(args: argparse.Namespace) -> int:
 
     from ..ship import plots
     from ..ship.sweeps import assess_ship, heading_sweep, scale_sweep, sea_state_sweep
+    from ..validation import check_integer, check_number
+    from ._io import check_out_dir, make_dir, print_json
 
     source, path = _rao_source(args.rao_source)
     if args.heading_step <= 0 or args.heading_step > 90:
         raise ValueError(f"--heading-step must be in (0, 90] deg, got {args.heading_step}")
+    heading = opt.check_angle("--wave-heading-deg", args.wave_heading_deg)
+    check_integer("--n-omega", args.n_omega, lower=10, upper=100_000)
+    if args.speed is not None:
+        check_number("--speed", args.speed, "m/s", lower=0.0)
+    if path is not None and not Path(path).is_file():
+        raise FileNotFoundError(2, "RAO file not found", path)
     ship = _ship(args)
     headings = np.unique(np.concatenate([np.arange(0.0, 360.0 + 1e-9, args.heading_step),
-                                         [args.heading % 360.0]]))  # fmt: skip
+                                         [heading]]))  # fmt: skip
+    out = check_out_dir(args.out)
     kwargs: dict[str, Any] = {}
     if source == "bem" and args.cache_dir is not None:
-        kwargs["cache_dir"] = args.cache_dir
+        kwargs["cache_dir"] = check_out_dir(args.cache_dir, "--cache-dir")
+    if source == "bem" and not args.no_progress:
+        print("solving the ship's radiation/diffraction problem with Capytaine (cached after "
+              "the first run; the first solve takes a minute or more) ...", file=sys.stderr)
     result = assess_ship(
         ship, args.sea, heading_deg=headings, rao_source=source, rao_path=path,
         n_omega=args.n_omega, **kwargs,
     )  # fmt: skip
-    summary = result.at_heading(args.heading)
+    summary = result.at_heading(heading)
     files: list[str] = []
     sweep_ds = None
     if args.sweep == "headings":
@@ -159,14 +169,17 @@ def run(args: argparse.Namespace) -> int:
         sweep_ds = scale_sweep(sea_state=_global(args.sea), rao_source=source, **kwargs)
     elif args.sweep == "seastates":
         sweep_ds = sea_state_sweep(args.ship, rao_source=source, **kwargs)
-    if not args.no_plots:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
+    if out is not None:
+        make_dir(out)
         stem = f"ship_power_{ship.name}".replace(" ", "_").replace("(", "").replace(")", "")
         stem = stem.replace("=", "").replace("@", "_")
+        if sweep_ds is not None:
+            from ..simulation.results import save_netcdf
+
+            target = out / f"ship_power_sweep_{args.sweep}.nc"
+            save_netcdf(sweep_ds, target)
+            files.append(str(target))
+    if out is not None and not args.no_plots:
         for suffix, fn in (
             ("transfer_functions", plots.plot_transfer_functions),  # Fig. 4.11
             ("efficiency", plots.plot_efficiency),  # Fig. 4.12
@@ -190,10 +203,10 @@ def run(args: argparse.Namespace) -> int:
         payload = {
             "ship": ship.name,
             "sea_state": result.sea_state,
-            "heading_deg": float(args.heading),
+            "wave_heading_deg": heading,
             "rao_source": source,
-            "power_W": summary,
-            "power_vs_heading": result.to_dict(),
+            "power_w": _si_keys(summary),
+            "power_vs_heading": _si_keys(result.to_dict()),
             "files": files,
         }
         if sweep_ds is not None:
@@ -202,16 +215,16 @@ def run(args: argparse.Namespace) -> int:
                 "dims": list(sweep_ds["peak_power"].dims),
                 "coords": {k: np.asarray(sweep_ds[k].values).tolist()
                            for k in sweep_ds["peak_power"].dims},
-                "peak_power_W": sweep_ds["peak_power"].values.tolist(),
+                "peak_power_w": sweep_ds["peak_power"].values,
             }  # fmt: skip
-        print(json.dumps(payload, indent=2))
+        print_json(payload)
         return 0
     print(
         f"ship       : {ship.name}  (L_WL={ship.length_wl:.3f} m, B_WL={ship.beam:.3f} m, "
         f"displacement={ship.displacement:.6g} kg)"
     )
     print(f"sea state  : {result.sea_state}")
-    print(f"heading    : {args.heading:g} deg  (0 following, 90 beam, 180 head)")
+    print(f"heading    : {heading:g} deg to the waves (0 following, 90 beam, 180 head)")
     print(f"RAO source : {source}{'' if path is None else ' ' + path}")
     print(f"{'DOF':<8}{'peak [W]':>16}{'average [W]':>16}")
     for dof in result.dofs:
@@ -223,6 +236,20 @@ def run(args: argparse.Namespace) -> int:
     for f in files:
         print(f"wrote {f}")  # fmt: skip
     return 0
+
+
+def _si_keys(d: Any) -> Any:
+    """Lower-case unit suffixes (``_W`` -> ``_w``, ``_W_m`` -> ``_w_m``), recursively."""
+    if isinstance(d, dict):
+        out = {}
+        for k, v in d.items():
+            for big, small in (("_W_m", "_w_m"), ("_W", "_w")):
+                if k.endswith(big):
+                    k = k[: -len(big)] + small
+                    break
+            out[k] = _si_keys(v)
+        return out
+    return d
 
 
 def _ratio(args: argparse.Namespace) -> float:

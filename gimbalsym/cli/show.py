@@ -1,8 +1,19 @@
-"""``gimbalsym show MODEL``: the derived equations, parameters and natural frequencies."""
+"""``gimbalsym show MODEL``: the derived equations, parameters and natural frequencies.
+
+The text is the model's generated markdown (``generated/<model>.md``) made readable:
+numbers are printed to 10 significant digits (no ``0.9965900000000001``) and every
+displayed equation carries a label saying what it is.
+"""
 
 from __future__ import annotations
 
 import re
+from typing import Any
+
+from . import _options as opt
+
+_NOISY = re.compile(r"(?<![\w.])-?\d+\.\d{9,}(?:e[-+]?\d+)?(?![\w.])")
+_BLOCK = re.compile(r"\$\$\n(.*?)\n\$\$", flags=re.S)
 
 
 def add_parser(sub) -> None:
@@ -11,33 +22,83 @@ def add_parser(sub) -> None:
     p.add_argument("--latex", action="store_true", help="print only the LaTeX equations")
     p.add_argument("--no-frequencies", action="store_true",
                    help="skip the small-angle natural frequencies")
+    opt.add_json(p)
     p.set_defaults(handler=run)
+
+
+def tidy_number(text: str) -> str:
+    """Round binary float noise: ``0.9965900000000001`` -> ``0.99659``."""
+    return _NOISY.sub(lambda m: f"{float(m.group(0)):.10g}", text)
+
+
+def _labels(text: str, coordinates: tuple[str, ...]) -> list[str]:
+    """One label per ``$$`` block, in order: equations of motion, then T and V."""
+    eom = [f"Euler-Lagrange equation of {c} (row {i + 1} of M(q) q'' = f)"
+           for i, c in enumerate(coordinates)]
+    head, _, rest = text.partition("## Energies")
+    n_eom = len(_BLOCK.findall(head))
+    labels = eom[:n_eom] + [f"equation {i + 1}" for i in range(len(eom), n_eom)]
+    energy = {"T": "kinetic energy T", "V": "potential energy V"}
+    for block in _BLOCK.findall(rest):
+        labels.append(energy.get(block.strip()[:1], "energy"))
+    return labels
+
+
+def _label_blocks(text: str, labels: list[str]) -> str:
+    it = iter(labels)
+    return _BLOCK.sub(lambda m: f"**{next(it, 'equation')}**\n\n$$\n{m.group(1)}\n$$", text)
+
+
+def _frequencies(model) -> dict[str, float] | str:
+    from ..numeric.modal import natural_frequencies
+
+    try:
+        fr = natural_frequencies(model)
+    except ValueError as exc:
+        return str(exc)
+    return {mode: float(hz) for mode, hz in zip(fr.coordinates, fr.frequencies_hz)}
+
+
+def _json(model, text: str, labels: list[str], freqs: dict[str, float] | str | None
+          ) -> dict[str, Any]:
+    specs = model.parameter_specs
+    return {
+        "model": model.name, "description": model.description,
+        "coordinates": list(model.coordinates), "states": list(model.states),
+        "inputs": list(model.inputs), "outputs": list(model.outputs),
+        "parameters": [{"name": s.name, "unit": s.unit, "default_si": s.default,
+                        "lower_si": s.lower, "upper_si": s.upper,
+                        "valid_range": s.valid_range(), "description": s.description}
+                       for s in specs.values()],
+        "equations_latex": [{"label": lab, "latex": b}
+                            for lab, b in zip(labels, _BLOCK.findall(text))],
+        "natural_frequencies_hz": freqs if isinstance(freqs, dict) else None,
+    }
 
 
 def run(args) -> int:
     from ..catalogue import check_name
+    from ..numeric.loader import load_model
     from ..paths import generated_dir
+    from ._io import print_json
 
     name = check_name(args.model)
-    md_path = generated_dir() / f"{name}.md"
-    from ..numeric.loader import load_model
-
     model = load_model(name)  # verifies the artefact is present, intact and current
-    text = md_path.read_text(encoding="utf-8")
-    if args.latex:
-        for block in re.findall(r"\$\$\n(.*?)\n\$\$", text, flags=re.S):
-            print(block)
+    text = tidy_number((generated_dir() / f"{name}.md").read_text(encoding="utf-8"))
+    labels = _labels(text, model.coordinates)
+    freqs = None if args.no_frequencies else _frequencies(model)
+    if args.json:
+        print_json(_json(model, text, labels, freqs))
         return 0
-    print(text)
-    if not args.no_frequencies:
-        from ..numeric.modal import natural_frequencies
-
-        try:
-            fr = natural_frequencies(model)
-        except ValueError as exc:
-            print(f"natural frequencies: not available ({exc})")
-        else:
-            print("## Small-angle natural frequencies (hanging equilibrium, default parameters)\n")
-            for mode, hz in zip(fr.coordinates, fr.frequencies_hz):
-                print(f"- {mode}: {hz:.5f} Hz")
+    if args.latex:
+        for label, block in zip(labels, _BLOCK.findall(text)):
+            print(f"% {label}\n{block}")
+        return 0
+    print(_label_blocks(text, labels))
+    if isinstance(freqs, str):
+        print(f"natural frequencies: not available ({freqs})")
+    elif freqs:
+        print("## Small-angle natural frequencies (hanging equilibrium, default parameters)\n")
+        for mode, hz in freqs.items():
+            print(f"- {mode}: {hz:.5f} Hz")
     return 0

@@ -15,10 +15,6 @@ from typing import Any
 
 from . import _options as opt
 
-RMS_FIGURE = {"A1": "5.17", "A2": "5.21", "A3": "5.25", "B1": "5.29", "B2": "5.33",
-              "B3": "5.37"}
-"""Thesis figure of each case's RMS-vs-frequency plot."""
-
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     """Register the ``sweep`` sub-command on an argparse sub-parsers object."""
@@ -39,7 +35,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     )
     opt.add_case(parser)
     opt.add_model(parser, help="gimbal_2dof, full_gimbal or driven_pendulum (locked cases)")
-    opt.add_out(parser, what="output directory of the netCDF and plots", default="results")
+    opt.add_out(parser, what="output directory of the netCDF, the plots and the resumable "
+                              "parts")
     opt.add_duration(parser)
     opt.add_dt(parser)
     opt.add_substeps(parser)
@@ -82,7 +79,9 @@ def resonance_note(case: str, model: str, pto_mode: str) -> str | None:
     """One line explaining the missing resonance of the connected B cases, or ``None``."""
     if not case.startswith("B") or pto_mode != "connected":
         return None
-    fig = RMS_FIGURE[case]
+    from ..simulation.plots import RMS_FIGURES
+
+    fig = RMS_FIGURES[case]
     return (f"note: with the generators connected (default) their back-EMF damps the pendulum "
             f"(damping ratio ~0.6), so there is no resonance peak; the thesis's Fig. {fig} "
             f"(peak near 0.9 Hz) left it out: gimbalsym sweep --case {case} --model {model} "
@@ -144,18 +143,21 @@ def run(args: argparse.Namespace) -> int:
     opt.check_work(len(settings.frequencies_hz) * len(settings.headings_deg)
                    * settings.duration / settings.dt * settings.substeps)
     out = check_out_dir(args.out)
-    path = cp.result_path(out, case.name, model, args.pto_mode)
-    parts = path.parent / f".{path.stem}.parts"
-    if not args.no_progress and parts.is_dir() and any(parts.rglob("f_*.nc")):
-        print(f"resuming the sweep from the finished frequencies in {parts}", file=sys.stderr)
+    path = None if out is None else cp.result_path(out, case.name, model, args.pto_mode)
+    if path is not None:
+        parts = path.parent / f".{path.stem}.parts"
+        done = sorted(parts.rglob("f_*.nc")) if parts.is_dir() else []
+        if done:
+            print(f"resuming the sweep: {len(done)} finished frequencies found in {parts}",
+                  file=sys.stderr)
     ds = cp.run_campaign(case, model, settings=settings, out_dir=out,
                          progress=not args.no_progress, on_block=_interrupt.check,
                          **({"parameters": overrides} if overrides else {}))
-    power = "thesis" if args.pto_mode == "thesis" else "elec"
-    files = [str(path)]
-    if not args.no_plots:
-        from ..simulation import plots
+    from ..simulation import plots
 
+    power = "thesis" if args.pto_mode == "thesis" else "elec"
+    files = [] if path is None else [str(path)]
+    if path is not None and not args.no_plots:
         stem = path.with_suffix("")
         files.append(str(plots.plot_rms(ds, f"{stem}_rms.png")))
         if case.pto:
@@ -189,8 +191,8 @@ def run(args: argparse.Namespace) -> int:
     mode = f", PTO mode {args.pto_mode}" if case.pto else ""
     print(f"{case.description} on {model}{mode}: {summary['runs']} runs")
     for c in ds.attrs["free"].split(","):
-        _print_grid(ds, f"rms_{c}", f"RMS {c} [deg] (last 30 s; cf. Fig. "
-                    f"{RMS_FIGURE[case.name]})", np.degrees)
+        _print_grid(ds, f"rms_{c}", f"RMS {c} [deg] (last 30 s; cf. thesis Fig. "
+                    f"{plots.RMS_FIGURES[case.name]})", np.degrees)
     if case.pto:
         _print_grid(ds, f"mean_P_{power}", f"mean P_{power}, all joints [mW]",
                     lambda v: 1e3 * v)
@@ -209,4 +211,6 @@ def run(args: argparse.Namespace) -> int:
         print(f"  {note}")
     for f in files:
         print(f"  wrote {f}")
+    if path is None:
+        print("  nothing written (no --out given)")
     return 0

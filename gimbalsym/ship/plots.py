@@ -27,8 +27,12 @@ if TYPE_CHECKING:  # pragma: no cover
 
 #: The five main heading conditions of Section 4.3.3 [deg].
 MAIN_HEADINGS: tuple[float, ...] = (0.0, 45.0, 90.0, 135.0, 180.0)
-_UNITS_TF = {"Heave": "z_a/zeta_a [m/m]", "Pitch": "theta_a/alpha_a [rad/rad]",
-             "Roll": "phi_a/alpha_a [rad/rad]"}  # fmt: skip
+_UNITS_TF = {"Heave": r"$z_a/\zeta_a$ [m/m]", "Pitch": r"$\theta_a/\alpha_a$ [rad/rad]",
+             "Roll": r"$\phi_a/\alpha_a$ [rad/rad]"}  # fmt: skip
+#: Line styles of the headings: symmetric headings (45 and 135 deg in head/following
+#: seas) often overlap, so each heading differs in colour, dash pattern and marker.
+_STYLES: tuple[tuple[str, str], ...] = (("-", "o"), ("--", "s"), (":", "^"), ("-.", "D"),
+                                        ((0, (5, 1, 1, 1)), "v"), ((0, (1, 1)), "x"))
 
 
 def _figure(width: float, height: float) -> Figure:
@@ -56,6 +60,17 @@ def _heading_indices(result: ShipPower, headings: Sequence[float]) -> list[tuple
     return out
 
 
+def _marks(x: np.ndarray, k: int, n: int = 12) -> list[int]:
+    """About ``n`` marker indices evenly spread along ``x``, staggered by heading ``k``."""
+    finite = np.flatnonzero(np.isfinite(x))
+    if finite.size == 0:
+        return []
+    lo, hi = float(x[finite].min()), float(x[finite].max())
+    targets = lo + (hi - lo) * (np.arange(n) + 0.5 + 0.15 * k) / n
+    idx = finite[np.argmin(np.abs(x[finite][None, :] - targets[:, None]), axis=1)]
+    return sorted({int(i) for i in idx})
+
+
 def _per_dof_lines(
     result: ShipPower,
     values: np.ndarray,
@@ -64,16 +79,21 @@ def _per_dof_lines(
     headings: Sequence[float],
     path: str | Path | None,
     logy: bool = False,
+    x: np.ndarray | None = None,
+    xlabel: str = r"encounter frequency $\omega_e$ [rad/s]",
 ) -> Figure:
     sel = _heading_indices(result, headings)
     fig = _figure(4.2 * len(result.dofs), 3.6)
     axes = fig.subplots(1, len(result.dofs))
     axes = np.atleast_1d(axes)
     for j, (ax, dof) in enumerate(zip(axes, result.dofs, strict=True)):
-        for i, h in sel:
-            ax.plot(result.omega_e[:, i], values[:, i, j], label=f"{h:g} deg")
+        for k, (i, h) in enumerate(sel):
+            ls, marker = _STYLES[k % len(_STYLES)]
+            xs = result.omega_e[:, i] if x is None else x
+            ax.plot(xs, values[:, i, j], ls=ls, marker=marker, markevery=_marks(xs, k),
+                    markersize=4, markerfacecolor="none", label=rf"$\mu$ = {h:g}$^\circ$")
         ax.set_title(dof)
-        ax.set_xlabel("encounter frequency omega_e [rad/s]")
+        ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel[dof] if isinstance(ylabel, dict) else ylabel)
         if logy:
             ax.set_yscale("log")
@@ -81,7 +101,7 @@ def _per_dof_lines(
             if np.isfinite(top) and top > 0:
                 ax.set_ylim(top * 1e-8, top * 3.0)
         ax.grid(True, alpha=0.3)
-    axes[0].legend(title="heading mu", fontsize=8)
+    axes[0].legend(title=r"wave heading $\mu$", fontsize=8)
     fig.suptitle(f"{title} -- {result.ship.name}, {result.sea_state}")
     fig.tight_layout()
     return _finish(fig, path)
@@ -103,17 +123,28 @@ def plot_efficiency(
     """Fig. 4.12: wave-power conversion efficiency (Eq. 4.9, log scale)."""
     eta = np.where(result.efficiency > 0, result.efficiency, np.nan)
     return _per_dof_lines(
-        result, eta, "eta_Pw [-]", "Wave power conversion efficiency", headings, path, logy=True
-    )
+        result, eta, r"$\eta_{P_w}$ [-]", "Wave power conversion efficiency", headings, path,
+        logy=True,
+    )  # fmt: skip
 
 
 def plot_power_spectra(
     result: ShipPower, *, headings: Sequence[float] = MAIN_HEADINGS, path: str | Path | None = None
 ) -> Figure:
-    """Fig. 4.13: response mechanical power spectra ``S_Pmech`` (Eq. 4.10) [m^3/rad]."""
+    """Fig. 4.13: response mechanical power spectra ``S_Pmech`` (Eq. 4.10).
+
+    ``S_Pmech = eta S_Pw`` with ``S_Pw = c_g S_zeta`` [m/s x m^2 s/rad = m^3/rad] is a
+    density per rad/s of the *wave* frequency ``omega`` (Eq. 4.11 integrates it over the
+    computed grid, ``P = rho g CW int S_Pmech d omega``), so it is drawn over ``omega``;
+    for a ship at rest ``omega_e = omega`` and this is Fig. 4.13's axis.
+    """
+    at_rest = bool(np.allclose(result.omega_e, result.omega[:, None]))
+    axis = (r"wave frequency $\omega = \omega_e$ [rad/s] (ship at rest)" if at_rest
+            else r"wave frequency $\omega$ [rad/s]")
     return _per_dof_lines(
-        result, result.power_spectrum, "S_Pmech [m^3/rad]", "Motion mechanical power spectra",
-        headings, path,
+        result, result.power_spectrum,
+        r"$S_{P_{mech}}(\omega)$ [m$^3$/rad] = [m$^3$ s$^{-1}$ per rad/s]",
+        "Motion mechanical power spectra", headings, path, x=result.omega, xlabel=axis,
     )  # fmt: skip
 
 
@@ -125,7 +156,7 @@ def plot_power_vs_heading(result: ShipPower, *, path: str | Path | None = None) 
     axes = fig.subplots(1, 2, subplot_kw={"projection": "polar"})
     for ax, data, label in (
         (axes[0], result.peak_power, "peak power [MW]"),
-        (axes[1], result.power_per_volume, "peak power per volume [W/m^3]"),
+        (axes[1], result.power_per_volume, "peak power per volume [W/m$^3$]"),
     ):
         scale = 1e-6 if "MW" in label else 1.0
         for j, dof in enumerate(result.dofs):
@@ -156,7 +187,7 @@ def plot_heading_sweep(sweep: xr.Dataset, *, path: str | Path | None = None) -> 
     fig = _figure(3.6 * (len(dofs) + 1), 7.4)
     axes = fig.subplots(2, len(dofs) + 1, subplot_kw={"projection": "polar"})
     for row, (quantity, scale, unit) in enumerate(
-        (("peak_power", 1e-6, "MW"), ("power_per_volume", 1.0, "W/m^3"))
+        (("peak_power", 1e-6, "MW"), ("power_per_volume", 1.0, "W/m$^3$"))
     ):
         da = sweep[quantity]
         for col, dof in enumerate([*dofs, "total"]):
@@ -223,9 +254,10 @@ def plot_sweep(
         if panel_dim == "ship" and "length_to_beam" in da.coords:
             title += f" (L/B={float(da['length_to_beam'].sel(ship=p)):.3f})"
         ax.set_title(title, fontsize=9)
-        ax.set_xlabel("heading mu [deg]")
-    axes[0, 0].set_ylabel("L_WL / lambda_i [-]")
-    unit = "W/m^3" if quantity == "power_per_volume" else "W"
-    fig.colorbar(mesh, ax=axes[0].tolist(), label=f"log10 {quantity} [{unit}]")
+        ax.set_xlabel(r"wave heading $\mu$ [deg]")
+    axes[0, 0].set_ylabel(r"$L_{WL} / \bar\lambda_i$ [-]")
+    unit = "W/m$^3$" if quantity == "power_per_volume" else "W"
+    fig.colorbar(mesh, ax=axes[0].tolist(),
+                 label=rf"$\log_{{10}}$ {quantity.replace('_', ' ')} [{unit}]")
     fig.suptitle(f"{dof} {quantity.replace('_', ' ')} ({panel_dim} sweep)")
     return _finish(fig, path)

@@ -11,6 +11,8 @@ total power off resonance).
 
 from __future__ import annotations
 
+import json
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -27,14 +29,30 @@ AXES = ("theta_p", "phi_p")
 
 
 def _load_or_run(case: str, model: str, settings: CampaignSettings, out_dir: Path | None,
-                 progress: bool) -> Any:
+                 progress: bool, parameters: Mapping[str, float] | None = None,
+                 on_block: Callable[[float], None] | None = None) -> Any:
+    import gimbalsym
+
+    names = set(gimbalsym.load_model(model).parameter_specs)
+    own = {k: v for k, v in (parameters or {}).items() if k in names}
     if out_dir is not None:
         path = result_path(out_dir, case, model)
         if path.is_file():
             ds = load_netcdf(path)
-            if ds.attrs.get("settings") == _settings_json(settings):
+            if (ds.attrs.get("settings") == _settings_json(settings)
+                    and json.loads(ds.attrs.get("parameters", "{}"))
+                    == run_parameters(case, model, settings, own)):
                 return ds
-    return run_campaign(case, model, settings=settings, out_dir=out_dir, progress=progress)
+    return run_campaign(case, model, settings=settings, out_dir=out_dir, progress=progress,
+                        parameters=own, on_block=on_block)
+
+
+def run_parameters(case: str, model: str, settings: CampaignSettings,
+                   parameters: Mapping[str, float]) -> dict[str, float]:
+    """The parameter record a campaign of these inputs writes into ``attrs["parameters"]``."""
+    from .campaign import case_system
+
+    return case_system(case, model, pto_mode=settings.pto_mode)[1] | dict(parameters)
 
 
 def _settings_json(settings: CampaignSettings) -> str:
@@ -72,18 +90,25 @@ class Comparison:
 
 
 def compare_models(case: str = "B3", *, settings: CampaignSettings | None = None,
-                   out_dir: str | Path | None = None, progress: bool = False) -> Comparison:
-    """Run/load ``case`` (A3 or B3) on gimbal_2dof and full_gimbal and the 1-DOF cases."""
+                   out_dir: str | Path | None = None, progress: bool = False,
+                   parameters: Mapping[str, float] | None = None,
+                   on_block: Callable[[float], None] | None = None) -> Comparison:
+    """Run/load ``case`` (A3 or B3) on gimbal_2dof and full_gimbal and the 1-DOF cases.
+
+    ``parameters`` overrides [SI] apply to each model that has the parameter; ``on_block``
+    is passed to :func:`~.campaign.run_campaign`.
+    """
     c = get_case(case)
     if c.locked is not None:
         raise ValueError(f"compare needs a coupled case (A3 or B3), got {c.name}")
     s = settings or CampaignSettings()
     out = None if out_dir is None else Path(out_dir)
-    two = _load_or_run(c.name, "gimbal_2dof", s, out, progress)
-    full = _load_or_run(c.name, "full_gimbal", s, out, progress)
+    kw = {"parameters": parameters, "on_block": on_block}
+    two = _load_or_run(c.name, "gimbal_2dof", s, out, progress, **kw)
+    full = _load_or_run(c.name, "full_gimbal", s, out, progress, **kw)
     p = c.name[0]
-    one = {"theta_p": _load_or_run(f"{p}1", "driven_pendulum", s, out, progress),
-           "phi_p": _load_or_run(f"{p}2", "driven_pendulum", s, out, progress)}
+    one = {"theta_p": _load_or_run(f"{p}1", "driven_pendulum", s, out, progress, **kw),
+           "phi_p": _load_or_run(f"{p}2", "driven_pendulum", s, out, progress, **kw)}
     return Comparison(c.name, two, full, one)
 
 

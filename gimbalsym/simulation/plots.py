@@ -1,4 +1,9 @@
-"""Plots of a campaign dataset like thesis Figures 5.17/5.25, 5.43-5.45 and the time histories.
+"""Plots of a campaign dataset like the thesis's Chapter 5 figures.
+
+RMS vs frequency: Figs 5.17 (A1), 5.21 (A2), 5.25 (A3), 5.29 (B1), 5.33 (B2), 5.37 (B3);
+mean generated power at mu = 30/45/60 deg: Figs 5.43-5.45 (B3); time histories: Figs
+5.18-5.20 (A1), 5.22-5.24 (A2), 5.26-5.28 (A3), 5.30-5.32 (B1), 5.34-5.36 (B2), 5.38-5.40
+(B3).
 
 matplotlib (Agg backend) is imported inside the functions; every figure is written
 atomically.
@@ -13,6 +18,25 @@ from typing import Any
 import numpy as np
 
 from .results import atomic_write
+
+RMS_FIGURES = {"A1": "5.17", "A2": "5.21", "A3": "5.25", "B1": "5.29", "B2": "5.33",
+               "B3": "5.37"}
+"""Thesis figure of each Table 5.2 case's RMS-vs-frequency plot."""
+
+HISTORY_FIGURES = {"A1": "5.18-5.20", "A2": "5.22-5.24", "A3": "5.26-5.28",
+                   "B1": "5.30-5.32", "B2": "5.34-5.36", "B3": "5.38-5.40"}
+"""Thesis figures of each case's time histories."""
+
+_SYMBOL = {"theta_p": r"\theta_p", "phi_p": r"\phi_p"}
+
+
+def _sym(c: str) -> str:
+    return _SYMBOL.get(c, c.replace("_", r"\_"))
+
+
+def _cf(ds: Any, table: dict[str, str], prefix: str = "Fig.") -> str:
+    fig = table.get(str(ds.attrs.get("case", "")))
+    return f" (cf. thesis {prefix} {fig})" if fig else ""
 
 
 def _pyplot():
@@ -49,12 +73,12 @@ def plot_rms(ds: Any, path: str | Path) -> Path:
     for ax, c in zip(axes[0], free):
         for mu in ds["heading"].values:
             ax.plot(f, np.degrees(ds[f"rms_{c}"].sel(heading=mu).values), "o-",
-                    label=f"mu = {mu:g} deg")
-        ax.set_xlabel("excitation frequency [Hz]")
-        ax.set_ylabel(f"RMS {c} [deg]")
+                    label=rf"$\mu$ = {mu:g}$^\circ$")
+        ax.set_xlabel(r"excitation frequency $\Omega$ [Hz]")
+        ax.set_ylabel(rf"RMS ${_sym(c)}$ [deg]")
         ax.grid(True, alpha=0.3)
     axes[0][-1].legend(fontsize=8)
-    fig.suptitle(_title(ds) + " (cf. Figs 5.17, 5.25)", fontsize=10)
+    fig.suptitle(_title(ds) + _cf(ds, RMS_FIGURES), fontsize=10)
     fig.tight_layout()
     return _save(fig, path)
 
@@ -71,16 +95,17 @@ def plot_power(ds: Any, path: str | Path, *, headings: Sequence[float] = (30.0, 
     for ax, mu in zip(axes[0], avail):
         sel = ds.sel(heading=mu, method="nearest")
         for c in _free(ds):
-            ax.plot(f, 1e3 * sel[f"mean_P_{kind}_{c}"].values, "o-", label=c)
+            ax.plot(f, 1e3 * sel[f"mean_P_{kind}_{c}"].values, "o-", label=rf"${_sym(c)}$")
         ax.plot(f, 1e3 * sel[f"mean_P_{kind}"].values, "k--", label="total")
-        ax.set_title(f"mu = {mu:g} deg", fontsize=9)
-        ax.set_xlabel("excitation frequency [Hz]")
+        ax.set_title(rf"$\mu$ = {mu:g}$^\circ$", fontsize=9)
+        ax.set_xlabel(r"excitation frequency $\Omega$ [Hz]")
         label = {"elec": "electrical", "pto": "mechanical PTO",
-                 "thesis": "thesis eq 5.18-5.19 (V^2/R_t)"}.get(kind, kind)
+                 "thesis": r"thesis eqs 5.18-5.19 ($V^2/R_t$)"}.get(kind, kind)
         ax.set_ylabel(f"mean {label} power [mW]")
         ax.grid(True, alpha=0.3)
     axes[0][-1].legend(fontsize=8)
-    fig.suptitle(_title(ds) + " (cf. Figs 5.43-5.45)", fontsize=10)
+    power_figs = {"B3": "5.43-5.45"} if kind in ("elec", "thesis") else {}
+    fig.suptitle(_title(ds) + _cf(ds, power_figs, "Figs"), fontsize=10)
     fig.tight_layout()
     return _save(fig, path)
 
@@ -93,12 +118,13 @@ def plot_history(ds: Any, path: str | Path, *, frequency_hz: float, heading_deg:
     fig, ax = plt.subplots(figsize=(9, 3.5))
     t = ds["time"].values
     for c in _free(ds):
-        ax.plot(t, np.degrees(sel[c].values.astype(float)), lw=0.8, label=c)
-    ax.set_xlabel("time [s]")
+        ax.plot(t, np.degrees(sel[c].values.astype(float)), lw=0.8, label=rf"${_sym(c)}$")
+    ax.set_xlabel("time $t$ [s]")
     ax.set_ylabel("angle [deg]")
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     ax.set_title(f"{_title(ds)}: {float(sel['frequency']):g} Hz, "
-                 f"mu = {float(sel['heading']):g} deg", fontsize=10)
+                 rf"$\mu$ = {float(sel['heading']):g}$^\circ$"
+                 + _cf(ds, HISTORY_FIGURES, "Figs"), fontsize=10)
     fig.tight_layout()
     return _save(fig, path)
