@@ -6,12 +6,16 @@ unrelated exception (``NotImplementedError: Wrong number or type of arguments ..
 sweep run on.  So the SIGINT handler records the request before raising: the command's
 top level treats *any* exception after a request as the interrupt, and long loops call
 :func:`check` between CasADi calls to stop at the next safe point.  Further SIGINTs are
-ignored while the cleanup (removing temporary files) runs.
+ignored while the cleanup (removing temporary files) runs, and an interrupt that lands in
+a callback Python cannot propagate from (a weakref or ``__del__`` during garbage
+collection: "Exception ignored in ...") is dropped silently, since the request is
+recorded and acted on at the next check.
 """
 
 from __future__ import annotations
 
 import signal
+import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import Any
@@ -48,7 +52,16 @@ def handling() -> Iterator[None]:
     except ValueError:  # not the main thread (e.g. called from a worker): leave as is
         yield
         return
+    hook = sys.unraisablehook
+
+    def _quiet(unraisable: Any) -> None:
+        if _requested and isinstance(unraisable.exc_value, KeyboardInterrupt):
+            return
+        hook(unraisable)
+
+    sys.unraisablehook = _quiet
     try:
         yield
     finally:
+        sys.unraisablehook = hook
         signal.signal(signal.SIGINT, previous)

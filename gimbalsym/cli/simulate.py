@@ -21,8 +21,8 @@ from . import _options as opt
 CLOSURE_LIMIT = 1e-3
 """Relative energy-audit residual above which a run is reported as untrusted (exit 1)."""
 
-STATUS_STEPS = 2_000_000
-"""RK4 steps above which a status line is printed before the run (roughly > 2 s)."""
+STATUS_STEPS = 100_000
+"""RK4 steps above which a status line is printed before the run (about 2 s and more)."""
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:

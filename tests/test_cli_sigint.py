@@ -1,0 +1,102 @@
+"""Ctrl-C at any moment: one line, exit 130, no traceback, no partial files, clean resume."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+SWEEP = ["sweep", "--case", "B3", "--model", "full_gimbal", "--freq-hz", "0.8", "0.9", "1.0",
+         "--base-angle-deg", "0", "45", "--duration-s", "30", "--no-progress", "--no-plots"]
+
+
+def _start(argv: list[str]) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "gimbalsym", *argv], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+
+
+def _parts(out: Path) -> list[Path]:
+    return sorted(out.glob(".*.parts/*/f_*.nc"))
+
+
+def _wait_for(cond, timeout: float = 120.0) -> bool:
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        if cond():
+            return True
+        time.sleep(0.02)
+    return False
+
+
+def _interrupt(proc: subprocess.Popen) -> tuple[int, str]:
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    return proc.returncode, err
+
+
+def _assert_clean(code: int, err: str, out: Path) -> None:
+    lines = err.strip().splitlines()
+    assert "Traceback" not in err and "Exception ignored" not in err, err
+    if code == 0:  # the run finished before the signal arrived
+        return
+    assert code == 130, err
+    assert lines[-1] == "gimbalsym sweep: interrupted", err
+    assert all(ln.startswith("resuming the sweep") for ln in lines[:-1]), err
+    assert not list(out.rglob("*.tmp")), "partial files left behind"
+    assert not (out / "B3_full_gimbal.nc").exists() or not _parts(out)
+
+
+@pytest.mark.slow
+def test_sigint_at_several_points_then_resume(tmp_path):
+    out = tmp_path / "r"
+    argv = [*SWEEP, "--out", str(out)]
+    # 1) during start-up (imports, argument checks)
+    proc = _start(argv)
+    time.sleep(0.3)
+    code, err = _interrupt(proc)
+    _assert_clean(code, err, out)
+    # 2)-4) at fixed times into the run (loading, inside CasADi calls, between parts),
+    # 5) right after a part was written
+    for delay in (1.0, 2.0, 3.0, None):
+        proc = _start(argv)
+        if delay is None:
+            n = len(_parts(out))
+            assert _wait_for(lambda n=n, proc=proc: len(_parts(out)) > n
+                             or proc.poll() is not None)
+        else:
+            time.sleep(delay)
+        code, err = _interrupt(proc)
+        _assert_clean(code, err, out)
+    # the interrupted sweep resumes and finishes; the result equals an uninterrupted run
+    done = subprocess.run([sys.executable, "-m", "gimbalsym", *argv, "--json"],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    fresh = tmp_path / "fresh"
+    ref = subprocess.run([sys.executable, "-m", "gimbalsym", *SWEEP, "--out", str(fresh)],
+                         capture_output=True, text=True, timeout=300)
+    assert ref.returncode == 0, ref.stderr
+    import xarray as xr
+
+    with xr.open_dataset(out / "B3_full_gimbal.nc") as a, \
+            xr.open_dataset(fresh / "B3_full_gimbal.nc") as b:
+        for name in ("rms_theta_p", "rms_phi_p", "mean_P_elec", "theta_p"):
+            assert (a[name].values == b[name].values).all()
+    assert not list(out.rglob("*.tmp")) and not list(out.glob(".*.parts"))
+
+
+@pytest.mark.slow
+def test_sigint_during_simulate(tmp_path):
+    proc = _start(["simulate", "--model", "full_gimbal", "--freq-hz", "0.9",
+                   "--duration-s", "400", "--save", str(tmp_path / "run.nc")])
+    time.sleep(2.0)
+    code, err = _interrupt(proc)
+    assert "Traceback" not in err, err
+    if code != 0:
+        lines = err.strip().splitlines()
+        assert code == 130 and lines[-1] == "gimbalsym simulate: interrupted", err
+        assert all(ln.startswith("simulating 400 s") for ln in lines[:-1]), err  # status
+        assert list(tmp_path.iterdir()) == []
