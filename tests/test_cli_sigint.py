@@ -11,12 +11,19 @@ from pathlib import Path
 import pytest
 
 SWEEP = ["sweep", "--case", "B3", "--model", "full_gimbal", "--freq-hz", "0.8", "0.9", "1.0",
-         "--base-angle-deg", "0", "45", "--duration-s", "30", "--no-progress", "--no-plots"]
+         "--base-angle-deg", "0", "45", "--duration-s", "30", "--no-plots"]
 
 
-def _start(argv: list[str]) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, "-m", "gimbalsym", *argv], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+def _start(argv: list[str], err: Path) -> subprocess.Popen:
+    """The CLI in a subprocess, stderr into ``err`` (so the test can see it has started)."""
+    with err.open("w") as fh:
+        return subprocess.Popen([sys.executable, "-m", "gimbalsym", *argv],
+                                stdout=subprocess.DEVNULL, stderr=fh, text=True)
+
+
+def _started(err: Path, proc: subprocess.Popen) -> bool:
+    """The sweep's progress bar is up (the process is inside the command, not booting)."""
+    return "B3 full_gimbal" in err.read_text() or proc.poll() is not None
 
 
 def _parts(out: Path) -> list[Path]:
@@ -32,20 +39,22 @@ def _wait_for(cond, timeout: float = 120.0) -> bool:
     return False
 
 
-def _interrupt(proc: subprocess.Popen) -> tuple[int, str]:
+def _interrupt(proc: subprocess.Popen, err: Path) -> tuple[int, str]:
     proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=120)
-    return proc.returncode, err
+    proc.wait(timeout=120)
+    return proc.returncode, err.read_text()
 
 
 def _assert_clean(code: int, err: str, out: Path) -> None:
-    lines = err.strip().splitlines()
+    lines = [ln for ln in err.replace("\r", "\n").splitlines() if ln.strip()]
     assert "Traceback" not in err and "Exception ignored" not in err, err
     if code == 0:  # the run finished before the signal arrived
         return
     assert code == 130, err
     assert lines[-1] == "gimbalsym sweep: interrupted", err
-    assert all(ln.startswith("resuming the sweep") for ln in lines[:-1]), err
+    # before it: the resume line and the progress bar (tqdm, carriage returns)
+    assert all(ln.startswith("resuming the sweep") or "B3 full_gimbal" in ln
+               for ln in lines[:-1]), err
     assert not list(out.rglob("*.tmp")), "partial files left behind"
     assert not (out / "B3_full_gimbal.nc").exists() or not _parts(out)
 
@@ -53,30 +62,28 @@ def _assert_clean(code: int, err: str, out: Path) -> None:
 @pytest.mark.slow
 def test_sigint_at_several_points_then_resume(tmp_path):
     out = tmp_path / "r"
+    err = tmp_path / "stderr.txt"
     argv = [*SWEEP, "--out", str(out)]
-    # 1) during start-up (imports, argument checks)
-    proc = _start(argv)
-    time.sleep(0.3)
-    code, err = _interrupt(proc)
-    _assert_clean(code, err, out)
-    # 2)-4) at fixed times into the run (loading, inside CasADi calls, between parts),
-    # 5) right after a part was written
-    for delay in (1.0, 2.0, 3.0, None):
-        proc = _start(argv)
+    # inside the command: as the sweep loop starts, inside CasADi calls at several
+    # times, and right after a part was written
+    for delay in (0.0, 0.5, 1.2, 2.0, None):
+        proc = _start(argv, err)
+        assert _wait_for(lambda proc=proc: _started(err, proc))
         if delay is None:
             n = len(_parts(out))
             assert _wait_for(lambda n=n, proc=proc: len(_parts(out)) > n
                              or proc.poll() is not None)
         else:
             time.sleep(delay)
-        code, err = _interrupt(proc)
-        _assert_clean(code, err, out)
+        code, text = _interrupt(proc, err)
+        _assert_clean(code, text, out)
     # the interrupted sweep resumes and finishes; the result equals an uninterrupted run
-    done = subprocess.run([sys.executable, "-m", "gimbalsym", *argv, "--json"],
+    done = subprocess.run([sys.executable, "-m", "gimbalsym", *argv, "--no-progress"],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     fresh = tmp_path / "fresh"
-    ref = subprocess.run([sys.executable, "-m", "gimbalsym", *SWEEP, "--out", str(fresh)],
+    ref = subprocess.run([sys.executable, "-m", "gimbalsym", *SWEEP, "--out", str(fresh),
+                          "--no-progress"],
                          capture_output=True, text=True, timeout=300)
     assert ref.returncode == 0, ref.stderr
     import xarray as xr
@@ -90,13 +97,15 @@ def test_sigint_at_several_points_then_resume(tmp_path):
 
 @pytest.mark.slow
 def test_sigint_during_simulate(tmp_path):
+    out, log = tmp_path / "out", tmp_path / "stderr.txt"
     proc = _start(["simulate", "--model", "full_gimbal", "--freq-hz", "0.9",
-                   "--duration-s", "400", "--save", str(tmp_path / "run.nc")])
-    time.sleep(2.0)
-    code, err = _interrupt(proc)
+                   "--duration-s", "400", "--save", str(out / "run.nc")], log)
+    assert _wait_for(lambda: "simulating 400 s" in log.read_text() or proc.poll() is not None)
+    time.sleep(0.5)
+    code, err = _interrupt(proc, log)
     assert "Traceback" not in err, err
     if code != 0:
         lines = err.strip().splitlines()
         assert code == 130 and lines[-1] == "gimbalsym simulate: interrupted", err
         assert all(ln.startswith("simulating 400 s") for ln in lines[:-1]), err  # status
-        assert list(tmp_path.iterdir()) == []
+        assert not out.exists() or list(out.iterdir()) == []

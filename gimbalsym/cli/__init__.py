@@ -75,11 +75,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     from ..errors import ArtefactError, GimbalsymError
     from . import _interrupt
 
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    prog = f"gimbalsym {args.command}"
-    with _interrupt.handling():
+    prog = "gimbalsym"
+    with _interrupt.handling():  # from the first moment the CLI controls
         try:
+            args = build_parser().parse_args(argv)
+            prog = f"gimbalsym {args.command}"
             return int(args.handler(args) or 0)
         except BrokenPipeError:  # stdout closed early (e.g. `| head`): nothing left to say
             import os
@@ -106,6 +106,16 @@ def main(argv: Sequence[str] | None = None) -> int:
             else:
                 raise
     print(f"{prog}: {'error: ' if code != EXIT_INTERRUPTED else ''}{msg}", file=sys.stderr)
+    if code == EXIT_INTERRUPTED and argv is None:
+        # A KeyboardInterrupt raised inside code run through PyRun_* (as CasADi's SWIG
+        # layer does) sets CPython's "unhandled interrupt" flag even though it was handled
+        # here, and the interpreter would then end by re-raising SIGINT (exit -2) instead
+        # of 130.  Everything is written atomically and closed by now: leave directly.
+        import os
+
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
     return code
 
 
