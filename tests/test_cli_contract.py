@@ -261,3 +261,32 @@ def test_figure_references_follow_the_thesis():
         for fig in (first, last):
             line = next(ln for ln in text.splitlines() if ln.startswith(f"Figure {fig}:"))
             assert f"Case {case}" in line, line
+
+
+# -- documentation ------------------------------------------------------------------------------
+def _documented_commands() -> list[list[str]]:
+    import re
+    import shlex
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parent.parent
+    cmds = []
+    doc = (root / "docs" / "cli.md").read_text(encoding="utf-8")
+    for block in re.findall(r"```bash\n(.*?)```", doc, flags=re.S):
+        for line in block.replace("\\\n", " ").splitlines():
+            if line.startswith("gimbalsym "):
+                cmds.append(shlex.split(line.split("#")[0])[1:])
+    readme = (root / "README.md").read_text(encoding="utf-8")
+    table = readme.split("## What it does", 1)[1].split("## The pipeline", 1)[0]
+    for cmd in re.findall(r"`gimbalsym ([a-z-]+ [^`]*)`", table):
+        cmds.append(shlex.split(cmd))
+    return cmds
+
+
+def test_documented_commands_use_the_contract(capsys):
+    cmds = _documented_commands()
+    assert len(cmds) >= 12
+    parser = build_parser()
+    for argv in cmds:
+        parser.parse_args(argv)  # SystemExit(2) on any unknown option
+        assert "deprecated" not in capsys.readouterr().err, argv
