@@ -290,3 +290,28 @@ def test_documented_commands_use_the_contract(capsys):
     for argv in cmds:
         parser.parse_args(argv)  # SystemExit(2) on any unknown option
         assert "deprecated" not in capsys.readouterr().err, argv
+
+
+def test_blow_up_is_exit_1_untrusted(capsys):
+    code, out, err = _run(["simulate", "--model", "full_gimbal", "--freq-hz", "0.9",
+                           "--amplitude-m", "1e6", "--duration-s", "40", "--pto", "--json",
+                           "--no-progress"], capsys)
+    assert code == 1
+    assert _strict(out)["trusted"] is False
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and "cannot be trusted: the energy audit does not close" in lines[0]
+
+
+def test_simulate_writes_only_where_asked(tmp_path, capsys):
+    import xarray as xr
+
+    out, csv = tmp_path / "runs", tmp_path / "run.csv"
+    code, text, _ = _run(["simulate", "--model", "full_gimbal", "--freq-hz", "0.9",
+                          "--lock", "phi_p", "--duration-s", "30", "--out", str(out),
+                          "--save", str(csv), "--json"], capsys)
+    assert code == 0
+    files = _strict(text)["files"]
+    nc = out / "full_gimbal_locked_phi_p_0.9Hz_0deg.nc"
+    assert files == [str(csv), str(nc)] and csv.stat().st_size > 1000
+    with xr.open_dataset(nc) as ds:
+        assert ds["time"].size == 3001

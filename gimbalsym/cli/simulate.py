@@ -195,8 +195,11 @@ def run(args: argparse.Namespace) -> int:
     files = []
     targets = [] if save is None else [save]
     if out is not None:
-        stem = (f"{system.name}_{exc.frequency_hz:g}Hz_{exc.heading_deg:g}deg"
-                .replace(" ", "_").replace("/", "_"))
+        import re
+
+        stem = re.sub(r"[^\w.-]+", "_", f"{system.name}_{exc.frequency_hz:g}Hz_"
+                      f"{exc.heading_deg:g}deg")
+        stem = re.sub(r"_{2,}", "_", stem).strip("_")
         targets.append(make_dir(out) / f"{stem}.nc")
     if targets:
         ds = sim.to_dataset()
