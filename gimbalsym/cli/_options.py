@@ -62,12 +62,12 @@ def add_case(parser: argparse.ArgumentParser, *, nargs: str | None = None,
 
 # -- excitation -------------------------------------------------------------------------
 def add_freq(parser: argparse.ArgumentParser, *, many: bool, default: Any = None,
-             required: bool = False, help: str = "excitation frequency") -> None:
-    """``--freq-hz F [F ...]`` (``many``) or ``--freq-hz F``."""
+             required: bool = False, note: str = "") -> None:
+    """``--freq-hz F [F ...]`` (``many``) or ``--freq-hz F``; ``note`` tells the default."""
     nargs = "+" if many else None
-    text = f"{help} [Hz] (> 0)"
-    if default is not None:
-        text += f" (default {default:g})" if not many else ""
+    text = "excitation frequencies [Hz] (> 0, each once" if many else \
+        "excitation frequency [Hz] (> 0"
+    text += f"; {note})" if note else ")"
     parser.add_argument("--freq-hz", dest="freq_hz", type=float, nargs=nargs, default=default,
                         required=required, metavar="F", help=text)
     _alias(parser, "--freq", "--freq-hz", "freq_hz", type=float, nargs=nargs)

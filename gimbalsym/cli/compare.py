@@ -36,7 +36,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                              "else none)")
     opt.add_duration(parser)
     opt.add_substeps(parser)
-    opt.add_freq(parser, many=True, help="frequencies (default: Table 5.2)")
+    opt.add_freq(parser, many=True, note="default: Table 5.2")
     opt.add_base_angle(parser, many=True)
     parser.add_argument("--tolerance", type=float, default=0.05,
                         help="relative difference counted as agreement (default 0.05; valid "

@@ -37,8 +37,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     )
     opt.add_model(parser, default="full_gimbal")
     opt.add_freq(parser, many=True, default=None,
-                 help="excitation frequency (one; with --map the list, default Table 5.2; "
-                      "single point default 0.9)")
+                 note="one for a single point, default 0.9; a list with --map, default "
+                      "Table 5.2")
     opt.add_base_angle(parser, many=True, default=None)
     opt.add_amplitude(parser)
     parser.add_argument("--max-angle-deg", type=float, default=60.0, metavar="DEG",

@@ -41,7 +41,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     opt.add_dt(parser)
     opt.add_substeps(parser)
     opt.add_amplitude(parser)
-    opt.add_freq(parser, many=True, help="frequencies (default: Table 5.2)")
+    opt.add_freq(parser, many=True, note="default: Table 5.2")
     opt.add_base_angle(parser, many=True)
     parser.add_argument("--history", type=float, nargs=2, default=None,
                         metavar=("F_HZ", "A_DEG"),
