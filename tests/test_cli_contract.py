@@ -315,3 +315,27 @@ def test_simulate_writes_only_where_asked(tmp_path, capsys):
     assert files == [str(csv), str(nc)] and csv.stat().st_size > 1000
     with xr.open_dataset(nc) as ds:
         assert ds["time"].size == 3001
+
+
+def test_sweep_says_when_it_resumes(tmp_path, capsys):
+    from gimbalsym.simulation import campaign as cp
+
+    out = tmp_path / "r"
+    s = cp.CampaignSettings(frequencies_hz=(0.9, 1.0), headings_deg=(0.0,), duration=30.0)
+
+    def stop(f_hz):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        cp.run_campaign("A1", "driven_pendulum", settings=s, out_dir=out, progress=False,
+                        on_block=stop)
+    argv = ["sweep", "--case", "A1", "--model", "driven_pendulum", "--freq-hz", "0.9", "1.0",
+            "--base-angle-deg", "0", "--no-plots", "--no-progress", "--out", str(out)]
+    code, _, err = _run([*argv, "--duration-s", "31"], capsys)  # other settings: no resume
+    assert code == 0 and "resuming" not in err
+    (out / "A1_driven_pendulum.nc").unlink()
+    with pytest.raises(KeyboardInterrupt):
+        cp.run_campaign("A1", "driven_pendulum", settings=s, out_dir=out, progress=False,
+                        on_block=stop)
+    code, _, err = _run([*argv, "--duration-s", "30"], capsys)
+    assert code == 0 and err.startswith("resuming the sweep: 1 finished frequencies found in")

@@ -139,14 +139,15 @@ def run(args: argparse.Namespace) -> int:
     history = _history(args, settings)
     system, base = cp.case_system(case, model, pto_mode=args.pto_mode)
     overrides = opt.parse_set(args.set)
-    opt.check_set(system.model, overrides, base)
+    params = opt.check_set(system.model, overrides, base)
     opt.check_work(len(settings.frequencies_hz) * len(settings.headings_deg)
                    * settings.duration / settings.dt * settings.substeps)
     out = check_out_dir(args.out)
     path = None if out is None else cp.result_path(out, case.name, model, args.pto_mode)
     if path is not None:
-        parts = path.parent / f".{path.stem}.parts"
-        done = sorted(parts.rglob("f_*.nc")) if parts.is_dir() else []
+        # the parts of these very settings (others are recomputed, not resumed)
+        parts = path.parent / f".{path.stem}.parts" / settings.key(case.name, model, params)
+        done = sorted(parts.glob("f_*.nc")) if parts.is_dir() else []
         if done:
             print(f"resuming the sweep: {len(done)} finished frequencies found in {parts}",
                   file=sys.stderr)
