@@ -339,3 +339,30 @@ def test_sweep_says_when_it_resumes(tmp_path, capsys):
                         on_block=stop)
     code, _, err = _run([*argv, "--duration-s", "30"], capsys)
     assert code == 0 and err.startswith("resuming the sweep: 1 finished frequencies found in")
+
+
+def test_plots_cite_the_case_figures(tmp_path, monkeypatch):
+    from pathlib import Path
+
+    import matplotlib.pyplot as plt
+
+    from gimbalsym.simulation import campaign as cp
+    from gimbalsym.simulation import plots
+
+    s = cp.CampaignSettings(frequencies_hz=(0.9,), headings_deg=(0.0,), duration=30.0)
+    ds = cp.run_campaign("B1", "driven_pendulum", settings=s, progress=False)
+    titles = {}
+
+    def keep(fig, path):  # capture the figure's title instead of writing it
+        sup = fig._suptitle.get_text() if fig._suptitle else ""
+        titles[Path(path).name] = sup + " " + fig.axes[0].get_title()
+        plt.close(fig)
+        return Path(path)
+
+    monkeypatch.setattr(plots, "_save", keep)
+    plots.plot_rms(ds, tmp_path / "rms.png")
+    plots.plot_history(ds, tmp_path / "h.png", frequency_hz=0.9, heading_deg=0.0)
+    plots.plot_power(ds, tmp_path / "p.png")
+    assert "cf. thesis Fig. 5.29" in titles["rms.png"]
+    assert "cf. thesis Figs 5.30-5.32" in titles["h.png"]
+    assert "5.43" not in titles["p.png"]  # Figs 5.43-5.45 are case B3's

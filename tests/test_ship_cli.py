@@ -92,3 +92,24 @@ def test_file_rao_source(tmp_path, capsys):
 def test_errors_exit_2_with_message(argv, fragment, capsys):
     assert main(["ship-power", "--no-plots", *argv]) == 2
     assert fragment in capsys.readouterr().err
+
+
+def test_transfer_function_headings_are_distinguishable():
+    """Symmetric headings overlap; every heading differs in dash pattern and marker."""
+    from gimbalsym.ship import plots
+    from gimbalsym.ship.catalogue import get_ship
+    from gimbalsym.ship.sweeps import assess_ship
+
+    ship = get_ship("reference")
+    res = assess_ship(ship, "mean", heading_deg=[0.0, 45.0, 90.0, 135.0, 180.0], n_omega=100)
+    fig = plots.plot_transfer_functions(res)
+    for ax in fig.axes:
+        styles = [(str(ln.get_linestyle()), ln.get_marker()) for ln in ax.get_lines()]
+        assert len(styles) == 5 and len(set(styles)) == 5
+        assert len({ln.get_marker() for ln in ax.get_lines()}) == 5
+        assert "$" in ax.get_ylabel()  # mathematical labels
+    fig = plots.plot_power_spectra(res)
+    ax = fig.axes[0]
+    # a density per rad/s of the wave frequency, drawn over that frequency
+    assert np.array_equal(ax.get_lines()[0].get_xdata(), res.omega)
+    assert "per rad/s" in ax.get_ylabel() and r"\omega" in ax.get_xlabel()

@@ -80,3 +80,19 @@ def test_registered_in_main(tmp_path, capsys):
     assert cli.main(["seastate", "--area", "0", "--out", str(tmp_path)]) == 2
     assert "seastate: error" in capsys.readouterr().err
     assert cli.main(["seastate", "--area", "38", "--out", str(tmp_path)]) == 0
+
+
+@pytest.mark.parametrize("depth", [float("inf"), 30.0])
+def test_plotted_densities_are_per_hz(depth):
+    """The areas under the plotted curves [Hz axis] are m0 = Hm0^2/16 and P [kW/m]."""
+    import numpy as np
+
+    from gimbalsym.waves.spectra import Bretschneider
+
+    spec = Bretschneider(hs=2.42646, tz=7.28406)
+    summary = seastate._summary(spec, 2.42646, 7.28406, "test", depth)
+    fig = seastate.figure(spec, summary, depth)
+    (f1, s_f), (f2, p_f) = (ax.get_lines()[0].get_data() for ax in fig.axes)
+    assert np.trapezoid(s_f, f1) == pytest.approx(spec.hm0**2 / 16, rel=5e-3)
+    assert np.trapezoid(p_f, f2) == pytest.approx(summary["power_per_crest_kw_m"], rel=5e-3)
+    assert "Hz" in fig.axes[0].get_ylabel() and "per Hz" in fig.axes[1].get_ylabel()

@@ -101,13 +101,16 @@ def _summary(spec, hs: float, tz: float, label: str, depth: float) -> dict[str, 
     }
 
 
-def _plot(spec, summary: dict[str, Any], depth: float, path: Path) -> None:
-    """Wave spectrum and wave-power spectrum, both as densities per Hz on a Hz axis."""
+def figure(spec, summary: dict[str, Any], depth: float):
+    """Wave spectrum and wave-power spectrum, both as densities per Hz on a Hz axis.
+
+    The areas under the two curves are the variance ``m0`` [m^2] and the wave power per
+    metre of crest [kW/m] (cf. thesis Figure 4.4).
+    """
     import numpy as np
     from matplotlib.figure import Figure
 
     from ..constants import RHO_SEAWATER, G
-    from ..simulation.results import atomic_write
 
     w = np.linspace(1e-3, 6.0 * spec.peak_frequency, 2000)
     f = w / (2 * np.pi)
@@ -128,6 +131,13 @@ def _plot(spec, summary: dict[str, Any], depth: float, path: Path) -> None:
     ax2.set_xlabel("wave frequency $f$ [Hz]")
     for ax in (ax1, ax2):
         ax.grid(alpha=0.3)
+    return fig
+
+
+def _plot(spec, summary: dict[str, Any], depth: float, path: Path) -> None:
+    from ..simulation.results import atomic_write
+
+    fig = figure(spec, summary, depth)
     atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=120))
 
 
