@@ -11,6 +11,7 @@ Examples::
 from __future__ import annotations
 
 import argparse
+import shlex
 from typing import Any
 
 from . import _options as opt
@@ -75,7 +76,8 @@ def _print_grid(ds, var: str, title: str, scale) -> None:
     print()
 
 
-def resonance_note(case: str, model: str, pto_mode: str) -> str | None:
+def resonance_note(case: str, model: str, pto_mode: str, out: str | None = None
+                   ) -> str | None:
     """One line explaining the missing resonance of the connected B cases, or ``None``."""
     if not case.startswith("B") or pto_mode != "connected":
         return None
@@ -85,7 +87,7 @@ def resonance_note(case: str, model: str, pto_mode: str) -> str | None:
     return (f"note: with the generators connected (default) their back-EMF damps the pendulum "
             f"(damping ratio ~0.6), so there is no resonance peak; the thesis's Fig. {fig} "
             f"(peak near 0.9 Hz) left it out: gimbalsym sweep --case {case} --model {model} "
-            f"--pto-mode thesis")
+            f"--pto-mode thesis" + ("" if out is None else f" --out {shlex.quote(out)}"))
 
 
 def _settings(args: argparse.Namespace, cp) -> Any:
@@ -184,7 +186,7 @@ def run(args: argparse.Namespace) -> int:
             summary[f"max_mean_P_{power}_{c}_at"] = {
                 "freq_hz": float(ds["frequency"][idx[0]]),
                 "base_angle_deg": float(ds["heading"][idx[1]])}
-    note = resonance_note(case.name, model, args.pto_mode)
+    note = resonance_note(case.name, model, args.pto_mode, args.out)
     summary["note"] = note
     if args.json:
         print_json(summary)
