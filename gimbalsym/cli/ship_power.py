@@ -160,6 +160,8 @@ def run(args: argparse.Namespace) -> int:
     summary = result.at_heading(heading)
     files: list[str] = []
     sweep_ds = None
+    if args.sweep is not None and not args.no_progress:
+        print(f"computing the {args.sweep} sweep ...", file=sys.stderr)
     if args.sweep == "headings":
         sweep_ds = heading_sweep(
             sea=args.sea, ratio=_ratio(args), heading_deg=headings,
