@@ -72,3 +72,7 @@ class HydroCacheWarning(GimbalsymWarning, RuntimeWarning):
 
 class SweepPartWarning(GimbalsymWarning):
     """A finished sweep part was damaged or belongs to another run; it is recomputed."""
+
+
+class OutputError(StorageError):
+    """An output location cannot be written (not a directory, not writable, name too long)."""

@@ -46,7 +46,7 @@ the free-space check), and a thesis-mode run writes its own file
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -289,6 +289,7 @@ def run_campaign(
     out_dir: str | Path | None = None,
     progress: bool = True,
     on_block: Callable[[float], None] | None = None,
+    parameters: Mapping[str, float] | None = None,
 ) -> Any:
     """Run one Table 5.2 case on one model over the frequency x heading matrix.
 
@@ -317,6 +318,8 @@ def run_campaign(
         Show a tqdm progress bar (one tick per frequency).
     on_block
         Called with each finished frequency [Hz] (tests use it to interrupt).
+    parameters
+        Model-parameter overrides [SI] on top of the case's values (part of the parts key).
 
     Returns
     -------
@@ -331,6 +334,7 @@ def run_campaign(
     check_model_name(model)
     s = settings or CampaignSettings()
     system, params = case_system(case, model, pto_mode=s.pto_mode)
+    params = params | dict(parameters or {})
     if out_dir is None:
         blocks = _run_blocks(system, params, case, model, s, None, progress, on_block)
         return _merge(blocks, case, model, s, params)
