@@ -299,7 +299,7 @@ def test_blow_up_is_exit_1_untrusted(capsys):
     assert code == 1
     assert _strict(out)["trusted"] is False
     lines = err.strip().splitlines()
-    assert len(lines) == 1 and "cannot be trusted: the energy audit does not close" in lines[0]
+    assert len(lines) == 1 and "cannot be trusted: energy audit does not close" in lines[0]
 
 
 def test_simulate_writes_only_where_asked(tmp_path, capsys):

@@ -97,7 +97,7 @@ def test_simulate_cli_json(capsys):
     (["sweep", "--case", "A1", "--model", "full_gimbal", "--duration", "10"],
      "shorter than the 30 s averaging window"),
     (["sweep", "--case", "A1", "--model", "full_gimbal", "--freq", "-1"],
-     r"frequencies_hz\[0\] = -1 Hz is out of range"),
+     r"--freq-hz = -1 Hz is out of range"),
 ])
 def test_bad_input_exits_2_with_clear_message(argv, match, capsys):
     assert main(argv) == 2

@@ -148,10 +148,12 @@ def run(args: argparse.Namespace) -> int:
     path = None if out is None else cp.result_path(out, case.name, model, args.pto_mode)
     if path is not None:
         # the parts of these very settings (others are recomputed, not resumed)
-        parts = path.parent / f".{path.stem}.parts" / settings.key(case.name, model, params)
-        done = sorted(parts.glob("f_*.nc")) if parts.is_dir() else []
+        store = cp.PartStore(path, settings.record(case.name, model, params,
+                                                   model_hash=system.model.content_hash))
+        done = store.finished()
+        parts = store.dir
         if done:
-            print(f"resuming the sweep: {len(done)} finished frequencies found in {parts}",
+            print(f"resuming the sweep: {done} finished frequencies found in {parts}",
                   file=sys.stderr)
     ds = cp.run_campaign(case, model, settings=settings, out_dir=out,
                          progress=not args.no_progress, on_block=_interrupt.check,

@@ -191,6 +191,10 @@ class PartStore:
         self.root = self.final.parent / f".{self.final.stem}.parts"
         self.dir = self.root / self.key
 
+    def finished(self) -> int:
+        """Number of finished parts already stored under this key (resumable work)."""
+        return len(list(self.dir.glob("*.nc"))) if self.dir.is_dir() else 0
+
     def prepare(self) -> None:
         """Create the part directory; drop (with a notice) parts of any other run record."""
         self.root.mkdir(parents=True, exist_ok=True)
