@@ -64,3 +64,15 @@ def test_cli_map_two_jobs(tmp_path, capsys):
     assert len(out["power"]) == 2 and len(out["power"][0]) == 2
     assert all(all(r) for r in out["success"])
     assert (tmp_path / "pto_map_driven_pendulum_mechanical.png").stat().st_size > 1000
+
+
+def test_unsolvable_friction_width_is_refused_at_once(capsys):
+    import time
+
+    t0 = time.perf_counter()
+    rc = main(["optimise-pto", "--model", "full_gimbal", "--freq-hz", "0.9", "--heading-deg",
+               "45", "--amplitude", "0.01", "--friction-width", "0", "--no-verify"])
+    err = capsys.readouterr().err
+    assert rc == 2 and time.perf_counter() - t0 < 10
+    assert "friction_width = 0 rad/s" in err and "valid range [0.01, 1] rad/s" in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err

@@ -155,3 +155,32 @@ def test_failed_nlp_reports_status_not_infeasibility():
     assert res.status != "Infeasible_Constraints"
     assert "Maximum_Iterations_Exceeded" in res.status
     assert "NLP FAILED" in res.report()
+
+
+def test_friction_width_outside_the_solvable_range_is_refused():
+    from gimbalsym.errors import InputError
+    from gimbalsym.pto import FRICTION_WIDTH_RANGE
+
+    assert FRICTION_WIDTH_RANGE == (0.01, 1.0)
+    m = gimbalsym.load_model("driven_pendulum")
+    for w in (0.0, 1e-3, 5.0, float("nan")):
+        with pytest.raises(InputError, match=r"friction_width .*valid range \[0\.01, 1\] rad/s"):
+            PTOProblem(m, friction_width=w)
+    # None keeps the model's 1e-3 rad/s, which collocation cannot resolve either.
+    with pytest.raises(InputError, match=r"friction_width \(the model's\) = 0\.001"):
+        PTOProblem(m, friction_width=None)
+    # A finer mesh resolves a sharper switch.
+    prob = PTOProblem(m, friction_width=0.005, n_intervals=80)
+    assert prob.model.parameter_dict(prob.fixed_parameters)["friction_width"] == 0.005
+
+
+def test_design_variables_carry_axis_unit_and_bounds():
+    m = gimbalsym.load_model("full_gimbal")
+    lin = PTOProblem(m, limits=Limits(max_damping=2.0))
+    assert [(v.name, v.axis, v.unit, v.lower, v.upper) for v in lin.variables] == [
+        ("c_pto_theta_p", "theta_p", "N*m*s/rad", 0.0, 2.0),
+        ("c_pto_phi_p", "phi_p", "N*m*s/rad", 0.0, 2.0)]
+    gen = PTOProblem(m, pto="generator", axes=["phi_p"])
+    (v,) = gen.variables
+    assert (v.name, v.role, v.axis, v.unit) == ("R_load_phi_p", "load_resistance", "phi_p", "ohm")
+    assert PTOProblem(m, pto="reactive").variables == ()

@@ -4,7 +4,11 @@
   (thesis Section 2.1.4), generator damping vs load resistance (Section 5.4.2);
 - :mod:`.optimise` - per-axis PTO damping / load resistance maximising the mean power
   of the nonlinear periodic steady state (CasADi collocation + IPOPT) with swing-angle,
-  generator-speed and gearhead-torque limits (Appendix F);
+  generator-speed and gearhead-torque limits (Appendix F); built from
+  :mod:`.scenario`, :mod:`.limits`, :mod:`.design`, :mod:`.transcription`,
+  :mod:`.guess`, :mod:`.problem`, :mod:`.postprocess`, :mod:`.result`, :mod:`.shooting`;
+- :mod:`.maps` - the Table 5.2 grid; :mod:`.checkplot` - power-versus-design check
+  curves on both sides of an optimum;
 - :mod:`.spectral` - one constant damping per axis for a base-motion spectrum;
 - :mod:`.codesign` - pendulum length/mass and damping for a frequency band (Section 7.3).
 
@@ -19,27 +23,23 @@ from .analytic import (
     OneDOFPendulum,
     ResistiveOptimum,
 )
-from .optimise import (
-    DEFAULT_LIMITS,
-    NO_LIMITS,
-    ConstraintReport,
-    Limits,
-    PTOOptimisationError,
-    PTOOptimum,
-    PTOProblem,
-    Scenario,
-    optimise_pto,
-)
+from .design import DesignVariable
+from .limits import DEFAULT_LIMITS, NO_LIMITS, Limits
+from .optimise import optimise_pto
+from .problem import FRICTION_WIDTH_RANGE, PTOProblem
+from .result import ConstraintReport, PTOOptimum
+from .scenario import Scenario
 
 __all__ = [
     "DEFAULT_LIMITS",
+    "FRICTION_WIDTH_RANGE",
     "NO_LIMITS",
     "ConjugateOptimum",
     "ConstraintReport",
+    "DesignVariable",
     "GeneratorMap",
     "Limits",
     "OneDOFPendulum",
-    "PTOOptimisationError",
     "PTOOptimum",
     "PTOProblem",
     "ResistiveOptimum",

@@ -42,16 +42,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import InputError
 from ..prototype import MAXON_DCX22L, GeneratorDatasheet
+from ..validation import check_number
 
 
 def _pos(name: str, value: float, unit: str, *, strict: bool = True) -> float:
-    v = float(value)
-    ok = math.isfinite(v) and (v > 0 if strict else v >= 0)
-    if not ok:
-        rng = "(0, inf)" if strict else "[0, inf)"
-        raise ValueError(f"{name} must be finite and in {rng} {unit}, got {value!r}")
-    return v
+    """``value`` as a finite float > 0 (``strict``) or >= 0, via the one validator."""
+    return check_number(name, value, unit, lower=0.0, lower_inclusive=not strict)
 
 
 @dataclass(frozen=True)
@@ -124,8 +122,7 @@ class OneDOFPendulum:
         _pos("inertia", self.inertia, "kg m^2")
         _pos("stiffness", self.stiffness, "N m/rad", strict=False)
         _pos("intrinsic_damping", self.intrinsic_damping, "N m s/rad", strict=False)
-        if not math.isfinite(self.forcing):
-            raise ValueError(f"forcing must be finite [kg m], got {self.forcing!r}")
+        check_number("forcing", self.forcing, "kg m")
 
     @property
     def natural_frequency(self) -> float:
@@ -253,10 +250,9 @@ class GeneratorMap:
         """Load resistance [ohm] giving joint damping ``c`` [N m s/rad] in (0, max_damping]."""
         c = _pos("damping", damping, "N m s/rad")
         if c > self.max_damping * (1 + 1e-12):
-            raise ValueError(
-                f"damping {c:.6g} N m s/rad exceeds the generator's shorted-terminal maximum "
-                f"{self.max_damping:.6g} N m s/rad"
-            )
+            raise InputError(f"damping = {c:.6g} N m s/rad exceeds the generator's "
+                             "shorted-terminal maximum; valid range "
+                             f"(0, {self.max_damping:.6g}] N m s/rad")
         return max(self.constant / c - self.datasheet.terminal_resistance, 0.0)
 
 

@@ -23,16 +23,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..constants import G
+from ..errors import InputError
 from ..numeric.model import NumericModel
-from ..prototype import G
-from .optimise import DEFAULT_LIMITS, Limits, PTOOptimum, PTOProblem, Scenario
+from ..validation import check_number, collect
+from .limits import DEFAULT_LIMITS, Limits
+from .problem import PTOProblem
+from .result import PTOOptimum
+from .scenario import Scenario
 
 
 def required_length(frequency_hz: float | np.ndarray, *, g: float = G) -> np.ndarray:
     """Point-mass pendulum length ``g / (2 pi f)^2`` [m] for natural frequency ``f`` [Hz]."""
     f = np.asarray(frequency_hz, dtype=float)
-    if np.any(~np.isfinite(f)) or np.any(f <= 0):
-        raise ValueError(f"frequency_hz must be finite and > 0 Hz, got {frequency_hz}")
+    for v in f.ravel():
+        check_number("frequency_hz", v, "Hz", lower=0.0, lower_inclusive=False)
     return g / (2 * np.pi * f) ** 2
 
 
@@ -52,8 +57,8 @@ def length_to_beam_limit(frequency_hz: float | np.ndarray, *, waterline_fraction
     g
         Gravity [m/s^2].
     """
-    if not (math.isfinite(waterline_fraction) and waterline_fraction > 0):
-        raise ValueError(f"waterline_fraction must be > 0, got {waterline_fraction}")
+    check_number("waterline_fraction", waterline_fraction, "-", lower=0.0,
+                 lower_inclusive=False)
     f = np.asarray(frequency_hz, dtype=float)
     wavelength = g / (2 * np.pi * f**2)
     return waterline_fraction * wavelength / (2 * required_length(f, g=g))
@@ -146,23 +151,26 @@ def codesign(
     need = ("l_p", "m_p", "I_p", "c_pto_theta_p")
     miss = [n for n in need if n not in model.parameters]
     if miss:
-        raise ValueError(f"codesign needs a model with parameters {need}; {model.name!r} "
+        raise InputError(f"codesign needs a model with parameters {need}; {model.name!r} "
                          f"lacks {miss}")
-    if not (math.isfinite(beam) and beam > 0):
-        raise ValueError(f"beam must be finite and > 0 m, got {beam}")
+    with collect() as v:
+        beam = v.number("beam", beam, "m", lower=0.0, lower_inclusive=False)
+        m_lo, m_hi = (v.number(f"mass_bounds[{i}]", b, "kg", lower=0.0, lower_inclusive=False)
+                      for i, b in enumerate(mass_bounds))
+        if beam is not None:
+            min_length = v.number("min_length", min_length, "m", lower=0.0,
+                                  upper=beam / 2, lower_inclusive=False, upper_inclusive=False)
+        if m_lo is not None and m_hi is not None and m_lo > m_hi:
+            v.fail(f"mass_bounds = ({m_lo:g}, {m_hi:g}) kg: need lower <= upper")
+        band = tuple(v.number("band_hz", f, "Hz", lower=0.0, lower_inclusive=False)
+                     for f in band_hz)
+        if not band:
+            v.fail("band_hz must name at least one frequency [Hz]")
     lmax = beam / 2
-    if not (0 < min_length < lmax):
-        raise ValueError(f"min_length must be in (0, beam/2 = {lmax}) m, got {min_length}")
-    m_lo, m_hi = (float(v) for v in mass_bounds)
-    if not (0 < m_lo <= m_hi):
-        raise ValueError(f"mass_bounds must satisfy 0 < lower <= upper, got {mass_bounds}")
-    band = tuple(float(f) for f in band_hz)
-    if not band:
-        raise ValueError("band_hz must name at least one frequency")
     d = model.parameter_dict(model.parameter_vector(dict(parameters or {})))
     i_hub = d["I_p"] - d["m_p"] * d["l_p"] ** 2
     if i_hub < 0:
-        raise ValueError(f"I_p < m_p l_p^2 in the base parameters (I_hub = {i_hub:.3g})")
+        raise InputError(f"I_p < m_p l_p^2 in the base parameters (I_hub = {i_hub:.3g})")
 
     def derived(pd):
         return {"I_p": pd["m_p"] * pd["l_p"] ** 2 + i_hub}

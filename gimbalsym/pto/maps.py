@@ -10,7 +10,11 @@ from typing import Any
 
 import numpy as np
 
-from .optimise import Limits, PTOOptimum, PTOProblem, Scenario
+from ..validation import collect
+from .limits import Limits
+from .problem import PTOProblem
+from .result import PTOOptimum
+from .scenario import Scenario
 
 #: Table 5.2 excitation frequencies [Hz] and headings [deg].
 TABLE_5_2_FREQUENCIES_HZ = (0.7, 0.8, 0.9, 0.95, 1.0, 1.1, 1.2, 1.3)
@@ -129,12 +133,16 @@ def optimise_map(
     problem_options
         Keyword arguments of :class:`PTOProblem` (``pto``, ``objective``, ``limits``...).
     """
-    if not (isinstance(n_jobs, int) and n_jobs >= 1):
-        raise ValueError(f"n_jobs must be an integer >= 1, got {n_jobs!r}")
-    f = np.asarray(frequency_hz, dtype=float)
-    mu = np.asarray(heading_deg, dtype=float)
-    if f.size == 0 or mu.size == 0:
-        raise ValueError("frequency_hz and heading_deg must be non-empty")
+    with collect() as v:
+        v.integer("n_jobs", n_jobs, lower=1)
+        f = np.array([v.number("frequency_hz", x, "Hz", lower=0.0, lower_inclusive=False)
+                      for x in frequency_hz], dtype=float)
+        mu = np.array([v.number("heading_deg", x, "deg", lower=-360.0, upper=360.0)
+                       for x in heading_deg], dtype=float)
+        if f.size == 0 or mu.size == 0:
+            v.fail("frequency_hz and heading_deg must be non-empty")
+        if np.unique(f).size != f.size or np.unique(mu).size != mu.size:
+            v.fail("frequency_hz and heading_deg must not repeat a value")
     kwargs = dict(problem_options or {})
     kwargs.setdefault("limits", Limits())
     jobs = [(j, model_name, kwargs, tuple(f), float(h), float(amplitude), warm_start)

@@ -19,9 +19,12 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from ..errors import InputError
 from ..linear.frequency_response import SpectralResponse, acceleration_spectrum, spectral_response
 from ..linear.linearise import linearise
 from ..numeric.model import NumericModel
+from ..validation import check_number, collect
+from .design import default_axes
 
 
 @dataclass(frozen=True)
@@ -85,13 +88,12 @@ def optimise_spectral_damping(
     """
     from scipy.optimize import minimize
 
-    if not (math.isfinite(max_damping) and max_damping > 0):
-        raise ValueError(f"max_damping must be finite and > 0 N m s/rad, got {max_damping}")
-    ax = tuple(c for c in model.coordinates if f"c_pto_{c}" in model.parameters) \
-        if axes is None else tuple(axes)
+    check_number("max_damping", max_damping, "N m s/rad", lower=0.0, lower_inclusive=False)
+    ax = default_axes(model) if axes is None else tuple(axes)
     bad = [a for a in ax if f"c_pto_{a}" not in model.parameters]
     if bad or not ax:
-        raise ValueError(f"axes must name joints with a c_pto_ parameter, got {ax}")
+        raise InputError(f"axes = {ax} is not valid; choose joints with a PTO damping "
+                         f"parameter: {default_axes(model)}")
     base = dict(parameters or {})
     w = np.linspace(0.05, 30.0, 3000) if omega is None else np.asarray(omega, dtype=float)
     sa = acceleration_spectrum(spectrum, w, rao=rao)
@@ -165,10 +167,14 @@ def random_phase_realisation(spectrum: Any, *, omega_min: float, omega_max: floa
     rao
         Displacement transfer function for a wave-spectrum object.
     """
-    if not (0 < omega_min < omega_max and math.isfinite(omega_max)):
-        raise ValueError(f"need 0 < omega_min < omega_max, got {omega_min}, {omega_max}")
-    if not (isinstance(n_components, int) and n_components >= 1):
-        raise ValueError(f"n_components must be an integer >= 1, got {n_components!r}")
+    with collect() as v:
+        lo = v.number("omega_min", omega_min, "rad/s", lower=0.0, lower_inclusive=False)
+        hi = v.number("omega_max", omega_max, "rad/s", lower=0.0, lower_inclusive=False)
+        if lo is not None and hi is not None and hi <= lo:
+            v.fail(f"omega_max = {hi:g} rad/s is out of range; valid range "
+                   f"(omega_min = {lo:g}, inf) rad/s")
+        v.integer("n_components", n_components, lower=1)
+        v.integer("seed", seed, lower=0)
     dw = (omega_max - omega_min) / n_components
     w = omega_min + dw * (np.arange(n_components) + 0.5)
     sa = acceleration_spectrum(spectrum, w, rao=rao)
@@ -204,9 +210,10 @@ def simulate_irregular(
         p = np.asarray(parameters, dtype=float)
     else:
         p = model.parameter_vector(dict(parameters or {}))
-    T = realisation.repeat_period if duration is None else float(duration)
-    if not (T > 0 and transient >= 0):
-        raise ValueError(f"duration must be > 0 s and transient >= 0 s, got {T}, {transient}")
+    with collect() as v:
+        T = realisation.repeat_period if duration is None else v.number(
+            "duration", duration, "s", lower=0.0, lower_inclusive=False)
+        transient = v.number("transient", transient, "s", lower=0.0)
     x, t = ca.SX.sym("x", model.n_x), ca.SX.sym("t")
     w, a, ph = (ca.DM(v) for v in (realisation.omega, realisation.amplitude, realisation.phase))
     arg = w * t + ph

@@ -1,0 +1,369 @@
+"""A reusable PTO-design NLP: problem set-up, IPOPT solvers and the solve strategy.
+
+Strategy of :meth:`PTOProblem.solve`: an exact-penalty solve (constraint slacks in the
+objective) from the linear-response guess (or a neighbour's optimum); if it leaves a
+violation or fails, a feasibility phase minimises the violations from several starts,
+and from a feasible point the power is optimised with hard constraints.  Several
+initial designs (``n_starts``) guard against the local optima of the non-convex NLP
+near resonance.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+
+from ..errors import InputError
+from ..numeric.model import NumericModel
+from ..validation import check_integer, collect
+from .design import OBJECTIVES, PTO_KINDS, DesignVariable, default_axes, design_variables
+from .design import pto_parameter as _param
+from .guess import initial_point
+from .limits import DEFAULT_LIMITS, Limits, constraint_groups
+from .postprocess import assemble_result
+from .result import FEAS_TOL, PTOOptimum
+from .scenario import Scenario
+from .transcription import Transcription
+
+__all__ = ["FRICTION_WIDTH_RANGE", "PTOProblem", "friction_width_range"]
+
+def friction_width_range(n_intervals: int) -> tuple[float, float]:
+    """Smooth Coulomb sign widths ``w`` [rad/s] the collocation NLP resolves.
+
+    Below ``0.4 / n_intervals`` (0.01 rad/s on the default 40-interval mesh) the
+    ``tanh(qd / w)`` switch is sharper than the mesh: measured on ``full_gimbal`` at
+    0.9 Hz, 45 deg, 10 mm, ``w = 0.002`` leaves 1.4 % between the NLP and the shooting
+    check and ``w = 0.005`` lands on a poor local optimum, while ``w = 0.01`` agrees to
+    3e-5; ``w = 0`` (the exact sign) ran for minutes into CV_TOO_MUCH_WORK.  Above
+    1 rad/s the "friction" is a viscous damper in disguise (``driven_pendulum``: the
+    optimum power moves by 1 % at ``w = 1`` and by 9 % at ``w = 3``).
+    """
+    return 0.4 / n_intervals, 1.0
+
+
+FRICTION_WIDTH_RANGE = friction_width_range(40)
+"""Valid ``friction_width`` [rad/s] on the default mesh (40 intervals)."""
+
+#: Initial designs of a multistart: the initial design scaled by these factors.
+_START_FACTORS = (1.0, 0.1, 3.0, 0.3, 10.0, 0.03)
+
+
+class PTOProblem:
+    """A reusable PTO-design NLP (build once, solve for many operating points).
+
+    Parameters
+    ----------
+    model
+        Catalogue model with pivot inputs (``driven_pendulum``, ``gimbal_2dof``,
+        ``full_gimbal``, ...) or any object with the same interface.
+    parameters
+        Fixed parameter overrides (e.g. viscous damping, Coulomb torques).
+    pto
+        ``"linear"`` (damping ``c_pto_<q>`` per axis), ``"generator"`` (load resistance
+        ``R_load_<q>`` of the datasheet generator) or ``"reactive"`` (free torque
+        history: the complex-conjugate bound).
+    objective
+        ``"mechanical"`` (mean ``P_pto``) or ``"electrical"`` (mean ``P_load``,
+        generator only).
+    axes
+        PTO joints (default: every coordinate with a ``c_pto_<q>`` parameter).
+    n_gen
+        Generators per PTO joint (generator mode) [-].
+    limits
+        :class:`~gimbalsym.pto.limits.Limits`.
+    n_intervals, degree
+        Collocation intervals per period (>= 4) and Legendre degree (1-9).
+    friction_width
+        Smooth-sign width of the Coulomb friction [rad/s], in
+        :func:`friction_width_range` (``[0.01, 1]`` on the default mesh; ``None``: keep
+        the model's, which must be in it too).
+    n_scenarios
+        Operating points solved simultaneously (sharing the design).
+    extra_design
+        Additional model parameters as decision variables: name -> (lower, upper)
+        bounds (co-design).
+    derived
+        Callable mapping the symbolic parameter dictionary to overrides of dependent
+        parameters (e.g. ``{"I_p": m_p * l_p**2 + I_hub}``).
+    ipopt_options
+        Extra IPOPT options.
+    """
+
+    def __init__(
+        self,
+        model: NumericModel,
+        *,
+        parameters: Mapping[str, float] | None = None,
+        pto: str = "linear",
+        objective: str = "mechanical",
+        axes: Sequence[str] | None = None,
+        n_gen: float = 1.0,
+        limits: Limits = DEFAULT_LIMITS,
+        n_intervals: int = 40,
+        degree: int = 3,
+        friction_width: float | None = 0.05,
+        n_scenarios: int = 1,
+        extra_design: Mapping[str, tuple[float, float]] | None = None,
+        derived: Callable[[Mapping[str, Any]], Mapping[str, Any]] | None = None,
+        ipopt_options: Mapping[str, Any] | None = None,
+    ) -> None:
+        has_width = "friction_width" in model.parameters
+        width = friction_width if friction_width is not None else (
+            dict(parameters or {}).get("friction_width", model.parameters["friction_width"])
+            if has_width else None)
+        with collect() as v:
+            v.choice("pto", pto, PTO_KINDS)
+            v.choice("objective", objective, OBJECTIVES)
+            v.integer("n_intervals", n_intervals, lower=4)
+            v.integer("degree", degree, lower=1, upper=9)
+            v.integer("n_scenarios", n_scenarios, lower=1)
+            v.number("n_gen", n_gen, "-", lower=0.0, lower_inclusive=False)
+            if has_width and width is not None and isinstance(n_intervals, int) \
+                    and n_intervals >= 4:
+                lo_w, hi_w = friction_width_range(n_intervals)
+                label = "friction_width" + (" (the model's)" if friction_width is None else "")
+                v.number(label, width, "rad/s", lower=lo_w, upper=hi_w)
+            if objective == "electrical" and pto != "generator":
+                v.fail("objective='electrical' needs pto='generator' (the load power of the "
+                       "datasheet generator); a linear damper has no electrical side")
+        self.model = model
+        self.pto, self.objective, self.limits = pto, objective, limits
+        self.n_intervals, self.degree, self.n_scenarios = n_intervals, degree, n_scenarios
+        self.axes = default_axes(model) if axes is None else tuple(axes)
+        if not self.axes or any(a not in model.coordinates for a in self.axes):
+            raise InputError(f"axes = {self.axes} is not valid; choose a non-empty subset of "
+                             f"{model.coordinates}")
+        fixed = dict(parameters or {})
+        if friction_width is not None and has_width:
+            fixed["friction_width"] = friction_width
+        for a in self.axes:
+            if pto == "generator":
+                fixed[f"n_gen_{a}"] = n_gen
+                fixed.setdefault(_param("damping", a), 0.0)
+            elif pto == "reactive" and _param("damping", a) in model.parameters:
+                fixed[_param("damping", a)] = 0.0
+        self.fixed_parameters = model.parameter_vector(fixed)
+        defaults = model.parameter_dict(self.fixed_parameters)
+        #: The decision variables (name, axis, unit, bounds, initial value).
+        self.variables: tuple[DesignVariable, ...] = design_variables(
+            model, pto=pto, axes=self.axes, limits=limits, extra=extra_design,
+            defaults=defaults)
+        self.design_names = tuple(v.name for v in self.variables)
+        gear = float(defaults["N_gear"]) if "N_gear" in defaults else None
+        self.transcription = Transcription(
+            model, variables=self.variables, axes=self.axes,
+            groups=constraint_groups(limits, model.coordinates, self.axes, gear_ratio=gear),
+            reactive=pto == "reactive", objective=objective, n_intervals=n_intervals,
+            degree=degree, n_scenarios=n_scenarios, derived=derived)
+        self._ipopt = dict(ipopt_options or {})
+        self._solvers: dict[bool, Any] = {}
+        #: ``"primal"``: warm starts reuse the neighbour's states and design only (cold
+        #: IPOPT barrier); ``"primal-dual"``: also its multipliers with
+        #: ``warm_start_init_point`` and a small initial barrier parameter.
+        self.warm_start_mode = "primal"
+
+    # -- set-up ---------------------------------------------------------------------------
+    def _solver(self, warm: bool) -> Any:
+        import casadi as ca
+
+        if warm not in self._solvers:
+            opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
+                    "ipopt.tol": 1e-10, "ipopt.acceptable_tol": 1e-7,
+                    "ipopt.max_iter": 500, "ipopt.mu_strategy": "adaptive"}
+            if warm:
+                opts |= {"ipopt.warm_start_init_point": "yes",
+                         "ipopt.warm_start_bound_push": 1e-9,
+                         "ipopt.warm_start_mult_bound_push": 1e-9,
+                         "ipopt.mu_init": 1e-5}
+            opts |= {k if k.startswith("ipopt.") else f"ipopt.{k}": v
+                     for k, v in self._ipopt.items()}
+            self._solvers[warm] = ca.nlpsol("pto", "ipopt", dict(self.transcription.nlp), opts)
+        return self._solvers[warm]
+
+    def design_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper search bounds of the design, in :attr:`design_names` order."""
+        return (np.array([v.lower for v in self.variables], dtype=float),
+                np.array([v.upper for v in self.variables], dtype=float))
+
+    def initial_design(self, initial: Mapping[str, float] | None = None) -> np.ndarray:
+        """The initial design: each variable's default, overridden by ``initial``."""
+        init = dict(initial or {})
+        unknown = sorted(set(init) - set(self.design_names))
+        if unknown:
+            raise InputError(f"initial: {unknown} are not design variables; choose from "
+                             f"{self.design_names}")
+        return np.array([v.with_initial(init[v.name]).initial if v.name in init
+                         else v.initial for v in self.variables], dtype=float)
+
+    def _scenarios(self, scenarios: Scenario | Sequence[Scenario]) -> tuple[Scenario, ...]:
+        scs = (scenarios,) if isinstance(scenarios, Scenario) else tuple(scenarios)
+        if len(scs) != self.n_scenarios:
+            raise InputError(f"this problem was built for {self.n_scenarios} scenario(s), "
+                             f"got {len(scs)}")
+        return scs
+
+    def _start(self, scs: tuple[Scenario, ...], design: np.ndarray) -> np.ndarray:
+        return initial_point(self.transcription, scs, design, self.fixed_parameters,
+                             max_angle_deg=self.limits.max_angle_deg)
+
+    # -- solve ----------------------------------------------------------------------------
+    def solve(
+        self,
+        scenarios: Scenario | Sequence[Scenario],
+        *,
+        initial: Mapping[str, float] | None = None,
+        warm_start: PTOOptimum | None = None,
+        verify: bool = False,
+        n_starts: int = 1,
+    ) -> PTOOptimum:
+        """Optimise the design for the given operating point(s).
+
+        Parameters
+        ----------
+        scenarios
+            One :class:`Scenario` or ``n_scenarios`` of them.
+        initial
+            Initial design values (name -> value); default 0.1 N m s/rad / 5 ohm.
+        warm_start
+            A previous result of this problem (e.g. a neighbouring operating point):
+            its primal(-dual) solution starts IPOPT.
+        verify
+            Recompute the objective by CVODES shooting at the optimum and classify the
+            periodic orbit's Floquet stability.
+        n_starts
+            Number of initial designs tried (the initial design scaled by 1, 0.1, 3, 0.3,
+            10, 0.03); the best successful optimum is returned.  Near resonance the
+            nonlinear pendulum has coexisting periodic orbits and the NLP is non-convex:
+            each start returns a *local* optimum.
+        """
+        check_integer("n_starts", n_starts, lower=1, upper=len(_START_FACTORS))
+        scs = self._scenarios(scenarios)
+        if n_starts == 1:
+            res = self._solve_once(scs, initial, warm_start)
+        else:
+            t0 = time.perf_counter()
+            d0 = dict(zip(self.design_names, self.initial_design(initial)))
+            res, total_it = None, 0
+            for k, fac in enumerate(_START_FACTORS[:n_starts]):
+                init = {v.name: d0[v.name] * (fac if v.role != "extra" else 1.0)
+                        for v in self.variables}
+                r = self._solve_once(scs, init, warm_start if k == 0 else None)
+                total_it += r.iterations
+                if res is None or (r.success and (not res.success or r.power > res.power)):
+                    res = r
+            res = replace(res, iterations=total_it, solve_time=time.perf_counter() - t0)
+        if verify and res.feasible:
+            from .shooting import verify as _verify
+
+            res = _verify(self, res)
+        return res
+
+    def verify(self, result: PTOOptimum) -> PTOOptimum:
+        """Re-simulate ``result`` by CVODES shooting (see :func:`gimbalsym.pto.shooting.verify`)."""
+        from .shooting import verify as _verify
+
+        return _verify(self, result)
+
+    def _solve_once(self, scs: tuple[Scenario, ...], initial: Mapping[str, float] | None,
+                    warm_start: PTOOptimum | None) -> PTOOptimum:
+        tr = self.transcription
+        t0 = time.perf_counter()
+        nd, ns = tr.n_design, tr.n_slack
+        lo, hi = self.design_bounds()
+        n_w = tr.nlp["x"].shape[0]
+        lbx, ubx = np.full(n_w, -np.inf), np.full(n_w, np.inf)
+        lbx[:nd], ubx[:nd] = lo, hi
+        lbx[nd:nd + ns] = 0.0
+        warm = (warm_start is not None and warm_start._warm is not None
+                and warm_start._warm[0].shape == lbx.shape)
+        lam_x0 = lam_g0 = jscale = None
+        if warm:
+            w0, lam_x0, lam_g0, jscale = warm_start._warm
+            primal_dual = self.warm_start_mode != "primal"
+            solver = self._solver(primal_dual)
+            if not primal_dual:
+                lam_x0 = lam_g0 = None
+        else:
+            w0 = self._start(scs, self.initial_design(initial))
+            solver = self._solver(False)
+        if jscale is None:  # objective scale: the guess's power
+            p0 = tr.nlp_parameters(scs, self.fixed_parameters, alpha=0.0, jscale=1.0)
+            jscale = max(abs(float(tr.post(w0, p0)[0])), 1e-6)
+        pnlp = tr.nlp_parameters(scs, self.fixed_parameters, alpha=0.0, jscale=jscale)
+        args = {"x0": w0, "p": pnlp, "lbx": lbx, "ubx": ubx, "lbg": tr.lbg, "ubg": tr.ubg}
+        if lam_x0 is not None:
+            args |= {"lam_x0": lam_x0, "lam_g0": lam_g0}
+        sol = solver(**args)
+        st = solver.stats()
+        status, iters, success = st["return_status"], int(st["iter_count"]), bool(st["success"])
+        wopt = np.asarray(sol["x"]).ravel()
+        if not success and warm:  # retry cold
+            res = self._solve_once(scs, initial, None)
+            return replace(res, iterations=res.iterations + iters,
+                           solve_time=time.perf_counter() - t0)
+        tol_s = FEAS_TOL * np.maximum(tr.internal_limits, 1e-12)
+
+        def done(w, status, success, sol, feasible=True):
+            warm_data = None
+            if sol is not None:
+                warm_data = (w, np.asarray(sol["lam_x"]).ravel(),
+                             np.asarray(sol["lam_g"]).ravel(), jscale)
+            return assemble_result(self, w, pnlp, scs, status=status, success=success,
+                                   iterations=iters, elapsed=time.perf_counter() - t0,
+                                   warm_data=warm_data, feasible=feasible)
+
+        if success and not np.any(wopt[nd:nd + ns] > tol_s):
+            wopt[nd:nd + ns] = 0.0
+            return done(wopt, status, True, sol)
+        # The penalised solve left a violation (or failed): decide feasibility by
+        # minimising the violations alone.  Several starts: coexisting periodic orbits
+        # (nonlinear resonance) can trap the violation minimisation at a fold of one branch.
+        pf = pnlp.copy()
+        pf[0] = 1.0
+        fsol = self._solver(False)
+        best = None
+        for x_start in self._feasibility_starts(scs, initial, wopt if warm else w0):
+            solf = fsol(x0=x_start, p=pf, lbx=lbx, ubx=ubx, lbg=tr.lbg, ubg=tr.ubg)
+            fst = fsol.stats()
+            iters += int(fst["iter_count"])
+            wf = np.asarray(solf["x"]).ravel()
+            # Only a converged violation minimisation proves (local) infeasibility.
+            score = float(np.sum(wf[nd:nd + ns] / np.maximum(tr.internal_limits, 1e-12)))
+            if not fst["success"]:
+                score += 1e300 if np.isfinite(score) else np.inf
+            if best is None or score < best[0]:
+                best = (score, wf, bool(fst["success"]), fst["return_status"])
+            if fst["success"] and not np.any(wf[nd:nd + ns] > tol_s):
+                break
+        _, wf, fconv, fstatus = best
+        if not fconv:
+            return done(wf, f"{status} (no feasible point found; feasibility phase: "
+                        f"{fstatus})", False, None, feasible=False)
+        if np.any(wf[nd:nd + ns] > tol_s):
+            return done(wf, "Infeasible_Constraints", False, None, feasible=False)
+        # Feasible: optimise with hard constraints (slacks fixed at 0) from there.
+        wf[nd:nd + ns] = 0.0
+        ubx_h = ubx.copy()
+        ubx_h[nd:nd + ns] = 0.0
+        hsol = self._solver(False)
+        sol2 = hsol(x0=wf, p=pnlp, lbx=lbx, ubx=ubx_h, lbg=tr.lbg, ubg=tr.ubg)
+        st2 = hsol.stats()
+        iters += int(st2["iter_count"])
+        w2 = np.asarray(sol2["x"]).ravel()
+        if st2["success"] and tr.violation(w2, pnlp, lbx, ubx_h) <= 1e-6:
+            w2[nd:nd + ns] = 0.0
+            return done(w2, st2["return_status"], True, sol2)
+        return done(wf, st2["return_status"], False, None)  # best feasible point found
+
+    def _feasibility_starts(self, scs, initial, first):
+        """Initial points for the violation minimisation: ``first``, then the initial
+        design scaled by 0.1, 0.01 and 10 with their linear-response guesses."""
+        yield first
+        d0 = self.initial_design(initial)
+        lo, hi = self.design_bounds()
+        for fac in (0.1, 0.01, 10.0):
+            yield self._start(scs, np.clip(d0 * fac, lo, hi))

@@ -1,0 +1,237 @@
+"""Result of a PTO optimisation: the optimum, its constraint report and text/JSON forms."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+
+from .design import DesignVariable
+from .scenario import Scenario
+
+__all__ = ["ACTIVE_RTOL", "FEAS_TOL", "ConstraintReport", "PTOOptimum"]
+
+ACTIVE_RTOL = 1e-3
+"""A constraint is active within this fraction of its limit."""
+FEAS_TOL = 1e-6
+"""Relative tolerance of constraint satisfaction."""
+
+
+@dataclass(frozen=True)
+class ConstraintReport:
+    """Value of one constraint group at the solution.
+
+    Attributes
+    ----------
+    name
+        ``"max_angle"``, ``"max_motor_speed"``, ``"max_peak_torque"`` or
+        ``"max_rms_torque"``.
+    axis
+        Joint name.
+    limit, value
+        Limit and the largest value reached (over all scenarios) in ``unit``.
+    unit
+        ``"deg"``, ``"rpm"`` or ``"N m"``.
+    active
+        ``value >= limit (1 - 1e-3)``.
+    violation
+        ``max(value - limit, 0)`` in ``unit``.
+    """
+
+    name: str
+    axis: str
+    limit: float
+    value: float
+    unit: str
+    active: bool
+    violation: float
+
+    def describe(self) -> str:
+        """One-line text."""
+        txt = f"{self.name}[{self.axis}] = {self.value:.4g} {self.unit} (limit {self.limit:.4g})"
+        if self.violation > 0:
+            txt += f", violated by {self.violation:.4g} {self.unit}"
+        return txt
+
+
+@dataclass(frozen=True)
+class PTOOptimum:
+    """Result of a PTO optimisation.
+
+    Attributes
+    ----------
+    model_name, pto, objective
+        Problem identity.
+    scenarios
+        Operating points optimised over.
+    design
+        Decision parameters (model-parameter name -> value, SI units).
+    damping
+        Axis -> effective joint PTO damping ``c_pto`` or ``c_gen`` [N m s/rad] (empty for
+        reactive control).
+    load_resistance
+        Axis -> load resistance [ohm] (generator only).
+    power
+        Optimised objective: weighted mean of the scenario mean powers [W].
+    mean_powers
+        Per scenario: output -> period-mean value (``P_pto``, ``P_elec``, ``P_load``,
+        ``P_friction`` [W]).
+    angle_amplitude
+        Per scenario: axis -> half peak-to-peak swing [rad].
+    constraints
+        Every enabled constraint group, at the solution.
+    feasible
+        All constraints met (within 1e-6 of the limits).
+    success
+        IPOPT converged and the point is feasible.
+    status
+        IPOPT return status (or ``"Infeasible_Constraints"`` after the feasibility phase).
+    iterations
+        IPOPT iterations (all phases).
+    solve_time
+        Wall time of the solve(s) [s].
+    t, x
+        Per scenario: collocation times [s] and states, shape ``(n_pts, n_x)``.
+    parameters
+        Full model parameter vector at the optimum (including ``friction_width``), to
+        re-simulate the design.
+    stability
+        Floquet stability of the periodic orbit (``"stable"``, ``"unstable"``,
+        ``"marginal"``) when verified, else ``None``.
+    verified_power
+        Objective recomputed by shooting with CVODES when verified, else ``None``.
+    multipliers
+        Floquet multipliers (first scenario) when verified.
+    residual
+        Largest violation of the collocation/periodicity equations and path
+        constraints at the returned point (slacks excluded).
+    design_bounds
+        Design name -> (lower, upper) search bounds.
+    variables
+        The decision variables (name, axis, unit, bounds, initial value).
+    """
+
+    model_name: str
+    pto: str
+    objective: str
+    scenarios: tuple[Scenario, ...]
+    design: Mapping[str, float]
+    damping: Mapping[str, float]
+    load_resistance: Mapping[str, float]
+    power: float
+    mean_powers: tuple[Mapping[str, float], ...]
+    angle_amplitude: tuple[Mapping[str, float], ...]
+    constraints: tuple[ConstraintReport, ...]
+    feasible: bool
+    success: bool
+    status: str
+    iterations: int
+    solve_time: float
+    t: tuple[np.ndarray, ...]
+    x: tuple[np.ndarray, ...]
+    parameters: np.ndarray
+    stability: str | None = None
+    verified_power: float | None = None
+    multipliers: np.ndarray | None = None
+    residual: float = 0.0
+    design_bounds: Mapping[str, tuple[float, float]] = field(
+        default_factory=lambda: MappingProxyType({}))
+    variables: tuple[DesignVariable, ...] = ()
+    _warm: Any = field(default=None, repr=False, compare=False)
+
+    @property
+    def unexcited_axes(self) -> tuple[str, ...]:
+        """PTO axes that do not move in any scenario (swing below 1e-6 rad): the power
+        does not depend on their design variable, so it has no optimum."""
+        axes = [v.axis for v in self.variables if v.axis is not None] or list(self.damping)
+        return tuple(a for a in dict.fromkeys(axes)
+                     if max(amp.get(a, 0.0) for amp in self.angle_amplitude) < 1e-6)
+
+    def variable(self, name: str) -> DesignVariable | None:
+        """The decision variable called ``name`` (``None`` if unknown)."""
+        return next((v for v in self.variables if v.name == name), None)
+
+    @property
+    def active_constraints(self) -> tuple[str, ...]:
+        """Names ``name[axis]`` of the active constraints, plus design variables at a bound."""
+        out = [f"{c.name}[{c.axis}]" for c in self.constraints if c.active]
+        still = set(self.unexcited_axes)
+        for var in self.variables:
+            if var.axis in still:  # no optimum: the bound is not a limitation
+                continue
+            side = var.at_bound(self.design[var.name])
+            if side is not None:
+                bound = var.lower if side == "lower" else var.upper
+                out.append(f"{var.name} at {side} bound {bound:g}")
+        return tuple(out)
+
+    @property
+    def violated(self) -> tuple[ConstraintReport, ...]:
+        """Constraint groups violated by more than 1e-6 (relative)."""
+        return tuple(c for c in self.constraints if c.violation > FEAS_TOL * c.limit)
+
+    def report(self) -> str:
+        """Human-readable multi-line summary."""
+        lines = [f"model {self.model_name}: PTO {self.pto}, objective {self.objective}"]
+        for s in self.scenarios:
+            lines.append(f"  scenario f={s.frequency_hz:g} Hz, X_o={s.amplitude:g} m, "
+                         f"mu={s.heading_deg:g} deg")
+        if not self.feasible:
+            if self.status == "Infeasible_Constraints":
+                lines.append("INFEASIBLE: the constraints cannot all be met; smallest "
+                             "violations:")
+            else:
+                lines.append(f"NLP FAILED (IPOPT status {self.status}); violations at the "
+                             "last iterate:")
+            lines += [f"  {c.describe()}" for c in self.violated] or [
+                "  (path constraints met; the dynamics/periodicity equations are violated "
+                f"by up to {self.residual:.3g})"]
+            return "\n".join(lines)
+        if not self.success:
+            lines.append(f"NLP FAILED (IPOPT status {self.status}); best feasible point:")
+        still = set(self.unexcited_axes)
+        for k, v in self.damping.items():
+            note = " (axis not excited: the power does not depend on it)" if k in still else ""
+            lines.append(f"  damping {k}: {v:.6g} N m s/rad{note}")
+        for k, v in self.load_resistance.items():
+            lines.append(f"  load resistance {k}: {v:.6g} ohm")
+        lines.append(f"  mean {self.objective} power: {self.power:.6g} W")
+        for i, amp in enumerate(self.angle_amplitude):
+            lines.append("  angle amplitude" + (f" (scenario {i})" if len(self.scenarios) > 1
+                                                else "") + ": " + ", ".join(
+                f"{k} {math.degrees(v):.3f} deg" for k, v in amp.items()))
+        lines.append("  active constraints: " + (", ".join(self.active_constraints) or "none"))
+        if self.stability is not None:
+            msg = f"  periodic orbit: {self.stability}"
+            if self.stability == "unstable":
+                msg += (" - UNSTABLE periodic orbit (Floquet multiplier modulus "
+                        f"{np.abs(self.multipliers).max():.4g} > 1): this steady state "
+                        "would not persist")
+            lines.append(msg)
+        if self.verified_power is not None:
+            lines.append(f"  verified by shooting: {self.verified_power:.6g} W")
+        lines.append(f"  IPOPT: {self.status}, {self.iterations} iterations, "
+                     f"{self.solve_time:.3f} s")
+        return "\n".join(lines)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-serialisable summary."""
+        return {
+            "model": self.model_name, "pto": self.pto, "objective": self.objective,
+            "scenarios": [s.__dict__ for s in self.scenarios],
+            "design": dict(self.design), "damping": dict(self.damping),
+            "load_resistance": dict(self.load_resistance), "power": self.power,
+            "mean_powers": [dict(m) for m in self.mean_powers],
+            "angle_amplitude_deg": [{k: math.degrees(v) for k, v in a.items()}
+                                    for a in self.angle_amplitude],
+            "constraints": [c.__dict__ for c in self.constraints],
+            "active_constraints": list(self.active_constraints),
+            "feasible": self.feasible, "success": self.success, "status": self.status,
+            "iterations": self.iterations, "solve_time": self.solve_time,
+            "stability": self.stability, "verified_power": self.verified_power,
+            "unexcited_axes": list(self.unexcited_axes),
+        }

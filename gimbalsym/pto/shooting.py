@@ -1,0 +1,48 @@
+"""Shooting check of a PTO optimum: CVODES periodic orbit, verified power, Floquet stability."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .result import PTOOptimum
+
+if TYPE_CHECKING:
+    from .problem import PTOProblem
+
+__all__ = ["objective_output", "verify"]
+
+
+def objective_output(objective: str) -> str:
+    """Model output whose period mean is the objective [W]."""
+    return "P_load" if objective == "electrical" else "P_pto"
+
+
+def verify(problem: PTOProblem, result: PTOOptimum) -> PTOOptimum:
+    """Re-simulate the optimum by CVODES shooting; add stability and verified power.
+
+    Each scenario's periodic orbit is found by Newton shooting from the collocation
+    state at ``t = 0`` (no transient), so an unstable optimal orbit is found too and
+    reported as such.  Only for ``pto`` ``"linear"``/``"generator"`` (the reactive
+    torque history is not a model parameter): a reactive result is returned unchanged.
+    """
+    if result.pto == "reactive":
+        return result
+    from ..linear.floquet import periodic_orbit
+
+    total, wsum = 0.0, 0.0
+    stab, mult = None, None
+    key = objective_output(result.objective)
+    for s_i, sc in enumerate(result.scenarios):
+        orb = periodic_orbit(
+            problem.model, np.array(result.parameters), frequency_hz=sc.frequency_hz,
+            amplitude=sc.amplitude, heading_deg=sc.heading_deg,
+            vertical_amplitude=sc.vertical_amplitude, x_guess=result.x[s_i][0],
+            transient_periods=0, raise_on_failure=False)
+        total += sc.weight * orb.mean_outputs[key]
+        wsum += sc.weight
+        if s_i == 0 or orb.stability == "unstable":
+            stab, mult = orb.stability, orb.multipliers
+    return replace(result, stability=stab, verified_power=total / wsum, multipliers=mult)
