@@ -184,3 +184,25 @@ def test_design_variables_carry_axis_unit_and_bounds():
     (v,) = gen.variables
     assert (v.name, v.role, v.axis, v.unit) == ("R_load_phi_p", "load_resistance", "phi_p", "ohm")
     assert PTOProblem(m, pto="reactive").variables == ()
+
+
+def test_problem_takes_harmonic_excitation_objects():
+    from gimbalsym.errors import InputError
+    from gimbalsym.excitation import HarmonicExcitation
+
+    m = gimbalsym.load_model("driven_pendulum")
+    exc = HarmonicExcitation(amplitude=0.01, frequency_hz=0.85)
+    prob = PTOProblem(m)
+    a = prob.solve(exc)
+    b = prob.solve(Scenario(frequency_hz=0.85, amplitude=0.01))
+    c = optimise_pto(m, exc, verify=False)
+    assert a.success and a.power == pytest.approx(b.power, rel=1e-12)
+    assert c.power == pytest.approx(a.power, rel=1e-9)
+    assert a.scenarios[0].excitation == exc
+    # One validator for the motion (the excitation's), the weight checked with it.
+    with pytest.raises(InputError, match=r"frequency_hz = -1 Hz.*; weight = 0"):
+        Scenario(frequency_hz=-1.0, amplitude=0.01, weight=0.0)
+    with pytest.raises(InputError, match="phase"):
+        prob.solve(HarmonicExcitation(amplitude=0.01, frequency_hz=0.85, phase=0.3))
+    with pytest.raises(InputError, match="either"):
+        optimise_pto(m, exc, frequency_hz=0.9, amplitude=0.01)

@@ -50,9 +50,7 @@ def linear_guess(tr: Transcription, scenario: Scenario, pvec: np.ndarray, *,
                 pvd[name] = _REACTIVE_GUESS_DAMPING
     lin = linearise(m, parameters=pvd, outputs=())
     w = scenario.omega
-    U = harmonic_input_phasor(lin.inputs, omega=w, heading=scenario.heading,
-                              amplitude=scenario.amplitude,
-                              vertical_amplitude=scenario.vertical_amplitude)
+    U = harmonic_input_phasor(lin.inputs, scenario.excitation)
     Xp = np.linalg.solve(1j * w * np.eye(m.n_x) - lin.A, lin.B @ U)
     t = tr.times(scenario)
     X = (Xp[:, None] * np.exp(1j * w * t)[None, :]).real

@@ -51,6 +51,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 
+from ..errors import InputError
+from ..excitation import HarmonicExcitation
 from ..numeric.model import NumericModel
 from .design import OBJECTIVES, PTO_KINDS, DesignVariable
 from .limits import DEFAULT_LIMITS, NO_LIMITS, Limits
@@ -65,9 +67,10 @@ __all__ = ["DEFAULT_LIMITS", "FRICTION_WIDTH_RANGE", "NO_LIMITS", "OBJECTIVES", 
 
 def optimise_pto(
     model: NumericModel,
+    excitation: HarmonicExcitation | None = None,
     *,
-    frequency_hz: float,
-    amplitude: float,
+    frequency_hz: float | None = None,
+    amplitude: float | None = None,
     heading_deg: float = 0.0,
     vertical_amplitude: float = 0.0,
     parameters: Mapping[str, float] | None = None,
@@ -87,8 +90,11 @@ def optimise_pto(
     ----------
     model
         Catalogue model with pivot inputs.
+    excitation
+        The base motion, e.g. ``HarmonicExcitation(amplitude=0.01, frequency_hz=0.9,
+        heading_deg=45)``; or give the next four instead.
     frequency_hz, amplitude, heading_deg, vertical_amplitude
-        Excitation [Hz, m, deg, m] (thesis eqs. 5.28-5.31).
+        Excitation [Hz, m, deg, m] (thesis eqs. 5.28-5.31) when ``excitation`` is None.
     parameters
         Fixed parameter overrides.
     pto, objective, axes, limits, n_intervals, degree, friction_width
@@ -98,9 +104,17 @@ def optimise_pto(
     verify
         Re-simulate by shooting and classify Floquet stability.
     """
+    if excitation is not None:
+        if frequency_hz is not None or amplitude is not None:
+            raise InputError("give either an excitation or frequency_hz/amplitude, not both")
+        point = Scenario.of(excitation)
+    elif frequency_hz is None or amplitude is None:
+        raise InputError("optimise_pto needs an excitation or both frequency_hz [Hz] and "
+                         "amplitude [m]")
+    else:
+        point = Scenario(frequency_hz=frequency_hz, amplitude=amplitude,
+                         heading_deg=heading_deg, vertical_amplitude=vertical_amplitude)
     prob = PTOProblem(model, parameters=parameters, pto=pto, objective=objective, axes=axes,
                       limits=limits, n_intervals=n_intervals, degree=degree,
                       friction_width=friction_width)
-    return prob.solve(Scenario(frequency_hz=frequency_hz, amplitude=amplitude,
-                               heading_deg=heading_deg, vertical_amplitude=vertical_amplitude),
-                      initial=initial, verify=verify)
+    return prob.solve(point, initial=initial, verify=verify)

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
+from ..excitation import HarmonicExcitation
 from ..numeric.model import NumericModel
 from ..validation import check_integer, collect
 from .design import OBJECTIVES, PTO_KINDS, DesignVariable, default_axes, design_variables
@@ -26,7 +27,7 @@ from .guess import initial_point
 from .limits import DEFAULT_LIMITS, Limits, constraint_groups
 from .postprocess import assemble_result
 from .result import FEAS_TOL, PTOOptimum
-from .scenario import Scenario
+from .scenario import Scenario, as_scenario
 from .transcription import Transcription
 
 __all__ = ["FRICTION_WIDTH_RANGE", "PTOProblem", "friction_width_range"]
@@ -199,8 +200,10 @@ class PTOProblem:
         return np.array([v.with_initial(init[v.name]).initial if v.name in init
                          else v.initial for v in self.variables], dtype=float)
 
-    def _scenarios(self, scenarios: Scenario | Sequence[Scenario]) -> tuple[Scenario, ...]:
-        scs = (scenarios,) if isinstance(scenarios, Scenario) else tuple(scenarios)
+    def _scenarios(self, scenarios: Scenario | HarmonicExcitation
+                   | Sequence[Scenario | HarmonicExcitation]) -> tuple[Scenario, ...]:
+        one = isinstance(scenarios, Scenario | HarmonicExcitation)
+        scs = tuple(as_scenario(s) for s in ((scenarios,) if one else scenarios))
         if len(scs) != self.n_scenarios:
             raise InputError(f"this problem was built for {self.n_scenarios} scenario(s), "
                              f"got {len(scs)}")
@@ -213,7 +216,7 @@ class PTOProblem:
     # -- solve ----------------------------------------------------------------------------
     def solve(
         self,
-        scenarios: Scenario | Sequence[Scenario],
+        scenarios: Scenario | HarmonicExcitation | Sequence[Scenario | HarmonicExcitation],
         *,
         initial: Mapping[str, float] | None = None,
         warm_start: PTOOptimum | None = None,
@@ -225,7 +228,9 @@ class PTOProblem:
         Parameters
         ----------
         scenarios
-            One :class:`Scenario` or ``n_scenarios`` of them.
+            One operating point or ``n_scenarios`` of them: :class:`Scenario` objects
+            (excitation and weight) or :class:`~gimbalsym.excitation.HarmonicExcitation`
+            objects (weight 1).
         initial
             Initial design values (name -> value); default 0.1 N m s/rad / 5 ohm.
         warm_start

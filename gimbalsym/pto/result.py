@@ -222,7 +222,10 @@ class PTOOptimum:
         """JSON-serialisable summary."""
         return {
             "model": self.model_name, "pto": self.pto, "objective": self.objective,
-            "scenarios": [s.__dict__ for s in self.scenarios],
+            "scenarios": [{"frequency_hz": s.frequency_hz, "amplitude": s.amplitude,
+                           "heading_deg": s.heading_deg,
+                           "vertical_amplitude": s.vertical_amplitude, "weight": s.weight}
+                          for s in self.scenarios],
             "design": dict(self.design), "damping": dict(self.damping),
             "load_resistance": dict(self.load_resistance), "power": self.power,
             "mean_powers": [dict(m) for m in self.mean_powers],

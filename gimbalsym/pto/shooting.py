@@ -37,9 +37,8 @@ def verify(problem: PTOProblem, result: PTOOptimum) -> PTOOptimum:
     key = objective_output(result.objective)
     for s_i, sc in enumerate(result.scenarios):
         orb = periodic_orbit(
-            problem.model, np.array(result.parameters), frequency_hz=sc.frequency_hz,
-            amplitude=sc.amplitude, heading_deg=sc.heading_deg,
-            vertical_amplitude=sc.vertical_amplitude, x_guess=result.x[s_i][0],
+            problem.model, np.array(result.parameters), excitation=sc.excitation,
+            x_guess=result.x[s_i][0],
             transient_periods=0, raise_on_failure=False)
         total += sc.weight * orb.mean_outputs[key]
         wsum += sc.weight

@@ -20,6 +20,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError
+from ..excitation import InputMap, IrregularExcitation
 from ..linear.frequency_response import SpectralResponse, acceleration_spectrum, spectral_response
 from ..linear.linearise import linearise
 from ..numeric.model import NumericModel
@@ -147,6 +148,12 @@ class Realisation:
     phase: np.ndarray
     repeat_period: float
 
+    def excitation(self, *, heading_deg: float = 0.0) -> IrregularExcitation:
+        """This realisation moving along direction ``mu`` = ``heading_deg`` [deg]."""
+        return IrregularExcitation(omega=self.omega, acceleration_amplitude=self.amplitude,
+                                   phase=self.phase, heading_deg=heading_deg,
+                                   period_s=self.repeat_period)
+
 
 def random_phase_realisation(spectrum: Any, *, omega_min: float, omega_max: float,
                              n_components: int, seed: int,
@@ -185,7 +192,7 @@ def random_phase_realisation(spectrum: Any, *, omega_min: float, omega_max: floa
 
 def simulate_irregular(
     model: NumericModel,
-    realisation: Realisation,
+    realisation: Realisation | IrregularExcitation,
     *,
     parameters: Mapping[str, float] | np.ndarray | None = None,
     heading_deg: float = 0.0,
@@ -197,37 +204,48 @@ def simulate_irregular(
     """Time-average of the model's power outputs under the irregular base motion.
 
     The base acceleration along the heading is ``a(t) = sum a_k cos(w_k t + p_k)``;
-    displacement and velocity are its exact integrals.  CVODES integrates
+    displacement and velocity are its exact integrals
+    (:class:`~gimbalsym.excitation.IrregularExcitation`).  CVODES integrates
     ``transient + duration`` seconds (``duration`` defaults to the repeat period) and
     the outputs are averaged over the last ``duration``.
+
+    Parameters
+    ----------
+    model
+        Model with pivot inputs.
+    realisation
+        A :class:`Realisation` (moving along ``heading_deg``) or an excitation (its own
+        heading; ``heading_deg`` is then ignored).
+    parameters
+        Parameter overrides or a full vector.
+    heading_deg
+        Direction of the motion [deg] for a :class:`Realisation`.
+    duration, transient
+        Averaging and discarded times [s].
+    rtol, atol
+        CVODES tolerances.
 
     Returns
     -------
     dict
         Output name -> time-mean [W] for the ``P_*`` outputs.
     """
+    exc = (realisation if isinstance(realisation, IrregularExcitation)
+           else realisation.excitation(heading_deg=heading_deg))
     if isinstance(parameters, np.ndarray):
         p = np.asarray(parameters, dtype=float)
     else:
         p = model.parameter_vector(dict(parameters or {}))
     with collect() as v:
-        T = realisation.repeat_period if duration is None else v.number(
+        if duration is None and exc.period_s is None:
+            v.fail("duration [s] is needed for an excitation without a repeat period")
+        T = exc.period_s if duration is None else v.number(
             "duration", duration, "s", lower=0.0, lower_inclusive=False)
         transient = v.number("transient", transient, "s", lower=0.0)
+    imap = InputMap(model.inputs, exc.channels)
+    imap.require_driven(f"model {model.name!r}")
     x, t = ca.SX.sym("x", model.n_x), ca.SX.sym("t")
-    w, a, ph = (ca.DM(v) for v in (realisation.omega, realisation.amplitude, realisation.phase))
-    arg = w * t + ph
-    acc = ca.sum1(a * ca.cos(arg))
-    vel = ca.sum1(a / w * ca.sin(arg))
-    dis = ca.sum1(-a / w**2 * ca.cos(arg))
-    mu = math.radians(heading_deg)
-    amp = {"X": math.cos(mu), "Y": math.sin(mu), "Z": 0.0}
-    u = []
-    for name in model.inputs:
-        axis, _, deriv = name.partition("_p")
-        sig = {"": dis, "_dot": vel, "_ddot": acc}[deriv]
-        u.append(amp[axis] * sig)
-    u = ca.vertcat(*u)
+    u = ca.mtimes(ca.DM(imap.selection()), exc.expression(t, exc.theta))
     y = model.output(x, u, p)
     sel = [i for i, n in enumerate(model.outputs) if n.startswith("P_") and n != "P_base"]
     dae = {"x": x, "t": t, "ode": model.ode(x, u, p), "quad": y[sel]}

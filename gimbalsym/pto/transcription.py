@@ -15,7 +15,8 @@ Decision vector ``w = [design, slacks, vec(X_1) ... vec(X_S), vec(U_1) ... vec(U
 with ``X_s`` the states at every knot and collocation point of scenario ``s`` (shape
 ``(n_x, N (d + 1))``) and ``U_s`` the free PTO torques at the collocation points
 (reactive control only).  NLP parameter ``[alpha, jscale, vec(scenarios), p_fixed]``
-with one column ``(omega, X_o, mu, Z_o, weight)`` per scenario.
+with one column per scenario: the family vector ``theta`` of its
+:class:`~gimbalsym.excitation.HarmonicExcitation` and its weight.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from ..excitation import HarmonicExcitation, InputMap
 from .design import DesignVariable
 from .limits import ConstraintGroup
 from .scenario import Scenario
@@ -64,11 +66,10 @@ def collocation_coefficients(degree: int, scheme: str = "legendre"
     return tau, C, D, B
 
 
-def _harmonic_inputs(model: Any, t: Any, omega: Any, amp: Any, mu: Any, zamp: Any) -> Any:
-    from ..linear.floquet import harmonic_inputs
-
-    return harmonic_inputs(model, t, amplitude=amp, omega=omega, heading=mu,
-                           vertical_amplitude=zamp)
+#: Rows of a scenario column of the NLP parameter: the harmonic family vector
+#: ``theta`` (:attr:`HarmonicExcitation.theta`, omega at index 3) and the weight.
+_N_THETA = 6
+_OMEGA_ROW = 3
 
 
 class Transcription:
@@ -128,22 +129,25 @@ class Transcription:
         slack = ca.SX.sym("s", self.n_slack)
         pfix = ca.SX.sym("pfix", model.n_p)
         alpha, jscale = ca.SX.sym("alpha"), ca.SX.sym("jscale")
-        scen = ca.SX.sym("scen", 5, S)  # omega, X_o, mu, Z_o, weight
+        scen = ca.SX.sym("scen", _N_THETA + 1, S)  # theta of eqs. 5.28-5.31, weight
+        # Which pivot channel drives which model input (an undriven input is an error).
+        imap = InputMap(model.inputs, HarmonicExcitation.channels)
+        imap.require_driven(f"model {model.name!r}")
+        select = ca.DM(imap.selection())
         pvec = self._pvec_fn(dvar, pfix)
 
         Xs, Us, g, lbg, ubg = [], [], [], [], []
         J, wsum, means, torques = 0, 0, [], []
         for s in range(S):
-            omega, amp, mu, zamp, wgt = (scen[i, s] for i in range(5))
-            T = 2 * ca.pi / omega
+            theta, wgt = scen[:_N_THETA, s], scen[_N_THETA, s]
+            T = 2 * ca.pi / theta[_OMEGA_ROW]
             X = ca.SX.sym(f"X{s}", nx, n_pts)
             Xs.append(X)
             U = ca.SX.sym(f"U{s}", na, n_col) if reactive else ca.DM.zeros(na, n_col)
             if reactive:
                 Us.append(U)
             t = ca.DM(s_col).T * T
-            u = (_harmonic_inputs(model, t, omega, amp, mu, zamp) if model.n_u
-                 else ca.DM(0, n_col))
+            u = ca.mtimes(select, HarmonicExcitation.family_expression(t, theta))
             XD, PW, TQ, RE = point(X[:, self._col_idx], u, pvec, U)
             # Collocation and continuity equations, scaled by 1/h (rates), exact zeros.
             coll = ca.vec(ca.mtimes(X, Cbig) - (T / N) * XD)
@@ -250,8 +254,7 @@ class Transcription:
     def nlp_parameters(self, scenarios: tuple[Scenario, ...], fixed: np.ndarray, *,
                        alpha: float = 0.0, jscale: float = 1.0) -> np.ndarray:
         """The NLP parameter vector for these operating points."""
-        scen = np.array([[s.omega, s.amplitude, s.heading, s.vertical_amplitude, s.weight]
-                         for s in scenarios]).T
+        scen = np.array([[*s.theta, s.weight] for s in scenarios]).T
         return np.concatenate([[alpha, jscale], scen.ravel(order="F"), fixed])
 
     def times(self, scenario: Scenario) -> np.ndarray:
