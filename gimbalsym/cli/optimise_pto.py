@@ -149,7 +149,7 @@ def run(args: argparse.Namespace) -> int:
         args.out.mkdir(parents=True, exist_ok=True)
         png = args.out / (f"pto_power_{args.model}_{args.freq_hz:g}Hz_"
                           f"{args.heading_deg:g}deg.png")
-        plot_power_curves(power_curves(model, res), res, path=str(png))
+        plot_power_curves(power_curves(model, res, problem=prob), res, path=str(png))
     if args.json:
         d = res.to_dict()
         d["plot"] = None if png is None else str(png)

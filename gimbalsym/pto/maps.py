@@ -11,7 +11,8 @@ from typing import Any
 import numpy as np
 
 from ..validation import collect
-from .limits import Limits
+from .checkplot import CheckCurve, check_curves, plot_check_curves
+from .limits import NO_LIMITS, Limits
 from .problem import PTOProblem
 from .result import PTOOptimum
 from .scenario import Scenario
@@ -240,86 +241,42 @@ def plot_map(pmap: PTOMap, *, path: str | None = None):
     return fig
 
 
-def power_curves(
-    model,
-    result: PTOOptimum,
-    *,
-    scales: Sequence[float] = (0.25, 0.5, 0.8, 1.25, 2.0, 4.0),
-    transient_periods: int = 3,
-) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """Simulated mean power versus each axis's design variable, others at the optimum.
-
-    Each point is a shooting-computed periodic orbit (:func:`~gimbalsym.linear.periodic_orbit`)
-    with the optimum's parameter vector, continued outward from the optimal orbit.
-
-    Returns
-    -------
-    dict
-        Design name -> (values, mean objective power [W]) including the optimum.
-    """
-    from ..linear.floquet import periodic_orbit
-
-    key = "P_load" if result.objective == "electrical" else "P_pto"
-    sc = result.scenarios[0]
-    base = model.parameter_dict(np.array(result.parameters))
-    out = {}
-    for name, opt in result.design.items():
-        ref = opt if opt > 0 else (1e-3 if name.startswith("c_") else 1.0)
-        vals = np.unique(np.append(np.asarray(scales) * ref, opt))
-        pw = np.full(vals.size, np.nan)
-        k0 = int(np.argmin(np.abs(vals - opt)))
-        # Continue the orbit outward from the optimum in both directions.
-        for order in (range(k0, vals.size), range(k0, -1, -1)):
-            x = result.x[0][0]
-            for k in order:
-                pd = dict(base, **{name: float(vals[k])})
-                orb = periodic_orbit(
-                    model, model.parameter_vector(pd), frequency_hz=sc.frequency_hz,
-                    amplitude=sc.amplitude, heading_deg=sc.heading_deg,
-                    vertical_amplitude=sc.vertical_amplitude, x_guess=x,
-                    transient_periods=transient_periods, raise_on_failure=False,
-                    rtol=1e-8, atol=1e-10, max_newton=8, tol=1e-7)
-                if orb.converged:
-                    pw[k] = orb.mean_outputs[key]
-                    x = orb.x0
-        out[name] = (vals, pw)
-    return out
-
-
-def plot_power_curves(curves: Mapping[str, tuple[np.ndarray, np.ndarray]],
-                      result: PTOOptimum, *, path: str | None = None):
-    """Plot :func:`power_curves` with the optimum marked.
+def power_curves(model: Any, result: PTOOptimum, *, problem: PTOProblem | None = None,
+                 shooting_factors: Sequence[float] = (0.5, 2.0)) -> dict[str, CheckCurve]:
+    """Check curves of ``result``: :func:`~gimbalsym.pto.checkplot.check_curves`.
 
     Parameters
     ----------
-    curves
-        Output of :func:`power_curves`.
+    model
+        The model.
     result
-        The optimum.
-    path
-        Save the figure (PNG) if given.
+        A feasible linear/generator optimum.
+    problem
+        The problem that produced ``result`` (re-used: no NLP rebuild).  Without it the
+        problem is rebuilt from the result (the limits are then unknown and every
+        point counts as within them).
+    shooting_factors
+        See :func:`~gimbalsym.pto.checkplot.check_curves`.
     """
-    import matplotlib
+    if problem is None:
+        problem = _problem_of(model, result)
+    return check_curves(problem, result, shooting_factors=shooting_factors)
 
-    matplotlib.use("Agg", force=False)
-    import matplotlib.pyplot as plt
 
-    fig, axs = plt.subplots(1, len(curves), figsize=(5 * len(curves), 3.8), squeeze=False)
-    for ax, (name, (v, p)) in zip(axs[0], curves.items()):
-        ax.plot(v, p, "o-", ms=4, label="simulated sweep (others at optimum)")
-        ax.plot([result.design[name]], [result.power], "r*", ms=14, label="NLP optimum")
-        if np.all(v > 0):
-            ax.set_xscale("log")
-        unit = "N m s/rad" if name.startswith("c_") else ("ohm" if name.startswith("R_")
-                                                          else "SI")
-        ax.set_xlabel(f"{name} [{unit}]")
-        ax.set_ylabel(f"mean {result.objective} power [W]")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
-    sc = result.scenarios[0]
-    fig.suptitle(f"{result.model_name}: f={sc.frequency_hz:g} Hz, mu={sc.heading_deg:g} deg, "
-                 f"X_o={sc.amplitude * 1e3:g} mm")
-    fig.tight_layout()
-    if path is not None:
-        fig.savefig(path, dpi=120)
-    return fig
+def _problem_of(model: Any, result: PTOOptimum) -> PTOProblem:
+    names = {v.name for v in result.variables}
+    fixed = {k: v for k, v in model.parameter_dict(np.array(result.parameters)).items()
+             if k not in names}
+    n_pts = result.t[0].size
+    return PTOProblem(model, parameters=fixed, pto=result.pto, objective=result.objective,
+                      axes=[v.axis for v in result.variables if v.axis is not None],
+                      limits=NO_LIMITS, n_intervals=n_pts // 4, degree=3,
+                      friction_width=None, n_scenarios=len(result.scenarios),
+                      extra_design={v.name: (v.lower, v.upper) for v in result.variables
+                                    if v.role == "extra"})
+
+
+def plot_power_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
+                      path: str | None = None) -> Any:
+    """Plot :func:`power_curves`: :func:`~gimbalsym.pto.checkplot.plot_check_curves`."""
+    return plot_check_curves(curves, result, path=path)

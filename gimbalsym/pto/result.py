@@ -194,11 +194,11 @@ class PTOOptimum:
         if not self.success:
             lines.append(f"NLP FAILED (IPOPT status {self.status}); best feasible point:")
         still = set(self.unexcited_axes)
+        idle = " - (axis not excited: the power does not depend on it; no optimum)"
         for k, v in self.damping.items():
-            note = " (axis not excited: the power does not depend on it)" if k in still else ""
-            lines.append(f"  damping {k}: {v:.6g} N m s/rad{note}")
+            lines.append(f"  damping {k}:" + (idle if k in still else f" {v:.6g} N m s/rad"))
         for k, v in self.load_resistance.items():
-            lines.append(f"  load resistance {k}: {v:.6g} ohm")
+            lines.append(f"  load resistance {k}:" + (idle if k in still else f" {v:.6g} ohm"))
         lines.append(f"  mean {self.objective} power: {self.power:.6g} W")
         for i, amp in enumerate(self.angle_amplitude):
             lines.append("  angle amplitude" + (f" (scenario {i})" if len(self.scenarios) > 1
@@ -219,15 +219,21 @@ class PTOOptimum:
         return "\n".join(lines)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-serialisable summary."""
+        """JSON-serialisable summary (``None`` for the design of an unexcited axis)."""
+        still = set(self.unexcited_axes)
         return {
             "model": self.model_name, "pto": self.pto, "objective": self.objective,
             "scenarios": [{"frequency_hz": s.frequency_hz, "amplitude": s.amplitude,
                            "heading_deg": s.heading_deg,
                            "vertical_amplitude": s.vertical_amplitude, "weight": s.weight}
                           for s in self.scenarios],
-            "design": dict(self.design), "damping": dict(self.damping),
-            "load_resistance": dict(self.load_resistance), "power": self.power,
+            # an unexcited axis has no optimum: null, not a number that looks like one
+            "design": {k: (None if (v := self.variable(k)) is not None and v.axis in still
+                           else x) for k, x in self.design.items()},
+            "damping": {k: (None if k in still else x) for k, x in self.damping.items()},
+            "load_resistance": {k: (None if k in still else x)
+                                for k, x in self.load_resistance.items()},
+            "power": self.power,
             "mean_powers": [dict(m) for m in self.mean_powers],
             "angle_amplitude_deg": [{k: math.degrees(v) for k, v in a.items()}
                                     for a in self.angle_amplitude],

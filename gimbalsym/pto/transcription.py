@@ -203,6 +203,7 @@ class Transcription:
         self.torques = ca.Function("pto_torques", [w, p], torques)
         self.constraints = ca.Function("pto_g", [w, p], [self.nlp["g"]])
         self._eq_rows: np.ndarray | None = None
+        self._jac_sel: Any = None
 
     # -- pieces ---------------------------------------------------------------------------
     def _parameter_function(self, derived) -> ca.Function:
@@ -284,7 +285,7 @@ class Transcription:
         return float(v)
 
     def periodic_states(self, design: np.ndarray, pnlp: np.ndarray, w_guess: np.ndarray,
-                        jac_g: Any, *, tol: float = 1e-10, max_iter: int = 25
+                        jac_g: Any, *, tol: float = 1e-10, max_iter: int = 30
                         ) -> tuple[np.ndarray, bool]:
         """Solve the collocation equations alone for a fixed design (Newton).
 
@@ -312,22 +313,45 @@ class Transcription:
 
         nd, ns = self.n_design, self.n_slack
         n_x = self.n_states * self.n_scenarios
-        if self._eq_rows is None:
-            self._eq_rows = np.flatnonzero((self.lbg == 0) & (self.ubg == 0))
-        cols = slice(nd + ns, nd + ns + n_x)
+        if self._eq_rows is None:  # Jacobian entries of the collocation equations in X
+            eq = np.flatnonzero((self.lbg == 0) & (self.ubg == 0))
+            rows, cols = (np.asarray(v) for v in jac_g.sparsity_out(1).get_triplet())
+            pos = np.full(self.lbg.size, -1)
+            pos[eq] = np.arange(eq.size)
+            keep = (pos[rows] >= 0) & (cols >= nd + ns) & (cols < nd + ns + n_x)
+            self._eq_rows = eq
+            self._jac_sel = (np.flatnonzero(keep), pos[rows[keep]], cols[keep] - nd - ns)
+        eq = self._eq_rows
+        sel, r_idx, c_idx = self._jac_sel
         w = np.concatenate([design, np.zeros(ns), w_guess[nd + ns:]])
+        xs = slice(nd + ns, nd + ns + n_x)
+
+        def residual(wv):
+            r = np.asarray(self.constraints(wv, pnlp)).ravel()[eq]
+            return r, (float(np.abs(r).max()) if np.all(np.isfinite(r)) else np.inf)
+
+        r, res = residual(w)
         for _ in range(max_iter):
-            g, jac = jac_g(w, pnlp)
-            r = np.asarray(g).ravel()[self._eq_rows]
-            if not np.all(np.isfinite(r)):
-                return w, False
-            if np.abs(r).max() < tol:
+            if res < tol:
                 return w, True
-            A = csc_matrix(jac.sparse() if hasattr(jac, "sparse") else jac)
-            A = A[self._eq_rows][:, cols]
+            if not np.isfinite(res):
+                return w, False
+            _, jac = jac_g(w, pnlp)
+            data = np.asarray(jac.nonzeros())[sel]
+            A = csc_matrix((data, (r_idx, c_idx)), shape=(eq.size, n_x))
             try:
-                dz = splu(A.tocsc()).solve(-r)
+                dz = splu(A).solve(-r)
             except RuntimeError:  # singular: a fold of the periodic-orbit branch
                 return w, False
-            w[cols] += dz
-        return w, False
+            # Damped Newton: halve the step until the residual decreases.
+            for _halving in range(6):
+                trial = w.copy()
+                trial[xs] += dz
+                r_t, res_t = residual(trial)
+                if res_t < res:
+                    break
+                dz *= 0.5
+            else:
+                return w, False
+            w, r, res = trial, r_t, res_t
+        return w, res < tol

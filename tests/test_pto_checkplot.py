@@ -1,0 +1,77 @@
+"""Check curves of a PTO optimum: both sides, failures marked, unexcited axes flat."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import gimbalsym
+from gimbalsym.pto import PTOProblem, Scenario
+from gimbalsym.pto.checkplot import CheckCurve, check_curves, plot_check_curves
+
+
+@pytest.fixture(scope="module")
+def pendulum_optimum():
+    m = gimbalsym.load_model("driven_pendulum")
+    prob = PTOProblem(m)
+    return prob, prob.solve(Scenario(frequency_hz=0.8, amplitude=0.01), verify=True)
+
+
+def test_curve_sweeps_both_sides_and_peaks_at_the_optimum(pendulum_optimum):
+    prob, res = pendulum_optimum
+    (c,) = check_curves(prob, res).values()
+    opt = res.damping["theta_p"]
+    assert c.excited and c.optimum == opt
+    assert (c.values < 0.5 * opt).sum() >= 2 and (c.values > 2 * opt).sum() >= 2
+    assert c.converged.all() and not c.restarted.any()
+    assert c.is_local_maximum
+    # The power falls off on both sides of the optimum.
+    k0 = int(np.argmin(np.abs(c.values - opt)))
+    assert np.all(np.diff(c.power[:k0 + 1]) > 0) and np.all(np.diff(c.power[k0:]) < 0)
+    assert c.optimum_power == pytest.approx(res.power, rel=1e-12)
+    # CVODES shooting agrees with the collocation curve (the NLP mesh) to 0.2 %.
+    assert len(c.shooting) == 3  # the verified optimum and two checks
+    for s in c.shooting:
+        k = int(np.argmin(np.abs(c.values - s.value)))
+        assert s.converged and s.stability == "stable"
+        assert s.power == pytest.approx(c.power[k], rel=2e-3)
+
+
+def test_unexcited_axis_is_flat_and_has_no_optimum():
+    m = gimbalsym.load_model("full_gimbal")
+    prob = PTOProblem(m, limits=gimbalsym.pto.NO_LIMITS)
+    res = prob.solve(Scenario(frequency_hz=1.2, amplitude=0.01, heading_deg=0.0))
+    assert res.success and res.unexcited_axes == ("phi_p",)
+    assert "phi_p" not in " ".join(res.active_constraints)
+    assert res.to_dict()["damping"]["phi_p"] is None
+    assert "no optimum" in res.report()
+    curves = check_curves(prob, res, shooting_factors=())
+    flat = curves["c_pto_phi_p"]
+    assert not flat.excited and flat.converged.all()
+    assert np.ptp(flat.power) <= 1e-9 * flat.optimum_power
+    assert curves["c_pto_theta_p"].excited and curves["c_pto_theta_p"].is_local_maximum
+    fig = plot_check_curves(curves, res)
+    texts = [t.get_text() for t in fig.axes[1].texts]
+    assert any("not excited" in t for t in texts)
+    assert not any(line.get_label() == "NLP optimum" for line in fig.axes[1].lines)
+
+
+def test_failed_points_are_marked_not_dropped(pendulum_optimum):
+    prob, res = pendulum_optimum
+    (c,) = check_curves(prob, res, shooting_factors=()).values()
+    conv = c.converged.copy()
+    conv[-2:] = False  # as if no orbit were found at the two largest dampings
+    power = np.where(conv, c.power, np.nan)
+    broken = CheckCurve(variable=c.variable, values=c.values, power=power, converged=conv,
+                        restarted=c.restarted, within_limits=c.within_limits,
+                        optimum=c.optimum, optimum_power=c.optimum_power, excited=True,
+                        shooting=())
+    np.testing.assert_array_equal(broken.failed, c.values[-2:])
+    fig = plot_check_curves({c.variable.name: broken}, res)
+    (ax,) = fig.axes
+    crosses = [ln for ln in ax.lines if ln.get_marker() == "x"]
+    assert len(crosses) == 1
+    np.testing.assert_array_equal(crosses[0].get_xdata(), c.values[-2:])
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "no periodic orbit found (2)" in labels
+    assert ax.get_xlabel() == "c_pto_theta_p [N m s/rad]"
