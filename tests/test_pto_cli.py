@@ -76,3 +76,19 @@ def test_unsolvable_friction_width_is_refused_at_once(capsys):
     assert rc == 2 and time.perf_counter() - t0 < 10
     assert "friction_width = 0 rad/s" in err and "valid range [0.01, 1] rad/s" in err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_map_units_and_unexcited_axis(tmp_path):
+    import numpy as np
+
+    import gimbalsym.pto.maps as maps
+
+    pm = maps.optimise_map("full_gimbal", frequency_hz=(1.2,), heading_deg=(0.0, 45.0),
+                           progress=False)
+    assert pm.success.all() and pm.units["c_pto_phi_p"] == "N*m*s/rad"
+    phi = pm.design["c_pto_phi_p"]
+    assert np.isnan(phi[0, 0]) and np.isfinite(phi[0, 1])  # mu = 0 does not move phi_p
+    assert np.isfinite(pm.design["c_pto_theta_p"]).all()
+    fig = maps.plot_map(pm, path=str(tmp_path / "map.png"))
+    bars = [ax.get_ylabel() for ax in fig.axes if ax.get_label() == "<colorbar>"]
+    assert bars == ["mean power [W]", "c_pto_theta_p [N m s/rad]", "c_pto_phi_p [N m s/rad]"]

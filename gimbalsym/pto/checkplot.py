@@ -234,7 +234,7 @@ def _continue(problem: PTOProblem, d_opt: np.ndarray, i: int, vals: np.ndarray,
 
 def _settled_start(problem: PTOProblem, scenarios: Sequence[Any], design: np.ndarray
                    ) -> np.ndarray | None:
-    """Decision vector from CVODES orbits reached from rest after 20 periods (the stable
+    """Decision vector from CVODES orbits reached from rest after 10 periods (the stable
     orbit a real harvester settles on), sampled at the mesh points; ``None`` if any
     shooting fails."""
     from ..linear.floquet import periodic_orbit
@@ -244,8 +244,8 @@ def _settled_start(problem: PTOProblem, scenarios: Sequence[Any], design: np.nda
     xs = []
     for sc in scenarios:
         orb = periodic_orbit(problem.model, pvec, excitation=sc.excitation,
-                             transient_periods=20, rtol=1e-8, atol=1e-10, max_newton=8,
-                             tol=1e-7, raise_on_failure=False)
+                             transient_periods=10, rtol=1e-7, atol=1e-9, max_newton=8,
+                             tol=1e-6, raise_on_failure=False)
         if not orb.converged:
             return None
         t = tr.times(sc)
@@ -267,9 +267,10 @@ def _shoot(problem: PTOProblem, scenarios: Sequence[Any], w: np.ndarray, value: 
     total = wsum = 0.0
     stab = None
     for s_i, sc in enumerate(scenarios):
+        # Tolerances for a 1e-4 check of the mean power, not for a reference solution.
         orb = periodic_orbit(model, pvec, excitation=sc.excitation, x_guess=states[s_i][:, 0],
-                             transient_periods=0, rtol=1e-8, atol=1e-10, max_newton=8,
-                             tol=1e-7, raise_on_failure=False)
+                             transient_periods=0, rtol=1e-7, atol=1e-9, max_newton=8,
+                             tol=1e-6, raise_on_failure=False)
         if not orb.converged:
             return ShootingCheck(float(value), None, None, False)
         total += sc.weight * orb.mean_outputs[key]
@@ -299,7 +300,11 @@ def plot_check_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
 
-    fig, axs = plt.subplots(1, len(curves), figsize=(5.2 * len(curves), 4.0), squeeze=False)
+    # Fixed margins instead of tight_layout (which cost more than the curves themselves).
+    n = len(curves)
+    fig, axs = plt.subplots(1, n, figsize=(5.2 * n, 4.0), squeeze=False)
+    fig.subplots_adjust(left=0.11 / n ** 0.5, right=0.98, bottom=0.13, top=0.88,
+                        wspace=0.3)
     for ax, (name, c) in zip(axs[0], curves.items()):
         extra = []
         ok = c.converged
@@ -360,7 +365,6 @@ def plot_check_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
     fig.suptitle(f"{result.model_name}: f = {sc.frequency_hz:g} Hz, base angle mu = "
                  f"{sc.heading_deg:g} deg, X_o = {sc.amplitude * 1e3:g} mm "
                  "(others at the optimum)", fontsize=10)
-    fig.tight_layout()
     if path is not None:
-        fig.savefig(path, dpi=110)
+        fig.savefig(path, dpi=100)
     return fig

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
@@ -50,6 +50,11 @@ class PTOMap:
         Wall time of the whole map [s].
     warm_start
         Whether neighbouring solutions warm-started each solve.
+    units
+        Design name -> SI unit.
+
+    Design values are NaN where the point is infeasible or the variable's axis is not
+    excited (it has no optimum there, e.g. ``phi_p`` at ``mu = 0``).
     """
 
     model_name: str
@@ -67,13 +72,17 @@ class PTOMap:
     solve_time: np.ndarray
     total_time: float
     warm_start: bool
+    units: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
 
 
 _PROBLEMS: dict[Any, PTOProblem] = {}
 
 
 def _summary(r: PTOOptimum) -> dict[str, Any]:
-    return {"power": r.power, "design": dict(r.design), "feasible": r.feasible,
+    idle = set(r.unexcited_axes)  # no optimum on an axis that does not move
+    design = {v.name: (np.nan if v.axis in idle else r.design[v.name]) for v in r.variables}
+    return {"power": r.power, "design": design, "feasible": r.feasible,
+            "units": {v.name: v.unit for v in r.variables},
             "success": r.success, "iterations": r.iterations, "solve_time": r.solve_time,
             "status": r.status, "model_name": r.model_name, "pto": r.pto,
             "objective": r.objective}
@@ -200,7 +209,7 @@ def optimise_map(
         frequency_hz=f, heading_deg=mu, amplitude=float(amplitude), power=power,
         design=MappingProxyType(design), status=tuple(tuple(s) for s in status),
         feasible=feas, success=succ, iterations=iters, solve_time=times, total_time=total,
-        warm_start=warm_start,
+        warm_start=warm_start, units=MappingProxyType(dict(first["units"])),
     )
 
 
@@ -214,25 +223,26 @@ def plot_map(pmap: PTOMap, *, path: str | None = None):
     path
         Save the figure there (PNG) if given.
     """
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
     panels = [("power", pmap.power, "mean power [W]")] + [
-        (k, v, k) for k, v in pmap.design.items()]
+        (k, v, f"{k} [{pmap.units.get(k, 'SI').replace('*', ' ')}]")
+        for k, v in pmap.design.items()]
     fig, axs = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.8), squeeze=False)
-    for ax, (_, data, label) in zip(axs[0], panels):
+    for ax, (name, data, label) in zip(axs[0], panels):
         im = ax.imshow(data, origin="lower", aspect="auto", cmap="viridis")
         ax.set_xticks(range(pmap.heading_deg.size), [f"{h:g}" for h in pmap.heading_deg])
         ax.set_yticks(range(pmap.frequency_hz.size), [f"{x:g}" for x in pmap.frequency_hz])
-        ax.set_xlabel("heading [deg]")
+        ax.set_xlabel("base angle mu [deg]")
         ax.set_ylabel("frequency [Hz]")
         ax.set_title(label, fontsize=9)
         for (i, j), ok in np.ndenumerate(pmap.feasible):
             if not ok:
                 ax.text(j, i, "x", ha="center", va="center", color="r")
-        fig.colorbar(im, ax=ax)
+            elif name != "power" and not np.isfinite(data[i, j]):
+                ax.text(j, i, "n/e", ha="center", va="center", color="0.4", fontsize=7)
+        fig.colorbar(im, ax=ax, label=label)
+    fig.text(0.01, 0.01, "x: infeasible; n/e: axis not excited (no optimum)", fontsize=7)
     fig.suptitle(f"{pmap.model_name}: optimum {pmap.pto} PTO ({pmap.objective}), "
                  f"X_o = {pmap.amplitude * 1e3:g} mm")
     fig.tight_layout()
