@@ -19,7 +19,7 @@ def pendulum_optimum():
 
 def test_curve_sweeps_both_sides_and_peaks_at_the_optimum(pendulum_optimum):
     prob, res = pendulum_optimum
-    (c,) = check_curves(prob, res).values()
+    (c,) = check_curves(prob, res, shooting_factors=(0.5, 2.0)).values()
     opt = res.damping["theta_p"]
     assert c.excited and c.optimum == opt
     assert (c.values < 0.5 * opt).sum() >= 2 and (c.values > 2 * opt).sum() >= 2

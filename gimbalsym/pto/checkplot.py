@@ -8,7 +8,7 @@ large-amplitude orbit ceases to exist - a second continuation comes back from th
 end of the sweep, started from the linear response, and its points are drawn as
 another branch (its start: the linear response or, if Newton fails from there, a
 CVODES simulation settled onto the stable orbit); points neither reaches are marked as
-failed, never dropped.  A few points are re-solved by CVODES shooting
+failed, never dropped.  One point per curve (by default) is re-solved by CVODES shooting
 (:func:`~gimbalsym.linear.periodic_orbit`), an independent check of the
 discretisation that also gives their Floquet stability.
 
@@ -134,7 +134,7 @@ def _state_vector(problem: PTOProblem, result: PTOOptimum) -> np.ndarray:
 
 
 def check_curves(problem: PTOProblem, result: PTOOptimum, *,
-                 shooting_factors: Sequence[float] = (0.5, 2.0)
+                 shooting_factors: Sequence[float] = (2.0,)
                  ) -> dict[str, CheckCurve]:
     """Power-versus-design curves through ``result`` (see the module docstring).
 
@@ -299,6 +299,7 @@ def plot_check_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
     """
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
+    from matplotlib.ticker import FuncFormatter, NullFormatter
 
     # Fixed margins instead of tight_layout (which cost more than the curves themselves).
     n = len(curves)
@@ -355,6 +356,9 @@ def plot_check_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
                                 label=f"no periodic orbit found ({c.failed.size})"))
         if np.all(c.values > 0):
             ax.set_xscale("log")
+            # plain tick labels: log-axis mathtext labels cost a third of the plot time
+            ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            ax.xaxis.set_minor_formatter(NullFormatter())
         ax.set_xlabel(c.variable.label)
         ax.set_ylabel(f"mean {result.objective} power [W]")
         ax.grid(True, alpha=0.3)

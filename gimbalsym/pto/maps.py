@@ -252,7 +252,7 @@ def plot_map(pmap: PTOMap, *, path: str | None = None):
 
 
 def power_curves(model: Any, result: PTOOptimum, *, problem: PTOProblem | None = None,
-                 shooting_factors: Sequence[float] = (0.5, 2.0)) -> dict[str, CheckCurve]:
+                 shooting_factors: Sequence[float] = (2.0,)) -> dict[str, CheckCurve]:
     """Check curves of ``result``: :func:`~gimbalsym.pto.checkplot.check_curves`.
 
     Parameters
