@@ -91,12 +91,12 @@ def _summary(r: PTOOptimum) -> dict[str, Any]:
 def _solve_heading(args) -> tuple[int, list[tuple[int, dict[str, Any]]]]:
     """Worker: one heading column, frequencies in order with optional warm starts."""
     (j, model_name, kwargs, freqs, heading, amplitude, warm) = args
-    import gimbalsym
+    from ..numeric.loader import load_model
 
     key = (model_name, tuple(sorted(kwargs.items())))
     prob = _PROBLEMS.get(key)
     if prob is None:  # one build per process (the IPOPT set-up dominates small maps)
-        prob = _PROBLEMS[key] = PTOProblem(gimbalsym.load_model(model_name), **kwargs)
+        prob = _PROBLEMS[key] = PTOProblem(load_model(model_name), **kwargs)
     out = []
     prev = None
     for i, f in enumerate(freqs):
