@@ -234,7 +234,7 @@ def _continue(problem: PTOProblem, d_opt: np.ndarray, i: int, vals: np.ndarray,
 
 def _settled_start(problem: PTOProblem, scenarios: Sequence[Any], design: np.ndarray
                    ) -> np.ndarray | None:
-    """Decision vector from CVODES orbits reached from rest after 10 periods (the stable
+    """Decision vector from CVODES orbits reached from rest after 20 periods (the stable
     orbit a real harvester settles on), sampled at the mesh points; ``None`` if any
     shooting fails."""
     from ..linear.floquet import periodic_orbit
@@ -244,7 +244,7 @@ def _settled_start(problem: PTOProblem, scenarios: Sequence[Any], design: np.nda
     xs = []
     for sc in scenarios:
         orb = periodic_orbit(problem.model, pvec, excitation=sc.excitation,
-                             transient_periods=10, rtol=1e-7, atol=1e-9, max_newton=8,
+                             transient_periods=20, rtol=1e-7, atol=1e-9, max_newton=8,
                              tol=1e-6, raise_on_failure=False)
         if not orb.converged:
             return None

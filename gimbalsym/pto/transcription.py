@@ -285,7 +285,7 @@ class Transcription:
         return float(v)
 
     def periodic_states(self, design: np.ndarray, pnlp: np.ndarray, w_guess: np.ndarray,
-                        jac_g: Any, *, tol: float = 1e-9, max_iter: int = 20
+                        jac_g: Any, *, tol: float = 1e-9, max_iter: int = 30
                         ) -> tuple[np.ndarray, bool]:
         """Solve the collocation equations alone for a fixed design (Newton).
 
