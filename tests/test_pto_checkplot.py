@@ -75,3 +75,26 @@ def test_failed_points_are_marked_not_dropped(pendulum_optimum):
     labels = [t.get_text() for t in ax.get_legend().get_texts()]
     assert "no periodic orbit found (2)" in labels
     assert ax.get_xlabel() == "c_pto_theta_p [N m s/rad]"
+
+
+@pytest.mark.slow
+def test_optimum_at_a_fold_other_branch_reached_from_the_far_end():
+    """full_gimbal, 0.9 Hz, 45 deg: the optimum sits at the edge of the large-amplitude
+    branch; past it the curve continues on the lower branch instead of stopping."""
+    m = gimbalsym.load_model("full_gimbal")
+    prob = PTOProblem(m)
+    res = prob.solve(Scenario(frequency_hz=0.9, amplitude=0.01, heading_deg=45.0))
+    assert res.success
+    curves = check_curves(prob, res)
+    (name,) = [k for k, v in res.design.items() if prob.variables[
+        prob.design_names.index(k)].at_bound(v) is None]
+    c = curves[name]
+    k0 = int(np.argmin(np.abs(c.values - c.optimum)))
+    assert c.is_local_maximum and c.restarted.any()
+    assert c.converged[:k0].any() and c.converged[k0 + 1:].any()
+    # Beyond the fold the harvester drops onto the lower branch: much less power.
+    above = c.power[k0 + 1:][c.converged[k0 + 1:]]
+    assert above.max() < 0.6 * c.optimum_power
+    for s in c.shooting:
+        k = int(np.argmin(np.abs(c.values - s.value)))
+        assert s.converged and s.power == pytest.approx(c.power[k], rel=2e-3)
