@@ -66,3 +66,31 @@ def test_cli_map_two_jobs(tmp_path, capsys):
     assert all(all(r) for r in out["success"])
     assert (tmp_path / "pto_map_driven_pendulum_mechanical.png").stat().st_size > 1000
     assert (tmp_path / "pto_map_driven_pendulum_mechanical.nc").is_file()
+
+
+def test_unsolvable_friction_width_is_refused_at_once(capsys):
+    import time
+
+    t0 = time.perf_counter()
+    rc = main(["optimise-pto", "--model", "full_gimbal", "--freq-hz", "0.9", "--heading-deg",
+               "45", "--amplitude", "0.01", "--friction-width", "0", "--no-verify"])
+    err = capsys.readouterr().err
+    assert rc == 2 and time.perf_counter() - t0 < 10
+    assert "friction_width = 0 rad/s" in err and "valid range [0.01, 1] rad/s" in err
+    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+
+
+def test_map_units_and_unexcited_axis(tmp_path):
+    import numpy as np
+
+    import gimbalsym.pto.maps as maps
+
+    pm = maps.optimise_map("full_gimbal", frequency_hz=(1.2,), heading_deg=(0.0, 45.0),
+                           progress=False)
+    assert pm.success.all() and pm.units["c_pto_phi_p"] == "N*m*s/rad"
+    phi = pm.design["c_pto_phi_p"]
+    assert np.isnan(phi[0, 0]) and np.isfinite(phi[0, 1])  # mu = 0 does not move phi_p
+    assert np.isfinite(pm.design["c_pto_theta_p"]).all()
+    fig = maps.plot_map(pm, path=str(tmp_path / "map.png"))
+    bars = [ax.get_ylabel() for ax in fig.axes if ax.get_label() == "<colorbar>"]
+    assert bars == ["mean power [W]", "c_pto_theta_p [N m s/rad]", "c_pto_phi_p [N m s/rad]"]

@@ -265,7 +265,7 @@ def run(args: argparse.Namespace) -> int:
         make_dir(out)
         stem = f"pto_power_{args.model}_{f_hz:g}Hz_{mu:g}deg"
         nc, png = out / f"{stem}.nc", out / f"{stem}.png"
-        curves = power_curves(model, res)
+        curves = power_curves(model, res, problem=prob)
         _atomic_netcdf(_result_dataset(res, curves), nc)
         plot_power_curves(curves, res, path=str(png))
         files = [str(nc), str(png)]

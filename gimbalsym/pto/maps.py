@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
@@ -12,7 +12,12 @@ import numpy as np
 
 from ..experiment import FREQUENCIES_HZ as TABLE_5_2_FREQUENCIES_HZ
 from ..experiment import HEADINGS_DEG as TABLE_5_2_HEADINGS_DEG
-from .optimise import Limits, PTOOptimum, PTOProblem, Scenario
+from ..validation import collect
+from .checkplot import CheckCurve, check_curves, plot_check_curves
+from .limits import NO_LIMITS, Limits
+from .problem import PTOProblem
+from .result import PTOOptimum
+from .scenario import Scenario
 
 
 @dataclass(frozen=True)
@@ -43,6 +48,11 @@ class PTOMap:
         Wall time of the whole map [s].
     warm_start
         Whether neighbouring solutions warm-started each solve.
+    units
+        Design name -> SI unit.
+
+    Design values are NaN where the point is infeasible or the variable's axis is not
+    excited (it has no optimum there, e.g. ``phi_p`` at ``mu = 0``).
     """
 
     model_name: str
@@ -60,13 +70,17 @@ class PTOMap:
     solve_time: np.ndarray
     total_time: float
     warm_start: bool
+    units: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
 
 
 _PROBLEMS: dict[Any, PTOProblem] = {}
 
 
 def _summary(r: PTOOptimum) -> dict[str, Any]:
-    return {"power": r.power, "design": dict(r.design), "feasible": r.feasible,
+    idle = set(r.unexcited_axes)  # no optimum on an axis that does not move
+    design = {v.name: (np.nan if v.axis in idle else r.design[v.name]) for v in r.variables}
+    return {"power": r.power, "design": design, "feasible": r.feasible,
+            "units": {v.name: v.unit for v in r.variables},
             "success": r.success, "iterations": r.iterations, "solve_time": r.solve_time,
             "status": r.status, "model_name": r.model_name, "pto": r.pto,
             "objective": r.objective}
@@ -127,12 +141,16 @@ def optimise_map(
     problem_options
         Keyword arguments of :class:`PTOProblem` (``pto``, ``objective``, ``limits``...).
     """
-    if not (isinstance(n_jobs, int) and n_jobs >= 1):
-        raise ValueError(f"n_jobs must be an integer >= 1, got {n_jobs!r}")
-    f = np.asarray(frequency_hz, dtype=float)
-    mu = np.asarray(heading_deg, dtype=float)
-    if f.size == 0 or mu.size == 0:
-        raise ValueError("frequency_hz and heading_deg must be non-empty")
+    with collect() as v:
+        v.integer("n_jobs", n_jobs, lower=1)
+        f = np.array([v.number("frequency_hz", x, "Hz", lower=0.0, lower_inclusive=False)
+                      for x in frequency_hz], dtype=float)
+        mu = np.array([v.number("heading_deg", x, "deg", lower=-360.0, upper=360.0)
+                       for x in heading_deg], dtype=float)
+        if f.size == 0 or mu.size == 0:
+            v.fail("frequency_hz and heading_deg must be non-empty")
+        if np.unique(f).size != f.size or np.unique(mu).size != mu.size:
+            v.fail("frequency_hz and heading_deg must not repeat a value")
     kwargs = dict(problem_options or {})
     kwargs.setdefault("limits", Limits())
     jobs = [(j, model_name, kwargs, tuple(f), float(h), float(amplitude), warm_start)
@@ -189,7 +207,7 @@ def optimise_map(
         frequency_hz=f, heading_deg=mu, amplitude=float(amplitude), power=power,
         design=MappingProxyType(design), status=tuple(tuple(s) for s in status),
         feasible=feas, success=succ, iterations=iters, solve_time=times, total_time=total,
-        warm_start=warm_start,
+        warm_start=warm_start, units=MappingProxyType(dict(first["units"])),
     )
 
 
@@ -206,19 +224,23 @@ def plot_map(pmap: PTOMap, *, path: str | None = None):
     import matplotlib.pyplot as plt
 
     panels = [("power", pmap.power, "mean power [W]")] + [
-        (k, v, k) for k, v in pmap.design.items()]
+        (k, v, f"{k} [{pmap.units.get(k, 'SI').replace('*', ' ')}]")
+        for k, v in pmap.design.items()]
     fig, axs = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.8), squeeze=False)
-    for ax, (_, data, label) in zip(axs[0], panels):
+    for ax, (name, data, label) in zip(axs[0], panels):
         im = ax.imshow(data, origin="lower", aspect="auto", cmap="viridis")
         ax.set_xticks(range(pmap.heading_deg.size), [f"{h:g}" for h in pmap.heading_deg])
         ax.set_yticks(range(pmap.frequency_hz.size), [f"{x:g}" for x in pmap.frequency_hz])
-        ax.set_xlabel("heading [deg]")
+        ax.set_xlabel("base angle mu [deg]")
         ax.set_ylabel("frequency [Hz]")
         ax.set_title(label, fontsize=9)
         for (i, j), ok in np.ndenumerate(pmap.feasible):
             if not ok:
                 ax.text(j, i, "x", ha="center", va="center", color="r")
-        fig.colorbar(im, ax=ax)
+            elif name != "power" and not np.isfinite(data[i, j]):
+                ax.text(j, i, "n/e", ha="center", va="center", color="0.4", fontsize=7)
+        fig.colorbar(im, ax=ax, label=label)
+    fig.text(0.01, 0.01, "x: infeasible; n/e: axis not excited (no optimum)", fontsize=7)
     fig.suptitle(f"{pmap.model_name}: optimum {pmap.pto} PTO ({pmap.objective}), "
                  f"X_o = {pmap.amplitude * 1e3:g} mm")
     fig.tight_layout()
@@ -227,83 +249,42 @@ def plot_map(pmap: PTOMap, *, path: str | None = None):
     return fig
 
 
-def power_curves(
-    model,
-    result: PTOOptimum,
-    *,
-    scales: Sequence[float] = (0.25, 0.5, 0.8, 1.25, 2.0, 4.0),
-    transient_periods: int = 3,
-) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """Simulated mean power versus each axis's design variable, others at the optimum.
-
-    Each point is a shooting-computed periodic orbit (:func:`~gimbalsym.linear.periodic_orbit`)
-    with the optimum's parameter vector, continued outward from the optimal orbit.
-
-    Returns
-    -------
-    dict
-        Design name -> (values, mean objective power [W]) including the optimum.
-    """
-    from ..linear.floquet import periodic_orbit
-
-    key = "P_load" if result.objective == "electrical" else "P_pto"
-    sc = result.scenarios[0]
-    base = model.parameter_dict(np.array(result.parameters))
-    out = {}
-    for name, opt in result.design.items():
-        ref = opt if opt > 0 else (1e-3 if name.startswith("c_") else 1.0)
-        vals = np.unique(np.append(np.asarray(scales) * ref, opt))
-        pw = np.full(vals.size, np.nan)
-        k0 = int(np.argmin(np.abs(vals - opt)))
-        # Continue the orbit outward from the optimum in both directions.
-        for order in (range(k0, vals.size), range(k0, -1, -1)):
-            x = result.x[0][0]
-            for k in order:
-                pd = dict(base, **{name: float(vals[k])})
-                orb = periodic_orbit(
-                    model, model.parameter_vector(pd), frequency_hz=sc.frequency_hz,
-                    amplitude=sc.amplitude, heading_deg=sc.heading_deg,
-                    vertical_amplitude=sc.vertical_amplitude, x_guess=x,
-                    transient_periods=transient_periods, raise_on_failure=False,
-                    rtol=1e-8, atol=1e-10, max_newton=8, tol=1e-7)
-                if orb.converged:
-                    pw[k] = orb.mean_outputs[key]
-                    x = orb.x0
-        out[name] = (vals, pw)
-    return out
-
-
-def plot_power_curves(curves: Mapping[str, tuple[np.ndarray, np.ndarray]],
-                      result: PTOOptimum, *, path: str | None = None):
-    """Plot :func:`power_curves` with the optimum marked.
+def power_curves(model: Any, result: PTOOptimum, *, problem: PTOProblem | None = None,
+                 shooting_factors: Sequence[float] = (2.0,)) -> dict[str, CheckCurve]:
+    """Check curves of ``result``: :func:`~gimbalsym.pto.checkplot.check_curves`.
 
     Parameters
     ----------
-    curves
-        Output of :func:`power_curves`.
+    model
+        The model.
     result
-        The optimum.
-    path
-        Save the figure (PNG) if given.
+        A feasible linear/generator optimum.
+    problem
+        The problem that produced ``result`` (re-used: no NLP rebuild).  Without it the
+        problem is rebuilt from the result (the limits are then unknown and every
+        point counts as within them).
+    shooting_factors
+        See :func:`~gimbalsym.pto.checkplot.check_curves`.
     """
-    import matplotlib.pyplot as plt
+    if problem is None:
+        problem = _problem_of(model, result)
+    return check_curves(problem, result, shooting_factors=shooting_factors)
 
-    fig, axs = plt.subplots(1, len(curves), figsize=(5 * len(curves), 3.8), squeeze=False)
-    for ax, (name, (v, p)) in zip(axs[0], curves.items()):
-        ax.plot(v, p, "o-", ms=4, label="simulated sweep (others at optimum)")
-        ax.plot([result.design[name]], [result.power], "r*", ms=14, label="NLP optimum")
-        if np.all(v > 0):
-            ax.set_xscale("log")
-        unit = "N m s/rad" if name.startswith("c_") else ("ohm" if name.startswith("R_")
-                                                          else "SI")
-        ax.set_xlabel(f"{name} [{unit}]")
-        ax.set_ylabel(f"mean {result.objective} power [W]")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
-    sc = result.scenarios[0]
-    fig.suptitle(f"{result.model_name}: f={sc.frequency_hz:g} Hz, mu={sc.heading_deg:g} deg, "
-                 f"X_o={sc.amplitude * 1e3:g} mm")
-    fig.tight_layout()
-    if path is not None:
-        fig.savefig(path, dpi=120)
-    return fig
+
+def _problem_of(model: Any, result: PTOOptimum) -> PTOProblem:
+    names = {v.name for v in result.variables}
+    fixed = {k: v for k, v in model.parameter_dict(np.array(result.parameters)).items()
+             if k not in names}
+    n_pts = result.t[0].size
+    return PTOProblem(model, parameters=fixed, pto=result.pto, objective=result.objective,
+                      axes=[v.axis for v in result.variables if v.axis is not None],
+                      limits=NO_LIMITS, n_intervals=n_pts // 4, degree=3,
+                      friction_width=None, n_scenarios=len(result.scenarios),
+                      extra_design={v.name: (v.lower, v.upper) for v in result.variables
+                                    if v.role == "extra"})
+
+
+def plot_power_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
+                      path: str | None = None) -> Any:
+    """Plot :func:`power_curves`: :func:`~gimbalsym.pto.checkplot.plot_check_curves`."""
+    return plot_check_curves(curves, result, path=path)
