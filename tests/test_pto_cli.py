@@ -76,8 +76,9 @@ def test_unsolvable_friction_width_is_refused_at_once(capsys):
                "45", "--amplitude", "0.01", "--friction-width", "0", "--no-verify"])
     err = capsys.readouterr().err
     assert rc == 2 and time.perf_counter() - t0 < 10
-    assert "friction_width = 0 rad/s" in err and "valid range [0.01, 1] rad/s" in err
-    assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
+    assert "--friction-width = 0 rad/s" in err and "valid range [0.01, 1] rad/s" in err
+    errors = [line for line in err.strip().splitlines() if "note:" not in line]
+    assert len(errors) == 1 and "Traceback" not in err
 
 
 def test_map_units_and_unexcited_axis(tmp_path):

@@ -53,7 +53,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                              "(default: generator for --objective electrical, else linear)")
     parser.add_argument("--friction-width", type=float, default=0.05, metavar="RAD_S",
                         help="smooth Coulomb sign width [rad/s] (default 0.05; valid range "
-                             f"[{MIN_FRICTION_WIDTH:g}, 10])")
+                             "[0.4/intervals, 1]: [0.01, 1] on the default mesh)")
     parser.add_argument("--intervals", type=int, default=40, metavar="N",
                         help="collocation intervals per period (default 40; valid range "
                              "[4, 400])")
@@ -77,8 +77,6 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     return parser
 
 
-MIN_FRICTION_WIDTH = 1e-3
-"""Smallest smooth-sign width [rad/s] the collocation NLP is offered (narrower ones stall)."""
 
 
 def _limits(args: argparse.Namespace):
@@ -96,14 +94,16 @@ def _check(args: argparse.Namespace) -> tuple[Any, dict[str, float], Path | None
     import gimbalsym
 
     from ..errors import InputError
+    from ..pto.problem import friction_width_range
     from ..validation import collect
     from ._io import check_out_dir
 
     with collect() as v:
         v.number("--max-angle-deg", args.max_angle_deg, "deg", lower=0.0, upper=180.0)
-        v.number("--friction-width", args.friction_width, "rad/s", lower=MIN_FRICTION_WIDTH,
-                 upper=10.0)
-        v.integer("--intervals", args.intervals, lower=4, upper=400)
+        n = v.integer("--intervals", args.intervals, lower=4, upper=400)
+        # the NLP's own range (one definition: gimbalsym.pto.problem.friction_width_range)
+        lo, hi = friction_width_range(n if n is not None else 40)
+        v.number("--friction-width", args.friction_width, "rad/s", lower=lo, upper=hi)
         v.integer("--starts", args.starts, lower=1, upper=20)
         v.integer("--threads", args.threads, lower=1, upper=256)
         v.number("--amplitude-m", args.amplitude_m, "m", lower=0.0)
@@ -228,10 +228,13 @@ def _result_dataset(res, curves) -> Any:
     import xarray as xr
 
     data: dict[str, Any] = {}
-    for axis, (x, p) in curves.items():
-        data[f"curve_design_{axis}"] = ((f"point_{axis}",), np.asarray(x, float))
-        data[f"curve_power_{axis}"] = ((f"point_{axis}",), np.asarray(p, float),
-                                       {"units": "W"})
+    for axis, c in curves.items():
+        dim = (f"point_{axis}",)
+        data[f"curve_design_{axis}"] = (dim, np.asarray(c.values, float),
+                                        {"units": c.variable.unit})
+        data[f"curve_power_{axis}"] = (dim, np.asarray(c.power, float), {"units": "W"})
+        # points the continuation did not reach are kept and flagged, never dropped
+        data[f"curve_converged_{axis}"] = (dim, np.asarray(c.converged, np.int8))
     attrs: dict[str, Any] = {
         "model": res.model_name, "pto": res.pto, "objective": res.objective,
         "status": res.status, "feasible": int(res.feasible), "success": int(res.success),

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from types import MappingProxyType
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
@@ -12,13 +12,10 @@ from .result import ACTIVE_RTOL, FEAS_TOL, ConstraintReport, PTOOptimum
 from .scenario import Scenario
 from .transcription import POWER_KEYS
 
-if TYPE_CHECKING:
-    from .problem import PTOProblem
-
 __all__ = ["assemble_result"]
 
 
-def assemble_result(problem: PTOProblem, w: np.ndarray, pnlp: np.ndarray,
+def assemble_result(problem: Any, w: np.ndarray, pnlp: np.ndarray,
                     scenarios: tuple[Scenario, ...], *, status: str, success: bool,
                     iterations: int, elapsed: float, warm_data: Any,
                     feasible: bool = True) -> PTOOptimum:

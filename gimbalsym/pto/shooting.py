@@ -3,14 +3,11 @@
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import TYPE_CHECKING
+from typing import Any
 
 import numpy as np
 
 from .result import PTOOptimum
-
-if TYPE_CHECKING:
-    from .problem import PTOProblem
 
 __all__ = ["objective_output", "verify"]
 
@@ -20,7 +17,7 @@ def objective_output(objective: str) -> str:
     return "P_load" if objective == "electrical" else "P_pto"
 
 
-def verify(problem: PTOProblem, result: PTOOptimum) -> PTOOptimum:
+def verify(problem: Any, result: PTOOptimum) -> PTOOptimum:
     """Re-simulate the optimum by CVODES shooting; add stability and verified power.
 
     Each scenario's periodic orbit is found by Newton shooting from the collocation
