@@ -221,6 +221,8 @@ def test_near_frequencies_never_share_a_part(tmp_path):
 
 _SIGNAL_CHILD = """
 import os, signal, sys
+# a shell's background job starts with SIGINT ignored; the child must see it as a user would
+signal.signal(signal.SIGINT, signal.default_int_handler)
 from gimbalsym.simulation import campaign as cp
 sig, after = int(sys.argv[2]), int(sys.argv[3])
 s = cp.CampaignSettings(frequencies_hz={freqs!r}, headings_deg=(0.0, 45.0), duration=6.0,

@@ -25,17 +25,17 @@ _SEASTATE = {"--tz": _num, "--gamma": _num, "--depth": _num,
              "--spectrum": st.sampled_from(["bretschneider", "jonswap", "pm", ""])}
 _SIMULATE = {"--model": st.sampled_from(["full_gimbal", "gimbal_2dof", "driven_pendulum",
                                          "simple_pendulum", "nope"]),
-             "--freq-hz": _num, "--heading-deg": _num, "--amplitude": _num, "--dt": _num,
+             "--freq-hz": _num, "--base-angle-deg": _num, "--amplitude-m": _num, "--dt-s": _num,
              "--substeps": st.sampled_from(["1", "10", "0", "-2", "1000000", "2.5", "x"]),
              "--method": st.sampled_from(["rk4", "cvodes", "euler"]),
              "--lock": st.sampled_from(["theta_p", "phi_p", "psi"]), "--rtol": _num}
-_SIMULATE_REFUSED = [["--duration", v] for v in ("-1", "0", "nan", "inf", "10", "1e9", "x")]
+_SIMULATE_REFUSED = [["--duration-s", v] for v in ("-1", "0", "nan", "inf", "10", "1e9", "x")]
 _SWEEP = {"--case": st.sampled_from(["A1", "B3", "C9", "b2"]),
           "--model": st.sampled_from(["full_gimbal", "driven_pendulum", "gimbal_2dof", "x"]),
-          "--amplitude": _num, "--dt": _num, "--threads": st.sampled_from(["1", "0", "-1"]),
+          "--amplitude-m": _num, "--dt-s": _num, "--threads": st.sampled_from(["1", "0", "-1"]),
           "--pto-mode": st.sampled_from(["connected", "thesis", "other"])}
-_SWEEP_REFUSED = [["--duration", v] for v in ("-1", "nan", "10", "inf")] + [
-    ["--freq", v] for v in ("0", "-0.9", "nan", "1e308")]
+_SWEEP_REFUSED = [["--duration-s", v] for v in ("-1", "nan", "10", "inf")] + [
+    ["--freq-hz", v] for v in ("0", "-0.9", "nan", "1e308")]
 
 
 def _arguments(draw, options: dict) -> list[str]:
