@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_3dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_3dof`
-# source-sha256: 25b9ba22a40461bffc2377fa236688cb55e7f015906babef67c4d1dbf114e7df
+# source-sha256: 2281de91529e1242602fbfd7b25adc92c0e7c105b0d808bf670d1f50a5db5f41
 # content-sha256: b62ed75419d73ca2eddd1f298916e08d00be6a7737818208eab72fba2874651b
 """Generated CasADi artefact of model 'ship_3dof': bare hull in heave, roll and pitch with linear hydrodynamics.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: 4bb2c7311118e687fbba4ebc3dd9fa945801c0261dcca538c41bfd065a920074
+# source-sha256: 9326db6ae37119458511c58643f0a01eac53bc035810bcc0e276dfbd6691d1f3
 # content-sha256: 60290fc75982b6f9f00c35f80f8361e2cae182739134e23bfd28e0aea398346c
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_gimbal_2dof`
-# source-sha256: 7b442e67faed97a26deda4be55a14baf6b826d6213f3a86f3f28ad66f4285ab3
+# source-sha256: 82870051cd7fb2be19a6d8e29be2f10b842aa134ee8ecd9550c86df1cde462be
 # content-sha256: b036993a73532ff098d1379e55f46084f9dfdf62a324b54d7deb08d964847f30
 """Generated CasADi artefact of model 'ship_gimbal_2dof': thesis coupled ship (heave, roll, pitch) + 2-DOF gimballed pendulum (6.1-6.15 with 5.15-5.16).
 
