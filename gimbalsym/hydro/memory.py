@@ -1,0 +1,328 @@
+"""Radiation memory of a ship: one state-space realisation per DOF pair (Cummins).
+
+From frequency-domain data (:class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics`:
+``A(ω)``, ``B(ω)`` in heave, roll, pitch) this module builds the memory term of Cummins'
+equation::
+
+    (M + A∞) q̈ + ∫_0^t K(t-τ) q̇(τ) dτ + B_v q̇ + C q = F_wave(t),
+    K_ij(t) = (2/π) ∫ (B_ij(ω) - B_v,ij) cos(ω t) dω,
+
+as ``ż = A_r z + B_r q̇``, ``μ = C_r z`` (``μ`` the 3-vector of memory forces), so that the
+coupled models can carry ``z`` in their state vector (:mod:`gimbalsym.simulation.cummins`).
+``B_v`` is the viscous part of the damping (Table 6.3's roll damping), which is not
+radiation and stays an instantaneous damping.
+
+Per DOF pair ``ij`` with radiation damping (heave 33, roll 44, pitch 55 and the couplings
+35, 53; a pair whose damping is below ``negligible`` of its diagonal scale is left out and
+reported):
+
+1. the kernel ``K_ij(t)`` of the data (``B`` linear from 0 at ω = 0 to the first frequency,
+   zero above the last: the data must reach where ``B`` has decayed, the fit error below
+   says how well it did);
+2. Hankel-SVD (Kung / eigensystem) realisation of the sampled kernel,
+   :func:`~gimbalsym.hydro.radiation.realise_kernel`, order raised until the kernel's
+   relative L2 error is below ``tolerance`` (at most ``max_order``);
+3. with the poles of step 2 fixed, the residues and (unless given) ``A∞_ij`` are refined by
+   linear least squares on the complex data ``K̂_ij(ω) = B_ij + iω (A_ij - A∞_ij)`` over the
+   data range - step 2 sees only ``B`` and the truncated kernel; step 3 makes the
+   realisation reproduce the added mass too, which the RAO depends on near resonance.
+
+:class:`RadiationMemory` reports, per pair, the relative error of the realised
+``B(ω)`` and ``A(ω) - A∞`` against the data (max over the data range, normalised by the
+pair's max ``|K̂|``), stability (poles), passivity (the smallest eigenvalue of the
+symmetric part of ``Re K̂(ω)`` over a fine grid, 3×3) and the data's Kramers–Kronig
+consistency (``A(ω)`` against ``A∞ - (1/ω)∫K sin ωt dt``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.linalg import block_diag
+
+from ..errors import InputError
+from ..validation import check_integer, check_number
+from .coefficients import ShipHydrodynamics
+from .radiation import KernelRealisation, impulse_response, realise_kernel
+
+__all__ = ["PAIRS", "PairMemory", "RadiationMemory", "radiation_memory"]
+
+#: DOF pairs (row = force, column = motion; 0 heave, 1 roll, 2 pitch) that may carry memory.
+PAIRS: tuple[tuple[int, int], ...] = ((0, 0), (1, 1), (2, 2), (0, 2), (2, 0))
+_NAMES = {0: "3", 1: "4", 2: "5"}
+
+
+def pair_name(i: int, j: int) -> str:
+    """``"33"``, ``"35"`` ... (Journée & Massie numbering)."""
+    return _NAMES[i] + _NAMES[j]
+
+
+@dataclass(frozen=True)
+class PairMemory:
+    """The realisation of one DOF pair and its checks.
+
+    Attributes
+    ----------
+    pair
+        ``(row, column)``: force DOF, motion DOF (0 heave, 1 roll, 2 pitch).
+    realisation
+        State space ``(a, b, c)`` with ``c (iω - a)^{-1} b ≈ K̂(ω)``.
+    added_mass_inf
+        ``A∞`` of the pair [kg, kg*m, kg*m^2].
+    damping_error, added_mass_error
+        Max over the data frequencies of ``|B_fit - B|`` and ``|ω (A_fit - A)|``, relative
+        to the pair's max ``|K̂|`` [-].
+    kramers_kronig_error
+        Max ``|A - A_KK|`` of the data relative to its ``max |A - A∞|`` [-].
+    """
+
+    pair: tuple[int, int]
+    realisation: KernelRealisation
+    added_mass_inf: float
+    damping_error: float
+    added_mass_error: float
+    kramers_kronig_error: float
+
+    @property
+    def name(self) -> str:
+        return pair_name(*self.pair)
+
+    @property
+    def order(self) -> int:
+        return self.realisation.order
+
+
+@dataclass(frozen=True)
+class RadiationMemory:
+    """Memory states of a ship (all pairs), ``ż = a z + b q̇``, ``μ = c z``.
+
+    Attributes
+    ----------
+    hydrodynamics
+        The data it was fitted to.
+    pairs
+        Realised pairs, in :data:`PAIRS` order.
+    neglected
+        ``{pair name: max |B_rad| relative to the diagonal scale}`` of pairs left out.
+    added_mass_inf
+        ``A∞`` (3×3) [kg, kg*m, kg*m^2] (fitted or given; pairs without memory take the
+        data's highest-frequency value).
+    viscous_damping
+        ``B_v`` (3×3), kept as instantaneous damping.
+    """
+
+    hydrodynamics: ShipHydrodynamics = field(repr=False)
+    pairs: tuple[PairMemory, ...]
+    neglected: dict[str, float]
+    added_mass_inf: NDArray[np.float64]
+    viscous_damping: NDArray[np.float64]
+
+    @property
+    def order(self) -> int:
+        """Total number of memory states."""
+        return sum(p.order for p in self.pairs)
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        return tuple(f"mu{p.name}_{k}" for p in self.pairs for k in range(p.order))
+
+    def matrices(self) -> tuple[NDArray, NDArray, NDArray]:
+        """``(A_r, B_r, C_r)``: ``(n, n)``, ``(n, 3)`` and ``(3, n)``."""
+        n = self.order
+        if n == 0:
+            return np.zeros((0, 0)), np.zeros((0, 3)), np.zeros((3, 0))
+        a = block_diag(*[p.realisation.a for p in self.pairs])
+        b, c = np.zeros((n, 3)), np.zeros((3, n))
+        k = 0
+        for p in self.pairs:
+            i, j = p.pair
+            b[k:k + p.order, j] = p.realisation.b
+            c[i, k:k + p.order] = p.realisation.c
+            k += p.order
+        return a, b, c
+
+    def frequency_response(self, omega: ArrayLike) -> NDArray[np.complex128]:
+        """Realised ``K̂(ω)`` (``(n_ω, 3, 3)``) = ``B_rad(ω) + iω (A(ω) - A∞)``."""
+        w = np.atleast_1d(np.asarray(omega, dtype=float))
+        out = np.zeros((w.size, 3, 3), dtype=complex)
+        for p in self.pairs:
+            out[:, p.pair[0], p.pair[1]] = p.realisation.frequency_response(w)
+        return out
+
+    @property
+    def stable(self) -> bool:
+        return all(p.realisation.stable for p in self.pairs)
+
+    def passivity_margin(self, omega: ArrayLike | None = None) -> float:
+        """Smallest eigenvalue of ``sym(Re K̂(ω))`` over ``omega`` (default: a fine grid
+        from 0 to 3× the data's highest frequency), relative to the largest diagonal
+        ``B``; ``>= 0`` is passive."""
+        if omega is None:
+            omega = np.linspace(0.0, 3.0 * float(self.hydrodynamics.omega[-1]), 3000)
+        re = self.frequency_response(omega).real
+        sym = 0.5 * (re + np.swapaxes(re, 1, 2))
+        scale = max(float(np.max(np.abs(np.diagonal(re, axis1=1, axis2=2)))), 1e-300)
+        return float(np.min(np.linalg.eigvalsh(sym))) / scale
+
+    def report(self) -> dict[str, object]:
+        """JSON-able summary of the checks (orders, errors, stability, passivity)."""
+        return {
+            "order": self.order,
+            "stable": self.stable,
+            "passivity_margin": self.passivity_margin(),
+            "omega_range_rad_s": [float(self.hydrodynamics.omega[0]),
+                                  float(self.hydrodynamics.omega[-1])],
+            "pairs": {p.name: {"order": p.order, "kernel_fit_error": p.realisation.fit_error,
+                               "damping_error": p.damping_error,
+                               "added_mass_error": p.added_mass_error,
+                               "kramers_kronig_error": p.kramers_kronig_error,
+                               "added_mass_inf": p.added_mass_inf} for p in self.pairs},
+            "neglected": dict(self.neglected),
+        }
+
+
+#: Beyond the data, ``B(ω) = B(ω_N) (ω_N / ω)^TAIL_POWER`` up to ``TAIL_SPAN ω_N``: the
+#: kernel of a damping cut off at ω_N rings at ω_N for a long time (its Hankel matrix then
+#: has no low-order structure); 3D radiation damping decays fast at high frequency.
+TAIL_POWER = 4.0
+TAIL_SPAN = 10.0
+
+
+def _kernel_grid(omega: NDArray, b: NDArray) -> tuple[NDArray, NDArray]:
+    """Data with ``B(0) = 0`` prepended (radiation damping vanishes at zero frequency)
+    and the high-frequency tail appended."""
+    w, bb = omega, b
+    if w[0] > 0.0:
+        w, bb = np.concatenate([[0.0], w]), np.concatenate([[0.0], bb])
+    step = float(np.min(np.diff(w)))
+    tail = np.arange(w[-1] + step, TAIL_SPAN * w[-1], step)
+    return (np.concatenate([w, tail]),
+            np.concatenate([bb, bb[-1] * (w[-1] / tail) ** TAIL_POWER]))
+
+
+def _kramers_kronig(omega: NDArray, a: NDArray, b: NDArray, a_inf: float, t: NDArray
+                    ) -> float:
+    w, bb = _kernel_grid(omega, b)
+    k = impulse_response(w, bb, t)
+    a_kk = a_inf - np.trapezoid(k[None, :] * np.sin(np.outer(omega, t)), t, axis=1) / omega
+    return float(np.max(np.abs(a - a_kk)) / max(np.max(np.abs(a - a_inf)), 1e-300))
+
+
+def _refine(real: KernelRealisation, omega: NDArray, a: NDArray, b: NDArray,
+            a_inf: float | None) -> tuple[KernelRealisation, float]:
+    """Residues (and ``A∞``) by least squares on ``B + iω A`` with the poles fixed."""
+    lam, vec = np.linalg.eig(real.a)
+    # modal basis: columns 1/(iω - λ_k) * (V^{-1} b)_k; c_modal = c V
+    right = np.linalg.solve(vec, real.b)
+    basis = right[None, :] / (1j * omega[:, None] - lam[None, :])
+    target = b + 1j * omega * a
+    # real unknowns: c (real, n) via c_modal = c V  ->  basis_c = basis @ V^{-1}... express
+    # the response as c @ (V diag(1/(iω-λ)) V^{-1} b) to keep c real
+    resp = np.einsum("ik,wk->wi", vec, basis)  # (n_ω, n): V diag(.) V^{-1} b per ω
+    cols = [resp]
+    if a_inf is None:
+        cols.append(1j * omega[:, None])
+    else:
+        target = target - 1j * omega * a_inf
+    design = np.concatenate(cols, axis=1)
+    scale = np.max(np.abs(target))
+    lhs = np.concatenate([design.real, design.imag]) / scale
+    rhs = np.concatenate([target.real, target.imag]) / scale
+    sol = np.linalg.lstsq(lhs, rhs, rcond=None)[0]
+    c = sol[:real.order]
+    ainf = float(sol[-1]) if a_inf is None else float(a_inf)
+    out = KernelRealisation(a=real.a, b=real.b, c=np.real(c), dt=real.dt,
+                            fit_error=real.fit_error,
+                            hankel_singular_values=real.hankel_singular_values)
+    return out, ainf
+
+
+def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | None = None,
+                     added_mass_inf: ArrayLike | None = None, dt: float | None = None,
+                     t_max: float | None = None, tolerance: float = 2e-3, max_order: int = 16,
+                     negligible: float = 1e-3) -> RadiationMemory:
+    """Realise the radiation memory of ``hydro`` (module docstring).
+
+    Parameters
+    ----------
+    hydro
+        Frequency-domain data; its ``damping`` includes ``viscous_damping``.
+    viscous_damping
+        ``B_v`` [kg/s, kg*m/s, kg*m^2/s], 3×3 or the 3 diagonal entries (default zeros);
+        e.g. ``[0, b44_visc, 0]`` for Table 6.3's roll damping.
+    added_mass_inf
+        ``A∞`` (3×3) [kg, kg*m, kg*m^2], e.g. Capytaine at ω = ∞; default: fitted.
+    dt, t_max
+        Kernel sampling step and length [s]; default ``dt = π / (4 ω_max)`` and at
+        ``t_max = 40 / ω_peak`` (``ω_peak`` where the largest diagonal damping peaks),
+        at most 400 samples.
+    tolerance, max_order
+        Kernel fit threshold (relative L2) and the largest order per pair.
+    negligible
+        Pairs whose ``max |B_rad|`` is below this fraction of ``sqrt(max B_ii max B_jj)``
+        get no memory.
+    """
+    if not isinstance(hydro, ShipHydrodynamics):
+        raise InputError(f"hydro must be a ShipHydrodynamics, got {type(hydro).__name__}")
+    w = np.asarray(hydro.omega, dtype=float)
+    if w.size < 8:
+        raise InputError(f"the radiation memory needs at least 8 data frequencies, got "
+                         f"{w.size}")
+    bv = np.zeros((3, 3)) if viscous_damping is None else np.asarray(viscous_damping, float)
+    if bv.shape == (3,):
+        bv = np.diag(bv)
+    if bv.shape != (3, 3) or not np.all(np.isfinite(bv)):
+        raise InputError(f"viscous_damping must be 3 or 3x3 finite values, got shape {bv.shape}")
+    ainf_given = None
+    if added_mass_inf is not None:
+        ainf_given = np.asarray(added_mass_inf, dtype=float)
+        if ainf_given.shape != (3, 3) or not np.all(np.isfinite(ainf_given)):
+            raise InputError(f"added_mass_inf must be 3x3 finite values, got shape "
+                             f"{ainf_given.shape}")
+    step = math.pi / (4.0 * w[-1]) if dt is None else check_number(
+        "dt", dt, "s", lower=0.0, lower_inclusive=False)
+    brad = np.asarray(hydro.damping) - bv[None]
+    diag = np.array([np.max(np.abs(brad[:, i, i])) for i in range(3)])
+    if t_max is None:
+        # default length: 40 / (frequency of the largest diagonal damping), <= 400 samples
+        k = int(np.argmax(diag))
+        w_peak = float(w[int(np.argmax(np.abs(brad[:, k, k])))])
+        t_max = min(40.0 / w_peak, 400 * step)
+    else:
+        t_max = check_number("t_max", t_max, "s", lower=20.0 * step)
+    max_order = check_integer("max_order", max_order, lower=1, upper=60)
+    check_number("negligible", negligible, "-", lower=0.0, upper=1.0)
+    t = np.arange(0.0, t_max + 0.5 * step, step)
+    A_inf = np.array(hydro.added_mass[-1])
+    pairs: list[PairMemory] = []
+    neglected: dict[str, float] = {}
+    for i, j in PAIRS:
+        b, a = brad[:, i, j], np.asarray(hydro.added_mass[:, i, j])
+        size = float(np.max(np.abs(b)))
+        scale = math.sqrt(max(diag[i] * diag[j], 0.0)) or 1.0
+        if size <= negligible * scale:
+            neglected[pair_name(i, j)] = size / scale
+            if ainf_given is not None:
+                A_inf[i, j] = ainf_given[i, j]
+            continue
+        kw, kb = _kernel_grid(w, b)
+        kernel = impulse_response(kw, kb, t)
+        real = realise_kernel(t, kernel, tolerance=tolerance, max_order=max_order)
+        real, ainf = _refine(real, w, a, b,
+                             None if ainf_given is None else float(ainf_given[i, j]))
+        A_inf[i, j] = ainf
+        resp = real.frequency_response(w)
+        data = b + 1j * w * (a - ainf)
+        norm = float(np.max(np.abs(data)))
+        pairs.append(PairMemory(
+            pair=(i, j), realisation=real, added_mass_inf=ainf,
+            damping_error=float(np.max(np.abs(resp.real - b)) / norm),
+            added_mass_error=float(np.max(np.abs(resp.imag - data.imag)) / norm),
+            kramers_kronig_error=_kramers_kronig(w, a, b, ainf, t)))
+    A_inf.setflags(write=False)
+    bv.setflags(write=False)
+    return RadiationMemory(hydrodynamics=hydro, pairs=tuple(pairs), neglected=neglected,
+                           added_mass_inf=A_inf, viscous_damping=bv)
