@@ -1,0 +1,399 @@
+r"""Irregular seas on a ship: wave elevation, excitation forces and ship-driven pivot motion.
+
+A sea state (a :class:`~gimbalsym.waves.spectra.WaveSpectrum`: Bretschneider/ITTC,
+JONSWAP, tabulated; :func:`~gimbalsym.waves.sea_areas.sea_area` and
+:func:`~gimbalsym.waves.sea_areas.global_sea_states` give Appendix A's) is discretised
+into components (:func:`discretise_sea`)::
+
+    zeta(t) = sum_k a_k cos(w_k t + p_k),        a_k = sqrt(2 S(w_k) D(th_m) dw dth),
+
+with phases ``p_k ~ U[0, 2 pi)`` from ``numpy.random.default_rng(seed)`` (an integer).
+
+* ``spacing="equal_spacing"``: ``w_k = k dw`` (the grid and phase draw of
+  :func:`gimbalsym.waves.timeseries.realisation`, which gives the same elevation); the
+  record repeats after ``2 pi / dw``, which must be at least the run (refused otherwise);
+  default ``dw = pi / duration`` (repeat period twice the run);
+* ``spacing="equal_energy"``: ``n_components`` bins of equal variance, each component at
+  its bin's centroid frequency with the bin's variance (no repeat period).
+* ``spreading_s``: cos-2s directional spreading ``D(th) ~ cos^{2s}(th / 2)`` on
+  ``n_directions`` directions about the mean wave direction; every (frequency, direction)
+  pair is a component with its own phase.
+
+:class:`PhasorSum` is the one sum-of-components excitation: channel ``c`` is
+``sum_k Re(S_ck e^{i(w_k t + p_k)})``.  :func:`irregular_wave_forces` gives channels
+``F3, F4, F5`` from the BEM excitation per metre ``X_j(w, heading)`` of a
+:class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics` (``S_jk = a_k X_j(w_k, h_k)``);
+:func:`irregular_ship_motion` the nine pivot channels of the bare hull's RAO motion, per
+component exactly as :class:`~gimbalsym.excitation.ship.ShipMotionExcitation` (one-way
+coupling, the cheap screening option).  Headings follow the CLI contract (180 = head seas);
+a component's heading outside the data is used through its port-starboard mirror image
+(``F4`` and roll change sign), else refused.
+
+Components outside the hydrodynamic data's frequency range cannot be given forces: they
+are left out of the forces (not of the elevation) with a warning that names the fraction
+of the variance outside; with no variance inside, an :class:`~gimbalsym.errors.InputError`.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Hashable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import casadi as ca
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import InputError
+from ..validation import check_choice, check_integer, check_number
+from .base import Excitation, as_times
+from .channels import PIVOT_CHANNELS
+from .ship import THESIS_PIVOT, ShipMotionExcitation
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ..hydro.coefficients import ShipHydrodynamics
+    from ..waves.spectra import WaveSpectrum
+
+__all__ = ["SPACINGS", "PhasorSum", "SeaComponents", "discretise_sea", "irregular_ship_motion",
+           "irregular_wave_forces"]
+
+SPACINGS: tuple[str, str] = ("equal_spacing", "equal_energy")
+WAVE_FORCE_CHANNELS: tuple[str, str, str] = ("F3", "F4", "F5")
+#: Warn when more than this fraction of the variance is outside the hydrodynamic data.
+OUTSIDE_WARNING = 0.01
+
+
+@dataclass(frozen=True)
+class SeaComponents:
+    """A discretised sea: one row per component.
+
+    Attributes
+    ----------
+    omega
+        Component frequencies [rad/s].
+    amplitude
+        Elevation amplitudes ``a_k`` [m].
+    phase
+        Phases ``p_k`` [rad].
+    direction_deg
+        Component direction relative to the mean wave direction [deg] (0 without
+        spreading); the component heading is the ship heading minus it.
+    period_s
+        Repeat period [s] (equal spacing) or ``None``.
+    spacing, seed
+        How it was made.
+    """
+
+    omega: NDArray[np.float64]
+    amplitude: NDArray[np.float64]
+    phase: NDArray[np.float64]
+    direction_deg: NDArray[np.float64]
+    period_s: float | None
+    spacing: str
+    seed: int
+
+    @property
+    def variance(self) -> float:
+        """Variance of the elevation ``sum a_k^2 / 2`` [m^2]."""
+        return float(np.sum(self.amplitude**2) / 2.0)
+
+    def elevation(self, t: Any) -> NDArray[np.float64]:
+        """Wave elevation at the ship's origin [m] at times ``t`` [s]."""
+        tt = as_times(t)
+        out = np.empty(tt.size)
+        chunk = max(1, 2_000_000 // max(self.omega.size, 1))
+        for s in range(0, tt.size, chunk):
+            arg = np.outer(tt[s:s + chunk], self.omega) + self.phase
+            out[s:s + chunk] = np.cos(arg) @ self.amplitude
+        return out
+
+    def select(self, keep: NDArray[np.bool_]) -> SeaComponents:
+        """The components where ``keep`` is true."""
+        return SeaComponents(self.omega[keep], self.amplitude[keep], self.phase[keep],
+                             self.direction_deg[keep], self.period_s, self.spacing, self.seed)
+
+
+def _check_seed(seed: Any) -> int:
+    return check_integer("seed", seed, lower=0)
+
+
+def _spreading(s: float, n: int) -> tuple[NDArray, NDArray]:
+    """Directions [deg] (midpoints on (-180, 180)) and cos-2s weights summing to 1."""
+    th = -np.pi + (np.arange(n) + 0.5) * (2.0 * np.pi / n)
+    w = np.cos(th / 2.0) ** (2.0 * s)
+    return np.rad2deg(th), w / w.sum()
+
+
+def _equal_energy(spectrum: WaveSpectrum, n: int, lo: float, hi: float
+                  ) -> tuple[NDArray, NDArray]:
+    """Centroid frequencies and variances of ``n`` equal-variance bins on ``[lo, hi]``."""
+    grid = np.linspace(lo, hi, 20_000)
+    dens = spectrum.density(grid)
+    cum = np.concatenate([[0.0], np.cumsum(0.5 * (dens[1:] + dens[:-1]) * np.diff(grid))])
+    first = np.concatenate([[0.0], np.cumsum(0.5 * (dens[1:] * grid[1:] + dens[:-1] * grid[:-1])
+                                             * np.diff(grid))])
+    edges_v = np.linspace(0.0, cum[-1], n + 1)
+    edges = np.interp(edges_v, cum, grid)
+    var = np.diff(edges_v)
+    mom = np.diff(np.interp(edges, grid, first))
+    return mom / var, var
+
+
+def discretise_sea(spectrum: WaveSpectrum, *, seed: int, duration: float,
+                   spacing: str = "equal_spacing", domega: float | None = None,
+                   omega_range: tuple[float, float] | None = None, n_components: int = 200,
+                   spreading_s: float | None = None, n_directions: int = 9,
+                   min_components: int = 20) -> SeaComponents:
+    """Random-phase components of ``spectrum`` for a run of ``duration`` [s] (module doc).
+
+    Parameters
+    ----------
+    spectrum
+        Elevation spectrum ``S(w)`` [m^2 s/rad].
+    seed
+        Integer seed of the phases (>= 0).
+    duration
+        Length of the run [s]; equal spacing refuses a repeat period shorter than it.
+    spacing
+        ``"equal_spacing"`` or ``"equal_energy"``.
+    domega
+        Equal spacing step [rad/s] (default ``pi / duration``).
+    omega_range
+        ``(lo, hi)`` [rad/s] of the components (equal energy; default the range holding
+        all but 1e-6 of the variance); equal spacing uses ``k dw`` up to ``hi``.
+    n_components
+        Frequencies of the equal-energy discretisation.
+    spreading_s, n_directions
+        cos-2s spreading exponent ``s`` (> 0; ``None``: long-crested) and directions.
+    min_components
+        Fewest components inside the band holding 98 % of the variance: a run so short
+        that ``dw = pi / duration`` resolves the spectrum more coarsely is refused.
+    """
+    from ..waves.timeseries import component_frequencies
+
+    seed = _check_seed(seed)
+    spacing = check_choice("spacing", spacing, SPACINGS)
+    T = check_number("duration_s", duration, "s", lower=0.0, lower_inclusive=False)
+    total = spectrum.variance
+    if omega_range is None:
+        wmax = float(component_frequencies(spectrum, domega=spectrum.peak_frequency / 50.0)[-1])
+        lo, hi = 1e-3 * spectrum.peak_frequency, wmax
+    else:
+        lo = check_number("omega_min", omega_range[0], "rad/s", lower=0.0, lower_inclusive=False)
+        hi = check_number("omega_max", omega_range[1], "rad/s", lower=lo, lower_inclusive=False)
+    rng = np.random.default_rng(seed)
+    if spacing == "equal_spacing":
+        dw = math.pi / T if domega is None else check_number(
+            "domega", domega, "rad/s", lower=0.0, lower_inclusive=False)
+        period = 2.0 * math.pi / dw
+        if T > period * (1.0 + 1e-12):
+            raise InputError(f"duration_s = {T:g} s is longer than the repeat period "
+                             f"2 pi / domega = {period:g} s of the equal-spacing sea; valid "
+                             f"range (0, {period:g}] s (smaller domega or equal_energy)")
+        w = component_frequencies(spectrum, domega=dw, omega_max=hi)
+        band = np.interp([0.01, 0.99], spectrum.cumulative(w) / total, w)
+        inside = int(np.count_nonzero((w >= band[0]) & (w <= band[1])))
+        if inside < min_components:
+            need = math.pi * min_components / (band[1] - band[0])
+            raise InputError(f"duration_s = {T:g} s is too short for this spectrum: "
+                             f"domega = {dw:.4g} rad/s puts {inside} components in its "
+                             f"98 % band [{band[0]:.3g}, {band[1]:.3g}] rad/s; valid range "
+                             f"duration_s >= {need:.3g} s ({min_components} components)")
+        var = spectrum.density(w) * dw
+    else:
+        n = check_integer("n_components", n_components, lower=1, upper=100_000)
+        w, var = _equal_energy(spectrum, n, lo, hi)
+        period = None
+    if spreading_s is None:
+        dirs, wd = np.zeros(1), np.ones(1)
+    else:
+        s = check_number("spreading_s", spreading_s, "-", lower=0.0, lower_inclusive=False)
+        m = check_integer("n_directions", n_directions, lower=1, upper=360)
+        dirs, wd = _spreading(s, m)
+    om = np.repeat(w, dirs.size)
+    amp = np.sqrt(2.0 * np.outer(var, wd).ravel())
+    direction = np.tile(dirs, w.size)
+    phase = rng.uniform(0.0, 2.0 * math.pi, size=om.size)
+    return SeaComponents(om, amp, phase, direction, period, spacing, seed)
+
+
+class PhasorSum(Excitation):
+    """Channels ``s_c(t) = sum_k Re(S_ck e^{i (w_k t + p_k)})`` (``S`` complex, c x n).
+
+    Family parameter vector ``theta = [Re S (row-major), Im S, w, p]``; members with the
+    same channels and number of components share one CasADi expression.
+    """
+
+    def __init__(self, *, channels: tuple[str, ...], phasors: Any, omega: Any, phase: Any,
+                 units: dict[str, str] | None = None, period_s: float | None = None) -> None:
+        S = np.atleast_2d(np.asarray(phasors, dtype=complex))
+        w = np.asarray(omega, dtype=float).ravel()
+        p = np.asarray(phase, dtype=float).ravel()
+        if S.shape != (len(channels), w.size) or p.shape != w.shape or w.size == 0:
+            raise InputError(f"phasors must be (channels {len(channels)}, components "
+                             f"{w.size}) with one phase per component; got {S.shape}, "
+                             f"{p.size} phases")
+        if not (np.all(np.isfinite(S)) and np.all(np.isfinite(w)) and np.all(w > 0.0)):
+            raise InputError("phasors must be finite and omega finite and > 0 rad/s")
+        self.channels = tuple(channels)
+        self._S, self._w, self._p = S, w, p
+        self._units = dict(units or {})
+        self._period = period_s
+
+    @property
+    def channel_units(self) -> dict[str, str]:
+        return {c: self._units.get(c, "") for c in self.channels}
+
+    @property
+    def n_components(self) -> int:
+        return int(self._w.size)
+
+    @property
+    def omega(self) -> NDArray[np.float64]:
+        return self._w
+
+    @property
+    def phasors(self) -> NDArray[np.complex128]:
+        return self._S
+
+    @property
+    def theta(self) -> np.ndarray:
+        return np.concatenate([self._S.real.ravel(), self._S.imag.ravel(), self._w, self._p])
+
+    @property
+    def family(self) -> Hashable:
+        return ("phasor_sum", self.channels, self.n_components)
+
+    @property
+    def max_frequency_hz(self) -> float:
+        return float(self._w.max()) / (2.0 * math.pi)
+
+    @property
+    def period_s(self) -> float | None:
+        return self._period
+
+    def _split(self, theta: Any):
+        c, n = len(self.channels), self.n_components
+        re = [theta[k * n:(k + 1) * n] for k in range(c)]
+        im = [theta[(c + k) * n:(c + k + 1) * n] for k in range(c)]
+        return re, im, theta[2 * c * n:(2 * c + 1) * n], theta[(2 * c + 1) * n:]
+
+    def values(self, t: Any) -> np.ndarray:
+        tt = as_times(t)
+        out = np.empty((tt.size, len(self.channels)))
+        chunk = max(1, 2_000_000 // self.n_components)
+        for s in range(0, tt.size, chunk):
+            e = np.exp(1j * (np.outer(tt[s:s + chunk], self._w) + self._p))
+            out[s:s + chunk] = (e @ self._S.T).real
+        return out
+
+    def values_on_grid(self, t0: float, step: float, n: int) -> np.ndarray:
+        """Channels at ``t0 + j step``, ``j = 0 .. n-1`` (``(n, channels)``).
+
+        One inverse FFT per channel when the sum repeats (equal-spacing seas: every
+        ``w_k`` a multiple of ``2 pi / period_s``) and ``period_s`` is ``N >= n`` steps,
+        else :meth:`values`.
+        """
+        step = check_number("step", step, "s", lower=0.0, lower_inclusive=False)
+        n = check_integer("n", n, lower=1)
+        ok = self._period is not None
+        if ok:
+            N = int(round(self._period / step))
+            base = 2.0 * math.pi / self._period  # the equal-spacing step domega
+            m = self._w / base
+            j = np.round(m).astype(np.int64)
+            ok = (N >= n and abs(N * step - self._period) < 1e-9 * self._period
+                  and bool(np.allclose(m, j, rtol=0.0, atol=1e-6)) and bool(np.all(j < N // 2)))
+        if not ok:
+            return self.values(t0 + step * np.arange(n))
+        coef = self._S * np.exp(1j * (self._p + self._w * t0))[None, :]
+        out = np.empty((n, len(self.channels)))
+        for c in range(len(self.channels)):
+            spec = np.zeros(N, dtype=complex)
+            np.add.at(spec, j, coef[c])
+            out[:, c] = (np.fft.ifft(spec) * N).real[:n]
+        return out
+
+    def _sum(self, re, im, c, s):
+        return ca.vertcat(*[ca.dot(a, c) - ca.dot(b, s) for a, b in zip(re, im, strict=True)])
+
+    def expression(self, t: Any, theta: Any) -> Any:
+        th = ca.DM(theta) if isinstance(theta, np.ndarray) else theta
+        re, im, w, p = self._split(th)
+        return self._sum(re, im, ca.cos(w * t + p), ca.sin(w * t + p))
+
+    def expression_grid(self, t: Any, theta: Any, step: float, n: int) -> list[Any]:
+        """Channels at ``t + k step`` rotating one (cos, sin) vector: no trig per step."""
+        re, im, w, p = self._split(theta)
+        cd, sd = ca.cos(w * step), ca.sin(w * step)
+        c, s = ca.cos(w * t + p), ca.sin(w * t + p)
+        out = []
+        for _k in range(n + 1):
+            out.append(self._sum(re, im, c, s))
+            c, s = c * cd - s * sd, s * cd + c * sd
+        return out
+
+    def __repr__(self) -> str:
+        return (f"PhasorSum(channels={self.channels}, {self.n_components} components, "
+                f"{self._w.min():.4g}..{self._w.max():.4g} rad/s)")
+
+
+def _in_range(sea: SeaComponents, hydro: ShipHydrodynamics) -> SeaComponents:
+    lo, hi = float(hydro.omega[0]), float(hydro.omega[-1])
+    keep = (sea.omega >= lo * (1 - 1e-12)) & (sea.omega <= hi * (1 + 1e-12))
+    var = sea.amplitude**2
+    outside = float(var[~keep].sum() / max(var.sum(), 1e-300))
+    if not np.any(keep & (sea.amplitude > 0.0)):
+        raise InputError(f"the spectrum has no energy inside the hydrodynamic data range "
+                         f"[{lo:g}, {hi:g}] rad/s ({outside:.1%} of its variance outside)")
+    if outside > OUTSIDE_WARNING:
+        warnings.warn(f"{outside:.1%} of the variance of the sea lies outside the "
+                      f"hydrodynamic data range [{lo:g}, {hi:g}] rad/s and drives no forces",
+                      stacklevel=3)
+    return sea.select(keep)
+
+
+def _excitation(hydro: ShipHydrodynamics, omega: float, heading: float) -> NDArray:
+    """Excitation per metre at one frequency and heading, using the mirror image."""
+    h = heading % 360.0
+    lo, hi = float(hydro.heading_deg[0]), float(hydro.heading_deg[-1])
+    if lo - 1e-9 <= h <= hi + 1e-9:
+        return np.asarray(hydro.at(omega, h).excitation)
+    m = 360.0 - h
+    if lo - 1e-9 <= m <= hi + 1e-9:
+        x = np.array(hydro.at(omega, m).excitation)
+        x[1] = -x[1]  # port-starboard mirror image: roll moment changes sign
+        return x
+    raise InputError(f"wave_heading_deg = {heading:g} deg is out of range; valid range "
+                     f"[{lo:g}, {hi:g}] deg or its mirror image (the hydrodynamic data)")
+
+
+def irregular_wave_forces(hydro: ShipHydrodynamics, sea: SeaComponents, *,
+                          heading_deg: float) -> PhasorSum:
+    """Channels ``F3`` [N], ``F4``, ``F5`` [N*m] of ``sea`` on the ship at ``heading_deg``."""
+    h = check_number("wave_heading_deg", heading_deg, "deg")
+    part = _in_range(sea, hydro)
+    X = np.array([_excitation(hydro, w, h - d) for w, d in zip(part.omega,
+                                                               part.direction_deg, strict=True)])
+    return PhasorSum(channels=WAVE_FORCE_CHANNELS, phasors=(part.amplitude[:, None] * X).T,
+                     omega=part.omega, phase=part.phase, period_s=sea.period_s,
+                     units={"F3": "N", "F4": "N*m", "F5": "N*m"})
+
+
+def irregular_ship_motion(hydro: ShipHydrodynamics, sea: SeaComponents, *,
+                          heading_deg: float, pivot: tuple[float, float, float] = THESIS_PIVOT,
+                          tilt_gravity: bool = True) -> PhasorSum:
+    """Nine pivot channels of the bare hull's RAO motion in ``sea`` (one-way coupling)."""
+    h = check_number("wave_heading_deg", heading_deg, "deg")
+    part = _in_range(sea, hydro)
+    cols = []
+    for w, d, a in zip(part.omega, part.direction_deg, part.amplitude, strict=True):
+        Z = hydro.impedance(float(w))
+        motion = a * np.linalg.solve(Z, _excitation(hydro, float(w), h - d))
+        cols.append(ShipMotionExcitation(frequency_hz=w / (2 * math.pi), motion=tuple(motion),
+                                         pivot=pivot, tilt_gravity=tilt_gravity).phasor_vector())
+    return PhasorSum(channels=PIVOT_CHANNELS, phasors=np.array(cols).T, omega=part.omega,
+                     phase=part.phase, period_s=sea.period_s)
+
