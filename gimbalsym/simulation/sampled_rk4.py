@@ -28,9 +28,9 @@ __all__ = ["simulate_tabulated"]
 _CACHE: dict = {}
 
 
-def _run_function(system: System, substeps: int, h: float, n_steps: int, compiled: bool
-                  ) -> ca.Function:
-    key = (id(system), substeps, h, n_steps, compiled)
+def _step_function(system: System, substeps: int, h: float, compiled: bool) -> ca.Function:
+    """``(z, vec(U), p) -> z1``: one output step, compiled once per system and step size."""
+    key = (id(system), substeps, h, compiled)
     hit = _CACHE.get(key)
     if hit is not None and hit[0] is system:
         return hit[1]
@@ -47,18 +47,25 @@ def _run_function(system: System, substeps: int, h: float, n_steps: int, compile
         k4 = rhs(zk + h * k3, U[:, 2 * j + 2], p)
         zk = zk + (h / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4)
     step = ca.Function("step", [z, ca.vec(U), p], [zk])
-    zm, pm = ca.MX.sym("z", n_z), ca.MX.sym("p", n_p)
-    Um = ca.MX.sym("U", n_c * (2 * substeps + 1), n_steps)
-    Z = step.mapaccum("accum", n_steps)(zm, Um, ca.repmat(pm, 1, n_steps))
-    run = ca.Function("run_tab", [zm, Um, pm], [Z])
     if compiled:
         from ..numeric.compile import compile_functions
 
-        run = compile_functions({"run": run}, f"tab_{system.model.name}")[0]["run"]
+        step = compile_functions({"step": step}, f"tab_{system.model.name}")[0]["step"]
     if len(_CACHE) > 16:
         _CACHE.clear()
-    _CACHE[key] = (system, run)
-    return run
+    _CACHE[key] = (system, step)
+    return step
+
+
+def _run_function(system: System, substeps: int, h: float, n_steps: int, compiled: bool
+                  ) -> ca.Function:
+    """``(z0, U, p) -> Z``: the (compiled) step mapaccum'd over ``n_steps`` (no new C)."""
+    step = _step_function(system, substeps, h, compiled)
+    n_z, n_u, n_p = system.n_z, step.size1_in(1), system.model.n_p
+    zm, pm = ca.MX.sym("z", n_z), ca.MX.sym("p", n_p)
+    Um = ca.MX.sym("U", n_u, n_steps)
+    Z = step.mapaccum("accum", n_steps)(zm, Um, ca.repmat(pm, 1, n_steps))
+    return ca.Function("run_tab", [zm, Um, pm], [Z])
 
 
 def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excitation, *,
