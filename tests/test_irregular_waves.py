@@ -24,6 +24,7 @@ from gimbalsym.excitation.irregular_waves import (
 from gimbalsym.excitation.ship import ShipMotionExcitation
 from gimbalsym.hydro.memory import radiation_memory
 from gimbalsym.simulation.cummins import cummins_model
+from gimbalsym.simulation.irregular_power import confidence_interval, mean_harvested_power
 from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
 from gimbalsym.simulation.system import System
 from gimbalsym.waves import Bretschneider, Jonswap, TabulatedSpectrum, global_sea_states
@@ -168,25 +169,36 @@ def test_bare_hull_motion_spectra_equal_rao_squared_times_spectrum(hydro, memory
 def test_variance_of_mean_harvested_power_shrinks_like_one_over_run_length(hydro, memory):
     model = cummins_model(gimbalsym.load_model("ship_full_gimbal"), memory)
     pto = {"c_pto_theta_p": 0.05, "c_pto_phi_p": 0.05}
-    seeds = range(24)
-    skip = 30.0
-    means = {}
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        for T in (150.0, 600.0):
-            exc = [irregular_wave_forces(hydro, discretise_sea(SEA, seed=s, duration=T + skip),
-                                         heading_deg=150.0) for s in seeds]
-            # the PTO energy is integrated with the state: mean power without output passes
-            system = System(model, channels=exc[0].channels, energy=True)
-            sims = simulate_tabulated(system, exc, duration=T + skip, dt=0.02, substeps=2,
-                                      parameters=system.parameter_vector(pto))
-            k = int(round(skip / 0.02))
-            means[T] = np.array([(s.work["W_pto"][-1] - s.work["W_pto"][k]) / T for s in sims])
-    assert np.all(means[600.0] > 0)
-    ratio = np.var(means[600.0], ddof=1) / np.var(means[150.0], ddof=1)
+    system = System(model, channels=("F3", "F4", "F5"), energy=True)
+    p = system.parameter_vector(pto)
+    runs = {T: mean_harvested_power(system, hydro, SEA, heading_deg=150.0, seeds=range(24),
+                                    duration=T, parameters=p) for T in (150.0, 600.0)}
+    short, long = runs[150.0], runs[600.0]
+    assert np.all(long.per_seed > 0)
+    ratio = np.var(long.per_seed, ddof=1) / np.var(short.per_seed, ddof=1)
     assert 0.08 < ratio < 0.75, ratio  # expected 1/4; 24 seeds: 95 % band ~[0.11, 0.57]
-    # the mean itself does not depend on the run length
-    assert np.mean(means[600.0]) == pytest.approx(np.mean(means[150.0]), rel=0.2)
+    # the confidence interval: Student t over seeds, ~halved by 4x the run length,
+    # and the short runs' interval holds the long runs' mean
+    n = len(short.seeds)
+    want = stats.t.ppf(0.975, n - 1) * np.std(short.per_seed, ddof=1) / math.sqrt(n)
+    assert short.half_width == pytest.approx(want, rel=1e-12)
+    assert 0.3 < long.half_width / short.half_width < 0.85
+    lo, hi = short.interval
+    assert lo < long.mean < hi
+
+
+def test_confidence_interval_bad_input(hydro, memory):
+    with pytest.raises(InputError, match="at least 2 finite values"):
+        confidence_interval([1.0])
+    with pytest.raises(InputError, match="level"):
+        confidence_interval([1.0, 2.0], level=1.5)
+    model = cummins_model(gimbalsym.load_model("ship_3dof"), memory)
+    with pytest.raises(InputError, match="energy=True"):
+        mean_harvested_power(System(model, channels=("F3", "F4", "F5"), energy=False), hydro,
+                             SEA, heading_deg=150.0, seeds=[0, 1], duration=10.0)
+    with pytest.raises(InputError, match="seed must be an integer"):
+        mean_harvested_power(System(model, channels=("F3", "F4", "F5")), hydro, SEA,
+                             heading_deg=150.0, seeds=[0, 1.5], duration=10.0)
 
 
 # ----------------------------------------------------------------------- bad input
