@@ -55,6 +55,7 @@ validation:
 nav:
   - Home: index.md
   - Guides:
+      - Command line: cli.md
       - The full gimbal: full_gimbal.md
       - Waves and sea states: waves.md
       - Ship power: ship_power.md
@@ -62,6 +63,9 @@ nav:
       - Simulation: simulation.md
       - 2-DOF vs full gimbal: comparison.md
       - PTO design: pto_design.md
+      - Ship-coupled pendulums: ship_coupled.md
+      - Irregular seas: irregular_seas.md
+      - Ship design (Chapter 7): ship_design.md
       - Thesis errata: ERRATA.md
   - Notebooks:
       - Chapter 4 ship power: notebooks/chapter4_ship_power.ipynb
