@@ -46,6 +46,10 @@ class PeriodicOrbitError(GimbalsymError, RuntimeError):
     """Newton's method for a periodic orbit failed."""
 
 
+class ConvergenceError(GimbalsymError, RuntimeError):
+    """An iteration (e.g. a mode's added-mass fixed point) did not converge."""
+
+
 class StorageError(GimbalsymError, OSError):
     """A file-system problem the user must fix (CLI exit code 3)."""
 
