@@ -81,3 +81,20 @@ def test_bad_input(hydro, full):
         full.amplitude("welded")
     with pytest.raises(InputError, match="results must hold at least one"):
         plot_roll_damping([])
+
+
+def test_the_pto_adds_almost_no_damping_at_the_roll_resonance():
+    from gimbalsym.linear.ship_modes import ship_modes
+    from gimbalsym.linear.ship_pto import optimal_pto_damping
+
+    hydro = from_analytic(SHIP, omega=2 * np.pi * np.arange(0.4, 2.0001, 0.1),
+                          heading_deg=[150.0, 165.0, 180.0])  # the modes reach 1.8 Hz
+    m = gimbalsym.load_model("ship_full_gimbal")
+    o = optimal_pto_damping(m, hydrodynamics=hydro, frequency_hz=0.9, heading_deg=150.0)
+    free = ship_modes(m, hydrodynamics=hydro)
+    pto = ship_modes(m, hydrodynamics=hydro, parameters=o.parameters())
+    k0, k1 = free.index("phi_s"), pto.index("phi_s")
+    dz = pto.damping_ratios[k1] - free.damping_ratios[k0]
+    assert 0 < dz < 0.002  # measured 0.0599 -> 0.0611
+    # ... while the pendulum modes are damped an order of magnitude more
+    assert pto.damping_ratios[pto.index("phi_p")] > 5 * free.damping_ratios[free.index("phi_p")]

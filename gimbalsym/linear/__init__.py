@@ -6,7 +6,11 @@
 - :mod:`.frequency_response` - pendulum angle and mean PTO power per unit base
   acceleration versus frequency and heading, and for a base-motion spectrum;
 - :mod:`.floquet` - periodic steady states by shooting with CVODES sensitivities,
-  monodromy matrix and Floquet multipliers.
+  monodromy matrix and Floquet multipliers;
+- ship-coupled models (issue 9 section 4): :mod:`.ship_modes` (coupled modes, each at
+  its own hydrodynamic frequency), :mod:`.ship_response` (linear response to regular
+  waves), :mod:`.ship_pto` (optimal PTO damping on the moving ship), :mod:`.ship_roll`
+  (roll bare / locked / free / with PTO).
 
 Importing this package is light (numpy and casadi only; matplotlib inside the
 plotting functions).
@@ -34,12 +38,27 @@ from .linearise import (
     plot_tilt_sweep,
     tilt_sweep,
 )
+from .ship_modes import ShipModes, harvester_mass_sweep, ship_modes
+from .ship_pto import (
+    NonlinearPowerCurve,
+    ShipPTOOptimum,
+    nonlinear_power_curve,
+    optimal_pto_damping,
+)
+from .ship_response import SecondOrderShip, ShipWaveResponse, ship_second_order, wave_response
+from .ship_roll import RollDamping, plot_roll_damping, roll_damping
 
 __all__ = [
     "FrequencyResponse",
     "LinearModel",
     "Modes",
+    "NonlinearPowerCurve",
     "PeriodicOrbit",
+    "RollDamping",
+    "SecondOrderShip",
+    "ShipModes",
+    "ShipPTOOptimum",
+    "ShipWaveResponse",
     "SpectralResponse",
     "TiltSweep",
     "ValidityComparison",
@@ -47,11 +66,19 @@ __all__ = [
     "frequency_response",
     "harmonic_input_phasor",
     "harmonic_inputs",
+    "harvester_mass_sweep",
     "linearise",
     "modes",
+    "nonlinear_power_curve",
+    "optimal_pto_damping",
     "periodic_orbit",
+    "plot_roll_damping",
     "plot_tilt_sweep",
     "plot_validity",
+    "roll_damping",
+    "ship_modes",
+    "ship_second_order",
     "spectral_response",
     "tilt_sweep",
+    "wave_response",
 ]
