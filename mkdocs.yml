@@ -62,6 +62,7 @@ nav:
       - Simulation: simulation.md
       - 2-DOF vs full gimbal: comparison.md
       - PTO design: pto_design.md
+      - Linear analysis on the ship: ship_linear.md
       - Thesis errata: ERRATA.md
   - Notebooks:
       - Chapter 4 ship power: notebooks/chapter4_ship_power.ipynb
