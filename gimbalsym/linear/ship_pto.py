@@ -75,8 +75,8 @@ class ShipPTOOptimum:
     fixed_base_damping
         Joint -> resistive optimum of the same pendulum on a fixed base [N m s/rad].
     fixed_base_power
-        Joint -> mean PTO power of the fixed-base pendulum at its optimum [W], driven by
-        the joint torque the ship-fixed pendulum would feel [W].
+        Joint -> mean PTO power [W] of the pendulum at its fixed-base optimum, driven by
+        the joint torque it would feel on the bare hull's motion (one-way coupling).
     direct_damping
         Joint -> optimum of a direct maximisation of the total power [N m s/rad].
     iterations
@@ -118,10 +118,6 @@ class ShipPTOOptimum:
                              "c_fixed_base_n_m_s_per_rad": self.fixed_base_damping[j]}
                          for j in self.damping},
                 "total_power_w": self.total_power}
-
-
-def _state(so: SecondOrderShip, F: np.ndarray, c: Mapping[str, float]) -> np.ndarray:
-    return so.response(F, c)
 
 
 def _thevenin(so: SecondOrderShip, F: np.ndarray, c: Mapping[str, float], j: str
