@@ -35,7 +35,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ConvergenceError, InputError
+from ..errors import ConvergenceError, InputError, PeriodicOrbitError
 from ..numeric.model import NumericModel
 from ..validation import check_array, check_integer, check_number
 from .ship_modes import _check_hydro, _check_ship_model
@@ -332,6 +332,12 @@ def nonlinear_power_curve(
         Overrides for the nonlinear model.
     transient_periods
         Periods integrated before Newton for the first damping (>= 0).
+
+    Raises
+    ------
+    gimbalsym.errors.PeriodicOrbitError
+        An orbit did not converge or the integrator failed (e.g. the thesis model's
+        ``cos = 0`` singularity at swings near 90 deg).
     """
     from ..excitation.waves import RegularWaveForces
     from .floquet import periodic_orbit
@@ -355,8 +361,15 @@ def nonlinear_power_curve(
     k = model.coordinates.index(axis)
     for n, f in enumerate(fac):
         pars = base | {f"c_pto_{axis}": c_opt * f}
-        orb = periodic_orbit(model, pars, excitation=exc, x_guess=x,
-                             transient_periods=tp if n == 0 else 5)
+        try:
+            orb = periodic_orbit(model, pars, excitation=exc, x_guess=x,
+                                 transient_periods=tp if n == 0 else 5)
+        except RuntimeError as err:  # CVODES gave up (e.g. a swing into a singularity)
+            if isinstance(err, PeriodicOrbitError):
+                raise
+            raise PeriodicOrbitError(
+                f"{model.name!r} at {axis} damping {c_opt * f:.4g} N*m*s/rad: the integrator "
+                f"failed ({str(err).splitlines()[-1].strip()[:120]})") from None
         x = orb.x0
         pw.append(orb.mean_outputs[f"P_pto_{axis}"])
         amp.append(orb.amplitudes(model.n_q)[k])
