@@ -66,6 +66,7 @@ nav:
       - Ship-coupled pendulums: ship_coupled.md
       - Irregular seas: irregular_seas.md
       - Ship design (Chapter 7): ship_design.md
+      - Linear analysis on the ship: ship_linear.md
       - Thesis errata: ERRATA.md
   - Notebooks:
       - Chapter 4 ship power: notebooks/chapter4_ship_power.ipynb
