@@ -1,0 +1,202 @@
+"""The Chapter 6 experiment (thesis Section 6.2.4) on the coupled and one-way models.
+
+:func:`run_ship_campaign` runs one (model, configuration) over frequencies x headings,
+one batched compiled RK4 call per frequency, resumable exactly as the Chapter 5
+campaign (:mod:`.campaign`): finished frequencies are written atomically to
+``<out>/.<stem>.parts/<key>/`` (key = everything that determines the numbers: settings,
+model, configuration, parameters, hydrodynamic data, model content hash, versions;
+checksummed), the result ``<out>/ch6_<model>_<config>.nc`` atomically at the end, under
+an output lock.  :func:`run_ship_grid` runs every (model, configuration) of the grid.
+Models and configurations: :mod:`.ship_configs`; settings and hydrodynamics:
+:mod:`.ship_settings`; the measures: :mod:`.ship_runs`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .results import save_netcdf
+from .ship_configs import CONFIGURATIONS, MODELS, ONE_WAY, RunSpec, run_spec
+from .ship_runs import run_block, spec_system
+from .ship_settings import ShipCampaignSettings, check_inside, hydrodynamics
+from .store import PartStore, output_lock, record_key, remove_stale_temporaries
+
+__all__ = ["GRID", "hydro_digest", "result_path", "run_ship_campaign", "run_ship_grid"]
+
+PART_FORMAT = 1
+
+GRID: tuple[tuple[str, str], ...] = tuple(
+    (m, c) for m in MODELS for c in CONFIGURATIONS
+    if not (m in ONE_WAY and c in ("bare", "locked")))
+"""Every (model, configuration) pair of the Chapter 6 grid (one-way: free and PTO)."""
+
+
+def hydro_digest(hydro: Any) -> str:
+    """SHA-256 of the hydrodynamic data (part of the resume key)."""
+    h = hashlib.sha256(hydro.source.encode())
+    for name in ("omega", "heading_deg", "added_mass", "damping", "restoring", "inertia",
+                 "excitation"):
+        h.update(np.ascontiguousarray(getattr(hydro, name)).tobytes())
+    return h.hexdigest()
+
+
+def result_path(out_dir: str | Path, model: str, config: str) -> Path:
+    """``<out_dir>/ch6_<model>_<config>.nc``."""
+    return Path(out_dir) / f"ch6_{model}_{config}.nc"
+
+
+def _record(spec: RunSpec, s: ShipCampaignSettings, hydro: Any, model_hash: str
+            ) -> dict[str, Any]:
+    import casadi
+
+    from ..provenance import __version__
+
+    return s.record() | {"model": spec.model, "config": spec.config,
+                         "catalogue": spec.catalogue, "parameters": spec.parameters,
+                         "hydro_sha256": hydro_digest(hydro), "model_sha256": model_hash,
+                         "gimbalsym": __version__, "casadi": casadi.__version__,
+                         "part_format": PART_FORMAT}
+
+
+def _attrs(spec: RunSpec, s: ShipCampaignSettings, hydro: Any) -> dict[str, Any]:
+    reading = {"connected": "P_elec: one generator per axis shorted through R_t "
+                            "(n_gen = 1, R_load = 0), torque in the dynamics",
+               "thesis": "P_thesis = (k_e N qd)^2 / R_t from the speeds (eqs 5.18-5.19), "
+                         "with-PTO Coulomb torques only, not extracted (the thesis's)",
+               "": "no PTO"}[spec.pto_reading]
+    return {"model": spec.model, "config": spec.config, "catalogue": spec.catalogue,
+            "coupling": "one-way" if spec.one_way else "two-way",
+            "description": spec.description, "pto_reading": spec.pto_reading or "none",
+            "pto_model": reading, "hydro_source": hydro.source,
+            "settings": json.dumps(s.as_dict()), "parameters": json.dumps(spec.parameters),
+            "integrator": f"RK4, output step {s.dt:g} s, internal step {s.dt / s.substeps:g} s",
+            "transfer_functions": "tf_heave = Z_a/zeta_a [m/m]; tf_roll = Phi_a/(k zeta_a), "
+                                  "tf_pitch = Theta_a/(k zeta_a) [-], k = omega^2/g",
+            "source": "gimbalsym.simulation.ship_campaign (thesis Section 6.2.4)"}
+
+
+def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings | None = None,
+                      hydro: Any = None, out_dir: str | Path | None = None,
+                      progress: bool = True, histories: bool = True,
+                      on_block: Callable[[float], None] | None = None) -> Any:
+    """Run one (model, configuration) of the Chapter 6 grid.
+
+    Parameters
+    ----------
+    model, config
+        See :mod:`.ship_configs` (``InputError`` naming the valid ones).
+    settings
+        :class:`ShipCampaignSettings` (default: Section 6.2.4).
+    hydro
+        :class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics` (default:
+        :func:`~.ship_settings.hydrodynamics` of the settings).  Frequencies or headings
+        outside it are refused.
+    out_dir
+        Write :func:`result_path` and resume from its finished frequencies; ``None``:
+        in memory only.
+    progress
+        tqdm bar, one tick per frequency.
+    histories
+        Keep the state time histories (float32) on ``(frequency, heading, time)``.
+    on_block
+        Called with each finished frequency [Hz].
+
+    Returns
+    -------
+    xarray.Dataset
+        Measures on ``(frequency, heading)`` (:mod:`.ship_runs`), attributes naming the
+        model, configuration, PTO reading and hydrodynamic source.
+    """
+    spec = run_spec(model, config)
+    s = settings or ShipCampaignSettings()
+    hydro = hydro if hydro is not None else hydrodynamics(s)
+    check_inside(hydro, s)
+    if out_dir is None:
+        blocks = _blocks(spec, hydro, s, None, progress, histories, on_block)
+        return _merge(blocks, spec, s, hydro)
+    final = result_path(out_dir, model, config)
+    with output_lock(final):
+        model_hash = spec_system(spec, energy=False).model.content_hash
+        rec = _record(spec, s, hydro, model_hash) | {"histories": bool(histories)}
+        store = PartStore(final, rec)
+        remove_stale_temporaries(final.parent, [final.name], store.root)
+        store.prepare()
+        blocks = _blocks(spec, hydro, s, store, progress, histories, on_block)
+        ds = _merge(blocks, spec, s, hydro)
+        save_netcdf(ds, final)
+        store.discard()
+    return ds
+
+
+def _blocks(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, store: PartStore | None,
+            progress: bool, histories: bool, on_block: Callable[[float], None] | None
+            ) -> list[Any]:
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=len(s.frequencies_hz), desc=f"{spec.model} {spec.config}",
+                   unit="freq")
+    out = []
+    try:
+        for f in s.frequencies_hz:
+            name = f"f_{f!r}"
+            block = store.load(name, check=_same_grid(f, s)) if store is not None else None
+            if block is None:
+                block = run_block(spec, hydro, s, (f,), histories=histories)
+                if store is not None:
+                    store.save(name, block)
+            out.append(block)
+            if bar is not None:
+                bar.update(1)
+            if on_block is not None:
+                on_block(f)
+    finally:
+        if bar is not None:
+            bar.close()
+    return out
+
+
+def _same_grid(f: float, s: ShipCampaignSettings) -> Callable[[Any], str | None]:
+    def check(ds: Any) -> str | None:
+        if (list(ds["frequency"].values) != [f]
+                or tuple(float(h) for h in ds["heading"].values) != s.headings_deg):
+            return f"its grid is not frequency {f!r} Hz x headings {s.headings_deg}"
+        return None
+
+    return check
+
+
+def _merge(blocks: list[Any], spec: RunSpec, s: ShipCampaignSettings, hydro: Any) -> Any:
+    import xarray as xr
+
+    ds = xr.concat(blocks, dim="frequency")
+    ds["frequency"].attrs["units"] = "Hz"
+    ds.attrs.update(_attrs(spec, s, hydro))
+    return ds
+
+
+def run_ship_grid(pairs: Sequence[tuple[str, str]] = GRID, *,
+                  settings: ShipCampaignSettings | None = None, hydro: Any = None,
+                  out_dir: str | Path | None = None, progress: bool = True,
+                  histories: bool = True) -> dict[tuple[str, str], Any]:
+    """:func:`run_ship_campaign` of every ``(model, config)`` pair (one hydrodynamic data set)."""
+    s = settings or ShipCampaignSettings()
+    for m, c in pairs:
+        run_spec(m, c)  # refuse bad pairs before any work
+    hydro = hydro if hydro is not None else hydrodynamics(s)
+    check_inside(hydro, s)
+    return {(m, c): run_ship_campaign(m, c, settings=s, hydro=hydro, out_dir=out_dir,
+                                      progress=progress, histories=histories)
+            for m, c in pairs}
+
+
+def grid_key(settings: ShipCampaignSettings, hydro: Any) -> str:
+    """Short hash of a grid's settings and hydrodynamics (for file names of summaries)."""
+    return record_key(settings.record() | {"hydro": hydro_digest(hydro)})[:12]

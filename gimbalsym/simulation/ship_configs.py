@@ -1,0 +1,127 @@
+"""The Chapter 6 experiment's models and configurations (thesis Section 6.2.4).
+
+Models (``--model``)
+    ``ship_gimbal_2dof``  the thesis's coupled model (two-way, Section 6.1);
+    ``ship_full_gimbal``  ship + gimbal bodies in one Lagrangian (two-way);
+    ``gimbal_2dof``, ``full_gimbal``  the pendulum alone, driven by the bare hull's RAO
+    motion (:class:`~gimbalsym.excitation.ship.ShipMotionExcitation`, one-way coupling).
+
+Configurations (``--config``)
+    ``bare``        bare hull (``ship_3dof`` for the full model; the thesis model with the
+                    pendulum locked and massless, i.e. eqs 6.1-6.3 without feedback);
+    ``locked``      pendulum locked (a rigid mass on the ship);
+    ``free``        pendulum free, without PTO units (Table 5.1 friction);
+    ``pto``         with PTO units, the energy-consistent generator: one generator per axis
+                    shorted through ``R_t`` (``n_gen = 1``, ``R_load = 0``), power
+                    ``P_elec`` extracted from the motion;
+    ``pto_thesis``  with PTO units as the thesis simulated them: with-PTO Coulomb torques
+                    only (``n_gen = 0``), power read afterwards from the speed,
+                    ``(k_e N qd)^2 / R_t`` (eqs 5.18-5.19), never extracted.
+
+One-way coupling has no ``bare``/``locked`` runs: its ship motion *is* the bare hull's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..errors import InputError
+from ..prototype import full_gimbal_parameters, gimbal_2dof_parameters
+
+__all__ = ["CONFIGURATIONS", "MODELS", "PENDULUM", "SHIP", "RunSpec", "check_combination",
+           "run_spec"]
+
+MODELS: tuple[str, ...] = ("ship_gimbal_2dof", "ship_full_gimbal", "gimbal_2dof", "full_gimbal")
+"""Two-way coupled models, then the one-way (pendulum-only) ones."""
+
+ONE_WAY: tuple[str, ...] = ("gimbal_2dof", "full_gimbal")
+
+CONFIGURATIONS: tuple[str, ...] = ("bare", "locked", "free", "pto", "pto_thesis")
+
+SHIP: tuple[str, str, str] = ("z_s", "phi_s", "theta_s")
+PENDULUM: tuple[str, str] = ("theta_p", "phi_p")
+
+#: Scale of the thesis model's "massless" pendulum (its reaction ~1e-9 of the real one).
+MASSLESS = 1e-9
+_MASS_LIKE = ("m_theta_p", "I_theta_p", "tau_c_theta_p", "m_phi_p", "I_phi_p", "tau_c_phi_p")
+
+
+def check_combination(model: str, config: str) -> None:
+    """``InputError`` naming the valid models/configurations (one line)."""
+    if model not in MODELS:
+        raise InputError(f"model = {model!r} is not a Chapter 6 model; valid models are "
+                         f"{', '.join(MODELS)}")
+    if config not in CONFIGURATIONS:
+        raise InputError(f"config = {config!r} is not a Chapter 6 configuration; valid "
+                         f"configurations are {', '.join(CONFIGURATIONS)}")
+    if model in ONE_WAY and config in ("bare", "locked"):
+        raise InputError(f"config = {config!r} needs a two-way model; one-way coupling "
+                         f"({model}) runs the configurations free, pto, pto_thesis")
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """What a (model, configuration) pair runs.
+
+    Attributes
+    ----------
+    catalogue
+        Catalogue model actually integrated.
+    locked
+        Locked coordinates.
+    parameters
+        Pendulum/PTO parameter overrides (hydrodynamics are set per frequency).
+    one_way
+        Driven by the bare hull's RAO motion instead of wave forces.
+    pto_reading
+        ``"connected"``, ``"thesis"`` or ``""`` (no PTO).
+    """
+
+    model: str
+    config: str
+    catalogue: str
+    locked: tuple[str, ...]
+    parameters: dict[str, float]
+    one_way: bool
+    pto_reading: str
+
+    @property
+    def description(self) -> str:
+        how = "one-way (bare-hull RAO motion)" if self.one_way else "two-way"
+        return f"{self.model} ({how}), configuration {self.config}"
+
+
+def _pendulum_parameters(catalogue: str, *, pto: bool) -> dict[str, float]:
+    if catalogue in ("ship_gimbal_2dof", "gimbal_2dof"):
+        return dict(gimbal_2dof_parameters(pto=pto))
+    from ..numeric.loader import load_model
+
+    names = load_model(catalogue).parameters
+    # full_gimbal's general bodies map onto the ship model's principal ones (zeros dropped)
+    return {k: v for k, v in full_gimbal_parameters(pto=pto).items()
+            if k in names or v != 0.0}
+
+
+def run_spec(model: str, config: str) -> RunSpec:
+    """The :class:`RunSpec` of ``model`` in ``config`` (module docstring)."""
+    check_combination(model, config)
+    one_way = model in ONE_WAY
+    if config == "bare":
+        if model == "ship_full_gimbal":
+            return RunSpec(model, config, "ship_3dof", (), {}, False, "")
+        params = {k: v * MASSLESS for k, v in
+                  _pendulum_parameters(model, pto=False).items() if k in _MASS_LIKE}
+        return RunSpec(model, config, model, PENDULUM, params, False, "")
+    if config == "locked":
+        return RunSpec(model, config, model, PENDULUM, {}, False, "")
+    pto = config.startswith("pto")
+    params = _pendulum_parameters(model, pto=pto)
+    reading = ""
+    if config == "pto":
+        params |= {"n_gen_theta_p": 1.0, "n_gen_phi_p": 1.0, "R_load_theta_p": 0.0,
+                   "R_load_phi_p": 0.0}
+        reading = "connected"
+    elif config == "pto_thesis":
+        params |= {"n_gen_theta_p": 0.0, "n_gen_phi_p": 0.0}
+        reading = "thesis"
+    return RunSpec(model, config, model, (), params, one_way, reading)

@@ -1,0 +1,196 @@
+"""Batched runs of one Chapter 6 (model, configuration) over frequencies x headings.
+
+Every run of a block goes through one compiled, mapped RK4 call
+(:func:`~.integrators.simulate_batch`): the hydrodynamic coefficients of each frequency
+are per-run parameters, the wave forces (or, one-way, the bare hull's RAO motion) are
+one excitation family.  Measures of the last ``window`` seconds:
+
+* ship motion (two-way): first-harmonic amplitudes ``amp_<q>`` [m, rad] and phases
+  relative to the wave at the CG, and the thesis's transfer functions
+  ``tf_heave = Z_a / zeta_a`` [m/m], ``tf_roll = Phi_a / (k zeta_a)``,
+  ``tf_pitch = Theta_a / (k zeta_a)`` [-] (``k = omega^2 / g``, deep water);
+  one-way runs carry the bare hull's (their ship motion is the RAO);
+* ``rms_<q>`` [rad] of every coordinate (Figs 6.20-6.25 for the pendulum);
+* powers [W]: ``mean_P_elec`` (connected generator, extracted from the motion) and
+  ``mean_P_thesis`` (eqs 5.18-5.19 read from the pendulum speeds, ``theta_p``/``phi_p``
+  only) with their per-axis parts, ``mean_P_pto``, ``mean_P_friction``;
+* the energy audit: ``wave_work``, ``hull_losses`` (radiation + viscous), ``joint_losses``,
+  ``harvest``, ``delta_energy``, ``energy_residual`` [J] and ``energy_closure`` [-].
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from ..constants import G
+from .audit import audit
+from .integrators import simulate_batch
+from .results import _mean, _window, steady_state
+from .ship_configs import PENDULUM, SHIP, RunSpec
+from .ship_settings import ShipCampaignSettings
+from .system import System
+from .thesis_pto import thesis_power_factor
+
+__all__ = ["run_block", "spec_system"]
+
+_DEG = {"z_s": False, "phi_s": True, "theta_s": True}
+
+
+def spec_system(spec: RunSpec, *, energy: bool = True) -> System:
+    """The :class:`System` of a run spec (wave-force channels, or pivot channels one-way)."""
+    from ..excitation.channels import PIVOT_CHANNELS
+    from ..excitation.waves import WAVE_FORCE_CHANNELS
+    from ..numeric.loader import load_model
+
+    channels = PIVOT_CHANNELS if spec.one_way else WAVE_FORCE_CHANNELS
+    return System(load_model(spec.catalogue), locked=spec.locked, channels=channels,
+                  energy=energy)
+
+
+def _excitations(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
+                 pairs: list[tuple[float, float]]) -> tuple[list[Any], list[dict[str, float]]]:
+    from ..excitation.ship import ShipMotionExcitation
+    from ..excitation.waves import RegularWaveForces
+
+    excs, params = [], []
+    pivot = dict(zip(("x_pp", "y_pp", "z_pp"), s.pivot, strict=True))
+    for f, h in pairs:
+        if spec.one_way:
+            excs.append(ShipMotionExcitation.from_hydrodynamics(
+                hydro, frequency_hz=f, heading_deg=h, wave_amplitude=s.wave_amplitude,
+                pivot=s.pivot))
+            params.append(dict(spec.parameters))
+        else:
+            e = RegularWaveForces(hydrodynamics=hydro, frequency_hz=f, heading_deg=h,
+                                  wave_amplitude=s.wave_amplitude)
+            excs.append(e)
+            extra = pivot if spec.catalogue != "ship_3dof" else {}
+            params.append({**e.parameters, **extra, **spec.parameters})
+    return excs, params
+
+
+def harmonic(t: np.ndarray, y: np.ndarray, omega: float) -> complex:
+    """Complex amplitude ``Y`` of ``y ~ Re(Y e^{i omega t}) + c`` (least squares)."""
+    A = np.column_stack([np.cos(omega * t), -np.sin(omega * t), np.ones_like(t)])
+    c, *_ = np.linalg.lstsq(A, y, rcond=None)
+    return complex(c[0], c[1])
+
+
+def _ship_measures(sim: Any, spec: RunSpec, hydro: Any, f: float, h: float,
+                   s: ShipCampaignSettings) -> dict[str, float]:
+    w = 2 * math.pi * f
+    k = w * w / G
+    if spec.one_way:
+        X = s.wave_amplitude * hydro.rao(omega=[w], heading_deg=[h])[0, 0]
+    else:
+        sel = _window(sim.t, s.window)
+        m = sim.system.model
+        X = np.array([harmonic(sim.t[sel], sim.x[sel, m.coordinates.index(q)], w)
+                      for q in SHIP])
+    out: dict[str, float] = {}
+    za = max(s.wave_amplitude, 1e-300)
+    for q, x in zip(SHIP, X, strict=True):
+        out[f"amp_{q}"] = float(abs(x))
+        out[f"phase_{q}"] = float(np.degrees(np.angle(x))) if abs(x) > 0 else 0.0
+    out["tf_heave"] = out["amp_z_s"] / za
+    out["tf_roll"] = out["amp_phi_s"] / (k * za)
+    out["tf_pitch"] = out["amp_theta_s"] / (k * za)
+    return out
+
+
+def _power_measures(sim: Any, spec: RunSpec, s: ShipCampaignSettings) -> dict[str, float]:
+    m = sim.system.model
+    sel = _window(sim.t, s.window)
+    t = sim.t[sel]
+    out: dict[str, float] = {}
+    if not spec.pto_reading:
+        return out
+    factor = thesis_power_factor(m.parameter_dict(sim.p))
+    total = 0.0
+    for c in PENDULUM:  # the ship's coordinates carry no generator (campaign.thesis_power
+        qd = sim.x[sel, m.n_q + m.coordinates.index(c)]  # would sum them too)
+        out[f"mean_P_thesis_{c}"] = _mean(t, factor * qd * qd)
+        total += out[f"mean_P_thesis_{c}"]
+    out["mean_P_thesis"] = total
+    return out
+
+
+def _audit_measures(sim: Any) -> dict[str, float]:
+    a = audit(sim)
+    sig = sim.signals()
+    t = sim.t
+
+    def work(name: str) -> float:
+        if name not in sig:
+            return 0.0
+        return float(np.trapezoid(np.asarray(sig[name], dtype=float).ravel(), t))
+
+    hull = work("P_hull") if "P_hull" in sig else work("P_radiation")
+    wave = work("P_wave") if "P_wave" in sig else a.base_work  # one-way: the pivot's work
+    return {"wave_work": wave, "hull_losses": hull, "joint_losses": a.friction,
+            "harvest": a.pto, "electrical": a.electrical, "delta_energy": a.delta_energy,
+            "energy_residual": a.residual, "energy_closure": a.relative_closure}
+
+
+UNITS = {"amp_z_s": "m", "amp_phi_s": "rad", "amp_theta_s": "rad", "tf_heave": "m/m",
+         "tf_roll": "-", "tf_pitch": "-", "energy_closure": "-"}
+
+
+def _unit(name: str) -> str:
+    if name in UNITS:
+        return UNITS[name]
+    if name.startswith("phase_"):
+        return "deg"
+    if name.startswith("mean_P"):
+        return "W"
+    if name.endswith("_dot"):
+        return "rad/s" if not name.startswith("rms_z_s") else "m/s"
+    if name.startswith(("rms_", "peak_", "avg_peak_")):
+        return "m" if "z_s" in name else "rad"
+    if name in ("wave_work", "hull_losses", "joint_losses", "harvest", "electrical",
+                "delta_energy", "energy_residual"):
+        return "J"
+    return ""
+
+
+def run_block(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
+              frequencies_hz: tuple[float, ...], *, histories: bool = True) -> Any:
+    """Dataset of ``frequencies_hz`` x ``s.headings_deg`` (one batched RK4 call)."""
+    import xarray as xr
+
+    system = spec_system(spec)
+    pairs = [(f, h) for f in frequencies_hz for h in s.headings_deg]
+    excs, params = _excitations(spec, hydro, s, pairs)
+    P = np.array([system.parameter_vector(p) for p in params])
+    sims = simulate_batch(system, excs, duration=s.duration, parameters=P, dt=s.dt,
+                          substeps=s.substeps, n_threads=s.n_threads,
+                          compiled=s.compiled)
+    rows = []
+    for (f, h), sim in zip(pairs, sims, strict=True):
+        mm = steady_state(sim, window=s.window)
+        mm = {k: v for k, v in mm.items() if not k.startswith("mean_P_base")}
+        mm |= _ship_measures(sim, spec, hydro, f, h, s)
+        mm |= _power_measures(sim, spec, s)
+        mm |= _audit_measures(sim)
+        rows.append(mm)
+    nf, nh = len(frequencies_hz), len(s.headings_deg)
+    data: dict[str, Any] = {}
+    for key in rows[0]:
+        arr = np.array([r.get(key, np.nan) for r in rows], dtype=float).reshape(nf, nh)
+        data[key] = (("frequency", "heading"), arr, {"units": _unit(key)})
+    if histories:
+        m = system.model
+        for i, name in enumerate(m.states):
+            unit = ("m/s" if name == "z_s_dot" else "m" if name == "z_s" else
+                    "rad/s" if name.endswith("_dot") else "rad")
+            x = np.stack([sim.x[:, i] for sim in sims]).astype(np.float32)
+            data[name] = (("frequency", "heading", "time"), x.reshape(nf, nh, -1),
+                          {"units": unit})
+    coords = {"frequency": ("frequency", np.array(frequencies_hz), {"units": "Hz"}),
+              "heading": ("heading", np.array(s.headings_deg), {"units": "deg"})}
+    if histories:
+        coords["time"] = ("time", sims[0].t, {"units": "s"})
+    return xr.Dataset(data, coords=coords)

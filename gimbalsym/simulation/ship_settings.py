@@ -1,0 +1,212 @@
+"""Settings of the Chapter 6 grid and the hydrodynamics it runs on (thesis Section 6.2.4).
+
+Defaults: ``zeta_a = 0.035 m``, 0.5-1.2 Hz in 0.1 Hz steps, headings 180/165/150 deg,
+ship stationary, 60 s runs, the last 30 s as steady state, the HMS Queen Mary model.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..errors import InputError
+from ..excitation.ship import THESIS_PIVOT
+from ..validation import check_choice, collect
+from .integrators import check_step
+from .results import STEADY_WINDOW
+
+__all__ = ["FREQUENCIES_HZ", "HEADINGS_DEG", "HYDRO_SOURCES", "WAVE_AMPLITUDE",
+           "ShipCampaignSettings", "check_pivot", "hydrodynamics"]
+
+FREQUENCIES_HZ: tuple[float, ...] = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2)
+"""Section 6.2.4 wave frequencies [Hz]."""
+
+HEADINGS_DEG: tuple[float, ...] = (180.0, 165.0, 150.0)
+"""Section 6.2.4 headings [deg] (180 = head seas)."""
+
+WAVE_AMPLITUDE = 0.035
+"""Section 6.2.4 wave amplitude ``zeta_a`` [m]."""
+
+HYDRO_SOURCES: tuple[str, ...] = ("auto", "capytaine", "analytic")
+
+#: Converged RK4 for the ship grid: 0.01 s output, 4 substeps (2.5 ms internal step;
+#: halving it changes pendulum RMS and power by < 1e-4 relative, see the tests).
+SHIP_SUBSTEPS = 4
+
+
+@dataclass(frozen=True)
+class ShipCampaignSettings:
+    """Settings of a Chapter 6 run (keyword-only, SI units).
+
+    Attributes
+    ----------
+    frequencies_hz
+        Wave frequencies [Hz] (inside the hydrodynamic data).
+    headings_deg
+        Ship headings relative to the waves [deg] (inside the hydrodynamic data).
+    wave_amplitude
+        Wave amplitude ``zeta_a`` [m] (>= 0).
+    duration, window
+        Simulated time and steady-state window [s] (``duration >= window``).
+    dt, substeps
+        Output step [s] and RK4 steps per output step.
+    ship
+        Ship catalogue name (``gimbalsym.ship.catalogue``).
+    pivot
+        Pivot ``(x_pp, y_pp, z_pp)`` [m] from the ship's CG (Table 6.1 default).
+    hydro_source
+        ``"auto"`` (Capytaine, cached, when importable; analytic otherwise),
+        ``"capytaine"`` or ``"analytic"``.
+    panel_size
+        Capytaine panel size [m].
+    n_threads
+        Threads of the batched evaluation (does not change the numbers).
+    compiled
+        Compile the batched RK4 to C (default; ``False`` runs on the CasADi VM: no
+        compilation, slower steps - short test runs).  Does not change the numbers.
+    """
+
+    frequencies_hz: tuple[float, ...] = field(default=FREQUENCIES_HZ, kw_only=True)
+    headings_deg: tuple[float, ...] = field(default=HEADINGS_DEG, kw_only=True)
+    wave_amplitude: float = field(default=WAVE_AMPLITUDE, kw_only=True)
+    duration: float = field(default=60.0, kw_only=True)
+    window: float = field(default=STEADY_WINDOW, kw_only=True)
+    dt: float = field(default=0.01, kw_only=True)
+    substeps: int = field(default=SHIP_SUBSTEPS, kw_only=True)
+    ship: str = field(default="hms_queen_mary_model", kw_only=True)
+    pivot: tuple[float, float, float] = field(default=THESIS_PIVOT, kw_only=True)
+    hydro_source: str = field(default="auto", kw_only=True)
+    panel_size: float = field(default=0.12, kw_only=True)
+    n_threads: int = field(default=2, kw_only=True)
+    compiled: bool = field(default=True, kw_only=True)
+
+    def __post_init__(self) -> None:
+        from ..ship.catalogue import ship_names
+
+        with collect() as v:
+            freqs = tuple(v.number("freq_hz", f, "Hz", lower=0.0, lower_inclusive=False)
+                          for f in self.frequencies_hz)
+            heads = tuple(v.number("wave_heading_deg", h, "deg", lower=0.0, upper=360.0,
+                                   upper_inclusive=False) for h in self.headings_deg)
+            amp = v.number("wave_amplitude_m", self.wave_amplitude, "m", lower=0.0)
+            win = v.number("window_s", self.window, "s", lower=0.0, lower_inclusive=False)
+            dur = v.number("duration_s", self.duration, "s",
+                           lower=win if win is not None else 0.0)
+            dt = v.number("dt_s", self.dt, "s", lower=0.0, lower_inclusive=False)
+            sub = v.integer("substeps", self.substeps, lower=1)
+            v.choice("ship", self.ship, ship_names())
+            v.choice("hydro_source", self.hydro_source, HYDRO_SOURCES)
+            panel = v.number("panel_size_m", self.panel_size, "m", lower=0.0,
+                             lower_inclusive=False)
+            thr = v.integer("threads", self.n_threads, lower=1)
+            if not freqs or not heads:
+                v.fail("freq_hz and wave_heading_deg need at least one value each")
+        pivot = tuple(float(x) for x in self.pivot)
+        if len(pivot) != 3:
+            raise InputError(f"pivot must be (x_pp, y_pp, z_pp) [m], got {self.pivot!r}")
+        check_pivot(self.ship, pivot)
+        check_step(dt, [_Periodic(f) for f in freqs])
+        for name, val in (("frequencies_hz", freqs), ("headings_deg", heads),
+                          ("wave_amplitude", amp), ("window", win), ("duration", dur),
+                          ("dt", dt), ("substeps", sub), ("panel_size", panel),
+                          ("n_threads", thr), ("pivot", pivot),
+                          ("compiled", bool(self.compiled))):
+            object.__setattr__(self, name, val)
+
+    def as_dict(self) -> dict[str, Any]:
+        return {k: getattr(self, k) for k in self.__dataclass_fields__}
+
+    def record(self) -> dict[str, Any]:
+        """What determines the numbers (without ``n_threads``)."""
+        rec = self.as_dict()
+        rec.pop("n_threads")
+        rec.pop("compiled")
+        return rec
+
+
+class _Periodic:
+    """Just enough of an excitation for :func:`check_step` (its highest frequency)."""
+
+    def __init__(self, f_hz: float) -> None:
+        self.max_frequency_hz = f_hz
+
+
+def pivot_bounds(ship_name: str) -> tuple[tuple[float, float], ...]:
+    """Box [m] from the ship's CG that a pivot must lie in: ``(x, y, z)`` ranges.
+
+    x within the overall length about midships, y within the overall beam, z from the
+    keel up to half a waterline length above it (the harvester's frame stands above the
+    deck: Table 6.1's pivot is 0.41 m above the CG, 0.30 m above the 0.19 m deep hull).
+    """
+    from ..ship.catalogue import get_ship
+
+    s = get_ship(ship_name)
+    half_l = 0.5 * (s.length_overall or s.length_wl)
+    half_b = 0.5 * (s.beam_overall or s.beam)
+    x_mid = -s.lcg  # midships seen from the CG
+    return ((x_mid - half_l, x_mid + half_l), (-half_b, half_b),
+            (-s.vcg, -s.vcg + 0.5 * s.length_wl))
+
+
+def check_pivot(ship_name: str, pivot: tuple[float, float, float]) -> None:
+    """``InputError`` when the pivot is outside :func:`pivot_bounds` (all axes at once)."""
+    bounds = pivot_bounds(ship_name)
+    with collect() as v:
+        for name, value, (lo, hi) in zip(("x_pp", "y_pp", "z_pp"), pivot, bounds,
+                                         strict=True):
+            if not (math.isfinite(value) and lo <= value <= hi):
+                v.fail(f"{name} = {value:g} m is outside the hull's bounding box of "
+                       f"{ship_name}; valid range [{lo:.4g}, {hi:.4g}] m")
+
+
+def hydrodynamics(settings: ShipCampaignSettings, *, frequencies_hz: Any = None,
+                  headings_deg: Any = None) -> Any:
+    """The :class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics` of a run.
+
+    Computed on the Section 6.2.4 grid (0.5-1.2 Hz, 150-180 deg) joined with the
+    requested frequencies/headings; runs outside it are refused by :func:`check_inside`.
+    Capytaine results are cached (``$GIMBALSYM_CACHE_DIR/hydro``).
+    """
+    from ..hydro.coefficients import from_analytic, from_capytaine
+    from ..ship.catalogue import get_ship
+
+    ship = get_ship(settings.ship)
+    f = np.union1d(FREQUENCIES_HZ, frequencies_hz if frequencies_hz is not None
+                   else settings.frequencies_hz)
+    h = np.union1d(HEADINGS_DEG, headings_deg if headings_deg is not None
+                   else settings.headings_deg)
+    f = f[(f >= FREQUENCIES_HZ[0] - 1e-12) & (f <= FREQUENCIES_HZ[-1] + 1e-12)]
+    h = h[(h >= min(HEADINGS_DEG)) & (h <= max(HEADINGS_DEG))]
+    source = settings.hydro_source
+    if source == "auto":
+        try:
+            import capytaine  # noqa: F401
+            source = "capytaine"
+        except ImportError:
+            source = "analytic"
+    if source == "capytaine":
+        return from_capytaine(ship, omega=2 * np.pi * f, heading_deg=h,
+                              panel_size=settings.panel_size)
+    return from_analytic(ship, omega=2 * np.pi * f, heading_deg=h)
+
+
+def check_inside(hydro: Any, settings: ShipCampaignSettings) -> None:
+    """One-line ``InputError`` for frequencies/headings outside the hydrodynamic data."""
+    f_lo, f_hi = (float(x) / (2 * math.pi) for x in (hydro.omega[0], hydro.omega[-1]))
+    h_lo, h_hi = float(hydro.heading_deg[0]), float(hydro.heading_deg[-1])
+    with collect() as v:
+        for f in settings.frequencies_hz:
+            if not f_lo - 1e-9 <= f <= f_hi + 1e-9:
+                v.fail(f"freq_hz = {f:g} Hz is outside the hydrodynamic data ({hydro.source}); "
+                       f"valid range [{f_lo:.4g}, {f_hi:.4g}] Hz")
+        for h in settings.headings_deg:
+            if not h_lo - 1e-9 <= h <= h_hi + 1e-9:
+                v.fail(f"wave_heading_deg = {h:g} deg is not covered by the hydrodynamic data "
+                       f"({hydro.source}); valid range [{h_lo:g}, {h_hi:g}] deg")
+
+
+def check_source(name: str) -> str:
+    return check_choice("hydro_source", name, HYDRO_SOURCES)
