@@ -15,7 +15,8 @@ from __future__ import annotations
 
 import hashlib
 import json
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -84,7 +85,8 @@ def _attrs(spec: RunSpec, s: ShipCampaignSettings, hydro: Any) -> dict[str, Any]
 def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings | None = None,
                       hydro: Any = None, out_dir: str | Path | None = None,
                       progress: bool = True, histories: bool = True,
-                      on_block: Callable[[float], None] | None = None) -> Any:
+                      on_block: Callable[[float], None] | None = None,
+                      parameters: Mapping[str, float] | None = None) -> Any:
     """Run one (model, configuration) of the Chapter 6 grid.
 
     Parameters
@@ -106,6 +108,9 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
         Keep the state time histories (float32) on ``(frequency, heading, time)``.
     on_block
         Called with each finished frequency [Hz].
+    parameters
+        Model parameter overrides on top of the configuration's and the hydrodynamics'
+        (``--set``; checked against the model's parameter specs).
 
     Returns
     -------
@@ -114,6 +119,9 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
         model, configuration, PTO reading and hydrodynamic source.
     """
     spec = run_spec(model, config)
+    if parameters:
+        spec = replace(spec, parameters={**spec.parameters, **dict(parameters)})
+        spec_system(spec, energy=False).parameter_vector(spec.parameters)
     s = settings or ShipCampaignSettings()
     hydro = hydro if hydro is not None else hydrodynamics(s)
     check_inside(hydro, s)

@@ -167,7 +167,7 @@ def run_block(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
     P = np.array([system.parameter_vector(p) for p in params])
     sims = simulate_batch(system, excs, duration=s.duration, parameters=P, dt=s.dt,
                           substeps=s.substeps, n_threads=s.n_threads,
-                          compiled=s.compiled)
+                          compiled=s.compiled, fold_parameters=False)  # one C build per system
     rows = []
     for (f, h), sim in zip(pairs, sims, strict=True):
         mm = steady_state(sim, window=s.window)

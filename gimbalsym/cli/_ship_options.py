@@ -1,0 +1,127 @@
+"""Options shared by ``ship-simulate`` and ``ship-sweep`` (the CLI contract, docs/cli.md).
+
+Names follow the contract: ``--model``, ``--freq-hz``, ``--wave-heading-deg``,
+``--wave-amplitude-m``, ``--duration-s``, ``--dt-s``, ``--threads``, ``--out``,
+``--json``, ``--set NAME=VALUE``, ``--no-progress``.  Values are checked by
+:class:`~gimbalsym.simulation.ship_settings.ShipCampaignSettings` before any work (one
+line, exit 2).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from typing import Any
+
+from ..errors import InputError
+
+EXIT_UNTRUSTED, EXIT_ENVIRONMENT = 1, 3
+
+#: Relative energy residual above which an energy-consistent run is not trusted (the
+#: converged RK4 of the grid closes to ~1e-7; CVODES at tight tolerance to < 1e-6).
+TRUST_CLOSURE = 1e-5
+
+
+def add_common(parser: argparse.ArgumentParser, *, default_duration: float = 60.0) -> None:
+    from ..simulation.ship_settings import HYDRO_SOURCES, WAVE_AMPLITUDE
+
+    parser.add_argument("--wave-amplitude-m", dest="wave_amplitude_m", type=float,
+                        default=WAVE_AMPLITUDE, metavar="A",
+                        help=f"wave amplitude zeta_a [m] (>= 0; default {WAVE_AMPLITUDE:g})")
+    parser.add_argument("--duration-s", dest="duration_s", type=float,
+                        default=default_duration, metavar="T",
+                        help=f"simulated time per run [s] (default {default_duration:g}; "
+                             ">= the averaging window)")
+    parser.add_argument("--window-s", dest="window_s", type=float, default=30.0, metavar="W",
+                        help="steady-state window, the last W seconds (default 30)")
+    parser.add_argument("--dt-s", dest="dt_s", type=float, default=0.01, metavar="DT",
+                        help="output step [s] (default 0.01)")
+    parser.add_argument("--substeps", type=int, default=4, metavar="N",
+                        help="RK4 steps per output step (default 4, converged)")
+    parser.add_argument("--ship", default="hms_queen_mary_model", metavar="NAME",
+                        help="ship of gimbalsym.ship.catalogue (default hms_queen_mary_model)")
+    parser.add_argument("--pivot-m", dest="pivot_m", type=float, nargs=3, default=None,
+                        metavar=("X", "Y", "Z"),
+                        help="pivot (x_pp, y_pp, z_pp) from the ship's CG [m] (default "
+                             "Table 6.1: -0.141 0 0.414; inside the hull's bounding box)")
+    parser.add_argument("--hydro-source", dest="hydro_source", default="auto",
+                        choices=HYDRO_SOURCES,
+                        help="hydrodynamics: capytaine (cached BEM), analytic, or auto "
+                             "(capytaine when installed; default)")
+    parser.add_argument("--set", dest="set", action="append", default=[], metavar="NAME=VALUE",
+                        help="override a model parameter (SI units, repeatable)")
+    parser.add_argument("--threads", type=int, default=2, metavar="N",
+                        help="threads of the batched evaluation (default 2)")
+    parser.add_argument("--vm", action="store_true",
+                        help="evaluate on the CasADi virtual machine instead of compiled C "
+                             "(no C compiler needed, no build time; slower steps)")
+    parser.add_argument("--json", action="store_true",
+                        help="print the result as JSON (keys suffixed by unit; null for "
+                             "non-finite values)")
+    parser.add_argument("--no-progress", dest="no_progress", action="store_true",
+                        help="no progress bar")
+
+
+def parse_set(items: list[str]) -> dict[str, float]:
+    """``["m_pend=1.2"]`` -> ``{"m_pend": 1.2}`` (one-line InputError otherwise)."""
+    out: dict[str, float] = {}
+    for item in items:
+        name, sep, text = item.partition("=")
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not sep or not name.strip().isidentifier() or not math.isfinite(value):
+            raise InputError(f"--set {item!r} must be NAME=VALUE with a finite real VALUE "
+                             "(SI units), e.g. --set c_pto_phi_p=0.5")
+        out[name.strip()] = value
+    return out
+
+
+def settings_from(args: argparse.Namespace, *, frequencies: Any, headings: Any) -> Any:
+    from ..excitation.ship import THESIS_PIVOT
+    from ..simulation.ship_settings import ShipCampaignSettings
+
+    for name in ("threads", "substeps"):
+        v = getattr(args, name)
+        if v < 1:
+            raise InputError(f"--{name} = {v} is out of range; valid range [1, inf)")
+    return ShipCampaignSettings(
+        frequencies_hz=tuple(frequencies), headings_deg=tuple(headings),
+        wave_amplitude=args.wave_amplitude_m, duration=args.duration_s, window=args.window_s,
+        dt=args.dt_s, substeps=args.substeps, ship=args.ship,
+        pivot=tuple(args.pivot_m) if args.pivot_m else THESIS_PIVOT,
+        hydro_source=args.hydro_source, n_threads=args.threads, compiled=not args.vm)
+
+
+def clean(value: Any) -> Any:
+    """JSON-safe: NaN/inf -> None, numpy scalars -> Python."""
+    if isinstance(value, dict):
+        return {str(k): clean(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [clean(v) for v in value]
+    if hasattr(value, "item") and not isinstance(value, str):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def dumps(doc: Any) -> str:
+    return json.dumps(clean(doc), indent=2, allow_nan=False)
+
+
+def environment_error(command: str, exc: OSError) -> int:
+    text = f"{exc.strerror}: {exc.filename}" if exc.strerror and exc.filename else \
+        " ".join(str(exc).split()) or type(exc).__name__
+    print(f"gimbalsym {command}: error: {text}", file=sys.stderr)
+    return EXIT_ENVIRONMENT
+
+
+#: JSON key (unit-suffixed) of each dataset measure.
+def json_key(name: str, unit: str) -> str:
+    suffix = {"m": "_m", "rad": "_rad", "deg": "_deg", "W": "_w", "J": "_j", "m/m": "_m_per_m",
+              "rad/s": "_rad_s", "m/s": "_m_s", "-": ""}.get(unit, "")
+    return name + suffix

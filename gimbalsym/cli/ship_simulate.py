@@ -1,0 +1,142 @@
+"""``gimbalsym ship-simulate``: one Chapter 6 case (ship + pendulum in one regular wave).
+
+Examples::
+
+    gimbalsym ship-simulate --model ship_full_gimbal --config pto --freq-hz 0.9 \
+        --wave-heading-deg 165 --json
+    gimbalsym ship-simulate --model ship_gimbal_2dof --config pto_thesis --freq-hz 0.9 \
+        --wave-heading-deg 150 --out results
+    gimbalsym ship-simulate --model gimbal_2dof --config free --freq-hz 0.6   # one-way
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from typing import Any
+
+from . import _ship_options as opt
+
+
+def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    from ..simulation.ship_configs import CONFIGURATIONS, MODELS
+
+    parser = subparsers.add_parser(
+        "ship-simulate",
+        help="one ship-coupled case (Chapter 6): model, configuration, wave",
+        description=(
+            "Simulate a ship with its gimballed pendulum in one regular wave (thesis "
+            "Section 6.2.4 settings by default: zeta_a = 0.035 m, 60 s, the last 30 s as "
+            "steady state) and report the ship's transfer functions, the pendulum RMS, the "
+            "mean generated power (P_elec of the connected generator, or the thesis's "
+            "eq 5.18-5.19 reading P_thesis) and the energy audit. Models: "
+            f"{', '.join(MODELS)} (the last two one-way, driven by the bare hull's RAO). "
+            f"Configurations: {', '.join(CONFIGURATIONS)}. Exit 1 when a run diverged or "
+            "an energy-consistent model's audit does not close."),
+    )
+    parser.add_argument("--model", required=True, metavar="NAME",
+                        help=f"one of {', '.join(MODELS)}")
+    parser.add_argument("--config", required=True, metavar="NAME",
+                        help=f"one of {', '.join(CONFIGURATIONS)}")
+    parser.add_argument("--freq-hz", dest="freq_hz", type=float, required=True, metavar="F",
+                        help="wave frequency [Hz] (inside the hydrodynamic data, 0.5-1.2 Hz)")
+    parser.add_argument("--wave-heading-deg", dest="wave_heading_deg", type=float,
+                        default=180.0, metavar="H",
+                        help="ship heading relative to the waves [deg] (180 = head seas; "
+                             "inside the data, 150-180; default 180)")
+    parser.add_argument("--out", default=None, metavar="DIR",
+                        help="write the run (measures + time histories, netCDF) into DIR "
+                             "(nothing is written without it)")
+    opt.add_common(parser)
+    parser.set_defaults(handler=run)
+    return parser
+
+
+def summary(ds: Any) -> dict[str, Any]:
+    """Unit-suffixed JSON document of a one-point Chapter 6 dataset."""
+    point = ds.isel(frequency=0, heading=0)
+    doc: dict[str, Any] = {
+        "model": ds.attrs["model"], "config": ds.attrs["config"],
+        "coupling": ds.attrs["coupling"], "pto_reading": ds.attrs["pto_reading"],
+        "hydro_source": ds.attrs["hydro_source"], "freq_hz": float(point["frequency"]),
+        "wave_heading_deg": float(point["heading"]), "integrator": ds.attrs["integrator"]}
+    measures = {}
+    for name, var in point.data_vars.items():
+        if var.ndim:
+            continue
+        measures[opt.json_key(name, var.attrs.get("units", ""))] = float(var)
+        if name.startswith("rms_") and var.attrs.get("units") == "rad":
+            measures[f"{name[4:]}_rms_deg"] = math.degrees(float(var))
+    doc["measures"] = measures
+    return doc
+
+
+def _trusted(ds: Any) -> str:
+    from ..numeric.loader import load_model
+
+    closure = float(ds["energy_closure"].max())
+    if not load_model(ds.attrs["catalogue"]).metadata.single_lagrangian:
+        return ""  # no energy theorem (thesis-type equations): the residual is physics
+    if not closure <= opt.TRUST_CLOSURE:
+        return (f"energy audit does not close: relative residual {closure:.3g} > "
+                f"{opt.TRUST_CLOSURE:g} (use more --substeps)")
+    return ""
+
+
+def run(args: argparse.Namespace) -> int:
+    import sys
+
+    from ..errors import IntegrationError
+    from ..simulation.results import save_netcdf
+    from ..simulation.ship_campaign import run_ship_campaign
+    from ..simulation.ship_configs import run_spec
+
+    run_spec(args.model, args.config)
+    s = opt.settings_from(args, frequencies=[args.freq_hz], headings=[args.wave_heading_deg])
+    overrides = opt.parse_set(args.set)
+    out = None
+    if args.out is not None:
+        from pathlib import Path
+
+        out = Path(args.out)
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            return opt.environment_error("ship-simulate", exc)
+    try:
+        ds = run_ship_campaign(args.model, args.config, settings=s, progress=False,
+                               parameters=overrides, histories=out is not None)
+    except IntegrationError as exc:
+        print(f"gimbalsym ship-simulate: error: {' '.join(str(exc).split())}", file=sys.stderr)
+        return opt.EXIT_UNTRUSTED
+    doc = summary(ds)
+    if out is not None:
+        name = (f"ship_simulate_{args.model}_{args.config}_{args.freq_hz:g}Hz_"
+                f"{args.wave_heading_deg:g}deg.nc")
+        try:
+            doc["written"] = [str(save_netcdf(ds, out / name))]
+        except OSError as exc:
+            return opt.environment_error("ship-simulate", exc)
+    problem = _trusted(ds)
+    doc["trusted"] = not problem
+    if args.json:
+        print(opt.dumps(doc))
+    else:
+        m = doc["measures"]
+        print(f"{doc['model']} {doc['config']} ({doc['coupling']}, {doc['hydro_source']}): "
+              f"{doc['freq_hz']:g} Hz, mu = {doc['wave_heading_deg']:g} deg, "
+              f"zeta_a = {s.wave_amplitude:g} m")
+        print(f"  transfer functions: heave {m['tf_heave_m_per_m']:.4f} m/m, pitch "
+              f"{m['tf_pitch']:.4f}, roll {m['tf_roll']:.4f}")
+        for q in ("theta_p", "phi_p"):
+            if f"{q}_rms_deg" in m:
+                print(f"  {q} RMS {m[f'{q}_rms_deg']:.3f} deg")
+        for k in ("mean_P_elec_w", "mean_P_thesis_w"):
+            if k in m:
+                print(f"  {k[:-2]} {m[k]:.6g} W")
+        print(f"  energy audit: wave work {m['wave_work_j']:.6g} J, residual "
+              f"{m['energy_residual_j']:.3g} J (relative {m['energy_closure']:.3g})")
+    if problem:
+        print(f"gimbalsym ship-simulate: {problem}", file=sys.stderr)
+        return opt.EXIT_UNTRUSTED
+    return 0

@@ -1,0 +1,138 @@
+"""``gimbalsym ship-sweep``: the Chapter 6 grid (thesis Section 6.2.4) on the ship models.
+
+Examples::
+
+    gimbalsym ship-sweep --out results                       # the whole grid + plots
+    gimbalsym ship-sweep --model ship_full_gimbal --config free pto --out results
+    gimbalsym ship-sweep --freq-hz 0.9 --wave-heading-deg 165 150 --json --no-progress
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from . import _ship_options as opt
+
+_KEYS = ("tf_heave", "tf_pitch", "tf_roll", "rms_theta_p", "rms_phi_p", "mean_P_elec",
+         "mean_P_thesis", "energy_closure")
+
+
+def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    from ..simulation.ship_configs import CONFIGURATIONS, MODELS
+    from ..simulation.ship_settings import FREQUENCIES_HZ, HEADINGS_DEG
+
+    parser = subparsers.add_parser(
+        "ship-sweep",
+        help="the Chapter 6 grid: models x configurations x frequency x heading",
+        description=(
+            "Run the thesis's Chapter 6 experiment (Section 6.2.4: zeta_a = 0.035 m, "
+            "0.5-1.2 Hz, headings 180/165/150 deg, 60 s runs, the last 30 s as steady "
+            "state) for every model and configuration asked for, write one netCDF file per "
+            "(model, configuration) <out>/ch6_<model>_<config>.nc and the figures "
+            "ch6_transfer.png (Figs 6.8-6.16), ch6_pendulum_rms.png (6.20-6.25), "
+            "ch6_power.png (6.26-6.28) and ch6_history.png (6.29-6.30). Interrupted sweeps "
+            "resume from their finished frequencies. One-way models run only free/pto/"
+            "pto_thesis."),
+    )
+    parser.add_argument("--model", nargs="+", default=list(MODELS), metavar="NAME",
+                        help=f"models (default all: {', '.join(MODELS)})")
+    parser.add_argument("--config", nargs="+", default=list(CONFIGURATIONS), metavar="NAME",
+                        help=f"configurations (default all: {', '.join(CONFIGURATIONS)})")
+    parser.add_argument("--freq-hz", dest="freq_hz", type=float, nargs="+",
+                        default=list(FREQUENCIES_HZ), metavar="F",
+                        help="wave frequencies [Hz] (default 0.5 ... 1.2 step 0.1)")
+    parser.add_argument("--wave-heading-deg", dest="wave_heading_deg", type=float, nargs="+",
+                        default=list(HEADINGS_DEG), metavar="H",
+                        help="headings relative to the waves [deg] (default 180 165 150)")
+    parser.add_argument("--out", default=None, metavar="DIR",
+                        help="write netCDF files and plots into DIR (nothing is written "
+                             "without it)")
+    parser.add_argument("--no-plots", dest="no_plots", action="store_true",
+                        help="write the netCDF files only")
+    opt.add_common(parser)
+    parser.set_defaults(handler=run)
+    return parser
+
+
+def _pairs(models: list[str], configs: list[str]) -> list[tuple[str, str]]:
+    from ..simulation.ship_configs import ONE_WAY, check_combination
+
+    pairs = []
+    for m in models:
+        for c in configs:
+            if m in ONE_WAY and c in ("bare", "locked"):
+                continue
+            check_combination(m, c)
+            pairs.append((m, c))
+    if not pairs:
+        check_combination(models[0], configs[0])  # names the reason
+    return pairs
+
+
+def run(args: argparse.Namespace) -> int:
+    import sys
+    from pathlib import Path
+
+    from ..errors import IntegrationError
+    from ..simulation.ship_campaign import result_path, run_ship_campaign
+    from ..simulation.ship_settings import check_inside, hydrodynamics
+
+    pairs = _pairs(list(args.model), list(args.config))
+    s = opt.settings_from(args, frequencies=args.freq_hz, headings=args.wave_heading_deg)
+    overrides = opt.parse_set(args.set)
+    out = Path(args.out) if args.out is not None else None
+    if out is not None:
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            return opt.environment_error("ship-sweep", exc)
+    hydro = hydrodynamics(s)
+    check_inside(hydro, s)
+    results: dict[tuple[str, str], Any] = {}
+    try:
+        for m, c in pairs:
+            results[(m, c)] = run_ship_campaign(
+                m, c, settings=s, hydro=hydro, out_dir=out, progress=not args.no_progress,
+                parameters=overrides, histories=out is not None)
+    except IntegrationError as exc:
+        print(f"gimbalsym ship-sweep: error: {' '.join(str(exc).split())}", file=sys.stderr)
+        return opt.EXIT_UNTRUSTED
+    except OSError as exc:
+        return opt.environment_error("ship-sweep", exc)
+    written = [str(result_path(out, m, c)) for m, c in pairs] if out is not None else []
+    if out is not None and not args.no_plots:
+        import matplotlib
+
+        matplotlib.use("Agg")  # the CLI edge chooses the backend, never the library
+        from ..simulation.ship_plots import write_plots
+
+        try:
+            written += [str(p) for p in write_plots(results, out)]
+        except OSError as exc:
+            return opt.environment_error("ship-sweep", exc)
+    from .ship_simulate import _trusted
+
+    untrusted = {f"{m} {c}": why for (m, c), ds in results.items() if (why := _trusted(ds))}
+    doc = {"hydro_source": hydro.source, "freq_hz": list(s.frequencies_hz),
+           "wave_heading_deg": list(s.headings_deg), "wave_amplitude_m": s.wave_amplitude,
+           "written": written, "untrusted": untrusted, "runs": []}
+    for (m, c), ds in results.items():
+        entry: dict[str, Any] = {"model": m, "config": c, "coupling": ds.attrs["coupling"],
+                                 "pto_reading": ds.attrs["pto_reading"]}
+        for k in _KEYS:
+            if k in ds:
+                entry[opt.json_key(k, ds[k].attrs.get("units", ""))] = ds[k].values.tolist()
+        doc["runs"].append(entry)
+    if args.json:
+        print(opt.dumps(doc))
+    else:
+        print(f"{len(pairs)} (model, configuration) pairs x {len(s.frequencies_hz)} "
+              f"frequencies x {len(s.headings_deg)} headings, hydrodynamics {hydro.source}")
+        for p in written:
+            print(f"  wrote {p}")
+    if untrusted:
+        for k, why in untrusted.items():
+            print(f"gimbalsym ship-sweep: {k}: {why}", file=sys.stderr)
+        return opt.EXIT_UNTRUSTED
+    return 0

@@ -1,0 +1,177 @@
+"""Plots of the Chapter 6 grid like thesis Figs 6.8-6.16, 6.20-6.25, 6.26-6.28, 6.29-6.30.
+
+``results`` is ``{(model, config): xarray.Dataset}`` of :func:`.ship_campaign.run_ship_grid`.
+matplotlib is imported inside the functions (the backend is the caller's choice); with a
+``path`` the figure is written atomically and closed, without one it is returned.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .results import atomic_write
+
+__all__ = ["PLOT_FILES", "plot_history", "plot_pendulum_rms", "plot_power", "plot_transfer",
+           "write_plots"]
+
+PLOT_FILES = ("ch6_transfer.png", "ch6_pendulum_rms.png", "ch6_power.png", "ch6_history.png")
+
+_STYLE = {"ship_gimbal_2dof": "--", "ship_full_gimbal": "-", "gimbal_2dof": ":",
+          "full_gimbal": "-."}
+_MARK = {"bare": "s", "locked": "x", "free": "o", "pto": "^", "pto_thesis": "v"}
+
+
+def _finish(fig: Any, path: str | Path | None) -> Any:
+    import matplotlib.pyplot as plt
+
+    if path is None:
+        return fig
+    try:
+        return atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=100))
+    finally:
+        plt.close(fig)
+
+
+def _headings(results: Mapping[tuple[str, str], Any]) -> list[float]:
+    return [float(h) for h in next(iter(results.values()))["heading"].values]
+
+
+def _line(ax: Any, ds: Any, var: str, h: float, label: str, scale: float = 1.0) -> None:
+    ax.plot(ds["frequency"].values, scale * ds[var].sel(heading=h).values,
+            _STYLE.get(ds.attrs["model"], "-"), marker=_MARK.get(ds.attrs["config"], "."),
+            ms=4, label=label)
+
+
+def plot_transfer(results: Mapping[tuple[str, str], Any], path: str | Path | None = None
+                  ) -> Any:
+    """Heave, pitch, roll transfer functions (rows) per heading (columns): Figs 6.8-6.16."""
+    import matplotlib.pyplot as plt
+
+    heads = _headings(results)
+    rows = (("tf_heave", "heave Z_a/zeta_a [m/m]"), ("tf_pitch", "pitch Theta_a/(k zeta_a)"),
+            ("tf_roll", "roll Phi_a/(k zeta_a)"))
+    fig, axes = plt.subplots(3, len(heads), figsize=(4.2 * len(heads), 9), squeeze=False)
+    for (m, c), ds in results.items():
+        if ds.attrs.get("coupling") == "one-way" and c != "free":
+            continue  # one-way ship motion is the bare hull's; draw it once
+        for j, h in enumerate(heads):
+            for i, (var, _) in enumerate(rows):
+                _line(axes[i, j], ds, var, h, f"{m} {c}")
+    for j, h in enumerate(heads):
+        axes[0, j].set_title(f"mu = {h:g} deg")
+        for i, (_, lab) in enumerate(rows):
+            axes[i, j].set_ylabel(lab)
+            axes[i, j].grid(alpha=0.3)
+        axes[-1, j].set_xlabel("wave frequency [Hz]")
+    axes[0, -1].legend(fontsize=6)
+    fig.suptitle("Ship motion transfer functions (cf. thesis Figs 6.8-6.16)")
+    fig.tight_layout()
+    return _finish(fig, path)
+
+
+def plot_pendulum_rms(results: Mapping[tuple[str, str], Any], path: str | Path | None = None
+                      ) -> Any:
+    """Pendulum RMS [deg] without / with PTO per heading: Figs 6.20-6.25."""
+    import matplotlib.pyplot as plt
+
+    heads = _headings(results)
+    fig, axes = plt.subplots(2, len(heads), figsize=(4.2 * len(heads), 6.5), squeeze=False)
+    for (m, c), ds in results.items():
+        if c not in ("free", "pto", "pto_thesis"):
+            continue
+        for j, h in enumerate(heads):
+            for i, q in enumerate(("theta_p", "phi_p")):
+                _line(axes[i, j], ds, f"rms_{q}", h, f"{m} {c}", np.degrees(1.0))
+    for j, h in enumerate(heads):
+        axes[0, j].set_title(f"mu = {h:g} deg")
+        axes[0, j].set_ylabel("theta_p RMS [deg]")
+        axes[1, j].set_ylabel("phi_p RMS [deg]")
+        axes[1, j].set_xlabel("wave frequency [Hz]")
+        for ax in axes[:, j]:
+            ax.grid(alpha=0.3)
+    axes[0, -1].legend(fontsize=6)
+    fig.suptitle("Pendulum RMS without / with PTO (cf. thesis Figs 6.20-6.25)")
+    fig.tight_layout()
+    return _finish(fig, path)
+
+
+def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None = None) -> Any:
+    """Mean generated power [W] per heading, both PTO readings: Figs 6.26-6.28."""
+    import matplotlib.pyplot as plt
+
+    heads = _headings(results)
+    fig, axes = plt.subplots(1, len(heads), figsize=(4.2 * len(heads), 3.8), squeeze=False)
+    for (m, c), ds in results.items():
+        var = {"pto": "mean_P_elec", "pto_thesis": "mean_P_thesis"}.get(c)
+        if var is None or var not in ds:
+            continue
+        for j, h in enumerate(heads):
+            _line(axes[0, j], ds, var, h, f"{m} {var[7:]}")
+    for j, h in enumerate(heads):
+        axes[0, j].set_title(f"mu = {h:g} deg")
+        axes[0, j].set_xlabel("wave frequency [Hz]")
+        axes[0, j].set_yscale("log")
+        axes[0, j].grid(alpha=0.3)
+    axes[0, 0].set_ylabel("mean power, last 30 s [W]")
+    axes[0, -1].legend(fontsize=6)
+    fig.suptitle("Mean generated power: P_elec (connected) and P_thesis (eqs 5.18-5.19)")
+    fig.tight_layout()
+    return _finish(fig, path)
+
+
+def plot_history(ds: Any, path: str | Path | None = None, *, frequency_hz: float = 0.9,
+                 heading_deg: float = 165.0) -> Any:
+    """Pendulum angles and generated power vs time at one wave (Figs 6.29-6.30)."""
+    import matplotlib.pyplot as plt
+
+    from .thesis_pto import thesis_power_factor
+
+    sel = ds.sel(frequency=frequency_hz, heading=heading_deg, method="nearest")
+    t = sel["time"].values
+    fig, axes = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
+    for q in ("theta_p", "phi_p"):
+        if q in sel:
+            axes[0].plot(t, np.degrees(sel[q].values), lw=0.8, label=q)
+    import json
+
+    params = json.loads(ds.attrs.get("parameters", "{}"))
+    if all(k in params for k in ("k_n", "N_gear", "R_t")):
+        factor = thesis_power_factor(params)
+    else:
+        from ..prototype import gimbal_2dof_parameters
+
+        factor = thesis_power_factor(gimbal_2dof_parameters(pto=True))
+    for q in ("theta_p", "phi_p"):
+        if f"{q}_dot" in sel:
+            axes[1].plot(t, factor * sel[f"{q}_dot"].values ** 2, lw=0.8, label=f"P {q}")
+    axes[0].set_ylabel("pendulum angle [deg]")
+    axes[1].set_ylabel("(k_e N qd)^2/R_t [W]")
+    axes[1].set_xlabel("time [s]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"{ds.attrs.get('model')} {ds.attrs.get('config')}: "
+                 f"{float(sel['frequency']):g} Hz, mu = {float(sel['heading']):g} deg "
+                 "(cf. thesis Figs 6.29-6.30)")
+    fig.tight_layout()
+    return _finish(fig, path)
+
+
+def write_plots(results: Mapping[tuple[str, str], Any], out_dir: str | Path, *,
+                history: tuple[str, str] = ("ship_full_gimbal", "pto_thesis"),
+                frequency_hz: float = 0.9, heading_deg: float = 165.0) -> list[Path]:
+    """The four figures of :data:`PLOT_FILES` into ``out_dir``."""
+    out = Path(out_dir)
+    paths = [plot_transfer(results, out / PLOT_FILES[0]),
+             plot_pendulum_rms(results, out / PLOT_FILES[1]),
+             plot_power(results, out / PLOT_FILES[2])]
+    key = history if history in results else next(
+        (k for k in results if "theta_p" in results[k] and k[1] != "bare"), None)
+    if key is not None and "time" in results[key].coords:
+        paths.append(plot_history(results[key], out / PLOT_FILES[3],
+                                  frequency_hz=frequency_hz, heading_deg=heading_deg))
+    return paths
