@@ -74,9 +74,18 @@ def summary(ds: Any) -> dict[str, Any]:
 def _trusted(ds: Any) -> str:
     from ..numeric.loader import load_model
 
-    closure = float(ds["energy_closure"].max())
-    if not load_model(ds.attrs["catalogue"]).metadata.single_lagrangian:
-        return ""  # no energy theorem (thesis-type equations): the residual is physics
+    if "diverged" in ds and float(ds["diverged"].max()) > 0:
+        bad = ds["diverged"].where(ds["diverged"] > 0, drop=True)
+        where = ", ".join(f"{float(f):g} Hz/{float(h):g} deg" for f in bad["frequency"]
+                          for h in bad["heading"] if float(ds["diverged"].sel(
+                              frequency=f, heading=h)) > 0)
+        return f"diverged at {where} (non-finite state; see the dataset's 'diverged')"
+    closure = float(ds["energy_closure"].max()) if "energy_closure" in ds else 0.0
+    if (ds.attrs.get("coupling") != "two-way"
+            or not load_model(ds.attrs["catalogue"]).metadata.single_lagrangian):
+        # no energy theorem (thesis-type equations, or one-way pivot channels with the
+        # tilted gravity of eqs 6.8/6.11): the residual is physics, not integration error
+        return ""
     if not closure <= opt.TRUST_CLOSURE:
         return (f"energy audit does not close: relative residual {closure:.3g} > "
                 f"{opt.TRUST_CLOSURE:g} (use more --substeps)")

@@ -156,6 +156,26 @@ def _unit(name: str) -> str:
     return ""
 
 
+def _simulate(system: System, excs: list[Any], P: np.ndarray, s: ShipCampaignSettings
+              ) -> list[Any]:
+    """One batched call; if a run diverges, every run alone (``None`` for the diverged)."""
+    from ..errors import IntegrationError
+
+    kw = {"duration": s.duration, "dt": s.dt, "substeps": s.substeps,
+          "n_threads": s.n_threads, "compiled": s.compiled,
+          "fold_parameters": False}  # one C build per system, not per parameter set
+    try:
+        return simulate_batch(system, excs, parameters=P, **kw)
+    except IntegrationError:
+        out = []
+        for e, p in zip(excs, P, strict=True):
+            try:
+                out.append(simulate_batch(system, [e], parameters=p, **kw)[0])
+            except IntegrationError:
+                out.append(None)
+        return out
+
+
 def run_block(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
               frequencies_hz: tuple[float, ...], *, histories: bool = True) -> Any:
     """Dataset of ``frequencies_hz`` x ``s.headings_deg`` (one batched RK4 call)."""
@@ -165,32 +185,37 @@ def run_block(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
     pairs = [(f, h) for f in frequencies_hz for h in s.headings_deg]
     excs, params = _excitations(spec, hydro, s, pairs)
     P = np.array([system.parameter_vector(p) for p in params])
-    sims = simulate_batch(system, excs, duration=s.duration, parameters=P, dt=s.dt,
-                          substeps=s.substeps, n_threads=s.n_threads,
-                          compiled=s.compiled, fold_parameters=False)  # one C build per system
+    sims = _simulate(system, excs, P, s)
     rows = []
     for (f, h), sim in zip(pairs, sims, strict=True):
+        if sim is None:  # diverged: NaN measures, flagged
+            rows.append({"diverged": 1.0})
+            continue
         mm = steady_state(sim, window=s.window)
         mm = {k: v for k, v in mm.items() if not k.startswith("mean_P_base")}
         mm |= _ship_measures(sim, spec, hydro, f, h, s)
         mm |= _power_measures(sim, spec, s)
         mm |= _audit_measures(sim)
-        rows.append(mm)
+        rows.append(mm | {"diverged": 0.0})
+    keys = list(dict.fromkeys(k for r in rows for k in r))
     nf, nh = len(frequencies_hz), len(s.headings_deg)
     data: dict[str, Any] = {}
-    for key in rows[0]:
+    for key in keys:
         arr = np.array([r.get(key, np.nan) for r in rows], dtype=float).reshape(nf, nh)
         data[key] = (("frequency", "heading"), arr, {"units": _unit(key)})
+    t = np.arange(int(round(s.duration / s.dt)) + 1) * s.dt
     if histories:
         m = system.model
         for i, name in enumerate(m.states):
             unit = ("m/s" if name == "z_s_dot" else "m" if name == "z_s" else
                     "rad/s" if name.endswith("_dot") else "rad")
-            x = np.stack([sim.x[:, i] for sim in sims]).astype(np.float32)
+            n_t = len(t)
+            x = np.stack([sim.x[:, i] if sim is not None else np.full(n_t, np.nan)
+                          for sim in sims]).astype(np.float32)
             data[name] = (("frequency", "heading", "time"), x.reshape(nf, nh, -1),
                           {"units": unit})
     coords = {"frequency": ("frequency", np.array(frequencies_hz), {"units": "Hz"}),
               "heading": ("heading", np.array(s.headings_deg), {"units": "deg"})}
     if histories:
-        coords["time"] = ("time", sims[0].t, {"units": "s"})
+        coords["time"] = ("time", t, {"units": "s"})
     return xr.Dataset(data, coords=coords)
