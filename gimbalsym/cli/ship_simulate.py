@@ -131,21 +131,27 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(opt.dumps(doc))
     else:
-        m = doc["measures"]
-        print(f"{doc['model']} {doc['config']} ({doc['coupling']}, {doc['hydro_source']}): "
-              f"{doc['freq_hz']:g} Hz, mu = {doc['wave_heading_deg']:g} deg, "
-              f"zeta_a = {s.wave_amplitude:g} m")
-        print(f"  transfer functions: heave {m['tf_heave_m_per_m']:.4f} m/m, pitch "
-              f"{m['tf_pitch']:.4f}, roll {m['tf_roll']:.4f}")
-        for q in ("theta_p", "phi_p"):
-            if f"{q}_rms_deg" in m:
-                print(f"  {q} RMS {m[f'{q}_rms_deg']:.3f} deg")
-        for k in ("mean_P_elec_w", "mean_P_thesis_w"):
-            if k in m:
-                print(f"  {k[:-2]} {m[k]:.6g} W")
-        print(f"  energy audit: wave work {m['wave_work_j']:.6g} J, residual "
-              f"{m['energy_residual_j']:.3g} J (relative {m['energy_closure']:.3g})")
+        _print_text(doc, s.wave_amplitude)
     if problem:
         print(f"gimbalsym ship-simulate: {problem}", file=sys.stderr)
         return opt.EXIT_UNTRUSTED
     return 0
+
+
+def _print_text(doc: dict[str, Any], zeta: float) -> None:
+    m = doc["measures"]
+    print(f"{doc['model']} {doc['config']} ({doc['coupling']}, {doc['hydro_source']}): "
+          f"{doc['freq_hz']:g} Hz, mu = {doc['wave_heading_deg']:g} deg, zeta_a = {zeta:g} m")
+    if "tf_heave_m_per_m" not in m:
+        print("  diverged: no measures")
+        return
+    print(f"  transfer functions: heave {m['tf_heave_m_per_m']:.4f} m/m, pitch "
+          f"{m['tf_pitch']:.4f}, roll {m['tf_roll']:.4f}")
+    for q in ("theta_p", "phi_p"):
+        if f"{q}_rms_deg" in m:
+            print(f"  {q} RMS {m[f'{q}_rms_deg']:.3f} deg")
+    for k in ("mean_P_elec_w", "mean_P_thesis_w"):
+        if k in m and doc["pto_reading"] != "none":
+            print(f"  {k[:-2]} {m[k]:.6g} W")
+    print(f"  energy audit: wave work {m['wave_work_j']:.6g} J, residual "
+          f"{m['energy_residual_j']:.3g} J (relative {m['energy_closure']:.3g})")

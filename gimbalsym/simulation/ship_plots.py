@@ -138,13 +138,12 @@ def plot_history(ds: Any, path: str | Path | None = None, *, frequency_hz: float
             axes[0].plot(t, np.degrees(sel[q].values), lw=0.8, label=q)
     import json
 
-    params = json.loads(ds.attrs.get("parameters", "{}"))
-    if all(k in params for k in ("k_n", "N_gear", "R_t")):
-        factor = thesis_power_factor(params)
-    else:
-        from ..prototype import gimbal_2dof_parameters
+    from ..numeric.loader import load_model
 
-        factor = thesis_power_factor(gimbal_2dof_parameters(pto=True))
+    model = load_model(ds.attrs.get("catalogue", ds.attrs.get("model")))
+    params = model.parameter_dict(model.parameter_vector(json.loads(ds.attrs.get("parameters",
+                                                                                 "{}"))))
+    factor = thesis_power_factor(params)
     for q in ("theta_p", "phi_p"):
         if f"{q}_dot" in sel:
             axes[1].plot(t, factor * sel[f"{q}_dot"].values ** 2, lw=0.8, label=f"P {q}")

@@ -1,0 +1,107 @@
+"""``gimbalsym ship-simulate`` and ``gimbalsym ship-sweep`` (tiny runs on the CasADi VM)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from gimbalsym.cli import main
+
+QUICK = ["--duration-s", "3", "--window-s", "1", "--hydro-source", "analytic", "--vm",
+         "--no-progress"]
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--model", "ship_6dof", "--config", "free", "--freq-hz", "0.9"],
+     "model = 'ship_6dof' is not a Chapter 6 model; valid models are"),
+    (["--model", "ship_full_gimbal", "--config", "rigid", "--freq-hz", "0.9"],
+     "config = 'rigid' is not a Chapter 6 configuration; valid configurations are bare, "
+     "locked, free, pto, pto_thesis"),
+    (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "2.0"],
+     "freq_hz = 2 Hz is outside the hydrodynamic data (analytic); valid range [0.5, 1.2] Hz"),
+    (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "0.9",
+      "--wave-amplitude-m", "-0.1"],
+     "wave_amplitude_m = -0.1 m is out of range; valid range [0, inf) m"),
+    (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "0.9",
+      "--wave-heading-deg", "90"],
+     "wave_heading_deg = 90 deg is not covered by the hydrodynamic data (analytic); valid "
+     "range [150, 180] deg"),
+    (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "0.9",
+      "--pivot-m", "-0.141", "0", "2.5"],
+     "z_pp = 2.5 m is outside the hull's bounding box of hms_queen_mary_model; valid range"),
+    (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "0.9",
+      "--ship", "titanic"], "ship = 'titanic' is not valid; choose one of"),
+    (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "0.9",
+      "--set", "m_pend"], "--set 'm_pend' must be NAME=VALUE"),
+])
+def test_ship_simulate_bad_input_is_one_line_exit_2(capsys, argv, message):
+    code, out, err = run(capsys, "ship-simulate", *argv, *QUICK)
+    assert code == 2, err
+    assert message in err and len(err.strip().splitlines()) == 1, err
+    assert "Traceback" not in err and out == ""
+
+
+def test_ship_sweep_bad_model_is_one_line_exit_2(capsys):
+    code, _, err = run(capsys, "ship-sweep", "--model", "ship_full_gimbal", "bogus", *QUICK)
+    assert code == 2 and "model = 'bogus' is not a Chapter 6 model" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_ship_simulate_json(capsys, tmp_path):
+    code, out, err = run(capsys, "ship-simulate", "--model", "ship_full_gimbal", "--config",
+                         "pto", "--freq-hz", "0.9", "--wave-heading-deg", "165", "--json",
+                         *QUICK)
+    assert code == 0, err
+    doc = json.loads(out)
+    m = doc["measures"]
+    assert doc["hydro_source"] == "analytic" and doc["pto_reading"] == "connected"
+    assert doc["trusted"] and m["energy_closure"] < 1e-6
+    assert m["mean_P_elec_w"] > 0 and m["tf_heave_m_per_m"] > 0 and "phi_p_rms_deg" in m
+    assert "written" not in doc and not list(tmp_path.iterdir())  # nothing without --out
+
+
+def test_ship_simulate_out_writes_the_run(capsys, tmp_path):
+    code, out, err = run(capsys, "ship-simulate", "--model", "ship_gimbal_2dof", "--config",
+                         "pto_thesis", "--freq-hz", "0.8", "--wave-heading-deg", "150",
+                         "--out", str(tmp_path), *QUICK)
+    assert code == 0, err
+    assert "mean_P_thesis" in out
+    files = list(tmp_path.glob("ship_simulate_ship_gimbal_2dof_pto_thesis_0.8Hz_150deg.nc"))
+    assert len(files) == 1
+
+
+def test_ship_simulate_diverged_run_exits_1(capsys):
+    # the thesis model without PTO in oblique seas at 0.9 Hz (analytic data): cos = 0
+    code, _, err = run(capsys, "ship-simulate", "--model", "ship_gimbal_2dof", "--config",
+                       "free", "--freq-hz", "0.9", "--wave-heading-deg", "150",
+                       "--duration-s", "6", "--window-s", "3", "--hydro-source", "analytic",
+                       "--vm", "--no-progress")
+    assert code == 1 and "diverged at 0.9 Hz/150 deg" in err
+
+
+def test_ship_sweep_writes_netcdf_and_plots_and_resumes(capsys, tmp_path):
+    argv = ["ship-sweep", "--model", "ship_full_gimbal", "full_gimbal", "--config", "free",
+            "pto_thesis", "--freq-hz", "0.8", "0.9", "--wave-heading-deg", "180", "150",
+            "--out", str(tmp_path), "--json", *QUICK]
+    code, out, err = run(capsys, *argv)
+    assert code == 0, err
+    doc = json.loads(out)
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert names == sorted(["ch6_full_gimbal_free.nc", "ch6_full_gimbal_pto_thesis.nc",
+                            "ch6_ship_full_gimbal_free.nc", "ch6_ship_full_gimbal_pto_thesis.nc",
+                            "ch6_transfer.png", "ch6_pendulum_rms.png", "ch6_power.png",
+                            "ch6_history.png"])
+    assert len(doc["runs"]) == 4 and doc["untrusted"] == {}
+    run1 = {(r["model"], r["config"]): r for r in doc["runs"]}
+    p = run1[("ship_full_gimbal", "pto_thesis")]["mean_P_thesis_w"]
+    assert len(p) == 2 and len(p[0]) == 2 and p[1][1] > 0
+    # a second sweep into the same directory reuses nothing stale and gives the same numbers
+    code, out2, err = run(capsys, *argv)
+    assert code == 0 and json.loads(out2)["runs"] == doc["runs"]
