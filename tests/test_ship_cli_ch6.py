@@ -102,6 +102,13 @@ def test_ship_sweep_writes_netcdf_and_plots_and_resumes(capsys, tmp_path):
     run1 = {(r["model"], r["config"]): r for r in doc["runs"]}
     p = run1[("ship_full_gimbal", "pto_thesis")]["mean_P_thesis_w"]
     assert len(p) == 2 and len(p[0]) == 2 and p[1][1] > 0
-    # a second sweep into the same directory reuses nothing stale and gives the same numbers
+    # a second sweep of the same grid loads the finished results (same run key) instead of
+    # recomputing them: same numbers, files untouched
+    stamp = {p.name: p.stat().st_mtime_ns for p in tmp_path.glob("*.nc")}
     code, out2, err = run(capsys, *argv)
     assert code == 0 and json.loads(out2)["runs"] == doc["runs"]
+    assert {p.name: p.stat().st_mtime_ns for p in tmp_path.glob("*.nc")} == stamp
+    # ... and another setting recomputes (the key covers the settings)
+    code, out3, err = run(capsys, *argv[:-len(QUICK)], *QUICK[:2], "--window-s", "2",
+                          *QUICK[4:])
+    assert code == 0 and json.loads(out3)["runs"] != doc["runs"]

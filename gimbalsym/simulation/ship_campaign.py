@@ -6,7 +6,8 @@ campaign (:mod:`.campaign`): finished frequencies are written atomically to
 ``<out>/.<stem>.parts/<key>/`` (key = everything that determines the numbers: settings,
 model, configuration, parameters, hydrodynamic data, model content hash, versions;
 checksummed), the result ``<out>/ch6_<model>_<config>.nc`` atomically at the end, under
-an output lock.  :func:`run_ship_grid` runs every (model, configuration) of the grid.
+an output lock.  A result already in ``<out>`` with the same key is loaded instead of
+recomputed, so an interrupted grid resumes at the pair and frequency it stopped at.  :func:`run_ship_grid` runs every (model, configuration) of the grid.
 Models and configurations: :mod:`.ship_configs`; settings and hydrodynamics:
 :mod:`.ship_settings`; the measures: :mod:`.ship_runs`.
 """
@@ -133,13 +134,33 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
         model_hash = spec_system(spec, energy=False).model.content_hash
         rec = _record(spec, s, hydro, model_hash) | {"histories": bool(histories)}
         store = PartStore(final, rec)
+        done = _finished(final, store.key)
+        if done is not None:
+            return done
         remove_stale_temporaries(final.parent, [final.name], store.root)
         store.prepare()
         blocks = _blocks(spec, hydro, s, store, progress, histories, on_block)
         ds = _merge(blocks, spec, s, hydro)
+        ds.attrs[RUN_KEY_ATTR] = store.key
         save_netcdf(ds, final)
         store.discard()
     return ds
+
+
+RUN_KEY_ATTR = "gimbalsym_run_key"
+
+
+def _finished(final: Path, key: str) -> Any | None:
+    """The existing result of the same run (same key), else ``None`` (recompute it)."""
+    if not final.is_file():
+        return None
+    from .results import load_netcdf
+
+    try:
+        ds = load_netcdf(final)
+    except Exception:  # noqa: BLE001 - an unreadable result is simply recomputed
+        return None
+    return ds if ds.attrs.get(RUN_KEY_ATTR) == key else None
 
 
 def _blocks(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, store: PartStore | None,
