@@ -26,9 +26,10 @@ def run_notebook(path: Path, workdir: Path, monkeypatch) -> str:
                    for o in c.outputs)
 
 
-def test_all_three_notebooks_exist():
+def test_all_notebooks_exist():
     assert {p.stem for p in NOTEBOOKS} == {
-        "chapter4_ship_power", "chapter5_gimbal_experiments", "pto_design"}
+        "chapter4_ship_power", "chapter5_gimbal_experiments", "chapter6_ship_coupled",
+        "pto_design"}
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
@@ -56,3 +57,10 @@ def test_pto_design_notebook_runs(tmp_path, monkeypatch):
     text = run_notebook(ROOT / "notebooks" / "pto_design.ipynb", tmp_path, monkeypatch)
     assert "complex conjugate: P_max" in text
     assert "periodic orbit:" in text and "Figure 7.6" in text
+
+
+def test_chapter6_notebook_runs(tmp_path, monkeypatch):
+    text = run_notebook(ROOT / "notebooks" / "chapter6_ship_coupled.ipynb", tmp_path,
+                        monkeypatch)
+    assert "hydrodynamics: analytic" in text and "free / bare" in text
+    assert "mean power at 0.9 Hz" in text and "mean_P_thesis" in text

@@ -7,7 +7,8 @@ campaign (:mod:`.campaign`): finished frequencies are written atomically to
 model, configuration, parameters, hydrodynamic data, model content hash, versions;
 checksummed), the result ``<out>/ch6_<model>_<config>.nc`` atomically at the end, under
 an output lock.  A result already in ``<out>`` with the same key is loaded instead of
-recomputed, so an interrupted grid resumes at the pair and frequency it stopped at.  :func:`run_ship_grid` runs every (model, configuration) of the grid.
+recomputed, so an interrupted grid resumes at the pair and frequency it stopped at.
+:func:`run_ship_grid` runs every (model, configuration) of the grid.
 Models and configurations: :mod:`.ship_configs`; settings and hydrodynamics:
 :mod:`.ship_settings`; the measures: :mod:`.ship_runs`.
 """
