@@ -221,3 +221,23 @@ def test_block_of_many_frequencies_equals_blocks_of_one(hydro):
     one = run_block(spec, hydro, s, (1.0,), histories=False)
     np.testing.assert_allclose(both["rms_phi_p"].sel(frequency=1.0).values,
                                one["rms_phi_p"].sel(frequency=1.0).values, rtol=1e-12)
+
+
+# ------------------------------------------------------------------ tight integrator
+@pytest.mark.parametrize("config", ["free", "pto", "pto_thesis"])
+def test_full_model_audit_closes_to_1e_6_under_cvodes(hydro, config):
+    # wave work = radiation + viscous hull losses + joint losses + harvest + stored energy
+    from gimbalsym.excitation.waves import RegularWaveForces
+    from gimbalsym.simulation.audit import audit
+    from gimbalsym.simulation.integrators import simulate
+    from gimbalsym.simulation.ship_runs import spec_system
+
+    spec = run_spec("ship_full_gimbal", config)
+    e = RegularWaveForces(hydrodynamics=hydro, frequency_hz=0.9, heading_deg=150.0,
+                          wave_amplitude=0.035)
+    sim = simulate(spec_system(spec), e, duration=8.0,
+                   parameters={**e.parameters, **spec.parameters}, method="cvodes",
+                   rtol=1e-10, atol=1e-12, dt=0.01)
+    a = audit(sim)
+    assert a.single_lagrangian and a.base_work > 0
+    assert a.relative_closure < 1e-6, a
