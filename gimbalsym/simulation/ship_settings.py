@@ -33,7 +33,8 @@ WAVE_AMPLITUDE = 0.035
 HYDRO_SOURCES: tuple[str, ...] = ("auto", "capytaine", "analytic")
 
 #: Converged RK4 for the ship grid: 0.01 s output, 4 substeps (2.5 ms internal step;
-#: halving it changes pendulum RMS and power by < 1e-4 relative, see the tests).
+#: halving it changes pendulum RMS, transfer functions and P_thesis by < 2e-4 relative,
+#: measured on the full model at 0.8-0.9 Hz; docs/ship_coupled.md).
 SHIP_SUBSTEPS = 4
 
 
