@@ -112,3 +112,23 @@ def test_ship_sweep_writes_netcdf_and_plots_and_resumes(capsys, tmp_path):
     code, out3, err = run(capsys, *argv[:-len(QUICK)], *QUICK[:2], "--window-s", "2",
                           *QUICK[4:])
     assert code == 0 and json.loads(out3)["runs"] != doc["runs"]
+
+
+def test_cli_names_agree_with_the_library_and_help_stays_light():
+    import subprocess
+    import sys
+
+    from gimbalsym.cli import _ship_options as opt
+    from gimbalsym.simulation import ship_configs, ship_settings
+
+    assert opt.MODELS == ship_configs.MODELS
+    assert opt.CONFIGURATIONS == ship_configs.CONFIGURATIONS
+    assert opt.FREQUENCIES_HZ == ship_settings.FREQUENCIES_HZ
+    assert opt.HEADINGS_DEG == ship_settings.HEADINGS_DEG
+    assert opt.WAVE_AMPLITUDE == ship_settings.WAVE_AMPLITUDE
+    assert opt.HYDRO_SOURCES == ship_settings.HYDRO_SOURCES
+    code = ("import sys, gimbalsym.cli as c; c.build_parser(); "
+            "print('casadi' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout
+    assert out.strip() == "False"

@@ -19,14 +19,21 @@ from ..errors import InputError
 
 EXIT_UNTRUSTED, EXIT_ENVIRONMENT = 1, 3
 
+# The library's names and defaults, spelled here so that ``gimbalsym --help`` does not
+# import gimbalsym.simulation (CasADi); tests/test_ship_cli_ch6.py checks they agree.
+MODELS = ("ship_gimbal_2dof", "ship_full_gimbal", "gimbal_2dof", "full_gimbal")
+CONFIGURATIONS = ("bare", "locked", "free", "pto", "pto_thesis")
+FREQUENCIES_HZ = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2)
+HEADINGS_DEG = (180.0, 165.0, 150.0)
+WAVE_AMPLITUDE = 0.035
+HYDRO_SOURCES = ("auto", "capytaine", "analytic")
+
 #: Relative energy residual above which an energy-consistent run is not trusted (the
 #: converged RK4 of the grid closes to ~1e-7; CVODES at tight tolerance to < 1e-6).
 TRUST_CLOSURE = 1e-5
 
 
 def add_common(parser: argparse.ArgumentParser, *, default_duration: float = 60.0) -> None:
-    from ..simulation.ship_settings import HYDRO_SOURCES, WAVE_AMPLITUDE
-
     parser.add_argument("--wave-amplitude-m", dest="wave_amplitude_m", type=float,
                         default=WAVE_AMPLITUDE, metavar="A",
                         help=f"wave amplitude zeta_a [m] (>= 0; default {WAVE_AMPLITUDE:g})")

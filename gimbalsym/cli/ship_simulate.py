@@ -19,7 +19,7 @@ from . import _ship_options as opt
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
-    from ..simulation.ship_configs import CONFIGURATIONS, MODELS
+    from ._ship_options import CONFIGURATIONS, MODELS
 
     parser = subparsers.add_parser(
         "ship-simulate",

@@ -19,8 +19,7 @@ _KEYS = ("tf_heave", "tf_pitch", "tf_roll", "rms_theta_p", "rms_phi_p", "mean_P_
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
-    from ..simulation.ship_configs import CONFIGURATIONS, MODELS
-    from ..simulation.ship_settings import FREQUENCIES_HZ, HEADINGS_DEG
+    from ._ship_options import CONFIGURATIONS, FREQUENCIES_HZ, HEADINGS_DEG, MODELS
 
     parser = subparsers.add_parser(
         "ship-sweep",
