@@ -62,9 +62,11 @@ nav:
       - Simulation: simulation.md
       - 2-DOF vs full gimbal: comparison.md
       - PTO design: pto_design.md
+      - Ship-coupled pendulums: ship_coupled.md
       - Thesis errata: ERRATA.md
   - Notebooks:
       - Chapter 4 ship power: notebooks/chapter4_ship_power.ipynb
       - Chapter 5 gimbal experiments: notebooks/chapter5_gimbal_experiments.ipynb
       - PTO design: notebooks/pto_design.ipynb
+      - Chapter 6 ship-coupled: notebooks/chapter6_ship_coupled.ipynb
   # API reference: appended by docs/hooks/site.py (one page per package).
