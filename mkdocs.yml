@@ -63,6 +63,7 @@ nav:
       - 2-DOF vs full gimbal: comparison.md
       - PTO design: pto_design.md
       - Ship-coupled pendulums: ship_coupled.md
+      - Ship design (Chapter 7): ship_design.md
       - Thesis errata: ERRATA.md
   - Notebooks:
       - Chapter 4 ship power: notebooks/chapter4_ship_power.ipynb
