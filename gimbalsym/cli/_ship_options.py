@@ -10,12 +10,13 @@ line, exit 2).
 from __future__ import annotations
 
 import argparse
-import json
-import math
 import sys
 from typing import Any
 
 from ..errors import InputError
+from . import _options as shared
+from ._io import dumps  # noqa: F401 - the one strict-JSON writer, used by the ship commands
+from ._options import parse_set  # noqa: F401 - the one --set parser
 
 EXIT_UNTRUSTED, EXIT_ENVIRONMENT = 1, 3
 
@@ -57,34 +58,13 @@ def add_common(parser: argparse.ArgumentParser, *, default_duration: float = 60.
                         choices=HYDRO_SOURCES,
                         help="hydrodynamics: capytaine (cached BEM), analytic, or auto "
                              "(capytaine when installed; default)")
-    parser.add_argument("--set", dest="set", action="append", default=[], metavar="NAME=VALUE",
-                        help="override a model parameter (SI units, repeatable)")
-    parser.add_argument("--threads", type=int, default=2, metavar="N",
-                        help="threads of the batched evaluation (default 2)")
+    shared.add_set(parser)
+    shared.add_threads(parser, default=2)
     parser.add_argument("--vm", action="store_true",
                         help="evaluate on the CasADi virtual machine instead of compiled C "
                              "(no C compiler needed, no build time; slower steps)")
-    parser.add_argument("--json", action="store_true",
-                        help="print the result as JSON (keys suffixed by unit; null for "
-                             "non-finite values)")
-    parser.add_argument("--no-progress", dest="no_progress", action="store_true",
-                        help="no progress bar")
-
-
-def parse_set(items: list[str]) -> dict[str, float]:
-    """``["m_pend=1.2"]`` -> ``{"m_pend": 1.2}`` (one-line InputError otherwise)."""
-    out: dict[str, float] = {}
-    for item in items:
-        name, sep, text = item.partition("=")
-        try:
-            value = float(text)
-        except ValueError:
-            value = math.nan
-        if not sep or not name.strip().isidentifier() or not math.isfinite(value):
-            raise InputError(f"--set {item!r} must be NAME=VALUE with a finite real VALUE "
-                             "(SI units), e.g. --set c_pto_phi_p=0.5")
-        out[name.strip()] = value
-    return out
+    shared.add_json(parser)
+    shared.add_progress(parser)
 
 
 def settings_from(args: argparse.Namespace, *, frequencies: Any, headings: Any) -> Any:
@@ -101,23 +81,6 @@ def settings_from(args: argparse.Namespace, *, frequencies: Any, headings: Any) 
         dt=args.dt_s, substeps=args.substeps, ship=args.ship,
         pivot=tuple(args.pivot_m) if args.pivot_m else THESIS_PIVOT,
         hydro_source=args.hydro_source, n_threads=args.threads, compiled=not args.vm)
-
-
-def clean(value: Any) -> Any:
-    """JSON-safe: NaN/inf -> None, numpy scalars -> Python."""
-    if isinstance(value, dict):
-        return {str(k): clean(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [clean(v) for v in value]
-    if hasattr(value, "item") and not isinstance(value, str):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
-
-
-def dumps(doc: Any) -> str:
-    return json.dumps(clean(doc), indent=2, allow_nan=False)
 
 
 def environment_error(command: str, exc: OSError) -> int:
