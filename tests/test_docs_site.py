@@ -56,7 +56,7 @@ def test_api_reference_comes_from_the_docstrings(site):
     for name in ["gimbalsym", *(f"gimbalsym.{p}" for p in packages)]:
         assert (root / "api" / name / "index.html").is_file(), name
     face = (root / "api" / "gimbalsym" / "index.html").read_text(encoding="utf-8")
-    assert "Load a catalogue model from its checked-in generated artefact" in face
+    assert "Load catalogue model" in face and "load_model" in face  # the real function
     numeric = (root / "api" / "gimbalsym.numeric" / "index.html").read_text(encoding="utf-8")
     assert "NumericModel" in numeric
     # numpy-style sections are parsed, not shown as raw text

@@ -34,7 +34,15 @@ def api_packages() -> list[str]:
 
 def _api_page(package: str) -> str:
     if package == "gimbalsym":  # the face only: its sub-packages have their own pages
-        return "# The package face (`import gimbalsym`)\n\n::: gimbalsym\n"
+        # The face's functions are lazy attributes (no import cost), which a static reader
+        # cannot follow: document each at the module that defines it.
+        import ast
+
+        tree = ast.parse((REPO / "gimbalsym" / "__init__.py").read_text(encoding="utf-8"))
+        lazy = next(ast.literal_eval(n.value) for n in tree.body if isinstance(n, ast.Assign)
+                    and any(getattr(t, "id", "") == "_LAZY" for t in n.targets))
+        entries = "".join(f"\n::: {module}.{name}\n" for name, module in lazy.items())
+        return "# The package face (`import gimbalsym`)\n\n::: gimbalsym\n" + entries
     return f"# `{package}`\n\n::: {package}\n    options:\n      show_submodules: true\n"
 
 
