@@ -42,6 +42,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         help="relative difference counted as agreement (default 0.05; valid "
                              "range (0, 1))")
     opt.add_set(parser)
+    opt.add_allow_large(parser)
     opt.add_threads(parser)
     opt.add_progress(parser)
     opt.add_json(parser)
@@ -111,7 +112,10 @@ def run(args: argparse.Namespace) -> int:
     overrides = opt.parse_set(args.set)
     _check_set(overrides, settings, cases)
     n_runs = 4 * len(cases) * len(settings.frequencies_hz) * len(settings.headings_deg)
-    opt.check_work(n_runs * settings.duration / settings.dt * settings.substeps)
+    # one frequency's runs are integrated (and held in memory) together
+    samples = len(settings.headings_deg) * settings.duration / settings.dt
+    opt.check_work(n_runs * settings.duration / settings.dt * settings.substeps, samples,
+                   allow=args.allow_large_runs)
     out = check_out_dir(args.out)
     report = check_out_file(args.report, "--report", (".md", ".markdown", ".txt"))
     if report is None and out is not None:

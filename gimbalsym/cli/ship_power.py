@@ -125,6 +125,31 @@ def _ship(args: argparse.Namespace) -> Any:
     return ship
 
 
+class BemProgress:
+    """A ``progress(done, total)`` callback of the BEM solve as a tqdm bar on stderr.
+
+    The bar opens on the first call (a cached solve makes none) and closes when
+    ``done == total``; a later solve (sweeps run several) opens a new one.
+    """
+
+    def __init__(self) -> None:
+        self.bar: Any = None
+
+    def __call__(self, done: int, total: int) -> None:
+        if self.bar is None:
+            from tqdm.auto import tqdm
+
+            self.bar = tqdm(total=total, desc="BEM problems", unit="problem", file=sys.stderr)
+        self.bar.update(done - self.bar.n)
+        if done >= total:
+            self.close()
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the assessment, print the powers (table or JSON) and write the figures."""
     import numpy as np
@@ -153,6 +178,7 @@ def run(args: argparse.Namespace) -> int:
     if source == "bem" and not args.no_progress:
         print("solving the ship's radiation/diffraction problem with Capytaine (cached after "
               "the first run; the first solve takes a minute or more) ...", file=sys.stderr)
+        kwargs["progress"] = BemProgress()
     result = assess_ship(
         ship, args.sea, heading_deg=headings, rao_source=source, rao_path=path,
         n_omega=args.n_omega, **kwargs,

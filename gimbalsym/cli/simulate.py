@@ -7,6 +7,15 @@ Examples::
     gimbalsym simulate --model full_gimbal --freq-hz 0.9 --lock phi_p --pto --pto-mode thesis
     gimbalsym simulate --model driven_pendulum --plane phi_p --freq-hz 0.9 --json
     gimbalsym simulate --model gimbal_2dof --freq-hz 1.0 --lock phi_p --method cvodes
+    gimbalsym simulate --model simple_pendulum --x0 0.3 0       # free swing from 0.3 rad
+    gimbalsym simulate --model driven_spherical_pendulum --freq-hz 0.9 --base-angle-deg 30
+
+Models without pivot inputs (``simple_pendulum``, ``compound_pendulum``,
+``spherical_pendulum``) move only from an initial state: they need ``--x0``.  The
+spherical models' rest state is the pole of their coordinates (azimuth undefined), so
+``driven_spherical_pendulum`` starts by default at :data:`SPHERICAL_START`.  The
+ship-coupled models are driven by wave forces, not by the pivot base motion: they are
+refused with a pointer to ``ship-simulate``.
 """
 
 from __future__ import annotations
@@ -20,6 +29,13 @@ from . import _options as opt
 
 STATUS_STEPS = 100_000
 """RK4 steps above which a status line is printed before the run (about 2 s and more)."""
+
+SPHERICAL_START = (0.01, 0.0, 0.0, 0.0)
+"""Default initial state of ``driven_spherical_pendulum`` [rad, rad, rad/s, rad/s]: 0.01 rad
+off the pole theta_p = 0, where the azimuth psi_p is undefined (singular mass matrix)."""
+
+WAVE_INPUTS = ("F3", "F4", "F5")
+"""Inputs of the ship-coupled models: wave forces, not a pivot base motion."""
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -39,7 +55,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         ),
     )
     opt.add_model(parser)
-    opt.add_freq(parser, many=False, required=True)
+    opt.add_freq(parser, many=False,
+                 note="required for models driven by the pivot; none for --x0-only models")
     opt.add_base_angle(parser, many=False, default=0.0)
     opt.add_amplitude(parser)
     opt.add_duration(parser)
@@ -62,7 +79,12 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         help="CVODES relative tolerance (default 1e-8; valid range (0, 0.1])")
     parser.add_argument("--atol", type=float, default=1e-10,
                         help="CVODES absolute tolerance (default 1e-10; valid range (0, 0.1])")
+    parser.add_argument("--x0", type=float, nargs="+", default=None, metavar="V",
+                        help="initial state [q (rad, m), qdot (rad/s, m/s)] in the model's "
+                             "state order (`gimbalsym show MODEL`; default at rest; "
+                             "driven_spherical_pendulum: 0.01 rad off the pole)")
     opt.add_set(parser)
+    opt.add_allow_large(parser)
     opt.add_out(parser, what="directory for the time history <out>/<run>.nc")
     parser.add_argument("--save", default=None, metavar="FILE",
                         help="write the time history to this file (.nc or .csv)")
@@ -90,6 +112,7 @@ def build_system(args: argparse.Namespace):
     known = gimbalsym.list_models()
     if args.model not in known:
         raise ValueError(f"unknown model {args.model!r}; valid models are {', '.join(known)}")
+    _refuse_wave_driven(gimbalsym.load_model(args.model))
     mode = pto_mode(args)
     if args.plane is not None and args.model != "driven_pendulum":
         raise ValueError(f"--plane applies to driven_pendulum only, not {args.model!r} "
@@ -112,6 +135,39 @@ def build_system(args: argparse.Namespace):
                          f"{', '.join(model.coordinates)}")
     locked = () if args.lock is None else (args.lock,)
     return System(model, locked=locked), {}
+
+
+def _refuse_wave_driven(model) -> None:
+    """The ship-coupled models take wave forces F3-F5, which ``simulate`` does not make."""
+    waves = [u for u in model.inputs if u in WAVE_INPUTS]
+    if waves:
+        raise ValueError(f"model {model.name!r} is driven by the wave forces "
+                         f"{', '.join(waves)}, not by the pivot base motion of `simulate`; "
+                         f"use `gimbalsym ship-simulate --model {model.name}` "
+                         "(docs/ship_coupled.md)")
+
+
+def initial_state(args: argparse.Namespace, system) -> tuple[float, ...] | None:
+    """The validated ``--x0`` (or the model's default start); ``None`` = at rest."""
+    from ..validation import collect
+
+    m = system.model
+    if args.x0 is None:
+        if not m.inputs:
+            raise ValueError(f"model {m.name!r} has no base-motion inputs and stays at rest "
+                             f"unless started elsewhere: give --x0 with {m.n_x} values "
+                             f"({', '.join(m.states)}), e.g. --x0 "
+                             + " ".join(["0.3"] + ["0"] * (m.n_x - 1)))
+        if m.name == "driven_spherical_pendulum":
+            return SPHERICAL_START
+        return None
+    if len(args.x0) != m.n_x:
+        raise ValueError(f"--x0 has {len(args.x0)} values; model {m.name!r} has {m.n_x} "
+                         f"states ({', '.join(m.states)}) [rad, rad/s]")
+    with collect() as v:
+        x0 = tuple(v.number(f"--x0 {name}", x) for name, x in zip(m.states, args.x0))
+    system.initial_state(x0)  # locked coordinates must start at 0
+    return x0
 
 
 def measures_json(ss: dict[str, float]) -> dict[str, float]:
@@ -142,7 +198,15 @@ def _check(args: argparse.Namespace) -> tuple[Any, Any, Any, Any, Any]:
     from ..validation import check_number
     from ._io import check_out_dir, check_out_file
 
-    exc = HarmonicExcitation(amplitude=args.amplitude_m, frequency_hz=args.freq_hz,
+    system, params = build_system(args)
+    x0 = initial_state(args, system)
+    freq = args.freq_hz
+    if freq is None:
+        if system.model.inputs:
+            raise ValueError(f"--freq-hz is required: model {args.model!r} is driven by the "
+                             "pivot's base motion")
+        freq = 1.0  # drives nothing: the model has no inputs
+    exc = HarmonicExcitation(amplitude=args.amplitude_m, frequency_hz=freq,
                              heading_deg=opt.check_angle("--base-angle-deg",
                                                          args.base_angle_deg))
     if not args.duration_s >= STEADY_WINDOW:
@@ -154,15 +218,16 @@ def _check(args: argparse.Namespace) -> tuple[Any, Any, Any, Any, Any]:
     if args.method == "cvodes":
         check_number("--rtol", args.rtol, lower=0.0, upper=0.1, lower_inclusive=False)
         check_number("--atol", args.atol, lower=0.0, upper=0.1, lower_inclusive=False)
-    system, params = build_system(args)
     params = opt.check_set(system.model, opt.parse_set(args.set), params)
-    if args.method == "rk4":
-        from ..simulation.integrators import DEFAULT_SUBSTEPS
+    from ..simulation.integrators import DEFAULT_SUBSTEPS
 
-        opt.check_work(args.duration_s / args.dt_s * (args.substeps or DEFAULT_SUBSTEPS))
+    check_number("--dt-s", args.dt_s, "s", lower=0.0, lower_inclusive=False)
+    samples = args.duration_s / args.dt_s
+    steps = samples * (args.substeps or DEFAULT_SUBSTEPS) if args.method == "rk4" else 0.0
+    opt.check_work(steps, samples, allow=args.allow_large_runs)
     out = check_out_dir(args.out)
     save = check_out_file(args.save, "--save", (".nc", ".csv"))
-    return exc, system, params, out, save
+    return exc, system, params, x0, out, save
 
 
 def run(args: argparse.Namespace) -> int:
@@ -174,16 +239,17 @@ def run(args: argparse.Namespace) -> int:
     from . import _interrupt
     from ._io import make_dir, print_json
 
-    exc, system, params, out, save = _check(args)
+    exc, system, params, x0, out, save = _check(args)
     mode = pto_mode(args)
     substeps = args.substeps or DEFAULT_SUBSTEPS
     steps = args.duration_s / args.dt_s * substeps
     if not args.no_progress and args.method == "rk4" and steps > STATUS_STEPS:
         print(f"simulating {args.duration_s:g} s of {system.name} ({steps:.3g} RK4 steps) ...",
               file=sys.stderr)
-    sim = simulate(system, exc, duration=args.duration_s, parameters=params,
-                   method=args.method, dt=args.dt_s, substeps=substeps, rtol=args.rtol,
-                   atol=args.atol, compiled=args.method == "rk4")
+    sim = simulate(system, exc, duration=args.duration_s, parameters=params, x0=x0,
+                   limits=opt.work_limits(args.allow_large_runs), method=args.method,
+                   dt=args.dt_s, substeps=substeps, rtol=args.rtol, atol=args.atol,
+                   compiled=args.method == "rk4")
     _interrupt.check()
     ss = steady_state(sim)
     if args.pto and mode == "thesis":
@@ -215,9 +281,12 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print_json({
             "model": system.model.name, "locked": list(system.locked), "pto": bool(args.pto),
-            "pto_mode": mode if args.pto else None, "freq_hz": exc.frequency_hz,
-            "base_angle_deg": exc.heading_deg, "amplitude_m": exc.amplitude,
+            "pto_mode": mode if args.pto else None,
+            "freq_hz": exc.frequency_hz if system.model.inputs else None,
+            "base_angle_deg": exc.heading_deg if system.model.inputs else None,
+            "amplitude_m": exc.amplitude if system.model.inputs else None,
             "duration_s": args.duration_s, "method": sim.method,
+            "x0": None if x0 is None else list(x0),
             "settings": dict(sim.settings), "parameters_set": opt.parse_set(args.set),
             "steady_state": measures_json(ss), "energy_audit": audit_json(a),
             "trusted": untrusted is None, "files": files})
@@ -240,8 +309,11 @@ def _untrusted(sim, ss: dict[str, float]) -> str | None:
 
 
 def _print_text(system, exc, args, sim, ss, a, files, window) -> None:
-    print(f"{system.name}: X_o = {exc.amplitude:g} m, {exc.frequency_hz:g} Hz, "
-          f"mu = {exc.heading_deg:g} deg, {args.duration_s:g} s ({sim.method}); last "
+    drive = (f"X_o = {exc.amplitude:g} m, {exc.frequency_hz:g} Hz, mu = {exc.heading_deg:g} "
+             "deg" if system.model.inputs else "free motion (no inputs)")
+    start = "" if not sim.x[0].any() else " from x0 = [" + ", ".join(
+        f"{v:g}" for v in sim.x[0]) + "]"
+    print(f"{system.name}: {drive}{start}, {args.duration_s:g} s ({sim.method}); last "
           f"{window:g} s:")
     for c in system.model.coordinates:
         if c in system.locked:

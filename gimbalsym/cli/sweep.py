@@ -55,6 +55,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                              "on the pendulum (default, energy-consistent); 'thesis' = "
                              "Coulomb friction only, post-hoc power P = V^2/R_t")
     opt.add_set(parser)
+    opt.add_allow_large(parser)
     opt.add_threads(parser)
     parser.add_argument("--no-plots", action="store_true", help="do not write PNG plots")
     opt.add_progress(parser)
@@ -142,8 +143,10 @@ def run(args: argparse.Namespace) -> int:
     system, base = cp.case_system(case, model, pto_mode=args.pto_mode)
     overrides = opt.parse_set(args.set)
     params = opt.check_set(system.model, overrides, base)
-    opt.check_work(len(settings.frequencies_hz) * len(settings.headings_deg)
-                   * settings.duration / settings.dt * settings.substeps)
+    # one frequency's runs are integrated (and held in memory) together
+    samples = len(settings.headings_deg) * settings.duration / settings.dt
+    opt.check_work(len(settings.frequencies_hz) * samples * settings.substeps, samples,
+                   allow=args.allow_large_runs)
     out = check_out_dir(args.out)
     path = None if out is None else cp.result_path(out, case.name, model, args.pto_mode)
     if path is not None:

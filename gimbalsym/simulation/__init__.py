@@ -11,7 +11,7 @@ One concept per module:
 - :mod:`.results` - labelled time histories (xarray) and steady-state measures;
 - :mod:`.audit` - energy audit of a run;
 - :mod:`.campaign` - the Table 5.2 experiment matrix (resumable, atomic files);
-- :mod:`.plots` - figures like 5.17/5.25, 5.43-5.45 and time histories;
+- :mod:`.plots` - figures like 5.17-5.37 (RMS), 5.43-5.45 (power) and time histories;
 - :mod:`.decay` - free-decay identification of viscous / Coulomb damping (5.23-5.27);
 - :mod:`.compare` - gimbal_2dof vs full_gimbal over the coupled cases.
 

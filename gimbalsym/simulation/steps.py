@@ -114,6 +114,9 @@ class WorkLimits:
     max_steps
         Largest number of integrator steps over all runs (RK4: output steps x
         ``substeps`` x runs; default 2e9, tens of minutes).
+    hint
+        How to lift the limits, appended to a refusal (the command line names its
+        ``--allow-large-runs`` here).
 
     Pass ``limits=WorkLimits(...)`` (or :meth:`unlimited`) to the integrators to lift
     them explicitly.
@@ -122,6 +125,8 @@ class WorkLimits:
     max_substeps: int = field(default=1000, kw_only=True)
     max_memory_bytes: float = field(default=2.0 * 2**30, kw_only=True)
     max_steps: float = field(default=2e9, kw_only=True)
+    hint: str = field(default="pass limits=WorkLimits(...) to override", kw_only=True,
+                      compare=False)
 
     @classmethod
     def unlimited(cls) -> WorkLimits:
@@ -129,7 +134,7 @@ class WorkLimits:
 
     def check(self, *, n_steps: int, n_z: int, n_runs: int, substeps: int = 1) -> None:
         """Raise :class:`~gimbalsym.errors.InputError` for work beyond the limits."""
-        hint = "pass limits=WorkLimits(...) to override"
+        hint = self.hint
         if substeps > self.max_substeps:
             raise InputError(f"substeps = {substeps} is out of range; valid range "
                              f"[1, {self.max_substeps}] (for a finer step reduce dt; {hint})")
