@@ -83,6 +83,19 @@ def _check_parent(option: str, path: Path, target: Path) -> None:
         raise OutputError(f"{option} {str(path)!r}: {str(anc)!r} is a file, not a directory")
     if not os.access(anc, os.W_OK | os.X_OK):
         raise OutputError(f"{option} {str(path)!r}: {str(anc)!r} is not writable")
+    _probe(option, path, anc)
+
+
+def _probe(option: str, path: Path, directory: Path) -> None:
+    """Create and remove an empty entry in ``directory``: ``os.access`` says yes to root on
+    pseudo file systems (``/proc``, ``/sys``) where nothing can be created."""
+    import tempfile
+
+    try:
+        os.rmdir(tempfile.mkdtemp(prefix=".gimbalsym-probe-", dir=directory))
+    except OSError as exc:
+        raise OutputError(f"{option} {str(path)!r}: cannot create files in {str(directory)!r} "
+                          f"({exc.strerror or type(exc).__name__})") from None
 
 
 def check_out_dir(path: str | os.PathLike | None, option: str = "--out") -> Path | None:
@@ -98,6 +111,7 @@ def check_out_dir(path: str | os.PathLike | None, option: str = "--out") -> Path
             raise OutputError(f"{option} {str(p)!r} is a file, not a directory")
         if not os.access(p, os.W_OK | os.X_OK):
             raise OutputError(f"{option} {str(p)!r} is not writable")
+        _probe(option, p, p)
         return p
     _check_parent(option, p, p)
     return p

@@ -116,6 +116,12 @@ def _check(args: argparse.Namespace) -> tuple[Any, dict[str, float], Path | None
                                  "--map)")
     args.freq_hz, args.base_angle_deg = freqs, angles
     model = gimbalsym.load_model(args.model)
+    from .simulate import WAVE_INPUTS
+
+    if any(u in WAVE_INPUTS for u in model.inputs):
+        raise InputError(f"model {args.model!r} is driven by the wave forces F3-F5, not by "
+                         "the pivot base motion that optimise-pto designs for; choose a "
+                         "pivot-driven model (gimbal_2dof, full_gimbal, driven_pendulum)")
     if not model.inputs:
         raise InputError(f"model {args.model!r} has no pivot inputs: nothing excites it")
     overrides = opt.check_set(model, opt.parse_set(args.set))
