@@ -88,7 +88,8 @@ def test_cli_argument_lists(capsys, tmp_path, monkeypatch):
         out, err = capsys.readouterr()
         assert rc in (0, 1, 2, 3), (argv, rc)
         if rc == 2:
-            lines = err.strip().splitlines()
+            # a superseded spelling's note is printed once per process: not the error
+            lines = [ln for ln in err.strip().splitlines() if ": note: " not in ln]
             assert len(lines) == 1 and lines[0].startswith(f"gimbalsym {argv[0]}: error:"), \
                 (argv, err)
             assert "Traceback" not in err
