@@ -412,3 +412,37 @@ def test_ship_power_bem_passes_the_bar(no_progress, monkeypatch, capsys):
     with pytest.raises(Stop):
         main(argv)
     assert isinstance(seen.get("progress"), BemProgress) is (not no_progress)
+
+
+def test_campaign_passes_its_limits_to_each_batch():
+    """``run_campaign(limits=...)`` bounds each frequency's batch (the sweep's override)."""
+    from gimbalsym.simulation.campaign import CampaignSettings, run_campaign
+    from gimbalsym.simulation.steps import WorkLimits
+
+    s = CampaignSettings(frequencies_hz=(0.9,), headings_deg=(0.0,), duration=30.0)
+    with pytest.raises(InputError, match="pass --allow-large-runs to override"):
+        run_campaign("A1", "driven_pendulum", settings=s, progress=False,
+                     limits=WorkLimits(max_steps=10, hint="pass --allow-large-runs to override"))
+
+
+@pytest.mark.parametrize("allow", [False, True])
+def test_sweep_hands_the_campaign_cli_limits(allow, monkeypatch, capsys):
+    import math
+
+    from gimbalsym.simulation import campaign
+
+    seen = {}
+
+    class Stop(Exception):
+        pass
+
+    def fake(*args, **kwargs):
+        seen.update(kwargs)
+        raise Stop
+
+    monkeypatch.setattr(campaign, "run_campaign", fake)
+    argv = ["sweep", "--case", "A1", "--model", "driven_pendulum", "--no-progress"]
+    with pytest.raises(Stop):
+        main(argv + (["--allow-large-runs"] if allow else []))
+    assert "--allow-large-runs" in seen["limits"].hint
+    assert math.isinf(seen["limits"].max_steps) is allow

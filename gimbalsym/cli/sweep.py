@@ -160,6 +160,7 @@ def run(args: argparse.Namespace) -> int:
                   file=sys.stderr)
     ds = cp.run_campaign(case, model, settings=settings, out_dir=out,
                          progress=not args.no_progress, on_block=_interrupt.check,
+                         limits=opt.work_limits(args.allow_large_runs),
                          **({"parameters": overrides} if overrides else {}))
     from ..simulation import plots
 

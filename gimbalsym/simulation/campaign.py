@@ -70,7 +70,7 @@ from .cases import (  # noqa: F401 - part of the campaign interface
 )
 from .integrators import DEFAULT_SUBSTEPS, THESIS_STEP, check_step, simulate_batch
 from .results import STEADY_WINDOW, save_netcdf, steady_state
-from .steps import check_substeps
+from .steps import WorkLimits, check_substeps
 from .store import PartStore, output_lock, record_key, remove_stale_temporaries
 from .system import System
 from .thesis_pto import thesis_power, thesis_power_factor  # noqa: F401 - public here too
@@ -218,7 +218,8 @@ def _measure_unit(name: str) -> str:
 
 
 def _frequency_block(system: System, params: dict[str, float], case: Case, model_name: str,
-                     f_hz: float, s: CampaignSettings) -> Any:
+                     f_hz: float, s: CampaignSettings,
+                     limits: WorkLimits | None = None) -> Any:
     """Dataset of all headings at one frequency."""
     import xarray as xr
 
@@ -227,7 +228,8 @@ def _frequency_block(system: System, params: dict[str, float], case: Case, model
             for mu in s.headings_deg]
     sims = simulate_batch(system, excs, duration=s.duration, parameters=p, dt=s.dt,
                           substeps=s.substeps, n_threads=s.n_threads,
-                          accuracy_sample=s.accuracy_sample, nonfinite="flag")
+                          accuracy_sample=s.accuracy_sample, nonfinite="flag",
+                          limits=limits)
     with np.errstate(all="ignore"):  # a diverged run's measures are NaN (missing)
         measures = [steady_state(sim, window=s.window) for sim in sims]
         if case.pto and s.pto_mode == "thesis":
@@ -290,6 +292,7 @@ def run_campaign(
     progress: bool = True,
     on_block: Callable[[float], None] | None = None,
     parameters: Mapping[str, float] | None = None,
+    limits: WorkLimits | None = None,
 ) -> Any:
     """Run one Table 5.2 case on one model over the frequency x heading matrix.
 
@@ -320,6 +323,9 @@ def run_campaign(
         Called with each finished frequency [Hz] (tests use it to interrupt).
     parameters
         Model-parameter overrides [SI] on top of the case's values (part of the parts key).
+    limits
+        :class:`~.steps.WorkLimits` of each frequency's batch (default
+        :data:`~.steps.DEFAULT_LIMITS`; not part of the parts key: it changes no result).
 
     Returns
     -------
@@ -336,7 +342,8 @@ def run_campaign(
     system, params = case_system(case, model, pto_mode=s.pto_mode)
     params = params | dict(parameters or {})
     if out_dir is None:
-        blocks = _run_blocks(system, params, case, model, s, None, progress, on_block)
+        blocks = _run_blocks(system, params, case, model, s, None, progress, on_block,
+                             limits)
         return _merge(blocks, case, model, s, params)
     final = result_path(out_dir, case.name, model, s.pto_mode)
     with output_lock(final):
@@ -346,7 +353,8 @@ def run_campaign(
                                                                for x in PLOT_SUFFIXES],
                                  store.root)
         store.prepare()
-        blocks = _run_blocks(system, params, case, model, s, store, progress, on_block)
+        blocks = _run_blocks(system, params, case, model, s, store, progress, on_block,
+                             limits)
         ds = _merge(blocks, case, model, s, params)
         save_netcdf(ds, final)
         store.discard()
@@ -359,7 +367,8 @@ def _part_name(f_hz: float) -> str:
 
 def _run_blocks(system: System, params: dict[str, float], case: Case, model: str,
                 s: CampaignSettings, store: PartStore | None, progress: bool,
-                on_block: Callable[[float], None] | None) -> list[Any]:
+                on_block: Callable[[float], None] | None,
+                limits: WorkLimits | None = None) -> list[Any]:
     blocks: list[Any] = []
     bar = None
     if progress:
@@ -373,7 +382,7 @@ def _run_blocks(system: System, params: dict[str, float], case: Case, model: str
             if store is not None:
                 block = store.load(_part_name(f_hz), check=_same_grid(f_hz, s))
             if block is None:
-                block = _frequency_block(system, params, case, model, f_hz, s)
+                block = _frequency_block(system, params, case, model, f_hz, s, limits)
                 if store is not None:
                     store.save(_part_name(f_hz), block)
             blocks.append(block)
