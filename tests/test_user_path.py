@@ -446,3 +446,21 @@ def test_sweep_hands_the_campaign_cli_limits(allow, monkeypatch, capsys):
         main(argv + (["--allow-large-runs"] if allow else []))
     assert "--allow-large-runs" in seen["limits"].hint
     assert math.isinf(seen["limits"].max_steps) is allow
+
+
+def test_compare_hands_the_campaign_cli_limits(monkeypatch):
+    from gimbalsym.simulation import compare
+
+    seen = {}
+
+    class Stop(Exception):
+        pass
+
+    def fake(*args, **kwargs):
+        seen.update(kwargs)
+        raise Stop
+
+    monkeypatch.setattr(compare, "run_campaign", fake)
+    with pytest.raises(Stop):
+        main(["compare", "--case", "B3", "--no-progress", "--allow-large-runs"])
+    assert "--allow-large-runs" in seen["limits"].hint

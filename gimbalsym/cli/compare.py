@@ -124,7 +124,8 @@ def run(args: argparse.Namespace) -> int:
     for case in cases:
         cmp = compare_models(case.name, settings=settings, out_dir=out,
                              progress=not (args.no_progress or args.json),
-                             parameters=overrides, on_block=_interrupt.check)
+                             parameters=overrides, on_block=_interrupt.check,
+                             limits=opt.work_limits(args.allow_large_runs))
         parts.append(report_markdown(cmp, tolerance=args.tolerance))
         summary.append(_case_summary(cmp, args.tolerance))
     text = "\n".join(parts)

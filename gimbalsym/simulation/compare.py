@@ -21,6 +21,7 @@ import numpy as np
 
 from .campaign import CampaignSettings, get_case, result_path, run_campaign
 from .results import load_netcdf
+from .steps import WorkLimits
 
 TOLERANCE = 0.05
 """Relative difference below which the models "agree"."""
@@ -30,7 +31,8 @@ AXES = ("theta_p", "phi_p")
 
 def _load_or_run(case: str, model: str, settings: CampaignSettings, out_dir: Path | None,
                  progress: bool, parameters: Mapping[str, float] | None = None,
-                 on_block: Callable[[float], None] | None = None) -> Any:
+                 on_block: Callable[[float], None] | None = None,
+                 limits: WorkLimits | None = None) -> Any:
     import gimbalsym
 
     names = set(gimbalsym.load_model(model).parameter_specs)
@@ -44,7 +46,7 @@ def _load_or_run(case: str, model: str, settings: CampaignSettings, out_dir: Pat
                     == run_parameters(case, model, settings, own)):
                 return ds
     return run_campaign(case, model, settings=settings, out_dir=out_dir, progress=progress,
-                        parameters=own, on_block=on_block)
+                        parameters=own, on_block=on_block, limits=limits)
 
 
 def run_parameters(case: str, model: str, settings: CampaignSettings,
@@ -92,18 +94,19 @@ class Comparison:
 def compare_models(case: str = "B3", *, settings: CampaignSettings | None = None,
                    out_dir: str | Path | None = None, progress: bool = False,
                    parameters: Mapping[str, float] | None = None,
-                   on_block: Callable[[float], None] | None = None) -> Comparison:
+                   on_block: Callable[[float], None] | None = None,
+                   limits: WorkLimits | None = None) -> Comparison:
     """Run/load ``case`` (A3 or B3) on gimbal_2dof and full_gimbal and the 1-DOF cases.
 
     ``parameters`` overrides [SI] apply to each model that has the parameter; ``on_block``
-    is passed to :func:`~.campaign.run_campaign`.
+    and ``limits`` (:class:`~.steps.WorkLimits`) are passed to :func:`~.campaign.run_campaign`.
     """
     c = get_case(case)
     if c.locked is not None:
         raise ValueError(f"compare needs a coupled case (A3 or B3), got {c.name}")
     s = settings or CampaignSettings()
     out = None if out_dir is None else Path(out_dir)
-    kw = {"parameters": parameters, "on_block": on_block}
+    kw = {"parameters": parameters, "on_block": on_block, "limits": limits}
     two = _load_or_run(c.name, "gimbal_2dof", s, out, progress, **kw)
     full = _load_or_run(c.name, "full_gimbal", s, out, progress, **kw)
     p = c.name[0]
