@@ -464,3 +464,12 @@ def test_compare_hands_the_campaign_cli_limits(monkeypatch):
     with pytest.raises(Stop):
         main(["compare", "--case", "B3", "--no-progress", "--allow-large-runs"])
     assert "--allow-large-runs" in seen["limits"].hint
+
+
+def test_parameter_typo_suggests_the_name(capsys):
+    code, _, err = _run(["simulate", "--model", "full_gimbal", "--freq-hz", "0.9", "--set",
+                         "mpend=1"], capsys)
+    assert code == 2 and "did you mean m_pend" in err
+    code, _, err = _run(["simulate", "--model", "full_gimbal", "--freq-hz", "0.9",
+                         "--duration-s", "10"], capsys)
+    assert code == 2 and err.startswith("gimbalsym simulate: error: --duration-s = 10")

@@ -240,7 +240,7 @@ def check_work(steps: float, samples: float = 0.0, *, allow: bool = False) -> No
 def add_allow_large(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--allow-large-runs", action="store_true",
                         help=f"lift the work limits ({MAX_STEPS:.3g} integration steps, "
-                             f"{MAX_SAMPLES:.3g} output samples in total): for deliberate "
+                             f"{MAX_SAMPLES:.3g} output samples held at once): for deliberate "
                              "long or finely sampled runs")
 
 

@@ -50,8 +50,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "audit. --pto uses the with-PTO Table 5.1 values and connects the generators; "
             "with --pto-mode thesis the generators are left out of the dynamics (Coulomb "
             "friction only, as the thesis) and the power (k_e N qd)^2/R_t (eqs 5.18-5.19) "
-            "is computed from the speed afterwards. Exit 1 when the energy audit does not "
-            "close or a measure is not finite."
+            "is computed from the speed afterwards. Models without pivot inputs move freely "
+            "from --x0; the ship-coupled models (wave forces F3-F5) are for ship-simulate. "
+            "Exit 1 when the energy audit does not close or a measure is not finite."
         ),
     )
     opt.add_model(parser)
@@ -210,7 +211,7 @@ def _check(args: argparse.Namespace) -> tuple[Any, Any, Any, Any, Any]:
                              heading_deg=opt.check_angle("--base-angle-deg",
                                                          args.base_angle_deg))
     if not args.duration_s >= STEADY_WINDOW:
-        raise ValueError(f"duration = {args.duration_s!r} s is shorter than the "
+        raise ValueError(f"--duration-s = {args.duration_s!r} s is shorter than the "
                          f"{STEADY_WINDOW:g} s averaging window; valid range "
                          f"[{STEADY_WINDOW:g}, inf) s")
     check_number("--duration-s", args.duration_s, "s", lower=STEADY_WINDOW)

@@ -316,8 +316,13 @@ class NumericModel:
     def _vector_from_mapping(self, given: dict[str, Any]) -> np.ndarray:
         unknown = sorted(map(str, set(given) - set(self._specs)))
         if unknown:
+            import difflib
+
+            close = sorted({c for u in unknown
+                            for c in difflib.get_close_matches(u, self._specs, n=2)})
+            hint = f" (did you mean {', '.join(close)}?)" if close else ""
             raise InputError(
-                f"model {self.name!r} has no parameter(s) {unknown}; parameters are "
+                f"model {self.name!r} has no parameter(s) {unknown}{hint}; parameters are "
                 f"{list(self._specs)}"
             )
         vec = np.empty(self.n_p)
