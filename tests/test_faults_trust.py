@@ -145,11 +145,11 @@ def test_bad_substeps(fg, bad):
 
 
 def test_zero_amplitude_at_an_absurd_frequency_is_refused(fg):
-    """amplitude = 0, frequency_hz = 1e308 gave NaN inputs; a simulation refuses its step."""
-    exc = HarmonicExcitation(amplitude=0.0, frequency_hz=1e308)
-    with pytest.raises(InputError, match=r"^excitation frequency 1e\+308 Hz cannot be "
-                                         r"resolved by any time step"):
-        simulate(fg, exc, duration=1.0)
+    """amplitude = 0, frequency_hz = 1e308 gave NaN inputs: refused (since the excitation
+    layer, by the excitation itself: its acceleration amplitude overflows)."""
+    with pytest.raises(InputError, match=r"^frequency_hz = 1e\+308 Hz with amplitude 0 m "
+                                         r"overflows the base acceleration amplitude"):
+        simulate(fg, HarmonicExcitation(amplitude=0.0, frequency_hz=1e308), duration=1.0)
     exc = HarmonicExcitation(amplitude=0.0, frequency_hz=1e5)
     with pytest.raises(InputError, match=r"^dt = 0.01 s is too coarse for excitation "
                                          r"frequency 100000 Hz; valid range \(0, 1e-06\] s"):
