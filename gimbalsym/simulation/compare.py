@@ -33,9 +33,9 @@ def _load_or_run(case: str, model: str, settings: CampaignSettings, out_dir: Pat
                  progress: bool, parameters: Mapping[str, float] | None = None,
                  on_block: Callable[[float], None] | None = None,
                  limits: WorkLimits | None = None) -> Any:
-    import gimbalsym
+    from ..numeric.loader import load_model
 
-    names = set(gimbalsym.load_model(model).parameter_specs)
+    names = set(load_model(model).parameter_specs)
     own = {k: v for k, v in (parameters or {}).items() if k in names}
     if out_dir is not None:
         path = result_path(out_dir, case, model)
