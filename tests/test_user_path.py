@@ -60,10 +60,7 @@ def _page_commands() -> list[tuple[str, str]]:
     return sorted(set(found))
 
 
-PLANNED = ("ship-simulate", "ship-sweep")
-"""Commands the pages point at that another branch is adding (common brief)."""
-
-PAGE_COMMANDS = [(p, c) for p, c in _page_commands() if c.split()[1] not in PLANNED]
+PAGE_COMMANDS = _page_commands()
 
 
 def _visible_options(sub: argparse.ArgumentParser) -> set[str]:
