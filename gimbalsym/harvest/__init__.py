@@ -1,0 +1,35 @@
+"""Harvest of a ship-coupled pendulum over sea states, headings and sea areas.
+
+- :mod:`.transfer` - linear power transfer function ``P_1(omega, mu)`` [W/m^2] of the
+  coupled model linearised about rest with frequency-dependent hydrodynamics;
+- :mod:`.matrix` - power matrix (``H_s`` x ``T_z`` or ``T_e``), sea-area and route
+  harvest (spectral integrals of ``P_1``);
+- :mod:`.sweep` - the transfer function as resumable parts, here or on Dask;
+- :mod:`.plots` - power-matrix heat map, harvest per sea area on a lat/lon map.
+"""
+
+from __future__ import annotations
+
+from .matrix import (
+    HeadingDistribution,
+    SpectrumRangeWarning,
+    area_harvest,
+    power_matrix,
+    route_harvest,
+    sea_state_density,
+)
+from .plots import plot_area_harvest, plot_power_matrix
+from .sweep import hydro_checksum, sweep_transfer
+from .transfer import (
+    DEFAULT_PTO,
+    SHIP_MODELS,
+    PowerTransfer,
+    default_hydrodynamics,
+    power_transfer,
+    transfer_block,
+)
+
+__all__ = ["DEFAULT_PTO", "SHIP_MODELS", "HeadingDistribution", "PowerTransfer",
+           "SpectrumRangeWarning", "area_harvest", "default_hydrodynamics", "hydro_checksum",
+           "plot_area_harvest", "plot_power_matrix", "power_matrix", "power_transfer",
+           "route_harvest", "sea_state_density", "sweep_transfer", "transfer_block"]

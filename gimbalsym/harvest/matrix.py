@@ -1,0 +1,224 @@
+"""Power matrix and sea-area / route harvest from a linear power transfer function.
+
+For a one-sided wave spectrum ``S(omega)`` [m^2 s/rad] a spectral line of width
+``d omega`` carries the amplitude ``sqrt(2 S d omega)``, so the expected mean power of
+the linear model is
+
+    E[P](mu) = int 2 S(omega) P_1(omega, mu) d omega      (trapezoidal rule),
+
+exactly proportional to ``H_s^2`` at fixed period.  Headings are fixed or given as a
+distribution (weights, normalised); a route is a list of sea areas with occurrence
+weights (time fractions) and its harvest is their weighted mean.
+"""
+
+from __future__ import annotations
+
+import json
+import warnings
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..errors import GimbalsymWarning, InputError
+from ..validation import check_array, check_choice, check_number
+from .transfer import PowerTransfer
+
+__all__ = ["PERIOD_KINDS", "SPECTRUM_KINDS", "HeadingDistribution", "SpectrumRangeWarning",
+           "area_harvest", "power_matrix", "route_harvest", "sea_state_density"]
+
+PERIOD_KINDS = ("tz", "te")
+SPECTRUM_KINDS = ("bretschneider", "jonswap")
+_OUTSIDE_WARN = 0.01  # fraction of wave variance outside the data range worth a notice
+
+
+class SpectrumRangeWarning(GimbalsymWarning):
+    """Part of a sea state's variance lies outside the hydrodynamic data range."""
+
+
+@dataclass(frozen=True)
+class HeadingDistribution:
+    """Headings [deg] (180 = head seas) with occurrence weights (normalised to 1).
+
+    Parameters
+    ----------
+    heading_deg
+        Headings [deg].
+    weights
+        Non-negative weights (default: equal).
+    """
+
+    heading_deg: tuple[float, ...]
+    weights: tuple[float, ...] = ()
+
+    def __post_init__(self) -> None:
+        h = check_array("wave_heading_deg", self.heading_deg, "deg", lower=0.0, upper=360.0,
+                        unique=True)
+        w = (np.ones(h.size) if not self.weights
+             else check_array("heading_weight", self.weights, "-", lower=0.0))
+        if w.size != h.size or not w.sum() > 0:
+            raise InputError(f"heading_weight: need {h.size} non-negative weights with a "
+                             f"positive sum, got {list(self.weights)}")
+        object.__setattr__(self, "heading_deg", tuple(float(x) for x in h))
+        object.__setattr__(self, "weights", tuple(float(x) for x in w / w.sum()))
+
+    @classmethod
+    def fixed(cls, heading_deg: float) -> HeadingDistribution:
+        """One heading [deg]."""
+        return cls((heading_deg,))
+
+
+def sea_state_density(omega: np.ndarray, hs: float, period: float, *, period_kind: str = "tz",
+                      spectrum: str = "bretschneider") -> tuple[np.ndarray, Any]:
+    """``(S(omega), spectrum)``: density [m^2 s/rad] of ``H_s`` [m], ``T_z``/``T_e`` [s]."""
+    from ..waves.spectra import Bretschneider, Jonswap
+
+    kind = check_choice("period_kind", period_kind, PERIOD_KINDS)
+    spec = check_choice("spectrum", spectrum, SPECTRUM_KINDS)
+    hs = check_number("hs_m", hs, "m", lower=0.0, lower_inclusive=False)
+    period = check_number(f"{kind}_s", period, "s", lower=0.0, lower_inclusive=False)
+    if kind == "te":  # Te / Tz is a constant of the spectrum's shape
+        ref = (Bretschneider(hs=1.0, tz=1.0) if spec == "bretschneider"
+               else Jonswap.from_zero_crossing_period(1.0, 1.0))
+        period = period / ref.energy_period
+    s = (Bretschneider(hs=hs, tz=period) if spec == "bretschneider"
+         else Jonswap.from_zero_crossing_period(hs, period))
+    return np.asarray(s.density(omega), dtype=float), s
+
+
+def _outside_fraction(spectrum: Any, omega: np.ndarray) -> float:
+    inside = float(np.diff(spectrum.cumulative(np.array([omega[0], omega[-1]])))[0])
+    return max(0.0, 1.0 - inside / spectrum.variance)
+
+
+def _weighted(pt: PowerTransfer, headings: HeadingDistribution) -> np.ndarray:
+    """Heading-weight vector on the transfer's headings."""
+    idx = []
+    for h in headings.heading_deg:
+        hit = np.flatnonzero(np.isclose(pt.heading_deg, h, atol=1e-9))
+        if not hit.size:
+            raise InputError(f"wave_heading_deg = {h:g} deg has no transfer function; "
+                             f"computed: {pt.heading_deg.tolist()}")
+        idx.append(int(hit[0]))
+    w = np.zeros(pt.heading_deg.size)
+    w[idx] = headings.weights
+    return w
+
+
+def power_matrix(pt: PowerTransfer, *, hs_m: Sequence[float], period_s: Sequence[float],
+                 period_kind: str = "tz", spectrum: str = "bretschneider") -> Any:
+    """Mean harvested power [W] on ``(hs, period, heading)`` as an xarray Dataset.
+
+    Parameters
+    ----------
+    pt
+        Linear power transfer function.
+    hs_m
+        Significant wave heights [m].
+    period_s
+        Zero-crossing (``period_kind="tz"``) or energy (``"te"``) periods [s].
+    period_kind, spectrum
+        Period convention and spectrum shape (Bretschneider/ITTC or JONSWAP 3.3).
+    """
+    import xarray as xr
+
+    hs = check_array("hs_m", hs_m, "m", lower=0.0, lower_inclusive=False, unique=True)
+    tp = check_array(f"{period_kind}_s", period_s, "s", lower=0.0, lower_inclusive=False,
+                     unique=True)
+    dens = np.empty((hs.size, tp.size, pt.omega.size))
+    outside = np.empty(tp.size)
+    for j, t in enumerate(tp):
+        d1, spec = sea_state_density(pt.omega, 1.0, float(t), period_kind=period_kind,
+                                     spectrum=spectrum)
+        outside[j] = _outside_fraction(spec, pt.omega)
+        dens[:, j] = hs[:, None] ** 2 * d1[None]  # S is exactly proportional to Hs^2
+    worst = float(outside.max())
+    if worst > _OUTSIDE_WARN:
+        warnings.warn(f"up to {100 * worst:.1f} % of the wave variance lies outside the "
+                      f"hydrodynamic data range {pt.omega[0]:g}-{pt.omega[-1]:g} rad/s and "
+                      "is not counted", SpectrumRangeWarning, stacklevel=2)
+    p = pt.expected_power(dens)
+    return xr.Dataset(
+        {"power": (("hs", "period", "heading"), p,
+                   {"units": "W", "long_name": f"expected mean {pt.output} (linear spectral)"}),
+         "variance_outside": (("period",), outside,
+                              {"units": "-", "long_name": "fraction of wave variance outside "
+                               "the hydrodynamic data (not counted)"})},
+        coords={"hs": ("hs", hs, {"units": "m", "long_name": "significant wave height"}),
+                "period": ("period", tp, {"units": "s", "long_name":
+                                          {"tz": "zero-crossing period T_z",
+                                           "te": "energy period T_e"}[period_kind]}),
+                "heading": ("heading", pt.heading_deg, {"units": "deg",
+                                                        "long_name": "wave heading (180 = head "
+                                                        "seas)"})},
+        attrs={"model": pt.model_name, "output": pt.output, "period_kind": period_kind,
+               "spectrum": spectrum, "method": "linear frequency domain about rest",
+               "source": "gimbalsym.harvest"})
+
+
+def area_harvest(pt: PowerTransfer, areas: Sequence[int], *,
+                 headings: HeadingDistribution, spectrum: str = "bretschneider",
+                 length_ratio: float = 1.0) -> Any:
+    """Expected mean harvest [W] in Appendix A sea areas (their mean ``H_s``, ``T_z``).
+
+    Parameters
+    ----------
+    pt
+        Linear power transfer function (headings including those of ``headings``).
+    areas
+        Sea-area numbers 1-104.
+    headings
+        Fixed heading or heading distribution.
+    spectrum
+        Spectrum shape.
+    length_ratio
+        Froude scale ``R`` = full-scale / model length (>= 1): the area's sea state
+        acts on the model as ``H_s / R``, ``T_z / sqrt(R)``; power at model scale.
+    """
+    import xarray as xr
+
+    from ..waves.sea_areas import sea_area
+
+    r = check_number("length_ratio", length_ratio, "-", lower=1.0, upper=1e4)
+    objs = [sea_area(a) for a in areas]
+    if not objs:
+        raise InputError("sea_area: give at least one sea area (1-104)")
+    hw = _weighted(pt, headings)
+    power, lat, lon, outside = [], [], [], []
+    for a in objs:
+        d, spec = sea_state_density(pt.omega, a.hs / r, a.tz / np.sqrt(r), spectrum=spectrum)
+        outside.append(_outside_fraction(spec, pt.omega))
+        power.append(float(pt.expected_power(d) @ hw))
+        lat.append((a.top_left_lat, a.bottom_right_lat))
+        lon.append((a.top_left_lon, a.bottom_right_lon))
+    if max(outside) > _OUTSIDE_WARN:
+        warnings.warn(f"up to {100 * max(outside):.1f} % of the wave variance lies outside "
+                      f"the hydrodynamic data range {pt.omega[0]:g}-{pt.omega[-1]:g} rad/s "
+                      "and is not counted", SpectrumRangeWarning, stacklevel=2)
+    num = np.array([a.number for a in objs])
+    return xr.Dataset(
+        {"power": (("area",), np.array(power),
+                   {"units": "W", "long_name": f"expected mean {pt.output} (linear spectral)"}),
+         "hs": (("area",), np.array([a.hs for a in objs]), {"units": "m"}),
+         "tz": (("area",), np.array([a.tz for a in objs]), {"units": "s"}),
+         "lat_corner": (("area", "corner"), np.array(lat), {"units": "degrees_north"}),
+         "lon_corner": (("area", "corner"), np.array(lon), {"units": "degrees_east"}),
+         "variance_outside": (("area",), np.array(outside), {"units": "-"})},
+        coords={"area": ("area", num, {"long_name": "Appendix A sea area"}),
+                "corner": ("corner", ["top_left", "bottom_right"])},
+        attrs={"model": pt.model_name, "output": pt.output, "spectrum": spectrum,
+               "length_ratio": r, "headings_deg": json.dumps(list(headings.heading_deg)),
+               "heading_weights": json.dumps(list(headings.weights)),
+               "source": "gimbalsym.harvest"})
+
+
+def route_harvest(area_ds: Any, weights: Sequence[float] | None = None) -> float:
+    """Occurrence-weighted mean harvest [W] of a route's areas (default weights equal)."""
+    p = np.asarray(area_ds["power"].values, dtype=float)
+    w = (np.ones(p.size) if weights is None
+         else check_array("area_weight", weights, "-", lower=0.0))
+    if w.size != p.size or not w.sum() > 0:
+        raise InputError(f"area_weight: need {p.size} non-negative weights with a positive "
+                         f"sum, got {list(w)}")
+    return float(w @ p / w.sum())

@@ -1,0 +1,81 @@
+"""Plots of a power matrix (heat map) and of a sea-area harvest (lat/lon boxes)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+__all__ = ["plot_area_harvest", "plot_power_matrix"]
+
+
+def plot_power_matrix(ds: Any, *, heading_deg: float | None = None, path: str | None = None):
+    """Heat map of ``power`` [W] against ``H_s`` and the period, with a colour bar in W.
+
+    Parameters
+    ----------
+    ds
+        :func:`~gimbalsym.harvest.matrix.power_matrix` dataset.
+    heading_deg
+        Heading to show (default: the first).
+    path
+        Save the figure there (PNG) if given.
+    """
+    import matplotlib.pyplot as plt
+
+    h = float(ds["heading"].values[0]) if heading_deg is None else float(heading_deg)
+    p = ds["power"].sel(heading=h)
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    mesh = ax.pcolormesh(ds["period"].values, ds["hs"].values, p.values, shading="nearest",
+                         cmap="viridis")
+    fig.colorbar(mesh, ax=ax, label="mean harvested power [W]")
+    ax.set_xlabel(f"{ds['period'].attrs.get('long_name', 'period')} [s]")
+    ax.set_ylabel("significant wave height H_s [m]")
+    ax.set_title(f"{ds.attrs.get('model', '')}: power matrix, heading {h:g} deg "
+                 f"({ds.attrs.get('method', '')})", fontsize=9)
+    fig.tight_layout()
+    if path is not None:
+        fig.savefig(path, dpi=120)
+    return fig
+
+
+def plot_area_harvest(ds: Any, *, path: str | None = None):
+    """Each sea area's box on a lat/lon map, coloured by its harvest [W] (no cartopy).
+
+    Parameters
+    ----------
+    ds
+        :func:`~gimbalsym.harvest.matrix.area_harvest` dataset.
+    path
+        Save the figure there (PNG) if given.
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import Normalize
+    from matplotlib.patches import Rectangle
+
+    p = ds["power"].values
+    norm = Normalize(vmin=float(np.min(p)), vmax=float(np.max(p)) or 1.0)
+    cmap = plt.get_cmap("viridis")
+    fig, ax = plt.subplots(figsize=(9, 4.8))
+    for k, num in enumerate(ds["area"].values):
+        lat = ds["lat_corner"].values[k]
+        lon = ds["lon_corner"].values[k]
+        south, north = min(lat), max(lat)
+        west, east = lon
+        spans = [(west, east)] if west <= east else [(west, 180.0), (-180.0, east)]
+        for a, b in spans:  # a box over the date line is drawn as two
+            ax.add_patch(Rectangle((a, south), b - a, north - south, facecolor=cmap(norm(p[k])),
+                                   edgecolor="k", lw=0.5))
+        ax.text(spans[0][0] + 1, south + 1, str(int(num)), fontsize=6)
+    ax.set_xlim(-180, 180)
+    ax.set_ylim(-90, 90)
+    ax.set_xlabel("longitude [deg E]")
+    ax.set_ylabel("latitude [deg N]")
+    sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
+    fig.colorbar(sm, ax=ax, label="mean harvested power [W]")
+    ax.set_title(f"{ds.attrs.get('model', '')}: harvest per sea area (Appendix A)", fontsize=9)
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    if path is not None:
+        fig.savefig(path, dpi=120)
+    return fig

@@ -1,0 +1,206 @@
+"""Linear power transfer function of a ship-coupled harvester in regular waves.
+
+The coupled model (``ship_3dof`` + pendulum: ``ship_gimbal_2dof``, ``ship_full_gimbal``)
+is linearised about rest at every wave frequency ``omega`` with the hydrodynamic
+coefficients of that frequency (:meth:`ShipHydrodynamics.at`: ``a_ij, b_ij, c_ij`` and
+the ship's inertia), and driven by the wave-force phasors ``F_j(omega, mu)`` per metre
+of wave amplitude (thesis convention ``F_j(t) = zeta_a Re(F_j e^{i omega t})``).  The
+period-mean power of a quadratic output (``P_pto = sum c_pto qd^2``) in a regular wave
+of amplitude ``zeta_a`` is ``zeta_a^2 P_1(omega, mu)``, with
+
+    P_1 = Re(Z^H H_y Z) / 4,   Z = [X; U],   X = (i omega I - A)^{-1} B U,
+
+``H_y`` the output Hessian of :class:`~gimbalsym.linear.linearise.LinearModel`.  The
+linear matrices do not depend on the heading (only ``U`` does), so one linearisation
+per frequency serves every heading.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import Any
+
+import numpy as np
+
+from ..errors import InputError
+from ..excitation.waves import WAVE_FORCE_CHANNELS
+from ..validation import check_array, collect
+
+__all__ = ["DEFAULT_PTO", "SHIP_MODELS", "PowerTransfer", "default_hydrodynamics",
+           "power_transfer", "transfer_block"]
+
+#: Catalogue models driven by the wave forces that carry a harvester.
+SHIP_MODELS: tuple[str, ...] = ("ship_gimbal_2dof", "ship_full_gimbal")
+
+
+#: PTO setting used unless overridden: a linear damper per axis [N*m*s/rad], the
+#: back-EMF damping of the Chapter 5 "connected" generator (one unit shorted through
+#: R_t, ``(k_e N)^2 / (eta R_t)`` = 0.67 N*m*s/rad); the ship models' own default is 0.
+DEFAULT_PTO: Mapping[str, float] = MappingProxyType({"c_pto_theta_p": 0.67,
+                                                     "c_pto_phi_p": 0.67})
+
+
+def default_hydrodynamics(*, omega_min: float = 0.5, omega_max: float = 25.0,
+                          n_omega: int = 100) -> Any:
+    """Analytic hydrodynamics of ``hms_queen_mary_model`` (all headings, 15 deg steps).
+
+    Parameters
+    ----------
+    omega_min, omega_max
+        Frequency range [rad/s].
+    n_omega
+        Number of frequencies.
+    """
+    from ..hydro.coefficients import from_analytic
+    from ..ship.catalogue import get_ship
+
+    with collect() as v:
+        lo = v.number("omega_min", omega_min, "rad/s", lower=0.0, lower_inclusive=False)
+        hi = v.number("omega_max", omega_max, "rad/s", lower=0.0, lower_inclusive=False,
+                      upper=1e3)
+        n = v.integer("n_omega", n_omega, lower=2, upper=100000)
+    if not hi > lo:
+        raise InputError(f"omega_max = {hi:g} rad/s must exceed omega_min = {lo:g} rad/s")
+    return from_analytic(get_ship("hms_queen_mary_model"), omega=np.linspace(lo, hi, n),
+                         heading_deg=np.arange(0.0, 361.0, 15.0))
+
+
+def _readonly(a: Any) -> np.ndarray:
+    arr = np.array(a)
+    arr.setflags(write=False)
+    return arr
+
+
+@dataclass(frozen=True)
+class PowerTransfer:
+    """Mean power per square metre of regular-wave amplitude, ``P_1(omega, mu)``.
+
+    Attributes
+    ----------
+    model_name
+        Catalogue model.
+    output
+        Power output (``"P_pto"``).
+    omega
+        Wave frequencies [rad/s], shape ``(n_w,)``, increasing.
+    heading_deg
+        Ship headings relative to the waves [deg] (180 = head seas), shape ``(n_h,)``.
+    power
+        ``P_1`` [W/m^2], shape ``(n_w, n_h)``.
+    """
+
+    model_name: str
+    output: str
+    omega: np.ndarray
+    heading_deg: np.ndarray
+    power: np.ndarray
+
+    def weights(self) -> np.ndarray:
+        """Trapezoidal quadrature weights on :attr:`omega` [rad/s]."""
+        w = self.omega
+        d = np.diff(w)
+        q = np.zeros_like(w)
+        q[:-1] += d / 2
+        q[1:] += d / 2
+        return q
+
+    def expected_power(self, density: np.ndarray) -> np.ndarray:
+        """``E[P] = int 2 S(omega) P_1(omega, mu) d omega`` [W] per heading.
+
+        Parameters
+        ----------
+        density
+            One-sided wave spectrum ``S(omega)`` [m^2 s/rad] on :attr:`omega`, shape
+            ``(..., n_w)``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(..., n_h)``.
+        """
+        s = np.asarray(density, dtype=float)
+        return np.einsum("...w,w,wh->...h", 2.0 * s, self.weights(), self.power)
+
+
+def transfer_block(model_name: str, hydrodynamics: Any, omega: Sequence[float],
+                   heading_deg: Sequence[float], parameters: Mapping[str, float],
+                   output: str = "P_pto") -> Any:
+    """``P_1`` on ``omega x heading`` as an xarray Dataset (one part of a sweep).
+
+    A top-level function of picklable arguments: it runs on Dask workers too.
+    """
+    import xarray as xr
+
+    from ..linear.linearise import linearise
+    from ..numeric.loader import load_model
+
+    model = load_model(model_name)
+    if output not in model.outputs:
+        raise InputError(f"output = {output!r} is not an output of {model_name}; valid: "
+                         f"{', '.join(o for o in model.outputs if o.startswith('P_'))}")
+    missing = [c for c in WAVE_FORCE_CHANNELS if c not in model.inputs]
+    if missing:
+        raise InputError(f"model = {model_name!r} is not driven by the wave forces "
+                         f"{WAVE_FORCE_CHANNELS}; valid: {', '.join(SHIP_MODELS)}")
+    col = [WAVE_FORCE_CHANNELS.index(n) for n in model.inputs]
+    w = np.asarray(omega, dtype=float)
+    h = np.asarray(heading_deg, dtype=float)
+    out = np.empty((w.size, h.size))
+    for i, wi in enumerate(w):
+        pts = [hydrodynamics.at(float(wi), float(hj)) for hj in h]
+        pv = dict(parameters) | pts[0].parameters | pts[0].inertia_parameters
+        lin = linearise(model, parameters=pv, outputs=(output,))
+        n = lin.A.shape[0]
+        U = np.array([p.excitation[col] for p in pts]).T  # (n_u, n_h)
+        X = np.linalg.solve(1j * wi * np.eye(n) - lin.A, lin.B @ U)
+        Z = np.vstack([X, U])
+        out[i] = lin.y0[0] + 0.25 * np.einsum("ih,ij,jh->h", Z.conj(), lin.H[0], Z).real
+    return xr.Dataset(
+        {"power_transfer": (("omega", "heading"), out,
+                            {"units": "W/m^2", "long_name": f"mean {output} per square "
+                             "metre of regular-wave amplitude (linear, about rest)"})},
+        coords={"omega": ("omega", w, {"units": "rad/s"}),
+                "heading": ("heading", h, {"units": "deg"})})
+
+
+def power_transfer(model_name: str, hydrodynamics: Any, *, omega: Sequence[float] | None = None,
+                   heading_deg: Sequence[float] = (180.0,),
+                   parameters: Mapping[str, float] | None = None,
+                   output: str = "P_pto") -> PowerTransfer:
+    """:class:`PowerTransfer` of a ship-coupled model (in this process).
+
+    Parameters
+    ----------
+    model_name
+        ``"ship_gimbal_2dof"`` or ``"ship_full_gimbal"``.
+    hydrodynamics
+        :class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics` (sets the ship's
+        ``a, b, c`` coefficients and inertia at each frequency).
+    omega
+        Wave frequencies [rad/s] inside the data (default: the data's grid).
+    heading_deg
+        Headings [deg].
+    parameters
+        Overrides of the harvester's parameters on top of :data:`DEFAULT_PTO` (the
+        ship's come from the data).
+    output
+        Power output to average.
+    """
+    w = hydrodynamics.omega if omega is None else omega
+    w = check_array("omega", w, "rad/s", lower=0.0, lower_inclusive=False)
+    if w.ndim != 1 or w.size < 2 or np.any(np.diff(w) <= 0):
+        raise InputError("omega must be an increasing grid of at least 2 frequencies [rad/s]")
+    h = check_array("wave_heading_deg", np.atleast_1d(heading_deg), "deg")
+    pv = dict(DEFAULT_PTO) | dict(parameters or {})
+    ds = transfer_block(model_name, hydrodynamics, w, h.ravel(), pv, output)
+    return from_dataset(ds, model_name, output)
+
+
+def from_dataset(ds: Any, model_name: str, output: str) -> PowerTransfer:
+    """A :class:`PowerTransfer` from (merged) :func:`transfer_block` datasets."""
+    return PowerTransfer(model_name=model_name, output=output,
+                         omega=_readonly(ds["omega"].values),
+                         heading_deg=_readonly(ds["heading"].values),
+                         power=_readonly(ds["power_transfer"].values))

@@ -1,0 +1,246 @@
+"""Where a sweep's independent parts run: this process, or a Dask distributed cluster.
+
+A sweep is a set of named parts (one frequency of the Chapter 5 grid, one chunk of a
+power-matrix transfer function ...), each computed by a picklable top-level function
+``fn(*args) -> xarray.Dataset``.  :func:`run_parts` skips the parts a
+:class:`~gimbalsym.simulation.store.PartStore` already holds (the same keys on every
+scheduler, so a sweep resumes across schedulers), computes the rest here or on a
+cluster and writes each finished part from *this* process only, atomically, as it
+arrives: a worker never writes the output, so a lost worker cannot corrupt it, and
+the scheduler re-runs its tasks (``retries``).
+
+Dask is optional (``pip install gimbalsym[dask]``); without ``workers`` or
+``scheduler`` nothing of it is imported.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..errors import GimbalsymError, InputError
+from ..validation import check_integer, check_number
+
+__all__ = ["DEFAULT_CONNECT_TIMEOUT", "ExecutorSettings", "PartRun", "SchedulerError",
+           "Task", "run_parts"]
+
+DEFAULT_CONNECT_TIMEOUT = 5.0
+"""Seconds to wait for a scheduler before giving up [s]."""
+
+
+class SchedulerError(GimbalsymError, OSError):
+    """The Dask scheduler cannot be reached, or Dask is not installed (exit code 3)."""
+
+
+@dataclass(frozen=True)
+class Task:
+    """One independent part: ``fn(*args)`` returns its dataset.
+
+    Attributes
+    ----------
+    name
+        Part name (its file in the part store).
+    fn
+        Picklable top-level function.
+    args
+        Picklable arguments.
+    """
+
+    name: str
+    fn: Callable[..., Any]
+    args: tuple[Any, ...] = ()
+
+
+@dataclass(frozen=True)
+class ExecutorSettings:
+    """Where parts run (keyword-only).
+
+    Attributes
+    ----------
+    workers
+        Start a local Dask cluster of this many worker processes (one thread each).
+    scheduler
+        Address of a running Dask scheduler (``tcp://host:8786``) or a scheduler file
+        (``*.json``); exclusive with ``workers``.
+    connect_timeout
+        Seconds to wait for the scheduler [s].
+    retries
+        Times a task lost with its worker (or failing) is re-run.
+    """
+
+    workers: int | None = field(default=None, kw_only=True)
+    scheduler: str | None = field(default=None, kw_only=True)
+    connect_timeout: float = field(default=DEFAULT_CONNECT_TIMEOUT, kw_only=True)
+    retries: int = field(default=3, kw_only=True)
+
+    def __post_init__(self) -> None:
+        if self.workers is not None:
+            check_integer("workers", self.workers, lower=1, upper=1024)
+        if self.scheduler is not None and (not isinstance(self.scheduler, str)
+                                           or not self.scheduler.strip()):
+            raise InputError(f"scheduler = {self.scheduler!r} is not an address; give "
+                             "tcp://HOST:PORT or a scheduler file")
+        if self.workers is not None and self.scheduler is not None:
+            raise InputError("workers and scheduler are exclusive: give --workers N (a local "
+                             "cluster) or --scheduler ADDRESS, not both")
+        check_number("connect_timeout_s", self.connect_timeout, "s", lower=0.0,
+                     lower_inclusive=False, upper=3600.0)
+        check_integer("retries", self.retries, lower=0, upper=100)
+
+    @property
+    def distributed(self) -> bool:
+        """True when parts run on a Dask cluster."""
+        return self.workers is not None or self.scheduler is not None
+
+    def describe(self) -> str:
+        """One line for logs and result attributes."""
+        if self.scheduler is not None:
+            return f"dask scheduler {self.scheduler}"
+        if self.workers is not None:
+            return f"local dask cluster, {self.workers} worker process(es)"
+        return "this process"
+
+
+@dataclass(frozen=True)
+class PartRun:
+    """The parts of a sweep, in task order, and which of them were computed now.
+
+    Attributes
+    ----------
+    blocks
+        Part name -> dataset, in the order of the tasks.
+    computed
+        Names computed by this run (the others came from the part store).
+    """
+
+    blocks: dict[str, Any]
+    computed: tuple[str, ...]
+
+
+def _dask():
+    try:
+        import distributed
+    except ImportError as exc:  # pragma: no cover - depends on the installation
+        raise SchedulerError("Dask is not installed: pip install 'gimbalsym[dask]' "
+                             f"({exc})") from None
+    return distributed
+
+
+def _client(settings: ExecutorSettings):
+    """A connected client and the cluster it owns (``None`` for an external one)."""
+    distributed = _dask()
+    if settings.workers is not None:
+        cluster = distributed.LocalCluster(
+            n_workers=settings.workers, threads_per_worker=1, processes=True,
+            dashboard_address=None, silence_logs=40)
+        return distributed.Client(cluster), cluster
+    address = settings.scheduler
+    kw: dict[str, Any] = {"timeout": settings.connect_timeout}
+    if address.endswith(".json"):
+        kw["scheduler_file"] = address
+    else:
+        kw["address"] = address
+    try:
+        return distributed.Client(**kw), None
+    except (OSError, TimeoutError, ValueError) as exc:
+        why = " ".join(str(exc).split())[:160] or type(exc).__name__
+        raise SchedulerError(f"cannot reach the Dask scheduler {address!r} within "
+                             f"{settings.connect_timeout:g} s ({why})") from None
+
+
+def run_parts(
+    tasks: Sequence[Task],
+    *,
+    store: Any = None,
+    settings: ExecutorSettings | None = None,
+    check: Callable[[str], Callable[[Any], str | None] | None] | None = None,
+    progress: bool = True,
+    desc: str = "parts",
+    on_part: Callable[[str], None] | None = None,
+) -> PartRun:
+    """Run the missing parts of a sweep here or on a Dask cluster.
+
+    Parameters
+    ----------
+    tasks
+        The sweep's parts.
+    store
+        :class:`~gimbalsym.simulation.store.PartStore` (prepared, inside the output
+        lock) or ``None`` (nothing is written).
+    settings
+        :class:`ExecutorSettings` (default: this process).
+    check
+        Part name -> a part check for :meth:`PartStore.load` (or ``None``).
+    progress
+        Show a tqdm bar (one tick per part).
+    desc
+        Progress bar label.
+    on_part
+        Called with each finished part's name, after it is stored.
+
+    Raises
+    ------
+    SchedulerError
+        The scheduler cannot be reached within ``connect_timeout`` or Dask is missing.
+    """
+    s = settings or ExecutorSettings()
+    names = [t.name for t in tasks]
+    if len(set(names)) != len(names):
+        raise ValueError("task names must be unique")
+    blocks: dict[str, Any] = {}
+    if store is not None:
+        for t in tasks:
+            ds = store.load(t.name, check=check(t.name) if check else None)
+            if ds is not None:
+                blocks[t.name] = ds
+    todo = [t for t in tasks if t.name not in blocks]
+    bar = None
+    if progress:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=len(tasks), initial=len(tasks) - len(todo), desc=desc, unit="part")
+    computed: list[str] = []
+
+    def finish(name: str, ds: Any) -> None:
+        if store is not None:
+            store.save(name, ds)
+        blocks[name] = ds
+        computed.append(name)
+        if bar is not None:
+            bar.update(1)
+        if on_part is not None:
+            on_part(name)
+
+    try:
+        if todo and s.distributed:
+            _run_distributed(todo, s, finish)
+        else:
+            for t in todo:
+                finish(t.name, t.fn(*t.args))
+    finally:
+        if bar is not None:
+            bar.close()
+    return PartRun({n: blocks[n] for n in names}, tuple(computed))
+
+
+def _run_distributed(todo: Sequence[Task], s: ExecutorSettings,
+                     finish: Callable[[str, Any], None]) -> None:
+    distributed = _dask()
+    client, cluster = _client(s)
+    futures: list[Any] = []
+    try:
+        by_key = {}
+        for t in todo:
+            fut = client.submit(t.fn, *t.args, key=f"gimbalsym-{t.name}-{id(t)}", pure=False,
+                                retries=s.retries)
+            by_key[fut.key] = t.name
+            futures.append(fut)
+        for fut in distributed.as_completed(futures):
+            finish(by_key[fut.key], fut.result())
+    finally:
+        for fut in futures:
+            fut.cancel()
+        client.close()
+        if cluster is not None:
+            cluster.close()
