@@ -68,6 +68,7 @@ from .cases import (  # noqa: F401 - part of the campaign interface
     check_pto_mode,
     get_case,
 )
+from .executor import ExecutorSettings, Task, run_parts
 from .integrators import DEFAULT_SUBSTEPS, THESIS_STEP, check_step, simulate_batch
 from .results import STEADY_WINDOW, save_netcdf, steady_state
 from .steps import check_substeps
@@ -289,6 +290,7 @@ def run_campaign(
     out_dir: str | Path | None = None,
     progress: bool = True,
     on_block: Callable[[float], None] | None = None,
+    executor: ExecutorSettings | None = None,
 ) -> Any:
     """Run one Table 5.2 case on one model over the frequency x heading matrix.
 
@@ -317,6 +319,9 @@ def run_campaign(
         Show a tqdm progress bar (one tick per frequency).
     on_block
         Called with each finished frequency [Hz] (tests use it to interrupt).
+    executor
+        Run the frequencies on a Dask cluster (:mod:`.executor`; default: here).  The
+        parts, their keys and the result are the same on every scheduler.
 
     Returns
     -------
@@ -332,7 +337,8 @@ def run_campaign(
     s = settings or CampaignSettings()
     system, params = case_system(case, model, pto_mode=s.pto_mode)
     if out_dir is None:
-        blocks = _run_blocks(system, params, case, model, s, None, progress, on_block)
+        blocks = _run_blocks(system, params, case, model, s, None, progress, on_block,
+                             executor)
         return _merge(blocks, case, model, s, params)
     final = result_path(out_dir, case.name, model, s.pto_mode)
     with output_lock(final):
@@ -342,7 +348,8 @@ def run_campaign(
                                                                for x in PLOT_SUFFIXES],
                                  store.root)
         store.prepare()
-        blocks = _run_blocks(system, params, case, model, s, store, progress, on_block)
+        blocks = _run_blocks(system, params, case, model, s, store, progress, on_block,
+                             executor)
         ds = _merge(blocks, case, model, s, params)
         save_netcdf(ds, final)
         store.discard()
@@ -353,9 +360,24 @@ def _part_name(f_hz: float) -> str:
     return f"f_{f_hz!r}"  # repr: two distinct frequencies never share a part
 
 
+def _campaign_part(case: Case, model: str, f_hz: float, s: CampaignSettings) -> Any:
+    """One frequency's block, rebuilt from picklable arguments (a Dask task)."""
+    system, params = case_system(case, model, pto_mode=s.pto_mode)
+    return _frequency_block(system, params, case, model, f_hz, s)
+
+
 def _run_blocks(system: System, params: dict[str, float], case: Case, model: str,
                 s: CampaignSettings, store: PartStore | None, progress: bool,
-                on_block: Callable[[float], None] | None) -> list[Any]:
+                on_block: Callable[[float], None] | None,
+                executor: ExecutorSettings | None = None) -> list[Any]:
+    if executor is not None and executor.distributed:
+        names = {_part_name(f): f for f in s.frequencies_hz}
+        desc = f"{case.name} {model}" + ("" if s.pto_mode == "connected" else f" ({s.pto_mode})")
+        run = run_parts([Task(n, _campaign_part, (case, model, f, s)) for n, f in names.items()],
+                        store=store, settings=executor, progress=progress, desc=desc,
+                        check=lambda n: _same_grid(names[n], s),
+                        on_part=None if on_block is None else lambda n: on_block(names[n]))
+        return list(run.blocks.values())
     blocks: list[Any] = []
     bar = None
     if progress:

@@ -229,15 +229,34 @@ def _run_distributed(todo: Sequence[Task], s: ExecutorSettings,
     distributed = _dask()
     client, cluster = _client(s)
     futures: list[Any] = []
+    by_key: dict[str, Task] = {}
+    lost: dict[str, int] = {}
+
+    def submit(t: Task) -> Any:
+        n = lost.get(t.name, 0)
+        fut = client.submit(t.fn, *t.args, key=f"gimbalsym-{t.name}-{id(t)}-{n}", pure=False,
+                            retries=s.retries)
+        by_key[fut.key] = t
+        futures.append(fut)
+        return fut
+
     try:
-        by_key = {}
-        for t in todo:
-            fut = client.submit(t.fn, *t.args, key=f"gimbalsym-{t.name}-{id(t)}", pure=False,
-                                retries=s.retries)
-            by_key[fut.key] = t.name
-            futures.append(fut)
-        for fut in distributed.as_completed(futures):
-            finish(by_key[fut.key], fut.result())
+        pending = distributed.as_completed([submit(t) for t in todo])
+        for fut in pending:
+            t = by_key[fut.key]
+            try:
+                ds = fut.result()
+            except Exception:
+                if fut.status == "error":  # the task itself failed (after its retries)
+                    raise
+                # its result went with a lost worker before it reached us: run it again
+                lost[t.name] = lost.get(t.name, 0) + 1
+                if lost[t.name] > s.retries:
+                    raise SchedulerError(f"part {t.name} was lost with its worker "
+                                         f"{lost[t.name]} times; giving up") from None
+                pending.add(submit(t))
+                continue
+            finish(t.name, ds)
     finally:
         for fut in futures:
             fut.cancel()
