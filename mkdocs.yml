@@ -62,6 +62,8 @@ nav:
       - Simulation: simulation.md
       - 2-DOF vs full gimbal: comparison.md
       - PTO design: pto_design.md
+      - Harvest in irregular seas: harvest.md
+      - Sweeps on a Dask cluster: scale_out.md
       - Thesis errata: ERRATA.md
   - Notebooks:
       - Chapter 4 ship power: notebooks/chapter4_ship_power.ipynb

@@ -23,6 +23,7 @@ _COMMAND_MODULES: tuple[str, ...] = (
     "compare",
     "ship_power",
     "optimise_pto",
+    "power_matrix", "harvest",
 )
 
 

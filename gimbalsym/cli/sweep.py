@@ -61,7 +61,10 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser.add_argument("--no-plots", action="store_true", help="do not write PNG plots")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
-    parser.set_defaults(handler=run)
+    from .power_matrix import add_executor_options, run_guarded
+
+    add_executor_options(parser)
+    parser.set_defaults(handler=lambda a: run_guarded(run, a))
     return parser
 
 
@@ -100,8 +103,10 @@ def run(args: argparse.Namespace) -> int:
     settings = cp.CampaignSettings(**kw)
     # validate the case/model pair before any work
     cp.case_system(case, model, pto_mode=args.pto_mode)
+    from .power_matrix import executor_from_args
+
     ds = cp.run_campaign(case, model, settings=settings, out_dir=args.out,
-                         progress=not args.no_progress)
+                         progress=not args.no_progress, executor=executor_from_args(args))
     path = cp.result_path(args.out, case.name, model, args.pto_mode)
     power = "thesis" if args.pto_mode == "thesis" else "elec"
     files = [str(path)]

@@ -1,0 +1,119 @@
+"""``gimbalsym harvest``: expected mean harvest in Appendix A sea areas and on a route.
+
+Examples::
+
+    gimbalsym harvest --sea-area 16 --length-ratio 40
+    gimbalsym harvest --sea-area 9 16 25 --area-weight 0.5 0.3 0.2 \\
+        --wave-heading-deg 90 135 180 --heading-weight 1 2 1 --length-ratio 40 --out results
+    gimbalsym harvest --sea-area 16 --workers 2 --json
+
+Each area's mean sea state (``H_s``, ``T_z``; Froude-scaled to the model by
+``--length-ratio``) through the linear power transfer function; the route's harvest is
+the occurrence-weighted mean of its areas'.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from .power_matrix import add_common, finite, run_guarded, transfer_from_args
+
+
+def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    """Register ``harvest``."""
+    parser = subparsers.add_parser(
+        "harvest",
+        help="expected mean harvest per Appendix A sea area and for a route (linear spectral)",
+        description="Expected mean harvested power of a ship-coupled harvester in sea areas "
+                    "of Appendix A (their mean Hs and Tz), with a fixed heading or a heading "
+                    "distribution; a list of areas with weights is a route.")
+    add_common(parser)
+    parser.add_argument("--sea-area", type=int, nargs="+", required=True, metavar="N",
+                        help="sea-area numbers 1-104 (several: a route)")
+    parser.add_argument("--area-weight", type=float, nargs="+", default=None, metavar="W",
+                        help="occurrence weights of the areas on the route (default equal)")
+    parser.add_argument("--wave-heading-deg", type=float, nargs="+", default=[180.0],
+                        metavar="H", help="ship heading(s) relative to the waves [deg] "
+                                          "(180 = head seas; default 180)")
+    parser.add_argument("--heading-weight", type=float, nargs="+", default=None, metavar="W",
+                        help="probabilities of the headings (default equal)")
+    parser.add_argument("--length-ratio", type=float, default=1.0, metavar="R",
+                        help="Froude scale full-scale/model length (>= 1): the areas' "
+                             "full-scale seas act on the model as Hs/R, Tz/sqrt(R) "
+                             "(default 1)")
+    parser.set_defaults(handler=lambda a: run_guarded(_run, a))
+    return parser
+
+
+def _run(args: argparse.Namespace) -> int:
+    import warnings
+
+    from ..harvest import (
+        HeadingDistribution,
+        SpectrumRangeWarning,
+        area_harvest,
+        plot_area_harvest,
+        route_harvest,
+    )
+    from ..simulation.results import save_netcdf
+    from ..simulation.store import output_lock
+    from ..waves.sea_areas import sea_area
+
+    for a in args.sea_area:
+        sea_area(a)  # a sea area that does not exist fails before any work
+    dist = HeadingDistribution(tuple(args.wave_heading_deg), tuple(args.heading_weight or ()))
+    out = None if args.out is None else Path(args.out)
+    final = None if out is None else out / f"harvest_{args.model}.nc"
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SpectrumRangeWarning)
+        if final is None:
+            pt, _run_ = transfer_from_args(args, dist.heading_deg, None)
+            ds = area_harvest(pt, args.sea_area, headings=dist, spectrum=args.spectrum,
+                              length_ratio=args.length_ratio)
+            route = route_harvest(ds, args.area_weight)
+        else:
+            out.mkdir(parents=True, exist_ok=True)
+            with output_lock(final):
+                pt, _run_ = transfer_from_args(args, dist.heading_deg, final)
+                ds = area_harvest(pt, args.sea_area, headings=dist, spectrum=args.spectrum,
+                                  length_ratio=args.length_ratio)
+                route = route_harvest(ds, args.area_weight)
+                ds["route_power"] = ((), route, {"units": "W", "long_name":
+                                                 "occurrence-weighted mean over the areas"})
+                ds["area_weight"] = (("area",), list(args.area_weight or [1.0] * ds.sizes[
+                    "area"]), {"units": "-"})
+                save_netcdf(ds, final)
+                import shutil
+
+                shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)
+    notes = [str(w.message) for w in caught]
+    for n in notes:
+        print(f"gimbalsym harvest: note: {n}", file=sys.stderr)
+    files = [] if final is None else [str(final)]
+    if final is not None and not args.no_plots:
+        png = final.with_suffix(".png")
+        plot_area_harvest(ds, path=str(png))
+        files.append(str(png))
+    areas = [int(a) for a in ds["area"].values]
+    power = [finite(v) for v in ds["power"].values]
+    if args.json:
+        print(json.dumps({"model": args.model, "sea_area": areas, "power_w": power,
+                          "route_power_w": finite(route),
+                          "wave_heading_deg": list(dist.heading_deg),
+                          "heading_weight": list(dist.weights),
+                          "length_ratio": float(args.length_ratio),
+                          "variance_outside": [finite(v) for v in
+                                               ds["variance_outside"].values],
+                          "notes": notes, "files": files}, indent=2))
+    else:
+        print(f"expected mean harvest of {args.model} (linear spectral)")
+        for a, p, hs, tz in zip(areas, power, ds["hs"].values, ds["tz"].values, strict=True):
+            print(f"  area {a:3d} (Hs {hs:g} m, Tz {tz:g} s): {p:.4g} W")
+        print(f"  route (occurrence-weighted mean): {route:.4g} W")
+        for f in files:
+            print(f"  wrote {f}")
+    return 0

@@ -1,0 +1,223 @@
+"""``gimbalsym power-matrix``: mean harvested power against H_s and T_z (or T_e).
+
+Examples::
+
+    gimbalsym power-matrix --model ship_gimbal_2dof --wave-heading-deg 90 --out results
+    gimbalsym power-matrix --model ship_full_gimbal --hs-m 0.02 0.05 --te-s 1 1.5 --json
+    gimbalsym power-matrix --model ship_gimbal_2dof --workers 2 --out results
+    gimbalsym power-matrix --model ship_gimbal_2dof --scheduler tcp://head:8786 --out results
+
+The linear frequency-domain estimate (the coupled model linearised about rest with the
+hydrodynamics of each frequency, ``E[P] = int 2 S P_1 d omega``); the transfer
+function is computed in resumable chunks, here or on a Dask cluster.  This module also
+holds the Dask and ``--set`` option helpers used by ``harvest`` and ``sweep``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+from typing import Any
+
+DEFAULT_HS_M = (0.01, 0.02, 0.03, 0.04, 0.05)
+DEFAULT_TZ_S = (0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0)
+
+
+# -- shared helpers --------------------------------------------------------------------
+def add_executor_options(parser: argparse.ArgumentParser) -> None:
+    """``--workers N`` (a local Dask cluster) and ``--scheduler ADDRESS``."""
+    g = parser.add_mutually_exclusive_group()
+    g.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="run the parts on a local Dask cluster of N worker processes "
+                        "(needs gimbalsym[dask]; default: this process)")
+    g.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="run the parts on the Dask scheduler at ADDRESS (tcp://host:8786) "
+                        "or given by a scheduler file (*.json); see docs/scale_out.md")
+
+
+def executor_from_args(args: argparse.Namespace) -> Any:
+    """:class:`~gimbalsym.simulation.executor.ExecutorSettings` of the options (or None)."""
+    from ..simulation.executor import ExecutorSettings
+
+    if args.workers is None and args.scheduler is None:
+        return None
+    return ExecutorSettings(workers=args.workers, scheduler=args.scheduler)
+
+
+def add_set_option(parser: argparse.ArgumentParser) -> None:
+    """``--set NAME=VALUE`` (repeatable)."""
+    parser.add_argument("--set", dest="set", action="append", default=[], metavar="NAME=VALUE",
+                        help="override a harvester parameter (repeatable), e.g. "
+                             "--set c_pto_theta_p=0.5")
+
+
+def parse_set(items: list[str], model_name: str) -> dict[str, float]:
+    """``NAME=VALUE`` items as a mapping, names checked against the model's parameters."""
+    from ..errors import InputError
+    from ..numeric.loader import load_model
+
+    known = load_model(model_name).parameters
+    out: dict[str, float] = {}
+    for item in items:
+        name, sep, text = item.partition("=")
+        name = name.strip()
+        if not sep or not name:
+            raise InputError(f"--set {item!r}: expected NAME=VALUE")
+        if name not in known:
+            raise InputError(f"--set {name}: not a parameter of {model_name}")
+        try:
+            value = float(text)
+        except ValueError:
+            raise InputError(f"--set {name}={text!r}: not a number") from None
+        if not math.isfinite(value):
+            raise InputError(f"--set {name}={text}: must be finite")
+        out[name] = value
+    return out
+
+
+def add_common(parser: argparse.ArgumentParser) -> None:
+    """Model, hydrodynamic grid, PTO overrides, execution and output options."""
+    parser.add_argument("--model", default="ship_gimbal_2dof", metavar="NAME",
+                        help="ship_gimbal_2dof or ship_full_gimbal (default ship_gimbal_2dof)")
+    parser.add_argument("--omega-min", type=float, default=1.0, metavar="W",
+                        help="lowest wave frequency of the hydrodynamic data [rad/s] "
+                             "(default 1)")
+    parser.add_argument("--omega-max", type=float, default=25.0, metavar="W",
+                        help="highest wave frequency [rad/s] (default 25)")
+    parser.add_argument("--n-omega", type=int, default=97, metavar="N",
+                        help="frequencies of the transfer function (default 97)")
+    parser.add_argument("--chunk", type=int, default=8, metavar="N",
+                        help="frequencies per task (default 8)")
+    parser.add_argument("--spectrum", choices=("bretschneider", "jonswap"),
+                        default="bretschneider", help="spectrum shape (default bretschneider)")
+    add_set_option(parser)
+    add_executor_options(parser)
+    parser.add_argument("--out", default=None, metavar="DIR",
+                        help="write netCDF + plot there (nothing is written without it)")
+    parser.add_argument("--no-plots", action="store_true", help="do not write the PNG plot")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--json", action="store_true", help="print a JSON summary")
+
+
+def transfer_from_args(args: argparse.Namespace, headings: tuple[float, ...],
+                       result: Path | None) -> Any:
+    """The transfer function of the options (parts beside ``result`` if given)."""
+    from ..harvest import SHIP_MODELS, default_hydrodynamics, sweep_transfer
+    from ..validation import check_choice
+
+    model = check_choice("model", args.model, SHIP_MODELS)
+    params = parse_set(args.set, model)
+    hydro = default_hydrodynamics(omega_min=args.omega_min, omega_max=args.omega_max,
+                                  n_omega=args.n_omega)
+    pt, run = sweep_transfer(model, hydro, heading_deg=headings, parameters=params,
+                             chunk=args.chunk, result=result, executor=executor_from_args(args),
+                             progress=not args.no_progress)
+    return pt, run
+
+
+def run_guarded(fn, args: argparse.Namespace) -> int:
+    """Run ``fn(args)``; an unreachable scheduler or unwritable output exits 3."""
+    from ..errors import StorageError
+    from ..simulation.executor import SchedulerError
+
+    try:
+        return fn(args)
+    except (SchedulerError, StorageError) as exc:
+        print(f"gimbalsym {args.command}: error: {exc}", file=sys.stderr)
+        return 3
+
+
+def finite(x: float) -> float | None:
+    """JSON-safe number (null for NaN/inf)."""
+    return float(x) if math.isfinite(x) else None
+
+
+# -- the command -----------------------------------------------------------------------
+def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    """Register ``power-matrix``."""
+    parser = subparsers.add_parser(
+        "power-matrix",
+        help="mean harvested power against Hs and Tz/Te (linear spectral), netCDF + heat map",
+        description="Power matrix in the wave-energy convention for a ship-coupled harvester "
+                    "(the HMS Queen Mary model, analytic hydrodynamics) at one heading, by "
+                    "the linear frequency-domain model linearised about rest.")
+    add_common(parser)
+    parser.add_argument("--wave-heading-deg", type=float, default=180.0, metavar="H",
+                        help="ship heading relative to the waves [deg] (180 = head seas; "
+                             "default 180)")
+    parser.add_argument("--hs-m", type=float, nargs="+", default=list(DEFAULT_HS_M),
+                        metavar="HS", help="significant wave heights [m]")
+    per = parser.add_mutually_exclusive_group()
+    per.add_argument("--tz-s", type=float, nargs="+", default=None, metavar="TZ",
+                     help="zero-crossing periods [s] (default 0.6 ... 2.0)")
+    per.add_argument("--te-s", type=float, nargs="+", default=None, metavar="TE",
+                     help="energy periods [s] instead of --tz-s")
+    parser.set_defaults(handler=lambda a: run_guarded(_run, a))
+    return parser
+
+
+def _run(args: argparse.Namespace) -> int:
+    import warnings
+
+    from ..harvest import SpectrumRangeWarning, plot_power_matrix, power_matrix
+    from ..simulation.results import save_netcdf
+    from ..simulation.store import output_lock
+    from ..validation import check_number
+
+    h = check_number("wave_heading_deg", args.wave_heading_deg, "deg", lower=0.0, upper=360.0)
+    kind, periods = ("te", args.te_s) if args.te_s else ("tz", args.tz_s or list(DEFAULT_TZ_S))
+    out = None if args.out is None else Path(args.out)
+    final = None if out is None else out / f"power_matrix_{args.model}.nc"
+    if final is not None:
+        out.mkdir(parents=True, exist_ok=True)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SpectrumRangeWarning)
+        if final is None:
+            pt, run = transfer_from_args(args, (h,), None)
+            ds = power_matrix(pt, hs_m=args.hs_m, period_s=periods, period_kind=kind,
+                              spectrum=args.spectrum)
+        else:
+            with output_lock(final):
+                pt, run = transfer_from_args(args, (h,), final)
+                ds = power_matrix(pt, hs_m=args.hs_m, period_s=periods, period_kind=kind,
+                                  spectrum=args.spectrum)
+                ds["power_transfer"] = (("omega", "heading"), pt.power,
+                                        {"units": "W/m^2"})
+                ds = ds.assign_coords(omega=("omega", pt.omega, {"units": "rad/s"}))
+                save_netcdf(ds, final)
+                _discard_parts(final)
+    notes = [str(w.message) for w in caught]
+    for n in notes:
+        print(f"gimbalsym power-matrix: note: {n}", file=sys.stderr)
+    files = [] if final is None else [str(final)]
+    if final is not None and not args.no_plots:
+        png = final.with_suffix(".png")
+        plot_power_matrix(ds, heading_deg=h, path=str(png))
+        files.append(str(png))
+    p = ds["power"].sel(heading=h).values
+    if args.json:
+        print(json.dumps({
+            "model": args.model, "wave_heading_deg": h, "period_kind": kind,
+            "hs_m": [float(x) for x in ds["hs"].values],
+            f"{kind}_s": [float(x) for x in ds["period"].values],
+            "power_w": [[finite(v) for v in row] for row in p],
+            "computed_parts": len(run.computed), "parts": len(run.blocks),
+            "notes": notes, "files": files}, indent=2))
+    else:
+        print(f"power matrix of {args.model} at heading {h:g} deg (linear spectral), "
+              f"mean harvested power [W]")
+        print(f"  Hs [m] \\ {kind} [s]" + "".join(f"{t:>10g}" for t in ds["period"].values))
+        for i, hs in enumerate(ds["hs"].values):
+            print(f"  {hs:>14g}" + "".join(f"{v:>10.4g}" for v in p[i]))
+        for f in files:
+            print(f"  wrote {f}")
+    return 0
+
+
+def _discard_parts(final: Path) -> None:
+    import shutil
+
+    shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)
