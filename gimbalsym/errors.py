@@ -72,3 +72,11 @@ class HydroCacheWarning(GimbalsymWarning, RuntimeWarning):
 
 class SweepPartWarning(GimbalsymWarning):
     """A finished sweep part was damaged or belongs to another run; it is recomputed."""
+
+
+class SchedulerError(GimbalsymError, OSError):
+    """The Dask scheduler cannot be reached, or Dask is not installed (exit code 3)."""
+
+
+class SpectrumRangeWarning(GimbalsymWarning):
+    """Part of a sea state's variance lies outside the hydrodynamic data range."""

@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import GimbalsymWarning, InputError
+from ..errors import InputError, SpectrumRangeWarning
 from ..validation import check_array, check_choice, check_number
 from .transfer import PowerTransfer
 
@@ -31,10 +31,6 @@ __all__ = ["PERIOD_KINDS", "SPECTRUM_KINDS", "HeadingDistribution", "SpectrumRan
 PERIOD_KINDS = ("tz", "te")
 SPECTRUM_KINDS = ("bretschneider", "jonswap")
 _OUTSIDE_WARN = 0.01  # fraction of wave variance outside the data range worth a notice
-
-
-class SpectrumRangeWarning(GimbalsymWarning):
-    """Part of a sea state's variance lies outside the hydrodynamic data range."""
 
 
 @dataclass(frozen=True)

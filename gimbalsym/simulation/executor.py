@@ -19,7 +19,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..errors import GimbalsymError, InputError
+from ..errors import InputError, SchedulerError
 from ..validation import check_integer, check_number
 
 __all__ = ["DEFAULT_CONNECT_TIMEOUT", "ExecutorSettings", "PartRun", "SchedulerError",
@@ -27,10 +27,6 @@ __all__ = ["DEFAULT_CONNECT_TIMEOUT", "ExecutorSettings", "PartRun", "SchedulerE
 
 DEFAULT_CONNECT_TIMEOUT = 5.0
 """Seconds to wait for a scheduler before giving up [s]."""
-
-
-class SchedulerError(GimbalsymError, OSError):
-    """The Dask scheduler cannot be reached, or Dask is not installed (exit code 3)."""
 
 
 @dataclass(frozen=True)
