@@ -5,6 +5,8 @@
 - :mod:`.matrix` - power matrix (``H_s`` x ``T_z`` or ``T_e``), sea-area and route
   harvest (spectral integrals of ``P_1``);
 - :mod:`.sweep` - the transfer function as resumable parts, here or on Dask;
+- :mod:`.timedomain` - nonlinear time-domain harvest in one irregular-sea realisation
+  beside the linear estimate (imported on demand);
 - :mod:`.plots` - power-matrix heat map, harvest per sea area on a lat/lon map.
 """
 
