@@ -69,4 +69,5 @@ nav:
       - Chapter 4 ship power: notebooks/chapter4_ship_power.ipynb
       - Chapter 5 gimbal experiments: notebooks/chapter5_gimbal_experiments.ipynb
       - PTO design: notebooks/pto_design.ipynb
+      - Irregular seas: notebooks/irregular_seas.ipynb
   # API reference: appended by docs/hooks/site.py (one page per package).

@@ -28,7 +28,7 @@ def run_notebook(path: Path, workdir: Path, monkeypatch) -> str:
 
 def test_all_three_notebooks_exist():
     assert {p.stem for p in NOTEBOOKS} == {
-        "chapter4_ship_power", "chapter5_gimbal_experiments", "pto_design"}
+        "chapter4_ship_power", "chapter5_gimbal_experiments", "pto_design", "irregular_seas"}
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
