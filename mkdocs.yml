@@ -67,10 +67,13 @@ nav:
       - Irregular seas: irregular_seas.md
       - Ship design (Chapter 7): ship_design.md
       - Linear analysis on the ship: ship_linear.md
+      - Harvest in irregular seas: harvest.md
+      - Sweeps on a Dask cluster: scale_out.md
       - Thesis errata: ERRATA.md
   - Notebooks:
       - Chapter 4 ship power: notebooks/chapter4_ship_power.ipynb
       - Chapter 5 gimbal experiments: notebooks/chapter5_gimbal_experiments.ipynb
       - PTO design: notebooks/pto_design.ipynb
       - Chapter 6 ship-coupled: notebooks/chapter6_ship_coupled.ipynb
+      - Irregular seas: notebooks/irregular_seas.ipynb
   # API reference: appended by docs/hooks/site.py (one page per package).

@@ -80,3 +80,11 @@ class SweepPartWarning(GimbalsymWarning):
 
 class OutputError(StorageError):
     """An output location cannot be written (not a directory, not writable, name too long)."""
+
+
+class SchedulerError(GimbalsymError, OSError):
+    """The Dask scheduler cannot be reached, or Dask is not installed (exit code 3)."""
+
+
+class SpectrumRangeWarning(GimbalsymWarning):
+    """Part of a sea state's variance lies outside the hydrodynamic data range."""

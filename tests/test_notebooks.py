@@ -29,7 +29,7 @@ def run_notebook(path: Path, workdir: Path, monkeypatch) -> str:
 def test_all_notebooks_exist():
     assert {p.stem for p in NOTEBOOKS} == {
         "chapter4_ship_power", "chapter5_gimbal_experiments", "chapter6_ship_coupled",
-        "pto_design"}
+        "pto_design", "irregular_seas"}
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)

@@ -60,7 +60,10 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser.add_argument("--no-plots", action="store_true", help="do not write PNG plots")
     opt.add_progress(parser)
     opt.add_json(parser)
-    parser.set_defaults(handler=run)
+    from .power_matrix import add_executor_options, run_guarded
+
+    add_executor_options(parser)
+    parser.set_defaults(handler=lambda a: run_guarded(run, a))
     return parser
 
 
@@ -158,9 +161,12 @@ def run(args: argparse.Namespace) -> int:
         if done:
             print(f"resuming the sweep: {done} finished frequencies found in {parts}",
                   file=sys.stderr)
+    from .power_matrix import executor_from_args
+
     ds = cp.run_campaign(case, model, settings=settings, out_dir=out,
                          progress=not args.no_progress, on_block=_interrupt.check,
                          limits=opt.work_limits(args.allow_large_runs),
+                         executor=executor_from_args(args),
                          **({"parameters": overrides} if overrides else {}))
     from ..simulation import plots
 

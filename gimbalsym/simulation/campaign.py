@@ -68,6 +68,7 @@ from .cases import (  # noqa: F401 - part of the campaign interface
     check_pto_mode,
     get_case,
 )
+from .executor import ExecutorSettings, Task, run_parts
 from .integrators import DEFAULT_SUBSTEPS, THESIS_STEP, check_step, simulate_batch
 from .results import STEADY_WINDOW, save_netcdf, steady_state
 from .steps import WorkLimits, check_substeps
@@ -293,6 +294,7 @@ def run_campaign(
     on_block: Callable[[float], None] | None = None,
     parameters: Mapping[str, float] | None = None,
     limits: WorkLimits | None = None,
+    executor: ExecutorSettings | None = None,
 ) -> Any:
     """Run one Table 5.2 case on one model over the frequency x heading matrix.
 
@@ -326,6 +328,9 @@ def run_campaign(
     limits
         :class:`~.steps.WorkLimits` of each frequency's batch (default
         :data:`~.steps.DEFAULT_LIMITS`; not part of the parts key: it changes no result).
+    executor
+        Run the frequencies on a Dask cluster (:mod:`.executor`; default: here).  The
+        parts, their keys and the result are the same on every scheduler.
 
     Returns
     -------
@@ -343,7 +348,7 @@ def run_campaign(
     params = params | dict(parameters or {})
     if out_dir is None:
         blocks = _run_blocks(system, params, case, model, s, None, progress, on_block,
-                             limits)
+                             limits, executor)
         return _merge(blocks, case, model, s, params)
     final = result_path(out_dir, case.name, model, s.pto_mode)
     with output_lock(final):
@@ -354,7 +359,7 @@ def run_campaign(
                                  store.root)
         store.prepare()
         blocks = _run_blocks(system, params, case, model, s, store, progress, on_block,
-                             limits)
+                             limits, executor)
         ds = _merge(blocks, case, model, s, params)
         save_netcdf(ds, final)
         store.discard()
@@ -365,10 +370,31 @@ def _part_name(f_hz: float) -> str:
     return f"f_{f_hz!r}"  # repr: two distinct frequencies never share a part
 
 
+def _campaign_part(case: Case, model: str, f_hz: float, s: CampaignSettings,
+                   params: dict[str, float], limits: WorkLimits | None) -> Any:
+    """One frequency's block, rebuilt from picklable arguments (a Dask task).
+
+    ``params`` are the run's full parameters (case values and overrides): the task must
+    compute exactly what the parts key says.
+    """
+    system, _ = case_system(case, model, pto_mode=s.pto_mode)
+    return _frequency_block(system, params, case, model, f_hz, s, limits)
+
+
 def _run_blocks(system: System, params: dict[str, float], case: Case, model: str,
                 s: CampaignSettings, store: PartStore | None, progress: bool,
                 on_block: Callable[[float], None] | None,
-                limits: WorkLimits | None = None) -> list[Any]:
+                limits: WorkLimits | None = None,
+                executor: ExecutorSettings | None = None) -> list[Any]:
+    if executor is not None and executor.distributed:
+        names = {_part_name(f): f for f in s.frequencies_hz}
+        desc = f"{case.name} {model}" + ("" if s.pto_mode == "connected" else f" ({s.pto_mode})")
+        run = run_parts([Task(n, _campaign_part, (case, model, f, s, params, limits))
+                         for n, f in names.items()],
+                        store=store, settings=executor, progress=progress, desc=desc,
+                        check=lambda n: _same_grid(names[n], s),
+                        on_part=None if on_block is None else lambda n: on_block(names[n]))
+        return list(run.blocks.values())
     blocks: list[Any] = []
     bar = None
     if progress:
