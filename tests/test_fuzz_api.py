@@ -123,9 +123,11 @@ def test_harmonic_simulations(fg):
     tally = Tally()
     system = System(fg)
 
-    @settings(FUZZ, max_examples=40)
+    # mostly valid values, so that both outcomes occur whatever hypothesis version draws them
+    @settings(FUZZ, max_examples=60)
     @given(amplitude=_amp, frequency_hz=_freq,
-           heading_deg=st.floats(min_value=-720.0, max_value=720.0) | st.just(math.nan),
+           heading_deg=st.floats(min_value=-180.0, max_value=180.0)
+           | st.sampled_from([-720.0, 720.0, math.nan]),
            duration=st.sampled_from([0.05, 0.1, 0.1, 0.1, -1.0, math.inf]),
            dt=st.sampled_from([0.01, 0.01, 0.005, 0.0, -0.01, 1.0]),
            substeps=st.sampled_from([1, 2, 2, 2, 0, 10**6, True]))
