@@ -119,7 +119,14 @@ def test_one_set_of_option_names():
     assert "--wave-heading-deg" in _options("ship-power")
     for cmd in ("models", "show", "regenerate", "seastate", "compare", "ship-power"):
         assert "--json" in _options(cmd)
-    assert len(_COMMAND_MODULES) == 9
+    # the ship and harvest commands: the ship's heading to the waves, never the base angle
+    for cmd in ("ship-simulate", "ship-sweep", "power-matrix", "harvest"):
+        opts = _options(cmd)
+        assert {"--wave-heading-deg", "--json", "--set", "--out", "--model"} <= opts, cmd
+        assert not {"--base-angle-deg", "--heading", "--heading-deg", "--freq"} & opts, cmd
+    for cmd in ("ship-simulate", "ship-sweep"):
+        assert {"--freq-hz", "--wave-amplitude-m", "--duration-s", "--dt-s"} <= _options(cmd)
+    assert len(_COMMAND_MODULES) == 13
 
 
 def test_version_and_deprecated_alias(capsys):

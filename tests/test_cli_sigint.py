@@ -56,7 +56,14 @@ def _assert_clean(code: int, err: str, out: Path) -> None:
     assert all(ln.startswith("resuming the sweep") or "B3 full_gimbal" in ln
                for ln in lines[:-1]), err
     assert not list(out.rglob("*.tmp")), "partial files left behind"
-    assert not (out / "B3_full_gimbal.nc").exists() or not _parts(out)
+    final = out / "B3_full_gimbal.nc"
+    if final.exists():
+        # interrupted after the atomic rename of the result, while its parts were being
+        # removed: the result is complete (it loads) and the leftover parts are the same
+        # run's, which the next run clears
+        import xarray as xr
+
+        xr.load_dataset(final)
 
 
 @pytest.mark.slow
