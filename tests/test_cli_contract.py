@@ -131,6 +131,9 @@ def test_one_set_of_option_names():
 
 def test_version_and_deprecated_alias(capsys):
     from gimbalsym import __version__
+    from gimbalsym.cli import _options
+
+    _options._NOTED.clear()  # the note is once per process; earlier tests may have used it
 
     code, out, _ = _run(["--version"], capsys)
     assert code == 0 and out.strip() == f"gimbalsym {__version__}"

@@ -386,40 +386,19 @@ def _run_blocks(system: System, params: dict[str, float], case: Case, model: str
                 on_block: Callable[[float], None] | None,
                 limits: WorkLimits | None = None,
                 executor: ExecutorSettings | None = None) -> list[Any]:
+    names = {_part_name(f): f for f in s.frequencies_hz}
+    desc = f"{case.name} {model}" + ("" if s.pto_mode == "connected" else f" ({s.pto_mode})")
     if executor is not None and executor.distributed:
-        names = {_part_name(f): f for f in s.frequencies_hz}
-        desc = f"{case.name} {model}" + ("" if s.pto_mode == "connected" else f" ({s.pto_mode})")
-        run = run_parts([Task(n, _campaign_part, (case, model, f, s, params, limits))
-                         for n, f in names.items()],
-                        store=store, settings=executor, progress=progress, desc=desc,
-                        check=lambda n: _same_grid(names[n], s),
-                        on_part=None if on_block is None else lambda n: on_block(names[n]))
-        return list(run.blocks.values())
-    blocks: list[Any] = []
-    bar = None
-    if progress:
-        from tqdm.auto import tqdm
-
-        desc = f"{case.name} {model}" + ("" if s.pto_mode == "connected" else f" ({s.pto_mode})")
-        bar = tqdm(total=len(s.frequencies_hz), desc=desc, unit="freq")
-    try:
-        for f_hz in s.frequencies_hz:
-            block = None
-            if store is not None:
-                block = store.load(_part_name(f_hz), check=_same_grid(f_hz, s))
-            if block is None:
-                block = _frequency_block(system, params, case, model, f_hz, s, limits)
-                if store is not None:
-                    store.save(_part_name(f_hz), block)
-            blocks.append(block)
-            if bar is not None:
-                bar.update(1)
-            if on_block is not None:
-                on_block(f_hz)
-    finally:
-        if bar is not None:
-            bar.close()
-    return blocks
+        # picklable tasks that rebuild the system on the worker
+        tasks = [Task(n, _campaign_part, (case, model, f, s, params, limits))
+                 for n, f in names.items()]
+    else:  # here: every part reuses this system (and its compiled integrator)
+        tasks = [Task(n, _frequency_block, (system, params, case, model, f, s, limits))
+                 for n, f in names.items()]
+    run = run_parts(tasks, store=store, settings=executor, progress=progress, desc=desc,
+                    check=lambda n: _same_grid(names[n], s),
+                    on_part=None if on_block is None else lambda n: on_block(names[n]))
+    return list(run.blocks.values())
 
 
 def _same_grid(f_hz: float, s: CampaignSettings) -> Callable[[Any], str | None]:
