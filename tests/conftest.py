@@ -35,3 +35,22 @@ def integrate(model, x0, p, t_grid, *, u=None, rtol=1e-13, atol=1e-13) -> np.nda
 @pytest.fixture(scope="session")
 def repo() -> Path:
     return REPO
+
+
+# -- a real Dask cluster (tests/test_dask_*.py) ------------------------------------------
+@pytest.fixture(scope="module")
+def cluster():
+    """A ``distributed.LocalCluster`` of 2 worker processes (one thread each) and a client."""
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None, silence_logs=40) as c, \
+            distributed.Client(c) as client:
+        yield c, client
+
+
+@pytest.fixture(scope="module")
+def on_cluster(cluster):
+    """:class:`ExecutorSettings` pointing at :func:`cluster`'s scheduler."""
+    from gimbalsym.simulation.executor import ExecutorSettings
+
+    return ExecutorSettings(scheduler=cluster[0].scheduler_address)

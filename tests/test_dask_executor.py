@@ -30,19 +30,6 @@ SETTINGS = cp.CampaignSettings(frequencies_hz=FREQS, headings_deg=(0.0, 45.0), d
 
 
 @pytest.fixture(scope="module")
-def cluster():
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None, silence_logs=40) as c, \
-            distributed.Client(c) as client:
-        yield c, client
-
-
-@pytest.fixture(scope="module")
-def on_cluster(cluster):
-    return ExecutorSettings(scheduler=cluster[0].scheduler_address)
-
-
-@pytest.fixture(scope="module")
 def reference():
     return cp.run_campaign("A3", "gimbal_2dof", settings=SETTINGS, progress=False)
 

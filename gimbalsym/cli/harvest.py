@@ -20,7 +20,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from .power_matrix import add_common, finite, run_guarded, transfer_from_args
+from ._options import run_guarded
+from .power_matrix import add_common, finite, transfer_from_args
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:

@@ -22,31 +22,13 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from ._options import add_executor_options, executor_from_args, run_guarded
+
 DEFAULT_HS_M = (0.01, 0.02, 0.03, 0.04, 0.05)
 DEFAULT_TZ_S = (0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0)
 
 
 # -- shared helpers --------------------------------------------------------------------
-def add_executor_options(parser: argparse.ArgumentParser) -> None:
-    """``--workers N`` (a local Dask cluster) and ``--scheduler ADDRESS``."""
-    g = parser.add_mutually_exclusive_group()
-    g.add_argument("--workers", type=int, default=None, metavar="N",
-                   help="run the parts on a local Dask cluster of N worker processes "
-                        "(needs gimbalsym[dask]; default: this process)")
-    g.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                   help="run the parts on the Dask scheduler at ADDRESS (tcp://host:8786) "
-                        "or given by a scheduler file (*.json); see docs/scale_out.md")
-
-
-def executor_from_args(args: argparse.Namespace) -> Any:
-    """:class:`~gimbalsym.simulation.executor.ExecutorSettings` of the options (or None)."""
-    from ..simulation.executor import ExecutorSettings
-
-    if args.workers is None and args.scheduler is None:
-        return None
-    return ExecutorSettings(workers=args.workers, scheduler=args.scheduler)
-
-
 def add_set_option(parser: argparse.ArgumentParser) -> None:
     """``--set NAME=VALUE`` (repeatable)."""
     parser.add_argument("--set", dest="set", action="append", default=[], metavar="NAME=VALUE",
@@ -116,18 +98,6 @@ def transfer_from_args(args: argparse.Namespace, headings: tuple[float, ...],
                              chunk=args.chunk, result=result, executor=executor_from_args(args),
                              progress=not args.no_progress)
     return pt, run
-
-
-def run_guarded(fn, args: argparse.Namespace) -> int:
-    """Run ``fn(args)``; an unreachable scheduler or unwritable output exits 3."""
-    from ..errors import StorageError
-    from ..simulation.executor import SchedulerError
-
-    try:
-        return fn(args)
-    except (SchedulerError, StorageError) as exc:
-        print(f"gimbalsym {args.command}: error: {exc}", file=sys.stderr)
-        return 3
 
 
 def finite(x: float) -> float | None:

@@ -5,6 +5,8 @@ Examples::
     gimbalsym ship-sweep --out results                       # the whole grid + plots
     gimbalsym ship-sweep --model ship_full_gimbal --config free pto --out results
     gimbalsym ship-sweep --freq-hz 0.9 --wave-heading-deg 165 150 --json --no-progress
+    gimbalsym ship-sweep --model ship_gimbal_2dof --workers 2 --out results   # local Dask
+    gimbalsym ship-sweep --scheduler tcp://head:8786 --out results            # a cluster
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+from . import _options as shared
 from . import _ship_options as opt
 
 _KEYS = ("tf_heave", "tf_pitch", "tf_roll", "rms_theta_p", "rms_phi_p", "mean_P_elec",
@@ -31,8 +34,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "(model, configuration) <out>/ch6_<model>_<config>.nc and the figures "
             "ch6_transfer.png (Figs 6.8-6.16), ch6_pendulum_rms.png (6.20-6.25), "
             "ch6_power.png (6.26-6.28) and ch6_history.png (6.29-6.30). Interrupted sweeps "
-            "resume from their finished frequencies. One-way models run only free/pto/"
-            "pto_thesis."),
+            "resume from their finished frequencies, on any scheduler: --workers N / --scheduler "
+            "ADDRESS run the frequencies on a Dask cluster (docs/scale_out.md). One-way "
+            "models run only free/pto/pto_thesis."),
     )
     parser.add_argument("--model", nargs="+", default=list(MODELS), metavar="NAME",
                         help=f"models (default all: {', '.join(MODELS)})")
@@ -50,7 +54,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser.add_argument("--no-plots", dest="no_plots", action="store_true",
                         help="write the netCDF files only")
     opt.add_common(parser)
-    parser.set_defaults(handler=run)
+    shared.add_executor_options(parser)
+    parser.set_defaults(handler=lambda a: shared.run_guarded(run, a))
     return parser
 
 
@@ -89,11 +94,12 @@ def run(args: argparse.Namespace) -> int:
     hydro = hydrodynamics(s)
     check_inside(hydro, s)
     results: dict[tuple[str, str], Any] = {}
+    executor = shared.executor_from_args(args)  # the cluster run_guarded reached
     try:
         for m, c in pairs:
             results[(m, c)] = run_ship_campaign(
                 m, c, settings=s, hydro=hydro, out_dir=out, progress=not args.no_progress,
-                parameters=overrides, histories=out is not None)
+                parameters=overrides, histories=out is not None, executor=executor)
     except IntegrationError as exc:
         print(f"gimbalsym ship-sweep: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return opt.EXIT_UNTRUSTED

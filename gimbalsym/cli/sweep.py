@@ -60,10 +60,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser.add_argument("--no-plots", action="store_true", help="do not write PNG plots")
     opt.add_progress(parser)
     opt.add_json(parser)
-    from .power_matrix import add_executor_options, run_guarded
-
-    add_executor_options(parser)
-    parser.set_defaults(handler=lambda a: run_guarded(run, a))
+    opt.add_executor_options(parser)
+    parser.set_defaults(handler=lambda a: opt.run_guarded(run, a))
     return parser
 
 
@@ -161,12 +159,11 @@ def run(args: argparse.Namespace) -> int:
         if done:
             print(f"resuming the sweep: {done} finished frequencies found in {parts}",
                   file=sys.stderr)
-    from .power_matrix import executor_from_args
 
     ds = cp.run_campaign(case, model, settings=settings, out_dir=out,
                          progress=not args.no_progress, on_block=_interrupt.check,
                          limits=opt.work_limits(args.allow_large_runs),
-                         executor=executor_from_args(args),
+                         executor=opt.executor_from_args(args),
                          **({"parameters": overrides} if overrides else {}))
     from ..simulation import plots
 

@@ -15,15 +15,16 @@ Dask is optional (``pip install gimbalsym[dask]``); without ``workers`` or
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+import contextlib
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from ..errors import InputError, SchedulerError
 from ..validation import check_integer, check_number
 
 __all__ = ["DEFAULT_CONNECT_TIMEOUT", "ExecutorSettings", "PartRun", "SchedulerError",
-           "Task", "run_parts"]
+           "Task", "run_parts", "session"]
 
 DEFAULT_CONNECT_TIMEOUT = 5.0
 """Seconds to wait for a scheduler before giving up [s]."""
@@ -145,6 +146,32 @@ def _client(settings: ExecutorSettings):
                              f"{settings.connect_timeout:g} s ({why})") from None
 
 
+@contextlib.contextmanager
+def session(settings: ExecutorSettings | None) -> Iterator[ExecutorSettings | None]:
+    """One cluster for several sweeps, reached before any file is written.
+
+    ``workers=N`` starts the local cluster once and yields settings pointing at its
+    scheduler (so every :func:`run_parts` inside reuses it); a ``scheduler`` is
+    connected to once (raising :class:`SchedulerError` within ``connect_timeout``, before
+    the caller creates anything) and yielded unchanged; ``None`` or in-process settings
+    are yielded as they are.
+    """
+    if settings is None or not settings.distributed:
+        yield settings
+        return
+    if settings.workers is None:
+        client, _ = _client(settings)
+        client.close()
+        yield settings
+        return
+    client, cluster = _client(settings)
+    try:
+        yield replace(settings, workers=None, scheduler=cluster.scheduler_address)
+    finally:
+        client.close()
+        cluster.close()
+
+
 def run_parts(
     tasks: Sequence[Task],
     *,
@@ -210,7 +237,12 @@ def run_parts(
 
     try:
         if todo and s.distributed:
-            _run_distributed(todo, s, finish)
+            try:
+                _run_distributed(todo, s, finish)
+            except SchedulerError:
+                if store is not None and not computed:
+                    _drop_if_empty(store)
+                raise
         else:
             for t in todo:
                 finish(t.name, t.fn(*t.args))
@@ -218,6 +250,12 @@ def run_parts(
         if bar is not None:
             bar.close()
     return PartRun({n: blocks[n] for n in names}, tuple(computed))
+
+
+def _drop_if_empty(store: Any) -> None:
+    """Remove a part store that holds no finished part (nothing left behind)."""
+    if store.finished() == 0:
+        store.discard()
 
 
 def _run_distributed(todo: Sequence[Task], s: ExecutorSettings,

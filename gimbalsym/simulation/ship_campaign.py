@@ -1,8 +1,10 @@
 """The Chapter 6 experiment (thesis Section 6.2.4) on the coupled and one-way models.
 
 :func:`run_ship_campaign` runs one (model, configuration) over frequencies x headings,
-one batched compiled RK4 call per frequency, resumable exactly as the Chapter 5
-campaign (:mod:`.campaign`): finished frequencies are written atomically to
+one batched compiled RK4 call per frequency, each frequency one part of
+:func:`~.executor.run_parts` (here, or on a Dask cluster with ``executor``; the parts,
+their keys and the result are the same on every scheduler), resumable exactly as the
+Chapter 5 campaign (:mod:`.campaign`): finished frequencies are written atomically to
 ``<out>/.<stem>.parts/<key>/`` (key = everything that determines the numbers: settings,
 model, configuration, parameters, hydrodynamic data, model content hash, versions;
 checksummed), the result ``<out>/ch6_<model>_<config>.nc`` atomically at the end, under
@@ -24,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from .executor import ExecutorSettings, Task, run_parts, session
 from .results import save_netcdf
 from .ship_configs import CONFIGURATIONS, MODELS, ONE_WAY, RunSpec, run_spec
 from .ship_runs import run_block, spec_system
@@ -88,7 +91,8 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
                       hydro: Any = None, out_dir: str | Path | None = None,
                       progress: bool = True, histories: bool = True,
                       on_block: Callable[[float], None] | None = None,
-                      parameters: Mapping[str, float] | None = None) -> Any:
+                      parameters: Mapping[str, float] | None = None,
+                      executor: ExecutorSettings | None = None) -> Any:
     """Run one (model, configuration) of the Chapter 6 grid.
 
     Parameters
@@ -113,6 +117,8 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
     parameters
         Model parameter overrides on top of the configuration's and the hydrodynamics'
         (``--set``; checked against the model's parameter specs).
+    executor
+        Run the frequencies on a Dask cluster (:mod:`.executor`; default: here).
 
     Returns
     -------
@@ -128,7 +134,7 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
     hydro = hydro if hydro is not None else hydrodynamics(s)
     check_inside(hydro, s)
     if out_dir is None:
-        blocks = _blocks(spec, hydro, s, None, progress, histories, on_block)
+        blocks = _blocks(spec, hydro, s, None, progress, histories, on_block, executor)
         return _merge(blocks, spec, s, hydro)
     final = result_path(out_dir, model, config)
     with output_lock(final):
@@ -140,7 +146,7 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
             return done
         remove_stale_temporaries(final.parent, [final.name], store.root)
         store.prepare()
-        blocks = _blocks(spec, hydro, s, store, progress, histories, on_block)
+        blocks = _blocks(spec, hydro, s, store, progress, histories, on_block, executor)
         ds = _merge(blocks, spec, s, hydro)
         ds.attrs[RUN_KEY_ATTR] = store.key
         save_netcdf(ds, final)
@@ -164,33 +170,21 @@ def _finished(final: Path, key: str) -> Any | None:
     return ds if ds.attrs.get(RUN_KEY_ATTR) == key else None
 
 
-def _blocks(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, store: PartStore | None,
-            progress: bool, histories: bool, on_block: Callable[[float], None] | None
-            ) -> list[Any]:
-    bar = None
-    if progress:
-        from tqdm.auto import tqdm
+def _ship_part(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, f: float,
+               histories: bool) -> Any:
+    """One frequency's block (a picklable task of :func:`run_parts`)."""
+    return run_block(spec, hydro, s, (f,), histories=histories)
 
-        bar = tqdm(total=len(s.frequencies_hz), desc=f"{spec.model} {spec.config}",
-                   unit="freq")
-    out = []
-    try:
-        for f in s.frequencies_hz:
-            name = f"f_{f!r}"
-            block = store.load(name, check=_same_grid(f, s)) if store is not None else None
-            if block is None:
-                block = run_block(spec, hydro, s, (f,), histories=histories)
-                if store is not None:
-                    store.save(name, block)
-            out.append(block)
-            if bar is not None:
-                bar.update(1)
-            if on_block is not None:
-                on_block(f)
-    finally:
-        if bar is not None:
-            bar.close()
-    return out
+
+def _blocks(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, store: PartStore | None,
+            progress: bool, histories: bool, on_block: Callable[[float], None] | None,
+            executor: ExecutorSettings | None = None) -> list[Any]:
+    names = {f"f_{f!r}": f for f in s.frequencies_hz}  # repr: distinct frequencies, distinct parts
+    tasks = [Task(n, _ship_part, (spec, hydro, s, f, histories)) for n, f in names.items()]
+    run = run_parts(tasks, store=store, settings=executor, progress=progress,
+                    desc=f"{spec.model} {spec.config}", check=lambda n: _same_grid(names[n], s),
+                    on_part=None if on_block is None else lambda n: on_block(names[n]))
+    return list(run.blocks.values())
 
 
 def _same_grid(f: float, s: ShipCampaignSettings) -> Callable[[Any], str | None]:
@@ -215,16 +209,23 @@ def _merge(blocks: list[Any], spec: RunSpec, s: ShipCampaignSettings, hydro: Any
 def run_ship_grid(pairs: Sequence[tuple[str, str]] = GRID, *,
                   settings: ShipCampaignSettings | None = None, hydro: Any = None,
                   out_dir: str | Path | None = None, progress: bool = True,
-                  histories: bool = True) -> dict[tuple[str, str], Any]:
-    """:func:`run_ship_campaign` of every ``(model, config)`` pair (one hydrodynamic data set)."""
+                  histories: bool = True, executor: ExecutorSettings | None = None
+                  ) -> dict[tuple[str, str], Any]:
+    """:func:`run_ship_campaign` of every ``(model, config)`` pair (one hydrodynamic data set).
+
+    With ``executor`` every pair's frequencies run on one Dask cluster (a local one of
+    ``workers`` processes is started once for the whole grid).
+    """
+
     s = settings or ShipCampaignSettings()
     for m, c in pairs:
         run_spec(m, c)  # refuse bad pairs before any work
     hydro = hydro if hydro is not None else hydrodynamics(s)
     check_inside(hydro, s)
-    return {(m, c): run_ship_campaign(m, c, settings=s, hydro=hydro, out_dir=out_dir,
-                                      progress=progress, histories=histories)
-            for m, c in pairs}
+    with session(executor) as ex:
+        return {(m, c): run_ship_campaign(m, c, settings=s, hydro=hydro, out_dir=out_dir,
+                                          progress=progress, histories=histories, executor=ex)
+                for m, c in pairs}
 
 
 def grid_key(settings: ShipCampaignSettings, hydro: Any) -> str:

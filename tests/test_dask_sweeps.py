@@ -1,0 +1,117 @@
+"""The Chapter 6 grid, PTO maps and BEM frequency sets through the one part runner, on a
+real Dask ``LocalCluster`` (2 worker processes; fixtures ``cluster``/``on_cluster`` in
+conftest.py): issues 9 and 10 §4.
+
+Checked: results on the cluster equal the in-process ones bit for bit; a rerun after an
+interruption computes only the missing parts, across schedulers; an unreachable
+``--scheduler`` fails within seconds, in one line, exit 3, and leaves nothing behind.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+
+import numpy as np
+import pytest
+
+distributed = pytest.importorskip("distributed")
+
+import xarray as xr  # noqa: E402
+
+from gimbalsym.cli import main  # noqa: E402
+from gimbalsym.harvest import default_hydrodynamics, sweep_transfer  # noqa: E402
+from gimbalsym.simulation.executor import ExecutorSettings, SchedulerError  # noqa: E402
+from gimbalsym.simulation.ship_campaign import (  # noqa: E402
+    RUN_KEY_ATTR,
+    result_path,
+    run_ship_campaign,
+)
+from gimbalsym.simulation.ship_settings import ShipCampaignSettings  # noqa: E402
+from gimbalsym.simulation.store import output_lock  # noqa: E402
+
+SHIP = ShipCampaignSettings(frequencies_hz=(0.8, 0.9), headings_deg=(165.0,), duration=6.0,
+                            window=3.0, hydro_source="analytic", compiled=False)
+PAIR = ("ship_gimbal_2dof", "pto")
+NOWHERE = "tcp://127.0.0.1:9"  # nothing listens on the discard port
+
+
+@pytest.fixture(scope="module")
+def ship_reference():
+    return run_ship_campaign(*PAIR, settings=SHIP, progress=False)
+
+
+# ------------------------------------------------------------------ Chapter 6 grid
+def test_ship_grid_on_the_cluster_equals_one_machine_bit_for_bit(tmp_path, on_cluster,
+                                                                 ship_reference):
+    ds = run_ship_campaign(*PAIR, settings=SHIP, progress=False, out_dir=tmp_path,
+                           executor=on_cluster)
+    saved = xr.load_dataset(result_path(tmp_path, *PAIR))
+    ref = ship_reference
+    assert ds.attrs.pop(RUN_KEY_ATTR)  # the file's resume key, absent in memory
+    xr.testing.assert_identical(ds, ref)  # histories included
+    for name in ("mean_P_elec", "rms_theta_p", "tf_heave", "energy_closure", "theta_p"):
+        assert np.array_equal(saved[name].values, ref[name].values), name
+    assert not list(tmp_path.glob(".*.parts"))
+
+
+def test_ship_grid_rerun_computes_only_the_missing_frequency(tmp_path, on_cluster,
+                                                              ship_reference):
+    seen: list[float] = []
+
+    def stop_after_one(f):
+        seen.append(f)
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_ship_campaign(*PAIR, settings=SHIP, progress=False, out_dir=tmp_path,
+                          executor=on_cluster, on_block=stop_after_one, histories=False)
+    assert len(list(tmp_path.glob(".*.parts/*/*.nc"))) == 1
+    again: list[float] = []  # resumed in this process: the parts are the same everywhere
+    ds = run_ship_campaign(*PAIR, settings=SHIP, progress=False, out_dir=tmp_path,
+                           on_block=again.append, histories=False)
+    assert len(again) == 1 and set(again) | set(seen) == set(SHIP.frequencies_hz)
+    for name in ("mean_P_elec", "rms_theta_p", "tf_pitch"):
+        assert np.array_equal(ds[name].values, ship_reference[name].values), name
+    assert not list(tmp_path.glob(".*.parts"))
+
+
+def test_ship_sweep_cli_on_the_scheduler_equals_in_process(capsys, tmp_path, on_cluster):
+    argv = ["ship-sweep", "--model", PAIR[0], "--config", PAIR[1], "--freq-hz", "0.8", "0.9",
+            "--wave-heading-deg", "165", "--duration-s", "6", "--window-s", "3",
+            "--hydro-source", "analytic", "--vm", "--no-progress", "--json"]
+    assert main(argv) == 0
+    here = json.loads(capsys.readouterr().out)
+    assert main([*argv, "--scheduler", on_cluster.scheduler, "--out", str(tmp_path),
+                 "--no-plots"]) == 0
+    there = json.loads(capsys.readouterr().out)
+    assert there["runs"] == here["runs"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == [result_path(".", *PAIR).name]
+
+
+# ------------------------------------------------------------------ unreachable scheduler
+@pytest.mark.parametrize("argv", [
+    ["ship-sweep", "--model", "ship_gimbal_2dof", "--config", "pto", "--freq-hz", "0.9",
+     "--hydro-source", "analytic", "--vm"],
+    ["power-matrix", "--n-omega", "4"],
+    ["sweep", "--case", "A3", "--model", "gimbal_2dof", "--freq-hz", "0.9"],
+], ids=["ship-sweep", "power-matrix", "sweep"])
+def test_unreachable_scheduler_leaves_nothing_behind(capsys, tmp_path, argv):
+    out = tmp_path / "results"
+    t0 = time.monotonic()
+    code = main([*argv, "--scheduler", NOWHERE, "--out", str(out), "--no-progress"])
+    elapsed = time.monotonic() - t0
+    err = capsys.readouterr().err
+    assert code == 3 and elapsed < 15.0
+    assert err.count("\n") == 1 and "cannot reach the Dask scheduler" in err
+    assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_run_parts_removes_its_empty_part_store_when_the_scheduler_is_unreachable(tmp_path):
+    hydro = default_hydrodynamics(omega_min=1.0, omega_max=25.0, n_omega=8)
+    result = tmp_path / "transfer.nc"
+    with output_lock(result), pytest.raises(SchedulerError, match="cannot reach"):
+        sweep_transfer("ship_gimbal_2dof", hydro, omega=[2.0, 3.0], result=result,
+                       progress=False,
+                       executor=ExecutorSettings(scheduler=NOWHERE, connect_timeout=1.0))
+    assert list(tmp_path.iterdir()) == []
