@@ -115,3 +115,47 @@ def test_run_parts_removes_its_empty_part_store_when_the_scheduler_is_unreachabl
                        progress=False,
                        executor=ExecutorSettings(scheduler=NOWHERE, connect_timeout=1.0))
     assert list(tmp_path.iterdir()) == []
+
+
+# ------------------------------------------------------------------ PTO maps
+MAP = {"frequency_hz": (0.8, 1.0), "heading_deg": (0.0, 45.0), "progress": False}
+
+
+def _same_map(a, b) -> None:
+    assert np.array_equal(a.power, b.power) and a.status == b.status
+    assert np.array_equal(a.iterations, b.iterations) and a.design.keys() == b.design.keys()
+    for k in a.design:
+        assert np.array_equal(a.design[k], b.design[k], equal_nan=True), k
+
+
+def test_pto_map_on_the_cluster_and_in_processes_equals_in_process(on_cluster):
+    from gimbalsym.pto.maps import optimise_map
+
+    here = optimise_map("driven_pendulum", **MAP)
+    assert here.success.all() and np.isfinite(here.power).all()
+    _same_map(optimise_map("driven_pendulum", executor=on_cluster, **MAP), here)
+    _same_map(optimise_map("driven_pendulum", n_jobs=2, **MAP), here)  # local pool
+
+
+def test_optimise_pto_refuses_dask_options_without_map(capsys, on_cluster):
+    code = main(["optimise-pto", "--model", "driven_pendulum", "--scheduler",
+                 on_cluster.scheduler])
+    err = capsys.readouterr().err
+    assert code == 2 and "add --map" in err and err.count("\n") == 1
+
+
+# ------------------------------------------------------------------ BEM frequency sets
+def test_bem_frequencies_on_the_cluster_equal_one_machine(on_cluster):
+    pytest.importorskip("capytaine")
+    from gimbalsym.hydro.bem import solve_ship_raos
+
+    ship = {"length": 180.093, "beam": 28.368, "draft": 9.969, "block_coefficient": 0.537,
+            "vcg": 9.969, "kxx": 8.510, "kyy": 40.521, "kzz": 40.521, "omega": [0.3, 0.5],
+            "wave_direction": [np.pi, np.pi / 2], "panel_size": 8.0, "use_cache": False}
+    calls: list[tuple[int, int]] = []
+    here = solve_ship_raos(**ship)
+    there = solve_ship_raos(**ship, executor=on_cluster,
+                            progress=lambda done, total: calls.append((done, total)))
+    for name in ("added_mass", "radiation_damping", "excitation_force", "rao"):
+        assert np.array_equal(here[name].values, there[name].values), name
+    assert calls[0][0] == 0 and calls[-1][0] == calls[-1][1] and len(calls) == 3

@@ -7,6 +7,7 @@ Examples::
     gimbalsym optimise-pto --model full_gimbal --freq-hz 0.9 --base-angle-deg 45 \\
         --objective electrical --max-angle-deg 30 --json
     gimbalsym optimise-pto --model full_gimbal --map --threads 2 --out figs/
+    gimbalsym optimise-pto --model full_gimbal --map --workers 2 --out figs/   # Dask
 """
 
 from __future__ import annotations
@@ -73,7 +74,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     opt.add_out(parser, what="directory of the result netCDF and PNG")
     opt.add_progress(parser)
     opt.add_json(parser)
-    parser.set_defaults(handler=run)
+    opt.add_executor_options(parser)
+    parser.set_defaults(handler=lambda a: opt.run_guarded(run, a))
     return parser
 
 
@@ -178,7 +180,8 @@ def _run_map(args: argparse.Namespace, overrides: dict[str, float], out: Path | 
                         heading_deg=args.base_angle_deg or TABLE_5_2_HEADINGS_DEG,
                         warm_start=args.warm_start,
                         progress=not (args.json or args.no_progress),
-                        problem_options=_problem_options(args, overrides))
+                        problem_options=_problem_options(args, overrides),
+                        executor=opt.executor_from_args(args))
     files = []
     if out is not None:
         make_dir(out)
@@ -253,12 +256,16 @@ def _result_dataset(res, curves) -> Any:
 
 def run(args: argparse.Namespace) -> int:
     """Handler of ``gimbalsym optimise-pto``."""
+    from ..errors import InputError
     from ..pto import PTOProblem, Scenario
     from ._io import make_dir, print_json
 
     model, overrides, out = _check(args)
     if args.map:
         return _run_map(args, overrides, out)
+    if args.workers is not None or args.scheduler is not None:
+        raise InputError("--workers / --scheduler run the points of --map on Dask; a single "
+                         "point runs here (add --map or drop them)")
     f_hz = (args.freq_hz or (0.9,))[0]
     mu = (args.base_angle_deg or (0.0,))[0]
     prob = PTOProblem(model, **_problem_options(args, overrides))

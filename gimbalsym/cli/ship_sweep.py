@@ -91,10 +91,10 @@ def run(args: argparse.Namespace) -> int:
             out.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             return opt.environment_error("ship-sweep", exc)
-    hydro = hydrodynamics(s)
+    executor = shared.executor_from_args(args)  # the cluster run_guarded reached
+    hydro = hydrodynamics(s, executor=executor)  # a BEM solve runs there too
     check_inside(hydro, s)
     results: dict[tuple[str, str], Any] = {}
-    executor = shared.executor_from_args(args)  # the cluster run_guarded reached
     try:
         for m, c in pairs:
             results[(m, c)] = run_ship_campaign(

@@ -68,6 +68,8 @@ if TYPE_CHECKING:  # pragma: no cover
 
     import xarray as xr
 
+    from ..simulation.executor import ExecutorSettings
+
 __all__ = ["RIGID_BODY_DOFS", "BEMProblem", "Progress", "default_panel_size",
            "rao_per_wave_slope", "roll_natural_frequency", "solve", "solve_ship_raos"]
 
@@ -85,6 +87,7 @@ def solve(
     cache_dir: str | os.PathLike[str] | None = None,
     use_cache: bool = True,
     progress: Progress | None = None,
+    executor: ExecutorSettings | None = None,
 ) -> xr.Dataset:
     r"""Hydrodynamic coefficients and RAOs of a :class:`BEMProblem`, from Capytaine.
 
@@ -101,6 +104,10 @@ def solve(
         Called as ``progress(done, total)`` with the number of radiation/diffraction
         problems solved so far and in all: once with ``done = 0``, then after each wave
         frequency (all its problems).  Not called on a cache hit.
+    executor : ExecutorSettings or None
+        Where the wave frequencies are solved, each one part of
+        :func:`~gimbalsym.simulation.executor.run_parts` (default: here; a Dask cluster
+        or a local process pool gives the same numbers; not part of the cache key).
 
     Returns
     -------
@@ -136,7 +143,7 @@ def solve(
         if cached is not None:
             LOG.info("solve: cache hit %s", path)
             return cached
-    ds = _compute(problem, progress)
+    ds = _compute(problem, progress, executor)
     ds = _cache.normalise(ds, key=key, inputs=inputs)
     if path is not None:
         try:
@@ -158,13 +165,14 @@ def solve_ship_raos(
     cache_dir: str | os.PathLike[str] | None = None,
     use_cache: bool = True,
     progress: Progress | None = None,
+    executor: ExecutorSettings | None = None,
     **problem: Any,
 ) -> xr.Dataset:
     """:func:`solve` of ``BEMProblem(**problem)``: the particulars as keywords.
 
     Parameters
     ----------
-    cache_dir, use_cache, progress
+    cache_dir, use_cache, progress, executor
         Solver options, see :func:`solve`.
     **problem
         The :class:`BEMProblem` fields (``length``, ``beam``, ``draft``,
@@ -178,15 +186,33 @@ def solve_ship_raos(
         before anything is solved.
     """
     return solve(BEMProblem(**problem), cache_dir=cache_dir, use_cache=use_cache,
-                 progress=progress)
+                 progress=progress, executor=executor)
 
 
-def _solve_problems(body: ShipBody, problem: BEMProblem, progress: Progress | None
-                    ) -> xr.Dataset:
-    """Radiation and diffraction problems one by one (for progress), assembled as Capytaine."""
+def _solve_group(group: list[Any], solver: Any = None) -> list[Any]:
+    """The radiation/diffraction problems of one wave frequency (a picklable part).
+
+    ``solver``: the run's :class:`capytaine.BEMSolver` in this process (its Green-function
+    tabulation is built once); ``None`` on a cluster worker builds a default one there.
+    """
+    if solver is None:
+        solver = require_capytaine().BEMSolver()
+    return solver.solve_all(group, progress_bar=False)
+
+
+def _solve_problems(body: ShipBody, problem: BEMProblem, progress: Progress | None,
+                    executor: ExecutorSettings | None = None) -> xr.Dataset:
+    """Radiation and diffraction problems, one part per wave frequency, assembled as Capytaine.
+
+    One frequency's problems share the influence matrices, so a part per frequency is as
+    fast as one batch while reporting progress after each frequency; the parts run
+    through :func:`~gimbalsym.simulation.executor.run_parts` (here or on a cluster).
+    """
     cpt = require_capytaine()
     import xarray as xr
     from capytaine.io.xarray import assemble_dataset, problems_from_dataset
+
+    from ..simulation.executor import Task, run_parts
 
     test_matrix = xr.Dataset(
         coords={
@@ -202,26 +228,33 @@ def _solve_problems(body: ShipBody, problem: BEMProblem, progress: Progress | No
     attrs = {"start_of_computation": datetime.now().isoformat(), **solver.exportable_settings}
     problems = problems_from_dataset(test_matrix, body.body)
     total = len(problems)
+    groups = {f"omega_{i:05d}": [pb for pb in problems if pb.omega == omega]
+              for i, omega in enumerate(problem.omega)}
     if progress is not None:
         progress(0, total)
-    # One frequency at a time: its problems share the influence matrices, so this is as fast
-    # as one batch while reporting progress after each frequency.
-    results = []
-    for omega in problem.omega:
-        group = [pb for pb in problems if pb.omega == omega]
-        results.extend(solver.solve_all(group, progress_bar=False))
+    done = [0]
+
+    def report(name: str) -> None:
+        done[0] += len(groups[name])
         if progress is not None:
-            progress(len(results), total)
+            progress(done[0], total)
+
+    here = executor is None or not (executor.distributed or (executor.processes or 1) > 1)
+    run = run_parts([Task(n, _solve_group, (g, solver if here else None))
+                     for n, g in groups.items()],
+                    settings=executor, progress=False, desc="BEM", on_part=report)
+    results = [r for block in run.blocks.values() for r in block]
     return assemble_dataset(results, attrs=attrs)
 
 
-def _compute(problem: BEMProblem, progress: Progress | None = None) -> xr.Dataset:
+def _compute(problem: BEMProblem, progress: Progress | None = None,
+             executor: ExecutorSettings | None = None) -> xr.Dataset:
     """Mesh, body, BEM and RAO post-processing (no cache involved)."""
     mesh = mesh_hull(problem.hull, panel_size=problem.resolved_panel_size,
                      match_volume=problem.match_volume)
     body = build_body(problem, mesh)
     t0 = time.perf_counter()
-    ds = _solve_problems(body, problem, progress)
+    ds = _solve_problems(body, problem, progress, executor)
     wall = time.perf_counter() - t0
     gm_t = body.transversal_metacentric_height
     b44, omega_phi = extra_roll_damping(ds, problem, gm_t=gm_t)

@@ -12,6 +12,7 @@ import numpy as np
 
 from ..experiment import FREQUENCIES_HZ as TABLE_5_2_FREQUENCIES_HZ
 from ..experiment import HEADINGS_DEG as TABLE_5_2_HEADINGS_DEG
+from ..simulation.executor import ExecutorSettings, Task, run_parts
 from ..validation import collect
 from .checkplot import CheckCurve, check_curves, plot_check_curves
 from .limits import NO_LIMITS, Limits
@@ -115,12 +116,15 @@ def optimise_map(
     n_jobs: int = 1,
     progress: bool = True,
     problem_options: Mapping[str, Any] | None = None,
+    executor: ExecutorSettings | None = None,
 ) -> PTOMap:
     """Optimum PTO at every (frequency, heading) point of a grid.
 
     One :class:`PTOProblem` is built per worker and re-solved for every point; along
     each heading the frequencies are solved in order, each warm-started from the
-    previous optimum when ``warm_start``.
+    previous optimum when ``warm_start``.  Each heading column is one part of
+    :func:`~gimbalsym.simulation.executor.run_parts`: here, in ``n_jobs`` local
+    processes, or on a Dask cluster (``executor``), with the same numbers everywhere.
 
     Parameters
     ----------
@@ -135,11 +139,14 @@ def optimise_map(
         resonance but more over the Table 5.2 map, and it may follow a different
         periodic-orbit branch; default off).
     n_jobs
-        Worker processes (headings are distributed; 1 = in-process).
+        Local worker processes (headings are distributed; 1 = in-process); ignored
+        with a Dask ``executor``.
     progress
         Show a tqdm progress bar (one tick per heading column).
     problem_options
         Keyword arguments of :class:`PTOProblem` (``pto``, ``objective``, ``limits``...).
+    executor
+        Run the heading columns on a Dask cluster (default: ``n_jobs`` local processes).
     """
     with collect() as v:
         v.integer("n_jobs", n_jobs, lower=1)
@@ -156,34 +163,14 @@ def optimise_map(
     jobs = [(j, model_name, kwargs, tuple(f), float(h), float(amplitude), warm_start)
             for j, h in enumerate(mu)]
     t0 = time.perf_counter()
+    if executor is None or not executor.distributed:
+        executor = ExecutorSettings(processes=n_jobs)
+    run = run_parts([Task(f"mu_{j:04d}", _solve_heading, (job,)) for j, job in enumerate(jobs)],
+                    settings=executor, progress=progress, desc="optimise-pto map")
     results: dict[tuple[int, int], dict[str, Any]] = {}
-    bar = None
-    if progress:
-        from tqdm.auto import tqdm
-
-        bar = tqdm(total=f.size * mu.size, desc="optimise-pto map", unit="pt")
-    if n_jobs == 1:
-        for job in jobs:
-            j, out = _solve_heading(job)
-            for i, r in out:
-                results[(i, j)] = r
-            if bar is not None:
-                bar.update(len(out))
-    else:
-        import multiprocessing as mp
-        from concurrent.futures import ProcessPoolExecutor, as_completed
-
-        ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else None
-        with ProcessPoolExecutor(max_workers=n_jobs, mp_context=ctx) as ex:
-            futs = [ex.submit(_solve_heading, job) for job in jobs]
-            for fu in as_completed(futs):
-                j, out = fu.result()
-                for i, r in out:
-                    results[(i, j)] = r
-                if bar is not None:
-                    bar.update(len(out))
-    if bar is not None:
-        bar.close()
+    for j, out in run.blocks.values():
+        for i, r in out:
+            results[(i, j)] = r
     total = time.perf_counter() - t0
     shape = (f.size, mu.size)
     first = results[(0, 0)]

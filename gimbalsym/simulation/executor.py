@@ -1,4 +1,4 @@
-"""Where a sweep's independent parts run: this process, or a Dask distributed cluster.
+"""Where a sweep's independent parts run: this process, local processes, or a Dask cluster.
 
 A sweep is a set of named parts (one frequency of the Chapter 5 grid, one chunk of a
 power-matrix transfer function ...), each computed by a picklable top-level function
@@ -64,12 +64,16 @@ class ExecutorSettings:
         Seconds to wait for the scheduler [s].
     retries
         Times a task lost with its worker (or failing) is re-run.
+    processes
+        Run the parts in a local pool of this many forked processes (no Dask needed;
+        exclusive with ``workers`` and ``scheduler``; 1 = this process).
     """
 
     workers: int | None = field(default=None, kw_only=True)
     scheduler: str | None = field(default=None, kw_only=True)
     connect_timeout: float = field(default=DEFAULT_CONNECT_TIMEOUT, kw_only=True)
     retries: int = field(default=3, kw_only=True)
+    processes: int | None = field(default=None, kw_only=True)
 
     def __post_init__(self) -> None:
         if self.workers is not None:
@@ -81,6 +85,11 @@ class ExecutorSettings:
         if self.workers is not None and self.scheduler is not None:
             raise InputError("workers and scheduler are exclusive: give --workers N (a local "
                              "cluster) or --scheduler ADDRESS, not both")
+        if self.processes is not None:
+            check_integer("processes", self.processes, lower=1, upper=1024)
+            if self.distributed:
+                raise InputError("processes (a local pool) and a Dask cluster (workers or "
+                                 "scheduler) are exclusive; give one of them")
         check_number("connect_timeout_s", self.connect_timeout, "s", lower=0.0,
                      lower_inclusive=False, upper=3600.0)
         check_integer("retries", self.retries, lower=0, upper=100)
@@ -96,6 +105,8 @@ class ExecutorSettings:
             return f"dask scheduler {self.scheduler}"
         if self.workers is not None:
             return f"local dask cluster, {self.workers} worker process(es)"
+        if self.processes is not None and self.processes > 1:
+            return f"local pool of {self.processes} processes"
         return "this process"
 
 
@@ -243,6 +254,8 @@ def run_parts(
                 if store is not None and not computed:
                     _drop_if_empty(store)
                 raise
+        elif len(todo) > 1 and (s.processes or 1) > 1:
+            _run_pool(todo, min(s.processes, len(todo)), finish)
         else:
             for t in todo:
                 finish(t.name, t.fn(*t.args))
@@ -250,6 +263,22 @@ def run_parts(
         if bar is not None:
             bar.close()
     return PartRun({n: blocks[n] for n in names}, tuple(computed))
+
+
+def _run_pool(todo: Sequence[Task], n: int, finish: Callable[[str, Any], None]) -> None:
+    """The parts in ``n`` local processes (forked where possible), finished as they come."""
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else None
+    with ProcessPoolExecutor(max_workers=n, mp_context=ctx) as pool:
+        futures = {pool.submit(t.fn, *t.args): t for t in todo}
+        try:
+            for fut in as_completed(futures):
+                finish(futures[fut].name, fut.result())
+        finally:
+            for fut in futures:
+                fut.cancel()
 
 
 def _drop_if_empty(store: Any) -> None:

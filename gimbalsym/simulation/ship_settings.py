@@ -164,12 +164,14 @@ def check_pivot(ship_name: str, pivot: tuple[float, float, float]) -> None:
 
 
 def hydrodynamics(settings: ShipCampaignSettings, *, frequencies_hz: Any = None,
-                  headings_deg: Any = None) -> Any:
+                  headings_deg: Any = None, executor: Any = None) -> Any:
     """The :class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics` of a run.
 
     Computed on the Section 6.2.4 grid (0.5-1.2 Hz, 150-180 deg) joined with the
     requested frequencies/headings; runs outside it are refused by :func:`check_inside`.
-    Capytaine results are cached (``$GIMBALSYM_CACHE_DIR/hydro``).
+    Capytaine results are cached (``$GIMBALSYM_CACHE_DIR/hydro``); a BEM solve runs its
+    wave frequencies where ``executor``
+    (:class:`~gimbalsym.simulation.executor.ExecutorSettings`) says (default: here).
     """
     from ..hydro.coefficients import from_analytic, from_capytaine
     from ..ship.catalogue import get_ship
@@ -190,7 +192,7 @@ def hydrodynamics(settings: ShipCampaignSettings, *, frequencies_hz: Any = None,
             source = "analytic"
     if source == "capytaine":
         return from_capytaine(ship, omega=2 * np.pi * f, heading_deg=h,
-                              panel_size=settings.panel_size)
+                              panel_size=settings.panel_size, executor=executor)
     return from_analytic(ship, omega=2 * np.pi * f, heading_deg=h)
 
 
