@@ -26,6 +26,7 @@ from gimbalsym.simulation.ship_campaign import (  # noqa: E402
     RUN_KEY_ATTR,
     result_path,
     run_ship_campaign,
+    run_ship_grid,
 )
 from gimbalsym.simulation.ship_settings import ShipCampaignSettings  # noqa: E402
 from gimbalsym.simulation.store import output_lock  # noqa: E402
@@ -74,6 +75,16 @@ def test_ship_grid_rerun_computes_only_the_missing_frequency(tmp_path, on_cluste
     for name in ("mean_P_elec", "rms_theta_p", "tf_pitch"):
         assert np.array_equal(ds[name].values, ship_reference[name].values), name
     assert not list(tmp_path.glob(".*.parts"))
+
+
+def test_ship_grid_on_its_own_local_cluster_of_workers_equals_in_process(ship_reference):
+    # --workers 2: one LocalCluster is started for the whole grid (executor.session)
+    one_way = ("gimbal_2dof", "free")
+    here = run_ship_campaign(*one_way, settings=SHIP, progress=False, histories=False)
+    there = run_ship_grid([PAIR, one_way], settings=SHIP, progress=False, histories=False,
+                          executor=ExecutorSettings(workers=2))
+    xr.testing.assert_identical(there[one_way], here)
+    xr.testing.assert_identical(there[PAIR], ship_reference.drop_dims("time"))
 
 
 def test_ship_sweep_cli_on_the_scheduler_equals_in_process(capsys, tmp_path, on_cluster):
