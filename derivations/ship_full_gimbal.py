@@ -34,7 +34,7 @@ import sympy as sp
 from gimbalsym.constants import G
 from gimbalsym.prototype import full_gimbal_parameters, plane
 from gimbalsym.specs import ParameterSpec, SignalSpec, nonnegative, positive
-from gimbalsym.symbolic import Constraint, Output, build_model, derive
+from gimbalsym.symbolic import Constraint, Output, RigidBodyLagrangian, build_model, derive
 from gimbalsym.symbolic.bodies import RigidBody, inertia_tensor
 
 from ._common import coordinate, joint_elements, relative_to_rest, symbol
@@ -87,17 +87,6 @@ def _hull_constraints(bodies_at_rest) -> list[Constraint]:
     return out
 
 
-def _principal(m, cg, comps):
-    """A body with its CG on its frame's z axis and principal axes along the frame's.
-
-    ``full_gimbal``'s general bodies (CG x/y offsets, products of inertia) would make the
-    rotating-base derivation several times slower; the prototype's values are zero.
-    """
-    cg = (sp.S.Zero, sp.S.Zero, cg[2])
-    comps = {c: (v if c[1] == c[2] else sp.S.Zero) for c, v in comps.items()}
-    return m, cg, comps
-
-
 def define():
     q = ship_coordinates()
     theta, phi = coordinate("theta_p"), coordinate("phi_p")
@@ -107,8 +96,8 @@ def define():
     outer_frame = pivot.rotated("x", phi, "outer")
     pend_frame = outer_frame.rotated("y", -theta, "pendulum")
 
-    m_p, cg_p, I_p = _principal(*_body_symbols("pend"))
-    m_o, cg_o, I_o = _principal(*_body_symbols("outer"))
+    m_p, cg_p, I_p = _body_symbols("pend")
+    m_o, cg_o, I_o = _body_symbols("outer")
     Ip = inertia_tensor(*(I_p[c] for c in _COMPONENTS))
     Io = inertia_tensor(*(I_o[c] for c in _COMPONENTS))
     rigid_ship = RigidBody("complete_ship", m_ship, ship, (0, 0, 0),
@@ -121,7 +110,6 @@ def define():
         RigidBody("outer", m_o, outer_frame, cg_o, Io),
     ]
     T_add, V_b, hydro, P_wave, P_hull = hydrodynamics(q, m_ship, g)
-    T = sp.Add(*(b.kinetic_energy() for b in bodies)) + T_add
     V_grav = sp.Add(*(b.potential_energy(g) for b in bodies))
     rest = {c: 0 for c in (*q, theta, phi)}
     V = relative_to_rest(V_grav + V_b, rest)
@@ -129,7 +117,9 @@ def define():
     f_t, s_t = joint_elements(theta, "theta_p", plane=plane("theta_p", pto=False))
     f_f, s_f = joint_elements(phi, "phi_p", plane=plane("phi_p", pto=False))
     coords = [*q, theta, phi]
-    eom = derive(T - V, coords, forces=hydro + f_t + f_f,
+    # One Lagrangian sum_b T_b + T_add - V; the bodies' share comes from their body-axes
+    # kinematics (TMT identity), which keeps the general bodies cheap to derive.
+    eom = derive(RigidBodyLagrangian(tuple(bodies), T_add - V), coords, forces=hydro + f_t + f_f,
                  inputs=[symbol(n) for n in WAVE_INPUTS])
 
     defaults = full_gimbal_parameters(pto=False)
@@ -137,9 +127,6 @@ def define():
              | {"g": positive("g", "m/s^2", "gravitational acceleration", G)}
              | _body_specs("pend", "pendulum body", defaults, massless_ok=True)
              | _body_specs("outer", "outer gimbal body", defaults, massless_ok=True))
-    for lab in ("pend", "outer"):  # see _principal
-        for n in ("x", "y", "Ixy", "Iyz", "Ixz"):
-            del specs[f"{n}_{lab}"]
     # massless_ok for the pendulum too: m_pend = 0 is the bare-hull reduction
     specs["m_pend"] = nonnegative("m_pend", "kg", "mass of the pendulum body",
                                   defaults["m_pend"])

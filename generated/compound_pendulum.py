@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: 1af3d4b4215fda4e7a94a709bf28f5e9ef8152d429c436fdf2619cd0f9bd8394
+# source-sha256: 338248f6e19d9c4ae53359b9b89c7541261f3a5977506bc70ba5cf2f56364a84
 # content-sha256: a73c1f955169ae0f3a76411f564cb927f6156441d93ce2ea43322959c4227597
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 

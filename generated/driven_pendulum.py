@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_pendulum`
-# source-sha256: 4d0698a95734f83b526d32abaf85dcbdf98274f4e5b641b47405fb2d348950b5
+# source-sha256: d3a61ac78298328b638a52f45047e92798c78231e0be8ac6e7172fbf5626b70f
 # content-sha256: 6ca9e53dc12887310feba728aa3d8af5947a1d98dfd41f7c26953b86a2950be6
 """Generated CasADi artefact of model 'driven_pendulum': compound pendulum with a pivot moving in X_p, Z_p.
 

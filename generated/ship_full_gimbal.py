@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: 54b7498b5591f6fb727933307734b1ec63974d43255fc84b3ed1c691f34aebc0
-# content-sha256: 60290fc75982b6f9f00c35f80f8361e2cae182739134e23bfd28e0aea398346c
+# source-sha256: 30b868f89bf913ff026b3bcdbee80db4cf4495c8e779bd8def26fb9bdc58106f
+# content-sha256: bd1ae64bce8bb7c2354893e870d13cfbf230ed220b8534ff3e6b7ce114895ede
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 
 Produced from derivations/ship_full_gimbal.py by gimbalsym's code generator; the
@@ -65,6 +65,42 @@ METADATA = {'name': 'ship_full_gimbal',
                  'upper': None,
                  'lower_inclusive': True,
                  'upper_inclusive': True},
+                {'name': 'Ixy_outer',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component xy of the outer gimbal body about '
+                                'its CG (own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'Ixy_pend',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component xy of the pendulum body about its CG '
+                                '(own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'Ixz_outer',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component xz of the outer gimbal body about '
+                                'its CG (own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'Ixz_pend',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component xz of the pendulum body about its CG '
+                                '(own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
                 {'name': 'Iyy_outer',
                  'unit': 'kg*m^2',
                  'description': 'inertia tensor component yy of the outer gimbal body about '
@@ -82,6 +118,24 @@ METADATA = {'name': 'ship_full_gimbal',
                  'lower': 0.0,
                  'upper': None,
                  'lower_inclusive': True,
+                 'upper_inclusive': True},
+                {'name': 'Iyz_outer',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component yz of the outer gimbal body about '
+                                'its CG (own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'Iyz_pend',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component yz of the pendulum body about its CG '
+                                '(own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
                  'upper_inclusive': True},
                 {'name': 'Izz_outer',
                  'unit': 'kg*m^2',
@@ -382,11 +436,45 @@ METADATA = {'name': 'ship_full_gimbal',
                  'upper': None,
                  'lower_inclusive': True,
                  'upper_inclusive': True},
+                {'name': 'x_outer',
+                 'unit': 'm',
+                 'description': 'CG x-offset of the outer gimbal body from the pivot (own '
+                                'axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'x_pend',
+                 'unit': 'm',
+                 'description': 'CG x-offset of the pendulum body from the pivot (own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
                 {'name': 'x_pp',
                  'unit': 'm',
                  'description': "pendulum pivot x-position from the ship's CG (ship axes, "
                                 'Table 6.1)',
                  'default': -0.141,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'y_outer',
+                 'unit': 'm',
+                 'description': 'CG y-offset of the outer gimbal body from the pivot (own '
+                                'axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'y_pend',
+                 'unit': 'm',
+                 'description': 'CG y-offset of the pendulum body from the pivot (own axes)',
+                 'default': 0.0,
                  'lower': None,
                  'upper': None,
                  'lower_inclusive': False,
@@ -523,6 +611,8 @@ METADATA = {'name': 'ship_full_gimbal',
                                  'm_outer',
                                  'm_pend',
                                  'm_ship',
+                                 'x_outer',
+                                 'x_pend',
                                  'x_pp']},
                  {'description': 'hull second moment along y about its CG >= 0 (I44, I55, I66 '
                                  "must exceed the harvester's share)",
@@ -538,6 +628,8 @@ METADATA = {'name': 'ship_full_gimbal',
                                  'm_outer',
                                  'm_pend',
                                  'm_ship',
+                                 'y_outer',
+                                 'y_pend',
                                  'y_pp']},
                  {'description': 'hull second moment along z about its CG >= 0 (I44, I55, I66 '
                                  "must exceed the harvester's share)",
@@ -566,13 +658,18 @@ METADATA = {'name': 'ship_full_gimbal',
                                  'inequality of the inertia tensor)',
                   'parameters': ['Ixx_pend', 'Iyy_pend', 'Izz_pend']},
                  {'description': 'pendulum: 2x2 minor (0,1) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_pend', 'Iyy_pend', 'Izz_pend']},
+                  'parameters': ['Ixx_pend', 'Ixy_pend', 'Iyy_pend', 'Izz_pend']},
                  {'description': 'pendulum: 2x2 minor (1,2) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_pend', 'Iyy_pend', 'Izz_pend']},
+                  'parameters': ['Ixx_pend', 'Iyy_pend', 'Iyz_pend', 'Izz_pend']},
                  {'description': 'pendulum: 2x2 minor (0,2) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_pend', 'Iyy_pend', 'Izz_pend']},
+                  'parameters': ['Ixx_pend', 'Ixz_pend', 'Iyy_pend', 'Izz_pend']},
                  {'description': 'pendulum: det of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_pend', 'Iyy_pend', 'Izz_pend']},
+                  'parameters': ['Ixx_pend',
+                                 'Ixy_pend',
+                                 'Ixz_pend',
+                                 'Iyy_pend',
+                                 'Iyz_pend',
+                                 'Izz_pend']},
                  {'description': 'outer body: principal second moment S[0,0] >= 0 (triangle '
                                  'inequality of the inertia tensor)',
                   'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']},
@@ -583,13 +680,18 @@ METADATA = {'name': 'ship_full_gimbal',
                                  'inequality of the inertia tensor)',
                   'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']},
                  {'description': 'outer body: 2x2 minor (0,1) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']},
+                  'parameters': ['Ixx_outer', 'Ixy_outer', 'Iyy_outer', 'Izz_outer']},
                  {'description': 'outer body: 2x2 minor (1,2) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']},
+                  'parameters': ['Ixx_outer', 'Iyy_outer', 'Iyz_outer', 'Izz_outer']},
                  {'description': 'outer body: 2x2 minor (0,2) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']},
+                  'parameters': ['Ixx_outer', 'Ixz_outer', 'Iyy_outer', 'Izz_outer']},
                  {'description': 'outer body: det of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']}],
+                  'parameters': ['Ixx_outer',
+                                 'Ixy_outer',
+                                 'Ixz_outer',
+                                 'Iyy_outer',
+                                 'Iyz_outer',
+                                 'Izz_outer']}],
  'singularities': [],
  'single_lagrangian': True,
  'references': "beyond the thesis (Chapter 6's coupled system from one Lagrangian; ship eqs "
@@ -625,589 +727,750 @@ def build(q, qd, qdd, u, p):
     I66 = p[2]
     Ixx_outer = p[3]
     Ixx_pend = p[4]
-    Iyy_outer = p[5]
-    Iyy_pend = p[6]
-    Izz_outer = p[7]
-    Izz_pend = p[8]
-    J_gen = p[9]
-    N_gear = p[10]
-    R_load_phi_p = p[11]
-    R_load_theta_p = p[12]
-    R_t = p[13]
-    a33 = p[14]
-    a35 = p[15]
-    a44 = p[16]
-    a53 = p[17]
-    a55 = p[18]
-    b33 = p[19]
-    b35 = p[20]
-    b44 = p[21]
-    b53 = p[22]
-    b55 = p[23]
-    c33 = p[24]
-    c35 = p[25]
-    c44 = p[26]
-    c53 = p[27]
-    c55 = p[28]
-    c_pto_phi_p = p[29]
-    c_pto_theta_p = p[30]
-    c_visc_phi_p = p[31]
-    c_visc_theta_p = p[32]
-    eta_gear = p[33]
-    friction_width = p[34]
-    g = p[35]
-    k_n = p[36]
-    m_outer = p[37]
-    m_pend = p[38]
-    m_ship = p[39]
-    n_gen_phi_p = p[40]
-    n_gen_theta_p = p[41]
-    tau_c_phi_p = p[42]
-    tau_c_theta_p = p[43]
-    x_pp = p[44]
-    y_pp = p[45]
-    z_outer = p[46]
-    z_pend = p[47]
-    z_pp = p[48]
-    _x0 = a33 + m_ship
-    _x1 = cos(phi_s)
-    _x2 = sin(phi_p)
-    _x3 = m_outer*z_outer
-    _x4 = _x2*_x3
-    _x5 = _x1*_x4
-    _x6 = sin(phi_s)
+    Ixy_outer = p[5]
+    Ixy_pend = p[6]
+    Ixz_outer = p[7]
+    Ixz_pend = p[8]
+    Iyy_outer = p[9]
+    Iyy_pend = p[10]
+    Iyz_outer = p[11]
+    Iyz_pend = p[12]
+    Izz_outer = p[13]
+    Izz_pend = p[14]
+    J_gen = p[15]
+    N_gear = p[16]
+    R_load_phi_p = p[17]
+    R_load_theta_p = p[18]
+    R_t = p[19]
+    a33 = p[20]
+    a35 = p[21]
+    a44 = p[22]
+    a53 = p[23]
+    a55 = p[24]
+    b33 = p[25]
+    b35 = p[26]
+    b44 = p[27]
+    b53 = p[28]
+    b55 = p[29]
+    c33 = p[30]
+    c35 = p[31]
+    c44 = p[32]
+    c53 = p[33]
+    c55 = p[34]
+    c_pto_phi_p = p[35]
+    c_pto_theta_p = p[36]
+    c_visc_phi_p = p[37]
+    c_visc_theta_p = p[38]
+    eta_gear = p[39]
+    friction_width = p[40]
+    g = p[41]
+    k_n = p[42]
+    m_outer = p[43]
+    m_pend = p[44]
+    m_ship = p[45]
+    n_gen_phi_p = p[46]
+    n_gen_theta_p = p[47]
+    tau_c_phi_p = p[48]
+    tau_c_theta_p = p[49]
+    x_outer = p[50]
+    x_pend = p[51]
+    x_pp = p[52]
+    y_outer = p[53]
+    y_pend = p[54]
+    y_pp = p[55]
+    z_outer = p[56]
+    z_pend = p[57]
+    z_pp = p[58]
+    _x0 = sin(phi_s)
+    _x1 = _x0**2
+    _x2 = sin(theta_s)
+    _x3 = _x2**2
+    _x4 = cos(phi_s)
+    _x5 = _x4**2
+    _x6 = _x3*_x5
     _x7 = cos(theta_s)
-    _x8 = cos(phi_p)
-    _x9 = _x6*_x7
-    _x10 = _x3*_x9
-    _x11 = _x10*_x8
-    _x12 = m_pend*z_pend
-    _x13 = cos(theta_p)
-    _x14 = _x13*_x2
-    _x15 = _x1*_x14
-    _x16 = _x12*_x15
-    _x17 = sin(theta_s)
-    _x18 = sin(theta_p)
-    _x19 = _x18*_x6
-    _x20 = _x17*_x19
-    _x21 = _x12*_x20
-    _x22 = _x12*_x9
-    _x23 = _x13*_x8
-    _x24 = _x22*_x23
-    _x25 = -_x11 - _x16 - _x21 - _x24 - _x5 + _x6*_x7*m_outer*z_outer + _x6*_x7*m_pend*z_pend
-    _x26 = _x1*_x17
-    _x27 = _x26*_x3
-    _x28 = _x12*_x26
-    _x29 = _x18*_x7
-    _x30 = _x12*_x29
-    _x31 = _x1*_x30
-    _x32 = _x27*_x8
-    _x33 = _x13*_x17
-    _x34 = _x1*_x33
-    _x35 = _x12*_x34
-    _x36 = _x35*_x8
-    _x37 = _x27 + _x28 + _x31 - _x32 - _x36
-    _x38 = _x19*_x2
-    _x39 = _x1*_x8
-    _x40 = _x29*_x39
-    _x41 = _x12*(_x34 + _x38 - _x40)
-    _x42 = _x6*_x8
-    _x43 = _x3*_x42
-    _x44 = _x5*_x7
-    _x45 = _x12*_x13
-    _x46 = _x42*_x45
-    _x47 = _x16*_x7
-    _x48 = -_x43 - _x44 - _x46 - _x47
-    _x49 = _x7**2
-    _x50 = I44*_x49
-    _x51 = _x17**2
-    _x52 = I66*_x51
-    _x53 = Ixx_pend*_x49
-    _x54 = Izz_outer*_x51
-    _x55 = Izz_pend*_x51
-    _x56 = _x4*y_pp
-    _x57 = 2*z_pp
-    _x58 = _x3*_x57
-    _x59 = _x49*_x58
-    _x60 = _x12*_x57
-    _x61 = _x49*_x60
-    _x62 = 2*_x3
-    _x63 = _x7*x_pp
-    _x64 = _x17*_x63
-    _x65 = 2*_x64
-    _x66 = _x12*y_pp
-    _x67 = _x14*_x66
-    _x68 = _x13**2
-    _x69 = _x53*_x68
-    _x70 = _x2**2
-    _x71 = _x51*_x70
-    _x72 = _x8**2
-    _x73 = _x54*_x72
-    _x74 = _x18**2
-    _x75 = Izz_pend*_x74
-    _x76 = _x49*_x75
-    _x77 = z_pend**2
-    _x78 = _x77*m_pend
-    _x79 = _x49*_x78
-    _x80 = _x12*x_pp
-    _x81 = 2*_x18
-    _x82 = _x80*_x81
-    _x83 = _x3*_x8
-    _x84 = _x17*z_pp
-    _x85 = 2*_x84
-    _x86 = z_outer**2
-    _x87 = _x86*m_outer
-    _x88 = _x71*_x87
-    _x89 = _x71*_x78
-    _x90 = _x68*_x79
-    _x91 = _x33*_x8
-    _x92 = 2*_x91
-    _x93 = Ixx_pend*_x29
-    _x94 = Izz_pend*_x29
-    _x95 = _x12*_x63
-    _x96 = Ixx_pend*_x74
-    _x97 = _x72*_x96
-    _x98 = _x55*_x72
-    _x99 = _x68*_x98
-    _x100 = _x78*_x8
-    _x101 = _x100*_x29
-    _x102 = _x101*_x33
-    _x103 = _x72*_x78
-    _x104 = _x51*_x74
-    _x105 = _x103*_x104
-    _x106 = _x17*y_pp
-    _x107 = _x106*_x3
-    _x108 = _x106*_x12
-    _x109 = _x17*_x2
-    _x110 = _x109*_x8
-    _x111 = Iyy_outer*_x110
-    _x112 = Iyy_pend*_x8
-    _x113 = _x109*_x112
-    _x114 = _x4*_x63
-    _x115 = _x4*_x84
-    _x116 = _x30*y_pp
-    _x117 = Izz_outer*_x110
-    _x118 = _x107*_x8
-    _x119 = _x14*_x29
-    _x120 = Izz_pend*_x119
-    _x121 = _x12*_x14
-    _x122 = _x121*_x63
-    _x123 = _x121*_x84
-    _x124 = Ixx_pend*_x119
-    _x125 = _x110*_x87
-    _x126 = _x100*_x109
-    _x127 = _x66*_x91
-    _x128 = _x110*_x96
-    _x129 = Izz_pend*_x68
-    _x130 = _x110*_x129
-    _x131 = _x119*_x78
-    _x132 = _x126*_x74
-    _x133 = _x107 + _x108 + _x111 + _x113 + _x114 + _x115 + _x116 - _x117 - _x118 + _x120 + _x122 + _x123 - _x124 + _x125 + _x126 - _x127 - _x128 - _x130 - _x131 - _x132
-    _x134 = Iyy_pend*_x109
-    _x135 = _x109*_x78
-    _x136 = _x116*_x8
-    _x137 = _x2*_x30*z_pp
-    _x138 = _x13*_x17*m_pend*y_pp*z_pend - _x134 - _x135 - _x136 - _x137 + _x17*_x18*_x2*m_pend*x_pp*z_pend
-    _x139 = Ixx_outer*_x7
-    _x140 = _x7*_x87
-    _x141 = Ixx_pend*_x68
-    _x142 = _x141*_x7
-    _x143 = _x7*_x75
-    _x144 = _x7*z_pp
-    _x145 = _x144*_x83
-    _x146 = _x3*x_pp
-    _x147 = _x146*_x8
-    _x148 = _x147*_x17
-    _x149 = _x56*_x7
-    _x150 = _x18*_x91
-    _x151 = Ixx_pend*_x150
-    _x152 = _x45*_x8
-    _x153 = _x144*_x152
-    _x154 = _x68*_x78
-    _x155 = _x154*_x7
-    _x156 = Izz_pend*_x150
-    _x157 = _x80*_x91
-    _x158 = _x67*_x7
-    _x159 = _x18*_x33
-    _x160 = _x100*_x159
-    _x161 = _x139 + _x140 + _x142 + _x143 + _x145 - _x148 - _x149 + _x151 + _x153 + _x155 - _x156 - _x157 - _x158 + _x160
-    _x162 = Iyy_outer*_x72
-    _x163 = Iyy_pend*_x72
-    _x164 = Izz_outer*_x70
-    _x165 = _x70*_x96
-    _x166 = _x129*_x70
-    _x167 = _x72*_x87
-    _x168 = _x70*_x74
-    _x169 = _x168*_x78
-    _x170 = I55 + a55
-    _x171 = _x45*z_pp
-    _x172 = -_x100 - _x112 - _x171 + _x18*_x8*m_pend*x_pp*z_pend
-    _x173 = _x13*_x18
-    _x174 = Izz_pend*_x173
-    _x175 = _x45*x_pp
-    _x176 = Ixx_pend*_x173
-    _x177 = _x173*_x78
-    _x178 = _x2*(_x146 + _x174 + _x175 - _x176 - _x177)
-    _x179 = N_gear**2
-    _x180 = J_gen*_x179
-    _x181 = _x180*n_gen_theta_p
-    _x182 = _x180*n_gen_phi_p
-    _x183 = b35*theta_s_dot
-    _x184 = c35*theta_s
-    _x185 = phi_p_dot**2
-    _x186 = _x4*_x6
-    _x187 = phi_s_dot**2
-    _x188 = _x187*_x7
-    _x189 = _x1*_x3
-    _x190 = theta_s_dot**2
-    _x191 = _x190*_x7
-    _x192 = _x1*_x12
-    _x193 = _x14*_x6
-    _x194 = _x12*_x193
-    _x195 = theta_p_dot**2
-    _x196 = phi_p_dot*phi_s_dot
-    _x197 = 2*_x196
-    _x198 = _x197*_x2
-    _x199 = phi_p_dot*theta_s_dot
-    _x200 = _x109*_x199
-    _x201 = phi_s_dot*theta_s_dot
-    _x202 = _x17*_x201
-    _x203 = 2*_x202
-    _x204 = phi_p_dot*theta_p_dot
-    _x205 = 2*_x204
-    _x206 = _x12*_x8
-    _x207 = phi_s_dot*theta_p_dot
-    _x208 = _x2*_x207
-    _x209 = _x208*_x81
-    _x210 = theta_p_dot*theta_s_dot
-    _x211 = 2*_x7
-    _x212 = _x210*_x211*_x45
-    _x213 = _x2*_x204
-    _x214 = 2*_x213
-    _x215 = _x199*_x2
-    _x216 = 2*_x215
-    _x217 = 2*_x207
-    _x218 = _x18*_x26
-    _x219 = _x12*_x218
-    _x220 = 2*_x8
-    _x221 = Ixx_outer*_x17
-    _x222 = _x112*_x17
-    _x223 = Iyy_pend*_x2
-    _x224 = _x210*_x223
-    _x225 = _x203*_x7
-    _x226 = _x22*g
-    _x227 = _x17*_x199
-    _x228 = _x83*y_pp
-    _x229 = _x227*_x70
-    _x230 = Izz_outer*_x72
-    _x231 = _x191*y_pp
-    _x232 = _x190*_x2
-    _x233 = _x232*_x8
-    _x234 = Izz_outer*_x233
-    _x235 = _x13*_x205
-    _x236 = _x185*_x7
-    _x237 = _x144*_x4
-    _x238 = 2*_x201
-    _x239 = _x238*_x51
-    _x240 = 2*_x49
-    _x241 = _x201*_x240
-    _x242 = _x109*_x146
-    _x243 = _x17*_x204
-    _x244 = _x100*_x243
-    _x245 = _x2*_x210
-    _x246 = _x245*_x78
-    _x247 = _x246*_x7
-    _x248 = _x18*_x195
-    _x249 = 4*_x201*_x7*_x84
-    _x250 = _x152*y_pp
-    _x251 = Iyy_outer*_x233
-    _x252 = _x112*_x232
-    _x253 = _x8*_x96
-    _x254 = _x243*_x8
-    _x255 = Ixx_pend*_x159
-    _x256 = _x185*_x2
-    _x257 = _x173*_x53
-    _x258 = _x245*_x96
-    _x259 = Iyy_outer*_x8
-    _x260 = _x198*_x51
-    _x261 = Iyy_outer*_x202*_x70
-    _x262 = Iyy_pend*_x202*_x70
-    _x263 = _x198*_x8
-    _x264 = _x202*_x230
-    _x265 = _x174*_x240
-    _x266 = _x129*_x245
-    _x267 = Izz_pend*_x159
-    _x268 = _x121*_x144
-    _x269 = _x217*_x51
-    _x270 = _x18*_x201
-    _x271 = _x33*_x80
-    _x272 = _x17*x_pp
-    _x273 = _x206*_x81
-    _x274 = _x33*_x66
-    _x275 = _x129*_x72
-    _x276 = _x103*_x227
-    _x277 = _x29*_x78
-    _x278 = _x233*_x96
-    _x279 = _x129*_x233
-    _x280 = _x100*_x232
-    _x281 = _x280*_x7
-    _x282 = _x17*_x7
-    _x283 = _x217*_x282
-    _x284 = _x17*_x207
-    _x285 = _x284*_x8
-    _x286 = 2*_x285
-    _x287 = _x238*_x8
-    _x288 = _x129*_x8
-    _x289 = _x173*_x287
-    _x290 = _x198*_x33
-    _x291 = 2*_x245
-    _x292 = _x18*_x8
-    _x293 = _x175*_x8
-    _x294 = _x8*_x87
-    _x295 = _x159*_x78
-    _x296 = _x173*_x217
-    _x297 = _x70*_x78
-    _x298 = _x55*_x68
-    _x299 = _x100*_x173
-    _x300 = _x100*_x33
-    _x301 = _x100*_x104
-    _x302 = b53*z_s_dot
-    _x303 = c53*z_s
-    _x304 = _x221*phi_s_dot
-    _x305 = _x17*_x188
-    _x306 = _x17*_x196
-    _x307 = _x213*_x78
-    _x308 = _x12*z_pp
-    _x309 = _x187*_x51
-    _x310 = _x208*_x7
-    _x311 = _x310*_x78
-    _x312 = _x63*_x83
-    _x313 = _x83*_x85
-    _x314 = _x17*_x187
-    _x315 = 2*_x210*_x70
-    _x316 = _x187*_x49
-    _x317 = _x152*_x63
-    _x318 = _x152*_x85
-    _x319 = _x188*_x85
-    _x320 = _x314*_x63
-    _x321 = _x12*_x320
-    _x322 = _x173*_x187
-    _x323 = _x190*_x70
-    _x324 = _x2*_x201
-    _x325 = _x190*z_pp
-    _x326 = _x12*_x325
-    _x327 = _x13*_x197
-    _x328 = _x308*_x316
-    _x329 = 900*_x179/(pi**2*k_n**2)
-    _x330 = _x329/eta_gear
-    _x331 = n_gen_theta_p/(R_load_theta_p + R_t)
-    _x332 = _x330*_x331
-    _x333 = _x324*_x81
-    _x334 = c_visc_theta_p*theta_p_dot + tau_c_theta_p*smooth_sign(theta_p_dot, friction_width)
-    _x335 = c_visc_phi_p*phi_p_dot
-    _x336 = tau_c_phi_p*smooth_sign(phi_p_dot, friction_width)
-    _x337 = _x202*_x87
-    _x338 = _x13*_x217
-    _x339 = _x100*_x284
-    _x340 = _x7*g
-    _x341 = _x2*_x309
-    _x342 = _x103*_x202
-    _x343 = _x23*_x238
-    _x344 = _x187*_x63
-    _x345 = _x187*_x2
-    _x346 = _x345*_x8
-    _x347 = _x316*z_pp
-    _x348 = _x33*_x345
-    _x349 = n_gen_phi_p/(R_load_phi_p + R_t)
-    _x350 = _x330*_x349
-    _x351 = (1/2)*a35
-    _x352 = theta_s_dot*z_s_dot
-    _x353 = (1/2)*a53
-    _x354 = (1/2)*_x190
-    _x355 = (1/2)*Ixx_outer
-    _x356 = (1/2)*Iyy_outer
-    _x357 = (1/2)*Iyy_pend
-    _x358 = z_s_dot**2
-    _x359 = (1/2)*_x358
-    _x360 = (1/2)*_x187
-    _x361 = _x3*_x325
-    _x362 = (1/2)*_x185
-    _x363 = (1/2)*_x195
-    _x364 = phi_s_dot*z_s_dot
-    _x365 = _x18*_x80
-    _x366 = phi_p_dot*z_s_dot
-    _x367 = _x171*_x8
-    _x368 = theta_p_dot*z_s_dot
-    _x369 = _x12*_x368
-    _x370 = (1/2)*Ixx_pend
-    _x371 = _x187*_x71
-    _x372 = (1/2)*Izz_pend
-    _x373 = _x187*_x91
-    _x374 = (1/2)*_x184
-    _x375 = (1/2)*_x303
-    _x376 = _x39*_x7
-    _x377 = _x332 + c_pto_theta_p
-    _x378 = _x195*_x377
-    _x379 = _x195*_x329
-    _x380 = _x331*_x379
-    _x381 = R_t**2
-    _x382 = 2*R_t
-    _x383 = R_load_theta_p*_x379*n_gen_theta_p/(R_load_theta_p**2 + R_load_theta_p*_x382 + _x381)
-    _x384 = _x334*theta_p_dot
-    _x385 = _x350 + c_pto_phi_p
-    _x386 = _x185*_x385
-    _x387 = _x185*_x329
-    _x388 = _x349*_x387
-    _x389 = R_load_phi_p*_x387*n_gen_phi_p/(R_load_phi_p**2 + R_load_phi_p*_x382 + _x381)
-    _x390 = phi_p_dot*(_x335 + _x336)
-    _x391 = 1/m_ship
-    _x392 = _x3*_x391
-    _x393 = _x12*_x391
-    _x394 = _x393*_x49
-    _x395 = _x6**2
-    _x396 = _x1**2
-    _x397 = _x391*_x51
-    _x398 = _x12*_x397
-    _x399 = _x18*_x398
-    _x400 = _x391*_x83
-    _x401 = _x282*_x400
-    _x402 = _x393*_x7*_x91
-    _x403 = _x391*_x4
-    _x404 = _x14*_x393
-    _x405 = _x3*_x397
-    _x406 = _x17*_x30*_x391
-    _x407 = _x392*_x49
-    _x408 = _x400*_x49
-    _x409 = _x152*_x391*_x49
-    _x410 = theta_s_ddot*z_s_dot
-    _x411 = theta_s_dot*z_s_ddot
-    _x412 = _x183*z_s_dot + _x187*b44 + _x190*b55 + _x302*theta_s_dot + _x351*_x410 - _x351*_x411 - _x353*_x410 + _x353*_x411 + _x358*b33 + _x374*z_s_dot + _x375*theta_s_dot - 1/2*c35*theta_s_dot*z_s - 1/2*c53*theta_s*z_s_dot
-    _x413 = (1/2)*I44
-    _x414 = _x413*m_ship
-    _x415 = _x355*m_outer
-    _x416 = _x355*m_pend
-    _x417 = _x370*m_outer
-    _x418 = _x370*m_pend
-    _x419 = _x413*m_outer
-    _x420 = _x413*m_pend
-    _x421 = _x355*m_ship
-    _x422 = _x370*m_ship
-    _x423 = m_ship*x_pp**2
-    _x424 = (1/2)*I66
-    _x425 = _x424*m_outer
-    _x426 = _x424*m_pend
-    _x427 = (1/2)*Izz_outer
-    _x428 = _x427*m_ship
-    _x429 = _x372*m_ship
-    _x430 = (1/2)*m_ship
-    _x431 = I66*_x430
-    _x432 = _x427*m_outer
-    _x433 = _x427*m_pend
-    _x434 = _x372*m_outer
-    _x435 = _x372*m_pend
-    _x436 = _x425 + _x426 + _x428 + _x429 - _x431 - _x432 - _x433 - _x434 - _x435
-    _x437 = (1/2)*I55
-    _x438 = _x437*m_outer
-    _x439 = _x437*m_pend
-    _x440 = _x356*m_ship
-    _x441 = _x357*m_ship
-    _x442 = I55*_x430
-    _x443 = _x356*m_outer
-    _x444 = _x356*m_pend
-    _x445 = _x357*m_outer
-    _x446 = _x357*m_pend
-    _x447 = _x438 + _x439 + _x440 + _x441 - _x442 - _x443 - _x444 - _x445 - _x446
-    _x448 = m_ship*y_pp**2
-    _x449 = -_x414 - _x415 - _x416 - _x417 - _x418 + _x419 + _x420 + _x421 + _x422
-    _x450 = m_ship*z_pp**2
-    _x451 = _x357 - _x370 + _x372
-    _x452 = -_x357 + _x370 + _x372
-    _x453 = _x357 + _x370 - _x372
-    _x454 = Iyy_pend**2
-    _x455 = (1/8)*Ixx_pend
-    _x456 = Izz_pend**2
-    _x457 = Ixx_pend**2
-    _x458 = (1/8)*Iyy_pend
-    _x459 = (1/8)*Izz_pend
-    _x460 = -_x355 + _x356 + _x427
-    _x461 = _x355 - _x356 + _x427
-    _x462 = _x355 + _x356 - _x427
-    _x463 = Iyy_outer**2
-    _x464 = (1/8)*Ixx_outer
-    _x465 = Izz_outer**2
-    _x466 = Ixx_outer**2
-    _x467 = (1/8)*Iyy_outer
-    _x468 = (1/8)*Izz_outer
+    _x8 = _x7**2
+    _x9 = _x5*_x8
+    _x10 = _x1 + _x6 + _x9
+    _x11 = cos(phi_p)
+    _x12 = _x0*_x11
+    _x13 = sin(phi_p)
+    _x14 = _x4*_x7
+    _x15 = _x12 + _x13*_x14
+    _x16 = _x15**2
+    _x17 = _x0*_x13
+    _x18 = _x11*_x4*_x7 - _x17
+    _x19 = sin(theta_p)
+    _x20 = _x2*_x4
+    _x21 = _x19*_x20
+    _x22 = cos(theta_p)
+    _x23 = _x17*_x22
+    _x24 = _x22*_x7
+    _x25 = _x11*_x4
+    _x26 = _x24*_x25
+    _x27 = _x21 - _x23 + _x26
+    _x28 = _x17*_x19
+    _x29 = _x20*_x22
+    _x30 = _x11*_x19*_x4*_x7 - _x28 - _x29
+    _x31 = _x7*y_outer
+    _x32 = _x7*y_pp
+    _x33 = _x31 + _x32
+    _x34 = _x2*y_outer
+    _x35 = _x2*y_pp
+    _x36 = -_x34 - _x35
+    _x37 = _x2*x_outer
+    _x38 = _x7*z_outer
+    _x39 = -_x38
+    _x40 = _x2*x_pp
+    _x41 = _x7*z_pp
+    _x42 = _x40 - _x41
+    _x43 = _x37 + _x39 + _x42
+    _x44 = _x7*y_pend
+    _x45 = _x32 + _x44
+    _x46 = _x2*y_pend
+    _x47 = -_x35 - _x46
+    _x48 = _x2*x_pend
+    _x49 = _x7*z_pend
+    _x50 = _x42 + _x48 - _x49
+    _x51 = _x11*_x34
+    _x52 = _x13*_x2*z_outer - _x35 - _x51
+    _x53 = _x11*_x41
+    _x54 = _x11*_x37 + _x11*_x40 + _x13*_x32 + _x39 - _x53
+    _x55 = _x11*_x32
+    _x56 = _x13*_x41
+    _x57 = _x13*_x37
+    _x58 = _x13*_x40
+    _x59 = _x31 + _x55 + _x56 - _x57 - _x58
+    _x60 = _x19*x_pend
+    _x61 = _x22*_x49
+    _x62 = _x11*z_pend
+    _x63 = _x19*_x2
+    _x64 = _x62*_x63
+    _x65 = _x11*_x2*_x22*x_pend + _x11*_x2*x_pp + _x13*_x7*y_pp - _x53 - _x60*_x7 - _x61 - _x64
+    _x66 = _x22*_x44
+    _x67 = _x19*_x35
+    _x68 = _x13*_x48
+    _x69 = _x11*_x19
+    _x70 = _x22*_x55
+    _x71 = _x22*_x56
+    _x72 = _x22*_x58
+    _x73 = _x46*_x69 + _x66 + _x67 - _x68 + _x70 + _x71 - _x72
+    _x74 = _x19*_x44
+    _x75 = _x13*_x2
+    _x76 = _x75*z_pend
+    _x77 = _x22*_x35
+    _x78 = _x19*_x55
+    _x79 = _x19*_x56
+    _x80 = _x19*_x58
+    _x81 = _x11*_x22
+    _x82 = -_x46*_x81 + _x74 + _x76 - _x77 + _x78 + _x79 - _x80
+    _x83 = -m_outer*(_x0*_x43 + _x14*_x33 - _x20*_x36) + m_outer*(_x15*_x54 + _x18*_x59 - _x20*_x52) - m_pend*(_x0*_x50 + _x14*_x45 - _x20*_x47) + m_pend*(_x15*_x65 + _x27*_x73 + _x30*_x82)
+    _x84 = _x13*y_outer
+    _x85 = _x11*z_outer
+    _x86 = _x84 + _x85 + z_pp
+    _x87 = _x13*x_outer
+    _x88 = _x13*x_pp
+    _x89 = -_x87 - _x88
+    _x90 = _x11*x_outer
+    _x91 = _x11*x_pp
+    _x92 = -_x90 - _x91
+    _x93 = _x13*_x22
+    _x94 = _x13*_x19*z_pend - _x88 - _x93*x_pend
+    _x95 = _x22*z_pp
+    _x96 = _x93*y_pend
+    _x97 = _x19*_x91
+    _x98 = _x62 + _x95 + _x96 - _x97
+    _x99 = _x11*x_pend
+    _x100 = _x19*z_pp
+    _x101 = _x22*_x91
+    _x102 = _x13*_x19
+    _x103 = _x102*y_pend
+    _x104 = -_x100 - _x101 - _x103 - _x99
+    _x105 = z_outer + z_pp
+    _x106 = -x_outer - x_pp
+    _x107 = z_pend + z_pp
+    _x108 = -x_pend - x_pp
+    _x109 = -m_outer*(-_x105*_x20 + _x106*_x14) + m_outer*(_x15*_x89 + _x18*_x92 - _x20*_x86) - m_pend*(-_x107*_x20 + _x108*_x14) + m_pend*(_x104*_x27 + _x15*_x94 + _x30*_x98)
+    _x110 = m_pend*(_x27*x_pend - _x30*z_pend)
+    _x111 = _x22*z_pend
+    _x112 = -_x111 - _x60
+    _x113 = _x22*y_pend
+    _x114 = _x19*y_pend
+    _x115 = m_outer*(-_x15*z_outer + _x18*y_outer) + m_pend*(_x112*_x15 + _x113*_x27 + _x114*_x30)
+    _x116 = I44*_x8
+    _x117 = I66*_x3
+    _x118 = Ixx_outer*_x7
+    _x119 = Ixz_outer*_x2
+    _x120 = Ixx_pend*_x7
+    _x121 = Ixz_pend*_x2
+    _x122 = Ixz_outer*_x7
+    _x123 = Izz_outer*_x2
+    _x124 = Ixz_pend*_x7
+    _x125 = Izz_pend*_x2
+    _x126 = Ixy_outer*_x75
+    _x127 = _x11*_x119
+    _x128 = _x118 + _x126 + _x127
+    _x129 = Ixy_outer*_x7
+    _x130 = Iyy_outer*_x75
+    _x131 = Iyz_outer*_x2
+    _x132 = _x11*_x131
+    _x133 = _x13*_x131
+    _x134 = _x11*_x123
+    _x135 = _x11*_x2
+    _x136 = Ixy_pend*_x24
+    _x137 = Iyy_pend*_x75
+    _x138 = _x19*_x7
+    _x139 = Iyz_pend*_x138
+    _x140 = Ixy_pend*_x11
+    _x141 = _x140*_x63
+    _x142 = Iyz_pend*_x11
+    _x143 = _x2*_x22
+    _x144 = _x142*_x143
+    _x145 = _x135*_x19
+    _x146 = _x145 + _x24
+    _x147 = Ixx_pend*_x24
+    _x148 = Ixy_pend*_x75
+    _x149 = _x124*_x19
+    _x150 = Ixx_pend*_x145
+    _x151 = _x11*_x2*_x22 - _x138
+    _x152 = Ixz_pend*_x24
+    _x153 = Iyz_pend*_x2
+    _x154 = _x13*_x153
+    _x155 = Izz_pend*_x138
+    _x156 = _x121*_x69
+    _x157 = Ixy_pend*_x7
+    _x158 = Ixy_outer*_x11
+    _x159 = Ixz_outer*_x13
+    _x160 = _x158 - _x159
+    _x161 = Iyy_outer*_x11
+    _x162 = Iyz_outer*_x13
+    _x163 = _x161 - _x162
+    _x164 = Iyz_outer*_x11
+    _x165 = Izz_outer*_x13
+    _x166 = _x164 - _x165
+    _x167 = Iyy_pend*_x11
+    _x168 = Ixy_pend*_x102 + Iyz_pend*_x93 - _x167
+    _x169 = -_x168
+    _x170 = Ixx_pend*_x102
+    _x171 = Ixz_pend*_x22
+    _x172 = _x13*_x171
+    _x173 = Ixy_pend*_x11 - _x170 - _x172
+    _x174 = Ixz_pend*_x19
+    _x175 = _x13*_x174
+    _x176 = Izz_pend*_x93
+    _x177 = Iyz_pend*_x11 - _x175 - _x176
+    _x178 = -_x129 - _x131 + _x135*_x166 + _x146*_x173 + _x151*_x177 - _x153 - _x157 + _x160*_x7 + _x163*_x75 + _x169*_x75 - m_outer*(_x105*_x36 + _x106*_x33) + m_outer*(_x52*_x86 + _x54*_x89 + _x59*_x92) - m_pend*(_x107*_x47 + _x108*_x45) + m_pend*(_x104*_x73 + _x65*_x94 + _x82*_x98)
+    _x179 = -Ixy_pend*_x146 - Iyz_pend*_x151 - _x137 + m_pend*(_x73*x_pend - _x82*z_pend)
+    _x180 = Ixx_pend*_x22
+    _x181 = -_x174 + _x180
+    _x182 = Izz_pend*_x19
+    _x183 = _x171 - _x182
+    _x184 = Ixy_pend*_x22
+    _x185 = Iyz_pend*_x19
+    _x186 = _x184 - _x185
+    _x187 = _x128 + _x146*_x181 + _x151*_x183 + _x186*_x75 + m_outer*(-_x54*z_outer + _x59*y_outer) + m_pend*(_x112*_x65 + _x113*_x73 + _x114*_x82)
+    _x188 = -I55
+    _x189 = _x168 + m_pend*(_x104*x_pend - _x98*z_pend)
+    _x190 = -_x102*_x181 + _x11*_x186 + _x160 - _x183*_x93 + m_outer*(-_x89*z_outer + _x92*y_outer) + m_pend*(_x104*_x113 + _x112*_x94 + _x114*_x98)
+    _x191 = N_gear**2
+    _x192 = J_gen*_x191
+    _x193 = _x192*n_gen_theta_p
+    _x194 = x_pend**2
+    _x195 = z_pend**2
+    _x196 = -_x184 + _x185 + m_pend*(_x113*x_pend - _x114*z_pend)
+    _x197 = _x192*n_gen_phi_p
+    _x198 = y_outer**2
+    _x199 = z_outer**2
+    _x200 = y_pend**2
+    _x201 = _x19**2
+    _x202 = _x22**2
+    _x203 = b35*theta_s_dot
+    _x204 = c35*theta_s
+    _x205 = phi_s_dot*z_s_dot
+    _x206 = _x205*_x4
+    _x207 = _x206*_x3 + _x206*_x8 - _x4*phi_s_dot*z_s_dot
+    _x208 = theta_s_dot**2
+    _x209 = _x208*z_outer
+    _x210 = phi_s_dot**2
+    _x211 = _x210*_x8
+    _x212 = _x211*z_outer
+    _x213 = _x208*z_pp
+    _x214 = _x211*z_pp
+    _x215 = -_x2*_x210*_x7*x_pp + _x213 + _x214
+    _x216 = _x2*_x210*_x7*x_outer - _x209 - _x212 - _x215
+    _x217 = _x208*x_outer
+    _x218 = _x210*_x3
+    _x219 = _x218*x_outer
+    _x220 = _x208*x_pp
+    _x221 = _x218*x_pp
+    _x222 = -_x2*_x210*_x7*z_pp + _x220 + _x221
+    _x223 = _x2*_x210*_x7*z_outer - _x217 - _x219 - _x222
+    _x224 = _x210*y_outer
+    _x225 = _x224*_x8
+    _x226 = _x224*_x3
+    _x227 = _x210*y_pp
+    _x228 = _x227*_x8
+    _x229 = _x227*_x3
+    _x230 = -2*_x2*phi_s_dot*theta_s_dot*z_pp + _x207 + _x228 + _x229 - 2*_x7*phi_s_dot*theta_s_dot*x_pp
+    _x231 = 2*_x2*phi_s_dot*theta_s_dot*z_outer - _x225 - _x226 - _x230 + 2*_x7*phi_s_dot*theta_s_dot*x_outer
+    _x232 = _x208*z_pend
+    _x233 = _x211*z_pend
+    _x234 = _x2*_x210*_x7*x_pend - _x215 - _x232 - _x233
+    _x235 = _x208*x_pend
+    _x236 = _x218*x_pend
+    _x237 = _x2*_x210*_x7*z_pend - _x222 - _x235 - _x236
+    _x238 = _x211*y_pend
+    _x239 = _x218*y_pend
+    _x240 = 2*_x2*phi_s_dot*theta_s_dot*z_pend - _x230 - _x238 - _x239 + 2*_x7*phi_s_dot*theta_s_dot*x_pend
+    _x241 = phi_p_dot**2
+    _x242 = _x34*phi_s_dot
+    _x243 = _x242*theta_s_dot
+    _x244 = _x38*phi_s_dot
+    _x245 = 2*phi_p_dot
+    _x246 = _x11**2
+    _x247 = _x11*_x208
+    _x248 = _x87*theta_s_dot
+    _x249 = _x7*phi_s_dot
+    _x250 = 2*_x249
+    _x251 = _x88*theta_s_dot
+    _x252 = theta_s_dot*z_pp
+    _x253 = _x75*phi_s_dot
+    _x254 = _x13**2
+    _x255 = _x13*theta_s_dot
+    _x256 = _x2*phi_s_dot
+    _x257 = 2*_x256
+    _x258 = _x218*_x254
+    _x259 = _x11*_x13*_x210*_x3*y_outer + _x11*_x2*_x210*_x7*x_outer + _x11*_x2*_x210*_x7*x_pp - _x11*_x213 - _x11*_x214 - _x13*_x206 + _x13*_x210*_x3*y_pp + _x13*_x210*_x8*y_pp + _x13*_x3*_x4*phi_s_dot*z_s_dot + _x13*_x4*_x8*phi_s_dot*z_s_dot + _x2*_x246*phi_s_dot*theta_s_dot*y_outer - _x209*_x246 - _x212 - _x241*z_outer - _x243*_x254 - _x243 - _x244*_x245 - _x247*_x84 - _x248*_x250 - _x250*_x251 - 2*_x252*_x253 - _x255*_x257*_x85 - _x258*z_outer
+    _x260 = _x13*_x213
+    _x261 = _x31*phi_s_dot
+    _x262 = -_x11*_x4*phi_s_dot*z_s_dot
+    _x263 = _x208*_x254
+    _x264 = _x13*_x208
+    _x265 = _x11*_x229
+    _x266 = _x11*_x228
+    _x267 = _x13*_x214
+    _x268 = _x205*_x25
+    _x269 = _x268*_x3
+    _x270 = _x268*_x8
+    _x271 = 2*_x11*_x13*_x2*phi_s_dot*theta_s_dot*y_outer + _x11*_x13*_x210*_x3*z_outer + 2*_x11*_x2*phi_s_dot*theta_s_dot*z_pp + 2*_x11*_x7*phi_s_dot*theta_s_dot*x_outer + 2*_x11*_x7*phi_s_dot*theta_s_dot*x_pp + _x13*_x2*_x210*_x7*x_outer + _x13*_x2*_x210*_x7*x_pp + _x2*_x246*phi_s_dot*theta_s_dot*z_outer + _x2*phi_s_dot*theta_s_dot*z_outer - _x225 - _x226*_x246 - _x241*y_outer - _x245*_x261 - _x254*_x256*theta_s_dot*z_outer - _x260 - _x262 - _x263*y_outer - _x264*_x85 - _x265 - _x266 - _x267 - _x269 - _x270
+    _x272 = _x32*phi_s_dot
+    _x273 = _x272*theta_s_dot
+    _x274 = phi_p_dot*z_outer
+    _x275 = 2*_x255
+    _x276 = theta_s_dot*z_s_dot
+    _x277 = _x220*_x254
+    _x278 = _x220*_x246
+    _x279 = _x0*z_s_dot
+    _x280 = _x256*_x279
+    _x281 = _x221*_x254
+    _x282 = _x221*_x246
+    _x283 = _x0*_x2*phi_s_dot*z_s_dot + _x11*_x2*_x210*_x7*z_outer + 2*_x11*_x2*phi_p_dot*phi_s_dot*z_outer + 2*_x11*phi_p_dot*theta_s_dot*y_outer + _x13*_x2*_x210*_x7*y_outer + 2*_x13*_x2*phi_p_dot*phi_s_dot*y_outer - _x14*_x276 + _x2*_x210*_x246*_x7*z_pp + _x2*_x210*_x254*_x7*z_pp - _x217*_x246 - _x217*_x254 - _x219*_x246 - _x219*_x254 - _x246*_x280 + _x246*_x4*_x7*theta_s_dot*z_s_dot + _x246*_x7*phi_s_dot*theta_s_dot*y_pp - _x254*_x280 + _x254*_x4*_x7*theta_s_dot*z_s_dot + _x254*_x7*phi_s_dot*theta_s_dot*y_pp - _x273 - _x274*_x275 - _x277 - _x278 - _x281 - _x282
+    _x284 = theta_p_dot**2
+    _x285 = _x255*phi_p_dot
+    _x286 = _x285*z_pend
+    _x287 = _x46*phi_s_dot
+    _x288 = _x19*theta_s_dot
+    _x289 = _x287*_x288
+    _x290 = _x201*_x241
+    _x291 = _x19*_x241
+    _x292 = _x276*_x4
+    _x293 = _x201*phi_p_dot
+    _x294 = _x49*phi_s_dot
+    _x295 = _x19*_x294
+    _x296 = _x22*phi_p_dot
+    _x297 = 2*_x296
+    _x298 = _x275*_x296
+    _x299 = _x68*phi_s_dot
+    _x300 = _x11*theta_s_dot
+    _x301 = 2*_x300
+    _x302 = _x299*_x301
+    _x303 = _x138*phi_s_dot
+    _x304 = _x255*_x257
+    _x305 = _x256*phi_p_dot
+    _x306 = _x201*_x211
+    _x307 = _x202*_x254
+    _x308 = _x11*_x211
+    _x309 = _x279*phi_s_dot
+    _x310 = _x143*_x309
+    _x311 = _x24*phi_s_dot
+    _x312 = _x275*_x311
+    _x313 = _x135*_x210
+    _x314 = _x143*_x62*phi_s_dot
+    _x315 = _x19*_x255
+    _x316 = 2*_x315
+    _x317 = _x202*_x246
+    _x318 = _x0*_x2*_x22*phi_s_dot*z_s_dot - _x100*_x247 - _x100*_x304 - _x100*_x308 - _x102*_x206 - _x103*_x247 + _x11*_x13*_x19*_x210*_x3*y_pend + 2*_x11*_x13*_x2*_x202*phi_s_dot*theta_s_dot*x_pend + 2*_x11*_x19*_x2*_x210*_x22*_x7*x_pend + _x11*_x19*_x2*_x210*_x7*x_pp + 2*_x11*_x19*_x2*_x22*phi_p_dot*phi_s_dot*x_pend + _x11*_x2*_x202*_x210*_x7*z_pend + _x11*_x2*_x202*phi_p_dot*phi_s_dot*z_pend + _x11*_x2*phi_p_dot*phi_s_dot*z_pend + 2*_x11*_x22*phi_p_dot*theta_s_dot*y_pend + 2*_x11*theta_p_dot*theta_s_dot*x_pend - _x111*_x19*_x211 - _x111*_x291 + _x13*_x19*_x210*_x3*y_pp + _x13*_x19*_x210*_x8*y_pp + _x13*_x19*_x3*_x4*phi_s_dot*z_s_dot + _x13*_x19*_x4*_x8*phi_s_dot*z_s_dot + _x13*_x2*_x210*_x22*_x7*y_pend + 2*_x13*_x2*_x22*phi_p_dot*phi_s_dot*y_pend + 2*_x13*_x2*phi_s_dot*theta_p_dot*x_pend + _x13*_x201*_x7*phi_s_dot*theta_s_dot*z_pend + _x13*_x201*phi_p_dot*theta_s_dot*z_pend + _x13*_x7*phi_s_dot*theta_s_dot*z_pend + _x19*_x2*_x246*phi_s_dot*theta_s_dot*y_pend + _x19*_x208*_x22*_x254*z_pend + _x19*_x210*_x22*_x246*_x3*z_pend + _x2*_x210*_x22*_x246*_x7*z_pp + _x2*_x210*_x22*_x254*_x7*z_pp - _x201*_x305*_x62 - _x201*_x313*_x49 - _x202*_x255*_x294 - _x202*_x286 + _x22*_x246*_x4*_x7*theta_s_dot*z_s_dot + _x22*_x246*_x7*phi_s_dot*theta_s_dot*y_pp + _x22*_x254*_x4*_x7*theta_s_dot*z_s_dot + _x22*_x254*_x7*phi_s_dot*theta_s_dot*y_pp - _x22*_x273 - _x22*_x277 - _x22*_x278 - _x22*_x281 - _x22*_x282 - _x235*_x246 - _x235*_x307 - _x236*_x254 - _x236*_x317 - _x24*_x292 - _x246*_x310 - _x250*_x293*x_pend - 2*_x251*_x303 - _x254*_x289 - _x254*_x310 - _x284*x_pend - _x286 - _x289 - _x290*x_pend - _x295*_x297 - _x298*_x60 - _x302 - _x306*x_pend - _x312*_x60 - _x314*_x316
+    _x319 = _x48*phi_s_dot
+    _x320 = _x11*phi_p_dot
+    _x321 = _x319*_x320
+    _x322 = _x249*_x255
+    _x323 = _x322*x_pend
+    _x324 = _x22*theta_s_dot
+    _x325 = _x287*_x324
+    _x326 = _x202*_x241
+    _x327 = _x22*_x241
+    _x328 = _x19*phi_p_dot
+    _x329 = _x328*y_pend
+    _x330 = _x202*_x245
+    _x331 = _x60*phi_p_dot
+    _x332 = 2*_x311
+    _x333 = 2*_x328
+    _x334 = _x210*_x75
+    _x335 = _x138*_x292
+    _x336 = _x64*phi_s_dot
+    _x337 = _x210*_x7
+    _x338 = _x210*_x41
+    _x339 = _x246*_x63
+    _x340 = _x201*_x246
+    _x341 = _x0*_x19*_x2*_x246*phi_s_dot*z_s_dot + _x0*_x19*_x2*_x254*phi_s_dot*z_s_dot + 2*_x11*_x13*_x2*_x201*phi_s_dot*theta_s_dot*z_pend + _x11*_x13*_x210*_x22*_x3*y_pend + _x11*_x2*_x202*_x210*_x7*x_pend + _x11*_x2*_x202*phi_p_dot*phi_s_dot*x_pend + _x11*_x2*_x210*_x22*_x7*x_pp - _x11*_x201*_x337*_x48 + 2*_x11*theta_p_dot*theta_s_dot*z_pend + 2*_x13*_x19*_x22*_x7*phi_s_dot*theta_s_dot*z_pend + 2*_x13*_x19*_x22*phi_p_dot*theta_s_dot*z_pend + 2*_x13*_x2*phi_s_dot*theta_p_dot*z_pend + _x13*_x201*_x7*phi_s_dot*theta_s_dot*x_pend + _x13*_x201*phi_p_dot*theta_s_dot*x_pend + _x13*_x210*_x22*_x3*y_pp + _x13*_x210*_x22*_x8*y_pp + _x13*_x22*_x3*_x4*phi_s_dot*z_s_dot + _x13*_x22*_x4*_x8*phi_s_dot*z_s_dot - _x13*_x287*_x333 + _x13*phi_p_dot*theta_s_dot*x_pend - 2*_x145*_x210*_x61 + _x19*_x208*_x22*_x254*x_pend + _x19*_x208*_x246*x_pp + _x19*_x208*_x254*x_pp + _x19*_x210*_x22*_x246*_x3*x_pend + _x19*_x210*_x246*_x3*x_pp + _x19*_x210*_x254*_x3*x_pp - _x19*_x22*_x302 - _x19*_x246*_x273 - _x19*_x254*_x273 + _x19*_x4*_x7*theta_s_dot*z_s_dot + _x19*_x7*phi_s_dot*theta_s_dot*y_pp + _x2*_x22*_x246*phi_s_dot*theta_s_dot*y_pend - _x201*_x232*_x254 - _x201*_x321 - _x202*_x233 - _x202*_x285*x_pend - _x202*_x323 - _x206*_x93 - _x211*_x22*_x60 - _x218*_x340*z_pend - _x232*_x246 - _x246*_x335 - _x247*_x95 - _x247*_x96 - _x251*_x332 - _x254*_x325 - _x254*_x335 - _x254*_x338*_x63 - _x258*z_pend - _x284*z_pend - _x294*_x330 - _x297*_x336 - _x301*_x329 - _x304*_x62 - _x304*_x95 - _x308*_x95 - _x309*_x63 - _x321 - _x323 - _x325 - _x326*z_pend - _x327*_x60 - _x331*_x332 - _x334*_x74 - _x338*_x339
+    _x342 = _x91*theta_s_dot
+    _x343 = theta_p_dot*x_pend
+    _x344 = 2*_x343
+    _x345 = _x17*z_s_dot
+    _x346 = _x58*phi_s_dot
+    _x347 = _x35*phi_s_dot
+    _x348 = _x241*y_pend
+    _x349 = _x20*z_s_dot
+    _x350 = _x44*phi_s_dot
+    _x351 = _x245*_x350
+    _x352 = _x102*_x208
+    _x353 = _x208*_x93
+    _x354 = 2*theta_p_dot
+    _x355 = _x55*phi_s_dot
+    _x356 = _x355*phi_p_dot
+    _x357 = _x56*phi_s_dot
+    _x358 = _x357*phi_p_dot
+    _x359 = _x256*theta_s_dot
+    _x360 = _x263*y_pend
+    _x361 = _x25*_x7*z_s_dot
+    _x362 = _x361*phi_p_dot
+    _x363 = _x239*_x246
+    _x364 = _x0*_x13*_x201*_x7*phi_s_dot*z_s_dot + _x0*_x13*_x201*phi_p_dot*z_s_dot + _x0*_x13*_x202*_x7*phi_s_dot*z_s_dot + _x0*_x13*_x202*phi_p_dot*z_s_dot + _x11*_x13*_x19*_x210*_x3*x_pend + 2*_x11*_x13*_x2*_x201*phi_s_dot*theta_s_dot*y_pend + 2*_x11*_x13*_x2*_x202*phi_s_dot*theta_s_dot*y_pend + _x11*_x13*_x210*_x22*_x3*z_pend + _x11*_x2*_x201*phi_s_dot*theta_s_dot*z_pp + _x11*_x2*_x202*phi_s_dot*theta_s_dot*z_pp + _x11*_x2*phi_s_dot*theta_s_dot*z_pp + _x11*_x201*_x7*phi_s_dot*theta_s_dot*x_pp + _x11*_x201*phi_p_dot*theta_s_dot*x_pp + _x11*_x202*_x7*phi_s_dot*theta_s_dot*x_pp + _x11*_x202*phi_p_dot*theta_s_dot*x_pp + 2*_x11*_x22*_x7*phi_s_dot*theta_s_dot*x_pend + _x11*_x4*_x7*phi_p_dot*z_s_dot + _x11*_x7*phi_p_dot*phi_s_dot*y_pp + _x11*_x7*phi_s_dot*theta_s_dot*x_pp - _x111*_x254*_x359 + 2*_x13*_x19*theta_p_dot*theta_s_dot*x_pend + _x13*_x2*_x201*_x210*_x7*x_pp + _x13*_x2*_x201*_x4*theta_s_dot*z_s_dot + _x13*_x2*_x201*phi_p_dot*phi_s_dot*x_pp + _x13*_x2*_x201*phi_s_dot*theta_s_dot*y_pp + _x13*_x2*_x202*_x210*_x7*x_pp + _x13*_x2*_x202*_x4*theta_s_dot*z_s_dot + _x13*_x2*_x202*phi_p_dot*phi_s_dot*x_pp + _x13*_x2*_x202*phi_s_dot*theta_s_dot*y_pp + _x13*_x2*_x210*_x22*_x7*x_pend + 2*_x13*_x22*theta_p_dot*theta_s_dot*z_pend + _x13*_x7*phi_p_dot*phi_s_dot*z_pp + _x19*_x2*_x246*phi_s_dot*theta_s_dot*x_pend + _x19*_x2*phi_s_dot*theta_s_dot*x_pend - _x19*_x334*_x49 + 2*_x19*_x7*phi_s_dot*theta_p_dot*z_pend + 2*_x19*phi_p_dot*theta_p_dot*z_pend + _x2*_x22*_x246*phi_s_dot*theta_s_dot*z_pend + _x2*_x22*phi_s_dot*theta_s_dot*z_pend - _x201*_x238 - _x201*_x260 - _x201*_x265 - _x201*_x266 - _x201*_x267 - _x201*_x269 - _x201*_x270 - _x201*_x348 - _x201*_x351 - _x201*_x356 - _x201*_x358 - _x201*_x360 - _x201*_x362 - _x201*_x363 - _x202*_x238 - _x202*_x260 - _x202*_x265 - _x202*_x266 - _x202*_x267 - _x202*_x269 - _x202*_x270 - _x202*_x348 - _x202*_x351 - _x202*_x356 - _x202*_x358 - _x202*_x360 - _x202*_x362 - _x202*_x363 - _x249*_x345 - _x254*_x288*_x319 - _x255*_x347 - _x255*_x349 - _x262 - _x295*_x301 - _x296*_x344 - _x311*_x344 - _x314*_x354 - _x319*_x354*_x69 - _x342*phi_p_dot - _x345*phi_p_dot - _x346*phi_p_dot - _x352*_x99 - _x353*_x62
+    _x365 = m_outer*y_outer
+    _x366 = _x25*g
+    _x367 = _x0*g
+    _x368 = _x38*m_outer
+    _x369 = m_pend*y_pend
+    _x370 = _x367*m_pend
+    _x371 = _x249*theta_s_dot
+    _x372 = Iyz_outer*_x208
+    _x373 = Ixx_outer*_x359
+    _x374 = Iyy_outer*theta_s_dot
+    _x375 = _x256*_x374
+    _x376 = _x122*phi_s_dot
+    _x377 = 2*theta_s_dot
+    _x378 = _x123*phi_s_dot
+    _x379 = _x378*theta_s_dot
+    _x380 = Iyz_outer*_x218
+    _x381 = _x2*_x210
+    _x382 = Iyz_pend*_x208
+    _x383 = Iyy_pend*theta_s_dot
+    _x384 = _x124*phi_s_dot
+    _x385 = _x125*phi_s_dot
+    _x386 = _x385*theta_s_dot
+    _x387 = Iyz_pend*_x218
+    _x388 = Ixy_outer*_x211
+    _x389 = _x129*phi_s_dot
+    _x390 = _x133*phi_s_dot
+    _x391 = _x11*_x218
+    _x392 = _x119*_x13*_x337 - _x129*_x313 - _x13*_x161*_x218 + _x161*_x264 - _x165*_x247 + _x165*_x391 + _x246*_x372 - _x246*_x375 + _x246*_x379 - _x246*_x380 - _x254*_x372 + _x254*_x375 - _x254*_x379 + _x254*_x380 + _x275*_x389 + 4*_x300*_x390 + _x301*_x376 - _x373
+    _x393 = Ixx_outer*phi_p_dot
+    _x394 = _x119*phi_s_dot
+    _x395 = _x394*theta_s_dot
+    _x396 = _x162*theta_s_dot
+    _x397 = _x118*phi_s_dot
+    _x398 = _x13*phi_p_dot
+    _x399 = -Ixy_outer*_x208*_x246 + Ixy_outer*_x241 - Ixy_outer*_x258 + 2*Ixy_outer*_x7*phi_p_dot*phi_s_dot + Ixz_outer*_x11*_x13*_x208 + Ixz_outer*_x2*_x254*phi_s_dot*theta_s_dot + Iyy_outer*_x11*_x7*phi_s_dot*theta_s_dot + Iyy_outer*_x11*phi_p_dot*theta_s_dot + Iyy_outer*_x13*_x2*_x210*_x7 + Iyy_outer*_x13*_x2*phi_p_dot*phi_s_dot + Iyz_outer*_x11*_x2*_x210*_x7 + 2*Iyz_outer*_x11*_x2*phi_p_dot*phi_s_dot + Izz_outer*_x11*_x7*phi_s_dot*theta_s_dot - Izz_outer*_x300*phi_p_dot - _x118*_x334 - _x158*_x304 - _x159*_x391 - _x245*_x396 - _x246*_x395 - _x253*_x393 - _x300*_x393 - _x300*_x397 - _x378*_x398 + _x388 - _x395
+    _x400 = Ixy_outer*theta_s_dot
+    _x401 = _x256*_x400
+    _x402 = _x164*theta_s_dot
+    _x403 = _x134*phi_s_dot
+    _x404 = Ixz_outer*_x211
+    _x405 = _x13*_x301
+    _x406 = Ixx_outer*_x11*_x2*_x210*_x7 + Ixx_outer*_x11*_x2*phi_p_dot*phi_s_dot + Ixy_outer*_x11*_x13*_x210*_x3 + Ixy_outer*_x2*_x246*phi_s_dot*theta_s_dot + Ixz_outer*_x208*_x254 + Ixz_outer*_x210*_x246*_x3 - Ixz_outer*_x241 + Iyy_outer*_x11*_x2*phi_p_dot*phi_s_dot + Iyy_outer*_x13*_x7*phi_s_dot*theta_s_dot + Izz_outer*_x13*_x7*phi_s_dot*theta_s_dot + Izz_outer*_x13*phi_p_dot*theta_s_dot - _x133*_x337 - _x134*_x337 - _x158*_x264 - _x245*_x376 - _x245*_x390 - _x245*_x402 - _x254*_x401 - _x255*_x393 - _x255*_x397 - _x374*_x398 - _x394*_x405 - _x401 - _x403*phi_p_dot - _x404
+    _x407 = _x184*_x359
+    _x408 = _x140*theta_s_dot
+    _x409 = _x142*theta_s_dot
+    _x410 = _x147*phi_s_dot
+    _x411 = _x148*phi_s_dot
+    _x412 = _x154*phi_s_dot
+    _x413 = _x135*phi_s_dot
+    _x414 = _x120*phi_s_dot
+    _x415 = _x153*phi_s_dot
+    _x416 = Ixz_pend*_x211
+    _x417 = _x180*_x19
+    _x418 = _x182*_x22
+    _x419 = _x138*_x210
+    _x420 = _x210*_x24
+    _x421 = _x121*phi_s_dot
+    _x422 = _x421*_x69
+    _x423 = _x125*_x337
+    _x424 = Ixz_pend*_x218
+    _x425 = _x218*_x246
+    _x426 = -Ixx_pend*_x11*_x2*_x202*_x210*_x7 - Ixx_pend*_x11*_x2*_x202*phi_p_dot*phi_s_dot - Ixx_pend*_x13*_x201*_x7*phi_s_dot*theta_s_dot - Ixx_pend*_x13*_x201*phi_p_dot*theta_s_dot - Ixx_pend*_x19*_x208*_x22*_x254 - Ixx_pend*_x19*_x210*_x22*_x246*_x3 + Ixx_pend*_x202*_x285 + Ixx_pend*_x293*_x413 - Ixy_pend*_x11*_x13*_x210*_x22*_x3 - Ixy_pend*_x2*_x22*_x246*phi_s_dot*theta_s_dot - 2*Ixz_pend*_x11*_x13*_x2*_x201*phi_s_dot*theta_s_dot - 4*Ixz_pend*_x13*_x19*_x22*_x7*phi_s_dot*theta_s_dot - 4*Ixz_pend*_x13*_x19*_x22*phi_p_dot*theta_s_dot - Ixz_pend*_x201*_x210*_x8 - Ixz_pend*_x201*_x241 + Ixz_pend*_x201*_x263 - 2*Ixz_pend*_x201*_x7*phi_p_dot*phi_s_dot - Ixz_pend*_x202*_x208*_x254 - Ixz_pend*_x202*_x210*_x246*_x3 + Ixz_pend*_x326 - Iyy_pend*_x11*_x2*phi_p_dot*phi_s_dot - Iyy_pend*_x13*_x7*phi_s_dot*theta_s_dot - Iyz_pend*_x11*_x13*_x19*_x208 - Iyz_pend*_x19*_x2*_x254*phi_s_dot*theta_s_dot - Iyz_pend*_x19*_x2*phi_s_dot*theta_s_dot - 2*Izz_pend*_x11*_x13*_x19*_x2*_x22*phi_s_dot*theta_s_dot - Izz_pend*_x11*_x2*_x201*_x210*_x7 - Izz_pend*_x11*_x2*_x201*phi_p_dot*phi_s_dot - Izz_pend*_x13*_x202*_x7*phi_s_dot*theta_s_dot - Izz_pend*_x13*_x202*phi_p_dot*theta_s_dot - Izz_pend*_x19*_x210*_x22*_x8 - Izz_pend*_x19*_x22*_x241 - 2*Izz_pend*_x19*_x22*_x7*phi_p_dot*phi_s_dot + Izz_pend*_x201*_x285 + Izz_pend*_x201*_x322 + _x102*_x142*_x218 + _x11*_x202*_x423 + _x120*_x201*_x313 + _x140*_x353 + _x148*_x419 + _x154*_x420 + 4*_x156*_x420 + _x180*_x291 + _x202*_x255*_x414 + _x202*_x320*_x385 + _x202*_x405*_x421 + _x202*_x416 + _x211*_x417 + _x246*_x288*_x415 + _x253*_x301*_x417 + _x254*_x407 + _x263*_x418 + 4*_x296*_x422 + _x297*_x409 + _x297*_x412 + _x330*_x384 + _x333*_x408 + _x333*_x410 + _x333*_x411 + _x340*_x424 + _x383*_x398 + _x407 + _x418*_x425
+    _x427 = -_x426
+    _x428 = Iyy_pend*theta_p_dot
+    _x429 = Iyz_pend*_x285
+    _x430 = Izz_pend*theta_p_dot
+    _x431 = _x174*phi_p_dot
+    _x432 = _x180*phi_p_dot
+    _x433 = Ixx_pend*_x315
+    _x434 = _x324*_x421
+    _x435 = _x149*phi_s_dot
+    _x436 = _x171*_x255
+    _x437 = _x63*phi_s_dot
+    _x438 = _x13*_x385
+    _x439 = _x140*_x304
+    _x440 = _x185*phi_p_dot
+    _x441 = _x136*phi_s_dot
+    _x442 = _x2*_x337
+    _x443 = _x144*phi_s_dot
+    _x444 = Ixx_pend*_x11*_x13*_x19*_x208 + Ixx_pend*_x11*_x19*_x2*phi_s_dot*theta_p_dot + Ixx_pend*_x19*_x2*_x254*phi_s_dot*theta_s_dot + Ixx_pend*_x22*_x7*phi_s_dot*theta_p_dot + Ixx_pend*_x22*phi_p_dot*theta_p_dot - Ixx_pend*_x339*phi_s_dot*theta_s_dot + 2*Ixy_pend*_x11*_x19*_x2*_x210*_x22*_x7 + 2*Ixy_pend*_x11*_x19*_x2*_x22*phi_p_dot*phi_s_dot + 2*Ixy_pend*_x11*theta_p_dot*theta_s_dot + 2*Ixy_pend*_x13*_x2*phi_s_dot*theta_p_dot + Ixy_pend*_x201*_x208*_x254 + Ixy_pend*_x201*_x210*_x246*_x3 + Ixy_pend*_x202*_x210*_x8 + Ixy_pend*_x202*_x241 + 2*Ixy_pend*_x202*_x7*phi_p_dot*phi_s_dot - Ixy_pend*_x208*_x246 - Ixy_pend*_x258 - Ixy_pend*_x284 + Ixz_pend*_x11*_x13*_x208*_x22 + 2*Ixz_pend*_x11*_x19*_x7*phi_s_dot*theta_s_dot + 2*Ixz_pend*_x11*_x2*_x22*phi_s_dot*theta_p_dot + Ixz_pend*_x13*_x19*_x2*_x210*_x7 + Ixz_pend*_x2*_x22*_x254*phi_s_dot*theta_s_dot + Iyy_pend*_x11*_x13*_x19*_x210*_x3 + Iyy_pend*_x11*_x22*_x7*phi_s_dot*theta_s_dot + Iyy_pend*_x11*_x22*phi_p_dot*theta_s_dot + Iyy_pend*_x13*_x19*theta_p_dot*theta_s_dot + Iyy_pend*_x13*_x2*_x210*_x22*_x7 + Iyy_pend*_x13*_x2*_x22*phi_p_dot*phi_s_dot + Iyy_pend*_x19*_x2*_x246*phi_s_dot*theta_s_dot + Iyz_pend*_x11*_x2*_x202*_x210*_x7 + Iyz_pend*_x11*_x2*_x202*phi_p_dot*phi_s_dot + Iyz_pend*_x11*_x2*phi_p_dot*phi_s_dot + Iyz_pend*_x13*_x201*_x7*phi_s_dot*theta_s_dot + Iyz_pend*_x13*_x201*phi_p_dot*theta_s_dot + Iyz_pend*_x13*_x7*phi_s_dot*theta_s_dot + Iyz_pend*_x19*_x208*_x22*_x254 + Iyz_pend*_x19*_x210*_x22*_x246*_x3 - Iyz_pend*_x202*_x322 + Izz_pend*_x11*_x22*_x7*phi_s_dot*theta_s_dot + Izz_pend*_x13*_x19*theta_p_dot*theta_s_dot + Izz_pend*_x19*_x2*phi_s_dot*theta_s_dot - Izz_pend*_x296*_x300 - _x142*_x201*_x305 - _x142*_x201*_x442 - _x147*_x334 - _x167*_x352 - _x167*_x437*theta_p_dot - _x170*_x391 - _x172*_x391 - _x184*_x275*_x328 - _x185*_x211*_x22 - _x185*_x327 - _x201*_x439 - _x202*_x429 - _x246*_x434 - _x253*_x432 - _x254*_x383*_x437 - _x296*_x428 - _x296*_x430 - _x296*_x438 - _x300*_x410 - _x300*_x432 - _x311*_x428 - _x311*_x430 - _x316*_x441 - _x316*_x443 - _x332*_x440 - _x354*_x431 - _x354*_x435 - _x354*_x436 - _x385*_x69*theta_p_dot - _x429 - _x433*theta_p_dot - _x434 - _x439
+    _x445 = Ixx_pend*_x328
+    _x446 = Ixy_pend*_x285
+    _x447 = _x171*phi_p_dot
+    _x448 = _x182*phi_p_dot
+    _x449 = _x152*phi_s_dot
+    _x450 = _x385*_x81
+    _x451 = _x155*phi_s_dot
+    _x452 = 2*Iyz_pend
+    _x453 = _x157*phi_s_dot
+    _x454 = _x184*_x19
+    _x455 = Ixx_pend*_x11*_x19*_x7*phi_s_dot*theta_s_dot + Ixx_pend*_x11*_x2*_x22*phi_s_dot*theta_p_dot + 2*Ixy_pend*_x11*_x13*_x19*_x2*_x22*phi_s_dot*theta_s_dot + Ixy_pend*_x11*_x2*_x201*_x210*_x7 + Ixy_pend*_x11*_x2*_x201*phi_p_dot*phi_s_dot + Ixy_pend*_x11*_x2*phi_p_dot*phi_s_dot + Ixy_pend*_x13*_x202*_x7*phi_s_dot*theta_s_dot + Ixy_pend*_x13*_x202*phi_p_dot*theta_s_dot + Ixy_pend*_x13*_x7*phi_s_dot*theta_s_dot + Ixy_pend*_x19*_x210*_x22*_x8 + Ixy_pend*_x19*_x22*_x241 + 2*Ixy_pend*_x19*_x22*_x7*phi_p_dot*phi_s_dot + Ixz_pend*_x11*_x13*_x19*_x210*_x3 + 2*Ixz_pend*_x11*_x22*_x7*phi_s_dot*theta_s_dot + 2*Ixz_pend*_x13*_x19*theta_p_dot*theta_s_dot + Ixz_pend*_x13*_x2*_x210*_x22*_x7 + Ixz_pend*_x19*_x2*_x246*phi_s_dot*theta_s_dot + Ixz_pend*_x19*_x2*phi_s_dot*theta_s_dot + Iyy_pend*_x11*_x13*_x208*_x22 + Iyy_pend*_x11*_x19*_x7*phi_s_dot*theta_s_dot + Iyy_pend*_x11*_x19*phi_p_dot*theta_s_dot + Iyy_pend*_x11*_x2*_x22*phi_s_dot*theta_p_dot + Iyy_pend*_x13*_x19*_x2*_x210*_x7 + Iyy_pend*_x13*_x19*_x2*phi_p_dot*phi_s_dot + Iyy_pend*_x2*_x22*_x254*phi_s_dot*theta_s_dot + 2*Iyz_pend*_x11*_x13*_x2*_x202*phi_s_dot*theta_s_dot + 2*Iyz_pend*_x11*_x13*_x2*phi_s_dot*theta_s_dot + 2*Iyz_pend*_x11*_x19*_x2*_x210*_x22*_x7 + 2*Iyz_pend*_x11*_x19*_x2*_x22*phi_p_dot*phi_s_dot + Iyz_pend*_x208*_x246 + Iyz_pend*_x210*_x254*_x3 + Iyz_pend*_x284 - Iyz_pend*_x290 - Iyz_pend*_x306 + Izz_pend*_x11*_x13*_x210*_x22*_x3 + Izz_pend*_x13*_x22*theta_p_dot*theta_s_dot + Izz_pend*_x19*_x7*phi_s_dot*theta_p_dot + Izz_pend*_x19*phi_p_dot*theta_p_dot + Izz_pend*_x2*_x22*_x246*phi_s_dot*theta_s_dot - _x125*_x13*_x419 - _x140*_x202*_x305 - _x140*_x202*_x442 - _x143*_x246*_x383*phi_s_dot - _x167*_x218*_x93 - _x175*_x247 - _x176*_x247 - _x180*_x255*theta_p_dot - _x180*_x359 - _x185*_x298 - _x185*_x312 - _x19*_x414*theta_p_dot - _x201*_x255*_x453 - _x201*_x446 - _x22*_x254*_x386 - _x249*_x293*_x452 - _x253*_x445 - _x254*_x288*_x421 - _x263*_x454 - _x300*_x445 - _x300*_x448 - _x300*_x451 - _x303*_x428 - _x307*_x382 - _x317*_x387 - _x328*_x428 - _x328*_x438 - _x354*_x409 - _x354*_x412 - _x354*_x422 - _x354*_x447 - _x354*_x449 - _x383*_x93*theta_p_dot - _x425*_x454 - _x445*theta_p_dot - _x446 - _x450*theta_p_dot
+    _x456 = b53*z_s_dot
+    _x457 = c53*z_s
+    _x458 = m_outer*z_outer
+    _x459 = _x20*g
+    _x460 = g*m_pend
+    _x461 = _x459*m_pend
+    _x462 = _x4*g
+    _x463 = _x13*_x462
+    _x464 = _x462*m_pend
+    _x465 = _x24*_x464
+    _x466 = _x13*_x46
+    _x467 = _x464*_x49
+    _x468 = _x366*m_pend
+    _x469 = _x464*_x48
+    _x470 = _x460*z_pend
+    _x471 = 900*_x191/(pi**2*k_n**2)
+    _x472 = _x471/eta_gear
+    _x473 = n_gen_theta_p/(R_load_theta_p + R_t)
+    _x474 = _x472*_x473
+    _x475 = c_visc_theta_p*theta_p_dot + tau_c_theta_p*smooth_sign(theta_p_dot, friction_width)
+    _x476 = _x31*m_outer
+    _x477 = n_gen_phi_p/(R_load_phi_p + R_t)
+    _x478 = _x472*_x477
+    _x479 = c_visc_phi_p*phi_p_dot + tau_c_phi_p*smooth_sign(phi_p_dot, friction_width)
+    _x480 = (1/2)*I55
+    _x481 = (1/2)*_x210
+    _x482 = (1/2)*theta_s_dot
+    _x483 = (1/2)*_x249
+    _x484 = (1/2)*_x256
+    _x485 = z_s_dot**2
+    _x486 = (1/2)*m_ship
+    _x487 = _x253 + _x300
+    _x488 = _x14*z_s_dot + _x272 - theta_s_dot*x_pp
+    _x489 = _x347 + _x349 - theta_s_dot*z_pp
+    _x490 = _x279 + _x40*phi_s_dot - _x41*phi_s_dot
+    _x491 = (1/2)*m_outer
+    _x492 = (1/2)*m_pend
+    _x493 = _x22*_x255
+    _x494 = -_x0*_x11*z_s_dot - _x11*_x2*phi_s_dot*x_pp - _x13*_x4*_x7*z_s_dot - _x13*_x7*phi_s_dot*y_pp + _x251 + _x53*phi_s_dot
+    _x495 = (1/2)*_x204
+    _x496 = (1/2)*theta_s
+    _x497 = _x12*g
+    _x498 = _x17*_x460
+    _x499 = _x474 + c_pto_theta_p
+    _x500 = _x284*_x499
+    _x501 = _x284*_x471
+    _x502 = _x473*_x501
+    _x503 = R_t**2
+    _x504 = 2*R_t
+    _x505 = R_load_theta_p*_x501*n_gen_theta_p/(R_load_theta_p**2 + R_load_theta_p*_x504 + _x503)
+    _x506 = _x475*theta_p_dot
+    _x507 = _x478 + c_pto_phi_p
+    _x508 = _x241*_x507
+    _x509 = _x241*_x471
+    _x510 = _x477*_x509
+    _x511 = R_load_phi_p*_x509*n_gen_phi_p/(R_load_phi_p**2 + R_load_phi_p*_x504 + _x503)
+    _x512 = _x479*phi_p_dot
+    _x513 = 1/m_ship
+    _x514 = _x513*m_pend
+    _x515 = _x514*x_pend
+    _x516 = _x368*_x513
+    _x517 = _x49*_x514
+    _x518 = _x514*z_pend
+    _x519 = _x518*_x8
+    _x520 = _x3*_x518
+    _x521 = _x513*m_outer
+    _x522 = _x31*_x521*_x75
+    _x523 = _x135*_x516
+    _x524 = _x44*_x514*_x75
+    _x525 = _x48*_x514
+    _x526 = _x11*_x138*_x525
+    _x527 = _x135*_x514*_x61
+    _x528 = _x365*_x513
+    _x529 = _x369*_x513
+    _x530 = _x1*_x529
+    _x531 = _x458*_x513
+    _x532 = _x13*_x531
+    _x533 = _x13*_x514
+    _x534 = _x533*_x60
+    _x535 = _x111*_x533
+    _x536 = _x525*_x7
+    _x537 = _x3*_x521
+    _x538 = _x13*_x529
+    _x539 = _x24*_x525
+    _x540 = _x517*_x63
+    _x541 = _x3*_x514
+    _x542 = _x19*_x99
+    _x543 = _x22*_x62
+    _x544 = _x1*_x8
+    _x545 = _x521*_x84
+    _x546 = _x521*_x85
+    _x547 = _x514*_x542
+    _x548 = _x514*_x543
+    _x549 = (1/2)*a35
+    _x550 = theta_s_ddot*z_s_dot
+    _x551 = theta_s_dot*z_s_ddot
+    _x552 = (1/2)*a53
+    _x553 = _x203*z_s_dot + _x208*b55 + _x210*b44 + _x456*theta_s_dot + _x457*_x482 - _x482*c35*z_s + _x485*b33 + _x495*z_s_dot - _x496*c53*z_s_dot + _x549*_x550 - _x549*_x551 - _x550*_x552 + _x551*_x552
+    _x554 = a33 + m_ship
+    _x555 = I44*_x486
+    _x556 = (1/2)*Ixx_outer
+    _x557 = _x556*m_outer
+    _x558 = _x556*m_pend
+    _x559 = (1/2)*Ixx_pend
+    _x560 = _x559*m_outer
+    _x561 = _x559*m_pend
+    _x562 = I44*_x491
+    _x563 = I44*_x492
+    _x564 = _x556*m_ship
+    _x565 = _x559*m_ship
+    _x566 = x_outer**2
+    _x567 = m_outer*m_ship
+    _x568 = x_pp**2
+    _x569 = m_pend*m_ship
+    _x570 = m_outer*m_pend
+    _x571 = 2*x_outer
+    _x572 = 2*_x569
+    _x573 = I66*_x491
+    _x574 = I66*_x492
+    _x575 = (1/2)*Izz_outer
+    _x576 = _x575*m_ship
+    _x577 = (1/2)*Izz_pend
+    _x578 = _x577*m_ship
+    _x579 = I66*_x486
+    _x580 = _x575*m_outer
+    _x581 = _x575*m_pend
+    _x582 = _x577*m_outer
+    _x583 = _x577*m_pend
+    _x584 = _x573 + _x574 + _x576 + _x578 - _x579 - _x580 - _x581 - _x582 - _x583
+    _x585 = _x480*m_outer
+    _x586 = _x480*m_pend
+    _x587 = (1/2)*Iyy_outer
+    _x588 = _x587*m_ship
+    _x589 = (1/2)*Iyy_pend
+    _x590 = _x589*m_ship
+    _x591 = _x480*m_ship
+    _x592 = _x587*m_outer
+    _x593 = _x587*m_pend
+    _x594 = _x589*m_outer
+    _x595 = _x589*m_pend
+    _x596 = _x585 + _x586 + _x588 + _x590 - _x591 - _x592 - _x593 - _x594 - _x595
+    _x597 = y_pp**2
+    _x598 = 2*y_outer
+    _x599 = -_x555 - _x557 - _x558 - _x560 - _x561 + _x562 + _x563 + _x564 + _x565
+    _x600 = z_pp**2
+    _x601 = 2*z_outer
+    _x602 = -_x559 + _x577 + _x589
+    _x603 = _x559 + _x577 - _x589
+    _x604 = _x559 - _x577 + _x589
+    _x605 = Ixy_pend**2
+    _x606 = Iyz_pend**2
+    _x607 = Ixz_pend**2
+    _x608 = Iyy_pend**2
+    _x609 = Izz_pend**2
+    _x610 = Ixx_pend**2
+    _x611 = -_x556 + _x575 + _x587
+    _x612 = _x556 + _x575 - _x587
+    _x613 = _x556 - _x575 + _x587
+    _x614 = Ixy_outer**2
+    _x615 = Iyz_outer**2
+    _x616 = Ixz_outer**2
+    _x617 = Iyy_outer**2
+    _x618 = Izz_outer**2
+    _x619 = Ixx_outer**2
     return {
         "mass_matrix": [
-            [_x0, _x25, _x37 + a35, _x41, _x48],
-            [_x25, Iyy_outer*_x71 + Iyy_pend*_x71 + 2*_x102 + _x105 + _x12*_x65 + _x23*_x61 + _x30*_x85 + _x50 - _x51*_x82 + _x51*_x97 + _x52 - _x53 - _x54 - _x55 - 2*_x56 + _x59*_x8 - _x59 - _x61 + _x62*_x64 - _x65*_x83 - 2*_x67 + _x69 + _x73 + _x76 - _x79 + _x88 + _x89 + _x90 + _x92*_x93 - _x92*_x94 - _x92*_x95 + _x99 + a44, _x133, _x138, _x161],
-            [_x37 + a53, _x133, -Iyy_outer - Iyy_pend + _x103 + _x162 + _x163 + _x164 + _x165 + _x166 + _x167 + _x169 + _x170 + _x23*_x60 + _x58*_x8 - _x58 - _x60 - _x78 - _x82 - _x87, _x172, _x178],
-            [_x41, _x138, _x172, Iyy_pend + _x181 + _x78, 0],
-            [_x48, _x161, _x178, 0, Ixx_outer + _x141 + _x154 + _x182 + _x75 + _x87],
+            [-_x10*m_outer - _x10*m_pend + _x10*m_ship + a33 + m_outer*(_x16 + _x18**2 + _x6) + m_pend*(_x16 + _x27**2 + _x30**2), _x83, _x109 + a35, _x110, _x115],
+            [_x83, _x116 + _x117 + _x128*_x7 + _x135*(_x122 + _x133 + _x134) + _x146*(_x121*_x81 + _x147 + _x148 - _x149 + _x150) + _x151*(_x125*_x81 + _x152 + _x154 - _x155 + _x156) + _x2*(-_x122 - _x123) + _x2*(-_x124 - _x125) + _x7*(-_x118 - _x119) + _x7*(-_x120 - _x121) + _x75*(_x129 + _x130 + _x132) + _x75*(_x136 + _x137 - _x139 + _x141 + _x144) + a44 - m_outer*(_x33**2 + _x36**2 + _x43**2) + m_outer*(_x52**2 + _x54**2 + _x59**2) - m_pend*(_x45**2 + _x47**2 + _x50**2) + m_pend*(_x65**2 + _x73**2 + _x82**2), _x178, _x179, _x187],
+            [_x109 + a53, _x178, -Iyy_outer - Iyy_pend - _x102*_x173 + _x11*_x163 + _x11*_x169 - _x13*_x166 - _x177*_x93 - _x188 + a55 - m_outer*(_x105**2 + _x106**2) + m_outer*(_x86**2 + _x89**2 + _x92**2) - m_pend*(_x107**2 + _x108**2) + m_pend*(_x104**2 + _x94**2 + _x98**2), _x189, _x190],
+            [_x110, _x179, _x189, Iyy_pend + _x193 + m_pend*(_x194 + _x195), _x196],
+            [_x115, _x187, _x190, _x196, Ixx_outer + _x181*_x22 - _x183*_x19 + _x197 + m_outer*(_x198 + _x199) + m_pend*(_x112**2 + _x200*_x201 + _x200*_x202)],
         ],
         "forcing":
         [
-            F3 + _x1*_x13*_x185*_x7*_x8*m_pend*z_pend + _x1*_x13*_x187*_x7*_x8*m_pend*z_pend + _x1*_x13*_x190*_x7*_x8*m_pend*z_pend + _x1*_x13*_x195*_x7*_x8*m_pend*z_pend + 2*_x1*_x13*_x8*m_pend*phi_p_dot*phi_s_dot*z_pend + _x1*_x17*_x18*_x187*m_pend*z_pend + _x1*_x17*_x18*_x190*m_pend*z_pend + _x1*_x17*_x18*_x195*m_pend*z_pend + _x1*_x185*_x7*_x8*m_outer*z_outer + _x1*_x187*_x7*_x8*m_outer*z_outer + _x1*_x190*_x7*_x8*m_outer*z_outer - _x1*_x212 + 2*_x1*_x8*m_outer*phi_p_dot*phi_s_dot*z_outer - _x10*_x198 - _x12*_x201*_x6*_x92 + 2*_x13*_x17*_x6*m_pend*phi_s_dot*theta_p_dot*z_pend + 2*_x17*_x6*m_outer*phi_s_dot*theta_s_dot*z_outer + 2*_x17*_x6*m_pend*phi_s_dot*theta_s_dot*z_pend + 2*_x18*_x6*_x7*m_pend*phi_s_dot*theta_s_dot*z_pend - _x183 - _x184 - _x185*_x186 - _x185*_x194 - _x186*_x187 - _x187*_x194 - _x188*_x189 - _x188*_x192 - _x189*_x191 - 2*_x189*_x200 - _x19*_x205*_x206 - _x191*_x192 - _x192*_x209 - _x194*_x195 - _x194*_x197*_x7 - _x203*_x43 - _x210*_x219*_x220 - _x214*_x31 - _x216*_x35 - _x217*_x30*_x42 - b33*z_s_dot - c33*z_s,  # z_s
-            F4 + I44*_x225 - I66*_x225 - Ixx_pend*_x225 + Iyy_outer*_x229 + Iyy_pend*_x229 + Izz_outer*_x225 + Izz_pend*_x225 - _x10*g - _x100*_x260 - _x100*_x283*_x68 + _x100*_x283*_x74 - _x103*_x173*_x269 - _x103*_x225*_x74 + _x108*_x18*_x190 - _x108*_x210*_x8*_x81 + _x108*_x248 - _x109*_x196*_x62*_x63 + _x11*g - _x112*_x260 - _x116*_x214 - _x12*_x249 + _x129*_x254 + _x14*_x196*_x61 - _x140*_x203*_x70 - _x140*_x233 + _x141*_x227 - _x141*_x254 + _x142*_x203 + _x142*_x245 - _x142*_x286 + _x143*_x203 + _x143*_x245 - _x143*_x286 + _x146*_x239 - _x146*_x241 - _x147*_x239 + _x147*_x241 + _x151*_x291 + _x152*_x231 + _x152*_x249 + _x154*_x227 + _x155*_x203 + _x155*_x245 - _x156*_x291 + _x16*g - _x162*_x227 - _x163*_x227 - _x164*_x227 - _x165*_x227 - _x166*_x227 - _x167*_x227 - _x169*_x227 + _x175*_x269 + _x176*_x239*_x8 - _x176*_x269*_x72 + 4*_x18*_x202*_x95 + _x185*_x237 - _x185*_x242 + _x185*_x268 - _x190*_x237 + _x190*_x242 - _x190*_x268 - _x191*_x66 - _x195*_x2*_x271 + _x195*_x250*_x7 + _x195*_x268 + _x196*_x4*_x49*_x57 + _x197*_x228 + _x197*_x250 + _x198*_x301 + _x199*_x221 - _x200*_x62*y_pp + _x201*_x265*_x8 + _x204*_x222 - _x204*_x272*_x273 + _x204*_x29*_x60*_x8 - _x207*_x265 - _x207*_x273*_x64 + _x207*_x292*_x61 - _x207*_x45*_x7*_x85 - _x209*_x66 + _x21*g - _x211*_x261 - _x211*_x262 - _x211*_x264 - _x212*y_pp - _x216*_x274 + _x217*_x257 + _x224*_x7 - _x225*_x275 - _x225*_x297 - _x225*_x78 - _x225*_x97 + _x226*_x23 - _x226 + _x227*_x230 + _x227*_x275 + _x227*_x75 + _x227*_x87 + _x227*_x97 + _x228*_x236 + _x229*_x78 + _x229*_x87 - _x231*_x3 + _x231*_x83 - _x232*_x255 + _x232*_x267 + _x232*_x271 - _x232*_x295 + _x234*_x7 + _x235*_x277 + _x235*_x93 - _x235*_x94 + _x236*_x250 - _x239*_x293 + _x239*_x299 + _x239*_x80 + _x241*_x293 - _x241*_x80 + _x243*_x253 - _x244*_x68 + _x244*_x74 + _x244 + _x245*_x300*_x81 - _x247*_x74 + _x247 - _x249*_x3 + _x249*_x83 - _x251*_x7 - _x252*_x7 + _x253*_x260 + _x253*_x283 - _x254*_x75 + _x255*_x256 - _x256*_x267 - _x256*_x271 + _x256*_x295 - _x257*_x287 - _x258*_x7 - _x259*_x260 - _x260*_x294 + _x263*_x298 + _x263*_x54 - _x266*_x7 + _x270*_x51*_x60 - _x270*_x61 + _x276*_x74 - _x276 + _x277*_x290 + _x278*_x7 + _x279*_x7 + _x281*_x74 - _x281 + _x283*_x288 - _x289*_x55 - _x289*_x79 + _x290*_x93 - _x290*_x94 - _x290*_x95 + _x296*_x79 + _x296*_x98 + _x5*g - b44*phi_s_dot - c44*phi_s,  # phi_s
-            F5 - I44*_x305 + I66*_x17*_x187*_x7 + 2*Ixx_pend*_x13*_x17*_x18*_x2*_x8*phi_s_dot*theta_p_dot + Ixx_pend*_x13*_x18*_x185*_x8 + Ixx_pend*_x13*_x18*_x187*_x49*_x8 + 2*Ixx_pend*_x13*_x18*_x7*_x8*phi_p_dot*phi_s_dot + Ixx_pend*_x17*_x187*_x7*_x72*_x74 + Ixx_pend*_x17*_x187*_x7 + Ixx_pend*_x17*_x72*_x74*phi_p_dot*phi_s_dot + Ixx_pend*_x2*_x68*_x7*phi_s_dot*theta_p_dot + Ixx_pend*_x2*_x68*phi_p_dot*theta_p_dot + Iyy_outer*_x17*_x187*_x7*_x70 + Iyy_outer*_x17*_x70*phi_p_dot*phi_s_dot + 2*Iyy_outer*_x2*_x8*phi_p_dot*theta_s_dot + Iyy_pend*_x17*_x187*_x7*_x70 + Iyy_pend*_x17*_x70*phi_p_dot*phi_s_dot + 2*Iyy_pend*_x2*_x8*phi_p_dot*theta_s_dot + Izz_outer*_x17*_x187*_x7*_x72 + Izz_outer*_x17*_x72*phi_p_dot*phi_s_dot - Izz_outer*_x216*_x8 - Izz_outer*_x305 + Izz_pend*_x13*_x18*_x187*_x51*_x8 + 2*Izz_pend*_x13*_x18*_x70*theta_p_dot*theta_s_dot + Izz_pend*_x17*_x187*_x68*_x7*_x72 + Izz_pend*_x17*_x68*_x72*phi_p_dot*phi_s_dot + Izz_pend*_x2*_x7*_x74*phi_s_dot*theta_p_dot + Izz_pend*_x2*_x74*phi_p_dot*theta_p_dot - Izz_pend*_x305 + _x1*_x13*_x17*_x8*g*m_pend*z_pend + _x1*_x17*_x8*g*m_outer*z_outer - _x100*_x216*_x74 - _x103*_x306 - _x129*_x213 - _x129*_x215*_x220 - _x129*_x310 + 2*_x13*_x17*_x18*_x2*_x77*_x8*m_pend*phi_s_dot*theta_p_dot + _x13*_x18*_x185*_x77*_x8*m_pend + _x13*_x18*_x187*_x49*_x77*_x8*m_pend + 2*_x13*_x18*_x7*_x77*_x8*m_pend*phi_p_dot*phi_s_dot + _x13*_x187*_x51*_x8*m_pend*x_pp*z_pend + 2*_x13*_x2*m_pend*phi_p_dot*theta_s_dot*z_pend*z_pp + 2*_x13*m_pend*theta_p_dot*theta_s_dot*x_pp*z_pend - _x141*_x306 - _x142*_x314 - _x143*_x314 - _x146*_x309 - _x147*_x185 - _x147*_x316 - _x152*_x319 - _x154*_x306 - _x155*_x314 - 2*_x156*_x208 - _x162*_x306 - _x163*_x306 - _x164*_x306 - _x165*_x306 - _x166*_x306 - _x167*_x306 - _x169*_x306 + 2*_x17*_x18*_x2*m_pend*phi_s_dot*theta_p_dot*z_pend*z_pp + _x17*_x187*_x7*_x70*_x77*m_pend + _x17*_x187*_x7*_x70*_x86*m_outer + _x17*_x187*_x7*_x72*_x74*_x77*m_pend + _x17*_x187*_x7*_x77*m_pend + 2*_x17*_x187*_x7*m_outer*z_outer*z_pp + 2*_x17*_x187*_x7*m_pend*z_pend*z_pp + _x17*_x70*_x77*m_pend*phi_p_dot*phi_s_dot + _x17*_x70*_x86*m_outer*phi_p_dot*phi_s_dot + _x17*_x72*_x74*_x77*m_pend*phi_p_dot*phi_s_dot - _x174*_x185*_x8 - _x174*_x316*_x8 - _x176*_x309*_x8 - _x176*_x315 - _x177*_x315 + _x18*_x187*_x49*m_pend*z_pend*z_pp + 2*_x18*_x2*_x7*m_pend*phi_s_dot*theta_p_dot*x_pp*z_pend + 2*_x18*_x2*m_pend*phi_p_dot*theta_p_dot*x_pp*z_pend - _x18*_x308*_x309 + 2*_x18*_x8*m_pend*theta_p_dot*theta_s_dot*z_pend*z_pp - _x185*_x293 + _x187*_x49*m_outer*x_pp*z_outer + _x187*_x49*m_pend*x_pp*z_pend + _x187*_x51*_x8*m_outer*x_pp*z_outer - _x195*_x293 - _x196*_x313 - _x196*_x318 - _x197*_x23*_x94 - _x197*_x312 - _x197*_x317 + _x2*_x68*_x7*_x77*m_pend*phi_s_dot*theta_p_dot + _x2*_x68*_x77*m_pend*phi_p_dot*theta_p_dot + 2*_x2*_x77*_x8*m_pend*phi_p_dot*theta_s_dot + 2*_x2*_x8*_x86*m_outer*phi_p_dot*theta_s_dot + 2*_x2*m_outer*phi_p_dot*theta_s_dot*z_outer*z_pp - _x204*_x223 - _x207*_x223*_x7 - _x213*_x96 - _x215*_x220*_x96 - _x248*_x308 - _x27*g - _x28*g - _x293*_x316 - _x299*_x309 - _x302 - _x303 - _x304*phi_p_dot - _x306*_x75 - _x306*_x87 - _x307*_x74 - _x307 - _x309*_x80 - _x31*g - _x310*_x96 - _x311*_x74 - _x311 - _x319*_x83 - _x321*_x81 - b55*theta_s_dot - c55*theta_s,  # theta_s
-            Ixx_pend*_x13*_x18*_x187*_x51*_x72 + Ixx_pend*_x13*_x18*_x190*_x70 + Ixx_pend*_x17*_x187*_x68*_x7*_x8 + Ixx_pend*_x17*_x68*_x8*phi_p_dot*phi_s_dot + Ixx_pend*_x2*_x7*_x74*phi_s_dot*theta_s_dot + Ixx_pend*_x2*_x74*phi_p_dot*theta_s_dot + Iyy_pend*_x17*_x8*phi_p_dot*phi_s_dot + Iyy_pend*_x2*_x7*phi_s_dot*theta_s_dot + 2*Izz_pend*_x13*_x17*_x18*_x2*_x8*phi_s_dot*theta_s_dot + Izz_pend*_x13*_x18*_x185 + Izz_pend*_x13*_x18*_x187*_x49 + 2*Izz_pend*_x13*_x18*_x7*phi_p_dot*phi_s_dot + Izz_pend*_x17*_x187*_x7*_x74*_x8 + Izz_pend*_x17*_x74*_x8*phi_p_dot*phi_s_dot + Izz_pend*_x2*_x68*_x7*phi_s_dot*theta_s_dot + Izz_pend*_x2*_x68*phi_p_dot*theta_s_dot + _x1*_x18*_x7*_x8*g*m_pend*z_pend - _x100*_x305*_x74 - _x100*_x306*_x74 - _x12*_x333*_x84 - _x12*_x38*g + _x13*_x17*_x187*_x7*m_pend*z_pend*z_pp + _x13*_x18*_x187*_x51*_x72*_x77*m_pend + _x13*_x18*_x190*_x70*_x77*m_pend - _x141*_x215 - _x142*_x324 - _x143*_x324 - 2*_x151*_x324 - _x154*_x215 - _x155*_x324 + _x17*_x18*_x187*_x7*_x8*m_pend*x_pp*z_pend + _x17*_x187*_x68*_x7*_x77*_x8*m_pend + _x17*_x68*_x77*_x8*m_pend*phi_p_dot*phi_s_dot + _x17*_x77*_x8*m_pend*phi_p_dot*phi_s_dot - _x174*_x323 - _x175*_x190 - _x175*_x309 - _x176*_x185 - _x177*_x185 + _x18*_x187*_x2*m_pend*y_pp*z_pend - _x18*_x328*_x8 - _x199*_x223 + _x2*_x7*_x74*_x77*m_pend*phi_s_dot*theta_s_dot + _x2*_x7*_x77*m_pend*phi_s_dot*theta_s_dot + _x2*_x74*_x77*m_pend*phi_p_dot*theta_s_dot - _x215*_x75 - _x215*_x78 - _x253*_x305 - _x253*_x306 - _x277*_x327 - _x288*_x305 - _x288*_x306 - _x292*_x326 - _x300*_x333 - _x322*_x53 - _x322*_x79 - _x322*_x98 - _x327*_x93 - _x332*theta_p_dot - _x333*_x95 - _x334 - _x35*g - c_pto_theta_p*theta_p_dot,  # theta_p
-            _x100*_x341 - _x101*_x13*_x238 + _x109*_x3*_x344 + _x112*_x341 - _x14*_x326 - _x14*_x328 + _x141*_x202 + _x141*_x245 - _x141*_x285 + _x154*_x202 + _x154*_x245 + _x16*_x340 + _x162*_x202 + _x163*_x202 + _x164*_x202 + _x165*_x202 + _x166*_x202 + _x167*_x202 + _x169*_x202 - _x174*_x205 + _x176*_x205 + _x177*_x205 - _x187*_x228 - _x187*_x250 + _x201*_x313 + _x201*_x318 - _x202*_x275 - _x202*_x297 + _x202*_x75 - _x202*_x97 - _x207*_x222 + _x224 - _x233*_x87 + _x234 + _x238*_x312 + _x238*_x317 + _x245*_x75 - _x246*_x74 + _x246 - _x251 - _x252 + _x253*_x284 - _x253*_x341 - _x258 + _x259*_x341 - _x261 - _x262 - _x264 - _x266 + _x277*_x338 - _x277*_x348 + _x278 + _x279 + _x280*_x74 - _x280 + _x284*_x288 - _x285*_x75 + _x294*_x341 - _x298*_x346 - _x301*_x345 + _x304*theta_s_dot - _x325*_x4 - _x335 - _x336 - _x337*_x70 + _x337 + _x338*_x93 - _x338*_x94 - _x339*_x68 + _x339*_x74 - _x339 - _x342*_x74 + _x342 - _x343*_x93 + _x343*_x94 - _x346*_x54 - _x347*_x4 - _x348*_x93 + _x348*_x94 + _x348*_x95 - _x350*phi_p_dot + _x43*g + _x44*g + _x46*g - c_pto_phi_p*phi_p_dot,  # phi_p
+            F3 + _x0*_x207*m_ship - _x203 - _x204 - b33*z_s_dot - c33*z_s + m_outer*(_x0*_x231 + _x14*_x216 - _x20*_x223) - m_outer*(_x15*_x271 + _x18*_x259 - _x20*_x283) + m_pend*(_x0*_x240 + _x14*_x234 - _x20*_x237) - m_pend*(_x15*_x364 + _x27*_x341 + _x30*_x318),  # z_s
+            F4 + _x0*_x11*_x19*_x7*g*m_pend*x_pend + _x0*_x11*_x22*_x7*g*m_pend*z_pend + _x0*_x11*_x7*g*m_outer*z_outer + _x0*_x13*_x7*g*m_outer*y_outer + _x0*_x13*_x7*g*m_pend*y_pend + _x0*_x19*_x2*g*m_pend*z_pend + _x0*_x2*g*m_pend*x_pend + _x13*_x19*_x4*g*m_pend*x_pend + _x13*_x22*_x4*g*m_pend*z_pend + _x13*_x4*g*m_outer*z_outer - _x135*_x399 - _x146*_x455 - _x151*_x444 - _x2*(-I44*_x371 + I55*_x371 + I66*_x371) - _x2*(Ixx_outer*_x7*phi_s_dot*theta_s_dot + Ixy_outer*_x208 + 2*Ixz_outer*_x2*phi_s_dot*theta_s_dot - Izz_outer*_x371 - _x131*_x337 - _x249*_x374 - _x388) - _x2*(Ixx_pend*_x7*phi_s_dot*theta_s_dot + Ixy_pend*_x208 - Ixy_pend*_x211 + 2*Ixz_pend*_x2*phi_s_dot*theta_s_dot - Izz_pend*_x371 - _x153*_x337 - _x249*_x383) - _x22*_x370*_x48 - _x365*_x366 - _x366*_x369 - _x367*_x368 - _x370*_x49 - _x392*_x7 + _x4*g*m_outer*y_outer + _x4*g*m_pend*y_pend - _x406*_x75 - _x427*_x75 - _x7*(-I44*_x359 - I55*_x359 + I66*_x2*phi_s_dot*theta_s_dot) - _x7*(Ixx_pend*_x359 + _x157*_x381 + _x256*_x383 - _x377*_x384 - _x382 - _x386 + _x387) - _x7*(_x129*_x381 - _x372 + _x373 + _x375 - _x376*_x377 - _x379 + _x380) - b44*phi_s_dot - c44*phi_s + m_outer*(_x216*_x33 + _x223*_x36 + _x231*_x43) - m_outer*(_x259*_x59 + _x271*_x54 + _x283*_x52) + m_pend*(_x234*_x45 + _x237*_x47 + _x240*_x50) - m_pend*(_x318*_x82 + _x341*_x73 + _x364*_x65),  # phi_s
+            F5 - I44*_x442 + I66*_x442 + Ixz_outer*_x218 + _x102*_x455 - _x11*_x406 - _x11*_x427 + _x118*_x381 + _x120*_x381 - _x123*_x337 + _x13*_x399 - _x14*_x460*x_pend - _x19*_x467 + _x19*_x468*_x48 + _x29*_x460*_x62 + _x34*_x463*m_outer - _x404 - _x416 - _x423 + _x424 + _x444*_x93 - _x456 - _x457 - _x458*_x459 + _x459*_x85*m_outer - _x461*z_pend + _x464*_x466 + _x465*x_pend - b55*theta_s_dot - c55*theta_s + m_outer*(_x105*_x223 + _x106*_x216) - m_outer*(_x259*_x92 + _x271*_x89 + _x283*_x86) + m_pend*(_x107*_x237 + _x108*_x234) - m_pend*(_x104*_x341 + _x318*_x98 + _x364*_x94),  # theta_s
+            _x0*_x13*_x22*g*m_pend*x_pend + _x11*_x19*_x4*_x7*g*m_pend*z_pend - _x111*_x461 - _x19*_x469 - _x28*_x470 - _x426 - _x465*_x99 - _x474*theta_p_dot - _x475 - c_pto_theta_p*theta_p_dot - m_pend*(-_x318*z_pend + _x341*x_pend),  # theta_p
+            _x0*_x11*_x19*g*m_pend*x_pend + _x0*_x11*_x22*g*m_pend*z_pend + _x0*_x11*g*m_outer*z_outer + _x0*_x13*g*m_outer*y_outer + _x0*_x13*g*m_pend*y_pend + _x13*_x19*_x4*_x7*g*m_pend*x_pend + _x13*_x22*_x4*_x7*g*m_pend*z_pend + _x13*_x4*_x7*g*m_outer*z_outer + _x19*_x444 - _x22*_x455 - _x366*_x476 - _x392 - _x44*_x468 - _x478*phi_p_dot - _x479 - c_pto_phi_p*phi_p_dot - m_outer*(_x259*y_outer - _x271*z_outer) - m_pend*(_x112*_x364 + _x113*_x341 + _x114*_x318),  # phi_p
         ],
-        "kinetic_energy": I55*_x354 + _x10*_x364 - _x100*_x210 + _x102*_x187 + _x103*_x354 + _x104*_x187*_x370*_x72 + _x105*_x360 + _x107*_x201 + _x108*_x201 + _x109*_x207*_x365 - _x11*_x364 + _x111*_x201 - _x112*_x210 + _x113*_x201 + _x114*_x201 + _x115*_x201 + _x116*_x201 - _x117*_x201 - _x118*_x201 - _x12*_x344*_x91 + _x120*_x201 + _x122*_x201 + _x123*_x201 - _x124*_x201 + _x125*_x201 + _x126*_x201 - _x127*_x201 - _x128*_x201 - _x130*_x201 - _x131*_x201 - _x132*_x201 - _x134*_x207 - _x135*_x207 - _x136*_x207 - _x137*_x207 + _x139*_x196 + _x14*_x199*_x80 + _x140*_x196 + _x141*_x362 + _x142*_x196 + _x143*_x196 + _x145*_x196 + _x146*_x215 - _x148*_x196 - _x149*_x196 + _x151*_x196 + _x153*_x196 + _x154*_x362 + _x155*_x196 - _x156*_x196 - _x157*_x196 - _x158*_x196 - _x16*_x364 + _x160*_x196 + _x162*_x354 + _x163*_x354 + _x164*_x354 + _x167*_x354 + _x168*_x190*_x370 + _x169*_x354 - _x171*_x210 + _x174*_x215 - _x176*_x215 - _x177*_x215 + _x181*_x363 + _x182*_x362 + _x185*_x355 + _x187*_x30*_x84 - _x187*_x56 - _x187*_x67 - _x190*_x356 - _x190*_x357 - _x190*_x365 + _x190*_x367 + _x195*_x357 + _x207*_x274 - _x21*_x364 + _x210*_x365*_x8 + _x22*_x364 - _x24*_x364 + _x27*_x352 + _x28*_x352 + _x3*_x320 - _x3*_x347 - _x309*_x365 + _x31*_x352 + _x316*_x367 - _x32*_x352 - _x320*_x83 + _x321 + _x323*_x372*_x68 - _x326 - _x328 + _x347*_x83 + _x35*_x368 + _x351*_x352 + _x352*_x353 - _x352*_x36 - _x354*_x78 - _x354*_x87 + _x354*a55 + _x356*_x371 + _x357*_x371 + _x359*a33 + _x359*m_ship + _x360*_x50 + _x360*_x52 - _x360*_x53 - _x360*_x54 - _x360*_x55 + _x360*_x69 + _x360*_x73 + _x360*_x76 - _x360*_x79 + _x360*_x88 + _x360*_x89 + _x360*_x90 + _x360*_x99 + _x360*a44 + _x361*_x8 - _x361 + _x362*_x75 + _x362*_x87 + _x363*_x78 - _x364*_x5 - _x366*_x43 - _x366*_x44 - _x366*_x46 - _x366*_x47 + _x369*_x38 - _x369*_x40 + _x373*_x93 - _x373*_x94,
-        "potential_energy": -_x186*g - _x189*_x340 - _x192*_x340 - _x194*g + _x219*g + _x3*_x376*g + _x374*z_s + _x375*theta_s + _x376*_x45*g + (1/2)*c33*z_s**2 + (1/2)*c44*phi_s**2 + (1/2)*c55*theta_s**2,
+        "kinetic_energy": _x116*_x481 + _x117*_x481 + (1/2)*_x193*_x284 + (1/2)*_x197*_x241 + _x208*_x480 + (1/2)*_x208*a55 + (1/2)*_x210*a44 + (1/2)*_x276*a35 + (1/2)*_x276*a53 + _x482*(-_x383 - _x415 - _x453) + _x482*(-_x131*phi_s_dot - _x374 - _x389) + _x483*(-_x394 - _x397 - _x400) + _x483*(-Ixy_pend*theta_s_dot - _x414 - _x421) + _x484*(-Iyz_outer*theta_s_dot - _x376 - _x378) + _x484*(-Iyz_pend*theta_s_dot - _x384 - _x385) + (1/2)*_x485*a33 + _x486*(_x1*_x485 + _x485*_x6 + _x485*_x9) + (1/2)*_x487*(Ixy_outer*phi_p_dot + _x130*phi_s_dot + _x132*phi_s_dot + _x161*theta_s_dot + _x389 - _x396) - _x491*((-_x242 - _x489 + theta_s_dot*z_outer)**2 + (-_x244 + _x37*phi_s_dot + _x490)**2 + (_x261 + _x488 - theta_s_dot*x_outer)**2) + _x491*((_x11*_x2*phi_s_dot*x_outer - _x244 - _x248 - _x274 - _x494)**2 + (_x252 - _x347 - _x349 - _x51*phi_s_dot + _x75*phi_s_dot*z_outer + _x84*theta_s_dot + _x85*theta_s_dot)**2 + (_x261 - _x342 - _x345 - _x346 + _x355 + _x357 + _x361 - _x57*phi_s_dot - _x90*theta_s_dot + phi_p_dot*y_outer)**2) - _x492*((-_x287 - _x489 + theta_s_dot*z_pend)**2 + (-_x294 + _x319 + _x490)**2 + (_x350 + _x488 - theta_s_dot*x_pend)**2) + _x492*((_x11*_x2*_x22*phi_s_dot*x_pend - _x111*phi_p_dot + _x13*_x19*theta_s_dot*z_pend - _x249*_x60 - _x331 - _x336 - _x493*x_pend - _x494 - _x61*phi_s_dot)**2 + (-_x100*theta_s_dot - _x101*theta_s_dot - _x114*_x255 + _x21*z_s_dot - _x23*z_s_dot + _x26*z_s_dot + _x287*_x69 + _x296*y_pend - _x299 + _x343 + _x66*phi_s_dot + _x67*phi_s_dot + _x70*phi_s_dot + _x71*phi_s_dot - _x72*phi_s_dot - _x99*theta_s_dot)**2 + (_x113*_x255 + _x138*_x25*z_s_dot - _x28*z_s_dot - _x287*_x81 - _x29*z_s_dot + _x329 + _x62*theta_s_dot + _x74*phi_s_dot + _x76*phi_s_dot - _x77*phi_s_dot + _x78*phi_s_dot + _x79*phi_s_dot - _x80*phi_s_dot + _x95*theta_s_dot - _x97*theta_s_dot - theta_p_dot*z_pend)**2) + (1/2)*(_x249 + phi_p_dot)*(_x126*phi_s_dot + _x127*phi_s_dot + _x158*theta_s_dot - _x159*theta_s_dot + _x393 + _x397) + (1/2)*(-_x255 + _x413)*(Ixz_outer*phi_p_dot - _x165*theta_s_dot + _x376 + _x390 + _x402 + _x403) + (1/2)*(_x487 - theta_p_dot)*(-Ixy_pend*_x315 - Iyz_pend*_x493 + _x137*phi_s_dot - _x139*phi_s_dot + _x141*phi_s_dot + _x167*theta_s_dot + _x184*phi_p_dot - _x428 - _x440 + _x441 + _x443) + (1/2)*(_x145*phi_s_dot + _x296 + _x311 - _x315)*(-Ixy_pend*theta_p_dot + _x150*phi_s_dot + _x408 + _x410 + _x411 + _x421*_x81 - _x431 + _x432 - _x433 - _x435 - _x436) + (1/2)*(_x11*_x2*_x22*phi_s_dot - _x303 - _x328 - _x493)*(-Iyz_pend*theta_p_dot - Izz_pend*_x493 - _x174*_x255 + _x409 + _x412 + _x422 + _x447 - _x448 + _x449 + _x450 - _x451),
+        "potential_energy": -_x111*_x498 + _x138*_x464*_x99 - _x17*_x458*g + _x21*_x470 - _x22*_x469 - _x365*_x367 + _x365*_x497 + _x366*_x368 - _x367*_x369 - _x368*_x462 + _x369*_x497 + _x44*_x463*m_pend + _x457*_x496 + _x463*_x476 - _x467 + _x468*_x61 + _x469 + _x495*z_s - _x498*_x60 + (1/2)*c33*z_s**2 + (1/2)*c44*phi_s**2 + (1/2)*c55*theta_s**2,
         "outputs":
         [
-            -_x377*theta_p_dot,  # tau_pto_theta_p
-            _x378,  # P_pto_theta_p
-            _x380,  # P_elec_theta_p
-            _x383,  # P_load_theta_p
-            _x384,  # P_friction_theta_p
-            -_x385*phi_p_dot,  # tau_pto_phi_p
-            _x386,  # P_pto_phi_p
-            _x388,  # P_elec_phi_p
-            _x389,  # P_load_phi_p
-            _x390,  # P_friction_phi_p
-            _x378 + _x386,  # P_pto
-            _x380 + _x388,  # P_elec
-            _x383 + _x389,  # P_load
-            _x384 + _x390,  # P_friction
-            _x63 + _x84 + z_pend*(_x13*_x17*_x8 - _x29),  # cg_x
-            _x1*y_pp - _x144*_x6 + _x272*_x6 + z_pend*(-_x15 - _x20 - _x23*_x9),  # cg_y
-            _x1*_x144 - _x1*_x272 + _x6*y_pp + z_pend*(_x13*_x376 - _x193 + _x218) + z_s,  # cg_z
-            _x13*_x17*_x391*_x7*_x8*m_pend*z_pend + _x17*_x391*_x395*_x7*m_outer*z_outer + _x17*_x391*_x395*_x7*m_pend*z_pend + _x17*_x391*_x396*_x7*m_outer*z_outer + _x17*_x391*_x396*_x7*m_pend*z_pend + _x17*_x391*_x7*_x8*m_outer*z_outer - _x18*_x394 - _x282*_x392 - _x282*_x393 - _x395*_x399 - _x395*_x401 - _x395*_x402 - _x396*_x399 - _x396*_x401 - _x396*_x402,  # cg_shift_x
-            -_x395*_x403 - _x395*_x404 - _x396*_x403 - _x396*_x404,  # cg_shift_y
-            _x152*_x397 - _x394*_x395 - _x394*_x396 + _x395*_x406 - _x395*_x407 + _x395*_x408 + _x395*_x409 + _x396*_x406 - _x396*_x407 + _x396*_x408 + _x396*_x409 - _x398 + _x405*_x8 - _x405 - _x406,  # cg_shift_z
+            -_x499*theta_p_dot,  # tau_pto_theta_p
+            _x500,  # P_pto_theta_p
+            _x502,  # P_elec_theta_p
+            _x505,  # P_load_theta_p
+            _x506,  # P_friction_theta_p
+            -_x507*phi_p_dot,  # tau_pto_phi_p
+            _x508,  # P_pto_phi_p
+            _x510,  # P_elec_phi_p
+            _x511,  # P_load_phi_p
+            _x512,  # P_friction_phi_p
+            _x500 + _x508,  # P_pto
+            _x502 + _x510,  # P_elec
+            _x505 + _x511,  # P_load
+            _x506 + _x512,  # P_friction
+            _x146*x_pend + _x151*z_pend + _x2*z_pp + _x466 + _x7*x_pp,  # cg_x
+            _x0*_x40 - _x0*_x41 + _x4*y_pp + x_pend*(_x0*_x2*_x22 - _x102*_x4 - _x12*_x138) + y_pend*(_x11*_x4 - _x17*_x7) + z_pend*(-_x0*_x19*_x2 - _x12*_x24 - _x4*_x93),  # cg_y
+            _x0*y_pp + _x15*y_pend + _x27*z_pend + _x30*x_pend - _x4*_x40 + _x4*_x41 + z_s,  # cg_z
+            -_x1*_x19*_x520 + _x1*_x2*_x513*_x7*m_outer*z_outer + _x1*_x2*_x513*_x7*m_pend*z_pend + _x1*_x22*_x3*_x513*m_pend*x_pend - _x1*_x3*_x515 - _x1*_x522 - _x1*_x523 - _x1*_x524 - _x1*_x526 - _x1*_x527 + _x11*_x19*_x2*_x513*_x7*m_pend*x_pend + _x11*_x2*_x22*_x513*_x7*m_pend*z_pend + _x11*_x2*_x513*_x7*m_outer*z_outer + _x13*_x2*_x513*_x7*m_outer*y_outer + _x13*_x2*_x513*_x7*m_pend*y_pend - _x19*_x518*_x6 - _x19*_x519 + _x2*_x5*_x513*_x7*m_outer*z_outer + _x2*_x5*_x513*_x7*m_pend*z_pend - _x2*_x516 - _x2*_x517 + _x22*_x3*_x5*_x513*m_pend*x_pend + _x22*_x513*_x8*m_pend*x_pend - _x5*_x522 - _x5*_x523 - _x5*_x524 - _x5*_x526 - _x5*_x527 - _x515*_x6 - _x515*_x8,  # cg_shift_x
+            _x1*_x11*_x513*m_outer*y_outer + _x1*_x11*_x513*m_pend*y_pend - _x1*_x528 - _x1*_x532 - _x1*_x534 - _x1*_x535 + _x11*_x5*_x513*m_outer*y_outer + _x11*_x5*_x513*m_pend*y_pend - _x5*_x528 - _x5*_x529 - _x5*_x532 - _x5*_x534 - _x5*_x535 - _x530,  # cg_shift_y
+            -_x1*_x519 + _x1*_x536 - _x1*_x539 + _x1*_x540 + _x13*_x530*_x8 - _x3*_x531 + _x3*_x538 + _x5*_x536 - _x5*_x539 + _x5*_x540 - _x518*_x9 - _x520 - _x531*_x544 - _x531*_x9 - _x536 + _x537*_x84 + _x537*_x85 + _x538*_x9 + _x539 - _x540 + _x541*_x542 + _x541*_x543 + _x544*_x545 + _x544*_x546 + _x544*_x547 + _x544*_x548 + _x545*_x9 + _x546*_x9 + _x547*_x9 + _x548*_x9,  # cg_shift_z
             F3*z_s_dot + F4*phi_s_dot + F5*theta_s_dot,  # P_wave
-            _x412,  # P_hull
-            F3*z_s_dot + F4*phi_s_dot + F5*theta_s_dot - _x412,  # P_base
+            _x553,  # P_hull
+            F3*z_s_dot + F4*phi_s_dot + F5*theta_s_dot - _x553,  # P_base
         ],
         "constraints":
         [
-            _x0,
+            _x554,
             I44 + a44,
-            _x0*_x170 - (_x351 + _x353)**2,
+            _x554*(I55 + a55) - (_x549 + _x552)**2,
             I44 + I55 - I66,
             -I44 + I55 + I66,
-            I44 - I55 + I66,
+            I44 + I66 + _x188,
             -m_outer - m_pend + m_ship,
-            -_x414 - _x415 - _x416 - _x417 - _x418 + _x419 + _x420 + _x421 + _x422 - _x423*m_outer - _x423*m_pend - _x436 - _x447,
-            -_x436 + _x438 + _x439 + _x440 + _x441 - _x442 - _x443 - _x444 - _x445 - _x446 - _x448*m_outer - _x448*m_pend - _x449,
-            -_x12*_x62 + _x425 + _x426 + _x428 + _x429 - _x431 - _x432 - _x433 - _x434 - _x435 - _x447 - _x449 - _x450*m_outer - _x450*m_pend - _x58*m_ship - _x60*m_ship + _x77*m_outer*m_pend - _x78*m_ship + _x86*m_outer*m_pend - _x87*m_ship,
-            _x451,
-            _x452,
-            _x453,
-            _x451*_x452,
-            _x452*_x453,
-            _x451*_x453,
-            -1/8*Ixx_pend**3 - 1/4*Ixx_pend*Iyy_pend*Izz_pend - 1/8*Iyy_pend**3 - 1/8*Izz_pend**3 + _x454*_x455 + _x454*_x459 + _x455*_x456 + _x456*_x458 + _x457*_x458 + _x457*_x459,
-            _x460,
-            _x461,
-            _x462,
-            _x460*_x461,
-            _x461*_x462,
-            _x460*_x462,
-            -1/8*Ixx_outer**3 - 1/4*Ixx_outer*Iyy_outer*Izz_outer - 1/8*Iyy_outer**3 - 1/8*Izz_outer**3 + _x463*_x464 + _x463*_x468 + _x464*_x465 + _x465*_x467 + _x466*_x467 + _x466*_x468,
+            -_x194*_x569 + _x194*m_outer*m_pend - _x555 - _x557 - _x558 - _x560 - _x561 + _x562 + _x563 + _x564 + _x565 - _x566*_x567 + _x566*m_outer*m_pend - _x567*_x568 - _x567*_x571*x_pp - _x568*_x569 - _x570*_x571*x_pend - _x572*x_pend*x_pp - _x584 - _x596,
+            -_x198*_x567 + _x198*m_outer*m_pend - _x200*_x569 + _x200*m_outer*m_pend - _x567*_x597 - _x567*_x598*y_pp - _x569*_x597 - _x570*_x598*y_pend - _x572*y_pend*y_pp - _x584 + _x585 + _x586 + _x588 + _x590 - _x591 - _x592 - _x593 - _x594 - _x595 - _x599,
+            -_x195*_x569 + _x195*m_outer*m_pend - _x199*_x567 + _x199*m_outer*m_pend - _x567*_x600 - _x567*_x601*z_pp - _x569*_x600 - _x570*_x601*z_pend - _x572*z_pend*z_pp + _x573 + _x574 + _x576 + _x578 - _x579 - _x580 - _x581 - _x582 - _x583 - _x596 - _x599,
+            _x602,
+            _x603,
+            _x604,
+            _x602*_x603 - _x605,
+            _x603*_x604 - _x606,
+            _x602*_x604 - _x607,
+            -1/8*Ixx_pend**3 - 1/4*Ixx_pend*Iyy_pend*Izz_pend + (1/2)*Ixx_pend*_x606 + (1/8)*Ixx_pend*_x608 + (1/8)*Ixx_pend*_x609 - Ixy_pend*Ixz_pend*_x452 - 1/8*Iyy_pend**3 + (1/2)*Iyy_pend*_x607 + (1/8)*Iyy_pend*_x609 + (1/8)*Iyy_pend*_x610 - 1/8*Izz_pend**3 + (1/2)*Izz_pend*_x605 + (1/8)*Izz_pend*_x608 + (1/8)*Izz_pend*_x610 - _x559*_x605 - _x559*_x607 - _x577*_x606 - _x577*_x607 - _x589*_x605 - _x589*_x606,
+            _x611,
+            _x612,
+            _x613,
+            _x611*_x612 - _x614,
+            _x612*_x613 - _x615,
+            _x611*_x613 - _x616,
+            -1/8*Ixx_outer**3 - 1/4*Ixx_outer*Iyy_outer*Izz_outer + (1/2)*Ixx_outer*_x615 + (1/8)*Ixx_outer*_x617 + (1/8)*Ixx_outer*_x618 - 2*Ixy_outer*Ixz_outer*Iyz_outer - 1/8*Iyy_outer**3 + (1/2)*Iyy_outer*_x616 + (1/8)*Iyy_outer*_x618 + (1/8)*Iyy_outer*_x619 - 1/8*Izz_outer**3 + (1/2)*Izz_outer*_x614 + (1/8)*Izz_outer*_x617 + (1/8)*Izz_outer*_x619 - _x556*_x614 - _x556*_x616 - _x575*_x615 - _x575*_x616 - _x587*_x614 - _x587*_x615,
         ],
         "singularities":
         [],

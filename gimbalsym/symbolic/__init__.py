@@ -15,6 +15,7 @@ from .model import (
     build_model,
     pivot_inputs,
 )
+from .tmt import RigidBodyLagrangian
 
 __all__ = [
     "Constraint",
@@ -27,6 +28,7 @@ __all__ = [
     "Output",
     "PointMass",
     "RigidBody",
+    "RigidBodyLagrangian",
     "Singularity",
     "SmoothSign",
     "ViscousDamping",

@@ -21,6 +21,7 @@ from typing import Any, Protocol
 import sympy as sp
 
 from .simplify import simplify_expression, simplify_matrix
+from .tmt import RigidBodyLagrangian, body_terms
 
 DOT = "_dot"
 DDOT = "_ddot"
@@ -201,7 +202,7 @@ def _split_energy(lagrangian: sp.Expr, velocities: Iterable[sp.Expr]) -> tuple[s
 
 
 def derive(
-    lagrangian: sp.Expr | Mapping[sp.Expr, sp.Expr],
+    lagrangian: sp.Expr | Mapping[sp.Expr, sp.Expr] | RigidBodyLagrangian,
     coordinates: Sequence[sp.Expr],
     *,
     forces: Sequence[GeneralisedForce] | Mapping[sp.Expr, sp.Expr] = (),
@@ -222,7 +223,10 @@ def derive(
     lagrangian
         One Lagrangian ``L(q, qd, t)`` [J], or a mapping ``{q_i: L_i}`` giving each
         coordinate's equation its own Lagrangian (the thesis's per-plane gimbal,
-        eqs 5.13-5.14).
+        eqs 5.13-5.14), or a :class:`~.tmt.RigidBodyLagrangian` ``sum_b T_b + rest``
+        whose rigid bodies' share of the equations comes from their body-axes
+        kinematics (the TMT identity; same equations, far cheaper for general bodies on
+        a rotating base).
     coordinates
         Generalised coordinates as functions of time, e.g. ``dynamicsymbols('theta')``.
     forces
@@ -258,6 +262,9 @@ def derive(
     if len({_name(q) for q in coordinates}) != len(coordinates):
         raise ValueError("coordinate names must be unique")
 
+    bodies: tuple = ()
+    if isinstance(lagrangian, RigidBodyLagrangian):
+        bodies, lagrangian = lagrangian.bodies, lagrangian.rest
     per_coordinate = isinstance(lagrangian, Mapping)
     if per_coordinate:
         missing = [q for q in coordinates if q not in lagrangian]
@@ -271,6 +278,8 @@ def derive(
     else:
         L = sp.sympify(lagrangian)
         lagr = {q: L for q in coordinates}
+    if bodies and per_coordinate:
+        raise ValueError("a RigidBodyLagrangian is one Lagrangian, not one per coordinate")
 
     # Generalised forces (and any kinetic energy they carry, e.g. generator rotors).
     Q = {q: sp.S.Zero for q in coordinates}
@@ -370,6 +379,14 @@ def derive(
     if simplify:
         M, f, Qm = simplify_matrix(M), simplify_matrix(f), simplify_matrix(Qm)
         T, V, P_in = (simplify_expression(e) for e in (T, V, P_in))
+    if bodies:  # assembled unexpanded: expanding the sums is what made L expensive
+        terms = body_terms(bodies, speeds=qds, accelerations=qdds,
+                           input_speeds=[plain[w.diff(t)] for w in prescribed],
+                           to_plain=to_plain, simplify=simplify)
+        M, f = M + terms.mass_matrix, f + terms.forcing
+        if kinetic_energy is None:
+            T = terms.kinetic_energy + T
+        P_in += sp.Add(*(lam * plain[w.diff(t)] for lam, w in zip(terms.reactions, prescribed)))
 
     known = set(qs) | set(qds) | set(qdds) | set(us) | {t}
     free = set().union(*(sp.sympify(e).free_symbols for e in (M, f, T, V, P_in))) - known
