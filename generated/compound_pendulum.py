@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: 338248f6e19d9c4ae53359b9b89c7541261f3a5977506bc70ba5cf2f56364a84
+# source-sha256: f7da096c45254dae3879f9cc1b2eff155b1fe2c1a209c02c8e16ac2d5043b766
 # content-sha256: a73c1f955169ae0f3a76411f564cb927f6156441d93ce2ea43322959c4227597
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 

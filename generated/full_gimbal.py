@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: d33f92f675c9839ab1a9b4608ab97624c548600468fc0004fea86dc64a205d85
+# source-sha256: 3fa1057638929899ff19277a3d1f7078406aedec0ecba355e6190cc4e5c087d7
 # content-sha256: 97252dcee37e79989a0546d864f2899f51e80bdbc4f5de4d0425b8abf2541c73
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 

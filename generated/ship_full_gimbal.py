@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: 30b868f89bf913ff026b3bcdbee80db4cf4495c8e779bd8def26fb9bdc58106f
+# source-sha256: 835298dc1be70f1b4eb6e2132d8c566e34c40b4aae6cd706d66660e9ac64cc3d
 # content-sha256: bd1ae64bce8bb7c2354893e870d13cfbf230ed220b8534ff3e6b7ce114895ede
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 

@@ -278,8 +278,6 @@ def derive(
     else:
         L = sp.sympify(lagrangian)
         lagr = {q: L for q in coordinates}
-    if bodies and per_coordinate:
-        raise ValueError("a RigidBodyLagrangian is one Lagrangian, not one per coordinate")
 
     # Generalised forces (and any kinetic energy they carry, e.g. generator rotors).
     Q = {q: sp.S.Zero for q in coordinates}

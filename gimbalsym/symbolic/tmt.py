@@ -50,7 +50,11 @@ class RigidBodyLagrangian:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "bodies", tuple(self.bodies))
-        object.__setattr__(self, "rest", sp.sympify(self.rest))
+        rest = sp.sympify(self.rest)
+        if not isinstance(rest, sp.Expr):
+            raise TypeError(f"rest of a RigidBodyLagrangian must be one expression, got "
+                            f"{type(self.rest).__name__}")
+        object.__setattr__(self, "rest", rest)
         for b in self.bodies:
             if b.inertia.has(b.frame.time):
                 raise ValueError(f"body {b.name!r}: the inertia tensor must be constant")
