@@ -1,17 +1,24 @@
 """Benchmark: catalogue derivation + code generation, and full_gimbal ode evaluations.
 
-Run: ``python benchmarks/bench_codegen.py``.  Reports, in one run and side by side:
+Run: ``python benchmarks/bench_codegen.py [--expanded-general]``.  Reports, in one run and
+side by side:
 
 1. seconds to derive and write every catalogue artefact (goal <= 30 s);
-2. evaluations per second of full_gimbal's ``ode`` for a batch of states:
+2. ``ship_full_gimbal`` derive + write: the catalogue derivation (general bodies through
+   ``RigidBodyLagrangian``, the TMT identity) against the previous one (principal bodies,
+   the expanded Lagrangian differentiated) and, with ``--expanded-general``, against the
+   general bodies through the expanded Lagrangian (minutes);
+3. evaluations per second of full_gimbal's ``ode`` for a batch of states:
    CasADi VM, compiled C, and the baseline ``sympy.lambdify`` (numpy) of the same
    expressions, both point by point and vectorised over the batch.
 """
 
 from __future__ import annotations
 
+import argparse
 import tempfile
 import time
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -27,7 +34,49 @@ def _rate(fn, n_evals: int, repeat: int = 3) -> float:
     return n_evals / best
 
 
+@contextmanager
+def _derivation_variant(*, expanded: bool, principal: bool):
+    """``ship_full_gimbal`` as before: Lagrangian expanded, and/or bodies made principal."""
+    from gimbalsym.paths import import_derivation
+    from gimbalsym.symbolic import RigidBodyLagrangian
+
+    mod = import_derivation("ship_full_gimbal")
+    derive, body_symbols = mod.derive, mod._body_symbols
+
+    def derive_expanded(L, *args, **kwargs):
+        return derive(L.expression() if isinstance(L, RigidBodyLagrangian) else L,
+                      *args, **kwargs)
+
+    def principal_symbols(label):  # CG on the z axis, no products of inertia
+        m, cg, comps = body_symbols(label)
+        return m, (0, 0, cg[2]), {c: v if c[1] == c[2] else 0 for c, v in comps.items()}
+
+    if expanded:
+        mod.derive = derive_expanded
+    if principal:
+        mod._body_symbols = principal_symbols
+    try:
+        yield
+    finally:
+        mod.derive, mod._body_symbols = derive, body_symbols
+
+
+def _time_ship_full_gimbal(directory: Path) -> tuple[float, float]:
+    """Seconds to derive and to write ``ship_full_gimbal`` (``(derive, write)``)."""
+    from gimbalsym.codegen.generate import define_catalogue_model, write_artefact
+
+    t0 = time.perf_counter()
+    defn = define_catalogue_model("ship_full_gimbal")
+    t1 = time.perf_counter()
+    write_artefact(defn, directory, source="benchmark")
+    return t1 - t0, time.perf_counter() - t1
+
+
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--expanded-general", action="store_true",
+                        help="also time general bodies through the expanded Lagrangian")
+    args = parser.parse_args()
     import gimbalsym
     from gimbalsym.codegen.generate import define_catalogue_model, regenerate
 
@@ -39,6 +88,20 @@ def main() -> None:
     for f in files:
         print(f"  {f.name:<28} {f.seconds:6.2f} s")
     print(f"  total {total:.2f} s (goal <= 30 s)")
+
+    variants = [("general bodies, RigidBodyLagrangian (catalogue)", False, False),
+                ("principal bodies, expanded Lagrangian (previous)", True, True)]
+    if args.expanded_general:
+        variants.append(("general bodies, expanded Lagrangian", True, False))
+    print("\n## ship_full_gimbal derive + write, same run")
+    times = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for label, expanded, principal in variants:
+            with _derivation_variant(expanded=expanded, principal=principal):
+                d, w = _time_ship_full_gimbal(Path(tmp))
+            times.append(d + w)
+            print(f"  {label:<50} derive {d:7.2f} s  write {w:6.2f} s  total {d + w:7.2f} s"
+                  f"   x{(d + w) / times[0]:6.2f} vs catalogue")
 
     m = gimbalsym.load_model("full_gimbal")
     mc = m.compiled()

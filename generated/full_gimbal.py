@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: 3fa1057638929899ff19277a3d1f7078406aedec0ecba355e6190cc4e5c087d7
+# source-sha256: 300ff75b640274869d2e4d8c92aea2da1d2f2586f365c0f8f043009a459030cf
 # content-sha256: 97252dcee37e79989a0546d864f2899f51e80bdbc4f5de4d0425b8abf2541c73
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 

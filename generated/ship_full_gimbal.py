@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: 835298dc1be70f1b4eb6e2132d8c566e34c40b4aae6cd706d66660e9ac64cc3d
-# content-sha256: bd1ae64bce8bb7c2354893e870d13cfbf230ed220b8534ff3e6b7ce114895ede
+# source-sha256: f3a6155ce957b809c3f5d34f6b18c973f6122197c0811933500f65d88ec25526
+# content-sha256: 5e6e5a0700984cddc5302c629a13133873c0a182e688f646dfa07274c52f90f6
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 
 Produced from derivations/ship_full_gimbal.py by gimbalsym's code generator; the
@@ -796,107 +796,107 @@ def build(q, qd, qdd, u, p):
     _x12 = _x0*_x11
     _x13 = sin(phi_p)
     _x14 = _x4*_x7
-    _x15 = _x12 + _x13*_x14
-    _x16 = _x15**2
-    _x17 = _x0*_x13
-    _x18 = _x11*_x4*_x7 - _x17
-    _x19 = sin(theta_p)
-    _x20 = _x2*_x4
-    _x21 = _x19*_x20
-    _x22 = cos(theta_p)
-    _x23 = _x17*_x22
-    _x24 = _x22*_x7
-    _x25 = _x11*_x4
-    _x26 = _x24*_x25
-    _x27 = _x21 - _x23 + _x26
-    _x28 = _x17*_x19
-    _x29 = _x20*_x22
-    _x30 = _x11*_x19*_x4*_x7 - _x28 - _x29
-    _x31 = _x7*y_outer
-    _x32 = _x7*y_pp
-    _x33 = _x31 + _x32
-    _x34 = _x2*y_outer
-    _x35 = _x2*y_pp
-    _x36 = -_x34 - _x35
-    _x37 = _x2*x_outer
-    _x38 = _x7*z_outer
-    _x39 = -_x38
-    _x40 = _x2*x_pp
-    _x41 = _x7*z_pp
-    _x42 = _x40 - _x41
-    _x43 = _x37 + _x39 + _x42
-    _x44 = _x7*y_pend
-    _x45 = _x32 + _x44
-    _x46 = _x2*y_pend
-    _x47 = -_x35 - _x46
-    _x48 = _x2*x_pend
-    _x49 = _x7*z_pend
-    _x50 = _x42 + _x48 - _x49
-    _x51 = _x11*_x34
-    _x52 = _x13*_x2*z_outer - _x35 - _x51
-    _x53 = _x11*_x41
-    _x54 = _x11*_x37 + _x11*_x40 + _x13*_x32 + _x39 - _x53
-    _x55 = _x11*_x32
-    _x56 = _x13*_x41
-    _x57 = _x13*_x37
-    _x58 = _x13*_x40
-    _x59 = _x31 + _x55 + _x56 - _x57 - _x58
-    _x60 = _x19*x_pend
-    _x61 = _x22*_x49
-    _x62 = _x11*z_pend
-    _x63 = _x19*_x2
-    _x64 = _x62*_x63
-    _x65 = _x11*_x2*_x22*x_pend + _x11*_x2*x_pp + _x13*_x7*y_pp - _x53 - _x60*_x7 - _x61 - _x64
-    _x66 = _x22*_x44
-    _x67 = _x19*_x35
-    _x68 = _x13*_x48
-    _x69 = _x11*_x19
-    _x70 = _x22*_x55
-    _x71 = _x22*_x56
-    _x72 = _x22*_x58
-    _x73 = _x46*_x69 + _x66 + _x67 - _x68 + _x70 + _x71 - _x72
-    _x74 = _x19*_x44
-    _x75 = _x13*_x2
-    _x76 = _x75*z_pend
-    _x77 = _x22*_x35
-    _x78 = _x19*_x55
-    _x79 = _x19*_x56
-    _x80 = _x19*_x58
-    _x81 = _x11*_x22
-    _x82 = -_x46*_x81 + _x74 + _x76 - _x77 + _x78 + _x79 - _x80
-    _x83 = -m_outer*(_x0*_x43 + _x14*_x33 - _x20*_x36) + m_outer*(_x15*_x54 + _x18*_x59 - _x20*_x52) - m_pend*(_x0*_x50 + _x14*_x45 - _x20*_x47) + m_pend*(_x15*_x65 + _x27*_x73 + _x30*_x82)
-    _x84 = _x13*y_outer
-    _x85 = _x11*z_outer
-    _x86 = _x84 + _x85 + z_pp
-    _x87 = _x13*x_outer
-    _x88 = _x13*x_pp
-    _x89 = -_x87 - _x88
-    _x90 = _x11*x_outer
-    _x91 = _x11*x_pp
-    _x92 = -_x90 - _x91
-    _x93 = _x13*_x22
-    _x94 = _x13*_x19*z_pend - _x88 - _x93*x_pend
-    _x95 = _x22*z_pp
-    _x96 = _x93*y_pend
-    _x97 = _x19*_x91
-    _x98 = _x62 + _x95 + _x96 - _x97
-    _x99 = _x11*x_pend
-    _x100 = _x19*z_pp
-    _x101 = _x22*_x91
-    _x102 = _x13*_x19
-    _x103 = _x102*y_pend
-    _x104 = -_x100 - _x101 - _x103 - _x99
+    _x15 = _x13*_x14
+    _x16 = _x12 + _x15
+    _x17 = _x16**2
+    _x18 = _x0*_x13
+    _x19 = _x11*_x4*_x7 - _x18
+    _x20 = sin(theta_p)
+    _x21 = _x2*_x4
+    _x22 = _x20*_x21
+    _x23 = cos(theta_p)
+    _x24 = _x18*_x23
+    _x25 = _x23*_x7
+    _x26 = _x11*_x4
+    _x27 = _x25*_x26
+    _x28 = _x22 - _x24 + _x27
+    _x29 = _x18*_x20
+    _x30 = _x21*_x23
+    _x31 = _x11*_x20*_x4*_x7 - _x29 - _x30
+    _x32 = _x7*y_outer
+    _x33 = _x7*y_pp
+    _x34 = _x32 + _x33
+    _x35 = _x2*y_outer
+    _x36 = _x2*y_pp
+    _x37 = -_x35 - _x36
+    _x38 = _x2*x_outer
+    _x39 = _x7*z_outer
+    _x40 = -_x39
+    _x41 = _x2*x_pp
+    _x42 = _x7*z_pp
+    _x43 = _x41 - _x42
+    _x44 = _x38 + _x40 + _x43
+    _x45 = _x7*y_pend
+    _x46 = _x33 + _x45
+    _x47 = _x2*y_pend
+    _x48 = -_x36 - _x47
+    _x49 = _x2*x_pend
+    _x50 = _x7*z_pend
+    _x51 = _x43 + _x49 - _x50
+    _x52 = _x11*_x35
+    _x53 = _x13*_x2*z_outer - _x36 - _x52
+    _x54 = _x11*_x41
+    _x55 = _x13*_x33
+    _x56 = _x11*_x42
+    _x57 = _x11*_x38 + _x40 + _x54 + _x55 - _x56
+    _x58 = _x11*_x33
+    _x59 = _x13*_x42
+    _x60 = _x13*_x38
+    _x61 = _x13*_x41
+    _x62 = _x32 + _x58 + _x59 - _x60 - _x61
+    _x63 = _x20*x_pend
+    _x64 = _x23*_x50
+    _x65 = _x11*z_pend
+    _x66 = _x2*_x20
+    _x67 = _x11*_x2*_x23*x_pend + _x11*_x2*x_pp + _x13*_x7*y_pp - _x56 - _x63*_x7 - _x64 - _x65*_x66
+    _x68 = _x23*_x45
+    _x69 = _x20*_x36
+    _x70 = _x13*_x49
+    _x71 = _x11*_x20
+    _x72 = _x23*_x58
+    _x73 = _x23*_x59
+    _x74 = _x23*_x61
+    _x75 = _x47*_x71 + _x68 + _x69 - _x70 + _x72 + _x73 - _x74
+    _x76 = _x20*_x45
+    _x77 = _x13*_x2
+    _x78 = _x77*z_pend
+    _x79 = _x23*_x36
+    _x80 = _x20*_x58
+    _x81 = _x20*_x59
+    _x82 = _x20*_x61
+    _x83 = _x11*_x23
+    _x84 = -_x47*_x83 + _x76 + _x78 - _x79 + _x80 + _x81 - _x82
+    _x85 = -m_outer*(_x0*_x44 + _x14*_x34 - _x21*_x37) + m_outer*(_x16*_x57 + _x19*_x62 - _x21*_x53) - m_pend*(_x0*_x51 + _x14*_x46 - _x21*_x48) + m_pend*(_x16*_x67 + _x28*_x75 + _x31*_x84)
+    _x86 = _x13*y_outer
+    _x87 = _x11*z_outer
+    _x88 = _x86 + _x87 + z_pp
+    _x89 = _x13*x_outer
+    _x90 = _x13*x_pp
+    _x91 = -_x89 - _x90
+    _x92 = _x11*x_outer
+    _x93 = _x11*x_pp
+    _x94 = -_x92 - _x93
+    _x95 = _x13*_x23
+    _x96 = _x13*_x20*z_pend - _x90 - _x95*x_pend
+    _x97 = _x23*z_pp
+    _x98 = _x20*_x93
+    _x99 = _x65 + _x95*y_pend + _x97 - _x98
+    _x100 = _x11*x_pend
+    _x101 = _x20*z_pp
+    _x102 = _x23*_x93
+    _x103 = _x13*_x20
+    _x104 = -_x100 - _x101 - _x102 - _x103*y_pend
     _x105 = z_outer + z_pp
     _x106 = -x_outer - x_pp
     _x107 = z_pend + z_pp
     _x108 = -x_pend - x_pp
-    _x109 = -m_outer*(-_x105*_x20 + _x106*_x14) + m_outer*(_x15*_x89 + _x18*_x92 - _x20*_x86) - m_pend*(-_x107*_x20 + _x108*_x14) + m_pend*(_x104*_x27 + _x15*_x94 + _x30*_x98)
-    _x110 = m_pend*(_x27*x_pend - _x30*z_pend)
-    _x111 = _x22*z_pend
-    _x112 = -_x111 - _x60
-    _x113 = _x22*y_pend
-    _x114 = _x19*y_pend
-    _x115 = m_outer*(-_x15*z_outer + _x18*y_outer) + m_pend*(_x112*_x15 + _x113*_x27 + _x114*_x30)
+    _x109 = -m_outer*(-_x105*_x21 + _x106*_x14) + m_outer*(_x16*_x91 + _x19*_x94 - _x21*_x88) - m_pend*(-_x107*_x21 + _x108*_x14) + m_pend*(_x104*_x28 + _x16*_x96 + _x31*_x99)
+    _x110 = m_pend*(_x28*x_pend - _x31*z_pend)
+    _x111 = _x23*z_pend
+    _x112 = -_x111 - _x63
+    _x113 = _x23*y_pend
+    _x114 = _x20*y_pend
+    _x115 = m_outer*(-_x16*z_outer + _x19*y_outer) + m_pend*(_x112*_x16 + _x113*_x28 + _x114*_x31)
     _x116 = I44*_x8
     _x117 = I66*_x3
     _x118 = Ixx_outer*_x7
@@ -907,570 +907,425 @@ def build(q, qd, qdd, u, p):
     _x123 = Izz_outer*_x2
     _x124 = Ixz_pend*_x7
     _x125 = Izz_pend*_x2
-    _x126 = Ixy_outer*_x75
-    _x127 = _x11*_x119
-    _x128 = _x118 + _x126 + _x127
-    _x129 = Ixy_outer*_x7
-    _x130 = Iyy_outer*_x75
-    _x131 = Iyz_outer*_x2
-    _x132 = _x11*_x131
-    _x133 = _x13*_x131
-    _x134 = _x11*_x123
-    _x135 = _x11*_x2
-    _x136 = Ixy_pend*_x24
-    _x137 = Iyy_pend*_x75
-    _x138 = _x19*_x7
-    _x139 = Iyz_pend*_x138
-    _x140 = Ixy_pend*_x11
-    _x141 = _x140*_x63
-    _x142 = Iyz_pend*_x11
-    _x143 = _x2*_x22
-    _x144 = _x142*_x143
-    _x145 = _x135*_x19
-    _x146 = _x145 + _x24
-    _x147 = Ixx_pend*_x24
-    _x148 = Ixy_pend*_x75
-    _x149 = _x124*_x19
-    _x150 = Ixx_pend*_x145
-    _x151 = _x11*_x2*_x22 - _x138
-    _x152 = Ixz_pend*_x24
-    _x153 = Iyz_pend*_x2
-    _x154 = _x13*_x153
-    _x155 = Izz_pend*_x138
-    _x156 = _x121*_x69
-    _x157 = Ixy_pend*_x7
-    _x158 = Ixy_outer*_x11
-    _x159 = Ixz_outer*_x13
-    _x160 = _x158 - _x159
-    _x161 = Iyy_outer*_x11
-    _x162 = Iyz_outer*_x13
-    _x163 = _x161 - _x162
-    _x164 = Iyz_outer*_x11
-    _x165 = Izz_outer*_x13
-    _x166 = _x164 - _x165
-    _x167 = Iyy_pend*_x11
-    _x168 = Ixy_pend*_x102 + Iyz_pend*_x93 - _x167
-    _x169 = -_x168
-    _x170 = Ixx_pend*_x102
-    _x171 = Ixz_pend*_x22
-    _x172 = _x13*_x171
-    _x173 = Ixy_pend*_x11 - _x170 - _x172
-    _x174 = Ixz_pend*_x19
-    _x175 = _x13*_x174
-    _x176 = Izz_pend*_x93
-    _x177 = Iyz_pend*_x11 - _x175 - _x176
-    _x178 = -_x129 - _x131 + _x135*_x166 + _x146*_x173 + _x151*_x177 - _x153 - _x157 + _x160*_x7 + _x163*_x75 + _x169*_x75 - m_outer*(_x105*_x36 + _x106*_x33) + m_outer*(_x52*_x86 + _x54*_x89 + _x59*_x92) - m_pend*(_x107*_x47 + _x108*_x45) + m_pend*(_x104*_x73 + _x65*_x94 + _x82*_x98)
-    _x179 = -Ixy_pend*_x146 - Iyz_pend*_x151 - _x137 + m_pend*(_x73*x_pend - _x82*z_pend)
-    _x180 = Ixx_pend*_x22
-    _x181 = -_x174 + _x180
-    _x182 = Izz_pend*_x19
-    _x183 = _x171 - _x182
-    _x184 = Ixy_pend*_x22
-    _x185 = Iyz_pend*_x19
-    _x186 = _x184 - _x185
-    _x187 = _x128 + _x146*_x181 + _x151*_x183 + _x186*_x75 + m_outer*(-_x54*z_outer + _x59*y_outer) + m_pend*(_x112*_x65 + _x113*_x73 + _x114*_x82)
-    _x188 = -I55
-    _x189 = _x168 + m_pend*(_x104*x_pend - _x98*z_pend)
-    _x190 = -_x102*_x181 + _x11*_x186 + _x160 - _x183*_x93 + m_outer*(-_x89*z_outer + _x92*y_outer) + m_pend*(_x104*_x113 + _x112*_x94 + _x114*_x98)
-    _x191 = N_gear**2
-    _x192 = J_gen*_x191
-    _x193 = _x192*n_gen_theta_p
-    _x194 = x_pend**2
-    _x195 = z_pend**2
-    _x196 = -_x184 + _x185 + m_pend*(_x113*x_pend - _x114*z_pend)
-    _x197 = _x192*n_gen_phi_p
-    _x198 = y_outer**2
-    _x199 = z_outer**2
-    _x200 = y_pend**2
-    _x201 = _x19**2
-    _x202 = _x22**2
-    _x203 = b35*theta_s_dot
-    _x204 = c35*theta_s
-    _x205 = phi_s_dot*z_s_dot
-    _x206 = _x205*_x4
-    _x207 = _x206*_x3 + _x206*_x8 - _x4*phi_s_dot*z_s_dot
-    _x208 = theta_s_dot**2
-    _x209 = _x208*z_outer
-    _x210 = phi_s_dot**2
-    _x211 = _x210*_x8
-    _x212 = _x211*z_outer
-    _x213 = _x208*z_pp
-    _x214 = _x211*z_pp
-    _x215 = -_x2*_x210*_x7*x_pp + _x213 + _x214
-    _x216 = _x2*_x210*_x7*x_outer - _x209 - _x212 - _x215
-    _x217 = _x208*x_outer
-    _x218 = _x210*_x3
-    _x219 = _x218*x_outer
-    _x220 = _x208*x_pp
-    _x221 = _x218*x_pp
-    _x222 = -_x2*_x210*_x7*z_pp + _x220 + _x221
-    _x223 = _x2*_x210*_x7*z_outer - _x217 - _x219 - _x222
-    _x224 = _x210*y_outer
-    _x225 = _x224*_x8
-    _x226 = _x224*_x3
-    _x227 = _x210*y_pp
-    _x228 = _x227*_x8
-    _x229 = _x227*_x3
-    _x230 = -2*_x2*phi_s_dot*theta_s_dot*z_pp + _x207 + _x228 + _x229 - 2*_x7*phi_s_dot*theta_s_dot*x_pp
-    _x231 = 2*_x2*phi_s_dot*theta_s_dot*z_outer - _x225 - _x226 - _x230 + 2*_x7*phi_s_dot*theta_s_dot*x_outer
-    _x232 = _x208*z_pend
-    _x233 = _x211*z_pend
-    _x234 = _x2*_x210*_x7*x_pend - _x215 - _x232 - _x233
-    _x235 = _x208*x_pend
-    _x236 = _x218*x_pend
-    _x237 = _x2*_x210*_x7*z_pend - _x222 - _x235 - _x236
-    _x238 = _x211*y_pend
-    _x239 = _x218*y_pend
-    _x240 = 2*_x2*phi_s_dot*theta_s_dot*z_pend - _x230 - _x238 - _x239 + 2*_x7*phi_s_dot*theta_s_dot*x_pend
-    _x241 = phi_p_dot**2
-    _x242 = _x34*phi_s_dot
-    _x243 = _x242*theta_s_dot
-    _x244 = _x38*phi_s_dot
-    _x245 = 2*phi_p_dot
-    _x246 = _x11**2
-    _x247 = _x11*_x208
-    _x248 = _x87*theta_s_dot
-    _x249 = _x7*phi_s_dot
-    _x250 = 2*_x249
-    _x251 = _x88*theta_s_dot
-    _x252 = theta_s_dot*z_pp
-    _x253 = _x75*phi_s_dot
-    _x254 = _x13**2
-    _x255 = _x13*theta_s_dot
-    _x256 = _x2*phi_s_dot
-    _x257 = 2*_x256
-    _x258 = _x218*_x254
-    _x259 = _x11*_x13*_x210*_x3*y_outer + _x11*_x2*_x210*_x7*x_outer + _x11*_x2*_x210*_x7*x_pp - _x11*_x213 - _x11*_x214 - _x13*_x206 + _x13*_x210*_x3*y_pp + _x13*_x210*_x8*y_pp + _x13*_x3*_x4*phi_s_dot*z_s_dot + _x13*_x4*_x8*phi_s_dot*z_s_dot + _x2*_x246*phi_s_dot*theta_s_dot*y_outer - _x209*_x246 - _x212 - _x241*z_outer - _x243*_x254 - _x243 - _x244*_x245 - _x247*_x84 - _x248*_x250 - _x250*_x251 - 2*_x252*_x253 - _x255*_x257*_x85 - _x258*z_outer
-    _x260 = _x13*_x213
-    _x261 = _x31*phi_s_dot
-    _x262 = -_x11*_x4*phi_s_dot*z_s_dot
-    _x263 = _x208*_x254
-    _x264 = _x13*_x208
-    _x265 = _x11*_x229
-    _x266 = _x11*_x228
-    _x267 = _x13*_x214
-    _x268 = _x205*_x25
-    _x269 = _x268*_x3
-    _x270 = _x268*_x8
-    _x271 = 2*_x11*_x13*_x2*phi_s_dot*theta_s_dot*y_outer + _x11*_x13*_x210*_x3*z_outer + 2*_x11*_x2*phi_s_dot*theta_s_dot*z_pp + 2*_x11*_x7*phi_s_dot*theta_s_dot*x_outer + 2*_x11*_x7*phi_s_dot*theta_s_dot*x_pp + _x13*_x2*_x210*_x7*x_outer + _x13*_x2*_x210*_x7*x_pp + _x2*_x246*phi_s_dot*theta_s_dot*z_outer + _x2*phi_s_dot*theta_s_dot*z_outer - _x225 - _x226*_x246 - _x241*y_outer - _x245*_x261 - _x254*_x256*theta_s_dot*z_outer - _x260 - _x262 - _x263*y_outer - _x264*_x85 - _x265 - _x266 - _x267 - _x269 - _x270
-    _x272 = _x32*phi_s_dot
-    _x273 = _x272*theta_s_dot
-    _x274 = phi_p_dot*z_outer
-    _x275 = 2*_x255
-    _x276 = theta_s_dot*z_s_dot
-    _x277 = _x220*_x254
-    _x278 = _x220*_x246
-    _x279 = _x0*z_s_dot
-    _x280 = _x256*_x279
-    _x281 = _x221*_x254
-    _x282 = _x221*_x246
-    _x283 = _x0*_x2*phi_s_dot*z_s_dot + _x11*_x2*_x210*_x7*z_outer + 2*_x11*_x2*phi_p_dot*phi_s_dot*z_outer + 2*_x11*phi_p_dot*theta_s_dot*y_outer + _x13*_x2*_x210*_x7*y_outer + 2*_x13*_x2*phi_p_dot*phi_s_dot*y_outer - _x14*_x276 + _x2*_x210*_x246*_x7*z_pp + _x2*_x210*_x254*_x7*z_pp - _x217*_x246 - _x217*_x254 - _x219*_x246 - _x219*_x254 - _x246*_x280 + _x246*_x4*_x7*theta_s_dot*z_s_dot + _x246*_x7*phi_s_dot*theta_s_dot*y_pp - _x254*_x280 + _x254*_x4*_x7*theta_s_dot*z_s_dot + _x254*_x7*phi_s_dot*theta_s_dot*y_pp - _x273 - _x274*_x275 - _x277 - _x278 - _x281 - _x282
-    _x284 = theta_p_dot**2
-    _x285 = _x255*phi_p_dot
-    _x286 = _x285*z_pend
-    _x287 = _x46*phi_s_dot
-    _x288 = _x19*theta_s_dot
-    _x289 = _x287*_x288
-    _x290 = _x201*_x241
-    _x291 = _x19*_x241
-    _x292 = _x276*_x4
-    _x293 = _x201*phi_p_dot
-    _x294 = _x49*phi_s_dot
-    _x295 = _x19*_x294
-    _x296 = _x22*phi_p_dot
-    _x297 = 2*_x296
-    _x298 = _x275*_x296
-    _x299 = _x68*phi_s_dot
-    _x300 = _x11*theta_s_dot
-    _x301 = 2*_x300
-    _x302 = _x299*_x301
-    _x303 = _x138*phi_s_dot
-    _x304 = _x255*_x257
-    _x305 = _x256*phi_p_dot
-    _x306 = _x201*_x211
-    _x307 = _x202*_x254
-    _x308 = _x11*_x211
-    _x309 = _x279*phi_s_dot
-    _x310 = _x143*_x309
-    _x311 = _x24*phi_s_dot
-    _x312 = _x275*_x311
-    _x313 = _x135*_x210
-    _x314 = _x143*_x62*phi_s_dot
-    _x315 = _x19*_x255
-    _x316 = 2*_x315
-    _x317 = _x202*_x246
-    _x318 = _x0*_x2*_x22*phi_s_dot*z_s_dot - _x100*_x247 - _x100*_x304 - _x100*_x308 - _x102*_x206 - _x103*_x247 + _x11*_x13*_x19*_x210*_x3*y_pend + 2*_x11*_x13*_x2*_x202*phi_s_dot*theta_s_dot*x_pend + 2*_x11*_x19*_x2*_x210*_x22*_x7*x_pend + _x11*_x19*_x2*_x210*_x7*x_pp + 2*_x11*_x19*_x2*_x22*phi_p_dot*phi_s_dot*x_pend + _x11*_x2*_x202*_x210*_x7*z_pend + _x11*_x2*_x202*phi_p_dot*phi_s_dot*z_pend + _x11*_x2*phi_p_dot*phi_s_dot*z_pend + 2*_x11*_x22*phi_p_dot*theta_s_dot*y_pend + 2*_x11*theta_p_dot*theta_s_dot*x_pend - _x111*_x19*_x211 - _x111*_x291 + _x13*_x19*_x210*_x3*y_pp + _x13*_x19*_x210*_x8*y_pp + _x13*_x19*_x3*_x4*phi_s_dot*z_s_dot + _x13*_x19*_x4*_x8*phi_s_dot*z_s_dot + _x13*_x2*_x210*_x22*_x7*y_pend + 2*_x13*_x2*_x22*phi_p_dot*phi_s_dot*y_pend + 2*_x13*_x2*phi_s_dot*theta_p_dot*x_pend + _x13*_x201*_x7*phi_s_dot*theta_s_dot*z_pend + _x13*_x201*phi_p_dot*theta_s_dot*z_pend + _x13*_x7*phi_s_dot*theta_s_dot*z_pend + _x19*_x2*_x246*phi_s_dot*theta_s_dot*y_pend + _x19*_x208*_x22*_x254*z_pend + _x19*_x210*_x22*_x246*_x3*z_pend + _x2*_x210*_x22*_x246*_x7*z_pp + _x2*_x210*_x22*_x254*_x7*z_pp - _x201*_x305*_x62 - _x201*_x313*_x49 - _x202*_x255*_x294 - _x202*_x286 + _x22*_x246*_x4*_x7*theta_s_dot*z_s_dot + _x22*_x246*_x7*phi_s_dot*theta_s_dot*y_pp + _x22*_x254*_x4*_x7*theta_s_dot*z_s_dot + _x22*_x254*_x7*phi_s_dot*theta_s_dot*y_pp - _x22*_x273 - _x22*_x277 - _x22*_x278 - _x22*_x281 - _x22*_x282 - _x235*_x246 - _x235*_x307 - _x236*_x254 - _x236*_x317 - _x24*_x292 - _x246*_x310 - _x250*_x293*x_pend - 2*_x251*_x303 - _x254*_x289 - _x254*_x310 - _x284*x_pend - _x286 - _x289 - _x290*x_pend - _x295*_x297 - _x298*_x60 - _x302 - _x306*x_pend - _x312*_x60 - _x314*_x316
-    _x319 = _x48*phi_s_dot
-    _x320 = _x11*phi_p_dot
-    _x321 = _x319*_x320
-    _x322 = _x249*_x255
-    _x323 = _x322*x_pend
-    _x324 = _x22*theta_s_dot
-    _x325 = _x287*_x324
-    _x326 = _x202*_x241
-    _x327 = _x22*_x241
-    _x328 = _x19*phi_p_dot
-    _x329 = _x328*y_pend
-    _x330 = _x202*_x245
-    _x331 = _x60*phi_p_dot
-    _x332 = 2*_x311
-    _x333 = 2*_x328
-    _x334 = _x210*_x75
-    _x335 = _x138*_x292
-    _x336 = _x64*phi_s_dot
-    _x337 = _x210*_x7
-    _x338 = _x210*_x41
-    _x339 = _x246*_x63
-    _x340 = _x201*_x246
-    _x341 = _x0*_x19*_x2*_x246*phi_s_dot*z_s_dot + _x0*_x19*_x2*_x254*phi_s_dot*z_s_dot + 2*_x11*_x13*_x2*_x201*phi_s_dot*theta_s_dot*z_pend + _x11*_x13*_x210*_x22*_x3*y_pend + _x11*_x2*_x202*_x210*_x7*x_pend + _x11*_x2*_x202*phi_p_dot*phi_s_dot*x_pend + _x11*_x2*_x210*_x22*_x7*x_pp - _x11*_x201*_x337*_x48 + 2*_x11*theta_p_dot*theta_s_dot*z_pend + 2*_x13*_x19*_x22*_x7*phi_s_dot*theta_s_dot*z_pend + 2*_x13*_x19*_x22*phi_p_dot*theta_s_dot*z_pend + 2*_x13*_x2*phi_s_dot*theta_p_dot*z_pend + _x13*_x201*_x7*phi_s_dot*theta_s_dot*x_pend + _x13*_x201*phi_p_dot*theta_s_dot*x_pend + _x13*_x210*_x22*_x3*y_pp + _x13*_x210*_x22*_x8*y_pp + _x13*_x22*_x3*_x4*phi_s_dot*z_s_dot + _x13*_x22*_x4*_x8*phi_s_dot*z_s_dot - _x13*_x287*_x333 + _x13*phi_p_dot*theta_s_dot*x_pend - 2*_x145*_x210*_x61 + _x19*_x208*_x22*_x254*x_pend + _x19*_x208*_x246*x_pp + _x19*_x208*_x254*x_pp + _x19*_x210*_x22*_x246*_x3*x_pend + _x19*_x210*_x246*_x3*x_pp + _x19*_x210*_x254*_x3*x_pp - _x19*_x22*_x302 - _x19*_x246*_x273 - _x19*_x254*_x273 + _x19*_x4*_x7*theta_s_dot*z_s_dot + _x19*_x7*phi_s_dot*theta_s_dot*y_pp + _x2*_x22*_x246*phi_s_dot*theta_s_dot*y_pend - _x201*_x232*_x254 - _x201*_x321 - _x202*_x233 - _x202*_x285*x_pend - _x202*_x323 - _x206*_x93 - _x211*_x22*_x60 - _x218*_x340*z_pend - _x232*_x246 - _x246*_x335 - _x247*_x95 - _x247*_x96 - _x251*_x332 - _x254*_x325 - _x254*_x335 - _x254*_x338*_x63 - _x258*z_pend - _x284*z_pend - _x294*_x330 - _x297*_x336 - _x301*_x329 - _x304*_x62 - _x304*_x95 - _x308*_x95 - _x309*_x63 - _x321 - _x323 - _x325 - _x326*z_pend - _x327*_x60 - _x331*_x332 - _x334*_x74 - _x338*_x339
-    _x342 = _x91*theta_s_dot
-    _x343 = theta_p_dot*x_pend
-    _x344 = 2*_x343
-    _x345 = _x17*z_s_dot
-    _x346 = _x58*phi_s_dot
-    _x347 = _x35*phi_s_dot
-    _x348 = _x241*y_pend
-    _x349 = _x20*z_s_dot
-    _x350 = _x44*phi_s_dot
-    _x351 = _x245*_x350
-    _x352 = _x102*_x208
-    _x353 = _x208*_x93
-    _x354 = 2*theta_p_dot
-    _x355 = _x55*phi_s_dot
-    _x356 = _x355*phi_p_dot
-    _x357 = _x56*phi_s_dot
-    _x358 = _x357*phi_p_dot
-    _x359 = _x256*theta_s_dot
-    _x360 = _x263*y_pend
-    _x361 = _x25*_x7*z_s_dot
-    _x362 = _x361*phi_p_dot
-    _x363 = _x239*_x246
-    _x364 = _x0*_x13*_x201*_x7*phi_s_dot*z_s_dot + _x0*_x13*_x201*phi_p_dot*z_s_dot + _x0*_x13*_x202*_x7*phi_s_dot*z_s_dot + _x0*_x13*_x202*phi_p_dot*z_s_dot + _x11*_x13*_x19*_x210*_x3*x_pend + 2*_x11*_x13*_x2*_x201*phi_s_dot*theta_s_dot*y_pend + 2*_x11*_x13*_x2*_x202*phi_s_dot*theta_s_dot*y_pend + _x11*_x13*_x210*_x22*_x3*z_pend + _x11*_x2*_x201*phi_s_dot*theta_s_dot*z_pp + _x11*_x2*_x202*phi_s_dot*theta_s_dot*z_pp + _x11*_x2*phi_s_dot*theta_s_dot*z_pp + _x11*_x201*_x7*phi_s_dot*theta_s_dot*x_pp + _x11*_x201*phi_p_dot*theta_s_dot*x_pp + _x11*_x202*_x7*phi_s_dot*theta_s_dot*x_pp + _x11*_x202*phi_p_dot*theta_s_dot*x_pp + 2*_x11*_x22*_x7*phi_s_dot*theta_s_dot*x_pend + _x11*_x4*_x7*phi_p_dot*z_s_dot + _x11*_x7*phi_p_dot*phi_s_dot*y_pp + _x11*_x7*phi_s_dot*theta_s_dot*x_pp - _x111*_x254*_x359 + 2*_x13*_x19*theta_p_dot*theta_s_dot*x_pend + _x13*_x2*_x201*_x210*_x7*x_pp + _x13*_x2*_x201*_x4*theta_s_dot*z_s_dot + _x13*_x2*_x201*phi_p_dot*phi_s_dot*x_pp + _x13*_x2*_x201*phi_s_dot*theta_s_dot*y_pp + _x13*_x2*_x202*_x210*_x7*x_pp + _x13*_x2*_x202*_x4*theta_s_dot*z_s_dot + _x13*_x2*_x202*phi_p_dot*phi_s_dot*x_pp + _x13*_x2*_x202*phi_s_dot*theta_s_dot*y_pp + _x13*_x2*_x210*_x22*_x7*x_pend + 2*_x13*_x22*theta_p_dot*theta_s_dot*z_pend + _x13*_x7*phi_p_dot*phi_s_dot*z_pp + _x19*_x2*_x246*phi_s_dot*theta_s_dot*x_pend + _x19*_x2*phi_s_dot*theta_s_dot*x_pend - _x19*_x334*_x49 + 2*_x19*_x7*phi_s_dot*theta_p_dot*z_pend + 2*_x19*phi_p_dot*theta_p_dot*z_pend + _x2*_x22*_x246*phi_s_dot*theta_s_dot*z_pend + _x2*_x22*phi_s_dot*theta_s_dot*z_pend - _x201*_x238 - _x201*_x260 - _x201*_x265 - _x201*_x266 - _x201*_x267 - _x201*_x269 - _x201*_x270 - _x201*_x348 - _x201*_x351 - _x201*_x356 - _x201*_x358 - _x201*_x360 - _x201*_x362 - _x201*_x363 - _x202*_x238 - _x202*_x260 - _x202*_x265 - _x202*_x266 - _x202*_x267 - _x202*_x269 - _x202*_x270 - _x202*_x348 - _x202*_x351 - _x202*_x356 - _x202*_x358 - _x202*_x360 - _x202*_x362 - _x202*_x363 - _x249*_x345 - _x254*_x288*_x319 - _x255*_x347 - _x255*_x349 - _x262 - _x295*_x301 - _x296*_x344 - _x311*_x344 - _x314*_x354 - _x319*_x354*_x69 - _x342*phi_p_dot - _x345*phi_p_dot - _x346*phi_p_dot - _x352*_x99 - _x353*_x62
-    _x365 = m_outer*y_outer
-    _x366 = _x25*g
-    _x367 = _x0*g
-    _x368 = _x38*m_outer
-    _x369 = m_pend*y_pend
-    _x370 = _x367*m_pend
-    _x371 = _x249*theta_s_dot
-    _x372 = Iyz_outer*_x208
-    _x373 = Ixx_outer*_x359
-    _x374 = Iyy_outer*theta_s_dot
-    _x375 = _x256*_x374
-    _x376 = _x122*phi_s_dot
-    _x377 = 2*theta_s_dot
-    _x378 = _x123*phi_s_dot
-    _x379 = _x378*theta_s_dot
-    _x380 = Iyz_outer*_x218
-    _x381 = _x2*_x210
-    _x382 = Iyz_pend*_x208
-    _x383 = Iyy_pend*theta_s_dot
-    _x384 = _x124*phi_s_dot
-    _x385 = _x125*phi_s_dot
-    _x386 = _x385*theta_s_dot
-    _x387 = Iyz_pend*_x218
-    _x388 = Ixy_outer*_x211
-    _x389 = _x129*phi_s_dot
-    _x390 = _x133*phi_s_dot
-    _x391 = _x11*_x218
-    _x392 = _x119*_x13*_x337 - _x129*_x313 - _x13*_x161*_x218 + _x161*_x264 - _x165*_x247 + _x165*_x391 + _x246*_x372 - _x246*_x375 + _x246*_x379 - _x246*_x380 - _x254*_x372 + _x254*_x375 - _x254*_x379 + _x254*_x380 + _x275*_x389 + 4*_x300*_x390 + _x301*_x376 - _x373
-    _x393 = Ixx_outer*phi_p_dot
-    _x394 = _x119*phi_s_dot
-    _x395 = _x394*theta_s_dot
-    _x396 = _x162*theta_s_dot
-    _x397 = _x118*phi_s_dot
-    _x398 = _x13*phi_p_dot
-    _x399 = -Ixy_outer*_x208*_x246 + Ixy_outer*_x241 - Ixy_outer*_x258 + 2*Ixy_outer*_x7*phi_p_dot*phi_s_dot + Ixz_outer*_x11*_x13*_x208 + Ixz_outer*_x2*_x254*phi_s_dot*theta_s_dot + Iyy_outer*_x11*_x7*phi_s_dot*theta_s_dot + Iyy_outer*_x11*phi_p_dot*theta_s_dot + Iyy_outer*_x13*_x2*_x210*_x7 + Iyy_outer*_x13*_x2*phi_p_dot*phi_s_dot + Iyz_outer*_x11*_x2*_x210*_x7 + 2*Iyz_outer*_x11*_x2*phi_p_dot*phi_s_dot + Izz_outer*_x11*_x7*phi_s_dot*theta_s_dot - Izz_outer*_x300*phi_p_dot - _x118*_x334 - _x158*_x304 - _x159*_x391 - _x245*_x396 - _x246*_x395 - _x253*_x393 - _x300*_x393 - _x300*_x397 - _x378*_x398 + _x388 - _x395
-    _x400 = Ixy_outer*theta_s_dot
-    _x401 = _x256*_x400
-    _x402 = _x164*theta_s_dot
-    _x403 = _x134*phi_s_dot
-    _x404 = Ixz_outer*_x211
-    _x405 = _x13*_x301
-    _x406 = Ixx_outer*_x11*_x2*_x210*_x7 + Ixx_outer*_x11*_x2*phi_p_dot*phi_s_dot + Ixy_outer*_x11*_x13*_x210*_x3 + Ixy_outer*_x2*_x246*phi_s_dot*theta_s_dot + Ixz_outer*_x208*_x254 + Ixz_outer*_x210*_x246*_x3 - Ixz_outer*_x241 + Iyy_outer*_x11*_x2*phi_p_dot*phi_s_dot + Iyy_outer*_x13*_x7*phi_s_dot*theta_s_dot + Izz_outer*_x13*_x7*phi_s_dot*theta_s_dot + Izz_outer*_x13*phi_p_dot*theta_s_dot - _x133*_x337 - _x134*_x337 - _x158*_x264 - _x245*_x376 - _x245*_x390 - _x245*_x402 - _x254*_x401 - _x255*_x393 - _x255*_x397 - _x374*_x398 - _x394*_x405 - _x401 - _x403*phi_p_dot - _x404
-    _x407 = _x184*_x359
-    _x408 = _x140*theta_s_dot
-    _x409 = _x142*theta_s_dot
-    _x410 = _x147*phi_s_dot
-    _x411 = _x148*phi_s_dot
-    _x412 = _x154*phi_s_dot
-    _x413 = _x135*phi_s_dot
-    _x414 = _x120*phi_s_dot
-    _x415 = _x153*phi_s_dot
-    _x416 = Ixz_pend*_x211
-    _x417 = _x180*_x19
-    _x418 = _x182*_x22
-    _x419 = _x138*_x210
-    _x420 = _x210*_x24
-    _x421 = _x121*phi_s_dot
-    _x422 = _x421*_x69
-    _x423 = _x125*_x337
-    _x424 = Ixz_pend*_x218
-    _x425 = _x218*_x246
-    _x426 = -Ixx_pend*_x11*_x2*_x202*_x210*_x7 - Ixx_pend*_x11*_x2*_x202*phi_p_dot*phi_s_dot - Ixx_pend*_x13*_x201*_x7*phi_s_dot*theta_s_dot - Ixx_pend*_x13*_x201*phi_p_dot*theta_s_dot - Ixx_pend*_x19*_x208*_x22*_x254 - Ixx_pend*_x19*_x210*_x22*_x246*_x3 + Ixx_pend*_x202*_x285 + Ixx_pend*_x293*_x413 - Ixy_pend*_x11*_x13*_x210*_x22*_x3 - Ixy_pend*_x2*_x22*_x246*phi_s_dot*theta_s_dot - 2*Ixz_pend*_x11*_x13*_x2*_x201*phi_s_dot*theta_s_dot - 4*Ixz_pend*_x13*_x19*_x22*_x7*phi_s_dot*theta_s_dot - 4*Ixz_pend*_x13*_x19*_x22*phi_p_dot*theta_s_dot - Ixz_pend*_x201*_x210*_x8 - Ixz_pend*_x201*_x241 + Ixz_pend*_x201*_x263 - 2*Ixz_pend*_x201*_x7*phi_p_dot*phi_s_dot - Ixz_pend*_x202*_x208*_x254 - Ixz_pend*_x202*_x210*_x246*_x3 + Ixz_pend*_x326 - Iyy_pend*_x11*_x2*phi_p_dot*phi_s_dot - Iyy_pend*_x13*_x7*phi_s_dot*theta_s_dot - Iyz_pend*_x11*_x13*_x19*_x208 - Iyz_pend*_x19*_x2*_x254*phi_s_dot*theta_s_dot - Iyz_pend*_x19*_x2*phi_s_dot*theta_s_dot - 2*Izz_pend*_x11*_x13*_x19*_x2*_x22*phi_s_dot*theta_s_dot - Izz_pend*_x11*_x2*_x201*_x210*_x7 - Izz_pend*_x11*_x2*_x201*phi_p_dot*phi_s_dot - Izz_pend*_x13*_x202*_x7*phi_s_dot*theta_s_dot - Izz_pend*_x13*_x202*phi_p_dot*theta_s_dot - Izz_pend*_x19*_x210*_x22*_x8 - Izz_pend*_x19*_x22*_x241 - 2*Izz_pend*_x19*_x22*_x7*phi_p_dot*phi_s_dot + Izz_pend*_x201*_x285 + Izz_pend*_x201*_x322 + _x102*_x142*_x218 + _x11*_x202*_x423 + _x120*_x201*_x313 + _x140*_x353 + _x148*_x419 + _x154*_x420 + 4*_x156*_x420 + _x180*_x291 + _x202*_x255*_x414 + _x202*_x320*_x385 + _x202*_x405*_x421 + _x202*_x416 + _x211*_x417 + _x246*_x288*_x415 + _x253*_x301*_x417 + _x254*_x407 + _x263*_x418 + 4*_x296*_x422 + _x297*_x409 + _x297*_x412 + _x330*_x384 + _x333*_x408 + _x333*_x410 + _x333*_x411 + _x340*_x424 + _x383*_x398 + _x407 + _x418*_x425
-    _x427 = -_x426
-    _x428 = Iyy_pend*theta_p_dot
-    _x429 = Iyz_pend*_x285
-    _x430 = Izz_pend*theta_p_dot
-    _x431 = _x174*phi_p_dot
-    _x432 = _x180*phi_p_dot
-    _x433 = Ixx_pend*_x315
-    _x434 = _x324*_x421
-    _x435 = _x149*phi_s_dot
-    _x436 = _x171*_x255
-    _x437 = _x63*phi_s_dot
-    _x438 = _x13*_x385
-    _x439 = _x140*_x304
-    _x440 = _x185*phi_p_dot
-    _x441 = _x136*phi_s_dot
-    _x442 = _x2*_x337
-    _x443 = _x144*phi_s_dot
-    _x444 = Ixx_pend*_x11*_x13*_x19*_x208 + Ixx_pend*_x11*_x19*_x2*phi_s_dot*theta_p_dot + Ixx_pend*_x19*_x2*_x254*phi_s_dot*theta_s_dot + Ixx_pend*_x22*_x7*phi_s_dot*theta_p_dot + Ixx_pend*_x22*phi_p_dot*theta_p_dot - Ixx_pend*_x339*phi_s_dot*theta_s_dot + 2*Ixy_pend*_x11*_x19*_x2*_x210*_x22*_x7 + 2*Ixy_pend*_x11*_x19*_x2*_x22*phi_p_dot*phi_s_dot + 2*Ixy_pend*_x11*theta_p_dot*theta_s_dot + 2*Ixy_pend*_x13*_x2*phi_s_dot*theta_p_dot + Ixy_pend*_x201*_x208*_x254 + Ixy_pend*_x201*_x210*_x246*_x3 + Ixy_pend*_x202*_x210*_x8 + Ixy_pend*_x202*_x241 + 2*Ixy_pend*_x202*_x7*phi_p_dot*phi_s_dot - Ixy_pend*_x208*_x246 - Ixy_pend*_x258 - Ixy_pend*_x284 + Ixz_pend*_x11*_x13*_x208*_x22 + 2*Ixz_pend*_x11*_x19*_x7*phi_s_dot*theta_s_dot + 2*Ixz_pend*_x11*_x2*_x22*phi_s_dot*theta_p_dot + Ixz_pend*_x13*_x19*_x2*_x210*_x7 + Ixz_pend*_x2*_x22*_x254*phi_s_dot*theta_s_dot + Iyy_pend*_x11*_x13*_x19*_x210*_x3 + Iyy_pend*_x11*_x22*_x7*phi_s_dot*theta_s_dot + Iyy_pend*_x11*_x22*phi_p_dot*theta_s_dot + Iyy_pend*_x13*_x19*theta_p_dot*theta_s_dot + Iyy_pend*_x13*_x2*_x210*_x22*_x7 + Iyy_pend*_x13*_x2*_x22*phi_p_dot*phi_s_dot + Iyy_pend*_x19*_x2*_x246*phi_s_dot*theta_s_dot + Iyz_pend*_x11*_x2*_x202*_x210*_x7 + Iyz_pend*_x11*_x2*_x202*phi_p_dot*phi_s_dot + Iyz_pend*_x11*_x2*phi_p_dot*phi_s_dot + Iyz_pend*_x13*_x201*_x7*phi_s_dot*theta_s_dot + Iyz_pend*_x13*_x201*phi_p_dot*theta_s_dot + Iyz_pend*_x13*_x7*phi_s_dot*theta_s_dot + Iyz_pend*_x19*_x208*_x22*_x254 + Iyz_pend*_x19*_x210*_x22*_x246*_x3 - Iyz_pend*_x202*_x322 + Izz_pend*_x11*_x22*_x7*phi_s_dot*theta_s_dot + Izz_pend*_x13*_x19*theta_p_dot*theta_s_dot + Izz_pend*_x19*_x2*phi_s_dot*theta_s_dot - Izz_pend*_x296*_x300 - _x142*_x201*_x305 - _x142*_x201*_x442 - _x147*_x334 - _x167*_x352 - _x167*_x437*theta_p_dot - _x170*_x391 - _x172*_x391 - _x184*_x275*_x328 - _x185*_x211*_x22 - _x185*_x327 - _x201*_x439 - _x202*_x429 - _x246*_x434 - _x253*_x432 - _x254*_x383*_x437 - _x296*_x428 - _x296*_x430 - _x296*_x438 - _x300*_x410 - _x300*_x432 - _x311*_x428 - _x311*_x430 - _x316*_x441 - _x316*_x443 - _x332*_x440 - _x354*_x431 - _x354*_x435 - _x354*_x436 - _x385*_x69*theta_p_dot - _x429 - _x433*theta_p_dot - _x434 - _x439
-    _x445 = Ixx_pend*_x328
-    _x446 = Ixy_pend*_x285
-    _x447 = _x171*phi_p_dot
-    _x448 = _x182*phi_p_dot
-    _x449 = _x152*phi_s_dot
-    _x450 = _x385*_x81
-    _x451 = _x155*phi_s_dot
-    _x452 = 2*Iyz_pend
-    _x453 = _x157*phi_s_dot
-    _x454 = _x184*_x19
-    _x455 = Ixx_pend*_x11*_x19*_x7*phi_s_dot*theta_s_dot + Ixx_pend*_x11*_x2*_x22*phi_s_dot*theta_p_dot + 2*Ixy_pend*_x11*_x13*_x19*_x2*_x22*phi_s_dot*theta_s_dot + Ixy_pend*_x11*_x2*_x201*_x210*_x7 + Ixy_pend*_x11*_x2*_x201*phi_p_dot*phi_s_dot + Ixy_pend*_x11*_x2*phi_p_dot*phi_s_dot + Ixy_pend*_x13*_x202*_x7*phi_s_dot*theta_s_dot + Ixy_pend*_x13*_x202*phi_p_dot*theta_s_dot + Ixy_pend*_x13*_x7*phi_s_dot*theta_s_dot + Ixy_pend*_x19*_x210*_x22*_x8 + Ixy_pend*_x19*_x22*_x241 + 2*Ixy_pend*_x19*_x22*_x7*phi_p_dot*phi_s_dot + Ixz_pend*_x11*_x13*_x19*_x210*_x3 + 2*Ixz_pend*_x11*_x22*_x7*phi_s_dot*theta_s_dot + 2*Ixz_pend*_x13*_x19*theta_p_dot*theta_s_dot + Ixz_pend*_x13*_x2*_x210*_x22*_x7 + Ixz_pend*_x19*_x2*_x246*phi_s_dot*theta_s_dot + Ixz_pend*_x19*_x2*phi_s_dot*theta_s_dot + Iyy_pend*_x11*_x13*_x208*_x22 + Iyy_pend*_x11*_x19*_x7*phi_s_dot*theta_s_dot + Iyy_pend*_x11*_x19*phi_p_dot*theta_s_dot + Iyy_pend*_x11*_x2*_x22*phi_s_dot*theta_p_dot + Iyy_pend*_x13*_x19*_x2*_x210*_x7 + Iyy_pend*_x13*_x19*_x2*phi_p_dot*phi_s_dot + Iyy_pend*_x2*_x22*_x254*phi_s_dot*theta_s_dot + 2*Iyz_pend*_x11*_x13*_x2*_x202*phi_s_dot*theta_s_dot + 2*Iyz_pend*_x11*_x13*_x2*phi_s_dot*theta_s_dot + 2*Iyz_pend*_x11*_x19*_x2*_x210*_x22*_x7 + 2*Iyz_pend*_x11*_x19*_x2*_x22*phi_p_dot*phi_s_dot + Iyz_pend*_x208*_x246 + Iyz_pend*_x210*_x254*_x3 + Iyz_pend*_x284 - Iyz_pend*_x290 - Iyz_pend*_x306 + Izz_pend*_x11*_x13*_x210*_x22*_x3 + Izz_pend*_x13*_x22*theta_p_dot*theta_s_dot + Izz_pend*_x19*_x7*phi_s_dot*theta_p_dot + Izz_pend*_x19*phi_p_dot*theta_p_dot + Izz_pend*_x2*_x22*_x246*phi_s_dot*theta_s_dot - _x125*_x13*_x419 - _x140*_x202*_x305 - _x140*_x202*_x442 - _x143*_x246*_x383*phi_s_dot - _x167*_x218*_x93 - _x175*_x247 - _x176*_x247 - _x180*_x255*theta_p_dot - _x180*_x359 - _x185*_x298 - _x185*_x312 - _x19*_x414*theta_p_dot - _x201*_x255*_x453 - _x201*_x446 - _x22*_x254*_x386 - _x249*_x293*_x452 - _x253*_x445 - _x254*_x288*_x421 - _x263*_x454 - _x300*_x445 - _x300*_x448 - _x300*_x451 - _x303*_x428 - _x307*_x382 - _x317*_x387 - _x328*_x428 - _x328*_x438 - _x354*_x409 - _x354*_x412 - _x354*_x422 - _x354*_x447 - _x354*_x449 - _x383*_x93*theta_p_dot - _x425*_x454 - _x445*theta_p_dot - _x446 - _x450*theta_p_dot
-    _x456 = b53*z_s_dot
-    _x457 = c53*z_s
-    _x458 = m_outer*z_outer
-    _x459 = _x20*g
-    _x460 = g*m_pend
-    _x461 = _x459*m_pend
-    _x462 = _x4*g
-    _x463 = _x13*_x462
-    _x464 = _x462*m_pend
-    _x465 = _x24*_x464
-    _x466 = _x13*_x46
-    _x467 = _x464*_x49
-    _x468 = _x366*m_pend
-    _x469 = _x464*_x48
-    _x470 = _x460*z_pend
-    _x471 = 900*_x191/(pi**2*k_n**2)
-    _x472 = _x471/eta_gear
-    _x473 = n_gen_theta_p/(R_load_theta_p + R_t)
-    _x474 = _x472*_x473
-    _x475 = c_visc_theta_p*theta_p_dot + tau_c_theta_p*smooth_sign(theta_p_dot, friction_width)
-    _x476 = _x31*m_outer
-    _x477 = n_gen_phi_p/(R_load_phi_p + R_t)
-    _x478 = _x472*_x477
-    _x479 = c_visc_phi_p*phi_p_dot + tau_c_phi_p*smooth_sign(phi_p_dot, friction_width)
-    _x480 = (1/2)*I55
-    _x481 = (1/2)*_x210
-    _x482 = (1/2)*theta_s_dot
-    _x483 = (1/2)*_x249
-    _x484 = (1/2)*_x256
-    _x485 = z_s_dot**2
-    _x486 = (1/2)*m_ship
-    _x487 = _x253 + _x300
-    _x488 = _x14*z_s_dot + _x272 - theta_s_dot*x_pp
-    _x489 = _x347 + _x349 - theta_s_dot*z_pp
-    _x490 = _x279 + _x40*phi_s_dot - _x41*phi_s_dot
-    _x491 = (1/2)*m_outer
-    _x492 = (1/2)*m_pend
-    _x493 = _x22*_x255
-    _x494 = -_x0*_x11*z_s_dot - _x11*_x2*phi_s_dot*x_pp - _x13*_x4*_x7*z_s_dot - _x13*_x7*phi_s_dot*y_pp + _x251 + _x53*phi_s_dot
-    _x495 = (1/2)*_x204
-    _x496 = (1/2)*theta_s
-    _x497 = _x12*g
-    _x498 = _x17*_x460
-    _x499 = _x474 + c_pto_theta_p
-    _x500 = _x284*_x499
-    _x501 = _x284*_x471
-    _x502 = _x473*_x501
-    _x503 = R_t**2
-    _x504 = 2*R_t
-    _x505 = R_load_theta_p*_x501*n_gen_theta_p/(R_load_theta_p**2 + R_load_theta_p*_x504 + _x503)
-    _x506 = _x475*theta_p_dot
-    _x507 = _x478 + c_pto_phi_p
-    _x508 = _x241*_x507
-    _x509 = _x241*_x471
-    _x510 = _x477*_x509
-    _x511 = R_load_phi_p*_x509*n_gen_phi_p/(R_load_phi_p**2 + R_load_phi_p*_x504 + _x503)
-    _x512 = _x479*phi_p_dot
-    _x513 = 1/m_ship
-    _x514 = _x513*m_pend
-    _x515 = _x514*x_pend
-    _x516 = _x368*_x513
-    _x517 = _x49*_x514
-    _x518 = _x514*z_pend
-    _x519 = _x518*_x8
-    _x520 = _x3*_x518
-    _x521 = _x513*m_outer
-    _x522 = _x31*_x521*_x75
-    _x523 = _x135*_x516
-    _x524 = _x44*_x514*_x75
-    _x525 = _x48*_x514
-    _x526 = _x11*_x138*_x525
-    _x527 = _x135*_x514*_x61
-    _x528 = _x365*_x513
-    _x529 = _x369*_x513
-    _x530 = _x1*_x529
-    _x531 = _x458*_x513
-    _x532 = _x13*_x531
-    _x533 = _x13*_x514
-    _x534 = _x533*_x60
-    _x535 = _x111*_x533
-    _x536 = _x525*_x7
-    _x537 = _x3*_x521
-    _x538 = _x13*_x529
-    _x539 = _x24*_x525
-    _x540 = _x517*_x63
-    _x541 = _x3*_x514
-    _x542 = _x19*_x99
-    _x543 = _x22*_x62
-    _x544 = _x1*_x8
-    _x545 = _x521*_x84
-    _x546 = _x521*_x85
-    _x547 = _x514*_x542
-    _x548 = _x514*_x543
-    _x549 = (1/2)*a35
-    _x550 = theta_s_ddot*z_s_dot
-    _x551 = theta_s_dot*z_s_ddot
-    _x552 = (1/2)*a53
-    _x553 = _x203*z_s_dot + _x208*b55 + _x210*b44 + _x456*theta_s_dot + _x457*_x482 - _x482*c35*z_s + _x485*b33 + _x495*z_s_dot - _x496*c53*z_s_dot + _x549*_x550 - _x549*_x551 - _x550*_x552 + _x551*_x552
-    _x554 = a33 + m_ship
-    _x555 = I44*_x486
-    _x556 = (1/2)*Ixx_outer
-    _x557 = _x556*m_outer
-    _x558 = _x556*m_pend
-    _x559 = (1/2)*Ixx_pend
-    _x560 = _x559*m_outer
-    _x561 = _x559*m_pend
-    _x562 = I44*_x491
-    _x563 = I44*_x492
-    _x564 = _x556*m_ship
-    _x565 = _x559*m_ship
-    _x566 = x_outer**2
-    _x567 = m_outer*m_ship
-    _x568 = x_pp**2
-    _x569 = m_pend*m_ship
-    _x570 = m_outer*m_pend
-    _x571 = 2*x_outer
-    _x572 = 2*_x569
-    _x573 = I66*_x491
-    _x574 = I66*_x492
-    _x575 = (1/2)*Izz_outer
-    _x576 = _x575*m_ship
-    _x577 = (1/2)*Izz_pend
-    _x578 = _x577*m_ship
-    _x579 = I66*_x486
-    _x580 = _x575*m_outer
-    _x581 = _x575*m_pend
-    _x582 = _x577*m_outer
-    _x583 = _x577*m_pend
-    _x584 = _x573 + _x574 + _x576 + _x578 - _x579 - _x580 - _x581 - _x582 - _x583
-    _x585 = _x480*m_outer
-    _x586 = _x480*m_pend
-    _x587 = (1/2)*Iyy_outer
-    _x588 = _x587*m_ship
-    _x589 = (1/2)*Iyy_pend
-    _x590 = _x589*m_ship
-    _x591 = _x480*m_ship
-    _x592 = _x587*m_outer
-    _x593 = _x587*m_pend
-    _x594 = _x589*m_outer
-    _x595 = _x589*m_pend
-    _x596 = _x585 + _x586 + _x588 + _x590 - _x591 - _x592 - _x593 - _x594 - _x595
-    _x597 = y_pp**2
-    _x598 = 2*y_outer
-    _x599 = -_x555 - _x557 - _x558 - _x560 - _x561 + _x562 + _x563 + _x564 + _x565
-    _x600 = z_pp**2
-    _x601 = 2*z_outer
-    _x602 = -_x559 + _x577 + _x589
-    _x603 = _x559 + _x577 - _x589
-    _x604 = _x559 - _x577 + _x589
-    _x605 = Ixy_pend**2
-    _x606 = Iyz_pend**2
-    _x607 = Ixz_pend**2
-    _x608 = Iyy_pend**2
-    _x609 = Izz_pend**2
-    _x610 = Ixx_pend**2
-    _x611 = -_x556 + _x575 + _x587
-    _x612 = _x556 + _x575 - _x587
-    _x613 = _x556 - _x575 + _x587
-    _x614 = Ixy_outer**2
-    _x615 = Iyz_outer**2
-    _x616 = Ixz_outer**2
-    _x617 = Iyy_outer**2
-    _x618 = Izz_outer**2
-    _x619 = Ixx_outer**2
+    _x126 = Ixy_outer*_x77 + _x11*_x119 + _x118
+    _x127 = Ixy_outer*_x7
+    _x128 = Iyz_outer*_x2
+    _x129 = _x11*_x2
+    _x130 = Iyy_pend*_x77
+    _x131 = _x20*_x7
+    _x132 = _x129*_x20
+    _x133 = _x132 + _x25
+    _x134 = _x11*_x2*_x23 - _x131
+    _x135 = Iyz_pend*_x2
+    _x136 = Ixy_pend*_x7
+    _x137 = Ixy_outer*_x11 - Ixz_outer*_x13
+    _x138 = Iyy_outer*_x11 - Iyz_outer*_x13
+    _x139 = Iyz_outer*_x11 - Izz_outer*_x13
+    _x140 = Ixy_pend*_x103 - Iyy_pend*_x11 + Iyz_pend*_x95
+    _x141 = -_x140
+    _x142 = Ixz_pend*_x23
+    _x143 = -Ixx_pend*_x103 + Ixy_pend*_x11 - _x13*_x142
+    _x144 = Ixz_pend*_x20
+    _x145 = Iyz_pend*_x11 - Izz_pend*_x95 - _x13*_x144
+    _x146 = -_x127 - _x128 + _x129*_x139 + _x133*_x143 + _x134*_x145 - _x135 - _x136 + _x137*_x7 + _x138*_x77 + _x141*_x77 - m_outer*(_x105*_x37 + _x106*_x34) + m_outer*(_x53*_x88 + _x57*_x91 + _x62*_x94) - m_pend*(_x107*_x48 + _x108*_x46) + m_pend*(_x104*_x75 + _x67*_x96 + _x84*_x99)
+    _x147 = -Ixy_pend*_x133 - Iyz_pend*_x134 - _x130 + m_pend*(_x75*x_pend - _x84*z_pend)
+    _x148 = Ixx_pend*_x23 - _x144
+    _x149 = -Izz_pend*_x20 + _x142
+    _x150 = Ixy_pend*_x23
+    _x151 = Iyz_pend*_x20
+    _x152 = _x150 - _x151
+    _x153 = _x126 + _x133*_x148 + _x134*_x149 + _x152*_x77 + m_outer*(-_x57*z_outer + _x62*y_outer) + m_pend*(_x112*_x67 + _x113*_x75 + _x114*_x84)
+    _x154 = -I55
+    _x155 = _x140 + m_pend*(_x104*x_pend - _x99*z_pend)
+    _x156 = -_x103*_x148 + _x11*_x152 + _x137 - _x149*_x95 + m_outer*(-_x91*z_outer + _x94*y_outer) + m_pend*(_x104*_x113 + _x112*_x96 + _x114*_x99)
+    _x157 = N_gear**2
+    _x158 = J_gen*_x157
+    _x159 = _x158*n_gen_theta_p
+    _x160 = x_pend**2
+    _x161 = z_pend**2
+    _x162 = -_x150 + _x151 + m_pend*(_x113*x_pend - _x114*z_pend)
+    _x163 = _x158*n_gen_phi_p
+    _x164 = y_outer**2
+    _x165 = z_outer**2
+    _x166 = y_pend**2
+    _x167 = b35*theta_s_dot
+    _x168 = c35*theta_s
+    _x169 = phi_s_dot*z_s_dot
+    _x170 = _x169*_x4
+    _x171 = _x35*phi_s_dot
+    _x172 = _x36*phi_s_dot
+    _x173 = _x21*z_s_dot
+    _x174 = _x172 + _x173 - theta_s_dot*z_pp
+    _x175 = -_x171 - _x174 + theta_s_dot*z_outer
+    _x176 = _x2*phi_s_dot
+    _x177 = theta_s_dot*x_outer
+    _x178 = _x32*phi_s_dot
+    _x179 = theta_s_dot*x_pp
+    _x180 = _x33*phi_s_dot
+    _x181 = _x14*z_s_dot
+    _x182 = -_x179 + _x180 + _x181
+    _x183 = -_x177 + _x178 + _x182
+    _x184 = _x7*phi_s_dot
+    _x185 = _x176*theta_s_dot*z_outer
+    _x186 = theta_s_dot*z_pp
+    _x187 = _x170 + _x176*_x186 + _x179*_x184
+    _x188 = _x175*_x176 + _x177*_x184 - _x183*_x184 + _x185 + _x187
+    _x189 = _x39*phi_s_dot
+    _x190 = _x0*z_s_dot
+    _x191 = _x190 + _x41*phi_s_dot - _x42*phi_s_dot
+    _x192 = -_x189 + _x191 + _x38*phi_s_dot
+    _x193 = _x180*theta_s_dot
+    _x194 = -_x0*_x2*phi_s_dot*z_s_dot + _x181*theta_s_dot + _x193
+    _x195 = -_x176*_x192 - _x178*theta_s_dot + _x183*theta_s_dot - _x194
+    _x196 = _x171*theta_s_dot
+    _x197 = _x172*theta_s_dot + _x173*theta_s_dot + _x184*_x190
+    _x198 = -_x175*theta_s_dot + _x192*_x7*phi_s_dot - _x196 - _x197
+    _x199 = _x47*phi_s_dot
+    _x200 = -_x174 - _x199 + theta_s_dot*z_pend
+    _x201 = theta_s_dot*x_pend
+    _x202 = _x45*phi_s_dot
+    _x203 = _x182 - _x201 + _x202
+    _x204 = _x176*_x200 + _x176*theta_s_dot*z_pend + _x184*_x201 - _x184*_x203 + _x187
+    _x205 = _x191 + _x49*phi_s_dot - _x50*phi_s_dot
+    _x206 = -_x176*_x205 - _x194 - _x202*theta_s_dot + _x203*theta_s_dot
+    _x207 = -_x197 - _x199*theta_s_dot - _x200*theta_s_dot + _x205*_x7*phi_s_dot
+    _x208 = _x11*theta_s_dot
+    _x209 = _x77*phi_s_dot
+    _x210 = _x11*_x7*phi_s_dot*theta_s_dot - _x208*phi_p_dot - _x209*phi_p_dot
+    _x211 = _x13*theta_s_dot
+    _x212 = _x129*phi_s_dot
+    _x213 = -_x211 + _x212
+    _x214 = _x90*theta_s_dot
+    _x215 = -_x0*_x11*z_s_dot - _x11*_x2*phi_s_dot*x_pp - _x13*_x4*_x7*z_s_dot - _x13*_x7*phi_s_dot*y_pp + _x214 + _x56*phi_s_dot
+    _x216 = _x11*_x2*phi_s_dot*x_outer - _x189 - _x215 - _x89*theta_s_dot - phi_p_dot*z_outer
+    _x217 = _x184*_x211 - _x211*phi_p_dot + _x212*phi_p_dot
+    _x218 = _x208 + _x209
+    _x219 = _x93*theta_s_dot
+    _x220 = _x18*z_s_dot
+    _x221 = _x58*phi_s_dot
+    _x222 = _x59*phi_s_dot
+    _x223 = _x61*phi_s_dot
+    _x224 = _x26*_x7*z_s_dot
+    _x225 = _x178 - _x219 - _x220 + _x221 + _x222 - _x223 + _x224 - _x60*phi_s_dot - _x92*theta_s_dot + phi_p_dot*y_outer
+    _x226 = -_x194 - _x210*y_outer - _x213*_x216 + _x217*z_outer + _x218*_x225
+    _x227 = _x219*phi_p_dot
+    _x228 = _x220*phi_p_dot
+    _x229 = _x223*phi_p_dot
+    _x230 = _x172*_x211
+    _x231 = _x184*_x220
+    _x232 = _x173*_x211
+    _x233 = -_x172 - _x173 + _x186 - _x52*phi_s_dot + _x77*phi_s_dot*z_outer + _x86*theta_s_dot + _x87*theta_s_dot
+    _x234 = _x184 + phi_p_dot
+    _x235 = _x169*_x26 + _x184*_x219 + _x185 + _x186*_x212 + _x210*x_outer + _x213*_x233 + _x221*phi_p_dot + _x222*phi_p_dot + _x224*phi_p_dot - _x225*_x234 - _x227 - _x228 - _x229 - _x230 - _x231 - _x232
+    _x236 = _x12*z_s_dot
+    _x237 = _x54*phi_s_dot
+    _x238 = _x55*phi_s_dot
+    _x239 = _x11*_x7*phi_p_dot*phi_s_dot*z_pp - _x13*_x170 + _x13*phi_p_dot*theta_s_dot*x_pp - _x15*phi_p_dot*z_s_dot - _x172*_x208 - _x173*_x208 - _x184*_x214 - _x184*_x236 - _x186*_x209 - _x196 + _x216*_x234 - _x217*x_outer - _x218*_x233 - _x236*phi_p_dot - _x237*phi_p_dot - _x238*phi_p_dot
+    _x240 = _x23*phi_p_dot
+    _x241 = _x25*phi_s_dot
+    _x242 = _x132*phi_s_dot
+    _x243 = _x11*_x23*_x7*phi_s_dot*theta_s_dot + _x13*_x20*theta_p_dot*theta_s_dot + _x2*_x20*phi_s_dot*theta_s_dot - _x208*_x240 - _x209*_x240 - _x240*theta_p_dot - _x241*theta_p_dot - _x242*theta_p_dot
+    _x244 = _x20*phi_p_dot
+    _x245 = _x131*phi_s_dot
+    _x246 = _x176*theta_s_dot
+    _x247 = _x211*_x23
+    _x248 = _x11*_x2*_x23*phi_s_dot*theta_p_dot + _x11*_x20*_x7*phi_s_dot*theta_s_dot - _x208*_x244 - _x209*_x244 - _x23*_x246 - _x244*theta_p_dot - _x245*theta_p_dot - _x247*theta_p_dot
+    _x249 = -_x20*_x211 + _x240 + _x241 + _x242
+    _x250 = _x101*theta_s_dot
+    _x251 = _x69*phi_s_dot
+    _x252 = _x102*theta_s_dot
+    _x253 = _x22*z_s_dot
+    _x254 = _x24*z_s_dot
+    _x255 = _x74*phi_s_dot
+    _x256 = -_x100*theta_s_dot - _x114*_x211 + _x199*_x71 + _x240*y_pend - _x250 + _x251 - _x252 + _x253 - _x254 - _x255 + _x27*z_s_dot + _x68*phi_s_dot - _x70*phi_s_dot + _x72*phi_s_dot + _x73*phi_s_dot + theta_p_dot*x_pend
+    _x257 = _x11*_x2*_x23*phi_s_dot - _x244 - _x245 - _x247
+    _x258 = _x97*theta_s_dot
+    _x259 = _x79*phi_s_dot
+    _x260 = _x30*z_s_dot
+    _x261 = _x80*phi_s_dot
+    _x262 = _x81*phi_s_dot
+    _x263 = _x131*_x26*z_s_dot
+    _x264 = _x113*_x211 - _x199*_x83 + _x244*y_pend + _x258 - _x259 - _x260 + _x261 + _x262 + _x263 - _x29*z_s_dot + _x65*theta_s_dot + _x76*phi_s_dot + _x78*phi_s_dot - _x82*phi_s_dot - _x98*theta_s_dot - theta_p_dot*z_pend
+    _x265 = _x11*_x2*phi_s_dot*theta_s_dot*z_pp + _x11*_x4*_x7*phi_p_dot*z_s_dot + _x11*_x4*phi_s_dot*z_s_dot + _x11*_x7*phi_p_dot*phi_s_dot*y_pp + _x11*_x7*phi_s_dot*theta_s_dot*x_pp + _x13*_x7*phi_p_dot*phi_s_dot*z_pp - _x227 - _x228 - _x229 - _x230 - _x231 - _x232 + _x243*x_pend - _x248*z_pend - _x249*_x256 + _x257*_x264
+    _x266 = _x176*_x211
+    _x267 = _x13*_x4*phi_p_dot*z_s_dot
+    _x268 = _x12*_x25
+    _x269 = _x11*_x2*_x23*phi_s_dot*x_pend - _x111*phi_p_dot + _x13*_x20*theta_s_dot*z_pend - _x176*_x20*_x65 - _x184*_x63 - _x201*_x95 - _x215 - _x63*phi_p_dot - _x64*phi_s_dot
+    _x270 = _x218 - theta_p_dot
+    _x271 = _x0*_x13*_x20*theta_p_dot*z_s_dot + _x11*_x20*theta_p_dot*theta_s_dot*x_pp + _x11*_x23*_x7*phi_p_dot*phi_s_dot*z_pp + _x13*_x2*_x20*phi_s_dot*theta_p_dot*x_pp + _x13*_x23*phi_p_dot*theta_s_dot*x_pp - _x169*_x268 - _x170*_x95 - _x176*_x190*_x20 + _x2*_x23*_x4*theta_p_dot*z_s_dot + _x2*_x23*phi_s_dot*theta_p_dot*y_pp + _x20*_x4*_x7*theta_s_dot*z_s_dot + _x20*_x7*phi_s_dot*theta_s_dot*y_pp - _x208*_x259 - _x208*_x260 - _x214*_x241 - _x217*x_pend - _x236*_x240 - _x237*_x240 - _x238*_x240 + _x248*y_pend + _x249*_x269 - _x25*_x267 - _x258*theta_p_dot - _x261*theta_p_dot - _x262*theta_p_dot - _x263*theta_p_dot - _x264*_x270 - _x266*_x97
+    _x272 = theta_s_dot*z_s_dot
+    _x273 = _x12*_x131
+    _x274 = _x0*_x2*_x23*phi_s_dot*z_s_dot - _x101*_x266 - _x103*_x170 + _x11*_x20*_x7*phi_p_dot*phi_s_dot*z_pp + _x11*_x23*_x4*_x7*theta_p_dot*z_s_dot + _x11*_x23*_x7*phi_s_dot*theta_p_dot*y_pp + _x13*_x20*phi_p_dot*theta_s_dot*x_pp + _x13*_x23*_x7*phi_s_dot*theta_p_dot*z_pp - _x131*_x267 - _x169*_x273 - _x193*_x23 + _x2*_x20*_x4*theta_p_dot*z_s_dot + _x2*_x20*phi_s_dot*theta_p_dot*y_pp - _x208*_x251 - _x208*_x253 - _x214*_x245 + _x217*z_pend - _x236*_x244 - _x237*_x244 - _x238*_x244 - _x243*y_pend - _x25*_x272*_x4 - _x250*theta_p_dot - _x252*theta_p_dot - _x254*theta_p_dot - _x255*theta_p_dot + _x256*_x270 - _x257*_x269
+    _x275 = m_outer*y_outer
+    _x276 = _x26*g
+    _x277 = _x0*g
+    _x278 = _x39*m_outer
+    _x279 = m_pend*y_pend
+    _x280 = _x277*m_pend
+    _x281 = _x184*theta_s_dot
+    _x282 = Ixx_outer*_x246
+    _x283 = _x122*phi_s_dot
+    _x284 = Iyz_outer*theta_s_dot
+    _x285 = -_x123*phi_s_dot - _x283 - _x284
+    _x286 = -Iyy_outer*theta_s_dot - _x127*phi_s_dot - _x128*phi_s_dot
+    _x287 = _x124*phi_s_dot
+    _x288 = Iyz_pend*theta_s_dot
+    _x289 = -_x125*phi_s_dot - _x287 - _x288
+    _x290 = -Iyy_pend*theta_s_dot - _x135*phi_s_dot - _x136*phi_s_dot
+    _x291 = _x119*phi_s_dot
+    _x292 = _x291*theta_s_dot
+    _x293 = Ixy_outer*theta_s_dot
+    _x294 = -_x118*phi_s_dot - _x291 - _x293
+    _x295 = _x121*phi_s_dot
+    _x296 = Ixy_pend*theta_s_dot
+    _x297 = -_x120*phi_s_dot - _x295 - _x296
+    _x298 = Ixy_outer*_x234 + Iyy_outer*_x218 + Iyz_outer*_x213
+    _x299 = Ixx_outer*_x234 + Ixy_outer*_x218 + Ixz_outer*_x213
+    _x300 = Iyz_outer*_x217 + Izz_outer*_x210 - _x218*_x299 + _x234*_x298 - _x292
+    _x301 = -_x176*_x293
+    _x302 = Ixz_outer*_x234 + Iyz_outer*_x218 + Izz_outer*_x213
+    _x303 = Iyy_outer*_x217 + Iyz_outer*_x210 + _x213*_x299 - _x234*_x302 + _x301
+    _x304 = Ixy_outer*_x217 + Ixz_outer*_x210 - _x213*_x298 + _x218*_x302 - _x282
+    _x305 = Ixx_pend*_x249 + Ixy_pend*_x270 + Ixz_pend*_x257
+    _x306 = Ixy_pend*_x249 + Iyy_pend*_x270 + Iyz_pend*_x257
+    _x307 = Ixz_pend*_x248 + Iyz_pend*_x217 + Izz_pend*_x243 + _x249*_x306 - _x270*_x305
+    _x308 = Ixz_pend*_x249 + Iyz_pend*_x270 + Izz_pend*_x257
+    _x309 = Ixx_pend*_x248 + Ixy_pend*_x217 + Ixz_pend*_x243 - _x257*_x306 + _x270*_x308
+    _x310 = _x249*_x308
+    _x311 = Ixy_pend*_x248 + Iyy_pend*_x217 + Iyz_pend*_x243 + _x257*_x305 - _x310
+    _x312 = b53*z_s_dot
+    _x313 = c53*z_s
+    _x314 = phi_s_dot**2
+    _x315 = _x2*_x314*_x7
+    _x316 = m_outer*z_outer
+    _x317 = _x21*g
+    _x318 = g*m_pend
+    _x319 = _x317*m_pend
+    _x320 = _x4*g
+    _x321 = _x13*_x320
+    _x322 = _x320*m_pend
+    _x323 = _x25*_x322
+    _x324 = _x13*_x47
+    _x325 = _x322*_x50
+    _x326 = _x276*m_pend
+    _x327 = _x322*_x49
+    _x328 = _x318*z_pend
+    _x329 = 900*_x157/(pi**2*k_n**2)
+    _x330 = _x329/eta_gear
+    _x331 = n_gen_theta_p/(R_load_theta_p + R_t)
+    _x332 = _x330*_x331
+    _x333 = c_visc_theta_p*theta_p_dot + tau_c_theta_p*smooth_sign(theta_p_dot, friction_width)
+    _x334 = _x32*m_outer
+    _x335 = n_gen_phi_p/(R_load_phi_p + R_t)
+    _x336 = _x330*_x335
+    _x337 = c_visc_phi_p*phi_p_dot + tau_c_phi_p*smooth_sign(phi_p_dot, friction_width)
+    _x338 = theta_s_dot**2
+    _x339 = (1/2)*I55
+    _x340 = (1/2)*_x314
+    _x341 = (1/2)*theta_s_dot
+    _x342 = (1/2)*_x184
+    _x343 = (1/2)*_x176
+    _x344 = z_s_dot**2
+    _x345 = (1/2)*m_ship
+    _x346 = phi_p_dot**2
+    _x347 = theta_p_dot**2
+    _x348 = (1/2)*m_outer
+    _x349 = (1/2)*m_pend
+    _x350 = (1/2)*_x168
+    _x351 = (1/2)*theta_s
+    _x352 = _x12*g
+    _x353 = _x18*_x318
+    _x354 = _x332 + c_pto_theta_p
+    _x355 = _x347*_x354
+    _x356 = _x329*_x347
+    _x357 = _x331*_x356
+    _x358 = R_t**2
+    _x359 = 2*R_t
+    _x360 = R_load_theta_p*_x356*n_gen_theta_p/(R_load_theta_p**2 + R_load_theta_p*_x359 + _x358)
+    _x361 = _x333*theta_p_dot
+    _x362 = _x336 + c_pto_phi_p
+    _x363 = _x346*_x362
+    _x364 = _x329*_x346
+    _x365 = _x335*_x364
+    _x366 = R_load_phi_p*_x364*n_gen_phi_p/(R_load_phi_p**2 + R_load_phi_p*_x359 + _x358)
+    _x367 = _x337*phi_p_dot
+    _x368 = 1/m_ship
+    _x369 = _x368*m_pend
+    _x370 = _x369*x_pend
+    _x371 = _x278*_x368
+    _x372 = _x369*_x50
+    _x373 = _x369*z_pend
+    _x374 = _x373*_x8
+    _x375 = _x3*_x373
+    _x376 = _x368*m_outer
+    _x377 = _x32*_x376*_x77
+    _x378 = _x129*_x371
+    _x379 = _x369*_x45*_x77
+    _x380 = _x369*_x49
+    _x381 = _x11*_x131*_x380
+    _x382 = _x129*_x369*_x64
+    _x383 = _x275*_x368
+    _x384 = _x279*_x368
+    _x385 = _x1*_x384
+    _x386 = _x316*_x368
+    _x387 = _x13*_x386
+    _x388 = _x13*_x369
+    _x389 = _x388*_x63
+    _x390 = _x111*_x388
+    _x391 = _x380*_x7
+    _x392 = _x3*_x376
+    _x393 = _x13*_x384
+    _x394 = _x25*_x380
+    _x395 = _x372*_x66
+    _x396 = _x3*_x369
+    _x397 = _x100*_x20
+    _x398 = _x23*_x65
+    _x399 = _x1*_x8
+    _x400 = _x376*_x86
+    _x401 = _x376*_x87
+    _x402 = _x369*_x397
+    _x403 = _x369*_x398
+    _x404 = (1/2)*a35
+    _x405 = theta_s_ddot*z_s_dot
+    _x406 = theta_s_dot*z_s_ddot
+    _x407 = (1/2)*a53
+    _x408 = _x167*z_s_dot + _x312*theta_s_dot + _x313*_x341 + _x314*b44 + _x338*b55 - _x341*c35*z_s + _x344*b33 + _x350*z_s_dot - _x351*c53*z_s_dot + _x404*_x405 - _x404*_x406 - _x405*_x407 + _x406*_x407
+    _x409 = a33 + m_ship
+    _x410 = I44*_x345
+    _x411 = (1/2)*Ixx_outer
+    _x412 = _x411*m_outer
+    _x413 = _x411*m_pend
+    _x414 = (1/2)*Ixx_pend
+    _x415 = _x414*m_outer
+    _x416 = _x414*m_pend
+    _x417 = I44*_x348
+    _x418 = I44*_x349
+    _x419 = _x411*m_ship
+    _x420 = _x414*m_ship
+    _x421 = x_outer**2
+    _x422 = m_outer*m_ship
+    _x423 = x_pp**2
+    _x424 = m_pend*m_ship
+    _x425 = m_outer*m_pend
+    _x426 = 2*x_outer
+    _x427 = 2*_x424
+    _x428 = I66*_x348
+    _x429 = I66*_x349
+    _x430 = (1/2)*Izz_outer
+    _x431 = _x430*m_ship
+    _x432 = (1/2)*Izz_pend
+    _x433 = _x432*m_ship
+    _x434 = I66*_x345
+    _x435 = _x430*m_outer
+    _x436 = _x430*m_pend
+    _x437 = _x432*m_outer
+    _x438 = _x432*m_pend
+    _x439 = _x428 + _x429 + _x431 + _x433 - _x434 - _x435 - _x436 - _x437 - _x438
+    _x440 = _x339*m_outer
+    _x441 = _x339*m_pend
+    _x442 = (1/2)*Iyy_outer
+    _x443 = _x442*m_ship
+    _x444 = (1/2)*Iyy_pend
+    _x445 = _x444*m_ship
+    _x446 = _x339*m_ship
+    _x447 = _x442*m_outer
+    _x448 = _x442*m_pend
+    _x449 = _x444*m_outer
+    _x450 = _x444*m_pend
+    _x451 = _x440 + _x441 + _x443 + _x445 - _x446 - _x447 - _x448 - _x449 - _x450
+    _x452 = y_pp**2
+    _x453 = 2*y_outer
+    _x454 = -_x410 - _x412 - _x413 - _x415 - _x416 + _x417 + _x418 + _x419 + _x420
+    _x455 = z_pp**2
+    _x456 = 2*z_outer
+    _x457 = -_x414 + _x432 + _x444
+    _x458 = _x414 + _x432 - _x444
+    _x459 = _x414 - _x432 + _x444
+    _x460 = Ixy_pend**2
+    _x461 = Iyz_pend**2
+    _x462 = Ixz_pend**2
+    _x463 = Iyy_pend**2
+    _x464 = Izz_pend**2
+    _x465 = Ixx_pend**2
+    _x466 = -_x411 + _x430 + _x442
+    _x467 = _x411 + _x430 - _x442
+    _x468 = _x411 - _x430 + _x442
+    _x469 = Ixy_outer**2
+    _x470 = Iyz_outer**2
+    _x471 = Ixz_outer**2
+    _x472 = Iyy_outer**2
+    _x473 = Izz_outer**2
+    _x474 = Ixx_outer**2
     return {
         "mass_matrix": [
-            [-_x10*m_outer - _x10*m_pend + _x10*m_ship + a33 + m_outer*(_x16 + _x18**2 + _x6) + m_pend*(_x16 + _x27**2 + _x30**2), _x83, _x109 + a35, _x110, _x115],
-            [_x83, _x116 + _x117 + _x128*_x7 + _x135*(_x122 + _x133 + _x134) + _x146*(_x121*_x81 + _x147 + _x148 - _x149 + _x150) + _x151*(_x125*_x81 + _x152 + _x154 - _x155 + _x156) + _x2*(-_x122 - _x123) + _x2*(-_x124 - _x125) + _x7*(-_x118 - _x119) + _x7*(-_x120 - _x121) + _x75*(_x129 + _x130 + _x132) + _x75*(_x136 + _x137 - _x139 + _x141 + _x144) + a44 - m_outer*(_x33**2 + _x36**2 + _x43**2) + m_outer*(_x52**2 + _x54**2 + _x59**2) - m_pend*(_x45**2 + _x47**2 + _x50**2) + m_pend*(_x65**2 + _x73**2 + _x82**2), _x178, _x179, _x187],
-            [_x109 + a53, _x178, -Iyy_outer - Iyy_pend - _x102*_x173 + _x11*_x163 + _x11*_x169 - _x13*_x166 - _x177*_x93 - _x188 + a55 - m_outer*(_x105**2 + _x106**2) + m_outer*(_x86**2 + _x89**2 + _x92**2) - m_pend*(_x107**2 + _x108**2) + m_pend*(_x104**2 + _x94**2 + _x98**2), _x189, _x190],
-            [_x110, _x179, _x189, Iyy_pend + _x193 + m_pend*(_x194 + _x195), _x196],
-            [_x115, _x187, _x190, _x196, Ixx_outer + _x181*_x22 - _x183*_x19 + _x197 + m_outer*(_x198 + _x199) + m_pend*(_x112**2 + _x200*_x201 + _x200*_x202)],
+            [-_x10*m_outer - _x10*m_pend + _x10*m_ship + a33 + m_outer*(_x17 + _x19**2 + _x6) + m_pend*(_x17 + _x28**2 + _x31**2), _x85, _x109 + a35, _x110, _x115],
+            [_x85, _x116 + _x117 + _x126*_x7 + _x129*(_x11*_x123 + _x122 + _x128*_x13) + _x133*(Ixx_pend*_x132 + Ixx_pend*_x25 + Ixy_pend*_x77 + _x121*_x83 - _x124*_x20) + _x134*(Ixz_pend*_x25 - Izz_pend*_x131 + _x121*_x71 + _x125*_x83 + _x13*_x135) + _x2*(-_x122 - _x123) + _x2*(-_x124 - _x125) + _x7*(-_x118 - _x119) + _x7*(-_x120 - _x121) + _x77*(Iyy_outer*_x77 + _x11*_x128 + _x127) + _x77*(Ixy_pend*_x11*_x66 + Ixy_pend*_x25 + Iyz_pend*_x11*_x2*_x23 - Iyz_pend*_x131 + _x130) + a44 - m_outer*(_x34**2 + _x37**2 + _x44**2) + m_outer*(_x53**2 + _x57**2 + _x62**2) - m_pend*(_x46**2 + _x48**2 + _x51**2) + m_pend*(_x67**2 + _x75**2 + _x84**2), _x146, _x147, _x153],
+            [_x109 + a53, _x146, -Iyy_outer - Iyy_pend - _x103*_x143 + _x11*_x138 + _x11*_x141 - _x13*_x139 - _x145*_x95 - _x154 + a55 - m_outer*(_x105**2 + _x106**2) + m_outer*(_x88**2 + _x91**2 + _x94**2) - m_pend*(_x107**2 + _x108**2) + m_pend*(_x104**2 + _x96**2 + _x99**2), _x155, _x156],
+            [_x110, _x147, _x155, Iyy_pend + _x159 + m_pend*(_x160 + _x161), _x162],
+            [_x115, _x153, _x156, _x162, Ixx_outer + _x148*_x23 - _x149*_x20 + _x163 + m_outer*(_x164 + _x165) + m_pend*(_x112**2 + _x166*_x20**2 + _x166*_x23**2)],
         ],
         "forcing":
         [
-            F3 + _x0*_x207*m_ship - _x203 - _x204 - b33*z_s_dot - c33*z_s + m_outer*(_x0*_x231 + _x14*_x216 - _x20*_x223) - m_outer*(_x15*_x271 + _x18*_x259 - _x20*_x283) + m_pend*(_x0*_x240 + _x14*_x234 - _x20*_x237) - m_pend*(_x15*_x364 + _x27*_x341 + _x30*_x318),  # z_s
-            F4 + _x0*_x11*_x19*_x7*g*m_pend*x_pend + _x0*_x11*_x22*_x7*g*m_pend*z_pend + _x0*_x11*_x7*g*m_outer*z_outer + _x0*_x13*_x7*g*m_outer*y_outer + _x0*_x13*_x7*g*m_pend*y_pend + _x0*_x19*_x2*g*m_pend*z_pend + _x0*_x2*g*m_pend*x_pend + _x13*_x19*_x4*g*m_pend*x_pend + _x13*_x22*_x4*g*m_pend*z_pend + _x13*_x4*g*m_outer*z_outer - _x135*_x399 - _x146*_x455 - _x151*_x444 - _x2*(-I44*_x371 + I55*_x371 + I66*_x371) - _x2*(Ixx_outer*_x7*phi_s_dot*theta_s_dot + Ixy_outer*_x208 + 2*Ixz_outer*_x2*phi_s_dot*theta_s_dot - Izz_outer*_x371 - _x131*_x337 - _x249*_x374 - _x388) - _x2*(Ixx_pend*_x7*phi_s_dot*theta_s_dot + Ixy_pend*_x208 - Ixy_pend*_x211 + 2*Ixz_pend*_x2*phi_s_dot*theta_s_dot - Izz_pend*_x371 - _x153*_x337 - _x249*_x383) - _x22*_x370*_x48 - _x365*_x366 - _x366*_x369 - _x367*_x368 - _x370*_x49 - _x392*_x7 + _x4*g*m_outer*y_outer + _x4*g*m_pend*y_pend - _x406*_x75 - _x427*_x75 - _x7*(-I44*_x359 - I55*_x359 + I66*_x2*phi_s_dot*theta_s_dot) - _x7*(Ixx_pend*_x359 + _x157*_x381 + _x256*_x383 - _x377*_x384 - _x382 - _x386 + _x387) - _x7*(_x129*_x381 - _x372 + _x373 + _x375 - _x376*_x377 - _x379 + _x380) - b44*phi_s_dot - c44*phi_s + m_outer*(_x216*_x33 + _x223*_x36 + _x231*_x43) - m_outer*(_x259*_x59 + _x271*_x54 + _x283*_x52) + m_pend*(_x234*_x45 + _x237*_x47 + _x240*_x50) - m_pend*(_x318*_x82 + _x341*_x73 + _x364*_x65),  # phi_s
-            F5 - I44*_x442 + I66*_x442 + Ixz_outer*_x218 + _x102*_x455 - _x11*_x406 - _x11*_x427 + _x118*_x381 + _x120*_x381 - _x123*_x337 + _x13*_x399 - _x14*_x460*x_pend - _x19*_x467 + _x19*_x468*_x48 + _x29*_x460*_x62 + _x34*_x463*m_outer - _x404 - _x416 - _x423 + _x424 + _x444*_x93 - _x456 - _x457 - _x458*_x459 + _x459*_x85*m_outer - _x461*z_pend + _x464*_x466 + _x465*x_pend - b55*theta_s_dot - c55*theta_s + m_outer*(_x105*_x223 + _x106*_x216) - m_outer*(_x259*_x92 + _x271*_x89 + _x283*_x86) + m_pend*(_x107*_x237 + _x108*_x234) - m_pend*(_x104*_x341 + _x318*_x98 + _x364*_x94),  # theta_s
-            _x0*_x13*_x22*g*m_pend*x_pend + _x11*_x19*_x4*_x7*g*m_pend*z_pend - _x111*_x461 - _x19*_x469 - _x28*_x470 - _x426 - _x465*_x99 - _x474*theta_p_dot - _x475 - c_pto_theta_p*theta_p_dot - m_pend*(-_x318*z_pend + _x341*x_pend),  # theta_p
-            _x0*_x11*_x19*g*m_pend*x_pend + _x0*_x11*_x22*g*m_pend*z_pend + _x0*_x11*g*m_outer*z_outer + _x0*_x13*g*m_outer*y_outer + _x0*_x13*g*m_pend*y_pend + _x13*_x19*_x4*_x7*g*m_pend*x_pend + _x13*_x22*_x4*_x7*g*m_pend*z_pend + _x13*_x4*_x7*g*m_outer*z_outer + _x19*_x444 - _x22*_x455 - _x366*_x476 - _x392 - _x44*_x468 - _x478*phi_p_dot - _x479 - c_pto_phi_p*phi_p_dot - m_outer*(_x259*y_outer - _x271*z_outer) - m_pend*(_x112*_x364 + _x113*_x341 + _x114*_x318),  # phi_p
+            F3 - _x0*m_ship*(-_x170*_x3 - _x170*_x8 + _x4*phi_s_dot*z_s_dot) - _x167 - _x168 - b33*z_s_dot - c33*z_s + m_outer*(_x0*_x188 + _x14*_x198 - _x195*_x21) - m_outer*(_x16*_x235 + _x19*_x239 - _x21*_x226) + m_pend*(_x0*_x204 + _x14*_x207 - _x206*_x21) - m_pend*(_x16*_x265 + _x271*_x28 + _x274*_x31),  # z_s
+            F4 + _x0*_x11*_x20*_x7*g*m_pend*x_pend + _x0*_x11*_x23*_x7*g*m_pend*z_pend + _x0*_x11*_x7*g*m_outer*z_outer + _x0*_x13*_x7*g*m_outer*y_outer + _x0*_x13*_x7*g*m_pend*y_pend + _x0*_x2*_x20*g*m_pend*z_pend + _x0*_x2*g*m_pend*x_pend - _x129*_x300 + _x13*_x20*_x4*g*m_pend*x_pend + _x13*_x23*_x4*g*m_pend*z_pend + _x13*_x4*g*m_outer*z_outer - _x133*_x309 - _x134*_x307 - _x2*(-I44*_x281 + I55*_x281 + I66*_x281) - _x2*(-Izz_outer*_x281 + _x184*_x286 + _x292 - _x294*theta_s_dot) - _x2*(-Izz_pend*_x281 + _x184*_x290 + _x295*theta_s_dot - _x297*theta_s_dot) - _x23*_x280*_x49 - _x275*_x276 - _x276*_x279 - _x277*_x278 - _x280*_x50 - _x303*_x77 - _x304*_x7 - _x311*_x77 + _x4*g*m_outer*y_outer + _x4*g*m_pend*y_pend - _x7*(-I44*_x246 - I55*_x246 + I66*_x2*phi_s_dot*theta_s_dot) - _x7*(Ixx_pend*_x246 - _x176*_x290 - _x287*theta_s_dot + _x289*theta_s_dot) - _x7*(-_x176*_x286 + _x282 - _x283*theta_s_dot + _x285*theta_s_dot) - b44*phi_s_dot - c44*phi_s + m_outer*(_x188*_x44 + _x195*_x37 + _x198*_x34) - m_outer*(_x226*_x53 + _x235*_x57 + _x239*_x62) + m_pend*(_x204*_x51 + _x206*_x48 + _x207*_x46) - m_pend*(_x265*_x67 + _x271*_x75 + _x274*_x84),  # phi_s
+            F5 - I44*_x315 + I66*_x315 + _x103*_x309 - _x11*_x303 - _x11*_x311 + _x13*_x300 - _x14*_x318*x_pend - _x176*_x294 - _x176*_x296 - _x176*_x297 + _x184*_x284 + _x184*_x285 + _x184*_x288 + _x184*_x289 - _x20*_x325 + _x20*_x326*_x49 + _x30*_x318*_x65 + _x301 + _x307*_x95 - _x312 - _x313 - _x316*_x317 + _x317*_x87*m_outer - _x319*z_pend + _x321*_x35*m_outer + _x322*_x324 + _x323*x_pend - b55*theta_s_dot - c55*theta_s + m_outer*(_x105*_x195 + _x106*_x198) - m_outer*(_x226*_x88 + _x235*_x91 + _x239*_x94) + m_pend*(_x107*_x206 + _x108*_x207) - m_pend*(_x104*_x271 + _x265*_x96 + _x274*_x99),  # theta_s
+            Ixy_pend*_x248 + Iyy_pend*_x217 + Iyz_pend*_x243 + _x0*_x13*_x23*g*m_pend*x_pend - _x100*_x323 + _x11*_x20*_x4*_x7*g*m_pend*z_pend - _x111*_x319 - _x20*_x327 + _x257*_x305 - _x29*_x328 - _x310 - _x332*theta_p_dot - _x333 - c_pto_theta_p*theta_p_dot - m_pend*(_x271*x_pend - _x274*z_pend),  # theta_p
+            _x0*_x11*_x20*g*m_pend*x_pend + _x0*_x11*_x23*g*m_pend*z_pend + _x0*_x11*g*m_outer*z_outer + _x0*_x13*g*m_outer*y_outer + _x0*_x13*g*m_pend*y_pend + _x13*_x20*_x4*_x7*g*m_pend*x_pend + _x13*_x23*_x4*_x7*g*m_pend*z_pend + _x13*_x4*_x7*g*m_outer*z_outer + _x20*_x307 - _x23*_x309 - _x276*_x334 - _x304 - _x326*_x45 - _x336*phi_p_dot - _x337 - c_pto_phi_p*phi_p_dot - m_outer*(-_x235*z_outer + _x239*y_outer) - m_pend*(_x112*_x265 + _x113*_x271 + _x114*_x274),  # phi_p
         ],
-        "kinetic_energy": _x116*_x481 + _x117*_x481 + (1/2)*_x193*_x284 + (1/2)*_x197*_x241 + _x208*_x480 + (1/2)*_x208*a55 + (1/2)*_x210*a44 + (1/2)*_x276*a35 + (1/2)*_x276*a53 + _x482*(-_x383 - _x415 - _x453) + _x482*(-_x131*phi_s_dot - _x374 - _x389) + _x483*(-_x394 - _x397 - _x400) + _x483*(-Ixy_pend*theta_s_dot - _x414 - _x421) + _x484*(-Iyz_outer*theta_s_dot - _x376 - _x378) + _x484*(-Iyz_pend*theta_s_dot - _x384 - _x385) + (1/2)*_x485*a33 + _x486*(_x1*_x485 + _x485*_x6 + _x485*_x9) + (1/2)*_x487*(Ixy_outer*phi_p_dot + _x130*phi_s_dot + _x132*phi_s_dot + _x161*theta_s_dot + _x389 - _x396) - _x491*((-_x242 - _x489 + theta_s_dot*z_outer)**2 + (-_x244 + _x37*phi_s_dot + _x490)**2 + (_x261 + _x488 - theta_s_dot*x_outer)**2) + _x491*((_x11*_x2*phi_s_dot*x_outer - _x244 - _x248 - _x274 - _x494)**2 + (_x252 - _x347 - _x349 - _x51*phi_s_dot + _x75*phi_s_dot*z_outer + _x84*theta_s_dot + _x85*theta_s_dot)**2 + (_x261 - _x342 - _x345 - _x346 + _x355 + _x357 + _x361 - _x57*phi_s_dot - _x90*theta_s_dot + phi_p_dot*y_outer)**2) - _x492*((-_x287 - _x489 + theta_s_dot*z_pend)**2 + (-_x294 + _x319 + _x490)**2 + (_x350 + _x488 - theta_s_dot*x_pend)**2) + _x492*((_x11*_x2*_x22*phi_s_dot*x_pend - _x111*phi_p_dot + _x13*_x19*theta_s_dot*z_pend - _x249*_x60 - _x331 - _x336 - _x493*x_pend - _x494 - _x61*phi_s_dot)**2 + (-_x100*theta_s_dot - _x101*theta_s_dot - _x114*_x255 + _x21*z_s_dot - _x23*z_s_dot + _x26*z_s_dot + _x287*_x69 + _x296*y_pend - _x299 + _x343 + _x66*phi_s_dot + _x67*phi_s_dot + _x70*phi_s_dot + _x71*phi_s_dot - _x72*phi_s_dot - _x99*theta_s_dot)**2 + (_x113*_x255 + _x138*_x25*z_s_dot - _x28*z_s_dot - _x287*_x81 - _x29*z_s_dot + _x329 + _x62*theta_s_dot + _x74*phi_s_dot + _x76*phi_s_dot - _x77*phi_s_dot + _x78*phi_s_dot + _x79*phi_s_dot - _x80*phi_s_dot + _x95*theta_s_dot - _x97*theta_s_dot - theta_p_dot*z_pend)**2) + (1/2)*(_x249 + phi_p_dot)*(_x126*phi_s_dot + _x127*phi_s_dot + _x158*theta_s_dot - _x159*theta_s_dot + _x393 + _x397) + (1/2)*(-_x255 + _x413)*(Ixz_outer*phi_p_dot - _x165*theta_s_dot + _x376 + _x390 + _x402 + _x403) + (1/2)*(_x487 - theta_p_dot)*(-Ixy_pend*_x315 - Iyz_pend*_x493 + _x137*phi_s_dot - _x139*phi_s_dot + _x141*phi_s_dot + _x167*theta_s_dot + _x184*phi_p_dot - _x428 - _x440 + _x441 + _x443) + (1/2)*(_x145*phi_s_dot + _x296 + _x311 - _x315)*(-Ixy_pend*theta_p_dot + _x150*phi_s_dot + _x408 + _x410 + _x411 + _x421*_x81 - _x431 + _x432 - _x433 - _x435 - _x436) + (1/2)*(_x11*_x2*_x22*phi_s_dot - _x303 - _x328 - _x493)*(-Iyz_pend*theta_p_dot - Izz_pend*_x493 - _x174*_x255 + _x409 + _x412 + _x422 + _x447 - _x448 + _x449 + _x450 - _x451),
-        "potential_energy": -_x111*_x498 + _x138*_x464*_x99 - _x17*_x458*g + _x21*_x470 - _x22*_x469 - _x365*_x367 + _x365*_x497 + _x366*_x368 - _x367*_x369 - _x368*_x462 + _x369*_x497 + _x44*_x463*m_pend + _x457*_x496 + _x463*_x476 - _x467 + _x468*_x61 + _x469 + _x495*z_s - _x498*_x60 + (1/2)*c33*z_s**2 + (1/2)*c44*phi_s**2 + (1/2)*c55*theta_s**2,
+        "kinetic_energy": _x116*_x340 + _x117*_x340 + (1/2)*_x159*_x347 + (1/2)*_x163*_x346 + (1/2)*_x213*_x302 + (1/2)*_x218*_x298 + (1/2)*_x234*_x299 + (1/2)*_x249*_x305 + (1/2)*_x257*_x308 + (1/2)*_x270*_x306 + (1/2)*_x272*a35 + (1/2)*_x272*a53 + _x285*_x343 + _x286*_x341 + _x289*_x343 + _x290*_x341 + _x294*_x342 + _x297*_x342 + (1/2)*_x314*a44 + _x338*_x339 + (1/2)*_x338*a55 + (1/2)*_x344*a33 + _x345*(_x1*_x344 + _x344*_x6 + _x344*_x9) - _x348*(_x175**2 + _x183**2 + _x192**2) + _x348*(_x216**2 + _x225**2 + _x233**2) - _x349*(_x200**2 + _x203**2 + _x205**2) + _x349*(_x256**2 + _x264**2 + _x269**2),
+        "potential_energy": _x100*_x131*_x322 - _x111*_x353 - _x18*_x316*g + _x22*_x328 - _x23*_x327 - _x275*_x277 + _x275*_x352 + _x276*_x278 - _x277*_x279 - _x278*_x320 + _x279*_x352 + _x313*_x351 + _x321*_x334 + _x321*_x45*m_pend - _x325 + _x326*_x64 + _x327 + _x350*z_s - _x353*_x63 + (1/2)*c33*z_s**2 + (1/2)*c44*phi_s**2 + (1/2)*c55*theta_s**2,
         "outputs":
         [
-            -_x499*theta_p_dot,  # tau_pto_theta_p
-            _x500,  # P_pto_theta_p
-            _x502,  # P_elec_theta_p
-            _x505,  # P_load_theta_p
-            _x506,  # P_friction_theta_p
-            -_x507*phi_p_dot,  # tau_pto_phi_p
-            _x508,  # P_pto_phi_p
-            _x510,  # P_elec_phi_p
-            _x511,  # P_load_phi_p
-            _x512,  # P_friction_phi_p
-            _x500 + _x508,  # P_pto
-            _x502 + _x510,  # P_elec
-            _x505 + _x511,  # P_load
-            _x506 + _x512,  # P_friction
-            _x146*x_pend + _x151*z_pend + _x2*z_pp + _x466 + _x7*x_pp,  # cg_x
-            _x0*_x40 - _x0*_x41 + _x4*y_pp + x_pend*(_x0*_x2*_x22 - _x102*_x4 - _x12*_x138) + y_pend*(_x11*_x4 - _x17*_x7) + z_pend*(-_x0*_x19*_x2 - _x12*_x24 - _x4*_x93),  # cg_y
-            _x0*y_pp + _x15*y_pend + _x27*z_pend + _x30*x_pend - _x4*_x40 + _x4*_x41 + z_s,  # cg_z
-            -_x1*_x19*_x520 + _x1*_x2*_x513*_x7*m_outer*z_outer + _x1*_x2*_x513*_x7*m_pend*z_pend + _x1*_x22*_x3*_x513*m_pend*x_pend - _x1*_x3*_x515 - _x1*_x522 - _x1*_x523 - _x1*_x524 - _x1*_x526 - _x1*_x527 + _x11*_x19*_x2*_x513*_x7*m_pend*x_pend + _x11*_x2*_x22*_x513*_x7*m_pend*z_pend + _x11*_x2*_x513*_x7*m_outer*z_outer + _x13*_x2*_x513*_x7*m_outer*y_outer + _x13*_x2*_x513*_x7*m_pend*y_pend - _x19*_x518*_x6 - _x19*_x519 + _x2*_x5*_x513*_x7*m_outer*z_outer + _x2*_x5*_x513*_x7*m_pend*z_pend - _x2*_x516 - _x2*_x517 + _x22*_x3*_x5*_x513*m_pend*x_pend + _x22*_x513*_x8*m_pend*x_pend - _x5*_x522 - _x5*_x523 - _x5*_x524 - _x5*_x526 - _x5*_x527 - _x515*_x6 - _x515*_x8,  # cg_shift_x
-            _x1*_x11*_x513*m_outer*y_outer + _x1*_x11*_x513*m_pend*y_pend - _x1*_x528 - _x1*_x532 - _x1*_x534 - _x1*_x535 + _x11*_x5*_x513*m_outer*y_outer + _x11*_x5*_x513*m_pend*y_pend - _x5*_x528 - _x5*_x529 - _x5*_x532 - _x5*_x534 - _x5*_x535 - _x530,  # cg_shift_y
-            -_x1*_x519 + _x1*_x536 - _x1*_x539 + _x1*_x540 + _x13*_x530*_x8 - _x3*_x531 + _x3*_x538 + _x5*_x536 - _x5*_x539 + _x5*_x540 - _x518*_x9 - _x520 - _x531*_x544 - _x531*_x9 - _x536 + _x537*_x84 + _x537*_x85 + _x538*_x9 + _x539 - _x540 + _x541*_x542 + _x541*_x543 + _x544*_x545 + _x544*_x546 + _x544*_x547 + _x544*_x548 + _x545*_x9 + _x546*_x9 + _x547*_x9 + _x548*_x9,  # cg_shift_z
+            -_x354*theta_p_dot,  # tau_pto_theta_p
+            _x355,  # P_pto_theta_p
+            _x357,  # P_elec_theta_p
+            _x360,  # P_load_theta_p
+            _x361,  # P_friction_theta_p
+            -_x362*phi_p_dot,  # tau_pto_phi_p
+            _x363,  # P_pto_phi_p
+            _x365,  # P_elec_phi_p
+            _x366,  # P_load_phi_p
+            _x367,  # P_friction_phi_p
+            _x355 + _x363,  # P_pto
+            _x357 + _x365,  # P_elec
+            _x360 + _x366,  # P_load
+            _x361 + _x367,  # P_friction
+            _x133*x_pend + _x134*z_pend + _x2*z_pp + _x324 + _x7*x_pp,  # cg_x
+            _x0*_x41 - _x0*_x42 + _x4*y_pp + x_pend*(_x0*_x2*_x23 - _x103*_x4 - _x273) + y_pend*(_x11*_x4 - _x18*_x7) + z_pend*(-_x0*_x2*_x20 - _x268 - _x4*_x95),  # cg_y
+            _x0*y_pp + _x16*y_pend + _x28*z_pend + _x31*x_pend - _x4*_x41 + _x4*_x42 + z_s,  # cg_z
+            _x1*_x2*_x368*_x7*m_outer*z_outer + _x1*_x2*_x368*_x7*m_pend*z_pend - _x1*_x20*_x375 + _x1*_x23*_x3*_x368*m_pend*x_pend - _x1*_x3*_x370 - _x1*_x377 - _x1*_x378 - _x1*_x379 - _x1*_x381 - _x1*_x382 + _x11*_x2*_x20*_x368*_x7*m_pend*x_pend + _x11*_x2*_x23*_x368*_x7*m_pend*z_pend + _x11*_x2*_x368*_x7*m_outer*z_outer + _x13*_x2*_x368*_x7*m_outer*y_outer + _x13*_x2*_x368*_x7*m_pend*y_pend + _x2*_x368*_x5*_x7*m_outer*z_outer + _x2*_x368*_x5*_x7*m_pend*z_pend - _x2*_x371 - _x2*_x372 - _x20*_x373*_x6 - _x20*_x374 + _x23*_x3*_x368*_x5*m_pend*x_pend + _x23*_x368*_x8*m_pend*x_pend - _x370*_x6 - _x370*_x8 - _x377*_x5 - _x378*_x5 - _x379*_x5 - _x381*_x5 - _x382*_x5,  # cg_shift_x
+            _x1*_x11*_x368*m_outer*y_outer + _x1*_x11*_x368*m_pend*y_pend - _x1*_x383 - _x1*_x387 - _x1*_x389 - _x1*_x390 + _x11*_x368*_x5*m_outer*y_outer + _x11*_x368*_x5*m_pend*y_pend - _x383*_x5 - _x384*_x5 - _x385 - _x387*_x5 - _x389*_x5 - _x390*_x5,  # cg_shift_y
+            -_x1*_x374 + _x1*_x391 - _x1*_x394 + _x1*_x395 + _x13*_x385*_x8 - _x3*_x386 + _x3*_x393 - _x373*_x9 - _x375 - _x386*_x399 - _x386*_x9 + _x391*_x5 - _x391 + _x392*_x86 + _x392*_x87 + _x393*_x9 - _x394*_x5 + _x394 + _x395*_x5 - _x395 + _x396*_x397 + _x396*_x398 + _x399*_x400 + _x399*_x401 + _x399*_x402 + _x399*_x403 + _x400*_x9 + _x401*_x9 + _x402*_x9 + _x403*_x9,  # cg_shift_z
             F3*z_s_dot + F4*phi_s_dot + F5*theta_s_dot,  # P_wave
-            _x553,  # P_hull
-            F3*z_s_dot + F4*phi_s_dot + F5*theta_s_dot - _x553,  # P_base
+            _x408,  # P_hull
+            F3*z_s_dot + F4*phi_s_dot + F5*theta_s_dot - _x408,  # P_base
         ],
         "constraints":
         [
-            _x554,
+            _x409,
             I44 + a44,
-            _x554*(I55 + a55) - (_x549 + _x552)**2,
+            _x409*(I55 + a55) - (_x404 + _x407)**2,
             I44 + I55 - I66,
             -I44 + I55 + I66,
-            I44 + I66 + _x188,
+            I44 + I66 + _x154,
             -m_outer - m_pend + m_ship,
-            -_x194*_x569 + _x194*m_outer*m_pend - _x555 - _x557 - _x558 - _x560 - _x561 + _x562 + _x563 + _x564 + _x565 - _x566*_x567 + _x566*m_outer*m_pend - _x567*_x568 - _x567*_x571*x_pp - _x568*_x569 - _x570*_x571*x_pend - _x572*x_pend*x_pp - _x584 - _x596,
-            -_x198*_x567 + _x198*m_outer*m_pend - _x200*_x569 + _x200*m_outer*m_pend - _x567*_x597 - _x567*_x598*y_pp - _x569*_x597 - _x570*_x598*y_pend - _x572*y_pend*y_pp - _x584 + _x585 + _x586 + _x588 + _x590 - _x591 - _x592 - _x593 - _x594 - _x595 - _x599,
-            -_x195*_x569 + _x195*m_outer*m_pend - _x199*_x567 + _x199*m_outer*m_pend - _x567*_x600 - _x567*_x601*z_pp - _x569*_x600 - _x570*_x601*z_pend - _x572*z_pend*z_pp + _x573 + _x574 + _x576 + _x578 - _x579 - _x580 - _x581 - _x582 - _x583 - _x596 - _x599,
-            _x602,
-            _x603,
-            _x604,
-            _x602*_x603 - _x605,
-            _x603*_x604 - _x606,
-            _x602*_x604 - _x607,
-            -1/8*Ixx_pend**3 - 1/4*Ixx_pend*Iyy_pend*Izz_pend + (1/2)*Ixx_pend*_x606 + (1/8)*Ixx_pend*_x608 + (1/8)*Ixx_pend*_x609 - Ixy_pend*Ixz_pend*_x452 - 1/8*Iyy_pend**3 + (1/2)*Iyy_pend*_x607 + (1/8)*Iyy_pend*_x609 + (1/8)*Iyy_pend*_x610 - 1/8*Izz_pend**3 + (1/2)*Izz_pend*_x605 + (1/8)*Izz_pend*_x608 + (1/8)*Izz_pend*_x610 - _x559*_x605 - _x559*_x607 - _x577*_x606 - _x577*_x607 - _x589*_x605 - _x589*_x606,
-            _x611,
-            _x612,
-            _x613,
-            _x611*_x612 - _x614,
-            _x612*_x613 - _x615,
-            _x611*_x613 - _x616,
-            -1/8*Ixx_outer**3 - 1/4*Ixx_outer*Iyy_outer*Izz_outer + (1/2)*Ixx_outer*_x615 + (1/8)*Ixx_outer*_x617 + (1/8)*Ixx_outer*_x618 - 2*Ixy_outer*Ixz_outer*Iyz_outer - 1/8*Iyy_outer**3 + (1/2)*Iyy_outer*_x616 + (1/8)*Iyy_outer*_x618 + (1/8)*Iyy_outer*_x619 - 1/8*Izz_outer**3 + (1/2)*Izz_outer*_x614 + (1/8)*Izz_outer*_x617 + (1/8)*Izz_outer*_x619 - _x556*_x614 - _x556*_x616 - _x575*_x615 - _x575*_x616 - _x587*_x614 - _x587*_x615,
+            -_x160*_x424 + _x160*m_outer*m_pend - _x410 - _x412 - _x413 - _x415 - _x416 + _x417 + _x418 + _x419 + _x420 - _x421*_x422 + _x421*m_outer*m_pend - _x422*_x423 - _x422*_x426*x_pp - _x423*_x424 - _x425*_x426*x_pend - _x427*x_pend*x_pp - _x439 - _x451,
+            -_x164*_x422 + _x164*m_outer*m_pend - _x166*_x424 + _x166*m_outer*m_pend - _x422*_x452 - _x422*_x453*y_pp - _x424*_x452 - _x425*_x453*y_pend - _x427*y_pend*y_pp - _x439 + _x440 + _x441 + _x443 + _x445 - _x446 - _x447 - _x448 - _x449 - _x450 - _x454,
+            -_x161*_x424 + _x161*m_outer*m_pend - _x165*_x422 + _x165*m_outer*m_pend - _x422*_x455 - _x422*_x456*z_pp - _x424*_x455 - _x425*_x456*z_pend - _x427*z_pend*z_pp + _x428 + _x429 + _x431 + _x433 - _x434 - _x435 - _x436 - _x437 - _x438 - _x451 - _x454,
+            _x457,
+            _x458,
+            _x459,
+            _x457*_x458 - _x460,
+            _x458*_x459 - _x461,
+            _x457*_x459 - _x462,
+            -1/8*Ixx_pend**3 - 1/4*Ixx_pend*Iyy_pend*Izz_pend + (1/2)*Ixx_pend*_x461 + (1/8)*Ixx_pend*_x463 + (1/8)*Ixx_pend*_x464 - 2*Ixy_pend*Ixz_pend*Iyz_pend - 1/8*Iyy_pend**3 + (1/2)*Iyy_pend*_x462 + (1/8)*Iyy_pend*_x464 + (1/8)*Iyy_pend*_x465 - 1/8*Izz_pend**3 + (1/2)*Izz_pend*_x460 + (1/8)*Izz_pend*_x463 + (1/8)*Izz_pend*_x465 - _x414*_x460 - _x414*_x462 - _x432*_x461 - _x432*_x462 - _x444*_x460 - _x444*_x461,
+            _x466,
+            _x467,
+            _x468,
+            _x466*_x467 - _x469,
+            _x467*_x468 - _x470,
+            _x466*_x468 - _x471,
+            -1/8*Ixx_outer**3 - 1/4*Ixx_outer*Iyy_outer*Izz_outer + (1/2)*Ixx_outer*_x470 + (1/8)*Ixx_outer*_x472 + (1/8)*Ixx_outer*_x473 - 2*Ixy_outer*Ixz_outer*Iyz_outer - 1/8*Iyy_outer**3 + (1/2)*Iyy_outer*_x471 + (1/8)*Iyy_outer*_x473 + (1/8)*Iyy_outer*_x474 - 1/8*Izz_outer**3 + (1/2)*Izz_outer*_x469 + (1/8)*Izz_outer*_x472 + (1/8)*Izz_outer*_x474 - _x411*_x469 - _x411*_x471 - _x430*_x470 - _x430*_x471 - _x442*_x469 - _x442*_x470,
         ],
         "singularities":
         [],

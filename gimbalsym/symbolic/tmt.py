@@ -102,9 +102,11 @@ def body_terms(
 ) -> BodyTerms:
     """Mass matrix, forcing, input reactions and kinetic energy of rigid bodies (TMT form).
 
-    ``to_plain`` maps time functions to the plain symbols of :func:`derive`; the body-axes
-    velocities, accelerations and their partials are expanded (and, with ``simplify``,
-    simplified) one short component at a time; the assembled sums are left unexpanded.
+    ``to_plain`` maps time functions to the plain symbols of :func:`derive`.  The body-axes
+    velocities are expanded (and, with ``simplify``, simplified) one short component at a
+    time; accelerations and the assembled sums are left unexpanded, which keeps both the
+    derivation and the generated code small (fewer CasADi instructions than the expanded
+    Lagrangian's equations; benchmarks/bench_codegen.py).
     """
     tidy = simplify_expression if simplify else sp.expand
     n = len(speeds)
@@ -120,11 +122,10 @@ def body_terms(
         v = [tidy(to_plain(e)) for e in v_t]
         w = [tidy(to_plain(e)) for e in w_t]
         wv = _cross(sp.Matrix(w), sp.Matrix(v))
-        a = [sp.expand(to_plain(sp.diff(e, t)) + c) for e, c in zip(v_t, wv)]
-        Iw = [sp.expand(e) for e in b.inertia * sp.Matrix(w)]
+        a = [to_plain(sp.diff(e, t)) + c for e, c in zip(v_t, wv)]
+        Iw = list(b.inertia * sp.Matrix(w))
         gyro = _cross(sp.Matrix(w), sp.Matrix(Iw))
-        h = [sp.expand(e) for e in b.inertia * sp.Matrix([to_plain(sp.diff(e, t)) for e in w_t])
-             + gyro]
+        h = list(b.inertia * sp.Matrix([to_plain(sp.diff(e, t)) for e in w_t]) + gyro)
         v_r = [[sp.diff(e, s) for e in v] for s in speeds]
         w_r = [[sp.diff(e, s) for e in w] for s in speeds]
         Iw_r = [[sp.expand(e) for e in b.inertia * sp.Matrix(col)] for col in w_r]
