@@ -65,6 +65,7 @@ def _time_ship_full_gimbal(directory: Path) -> tuple[float, float]:
     """Seconds to derive and to write ``ship_full_gimbal`` (``(derive, write)``)."""
     from gimbalsym.codegen.generate import define_catalogue_model, write_artefact
 
+    sp.core.cache.clear_cache()  # no variant reuses another's cached sympy results
     t0 = time.perf_counter()
     defn = define_catalogue_model("ship_full_gimbal")
     t1 = time.perf_counter()
