@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: 54b7498b5591f6fb727933307734b1ec63974d43255fc84b3ed1c691f34aebc0
-# content-sha256: 60290fc75982b6f9f00c35f80f8361e2cae182739134e23bfd28e0aea398346c
+# source-sha256: f3a6155ce957b809c3f5d34f6b18c973f6122197c0811933500f65d88ec25526
+# content-sha256: 5e6e5a0700984cddc5302c629a13133873c0a182e688f646dfa07274c52f90f6
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 
 Produced from derivations/ship_full_gimbal.py by gimbalsym's code generator; the
@@ -65,6 +65,42 @@ METADATA = {'name': 'ship_full_gimbal',
                  'upper': None,
                  'lower_inclusive': True,
                  'upper_inclusive': True},
+                {'name': 'Ixy_outer',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component xy of the outer gimbal body about '
+                                'its CG (own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'Ixy_pend',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component xy of the pendulum body about its CG '
+                                '(own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'Ixz_outer',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component xz of the outer gimbal body about '
+                                'its CG (own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'Ixz_pend',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component xz of the pendulum body about its CG '
+                                '(own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
                 {'name': 'Iyy_outer',
                  'unit': 'kg*m^2',
                  'description': 'inertia tensor component yy of the outer gimbal body about '
@@ -82,6 +118,24 @@ METADATA = {'name': 'ship_full_gimbal',
                  'lower': 0.0,
                  'upper': None,
                  'lower_inclusive': True,
+                 'upper_inclusive': True},
+                {'name': 'Iyz_outer',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component yz of the outer gimbal body about '
+                                'its CG (own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'Iyz_pend',
+                 'unit': 'kg*m^2',
+                 'description': 'inertia tensor component yz of the pendulum body about its CG '
+                                '(own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
                  'upper_inclusive': True},
                 {'name': 'Izz_outer',
                  'unit': 'kg*m^2',
@@ -382,11 +436,45 @@ METADATA = {'name': 'ship_full_gimbal',
                  'upper': None,
                  'lower_inclusive': True,
                  'upper_inclusive': True},
+                {'name': 'x_outer',
+                 'unit': 'm',
+                 'description': 'CG x-offset of the outer gimbal body from the pivot (own '
+                                'axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'x_pend',
+                 'unit': 'm',
+                 'description': 'CG x-offset of the pendulum body from the pivot (own axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
                 {'name': 'x_pp',
                  'unit': 'm',
                  'description': "pendulum pivot x-position from the ship's CG (ship axes, "
                                 'Table 6.1)',
                  'default': -0.141,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'y_outer',
+                 'unit': 'm',
+                 'description': 'CG y-offset of the outer gimbal body from the pivot (own '
+                                'axes)',
+                 'default': 0.0,
+                 'lower': None,
+                 'upper': None,
+                 'lower_inclusive': False,
+                 'upper_inclusive': True},
+                {'name': 'y_pend',
+                 'unit': 'm',
+                 'description': 'CG y-offset of the pendulum body from the pivot (own axes)',
+                 'default': 0.0,
                  'lower': None,
                  'upper': None,
                  'lower_inclusive': False,
@@ -523,6 +611,8 @@ METADATA = {'name': 'ship_full_gimbal',
                                  'm_outer',
                                  'm_pend',
                                  'm_ship',
+                                 'x_outer',
+                                 'x_pend',
                                  'x_pp']},
                  {'description': 'hull second moment along y about its CG >= 0 (I44, I55, I66 '
                                  "must exceed the harvester's share)",
@@ -538,6 +628,8 @@ METADATA = {'name': 'ship_full_gimbal',
                                  'm_outer',
                                  'm_pend',
                                  'm_ship',
+                                 'y_outer',
+                                 'y_pend',
                                  'y_pp']},
                  {'description': 'hull second moment along z about its CG >= 0 (I44, I55, I66 '
                                  "must exceed the harvester's share)",
@@ -566,13 +658,18 @@ METADATA = {'name': 'ship_full_gimbal',
                                  'inequality of the inertia tensor)',
                   'parameters': ['Ixx_pend', 'Iyy_pend', 'Izz_pend']},
                  {'description': 'pendulum: 2x2 minor (0,1) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_pend', 'Iyy_pend', 'Izz_pend']},
+                  'parameters': ['Ixx_pend', 'Ixy_pend', 'Iyy_pend', 'Izz_pend']},
                  {'description': 'pendulum: 2x2 minor (1,2) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_pend', 'Iyy_pend', 'Izz_pend']},
+                  'parameters': ['Ixx_pend', 'Iyy_pend', 'Iyz_pend', 'Izz_pend']},
                  {'description': 'pendulum: 2x2 minor (0,2) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_pend', 'Iyy_pend', 'Izz_pend']},
+                  'parameters': ['Ixx_pend', 'Ixz_pend', 'Iyy_pend', 'Izz_pend']},
                  {'description': 'pendulum: det of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_pend', 'Iyy_pend', 'Izz_pend']},
+                  'parameters': ['Ixx_pend',
+                                 'Ixy_pend',
+                                 'Ixz_pend',
+                                 'Iyy_pend',
+                                 'Iyz_pend',
+                                 'Izz_pend']},
                  {'description': 'outer body: principal second moment S[0,0] >= 0 (triangle '
                                  'inequality of the inertia tensor)',
                   'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']},
@@ -583,13 +680,18 @@ METADATA = {'name': 'ship_full_gimbal',
                                  'inequality of the inertia tensor)',
                   'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']},
                  {'description': 'outer body: 2x2 minor (0,1) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']},
+                  'parameters': ['Ixx_outer', 'Ixy_outer', 'Iyy_outer', 'Izz_outer']},
                  {'description': 'outer body: 2x2 minor (1,2) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']},
+                  'parameters': ['Ixx_outer', 'Iyy_outer', 'Iyz_outer', 'Izz_outer']},
                  {'description': 'outer body: 2x2 minor (0,2) of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']},
+                  'parameters': ['Ixx_outer', 'Ixz_outer', 'Iyy_outer', 'Izz_outer']},
                  {'description': 'outer body: det of the second-moment tensor >= 0',
-                  'parameters': ['Ixx_outer', 'Iyy_outer', 'Izz_outer']}],
+                  'parameters': ['Ixx_outer',
+                                 'Ixy_outer',
+                                 'Ixz_outer',
+                                 'Iyy_outer',
+                                 'Iyz_outer',
+                                 'Izz_outer']}],
  'singularities': [],
  'single_lagrangian': True,
  'references': "beyond the thesis (Chapter 6's coupled system from one Lagrangian; ship eqs "
@@ -625,589 +727,605 @@ def build(q, qd, qdd, u, p):
     I66 = p[2]
     Ixx_outer = p[3]
     Ixx_pend = p[4]
-    Iyy_outer = p[5]
-    Iyy_pend = p[6]
-    Izz_outer = p[7]
-    Izz_pend = p[8]
-    J_gen = p[9]
-    N_gear = p[10]
-    R_load_phi_p = p[11]
-    R_load_theta_p = p[12]
-    R_t = p[13]
-    a33 = p[14]
-    a35 = p[15]
-    a44 = p[16]
-    a53 = p[17]
-    a55 = p[18]
-    b33 = p[19]
-    b35 = p[20]
-    b44 = p[21]
-    b53 = p[22]
-    b55 = p[23]
-    c33 = p[24]
-    c35 = p[25]
-    c44 = p[26]
-    c53 = p[27]
-    c55 = p[28]
-    c_pto_phi_p = p[29]
-    c_pto_theta_p = p[30]
-    c_visc_phi_p = p[31]
-    c_visc_theta_p = p[32]
-    eta_gear = p[33]
-    friction_width = p[34]
-    g = p[35]
-    k_n = p[36]
-    m_outer = p[37]
-    m_pend = p[38]
-    m_ship = p[39]
-    n_gen_phi_p = p[40]
-    n_gen_theta_p = p[41]
-    tau_c_phi_p = p[42]
-    tau_c_theta_p = p[43]
-    x_pp = p[44]
-    y_pp = p[45]
-    z_outer = p[46]
-    z_pend = p[47]
-    z_pp = p[48]
-    _x0 = a33 + m_ship
-    _x1 = cos(phi_s)
-    _x2 = sin(phi_p)
-    _x3 = m_outer*z_outer
-    _x4 = _x2*_x3
-    _x5 = _x1*_x4
-    _x6 = sin(phi_s)
+    Ixy_outer = p[5]
+    Ixy_pend = p[6]
+    Ixz_outer = p[7]
+    Ixz_pend = p[8]
+    Iyy_outer = p[9]
+    Iyy_pend = p[10]
+    Iyz_outer = p[11]
+    Iyz_pend = p[12]
+    Izz_outer = p[13]
+    Izz_pend = p[14]
+    J_gen = p[15]
+    N_gear = p[16]
+    R_load_phi_p = p[17]
+    R_load_theta_p = p[18]
+    R_t = p[19]
+    a33 = p[20]
+    a35 = p[21]
+    a44 = p[22]
+    a53 = p[23]
+    a55 = p[24]
+    b33 = p[25]
+    b35 = p[26]
+    b44 = p[27]
+    b53 = p[28]
+    b55 = p[29]
+    c33 = p[30]
+    c35 = p[31]
+    c44 = p[32]
+    c53 = p[33]
+    c55 = p[34]
+    c_pto_phi_p = p[35]
+    c_pto_theta_p = p[36]
+    c_visc_phi_p = p[37]
+    c_visc_theta_p = p[38]
+    eta_gear = p[39]
+    friction_width = p[40]
+    g = p[41]
+    k_n = p[42]
+    m_outer = p[43]
+    m_pend = p[44]
+    m_ship = p[45]
+    n_gen_phi_p = p[46]
+    n_gen_theta_p = p[47]
+    tau_c_phi_p = p[48]
+    tau_c_theta_p = p[49]
+    x_outer = p[50]
+    x_pend = p[51]
+    x_pp = p[52]
+    y_outer = p[53]
+    y_pend = p[54]
+    y_pp = p[55]
+    z_outer = p[56]
+    z_pend = p[57]
+    z_pp = p[58]
+    _x0 = sin(phi_s)
+    _x1 = _x0**2
+    _x2 = sin(theta_s)
+    _x3 = _x2**2
+    _x4 = cos(phi_s)
+    _x5 = _x4**2
+    _x6 = _x3*_x5
     _x7 = cos(theta_s)
-    _x8 = cos(phi_p)
-    _x9 = _x6*_x7
-    _x10 = _x3*_x9
-    _x11 = _x10*_x8
-    _x12 = m_pend*z_pend
-    _x13 = cos(theta_p)
-    _x14 = _x13*_x2
-    _x15 = _x1*_x14
-    _x16 = _x12*_x15
-    _x17 = sin(theta_s)
-    _x18 = sin(theta_p)
-    _x19 = _x18*_x6
-    _x20 = _x17*_x19
-    _x21 = _x12*_x20
-    _x22 = _x12*_x9
-    _x23 = _x13*_x8
-    _x24 = _x22*_x23
-    _x25 = -_x11 - _x16 - _x21 - _x24 - _x5 + _x6*_x7*m_outer*z_outer + _x6*_x7*m_pend*z_pend
-    _x26 = _x1*_x17
-    _x27 = _x26*_x3
-    _x28 = _x12*_x26
-    _x29 = _x18*_x7
-    _x30 = _x12*_x29
-    _x31 = _x1*_x30
-    _x32 = _x27*_x8
-    _x33 = _x13*_x17
-    _x34 = _x1*_x33
-    _x35 = _x12*_x34
-    _x36 = _x35*_x8
-    _x37 = _x27 + _x28 + _x31 - _x32 - _x36
-    _x38 = _x19*_x2
-    _x39 = _x1*_x8
-    _x40 = _x29*_x39
-    _x41 = _x12*(_x34 + _x38 - _x40)
-    _x42 = _x6*_x8
-    _x43 = _x3*_x42
-    _x44 = _x5*_x7
-    _x45 = _x12*_x13
-    _x46 = _x42*_x45
-    _x47 = _x16*_x7
-    _x48 = -_x43 - _x44 - _x46 - _x47
-    _x49 = _x7**2
-    _x50 = I44*_x49
-    _x51 = _x17**2
-    _x52 = I66*_x51
-    _x53 = Ixx_pend*_x49
-    _x54 = Izz_outer*_x51
-    _x55 = Izz_pend*_x51
-    _x56 = _x4*y_pp
-    _x57 = 2*z_pp
-    _x58 = _x3*_x57
-    _x59 = _x49*_x58
-    _x60 = _x12*_x57
-    _x61 = _x49*_x60
-    _x62 = 2*_x3
-    _x63 = _x7*x_pp
-    _x64 = _x17*_x63
-    _x65 = 2*_x64
-    _x66 = _x12*y_pp
-    _x67 = _x14*_x66
-    _x68 = _x13**2
-    _x69 = _x53*_x68
-    _x70 = _x2**2
-    _x71 = _x51*_x70
-    _x72 = _x8**2
-    _x73 = _x54*_x72
-    _x74 = _x18**2
-    _x75 = Izz_pend*_x74
-    _x76 = _x49*_x75
-    _x77 = z_pend**2
-    _x78 = _x77*m_pend
-    _x79 = _x49*_x78
-    _x80 = _x12*x_pp
-    _x81 = 2*_x18
-    _x82 = _x80*_x81
-    _x83 = _x3*_x8
-    _x84 = _x17*z_pp
-    _x85 = 2*_x84
-    _x86 = z_outer**2
-    _x87 = _x86*m_outer
-    _x88 = _x71*_x87
-    _x89 = _x71*_x78
-    _x90 = _x68*_x79
-    _x91 = _x33*_x8
-    _x92 = 2*_x91
-    _x93 = Ixx_pend*_x29
-    _x94 = Izz_pend*_x29
-    _x95 = _x12*_x63
-    _x96 = Ixx_pend*_x74
-    _x97 = _x72*_x96
-    _x98 = _x55*_x72
-    _x99 = _x68*_x98
-    _x100 = _x78*_x8
-    _x101 = _x100*_x29
-    _x102 = _x101*_x33
-    _x103 = _x72*_x78
-    _x104 = _x51*_x74
-    _x105 = _x103*_x104
-    _x106 = _x17*y_pp
-    _x107 = _x106*_x3
-    _x108 = _x106*_x12
-    _x109 = _x17*_x2
-    _x110 = _x109*_x8
-    _x111 = Iyy_outer*_x110
-    _x112 = Iyy_pend*_x8
-    _x113 = _x109*_x112
-    _x114 = _x4*_x63
-    _x115 = _x4*_x84
-    _x116 = _x30*y_pp
-    _x117 = Izz_outer*_x110
-    _x118 = _x107*_x8
-    _x119 = _x14*_x29
-    _x120 = Izz_pend*_x119
-    _x121 = _x12*_x14
-    _x122 = _x121*_x63
-    _x123 = _x121*_x84
-    _x124 = Ixx_pend*_x119
-    _x125 = _x110*_x87
-    _x126 = _x100*_x109
-    _x127 = _x66*_x91
-    _x128 = _x110*_x96
-    _x129 = Izz_pend*_x68
-    _x130 = _x110*_x129
-    _x131 = _x119*_x78
-    _x132 = _x126*_x74
-    _x133 = _x107 + _x108 + _x111 + _x113 + _x114 + _x115 + _x116 - _x117 - _x118 + _x120 + _x122 + _x123 - _x124 + _x125 + _x126 - _x127 - _x128 - _x130 - _x131 - _x132
-    _x134 = Iyy_pend*_x109
-    _x135 = _x109*_x78
-    _x136 = _x116*_x8
-    _x137 = _x2*_x30*z_pp
-    _x138 = _x13*_x17*m_pend*y_pp*z_pend - _x134 - _x135 - _x136 - _x137 + _x17*_x18*_x2*m_pend*x_pp*z_pend
-    _x139 = Ixx_outer*_x7
-    _x140 = _x7*_x87
-    _x141 = Ixx_pend*_x68
-    _x142 = _x141*_x7
-    _x143 = _x7*_x75
-    _x144 = _x7*z_pp
-    _x145 = _x144*_x83
-    _x146 = _x3*x_pp
-    _x147 = _x146*_x8
-    _x148 = _x147*_x17
-    _x149 = _x56*_x7
-    _x150 = _x18*_x91
-    _x151 = Ixx_pend*_x150
-    _x152 = _x45*_x8
-    _x153 = _x144*_x152
-    _x154 = _x68*_x78
-    _x155 = _x154*_x7
-    _x156 = Izz_pend*_x150
-    _x157 = _x80*_x91
-    _x158 = _x67*_x7
-    _x159 = _x18*_x33
-    _x160 = _x100*_x159
-    _x161 = _x139 + _x140 + _x142 + _x143 + _x145 - _x148 - _x149 + _x151 + _x153 + _x155 - _x156 - _x157 - _x158 + _x160
-    _x162 = Iyy_outer*_x72
-    _x163 = Iyy_pend*_x72
-    _x164 = Izz_outer*_x70
-    _x165 = _x70*_x96
-    _x166 = _x129*_x70
-    _x167 = _x72*_x87
-    _x168 = _x70*_x74
-    _x169 = _x168*_x78
-    _x170 = I55 + a55
-    _x171 = _x45*z_pp
-    _x172 = -_x100 - _x112 - _x171 + _x18*_x8*m_pend*x_pp*z_pend
-    _x173 = _x13*_x18
-    _x174 = Izz_pend*_x173
-    _x175 = _x45*x_pp
-    _x176 = Ixx_pend*_x173
-    _x177 = _x173*_x78
-    _x178 = _x2*(_x146 + _x174 + _x175 - _x176 - _x177)
-    _x179 = N_gear**2
-    _x180 = J_gen*_x179
-    _x181 = _x180*n_gen_theta_p
-    _x182 = _x180*n_gen_phi_p
-    _x183 = b35*theta_s_dot
-    _x184 = c35*theta_s
-    _x185 = phi_p_dot**2
-    _x186 = _x4*_x6
-    _x187 = phi_s_dot**2
-    _x188 = _x187*_x7
-    _x189 = _x1*_x3
-    _x190 = theta_s_dot**2
-    _x191 = _x190*_x7
-    _x192 = _x1*_x12
-    _x193 = _x14*_x6
-    _x194 = _x12*_x193
-    _x195 = theta_p_dot**2
-    _x196 = phi_p_dot*phi_s_dot
-    _x197 = 2*_x196
-    _x198 = _x197*_x2
-    _x199 = phi_p_dot*theta_s_dot
-    _x200 = _x109*_x199
-    _x201 = phi_s_dot*theta_s_dot
-    _x202 = _x17*_x201
-    _x203 = 2*_x202
-    _x204 = phi_p_dot*theta_p_dot
-    _x205 = 2*_x204
-    _x206 = _x12*_x8
-    _x207 = phi_s_dot*theta_p_dot
-    _x208 = _x2*_x207
-    _x209 = _x208*_x81
-    _x210 = theta_p_dot*theta_s_dot
-    _x211 = 2*_x7
-    _x212 = _x210*_x211*_x45
-    _x213 = _x2*_x204
-    _x214 = 2*_x213
-    _x215 = _x199*_x2
-    _x216 = 2*_x215
-    _x217 = 2*_x207
-    _x218 = _x18*_x26
-    _x219 = _x12*_x218
-    _x220 = 2*_x8
-    _x221 = Ixx_outer*_x17
-    _x222 = _x112*_x17
-    _x223 = Iyy_pend*_x2
-    _x224 = _x210*_x223
-    _x225 = _x203*_x7
-    _x226 = _x22*g
-    _x227 = _x17*_x199
-    _x228 = _x83*y_pp
-    _x229 = _x227*_x70
-    _x230 = Izz_outer*_x72
-    _x231 = _x191*y_pp
-    _x232 = _x190*_x2
-    _x233 = _x232*_x8
-    _x234 = Izz_outer*_x233
-    _x235 = _x13*_x205
-    _x236 = _x185*_x7
-    _x237 = _x144*_x4
-    _x238 = 2*_x201
-    _x239 = _x238*_x51
-    _x240 = 2*_x49
-    _x241 = _x201*_x240
-    _x242 = _x109*_x146
-    _x243 = _x17*_x204
-    _x244 = _x100*_x243
-    _x245 = _x2*_x210
-    _x246 = _x245*_x78
-    _x247 = _x246*_x7
-    _x248 = _x18*_x195
-    _x249 = 4*_x201*_x7*_x84
-    _x250 = _x152*y_pp
-    _x251 = Iyy_outer*_x233
-    _x252 = _x112*_x232
-    _x253 = _x8*_x96
-    _x254 = _x243*_x8
-    _x255 = Ixx_pend*_x159
-    _x256 = _x185*_x2
-    _x257 = _x173*_x53
-    _x258 = _x245*_x96
-    _x259 = Iyy_outer*_x8
-    _x260 = _x198*_x51
-    _x261 = Iyy_outer*_x202*_x70
-    _x262 = Iyy_pend*_x202*_x70
-    _x263 = _x198*_x8
-    _x264 = _x202*_x230
-    _x265 = _x174*_x240
-    _x266 = _x129*_x245
-    _x267 = Izz_pend*_x159
-    _x268 = _x121*_x144
-    _x269 = _x217*_x51
-    _x270 = _x18*_x201
-    _x271 = _x33*_x80
-    _x272 = _x17*x_pp
-    _x273 = _x206*_x81
-    _x274 = _x33*_x66
-    _x275 = _x129*_x72
-    _x276 = _x103*_x227
-    _x277 = _x29*_x78
-    _x278 = _x233*_x96
-    _x279 = _x129*_x233
-    _x280 = _x100*_x232
-    _x281 = _x280*_x7
-    _x282 = _x17*_x7
-    _x283 = _x217*_x282
-    _x284 = _x17*_x207
-    _x285 = _x284*_x8
-    _x286 = 2*_x285
-    _x287 = _x238*_x8
-    _x288 = _x129*_x8
-    _x289 = _x173*_x287
-    _x290 = _x198*_x33
-    _x291 = 2*_x245
-    _x292 = _x18*_x8
-    _x293 = _x175*_x8
-    _x294 = _x8*_x87
-    _x295 = _x159*_x78
-    _x296 = _x173*_x217
-    _x297 = _x70*_x78
-    _x298 = _x55*_x68
-    _x299 = _x100*_x173
-    _x300 = _x100*_x33
-    _x301 = _x100*_x104
-    _x302 = b53*z_s_dot
-    _x303 = c53*z_s
-    _x304 = _x221*phi_s_dot
-    _x305 = _x17*_x188
-    _x306 = _x17*_x196
-    _x307 = _x213*_x78
-    _x308 = _x12*z_pp
-    _x309 = _x187*_x51
-    _x310 = _x208*_x7
-    _x311 = _x310*_x78
-    _x312 = _x63*_x83
-    _x313 = _x83*_x85
-    _x314 = _x17*_x187
-    _x315 = 2*_x210*_x70
-    _x316 = _x187*_x49
-    _x317 = _x152*_x63
-    _x318 = _x152*_x85
-    _x319 = _x188*_x85
-    _x320 = _x314*_x63
-    _x321 = _x12*_x320
-    _x322 = _x173*_x187
-    _x323 = _x190*_x70
-    _x324 = _x2*_x201
-    _x325 = _x190*z_pp
-    _x326 = _x12*_x325
-    _x327 = _x13*_x197
-    _x328 = _x308*_x316
-    _x329 = 900*_x179/(pi**2*k_n**2)
+    _x8 = _x7**2
+    _x9 = _x5*_x8
+    _x10 = _x1 + _x6 + _x9
+    _x11 = cos(phi_p)
+    _x12 = _x0*_x11
+    _x13 = sin(phi_p)
+    _x14 = _x4*_x7
+    _x15 = _x13*_x14
+    _x16 = _x12 + _x15
+    _x17 = _x16**2
+    _x18 = _x0*_x13
+    _x19 = _x11*_x4*_x7 - _x18
+    _x20 = sin(theta_p)
+    _x21 = _x2*_x4
+    _x22 = _x20*_x21
+    _x23 = cos(theta_p)
+    _x24 = _x18*_x23
+    _x25 = _x23*_x7
+    _x26 = _x11*_x4
+    _x27 = _x25*_x26
+    _x28 = _x22 - _x24 + _x27
+    _x29 = _x18*_x20
+    _x30 = _x21*_x23
+    _x31 = _x11*_x20*_x4*_x7 - _x29 - _x30
+    _x32 = _x7*y_outer
+    _x33 = _x7*y_pp
+    _x34 = _x32 + _x33
+    _x35 = _x2*y_outer
+    _x36 = _x2*y_pp
+    _x37 = -_x35 - _x36
+    _x38 = _x2*x_outer
+    _x39 = _x7*z_outer
+    _x40 = -_x39
+    _x41 = _x2*x_pp
+    _x42 = _x7*z_pp
+    _x43 = _x41 - _x42
+    _x44 = _x38 + _x40 + _x43
+    _x45 = _x7*y_pend
+    _x46 = _x33 + _x45
+    _x47 = _x2*y_pend
+    _x48 = -_x36 - _x47
+    _x49 = _x2*x_pend
+    _x50 = _x7*z_pend
+    _x51 = _x43 + _x49 - _x50
+    _x52 = _x11*_x35
+    _x53 = _x13*_x2*z_outer - _x36 - _x52
+    _x54 = _x11*_x41
+    _x55 = _x13*_x33
+    _x56 = _x11*_x42
+    _x57 = _x11*_x38 + _x40 + _x54 + _x55 - _x56
+    _x58 = _x11*_x33
+    _x59 = _x13*_x42
+    _x60 = _x13*_x38
+    _x61 = _x13*_x41
+    _x62 = _x32 + _x58 + _x59 - _x60 - _x61
+    _x63 = _x20*x_pend
+    _x64 = _x23*_x50
+    _x65 = _x11*z_pend
+    _x66 = _x2*_x20
+    _x67 = _x11*_x2*_x23*x_pend + _x11*_x2*x_pp + _x13*_x7*y_pp - _x56 - _x63*_x7 - _x64 - _x65*_x66
+    _x68 = _x23*_x45
+    _x69 = _x20*_x36
+    _x70 = _x13*_x49
+    _x71 = _x11*_x20
+    _x72 = _x23*_x58
+    _x73 = _x23*_x59
+    _x74 = _x23*_x61
+    _x75 = _x47*_x71 + _x68 + _x69 - _x70 + _x72 + _x73 - _x74
+    _x76 = _x20*_x45
+    _x77 = _x13*_x2
+    _x78 = _x77*z_pend
+    _x79 = _x23*_x36
+    _x80 = _x20*_x58
+    _x81 = _x20*_x59
+    _x82 = _x20*_x61
+    _x83 = _x11*_x23
+    _x84 = -_x47*_x83 + _x76 + _x78 - _x79 + _x80 + _x81 - _x82
+    _x85 = -m_outer*(_x0*_x44 + _x14*_x34 - _x21*_x37) + m_outer*(_x16*_x57 + _x19*_x62 - _x21*_x53) - m_pend*(_x0*_x51 + _x14*_x46 - _x21*_x48) + m_pend*(_x16*_x67 + _x28*_x75 + _x31*_x84)
+    _x86 = _x13*y_outer
+    _x87 = _x11*z_outer
+    _x88 = _x86 + _x87 + z_pp
+    _x89 = _x13*x_outer
+    _x90 = _x13*x_pp
+    _x91 = -_x89 - _x90
+    _x92 = _x11*x_outer
+    _x93 = _x11*x_pp
+    _x94 = -_x92 - _x93
+    _x95 = _x13*_x23
+    _x96 = _x13*_x20*z_pend - _x90 - _x95*x_pend
+    _x97 = _x23*z_pp
+    _x98 = _x20*_x93
+    _x99 = _x65 + _x95*y_pend + _x97 - _x98
+    _x100 = _x11*x_pend
+    _x101 = _x20*z_pp
+    _x102 = _x23*_x93
+    _x103 = _x13*_x20
+    _x104 = -_x100 - _x101 - _x102 - _x103*y_pend
+    _x105 = z_outer + z_pp
+    _x106 = -x_outer - x_pp
+    _x107 = z_pend + z_pp
+    _x108 = -x_pend - x_pp
+    _x109 = -m_outer*(-_x105*_x21 + _x106*_x14) + m_outer*(_x16*_x91 + _x19*_x94 - _x21*_x88) - m_pend*(-_x107*_x21 + _x108*_x14) + m_pend*(_x104*_x28 + _x16*_x96 + _x31*_x99)
+    _x110 = m_pend*(_x28*x_pend - _x31*z_pend)
+    _x111 = _x23*z_pend
+    _x112 = -_x111 - _x63
+    _x113 = _x23*y_pend
+    _x114 = _x20*y_pend
+    _x115 = m_outer*(-_x16*z_outer + _x19*y_outer) + m_pend*(_x112*_x16 + _x113*_x28 + _x114*_x31)
+    _x116 = I44*_x8
+    _x117 = I66*_x3
+    _x118 = Ixx_outer*_x7
+    _x119 = Ixz_outer*_x2
+    _x120 = Ixx_pend*_x7
+    _x121 = Ixz_pend*_x2
+    _x122 = Ixz_outer*_x7
+    _x123 = Izz_outer*_x2
+    _x124 = Ixz_pend*_x7
+    _x125 = Izz_pend*_x2
+    _x126 = Ixy_outer*_x77 + _x11*_x119 + _x118
+    _x127 = Ixy_outer*_x7
+    _x128 = Iyz_outer*_x2
+    _x129 = _x11*_x2
+    _x130 = Iyy_pend*_x77
+    _x131 = _x20*_x7
+    _x132 = _x129*_x20
+    _x133 = _x132 + _x25
+    _x134 = _x11*_x2*_x23 - _x131
+    _x135 = Iyz_pend*_x2
+    _x136 = Ixy_pend*_x7
+    _x137 = Ixy_outer*_x11 - Ixz_outer*_x13
+    _x138 = Iyy_outer*_x11 - Iyz_outer*_x13
+    _x139 = Iyz_outer*_x11 - Izz_outer*_x13
+    _x140 = Ixy_pend*_x103 - Iyy_pend*_x11 + Iyz_pend*_x95
+    _x141 = -_x140
+    _x142 = Ixz_pend*_x23
+    _x143 = -Ixx_pend*_x103 + Ixy_pend*_x11 - _x13*_x142
+    _x144 = Ixz_pend*_x20
+    _x145 = Iyz_pend*_x11 - Izz_pend*_x95 - _x13*_x144
+    _x146 = -_x127 - _x128 + _x129*_x139 + _x133*_x143 + _x134*_x145 - _x135 - _x136 + _x137*_x7 + _x138*_x77 + _x141*_x77 - m_outer*(_x105*_x37 + _x106*_x34) + m_outer*(_x53*_x88 + _x57*_x91 + _x62*_x94) - m_pend*(_x107*_x48 + _x108*_x46) + m_pend*(_x104*_x75 + _x67*_x96 + _x84*_x99)
+    _x147 = -Ixy_pend*_x133 - Iyz_pend*_x134 - _x130 + m_pend*(_x75*x_pend - _x84*z_pend)
+    _x148 = Ixx_pend*_x23 - _x144
+    _x149 = -Izz_pend*_x20 + _x142
+    _x150 = Ixy_pend*_x23
+    _x151 = Iyz_pend*_x20
+    _x152 = _x150 - _x151
+    _x153 = _x126 + _x133*_x148 + _x134*_x149 + _x152*_x77 + m_outer*(-_x57*z_outer + _x62*y_outer) + m_pend*(_x112*_x67 + _x113*_x75 + _x114*_x84)
+    _x154 = -I55
+    _x155 = _x140 + m_pend*(_x104*x_pend - _x99*z_pend)
+    _x156 = -_x103*_x148 + _x11*_x152 + _x137 - _x149*_x95 + m_outer*(-_x91*z_outer + _x94*y_outer) + m_pend*(_x104*_x113 + _x112*_x96 + _x114*_x99)
+    _x157 = N_gear**2
+    _x158 = J_gen*_x157
+    _x159 = _x158*n_gen_theta_p
+    _x160 = x_pend**2
+    _x161 = z_pend**2
+    _x162 = -_x150 + _x151 + m_pend*(_x113*x_pend - _x114*z_pend)
+    _x163 = _x158*n_gen_phi_p
+    _x164 = y_outer**2
+    _x165 = z_outer**2
+    _x166 = y_pend**2
+    _x167 = b35*theta_s_dot
+    _x168 = c35*theta_s
+    _x169 = phi_s_dot*z_s_dot
+    _x170 = _x169*_x4
+    _x171 = _x35*phi_s_dot
+    _x172 = _x36*phi_s_dot
+    _x173 = _x21*z_s_dot
+    _x174 = _x172 + _x173 - theta_s_dot*z_pp
+    _x175 = -_x171 - _x174 + theta_s_dot*z_outer
+    _x176 = _x2*phi_s_dot
+    _x177 = theta_s_dot*x_outer
+    _x178 = _x32*phi_s_dot
+    _x179 = theta_s_dot*x_pp
+    _x180 = _x33*phi_s_dot
+    _x181 = _x14*z_s_dot
+    _x182 = -_x179 + _x180 + _x181
+    _x183 = -_x177 + _x178 + _x182
+    _x184 = _x7*phi_s_dot
+    _x185 = _x176*theta_s_dot*z_outer
+    _x186 = theta_s_dot*z_pp
+    _x187 = _x170 + _x176*_x186 + _x179*_x184
+    _x188 = _x175*_x176 + _x177*_x184 - _x183*_x184 + _x185 + _x187
+    _x189 = _x39*phi_s_dot
+    _x190 = _x0*z_s_dot
+    _x191 = _x190 + _x41*phi_s_dot - _x42*phi_s_dot
+    _x192 = -_x189 + _x191 + _x38*phi_s_dot
+    _x193 = _x180*theta_s_dot
+    _x194 = -_x0*_x2*phi_s_dot*z_s_dot + _x181*theta_s_dot + _x193
+    _x195 = -_x176*_x192 - _x178*theta_s_dot + _x183*theta_s_dot - _x194
+    _x196 = _x171*theta_s_dot
+    _x197 = _x172*theta_s_dot + _x173*theta_s_dot + _x184*_x190
+    _x198 = -_x175*theta_s_dot + _x192*_x7*phi_s_dot - _x196 - _x197
+    _x199 = _x47*phi_s_dot
+    _x200 = -_x174 - _x199 + theta_s_dot*z_pend
+    _x201 = theta_s_dot*x_pend
+    _x202 = _x45*phi_s_dot
+    _x203 = _x182 - _x201 + _x202
+    _x204 = _x176*_x200 + _x176*theta_s_dot*z_pend + _x184*_x201 - _x184*_x203 + _x187
+    _x205 = _x191 + _x49*phi_s_dot - _x50*phi_s_dot
+    _x206 = -_x176*_x205 - _x194 - _x202*theta_s_dot + _x203*theta_s_dot
+    _x207 = -_x197 - _x199*theta_s_dot - _x200*theta_s_dot + _x205*_x7*phi_s_dot
+    _x208 = _x11*theta_s_dot
+    _x209 = _x77*phi_s_dot
+    _x210 = _x11*_x7*phi_s_dot*theta_s_dot - _x208*phi_p_dot - _x209*phi_p_dot
+    _x211 = _x13*theta_s_dot
+    _x212 = _x129*phi_s_dot
+    _x213 = -_x211 + _x212
+    _x214 = _x90*theta_s_dot
+    _x215 = -_x0*_x11*z_s_dot - _x11*_x2*phi_s_dot*x_pp - _x13*_x4*_x7*z_s_dot - _x13*_x7*phi_s_dot*y_pp + _x214 + _x56*phi_s_dot
+    _x216 = _x11*_x2*phi_s_dot*x_outer - _x189 - _x215 - _x89*theta_s_dot - phi_p_dot*z_outer
+    _x217 = _x184*_x211 - _x211*phi_p_dot + _x212*phi_p_dot
+    _x218 = _x208 + _x209
+    _x219 = _x93*theta_s_dot
+    _x220 = _x18*z_s_dot
+    _x221 = _x58*phi_s_dot
+    _x222 = _x59*phi_s_dot
+    _x223 = _x61*phi_s_dot
+    _x224 = _x26*_x7*z_s_dot
+    _x225 = _x178 - _x219 - _x220 + _x221 + _x222 - _x223 + _x224 - _x60*phi_s_dot - _x92*theta_s_dot + phi_p_dot*y_outer
+    _x226 = -_x194 - _x210*y_outer - _x213*_x216 + _x217*z_outer + _x218*_x225
+    _x227 = _x219*phi_p_dot
+    _x228 = _x220*phi_p_dot
+    _x229 = _x223*phi_p_dot
+    _x230 = _x172*_x211
+    _x231 = _x184*_x220
+    _x232 = _x173*_x211
+    _x233 = -_x172 - _x173 + _x186 - _x52*phi_s_dot + _x77*phi_s_dot*z_outer + _x86*theta_s_dot + _x87*theta_s_dot
+    _x234 = _x184 + phi_p_dot
+    _x235 = _x169*_x26 + _x184*_x219 + _x185 + _x186*_x212 + _x210*x_outer + _x213*_x233 + _x221*phi_p_dot + _x222*phi_p_dot + _x224*phi_p_dot - _x225*_x234 - _x227 - _x228 - _x229 - _x230 - _x231 - _x232
+    _x236 = _x12*z_s_dot
+    _x237 = _x54*phi_s_dot
+    _x238 = _x55*phi_s_dot
+    _x239 = _x11*_x7*phi_p_dot*phi_s_dot*z_pp - _x13*_x170 + _x13*phi_p_dot*theta_s_dot*x_pp - _x15*phi_p_dot*z_s_dot - _x172*_x208 - _x173*_x208 - _x184*_x214 - _x184*_x236 - _x186*_x209 - _x196 + _x216*_x234 - _x217*x_outer - _x218*_x233 - _x236*phi_p_dot - _x237*phi_p_dot - _x238*phi_p_dot
+    _x240 = _x23*phi_p_dot
+    _x241 = _x25*phi_s_dot
+    _x242 = _x132*phi_s_dot
+    _x243 = _x11*_x23*_x7*phi_s_dot*theta_s_dot + _x13*_x20*theta_p_dot*theta_s_dot + _x2*_x20*phi_s_dot*theta_s_dot - _x208*_x240 - _x209*_x240 - _x240*theta_p_dot - _x241*theta_p_dot - _x242*theta_p_dot
+    _x244 = _x20*phi_p_dot
+    _x245 = _x131*phi_s_dot
+    _x246 = _x176*theta_s_dot
+    _x247 = _x211*_x23
+    _x248 = _x11*_x2*_x23*phi_s_dot*theta_p_dot + _x11*_x20*_x7*phi_s_dot*theta_s_dot - _x208*_x244 - _x209*_x244 - _x23*_x246 - _x244*theta_p_dot - _x245*theta_p_dot - _x247*theta_p_dot
+    _x249 = -_x20*_x211 + _x240 + _x241 + _x242
+    _x250 = _x101*theta_s_dot
+    _x251 = _x69*phi_s_dot
+    _x252 = _x102*theta_s_dot
+    _x253 = _x22*z_s_dot
+    _x254 = _x24*z_s_dot
+    _x255 = _x74*phi_s_dot
+    _x256 = -_x100*theta_s_dot - _x114*_x211 + _x199*_x71 + _x240*y_pend - _x250 + _x251 - _x252 + _x253 - _x254 - _x255 + _x27*z_s_dot + _x68*phi_s_dot - _x70*phi_s_dot + _x72*phi_s_dot + _x73*phi_s_dot + theta_p_dot*x_pend
+    _x257 = _x11*_x2*_x23*phi_s_dot - _x244 - _x245 - _x247
+    _x258 = _x97*theta_s_dot
+    _x259 = _x79*phi_s_dot
+    _x260 = _x30*z_s_dot
+    _x261 = _x80*phi_s_dot
+    _x262 = _x81*phi_s_dot
+    _x263 = _x131*_x26*z_s_dot
+    _x264 = _x113*_x211 - _x199*_x83 + _x244*y_pend + _x258 - _x259 - _x260 + _x261 + _x262 + _x263 - _x29*z_s_dot + _x65*theta_s_dot + _x76*phi_s_dot + _x78*phi_s_dot - _x82*phi_s_dot - _x98*theta_s_dot - theta_p_dot*z_pend
+    _x265 = _x11*_x2*phi_s_dot*theta_s_dot*z_pp + _x11*_x4*_x7*phi_p_dot*z_s_dot + _x11*_x4*phi_s_dot*z_s_dot + _x11*_x7*phi_p_dot*phi_s_dot*y_pp + _x11*_x7*phi_s_dot*theta_s_dot*x_pp + _x13*_x7*phi_p_dot*phi_s_dot*z_pp - _x227 - _x228 - _x229 - _x230 - _x231 - _x232 + _x243*x_pend - _x248*z_pend - _x249*_x256 + _x257*_x264
+    _x266 = _x176*_x211
+    _x267 = _x13*_x4*phi_p_dot*z_s_dot
+    _x268 = _x12*_x25
+    _x269 = _x11*_x2*_x23*phi_s_dot*x_pend - _x111*phi_p_dot + _x13*_x20*theta_s_dot*z_pend - _x176*_x20*_x65 - _x184*_x63 - _x201*_x95 - _x215 - _x63*phi_p_dot - _x64*phi_s_dot
+    _x270 = _x218 - theta_p_dot
+    _x271 = _x0*_x13*_x20*theta_p_dot*z_s_dot + _x11*_x20*theta_p_dot*theta_s_dot*x_pp + _x11*_x23*_x7*phi_p_dot*phi_s_dot*z_pp + _x13*_x2*_x20*phi_s_dot*theta_p_dot*x_pp + _x13*_x23*phi_p_dot*theta_s_dot*x_pp - _x169*_x268 - _x170*_x95 - _x176*_x190*_x20 + _x2*_x23*_x4*theta_p_dot*z_s_dot + _x2*_x23*phi_s_dot*theta_p_dot*y_pp + _x20*_x4*_x7*theta_s_dot*z_s_dot + _x20*_x7*phi_s_dot*theta_s_dot*y_pp - _x208*_x259 - _x208*_x260 - _x214*_x241 - _x217*x_pend - _x236*_x240 - _x237*_x240 - _x238*_x240 + _x248*y_pend + _x249*_x269 - _x25*_x267 - _x258*theta_p_dot - _x261*theta_p_dot - _x262*theta_p_dot - _x263*theta_p_dot - _x264*_x270 - _x266*_x97
+    _x272 = theta_s_dot*z_s_dot
+    _x273 = _x12*_x131
+    _x274 = _x0*_x2*_x23*phi_s_dot*z_s_dot - _x101*_x266 - _x103*_x170 + _x11*_x20*_x7*phi_p_dot*phi_s_dot*z_pp + _x11*_x23*_x4*_x7*theta_p_dot*z_s_dot + _x11*_x23*_x7*phi_s_dot*theta_p_dot*y_pp + _x13*_x20*phi_p_dot*theta_s_dot*x_pp + _x13*_x23*_x7*phi_s_dot*theta_p_dot*z_pp - _x131*_x267 - _x169*_x273 - _x193*_x23 + _x2*_x20*_x4*theta_p_dot*z_s_dot + _x2*_x20*phi_s_dot*theta_p_dot*y_pp - _x208*_x251 - _x208*_x253 - _x214*_x245 + _x217*z_pend - _x236*_x244 - _x237*_x244 - _x238*_x244 - _x243*y_pend - _x25*_x272*_x4 - _x250*theta_p_dot - _x252*theta_p_dot - _x254*theta_p_dot - _x255*theta_p_dot + _x256*_x270 - _x257*_x269
+    _x275 = m_outer*y_outer
+    _x276 = _x26*g
+    _x277 = _x0*g
+    _x278 = _x39*m_outer
+    _x279 = m_pend*y_pend
+    _x280 = _x277*m_pend
+    _x281 = _x184*theta_s_dot
+    _x282 = Ixx_outer*_x246
+    _x283 = _x122*phi_s_dot
+    _x284 = Iyz_outer*theta_s_dot
+    _x285 = -_x123*phi_s_dot - _x283 - _x284
+    _x286 = -Iyy_outer*theta_s_dot - _x127*phi_s_dot - _x128*phi_s_dot
+    _x287 = _x124*phi_s_dot
+    _x288 = Iyz_pend*theta_s_dot
+    _x289 = -_x125*phi_s_dot - _x287 - _x288
+    _x290 = -Iyy_pend*theta_s_dot - _x135*phi_s_dot - _x136*phi_s_dot
+    _x291 = _x119*phi_s_dot
+    _x292 = _x291*theta_s_dot
+    _x293 = Ixy_outer*theta_s_dot
+    _x294 = -_x118*phi_s_dot - _x291 - _x293
+    _x295 = _x121*phi_s_dot
+    _x296 = Ixy_pend*theta_s_dot
+    _x297 = -_x120*phi_s_dot - _x295 - _x296
+    _x298 = Ixy_outer*_x234 + Iyy_outer*_x218 + Iyz_outer*_x213
+    _x299 = Ixx_outer*_x234 + Ixy_outer*_x218 + Ixz_outer*_x213
+    _x300 = Iyz_outer*_x217 + Izz_outer*_x210 - _x218*_x299 + _x234*_x298 - _x292
+    _x301 = -_x176*_x293
+    _x302 = Ixz_outer*_x234 + Iyz_outer*_x218 + Izz_outer*_x213
+    _x303 = Iyy_outer*_x217 + Iyz_outer*_x210 + _x213*_x299 - _x234*_x302 + _x301
+    _x304 = Ixy_outer*_x217 + Ixz_outer*_x210 - _x213*_x298 + _x218*_x302 - _x282
+    _x305 = Ixx_pend*_x249 + Ixy_pend*_x270 + Ixz_pend*_x257
+    _x306 = Ixy_pend*_x249 + Iyy_pend*_x270 + Iyz_pend*_x257
+    _x307 = Ixz_pend*_x248 + Iyz_pend*_x217 + Izz_pend*_x243 + _x249*_x306 - _x270*_x305
+    _x308 = Ixz_pend*_x249 + Iyz_pend*_x270 + Izz_pend*_x257
+    _x309 = Ixx_pend*_x248 + Ixy_pend*_x217 + Ixz_pend*_x243 - _x257*_x306 + _x270*_x308
+    _x310 = _x249*_x308
+    _x311 = Ixy_pend*_x248 + Iyy_pend*_x217 + Iyz_pend*_x243 + _x257*_x305 - _x310
+    _x312 = b53*z_s_dot
+    _x313 = c53*z_s
+    _x314 = phi_s_dot**2
+    _x315 = _x2*_x314*_x7
+    _x316 = m_outer*z_outer
+    _x317 = _x21*g
+    _x318 = g*m_pend
+    _x319 = _x317*m_pend
+    _x320 = _x4*g
+    _x321 = _x13*_x320
+    _x322 = _x320*m_pend
+    _x323 = _x25*_x322
+    _x324 = _x13*_x47
+    _x325 = _x322*_x50
+    _x326 = _x276*m_pend
+    _x327 = _x322*_x49
+    _x328 = _x318*z_pend
+    _x329 = 900*_x157/(pi**2*k_n**2)
     _x330 = _x329/eta_gear
     _x331 = n_gen_theta_p/(R_load_theta_p + R_t)
     _x332 = _x330*_x331
-    _x333 = _x324*_x81
-    _x334 = c_visc_theta_p*theta_p_dot + tau_c_theta_p*smooth_sign(theta_p_dot, friction_width)
-    _x335 = c_visc_phi_p*phi_p_dot
-    _x336 = tau_c_phi_p*smooth_sign(phi_p_dot, friction_width)
-    _x337 = _x202*_x87
-    _x338 = _x13*_x217
-    _x339 = _x100*_x284
-    _x340 = _x7*g
-    _x341 = _x2*_x309
-    _x342 = _x103*_x202
-    _x343 = _x23*_x238
-    _x344 = _x187*_x63
-    _x345 = _x187*_x2
-    _x346 = _x345*_x8
-    _x347 = _x316*z_pp
-    _x348 = _x33*_x345
-    _x349 = n_gen_phi_p/(R_load_phi_p + R_t)
-    _x350 = _x330*_x349
-    _x351 = (1/2)*a35
-    _x352 = theta_s_dot*z_s_dot
-    _x353 = (1/2)*a53
-    _x354 = (1/2)*_x190
-    _x355 = (1/2)*Ixx_outer
-    _x356 = (1/2)*Iyy_outer
-    _x357 = (1/2)*Iyy_pend
-    _x358 = z_s_dot**2
-    _x359 = (1/2)*_x358
-    _x360 = (1/2)*_x187
-    _x361 = _x3*_x325
-    _x362 = (1/2)*_x185
-    _x363 = (1/2)*_x195
-    _x364 = phi_s_dot*z_s_dot
-    _x365 = _x18*_x80
-    _x366 = phi_p_dot*z_s_dot
-    _x367 = _x171*_x8
-    _x368 = theta_p_dot*z_s_dot
-    _x369 = _x12*_x368
-    _x370 = (1/2)*Ixx_pend
-    _x371 = _x187*_x71
-    _x372 = (1/2)*Izz_pend
-    _x373 = _x187*_x91
-    _x374 = (1/2)*_x184
-    _x375 = (1/2)*_x303
-    _x376 = _x39*_x7
-    _x377 = _x332 + c_pto_theta_p
-    _x378 = _x195*_x377
-    _x379 = _x195*_x329
-    _x380 = _x331*_x379
-    _x381 = R_t**2
-    _x382 = 2*R_t
-    _x383 = R_load_theta_p*_x379*n_gen_theta_p/(R_load_theta_p**2 + R_load_theta_p*_x382 + _x381)
-    _x384 = _x334*theta_p_dot
-    _x385 = _x350 + c_pto_phi_p
-    _x386 = _x185*_x385
-    _x387 = _x185*_x329
-    _x388 = _x349*_x387
-    _x389 = R_load_phi_p*_x387*n_gen_phi_p/(R_load_phi_p**2 + R_load_phi_p*_x382 + _x381)
-    _x390 = phi_p_dot*(_x335 + _x336)
-    _x391 = 1/m_ship
-    _x392 = _x3*_x391
-    _x393 = _x12*_x391
-    _x394 = _x393*_x49
-    _x395 = _x6**2
-    _x396 = _x1**2
-    _x397 = _x391*_x51
-    _x398 = _x12*_x397
-    _x399 = _x18*_x398
-    _x400 = _x391*_x83
-    _x401 = _x282*_x400
-    _x402 = _x393*_x7*_x91
-    _x403 = _x391*_x4
-    _x404 = _x14*_x393
-    _x405 = _x3*_x397
-    _x406 = _x17*_x30*_x391
-    _x407 = _x392*_x49
-    _x408 = _x400*_x49
-    _x409 = _x152*_x391*_x49
-    _x410 = theta_s_ddot*z_s_dot
-    _x411 = theta_s_dot*z_s_ddot
-    _x412 = _x183*z_s_dot + _x187*b44 + _x190*b55 + _x302*theta_s_dot + _x351*_x410 - _x351*_x411 - _x353*_x410 + _x353*_x411 + _x358*b33 + _x374*z_s_dot + _x375*theta_s_dot - 1/2*c35*theta_s_dot*z_s - 1/2*c53*theta_s*z_s_dot
-    _x413 = (1/2)*I44
-    _x414 = _x413*m_ship
-    _x415 = _x355*m_outer
-    _x416 = _x355*m_pend
-    _x417 = _x370*m_outer
-    _x418 = _x370*m_pend
-    _x419 = _x413*m_outer
-    _x420 = _x413*m_pend
-    _x421 = _x355*m_ship
-    _x422 = _x370*m_ship
-    _x423 = m_ship*x_pp**2
-    _x424 = (1/2)*I66
-    _x425 = _x424*m_outer
-    _x426 = _x424*m_pend
-    _x427 = (1/2)*Izz_outer
-    _x428 = _x427*m_ship
-    _x429 = _x372*m_ship
-    _x430 = (1/2)*m_ship
-    _x431 = I66*_x430
-    _x432 = _x427*m_outer
-    _x433 = _x427*m_pend
-    _x434 = _x372*m_outer
-    _x435 = _x372*m_pend
-    _x436 = _x425 + _x426 + _x428 + _x429 - _x431 - _x432 - _x433 - _x434 - _x435
-    _x437 = (1/2)*I55
-    _x438 = _x437*m_outer
-    _x439 = _x437*m_pend
-    _x440 = _x356*m_ship
-    _x441 = _x357*m_ship
-    _x442 = I55*_x430
-    _x443 = _x356*m_outer
-    _x444 = _x356*m_pend
-    _x445 = _x357*m_outer
-    _x446 = _x357*m_pend
-    _x447 = _x438 + _x439 + _x440 + _x441 - _x442 - _x443 - _x444 - _x445 - _x446
-    _x448 = m_ship*y_pp**2
-    _x449 = -_x414 - _x415 - _x416 - _x417 - _x418 + _x419 + _x420 + _x421 + _x422
-    _x450 = m_ship*z_pp**2
-    _x451 = _x357 - _x370 + _x372
-    _x452 = -_x357 + _x370 + _x372
-    _x453 = _x357 + _x370 - _x372
-    _x454 = Iyy_pend**2
-    _x455 = (1/8)*Ixx_pend
-    _x456 = Izz_pend**2
-    _x457 = Ixx_pend**2
-    _x458 = (1/8)*Iyy_pend
-    _x459 = (1/8)*Izz_pend
-    _x460 = -_x355 + _x356 + _x427
-    _x461 = _x355 - _x356 + _x427
-    _x462 = _x355 + _x356 - _x427
-    _x463 = Iyy_outer**2
-    _x464 = (1/8)*Ixx_outer
-    _x465 = Izz_outer**2
-    _x466 = Ixx_outer**2
-    _x467 = (1/8)*Iyy_outer
-    _x468 = (1/8)*Izz_outer
+    _x333 = c_visc_theta_p*theta_p_dot + tau_c_theta_p*smooth_sign(theta_p_dot, friction_width)
+    _x334 = _x32*m_outer
+    _x335 = n_gen_phi_p/(R_load_phi_p + R_t)
+    _x336 = _x330*_x335
+    _x337 = c_visc_phi_p*phi_p_dot + tau_c_phi_p*smooth_sign(phi_p_dot, friction_width)
+    _x338 = theta_s_dot**2
+    _x339 = (1/2)*I55
+    _x340 = (1/2)*_x314
+    _x341 = (1/2)*theta_s_dot
+    _x342 = (1/2)*_x184
+    _x343 = (1/2)*_x176
+    _x344 = z_s_dot**2
+    _x345 = (1/2)*m_ship
+    _x346 = phi_p_dot**2
+    _x347 = theta_p_dot**2
+    _x348 = (1/2)*m_outer
+    _x349 = (1/2)*m_pend
+    _x350 = (1/2)*_x168
+    _x351 = (1/2)*theta_s
+    _x352 = _x12*g
+    _x353 = _x18*_x318
+    _x354 = _x332 + c_pto_theta_p
+    _x355 = _x347*_x354
+    _x356 = _x329*_x347
+    _x357 = _x331*_x356
+    _x358 = R_t**2
+    _x359 = 2*R_t
+    _x360 = R_load_theta_p*_x356*n_gen_theta_p/(R_load_theta_p**2 + R_load_theta_p*_x359 + _x358)
+    _x361 = _x333*theta_p_dot
+    _x362 = _x336 + c_pto_phi_p
+    _x363 = _x346*_x362
+    _x364 = _x329*_x346
+    _x365 = _x335*_x364
+    _x366 = R_load_phi_p*_x364*n_gen_phi_p/(R_load_phi_p**2 + R_load_phi_p*_x359 + _x358)
+    _x367 = _x337*phi_p_dot
+    _x368 = 1/m_ship
+    _x369 = _x368*m_pend
+    _x370 = _x369*x_pend
+    _x371 = _x278*_x368
+    _x372 = _x369*_x50
+    _x373 = _x369*z_pend
+    _x374 = _x373*_x8
+    _x375 = _x3*_x373
+    _x376 = _x368*m_outer
+    _x377 = _x32*_x376*_x77
+    _x378 = _x129*_x371
+    _x379 = _x369*_x45*_x77
+    _x380 = _x369*_x49
+    _x381 = _x11*_x131*_x380
+    _x382 = _x129*_x369*_x64
+    _x383 = _x275*_x368
+    _x384 = _x279*_x368
+    _x385 = _x1*_x384
+    _x386 = _x316*_x368
+    _x387 = _x13*_x386
+    _x388 = _x13*_x369
+    _x389 = _x388*_x63
+    _x390 = _x111*_x388
+    _x391 = _x380*_x7
+    _x392 = _x3*_x376
+    _x393 = _x13*_x384
+    _x394 = _x25*_x380
+    _x395 = _x372*_x66
+    _x396 = _x3*_x369
+    _x397 = _x100*_x20
+    _x398 = _x23*_x65
+    _x399 = _x1*_x8
+    _x400 = _x376*_x86
+    _x401 = _x376*_x87
+    _x402 = _x369*_x397
+    _x403 = _x369*_x398
+    _x404 = (1/2)*a35
+    _x405 = theta_s_ddot*z_s_dot
+    _x406 = theta_s_dot*z_s_ddot
+    _x407 = (1/2)*a53
+    _x408 = _x167*z_s_dot + _x312*theta_s_dot + _x313*_x341 + _x314*b44 + _x338*b55 - _x341*c35*z_s + _x344*b33 + _x350*z_s_dot - _x351*c53*z_s_dot + _x404*_x405 - _x404*_x406 - _x405*_x407 + _x406*_x407
+    _x409 = a33 + m_ship
+    _x410 = I44*_x345
+    _x411 = (1/2)*Ixx_outer
+    _x412 = _x411*m_outer
+    _x413 = _x411*m_pend
+    _x414 = (1/2)*Ixx_pend
+    _x415 = _x414*m_outer
+    _x416 = _x414*m_pend
+    _x417 = I44*_x348
+    _x418 = I44*_x349
+    _x419 = _x411*m_ship
+    _x420 = _x414*m_ship
+    _x421 = x_outer**2
+    _x422 = m_outer*m_ship
+    _x423 = x_pp**2
+    _x424 = m_pend*m_ship
+    _x425 = m_outer*m_pend
+    _x426 = 2*x_outer
+    _x427 = 2*_x424
+    _x428 = I66*_x348
+    _x429 = I66*_x349
+    _x430 = (1/2)*Izz_outer
+    _x431 = _x430*m_ship
+    _x432 = (1/2)*Izz_pend
+    _x433 = _x432*m_ship
+    _x434 = I66*_x345
+    _x435 = _x430*m_outer
+    _x436 = _x430*m_pend
+    _x437 = _x432*m_outer
+    _x438 = _x432*m_pend
+    _x439 = _x428 + _x429 + _x431 + _x433 - _x434 - _x435 - _x436 - _x437 - _x438
+    _x440 = _x339*m_outer
+    _x441 = _x339*m_pend
+    _x442 = (1/2)*Iyy_outer
+    _x443 = _x442*m_ship
+    _x444 = (1/2)*Iyy_pend
+    _x445 = _x444*m_ship
+    _x446 = _x339*m_ship
+    _x447 = _x442*m_outer
+    _x448 = _x442*m_pend
+    _x449 = _x444*m_outer
+    _x450 = _x444*m_pend
+    _x451 = _x440 + _x441 + _x443 + _x445 - _x446 - _x447 - _x448 - _x449 - _x450
+    _x452 = y_pp**2
+    _x453 = 2*y_outer
+    _x454 = -_x410 - _x412 - _x413 - _x415 - _x416 + _x417 + _x418 + _x419 + _x420
+    _x455 = z_pp**2
+    _x456 = 2*z_outer
+    _x457 = -_x414 + _x432 + _x444
+    _x458 = _x414 + _x432 - _x444
+    _x459 = _x414 - _x432 + _x444
+    _x460 = Ixy_pend**2
+    _x461 = Iyz_pend**2
+    _x462 = Ixz_pend**2
+    _x463 = Iyy_pend**2
+    _x464 = Izz_pend**2
+    _x465 = Ixx_pend**2
+    _x466 = -_x411 + _x430 + _x442
+    _x467 = _x411 + _x430 - _x442
+    _x468 = _x411 - _x430 + _x442
+    _x469 = Ixy_outer**2
+    _x470 = Iyz_outer**2
+    _x471 = Ixz_outer**2
+    _x472 = Iyy_outer**2
+    _x473 = Izz_outer**2
+    _x474 = Ixx_outer**2
     return {
         "mass_matrix": [
-            [_x0, _x25, _x37 + a35, _x41, _x48],
-            [_x25, Iyy_outer*_x71 + Iyy_pend*_x71 + 2*_x102 + _x105 + _x12*_x65 + _x23*_x61 + _x30*_x85 + _x50 - _x51*_x82 + _x51*_x97 + _x52 - _x53 - _x54 - _x55 - 2*_x56 + _x59*_x8 - _x59 - _x61 + _x62*_x64 - _x65*_x83 - 2*_x67 + _x69 + _x73 + _x76 - _x79 + _x88 + _x89 + _x90 + _x92*_x93 - _x92*_x94 - _x92*_x95 + _x99 + a44, _x133, _x138, _x161],
-            [_x37 + a53, _x133, -Iyy_outer - Iyy_pend + _x103 + _x162 + _x163 + _x164 + _x165 + _x166 + _x167 + _x169 + _x170 + _x23*_x60 + _x58*_x8 - _x58 - _x60 - _x78 - _x82 - _x87, _x172, _x178],
-            [_x41, _x138, _x172, Iyy_pend + _x181 + _x78, 0],
-            [_x48, _x161, _x178, 0, Ixx_outer + _x141 + _x154 + _x182 + _x75 + _x87],
+            [-_x10*m_outer - _x10*m_pend + _x10*m_ship + a33 + m_outer*(_x17 + _x19**2 + _x6) + m_pend*(_x17 + _x28**2 + _x31**2), _x85, _x109 + a35, _x110, _x115],
+            [_x85, _x116 + _x117 + _x126*_x7 + _x129*(_x11*_x123 + _x122 + _x128*_x13) + _x133*(Ixx_pend*_x132 + Ixx_pend*_x25 + Ixy_pend*_x77 + _x121*_x83 - _x124*_x20) + _x134*(Ixz_pend*_x25 - Izz_pend*_x131 + _x121*_x71 + _x125*_x83 + _x13*_x135) + _x2*(-_x122 - _x123) + _x2*(-_x124 - _x125) + _x7*(-_x118 - _x119) + _x7*(-_x120 - _x121) + _x77*(Iyy_outer*_x77 + _x11*_x128 + _x127) + _x77*(Ixy_pend*_x11*_x66 + Ixy_pend*_x25 + Iyz_pend*_x11*_x2*_x23 - Iyz_pend*_x131 + _x130) + a44 - m_outer*(_x34**2 + _x37**2 + _x44**2) + m_outer*(_x53**2 + _x57**2 + _x62**2) - m_pend*(_x46**2 + _x48**2 + _x51**2) + m_pend*(_x67**2 + _x75**2 + _x84**2), _x146, _x147, _x153],
+            [_x109 + a53, _x146, -Iyy_outer - Iyy_pend - _x103*_x143 + _x11*_x138 + _x11*_x141 - _x13*_x139 - _x145*_x95 - _x154 + a55 - m_outer*(_x105**2 + _x106**2) + m_outer*(_x88**2 + _x91**2 + _x94**2) - m_pend*(_x107**2 + _x108**2) + m_pend*(_x104**2 + _x96**2 + _x99**2), _x155, _x156],
+            [_x110, _x147, _x155, Iyy_pend + _x159 + m_pend*(_x160 + _x161), _x162],
+            [_x115, _x153, _x156, _x162, Ixx_outer + _x148*_x23 - _x149*_x20 + _x163 + m_outer*(_x164 + _x165) + m_pend*(_x112**2 + _x166*_x20**2 + _x166*_x23**2)],
         ],
         "forcing":
         [
-            F3 + _x1*_x13*_x185*_x7*_x8*m_pend*z_pend + _x1*_x13*_x187*_x7*_x8*m_pend*z_pend + _x1*_x13*_x190*_x7*_x8*m_pend*z_pend + _x1*_x13*_x195*_x7*_x8*m_pend*z_pend + 2*_x1*_x13*_x8*m_pend*phi_p_dot*phi_s_dot*z_pend + _x1*_x17*_x18*_x187*m_pend*z_pend + _x1*_x17*_x18*_x190*m_pend*z_pend + _x1*_x17*_x18*_x195*m_pend*z_pend + _x1*_x185*_x7*_x8*m_outer*z_outer + _x1*_x187*_x7*_x8*m_outer*z_outer + _x1*_x190*_x7*_x8*m_outer*z_outer - _x1*_x212 + 2*_x1*_x8*m_outer*phi_p_dot*phi_s_dot*z_outer - _x10*_x198 - _x12*_x201*_x6*_x92 + 2*_x13*_x17*_x6*m_pend*phi_s_dot*theta_p_dot*z_pend + 2*_x17*_x6*m_outer*phi_s_dot*theta_s_dot*z_outer + 2*_x17*_x6*m_pend*phi_s_dot*theta_s_dot*z_pend + 2*_x18*_x6*_x7*m_pend*phi_s_dot*theta_s_dot*z_pend - _x183 - _x184 - _x185*_x186 - _x185*_x194 - _x186*_x187 - _x187*_x194 - _x188*_x189 - _x188*_x192 - _x189*_x191 - 2*_x189*_x200 - _x19*_x205*_x206 - _x191*_x192 - _x192*_x209 - _x194*_x195 - _x194*_x197*_x7 - _x203*_x43 - _x210*_x219*_x220 - _x214*_x31 - _x216*_x35 - _x217*_x30*_x42 - b33*z_s_dot - c33*z_s,  # z_s
-            F4 + I44*_x225 - I66*_x225 - Ixx_pend*_x225 + Iyy_outer*_x229 + Iyy_pend*_x229 + Izz_outer*_x225 + Izz_pend*_x225 - _x10*g - _x100*_x260 - _x100*_x283*_x68 + _x100*_x283*_x74 - _x103*_x173*_x269 - _x103*_x225*_x74 + _x108*_x18*_x190 - _x108*_x210*_x8*_x81 + _x108*_x248 - _x109*_x196*_x62*_x63 + _x11*g - _x112*_x260 - _x116*_x214 - _x12*_x249 + _x129*_x254 + _x14*_x196*_x61 - _x140*_x203*_x70 - _x140*_x233 + _x141*_x227 - _x141*_x254 + _x142*_x203 + _x142*_x245 - _x142*_x286 + _x143*_x203 + _x143*_x245 - _x143*_x286 + _x146*_x239 - _x146*_x241 - _x147*_x239 + _x147*_x241 + _x151*_x291 + _x152*_x231 + _x152*_x249 + _x154*_x227 + _x155*_x203 + _x155*_x245 - _x156*_x291 + _x16*g - _x162*_x227 - _x163*_x227 - _x164*_x227 - _x165*_x227 - _x166*_x227 - _x167*_x227 - _x169*_x227 + _x175*_x269 + _x176*_x239*_x8 - _x176*_x269*_x72 + 4*_x18*_x202*_x95 + _x185*_x237 - _x185*_x242 + _x185*_x268 - _x190*_x237 + _x190*_x242 - _x190*_x268 - _x191*_x66 - _x195*_x2*_x271 + _x195*_x250*_x7 + _x195*_x268 + _x196*_x4*_x49*_x57 + _x197*_x228 + _x197*_x250 + _x198*_x301 + _x199*_x221 - _x200*_x62*y_pp + _x201*_x265*_x8 + _x204*_x222 - _x204*_x272*_x273 + _x204*_x29*_x60*_x8 - _x207*_x265 - _x207*_x273*_x64 + _x207*_x292*_x61 - _x207*_x45*_x7*_x85 - _x209*_x66 + _x21*g - _x211*_x261 - _x211*_x262 - _x211*_x264 - _x212*y_pp - _x216*_x274 + _x217*_x257 + _x224*_x7 - _x225*_x275 - _x225*_x297 - _x225*_x78 - _x225*_x97 + _x226*_x23 - _x226 + _x227*_x230 + _x227*_x275 + _x227*_x75 + _x227*_x87 + _x227*_x97 + _x228*_x236 + _x229*_x78 + _x229*_x87 - _x231*_x3 + _x231*_x83 - _x232*_x255 + _x232*_x267 + _x232*_x271 - _x232*_x295 + _x234*_x7 + _x235*_x277 + _x235*_x93 - _x235*_x94 + _x236*_x250 - _x239*_x293 + _x239*_x299 + _x239*_x80 + _x241*_x293 - _x241*_x80 + _x243*_x253 - _x244*_x68 + _x244*_x74 + _x244 + _x245*_x300*_x81 - _x247*_x74 + _x247 - _x249*_x3 + _x249*_x83 - _x251*_x7 - _x252*_x7 + _x253*_x260 + _x253*_x283 - _x254*_x75 + _x255*_x256 - _x256*_x267 - _x256*_x271 + _x256*_x295 - _x257*_x287 - _x258*_x7 - _x259*_x260 - _x260*_x294 + _x263*_x298 + _x263*_x54 - _x266*_x7 + _x270*_x51*_x60 - _x270*_x61 + _x276*_x74 - _x276 + _x277*_x290 + _x278*_x7 + _x279*_x7 + _x281*_x74 - _x281 + _x283*_x288 - _x289*_x55 - _x289*_x79 + _x290*_x93 - _x290*_x94 - _x290*_x95 + _x296*_x79 + _x296*_x98 + _x5*g - b44*phi_s_dot - c44*phi_s,  # phi_s
-            F5 - I44*_x305 + I66*_x17*_x187*_x7 + 2*Ixx_pend*_x13*_x17*_x18*_x2*_x8*phi_s_dot*theta_p_dot + Ixx_pend*_x13*_x18*_x185*_x8 + Ixx_pend*_x13*_x18*_x187*_x49*_x8 + 2*Ixx_pend*_x13*_x18*_x7*_x8*phi_p_dot*phi_s_dot + Ixx_pend*_x17*_x187*_x7*_x72*_x74 + Ixx_pend*_x17*_x187*_x7 + Ixx_pend*_x17*_x72*_x74*phi_p_dot*phi_s_dot + Ixx_pend*_x2*_x68*_x7*phi_s_dot*theta_p_dot + Ixx_pend*_x2*_x68*phi_p_dot*theta_p_dot + Iyy_outer*_x17*_x187*_x7*_x70 + Iyy_outer*_x17*_x70*phi_p_dot*phi_s_dot + 2*Iyy_outer*_x2*_x8*phi_p_dot*theta_s_dot + Iyy_pend*_x17*_x187*_x7*_x70 + Iyy_pend*_x17*_x70*phi_p_dot*phi_s_dot + 2*Iyy_pend*_x2*_x8*phi_p_dot*theta_s_dot + Izz_outer*_x17*_x187*_x7*_x72 + Izz_outer*_x17*_x72*phi_p_dot*phi_s_dot - Izz_outer*_x216*_x8 - Izz_outer*_x305 + Izz_pend*_x13*_x18*_x187*_x51*_x8 + 2*Izz_pend*_x13*_x18*_x70*theta_p_dot*theta_s_dot + Izz_pend*_x17*_x187*_x68*_x7*_x72 + Izz_pend*_x17*_x68*_x72*phi_p_dot*phi_s_dot + Izz_pend*_x2*_x7*_x74*phi_s_dot*theta_p_dot + Izz_pend*_x2*_x74*phi_p_dot*theta_p_dot - Izz_pend*_x305 + _x1*_x13*_x17*_x8*g*m_pend*z_pend + _x1*_x17*_x8*g*m_outer*z_outer - _x100*_x216*_x74 - _x103*_x306 - _x129*_x213 - _x129*_x215*_x220 - _x129*_x310 + 2*_x13*_x17*_x18*_x2*_x77*_x8*m_pend*phi_s_dot*theta_p_dot + _x13*_x18*_x185*_x77*_x8*m_pend + _x13*_x18*_x187*_x49*_x77*_x8*m_pend + 2*_x13*_x18*_x7*_x77*_x8*m_pend*phi_p_dot*phi_s_dot + _x13*_x187*_x51*_x8*m_pend*x_pp*z_pend + 2*_x13*_x2*m_pend*phi_p_dot*theta_s_dot*z_pend*z_pp + 2*_x13*m_pend*theta_p_dot*theta_s_dot*x_pp*z_pend - _x141*_x306 - _x142*_x314 - _x143*_x314 - _x146*_x309 - _x147*_x185 - _x147*_x316 - _x152*_x319 - _x154*_x306 - _x155*_x314 - 2*_x156*_x208 - _x162*_x306 - _x163*_x306 - _x164*_x306 - _x165*_x306 - _x166*_x306 - _x167*_x306 - _x169*_x306 + 2*_x17*_x18*_x2*m_pend*phi_s_dot*theta_p_dot*z_pend*z_pp + _x17*_x187*_x7*_x70*_x77*m_pend + _x17*_x187*_x7*_x70*_x86*m_outer + _x17*_x187*_x7*_x72*_x74*_x77*m_pend + _x17*_x187*_x7*_x77*m_pend + 2*_x17*_x187*_x7*m_outer*z_outer*z_pp + 2*_x17*_x187*_x7*m_pend*z_pend*z_pp + _x17*_x70*_x77*m_pend*phi_p_dot*phi_s_dot + _x17*_x70*_x86*m_outer*phi_p_dot*phi_s_dot + _x17*_x72*_x74*_x77*m_pend*phi_p_dot*phi_s_dot - _x174*_x185*_x8 - _x174*_x316*_x8 - _x176*_x309*_x8 - _x176*_x315 - _x177*_x315 + _x18*_x187*_x49*m_pend*z_pend*z_pp + 2*_x18*_x2*_x7*m_pend*phi_s_dot*theta_p_dot*x_pp*z_pend + 2*_x18*_x2*m_pend*phi_p_dot*theta_p_dot*x_pp*z_pend - _x18*_x308*_x309 + 2*_x18*_x8*m_pend*theta_p_dot*theta_s_dot*z_pend*z_pp - _x185*_x293 + _x187*_x49*m_outer*x_pp*z_outer + _x187*_x49*m_pend*x_pp*z_pend + _x187*_x51*_x8*m_outer*x_pp*z_outer - _x195*_x293 - _x196*_x313 - _x196*_x318 - _x197*_x23*_x94 - _x197*_x312 - _x197*_x317 + _x2*_x68*_x7*_x77*m_pend*phi_s_dot*theta_p_dot + _x2*_x68*_x77*m_pend*phi_p_dot*theta_p_dot + 2*_x2*_x77*_x8*m_pend*phi_p_dot*theta_s_dot + 2*_x2*_x8*_x86*m_outer*phi_p_dot*theta_s_dot + 2*_x2*m_outer*phi_p_dot*theta_s_dot*z_outer*z_pp - _x204*_x223 - _x207*_x223*_x7 - _x213*_x96 - _x215*_x220*_x96 - _x248*_x308 - _x27*g - _x28*g - _x293*_x316 - _x299*_x309 - _x302 - _x303 - _x304*phi_p_dot - _x306*_x75 - _x306*_x87 - _x307*_x74 - _x307 - _x309*_x80 - _x31*g - _x310*_x96 - _x311*_x74 - _x311 - _x319*_x83 - _x321*_x81 - b55*theta_s_dot - c55*theta_s,  # theta_s
-            Ixx_pend*_x13*_x18*_x187*_x51*_x72 + Ixx_pend*_x13*_x18*_x190*_x70 + Ixx_pend*_x17*_x187*_x68*_x7*_x8 + Ixx_pend*_x17*_x68*_x8*phi_p_dot*phi_s_dot + Ixx_pend*_x2*_x7*_x74*phi_s_dot*theta_s_dot + Ixx_pend*_x2*_x74*phi_p_dot*theta_s_dot + Iyy_pend*_x17*_x8*phi_p_dot*phi_s_dot + Iyy_pend*_x2*_x7*phi_s_dot*theta_s_dot + 2*Izz_pend*_x13*_x17*_x18*_x2*_x8*phi_s_dot*theta_s_dot + Izz_pend*_x13*_x18*_x185 + Izz_pend*_x13*_x18*_x187*_x49 + 2*Izz_pend*_x13*_x18*_x7*phi_p_dot*phi_s_dot + Izz_pend*_x17*_x187*_x7*_x74*_x8 + Izz_pend*_x17*_x74*_x8*phi_p_dot*phi_s_dot + Izz_pend*_x2*_x68*_x7*phi_s_dot*theta_s_dot + Izz_pend*_x2*_x68*phi_p_dot*theta_s_dot + _x1*_x18*_x7*_x8*g*m_pend*z_pend - _x100*_x305*_x74 - _x100*_x306*_x74 - _x12*_x333*_x84 - _x12*_x38*g + _x13*_x17*_x187*_x7*m_pend*z_pend*z_pp + _x13*_x18*_x187*_x51*_x72*_x77*m_pend + _x13*_x18*_x190*_x70*_x77*m_pend - _x141*_x215 - _x142*_x324 - _x143*_x324 - 2*_x151*_x324 - _x154*_x215 - _x155*_x324 + _x17*_x18*_x187*_x7*_x8*m_pend*x_pp*z_pend + _x17*_x187*_x68*_x7*_x77*_x8*m_pend + _x17*_x68*_x77*_x8*m_pend*phi_p_dot*phi_s_dot + _x17*_x77*_x8*m_pend*phi_p_dot*phi_s_dot - _x174*_x323 - _x175*_x190 - _x175*_x309 - _x176*_x185 - _x177*_x185 + _x18*_x187*_x2*m_pend*y_pp*z_pend - _x18*_x328*_x8 - _x199*_x223 + _x2*_x7*_x74*_x77*m_pend*phi_s_dot*theta_s_dot + _x2*_x7*_x77*m_pend*phi_s_dot*theta_s_dot + _x2*_x74*_x77*m_pend*phi_p_dot*theta_s_dot - _x215*_x75 - _x215*_x78 - _x253*_x305 - _x253*_x306 - _x277*_x327 - _x288*_x305 - _x288*_x306 - _x292*_x326 - _x300*_x333 - _x322*_x53 - _x322*_x79 - _x322*_x98 - _x327*_x93 - _x332*theta_p_dot - _x333*_x95 - _x334 - _x35*g - c_pto_theta_p*theta_p_dot,  # theta_p
-            _x100*_x341 - _x101*_x13*_x238 + _x109*_x3*_x344 + _x112*_x341 - _x14*_x326 - _x14*_x328 + _x141*_x202 + _x141*_x245 - _x141*_x285 + _x154*_x202 + _x154*_x245 + _x16*_x340 + _x162*_x202 + _x163*_x202 + _x164*_x202 + _x165*_x202 + _x166*_x202 + _x167*_x202 + _x169*_x202 - _x174*_x205 + _x176*_x205 + _x177*_x205 - _x187*_x228 - _x187*_x250 + _x201*_x313 + _x201*_x318 - _x202*_x275 - _x202*_x297 + _x202*_x75 - _x202*_x97 - _x207*_x222 + _x224 - _x233*_x87 + _x234 + _x238*_x312 + _x238*_x317 + _x245*_x75 - _x246*_x74 + _x246 - _x251 - _x252 + _x253*_x284 - _x253*_x341 - _x258 + _x259*_x341 - _x261 - _x262 - _x264 - _x266 + _x277*_x338 - _x277*_x348 + _x278 + _x279 + _x280*_x74 - _x280 + _x284*_x288 - _x285*_x75 + _x294*_x341 - _x298*_x346 - _x301*_x345 + _x304*theta_s_dot - _x325*_x4 - _x335 - _x336 - _x337*_x70 + _x337 + _x338*_x93 - _x338*_x94 - _x339*_x68 + _x339*_x74 - _x339 - _x342*_x74 + _x342 - _x343*_x93 + _x343*_x94 - _x346*_x54 - _x347*_x4 - _x348*_x93 + _x348*_x94 + _x348*_x95 - _x350*phi_p_dot + _x43*g + _x44*g + _x46*g - c_pto_phi_p*phi_p_dot,  # phi_p
+            F3 - _x0*m_ship*(-_x170*_x3 - _x170*_x8 + _x4*phi_s_dot*z_s_dot) - _x167 - _x168 - b33*z_s_dot - c33*z_s + m_outer*(_x0*_x188 + _x14*_x198 - _x195*_x21) - m_outer*(_x16*_x235 + _x19*_x239 - _x21*_x226) + m_pend*(_x0*_x204 + _x14*_x207 - _x206*_x21) - m_pend*(_x16*_x265 + _x271*_x28 + _x274*_x31),  # z_s
+            F4 + _x0*_x11*_x20*_x7*g*m_pend*x_pend + _x0*_x11*_x23*_x7*g*m_pend*z_pend + _x0*_x11*_x7*g*m_outer*z_outer + _x0*_x13*_x7*g*m_outer*y_outer + _x0*_x13*_x7*g*m_pend*y_pend + _x0*_x2*_x20*g*m_pend*z_pend + _x0*_x2*g*m_pend*x_pend - _x129*_x300 + _x13*_x20*_x4*g*m_pend*x_pend + _x13*_x23*_x4*g*m_pend*z_pend + _x13*_x4*g*m_outer*z_outer - _x133*_x309 - _x134*_x307 - _x2*(-I44*_x281 + I55*_x281 + I66*_x281) - _x2*(-Izz_outer*_x281 + _x184*_x286 + _x292 - _x294*theta_s_dot) - _x2*(-Izz_pend*_x281 + _x184*_x290 + _x295*theta_s_dot - _x297*theta_s_dot) - _x23*_x280*_x49 - _x275*_x276 - _x276*_x279 - _x277*_x278 - _x280*_x50 - _x303*_x77 - _x304*_x7 - _x311*_x77 + _x4*g*m_outer*y_outer + _x4*g*m_pend*y_pend - _x7*(-I44*_x246 - I55*_x246 + I66*_x2*phi_s_dot*theta_s_dot) - _x7*(Ixx_pend*_x246 - _x176*_x290 - _x287*theta_s_dot + _x289*theta_s_dot) - _x7*(-_x176*_x286 + _x282 - _x283*theta_s_dot + _x285*theta_s_dot) - b44*phi_s_dot - c44*phi_s + m_outer*(_x188*_x44 + _x195*_x37 + _x198*_x34) - m_outer*(_x226*_x53 + _x235*_x57 + _x239*_x62) + m_pend*(_x204*_x51 + _x206*_x48 + _x207*_x46) - m_pend*(_x265*_x67 + _x271*_x75 + _x274*_x84),  # phi_s
+            F5 - I44*_x315 + I66*_x315 + _x103*_x309 - _x11*_x303 - _x11*_x311 + _x13*_x300 - _x14*_x318*x_pend - _x176*_x294 - _x176*_x296 - _x176*_x297 + _x184*_x284 + _x184*_x285 + _x184*_x288 + _x184*_x289 - _x20*_x325 + _x20*_x326*_x49 + _x30*_x318*_x65 + _x301 + _x307*_x95 - _x312 - _x313 - _x316*_x317 + _x317*_x87*m_outer - _x319*z_pend + _x321*_x35*m_outer + _x322*_x324 + _x323*x_pend - b55*theta_s_dot - c55*theta_s + m_outer*(_x105*_x195 + _x106*_x198) - m_outer*(_x226*_x88 + _x235*_x91 + _x239*_x94) + m_pend*(_x107*_x206 + _x108*_x207) - m_pend*(_x104*_x271 + _x265*_x96 + _x274*_x99),  # theta_s
+            Ixy_pend*_x248 + Iyy_pend*_x217 + Iyz_pend*_x243 + _x0*_x13*_x23*g*m_pend*x_pend - _x100*_x323 + _x11*_x20*_x4*_x7*g*m_pend*z_pend - _x111*_x319 - _x20*_x327 + _x257*_x305 - _x29*_x328 - _x310 - _x332*theta_p_dot - _x333 - c_pto_theta_p*theta_p_dot - m_pend*(_x271*x_pend - _x274*z_pend),  # theta_p
+            _x0*_x11*_x20*g*m_pend*x_pend + _x0*_x11*_x23*g*m_pend*z_pend + _x0*_x11*g*m_outer*z_outer + _x0*_x13*g*m_outer*y_outer + _x0*_x13*g*m_pend*y_pend + _x13*_x20*_x4*_x7*g*m_pend*x_pend + _x13*_x23*_x4*_x7*g*m_pend*z_pend + _x13*_x4*_x7*g*m_outer*z_outer + _x20*_x307 - _x23*_x309 - _x276*_x334 - _x304 - _x326*_x45 - _x336*phi_p_dot - _x337 - c_pto_phi_p*phi_p_dot - m_outer*(-_x235*z_outer + _x239*y_outer) - m_pend*(_x112*_x265 + _x113*_x271 + _x114*_x274),  # phi_p
         ],
-        "kinetic_energy": I55*_x354 + _x10*_x364 - _x100*_x210 + _x102*_x187 + _x103*_x354 + _x104*_x187*_x370*_x72 + _x105*_x360 + _x107*_x201 + _x108*_x201 + _x109*_x207*_x365 - _x11*_x364 + _x111*_x201 - _x112*_x210 + _x113*_x201 + _x114*_x201 + _x115*_x201 + _x116*_x201 - _x117*_x201 - _x118*_x201 - _x12*_x344*_x91 + _x120*_x201 + _x122*_x201 + _x123*_x201 - _x124*_x201 + _x125*_x201 + _x126*_x201 - _x127*_x201 - _x128*_x201 - _x130*_x201 - _x131*_x201 - _x132*_x201 - _x134*_x207 - _x135*_x207 - _x136*_x207 - _x137*_x207 + _x139*_x196 + _x14*_x199*_x80 + _x140*_x196 + _x141*_x362 + _x142*_x196 + _x143*_x196 + _x145*_x196 + _x146*_x215 - _x148*_x196 - _x149*_x196 + _x151*_x196 + _x153*_x196 + _x154*_x362 + _x155*_x196 - _x156*_x196 - _x157*_x196 - _x158*_x196 - _x16*_x364 + _x160*_x196 + _x162*_x354 + _x163*_x354 + _x164*_x354 + _x167*_x354 + _x168*_x190*_x370 + _x169*_x354 - _x171*_x210 + _x174*_x215 - _x176*_x215 - _x177*_x215 + _x181*_x363 + _x182*_x362 + _x185*_x355 + _x187*_x30*_x84 - _x187*_x56 - _x187*_x67 - _x190*_x356 - _x190*_x357 - _x190*_x365 + _x190*_x367 + _x195*_x357 + _x207*_x274 - _x21*_x364 + _x210*_x365*_x8 + _x22*_x364 - _x24*_x364 + _x27*_x352 + _x28*_x352 + _x3*_x320 - _x3*_x347 - _x309*_x365 + _x31*_x352 + _x316*_x367 - _x32*_x352 - _x320*_x83 + _x321 + _x323*_x372*_x68 - _x326 - _x328 + _x347*_x83 + _x35*_x368 + _x351*_x352 + _x352*_x353 - _x352*_x36 - _x354*_x78 - _x354*_x87 + _x354*a55 + _x356*_x371 + _x357*_x371 + _x359*a33 + _x359*m_ship + _x360*_x50 + _x360*_x52 - _x360*_x53 - _x360*_x54 - _x360*_x55 + _x360*_x69 + _x360*_x73 + _x360*_x76 - _x360*_x79 + _x360*_x88 + _x360*_x89 + _x360*_x90 + _x360*_x99 + _x360*a44 + _x361*_x8 - _x361 + _x362*_x75 + _x362*_x87 + _x363*_x78 - _x364*_x5 - _x366*_x43 - _x366*_x44 - _x366*_x46 - _x366*_x47 + _x369*_x38 - _x369*_x40 + _x373*_x93 - _x373*_x94,
-        "potential_energy": -_x186*g - _x189*_x340 - _x192*_x340 - _x194*g + _x219*g + _x3*_x376*g + _x374*z_s + _x375*theta_s + _x376*_x45*g + (1/2)*c33*z_s**2 + (1/2)*c44*phi_s**2 + (1/2)*c55*theta_s**2,
+        "kinetic_energy": _x116*_x340 + _x117*_x340 + (1/2)*_x159*_x347 + (1/2)*_x163*_x346 + (1/2)*_x213*_x302 + (1/2)*_x218*_x298 + (1/2)*_x234*_x299 + (1/2)*_x249*_x305 + (1/2)*_x257*_x308 + (1/2)*_x270*_x306 + (1/2)*_x272*a35 + (1/2)*_x272*a53 + _x285*_x343 + _x286*_x341 + _x289*_x343 + _x290*_x341 + _x294*_x342 + _x297*_x342 + (1/2)*_x314*a44 + _x338*_x339 + (1/2)*_x338*a55 + (1/2)*_x344*a33 + _x345*(_x1*_x344 + _x344*_x6 + _x344*_x9) - _x348*(_x175**2 + _x183**2 + _x192**2) + _x348*(_x216**2 + _x225**2 + _x233**2) - _x349*(_x200**2 + _x203**2 + _x205**2) + _x349*(_x256**2 + _x264**2 + _x269**2),
+        "potential_energy": _x100*_x131*_x322 - _x111*_x353 - _x18*_x316*g + _x22*_x328 - _x23*_x327 - _x275*_x277 + _x275*_x352 + _x276*_x278 - _x277*_x279 - _x278*_x320 + _x279*_x352 + _x313*_x351 + _x321*_x334 + _x321*_x45*m_pend - _x325 + _x326*_x64 + _x327 + _x350*z_s - _x353*_x63 + (1/2)*c33*z_s**2 + (1/2)*c44*phi_s**2 + (1/2)*c55*theta_s**2,
         "outputs":
         [
-            -_x377*theta_p_dot,  # tau_pto_theta_p
-            _x378,  # P_pto_theta_p
-            _x380,  # P_elec_theta_p
-            _x383,  # P_load_theta_p
-            _x384,  # P_friction_theta_p
-            -_x385*phi_p_dot,  # tau_pto_phi_p
-            _x386,  # P_pto_phi_p
-            _x388,  # P_elec_phi_p
-            _x389,  # P_load_phi_p
-            _x390,  # P_friction_phi_p
-            _x378 + _x386,  # P_pto
-            _x380 + _x388,  # P_elec
-            _x383 + _x389,  # P_load
-            _x384 + _x390,  # P_friction
-            _x63 + _x84 + z_pend*(_x13*_x17*_x8 - _x29),  # cg_x
-            _x1*y_pp - _x144*_x6 + _x272*_x6 + z_pend*(-_x15 - _x20 - _x23*_x9),  # cg_y
-            _x1*_x144 - _x1*_x272 + _x6*y_pp + z_pend*(_x13*_x376 - _x193 + _x218) + z_s,  # cg_z
-            _x13*_x17*_x391*_x7*_x8*m_pend*z_pend + _x17*_x391*_x395*_x7*m_outer*z_outer + _x17*_x391*_x395*_x7*m_pend*z_pend + _x17*_x391*_x396*_x7*m_outer*z_outer + _x17*_x391*_x396*_x7*m_pend*z_pend + _x17*_x391*_x7*_x8*m_outer*z_outer - _x18*_x394 - _x282*_x392 - _x282*_x393 - _x395*_x399 - _x395*_x401 - _x395*_x402 - _x396*_x399 - _x396*_x401 - _x396*_x402,  # cg_shift_x
-            -_x395*_x403 - _x395*_x404 - _x396*_x403 - _x396*_x404,  # cg_shift_y
-            _x152*_x397 - _x394*_x395 - _x394*_x396 + _x395*_x406 - _x395*_x407 + _x395*_x408 + _x395*_x409 + _x396*_x406 - _x396*_x407 + _x396*_x408 + _x396*_x409 - _x398 + _x405*_x8 - _x405 - _x406,  # cg_shift_z
+            -_x354*theta_p_dot,  # tau_pto_theta_p
+            _x355,  # P_pto_theta_p
+            _x357,  # P_elec_theta_p
+            _x360,  # P_load_theta_p
+            _x361,  # P_friction_theta_p
+            -_x362*phi_p_dot,  # tau_pto_phi_p
+            _x363,  # P_pto_phi_p
+            _x365,  # P_elec_phi_p
+            _x366,  # P_load_phi_p
+            _x367,  # P_friction_phi_p
+            _x355 + _x363,  # P_pto
+            _x357 + _x365,  # P_elec
+            _x360 + _x366,  # P_load
+            _x361 + _x367,  # P_friction
+            _x133*x_pend + _x134*z_pend + _x2*z_pp + _x324 + _x7*x_pp,  # cg_x
+            _x0*_x41 - _x0*_x42 + _x4*y_pp + x_pend*(_x0*_x2*_x23 - _x103*_x4 - _x273) + y_pend*(_x11*_x4 - _x18*_x7) + z_pend*(-_x0*_x2*_x20 - _x268 - _x4*_x95),  # cg_y
+            _x0*y_pp + _x16*y_pend + _x28*z_pend + _x31*x_pend - _x4*_x41 + _x4*_x42 + z_s,  # cg_z
+            _x1*_x2*_x368*_x7*m_outer*z_outer + _x1*_x2*_x368*_x7*m_pend*z_pend - _x1*_x20*_x375 + _x1*_x23*_x3*_x368*m_pend*x_pend - _x1*_x3*_x370 - _x1*_x377 - _x1*_x378 - _x1*_x379 - _x1*_x381 - _x1*_x382 + _x11*_x2*_x20*_x368*_x7*m_pend*x_pend + _x11*_x2*_x23*_x368*_x7*m_pend*z_pend + _x11*_x2*_x368*_x7*m_outer*z_outer + _x13*_x2*_x368*_x7*m_outer*y_outer + _x13*_x2*_x368*_x7*m_pend*y_pend + _x2*_x368*_x5*_x7*m_outer*z_outer + _x2*_x368*_x5*_x7*m_pend*z_pend - _x2*_x371 - _x2*_x372 - _x20*_x373*_x6 - _x20*_x374 + _x23*_x3*_x368*_x5*m_pend*x_pend + _x23*_x368*_x8*m_pend*x_pend - _x370*_x6 - _x370*_x8 - _x377*_x5 - _x378*_x5 - _x379*_x5 - _x381*_x5 - _x382*_x5,  # cg_shift_x
+            _x1*_x11*_x368*m_outer*y_outer + _x1*_x11*_x368*m_pend*y_pend - _x1*_x383 - _x1*_x387 - _x1*_x389 - _x1*_x390 + _x11*_x368*_x5*m_outer*y_outer + _x11*_x368*_x5*m_pend*y_pend - _x383*_x5 - _x384*_x5 - _x385 - _x387*_x5 - _x389*_x5 - _x390*_x5,  # cg_shift_y
+            -_x1*_x374 + _x1*_x391 - _x1*_x394 + _x1*_x395 + _x13*_x385*_x8 - _x3*_x386 + _x3*_x393 - _x373*_x9 - _x375 - _x386*_x399 - _x386*_x9 + _x391*_x5 - _x391 + _x392*_x86 + _x392*_x87 + _x393*_x9 - _x394*_x5 + _x394 + _x395*_x5 - _x395 + _x396*_x397 + _x396*_x398 + _x399*_x400 + _x399*_x401 + _x399*_x402 + _x399*_x403 + _x400*_x9 + _x401*_x9 + _x402*_x9 + _x403*_x9,  # cg_shift_z
             F3*z_s_dot + F4*phi_s_dot + F5*theta_s_dot,  # P_wave
-            _x412,  # P_hull
-            F3*z_s_dot + F4*phi_s_dot + F5*theta_s_dot - _x412,  # P_base
+            _x408,  # P_hull
+            F3*z_s_dot + F4*phi_s_dot + F5*theta_s_dot - _x408,  # P_base
         ],
         "constraints":
         [
-            _x0,
+            _x409,
             I44 + a44,
-            _x0*_x170 - (_x351 + _x353)**2,
+            _x409*(I55 + a55) - (_x404 + _x407)**2,
             I44 + I55 - I66,
             -I44 + I55 + I66,
-            I44 - I55 + I66,
+            I44 + I66 + _x154,
             -m_outer - m_pend + m_ship,
-            -_x414 - _x415 - _x416 - _x417 - _x418 + _x419 + _x420 + _x421 + _x422 - _x423*m_outer - _x423*m_pend - _x436 - _x447,
-            -_x436 + _x438 + _x439 + _x440 + _x441 - _x442 - _x443 - _x444 - _x445 - _x446 - _x448*m_outer - _x448*m_pend - _x449,
-            -_x12*_x62 + _x425 + _x426 + _x428 + _x429 - _x431 - _x432 - _x433 - _x434 - _x435 - _x447 - _x449 - _x450*m_outer - _x450*m_pend - _x58*m_ship - _x60*m_ship + _x77*m_outer*m_pend - _x78*m_ship + _x86*m_outer*m_pend - _x87*m_ship,
-            _x451,
-            _x452,
-            _x453,
-            _x451*_x452,
-            _x452*_x453,
-            _x451*_x453,
-            -1/8*Ixx_pend**3 - 1/4*Ixx_pend*Iyy_pend*Izz_pend - 1/8*Iyy_pend**3 - 1/8*Izz_pend**3 + _x454*_x455 + _x454*_x459 + _x455*_x456 + _x456*_x458 + _x457*_x458 + _x457*_x459,
-            _x460,
-            _x461,
-            _x462,
-            _x460*_x461,
-            _x461*_x462,
-            _x460*_x462,
-            -1/8*Ixx_outer**3 - 1/4*Ixx_outer*Iyy_outer*Izz_outer - 1/8*Iyy_outer**3 - 1/8*Izz_outer**3 + _x463*_x464 + _x463*_x468 + _x464*_x465 + _x465*_x467 + _x466*_x467 + _x466*_x468,
+            -_x160*_x424 + _x160*m_outer*m_pend - _x410 - _x412 - _x413 - _x415 - _x416 + _x417 + _x418 + _x419 + _x420 - _x421*_x422 + _x421*m_outer*m_pend - _x422*_x423 - _x422*_x426*x_pp - _x423*_x424 - _x425*_x426*x_pend - _x427*x_pend*x_pp - _x439 - _x451,
+            -_x164*_x422 + _x164*m_outer*m_pend - _x166*_x424 + _x166*m_outer*m_pend - _x422*_x452 - _x422*_x453*y_pp - _x424*_x452 - _x425*_x453*y_pend - _x427*y_pend*y_pp - _x439 + _x440 + _x441 + _x443 + _x445 - _x446 - _x447 - _x448 - _x449 - _x450 - _x454,
+            -_x161*_x424 + _x161*m_outer*m_pend - _x165*_x422 + _x165*m_outer*m_pend - _x422*_x455 - _x422*_x456*z_pp - _x424*_x455 - _x425*_x456*z_pend - _x427*z_pend*z_pp + _x428 + _x429 + _x431 + _x433 - _x434 - _x435 - _x436 - _x437 - _x438 - _x451 - _x454,
+            _x457,
+            _x458,
+            _x459,
+            _x457*_x458 - _x460,
+            _x458*_x459 - _x461,
+            _x457*_x459 - _x462,
+            -1/8*Ixx_pend**3 - 1/4*Ixx_pend*Iyy_pend*Izz_pend + (1/2)*Ixx_pend*_x461 + (1/8)*Ixx_pend*_x463 + (1/8)*Ixx_pend*_x464 - 2*Ixy_pend*Ixz_pend*Iyz_pend - 1/8*Iyy_pend**3 + (1/2)*Iyy_pend*_x462 + (1/8)*Iyy_pend*_x464 + (1/8)*Iyy_pend*_x465 - 1/8*Izz_pend**3 + (1/2)*Izz_pend*_x460 + (1/8)*Izz_pend*_x463 + (1/8)*Izz_pend*_x465 - _x414*_x460 - _x414*_x462 - _x432*_x461 - _x432*_x462 - _x444*_x460 - _x444*_x461,
+            _x466,
+            _x467,
+            _x468,
+            _x466*_x467 - _x469,
+            _x467*_x468 - _x470,
+            _x466*_x468 - _x471,
+            -1/8*Ixx_outer**3 - 1/4*Ixx_outer*Iyy_outer*Izz_outer + (1/2)*Ixx_outer*_x470 + (1/8)*Ixx_outer*_x472 + (1/8)*Ixx_outer*_x473 - 2*Ixy_outer*Ixz_outer*Iyz_outer - 1/8*Iyy_outer**3 + (1/2)*Iyy_outer*_x471 + (1/8)*Iyy_outer*_x473 + (1/8)*Iyy_outer*_x474 - 1/8*Izz_outer**3 + (1/2)*Izz_outer*_x469 + (1/8)*Izz_outer*_x472 + (1/8)*Izz_outer*_x474 - _x411*_x469 - _x411*_x471 - _x430*_x470 - _x430*_x471 - _x442*_x469 - _x442*_x470,
         ],
         "singularities":
         [],
