@@ -6,7 +6,12 @@ gimbal's pivot is fixed in the ship at ``(x_pp, y_pp, z_pp)`` from O (ship axes)
 outer body turns by ``phi_p`` about the ship's x axis through the pivot and the pendulum
 by ``theta_p`` about the outer body's y axis (``R = R_ship R_x(phi_p) R_y(-theta_p)``, as
 in ``full_gimbal``), so the joint angles, and the joint losses / PTOs / generators of
-``derivations/_common.py`` acting on their rates, are relative to the ship.
+``derivations/_common.py`` acting on their rates, are relative to the ship.  The two
+bodies are ``full_gimbal``'s general ones (mass, CG offset ``x, y, z`` and full inertia
+tensor each, same names and defaults); the kinetic energies go to ``derive`` as a
+``RigidBodyLagrangian``, whose body terms come from the body-axes kinematics (TMT
+identity) - the expanded Lagrangian of these bodies on a rotating ship is several times
+slower to differentiate.
 
 Every weight once.  ``m_ship``, ``I44 .. I66`` and the hydrostatic ``C`` are those of the
 complete ship *with the harvester locked at rest* (Table 6.1's 48.98 kg includes it; its
