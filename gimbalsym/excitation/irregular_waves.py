@@ -57,7 +57,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..waves.spectra import WaveSpectrum
 
 __all__ = ["SPACINGS", "PhasorSum", "SeaComponents", "discretise_sea", "irregular_ship_motion",
-           "irregular_wave_forces"]
+           "irregular_wave_forces", "variance_outside"]
 
 SPACINGS: tuple[str, str] = ("equal_spacing", "equal_energy")
 WAVE_FORCE_CHANNELS: tuple[str, str, str] = ("F3", "F4", "F5")
@@ -195,6 +195,12 @@ def discretise_sea(spectrum: WaveSpectrum, *, seed: int, duration: float,
         w = component_frequencies(spectrum, domega=dw, omega_max=hi)
         band = np.interp([0.01, 0.99], spectrum.cumulative(w) / total, w)
         inside = int(np.count_nonzero((w >= band[0]) & (w <= band[1])))
+        if inside < min_components and domega is not None:
+            need = (band[1] - band[0]) / min_components
+            raise InputError(f"domega = {dw:.4g} rad/s is too coarse for this spectrum: it "
+                             f"puts {inside} components in its 98 % band [{band[0]:.3g}, "
+                             f"{band[1]:.3g}] rad/s; valid range domega <= {need:.4g} rad/s "
+                             f"(a repeat period 2 pi / domega >= {2 * math.pi / need:.3g} s)")
         if inside < min_components:
             need = math.pi * min_components / (band[1] - band[0])
             raise InputError(f"duration_s = {T:g} s is too short for this spectrum: "
@@ -293,8 +299,8 @@ class PhasorSum(Excitation):
         """Channels at ``t0 + j step``, ``j = 0 .. n-1`` (``(n, channels)``).
 
         One inverse FFT per channel when the sum repeats (equal-spacing seas: every
-        ``w_k`` a multiple of ``2 pi / period_s``) and ``period_s`` is ``N >= n`` steps,
-        else :meth:`values`.
+        ``w_k`` a multiple of ``2 pi / period_s``) and ``period_s`` is a whole number ``N``
+        of steps (a grid longer than the period repeats it exactly), else :meth:`values`.
         """
         step = check_number("step", step, "s", lower=0.0, lower_inclusive=False)
         n = check_integer("n", n, lower=1)
@@ -304,7 +310,7 @@ class PhasorSum(Excitation):
             base = 2.0 * math.pi / self._period  # the equal-spacing step domega
             m = self._w / base
             j = np.round(m).astype(np.int64)
-            ok = (N >= n and abs(N * step - self._period) < 1e-9 * self._period
+            ok = (N >= 1 and abs(N * step - self._period) < 1e-9 * self._period
                   and bool(np.allclose(m, j, rtol=0.0, atol=1e-6)) and bool(np.all(j < N // 2)))
         if not ok:
             return self.values(t0 + step * np.arange(n))
@@ -313,7 +319,7 @@ class PhasorSum(Excitation):
         for c in range(len(self.channels)):
             spec = np.zeros(N, dtype=complex)
             np.add.at(spec, j, coef[c])
-            out[:, c] = (np.fft.ifft(spec) * N).real[:n]
+            out[:, c] = (np.fft.ifft(spec) * N).real[np.arange(n) % N]
         return out
 
     def _sum(self, re, im, c, s):
@@ -340,11 +346,21 @@ class PhasorSum(Excitation):
                 f"{self._w.min():.4g}..{self._w.max():.4g} rad/s)")
 
 
+def _inside(sea: SeaComponents, hydro: ShipHydrodynamics) -> NDArray[np.bool_]:
+    lo, hi = float(hydro.omega[0]), float(hydro.omega[-1])
+    return (sea.omega >= lo * (1 - 1e-12)) & (sea.omega <= hi * (1 + 1e-12))
+
+
+def variance_outside(sea: SeaComponents, hydro: ShipHydrodynamics) -> float:
+    """Fraction [-] of the variance of ``sea`` on components outside the data's range."""
+    var = sea.amplitude**2
+    return float(var[~_inside(sea, hydro)].sum() / max(var.sum(), 1e-300))
+
+
 def _in_range(sea: SeaComponents, hydro: ShipHydrodynamics) -> SeaComponents:
     lo, hi = float(hydro.omega[0]), float(hydro.omega[-1])
-    keep = (sea.omega >= lo * (1 - 1e-12)) & (sea.omega <= hi * (1 + 1e-12))
-    var = sea.amplitude**2
-    outside = float(var[~keep].sum() / max(var.sum(), 1e-300))
+    keep = _inside(sea, hydro)
+    outside = variance_outside(sea, hydro)
     if not np.any(keep & (sea.amplitude > 0.0)):
         raise InputError(f"the spectrum has no energy inside the hydrodynamic data range "
                          f"[{lo:g}, {hi:g}] rad/s ({outside:.1%} of its variance outside)")

@@ -1,203 +1,213 @@
-"""Nonlinear time-domain harvest in an irregular sea, beside the linear estimate.
+"""Nonlinear time-domain harvest in an irregular sea through the Cummins model.
 
-Until the Cummins radiation-memory model (branch ``seas``) is merged, the nonlinear
-estimate uses the coupled model with the ship's added mass and damping frozen at one
-reference frequency (the spectral peak, as the thesis does for regular waves).  To
-isolate what the linearisation itself changes, :func:`compare_irregular` sets the same
-frozen coefficients in the linear estimate (:func:`frozen_coefficients`): the two then
-differ only by the model's nonlinearity (large pendulum and roll angles, the
-geometric coupling) and the finite sample.
+The ship-coupled model is composed with the radiation memory of its hydrodynamic data
+(:func:`~gimbalsym.simulation.cummins.cummins_model`: ``A∞`` in the mass matrix, the
+memory states in the state vector, only the viscous roll damping instantaneous) and
+driven by the BEM per-frequency sum of the wave forces
+(:func:`~gimbalsym.excitation.irregular_waves.irregular_wave_forces`) of seeded
+random-phase seas.  Each seed's run averages the PTO power over exactly one repeat period
+``2 pi / d omega`` of its sea after a transient
+(:func:`~gimbalsym.simulation.irregular_power.mean_harvested_power` with
+``one_period=True``): over it the cross terms of a linear response cancel, so the *linear*
+model's time mean is the discrete spectral sum ``sum_k a_k^2 P_1(omega_k)`` for every
+seed and the spread over seeds comes from the nonlinearity alone.
 
-The sea is a seeded random-phase realisation on equally spaced frequencies
-``omega_k`` (midpoints) with ``zeta_k = sqrt(2 S(omega_k) d omega)``; each wave-force
-channel is ``F_j(t) = sum_k zeta_k Re(F_j(omega_k, mu) e^{i(omega_k t + p_k)})``.  The
-run averages the PTO power over one repeat period ``2 pi / d omega`` after a transient:
-over it the cross terms of a linear response vanish exactly, so for the linear model
-the time mean equals the discrete spectral sum ``sum_k zeta_k^2 P_1(omega_k)``.
+The linear counterpart on the same ship is :func:`cummins_transfer`: the composed model
+(memory states included) linearised about rest, ``P_1 = Re(Z^H H_y Z) / 4`` as in
+:mod:`.transfer`.  It differs from the data's frequency-by-frequency transfer function
+(:func:`~gimbalsym.harvest.transfer.power_transfer`) by the realisation's fit error,
+which :meth:`RadiationMemory.report` states (large for data that are not
+Kramers-Kronig consistent, such as the analytic strip coefficients).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
-from dataclasses import dataclass, replace
+import warnings
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
 from typing import Any
 
-import casadi as ca
 import numpy as np
 
-from ..excitation.waves import WAVE_FORCE_CHANNELS
-from ..validation import check_integer, check_number, collect
-from .transfer import DEFAULT_PTO, transfer_block
+from ..errors import InputError
+from ..validation import check_integer, collect
+from .transfer import DEFAULT_PTO, PowerTransfer
 
-__all__ = ["IrregularComparison", "compare_irregular", "frozen_coefficients",
-           "simulate_irregular"]
-
-
-def frozen_coefficients(hydrodynamics: Any, omega_ref: float) -> Any:
-    """A copy whose added mass and damping equal those at ``omega_ref`` [rad/s] everywhere."""
-    p = hydrodynamics.at(float(omega_ref), float(hydrodynamics.heading_deg[0]))
-    n = hydrodynamics.omega.size
-    A = np.empty((n, 3, 3))
-    B = np.empty((n, 3, 3))
-    idx = {"3": 0, "4": 1, "5": 2}  # heave, roll, pitch
-    A0, B0 = np.zeros((3, 3)), np.zeros((3, 3))
-    for key, v in p.parameters.items():
-        i, j = idx[key[1]], idx[key[2]]
-        if key[0] == "a":
-            A0[i, j] = v
-        elif key[0] == "b":
-            B0[i, j] = v
-    A[:] = A0
-    B[:] = B0
-    return replace(hydrodynamics, added_mass=A, damping=B,
-                   source=f"{hydrodynamics.source}, A and B frozen at {omega_ref:g} rad/s")
+__all__ = ["TimeDomainSettings", "cell_block", "cummins_parameters", "cummins_transfer",
+           "harvest_memory", "sea_of_cell"]
 
 
-def simulate_irregular(model_name: str, hydrodynamics: Any, *, omega: np.ndarray,
-                       zeta: np.ndarray, phase: np.ndarray, heading_deg: float,
-                       parameters: Mapping[str, float], omega_ref: float, duration: float,
-                       transient: float, output: str = "P_pto", coulomb: bool = True
-                       ) -> float:
-    """Time-mean ``output`` [W] of the nonlinear model under the irregular wave forces.
-
-    The ship's coefficients are those of ``hydrodynamics`` at ``omega_ref`` [rad/s]; the
-    excitation of component ``k`` is ``F(omega_k, mu)`` per metre times ``zeta_k`` [m].
-    CVODES (rtol 1e-8) integrates ``transient + duration`` [s]; the mean is over the last
-    ``duration``.  ``coulomb=False`` sets the Coulomb torques ``tau_c_*`` to zero (the
-    linear model drops them).
-    """
-    from ..numeric.loader import load_model
-
-    model = load_model(model_name)
-    ref = hydrodynamics.at(float(omega_ref), float(heading_deg))
-    pv = dict(DEFAULT_PTO) | dict(parameters) | ref.parameters | ref.inertia_parameters
-    if not coulomb:
-        pv |= {k: 0.0 for k in model.parameters if k.startswith("tau_c_")}
-    p = model.parameter_vector(pv)
-    F = np.array([hydrodynamics.at(float(w), float(heading_deg)).excitation for w in omega])
-    x, t = ca.SX.sym("x", model.n_x), ca.SX.sym("t")
-    arg = ca.DM(omega) * t + ca.DM(phase)
-    c, s = ca.cos(arg), ca.sin(arg)
-    chan = {}
-    for j, name in enumerate(WAVE_FORCE_CHANNELS):
-        a = zeta * F[:, j]
-        chan[name] = ca.sum1(ca.DM(a.real) * c - ca.DM(a.imag) * s)
-    u = ca.vertcat(*[chan[n] for n in model.inputs])
-    k = model.outputs.index(output)
-    opts = {"abstol": 1e-10, "reltol": 1e-8, "max_num_steps": 10**7}
-    ode = model.ode(x, u, p)
-    x0 = np.zeros(model.n_x)
-    if transient > 0:
-        f0 = ca.integrator("tr", "cvodes", {"x": x, "t": t, "ode": ode}, 0.0, transient, opts)
-        x0 = np.asarray(f0(x0=x0)["xf"]).ravel()
-    f1 = ca.integrator("run", "cvodes", {"x": x, "t": t, "ode": ode,
-                                         "quad": model.output(x, u, p)[k]},
-                       transient, transient + duration, opts)
-    return float(np.asarray(f1(x0=x0)["qf"]).ravel()[0]) / duration
+def _whole(name: str, value: float, dt: float) -> None:
+    n = value / dt
+    if abs(n - round(n)) > 1e-9 * max(1.0, n):
+        raise InputError(f"{name} = {value:g} s is not a whole number of output steps "
+                         f"dt_s = {dt:g} s; valid values k * {dt:g} s")
 
 
 @dataclass(frozen=True)
-class IrregularComparison:
-    """Nonlinear time-domain vs linear harvest for one realisation of one sea state.
+class TimeDomainSettings:
+    """How each cell is simulated (keyword-only).
 
     Attributes
     ----------
-    hs, tz
-        Sea state [m], [s].
-    heading_deg
-        Heading [deg].
-    omega_ref
-        Frequency of the frozen coefficients [rad/s].
-    linear_sum
-        ``sum_k zeta_k^2 P_1(omega_k)`` with the frozen coefficients [W] (the linear
-        model's time mean for this realisation).
-    linear_spectral
-        The linear spectral estimate with frequency-dependent coefficients [W].
-    nonlinear
-        Time mean of the nonlinear model [W].
+    seeds
+        Integer seeds of the random phases (>= 2, distinct): one run each.
+    duration_s
+        Averaging window [s] = the repeat period of every seed's sea (components on
+        ``k 2 pi / duration_s``).
+    transient_s
+        Discarded start [s] (on the same periodic forces).
+    dt_s, substeps
+        RK4 output step [s] and steps per output step (default 0.02 s x 2).
     coulomb
-        Whether the nonlinear run kept the Coulomb friction.
-    seed
-        Seed of the random phases.
+        Keep the joints' Coulomb friction (default: dropped, as in the linear model, so
+        that the difference to the linear matrix is the geometric nonlinearity).
+    level
+        Confidence level of the interval over seeds [-].
     """
 
-    hs: float
-    tz: float
-    heading_deg: float
-    omega_ref: float
-    linear_sum: float
-    linear_spectral: float
-    nonlinear: float
-    seed: int
-    coulomb: bool = False
+    seeds: tuple[int, ...] = field(kw_only=True)
+    duration_s: float = field(kw_only=True)
+    transient_s: float = field(kw_only=True)
+    dt_s: float = field(default=0.02, kw_only=True)
+    substeps: int = field(default=2, kw_only=True)
+    coulomb: bool = field(default=False, kw_only=True)
+    level: float = field(default=0.95, kw_only=True)
 
-    @property
-    def nonlinear_difference(self) -> float:
-        """``nonlinear / linear_sum - 1`` [-]: what the linearisation changes."""
-        return self.nonlinear / self.linear_sum - 1.0
+    def __post_init__(self) -> None:
+        seeds = tuple(check_integer("seed", s, lower=0) for s in self.seeds)
+        if len(seeds) < 2 or len(set(seeds)) != len(seeds):
+            raise InputError(f"seeds: at least 2 distinct integer seeds are needed for a "
+                             f"confidence interval, got {list(self.seeds)}")
+        with collect() as v:
+            v.number("duration_s", self.duration_s, "s", lower=0.0, lower_inclusive=False,
+                     upper=1e6)
+            v.number("transient_s", self.transient_s, "s", lower=0.0, upper=1e6)
+            v.number("dt_s", self.dt_s, "s", lower=0.0, lower_inclusive=False, upper=1.0)
+            v.integer("substeps", self.substeps, lower=1, upper=50)
+            v.number("level", self.level, "-", lower=0.0, upper=1.0, lower_inclusive=False,
+                     upper_inclusive=False)
+        if not isinstance(self.coulomb, bool):
+            raise InputError(f"coulomb = {self.coulomb!r} must be True or False")
+        _whole("duration_s", self.duration_s, self.dt_s)
+        _whole("transient_s", self.transient_s, self.dt_s)
+        object.__setattr__(self, "seeds", seeds)
+        for name in ("duration_s", "transient_s", "dt_s", "level"):
+            object.__setattr__(self, name, float(getattr(self, name)))
+        object.__setattr__(self, "substeps", int(self.substeps))
 
 
-def compare_irregular(model_name: str, hydrodynamics: Any, *, hs: float, tz: float,
-                      heading_deg: float, seed: int, n_components: int = 60,
-                      omega_band: tuple[float, float] | None = None,
-                      parameters: Mapping[str, float] | None = None,
-                      transient: float = 30.0, coulomb: bool = False
-                      ) -> IrregularComparison:
-    """Nonlinear and linear harvest of one seeded realisation of a Bretschneider sea.
+def harvest_memory(hydrodynamics: Any) -> Any:
+    """The radiation memory of ``hydrodynamics`` for the harvest.
 
-    Parameters
-    ----------
-    model_name, hydrodynamics
-        Ship-coupled model and its hydrodynamics.
-    hs, tz
-        Significant wave height [m] and zero-crossing period [s].
-    heading_deg
-        Heading [deg] (a heading of the data).
-    seed
-        Integer seed of the random phases.
-    n_components
-        Spectral components (the run lasts one repeat period ``2 pi / d omega``).
-    omega_band
-        Frequency band [rad/s] (default: the data's range).
-    parameters
-        Harvester overrides on top of :data:`DEFAULT_PTO`.
-    transient
-        Discarded start [s].
-    coulomb
-        Keep the joints' Coulomb friction in the nonlinear run (default: dropped, as in
-        the linear model, so that the difference is the geometric nonlinearity).
+    The data's roll damping at its lowest frequency is taken as viscous (instantaneous;
+    for the analytic source it is all of it, Table 6.3's damping ratio), the rest of the
+    damping as radiation (:func:`~gimbalsym.hydro.memory.radiation_memory` defaults).
     """
+    from ..hydro.memory import radiation_memory
+
+    return radiation_memory(hydrodynamics,
+                            viscous_damping=[0.0, float(hydrodynamics.damping[0, 1, 1]), 0.0])
+
+
+def cummins_parameters(model: Any, parameters: Mapping[str, float], coulomb: bool
+                       ) -> dict[str, float]:
+    """:data:`DEFAULT_PTO` + ``parameters`` for a Cummins model (``tau_c_*`` = 0 unless
+    ``coulomb``); names the memory fixes (``a_ij``, radiation ``b_ij``) are refused."""
+    pv = dict(DEFAULT_PTO) | {k: float(v) for k, v in parameters.items()}
+    bad = sorted(k for k in pv if k not in model.parameters)
+    if bad:
+        raise InputError(f"parameter {bad[0]} is not a parameter of {model.name} (the "
+                         "radiation memory fixes the added mass and radiation damping)")
+    if not coulomb:
+        pv |= {k: 0.0 for k in model.parameters if k.startswith("tau_c_")}
+    return pv
+
+
+def sea_of_cell(spectrum: Any, duration_s: float, seed: int = 0) -> Any:
+    """The equal-spacing sea of one cell: components on ``k 2 pi / duration_s``."""
+    from ..excitation.irregular_waves import discretise_sea
+
+    return discretise_sea(spectrum, seed=seed, duration=duration_s,
+                          domega=2.0 * math.pi / duration_s)
+
+
+def cummins_transfer(model_name: str, memory: Any, *, omega: Sequence[float],
+                     heading_deg: Sequence[float], parameters: Mapping[str, float]
+                     ) -> PowerTransfer:
+    """Linear ``P_1`` [W/m^2] of the Cummins model (memory states included) about rest.
+
+    The linear counterpart of :func:`cell_block` on the same (realised) ship: the
+    Coulomb torques are dropped; excitation per metre from the memory's data.
+    """
+    import casadi as ca
+
+    from ..excitation.waves import WAVE_FORCE_CHANNELS
+    from ..numeric.loader import load_model
+    from ..simulation.cummins import cummins_model
+
+    model = cummins_model(load_model(model_name), memory)
+    p = model.parameter_vector(cummins_parameters(model, parameters, False))
+    x, u = ca.SX.sym("x", model.n_x), ca.SX.sym("u", model.n_u)
+    y = model.output(x, u, p)[model.outputs.index("P_pto")]
+    fn = ca.Function("lin", [x, u], [model.jac_x(x, u, p), model.jac_u(x, u, p),
+                                     ca.hessian(y, ca.vertcat(x, u))[0]])
+    A, B, H = (np.asarray(m) for m in fn(np.zeros(model.n_x), np.zeros(model.n_u)))
+    col = [WAVE_FORCE_CHANNELS.index(n) for n in model.inputs]
+    w = np.asarray(omega, dtype=float)
+    h = np.asarray(heading_deg, dtype=float)
+    hydro = memory.hydrodynamics
+    out = np.empty((w.size, h.size))
+    eye = np.eye(model.n_x)
+    for i, wi in enumerate(w):
+        U = np.array([hydro.at(float(wi), float(hj)).excitation[col] for hj in h]).T
+        Z = np.vstack([np.linalg.solve(1j * wi * eye - A, B @ U), U])
+        out[i] = 0.25 * np.einsum("ih,ij,jh->h", Z.conj(), H, Z).real
+    for a in (w, h, out):
+        a.setflags(write=False)
+    return PowerTransfer(model_name=model.name, output="P_pto", omega=w, heading_deg=h,
+                         power=out)
+
+
+def cell_block(model_name: str, memory: Any, hs: float, period: float, heading_deg: float,
+               settings: TimeDomainSettings, parameters: Mapping[str, float],
+               period_kind: str, spectrum: str) -> Any:
+    """Per-seed mean PTO power [W] of one (H_s, period) cell as an xarray Dataset.
+
+    A top-level function of picklable arguments (one part of
+    :func:`~gimbalsym.harvest.nonlinear_matrix.time_domain_matrix`; runs on Dask
+    workers too).  A sea with no variance inside the data's frequency range drives no
+    forces: its power is 0 W (``variance_outside`` = 1; the caller warns).
+    """
+    import xarray as xr
+
+    from ..excitation.irregular_waves import variance_outside
+    from ..numeric.loader import load_model
+    from ..simulation.cummins import WAVE_INPUTS, cummins_model
+    from ..simulation.irregular_power import mean_harvested_power
+    from ..simulation.system import System
     from .matrix import sea_state_density
 
-    with collect() as v:
-        v.number("hs_m", hs, "m", lower=0.0, lower_inclusive=False)
-        v.number("tz_s", tz, "s", lower=0.0, lower_inclusive=False)
-        v.integer("seed", seed, lower=0)
-        v.integer("n_components", n_components, lower=1, upper=5000)
-        v.number("transient_s", transient, "s", lower=0.0)
-    lo, hi = omega_band or (float(hydrodynamics.omega[0]), float(hydrodynamics.omega[-1]))
-    lo = check_number("omega_min", lo, "rad/s", lower=float(hydrodynamics.omega[0]))
-    hi = check_number("omega_max", hi, "rad/s", lower=lo, lower_inclusive=False,
-                      upper=float(hydrodynamics.omega[-1]))
-    n = check_integer("n_components", n_components, lower=1)
-    dw = (hi - lo) / n
-    w = lo + dw * (np.arange(n) + 0.5)
-    dens, spec = sea_state_density(w, hs, tz)
-    zeta = np.sqrt(2.0 * dens * dw)
-    phase = np.random.default_rng(seed).uniform(0.0, 2.0 * math.pi, n)
-    w_ref = float(spec.peak_frequency)
-    pv = dict(DEFAULT_PTO) | dict(parameters or {})
-    frozen = frozen_coefficients(hydrodynamics, w_ref)
-    p1 = transfer_block(model_name, frozen, w, [heading_deg], pv)["power_transfer"].values[:, 0]
-    # the linear spectral estimate with frequency-dependent coefficients, same components
-    p1f = transfer_block(model_name, hydrodynamics, w, [heading_deg], pv)
-    lin_f = float(np.sum(2.0 * dens * dw * p1f["power_transfer"].values[:, 0]))
-    nl = simulate_irregular(model_name, hydrodynamics, omega=w, zeta=zeta, phase=phase,
-                            heading_deg=heading_deg, parameters=pv, omega_ref=w_ref,
-                            duration=2.0 * math.pi / dw, transient=transient,
-                            coulomb=coulomb)
-    return IrregularComparison(hs=float(hs), tz=float(tz), heading_deg=float(heading_deg),
-                               omega_ref=w_ref, linear_sum=float(np.sum(zeta**2 * p1)),
-                               linear_spectral=lin_f, nonlinear=nl, seed=int(seed),
-                               coulomb=bool(coulomb))
+    _, spec = sea_state_density(np.ones(1), hs, period, period_kind=period_kind,
+                                spectrum=spectrum)
+    hydro = memory.hydrodynamics
+    outside = variance_outside(sea_of_cell(spec, settings.duration_s), hydro)
+    per = np.zeros(len(settings.seeds))
+    if outside < 1.0:
+        model = cummins_model(load_model(model_name), memory)
+        system = System(model, channels=WAVE_INPUTS, energy=True)
+        p = system.parameter_vector(cummins_parameters(model, parameters, settings.coulomb))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # the caller warns from variance_outside
+            run = mean_harvested_power(
+                system, hydro, spec, heading_deg=heading_deg, seeds=settings.seeds,
+                duration=settings.duration_s, transient=settings.transient_s,
+                dt=settings.dt_s, substeps=settings.substeps, parameters=p,
+                level=settings.level, one_period=True)
+        per = np.asarray(run.per_seed, dtype=float)
+    return xr.Dataset(
+        {"power_per_seed": (("hs", "period", "seed"), per[None, None, :], {"units": "W"}),
+         "variance_outside": (("hs", "period"), np.array([[outside]]), {"units": "-"})},
+        coords={"hs": ("hs", [float(hs)]), "period": ("period", [float(period)]),
+                "seed": ("seed", np.array(settings.seeds, dtype=np.int64))})

@@ -76,13 +76,19 @@ def mean_harvested_power(system: System, hydro: ShipHydrodynamics, spectrum: Wav
                          heading_deg: float, seeds: Sequence[int], duration: float,
                          transient: float = 30.0, dt: float = 0.02, substeps: int = 2,
                          parameters: Any = None, level: float = 0.95,
-                         **sea_options: Any) -> MeanPower:
+                         one_period: bool = False, **sea_options: Any) -> MeanPower:
     """Mean PTO power of ``system`` (a Cummins model, ``energy=True``) over ``seeds``.
 
     Each seed is a run of ``transient + duration`` [s] with the wave forces of
     :func:`~gimbalsym.excitation.irregular_waves.irregular_wave_forces`; its power is the
     PTO energy integrated with the state over the last ``duration`` divided by it.
     ``sea_options`` go to :func:`~gimbalsym.excitation.irregular_waves.discretise_sea`.
+
+    ``one_period=True`` puts the components on ``k 2 pi / duration``: the averaging window
+    is exactly one repeat period of the (periodic) forces, over which the cross terms of a
+    linear response cancel, so a linear model's mean is the discrete spectral sum
+    ``sum_k a_k^2 P_1(w_k)`` for every seed (the transient runs on the same periodic
+    forces; ``transient`` and ``duration`` should be whole multiples of ``dt``).
     """
     from ..excitation.irregular_waves import discretise_sea, irregular_wave_forces
 
@@ -95,9 +101,14 @@ def mean_harvested_power(system: System, hydro: ShipHydrodynamics, spectrum: Wav
     if len(seeds) < 2:
         raise InputError(f"at least 2 seeds are needed for a confidence interval, got "
                          f"{len(seeds)}")
+    if one_period:
+        if "domega" in sea_options:
+            raise InputError("one_period sets domega = 2 pi / duration; do not give domega")
+        sea_options = dict(sea_options, domega=2.0 * math.pi / T)
+    span = T if one_period else T + skip
     with warnings.catch_warnings():
         warnings.simplefilter("once")
-        exc = [irregular_wave_forces(hydro, discretise_sea(spectrum, seed=s, duration=T + skip,
+        exc = [irregular_wave_forces(hydro, discretise_sea(spectrum, seed=s, duration=span,
                                                            **sea_options),
                                      heading_deg=heading_deg) for s in seeds]
     sims = simulate_tabulated(system, exc, duration=T + skip, dt=dt, substeps=substeps,

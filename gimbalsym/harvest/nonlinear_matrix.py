@@ -1,0 +1,213 @@
+"""The nonlinear (Cummins, time-domain) power matrix beside the linear one.
+
+Every (H_s, period) cell is one resumable part (:func:`~.timedomain.cell_block`: all
+seeds of the cell), run through :func:`~gimbalsym.simulation.executor.run_parts` here or
+on a Dask cluster; the parts are keyed by everything that determines them (model content
+hash, the hydrodynamic data's checksum, the realised memory, the cell, the settings,
+parameters, versions).  The result holds, on ``hs`` [m] x ``period`` [s]:
+
+* ``power_per_seed`` [W] (``seed`` too) and its mean ``power_time_domain`` [W] with the
+  Student-t half-width ``power_ci_half_width`` [W] of the ``level`` interval over seeds;
+* ``power_linear`` [W]: the linear spectral matrix of the data
+  (:func:`~gimbalsym.harvest.matrix.power_matrix`, frequency-dependent ``a, b``);
+* ``power_linear_realised`` [W]: the same spectral integral of the realised Cummins
+  model's transfer function (:func:`~.timedomain.cummins_transfer`), the linear limit of
+  the time-domain cells on the same ship;
+* ``difference`` = time domain - linear [W] and ``ratio`` = time domain / linear [-].
+"""
+
+from __future__ import annotations
+
+import hashlib
+import warnings
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import InputError, SpectrumRangeWarning
+from ..simulation.executor import ExecutorSettings, PartRun, Task, run_parts
+from ..validation import check_array, check_choice, check_number
+from .matrix import _OUTSIDE_WARN, PERIOD_KINDS, SPECTRUM_KINDS, power_matrix
+from .sweep import hydro_checksum
+from .timedomain import (
+    TimeDomainSettings,
+    cell_block,
+    cummins_parameters,
+    cummins_transfer,
+    harvest_memory,
+)
+from .transfer import DEFAULT_PTO, SHIP_MODELS, power_transfer
+
+__all__ = ["PART_FORMAT", "memory_checksum", "time_domain_matrix"]
+
+PART_FORMAT = 1
+"""Layout version of the time-domain cell parts (part of the resume key)."""
+
+
+def memory_checksum(memory: Any) -> str:
+    """SHA-256 of a radiation memory's realisation (``A_r, B_r, C_r``, ``A∞``, ``B_v``)."""
+    h = hashlib.sha256()
+    for m in (*memory.matrices(), memory.added_mass_inf, memory.viscous_damping):
+        h.update(np.ascontiguousarray(m, dtype=float).tobytes())
+    return h.hexdigest()
+
+
+def _record(model_name: str, memory: Any, hs: np.ndarray, tp: np.ndarray, heading: float,
+            settings: TimeDomainSettings, pv: Mapping[str, float], period_kind: str,
+            spectrum: str) -> dict[str, Any]:
+    import casadi
+
+    from ..numeric.loader import load_model
+    from ..provenance import __version__
+
+    return {"kind": "time_domain_power_matrix", "model": model_name,
+            "model_sha256": load_model(model_name).content_hash,
+            "hydro_sha256": hydro_checksum(memory.hydrodynamics),
+            "memory_sha256": memory_checksum(memory),
+            "hs_m": [repr(float(x)) for x in hs], "period_s": [repr(float(x)) for x in tp],
+            "period_kind": period_kind, "spectrum": spectrum, "heading_deg": repr(heading),
+            "settings": {k: (list(v) if isinstance(v, tuple) else v)
+                         for k, v in asdict(settings).items()},
+            "parameters": dict(pv), "gimbalsym": __version__,
+            "casadi": casadi.__version__, "part_format": PART_FORMAT}
+
+
+def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[float],
+                       period_s: Sequence[float], heading_deg: float,
+                       settings: TimeDomainSettings, period_kind: str = "tz",
+                       spectrum: str = "bretschneider",
+                       parameters: Mapping[str, float] | None = None, memory: Any = None,
+                       result: str | Path | None = None,
+                       executor: ExecutorSettings | None = None, progress: bool = True,
+                       on_part: Callable[[str], None] | None = None) -> tuple[Any, PartRun]:
+    """Nonlinear Cummins power matrix with its confidence interval, beside the linear one.
+
+    Parameters
+    ----------
+    model_name
+        ``"ship_gimbal_2dof"`` or ``"ship_full_gimbal"``.
+    hydrodynamics
+        :class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics` of the ship.
+    hs_m, period_s, period_kind, spectrum
+        Significant wave heights [m], periods [s] (``"tz"`` or ``"te"``), spectrum shape.
+    heading_deg
+        Heading [deg] (180 = head seas).
+    settings
+        Seeds, averaging window, transient, step (:class:`~.timedomain.TimeDomainSettings`).
+    parameters
+        Harvester overrides on top of :data:`DEFAULT_PTO`.
+    memory
+        The ship's :class:`~gimbalsym.hydro.memory.RadiationMemory` (default
+        :func:`~.timedomain.harvest_memory` of ``hydrodynamics``).
+    result
+        The result file the parts belong to (the caller holds its output lock); ``None``:
+        nothing is written.
+    executor, progress, on_part
+        Where the cells run, progress bar, called with each finished cell's name.
+
+    Returns
+    -------
+    (xarray.Dataset, PartRun)
+        The matrix (module docstring) and which cells were computed now.
+    """
+    import xarray as xr
+
+    from ..numeric.loader import load_model
+    from ..simulation.cummins import cummins_model
+    from ..simulation.irregular_power import confidence_interval
+    from ..simulation.store import PartStore
+
+    model = check_choice("model", model_name, SHIP_MODELS)
+    kind = check_choice("period_kind", period_kind, PERIOD_KINDS)
+    spec = check_choice("spectrum", spectrum, SPECTRUM_KINDS)
+    if not isinstance(settings, TimeDomainSettings):
+        raise InputError(f"settings must be TimeDomainSettings, got {type(settings).__name__}")
+    hs = check_array("hs_m", hs_m, "m", lower=0.0, lower_inclusive=False, unique=True)
+    tp = check_array(f"{kind}_s", period_s, "s", lower=0.0, lower_inclusive=False,
+                     unique=True)
+    h = check_number("wave_heading_deg", heading_deg, "deg", lower=0.0, upper=360.0)
+    hydrodynamics.at(float(hydrodynamics.omega[0]), h)  # heading inside the data
+    mem = harvest_memory(hydrodynamics) if memory is None else memory
+    if mem.hydrodynamics is not hydrodynamics and \
+            hydro_checksum(mem.hydrodynamics) != hydro_checksum(hydrodynamics):
+        raise InputError("memory was realised from other hydrodynamic data than "
+                         "hydrodynamics; give the memory of the same data")
+    pv = dict(DEFAULT_PTO) | {k: float(v) for k, v in (parameters or {}).items()}
+    cummins_parameters(cummins_model(load_model(model), mem), pv, settings.coulomb)  # check
+    tasks = [Task(f"hs{i:03d}_p{j:03d}", cell_block,
+                  (model, mem, float(a), float(b), h, settings, pv, kind, spec))
+             for i, a in enumerate(hs) for j, b in enumerate(tp)]
+    store = None
+    if result is not None:
+        store = PartStore(Path(result), _record(model, mem, hs, tp, h, settings, pv, kind,
+                                                spec))
+        store.prepare()
+    run = run_parts(tasks, store=store, settings=executor, progress=progress,
+                    desc=f"time-domain cells {model}", on_part=on_part)
+    per = np.empty((hs.size, tp.size, len(settings.seeds)))
+    outside = np.empty((hs.size, tp.size))
+    for t in tasks:
+        i, j = int(t.name[2:5]), int(t.name[7:10])
+        block = run.blocks[t.name]
+        per[i, j] = block["power_per_seed"].values[0, 0]
+        outside[i, j] = float(block["variance_outside"].values[0, 0])
+    mean = np.empty(outside.shape)
+    half = np.empty(outside.shape)
+    for i in range(hs.size):
+        for j in range(tp.size):
+            mean[i, j], half[i, j] = confidence_interval(per[i, j], level=settings.level)
+    if outside.max() > _OUTSIDE_WARN:
+        warnings.warn(f"up to {100 * outside.max():.1f} % of the wave variance lies outside "
+                      f"the hydrodynamic data range {hydrodynamics.omega[0]:g}-"
+                      f"{hydrodynamics.omega[-1]:g} rad/s and drives no forces",
+                      SpectrumRangeWarning, stacklevel=2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SpectrumRangeWarning)  # warned above
+        lin = power_matrix(power_transfer(model, hydrodynamics, heading_deg=[h],
+                                          parameters=pv), hs_m=hs, period_s=tp,
+                           period_kind=kind, spectrum=spec)
+        real = power_matrix(cummins_transfer(model, mem, omega=hydrodynamics.omega,
+                                             heading_deg=[h], parameters=pv),
+                            hs_m=hs, period_s=tp, period_kind=kind, spectrum=spec)
+    p_lin = lin["power"].values[..., 0]
+    cell = ("hs", "period")
+    ds = xr.Dataset(
+        {"power_time_domain": (cell, mean, {"units": "W", "long_name": "mean harvested PTO "
+                                            "power over seeds (nonlinear, Cummins)"}),
+         "power_ci_half_width": (cell, half, {"units": "W", "long_name": f"half-width of "
+                                              f"the {settings.level:g} Student-t interval "
+                                              "over seeds"}),
+         "power_per_seed": (("hs", "period", "seed"), per,
+                            {"units": "W", "long_name": "time-mean PTO power of each seed's "
+                             "run over one repeat period"}),
+         "power_linear": (cell, p_lin, {"units": "W", "long_name": "linear spectral "
+                                        "estimate of the data (frequency-dependent a, b)"}),
+         "power_linear_realised": (cell, real["power"].values[..., 0],
+                                   {"units": "W", "long_name": "linear spectral estimate of "
+                                    "the realised Cummins model (the time domain's linear "
+                                    "limit)"}),
+         "difference": (cell, mean - p_lin, {"units": "W", "long_name": "time domain - "
+                                             "linear"}),
+         "ratio": (cell, mean / np.where(p_lin > 0, p_lin, np.nan),
+                   {"units": "-", "long_name": "time domain / linear"}),
+         "variance_outside": (cell, outside, {"units": "-", "long_name": "fraction of wave "
+                                              "variance outside the hydrodynamic data"})},
+        coords={"hs": ("hs", hs, {"units": "m", "long_name": "significant wave height"}),
+                "period": ("period", tp, {"units": "s", "long_name":
+                                          {"tz": "zero-crossing period T_z",
+                                           "te": "energy period T_e"}[kind]}),
+                "seed": ("seed", np.array(settings.seeds, dtype=np.int64),
+                         {"long_name": "seed of the random phases"})},
+        attrs={"model": model, "output": "P_pto", "heading_deg": h, "period_kind": kind,
+               "spectrum": spec, "method": "nonlinear time domain, Cummins radiation memory",
+               "duration_s": settings.duration_s, "transient_s": settings.transient_s,
+               "dt_s": settings.dt_s, "substeps": settings.substeps,
+               "coulomb": int(settings.coulomb), "level": settings.level,
+               "memory_order": int(mem.order),
+               "memory_max_fit_error": max([max(p.damping_error, p.added_mass_error)
+                                            for p in mem.pairs] or [0.0]),
+               "source": "gimbalsym.harvest"})
+    return ds, run
