@@ -150,3 +150,20 @@ def test_unreachable_scheduler_fails_fast_in_one_line(hydro):
 def test_executor_settings_are_validated(kw, match):
     with pytest.raises(InputError, match=match):
         ExecutorSettings(**kw)
+
+
+def test_time_domain_power_matrix_on_the_cluster_equals_one_machine(tmp_path, hydro,
+                                                                    on_cluster):
+    from gimbalsym.harvest.nonlinear_matrix import time_domain_matrix
+    from gimbalsym.harvest.timedomain import TimeDomainSettings, harvest_memory
+
+    kw = {"hs_m": [0.01, 0.02], "period_s": [1.0], "heading_deg": 135.0,
+          "settings": TimeDomainSettings(seeds=(0, 1), duration_s=40.0, transient_s=10.0),
+          "memory": harvest_memory(hydro), "progress": False}
+    here, _ = time_domain_matrix("ship_gimbal_2dof", hydro, **kw)
+    result = tmp_path / "td.nc"
+    with output_lock(result):
+        there, run = time_domain_matrix("ship_gimbal_2dof", hydro, result=result,
+                                        executor=on_cluster, **kw)
+    assert len(run.computed) == 2
+    xr.testing.assert_identical(there, here)  # bit for bit, per seed

@@ -108,12 +108,30 @@ def add_amplitude(parser: argparse.ArgumentParser, *, default: float = 0.01) -> 
 
 
 # -- time ------------------------------------------------------------------------------
-def add_duration(parser: argparse.ArgumentParser, *, default: float = 60.0) -> None:
+def add_duration(parser: argparse.ArgumentParser, *, default: float = 60.0,
+                 what: str = "simulated time per run [s]",
+                 valid: str = ">= the 30 s averaging window") -> None:
     """``--duration-s T``."""
     parser.add_argument("--duration-s", dest="duration_s", type=float, default=default,
-                        metavar="T", help=f"simulated time per run [s] (default {default:g}; "
-                                          ">= the 30 s averaging window)")
+                        metavar="T", help=f"{what} (default {default:g}; {valid})")
     _alias(parser, "--duration", "--duration-s", "duration_s", type=float)
+
+
+def add_time_domain_harvest(parser: argparse.ArgumentParser) -> None:
+    """``--time-domain`` with ``--seeds N``, ``--duration-s``, ``--transient-s``, ``--coulomb``."""
+    parser.add_argument("--time-domain", action="store_true",
+                        help="also compute the nonlinear time-domain matrix (Cummins "
+                             "radiation memory, seeded irregular seas) beside the linear one")
+    parser.add_argument("--seeds", type=int, default=3, metavar="N",
+                        help="seeds 0 .. N-1 per cell for the confidence interval (>= 2; "
+                             "default 3)")
+    add_duration(parser, default=60.0, what="averaging window per seed = the repeat period "
+                 "of its sea [s]", valid="a whole number of 0.02 s steps")
+    parser.add_argument("--transient-s", dest="transient_s", type=float, default=20.0,
+                        metavar="T", help="discarded start of each run [s] (default 20)")
+    parser.add_argument("--coulomb", action="store_true",
+                        help="keep the joints' Coulomb friction in the time domain (default: "
+                             "dropped, as in the linear model)")
 
 
 def add_dt(parser: argparse.ArgumentParser, *, default: float | None = None) -> None:

@@ -6,10 +6,13 @@ Examples::
     gimbalsym power-matrix --model ship_full_gimbal --hs-m 0.02 0.05 --te-s 1 1.5 --json
     gimbalsym power-matrix --model ship_gimbal_2dof --workers 2 --out results
     gimbalsym power-matrix --model ship_gimbal_2dof --scheduler tcp://head:8786 --out results
+    gimbalsym power-matrix --time-domain --seeds 3 --duration-s 60 --hs-m 0.01 0.03 \
+        --tz-s 0.8 1.2 --workers 2 --out results
 
 The linear frequency-domain estimate (the coupled model linearised about rest with the
 hydrodynamics of each frequency, ``E[P] = int 2 S P_1 d omega``); the transfer
-function is computed in resumable chunks, here or on a Dask cluster.  This module also
+function is computed in resumable chunks, here or on a Dask cluster.  ``--time-domain``
+adds the nonlinear Cummins matrix (:mod:`.power_matrix_td`).  This module also
 holds the Dask and ``--set`` option helpers used by ``harvest`` and ``sweep``.
 """
 
@@ -155,6 +158,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                      help="zero-crossing periods [s] (default 0.6 ... 2.0)")
     per.add_argument("--te-s", type=float, nargs="+", default=None, metavar="TE",
                      help="energy periods [s] instead of --tz-s")
+    from ._options import add_time_domain_harvest
+
+    add_time_domain_harvest(parser)
     parser.set_defaults(handler=lambda a: run_guarded(_run, a))
     return parser
 
@@ -169,6 +175,10 @@ def _run(args: argparse.Namespace) -> int:
 
     h = check_number("wave_heading_deg", args.wave_heading_deg, "deg", lower=0.0, upper=360.0)
     kind, periods = ("te", args.te_s) if args.te_s else ("tz", args.tz_s or list(DEFAULT_TZ_S))
+    if args.time_domain:
+        from .power_matrix_td import run_time_domain
+
+        return run_time_domain(args, h, kind, periods)
     out = None if args.out is None else Path(args.out)
     final = None if out is None else out / f"power_matrix_{args.model}.nc"
     if final is not None:

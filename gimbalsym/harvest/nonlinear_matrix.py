@@ -30,7 +30,7 @@ import numpy as np
 from ..errors import InputError, SpectrumRangeWarning
 from ..simulation.executor import ExecutorSettings, PartRun, Task, run_parts
 from ..validation import check_array, check_choice, check_number
-from .matrix import _OUTSIDE_WARN, PERIOD_KINDS, SPECTRUM_KINDS, power_matrix
+from .matrix import _OUTSIDE_WARN, PERIOD_KINDS, SPECTRUM_KINDS, power_matrix, sea_state_density
 from .sweep import hydro_checksum
 from .timedomain import (
     TimeDomainSettings,
@@ -38,10 +38,11 @@ from .timedomain import (
     cummins_parameters,
     cummins_transfer,
     harvest_memory,
+    sea_of_cell,
 )
 from .transfer import DEFAULT_PTO, SHIP_MODELS, power_transfer
 
-__all__ = ["PART_FORMAT", "memory_checksum", "time_domain_matrix"]
+__all__ = ["PART_FORMAT", "compare_irregular", "memory_checksum", "time_domain_matrix"]
 
 PART_FORMAT = 1
 """Layout version of the time-domain cell parts (part of the resume key)."""
@@ -130,6 +131,13 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
                      unique=True)
     h = check_number("wave_heading_deg", heading_deg, "deg", lower=0.0, upper=360.0)
     hydrodynamics.at(float(hydrodynamics.omega[0]), h)  # heading inside the data
+    for t in tp:  # every cell's sea resolves its spectrum (independent of H_s)
+        _, sp = sea_state_density(np.ones(1), 1.0, float(t), period_kind=kind, spectrum=spec)
+        try:
+            sea_of_cell(sp, settings.duration_s)
+        except InputError as exc:
+            raise InputError(f"duration_s = {settings.duration_s:g} s is too short for the "
+                             f"sea state {kind} = {t:g} s: {exc}") from None
     mem = harvest_memory(hydrodynamics) if memory is None else memory
     if mem.hydrodynamics is not hydrodynamics and \
             hydro_checksum(mem.hydrodynamics) != hydro_checksum(hydrodynamics):
@@ -211,3 +219,19 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
                                             for p in mem.pairs] or [0.0]),
                "source": "gimbalsym.harvest"})
     return ds, run
+
+
+def compare_irregular(model_name: str, hydrodynamics: Any, *, hs: float, tz: float,
+                      heading_deg: float, settings: TimeDomainSettings,
+                      parameters: Mapping[str, float] | None = None, memory: Any = None
+                      ) -> Any:
+    """One sea state (H_s [m], T_z [s]) of :func:`time_domain_matrix`, in this process.
+
+    Returns the cell's variables as a dataset without the ``hs``/``period`` dimensions
+    (``power_time_domain``, ``power_ci_half_width``, ``power_per_seed`` over ``seed``,
+    ``power_linear``, ``power_linear_realised``, ``difference``, ``ratio``).
+    """
+    ds, _ = time_domain_matrix(model_name, hydrodynamics, hs_m=[hs], period_s=[tz],
+                               heading_deg=heading_deg, settings=settings,
+                               parameters=parameters, memory=memory, progress=False)
+    return ds.isel(hs=0, period=0)

@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["plot_area_harvest", "plot_power_matrix"]
+__all__ = ["plot_area_harvest", "plot_power_matrix", "plot_time_domain_matrix"]
 
 
 def plot_power_matrix(ds: Any, *, heading_deg: float | None = None, path: str | None = None):
@@ -75,6 +75,43 @@ def plot_area_harvest(ds: Any, *, path: str | None = None):
     fig.colorbar(sm, ax=ax, label="mean harvested power [W]")
     ax.set_title(f"{ds.attrs.get('model', '')}: harvest per sea area (Appendix A)", fontsize=9)
     ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    if path is not None:
+        fig.savefig(path, dpi=120)
+    return fig
+
+
+def plot_time_domain_matrix(ds: Any, *, path: str | None = None):
+    """Heat maps of the time-domain, linear and difference matrices [W] side by side.
+
+    Parameters
+    ----------
+    ds
+        :func:`~gimbalsym.harvest.nonlinear_matrix.time_domain_matrix` dataset.
+    path
+        Save the figure there (PNG) if given.
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), sharey=True)
+    panels = (("power_time_domain", "time domain (Cummins), mean over seeds", "viridis"),
+              ("power_linear", "linear spectral", "viridis"),
+              ("difference", "time domain - linear", "coolwarm"))
+    for ax, (name, title, cmap) in zip(axes, panels, strict=True):
+        v = ds[name].values
+        kw = {}
+        if name == "difference":
+            m = float(np.nanmax(np.abs(v))) or 1.0
+            kw = {"vmin": -m, "vmax": m}
+        mesh = ax.pcolormesh(ds["period"].values, ds["hs"].values, v, shading="nearest",
+                             cmap=cmap, **kw)
+        fig.colorbar(mesh, ax=ax, label="[W]")
+        ax.set_title(title, fontsize=9)
+        ax.set_xlabel(f"{ds['period'].attrs.get('long_name', 'period')} [s]")
+    axes[0].set_ylabel("significant wave height H_s [m]")
+    fig.suptitle(f"{ds.attrs.get('model', '')}: power matrix, heading "
+                 f"{ds.attrs.get('heading_deg', 0):g} deg, {ds.sizes['seed']} seeds",
+                 fontsize=10)
     fig.tight_layout()
     if path is not None:
         fig.savefig(path, dpi=120)

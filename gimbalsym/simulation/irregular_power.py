@@ -106,11 +106,13 @@ def mean_harvested_power(system: System, hydro: ShipHydrodynamics, spectrum: Wav
             raise InputError("one_period sets domega = 2 pi / duration; do not give domega")
         sea_options = dict(sea_options, domega=2.0 * math.pi / T)
     span = T if one_period else T + skip
-    with warnings.catch_warnings():
-        warnings.simplefilter("once")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
         exc = [irregular_wave_forces(hydro, discretise_sea(spectrum, seed=s, duration=span,
                                                            **sea_options),
                                      heading_deg=heading_deg) for s in seeds]
+    for msg, cat in {str(w.message): w.category for w in caught}.items():
+        warnings.warn(msg, cat, stacklevel=2)  # once, not once per seed
     sims = simulate_tabulated(system, exc, duration=T + skip, dt=dt, substeps=substeps,
                               parameters=parameters)
     k = int(round(skip / dt))

@@ -1,0 +1,98 @@
+"""``gimbalsym power-matrix --time-domain``: the nonlinear Cummins matrix beside the linear.
+
+Each (H_s, period) cell runs ``--seeds N`` seeded irregular seas through the ship-coupled
+model with its radiation memory (:func:`gimbalsym.harvest.nonlinear_matrix.time_domain_matrix`),
+as resumable parts here or on Dask (``--workers`` / ``--scheduler``); the result holds the
+mean over seeds with its 95 % confidence interval, the linear matrix and their difference.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import warnings
+from pathlib import Path
+from typing import Any
+
+from .power_matrix import executor_from_args, finite, parse_set
+
+__all__ = ["run_time_domain"]
+
+
+def _matrix(args: argparse.Namespace, h: float, kind: str, periods: Any,
+            result: Path | None) -> Any:
+    from ..harvest import SHIP_MODELS, default_hydrodynamics
+    from ..harvest.nonlinear_matrix import time_domain_matrix
+    from ..harvest.timedomain import TimeDomainSettings
+    from ..validation import check_choice, check_integer
+
+    model = check_choice("model", args.model, SHIP_MODELS)
+    n = check_integer("seeds", args.seeds, lower=2, upper=10000)
+    settings = TimeDomainSettings(seeds=tuple(range(n)), duration_s=args.duration_s,
+                                  transient_s=args.transient_s, coulomb=args.coulomb)
+    hydro = default_hydrodynamics(omega_min=args.omega_min, omega_max=args.omega_max,
+                                  n_omega=args.n_omega)
+    return time_domain_matrix(model, hydro, hs_m=args.hs_m, period_s=periods, heading_deg=h,
+                              settings=settings, period_kind=kind, spectrum=args.spectrum,
+                              parameters=parse_set(args.set, model), result=result,
+                              executor=executor_from_args(args),
+                              progress=not args.no_progress)
+
+
+def _rows(a: Any) -> list[list[float | None]]:
+    return [[finite(float(v)) for v in row] for row in a]
+
+
+def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any) -> int:
+    """The ``--time-domain`` branch of ``power-matrix`` (exit code)."""
+    import shutil
+
+    from ..errors import SpectrumRangeWarning
+    from ..harvest.plots import plot_time_domain_matrix
+    from ..simulation.results import save_netcdf
+    from ..simulation.store import output_lock
+
+    out = None if args.out is None else Path(args.out)
+    final = None if out is None else out / f"power_matrix_time_domain_{args.model}.nc"
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SpectrumRangeWarning)
+        if final is None:
+            ds, run = _matrix(args, h, kind, periods, None)
+        else:
+            out.mkdir(parents=True, exist_ok=True)
+            with output_lock(final):
+                ds, run = _matrix(args, h, kind, periods, final)
+                save_netcdf(ds, final)
+                shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)
+    notes = [str(w.message) for w in caught if issubclass(w.category, SpectrumRangeWarning)]
+    for n in notes:
+        print(f"gimbalsym power-matrix: note: {n}", file=sys.stderr)
+    files = [] if final is None else [str(final)]
+    if final is not None and not args.no_plots:
+        png = final.with_suffix(".png")
+        plot_time_domain_matrix(ds, path=str(png))
+        files.append(str(png))
+    td, ci = ds["power_time_domain"].values, ds["power_ci_half_width"].values
+    lin = ds["power_linear"].values
+    if args.json:
+        print(json.dumps({
+            "model": args.model, "wave_heading_deg": h, "period_kind": kind,
+            "method": "time domain (Cummins)", "hs_m": [float(x) for x in ds["hs"].values],
+            f"{kind}_s": [float(x) for x in ds["period"].values],
+            "seeds": [int(s) for s in ds["seed"].values],
+            "power_w": _rows(td), "ci_half_width_w": _rows(ci),
+            "power_linear_w": _rows(lin), "power_linear_realised_w":
+                _rows(ds["power_linear_realised"].values),
+            "ratio": _rows(ds["ratio"].values), "computed_parts": len(run.computed),
+            "parts": len(run.blocks), "notes": notes, "files": files}, indent=2))
+    else:
+        print(f"power matrix of {args.model} at heading {h:g} deg, time domain (Cummins, "
+              f"{ds.sizes['seed']} seeds, 95 % interval) / linear spectral [W]")
+        print(f"  Hs [m] \\ {kind} [s]" + "".join(f"{t:>26g}" for t in ds["period"].values))
+        for i, hs in enumerate(ds["hs"].values):
+            print(f"  {hs:>14g}" + "".join(f"{td[i, j]:>11.4g} ±{ci[i, j]:<8.2g}/{lin[i, j]:<6.3g}"
+                                          for j in range(td.shape[1])))
+        for f in files:
+            print(f"  wrote {f}")
+    return 0
