@@ -196,3 +196,15 @@ def test_cli_bad_input_is_one_line(capsys, argv, match):
                      "--tz-s", "1", "--no-progress", *argv])
     err = capsys.readouterr().err.strip()
     assert code == 2 and match in err and len(err.splitlines()) == 1
+
+
+def test_a_grid_longer_than_the_repeat_period_repeats_the_inverse_fft_exactly():
+    from gimbalsym.excitation.irregular_waves import PhasorSum
+
+    T = 8.0
+    w = 2.0 * math.pi / T * np.array([1, 3, 7, 12])
+    rng = np.random.default_rng(5)
+    exc = PhasorSum(channels=("F3",), phasors=rng.normal(size=(1, 4)) + 1j, omega=w,
+                    phase=rng.uniform(0, 2 * math.pi, 4), period_s=T)
+    grid = exc.values_on_grid(0.3, 0.05, 500)  # 25 s: three periods and a bit
+    np.testing.assert_allclose(grid, exc.values(0.3 + 0.05 * np.arange(500)), atol=1e-12)

@@ -5,9 +5,11 @@
 - :mod:`.matrix` - power matrix (``H_s`` x ``T_z`` or ``T_e``), sea-area and route
   harvest (spectral integrals of ``P_1``);
 - :mod:`.sweep` - the transfer function as resumable parts, here or on Dask;
-- :mod:`.timedomain` - nonlinear time-domain harvest in one irregular-sea realisation
-  beside the linear estimate (imported on demand);
-- :mod:`.plots` - power-matrix heat map, harvest per sea area on a lat/lon map.
+- :mod:`.timedomain` - nonlinear time-domain cells through the Cummins radiation-memory
+  model, and the realised model's linear transfer function (imported on demand);
+- :mod:`.nonlinear_matrix` - the nonlinear power matrix with confidence intervals over
+  seeds beside the linear one, resumable, here or on Dask (imported on demand);
+- :mod:`.plots` - power-matrix heat maps, harvest per sea area on a lat/lon map.
 """
 
 from __future__ import annotations
