@@ -176,9 +176,13 @@ def _run(args: argparse.Namespace) -> int:
     h = check_number("wave_heading_deg", args.wave_heading_deg, "deg", lower=0.0, upper=360.0)
     kind, periods = ("te", args.te_s) if args.te_s else ("tz", args.tz_s or list(DEFAULT_TZ_S))
     if args.time_domain:
+        from ..harvest import SHIP_MODELS
+        from ..validation import check_choice
         from .power_matrix_td import run_time_domain
 
-        return run_time_domain(args, h, kind, periods)
+        params = parse_set(args.set, check_choice("model", args.model, SHIP_MODELS))
+        return run_time_domain(args, h, kind, periods, parameters=params,
+                               executor=executor_from_args(args))
     out = None if args.out is None else Path(args.out)
     final = None if out is None else out / f"power_matrix_{args.model}.nc"
     if final is not None:

@@ -10,18 +10,17 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import warnings
 from pathlib import Path
 from typing import Any
 
-from .power_matrix import executor_from_args, finite, parse_set
-
 __all__ = ["run_time_domain"]
 
 
 def _matrix(args: argparse.Namespace, h: float, kind: str, periods: Any,
-            result: Path | None) -> Any:
+            result: Path | None, parameters: dict[str, float], executor: Any) -> Any:
     from ..harvest import SHIP_MODELS, default_hydrodynamics
     from ..harvest.nonlinear_matrix import time_domain_matrix
     from ..harvest.timedomain import TimeDomainSettings
@@ -35,17 +34,21 @@ def _matrix(args: argparse.Namespace, h: float, kind: str, periods: Any,
                                   n_omega=args.n_omega)
     return time_domain_matrix(model, hydro, hs_m=args.hs_m, period_s=periods, heading_deg=h,
                               settings=settings, period_kind=kind, spectrum=args.spectrum,
-                              parameters=parse_set(args.set, model), result=result,
-                              executor=executor_from_args(args),
+                              parameters=parameters, result=result, executor=executor,
                               progress=not args.no_progress)
 
 
 def _rows(a: Any) -> list[list[float | None]]:
-    return [[finite(float(v)) for v in row] for row in a]
+    return [[float(v) if math.isfinite(v) else None for v in row] for row in a]
 
 
-def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any) -> int:
-    """The ``--time-domain`` branch of ``power-matrix`` (exit code)."""
+def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any, *,
+                    parameters: dict[str, float], executor: Any) -> int:
+    """The ``--time-domain`` branch of ``power-matrix`` (exit code).
+
+    ``parameters`` (the ``--set`` overrides) and ``executor`` (the Dask settings) come
+    from the caller's option helpers.
+    """
     import shutil
 
     from ..errors import SpectrumRangeWarning
@@ -58,11 +61,11 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
         if final is None:
-            ds, run = _matrix(args, h, kind, periods, None)
+            ds, run = _matrix(args, h, kind, periods, None, parameters, executor)
         else:
             out.mkdir(parents=True, exist_ok=True)
             with output_lock(final):
-                ds, run = _matrix(args, h, kind, periods, final)
+                ds, run = _matrix(args, h, kind, periods, final, parameters, executor)
                 save_netcdf(ds, final)
                 shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)
     notes = [str(w.message) for w in caught if issubclass(w.category, SpectrumRangeWarning)]
