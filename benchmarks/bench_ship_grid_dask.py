@@ -44,7 +44,8 @@ def main() -> None:
     pairs = [tuple(p.split(":")) for p in a.pairs]
     s = ShipCampaignSettings(duration=a.duration_s, hydro_source=a.hydro_source)
     hydro = hydrodynamics(s)
-    short = replace(s, frequencies_hz=s.frequencies_hz[:2], duration=s.window)
+    # the same runs (a compiled integrator is specific to the step count), one frequency
+    short = replace(s, frequencies_hz=s.frequencies_hz[:1])
 
     def grid(settings, ex):
         return run_ship_grid(pairs, settings=settings, hydro=hydro, progress=False,
