@@ -133,6 +133,7 @@ def test_unreachable_scheduler_fails_fast_in_one_line(hydro):
 @pytest.mark.parametrize("kw, match", [
     ({"workers": 0}, "workers"), ({"workers": 2, "scheduler": "tcp://x:1"}, "exclusive"),
     ({"scheduler": " "}, "scheduler"), ({"connect_timeout": -1.0}, "connect_timeout"),
+    ({"processes": 0}, "processes"), ({"processes": 2, "workers": 2}, "exclusive"),
 ])
 def test_executor_settings_are_validated(kw, match):
     with pytest.raises(InputError, match=match):
