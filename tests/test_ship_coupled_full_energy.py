@@ -88,7 +88,7 @@ def configuration(name: str, *, energy: bool = True):
     if name == "locked":
         return System(m, locked=PEND, channel_map=ROUTE, energy=energy), {}
     pto = name.startswith("pto")
-    # full_gimbal's general bodies map onto the ship model's principal ones (zeros dropped)
+    # full_gimbal's bodies (CG offsets, products of inertia) carry over by name
     params = {k: v for k, v in full_gimbal_parameters(pto=pto).items()
               if k in m.parameters or v != 0.0}
     if name == "pto":

@@ -42,7 +42,8 @@ PENDULUM_COORDINATES: tuple[str, str] = ("theta_p", "phi_p")
 #: :func:`harvester_mass_sweep`: the pendulum's own frequencies stay put).
 HARVESTER_MASS_PARAMETERS: dict[str, tuple[str, ...]] = {
     "ship_full_gimbal": ("m_pend", "m_outer", "Ixx_pend", "Iyy_pend", "Izz_pend",
-                         "Ixx_outer", "Iyy_outer", "Izz_outer"),
+                         "Ixy_pend", "Ixz_pend", "Iyz_pend", "Ixx_outer", "Iyy_outer",
+                         "Izz_outer", "Ixy_outer", "Ixz_outer", "Iyz_outer"),
     "ship_gimbal_2dof": ("m_theta_p", "m_phi_p", "I_theta_p", "I_phi_p"),
 }
 CONFIGURATIONS: tuple[str, str] = ("free", "locked")

@@ -97,7 +97,7 @@ def _pendulum_parameters(catalogue: str, *, pto: bool) -> dict[str, float]:
     from ..numeric.loader import load_model
 
     names = load_model(catalogue).parameters
-    # full_gimbal's general bodies map onto the ship model's principal ones (zeros dropped)
+    # full_gimbal's bodies (CG offsets, products of inertia) carry over by name
     return {k: v for k, v in full_gimbal_parameters(pto=pto).items()
             if k in names or v != 0.0}
 
