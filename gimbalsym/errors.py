@@ -74,6 +74,10 @@ class HydroCacheWarning(GimbalsymWarning, RuntimeWarning):
     """A hydro cache file was unreadable, stale or corrupt and has been recomputed."""
 
 
+class PassivityCorrectionWarning(GimbalsymWarning):
+    """A radiation-memory realisation was corrected to be passive (B(omega) >= 0)."""
+
+
 class SweepPartWarning(GimbalsymWarning):
     """A finished sweep part was damaged or belongs to another run; it is recomputed."""
 

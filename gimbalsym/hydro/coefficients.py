@@ -138,6 +138,10 @@ class ShipHydrodynamics:
         ``(n, h, 3)`` complex, per metre of wave amplitude, thesis convention.
     source
         Where the data came from (``"capytaine"``, ``"analytic"``, ``"table"``).
+    added_mass_inf
+        ``(3, 3)`` infinite-frequency added mass ``A∞`` [kg, kg*m, kg*m^2] when it was
+        solved (Capytaine at ``omega = inf``, :func:`from_capytaine`); ``None`` otherwise,
+        and :func:`~gimbalsym.hydro.memory.radiation_memory` then fits it.
     """
 
     omega: NDArray[np.float64]
@@ -149,6 +153,7 @@ class ShipHydrodynamics:
     excitation: NDArray[np.complex128]
     source: str = ""
     dofs: tuple[str, ...] = field(default=DOFS)
+    added_mass_inf: NDArray[np.float64] | None = field(default=None, kw_only=True)
 
     def __post_init__(self) -> None:
         w = _grid("omega", self.omega, "rad/s")
@@ -163,6 +168,8 @@ class ShipHydrodynamics:
             "inertia": (np.asarray(self.inertia, dtype=float), (3, 3)),
             "excitation": (np.asarray(self.excitation, dtype=complex), (n, nh, 3)),
         }
+        if self.added_mass_inf is not None:
+            arrays["added_mass_inf"] = (np.asarray(self.added_mass_inf, dtype=float), (3, 3))
         for name, (arr, shape) in arrays.items():
             if arr.shape != shape:
                 raise InputError(f"{name} must have shape {shape}, got {arr.shape}")
@@ -442,11 +449,16 @@ def from_capytaine(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
     The viscous roll damping ``2 xi44 sqrt(c44 (I44 + a44))`` (Table 6.3, ``xi44`` = the
     ship's ``roll_damping_ratio``) is added to the radiation damping at every frequency,
     with ``a44`` at the data frequency nearest the roll natural frequency.  Zero speed only.
+    The infinite-frequency added mass is solved too (Capytaine at ``omega = inf``,
+    :func:`gimbalsym.hydro.limits.solve_added_mass_inf`, cached) and kept as
+    :attr:`ShipHydrodynamics.added_mass_inf`.
     """
     from ..ship.responses import heading_to_wave_direction
     from ..ship.roll import roll_restoring_coefficient
     from ..validation import check_choice
     from .bem import solve_ship_raos
+    from .limits import solve_added_mass_inf
+    from .problem import BEMProblem
 
     check_choice("roll_restoring", roll_restoring, ("particulars", "bem"))
     if ship.speed != 0.0:
@@ -454,13 +466,17 @@ def from_capytaine(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
                          "are zero-speed only; valid range [0, 0] m/s")
     w = _grid("omega", omega, "rad/s")
     h = _headings(heading_deg)
-    ds = solve_ship_raos(
+    solver_options = {k: kwargs[k] for k in ("use_cache", "progress") if k in kwargs}
+    problem_options = dict(
         length=ship.length_wl, beam=ship.beam, draft=ship.draft,
         block_coefficient=ship.block_coefficient, vcg=ship.vcg, kxx=ship.kxx, kyy=ship.kyy,
         kzz=ship.kzz, omega=w, wave_direction=np.unique(heading_to_wave_direction(h)),
-        panel_size=panel_size, rho=ship.rho, g=g, cache_dir=cache_dir,
-        dofs=("Heave", "Roll", "Pitch"), free_floating=False, **kwargs)
-    hydro = from_dataset(ds, heading_deg=h)
+        panel_size=panel_size, rho=ship.rho, g=g, dofs=("Heave", "Roll", "Pitch"),
+        free_floating=False, **{k: v for k, v in kwargs.items() if k not in solver_options})
+    ds = solve_ship_raos(cache_dir=cache_dir, **solver_options, **problem_options)
+    a_inf = solve_added_mass_inf(BEMProblem(**problem_options), cache_dir=cache_dir,
+                                 use_cache=solver_options.get("use_cache", True))
+    hydro = replace(from_dataset(ds, heading_deg=h), added_mass_inf=a_inf)
     if roll_restoring == "particulars":
         C = np.array(hydro.restoring)
         C[1, 1] = roll_restoring_coefficient(ship, g=g)

@@ -37,15 +37,17 @@ consistency (``A(ω)`` against ``A∞ - (1/ω)∫K sin ωt dt``).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+import warnings
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import block_diag
 
-from ..errors import InputError
+from ..errors import InputError, PassivityCorrectionWarning
 from ..validation import check_integer, check_number
 from .coefficients import ShipHydrodynamics
+from .passivity import PassivityResult, enforce_passivity, response_basis
 from .radiation import KernelRealisation, impulse_response, realise_kernel
 
 __all__ = ["PAIRS", "PairMemory", "RadiationMemory", "radiation_memory"]
@@ -77,6 +79,16 @@ class PairMemory:
         to the pair's max ``|K̂|`` [-].
     kramers_kronig_error
         Max ``|A - A_KK|`` of the data relative to its ``max |A - A∞|`` [-].
+    added_mass_inf_fitted
+        ``A∞`` the least-squares fit gives (equal to ``added_mass_inf`` when fitted; beside
+        a solved or given ``A∞`` it shows the difference).
+    added_mass_inf_source
+        ``"solved"`` (the data's Capytaine ``omega = inf`` value), ``"given"`` or ``"fitted"``.
+    passivity
+        The passivity check / correction of a diagonal pair (``None`` for couplings or
+        with ``passive=False``).
+    unconstrained_damping_error, unconstrained_added_mass_error
+        ``damping_error`` and ``added_mass_error`` before the passivity correction [-].
     """
 
     pair: tuple[int, int]
@@ -85,6 +97,11 @@ class PairMemory:
     damping_error: float
     added_mass_error: float
     kramers_kronig_error: float
+    added_mass_inf_fitted: float = math.nan
+    added_mass_inf_source: str = "fitted"
+    passivity: PassivityResult | None = None
+    unconstrained_damping_error: float = math.nan
+    unconstrained_added_mass_error: float = math.nan
 
     @property
     def name(self) -> str:
@@ -175,13 +192,29 @@ class RadiationMemory:
             "passivity_margin": self.passivity_margin(),
             "omega_range_rad_s": [float(self.hydrodynamics.omega[0]),
                                   float(self.hydrodynamics.omega[-1])],
-            "pairs": {p.name: {"order": p.order, "kernel_fit_error": p.realisation.fit_error,
-                               "damping_error": p.damping_error,
-                               "added_mass_error": p.added_mass_error,
-                               "kramers_kronig_error": p.kramers_kronig_error,
-                               "added_mass_inf": p.added_mass_inf} for p in self.pairs},
+            "pairs": {p.name: _pair_report(p) for p in self.pairs},
             "neglected": dict(self.neglected),
         }
+
+
+def _pair_report(p: PairMemory) -> dict[str, object]:
+    out: dict[str, object] = {
+        "order": p.order, "kernel_fit_error": p.realisation.fit_error,
+        "damping_error": p.damping_error, "added_mass_error": p.added_mass_error,
+        "kramers_kronig_error": p.kramers_kronig_error, "added_mass_inf": p.added_mass_inf,
+        "added_mass_inf_source": p.added_mass_inf_source,
+        "added_mass_inf_fitted": p.added_mass_inf_fitted,
+        "added_mass_inf_fitted_minus_used_relative":
+            (p.added_mass_inf_fitted - p.added_mass_inf) / max(abs(p.added_mass_inf), 1e-300),
+        "unconstrained_damping_error": p.unconstrained_damping_error,
+        "unconstrained_added_mass_error": p.unconstrained_added_mass_error}
+    if p.passivity is not None:
+        out["passivity"] = {"corrected": p.passivity.corrected,
+                            "margin_before": p.passivity.margin_before,
+                            "margin_after": p.passivity.margin_after,
+                            "worst_omega_rad_s": p.passivity.worst_omega,
+                            "relative_change_of_c": p.passivity.relative_change}
+    return out
 
 
 #: Beyond the data, ``B(ω) = B(ω_N) (ω_N / ω)^TAIL_POWER`` up to ``TAIL_SPAN ω_N``: the
@@ -211,17 +244,22 @@ def _kramers_kronig(omega: NDArray, a: NDArray, b: NDArray, a_inf: float, t: NDA
     return float(np.max(np.abs(a - a_kk)) / max(np.max(np.abs(a - a_inf)), 1e-300))
 
 
+@dataclass(frozen=True)
+class _Refined:
+    realisation: KernelRealisation
+    added_mass_inf: float
+    passivity: PassivityResult | None
+    unconstrained: KernelRealisation
+    unconstrained_added_mass_inf: float
+
+
 def _refine(real: KernelRealisation, omega: NDArray, a: NDArray, b: NDArray,
-            a_inf: float | None) -> tuple[KernelRealisation, float]:
-    """Residues (and ``A∞``) by least squares on ``B + iω A`` with the poles fixed."""
-    lam, vec = np.linalg.eig(real.a)
-    # modal basis: columns 1/(iω - λ_k) * (V^{-1} b)_k; c_modal = c V
-    right = np.linalg.solve(vec, real.b)
-    basis = right[None, :] / (1j * omega[:, None] - lam[None, :])
+            a_inf: float | None, *, passive: bool) -> _Refined:
+    """Residues (and ``A∞``) by least squares on ``B + iω A`` with the poles fixed; with
+    ``passive`` subject to ``B(ω) >= 0`` (:func:`~gimbalsym.hydro.passivity.enforce_passivity`)."""
+    # K̂(ω) = c · g(ω), g(ω) = V diag(1/(iω - λ)) V^{-1} b: linear in the real vector c
+    resp = response_basis(real, omega)
     target = b + 1j * omega * a
-    # real unknowns: c (real, n) via c_modal = c V  ->  basis_c = basis @ V^{-1}... express
-    # the response as c @ (V diag(1/(iω-λ)) V^{-1} b) to keep c real
-    resp = np.einsum("ik,wk->wi", vec, basis)  # (n_ω, n): V diag(.) V^{-1} b per ω
     cols = [resp]
     if a_inf is None:
         cols.append(1j * omega[:, None])
@@ -232,18 +270,42 @@ def _refine(real: KernelRealisation, omega: NDArray, a: NDArray, b: NDArray,
     lhs = np.concatenate([design.real, design.imag]) / scale
     rhs = np.concatenate([target.real, target.imag]) / scale
     sol = np.linalg.lstsq(lhs, rhs, rcond=None)[0]
-    c = sol[:real.order]
+    free = replace(real, c=np.real(sol[:real.order]))
+    free_ainf = float(sol[-1]) if a_inf is None else float(a_inf)
+    check = None
+    if passive:
+        check = enforce_passivity(free, lhs, rhs, sol, omega_max=float(omega[-1]))
+        sol = check.x
     ainf = float(sol[-1]) if a_inf is None else float(a_inf)
-    out = KernelRealisation(a=real.a, b=real.b, c=np.real(c), dt=real.dt,
-                            fit_error=real.fit_error,
-                            hankel_singular_values=real.hankel_singular_values)
-    return out, ainf
+    return _Refined(replace(real, c=np.real(sol[:real.order])), ainf, check, free, free_ainf)
+
+
+def _errors(real: KernelRealisation, omega: NDArray, a: NDArray, b: NDArray, ainf: float
+            ) -> tuple[float, float]:
+    resp = real.frequency_response(omega)
+    data = b + 1j * omega * (a - ainf)
+    norm = float(np.max(np.abs(data)))
+    return (float(np.max(np.abs(resp.real - b)) / norm),
+            float(np.max(np.abs(resp.imag - data.imag)) / norm))
+
+
+def _notice_corrections(pairs: list[PairMemory]) -> None:
+    """One line naming the pairs whose realisation was made passive."""
+    done = [p for p in pairs if p.passivity is not None and p.passivity.corrected]
+    if not done:
+        return
+    parts = [f"{p.name} (min B {p.passivity.margin_before:+.2%} of peak at "
+             f"{p.passivity.worst_omega:.3g} rad/s; fit error B {p.unconstrained_damping_error:.2%}"
+             f" -> {p.damping_error:.2%}, A {p.unconstrained_added_mass_error:.2%} -> "
+             f"{p.added_mass_error:.2%})" for p in done if p.passivity is not None]
+    warnings.warn("radiation memory made passive: " + "; ".join(parts),
+                  PassivityCorrectionWarning, stacklevel=3)
 
 
 def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | None = None,
                      added_mass_inf: ArrayLike | None = None, dt: float | None = None,
                      t_max: float | None = None, tolerance: float = 2e-3, max_order: int = 16,
-                     negligible: float = 1e-3) -> RadiationMemory:
+                     negligible: float = 1e-3, passive: bool = True) -> RadiationMemory:
     """Realise the radiation memory of ``hydro`` (module docstring).
 
     Parameters
@@ -254,7 +316,9 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
         ``B_v`` [kg/s, kg*m/s, kg*m^2/s], 3×3 or the 3 diagonal entries (default zeros);
         e.g. ``[0, b44_visc, 0]`` for Table 6.3's roll damping.
     added_mass_inf
-        ``A∞`` (3×3) [kg, kg*m, kg*m^2], e.g. Capytaine at ω = ∞; default: fitted.
+        ``A∞`` (3×3) [kg, kg*m, kg*m^2]; default: the data's solved ``A∞``
+        (``hydro.added_mass_inf``, Capytaine at ω = ∞) if it has one, else fitted.  The
+        fitted value is reported beside a solved or given one.
     dt, t_max
         Kernel sampling step and length [s]; default ``dt = π / (4 ω_max)`` and at
         ``t_max = 40 / ω_peak`` (``ω_peak`` where the largest diagonal damping peaks),
@@ -264,6 +328,10 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
     negligible
         Pairs whose ``max |B_rad|`` is below this fraction of ``sqrt(max B_ii max B_jj)``
         get no memory.
+    passive
+        Enforce ``B_ii(ω) >= 0`` for the diagonal pairs (default; one
+        :class:`~gimbalsym.errors.PassivityCorrectionWarning` line when a correction was
+        applied), :mod:`gimbalsym.hydro.passivity`.
     """
     if not isinstance(hydro, ShipHydrodynamics):
         raise InputError(f"hydro must be a ShipHydrodynamics, got {type(hydro).__name__}")
@@ -276,8 +344,13 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
         bv = np.diag(bv)
     if bv.shape != (3, 3) or not np.all(np.isfinite(bv)):
         raise InputError(f"viscous_damping must be 3 or 3x3 finite values, got shape {bv.shape}")
-    ainf_given = None
-    if added_mass_inf is not None:
+    ainf_given, ainf_source = None, "fitted"
+    if not isinstance(passive, bool):
+        raise InputError(f"passive = {passive!r} is not valid; choose True or False")
+    if added_mass_inf is None and hydro.added_mass_inf is not None:
+        ainf_given, ainf_source = np.asarray(hydro.added_mass_inf, dtype=float), "solved"
+    elif added_mass_inf is not None:
+        ainf_source = "given"
         ainf_given = np.asarray(added_mass_inf, dtype=float)
         if ainf_given.shape != (3, 3) or not np.all(np.isfinite(ainf_given)):
             raise InputError(f"added_mass_inf must be 3x3 finite values, got shape "
@@ -311,17 +384,22 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
         kw, kb = _kernel_grid(w, b)
         kernel = impulse_response(kw, kb, t)
         real = realise_kernel(t, kernel, tolerance=tolerance, max_order=max_order)
-        real, ainf = _refine(real, w, a, b,
-                             None if ainf_given is None else float(ainf_given[i, j]))
+        fixed = None if ainf_given is None else float(ainf_given[i, j])
+        ref = _refine(real, w, a, b, fixed, passive=passive and i == j)
+        fitted = ref.added_mass_inf if fixed is None else _refine(
+            real, w, a, b, None, passive=False).added_mass_inf
+        ainf = ref.added_mass_inf
         A_inf[i, j] = ainf
-        resp = real.frequency_response(w)
-        data = b + 1j * w * (a - ainf)
-        norm = float(np.max(np.abs(data)))
+        d_err, a_err = _errors(ref.realisation, w, a, b, ainf)
+        d_free, a_free = _errors(ref.unconstrained, w, a, b, ref.unconstrained_added_mass_inf)
         pairs.append(PairMemory(
-            pair=(i, j), realisation=real, added_mass_inf=ainf,
-            damping_error=float(np.max(np.abs(resp.real - b)) / norm),
-            added_mass_error=float(np.max(np.abs(resp.imag - data.imag)) / norm),
-            kramers_kronig_error=_kramers_kronig(w, a, b, ainf, t)))
+            pair=(i, j), realisation=ref.realisation, added_mass_inf=ainf,
+            damping_error=d_err, added_mass_error=a_err,
+            kramers_kronig_error=_kramers_kronig(w, a, b, ainf, t),
+            added_mass_inf_fitted=fitted, added_mass_inf_source=ainf_source,
+            passivity=ref.passivity, unconstrained_damping_error=d_free,
+            unconstrained_added_mass_error=a_free))
+    _notice_corrections(pairs)
     A_inf.setflags(write=False)
     bv.setflags(write=False)
     return RadiationMemory(hydrodynamics=hydro, pairs=tuple(pairs), neglected=neglected,
