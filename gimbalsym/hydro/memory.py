@@ -26,6 +26,14 @@ reported):
    linear least squares on the complex data ``K̂_ij(ω) = B_ij + iω (A_ij - A∞_ij)`` over the
    data range - step 2 sees only ``B`` and the truncated kernel; step 3 makes the
    realisation reproduce the added mass too, which the RAO depends on near resonance.
+   With a solved (Capytaine ω = ∞, ``hydro.added_mass_inf``, the default when present) or
+   given ``A∞`` three fixed real poles at ``-(1.5, 3, 6) ω_N`` (:data:`TAIL_POLES`) join
+   the basis: the unknown damping above the data shifts ``A(ω) - A∞`` over the data, which
+   a fitted ``A∞`` absorbs and a solved one cannot; the fitted ``A∞`` is still reported;
+4. passivity (default): the residues are re-fitted subject to ``B_ii(ω) >= 0`` on a dense
+   grid to 100 ω_N and at ω → ∞ (:mod:`gimbalsym.hydro.passivity`), with one
+   :class:`~gimbalsym.errors.PassivityCorrectionWarning` line naming the corrected pairs
+   and the fit errors before and after.
 
 :class:`RadiationMemory` reports, per pair, the relative error of the realised
 ``B(ω)`` and ``A(ω) - A∞`` against the data (max over the data range, normalised by the
@@ -222,6 +230,9 @@ def _pair_report(p: PairMemory) -> dict[str, object]:
 #: has no low-order structure); 3D radiation damping decays fast at high frequency.
 TAIL_POWER = 4.0
 TAIL_SPAN = 10.0
+#: Real poles ``-k ω_N`` added to the realisation of a pair with a solved or given ``A∞``
+#: (multiples ``k`` of the data's highest frequency ``ω_N``).
+TAIL_POLES: tuple[float, ...] = (1.5, 3.0, 6.0)
 
 
 def _kernel_grid(omega: NDArray, b: NDArray) -> tuple[NDArray, NDArray]:
@@ -257,6 +268,13 @@ def _refine(real: KernelRealisation, omega: NDArray, a: NDArray, b: NDArray,
             a_inf: float | None, *, passive: bool) -> _Refined:
     """Residues (and ``A∞``) by least squares on ``B + iω A`` with the poles fixed; with
     ``passive`` subject to ``B(ω) >= 0`` (:func:`~gimbalsym.hydro.passivity.enforce_passivity`)."""
+    if a_inf is not None and TAIL_POLES:
+        # a solved/given A∞: the damping beyond the data (unknown) still shifts A(ω) - A∞
+        # over the data; real poles above the data carry it (their residues are fitted)
+        p = float(omega[-1]) * np.asarray(TAIL_POLES)
+        real = replace(real, a=block_diag(real.a, np.diag(-p)),
+                       b=np.concatenate([real.b, np.ones(p.size)]),
+                       c=np.concatenate([real.c, np.zeros(p.size)]))
     # K̂(ω) = c · g(ω), g(ω) = V diag(1/(iω - λ)) V^{-1} b: linear in the real vector c
     resp = response_basis(real, omega)
     target = b + 1j * omega * a
