@@ -35,3 +35,21 @@ def integrate(model, x0, p, t_grid, *, u=None, rtol=1e-13, atol=1e-13) -> np.nda
 @pytest.fixture(scope="session")
 def repo() -> Path:
     return REPO
+
+
+#: Frequencies of the coarse-panel Capytaine data shared by the hydro tests [rad/s]
+#: (the coarse mesh's irregular frequencies start near 14 rad/s).
+COARSE_OMEGA = np.arange(0.5, 12.001, 0.5)
+COARSE_HEADINGS = (150.0, 180.0)
+
+
+@pytest.fixture(scope="session")
+def coarse_hydro(tmp_path_factory):
+    """Capytaine on the HMS Queen Mary model, panel 0.12 m, A_inf solved (cached per session)."""
+    from gimbalsym.hydro.coefficients import from_capytaine
+    from gimbalsym.ship.catalogue import get_ship
+
+    cache = tmp_path_factory.getbasetemp() / "bem_cummins"
+    cache.mkdir(exist_ok=True)
+    return from_capytaine(get_ship("hms_queen_mary_model"), omega=COARSE_OMEGA,
+                          heading_deg=list(COARSE_HEADINGS), panel_size=0.12, cache_dir=cache)

@@ -35,20 +35,9 @@ HEADINGS = [150.0, 180.0]
 OMEGA = np.arange(0.5, 12.001, 0.5)
 
 
-def ship_hydro(tmp_path_factory):
-    """Coarse-panel Capytaine data shared by the Cummins and irregular-sea tests."""
-    from gimbalsym.hydro.coefficients import from_capytaine
-    from gimbalsym.ship.catalogue import get_ship
-
-    cache = tmp_path_factory.getbasetemp() / "bem_cummins"
-    cache.mkdir(exist_ok=True)
-    return from_capytaine(get_ship("hms_queen_mary_model"), omega=OMEGA,
-                          heading_deg=HEADINGS, panel_size=0.12, cache_dir=cache)
-
-
 @pytest.fixture(scope="module")
-def hydro(tmp_path_factory):
-    return ship_hydro(tmp_path_factory)
+def hydro(coarse_hydro):
+    return coarse_hydro
 
 
 @pytest.fixture(scope="module")

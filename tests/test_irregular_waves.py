@@ -37,15 +37,9 @@ OMEGA = np.arange(0.5, 12.001, 0.5)
 
 
 @pytest.fixture(scope="module")
-def hydro(tmp_path_factory):
-    """The coarse-panel data of tests/test_cummins.py (same cache directory)."""
-    from gimbalsym.hydro.coefficients import from_capytaine
-    from gimbalsym.ship.catalogue import get_ship
-
-    cache = tmp_path_factory.getbasetemp() / "bem_cummins"
-    cache.mkdir(exist_ok=True)
-    return from_capytaine(get_ship("hms_queen_mary_model"), omega=OMEGA,
-                          heading_deg=[150.0, 180.0], panel_size=0.12, cache_dir=cache)
+def hydro(coarse_hydro):
+    """The coarse-panel data of tests/conftest.py (shared with tests/test_cummins.py)."""
+    return coarse_hydro
 
 
 @pytest.fixture(scope="module")

@@ -56,8 +56,8 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..hydro.coefficients import ShipHydrodynamics
     from ..waves.spectra import WaveSpectrum
 
-__all__ = ["SPACINGS", "PhasorSum", "SeaComponents", "discretise_sea", "irregular_ship_motion",
-           "irregular_wave_forces"]
+__all__ = ["SPACINGS", "PhasorSum", "SeaComponents", "discretise_sea", "excitation_per_metre",
+           "irregular_ship_motion", "irregular_wave_forces"]
 
 SPACINGS: tuple[str, str] = ("equal_spacing", "equal_energy")
 WAVE_FORCE_CHANNELS: tuple[str, str, str] = ("F3", "F4", "F5")
@@ -355,7 +355,7 @@ def _in_range(sea: SeaComponents, hydro: ShipHydrodynamics) -> SeaComponents:
     return sea.select(keep)
 
 
-def _excitation(hydro: ShipHydrodynamics, omega: float, heading: float) -> NDArray:
+def excitation_per_metre(hydro: ShipHydrodynamics, omega: float, heading: float) -> NDArray:
     """Excitation per metre at one frequency and heading, using the mirror image."""
     h = heading % 360.0
     lo, hi = float(hydro.heading_deg[0]), float(hydro.heading_deg[-1])
@@ -375,7 +375,7 @@ def irregular_wave_forces(hydro: ShipHydrodynamics, sea: SeaComponents, *,
     """Channels ``F3`` [N], ``F4``, ``F5`` [N*m] of ``sea`` on the ship at ``heading_deg``."""
     h = check_number("wave_heading_deg", heading_deg, "deg")
     part = _in_range(sea, hydro)
-    X = np.array([_excitation(hydro, w, h - d) for w, d in zip(part.omega,
+    X = np.array([excitation_per_metre(hydro, w, h - d) for w, d in zip(part.omega,
                                                                part.direction_deg, strict=True)])
     return PhasorSum(channels=WAVE_FORCE_CHANNELS, phasors=(part.amplitude[:, None] * X).T,
                      omega=part.omega, phase=part.phase, period_s=sea.period_s,
@@ -391,7 +391,7 @@ def irregular_ship_motion(hydro: ShipHydrodynamics, sea: SeaComponents, *,
     cols = []
     for w, d, a in zip(part.omega, part.direction_deg, part.amplitude, strict=True):
         Z = hydro.impedance(float(w))
-        motion = a * np.linalg.solve(Z, _excitation(hydro, float(w), h - d))
+        motion = a * np.linalg.solve(Z, excitation_per_metre(hydro, float(w), h - d))
         cols.append(ShipMotionExcitation(frequency_hz=w / (2 * math.pi), motion=tuple(motion),
                                          pivot=pivot, tilt_gravity=tilt_gravity).phasor_vector())
     return PhasorSum(channels=PIVOT_CHANNELS, phasors=np.array(cols).T, omega=part.omega,

@@ -150,7 +150,9 @@ class KernelRealisation:
         """``K̂(ω) = c (iω I - a)^{-1} b`` at frequencies ``omega`` [rad/s]."""
         w = np.atleast_1d(np.asarray(omega, dtype=float))
         eye = np.eye(self.order)
-        return np.array([self.c @ np.linalg.solve(1j * wi * eye - self.a, self.b) for wi in w])
+        # one batched solve over the frequencies (no Python loop)
+        x = np.linalg.solve(1j * w[:, None, None] * eye - self.a, self.b[None, :, None])
+        return x[:, :, 0] @ self.c
 
     def damping(self, omega: ArrayLike) -> NDArray[np.float64]:
         """Radiation damping the realisation implies, ``Re K̂(ω)``."""
@@ -166,9 +168,13 @@ class KernelRealisation:
         return float(np.min(self.damping(omega)))
 
 
-def _era(h: NDArray[np.float64], order: int, rows: int):
-    H = np.array([h[i:i + rows] for i in range(rows)])
-    u, s, vt = np.linalg.svd(H)
+def _hankel_svd(h: NDArray[np.float64], rows: int):
+    """SVD of the Hankel matrix of the kernel samples (computed once for every order)."""
+    return np.linalg.svd(np.array([h[i:i + rows] for i in range(rows)]))
+
+
+def _era(svd, order: int):
+    u, s, vt = svd
     sr = np.sqrt(s[:order])
     obs = u[:, :order] * sr
     ctr = (vt[:order, :].T * sr).T
@@ -198,8 +204,9 @@ def realise_kernel(t: ArrayLike, kernel: ArrayLike, *, tolerance: float = 1e-2,
         raise InputError("kernel is identically zero: no radiation memory to realise")
     rows = (k.size + 1) // 2
     best = None
+    svd = _hankel_svd(k, rows)
     for order in range(1, min(max_order, rows - 1) + 1):
-        ad, bd, cd, s = _era(k, order, rows)
+        ad, bd, cd, s = _era(svd, order)
         with np.errstate(all="ignore"):
             a = logm(ad) / dt
         if np.iscomplexobj(a):
