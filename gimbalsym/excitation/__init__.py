@@ -10,7 +10,9 @@ One concept per module:
 - :mod:`.sampled` - :class:`SampledExcitation`, spline-interpolated time series;
 - :mod:`.irregular` - :class:`IrregularExcitation`, a sum of harmonic accelerations
   (random-phase realisation of a spectrum);
-- :mod:`.records` - JSON records of excitations and their reconstruction.
+- :mod:`.records` - JSON records of excitations and their reconstruction;
+- :mod:`.elevation_record` - wave forces ``F3, F4, F5`` from a measured elevation record
+  through the (non-causal) excitation impulse response.
 
 Nothing here imports :mod:`gimbalsym.simulation`, :mod:`gimbalsym.linear` or
 :mod:`gimbalsym.pto`.

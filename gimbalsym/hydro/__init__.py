@@ -9,7 +9,11 @@ One concept per module:
 * :mod:`~gimbalsym.hydro.body` -- the Capytaine floating body of a problem;
 * :mod:`~gimbalsym.hydro.bem` -- :func:`solve` (with progress) and its netCDF cache;
 * :mod:`~gimbalsym.hydro.postpro` -- viscous roll damping, RAOs, transfer functions;
-* :mod:`~gimbalsym.hydro.cache` -- the cache files and their integrity checks.
+* :mod:`~gimbalsym.hydro.cache` -- the cache files and their integrity checks;
+* :mod:`~gimbalsym.hydro.limits` -- the infinite-frequency added mass, solved (omega = inf);
+* :mod:`~gimbalsym.hydro.radiation`, :mod:`~gimbalsym.hydro.memory`,
+  :mod:`~gimbalsym.hydro.passivity` -- radiation kernels, their state-space realisation
+  (Cummins) and its passivity.
 
 Importing this package does not import Capytaine or xarray; they are imported by the
 functions that need them (``pip install gimbalsym[hydro]``).
