@@ -111,27 +111,28 @@ def test_passivity_is_enforced_by_default(solved, unconstrained):
     assert len(notices) == 1 and "\n" not in str(notices[0].message)
     assert "made passive" in str(notices[0].message)
     K = memory.frequency_response(DENSE).real
-    K0 = unconstrained.frequency_response(DENSE).real
-    before = []
-    for p, q in zip(memory.pairs, unconstrained.pairs, strict=True):
+    for p in memory.pairs:
         i = p.pair[0]
         peak = float(np.max(K[:, i, i]))
         assert float(np.min(K[:, i, i])) >= 0.0, (p.name, float(np.min(K[:, i, i])) / peak)
-        before.append(float(np.min(K0[:, i, i])) / peak)
-        # the poles are the unconstrained ones: stability is untouched
-        np.testing.assert_array_equal(p.realisation.a, q.realisation.a)
+        assert p.passivity is not None and p.passivity.corrected
+        assert p.passivity.margin_after >= 0.0
+        # the same poles with the unconstrained residues: B < 0 above the data, measured
+        # -32 % (33), -7.5 % (44), -16 % (55) of the peak near 21-27 rad/s (the residues of
+        # the poles above the data, TAIL_POLES, are free there)
+        assert p.passivity.margin_before < -0.05, (p.name, p.passivity.margin_before)
         # fit error still within the Cummins tolerances; measured change: B 0.44 -> 1.58 %
         # (33), 0.34 -> 0.38 % (44), 0.24 -> 0.56 % (55); A 0.33 -> 0.85, 0.37 -> 0.41,
         # 0.20 -> 0.29 %
         assert p.damping_error < 0.025 and p.added_mass_error < 0.025, p
-        assert abs(p.damping_error - q.damping_error) < 0.015, p
-        assert abs(p.added_mass_error - q.added_mass_error) < 0.01, p
-        assert p.passivity is not None and p.passivity.margin_after >= 0.0
+        assert abs(p.damping_error - p.unconstrained_damping_error) < 0.015, p
+        assert abs(p.added_mass_error - p.unconstrained_added_mass_error) < 0.01, p
     assert memory.stable and memory.passivity_margin(DENSE) >= 0.0
-    # without the correction the residues of the poles above the data (TAIL_POLES) make
-    # B < 0 there: measured -32 % (33), -7.5 % (44), -16 % (55) of the peak near 21-27 rad/s
-    assert max(before) < -0.05, before
-    assert unconstrained.passivity_margin(DENSE) < 0.0
+    # passive=False: no correction, no tail poles, and the realisation is not passive
+    # (measured margins -0.9 % (33), -0.4 % (44), -0.5 % (55) of the peak)
+    assert all(q.passivity is None for q in unconstrained.pairs)
+    assert unconstrained.order == memory.order - 9
+    assert unconstrained.passivity_margin(DENSE) < -1e-3
 
 
 def test_a_passive_realisation_is_left_unchanged():

@@ -27,9 +27,10 @@ reported):
    data range - step 2 sees only ``B`` and the truncated kernel; step 3 makes the
    realisation reproduce the added mass too, which the RAO depends on near resonance.
    With a solved (Capytaine ω = ∞, ``hydro.added_mass_inf``, the default when present) or
-   given ``A∞`` three fixed real poles at ``-(1.5, 3, 6) ω_N`` (:data:`TAIL_POLES`) join
-   the basis: the unknown damping above the data shifts ``A(ω) - A∞`` over the data, which
-   a fitted ``A∞`` absorbs and a solved one cannot; the fitted ``A∞`` is still reported;
+   given ``A∞`` and passivity on, three fixed real poles at ``-(1.5, 3, 6) ω_N``
+   (:data:`TAIL_POLES`) join the basis of the diagonal pairs: the unknown damping above the
+   data shifts ``A(ω) - A∞`` over the data, which a fitted ``A∞`` absorbs and a solved one
+   cannot; the fitted ``A∞`` is still reported;
 4. passivity (default): the residues are re-fitted subject to ``B_ii(ω) >= 0`` on a dense
    grid to 100 ω_N and at ω → ∞ (:mod:`gimbalsym.hydro.passivity`), with one
    :class:`~gimbalsym.errors.PassivityCorrectionWarning` line naming the corrected pairs
@@ -268,9 +269,10 @@ def _refine(real: KernelRealisation, omega: NDArray, a: NDArray, b: NDArray,
             a_inf: float | None, *, passive: bool) -> _Refined:
     """Residues (and ``A∞``) by least squares on ``B + iω A`` with the poles fixed; with
     ``passive`` subject to ``B(ω) >= 0`` (:func:`~gimbalsym.hydro.passivity.enforce_passivity`)."""
-    if a_inf is not None and TAIL_POLES:
+    if a_inf is not None and passive and TAIL_POLES:
         # a solved/given A∞: the damping beyond the data (unknown) still shifts A(ω) - A∞
-        # over the data; real poles above the data carry it (their residues are fitted)
+        # over the data; real poles above the data carry it (their residues are fitted,
+        # and only with the passivity constraints: free, they make B < 0 above the data)
         p = float(omega[-1]) * np.asarray(TAIL_POLES)
         real = replace(real, a=block_diag(real.a, np.diag(-p)),
                        b=np.concatenate([real.b, np.ones(p.size)]),
