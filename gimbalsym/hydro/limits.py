@@ -20,6 +20,7 @@ import logging
 import os
 import warnings
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -32,13 +33,16 @@ from .hull import HULL_FORM_VERSION
 from .mesh import mesh_hull
 from .problem import BEMProblem
 
+if TYPE_CHECKING:  # pragma: no cover
+    import xarray as xr
+
 __all__ = ["solve_added_mass_inf"]
 
 LOG = logging.getLogger(__name__)
 _CACHE_PREFIX = "ship_ainf"
 
 
-def _compute(problem: BEMProblem):
+def _compute(problem: BEMProblem) -> xr.Dataset:
     """Radiation problems of the problem's dofs at ``omega = inf`` (no cache)."""
     cpt = require_capytaine()
     mesh = mesh_hull(problem.hull, panel_size=problem.resolved_panel_size,
