@@ -30,9 +30,11 @@ import numpy as np
 
 from ..errors import InputError, IntegrationError
 from ..excitation import Excitation
+from ..numeric.buffers import call_buffered  # noqa: F401 - part of this module's interface
 from ..validation import check_choice, check_integer
 from . import trust
 from .cvodes import _cvodes
+from .rk4_step import folded_rhs, rk4_substeps, shared_entries
 from .steps import (  # noqa: F401 - part of this module's interface
     DEFAULT_FIXED_STEP,
     DEFAULT_LIMITS,
@@ -55,20 +57,21 @@ _MAP_CACHE: dict[tuple, ca.Function] = {}
 
 
 def _rk4_run_function(system: System, excitation: Excitation, dt: float, substeps: int,
-                      n_steps: int, compiled: bool, p_fixed: np.ndarray | None) -> ca.Function:
+                      n_steps: int, compiled: bool,
+                      folded: tuple[tuple[int, float], ...] = ()) -> ca.Function:
     """Cached ``(z0, tgrid, theta, p) -> Z`` (n_z x n_steps) for an excitation family.
 
-    With ``p_fixed`` the parameters are folded into the graph as constants (zero
-    products vanish; ~3x fewer operations) and the ``p`` input is ignored.
+    The parameters ``(i, value)`` in ``folded`` are folded into the graph as constants
+    (zero products vanish; about 3x fewer operations when all are) and those entries
+    of the ``p`` input are ignored.
     """
     system.check_excitation(excitation)  # a clear message instead of a CasADi size error
-    pkey = None if p_fixed is None else np.asarray(p_fixed, dtype=float).tobytes()
     key = (id(system), excitation.family, excitation.theta.size, dt, substeps, n_steps,
-           compiled, pkey)
+           compiled, folded)
     hit = _RUN_CACHE.get(key)
     if hit is not None and hit[0] is system:
         return hit[1]
-    run = _build_rk4_run(system, excitation, dt, substeps, n_steps, p_fixed)
+    run = _build_rk4_run(system, excitation, dt, substeps, n_steps, folded)
     if compiled:
         from ..numeric.compile import compile_functions
 
@@ -89,67 +92,37 @@ def _mapped(run: ca.Function, n_runs: int, n_threads: int) -> ca.Function:
     return f
 
 
-def _build_rk4_run(system: System, excitation: Excitation, dt: float, substeps: int,
-                   n_steps: int, p_fixed: np.ndarray | None) -> ca.Function:
-    """``(z0, tgrid, theta, p) -> Z`` (n_z x n_steps): outer mapaccum of RK4 steps."""
-    n_z, n_p, n_th = system.n_z, system.model.n_p, excitation.theta.size
-    z = ca.SX.sym("z", n_z)
+def excitation_grid(excitation: Excitation, h: float, substeps: int) -> ca.Function:
+    """``(t, theta) -> U`` (n_channels x (2 substeps + 1)): the channels at every RK4
+    stage time ``t + k h / 2`` of one output step (SX, common subexpressions shared)."""
     t = ca.SX.sym("t")
-    th = ca.SX.sym("theta", n_th)
-    p = ca.SX.sym("p", n_p)
-    p_used = p if p_fixed is None else ca.DM(np.asarray(p_fixed, dtype=float))
-    rhs = system.rhs
-
-    h = dt / substeps
-    # excitation at every RK4 stage time t + k h / 2 of the output step
+    th = ca.SX.sym("theta", excitation.theta.size)
     U = excitation.expression_grid(t, th, 0.5 * h, 2 * substeps)
+    return ca.Function("excitation_grid", [t, th], [ca.cse(ca.horzcat(*U))],
+                       ["t", "theta"], ["U"])
 
-    def f(zz, k):
-        return rhs(zz, U[k], p_used)
 
-    # the sub-steps are unrolled in SX (one flat expression graph per output step: no
-    # call overhead, common subexpressions shared, the compiler sees straight-line code)
-    zk = z
-    for j in range(substeps):
-        k1 = f(zk, 2 * j)
-        k2 = f(zk + 0.5 * h * k1, 2 * j + 1)
-        k3 = f(zk + 0.5 * h * k2, 2 * j + 1)
-        k4 = f(zk + h * k3, 2 * j + 2)
-        zk = zk + (h / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4)
+def _build_rk4_run(system: System, excitation: Excitation, dt: float, substeps: int,
+                   n_steps: int, folded: tuple[tuple[int, float], ...] = ()) -> ca.Function:
+    """``(z0, tgrid, theta, p) -> Z`` (n_z x n_steps): outer mapaccum of RK4 steps.
+
+    One output step is an MX graph calling the (folded, CSE'd) SX right-hand side
+    ``4 substeps`` times (:mod:`.rk4_step`) and the excitation grid once.
+    """
+    n_z, n_p, n_th = system.n_z, system.model.n_p, excitation.theta.size
+    rhs = folded_rhs(system, folded)
+    grid = excitation_grid(excitation, dt / substeps, substeps)
+    z, t = ca.MX.sym("z", n_z), ca.MX.sym("t")
+    th, p = ca.MX.sym("theta", n_th), ca.MX.sym("p", n_p)
+    U = grid(t, th)
+    z1 = rk4_substeps(lambda zz, k: rhs(zz, U[:, k], p), z, dt / substeps, substeps)
+    step = ca.Function("step", [z, t, th, p], [z1], ["z", "t", "theta", "p"], ["z1"])
     zm = ca.MX.sym("z", n_z)
     thm, pm = ca.MX.sym("theta", n_th), ca.MX.sym("p", n_p)
     tg = ca.MX.sym("tgrid", 1, n_steps)
-    if p_fixed is None:
-        step = ca.Function("step", [z, t, th, p], [zk], ["z", "t", "theta", "p"], ["z1"])
-        Z = step.mapaccum("accum", n_steps)(zm, tg, ca.repmat(thm, 1, n_steps),
-                                            ca.repmat(pm, 1, n_steps))
-    else:  # folded parameters: no per-step parameter copies
-        step = ca.Function("step", [z, t, th], [zk], ["z", "t", "theta"], ["z1"])
-        Z = step.mapaccum("accum", n_steps)(zm, tg, ca.repmat(thm, 1, n_steps))
+    Z = step.mapaccum("accum", n_steps)(zm, tg, ca.repmat(thm, 1, n_steps),
+                                        ca.repmat(pm, 1, n_steps))
     return ca.Function("run", [zm, tg, thm, pm], [Z], ["z0", "tgrid", "theta", "p"], ["Z"])
-
-
-def call_buffered(f: ca.Function, args: Sequence[np.ndarray], n_out: int) -> np.ndarray:
-    """Evaluate ``f`` on numpy inputs into a flat numpy output (no DM conversion).
-
-    Inputs are passed as their column-major nonzeros (all dense); the first output's
-    ``n_out`` nonzeros are returned (column-major).
-    """
-    keep = [np.ascontiguousarray(np.asarray(a, dtype=float).ravel(order="F")) for a in args]
-    out = np.zeros(n_out)
-    fb, evaluate = f.buffer()
-    for i, a in enumerate(keep):
-        if a.size != f.nnz_in(i):
-            raise ValueError(f"input {f.name_in(i)} of {f.name()} needs {f.nnz_in(i)} values, "
-                             f"got {a.size}")
-        fb.set_arg(i, memoryview(a))
-    if out.size != f.nnz_out(0):
-        raise ValueError(f"output of {f.name()} has {f.nnz_out(0)} values, expected {n_out}")
-    fb.set_res(0, memoryview(out))
-    evaluate()
-    if fb.ret() != 0:
-        raise IntegrationError(f"evaluation of {f.name()} failed (return code {fb.ret()})")
-    return out
 
 
 def _parameter_matrix(system: System, parameters, n_runs: int) -> np.ndarray:
@@ -216,8 +189,9 @@ def simulate_batch(
     compiled
         Compile the run function to C (cached); ``False`` runs on the CasADi VM.
     fold_parameters
-        When all runs share one parameter vector, fold it into the graph as constants
-        (about 3x fewer operations; one compilation per parameter set).
+        Fold the parameters that are the same in every run into the graph as
+        constants (about 3x fewer operations when all runs share one vector; one
+        compilation, about a second, per set of shared values).
     assess
         Mark every run ``"ok"`` or ``"failed"`` (:func:`.trust.assess`: energy audit,
         singular states); ``False`` leaves them ``"unchecked"``.
@@ -254,9 +228,8 @@ def simulate_batch(
     P = _parameter_matrix(system, parameters, n_runs)
     z0 = system.initial_state(x0)
     thetas = _thetas(excitations)
-    shared = bool(np.all(P == P[:, :1]))
     run = _rk4_run_function(system, excitations[0], dt, substeps, n_steps, bool(compiled),
-                            P[:, 0] if (fold_parameters and shared) else None)
+                            shared_entries(P) if fold_parameters else ())
     tgrid = np.arange(n_steps) * dt
     Z0 = np.tile(z0[:, None], (1, n_runs))
     f = run if n_runs == 1 else _mapped(run, n_runs, int(n_threads))

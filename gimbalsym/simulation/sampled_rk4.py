@@ -19,6 +19,7 @@ import numpy as np
 from ..errors import InputError
 from ..excitation import Excitation
 from .integrators import _parameter_matrix, call_buffered
+from .rk4_step import folded_rhs, rk4_substeps
 from .steps import _n_steps, _positive, _raise_if_nonfinite, check_step
 from .system import System
 from .trajectory import Simulation
@@ -35,18 +36,13 @@ def _step_function(system: System, substeps: int, h: float, compiled: bool) -> c
     if hit is not None and hit[0] is system:
         return hit[1]
     n_z, n_c, n_p = system.n_z, len(system.channels), system.model.n_p
-    z = ca.SX.sym("z", n_z)
-    U = ca.SX.sym("U", n_c, 2 * substeps + 1)
-    p = ca.SX.sym("p", n_p)
-    rhs = system.rhs
-    zk = z
-    for j in range(substeps):
-        k1 = rhs(zk, U[:, 2 * j], p)
-        k2 = rhs(zk + 0.5 * h * k1, U[:, 2 * j + 1], p)
-        k3 = rhs(zk + 0.5 * h * k2, U[:, 2 * j + 1], p)
-        k4 = rhs(zk + h * k3, U[:, 2 * j + 2], p)
-        zk = zk + (h / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4)
-    step = ca.Function("step", [z, ca.vec(U), p], [zk])
+    z = ca.MX.sym("z", n_z)
+    U = ca.MX.sym("U", n_c * (2 * substeps + 1))
+    p = ca.MX.sym("p", n_p)
+    rhs = folded_rhs(system)
+    Um = ca.reshape(U, n_c, 2 * substeps + 1)
+    z1 = rk4_substeps(lambda zz, k: rhs(zz, Um[:, k], p), z, h, substeps)
+    step = ca.Function("step", [z, U, p], [z1])
     if compiled:
         from ..numeric.compile import compile_functions
 

@@ -205,10 +205,18 @@ class System:
         quad = [y[m.outputs.index(o)] if o in m.outputs else ca.SX(0) for o in POWER_OUTPUTS]
         zdot = ca.vertcat(xdot, *quad) if self.energy else xdot
         T, V = m.energy(x, u, p)
+        margins = m.singularity(x, u, p)
         args, names = [z, ch, p], ["z", "channels", "p"]
+        # ``ca.cse`` shares the subexpressions the inlined model functions recompute
+        # (the power outputs re-derive ``M^-1 f``): the full ship model's right-hand
+        # side with energy integrals drops from 4635 to 2283 operations, same numbers
+        rhs_out = [ca.cse(zdot)]
         return {
-            "rhs": ca.Function("rhs", args, [zdot], names, ["zdot"]),
-            "outputs": ca.Function("outputs", args, [y, T, V, u], names, ["y", "T", "V", "u"]),
+            "rhs": ca.Function("rhs", args, rhs_out, names, ["zdot"]),
+            "outputs": ca.Function("outputs", args, ca.cse([y, T, V, u]), names,
+                                   ["y", "T", "V", "u"]),
+            "singularity": ca.Function("singularity", args, [ca.cse(margins)], names,
+                                       ["margin"]),
         }
 
     @property
@@ -220,6 +228,29 @@ class System:
     def outputs(self) -> ca.Function:
         """``(z, channels, p) -> (y, T, V, u)`` model outputs, energies [J] and inputs."""
         return self._fns["outputs"]
+
+    def sampled(self, name: str, n_samples: int, *, compiled: bool) -> ca.Function:
+        """``outputs`` or ``singularity`` mapped over ``n_samples`` columns (cached).
+
+        ``compiled``: the function is compiled to C once per system (disk cache of
+        :mod:`gimbalsym.numeric.compile`, about a second) and the map calls it in a C
+        loop; otherwise it runs on the CasADi VM.  The parameter input is one column
+        (broadcast to every sample).
+        """
+        key = ("sampled", name, int(n_samples), bool(compiled))
+        cache = self._fns
+        if key not in cache:
+            fn = cache[name]
+            if compiled:
+                ckey = ("compiled", name)
+                if ckey not in cache:
+                    from ..numeric.compile import compile_functions
+
+                    cache[ckey] = compile_functions(
+                        {name: fn}, f"{name}_{self.model.name}")[0][name]
+                fn = cache[ckey]
+            cache[key] = fn.map(f"{name}_sampled", "serial", int(n_samples), [2], [])
+        return cache[key]
 
     def rhs_of_time(self, excitation: Excitation) -> ca.Function:
         """``(z, t, theta, p) -> zdot`` with the excitation inlined as a CasADi expression."""

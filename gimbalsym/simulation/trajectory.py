@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from ..excitation import Excitation
+from ..numeric.buffers import call_numpy
 from .system import POWER_OUTPUTS, QUADRATURES, System
 
 
@@ -110,8 +111,9 @@ class Simulation:
         if "signals" in self._cache:
             return self._cache["signals"]
         chans = self.excitation.values(self.t).T
-        f = self.system.outputs.map(self.t.size)
-        y, T, V, u = (np.asarray(a) for a in f(self.z.T, chans, self.p))
+        f = self.system.sampled("outputs", self.t.size,
+                                compiled=bool(self.settings.get("compiled", False)))
+        y, T, V, u = call_numpy(f, [self.z.T, chans, self.p])
         m = self.system.model
         out = {name: y[i] for i, name in enumerate(m.outputs)}
         out |= {"kinetic": T.ravel(), "potential": V.ravel()}

@@ -24,6 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import ModelEvaluationError
+from ..numeric.buffers import call_numpy
 
 AUDIT_TOLERANCE = 1e-2
 """Largest accepted relative energy-audit residual of a trusted run."""
@@ -50,8 +51,11 @@ def energy_closure(sim) -> float:
 def singular_state(sim) -> str | None:
     """The first sampled state at a singularity of the model (message), else ``None``."""
     m, system = sim.system.model, sim.system
-    u = (system.selection() @ sim.excitation.values(sim.t).T)
-    margins = np.asarray(m.singularity.map(sim.t.size)(sim.x.T, u, sim.p))
+    chans = sim.excitation.values(sim.t).T
+    u = system.selection() @ chans
+    f = system.sampled("singularity", sim.t.size,
+                       compiled=bool(sim.settings.get("compiled", False)))
+    margins = call_numpy(f, [sim.z.T, chans, sim.p])[0]
     from ..numeric.model import _SINGULAR_RTOL, _SINGULARITY_ATOL
 
     bad = ~(np.abs(margins[0]) > _SINGULAR_RTOL)

@@ -1,0 +1,79 @@
+"""One fixed-step RK4 output step as a CasADi graph that *calls* the right-hand side.
+
+Both RK4 front ends (:func:`~.integrators.simulate_batch`, excitation inlined, and
+:func:`~.sampled_rk4.simulate_tabulated`, inputs tabulated) build their output step
+here.  The step is an MX graph of ``4 substeps`` calls of one SX right-hand-side
+function (with the parameters that are the same in every run folded in as constants)
+instead of ``4 substeps`` inlined copies of it: the generated C holds the right-hand
+side once, so the C build takes about a second instead of minutes (ship_full_gimbal,
+4 sub-steps: 1 s instead of 172 s), and the arithmetic is the same (bit-identical
+trajectories, ``tests/test_rk4_step.py``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import casadi as ca
+import numpy as np
+
+from .system import System
+
+__all__ = ["folded_rhs", "rk4_substeps", "shared_entries", "step_operations"]
+
+
+def folded_rhs(system: System, folded: Sequence[tuple[int, float]] = ()) -> ca.Function:
+    """``(z, channels, p) -> zdot`` with ``p[i] = value`` folded for ``(i, value)`` in ``folded``.
+
+    Folded entries become constants of the graph (their products with zero vanish,
+    products of constants are evaluated once at build time); the ``p`` input keeps its
+    size and its folded entries are ignored.
+    """
+    n_p = system.model.n_p
+    z = ca.SX.sym("z", system.n_z)
+    ch = ca.SX.sym("channels", len(system.channels))
+    p = ca.SX.sym("p", n_p)
+    fixed = dict(folded)
+    p_used = ca.vertcat(*[ca.SX(float(fixed[i])) if i in fixed else p[i]
+                          for i in range(n_p)]) if n_p else p
+    zdot = ca.cse(system.rhs(z, ch, p_used))
+    return ca.Function("rhs_folded", [z, ch, p], [zdot], ["z", "channels", "p"], ["zdot"])
+
+
+def rk4_substeps(f: Callable[[ca.MX, int], ca.MX], z: ca.MX, h: float, substeps: int
+                 ) -> ca.MX:
+    """``substeps`` classical RK4 steps of ``h`` from ``z``.
+
+    ``f(z, k)`` is the right-hand side at stage time ``t + k h / 2`` (``k = 0 ... 2
+    substeps``: the inputs of stage ``k`` are the ``k``-th tabulated/inlined column).
+    """
+    zk = z
+    for j in range(substeps):
+        k1 = f(zk, 2 * j)
+        k2 = f(zk + 0.5 * h * k1, 2 * j + 1)
+        k3 = f(zk + 0.5 * h * k2, 2 * j + 1)
+        k4 = f(zk + h * k3, 2 * j + 2)
+        zk = zk + (h / 6.0) * (k1 + 2 * k2 + 2 * k3 + k4)
+    return zk
+
+
+def step_operations(rhs: ca.Function, substeps: int, n_z: int,
+                    extra: ca.Function | None = None) -> int:
+    """Arithmetic operations of one output step: ``4 substeps`` right-hand sides, the
+    ``4 substeps`` RK4 stage/update vector operations and the ``extra`` (inputs) graph.
+
+    The count is CasADi's instruction count of the SX graphs (``n_instructions``, each
+    an elementary operation: ``+ - * /``, ``sin``, ``tanh``, ...; inputs, outputs and
+    constants included), the basis of the single-core flop limit of the benchmarks.
+    """
+    per_rhs = int(rhs.n_instructions())
+    # per stage: the stage state (n_z mul + n_z add), per substep the update (4 n_z
+    # mul-add + n_z scale + n_z add)
+    vector = 4 * substeps * 2 * n_z + substeps * 10 * n_z
+    return 4 * substeps * per_rhs + vector + (int(extra.n_instructions()) if extra else 0)
+
+
+def shared_entries(P: np.ndarray) -> tuple[tuple[int, float], ...]:
+    """``(i, value)`` for every parameter row ``i`` of ``P`` (n_p x n_runs) equal in all runs."""
+    same = np.all(P == P[:, :1], axis=1)
+    return tuple((int(i), float(P[i, 0])) for i in np.flatnonzero(same))
