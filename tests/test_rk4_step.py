@@ -107,3 +107,24 @@ def test_folded_rhs_drops_zero_products(system):
     want = np.asarray(system.rhs(z, ch, p)).ravel()
     assert np.allclose(got, want, rtol=1e-13, atol=1e-15)
     assert isinstance(folded, ca.Function)
+
+
+def test_tabulated_chunks_equal_the_inlined_rk4(system):
+    """Tabulated inputs in chunks of 500 steps (730 steps: one padded chunk), batched or
+    run by run, reproduce the inlined-excitation RK4 of the same runs."""
+    from gimbalsym.simulation.sampled_rk4 import CHUNK_STEPS, simulate_tabulated
+
+    exc = [HarmonicExcitation(amplitude=0.01, frequency_hz=f, heading_deg=160.0)
+           for f in (0.8, 0.9)]
+    p = system.parameter_vector(gimbal_2dof_parameters(pto=True))
+    n = 730
+    assert CHUNK_STEPS < n < 2 * CHUNK_STEPS
+    ref = simulate_batch(system, exc, duration=n * 0.01, parameters=p, substeps=10,
+                         compiled=False, assess=False)
+    for batch in (True, False):
+        tab = simulate_tabulated(system, exc, duration=n * 0.01, dt=0.01, substeps=10,
+                                 parameters=p, compiled=False, batch=batch)
+        for a, b in zip(tab, ref, strict=True):
+            assert a.z.shape == b.z.shape
+            assert np.max(np.abs(a.z - b.z)) < 1e-11 * np.max(np.abs(b.z))
+    assert np.max(np.abs(ref[0].z - ref[1].z)) > 1e-3

@@ -18,6 +18,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..excitation import Excitation
+from ..validation import check_integer
 from .integrators import _parameter_matrix, call_buffered
 from .rk4_step import folded_rhs, rk4_substeps
 from .steps import _n_steps, _positive, _raise_if_nonfinite, check_step
@@ -28,9 +29,20 @@ __all__ = ["simulate_tabulated"]
 
 _CACHE: dict = {}
 
+CHUNK_STEPS = 500
+"""Output steps per compiled call: the step is ``mapaccum``'d over this many steps in C
+(a loop in the generated code, one build for every duration) and the run is a Python
+loop over chunks (a 3-hour run at 0.05 s: 432 calls).  A ``mapaccum`` over the whole
+run instead costs ~50 us of CasADi graph construction per step, more than the step."""
 
-def _step_function(system: System, substeps: int, h: float, compiled: bool) -> ca.Function:
-    """``(z, vec(U), p) -> z1``: one output step, compiled once per system and step size."""
+
+def _chunk_function(system: System, substeps: int, h: float, compiled: bool) -> ca.Function:
+    """``(z, U, p) -> Z``: :data:`CHUNK_STEPS` output steps (U: one column per step).
+
+    One output step is ``4 substeps`` calls of the CSE'd right-hand side
+    (:mod:`.rk4_step`); the chunk is compiled to one C loop, cached per system and
+    step size.
+    """
     key = (id(system), substeps, h, compiled)
     hit = _CACHE.get(key)
     if hit is not None and hit[0] is system:
@@ -43,31 +55,66 @@ def _step_function(system: System, substeps: int, h: float, compiled: bool) -> c
     Um = ca.reshape(U, n_c, 2 * substeps + 1)
     z1 = rk4_substeps(lambda zz, k: rhs(zz, Um[:, k], p), z, h, substeps)
     step = ca.Function("step", [z, U, p], [z1])
+    zc, pc = ca.MX.sym("z", n_z), ca.MX.sym("p", n_p)
+    Uc = ca.MX.sym("U", U.numel(), CHUNK_STEPS)
+    Z = step.mapaccum("accum", CHUNK_STEPS)(zc, Uc, ca.repmat(pc, 1, CHUNK_STEPS))
+    chunk = ca.Function("chunk_tab", [zc, Uc, pc], [Z], ["z", "U", "p"], ["Z"])
     if compiled:
         from ..numeric.compile import compile_functions
 
-        step = compile_functions({"step": step}, f"tab_{system.model.name}")[0]["step"]
+        chunk = compile_functions({"chunk": chunk}, f"tab_{system.model.name}")[0]["chunk"]
     if len(_CACHE) > 16:
         _CACHE.clear()
-    _CACHE[key] = (system, step)
-    return step
+    _CACHE[key] = (system, chunk)
+    return chunk
 
 
-def _run_function(system: System, substeps: int, h: float, n_steps: int, compiled: bool
-                  ) -> ca.Function:
-    """``(z0, U, p) -> Z``: the (compiled) step mapaccum'd over ``n_steps`` (no new C)."""
-    step = _step_function(system, substeps, h, compiled)
-    n_z, n_u, n_p = system.n_z, step.size1_in(1), system.model.n_p
-    zm, pm = ca.MX.sym("z", n_z), ca.MX.sym("p", n_p)
-    Um = ca.MX.sym("U", n_u, n_steps)
-    Z = step.mapaccum("accum", n_steps)(zm, Um, ca.repmat(pm, 1, n_steps))
-    return ca.Function("run_tab", [zm, Um, pm], [Z])
+def _stage_inputs(exc: Excitation, dt: float, substeps: int, n_steps: int) -> np.ndarray:
+    """Channels at every stage time ``t_n + k h / 2`` (``k = 0 .. 2 substeps``): the
+    ``(n_channels (2 substeps + 1), n_steps)`` input matrix of the chunks."""
+    h = dt / substeps
+    n_k = 2 * substeps + 1
+    if hasattr(exc, "values_on_grid"):  # stage times are multiples of h / 2
+        grid = exc.values_on_grid(0.0, 0.5 * h, 2 * substeps * n_steps + 1)
+        idx = (np.arange(n_steps)[:, None] * (2 * substeps) + np.arange(n_k)[None, :])
+        vals = grid[idx]
+    else:
+        ts = np.arange(n_steps)[:, None] * dt + np.arange(n_k)[None, :] * 0.5 * h
+        vals = exc.values(ts.ravel()).reshape(n_steps, n_k, -1)
+    return np.transpose(vals, (2, 1, 0)).reshape(-1, n_steps, order="F")
+
+
+def _integrate(chunk: ca.Function, z0: np.ndarray, U: np.ndarray, P: np.ndarray,
+               n_threads: int) -> np.ndarray:
+    """States ``(n_runs, n_steps, n_z)`` of all runs: one (mapped) call per chunk.
+
+    ``U`` is ``(n_runs, n_u, n_steps)``; the last chunk is padded with its last input
+    column (the padded steps are computed and discarded).
+    """
+    n_runs, n_u, n_steps = U.shape
+    n_z = z0.size
+    n_chunks = -(-n_steps // CHUNK_STEPS)
+    pad = n_chunks * CHUNK_STEPS - n_steps
+    if pad:
+        U = np.concatenate([U, np.repeat(U[:, :, -1:], pad, axis=2)], axis=2)
+    f = chunk if n_runs == 1 else chunk.map(n_runs, "thread", int(n_threads))
+    out = np.empty((n_runs, n_chunks * CHUNK_STEPS, n_z))
+    z = np.tile(z0[:, None], (1, n_runs))
+    for c in range(n_chunks):
+        sl = slice(c * CHUNK_STEPS, (c + 1) * CHUNK_STEPS)
+        Uc = np.concatenate(list(U[:, :, sl]), axis=1)  # runs side by side
+        flat = call_buffered(f, [z, Uc, P], n_z * CHUNK_STEPS * n_runs)
+        block = flat.reshape(n_runs, CHUNK_STEPS, n_z)
+        out[:, sl] = block
+        z = block[:, -1, :].T
+    return out[:, :n_steps]
 
 
 def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excitation, *,
                        duration: float, dt: float = 0.05, substeps: int = 5,
                        parameters=None, x0: Sequence[float] | None = None,
-                       compiled: bool = True) -> list[Simulation]:
+                       compiled: bool = True, batch: bool = True,
+                       n_threads: int = 1) -> list[Simulation]:
     """RK4 runs (one per excitation) with the channels tabulated at the stage times.
 
     Parameters
@@ -84,6 +131,12 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
         Initial model state (default at rest).
     compiled
         Compile the run function to C (cached).
+    batch
+        Evaluate all runs (e.g. realisations of one sea) in one mapped call per chunk
+        (``Function.map`` over the runs, ``n_threads`` threads); ``False``: one call
+        per run and chunk.  Does not change the numbers.
+    n_threads
+        Threads of the batched call (1: serial).
     """
     excs = [excitations] if isinstance(excitations, Excitation) else list(excitations)
     if not excs:
@@ -95,25 +148,22 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
     if int(substeps) != substeps or substeps < 1:
         raise InputError(f"substeps = {substeps!r} is out of range; valid range 1, 2, 3, ...")
     substeps = int(substeps)
+    n_threads = check_integer("n_threads", n_threads, lower=1)
     n_steps = _n_steps(duration, dt)
     h = dt / substeps
     P = _parameter_matrix(system, parameters, len(excs))
     z0 = system.initial_state(x0)
-    run = _run_function(system, substeps, h, n_steps, bool(compiled))
-    # stage times: t_n + k h/2, k = 0 .. 2 substeps, for every output step n
-    ts = (np.arange(n_steps)[:, None] * dt + np.arange(2 * substeps + 1)[None, :] * 0.5 * h)
+    chunk = _chunk_function(system, substeps, h, bool(compiled))
     t = np.arange(n_steps + 1) * dt
+    groups = [list(range(len(excs)))] if batch else [[r] for r in range(len(excs))]
+    states: dict[int, np.ndarray] = {}
+    for g in groups:
+        U = np.stack([_stage_inputs(excs[r], dt, substeps, n_steps) for r in g])
+        for r, zs in zip(g, _integrate(chunk, z0, U, P[:, g], n_threads), strict=True):
+            states[r] = zs
     sims = []
     for r, exc in enumerate(excs):
-        if hasattr(exc, "values_on_grid"):  # stage times are multiples of h / 2
-            grid = exc.values_on_grid(0.0, 0.5 * h, 2 * substeps * n_steps + 1)
-            idx = np.rint(ts / (0.5 * h)).astype(np.int64)
-            vals = grid[idx]
-        else:
-            vals = exc.values(ts.ravel()).reshape(n_steps, 2 * substeps + 1, -1)
-        U = np.transpose(vals, (2, 1, 0)).reshape(-1, n_steps, order="F")
-        flat = call_buffered(run, [z0, U, P[:, r]], system.n_z * n_steps)
-        z = np.concatenate([z0[None, :], flat.reshape(n_steps, system.n_z)], axis=0)
+        z = np.concatenate([z0[None, :], states[r]], axis=0)
         _raise_if_nonfinite(system, exc, t, z, P[:, r], f"tabulated RK4 run {r}")
         sims.append(Simulation(system, exc, t, z, P[:, r].copy(), "rk4",
                                {"dt": dt, "substeps": substeps, "internal_step": h,

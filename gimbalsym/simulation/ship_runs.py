@@ -163,7 +163,9 @@ def _simulate(system: System, excs: list[Any], P: np.ndarray, s: ShipCampaignSet
 
     kw = {"duration": s.duration, "dt": s.dt, "substeps": s.substeps,
           "n_threads": s.n_threads, "compiled": s.compiled,
-          "fold_parameters": False}  # one C build per system, not per parameter set
+          # the configuration's parameters are folded (the hydrodynamic coefficients
+          # of each frequency stay inputs): one ~1 s C build per block's shared set
+          "fold_parameters": True}
     try:
         return simulate_batch(system, excs, parameters=P, **kw)
     except IntegrationError:
