@@ -6,15 +6,26 @@ Run from the repository root::
     python benchmarks/bench_irregular.py --quick    # 10-minute run
     python benchmarks/bench_irregular.py --json bench.json
 
-Measured, in one run:
+Measured, in one run (absolute times are pessimistic on a shared machine; the ratios
+are measured side by side):
 
 1. The unit of work: ``ship_full_gimbal`` + Cummins memory (Capytaine, coarse panels,
    cached), a model-scale Bretschneider sea (H_s 0.04 m, T_z 1.2 s) at 150 deg with
    equal spacing (repeat period twice the run), fixed-step RK4 with the forces tabulated
    at the stage times (:func:`gimbalsym.simulation.sampled_rk4.simulate_tabulated`,
-   compiled C, FFT inputs), at ``dt = 0.05 s`` x 5 sub-steps; wall time, real-time factor.
-   Step-size study: the mean PTO power at 0.05 s x {2, 5, 10} sub-steps (a shorter run).
-2. Baseline in the same run, on the bare hull (ship_3dof's linear equations): scipy's
+   compiled C chunks of 500 steps, FFT inputs), at ``dt = 0.05 s`` x ``--substeps``
+   (default 5); wall time, real-time factor, and the single-core operation-count limit
+   (``benchmarks/_flops.py``: CasADi instruction count of the step x steps / a measured
+   single-core rate of compiled straight-line code) with the ratio ``wall / limit``.
+2. Step-size study (600 s, substeps 1 ... 16 against 32): the mean PTO power and the
+   state, with the Table 5.1 smoothed Coulomb friction (width 1e-3 rad/s) and, as the
+   diagnosis of its order, without friction and with a 10x wider smoothing.  Without
+   friction RK4 converges at 4th order; the tanh transition (crossed in much less than
+   a step at every velocity reversal) makes the friction runs converge at about first
+   order until the step resolves it (~3 ms).
+3. Realisations batched: 4 seeds of the sea, one mapped call per chunk
+   (``batch=True``, 1 and 2 threads) against one run per call (``batch=False``).
+4. Baseline in the same run, on the bare hull (ship_3dof's linear equations): scipy's
    ``solve_ivp`` (RK45, rtol 1e-6) with the radiation convolution ``∫ K(t-τ) q̇(τ) dτ``
    evaluated directly over the stored velocity history at every right-hand-side call,
    against the state-space memory (``simulate_tabulated``) over the same sea and duration
@@ -27,10 +38,15 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import sys
 import time
 import warnings
+from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import _flops  # noqa: E402
 
 
 def _setup(cache: str):
@@ -45,35 +61,108 @@ def _setup(cache: str):
                                                            0.0])
 
 
-def coupled_run(hydro, memory, duration: float, substeps: int = 5) -> dict:
+def _coupled(memory):
     import gimbalsym
-    from gimbalsym.excitation.irregular_waves import discretise_sea, irregular_wave_forces
     from gimbalsym.simulation.cummins import cummins_model
-    from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
     from gimbalsym.simulation.system import System
-    from gimbalsym.waves import Bretschneider
 
     model = cummins_model(gimbalsym.load_model("ship_full_gimbal"), memory)
-    system = System(model, channels=("F3", "F4", "F5"), energy=True)
-    p = system.parameter_vector({"c_pto_theta_p": 0.05, "c_pto_phi_p": 0.05})
+    return System(model, channels=("F3", "F4", "F5"), energy=True)
+
+
+def _sea_forces(hydro, duration: float, seed: int = 1):
+    from gimbalsym.excitation.irregular_waves import discretise_sea, irregular_wave_forces
+    from gimbalsym.waves import Bretschneider
+
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        t0 = time.perf_counter()
-        exc = irregular_wave_forces(hydro, discretise_sea(Bretschneider(hs=0.04, tz=1.2),
-                                                          seed=1, duration=duration),
-                                    heading_deg=150.0)
-        t_exc = time.perf_counter() - t0
+        return irregular_wave_forces(hydro, discretise_sea(Bretschneider(hs=0.04, tz=1.2),
+                                                          seed=seed, duration=duration),
+                                     heading_deg=150.0)
+
+
+def _mean_power(sim, duration: float) -> float:
+    k = int(round(30.0 / 0.05))
+    return float((sim.work["W_pto"][-1] - sim.work["W_pto"][k]) / (duration - 30.0))
+
+
+def coupled_run(hydro, memory, duration: float, substeps: int = 5, rate=None) -> dict:
+    from gimbalsym.simulation.rk4_step import folded_rhs, step_operations
+    from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
+
+    system = _coupled(memory)
+    p = system.parameter_vector({"c_pto_theta_p": 0.05, "c_pto_phi_p": 0.05})
+    t0 = time.perf_counter()
+    exc = _sea_forces(hydro, duration)
+    t_exc = time.perf_counter() - t0
     simulate_tabulated(system, exc, duration=10.0, dt=0.05, substeps=substeps,
                        parameters=p)  # compile (cached) outside the timing
     t0 = time.perf_counter()
     sim = simulate_tabulated(system, exc, duration=duration, dt=0.05, substeps=substeps,
                              parameters=p)[0]
     wall = time.perf_counter() - t0
-    k = int(round(30.0 / 0.05))
-    power = (sim.work["W_pto"][-1] - sim.work["W_pto"][k]) / (duration - 30.0)
-    return {"duration_s": duration, "components": exc.n_components, "substeps": substeps,
-            "forces_s": t_exc, "wall_s": wall, "real_time_factor": duration / wall,
-            "mean_pto_power_w": float(power)}
+    out = {"duration_s": duration, "components": exc.n_components, "substeps": substeps,
+           "forces_s": t_exc, "wall_s": wall, "real_time_factor": duration / wall,
+           "mean_pto_power_w": _mean_power(sim, duration)}
+    if rate is not None:
+        n_steps = int(round(duration / 0.05))
+        ops = step_operations(folded_rhs(system), substeps, system.n_z) * n_steps
+        lim = _flops.limit(ops, rate)
+        out |= {"operations": float(ops), "single_core_limit_s": lim,
+                "limit_real_time_factor": duration / lim, "wall_over_limit": wall / lim}
+    return out
+
+
+def step_study(hydro, memory, duration: float = 600.0) -> dict:
+    """Mean PTO power and state against substeps 32, with and without friction."""
+    from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
+
+    system = _coupled(memory)
+    exc = _sea_forces(hydro, duration)
+    cases = {"friction_1e-3": {}, "no_friction": {"tau_c_theta_p": 0.0, "tau_c_phi_p": 0.0},
+             "friction_width_1e-2": {"friction_width": 1e-2}}
+    out = {}
+    for name, extra in cases.items():
+        p = system.parameter_vector({"c_pto_theta_p": 0.05, "c_pto_phi_p": 0.05, **extra})
+        runs = {n: simulate_tabulated(system, exc, duration=duration, dt=0.05, substeps=n,
+                                      parameters=p)[0] for n in (1, 2, 4, 8, 16, 32)}
+        ref = runs[32]
+        p_ref = _mean_power(ref, duration)
+        rows = []
+        for n in (1, 2, 4, 8, 16):
+            rows.append({"substeps": n, "internal_step_s": 0.05 / n,
+                         "power_rel_error": abs(_mean_power(runs[n], duration) - p_ref)
+                         / abs(p_ref),
+                         "state_rel_error": float(np.max(np.abs(runs[n].x - ref.x))
+                                                  / np.max(np.abs(ref.x)))})
+        errs = [r["power_rel_error"] for r in rows]
+        out[name] = {"mean_pto_power_w": p_ref, "rows": rows,
+                     "observed_order": [float(np.log2(a / b)) if b > 0 else None
+                                        for a, b in zip(errs[:-1], errs[1:], strict=True)]}
+    return out
+
+
+def batched_realisations(hydro, memory, duration: float = 600.0, n: int = 4) -> dict:
+    from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
+
+    system = _coupled(memory)
+    p = system.parameter_vector({"c_pto_theta_p": 0.05, "c_pto_phi_p": 0.05})
+    excs = [_sea_forces(hydro, duration, seed=s) for s in range(1, n + 1)]
+    simulate_tabulated(system, excs[:1], duration=10.0, dt=0.05, substeps=5, parameters=p)
+    out, powers = {}, {}
+    for label, kw in (("one_run_per_call", {"batch": False}),
+                      ("batched_1_thread", {"batch": True, "n_threads": 1}),
+                      ("batched_2_threads", {"batch": True, "n_threads": 2})):
+        t0 = time.perf_counter()
+        sims = simulate_tabulated(system, excs, duration=duration, dt=0.05, substeps=5,
+                                  parameters=p, **kw)
+        out[label + "_s"] = time.perf_counter() - t0
+        powers[label] = [_mean_power(s, duration) for s in sims]
+    out["identical_results"] = all(powers[k] == powers["one_run_per_call"] for k in powers)
+    for k in ("batched_1_thread", "batched_2_threads"):
+        out[f"speedup_{k}"] = out["one_run_per_call_s"] / out[k + "_s"]
+    out["realisations"] = n
+    return out
 
 
 def baseline_ratio(hydro, memory, duration: float) -> dict:
@@ -138,14 +227,18 @@ def baseline_ratio(hydro, memory, duration: float) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--substeps", type=int, default=5)
     ap.add_argument("--baseline-s", type=float, default=60.0)
     ap.add_argument("--cache", default="/tmp/gimbalsym-bench-bem")
     ap.add_argument("--json", default=None)
     a = ap.parse_args()
     hydro, memory = _setup(a.cache)
     T = 600.0 if a.quick else 3 * 3600.0
-    out = {"memory_order": memory.order, "coupled": coupled_run(hydro, memory, T),
-           "step_study": [coupled_run(hydro, memory, 600.0, substeps=s) for s in (2, 5, 10)],
+    rate = _flops.reference_rate()
+    out = {"memory_order": memory.order, "single_core_rate": rate,
+           "coupled": coupled_run(hydro, memory, T, a.substeps, rate=rate),
+           "step_study": step_study(hydro, memory),
+           "batched_realisations": batched_realisations(hydro, memory),
            "baseline": baseline_ratio(hydro, memory, a.baseline_s)}
     print(json.dumps(out, indent=2))
     if a.json:

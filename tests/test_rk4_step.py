@@ -128,3 +128,28 @@ def test_tabulated_chunks_equal_the_inlined_rk4(system):
             assert a.z.shape == b.z.shape
             assert np.max(np.abs(a.z - b.z)) < 1e-11 * np.max(np.abs(b.z))
     assert np.max(np.abs(ref[0].z - ref[1].z)) > 1e-3
+
+
+def test_memory_estimate_within_2x_of_measured():
+    """WorkLimits' estimate against tracemalloc's peak of a small batched run with its
+    signals (the numpy arrays; CasADi's work memory is now a fixed block size)."""
+    import tracemalloc
+
+    from gimbalsym.simulation.steps import WorkLimits, signal_rows
+
+    s = System(gimbalsym.load_model("full_gimbal"))
+    excs = [HarmonicExcitation(amplitude=0.02, frequency_hz=f) for f in (0.7, 0.9, 1.1)]
+    simulate_batch(s, excs, duration=1.0, compiled=False)  # build outside the measurement
+    tracemalloc.start()
+    try:
+        sims = simulate_batch(s, excs, duration=40.0, compiled=False)
+        for sim in sims:
+            sim.signals()
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    est = WorkLimits.memory_estimate(n_steps=4000, n_z=s.n_z, n_runs=3,
+                                     n_signals=signal_rows(s))
+    assert 0.5 < est / peak < 2.0, (est, peak)
+    # the former estimate (three copies of the state) was below half of it
+    assert 3 * 8 * s.n_z * 4001 * 3 < 0.5 * peak

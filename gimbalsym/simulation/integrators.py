@@ -1,12 +1,14 @@
 """Time integration: fixed-step RK4 (CasADi ``mapaccum``, batched ``map``) and CVODES.
 
 Fixed step
-    One RK4 step of the :class:`~.system.System` right-hand side with the excitation
-    inlined as a CasADi expression; ``substeps`` steps of ``dt / substeps`` are unrolled
-    into one SX output step and the sampled trajectory (every ``dt``) is a
-    ``Function.mapaccum`` of it - no Python loop over time.  Many runs (different excitations of one
-    family and/or parameters) are evaluated by ``Function.map(n, "thread", n_threads)``
-    over a C-compiled run function (cached on disk).
+    One RK4 output step (``substeps`` steps of ``dt / substeps``) is an MX graph calling
+    the CSE'd SX right-hand side of the :class:`~.system.System` ``4 substeps`` times,
+    with the excitation at the stage times inlined as one CasADi expression
+    (:mod:`.rk4_step`); it is ``Function.mapaccum``'d over
+    :data:`~.rk4_step.CHUNK_STEPS` output steps and compiled to C (cached on disk, one
+    build for every duration), and a run is a loop over chunks - no Python loop over
+    steps.  Many runs (different excitations of one family and/or parameters) are
+    evaluated by ``Function.map(n, "thread", n_threads)`` of the chunk.
 Adaptive
     ``casadi.integrator("cvodes")`` (BDF, Newton) with user tolerances, output on the
     same grid.
@@ -34,7 +36,7 @@ from ..numeric.buffers import call_buffered  # noqa: F401 - part of this module'
 from ..validation import check_choice, check_integer
 from . import trust
 from .cvodes import _cvodes
-from .rk4_step import folded_rhs, rk4_substeps, shared_entries
+from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks, shared_entries
 from .steps import (  # noqa: F401 - part of this module's interface
     DEFAULT_FIXED_STEP,
     DEFAULT_LIMITS,
@@ -47,6 +49,7 @@ from .steps import (  # noqa: F401 - part of this module's interface
     _raise_if_nonfinite,
     check_step,
     check_substeps,
+    signal_rows,
 )
 from .system import System
 from .trajectory import Simulation
@@ -57,21 +60,21 @@ _MAP_CACHE: dict[tuple, ca.Function] = {}
 
 
 def _rk4_run_function(system: System, excitation: Excitation, dt: float, substeps: int,
-                      n_steps: int, compiled: bool,
+                      compiled: bool,
                       folded: tuple[tuple[int, float], ...] = ()) -> ca.Function:
-    """Cached ``(z0, tgrid, theta, p) -> Z`` (n_z x n_steps) for an excitation family.
+    """Cached ``(z0, tgrid, theta, p) -> Z`` (n_z x CHUNK_STEPS) for an excitation family.
 
     The parameters ``(i, value)`` in ``folded`` are folded into the graph as constants
     (zero products vanish; about 3x fewer operations when all are) and those entries
     of the ``p`` input are ignored.
     """
     system.check_excitation(excitation)  # a clear message instead of a CasADi size error
-    key = (id(system), excitation.family, excitation.theta.size, dt, substeps, n_steps,
+    key = (id(system), excitation.family, excitation.theta.size, dt, substeps,
            compiled, folded)
     hit = _RUN_CACHE.get(key)
     if hit is not None and hit[0] is system:
         return hit[1]
-    run = _build_rk4_run(system, excitation, dt, substeps, n_steps, folded)
+    run = _build_rk4_run(system, excitation, dt, substeps, CHUNK_STEPS, folded)
     if compiled:
         from ..numeric.compile import compile_functions
 
@@ -224,18 +227,17 @@ def simulate_batch(
     substeps = check_substeps(substeps, lim)
     n_runs = len(excitations)
     n_steps = _n_steps(duration, dt)
-    lim.check(n_steps=n_steps, n_z=system.n_z, n_runs=n_runs, substeps=substeps)
+    lim.check(n_steps=n_steps, n_z=system.n_z, n_runs=n_runs, substeps=substeps,
+              n_signals=signal_rows(system))
     P = _parameter_matrix(system, parameters, n_runs)
     z0 = system.initial_state(x0)
     thetas = _thetas(excitations)
-    run = _rk4_run_function(system, excitations[0], dt, substeps, n_steps, bool(compiled),
+    run = _rk4_run_function(system, excitations[0], dt, substeps, bool(compiled),
                             shared_entries(P) if fold_parameters else ())
-    tgrid = np.arange(n_steps) * dt
+    tgrid = np.arange(n_steps + CHUNK_STEPS) * dt
     Z0 = np.tile(z0[:, None], (1, n_runs))
     f = run if n_runs == 1 else _mapped(run, n_runs, int(n_threads))
-    flat = call_buffered(f, [Z0, np.tile(tgrid, n_runs), thetas, P],
-                         system.n_z * n_steps * n_runs)
-    out = flat.reshape(n_runs, n_steps, system.n_z)  # column-major (n_z, n_runs * n_steps)
+    out = run_chunks(f, Z0, n_steps, lambda sl: [np.tile(tgrid[sl], n_runs), thetas, P])
     t = np.arange(n_steps + 1) * dt
     settings = {"dt": dt, "substeps": substeps, "internal_step": dt / substeps,
                 "compiled": bool(compiled)}
@@ -332,7 +334,8 @@ def simulate(
     rtol = _positive("rtol", rtol, "-")
     atol = _positive("atol", atol, "-")
     max_steps = check_integer("max_steps", max_steps, lower=1)
-    lim.check(n_steps=_n_steps(duration, dt), n_z=system.n_z, n_runs=1)
+    lim.check(n_steps=_n_steps(duration, dt), n_z=system.n_z, n_runs=1,
+              n_signals=signal_rows(system))
     sim = _cvodes(system, excitation, duration=duration, p=p, x0=x0, dt=dt, rtol=rtol,
                   atol=atol, max_steps=max_steps, chunk=10.0)
     return trust.assess(sim)

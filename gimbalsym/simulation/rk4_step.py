@@ -19,7 +19,15 @@ import numpy as np
 
 from .system import System
 
-__all__ = ["folded_rhs", "rk4_substeps", "shared_entries", "step_operations"]
+__all__ = ["CHUNK_STEPS", "folded_rhs", "rk4_substeps", "run_chunks", "shared_entries",
+           "step_operations"]
+
+CHUNK_STEPS = 500
+"""Output steps per compiled call.  The step is ``mapaccum``'d over this many steps in
+C (a loop in the generated code: one build for every duration, work memory independent
+of it) and a run is a Python loop over chunks (a 3-hour run at 0.05 s: 432 calls).  A
+``mapaccum`` over a whole run instead costs ~50 us of CasADi graph construction and
+~1 kB of work memory per step (its per-step copies of the parameters)."""
 
 
 def folded_rhs(system: System, folded: Sequence[tuple[int, float]] = ()) -> ca.Function:
@@ -77,3 +85,27 @@ def shared_entries(P: np.ndarray) -> tuple[tuple[int, float], ...]:
     """``(i, value)`` for every parameter row ``i`` of ``P`` (n_p x n_runs) equal in all runs."""
     same = np.all(P == P[:, :1], axis=1)
     return tuple((int(i), float(P[i, 0])) for i in np.flatnonzero(same))
+
+
+def run_chunks(f: ca.Function, z0: np.ndarray, n_steps: int,
+               inputs: Callable[[slice], list[np.ndarray]]) -> np.ndarray:
+    """States ``(n_runs, n_steps, n_z)``: ``f`` (one chunk of :data:`CHUNK_STEPS`
+    steps, mapped over the runs) called chunk after chunk.
+
+    ``z0`` is ``(n_z, n_runs)``; ``inputs(sl)`` gives the further inputs of ``f`` for the
+    output steps ``sl`` (always :data:`CHUNK_STEPS` long: the last chunk runs past
+    ``n_steps`` and its extra steps are discarded).
+    """
+    from ..numeric.buffers import call_buffered
+
+    n_z, n_runs = z0.shape
+    n_chunks = -(-n_steps // CHUNK_STEPS)
+    out = np.empty((n_runs, n_chunks * CHUNK_STEPS, n_z))
+    z = z0
+    for c in range(n_chunks):
+        sl = slice(c * CHUNK_STEPS, (c + 1) * CHUNK_STEPS)
+        flat = call_buffered(f, [z, *inputs(sl)], n_z * CHUNK_STEPS * n_runs)
+        block = flat.reshape(n_runs, CHUNK_STEPS, n_z)
+        out[:, sl] = block
+        z = block[:, -1, :].T
+    return out[:, :n_steps]

@@ -19,8 +19,8 @@ import numpy as np
 from ..errors import InputError
 from ..excitation import Excitation
 from ..validation import check_integer
-from .integrators import _parameter_matrix, call_buffered
-from .rk4_step import folded_rhs, rk4_substeps
+from .integrators import _parameter_matrix
+from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks
 from .steps import _n_steps, _positive, _raise_if_nonfinite, check_step
 from .system import System
 from .trajectory import Simulation
@@ -28,13 +28,6 @@ from .trajectory import Simulation
 __all__ = ["simulate_tabulated"]
 
 _CACHE: dict = {}
-
-CHUNK_STEPS = 500
-"""Output steps per compiled call: the step is ``mapaccum``'d over this many steps in C
-(a loop in the generated code, one build for every duration) and the run is a Python
-loop over chunks (a 3-hour run at 0.05 s: 432 calls).  A ``mapaccum`` over the whole
-run instead costs ~50 us of CasADi graph construction per step, more than the step."""
-
 
 def _chunk_function(system: System, substeps: int, h: float, compiled: bool) -> ca.Function:
     """``(z, U, p) -> Z``: :data:`CHUNK_STEPS` output steps (U: one column per step).
@@ -92,22 +85,13 @@ def _integrate(chunk: ca.Function, z0: np.ndarray, U: np.ndarray, P: np.ndarray,
     column (the padded steps are computed and discarded).
     """
     n_runs, n_u, n_steps = U.shape
-    n_z = z0.size
-    n_chunks = -(-n_steps // CHUNK_STEPS)
-    pad = n_chunks * CHUNK_STEPS - n_steps
+    pad = -n_steps % CHUNK_STEPS
     if pad:
         U = np.concatenate([U, np.repeat(U[:, :, -1:], pad, axis=2)], axis=2)
     f = chunk if n_runs == 1 else chunk.map(n_runs, "thread", int(n_threads))
-    out = np.empty((n_runs, n_chunks * CHUNK_STEPS, n_z))
-    z = np.tile(z0[:, None], (1, n_runs))
-    for c in range(n_chunks):
-        sl = slice(c * CHUNK_STEPS, (c + 1) * CHUNK_STEPS)
-        Uc = np.concatenate(list(U[:, :, sl]), axis=1)  # runs side by side
-        flat = call_buffered(f, [z, Uc, P], n_z * CHUNK_STEPS * n_runs)
-        block = flat.reshape(n_runs, CHUNK_STEPS, n_z)
-        out[:, sl] = block
-        z = block[:, -1, :].T
-    return out[:, :n_steps]
+    Z0 = np.tile(z0[:, None], (1, n_runs))
+    return run_chunks(f, Z0, n_steps,
+                      lambda sl: [np.concatenate(list(U[:, :, sl]), axis=1), P])
 
 
 def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excitation, *,

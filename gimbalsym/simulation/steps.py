@@ -132,14 +132,32 @@ class WorkLimits:
     def unlimited(cls) -> WorkLimits:
         return cls(max_substeps=2**62, max_memory_bytes=math.inf, max_steps=math.inf)
 
-    def check(self, *, n_steps: int, n_z: int, n_runs: int, substeps: int = 1) -> None:
-        """Raise :class:`~gimbalsym.errors.InputError` for work beyond the limits."""
+    @staticmethod
+    def memory_estimate(*, n_steps: int, n_z: int, n_runs: int, n_signals: int = 0) -> float:
+        """Estimated peak memory [bytes] of ``n_runs`` sampled runs and their signals.
+
+        Per sample and run: the state four times (chunked solver output, the result
+        array, the run's copy with its initial state, the :class:`Simulation`'s own
+        copy) and ``n_signals`` rows (:func:`signal_rows`: outputs, energies and inputs
+        held by :meth:`Simulation.signals` plus their evaluation's temporaries), 8 bytes
+        each.  Measured (tracemalloc and RSS, ``tests/test_rk4_step.py``): full_gimbal,
+        4 runs, 570 B per sample and run against 790 estimated; one run with its step
+        doubling check 870 B.
+        """
+        return 8.0 * (n_steps + 1) * n_runs * (4 * n_z + n_signals)
+
+    def check(self, *, n_steps: int, n_z: int, n_runs: int, substeps: int = 1,
+              n_signals: int = 0) -> None:
+        """Raise :class:`~gimbalsym.errors.InputError` for work beyond the limits.
+
+        ``n_signals``: the sampled signal rows of each run (:func:`signal_rows`).
+        """
         hint = self.hint
         if substeps > self.max_substeps:
             raise InputError(f"substeps = {substeps} is out of range; valid range "
                              f"[1, {self.max_substeps}] (for a finer step reduce dt; {hint})")
-        # samples are held about three times (solver output, per-run copies, signals)
-        memory = 3.0 * 8.0 * n_z * (n_steps + 1) * n_runs
+        memory = self.memory_estimate(n_steps=n_steps, n_z=n_z, n_runs=n_runs,
+                                      n_signals=n_signals)
         if memory > self.max_memory_bytes:
             raise InputError(
                 f"{n_runs} run(s) of {n_steps:.4g} output steps need about "
@@ -152,6 +170,14 @@ class WorkLimits:
                 f"{steps:.3g} integrator steps ({n_runs} run(s) x {n_steps} output steps x "
                 f"{substeps} substeps) exceed the limit of {self.max_steps:.3g}; shorten the "
                 f"duration, raise dt or use fewer substeps ({hint})")
+
+
+def signal_rows(system: System) -> int:
+    """Sampled rows per run besides the state: the signals (outputs, kinetic and
+    potential energy, inputs) held and once more while they are evaluated, and the
+    excitation channels they are evaluated from."""
+    m = system.model
+    return 2 * (len(m.outputs) + 2 + m.n_u) + len(system.channels)
 
 
 DEFAULT_LIMITS = WorkLimits()

@@ -39,6 +39,10 @@ QUADRATURES: tuple[str, ...] = ("W_base", "W_friction", "W_pto", "W_elec")
 POWER_OUTPUTS: tuple[str, ...] = ("P_base", "P_friction", "P_pto", "P_elec")
 """Model outputs [W] integrated into :data:`QUADRATURES` (same order); any may be absent."""
 
+SAMPLE_BLOCK = 1000
+"""Samples per call of :meth:`System.sampled` (a map over a whole run holds ~1 kB of
+CasADi sparsity and work data per sample and is rebuilt for every run length)."""
+
 
 def _vm(model):
     """The CasADi-VM (SX) version of ``model`` (compiled externals cannot be traced)."""
@@ -229,28 +233,44 @@ class System:
         """``(z, channels, p) -> (y, T, V, u)`` model outputs, energies [J] and inputs."""
         return self._fns["outputs"]
 
-    def sampled(self, name: str, n_samples: int, *, compiled: bool) -> ca.Function:
-        """``outputs`` or ``singularity`` mapped over ``n_samples`` columns (cached).
+    def sampled(self, name: str, z: np.ndarray, channels: np.ndarray, p: np.ndarray, *,
+                compiled: bool) -> list[np.ndarray]:
+        """``outputs`` or ``singularity`` at every column of ``z`` (n_z x n) and
+        ``channels`` (n_channels x n), with one parameter vector ``p``.
 
-        ``compiled``: the function is compiled to C once per system (disk cache of
-        :mod:`gimbalsym.numeric.compile`, about a second) and the map calls it in a C
-        loop; otherwise it runs on the CasADi VM.  The parameter input is one column
-        (broadcast to every sample).
+        Evaluated in blocks of :data:`SAMPLE_BLOCK` columns by one map of the function
+        (cached; the last block padded with its last column): neither the map nor its
+        CasADi work memory grows with the run.  ``compiled``: the function is compiled
+        to C once per system (disk cache of :mod:`gimbalsym.numeric.compile`, about a
+        second); otherwise it runs on the CasADi VM.
+
+        Returns
+        -------
+        list of numpy.ndarray
+            Every output of the function, ``(rows, n)``.
         """
-        key = ("sampled", name, int(n_samples), bool(compiled))
+        from ..numeric.buffers import call_numpy
+
+        key = ("sampled", name, bool(compiled))
         cache = self._fns
         if key not in cache:
             fn = cache[name]
             if compiled:
-                ckey = ("compiled", name)
-                if ckey not in cache:
-                    from ..numeric.compile import compile_functions
+                from ..numeric.compile import compile_functions
 
-                    cache[ckey] = compile_functions(
-                        {name: fn}, f"{name}_{self.model.name}")[0][name]
-                fn = cache[ckey]
-            cache[key] = fn.map(f"{name}_sampled", "serial", int(n_samples), [2], [])
-        return cache[key]
+                fn = compile_functions({name: fn}, f"{name}_{self.model.name}")[0][name]
+            cache[key] = fn.map(f"{name}_sampled", "serial", SAMPLE_BLOCK, [2], [])
+        f = cache[key]
+        n = z.shape[1]
+        pad = -n % SAMPLE_BLOCK
+        if pad:
+            z = np.concatenate([z, np.repeat(z[:, -1:], pad, axis=1)], axis=1)
+            channels = np.concatenate([channels, np.repeat(channels[:, -1:], pad, axis=1)],
+                                      axis=1)
+        blocks = [call_numpy(f, [z[:, k:k + SAMPLE_BLOCK], channels[:, k:k + SAMPLE_BLOCK], p])
+                  for k in range(0, n + pad, SAMPLE_BLOCK)]
+        return [np.concatenate([b[i] for b in blocks], axis=1)[:, :n]
+                for i in range(len(blocks[0]))]
 
     def rhs_of_time(self, excitation: Excitation) -> ca.Function:
         """``(z, t, theta, p) -> zdot`` with the excitation inlined as a CasADi expression."""

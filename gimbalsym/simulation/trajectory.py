@@ -9,7 +9,6 @@ from typing import Any
 import numpy as np
 
 from ..excitation import Excitation
-from ..numeric.buffers import call_numpy
 from .system import POWER_OUTPUTS, QUADRATURES, System
 
 
@@ -111,9 +110,8 @@ class Simulation:
         if "signals" in self._cache:
             return self._cache["signals"]
         chans = self.excitation.values(self.t).T
-        f = self.system.sampled("outputs", self.t.size,
-                                compiled=bool(self.settings.get("compiled", False)))
-        y, T, V, u = call_numpy(f, [self.z.T, chans, self.p])
+        y, T, V, u = self.system.sampled("outputs", self.z.T, chans, self.p,
+                                         compiled=bool(self.settings.get("compiled", False)))
         m = self.system.model
         out = {name: y[i] for i, name in enumerate(m.outputs)}
         out |= {"kinetic": T.ravel(), "potential": V.ravel()}

@@ -24,7 +24,6 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import ModelEvaluationError
-from ..numeric.buffers import call_numpy
 
 AUDIT_TOLERANCE = 1e-2
 """Largest accepted relative energy-audit residual of a trusted run."""
@@ -53,9 +52,8 @@ def singular_state(sim) -> str | None:
     m, system = sim.system.model, sim.system
     chans = sim.excitation.values(sim.t).T
     u = system.selection() @ chans
-    f = system.sampled("singularity", sim.t.size,
-                       compiled=bool(sim.settings.get("compiled", False)))
-    margins = call_numpy(f, [sim.z.T, chans, sim.p])[0]
+    margins = system.sampled("singularity", sim.z.T, chans, sim.p,
+                             compiled=bool(sim.settings.get("compiled", False)))[0]
     from ..numeric.model import _SINGULAR_RTOL, _SINGULARITY_ATOL
 
     bad = ~(np.abs(margins[0]) > _SINGULAR_RTOL)
