@@ -7,7 +7,8 @@ Run from the repository root::
     python benchmarks/bench_irregular.py --json bench.json
 
 Measured, in one run (absolute times are pessimistic on a shared machine; the ratios
-are measured side by side):
+are measured side by side, and the process CPU time of the single-threaded runs is
+reported beside the wall time - it is what a free core would take):
 
 1. The unit of work: ``ship_full_gimbal`` + Cummins memory (Capytaine, coarse panels,
    cached), a model-scale Bretschneider sea (H_s 0.04 m, T_z 1.2 s) at 150 deg with
@@ -97,19 +98,21 @@ def coupled_run(hydro, memory, duration: float, substeps: int = 5, rate=None) ->
     t_exc = time.perf_counter() - t0
     simulate_tabulated(system, exc, duration=10.0, dt=0.05, substeps=substeps,
                        parameters=p)  # compile (cached) outside the timing
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     sim = simulate_tabulated(system, exc, duration=duration, dt=0.05, substeps=substeps,
                              parameters=p)[0]
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     out = {"duration_s": duration, "components": exc.n_components, "substeps": substeps,
            "forces_s": t_exc, "wall_s": wall, "real_time_factor": duration / wall,
+           "cpu_s": cpu, "real_time_factor_cpu": duration / cpu,
            "mean_pto_power_w": _mean_power(sim, duration)}
     if rate is not None:
         n_steps = int(round(duration / 0.05))
         ops = step_operations(folded_rhs(system), substeps, system.n_z) * n_steps
         lim = _flops.limit(ops, rate)
         out |= {"operations": float(ops), "single_core_limit_s": lim,
-                "limit_real_time_factor": duration / lim, "wall_over_limit": wall / lim}
+                "limit_real_time_factor": duration / lim, "wall_over_limit": wall / lim,
+                "cpu_over_limit": cpu / lim}
     return out
 
 
@@ -153,10 +156,11 @@ def batched_realisations(hydro, memory, duration: float = 600.0, n: int = 4) -> 
     for label, kw in (("one_run_per_call", {"batch": False}),
                       ("batched_1_thread", {"batch": True, "n_threads": 1}),
                       ("batched_2_threads", {"batch": True, "n_threads": 2})):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         sims = simulate_tabulated(system, excs, duration=duration, dt=0.05, substeps=5,
                                   parameters=p, **kw)
         out[label + "_s"] = time.perf_counter() - t0
+        out[label + "_cpu_s"] = time.process_time() - c0
         powers[label] = [_mean_power(s, duration) for s in sims]
     out["identical_results"] = all(powers[k] == powers["one_run_per_call"] for k in powers)
     for k in ("batched_1_thread", "batched_2_threads"):

@@ -2,16 +2,22 @@
 models = 192 runs of 60 s, converged RK4: 0.01 s output, 4 substeps) after the
 hydrodynamics are cached, against scipy ``solve_ivp`` on a lambdify'd right-hand side.
 
-(a) gimbalsym: one compiled, mapped RK4 call per (model, configuration) over all 24
-    (frequency, heading) runs (``ship_runs.run_block``; the C build is cached on disk and
-    done once in a warm-up pass that is reported separately), measures and energy audit
-    included.
+(a) gimbalsym: one compiled, mapped RK4 call per chunk of 500 steps per (model,
+    configuration) over all 24 (frequency, heading) runs (``ship_runs.run_block``; the
+    configuration's parameters folded, the frequency's hydrodynamic coefficients
+    inputs), measures, energy audit and trust checks included.  A first pass over the
+    whole grid builds (or loads from the disk cache) the C and is reported separately
+    as the warm-up; the second pass is timed.
 (b) baseline: ``sympy.lambdify`` of the same generated mass matrix and forcing (built on
     sympy symbols, ``cse=True``), ``M^-1 f`` by ``numpy.linalg.solve`` in the right-hand
     side, ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6, atol 1e-9), on a representative
     subset (``--baseline-runs`` runs of each coupled model, pendulum free with PTO - the
     locked/bare runs are cheaper) scaled linearly to the 192 runs.
+(c) the single-core operation-count limit of (a)'s integration (``benchmarks/_flops.py``:
+    CasADi instruction count of every block's RK4 step x steps x runs / a single-core
+    rate of compiled straight-line code measured in the same run) and ``wall / limit``.
 
+Absolute times are pessimistic on a shared machine (the ratios are measured side by side).
 Run: ``python benchmarks/bench_ship_campaign.py [--baseline-runs 2] [--json out.json]``.
 Not a timed test.
 """
@@ -29,7 +35,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 os.environ.setdefault("GIMBALSYM_CACHE_DIR", str(Path.home() / ".cache" / "gimbalsym"))
+
+import _flops  # noqa: E402
 
 from gimbalsym.simulation.ship_configs import run_spec  # noqa: E402
 from gimbalsym.simulation.ship_runs import run_block, spec_system  # noqa: E402
@@ -43,22 +52,42 @@ CONFIGS = ("bare", "locked", "free", "pto")
 N_RUNS = 8 * 3 * len(CONFIGS) * len(MODELS)
 
 
+def _grid(s: ShipCampaignSettings, hydro) -> dict:
+    return {(m, c): run_block(run_spec(m, c), hydro, s, s.frequencies_hz, histories=False)
+            for m in MODELS for c in CONFIGS}
+
+
+def grid_operations(s: ShipCampaignSettings, hydro) -> float:
+    """RK4 operations of the grid: every block's step (its folded right-hand side) x
+    output steps x runs."""
+    from gimbalsym.simulation.rk4_step import folded_rhs, shared_entries, step_operations
+    from gimbalsym.simulation.ship_runs import _excitations
+
+    pairs = [(f, h) for f in s.frequencies_hz for h in s.headings_deg]
+    n_steps = int(round(s.duration / s.dt))
+    total = 0.0
+    for m in MODELS:
+        for c in CONFIGS:
+            spec = run_spec(m, c)
+            system = spec_system(spec)
+            excs, params = _excitations(spec, hydro, s, pairs)
+            P = np.array([system.parameter_vector(p) for p in params]).T
+            ops = step_operations(folded_rhs(system, shared_entries(P)), s.substeps,
+                                  system.n_z)
+            total += float(ops) * n_steps * len(pairs)
+    return total
+
+
 def bench_gimbalsym(s: ShipCampaignSettings, hydro) -> dict:
-    """Warm-up (C build, cached) on one frequency, then the whole grid timed."""
+    """Warm-up pass over the whole grid (C builds, cached on disk), then the grid timed."""
     t0 = time.perf_counter()
-    for m in MODELS:
-        for c in CONFIGS:
-            run_block(run_spec(m, c), hydro, s, s.frequencies_hz[:1], histories=False)
+    _grid(s, hydro)
     warm = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    out = {}
-    for m in MODELS:
-        for c in CONFIGS:
-            out[(m, c)] = run_block(run_spec(m, c), hydro, s, s.frequencies_hz,
-                                    histories=False)
-    elapsed = time.perf_counter() - t0
+    t0, c0 = time.perf_counter(), time.process_time()
+    out = _grid(s, hydro)
+    elapsed, cpu = time.perf_counter() - t0, time.process_time() - c0
     closure = max(float(out[("ship_full_gimbal", c)]["energy_closure"].max()) for c in CONFIGS)
-    return {"seconds": elapsed, "warmup_seconds": warm, "runs": N_RUNS,
+    return {"seconds": elapsed, "cpu_seconds": cpu, "warmup_seconds": warm, "runs": N_RUNS,
             "full_model_max_energy_closure": closure, "results": out}
 
 
@@ -130,11 +159,20 @@ def main() -> None:
     t_hydro = time.perf_counter() - t0
     a = bench_gimbalsym(s, hydro)
     b = bench_scipy(s, hydro, args.baseline_runs)
+    rate = _flops.reference_rate()
+    ops = grid_operations(s, hydro)
+    limit = _flops.limit(ops, rate)
     report = {"grid_runs": N_RUNS, "hydro_source": hydro.source, "hydro_seconds": t_hydro,
-              "gimbalsym_seconds": a["seconds"], "gimbalsym_warmup_seconds": a["warmup_seconds"],
+              "gimbalsym_seconds": a["seconds"], "gimbalsym_cpu_seconds": a["cpu_seconds"],
+              "gimbalsym_warmup_seconds": a["warmup_seconds"],
               "full_model_max_energy_closure": a["full_model_max_energy_closure"],
               "scipy_seconds_scaled": b["seconds"], "scipy": b["per_model"],
               "speedup": b["seconds"] / a["seconds"], "goal_seconds": 2.0,
+              "rk4_operations": ops, "single_core_rate": rate,
+              "single_core_limit_seconds": limit,
+              "wall_over_single_core_limit": a["seconds"] / limit,
+              "cpu_over_single_core_limit": a["cpu_seconds"] / limit,
+              "threads": args.threads,
               "cpu_count": os.cpu_count()}
     print(json.dumps(report, indent=2))
     if args.json:
