@@ -34,7 +34,9 @@ HYDRO_SOURCES: tuple[str, ...] = ("auto", "capytaine", "analytic")
 
 #: Converged RK4 for the ship grid: 0.01 s output, 4 substeps (2.5 ms internal step;
 #: halving it changes pendulum RMS, transfer functions and P_thesis by < 2e-4 relative,
-#: measured on the full model at 0.8-0.9 Hz; docs/ship_coupled.md).
+#: measured on the full model at 0.8-0.9 Hz; over the whole grid the full model's
+#: measures by <= 5e-5 (audit 7e-7), the thesis model's free runs by up to 5e-4;
+#: docs/ship_coupled.md).
 SHIP_SUBSTEPS = 4
 
 
