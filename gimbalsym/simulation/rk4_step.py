@@ -6,8 +6,9 @@ here.  The step is an MX graph of ``4 substeps`` calls of one SX right-hand-side
 function (with the parameters that are the same in every run folded in as constants)
 instead of ``4 substeps`` inlined copies of it: the generated C holds the right-hand
 side once, so the C build takes about a second instead of minutes (ship_full_gimbal,
-4 sub-steps: 1 s instead of 172 s), and the arithmetic is the same (bit-identical
-trajectories, ``tests/test_rk4_step.py``).
+4 sub-steps: 1 s instead of 172 s), and the arithmetic is the same (a 60 s
+ship_full_gimbal run was bit-identical to the former unrolled graph; tested against a
+plain RK4 loop in ``tests/test_rk4_step.py``).
 """
 
 from __future__ import annotations
