@@ -110,8 +110,8 @@ class Simulation:
         if "signals" in self._cache:
             return self._cache["signals"]
         chans = self.excitation.values(self.t).T
-        f = self.system.outputs.map(self.t.size)
-        y, T, V, u = (np.asarray(a) for a in f(self.z.T, chans, self.p))
+        y, T, V, u = self.system.sampled("outputs", self.z.T, chans, self.p,
+                                         compiled=bool(self.settings.get("compiled", False)))
         m = self.system.model
         out = {name: y[i] for i, name in enumerate(m.outputs)}
         out |= {"kinetic": T.ravel(), "potential": V.ravel()}

@@ -50,8 +50,10 @@ def energy_closure(sim) -> float:
 def singular_state(sim) -> str | None:
     """The first sampled state at a singularity of the model (message), else ``None``."""
     m, system = sim.system.model, sim.system
-    u = (system.selection() @ sim.excitation.values(sim.t).T)
-    margins = np.asarray(m.singularity.map(sim.t.size)(sim.x.T, u, sim.p))
+    chans = sim.excitation.values(sim.t).T
+    u = system.selection() @ chans
+    margins = system.sampled("singularity", sim.z.T, chans, sim.p,
+                             compiled=bool(sim.settings.get("compiled", False)))[0]
     from ..numeric.model import _SINGULAR_RTOL, _SINGULARITY_ATOL
 
     bad = ~(np.abs(margins[0]) > _SINGULAR_RTOL)
