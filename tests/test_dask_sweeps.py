@@ -167,6 +167,11 @@ def test_bem_frequencies_on_the_cluster_equal_one_machine(on_cluster):
     here = solve_ship_raos(**ship)
     there = solve_ship_raos(**ship, executor=on_cluster,
                             progress=lambda done, total: calls.append((done, total)))
+    # Capytaine's sums are not bit-reproducible across process states (the off-diagonal
+    # round-off of a symmetric hull, ~1e-16 of the matrix, depends on what the process solved
+    # before), so the BEM set is compared to round-off of its largest entry.
     for name in ("added_mass", "radiation_damping", "excitation_force", "rao"):
-        assert np.array_equal(here[name].values, there[name].values), name
+        a, b = here[name].values, there[name].values
+        scale = np.max(np.abs(a))
+        assert np.allclose(a, b, rtol=1e-12, atol=1e-13 * scale), name
     assert calls[0][0] == 0 and calls[-1][0] == calls[-1][1] and len(calls) == 3
