@@ -6,11 +6,12 @@ Run: ``python benchmarks/bench_pto.py [--model full_gimbal] [--repeats 5] [--job
 Reports
 
 * the single-point ``gimbalsym optimise-pto --model full_gimbal --freq-hz 0.9
-  --heading-deg 45 --amplitude 0.01 --starts 1 --no-verify`` call (NLP + check plot,
-  each run a fresh process, after one warm-up run each) against the named baseline
-  ``BASELINE`` - the implementation before the pto split (``optimise.py`` and
-  ``maps.power_curves`` at that commit, loaded from git) - in the same run: median wall
-  and CPU time and their ratio (goal: <= 3 s wall when warm),
+  --base-angle-deg 45 --amplitude-m 0.01 --starts 1 --no-verify --out DIR`` call (NLP,
+  check curves, netCDF and check plot; each run a fresh process) against the named
+  baseline ``BASELINE_CLI`` - the same command on the package as it was at that commit
+  (extracted with ``git archive``) - in the same run, the two interleaved, after one
+  warm-up run each: median wall and CPU time over ``--repeats`` (>= 5) runs and their
+  ratio (goal of issue 8: <= 3 s wall when warm),
 * the NLP build time (symbolic collocation problem + IPOPT set-up, once per problem),
 * one nonlinear NLP per operating point (full_gimbal, 0.9 Hz, 45 deg, X_o = 10 mm and
   0.8 Hz, 30 deg): median solve time and IPOPT iterations, cold and warm-started from
@@ -18,8 +19,10 @@ Reports
 * the 8 x 7 Table 5.2 map (goal <= 60 s on 2 cores), with and without warm starts
   across neighbouring frequencies, serial and with ``--jobs`` worker processes.
 
-Timings depend on machine load (CPU time much less than wall time); IPOPT/MUMPS are
-single-threaded here (set ``OMP_NUM_THREADS=1`` when other jobs share the cores).
+Timings depend on machine load: on shared cores the wall time is pessimistic and the
+CPU time (user + system of the child process) the steadier figure; the ratio of two
+interleaved medians is what to compare.  IPOPT/MUMPS are single-threaded here (set
+``OMP_NUM_THREADS=1`` when other jobs share the cores).
 """
 
 from __future__ import annotations
@@ -32,71 +35,51 @@ import time
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 
-#: Commit whose ``gimbalsym/pto/optimise.py`` (the 1,106-line module, with the excitation
-#: call sites of the ``excite`` branch) and ``maps.power_curves`` are the baseline.
-BASELINE = "edda25b"
+#: The package before the single-point speed-up of issue 8 (check curves by CasADi
+#: Newton with a tangent predictor on fewer points, no xarray/dask for the small netCDF,
+#: no pyplot): the baseline of the single-point call.
+BASELINE_CLI = "fadcabd"
 
-_SINGLE_ARGS = ["--model", "full_gimbal", "--freq-hz", "0.9", "--heading-deg", "45",
-                "--amplitude", "0.01", "--starts", "1", "--no-verify"]
-
-_CURRENT = """
-import sys
-from gimbalsym.cli import main
-sys.exit(main(["optimise-pto", *{args!r}, "--out", {out!r}]))
-"""
-
-# The baseline's CLI path (cli/optimise_pto.py run() before the split), on the old modules.
-_BASELINE = """
-import importlib.util, subprocess, sys, pathlib
-import gimbalsym.pto
-root, out = {root!r}, pathlib.Path({out!r})
-def load(name, path, text):
-    p = out / (name + ".py"); p.write_text(text)
-    spec = importlib.util.spec_from_file_location("gimbalsym.pto." + name, p)
-    mod = importlib.util.module_from_spec(spec); sys.modules[spec.name] = mod
-    spec.loader.exec_module(mod); return mod
-show = lambda f: subprocess.run(["git", "-C", root, "show", "{rev}:" + f], check=True,
-                                capture_output=True, text=True).stdout
-opt = load("_baseline_optimise", "optimise", show("gimbalsym/pto/optimise.py"))
-maps = load("_baseline_maps", "maps", show("gimbalsym/pto/maps.py").replace(
-    "from .optimise import", "from ._baseline_optimise import"))
-import gimbalsym
-model = gimbalsym.load_model("full_gimbal")
-prob = opt.PTOProblem(model, pto="linear", objective="mechanical", limits=opt.Limits(),
-                      friction_width=0.05, n_intervals=40)
-res = prob.solve(opt.Scenario(frequency_hz=0.9, amplitude=0.01, heading_deg=45.0),
-                 verify=False, n_starts=1)
-maps.plot_power_curves(maps.power_curves(model, res), res, path=str(out / "base.png"))
-print(res.report())
-"""
+_SINGLE_ARGS = ["optimise-pto", "--model", "full_gimbal", "--freq-hz", "0.9",
+                "--base-angle-deg", "45", "--amplitude-m", "0.01", "--starts", "1",
+                "--no-verify"]
 
 
 def _single_point_bench(repeats: int) -> list[tuple[str, float, float]]:
-    """Median wall and CPU time [s] of the single-point call, baseline and current."""
+    """Median wall and CPU time [s] of the single-point call: baseline and current,
+    interleaved, each in a fresh process, after one warm-up run each."""
     import resource
     import subprocess
     import sys
     import tempfile
     from pathlib import Path
 
-    root = str(Path(__file__).resolve().parents[1])
-    rows = []
+    root = Path(__file__).resolve().parents[1]
     with tempfile.TemporaryDirectory() as tmp:
-        code = {"baseline " + BASELINE: _BASELINE.format(root=root, out=tmp, rev=BASELINE),
-                "current": _CURRENT.format(args=_SINGLE_ARGS, out=tmp)}
-        for name, src in code.items():
-            walls, cpus = [], []
-            for k in range(repeats + 1):  # the first run warms the caches
+        base = Path(tmp) / "baseline"
+        base.mkdir()
+        archive = subprocess.run(["git", "-C", str(root), "archive", BASELINE_CLI,
+                                  "gimbalsym", "generated"], check=True,
+                                 capture_output=True).stdout
+        subprocess.run(["tar", "-x", "-C", str(base)], input=archive, check=True)
+        runs = {f"baseline {BASELINE_CLI}": str(base), "current": str(root)}
+        times: dict[str, tuple[list[float], list[float]]] = {k: ([], []) for k in runs}
+        for k in range(repeats + 1):  # the first round warms the caches
+            for name, path in runs.items():
+                env = dict(os.environ, PYTHONPATH=path)
                 r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
                 t0 = time.perf_counter()
-                subprocess.run([sys.executable, "-c", src], check=True, capture_output=True)
+                subprocess.run([sys.executable, "-m", "gimbalsym", *_SINGLE_ARGS, "--out",
+                                str(Path(tmp) / name.split()[0])], check=True,
+                               capture_output=True, env=env, cwd=tmp)
                 wall = time.perf_counter() - t0
                 r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
                 if k:
-                    walls.append(wall)
-                    cpus.append(r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime)
-            rows.append((name, statistics.median(walls), statistics.median(cpus)))
-    return rows
+                    times[name][0].append(wall)
+                    times[name][1].append(r1.ru_utime - r0.ru_utime + r1.ru_stime
+                                          - r0.ru_stime)
+    return [(name, statistics.median(w), statistics.median(c))
+            for name, (w, c) in times.items()]
 
 
 def _point_bench(model_name: str, repeats: int) -> list[tuple[str, float, float, int]]:
@@ -158,7 +141,7 @@ def main() -> None:
     ap.add_argument("--skip-nlp", action="store_true")
     ap.add_argument("--markdown", action="store_true")
     args = ap.parse_args()
-    single = _single_point_bench(max(1, min(args.repeats, 3)))
+    single = _single_point_bench(max(5, args.repeats))
     base, cur = single[0], single[-1]
     if args.markdown:
         print("| single-point optimise-pto | wall [s] | CPU [s] |\n|---|---|---|")

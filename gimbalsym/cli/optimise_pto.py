@@ -229,9 +229,12 @@ def result_json(d: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def _result_dataset(res, curves) -> Any:
+def _save_result(res, curves, path: Path) -> None:
+    """The single point's netCDF: check curves (points flagged, never dropped) and the
+    optimum as attributes (written without xarray: see ``save_netcdf_arrays``)."""
     import numpy as np
-    import xarray as xr
+
+    from ..simulation.results import save_netcdf_arrays
 
     data: dict[str, Any] = {}
     for axis, c in curves.items():
@@ -240,7 +243,7 @@ def _result_dataset(res, curves) -> Any:
                                         {"units": c.variable.unit})
         data[f"curve_power_{axis}"] = (dim, np.asarray(c.power, float), {"units": "W"})
         # points the continuation did not reach are kept and flagged, never dropped
-        data[f"curve_converged_{axis}"] = (dim, np.asarray(c.converged, np.int8))
+        data[f"curve_converged_{axis}"] = (dim, np.asarray(c.converged, np.int8), {})
     attrs: dict[str, Any] = {
         "model": res.model_name, "pto": res.pto, "objective": res.objective,
         "status": res.status, "feasible": int(res.feasible), "success": int(res.success),
@@ -248,7 +251,7 @@ def _result_dataset(res, curves) -> Any:
         "stability": str(res.stability), "source": "gimbalsym optimise-pto"}
     for k, v in dict(res.design).items():
         attrs[f"design_{k}"] = float(v)
-    return xr.Dataset(data, attrs=attrs)
+    save_netcdf_arrays(data, attrs, path)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -275,7 +278,7 @@ def run(args: argparse.Namespace) -> int:
         stem = f"pto_power_{args.model}_{f_hz:g}Hz_{mu:g}deg"
         nc, png = out / f"{stem}.nc", out / f"{stem}.png"
         curves = power_curves(model, res, problem=prob)
-        _atomic_netcdf(_result_dataset(res, curves), nc)
+        _save_result(res, curves, nc)
         plot_power_curves(curves, res, path=str(png))
         files = [str(nc), str(png)]
     if args.json:

@@ -34,10 +34,14 @@ if TYPE_CHECKING:
 
 __all__ = ["CheckCurve", "ShootingCheck", "check_curves", "plot_check_curves"]
 
-#: Design values of a curve relative to an interior optimum (both sides).
-CURVE_FACTORS = (0.25, 0.4, 0.6, 0.8, 0.9, 1.12, 1.25, 1.6, 2.5, 4.0)
+#: Design values of a curve relative to an interior optimum: three on each side, two of
+#: them beyond a factor 2 (the power falls off on both sides of a resonant optimum
+#: within +-20 %, so fewer points far out and two close in).
+CURVE_FACTORS = (0.25, 0.45, 0.8, 1.25, 2.2, 4.0)
 #: ... and relative to a reference value when the optimum sits on the lower bound.
-BOUND_FACTORS = (0.02, 0.05, 0.1, 0.2, 0.4, 0.7, 1.0, 1.5)
+BOUND_FACTORS = (0.05, 0.2, 0.5, 1.0, 1.5)
+#: Halvings of a continuation step allowed when Newton fails to reach the next point.
+SUBSTEPS = 2
 
 
 @dataclass(frozen=True)
@@ -221,15 +225,43 @@ def _continue(problem: PTOProblem, d_opt: np.ndarray, i: int, vals: np.ndarray,
               ws: list[Any]) -> list[int]:
     """Newton continuation of the periodic orbit along ``vals[order]`` from ``start``;
     fills ``ws`` and returns the indices left unsolved after the first failure."""
-    prev = start
+    prev, v_prev = start, float(start[i])
     for n_done, k in enumerate(order):
-        d = d_opt.copy()
-        d[i] = vals[k]
-        w, ok = problem.transcription.periodic_states(d, pnlp, prev, jac_g)
-        if not ok:
+        w = _reach(problem, d_opt, i, v_prev, float(vals[k]), prev, pnlp, jac_g, SUBSTEPS)
+        if w is None:
             return list(order[n_done:])
         ws[k] = prev = w
+        v_prev = float(vals[k])
     return []
+
+
+def _reach(problem: PTOProblem, d_opt: np.ndarray, i: int, v_from: float, v_to: float,
+           w_from: np.ndarray, pnlp: np.ndarray, jac_g: Any, depth: int
+           ) -> np.ndarray | None:
+    """The orbit at design value ``v_to`` by Newton from the orbit ``w_from`` at
+    ``v_from``; when Newton fails, through the midpoint (``depth`` halvings of the step
+    at most): the curve's points stay few, the continuation's steps small where the
+    orbit changes fast.  ``None``: the branch is lost."""
+    tr = problem.transcription
+    d = d_opt.copy()
+    d[i] = v_to
+    guess = w_from.copy()
+    try:  # tangent predictor: the states' first-order change with the design
+        off = tr.n_design + tr.n_slack
+        guess[off:off + tr.n_states * tr.n_scenarios] += (
+            tr.orbit_tangent(w_from, pnlp, jac_g)[:, i] * (v_to - v_from))
+    except RuntimeError:  # a fold: no tangent, Newton from the orbit itself
+        pass
+    w, ok = tr.periodic_states(d, pnlp, guess, jac_g)
+    if ok:
+        return w
+    if depth == 0 or v_from == v_to:
+        return None
+    mid = 0.5 * (v_from + v_to)
+    w_mid = _reach(problem, d_opt, i, v_from, mid, w_from, pnlp, jac_g, depth - 1)
+    if w_mid is None:
+        return None
+    return _reach(problem, d_opt, i, mid, v_to, w_mid, pnlp, jac_g, depth - 1)
 
 
 def _settled_start(problem: PTOProblem, scenarios: Sequence[Any], design: np.ndarray
@@ -297,13 +329,17 @@ def plot_check_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
     -------
     matplotlib.figure.Figure
     """
-    import matplotlib.pyplot as plt
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
     from matplotlib.ticker import FuncFormatter, NullFormatter
 
-    # Fixed margins instead of tight_layout (which cost more than the curves themselves).
+    # No pyplot (its import and figure manager cost more than the figure); fixed
+    # margins instead of tight_layout (which cost more than the curves themselves).
     n = len(curves)
-    fig, axs = plt.subplots(1, n, figsize=(5.2 * n, 4.0), squeeze=False)
+    fig = Figure(figsize=(5.2 * n, 4.0))
+    FigureCanvasAgg(fig)
+    axs = fig.subplots(1, n, squeeze=False)
     fig.subplots_adjust(left=0.11 / n ** 0.5, right=0.98, bottom=0.13, top=0.88,
                         wspace=0.3)
     for ax, (name, c) in zip(axs[0], curves.items()):

@@ -202,8 +202,7 @@ class Transcription:
         self.post = ca.Function("pto_post", [w, p], [J, *means])
         self.torques = ca.Function("pto_torques", [w, p], torques)
         self.constraints = ca.Function("pto_g", [w, p], [self.nlp["g"]])
-        self._eq_rows: np.ndarray | None = None
-        self._jac_sel: Any = None
+        self._newton: tuple[ca.Function, ca.Function] | None = None
 
     # -- pieces ---------------------------------------------------------------------------
     def _parameter_function(self, derived) -> ca.Function:
@@ -284,10 +283,38 @@ class Transcription:
             v = max(v, np.max(lbx - w, initial=0.0), np.max(w - ubx, initial=0.0))
         return float(v)
 
+    def _newton_functions(self, jac_g: Any) -> tuple[ca.Function, ca.Function]:
+        """``(w, p) -> (r, dz, dX/dd)``: residual of the collocation equations, the
+        Newton step in the states and the states' tangent to the design (one sparse LU,
+        CSparse); ``(w, p) -> r``: the residual alone.  Built once from the solver's
+        ``nlp_jac_g`` (no new derivatives)."""
+        if self._newton is None:
+            nd, ns = self.n_design, self.n_slack
+            n_x = self.n_states * self.n_scenarios
+            eq = np.flatnonzero((self.lbg == 0) & (self.ubg == 0)).tolist()
+            cols = list(range(nd + ns, nd + ns + n_x))
+            w = ca.MX.sym("w", self.nlp["x"].shape[0])
+            p = ca.MX.sym("p", self.nlp["p"].shape[0])
+            g, jac = jac_g(w, p)
+            r = g[eq]
+            sol = ca.solve(jac[eq, cols], -ca.horzcat(r, jac[eq, list(range(nd))]),
+                           "csparse")
+            self._newton = (ca.Function("pto_orbit_newton", [w, p],
+                                        [r, sol[:, 0], sol[:, 1:]]),
+                            ca.Function("pto_orbit_residual", [w, p],
+                                        [self.constraints(w, p)[eq]]))
+        return self._newton
+
+    def orbit_tangent(self, w: np.ndarray, pnlp: np.ndarray, jac_g: Any) -> np.ndarray:
+        """Derivative of the periodic states to the design at the orbit ``w``,
+        ``(n_states n_scenarios, n_design)`` (a continuation predictor); raises
+        ``RuntimeError`` at a fold (singular collocation Jacobian)."""
+        return np.asarray(self._newton_functions(jac_g)[0](w, pnlp)[2])
+
     def periodic_states(self, design: np.ndarray, pnlp: np.ndarray, w_guess: np.ndarray,
-                        jac_g: Any, *, tol: float = 1e-9, max_iter: int = 30
+                        jac_g: Any, *, tol: float = 1e-9, max_iter: int = 12
                         ) -> tuple[np.ndarray, bool]:
-        """Solve the collocation equations alone for a fixed design (Newton).
+        """Solve the collocation equations alone for a fixed design (damped Newton).
 
         Parameters
         ----------
@@ -300,7 +327,9 @@ class Transcription:
         jac_g
             The solver's ``nlp_jac_g`` function ``(x, p) -> (g, dg/dx)``.
         tol, max_iter
-            Residual tolerance (max-norm) and Newton iterations allowed.
+            Residual tolerance (max-norm) and Newton iterations allowed (from a
+            neighbouring orbit Newton converges quadratically in 3-5; more means the
+            branch was lost).
 
         Returns
         -------
@@ -308,50 +337,37 @@ class Transcription:
             Decision vector (this design, zero slacks, the periodic states) and whether
             Newton converged.  Used for the power-versus-design check curves.
         """
-        from scipy.sparse import csc_matrix
-        from scipy.sparse.linalg import splu
-
+        newton, residual = self._newton_functions(jac_g)
         nd, ns = self.n_design, self.n_slack
-        n_x = self.n_states * self.n_scenarios
-        if self._eq_rows is None:  # Jacobian entries of the collocation equations in X
-            eq = np.flatnonzero((self.lbg == 0) & (self.ubg == 0))
-            rows, cols = (np.asarray(v) for v in jac_g.sparsity_out(1).get_triplet())
-            pos = np.full(self.lbg.size, -1)
-            pos[eq] = np.arange(eq.size)
-            keep = (pos[rows] >= 0) & (cols >= nd + ns) & (cols < nd + ns + n_x)
-            self._eq_rows = eq
-            self._jac_sel = (np.flatnonzero(keep), pos[rows[keep]], cols[keep] - nd - ns)
-        eq = self._eq_rows
-        sel, r_idx, c_idx = self._jac_sel
+        xs = slice(nd + ns, nd + ns + self.n_states * self.n_scenarios)
         w = np.concatenate([design, np.zeros(ns), w_guess[nd + ns:]])
-        xs = slice(nd + ns, nd + ns + n_x)
 
-        def residual(wv):
-            r = np.asarray(self.constraints(wv, pnlp)).ravel()[eq]
-            return r, (float(np.abs(r).max()) if np.all(np.isfinite(r)) else np.inf)
+        def norm(r: Any) -> float:
+            r = np.asarray(r).ravel()
+            return float(np.abs(r).max()) if np.all(np.isfinite(r)) else np.inf
 
-        r, res = residual(w)
+        res = norm(residual(w, pnlp))
         for _ in range(max_iter):
             if res < tol:
                 return w, True
             if not np.isfinite(res):
                 return w, False
-            _, jac = jac_g(w, pnlp)
-            data = np.asarray(jac.nonzeros())[sel]
-            A = csc_matrix((data, (r_idx, c_idx)), shape=(eq.size, n_x))
             try:
-                dz = splu(A).solve(-r)
+                _, dz, _ = newton(w, pnlp)
             except RuntimeError:  # singular: a fold of the periodic-orbit branch
+                return w, False
+            dz = np.asarray(dz).ravel()
+            if not np.all(np.isfinite(dz)):
                 return w, False
             # Damped Newton: halve the step until the residual decreases.
             for _halving in range(6):
                 trial = w.copy()
                 trial[xs] += dz
-                r_t, res_t = residual(trial)
+                res_t = norm(residual(trial, pnlp))
                 if res_t < res:
                     break
                 dz *= 0.5
             else:
                 return w, False
-            w, r, res = trial, r_t, res_t
+            w, res = trial, res_t
         return w, res < tol

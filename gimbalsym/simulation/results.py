@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import os
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -173,6 +174,58 @@ def save_netcdf(ds: Any, path: str | os.PathLike) -> Path:
            if np.issubdtype(ds[v].dtype, np.number)}
     engine = _engine()
     return atomic_write(path, lambda p: ds.to_netcdf(p, engine=engine, encoding=enc))
+
+
+def save_netcdf_arrays(variables: Mapping[str, tuple[tuple[str, ...], np.ndarray,
+                                                       Mapping[str, str]]],
+                       attrs: Mapping[str, Any], path: str | os.PathLike) -> Path:
+    """Save a few plain arrays as netCDF-4 (zlib-compressed), atomically, without xarray.
+
+    The same file as :func:`save_netcdf` of the equivalent ``xarray.Dataset`` (read it
+    back with :func:`load_netcdf`), for a small result of a short command: importing
+    xarray (and the dask it loads) costs more than such a command's computation.
+
+    Parameters
+    ----------
+    variables
+        Name -> ``(dims, values, attrs)``; each dimension is created from the first
+        variable that uses it.
+    attrs
+        Global attributes (numbers or strings).
+    path
+        Output file.
+
+    Raises
+    ------
+    InsufficientSpaceError
+        The disk cannot take the (uncompressed) arrays; nothing is written.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    arrays = {k: (dims, np.asarray(v), dict(a)) for k, (dims, v, a) in variables.items()}
+    check_free_space(path.parent, sum(v.nbytes for _, v, _ in arrays.values()) + 2**20,
+                     str(path))
+    if _engine() == "netcdf4":
+        from netCDF4 import Dataset
+    else:
+        from h5netcdf.legacyapi import Dataset
+
+    def write(p: Path) -> None:
+        with Dataset(str(p), "w") as nc:
+            for name, (dims, values, var_attrs) in arrays.items():
+                for dim, n in zip(dims, values.shape, strict=True):
+                    if dim not in nc.dimensions:
+                        nc.createDimension(dim, n)
+                fill = {"fill_value": np.nan} if values.dtype.kind == "f" else {}
+                var = nc.createVariable(name, values.dtype, dims, zlib=True, complevel=4,
+                                        **fill)
+                var[...] = values
+                for key, value in var_attrs.items():
+                    var.setncattr(key, value)
+            for key, value in attrs.items():
+                nc.setncattr(key, value)
+
+    return atomic_write(path, write)
 
 
 def load_netcdf(path: str | os.PathLike) -> Any:
