@@ -85,9 +85,7 @@ class PhasorExcitation(Excitation):
         return np.stack([a * c - b * s for a, b in zip(re, im, strict=True)], axis=1)
 
     def expression(self, t: Any, theta: Any) -> Any:
-        w, re, im = self._split(theta)
-        c, s = ca.cos(w * t), ca.sin(w * t)
-        return ca.vertcat(*[a * c - b * s for a, b in zip(re, im, strict=True)])
+        return _phasor_expression(t, theta, len(self.channels))
 
     def expression_grid(self, t: Any, theta: Any, step: float, n: int) -> list[Any]:
         """Channels at ``t + k * step`` by rotating one (cos, sin) pair."""
@@ -99,6 +97,13 @@ class PhasorExcitation(Excitation):
             out.append(ca.vertcat(*[a * c - b * s for a, b in zip(re, im, strict=True)]))
             c, s = c * cd - s * sd, s * cd + c * sd
         return out
+
+
+def _phasor_expression(t: Any, theta: Any, n: int) -> Any:
+    """``Re(S_c e^{i omega t})`` for ``theta = [omega, Re S, Im S]`` of ``n`` channels."""
+    w = theta[0]
+    c, s = ca.cos(w * t), ca.sin(w * t)
+    return ca.vertcat(*[theta[1 + k] * c - theta[1 + n + k] * s for k in range(n)])
 
 
 @dataclass(frozen=True, eq=False)
@@ -146,6 +151,15 @@ class RegularWaveForces(PhasorExcitation):
     @property
     def channel_units(self) -> dict[str, str]:
         return dict(_WAVE_UNITS)
+
+    #: Length of the family vector ``theta = [omega, Re F3..F5, Im F3..F5]``.
+    family_size = 1 + 2 * len(WAVE_FORCE_CHANNELS)
+
+    @staticmethod
+    def family_expression(t: Any, theta: Any) -> Any:
+        """``F3, F4, F5`` at time ``t`` [s] for a (symbolic) family vector ``theta``
+        (CasADi; the operating point of an NLP as a parameter)."""
+        return _phasor_expression(t, theta, len(WAVE_FORCE_CHANNELS))
 
     @property
     def omega(self) -> float:

@@ -166,7 +166,7 @@ def check_curves(problem: PTOProblem, result: PTOOptimum, *,
     tr = problem.transcription
     jac_g = problem._solver(False).get_function("nlp_jac_g")
     scs = result.scenarios
-    pnlp = tr.nlp_parameters(scs, problem.fixed_parameters)
+    pnlp = tr.nlp_parameters(scs, problem.fixed_for(scs))
     w_opt = _state_vector(problem, result)
     d_opt = w_opt[:tr.n_design].copy()
     p_opt = float(tr.post(w_opt, pnlp)[0])
@@ -190,7 +190,7 @@ def check_curves(problem: PTOProblem, result: PTOOptimum, *,
                 # where the linear response is a good guess, onto the other branch
                 d = d_opt.copy()
                 d[i] = vals[lost[-1]]
-                guess = initial_point(tr, scs, d, problem.fixed_parameters, max_angle_deg=None)
+                guess = initial_point(tr, scs, d, problem.fixed_for(scs), max_angle_deg=None)
                 rest = _continue(problem, d_opt, i, vals, lost[::-1], guess, pnlp, jac_g, ws)
                 if rest == lost[::-1]:  # the linear response is no start either: settle
                     guess = _settled_start(problem, scs, d)
@@ -272,7 +272,7 @@ def _settled_start(problem: PTOProblem, scenarios: Sequence[Any], design: np.nda
     from ..linear.floquet import periodic_orbit
 
     tr = problem.transcription
-    pvec = tr.parameter_vector(design, problem.fixed_parameters)
+    pvec = tr.parameter_vector(design, problem.fixed_for(scenarios))
     xs = []
     for sc in scenarios:
         orb = periodic_orbit(problem.model, pvec, excitation=sc.excitation,
@@ -293,7 +293,7 @@ def _shoot(problem: PTOProblem, scenarios: Sequence[Any], w: np.ndarray, value: 
 
     tr, model = problem.transcription, problem.model
     design = w[:tr.n_design]
-    pvec = tr.parameter_vector(design, problem.fixed_parameters)
+    pvec = tr.parameter_vector(design, problem.fixed_for(scenarios))
     key = objective_output(problem.objective)
     states = tr.states(w)
     total = wsum = 0.0

@@ -41,7 +41,7 @@ def assemble_result(problem: Any, w: np.ndarray, pnlp: np.ndarray,
     lo, hi = problem.design_bounds()
     dv = np.clip(w[:nd], lo, hi)  # IPOPT may relax bounds by ~1e-8
     slacks = w[nd:nd + ns]
-    pvec = tr.parameter_vector(dv, problem.fixed_parameters)
+    pvec = tr.parameter_vector(dv, problem.fixed_for(scenarios))
     post = tr.post(w, pnlp)
     torques = [np.atleast_2d(np.asarray(t)) for t in tr.torques(w, pnlp)] \
         if tr.n_scenarios > 1 else [np.atleast_2d(np.asarray(tr.torques(w, pnlp)))]

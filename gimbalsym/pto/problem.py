@@ -13,12 +13,14 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
+from types import MappingProxyType
 from typing import Any
 
 import numpy as np
 
 from ..errors import InputError
 from ..excitation import HarmonicExcitation
+from ..excitation.waves import RegularWaveForces
 from ..numeric.model import NumericModel
 from ..validation import check_integer, collect
 from .design import OBJECTIVES, PTO_KINDS, DesignVariable, default_axes, design_variables
@@ -27,7 +29,7 @@ from .guess import initial_point
 from .limits import DEFAULT_LIMITS, Limits, constraint_groups
 from .postprocess import assemble_result
 from .result import FEAS_TOL, PTOOptimum
-from .scenario import Scenario, as_scenario
+from .scenario import Scenario, as_scenario, excitation_family
 from .transcription import Transcription
 
 __all__ = ["FRICTION_WIDTH_RANGE", "PTOProblem", "friction_width_range"]
@@ -48,6 +50,9 @@ def friction_width_range(n_intervals: int) -> tuple[float, float]:
 
 FRICTION_WIDTH_RANGE = friction_width_range(40)
 """Valid ``friction_width`` [rad/s] on the default mesh (40 intervals)."""
+
+#: An operating point: a scenario or an excitation (weight 1).
+Point = Scenario | HarmonicExcitation | RegularWaveForces
 
 #: Initial designs of a multistart: the initial design scaled by these factors.
 _START_FACTORS = (1.0, 0.1, 3.0, 0.3, 10.0, 0.03)
@@ -147,7 +152,12 @@ class PTOProblem:
                 fixed.setdefault(_param("damping", a), 0.0)
             elif pto == "reactive" and _param("damping", a) in model.parameters:
                 fixed[_param("damping", a)] = 0.0
+        self._fixed = MappingProxyType(fixed)
+        #: Fixed parameter vector; a wave scenario's coefficients at its frequency
+        #: replace the model's defaults in :meth:`fixed_for` (overrides win).
         self.fixed_parameters = model.parameter_vector(fixed)
+        #: Excitation family of the model's inputs (``"harmonic"`` or ``"waves"``).
+        self.family = excitation_family(model)
         defaults = model.parameter_dict(self.fixed_parameters)
         #: The decision variables (name, axis, unit, bounds, initial value).
         self.variables: tuple[DesignVariable, ...] = design_variables(
@@ -159,7 +169,7 @@ class PTOProblem:
             model, variables=self.variables, axes=self.axes,
             groups=constraint_groups(limits, model.coordinates, self.axes, gear_ratio=gear),
             reactive=pto == "reactive", objective=objective, n_intervals=n_intervals,
-            degree=degree, n_scenarios=n_scenarios, derived=derived)
+            degree=degree, n_scenarios=n_scenarios, derived=derived, family=self.family)
         self._ipopt = dict(ipopt_options or {})
         self._solvers: dict[bool, Any] = {}
         #: ``"primal"``: warm starts reuse the neighbour's states and design only (cold
@@ -200,23 +210,43 @@ class PTOProblem:
         return np.array([v.with_initial(init[v.name]).initial if v.name in init
                          else v.initial for v in self.variables], dtype=float)
 
-    def _scenarios(self, scenarios: Scenario | HarmonicExcitation
-                   | Sequence[Scenario | HarmonicExcitation]) -> tuple[Scenario, ...]:
-        one = isinstance(scenarios, Scenario | HarmonicExcitation)
+    def _scenarios(self, scenarios: Point | Sequence[Point]) -> tuple[Scenario, ...]:
+        one = isinstance(scenarios, Scenario | HarmonicExcitation | RegularWaveForces)
         scs = tuple(as_scenario(s) for s in ((scenarios,) if one else scenarios))
         if len(scs) != self.n_scenarios:
             raise InputError(f"this problem was built for {self.n_scenarios} scenario(s), "
                              f"got {len(scs)}")
+        need = {"harmonic": "pivot base motions (Scenario(frequency_hz=..., amplitude=...) "
+                            "or HarmonicExcitation)",
+                "waves": "regular-wave forces (RegularWaveForces or Scenario.of(...))"}
+        bad = [s.family for s in scs if s.family != self.family]
+        if bad:
+            raise InputError(f"model {self.model.name!r} is driven by "
+                             f"{need[self.family]}, got a {bad[0]} scenario")
+        self.fixed_for(scs)  # one set of wave-frequency coefficients (checked here)
         return scs
 
+    def fixed_for(self, scenarios: Sequence[Scenario]) -> np.ndarray:
+        """Fixed parameter vector for these operating points: a wave scenario's added
+        mass, radiation damping and hydrostatics at its frequency replace the model's
+        defaults (the problem's ``parameters`` overrides still win)."""
+        over = [s.model_parameters for s in scenarios]
+        if not any(over):
+            return self.fixed_parameters
+        if any(o != over[0] for o in over[1:]):
+            raise InputError("wave scenarios of one NLP share the design and the model "
+                             "parameters: give them one wave frequency (one set of "
+                             "hydrodynamic coefficients), or solve them one at a time")
+        return self.model.parameter_vector({**over[0], **self._fixed})
+
     def _start(self, scs: tuple[Scenario, ...], design: np.ndarray) -> np.ndarray:
-        return initial_point(self.transcription, scs, design, self.fixed_parameters,
+        return initial_point(self.transcription, scs, design, self.fixed_for(scs),
                              max_angle_deg=self.limits.max_angle_deg)
 
     # -- solve ----------------------------------------------------------------------------
     def solve(
         self,
-        scenarios: Scenario | HarmonicExcitation | Sequence[Scenario | HarmonicExcitation],
+        scenarios: Point | Sequence[Point],
         *,
         initial: Mapping[str, float] | None = None,
         warm_start: PTOOptimum | None = None,
@@ -229,7 +259,10 @@ class PTOProblem:
         ----------
         scenarios
             One operating point or ``n_scenarios`` of them: :class:`Scenario` objects
-            (excitation and weight) or :class:`~gimbalsym.excitation.HarmonicExcitation`
+            (excitation and weight), :class:`~gimbalsym.excitation.HarmonicExcitation`
+            objects (pivot-driven models) or
+            :class:`~gimbalsym.excitation.waves.RegularWaveForces` objects (ship-coupled
+            models; their hydrodynamic coefficients set the model's)
             objects (weight 1).
         initial
             Initial design values (name -> value); default 0.1 N m s/rad / 5 ohm.
@@ -296,9 +329,9 @@ class PTOProblem:
             w0 = self._start(scs, self.initial_design(initial))
             solver = self._solver(False)
         if jscale is None:  # objective scale: the guess's power
-            p0 = tr.nlp_parameters(scs, self.fixed_parameters, alpha=0.0, jscale=1.0)
+            p0 = tr.nlp_parameters(scs, self.fixed_for(scs), alpha=0.0, jscale=1.0)
             jscale = max(abs(float(tr.post(w0, p0)[0])), 1e-6)
-        pnlp = tr.nlp_parameters(scs, self.fixed_parameters, alpha=0.0, jscale=jscale)
+        pnlp = tr.nlp_parameters(scs, self.fixed_for(scs), alpha=0.0, jscale=jscale)
         args = {"x0": w0, "p": pnlp, "lbx": lbx, "ubx": ubx, "lbg": tr.lbg, "ubg": tr.ubg}
         if lam_x0 is not None:
             args |= {"lam_x0": lam_x0, "lam_g0": lam_g0}

@@ -178,8 +178,7 @@ class PTOOptimum:
         """Human-readable multi-line summary."""
         lines = [f"model {self.model_name}: PTO {self.pto}, objective {self.objective}"]
         for s in self.scenarios:
-            lines.append(f"  scenario f={s.frequency_hz:g} Hz, X_o={s.amplitude:g} m, "
-                         f"mu={s.heading_deg:g} deg")
+            lines.append(f"  scenario {s.describe()}")
         if not self.feasible:
             if self.status == "Infeasible_Constraints":
                 lines.append("INFEASIBLE: the constraints cannot all be met; smallest "
@@ -223,7 +222,8 @@ class PTOOptimum:
         still = set(self.unexcited_axes)
         return {
             "model": self.model_name, "pto": self.pto, "objective": self.objective,
-            "scenarios": [{"frequency_hz": s.frequency_hz, "amplitude": s.amplitude,
+            "scenarios": [{"family": s.family, "frequency_hz": s.frequency_hz,
+                           "amplitude": s.amplitude,
                            "heading_deg": s.heading_deg,
                            "vertical_amplitude": s.vertical_amplitude, "weight": s.weight}
                           for s in self.scenarios],

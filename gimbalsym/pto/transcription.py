@@ -15,8 +15,10 @@ Decision vector ``w = [design, slacks, vec(X_1) ... vec(X_S), vec(U_1) ... vec(U
 with ``X_s`` the states at every knot and collocation point of scenario ``s`` (shape
 ``(n_x, N (d + 1))``) and ``U_s`` the free PTO torques at the collocation points
 (reactive control only).  NLP parameter ``[alpha, jscale, vec(scenarios), p_fixed]``
-with one column per scenario: the family vector ``theta`` of its
-:class:`~gimbalsym.excitation.HarmonicExcitation` and its weight.
+with one column per scenario: the family vector ``theta`` of its excitation
+(:class:`~gimbalsym.excitation.HarmonicExcitation` for the pivot base motion,
+:class:`~gimbalsym.excitation.waves.RegularWaveForces` for the wave forces on a ship;
+:data:`~gimbalsym.pto.scenario.FAMILIES`), its angular frequency and its weight.
 """
 
 from __future__ import annotations
@@ -29,10 +31,10 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from ..excitation import HarmonicExcitation, InputMap
+from ..excitation import InputMap
 from .design import DesignVariable
 from .limits import ConstraintGroup
-from .scenario import Scenario
+from .scenario import FAMILIES, Scenario
 
 __all__ = ["POWER_KEYS", "Transcription", "collocation_coefficients"]
 
@@ -66,10 +68,6 @@ def collocation_coefficients(degree: int, scheme: str = "legendre"
     return tau, C, D, B
 
 
-#: Rows of a scenario column of the NLP parameter: the harmonic family vector
-#: ``theta`` (:attr:`HarmonicExcitation.theta`, omega at index 3) and the weight.
-_N_THETA = 6
-_OMEGA_ROW = 3
 
 
 class Transcription:
@@ -91,6 +89,8 @@ class Transcription:
         ``"mechanical"`` (mean ``P_pto``) or ``"electrical"`` (mean ``P_load``).
     n_intervals, degree, n_scenarios
         Mesh and number of simultaneous operating points.
+    family
+        Excitation family (a key of :data:`~gimbalsym.pto.scenario.FAMILIES`).
     derived
         Symbolic overrides of dependent parameters (co-design).
     """
@@ -98,7 +98,8 @@ class Transcription:
     def __init__(self, model: Any, *, variables: tuple[DesignVariable, ...],
                  axes: tuple[str, ...], groups: tuple[ConstraintGroup, ...], reactive: bool,
                  objective: str, n_intervals: int, degree: int, n_scenarios: int,
-                 derived: Callable[[Mapping[str, Any]], Mapping[str, Any]] | None) -> None:
+                 derived: Callable[[Mapping[str, Any]], Mapping[str, Any]] | None,
+                 family: str = "harmonic") -> None:
         self.model, self.variables, self.axes, self.groups = model, variables, axes, groups
         self.reactive = reactive
         self.n_intervals, self.degree, self.n_scenarios = n_intervals, degree, n_scenarios
@@ -129,9 +130,11 @@ class Transcription:
         slack = ca.SX.sym("s", self.n_slack)
         pfix = ca.SX.sym("pfix", model.n_p)
         alpha, jscale = ca.SX.sym("alpha"), ca.SX.sym("jscale")
-        scen = ca.SX.sym("scen", _N_THETA + 1, S)  # theta of eqs. 5.28-5.31, weight
-        # Which pivot channel drives which model input (an undriven input is an error).
-        imap = InputMap(model.inputs, HarmonicExcitation.channels)
+        channels, n_theta, expression = FAMILIES[family]
+        self.family = family
+        scen = ca.SX.sym("scen", n_theta + 2, S)  # family vector theta, omega, weight
+        # Which excitation channel drives which model input (an undriven one is an error).
+        imap = InputMap(model.inputs, channels)
         imap.require_driven(f"model {model.name!r}")
         select = ca.DM(imap.selection())
         pvec = self._pvec_fn(dvar, pfix)
@@ -139,15 +142,15 @@ class Transcription:
         Xs, Us, g, lbg, ubg = [], [], [], [], []
         J, wsum, means, torques = 0, 0, [], []
         for s in range(S):
-            theta, wgt = scen[:_N_THETA, s], scen[_N_THETA, s]
-            T = 2 * ca.pi / theta[_OMEGA_ROW]
+            theta, wgt = scen[:n_theta, s], scen[n_theta + 1, s]
+            T = 2 * ca.pi / scen[n_theta, s]
             X = ca.SX.sym(f"X{s}", nx, n_pts)
             Xs.append(X)
             U = ca.SX.sym(f"U{s}", na, n_col) if reactive else ca.DM.zeros(na, n_col)
             if reactive:
                 Us.append(U)
             t = ca.DM(s_col).T * T
-            u = ca.mtimes(select, HarmonicExcitation.family_expression(t, theta))
+            u = ca.mtimes(select, expression(t, theta))
             XD, PW, TQ, RE = point(X[:, self._col_idx], u, pvec, U)
             # Collocation and continuity equations, scaled by 1/h (rates), exact zeros.
             coll = ca.vec(ca.mtimes(X, Cbig) - (T / N) * XD)
@@ -254,7 +257,7 @@ class Transcription:
     def nlp_parameters(self, scenarios: tuple[Scenario, ...], fixed: np.ndarray, *,
                        alpha: float = 0.0, jscale: float = 1.0) -> np.ndarray:
         """The NLP parameter vector for these operating points."""
-        scen = np.array([[*s.theta, s.weight] for s in scenarios]).T
+        scen = np.array([[*s.theta, s.omega, s.weight] for s in scenarios]).T
         return np.concatenate([[alpha, jscale], scen.ravel(order="F"), fixed])
 
     def times(self, scenario: Scenario) -> np.ndarray:

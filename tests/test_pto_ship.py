@@ -1,0 +1,110 @@
+"""The PTO NLP on the moving ship: ship_full_gimbal driven by RegularWaveForces (issue 9).
+
+Checks that cannot be faked:
+
+* the NLP optimum is the maximum of a brute-force power curve - CVODES periodic orbits
+  (Newton shooting, :func:`gimbalsym.linear.periodic_orbit`) over a damping grid of
+  +-5 % steps around it, one axis at a time (the other at its optimum) - to within the
+  grid resolution, at the Chapter 6 conditions (0.9 Hz, zeta_a = 0.035 m);
+* at small amplitude it is the linear optimum ``c = |Z_th|`` of
+  :func:`gimbalsym.linear.ship_pto.optimal_pto_damping` (the linear model is exact
+  there);
+* head seas leave phi_p at rest: no optimum on that axis;
+* wrong excitations are refused with one line.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import gimbalsym
+from gimbalsym.errors import InputError
+from gimbalsym.excitation.waves import RegularWaveForces
+from gimbalsym.hydro.coefficients import from_analytic
+from gimbalsym.linear.floquet import periodic_orbit
+from gimbalsym.linear.ship_pto import optimal_pto_damping
+from gimbalsym.pto import NO_LIMITS, PTOProblem, Scenario
+from gimbalsym.ship.catalogue import get_ship
+
+#: Coulomb-free (the linear optimum drops Coulomb friction): like for like.
+NO_FRICTION = {"tau_c_theta_p": 0.0, "tau_c_phi_p": 0.0}
+GRID = (0.95, 1.0, 1.05)  # brute-force grid around the NLP optimum [-] (1.0: verify's)
+
+
+@pytest.fixture(scope="module")
+def hydro():
+    grid_hz = np.round(np.arange(0.5, 1.2001, 0.1), 10)
+    return from_analytic(get_ship("hms_queen_mary_model"), omega=2 * np.pi * grid_hz,
+                         heading_deg=[150.0, 165.0, 180.0])
+
+
+@pytest.fixture(scope="module")
+def setup(hydro):
+    m = gimbalsym.load_model("ship_full_gimbal")
+    return m, PTOProblem(m, parameters=NO_FRICTION, limits=NO_LIMITS)
+
+
+def _waves(hydro, heading, amplitude):
+    return RegularWaveForces(hydrodynamics=hydro, frequency_hz=0.9, heading_deg=heading,
+                             wave_amplitude=amplitude)
+
+
+def _orbit_power(model, res, exc, design):
+    p = model.parameter_dict(np.array(res.parameters)) | design
+    orb = periodic_orbit(model, p, excitation=exc, x_guess=res.x[0][0],
+                         transient_periods=0, rtol=1e-8, atol=1e-10)
+    return orb.mean_outputs["P_pto"]
+
+
+@pytest.mark.parametrize("heading", [165.0, 180.0])
+def test_nlp_optimum_is_the_brute_force_maximum_at_chapter_6(setup, hydro, heading):
+    m, prob = setup
+    exc = _waves(hydro, heading, 0.035)
+    res = prob.solve(exc, verify=True)
+    assert res.success and res.feasible
+    assert res.scenarios[0].family == "waves"
+    # the collocation power is the CVODES orbit's (an independent discretisation)
+    assert res.verified_power == pytest.approx(res.power, rel=1e-4)
+    for axis, c_opt in res.damping.items():
+        if axis in res.unexcited_axes:
+            continue
+        assert c_opt > 0  # interior optimum at these conditions
+        curve = [res.verified_power if f == 1.0 else _orbit_power(
+            m, res, exc, dict(res.design) | {f"c_pto_{axis}": c_opt * f}) for f in GRID]
+        best = int(np.argmax(curve))
+        assert GRID[best] == 1.0, (axis, curve)  # the grid's maximum is the NLP's
+    if heading == 180.0:  # head seas: the roll axis does not move
+        assert res.unexcited_axes == ("phi_p",)
+        assert res.to_dict()["damping"]["phi_p"] is None
+
+
+def test_small_amplitude_nlp_optimum_is_the_linear_optimum(setup, hydro):
+    m, prob = setup
+    za = 0.001
+    res = prob.solve(_waves(hydro, 150.0, za))
+    lin = optimal_pto_damping(m, hydrodynamics=hydro, frequency_hz=0.9, heading_deg=150.0,
+                              wave_amplitude=za, parameters=NO_FRICTION)
+    assert res.success and not res.unexcited_axes
+    for axis in ("theta_p", "phi_p"):
+        # flat maximum: 2 % in damping is 0.02 % in power
+        assert res.damping[axis] == pytest.approx(lin.damping[axis], rel=0.02)
+    assert res.power == pytest.approx(lin.total_power, rel=5e-3)
+    assert res.mean_powers[0]["P_pto"] == pytest.approx(res.power, rel=1e-12)
+
+
+def test_wrong_excitation_is_refused(setup, hydro):
+    _, prob = setup
+    with pytest.raises(InputError, match="driven by regular-wave forces"):
+        prob.solve(Scenario(frequency_hz=0.9, amplitude=0.01))
+    base = PTOProblem(gimbalsym.load_model("driven_pendulum"))
+    with pytest.raises(InputError, match="driven by pivot base motions"):
+        base.solve(_waves(hydro, 150.0, 0.035))
+    two = PTOProblem(setup[0], parameters=NO_FRICTION, limits=NO_LIMITS, n_scenarios=2,
+                     n_intervals=8)
+    other = RegularWaveForces(hydrodynamics=hydro, frequency_hz=0.8, heading_deg=150.0,
+                              wave_amplitude=0.035)
+    with pytest.raises(InputError, match="one wave frequency"):
+        two.solve([_waves(hydro, 150.0, 0.035), other])
+    with pytest.raises(InputError, match="not both"):
+        Scenario(frequency_hz=0.9, excitation=_waves(hydro, 150.0, 0.035))
