@@ -402,9 +402,8 @@ def plot_check_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
         handles += extra
         ax.legend(handles=handles, fontsize=7)
     sc = result.scenarios[0]
-    fig.suptitle(f"{result.model_name}: f = {sc.frequency_hz:g} Hz, base angle mu = "
-                 f"{sc.heading_deg:g} deg, X_o = {sc.amplitude * 1e3:g} mm "
-                 "(others at the optimum)", fontsize=10)
+    fig.suptitle(f"{result.model_name}: {sc.describe()} (others at the optimum)",
+                 fontsize=10)
     if path is not None:
         fig.savefig(path, dpi=100)
     return fig
