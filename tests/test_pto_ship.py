@@ -15,6 +15,8 @@ Checks that cannot be faked:
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -108,3 +110,39 @@ def test_wrong_excitation_is_refused(setup, hydro):
         two.solve([_waves(hydro, 150.0, 0.035), other])
     with pytest.raises(InputError, match="not both"):
         Scenario(frequency_hz=0.9, excitation=_waves(hydro, 150.0, 0.035))
+
+
+def test_cli_ship_model_takes_the_wave_options(tmp_path, capsys):
+    from gimbalsym.cli import main
+
+    # a coarse mesh keeps the NLP small: this checks the wiring, the tests above the optimum
+    rc = main(["optimise-pto", "--model", "ship_full_gimbal", "--freq-hz", "0.9",
+               "--wave-heading-deg", "165", "--wave-amplitude-m", "0.035", "--intervals",
+               "10", "--friction-width", "0.05", "--hydro-source", "analytic", "--starts",
+               "1", "--no-verify", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert rc == 0 and out["success"]
+    (sc,) = out["scenarios"]
+    assert sc["family"] == "waves" and sc["wave_heading_deg"] == 165.0
+    assert sc["wave_amplitude_m"] == 0.035 and sc["freq_hz"] == 0.9
+    assert set(out["angle_amplitude_deg"][0]) == {"theta_p", "phi_p"}  # not the hull's
+    assert all(out["damping_n_m_s_rad"][j] > 0 for j in ("theta_p", "phi_p"))
+    assert {c["axis"] for c in out["constraints"] if c["name"] == "max_angle"} == {
+        "theta_p", "phi_p"}
+
+
+@pytest.mark.parametrize(("argv", "text"), [
+    (["--model", "ship_full_gimbal", "--map"], "--map and --base-angle-deg are for"),
+    (["--model", "ship_full_gimbal", "--base-angle-deg", "45"], "--base-angle-deg are for"),
+    (["--model", "full_gimbal", "--wave-heading-deg", "150"],
+     "--wave-heading-deg is for the ship-coupled models"),
+    (["--model", "ship_full_gimbal", "--wave-amplitude-m", "-1"],
+     "--wave-amplitude-m = -1 m"),
+    (["--model", "ship_3dof"], "has no PTO axis"),
+])
+def test_cli_wave_options_refused_in_one_line(argv, text, capsys):
+    from gimbalsym.cli import main
+
+    rc = main(["optimise-pto", *argv])
+    err = capsys.readouterr().err
+    assert rc == 2 and text in err and len(err.strip().splitlines()) == 1

@@ -89,14 +89,17 @@ def add_base_angle(parser: argparse.ArgumentParser, *, many: bool, default: Any 
         _alias(parser, old, "--base-angle-deg", "base_angle_deg", type=float, nargs=nargs)
 
 
-def add_wave_heading(parser: argparse.ArgumentParser, *, default: float | None) -> None:
-    """``--wave-heading-deg H``: ship heading relative to the waves (180 = head seas)."""
+def add_wave_heading(parser: argparse.ArgumentParser, *, default: float | None,
+                     alias: bool = True) -> None:
+    """``--wave-heading-deg H``: ship heading relative to the waves (180 = head seas);
+    ``alias=False`` where ``--heading`` already means ``--base-angle-deg``."""
     parser.add_argument("--wave-heading-deg", dest="wave_heading_deg", type=float,
                         default=default, metavar="H",
                         help="ship heading relative to the waves [deg] (Chapters 4, 6, 7; "
                              "0 following, 90 beam, 180 head seas; valid range [0, 360))"
                              + ("" if default is None else f" (default {default:g})"))
-    _alias(parser, "--heading", "--wave-heading-deg", "wave_heading_deg", type=float)
+    if alias:
+        _alias(parser, "--heading", "--wave-heading-deg", "wave_heading_deg", type=float)
 
 
 def add_amplitude(parser: argparse.ArgumentParser, *, default: float = 0.01) -> None:

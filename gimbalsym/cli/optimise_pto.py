@@ -7,6 +7,8 @@ Examples::
     gimbalsym optimise-pto --model full_gimbal --freq-hz 0.9 --base-angle-deg 45 \\
         --objective electrical --max-angle-deg 30 --json
     gimbalsym optimise-pto --model full_gimbal --map --threads 2 --out figs/
+    gimbalsym optimise-pto --model ship_full_gimbal --freq-hz 0.9 --wave-heading-deg 165 \
+        --wave-amplitude-m 0.035
 """
 
 from __future__ import annotations
@@ -29,7 +31,11 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "base motion (thesis eqs. 5.28-5.31) by choosing the PTO damping of each axis "
             "(or, with --objective electrical / --pto generator, the load resistance of the "
             "Maxon DCX22L generator), subject to the swing-angle limit and the Appendix F "
-            "generator-speed and gearhead-torque limits.  With --out, writes the result "
+            "generator-speed and gearhead-torque limits.  The ship-coupled models "
+            "(ship_gimbal_2dof, ship_full_gimbal) are driven instead by the regular-wave "
+            "forces F3-F5 (thesis eq. 3.36) at --wave-heading-deg and --wave-amplitude-m, "
+            "with the hydrodynamic coefficients of the wave frequency.  With --out, writes "
+            "the result "
             "(netCDF) and a power-vs-design PNG with the optimum marked; --map solves the "
             "Table 5.2 grid and writes a heat map.  Exit 1 when no feasible optimum is "
             "found or the NLP did not converge."
@@ -41,6 +47,15 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                       "Table 5.2")
     opt.add_base_angle(parser, many=True, default=None)
     opt.add_amplitude(parser)
+    opt.add_wave_heading(parser, default=None, alias=False)
+    parser.add_argument("--wave-amplitude-m", dest="wave_amplitude_m", type=float,
+                        default=None, metavar="A",
+                        help="ship-coupled models: wave amplitude zeta_a [m] (>= 0; default "
+                             "0.035, Chapter 6)")
+    parser.add_argument("--hydro-source", dest="hydro_source", default="auto",
+                        choices=("auto", "capytaine", "analytic"),
+                        help="ship-coupled models: hydrodynamics, capytaine (cached BEM), "
+                             "analytic, or auto (capytaine when installed; default)")
     parser.add_argument("--max-angle-deg", type=float, default=60.0, metavar="DEG",
                         help="swing-angle limit [deg] (default 60; 0 = none; valid range "
                              "[0, 180])")
@@ -95,7 +110,7 @@ def _check(args: argparse.Namespace) -> tuple[Any, dict[str, float], Path | None
 
     from ..errors import InputError
     from ..pto.problem import friction_width_range
-    from ..validation import collect
+    from ..validation import check_number, collect
     from ._io import check_out_dir
 
     with collect() as v:
@@ -118,10 +133,29 @@ def _check(args: argparse.Namespace) -> tuple[Any, dict[str, float], Path | None
     model = gimbalsym.load_model(args.model)
     from .simulate import WAVE_INPUTS
 
-    if any(u in WAVE_INPUTS for u in model.inputs):
-        raise InputError(f"model {args.model!r} is driven by the wave forces F3-F5, not by "
-                         "the pivot base motion that optimise-pto designs for; choose a "
-                         "pivot-driven model (gimbal_2dof, full_gimbal, driven_pendulum)")
+    waves = any(u in WAVE_INPUTS for u in model.inputs)
+    if waves and not any(k.startswith("c_pto_") for k in model.parameters):
+        raise InputError(f"model {args.model!r} is driven by the wave forces F3-F5 and has "
+                         "no PTO axis; choose a pivot-driven model (gimbal_2dof, "
+                         "full_gimbal, driven_pendulum) or a ship-coupled pendulum "
+                         "(ship_gimbal_2dof, ship_full_gimbal)")
+    ship_only = [o for o, v in (("--wave-heading-deg", args.wave_heading_deg),
+                                ("--wave-amplitude-m", args.wave_amplitude_m)) if v is not None]
+    if waves and (args.map or args.base_angle_deg is not None):
+        raise InputError(f"model {args.model!r} is driven by the wave forces F3-F5: give "
+                         "--wave-heading-deg and --wave-amplitude-m (one point; --map and "
+                         "--base-angle-deg are for the pivot-driven models)")
+    if not waves and ship_only:
+        raise InputError(f"{ship_only[0]} is for the ship-coupled models (ship_gimbal_2dof, "
+                         f"ship_full_gimbal); model {args.model!r} is driven at the pivot: "
+                         "use --base-angle-deg and --amplitude-m")
+    if waves:
+        args.wave_heading_deg = opt.check_angles(
+            "--wave-heading-deg", [180.0 if args.wave_heading_deg is None
+                                   else args.wave_heading_deg])[0]
+        args.wave_amplitude_m = check_number(
+            "--wave-amplitude-m", 0.035 if args.wave_amplitude_m is None
+            else args.wave_amplitude_m, "m", lower=0.0)
     if not model.inputs:
         raise InputError(f"model {args.model!r} has no pivot inputs: nothing excites it")
     overrides = opt.check_set(model, opt.parse_set(args.set))
@@ -222,9 +256,11 @@ _RENAME = {"damping": "damping_n_m_s_rad", "load_resistance": "load_resistance_o
 def result_json(d: dict[str, Any]) -> dict[str, Any]:
     """``PTOOptimum.to_dict()`` with unit-suffixed keys."""
     out = {_RENAME.get(k, k): v for k, v in d.items()}
-    out["scenarios"] = [{{"frequency_hz": "freq_hz", "amplitude": "amplitude_m",
-                          "heading_deg": "base_angle_deg",
-                          "vertical_amplitude": "vertical_amplitude_m"}.get(k, k): v
+    names = {"harmonic": {"amplitude": "amplitude_m", "heading_deg": "base_angle_deg"},
+             "waves": {"amplitude": "wave_amplitude_m", "heading_deg": "wave_heading_deg"}}
+    out["scenarios"] = [{({"frequency_hz": "freq_hz",
+                           "vertical_amplitude": "vertical_amplitude_m"}
+                          | names[s.get("family", "harmonic")]).get(k, k): v
                          for k, v in s.items()} for s in d.get("scenarios", [])]
     return out
 
@@ -254,6 +290,22 @@ def _save_result(res, curves, path: Path) -> None:
     save_netcdf_arrays(data, attrs, path)
 
 
+def _wave_forces(args: argparse.Namespace, f_hz: float) -> Any:
+    """The regular-wave forces of a ship-coupled model's point (hydrodynamics cached)."""
+    from ..excitation.waves import RegularWaveForces
+    from ..simulation.ship_settings import ShipCampaignSettings, check_inside, hydrodynamics
+
+    settings = ShipCampaignSettings(frequencies_hz=(f_hz,),
+                                    headings_deg=(args.wave_heading_deg,),
+                                    wave_amplitude=args.wave_amplitude_m,
+                                    hydro_source=args.hydro_source)
+    hydro = hydrodynamics(settings)
+    check_inside(hydro, settings)
+    return RegularWaveForces(hydrodynamics=hydro, frequency_hz=f_hz,
+                             heading_deg=args.wave_heading_deg,
+                             wave_amplitude=args.wave_amplitude_m)
+
+
 def run(args: argparse.Namespace) -> int:
     """Handler of ``gimbalsym optimise-pto``."""
     from ..pto import PTOProblem, Scenario
@@ -263,13 +315,17 @@ def run(args: argparse.Namespace) -> int:
     if args.map:
         return _run_map(args, overrides, out)
     f_hz = (args.freq_hz or (0.9,))[0]
-    mu = (args.base_angle_deg or (0.0,))[0]
     prob = PTOProblem(model, **_problem_options(args, overrides))
+    if prob.family == "waves":
+        mu = args.wave_heading_deg
+        point = Scenario.of(_wave_forces(args, f_hz))
+    else:
+        mu = (args.base_angle_deg or (0.0,))[0]
+        point = Scenario(frequency_hz=f_hz, amplitude=args.amplitude_m, heading_deg=mu)
     if not (args.json or args.no_progress):
-        print(f"optimising the PTO of {args.model} at {f_hz:g} Hz, mu = {mu:g} deg "
+        print(f"optimising the PTO of {args.model} at {point.describe()} "
               f"({args.starts} start{'s' if args.starts > 1 else ''}) ...", file=sys.stderr)
-    res = prob.solve(Scenario(frequency_hz=f_hz, amplitude=args.amplitude_m, heading_deg=mu),
-                     verify=not args.no_verify, n_starts=args.starts)
+    res = prob.solve(point, verify=not args.no_verify, n_starts=args.starts)
     files = []
     if res.feasible and out is not None:
         from ..pto.maps import plot_power_curves, power_curves

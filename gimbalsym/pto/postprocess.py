@@ -58,7 +58,8 @@ def assemble_result(problem: Any, w: np.ndarray, pnlp: np.ndarray,
             k: float(vals[1 + i]) for i, k in enumerate(POWER_KEYS)}}))
         q = X[: m.n_q]
         amps.append(MappingProxyType({c: float(0.5 * (q[i].max() - q[i].min()))
-                                      for i, c in enumerate(m.coordinates)}))
+                                      for i, c in enumerate(m.coordinates)
+                                      if c in problem.joints}))
         peak_q = np.maximum(peak_q, np.abs(q).max(axis=1))
         peak_qd = np.maximum(peak_qd, np.abs(X[m.n_q:]).max(axis=1))
         for a_i, a in enumerate(problem.axes):

@@ -21,6 +21,7 @@ import numpy as np
 from ..errors import InputError
 from ..excitation import HarmonicExcitation
 from ..excitation.waves import RegularWaveForces
+from ..linear.ship_modes import SHIP_COORDINATES
 from ..numeric.model import NumericModel
 from ..validation import check_integer, collect
 from .design import OBJECTIVES, PTO_KINDS, DesignVariable, default_axes, design_variables
@@ -164,10 +165,13 @@ class PTOProblem:
             model, pto=pto, axes=self.axes, limits=limits, extra=extra_design,
             defaults=defaults)
         self.design_names = tuple(v.name for v in self.variables)
+        #: Harvester joints (the swing-angle limit and the reported amplitudes): every
+        #: coordinate but a ship-coupled model's hull motions (heave [m], roll, pitch).
+        self.joints = tuple(c for c in model.coordinates if c not in SHIP_COORDINATES)
         gear = float(defaults["N_gear"]) if "N_gear" in defaults else None
         self.transcription = Transcription(
             model, variables=self.variables, axes=self.axes,
-            groups=constraint_groups(limits, model.coordinates, self.axes, gear_ratio=gear),
+            groups=constraint_groups(limits, self.joints, self.axes, gear_ratio=gear),
             reactive=pto == "reactive", objective=objective, n_intervals=n_intervals,
             degree=degree, n_scenarios=n_scenarios, derived=derived, family=self.family)
         self._ipopt = dict(ipopt_options or {})
