@@ -174,12 +174,21 @@ def test_ship_power_example_keys():
 
 @pytest.mark.slow
 def test_pto_design_examples_run():
-    first, second = _python_blocks("pto_design.md")
+    first, second, ship = _python_blocks("pto_design.md")
     ns = _exec(first)
     assert ns["lin"].modes().natural_frequencies_hz == pytest.approx([0.91217, 0.91416],
                                                                      abs=1e-5)
     exec(compile(second.replace("n_starts=3", "n_starts=1"), "<docs>", "exec"), ns)
     assert ns["res"].success
+    # the ship example: one heading, one start, the analytic hydrodynamics (no BEM)
+    quick = (ship.replace("ShipCampaignSettings()", 'ShipCampaignSettings(hydro_source="analytic")')
+             .replace("(180.0, 165.0, 150.0)", "(165.0,)").replace("n_starts=3", "n_starts=1")
+             .replace("verify=True", "verify=False").replace("print(", "res = (")
+             .replace(".report())", ")"))
+    assert quick != ship
+    ns = {}
+    exec(compile(quick, "<docs>", "exec"), ns)
+    assert ns["res"].success and ns["res"].scenarios[0].family == "waves"
 
 
 # -- every catalogue model through the CLI -----------------------------------------------
