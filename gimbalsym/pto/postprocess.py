@@ -41,7 +41,7 @@ def assemble_result(problem: Any, w: np.ndarray, pnlp: np.ndarray,
     lo, hi = problem.design_bounds()
     dv = np.clip(w[:nd], lo, hi)  # IPOPT may relax bounds by ~1e-8
     slacks = w[nd:nd + ns]
-    pvec = tr.parameter_vector(dv, problem.fixed_parameters)
+    pvec = tr.parameter_vector(dv, problem.fixed_for(scenarios))
     post = tr.post(w, pnlp)
     torques = [np.atleast_2d(np.asarray(t)) for t in tr.torques(w, pnlp)] \
         if tr.n_scenarios > 1 else [np.atleast_2d(np.asarray(tr.torques(w, pnlp)))]
@@ -58,7 +58,8 @@ def assemble_result(problem: Any, w: np.ndarray, pnlp: np.ndarray,
             k: float(vals[1 + i]) for i, k in enumerate(POWER_KEYS)}}))
         q = X[: m.n_q]
         amps.append(MappingProxyType({c: float(0.5 * (q[i].max() - q[i].min()))
-                                      for i, c in enumerate(m.coordinates)}))
+                                      for i, c in enumerate(m.coordinates)
+                                      if c in problem.joints}))
         peak_q = np.maximum(peak_q, np.abs(q).max(axis=1))
         peak_qd = np.maximum(peak_qd, np.abs(X[m.n_q:]).max(axis=1))
         for a_i, a in enumerate(problem.axes):

@@ -15,8 +15,10 @@ Decision vector ``w = [design, slacks, vec(X_1) ... vec(X_S), vec(U_1) ... vec(U
 with ``X_s`` the states at every knot and collocation point of scenario ``s`` (shape
 ``(n_x, N (d + 1))``) and ``U_s`` the free PTO torques at the collocation points
 (reactive control only).  NLP parameter ``[alpha, jscale, vec(scenarios), p_fixed]``
-with one column per scenario: the family vector ``theta`` of its
-:class:`~gimbalsym.excitation.HarmonicExcitation` and its weight.
+with one column per scenario: the family vector ``theta`` of its excitation
+(:class:`~gimbalsym.excitation.HarmonicExcitation` for the pivot base motion,
+:class:`~gimbalsym.excitation.waves.RegularWaveForces` for the wave forces on a ship;
+:data:`~gimbalsym.pto.scenario.FAMILIES`), its angular frequency and its weight.
 """
 
 from __future__ import annotations
@@ -29,10 +31,10 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from ..excitation import HarmonicExcitation, InputMap
+from ..excitation import InputMap
 from .design import DesignVariable
 from .limits import ConstraintGroup
-from .scenario import Scenario
+from .scenario import FAMILIES, Scenario
 
 __all__ = ["POWER_KEYS", "Transcription", "collocation_coefficients"]
 
@@ -66,10 +68,6 @@ def collocation_coefficients(degree: int, scheme: str = "legendre"
     return tau, C, D, B
 
 
-#: Rows of a scenario column of the NLP parameter: the harmonic family vector
-#: ``theta`` (:attr:`HarmonicExcitation.theta`, omega at index 3) and the weight.
-_N_THETA = 6
-_OMEGA_ROW = 3
 
 
 class Transcription:
@@ -91,6 +89,8 @@ class Transcription:
         ``"mechanical"`` (mean ``P_pto``) or ``"electrical"`` (mean ``P_load``).
     n_intervals, degree, n_scenarios
         Mesh and number of simultaneous operating points.
+    family
+        Excitation family (a key of :data:`~gimbalsym.pto.scenario.FAMILIES`).
     derived
         Symbolic overrides of dependent parameters (co-design).
     """
@@ -98,7 +98,8 @@ class Transcription:
     def __init__(self, model: Any, *, variables: tuple[DesignVariable, ...],
                  axes: tuple[str, ...], groups: tuple[ConstraintGroup, ...], reactive: bool,
                  objective: str, n_intervals: int, degree: int, n_scenarios: int,
-                 derived: Callable[[Mapping[str, Any]], Mapping[str, Any]] | None) -> None:
+                 derived: Callable[[Mapping[str, Any]], Mapping[str, Any]] | None,
+                 family: str = "harmonic") -> None:
         self.model, self.variables, self.axes, self.groups = model, variables, axes, groups
         self.reactive = reactive
         self.n_intervals, self.degree, self.n_scenarios = n_intervals, degree, n_scenarios
@@ -129,9 +130,11 @@ class Transcription:
         slack = ca.SX.sym("s", self.n_slack)
         pfix = ca.SX.sym("pfix", model.n_p)
         alpha, jscale = ca.SX.sym("alpha"), ca.SX.sym("jscale")
-        scen = ca.SX.sym("scen", _N_THETA + 1, S)  # theta of eqs. 5.28-5.31, weight
-        # Which pivot channel drives which model input (an undriven input is an error).
-        imap = InputMap(model.inputs, HarmonicExcitation.channels)
+        channels, n_theta, expression = FAMILIES[family]
+        self.family = family
+        scen = ca.SX.sym("scen", n_theta + 2, S)  # family vector theta, omega, weight
+        # Which excitation channel drives which model input (an undriven one is an error).
+        imap = InputMap(model.inputs, channels)
         imap.require_driven(f"model {model.name!r}")
         select = ca.DM(imap.selection())
         pvec = self._pvec_fn(dvar, pfix)
@@ -139,15 +142,15 @@ class Transcription:
         Xs, Us, g, lbg, ubg = [], [], [], [], []
         J, wsum, means, torques = 0, 0, [], []
         for s in range(S):
-            theta, wgt = scen[:_N_THETA, s], scen[_N_THETA, s]
-            T = 2 * ca.pi / theta[_OMEGA_ROW]
+            theta, wgt = scen[:n_theta, s], scen[n_theta + 1, s]
+            T = 2 * ca.pi / scen[n_theta, s]
             X = ca.SX.sym(f"X{s}", nx, n_pts)
             Xs.append(X)
             U = ca.SX.sym(f"U{s}", na, n_col) if reactive else ca.DM.zeros(na, n_col)
             if reactive:
                 Us.append(U)
             t = ca.DM(s_col).T * T
-            u = ca.mtimes(select, HarmonicExcitation.family_expression(t, theta))
+            u = ca.mtimes(select, expression(t, theta))
             XD, PW, TQ, RE = point(X[:, self._col_idx], u, pvec, U)
             # Collocation and continuity equations, scaled by 1/h (rates), exact zeros.
             coll = ca.vec(ca.mtimes(X, Cbig) - (T / N) * XD)
@@ -202,8 +205,7 @@ class Transcription:
         self.post = ca.Function("pto_post", [w, p], [J, *means])
         self.torques = ca.Function("pto_torques", [w, p], torques)
         self.constraints = ca.Function("pto_g", [w, p], [self.nlp["g"]])
-        self._eq_rows: np.ndarray | None = None
-        self._jac_sel: Any = None
+        self._newton: tuple[ca.Function, ca.Function] | None = None
 
     # -- pieces ---------------------------------------------------------------------------
     def _parameter_function(self, derived) -> ca.Function:
@@ -255,7 +257,7 @@ class Transcription:
     def nlp_parameters(self, scenarios: tuple[Scenario, ...], fixed: np.ndarray, *,
                        alpha: float = 0.0, jscale: float = 1.0) -> np.ndarray:
         """The NLP parameter vector for these operating points."""
-        scen = np.array([[*s.theta, s.weight] for s in scenarios]).T
+        scen = np.array([[*s.theta, s.omega, s.weight] for s in scenarios]).T
         return np.concatenate([[alpha, jscale], scen.ravel(order="F"), fixed])
 
     def times(self, scenario: Scenario) -> np.ndarray:
@@ -284,10 +286,38 @@ class Transcription:
             v = max(v, np.max(lbx - w, initial=0.0), np.max(w - ubx, initial=0.0))
         return float(v)
 
+    def _newton_functions(self, jac_g: Any) -> tuple[ca.Function, ca.Function]:
+        """``(w, p) -> (r, dz, dX/dd)``: residual of the collocation equations, the
+        Newton step in the states and the states' tangent to the design (one sparse LU,
+        CSparse); ``(w, p) -> r``: the residual alone.  Built once from the solver's
+        ``nlp_jac_g`` (no new derivatives)."""
+        if self._newton is None:
+            nd, ns = self.n_design, self.n_slack
+            n_x = self.n_states * self.n_scenarios
+            eq = np.flatnonzero((self.lbg == 0) & (self.ubg == 0)).tolist()
+            cols = list(range(nd + ns, nd + ns + n_x))
+            w = ca.MX.sym("w", self.nlp["x"].shape[0])
+            p = ca.MX.sym("p", self.nlp["p"].shape[0])
+            g, jac = jac_g(w, p)
+            r = g[eq]
+            sol = ca.solve(jac[eq, cols], -ca.horzcat(r, jac[eq, list(range(nd))]),
+                           "csparse")
+            self._newton = (ca.Function("pto_orbit_newton", [w, p],
+                                        [r, sol[:, 0], sol[:, 1:]]),
+                            ca.Function("pto_orbit_residual", [w, p],
+                                        [self.constraints(w, p)[eq]]))
+        return self._newton
+
+    def orbit_tangent(self, w: np.ndarray, pnlp: np.ndarray, jac_g: Any) -> np.ndarray:
+        """Derivative of the periodic states to the design at the orbit ``w``,
+        ``(n_states n_scenarios, n_design)`` (a continuation predictor); raises
+        ``RuntimeError`` at a fold (singular collocation Jacobian)."""
+        return np.asarray(self._newton_functions(jac_g)[0](w, pnlp)[2])
+
     def periodic_states(self, design: np.ndarray, pnlp: np.ndarray, w_guess: np.ndarray,
-                        jac_g: Any, *, tol: float = 1e-9, max_iter: int = 30
+                        jac_g: Any, *, tol: float = 1e-9, max_iter: int = 12
                         ) -> tuple[np.ndarray, bool]:
-        """Solve the collocation equations alone for a fixed design (Newton).
+        """Solve the collocation equations alone for a fixed design (damped Newton).
 
         Parameters
         ----------
@@ -300,7 +330,9 @@ class Transcription:
         jac_g
             The solver's ``nlp_jac_g`` function ``(x, p) -> (g, dg/dx)``.
         tol, max_iter
-            Residual tolerance (max-norm) and Newton iterations allowed.
+            Residual tolerance (max-norm) and Newton iterations allowed (from a
+            neighbouring orbit Newton converges quadratically in 3-5; more means the
+            branch was lost).
 
         Returns
         -------
@@ -308,50 +340,37 @@ class Transcription:
             Decision vector (this design, zero slacks, the periodic states) and whether
             Newton converged.  Used for the power-versus-design check curves.
         """
-        from scipy.sparse import csc_matrix
-        from scipy.sparse.linalg import splu
-
+        newton, residual = self._newton_functions(jac_g)
         nd, ns = self.n_design, self.n_slack
-        n_x = self.n_states * self.n_scenarios
-        if self._eq_rows is None:  # Jacobian entries of the collocation equations in X
-            eq = np.flatnonzero((self.lbg == 0) & (self.ubg == 0))
-            rows, cols = (np.asarray(v) for v in jac_g.sparsity_out(1).get_triplet())
-            pos = np.full(self.lbg.size, -1)
-            pos[eq] = np.arange(eq.size)
-            keep = (pos[rows] >= 0) & (cols >= nd + ns) & (cols < nd + ns + n_x)
-            self._eq_rows = eq
-            self._jac_sel = (np.flatnonzero(keep), pos[rows[keep]], cols[keep] - nd - ns)
-        eq = self._eq_rows
-        sel, r_idx, c_idx = self._jac_sel
+        xs = slice(nd + ns, nd + ns + self.n_states * self.n_scenarios)
         w = np.concatenate([design, np.zeros(ns), w_guess[nd + ns:]])
-        xs = slice(nd + ns, nd + ns + n_x)
 
-        def residual(wv):
-            r = np.asarray(self.constraints(wv, pnlp)).ravel()[eq]
-            return r, (float(np.abs(r).max()) if np.all(np.isfinite(r)) else np.inf)
+        def norm(r: Any) -> float:
+            r = np.asarray(r).ravel()
+            return float(np.abs(r).max()) if np.all(np.isfinite(r)) else np.inf
 
-        r, res = residual(w)
+        res = norm(residual(w, pnlp))
         for _ in range(max_iter):
             if res < tol:
                 return w, True
             if not np.isfinite(res):
                 return w, False
-            _, jac = jac_g(w, pnlp)
-            data = np.asarray(jac.nonzeros())[sel]
-            A = csc_matrix((data, (r_idx, c_idx)), shape=(eq.size, n_x))
             try:
-                dz = splu(A).solve(-r)
+                _, dz, _ = newton(w, pnlp)
             except RuntimeError:  # singular: a fold of the periodic-orbit branch
+                return w, False
+            dz = np.asarray(dz).ravel()
+            if not np.all(np.isfinite(dz)):
                 return w, False
             # Damped Newton: halve the step until the residual decreases.
             for _halving in range(6):
                 trial = w.copy()
                 trial[xs] += dz
-                r_t, res_t = residual(trial)
+                res_t = norm(residual(trial, pnlp))
                 if res_t < res:
                     break
                 dz *= 0.5
             else:
                 return w, False
-            w, r, res = trial, r_t, res_t
+            w, res = trial, res_t
         return w, res < tol
