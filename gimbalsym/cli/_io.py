@@ -11,7 +11,8 @@ from __future__ import annotations
 import json
 import math
 import os
-from collections.abc import Iterable
+import shutil
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
@@ -142,3 +143,25 @@ def make_dir(path: Path) -> Path:
     """Create a checked output directory (parents too)."""
     path.mkdir(parents=True, exist_ok=True)
     return path
+
+
+def write_resumable(final: Path | None, compute: Callable[[Path | None], tuple[Any, Any]]
+                    ) -> tuple[Any, Any]:
+    """``compute(result) -> (dataset, run)`` of a resumable sweep, written to ``final``.
+
+    With ``final``: its directory is created, ``compute`` runs under the result's
+    :func:`~gimbalsym.simulation.store.output_lock` with its parts beside it, the
+    dataset is saved atomically and the finished parts are removed.  Without: nothing is
+    written (``compute(None)``).
+    """
+    if final is None:
+        return compute(None)
+    from ..simulation.results import save_netcdf
+    from ..simulation.store import output_lock
+
+    final.parent.mkdir(parents=True, exist_ok=True)
+    with output_lock(final):
+        ds, run = compute(final)
+        save_netcdf(ds, final)
+        shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)
+    return ds, run

@@ -118,35 +118,58 @@ def add_duration(parser: argparse.ArgumentParser, *, default: float = 60.0,
 
 
 def add_time_domain_harvest(parser: argparse.ArgumentParser) -> None:
-    """``--time-domain`` with ``--seeds N``, ``--duration-s``, ``--transient-s``, ``--coulomb``."""
+    """``--time-domain`` with ``--seeds N``, ``--duration-s``, ``--transient-s``,
+    ``--dt-s``, ``--substeps``, ``--coulomb`` (read by :func:`time_domain_settings`)."""
     parser.add_argument("--time-domain", action="store_true",
-                        help="also compute the nonlinear time-domain matrix (Cummins "
+                        help="also compute the nonlinear time-domain harvest (Cummins "
                              "radiation memory, seeded irregular seas) beside the linear one")
     parser.add_argument("--seeds", type=int, default=3, metavar="N",
                         help="seeds 0 .. N-1 per cell for the confidence interval (>= 2; "
                              "default 3)")
     add_duration(parser, default=60.0, what="averaging window per seed = the repeat period "
-                 "of its sea [s]", valid="a whole number of 0.02 s steps")
+                 "of its sea [s]", valid="a whole number of --dt-s steps")
     parser.add_argument("--transient-s", dest="transient_s", type=float, default=20.0,
                         metavar="T", help="discarded start of each run [s] (default 20)")
+    # default None: TimeDomainSettings' own defaults (0.02 s x 2) apply
+    add_dt(parser, note="0.02, step study in docs/harvest.md; valid range (0, 1]")
+    add_substeps(parser, note="2, step study in docs/harvest.md", upper=50)
     parser.add_argument("--coulomb", action="store_true",
                         help="keep the joints' Coulomb friction in the time domain (default: "
                              "dropped, as in the linear model)")
 
 
-def add_dt(parser: argparse.ArgumentParser, *, default: float | None = None) -> None:
-    """``--dt-s DT``: output step."""
+def time_domain_settings(args: argparse.Namespace) -> Any:
+    """The :class:`~gimbalsym.harvest.timedomain.TimeDomainSettings` of the options
+    (``--dt-s`` / ``--substeps`` not given: the settings' defaults)."""
+    from dataclasses import fields
+
+    from ..harvest.timedomain import TimeDomainSettings
+
+    default = {f.name: f.default for f in fields(TimeDomainSettings)}
+    n = check_integer("seeds", args.seeds, lower=2, upper=10000)
+    return TimeDomainSettings(
+        seeds=tuple(range(n)), duration_s=args.duration_s, transient_s=args.transient_s,
+        dt_s=default["dt_s"] if args.dt_s is None else args.dt_s,
+        substeps=default["substeps"] if args.substeps is None else args.substeps,
+        coulomb=args.coulomb)
+
+
+def add_dt(parser: argparse.ArgumentParser, *, default: float | None = None,
+           note: str = "0.01, the thesis's step; at least 10 steps per excitation period"
+           ) -> None:
+    """``--dt-s DT``: output step; ``note`` tells the default."""
     parser.add_argument("--dt-s", dest="dt_s", type=float, default=default, metavar="DT",
-                        help="output step [s] (default 0.01, the thesis's step; at least 10 "
-                             "steps per excitation period)")
+                        help=f"output step [s] (default {note})")
     _alias(parser, "--dt", "--dt-s", "dt_s", type=float)
 
 
-def add_substeps(parser: argparse.ArgumentParser) -> None:
-    """``--substeps N``: RK4 steps per output step."""
-    parser.add_argument("--substeps", type=int, default=None, metavar="N",
-                        help="RK4 steps per output step (default 10, converged; 1 = thesis "
-                             f"settings; valid range [1, {MAX_SUBSTEPS}])")
+def add_substeps(parser: argparse.ArgumentParser, *, default: int | None = None,
+                 note: str = "10, converged; 1 = thesis settings", upper: int | None = None
+                 ) -> None:
+    """``--substeps N``: RK4 steps per output step; ``note`` tells the default."""
+    parser.add_argument("--substeps", type=int, default=default, metavar="N",
+                        help=f"RK4 steps per output step (default {note}; valid range "
+                             f"[1, {upper or MAX_SUBSTEPS}])")
 
 
 # -- execution and output ---------------------------------------------------------------

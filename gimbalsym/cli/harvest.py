@@ -6,10 +6,13 @@ Examples::
     gimbalsym harvest --sea-area 9 16 25 --area-weight 0.5 0.3 0.2 \\
         --wave-heading-deg 90 135 180 --heading-weight 1 2 1 --length-ratio 40 --out results
     gimbalsym harvest --sea-area 16 --workers 2 --json
+    gimbalsym harvest --sea-area 9 16 --length-ratio 40 --time-domain --seeds 3 \
+        --wave-heading-deg 90 135 --out results
 
 Each area's mean sea state (``H_s``, ``T_z``; Froude-scaled to the model by
 ``--length-ratio``) through the linear power transfer function; the route's harvest is
-the occurrence-weighted mean of its areas'.
+the occurrence-weighted mean of its areas'.  ``--time-domain`` adds the nonlinear
+Cummins harvest with its confidence interval (:mod:`.harvest_td`).
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ._options import run_guarded
+from ._options import add_time_domain_harvest, executor_from_args, run_guarded
 from .power_matrix import add_common, finite, transfer_from_args
 
 
@@ -46,6 +49,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         help="Froude scale full-scale/model length (>= 1): the areas' "
                              "full-scale seas act on the model as Hs/R, Tz/sqrt(R) "
                              "(default 1)")
+    add_time_domain_harvest(parser)
     parser.set_defaults(handler=lambda a: run_guarded(_run, a))
     return parser
 
@@ -60,37 +64,35 @@ def _run(args: argparse.Namespace) -> int:
         plot_area_harvest,
         route_harvest,
     )
-    from ..simulation.results import save_netcdf
-    from ..simulation.store import output_lock
+    from ..harvest.matrix import route_weights
     from ..waves.sea_areas import sea_area
+    from ._io import write_resumable
 
     for a in args.sea_area:
         sea_area(a)  # a sea area that does not exist fails before any work
     dist = HeadingDistribution(tuple(args.wave_heading_deg), tuple(args.heading_weight or ()))
-    out = None if args.out is None else Path(args.out)
-    final = None if out is None else out / f"harvest_{args.model}.nc"
+    if args.time_domain:
+        from .harvest_td import run_time_domain_harvest
+
+        return run_time_domain_harvest(args, dist, executor=executor_from_args(args))
+    final = None if args.out is None else Path(args.out) / f"harvest_{args.model}.nc"
+
+    def compute(result: Path | None) -> tuple[Any, Any]:
+        pt, run = transfer_from_args(args, dist.heading_deg, result)
+        ds = area_harvest(pt, args.sea_area, headings=dist, spectrum=args.spectrum,
+                          length_ratio=args.length_ratio)
+        ds["route_power"] = ((), route_harvest(ds, args.area_weight),
+                             {"units": "W", "long_name": "occurrence-weighted mean over "
+                              "the areas"})
+        ds["area_weight"] = (("area",), route_weights(ds.sizes["area"], args.area_weight),
+                             {"units": "-", "long_name": "occurrence weight on the route "
+                              "(normalised)"})
+        return ds, run
+
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
-        if final is None:
-            pt, _run_ = transfer_from_args(args, dist.heading_deg, None)
-            ds = area_harvest(pt, args.sea_area, headings=dist, spectrum=args.spectrum,
-                              length_ratio=args.length_ratio)
-            route = route_harvest(ds, args.area_weight)
-        else:
-            out.mkdir(parents=True, exist_ok=True)
-            with output_lock(final):
-                pt, _run_ = transfer_from_args(args, dist.heading_deg, final)
-                ds = area_harvest(pt, args.sea_area, headings=dist, spectrum=args.spectrum,
-                                  length_ratio=args.length_ratio)
-                route = route_harvest(ds, args.area_weight)
-                ds["route_power"] = ((), route, {"units": "W", "long_name":
-                                                 "occurrence-weighted mean over the areas"})
-                ds["area_weight"] = (("area",), list(args.area_weight or [1.0] * ds.sizes[
-                    "area"]), {"units": "-"})
-                save_netcdf(ds, final)
-                import shutil
-
-                shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)
+        ds, _ = write_resumable(final, compute)
+    route = float(ds["route_power"])
     notes = [str(w.message) for w in caught]
     for n in notes:
         print(f"gimbalsym harvest: note: {n}", file=sys.stderr)

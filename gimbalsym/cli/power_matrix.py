@@ -87,17 +87,30 @@ def add_common(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
 
 
-def transfer_from_args(args: argparse.Namespace, headings: tuple[float, ...],
-                       result: Path | None) -> Any:
-    """The transfer function of the options (parts beside ``result`` if given)."""
-    from ..harvest import SHIP_MODELS, default_hydrodynamics, sweep_transfer
+def hydro_from_args(args: argparse.Namespace) -> Any:
+    """The analytic hydrodynamic data of ``--omega-min/--omega-max/--n-omega``."""
+    from ..harvest import default_hydrodynamics
+
+    return default_hydrodynamics(omega_min=args.omega_min, omega_max=args.omega_max,
+                                 n_omega=args.n_omega)
+
+
+def model_and_set(args: argparse.Namespace) -> tuple[str, dict[str, float]]:
+    """``--model`` (a ship-coupled model) and its ``--set`` overrides, checked."""
+    from ..harvest import SHIP_MODELS
     from ..validation import check_choice
 
     model = check_choice("model", args.model, SHIP_MODELS)
-    params = parse_set(args.set, model)
-    hydro = default_hydrodynamics(omega_min=args.omega_min, omega_max=args.omega_max,
-                                  n_omega=args.n_omega)
-    pt, run = sweep_transfer(model, hydro, heading_deg=headings, parameters=params,
+    return model, parse_set(args.set, model)
+
+
+def transfer_from_args(args: argparse.Namespace, headings: tuple[float, ...],
+                       result: Path | None) -> Any:
+    """The transfer function of the options (parts beside ``result`` if given)."""
+    from ..harvest import sweep_transfer
+
+    model, params = model_and_set(args)
+    pt, run = sweep_transfer(model, hydro_from_args(args), heading_deg=headings, parameters=params,
                              chunk=args.chunk, result=result, executor=executor_from_args(args),
                              progress=not args.no_progress)
     return pt, run
@@ -139,40 +152,27 @@ def _run(args: argparse.Namespace) -> int:
     import warnings
 
     from ..harvest import SpectrumRangeWarning, plot_power_matrix, power_matrix
-    from ..simulation.results import save_netcdf
-    from ..simulation.store import output_lock
     from ..validation import check_number
+    from ._io import write_resumable
 
     h = check_number("wave_heading_deg", args.wave_heading_deg, "deg", lower=0.0, upper=360.0)
     kind, periods = ("te", args.te_s) if args.te_s else ("tz", args.tz_s or list(DEFAULT_TZ_S))
     if args.time_domain:
-        from ..harvest import SHIP_MODELS
-        from ..validation import check_choice
         from .power_matrix_td import run_time_domain
 
-        params = parse_set(args.set, check_choice("model", args.model, SHIP_MODELS))
-        return run_time_domain(args, h, kind, periods, parameters=params,
-                               executor=executor_from_args(args))
-    out = None if args.out is None else Path(args.out)
-    final = None if out is None else out / f"power_matrix_{args.model}.nc"
-    if final is not None:
-        out.mkdir(parents=True, exist_ok=True)
+        return run_time_domain(args, h, kind, periods, executor=executor_from_args(args))
+    final = None if args.out is None else Path(args.out) / f"power_matrix_{args.model}.nc"
+
+    def compute(result: Path | None) -> tuple[Any, Any]:
+        pt, run = transfer_from_args(args, (h,), result)
+        ds = power_matrix(pt, hs_m=args.hs_m, period_s=periods, period_kind=kind,
+                          spectrum=args.spectrum)
+        ds["power_transfer"] = (("omega", "heading"), pt.power, {"units": "W/m^2"})
+        return ds.assign_coords(omega=("omega", pt.omega, {"units": "rad/s"})), run
+
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
-        if final is None:
-            pt, run = transfer_from_args(args, (h,), None)
-            ds = power_matrix(pt, hs_m=args.hs_m, period_s=periods, period_kind=kind,
-                              spectrum=args.spectrum)
-        else:
-            with output_lock(final):
-                pt, run = transfer_from_args(args, (h,), final)
-                ds = power_matrix(pt, hs_m=args.hs_m, period_s=periods, period_kind=kind,
-                                  spectrum=args.spectrum)
-                ds["power_transfer"] = (("omega", "heading"), pt.power,
-                                        {"units": "W/m^2"})
-                ds = ds.assign_coords(omega=("omega", pt.omega, {"units": "rad/s"}))
-                save_netcdf(ds, final)
-                _discard_parts(final)
+        ds, run = write_resumable(final, compute)
     notes = [str(w.message) for w in caught]
     for n in notes:
         print(f"gimbalsym power-matrix: note: {n}", file=sys.stderr)
@@ -199,9 +199,3 @@ def _run(args: argparse.Namespace) -> int:
         for f in files:
             print(f"  wrote {f}")
     return 0
-
-
-def _discard_parts(final: Path) -> None:
-    import shutil
-
-    shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)

@@ -19,55 +19,32 @@ from typing import Any
 __all__ = ["run_time_domain"]
 
 
-def _matrix(args: argparse.Namespace, h: float, kind: str, periods: Any,
-            result: Path | None, parameters: dict[str, float], executor: Any) -> Any:
-    from ..harvest import SHIP_MODELS, default_hydrodynamics
-    from ..harvest.nonlinear_matrix import time_domain_matrix
-    from ..harvest.timedomain import TimeDomainSettings
-    from ..validation import check_choice, check_integer
-
-    model = check_choice("model", args.model, SHIP_MODELS)
-    n = check_integer("seeds", args.seeds, lower=2, upper=10000)
-    settings = TimeDomainSettings(seeds=tuple(range(n)), duration_s=args.duration_s,
-                                  transient_s=args.transient_s, coulomb=args.coulomb)
-    hydro = default_hydrodynamics(omega_min=args.omega_min, omega_max=args.omega_max,
-                                  n_omega=args.n_omega)
-    return time_domain_matrix(model, hydro, hs_m=args.hs_m, period_s=periods, heading_deg=h,
-                              settings=settings, period_kind=kind, spectrum=args.spectrum,
-                              parameters=parameters, result=result, executor=executor,
-                              progress=not args.no_progress)
-
-
 def _rows(a: Any) -> list[list[float | None]]:
     return [[float(v) if math.isfinite(v) else None for v in row] for row in a]
 
 
 def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any, *,
-                    parameters: dict[str, float], executor: Any) -> int:
-    """The ``--time-domain`` branch of ``power-matrix`` (exit code).
-
-    ``parameters`` (the ``--set`` overrides) and ``executor`` (the Dask settings) come
-    from the caller's option helpers.
-    """
-    import shutil
-
+                    executor: Any) -> int:
+    """The ``--time-domain`` branch of ``power-matrix`` (exit code); ``executor`` (the
+    Dask settings) comes from the caller's option helpers."""
     from ..errors import SpectrumRangeWarning
+    from ..harvest.nonlinear_matrix import time_domain_matrix
     from ..harvest.plots import plot_time_domain_matrix
-    from ..simulation.results import save_netcdf
-    from ..simulation.store import output_lock
+    from ._io import write_resumable
+    from ._options import time_domain_settings
+    from .power_matrix import hydro_from_args, model_and_set
 
-    out = None if args.out is None else Path(args.out)
-    final = None if out is None else out / f"power_matrix_time_domain_{args.model}.nc"
+    model, parameters = model_and_set(args)  # bad input fails before any work
+    settings = time_domain_settings(args)
+    final = (None if args.out is None
+             else Path(args.out) / f"power_matrix_time_domain_{args.model}.nc")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
-        if final is None:
-            ds, run = _matrix(args, h, kind, periods, None, parameters, executor)
-        else:
-            out.mkdir(parents=True, exist_ok=True)
-            with output_lock(final):
-                ds, run = _matrix(args, h, kind, periods, final, parameters, executor)
-                save_netcdf(ds, final)
-                shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)
+        ds, run = write_resumable(final, lambda result: time_domain_matrix(
+            model, hydro_from_args(args), hs_m=args.hs_m, period_s=periods, heading_deg=h,
+            settings=settings, period_kind=kind, spectrum=args.spectrum,
+            parameters=parameters, result=result, executor=executor,
+            progress=not args.no_progress))
     notes = [str(w.message) for w in caught if issubclass(w.category, SpectrumRangeWarning)]
     for n in notes:
         print(f"gimbalsym power-matrix: note: {n}", file=sys.stderr)
@@ -83,7 +60,8 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
             "model": args.model, "wave_heading_deg": h, "period_kind": kind,
             "method": "time domain (Cummins)", "hs_m": [float(x) for x in ds["hs"].values],
             f"{kind}_s": [float(x) for x in ds["period"].values],
-            "seeds": [int(s) for s in ds["seed"].values],
+            "seeds": [int(s) for s in ds["seed"].values], "dt_s": settings.dt_s,
+            "substeps": settings.substeps,
             "power_w": _rows(td), "ci_half_width_w": _rows(ci),
             "power_linear_w": _rows(lin), "power_linear_realised_w":
                 _rows(ds["power_linear_realised"].values),

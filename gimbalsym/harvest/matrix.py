@@ -26,7 +26,8 @@ from ..validation import check_array, check_choice, check_number
 from .transfer import PowerTransfer
 
 __all__ = ["PERIOD_KINDS", "SPECTRUM_KINDS", "HeadingDistribution", "SpectrumRangeWarning",
-           "area_harvest", "power_matrix", "route_harvest", "sea_state_density"]
+           "area_harvest", "area_states", "cell_coords", "power_matrix", "route_harvest",
+           "route_weights", "sea_state_density"]
 
 PERIOD_KINDS = ("tz", "te")
 SPECTRUM_KINDS = ("bretschneider", "jonswap")
@@ -102,6 +103,24 @@ def _weighted(pt: PowerTransfer, headings: HeadingDistribution) -> np.ndarray:
     return w
 
 
+def cell_coords(hs: np.ndarray, period: np.ndarray, period_kind: str) -> dict[str, Any]:
+    """The ``hs`` [m] and ``period`` [s] coordinates of a power matrix, with their attributes."""
+    return {"hs": ("hs", hs, {"units": "m", "long_name": "significant wave height"}),
+            "period": ("period", period, {"units": "s", "long_name":
+                                          {"tz": "zero-crossing period T_z",
+                                           "te": "energy period T_e"}[period_kind]})}
+
+
+def area_states(areas: Sequence[Any]) -> list[Any]:
+    """Appendix A areas of ``areas`` (numbers 1-104 or :class:`SeaArea` objects)."""
+    from ..waves.sea_areas import SeaArea, sea_area
+
+    objs = [a if isinstance(a, SeaArea) else sea_area(a) for a in areas]
+    if not objs:
+        raise InputError("sea_area: give at least one sea area (1-104)")
+    return objs
+
+
 def power_matrix(pt: PowerTransfer, *, hs_m: Sequence[float], period_s: Sequence[float],
                  period_kind: str = "tz", spectrum: str = "bretschneider") -> Any:
     """Mean harvested power [W] on ``(hs, period, heading)`` as an xarray Dataset.
@@ -141,10 +160,7 @@ def power_matrix(pt: PowerTransfer, *, hs_m: Sequence[float], period_s: Sequence
          "variance_outside": (("period",), outside,
                               {"units": "-", "long_name": "fraction of wave variance outside "
                                "the hydrodynamic data (not counted)"})},
-        coords={"hs": ("hs", hs, {"units": "m", "long_name": "significant wave height"}),
-                "period": ("period", tp, {"units": "s", "long_name":
-                                          {"tz": "zero-crossing period T_z",
-                                           "te": "energy period T_e"}[period_kind]}),
+        coords=cell_coords(hs, tp, period_kind) | {
                 "heading": ("heading", pt.heading_deg, {"units": "deg",
                                                         "long_name": "wave heading (180 = head "
                                                         "seas)"})},
@@ -153,7 +169,7 @@ def power_matrix(pt: PowerTransfer, *, hs_m: Sequence[float], period_s: Sequence
                "source": "gimbalsym.harvest"})
 
 
-def area_harvest(pt: PowerTransfer, areas: Sequence[int], *,
+def area_harvest(pt: PowerTransfer, areas: Sequence[Any], *,
                  headings: HeadingDistribution, spectrum: str = "bretschneider",
                  length_ratio: float = 1.0) -> Any:
     """Expected mean harvest [W] in Appendix A sea areas (their mean ``H_s``, ``T_z``).
@@ -163,7 +179,7 @@ def area_harvest(pt: PowerTransfer, areas: Sequence[int], *,
     pt
         Linear power transfer function (headings including those of ``headings``).
     areas
-        Sea-area numbers 1-104.
+        Sea-area numbers 1-104 (or :class:`~gimbalsym.waves.sea_areas.SeaArea` objects).
     headings
         Fixed heading or heading distribution.
     spectrum
@@ -174,12 +190,8 @@ def area_harvest(pt: PowerTransfer, areas: Sequence[int], *,
     """
     import xarray as xr
 
-    from ..waves.sea_areas import sea_area
-
     r = check_number("length_ratio", length_ratio, "-", lower=1.0, upper=1e4)
-    objs = [sea_area(a) for a in areas]
-    if not objs:
-        raise InputError("sea_area: give at least one sea area (1-104)")
+    objs = area_states(areas)
     hw = _weighted(pt, headings)
     power, lat, lon, outside = [], [], [], []
     for a in objs:
@@ -209,12 +221,17 @@ def area_harvest(pt: PowerTransfer, areas: Sequence[int], *,
                "source": "gimbalsym.harvest"})
 
 
+def route_weights(n_areas: int, weights: Sequence[float] | None = None) -> np.ndarray:
+    """Occurrence weights of a route's ``n_areas`` areas, normalised (default equal)."""
+    w = (np.ones(n_areas) if weights is None
+         else check_array("area_weight", weights, "-", lower=0.0))
+    if w.size != n_areas or not w.sum() > 0:
+        raise InputError(f"area_weight: need {n_areas} non-negative weights with a positive "
+                         f"sum, got {list(w)}")
+    return w / w.sum()
+
+
 def route_harvest(area_ds: Any, weights: Sequence[float] | None = None) -> float:
     """Occurrence-weighted mean harvest [W] of a route's areas (default weights equal)."""
     p = np.asarray(area_ds["power"].values, dtype=float)
-    w = (np.ones(p.size) if weights is None
-         else check_array("area_weight", weights, "-", lower=0.0))
-    if w.size != p.size or not w.sum() > 0:
-        raise InputError(f"area_weight: need {p.size} non-negative weights with a positive "
-                         f"sum, got {list(w)}")
-    return float(w @ p / w.sum())
+    return float(route_weights(p.size, weights) @ p)

@@ -30,7 +30,14 @@ import numpy as np
 from ..errors import InputError, SpectrumRangeWarning
 from ..simulation.executor import ExecutorSettings, PartRun, Task, run_parts
 from ..validation import check_array, check_choice, check_number
-from .matrix import _OUTSIDE_WARN, PERIOD_KINDS, SPECTRUM_KINDS, power_matrix, sea_state_density
+from .matrix import (
+    _OUTSIDE_WARN,
+    PERIOD_KINDS,
+    SPECTRUM_KINDS,
+    cell_coords,
+    power_matrix,
+    sea_state_density,
+)
 from .sweep import hydro_checksum
 from .timedomain import (
     TimeDomainSettings,
@@ -42,9 +49,10 @@ from .timedomain import (
 )
 from .transfer import DEFAULT_PTO, SHIP_MODELS, power_transfer
 
-__all__ = ["PART_FORMAT", "compare_irregular", "memory_checksum", "time_domain_matrix"]
+__all__ = ["PART_FORMAT", "compare_irregular", "memory_checksum", "time_domain_attrs",
+           "time_domain_cells", "time_domain_matrix", "time_domain_variables"]
 
-PART_FORMAT = 1
+PART_FORMAT = 2
 """Layout version of the time-domain cell parts (part of the resume key)."""
 
 
@@ -56,7 +64,7 @@ def memory_checksum(memory: Any) -> str:
     return h.hexdigest()
 
 
-def _record(model_name: str, memory: Any, hs: np.ndarray, tp: np.ndarray, heading: float,
+def _record(model_name: str, memory: Any, cells: Sequence[tuple[float, float, float]],
             settings: TimeDomainSettings, pv: Mapping[str, float], period_kind: str,
             spectrum: str) -> dict[str, Any]:
     import casadi
@@ -64,16 +72,137 @@ def _record(model_name: str, memory: Any, hs: np.ndarray, tp: np.ndarray, headin
     from ..numeric.loader import load_model
     from ..provenance import __version__
 
-    return {"kind": "time_domain_power_matrix", "model": model_name,
+    return {"kind": "time_domain_cells", "model": model_name,
             "model_sha256": load_model(model_name).content_hash,
             "hydro_sha256": hydro_checksum(memory.hydrodynamics),
             "memory_sha256": memory_checksum(memory),
-            "hs_m": [repr(float(x)) for x in hs], "period_s": [repr(float(x)) for x in tp],
-            "period_kind": period_kind, "spectrum": spectrum, "heading_deg": repr(heading),
+            "cells": [[repr(float(x)) for x in c] for c in cells],
+            "period_kind": period_kind, "spectrum": spectrum,
             "settings": {k: (list(v) if isinstance(v, tuple) else v)
                          for k, v in asdict(settings).items()},
             "parameters": dict(pv), "gimbalsym": __version__,
             "casadi": casadi.__version__, "part_format": PART_FORMAT}
+
+
+def time_domain_cells(model_name: str, hydrodynamics: Any, *,
+                      cells: Sequence[tuple[float, float, float]],
+                      settings: TimeDomainSettings, period_kind: str = "tz",
+                      spectrum: str = "bretschneider",
+                      parameters: Mapping[str, float] | None = None, memory: Any = None,
+                      result: str | Path | None = None,
+                      executor: ExecutorSettings | None = None, progress: bool = True,
+                      on_part: Callable[[str], None] | None = None
+                      ) -> tuple[np.ndarray, np.ndarray, Any, dict[str, float], PartRun]:
+    """Per-seed mean PTO power [W] of ``(H_s [m], period [s], heading [deg])`` cells.
+
+    The one path of every time-domain harvest (:func:`time_domain_matrix`, the sea-area
+    harvest of :mod:`.nonlinear_area`): each cell (all its seeds) is one resumable part
+    of :func:`~gimbalsym.simulation.executor.run_parts`; arguments as
+    :func:`time_domain_matrix`.  Warns (:class:`SpectrumRangeWarning`) when more than 1 %
+    of a cell's wave variance lies outside the data.
+
+    Returns
+    -------
+    (per_seed, variance_outside, memory, parameters, PartRun)
+        ``per_seed`` [W] of shape ``(cells, seeds)``, the fraction of each cell's variance
+        outside the data [-], the radiation memory used, the full parameter mapping and
+        which cells were computed now.
+    """
+    from ..numeric.loader import load_model
+    from ..simulation.cummins import cummins_model
+    from ..simulation.store import PartStore
+
+    model = check_choice("model", model_name, SHIP_MODELS)
+    kind = check_choice("period_kind", period_kind, PERIOD_KINDS)
+    spec = check_choice("spectrum", spectrum, SPECTRUM_KINDS)
+    if not isinstance(settings, TimeDomainSettings):
+        raise InputError(f"settings must be TimeDomainSettings, got {type(settings).__name__}")
+    if not cells:
+        raise InputError("cells: give at least one (hs_m, period_s, heading_deg) cell")
+    cells = [(check_number("hs_m", a, "m", lower=0.0, lower_inclusive=False),
+              check_number(f"{kind}_s", b, "s", lower=0.0, lower_inclusive=False),
+              check_number("wave_heading_deg", c, "deg", lower=0.0, upper=360.0))
+             for a, b, c in cells]
+    for h in sorted({c[2] for c in cells}):
+        hydrodynamics.at(float(hydrodynamics.omega[0]), h)  # heading inside the data
+    for t in sorted({c[1] for c in cells}):  # every sea resolves its spectrum (any H_s)
+        _, sp = sea_state_density(np.ones(1), 1.0, t, period_kind=kind, spectrum=spec)
+        try:
+            sea_of_cell(sp, settings.duration_s)
+        except InputError as exc:
+            raise InputError(f"duration_s = {settings.duration_s:g} s is too short for the "
+                             f"sea state {kind} = {t:g} s: {exc}") from None
+    mem = harvest_memory(hydrodynamics) if memory is None else memory
+    if mem.hydrodynamics is not hydrodynamics and \
+            hydro_checksum(mem.hydrodynamics) != hydro_checksum(hydrodynamics):
+        raise InputError("memory was realised from other hydrodynamic data than "
+                         "hydrodynamics; give the memory of the same data")
+    pv = dict(DEFAULT_PTO) | {k: float(v) for k, v in (parameters or {}).items()}
+    cummins_parameters(cummins_model(load_model(model), mem), pv, settings.coulomb)  # check
+    tasks = [Task(f"cell{k:05d}", cell_block, (model, mem, a, b, h, settings, pv, kind, spec))
+             for k, (a, b, h) in enumerate(cells)]
+    store = None
+    if result is not None:
+        store = PartStore(Path(result), _record(model, mem, cells, settings, pv, kind, spec))
+        store.prepare()
+    run = run_parts(tasks, store=store, settings=executor, progress=progress,
+                    desc=f"time-domain cells {model}", on_part=on_part)
+    per = np.array([run.blocks[t.name]["power_per_seed"].values[0, 0] for t in tasks])
+    outside = np.array([float(run.blocks[t.name]["variance_outside"].values[0, 0])
+                        for t in tasks])
+    if outside.max() > _OUTSIDE_WARN:
+        warnings.warn(f"up to {100 * outside.max():.1f} % of the wave variance lies outside "
+                      f"the hydrodynamic data range {hydrodynamics.omega[0]:g}-"
+                      f"{hydrodynamics.omega[-1]:g} rad/s and drives no forces",
+                      SpectrumRangeWarning, stacklevel=3)
+    return per, outside, mem, pv, run
+
+
+def time_domain_variables(dims: tuple[str, ...], per_seed: np.ndarray, linear: np.ndarray,
+                          realised: np.ndarray, outside: np.ndarray, level: float
+                          ) -> dict[str, Any]:
+    """The data variables of a time-domain harvest on ``dims`` (module docstring).
+
+    ``per_seed`` [W] has ``dims`` + ``("seed",)``; ``linear``, ``realised`` [W] and
+    ``outside`` [-] have ``dims``.  Mean and Student-t half-width at ``level`` over seeds.
+    """
+    from ..simulation.irregular_power import confidence_interval
+
+    flat = per_seed.reshape(-1, per_seed.shape[-1])
+    ci = np.array([confidence_interval(row, level=level) for row in flat])
+    mean, half = (ci[:, k].reshape(per_seed.shape[:-1]) for k in (0, 1))
+    return {
+        "power_time_domain": (dims, mean, {"units": "W", "long_name": "mean harvested PTO "
+                                           "power over seeds (nonlinear, Cummins)"}),
+        "power_ci_half_width": (dims, half, {"units": "W", "long_name": f"half-width of "
+                                             f"the {level:g} Student-t interval over seeds"}),
+        "power_per_seed": ((*dims, "seed"), per_seed,
+                           {"units": "W", "long_name": "time-mean PTO power of each seed's "
+                            "run over one repeat period"}),
+        "power_linear": (dims, linear, {"units": "W", "long_name": "linear spectral "
+                                        "estimate of the data (frequency-dependent a, b)"}),
+        "power_linear_realised": (dims, realised,
+                                  {"units": "W", "long_name": "linear spectral estimate of "
+                                   "the realised Cummins model (the time domain's linear "
+                                   "limit)"}),
+        "difference": (dims, mean - linear, {"units": "W", "long_name": "time domain - "
+                                             "linear"}),
+        "ratio": (dims, mean / np.where(linear > 0, linear, np.nan),
+                  {"units": "-", "long_name": "time domain / linear"}),
+        "variance_outside": (dims, outside, {"units": "-", "long_name": "fraction of wave "
+                                             "variance outside the hydrodynamic data"})}
+
+
+def time_domain_attrs(settings: TimeDomainSettings, memory: Any) -> dict[str, Any]:
+    """The settings and realised-memory attributes of a time-domain harvest dataset."""
+    return {"method": "nonlinear time domain, Cummins radiation memory",
+            "duration_s": settings.duration_s, "transient_s": settings.transient_s,
+            "dt_s": settings.dt_s, "substeps": settings.substeps,
+            "coulomb": int(settings.coulomb), "level": settings.level,
+            "memory_order": int(memory.order),
+            "memory_max_fit_error": max([max(p.damping_error, p.added_mass_error)
+                                         for p in memory.pairs] or [0.0]),
+            "source": "gimbalsym.harvest"}
 
 
 def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[float],
@@ -116,62 +245,19 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
     """
     import xarray as xr
 
-    from ..numeric.loader import load_model
-    from ..simulation.cummins import cummins_model
-    from ..simulation.irregular_power import confidence_interval
-    from ..simulation.store import PartStore
-
-    model = check_choice("model", model_name, SHIP_MODELS)
     kind = check_choice("period_kind", period_kind, PERIOD_KINDS)
     spec = check_choice("spectrum", spectrum, SPECTRUM_KINDS)
-    if not isinstance(settings, TimeDomainSettings):
-        raise InputError(f"settings must be TimeDomainSettings, got {type(settings).__name__}")
     hs = check_array("hs_m", hs_m, "m", lower=0.0, lower_inclusive=False, unique=True)
     tp = check_array(f"{kind}_s", period_s, "s", lower=0.0, lower_inclusive=False,
                      unique=True)
     h = check_number("wave_heading_deg", heading_deg, "deg", lower=0.0, upper=360.0)
-    hydrodynamics.at(float(hydrodynamics.omega[0]), h)  # heading inside the data
-    for t in tp:  # every cell's sea resolves its spectrum (independent of H_s)
-        _, sp = sea_state_density(np.ones(1), 1.0, float(t), period_kind=kind, spectrum=spec)
-        try:
-            sea_of_cell(sp, settings.duration_s)
-        except InputError as exc:
-            raise InputError(f"duration_s = {settings.duration_s:g} s is too short for the "
-                             f"sea state {kind} = {t:g} s: {exc}") from None
-    mem = harvest_memory(hydrodynamics) if memory is None else memory
-    if mem.hydrodynamics is not hydrodynamics and \
-            hydro_checksum(mem.hydrodynamics) != hydro_checksum(hydrodynamics):
-        raise InputError("memory was realised from other hydrodynamic data than "
-                         "hydrodynamics; give the memory of the same data")
-    pv = dict(DEFAULT_PTO) | {k: float(v) for k, v in (parameters or {}).items()}
-    cummins_parameters(cummins_model(load_model(model), mem), pv, settings.coulomb)  # check
-    tasks = [Task(f"hs{i:03d}_p{j:03d}", cell_block,
-                  (model, mem, float(a), float(b), h, settings, pv, kind, spec))
-             for i, a in enumerate(hs) for j, b in enumerate(tp)]
-    store = None
-    if result is not None:
-        store = PartStore(Path(result), _record(model, mem, hs, tp, h, settings, pv, kind,
-                                                spec))
-        store.prepare()
-    run = run_parts(tasks, store=store, settings=executor, progress=progress,
-                    desc=f"time-domain cells {model}", on_part=on_part)
-    per = np.empty((hs.size, tp.size, len(settings.seeds)))
-    outside = np.empty((hs.size, tp.size))
-    for t in tasks:
-        i, j = int(t.name[2:5]), int(t.name[7:10])
-        block = run.blocks[t.name]
-        per[i, j] = block["power_per_seed"].values[0, 0]
-        outside[i, j] = float(block["variance_outside"].values[0, 0])
-    mean = np.empty(outside.shape)
-    half = np.empty(outside.shape)
-    for i in range(hs.size):
-        for j in range(tp.size):
-            mean[i, j], half[i, j] = confidence_interval(per[i, j], level=settings.level)
-    if outside.max() > _OUTSIDE_WARN:
-        warnings.warn(f"up to {100 * outside.max():.1f} % of the wave variance lies outside "
-                      f"the hydrodynamic data range {hydrodynamics.omega[0]:g}-"
-                      f"{hydrodynamics.omega[-1]:g} rad/s and drives no forces",
-                      SpectrumRangeWarning, stacklevel=2)
+    per, outside, mem, pv, run = time_domain_cells(
+        model_name, hydrodynamics, cells=[(float(a), float(b), h) for a in hs for b in tp],
+        settings=settings, period_kind=kind, spectrum=spec, parameters=parameters,
+        memory=memory, result=result, executor=executor, progress=progress, on_part=on_part)
+    model = model_name
+    per = per.reshape(hs.size, tp.size, -1)
+    outside = outside.reshape(hs.size, tp.size)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", SpectrumRangeWarning)  # warned above
         lin = power_matrix(power_transfer(model, hydrodynamics, heading_deg=[h],
@@ -180,44 +266,14 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
         real = power_matrix(cummins_transfer(model, mem, omega=hydrodynamics.omega,
                                              heading_deg=[h], parameters=pv),
                             hs_m=hs, period_s=tp, period_kind=kind, spectrum=spec)
-    p_lin = lin["power"].values[..., 0]
-    cell = ("hs", "period")
     ds = xr.Dataset(
-        {"power_time_domain": (cell, mean, {"units": "W", "long_name": "mean harvested PTO "
-                                            "power over seeds (nonlinear, Cummins)"}),
-         "power_ci_half_width": (cell, half, {"units": "W", "long_name": f"half-width of "
-                                              f"the {settings.level:g} Student-t interval "
-                                              "over seeds"}),
-         "power_per_seed": (("hs", "period", "seed"), per,
-                            {"units": "W", "long_name": "time-mean PTO power of each seed's "
-                             "run over one repeat period"}),
-         "power_linear": (cell, p_lin, {"units": "W", "long_name": "linear spectral "
-                                        "estimate of the data (frequency-dependent a, b)"}),
-         "power_linear_realised": (cell, real["power"].values[..., 0],
-                                   {"units": "W", "long_name": "linear spectral estimate of "
-                                    "the realised Cummins model (the time domain's linear "
-                                    "limit)"}),
-         "difference": (cell, mean - p_lin, {"units": "W", "long_name": "time domain - "
-                                             "linear"}),
-         "ratio": (cell, mean / np.where(p_lin > 0, p_lin, np.nan),
-                   {"units": "-", "long_name": "time domain / linear"}),
-         "variance_outside": (cell, outside, {"units": "-", "long_name": "fraction of wave "
-                                              "variance outside the hydrodynamic data"})},
-        coords={"hs": ("hs", hs, {"units": "m", "long_name": "significant wave height"}),
-                "period": ("period", tp, {"units": "s", "long_name":
-                                          {"tz": "zero-crossing period T_z",
-                                           "te": "energy period T_e"}[kind]}),
+        time_domain_variables(("hs", "period"), per, lin["power"].values[..., 0],
+                              real["power"].values[..., 0], outside, settings.level),
+        coords=cell_coords(hs, tp, kind) | {
                 "seed": ("seed", np.array(settings.seeds, dtype=np.int64),
                          {"long_name": "seed of the random phases"})},
         attrs={"model": model, "output": "P_pto", "heading_deg": h, "period_kind": kind,
-               "spectrum": spec, "method": "nonlinear time domain, Cummins radiation memory",
-               "duration_s": settings.duration_s, "transient_s": settings.transient_s,
-               "dt_s": settings.dt_s, "substeps": settings.substeps,
-               "coulomb": int(settings.coulomb), "level": settings.level,
-               "memory_order": int(mem.order),
-               "memory_max_fit_error": max([max(p.damping_error, p.added_mass_error)
-                                            for p in mem.pairs] or [0.0]),
-               "source": "gimbalsym.harvest"})
+               "spectrum": spec} | time_domain_attrs(settings, mem))
     return ds, run
 
 

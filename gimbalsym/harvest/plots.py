@@ -39,13 +39,18 @@ def plot_power_matrix(ds: Any, *, heading_deg: float | None = None, path: str | 
     return fig
 
 
-def plot_area_harvest(ds: Any, *, path: str | None = None):
-    """Each sea area's box on a lat/lon map, coloured by its harvest [W] (no cartopy).
+def plot_area_harvest(ds: Any, *, variable: str = "power", path: str | None = None):
+    """Each sea area's box on a lat/lon map, coloured by ``variable`` (no cartopy).
 
     Parameters
     ----------
     ds
-        :func:`~gimbalsym.harvest.matrix.area_harvest` dataset.
+        :func:`~gimbalsym.harvest.matrix.area_harvest` dataset (``variable="power"``, the
+        harvest [W]) or :func:`~gimbalsym.harvest.nonlinear_area.time_domain_area_harvest`
+        dataset (e.g. ``"ratio"``, time domain / linear [-]).
+    variable
+        The per-area variable that colours the boxes (its ``long_name`` and ``units``
+        label the colour bar).
     path
         Save the figure there (PNG) if given.
     """
@@ -53,8 +58,9 @@ def plot_area_harvest(ds: Any, *, path: str | None = None):
     from matplotlib.colors import Normalize
     from matplotlib.patches import Rectangle
 
-    p = ds["power"].values
-    norm = Normalize(vmin=float(np.min(p)), vmax=float(np.max(p)) or 1.0)
+    p = ds[variable].values
+    lo, hi = float(np.nanmin(p)), float(np.nanmax(p))
+    norm = Normalize(vmin=lo, vmax=hi if hi > lo else lo + (abs(lo) or 1.0))
     cmap = plt.get_cmap("viridis")
     fig, ax = plt.subplots(figsize=(9, 4.8))
     for k, num in enumerate(ds["area"].values):
@@ -72,7 +78,10 @@ def plot_area_harvest(ds: Any, *, path: str | None = None):
     ax.set_xlabel("longitude [deg E]")
     ax.set_ylabel("latitude [deg N]")
     sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
-    fig.colorbar(sm, ax=ax, label="mean harvested power [W]")
+    attrs = ds[variable].attrs
+    fig.colorbar(sm, ax=ax, label=("mean harvested power" if variable == "power"
+                                   else attrs.get("long_name", variable))
+                 + f" [{attrs.get('units', '-')}]")
     ax.set_title(f"{ds.attrs.get('model', '')}: harvest per sea area (Appendix A)", fontsize=9)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()

@@ -59,7 +59,8 @@ class TimeDomainSettings:
     transient_s
         Discarded start [s] (on the same periodic forces).
     dt_s, substeps
-        RK4 output step [s] and steps per output step (default 0.02 s x 2).
+        RK4 output step [s] and steps per output step (default 0.02 s x 2: the step
+        study of docs/harvest.md, ``benchmarks/step_study_time_domain.py``).
     coulomb
         Keep the joints' Coulomb friction (default: dropped, as in the linear model, so
         that the difference to the linear matrix is the geometric nonlinearity).
