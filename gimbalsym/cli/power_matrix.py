@@ -160,7 +160,10 @@ def _run(args: argparse.Namespace) -> int:
     if args.time_domain:
         from .power_matrix_td import run_time_domain
 
-        return run_time_domain(args, h, kind, periods, executor=executor_from_args(args))
+        model, params = model_and_set(args)  # bad input fails before any work
+        return run_time_domain(args, h, kind, periods, model=model, parameters=params,
+                               hydrodynamics=hydro_from_args(args),
+                               executor=executor_from_args(args))
     final = None if args.out is None else Path(args.out) / f"power_matrix_{args.model}.nc"
 
     def compute(result: Path | None) -> tuple[Any, Any]:

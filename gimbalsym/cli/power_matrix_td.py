@@ -24,24 +24,26 @@ def _rows(a: Any) -> list[list[float | None]]:
 
 
 def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any, *,
+                    model: str, parameters: dict[str, float], hydrodynamics: Any,
                     executor: Any) -> int:
-    """The ``--time-domain`` branch of ``power-matrix`` (exit code); ``executor`` (the
-    Dask settings) comes from the caller's option helpers."""
+    """The ``--time-domain`` branch of ``power-matrix`` (exit code).
+
+    ``model``, ``parameters`` (the ``--set`` overrides), ``hydrodynamics`` and
+    ``executor`` (the Dask settings) come from the caller's option helpers.
+    """
     from ..errors import SpectrumRangeWarning
     from ..harvest.nonlinear_matrix import time_domain_matrix
     from ..harvest.plots import plot_time_domain_matrix
     from ._io import write_resumable
     from ._options import time_domain_settings
-    from .power_matrix import hydro_from_args, model_and_set
 
-    model, parameters = model_and_set(args)  # bad input fails before any work
     settings = time_domain_settings(args)
     final = (None if args.out is None
              else Path(args.out) / f"power_matrix_time_domain_{args.model}.nc")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
         ds, run = write_resumable(final, lambda result: time_domain_matrix(
-            model, hydro_from_args(args), hs_m=args.hs_m, period_s=periods, heading_deg=h,
+            model, hydrodynamics, hs_m=args.hs_m, period_s=periods, heading_deg=h,
             settings=settings, period_kind=kind, spectrum=args.spectrum,
             parameters=parameters, result=result, executor=executor,
             progress=not args.no_progress))

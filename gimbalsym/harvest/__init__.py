@@ -9,6 +9,8 @@
   model, and the realised model's linear transfer function (imported on demand);
 - :mod:`.nonlinear_matrix` - the nonlinear power matrix with confidence intervals over
   seeds beside the linear one, resumable, here or on Dask (imported on demand);
+- :mod:`.nonlinear_area` - the nonlinear sea-area / route harvest with confidence
+  intervals beside the linear one (imported on demand);
 - :mod:`.plots` - power-matrix heat maps, harvest per sea area on a lat/lon map.
 """
 

@@ -82,7 +82,8 @@ def plot_area_harvest(ds: Any, *, variable: str = "power", path: str | None = No
     fig.colorbar(sm, ax=ax, label=("mean harvested power" if variable == "power"
                                    else attrs.get("long_name", variable))
                  + f" [{attrs.get('units', '-')}]")
-    ax.set_title(f"{ds.attrs.get('model', '')}: harvest per sea area (Appendix A)", fontsize=9)
+    what = "harvest" if variable == "power" else attrs.get("long_name", variable)
+    ax.set_title(f"{ds.attrs.get('model', '')}: {what} per sea area (Appendix A)", fontsize=9)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
     if path is not None:
