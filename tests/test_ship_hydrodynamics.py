@@ -189,3 +189,15 @@ def test_construction_validates_shapes_and_values(analytic):
     with pytest.raises(InputError, match="wave_amplitude_m = -1 m is out of range"):
         analytic.at(analytic.omega[0], 180.0).forces(-1.0)
     assert analytic.added_mass.flags.writeable is False
+
+
+def test_capytaine_takes_an_executor_on_a_cache_miss(tmp_path):
+    """``ship-sweep --workers`` passes ``executor=`` into the BEM solve and the A_inf solve
+    (a merge once sent it to ``BEMProblem`` and the command ended in a traceback)."""
+    pytest.importorskip("capytaine")
+    from gimbalsym.simulation.executor import ExecutorSettings
+
+    hydro = from_capytaine(get_ship("hms_queen_mary_model"), omega=[4.0, 6.0],
+                           heading_deg=[180.0], panel_size=0.2, cache_dir=tmp_path,
+                           executor=ExecutorSettings())
+    assert hydro.added_mass_inf is not None and hydro.added_mass.shape == (2, 3, 3)
