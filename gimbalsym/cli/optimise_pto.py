@@ -164,32 +164,66 @@ def _map_dataset(pmap) -> Any:
                              "source": "gimbalsym optimise-pto --map"})
 
 
-def _run_map(args: argparse.Namespace, overrides: dict[str, float], out: Path | None) -> int:
-    import numpy as np
+def _map_stem(args: argparse.Namespace) -> str:
+    return f"pto_map_{args.model}_{args.objective}"
 
+
+def _compute_map(args: argparse.Namespace, overrides: dict[str, float], out: Path | None
+                 ) -> tuple[Any, list[str]]:
+    """The map, and (with ``out``) its netCDF and PNG, resumable from finished columns.
+
+    With ``out`` every finished heading column is a part beside the netCDF (under its
+    output lock; :func:`~gimbalsym.pto.maps.map_store`): a rerun of the same inputs
+    computes only the missing columns (a resume line on stderr), parts of other inputs
+    are recomputed with a notice, and the parts are discarded once the netCDF and the
+    PNG are written (atomically).
+    """
+    from ..files import atomic_write
     from ..pto.maps import (
         TABLE_5_2_FREQUENCIES_HZ,
         TABLE_5_2_HEADINGS_DEG,
+        map_store,
         optimise_map,
         plot_map,
     )
-    from ._io import make_dir, print_json
+    from ..simulation.store import output_lock, remove_stale_temporaries
+    from . import _interrupt
+    from ._io import make_dir
 
-    pmap = optimise_map(args.model, amplitude=args.amplitude_m, n_jobs=args.threads,
-                        frequency_hz=args.freq_hz or TABLE_5_2_FREQUENCIES_HZ,
-                        heading_deg=args.base_angle_deg or TABLE_5_2_HEADINGS_DEG,
-                        warm_start=args.warm_start,
-                        progress=not (args.json or args.no_progress),
-                        problem_options=_problem_options(args, overrides),
-                        executor=opt.executor_from_args(args))
-    files = []
-    if out is not None:
-        make_dir(out)
-        stem = f"pto_map_{args.model}_{args.objective}"
-        nc, png = out / f"{stem}.nc", out / f"{stem}.png"
+    grid = {"frequency_hz": args.freq_hz or TABLE_5_2_FREQUENCIES_HZ,
+            "heading_deg": args.base_angle_deg or TABLE_5_2_HEADINGS_DEG}
+    common = {"amplitude": args.amplitude_m, "warm_start": args.warm_start,
+              "problem_options": _problem_options(args, overrides), **grid}
+    run = {"n_jobs": args.threads, "progress": not (args.json or args.no_progress),
+           "executor": opt.executor_from_args(args)}
+    if out is None:
+        return optimise_map(args.model, **common, **run), []
+    make_dir(out)
+    nc, png = out / f"{_map_stem(args)}.nc", out / f"{_map_stem(args)}.png"
+    with output_lock(nc):
+        store = map_store(nc, args.model, **common)
+        remove_stale_temporaries(out, [nc.name, png.name], store.root)
+        done = store.finished()
+        if done:
+            print(f"resuming the PTO map: {done} finished heading column(s) found in "
+                  f"{store.dir}", file=sys.stderr)
+        pmap = optimise_map(args.model, **common, **run, result=nc, on_part=_interrupt.check)
         _atomic_netcdf(_map_dataset(pmap), nc)
-        plot_map(pmap, path=str(png))
-        files = [str(nc), str(png)]
+        fig = plot_map(pmap)
+        atomic_write(png, lambda p: fig.savefig(p, format="png", dpi=120))
+        import matplotlib.pyplot as plt
+
+        plt.close(fig)
+        store.discard()
+    return pmap, [str(nc), str(png)]
+
+
+def _run_map(args: argparse.Namespace, overrides: dict[str, float], out: Path | None) -> int:
+    import numpy as np
+
+    from ._io import print_json
+
+    pmap, files = _compute_map(args, overrides, out)
     bad = int((~pmap.success).sum())
     if args.json:
         print_json({

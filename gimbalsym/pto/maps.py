@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from types import MappingProxyType
 from typing import Any
 
@@ -16,6 +17,7 @@ from ..simulation.executor import ExecutorSettings, Task, run_parts
 from ..validation import collect
 from .checkplot import CheckCurve, check_curves, plot_check_curves
 from .limits import NO_LIMITS, Limits
+from .map_parts import column_dataset, column_results, map_record, options_text, same_column
 from .problem import PTOProblem
 from .result import PTOOptimum
 from .scenario import Scenario
@@ -87,23 +89,45 @@ def _summary(r: PTOOptimum) -> dict[str, Any]:
             "objective": r.objective}
 
 
-def _solve_heading(args) -> tuple[int, list[tuple[int, dict[str, Any]]]]:
-    """Worker: one heading column, frequencies in order with optional warm starts."""
-    (j, model_name, kwargs, freqs, heading, amplitude, warm) = args
+def _solve_heading(args) -> Any:
+    """Worker: one heading column, frequencies in order with optional warm starts.
+
+    Returns the column as a dataset (:func:`~.map_parts.column_dataset`), the part a
+    :class:`~gimbalsym.simulation.store.PartStore` keeps.
+    """
+    (model_name, kwargs, freqs, heading, amplitude, warm) = args
     from ..numeric.loader import load_model
 
-    key = (model_name, tuple(sorted(kwargs.items())))
+    key = (model_name, options_text(kwargs))  # --set parameters are a dict
     prob = _PROBLEMS.get(key)
     if prob is None:  # one build per process (the IPOPT set-up dominates small maps)
         prob = _PROBLEMS[key] = PTOProblem(load_model(model_name), **kwargs)
     out = []
     prev = None
-    for i, f in enumerate(freqs):
+    for f in freqs:
         r = prob.solve(Scenario(frequency_hz=f, amplitude=amplitude, heading_deg=heading),
                        warm_start=prev if warm else None)
-        out.append((i, _summary(r)))
+        out.append(_summary(r))
         prev = r if r.success else prev
-    return j, out
+    return column_dataset(heading, freqs, out)
+
+
+def map_store(result: str | Path, model_name: str, *, amplitude: float,
+              frequency_hz: Sequence[float], heading_deg: Sequence[float], warm_start: bool,
+              problem_options: Mapping[str, Any]) -> Any:
+    """The :class:`~gimbalsym.simulation.store.PartStore` of a map written to ``result``.
+
+    Its key covers everything that determines the numbers (:func:`~.map_parts.map_record`);
+    the arguments are those of :func:`optimise_map` (not yet prepared: nothing is written).
+    """
+    from ..numeric.loader import load_model
+    from ..simulation.store import PartStore
+
+    kwargs = dict(problem_options)
+    kwargs.setdefault("limits", Limits())
+    rec = map_record(model_name, load_model(model_name).content_hash, kwargs, frequency_hz,
+                     heading_deg, amplitude, warm_start)
+    return PartStore(Path(result), rec)
 
 
 def optimise_map(
@@ -117,6 +141,8 @@ def optimise_map(
     progress: bool = True,
     problem_options: Mapping[str, Any] | None = None,
     executor: ExecutorSettings | None = None,
+    result: str | Path | None = None,
+    on_part: Callable[[str], None] | None = None,
 ) -> PTOMap:
     """Optimum PTO at every (frequency, heading) point of a grid.
 
@@ -147,6 +173,14 @@ def optimise_map(
         Keyword arguments of :class:`PTOProblem` (``pto``, ``objective``, ``limits``...).
     executor
         Run the heading columns on a Dask cluster (default: ``n_jobs`` local processes).
+    result
+        The result file the map will be written to: each finished heading column is
+        kept as a part beside it (:func:`map_store`; the caller holds its
+        :func:`~gimbalsym.simulation.store.output_lock`, writes the result and then
+        discards the parts), and columns a previous run of the same key finished are
+        not recomputed.  ``None``: nothing is written.
+    on_part
+        Called with each finished column's part name (after it is stored).
     """
     with collect() as v:
         v.integer("n_jobs", n_jobs, lower=1)
@@ -160,16 +194,23 @@ def optimise_map(
             v.fail("frequency_hz and heading_deg must not repeat a value")
     kwargs = dict(problem_options or {})
     kwargs.setdefault("limits", Limits())
-    jobs = [(j, model_name, kwargs, tuple(f), float(h), float(amplitude), warm_start)
-            for j, h in enumerate(mu)]
+    names = {f"mu_{j:04d}": float(h) for j, h in enumerate(mu)}
+    tasks = [Task(n, _solve_heading, ((model_name, kwargs, tuple(f), h, float(amplitude),
+                                       warm_start),)) for n, h in names.items()]
+    store = None
+    if result is not None:
+        store = map_store(result, model_name, amplitude=amplitude, frequency_hz=f,
+                          heading_deg=mu, warm_start=warm_start, problem_options=kwargs)
+        store.prepare()
     t0 = time.perf_counter()
     if executor is None or not executor.distributed:
         executor = ExecutorSettings(processes=n_jobs)
-    run = run_parts([Task(f"mu_{j:04d}", _solve_heading, (job,)) for j, job in enumerate(jobs)],
-                    settings=executor, progress=progress, desc="optimise-pto map")
+    run = run_parts(tasks, store=store, settings=executor, progress=progress,
+                    desc="optimise-pto map", check=lambda n: same_column(names[n], f),
+                    on_part=on_part)
     results: dict[tuple[int, int], dict[str, Any]] = {}
-    for j, out in run.blocks.values():
-        for i, r in out:
+    for j, ds in enumerate(run.blocks.values()):
+        for i, r in enumerate(column_results(ds)):
             results[(i, j)] = r
     total = time.perf_counter() - t0
     shape = (f.size, mu.size)
