@@ -4,7 +4,9 @@ Times a sweep in this process and on a ``LocalCluster`` of 1 and 2 worker proces
 the same run and prints the ratios: the overhead of one worker against this process, the
 speed-up and the scaling efficiency ``t_1 / (2 t_2)`` from 1 to 2 workers, and the
 machine load (``os.getloadavg``) before and after (the 2 cores are shared: read the
-ratios, not the absolute times).
+ratios, not the absolute times).  The clusters are the ones ``--workers N`` starts
+(:func:`gimbalsym.simulation.executor.local_cluster`); one worker with Dask's default
+settings (the profiler on) is timed too, as the baseline of that configuration.
 """
 
 from __future__ import annotations
@@ -16,15 +18,21 @@ from typing import Any
 
 
 def measure(run: Callable[[Any], Any], warm: Callable[[Any], Any],
-            same: Callable[[Any, Any], bool]) -> tuple[float, dict[int, float], tuple, tuple]:
+            same: Callable[[Any, Any], bool]) -> tuple[float, dict[Any, float], tuple, tuple]:
     """``run(executor) -> result`` here and on 1 and 2 local workers (each warmed up with
     ``warm(executor)`` first, untimed); asserts ``same(result, in-process result)``.
 
-    Returns the in-process time [s], worker count -> time [s], load before and after.
+    Returns the in-process time [s], cluster -> time [s] (``1``, ``2``: gimbalsym's local
+    clusters; ``"1 dask default"``: one worker of a plain ``LocalCluster``), load before
+    and after.
     """
     import distributed
 
-    from gimbalsym.simulation.executor import ExecutorSettings
+    from gimbalsym.simulation.executor import ExecutorSettings, local_cluster
+
+    def plain(n: int) -> Any:
+        return distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                        dashboard_address=None, silence_logs=40)
 
     load0 = os.getloadavg()
     warm(None)
@@ -32,23 +40,28 @@ def measure(run: Callable[[Any], Any], warm: Callable[[Any], Any],
     ref = run(None)
     t_here = time.perf_counter() - t0
     times = {}
-    for n in (1, 2):
-        with distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                                      dashboard_address=None, silence_logs=40) as c:
+    # Dask's nanny copies its pre-spawn environment into this process (MALLOC_TRIM_...),
+    # which every later worker would inherit: the plain cluster comes last
+    for label, make, n in ((1, local_cluster, 1), (2, local_cluster, 2),
+                           ("1 dask default", plain, 1)):
+        with make(n) as c:
             ex = ExecutorSettings(scheduler=c.scheduler_address)
             warm(ex)
             t0 = time.perf_counter()
             out = run(ex)
-            times[n] = time.perf_counter() - t0
-            assert same(out, ref), f"results on {n} worker(s) differ from in process"
+            times[label] = time.perf_counter() - t0
+            assert same(out, ref), f"results on {label} worker(s) differ from in process"
     return t_here, times, load0, os.getloadavg()
 
 
-def report(title: str, t_here: float, times: dict[int, float], load0: tuple,
+def report(title: str, t_here: float, times: dict[Any, float], load0: tuple,
            load1: tuple) -> None:
     """Print the times, ratios and load of :func:`measure`."""
     print(title)
     print(f"  in process      {t_here:7.2f} s")
+    t_plain = times["1 dask default"]
+    print(f"  dask, 1 worker, Dask's default settings (profiler on) {t_plain:7.2f} s  "
+          f"(overhead vs in process {t_plain / t_here:.2f}x)")
     print(f"  dask, 1 worker  {times[1]:7.2f} s  (overhead vs in process "
           f"{times[1] / t_here:.2f}x)")
     print(f"  dask, 2 workers {times[2]:7.2f} s  (speed-up {times[1] / times[2]:.2f}x, "

@@ -40,11 +40,12 @@ def repo() -> Path:
 # -- a real Dask cluster (tests/test_dask_*.py) ------------------------------------------
 @pytest.fixture(scope="module")
 def cluster():
-    """A ``distributed.LocalCluster`` of 2 worker processes (one thread each) and a client."""
+    """The ``LocalCluster`` ``--workers 2`` starts (``executor.local_cluster``: 2 worker
+    processes, one thread each) and a client."""
     distributed = pytest.importorskip("distributed")
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None, silence_logs=40) as c, \
-            distributed.Client(c) as client:
+    from gimbalsym.simulation.executor import local_cluster
+
+    with local_cluster(2) as c, distributed.Client(c) as client:
         yield c, client
 
 

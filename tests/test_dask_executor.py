@@ -155,3 +155,22 @@ def test_time_domain_power_matrix_on_the_cluster_equals_one_machine(tmp_path, hy
                                         executor=on_cluster, **kw)
     assert len(run.computed) == 2
     xr.testing.assert_identical(there, here)  # bit for bit, per seed
+
+
+def _worker_settings() -> tuple[bool, str | None, str | None]:
+    import dask
+
+    return (dask.config.get("distributed.worker.profile.enabled"),
+            os.environ.get("MALLOC_TRIM_THRESHOLD_"), os.environ.get("OMP_NUM_THREADS"))
+
+
+def test_local_cluster_workers_run_without_profiler_and_malloc_trim():
+    # measured: with Dask's defaults a part costs 1.1-1.3x its CPU here (docs/scale_out.md)
+    from gimbalsym.simulation.executor import local_cluster
+
+    with local_cluster(1) as c, distributed.Client(c) as client:
+        settings = client.submit(_worker_settings, pure=False).result()
+        assert len(client.scheduler_info()["workers"]) == 1
+        assert settings == (False, None, "1")
+        nthreads = list(client.nthreads().values())
+    assert nthreads == [1]

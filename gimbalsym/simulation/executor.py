@@ -23,8 +23,8 @@ from typing import Any
 from ..errors import InputError, SchedulerError
 from ..validation import check_integer, check_number
 
-__all__ = ["DEFAULT_CONNECT_TIMEOUT", "ExecutorSettings", "PartRun", "SchedulerError",
-           "Task", "run_parts", "session"]
+__all__ = ["DEFAULT_CONNECT_TIMEOUT", "LOCAL_WORKER_CONFIG", "ExecutorSettings", "PartRun",
+           "SchedulerError", "Task", "local_cluster", "run_parts", "session"]
 
 DEFAULT_CONNECT_TIMEOUT = 5.0
 """Seconds to wait for a scheduler before giving up [s]."""
@@ -135,13 +135,41 @@ def _dask():
     return distributed
 
 
+LOCAL_WORKER_CONFIG = {
+    "distributed.worker.profile.enabled": False,
+    "distributed.nanny.pre-spawn-environ": {"MALLOC_TRIM_THRESHOLD_": None,
+                                            "OMP_NUM_THREADS": 1, "MKL_NUM_THREADS": 1,
+                                            "OPENBLAS_NUM_THREADS": 1},
+}
+"""Dask settings of the local clusters gimbalsym starts (``--workers N``).
+
+Measured against the same parts in this process (docs/scale_out.md): Dask's defaults made
+a part cost 1.1-1.3x the CPU time on a worker.  Its statistical profiler samples every
+worker thread's stack every 10 ms (about a third of that, for a profile nobody reads:
+the dashboard is off), and its pre-spawn environment sets ``MALLOC_TRIM_THRESHOLD_=65536``,
+which also pins glibc's mmap threshold, so the large arrays of every RK4 run are mapped
+and page-faulted afresh (without it the worker's CPU time equals this process's).  The
+BLAS/OpenMP single-thread settings are kept (one thread per worker).
+"""
+
+
+def local_cluster(n_workers: int) -> Any:
+    """A ``distributed.LocalCluster`` of ``n_workers`` processes, one thread each, with
+    :data:`LOCAL_WORKER_CONFIG` (no dashboard, quiet logs)."""
+    import dask
+
+    distributed = _dask()
+    with dask.config.set(LOCAL_WORKER_CONFIG):  # the nannies copy it to their workers
+        return distributed.LocalCluster(n_workers=n_workers, threads_per_worker=1,
+                                        processes=True, dashboard_address=None,
+                                        silence_logs=40)
+
+
 def _client(settings: ExecutorSettings):
     """A connected client and the cluster it owns (``None`` for an external one)."""
     distributed = _dask()
     if settings.workers is not None:
-        cluster = distributed.LocalCluster(
-            n_workers=settings.workers, threads_per_worker=1, processes=True,
-            dashboard_address=None, silence_logs=40)
+        cluster = local_cluster(settings.workers)
         return distributed.Client(cluster), cluster
     address = settings.scheduler
     kw: dict[str, Any] = {"timeout": settings.connect_timeout}
