@@ -6,7 +6,8 @@ speed-up and the scaling efficiency ``t_1 / (2 t_2)`` from 1 to 2 workers, and t
 machine load (``os.getloadavg``) before and after (the 2 cores are shared: read the
 ratios, not the absolute times).  The clusters are the ones ``--workers N`` starts
 (:func:`gimbalsym.simulation.executor.local_cluster`); one worker with Dask's default
-settings (the profiler on) is timed too, as the baseline of that configuration.
+settings (its profiler on, ``MALLOC_TRIM_THRESHOLD_`` set) is timed too, as the baseline
+of that configuration.
 """
 
 from __future__ import annotations
@@ -60,7 +61,7 @@ def report(title: str, t_here: float, times: dict[Any, float], load0: tuple,
     print(title)
     print(f"  in process      {t_here:7.2f} s")
     t_plain = times["1 dask default"]
-    print(f"  dask, 1 worker, Dask's default settings (profiler on) {t_plain:7.2f} s  "
+    print(f"  dask, 1 worker, Dask's defaults (profiler, malloc trim) {t_plain:7.2f} s  "
           f"(overhead vs in process {t_plain / t_here:.2f}x)")
     print(f"  dask, 1 worker  {times[1]:7.2f} s  (overhead vs in process "
           f"{times[1] / t_here:.2f}x)")

@@ -148,6 +148,30 @@ def test_pto_map_on_the_cluster_and_in_processes_equals_in_process(on_cluster):
     _same_map(optimise_map("driven_pendulum", n_jobs=2, **MAP), here)  # local pool
 
 
+def test_pto_map_interrupted_here_resumes_on_the_cluster(capsys, tmp_path, monkeypatch,
+                                                        on_cluster):
+    from gimbalsym.cli import _interrupt
+
+    argv = ["optimise-pto", "--model", "driven_pendulum", "--map", "--freq-hz", "0.8", "1.0",
+            "--base-angle-deg", "0", "45", "--no-progress", "--json"]
+    assert main([*argv, "--out", str(tmp_path / "here")]) == 0
+    here = json.loads(capsys.readouterr().out)
+    with monkeypatch.context() as m:
+        m.setattr(_interrupt, "check", lambda *_: (_ for _ in ()).throw(KeyboardInterrupt))
+        assert main([*argv, "--out", str(tmp_path / "there")]) == 130
+    assert len(list(tmp_path.glob("there/.*.parts/*/*.nc"))) == 1
+    assert main([*argv, "--out", str(tmp_path / "there"), "--scheduler",
+                 on_cluster.scheduler]) == 0
+    out, err = capsys.readouterr()
+    assert "resuming the PTO map: 1 finished heading column(s)" in err
+    there = json.loads(out)
+    for k in ("power_w", "design", "iterations", "feasible", "success"):
+        assert there[k] == here[k], k
+    name = "pto_map_driven_pendulum_mechanical.nc"
+    xr.testing.assert_identical(xr.load_dataset(tmp_path / "there" / name),
+                                xr.load_dataset(tmp_path / "here" / name))
+
+
 def test_optimise_pto_refuses_dask_options_without_map(capsys, on_cluster):
     code = main(["optimise-pto", "--model", "driven_pendulum", "--scheduler",
                  on_cluster.scheduler])

@@ -148,8 +148,9 @@ a part cost 1.1-1.3x the CPU time on a worker.  Its statistical profiler samples
 worker thread's stack every 10 ms (about a third of that, for a profile nobody reads:
 the dashboard is off), and its pre-spawn environment sets ``MALLOC_TRIM_THRESHOLD_=65536``,
 which also pins glibc's mmap threshold, so the large arrays of every RK4 run are mapped
-and page-faulted afresh (without it the worker's CPU time equals this process's).  The
-BLAS/OpenMP single-thread settings are kept (one thread per worker).
+and page-faulted afresh (without the profiler and that environment the worker's CPU time
+equalled this process's).  The BLAS/OpenMP single-thread settings are kept (one thread
+per worker).
 """
 
 
