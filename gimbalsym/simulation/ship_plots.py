@@ -62,7 +62,7 @@ def plot_transfer(results: Mapping[tuple[str, str], Any], path: str | Path | Non
             for i, (var, _) in enumerate(rows):
                 _line(axes[i, j], ds, var, h, f"{m} {c}")
     for j, h in enumerate(heads):
-        axes[0, j].set_title(f"mu = {h:g} deg")
+        axes[0, j].set_title(f"wave heading {h:g} deg")
         for i, (_, lab) in enumerate(rows):
             axes[i, j].set_ylabel(lab)
             axes[i, j].grid(alpha=0.3)
@@ -87,7 +87,7 @@ def plot_pendulum_rms(results: Mapping[tuple[str, str], Any], path: str | Path |
             for i, q in enumerate(("theta_p", "phi_p")):
                 _line(axes[i, j], ds, f"rms_{q}", h, f"{m} {c}", np.degrees(1.0))
     for j, h in enumerate(heads):
-        axes[0, j].set_title(f"mu = {h:g} deg")
+        axes[0, j].set_title(f"wave heading {h:g} deg")
         axes[0, j].set_ylabel("theta_p RMS [deg]")
         axes[1, j].set_ylabel("phi_p RMS [deg]")
         axes[1, j].set_xlabel("wave frequency [Hz]")
@@ -112,7 +112,7 @@ def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None =
         for j, h in enumerate(heads):
             _line(axes[0, j], ds, var, h, f"{m} {var[7:]}")
     for j, h in enumerate(heads):
-        axes[0, j].set_title(f"mu = {h:g} deg")
+        axes[0, j].set_title(f"wave heading {h:g} deg")
         axes[0, j].set_xlabel("wave frequency [Hz]")
         axes[0, j].set_yscale("log")
         axes[0, j].grid(alpha=0.3)
@@ -154,7 +154,7 @@ def plot_history(ds: Any, path: str | Path | None = None, *, frequency_hz: float
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     fig.suptitle(f"{ds.attrs.get('model')} {ds.attrs.get('config')}: "
-                 f"{float(sel['frequency']):g} Hz, mu = {float(sel['heading']):g} deg "
+                 f"{float(sel['frequency']):g} Hz, wave heading {float(sel["heading"]):g} deg "
                  "(cf. thesis Figs 6.29-6.30)")
     fig.tight_layout()
     return _finish(fig, path)
