@@ -154,7 +154,7 @@ def plot_history(ds: Any, path: str | Path | None = None, *, frequency_hz: float
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     fig.suptitle(f"{ds.attrs.get('model')} {ds.attrs.get('config')}: "
-                 f"{float(sel['frequency']):g} Hz, wave heading {float(sel["heading"]):g} deg "
+                 f"{float(sel['frequency']):g} Hz, wave heading {float(sel['heading']):g} deg "
                  "(cf. thesis Figs 6.29-6.30)")
     fig.tight_layout()
     return _finish(fig, path)
