@@ -48,6 +48,9 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
             area_weight=args.area_weight, parameters=parameters, result=result,
             executor=executor, progress=not args.no_progress))
     notes = [str(w.message) for w in caught if issubclass(w.category, SpectrumRangeWarning)]
+    trusted = bool(ds.attrs["trusted"])
+    if not trusted:
+        notes.append(ds.attrs["trust_reason"])
     for n in notes:
         print(f"gimbalsym harvest: note: {n}", file=sys.stderr)
     files = [] if final is None else [str(final)]
@@ -67,6 +70,9 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
             "power_linear_w": col("power_linear"),
             "power_linear_realised_w": col("power_linear_realised"),
             "difference_w": col("difference"), "ratio": col("ratio"),
+            "ratio_realised": col("ratio_realised"), "trusted": trusted,
+            "memory_max_fit_error": float(ds.attrs["memory_max_fit_error"]),
+            "trust_reason": ds.attrs["trust_reason"],
             "route_power_w": finite(float(ds["route_power_time_domain"])),
             "route_ci_half_width_w": finite(float(ds["route_power_ci_half_width"])),
             "route_power_linear_w": finite(float(ds["route_power_linear"])),
@@ -80,16 +86,16 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
             "notes": notes, "files": files}, indent=2))
     else:
         print(f"expected mean harvest of {model}: time domain (Cummins, "
-              f"{ds.sizes['seed']} seeds, {100 * settings.level:g} % interval) / linear "
-              "spectral [W]")
+              f"{ds.sizes['seed']} seeds, {100 * settings.level:g} % interval) / its linear "
+              "limit (realised Cummins model, same seas) [W]")
         for k, a in enumerate(areas):
             print(f"  area {a:3d} (Hs {float(ds['hs'][k]):g} m, Tz {float(ds['tz'][k]):g} s): "
                   f"{float(ds['power_time_domain'][k]):.4g} ± "
                   f"{float(ds['power_ci_half_width'][k]):.2g} / "
-                  f"{float(ds['power_linear'][k]):.4g}")
+                  f"{float(ds['power_linear_realised'][k]):.4g}")
         print(f"  route (occurrence-weighted mean): {float(ds['route_power_time_domain']):.4g}"
               f" ± {float(ds['route_power_ci_half_width']):.2g} / "
-              f"{float(ds['route_power_linear']):.4g}")
+              f"{float(ds['route_power_linear_realised']):.4g}")
         for f in files:
             print(f"  wrote {f}")
     return 0

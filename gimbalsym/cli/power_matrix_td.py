@@ -48,6 +48,9 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
             parameters=parameters, result=result, executor=executor,
             progress=not args.no_progress))
     notes = [str(w.message) for w in caught if issubclass(w.category, SpectrumRangeWarning)]
+    trusted = bool(ds.attrs["trusted"])
+    if not trusted:
+        notes.append(ds.attrs["trust_reason"])
     for n in notes:
         print(f"gimbalsym power-matrix: note: {n}", file=sys.stderr)
     files = [] if final is None else [str(final)]
@@ -56,7 +59,7 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
         plot_time_domain_matrix(ds, path=str(png))
         files.append(str(png))
     td, ci = ds["power_time_domain"].values, ds["power_ci_half_width"].values
-    lin = ds["power_linear"].values
+    real = ds["power_linear_realised"].values
     if args.json:
         print(json.dumps({
             "model": args.model, "wave_heading_deg": h, "period_kind": kind,
@@ -65,16 +68,20 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
             "seeds": [int(s) for s in ds["seed"].values], "dt_s": settings.dt_s,
             "substeps": settings.substeps,
             "power_w": _rows(td), "ci_half_width_w": _rows(ci),
-            "power_linear_w": _rows(lin), "power_linear_realised_w":
-                _rows(ds["power_linear_realised"].values),
-            "ratio": _rows(ds["ratio"].values), "computed_parts": len(run.computed),
+            "power_linear_w": _rows(ds["power_linear"].values),
+            "power_linear_realised_w": _rows(real),
+            "ratio": _rows(ds["ratio"].values),
+            "ratio_realised": _rows(ds["ratio_realised"].values), "trusted": trusted,
+            "memory_max_fit_error": float(ds.attrs["memory_max_fit_error"]),
+            "trust_reason": ds.attrs["trust_reason"], "computed_parts": len(run.computed),
             "parts": len(run.blocks), "notes": notes, "files": files}, indent=2))
     else:
         print(f"power matrix of {args.model} at heading {h:g} deg, time domain (Cummins, "
-              f"{ds.sizes['seed']} seeds, 95 % interval) / linear spectral [W]")
+              f"{ds.sizes['seed']} seeds, {100 * settings.level:g} % interval) / its linear "
+              "limit (realised Cummins model, same seas) [W]")
         print(f"  Hs [m] \\ {kind} [s]" + "".join(f"{t:>26g}" for t in ds["period"].values))
         for i, hs in enumerate(ds["hs"].values):
-            print(f"  {hs:>14g}" + "".join(f"{td[i, j]:>11.4g} ±{ci[i, j]:<8.2g}/{lin[i, j]:<6.3g}"
+            print(f"  {hs:>14g}" + "".join(f"{td[i, j]:>11.4g} ±{ci[i, j]:<8.2g}/{real[i, j]:<6.3g}"
                                           for j in range(td.shape[1])))
         for f in files:
             print(f"  wrote {f}")

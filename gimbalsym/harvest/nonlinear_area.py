@@ -15,8 +15,10 @@ phases in every cell, so seed ``s`` gives one realisation ``X_s`` of each weight
 (``power_per_seed``) and the Student-t interval over the ``X_s`` is that of the sum
 (correlations between cells included; no independence is assumed).  Beside it: the
 linear spectral area harvest of the data (:func:`~.matrix.area_harvest`), that of the
-realised Cummins model (:func:`~.timedomain.cummins_transfer`, the time domain's linear
-limit) and the difference / ratio to the linear one.
+realised Cummins model in the cells' discrete seas
+(:func:`~.nonlinear_matrix.realised_cell_power`, the time domain's linear limit) and the
+difference / ratios (``ratio`` to the data's linear, ``ratio_realised`` to the realised
+linear: the nonlinearity alone).
 """
 
 from __future__ import annotations
@@ -39,8 +41,13 @@ from .matrix import (
     area_states,
     route_weights,
 )
-from .nonlinear_matrix import time_domain_attrs, time_domain_cells, time_domain_variables
-from .timedomain import TimeDomainSettings, cummins_transfer
+from .nonlinear_matrix import (
+    realised_cell_power,
+    time_domain_attrs,
+    time_domain_cells,
+    time_domain_variables,
+)
+from .timedomain import TimeDomainSettings
 from .transfer import power_transfer
 
 __all__ = ["time_domain_area_harvest"]
@@ -128,10 +135,9 @@ def time_domain_area_harvest(model_name: str, hydrodynamics: Any, areas: Sequenc
         lin = area_harvest(power_transfer(model_name, hydrodynamics, heading_deg=hd,
                                           parameters=pv), objs, headings=headings,
                            spectrum=spec, length_ratio=r)
-        real = area_harvest(cummins_transfer(model_name, mem, omega=hydrodynamics.omega,
-                                             heading_deg=hd, parameters=pv), objs,
-                            headings=headings, spectrum=spec, length_ratio=r)
-    p_lin, p_real = lin["power"].values, real["power"].values
+    p_lin = lin["power"].values
+    p_real = prob @ realised_cell_power(model_name, mem, cells=cells, settings=settings,
+                                        parameters=pv, period_kind="tz", spectrum=spec)
     variables = time_domain_variables(("area",), area_per, p_lin, p_real, area_out,
                                       settings.level)
     route = time_domain_variables((), wa @ area_per, np.float64(wa @ p_lin),

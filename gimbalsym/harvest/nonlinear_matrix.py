@@ -10,10 +10,17 @@ parameters, versions).  The result holds, on ``hs`` [m] x ``period`` [s]:
   Student-t half-width ``power_ci_half_width`` [W] of the ``level`` interval over seeds;
 * ``power_linear`` [W]: the linear spectral matrix of the data
   (:func:`~gimbalsym.harvest.matrix.power_matrix`, frequency-dependent ``a, b``);
-* ``power_linear_realised`` [W]: the same spectral integral of the realised Cummins
-  model's transfer function (:func:`~.timedomain.cummins_transfer`), the linear limit of
-  the time-domain cells on the same ship;
-* ``difference`` = time domain - linear [W] and ``ratio`` = time domain / linear [-].
+* ``power_linear_realised`` [W]: the realised Cummins model's transfer function
+  (:func:`~.timedomain.cummins_transfer`) summed over exactly the cell's sea components
+  (``sum a_k^2 P_1(omega_k)``, :func:`realised_cell_power`): the linear limit of the
+  time-domain cells on the same ship and the same discrete sea (a trapezoid on the
+  data's coarser grid over-states it, by 4 % at T_z = 0.6 s on 97 points);
+* ``difference`` = time domain - linear [W], ``ratio`` = time domain / linear [-] (the
+  nonlinearity *and* the memory's fit error) and ``ratio_realised`` = time domain /
+  realised linear [-] (the nonlinearity alone, like for like).
+
+The attributes ``trusted`` (1/0) and ``trust_reason`` say whether the realised memory
+fits the data within :data:`~gimbalsym.hydro.memory.FIT_TRUST` (:func:`memory_trust`).
 """
 
 from __future__ import annotations
@@ -49,8 +56,9 @@ from .timedomain import (
 )
 from .transfer import DEFAULT_PTO, SHIP_MODELS, power_transfer
 
-__all__ = ["PART_FORMAT", "compare_irregular", "memory_checksum", "time_domain_attrs",
-           "time_domain_cells", "time_domain_matrix", "time_domain_variables"]
+__all__ = ["PART_FORMAT", "compare_irregular", "memory_checksum", "memory_trust",
+           "realised_cell_power", "time_domain_attrs", "time_domain_cells",
+           "time_domain_matrix", "time_domain_variables"]
 
 PART_FORMAT = 2
 """Layout version of the time-domain cell parts (part of the resume key)."""
@@ -158,6 +166,61 @@ def time_domain_cells(model_name: str, hydrodynamics: Any, *,
     return per, outside, mem, pv, run
 
 
+def realised_cell_power(model_name: str, memory: Any, *,
+                        cells: Sequence[tuple[float, float, float]],
+                        settings: TimeDomainSettings, parameters: Mapping[str, float],
+                        period_kind: str, spectrum: str) -> np.ndarray:
+    """Linear mean power [W] of the realised Cummins model in each cell's discrete sea.
+
+    ``sum_k a_k^2 P_1(omega_k)`` over the components of :func:`~.timedomain.sea_of_cell`
+    inside the data's range (those outside drive no forces in the time domain either):
+    the exact linear limit of the time-domain cell (``one_period`` averaging), with
+    ``P_1`` from :func:`~.timedomain.cummins_transfer` evaluated once per heading on the
+    union of the cells' components.  ``cells`` are ``(H_s [m], period [s], heading
+    [deg])``.
+    """
+    hydro = memory.hydrodynamics
+    lo, hi = float(hydro.omega[0]), float(hydro.omega[-1])
+    seas = []
+    for hs, period, _ in cells:
+        _, sp = sea_state_density(np.ones(1), hs, period, period_kind=period_kind,
+                                  spectrum=spectrum)
+        sea = sea_of_cell(sp, settings.duration_s)
+        w = np.asarray(sea.omega, dtype=float)
+        keep = (w >= lo * (1 - 1e-12)) & (w <= hi * (1 + 1e-12))
+        seas.append((w[keep], np.asarray(sea.amplitude, dtype=float)[keep]))
+    grid = np.unique(np.concatenate([w for w, _ in seas] + [np.empty(0)]))
+    headings = sorted({float(c[2]) for c in cells})
+    out = np.zeros(len(cells))
+    if not grid.size:
+        return out
+    p1 = cummins_transfer(model_name, memory, omega=grid, heading_deg=headings,
+                          parameters=parameters).power
+    for k, ((w, a), cell) in enumerate(zip(seas, cells, strict=True)):
+        out[k] = float(np.sum(a**2 * p1[np.searchsorted(grid, w),
+                                        headings.index(float(cell[2]))]))
+    return out
+
+
+def memory_trust(memory: Any) -> tuple[bool, str]:
+    """Whether time-domain results on ``memory`` can be trusted, and why (one line).
+
+    Trusted when the realisation's largest relative fit error (damping or added mass,
+    any pair) is at most :data:`~gimbalsym.hydro.memory.FIT_TRUST`.
+    """
+    from ..hydro.memory import FIT_TRUST as MEMORY_FIT_TRUST
+
+    err = max([max(p.damping_error, p.added_mass_error) for p in memory.pairs] or [0.0])
+    if err <= MEMORY_FIT_TRUST:
+        return True, (f"the radiation memory fits the hydrodynamic data within "
+                      f"{100 * err:.1f} % (<= {100 * MEMORY_FIT_TRUST:g} %)")
+    return False, (f"the radiation memory fits the hydrodynamic data only within "
+                   f"{100 * err:.0f} % (> {100 * MEMORY_FIT_TRUST:g} %; data not "
+                   "Kramers-Kronig consistent?): the time-domain results are not "
+                   "trustworthy against the data's linear model; use KK-consistent data "
+                   "(Capytaine BEM with its solved A_inf)")
+
+
 def time_domain_variables(dims: tuple[str, ...], per_seed: np.ndarray, linear: np.ndarray,
                           realised: np.ndarray, outside: np.ndarray, level: float
                           ) -> dict[str, Any]:
@@ -188,13 +251,19 @@ def time_domain_variables(dims: tuple[str, ...], per_seed: np.ndarray, linear: n
         "difference": (dims, mean - linear, {"units": "W", "long_name": "time domain - "
                                              "linear"}),
         "ratio": (dims, mean / np.where(linear > 0, linear, np.nan),
-                  {"units": "-", "long_name": "time domain / linear"}),
+                  {"units": "-", "long_name": "time domain / linear of the data "
+                   "(nonlinearity and the memory's fit error)"}),
+        "ratio_realised": (dims, mean / np.where(realised > 0, realised, np.nan),
+                           {"units": "-", "long_name": "time domain / realised linear "
+                            "(the nonlinearity alone)"}),
         "variance_outside": (dims, outside, {"units": "-", "long_name": "fraction of wave "
                                              "variance outside the hydrodynamic data"})}
 
 
 def time_domain_attrs(settings: TimeDomainSettings, memory: Any) -> dict[str, Any]:
-    """The settings and realised-memory attributes of a time-domain harvest dataset."""
+    """The settings and realised-memory attributes of a time-domain harvest dataset
+    (with ``trusted`` 1/0 and ``trust_reason`` of :func:`memory_trust`)."""
+    trusted, reason = memory_trust(memory)
     return {"method": "nonlinear time domain, Cummins radiation memory",
             "duration_s": settings.duration_s, "transient_s": settings.transient_s,
             "dt_s": settings.dt_s, "substeps": settings.substeps,
@@ -202,6 +271,7 @@ def time_domain_attrs(settings: TimeDomainSettings, memory: Any) -> dict[str, An
             "memory_order": int(memory.order),
             "memory_max_fit_error": max([max(p.damping_error, p.added_mass_error)
                                          for p in memory.pairs] or [0.0]),
+            "trusted": int(trusted), "trust_reason": reason,
             "source": "gimbalsym.harvest"}
 
 
@@ -263,12 +333,13 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
         lin = power_matrix(power_transfer(model, hydrodynamics, heading_deg=[h],
                                           parameters=pv), hs_m=hs, period_s=tp,
                            period_kind=kind, spectrum=spec)
-        real = power_matrix(cummins_transfer(model, mem, omega=hydrodynamics.omega,
-                                             heading_deg=[h], parameters=pv),
-                            hs_m=hs, period_s=tp, period_kind=kind, spectrum=spec)
+    real = realised_cell_power(model, mem, cells=[(float(a), float(b), h) for a in hs
+                                                  for b in tp],
+                               settings=settings, parameters=pv, period_kind=kind,
+                               spectrum=spec).reshape(hs.size, tp.size)
     ds = xr.Dataset(
         time_domain_variables(("hs", "period"), per, lin["power"].values[..., 0],
-                              real["power"].values[..., 0], outside, settings.level),
+                              real, outside, settings.level),
         coords=cell_coords(hs, tp, kind) | {
                 "seed": ("seed", np.array(settings.seeds, dtype=np.int64),
                          {"long_name": "seed of the random phases"})},

@@ -59,10 +59,13 @@ from .coefficients import ShipHydrodynamics
 from .passivity import PassivityResult, enforce_passivity, response_basis
 from .radiation import KernelRealisation, impulse_response, realise_kernel
 
-__all__ = ["PAIRS", "PairMemory", "RadiationMemory", "radiation_memory"]
+__all__ = ["FIT_TRUST", "PAIRS", "PairMemory", "RadiationMemory", "radiation_memory"]
 
 #: DOF pairs (row = force, column = motion; 0 heave, 1 roll, 2 pitch) that may carry memory.
 PAIRS: tuple[tuple[int, int], ...] = ((0, 0), (1, 1), (2, 2), (0, 2), (2, 0))
+FIT_TRUST: float = 0.05
+"""Largest relative fit error [-] of a realisation (any pair's damping or added mass)
+for which results of the time-domain (Cummins) model are called trustworthy."""
 _NAMES = {0: "3", 1: "4", 2: "5"}
 
 
