@@ -5,7 +5,9 @@ Checks that cannot be faked:
 * the NLP optimum is the maximum of a brute-force power curve - CVODES periodic orbits
   (Newton shooting, :func:`gimbalsym.linear.periodic_orbit`) over a damping grid of
   +-5 % steps around it, one axis at a time (the other at its optimum) - to within the
-  grid resolution, at the Chapter 6 conditions (0.9 Hz, zeta_a = 0.035 m);
+  grid resolution, at the Chapter 6 conditions (0.9 Hz, zeta_a = 0.035 m); an optimum
+  at the lower bound ``c = 0`` (165 deg: the pitch axis swinging freely pumps the roll
+  axis) is checked one-sided, against a step into the feasible side;
 * at small amplitude it is the linear optimum ``c = |Z_th|`` of
   :func:`gimbalsym.linear.ship_pto.optimal_pto_damping` (the linear model is exact
   there);
@@ -32,6 +34,11 @@ from gimbalsym.ship.catalogue import get_ship
 #: Coulomb-free (the linear optimum drops Coulomb friction): like for like.
 NO_FRICTION = {"tau_c_theta_p": 0.0, "tau_c_phi_p": 0.0}
 GRID = (0.95, 1.0, 1.05)  # brute-force grid around the NLP optimum [-] (1.0: verify's)
+#: Newton tolerance on ``max |x(T) - x(0)|`` for the brute-force orbits integrated at
+#: rtol = 1e-8: the integration error of states of O(1) (rad/s) is ~1e-8, so the
+#: default 1e-9 is below the noise floor; 1e-6 moves the mean power by < 1e-5
+#: relative, far below the 5 % grid step's ~1e-3.
+ORBIT_TOL = 1e-6
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +62,7 @@ def _waves(hydro, heading, amplitude):
 def _orbit_power(model, res, exc, design):
     p = model.parameter_dict(np.array(res.parameters)) | design
     orb = periodic_orbit(model, p, excitation=exc, x_guess=res.x[0][0],
-                         transient_periods=0, rtol=1e-8, atol=1e-10)
+                         transient_periods=0, rtol=1e-8, atol=1e-10, tol=ORBIT_TOL)
     return orb.mean_outputs["P_pto"]
 
 
@@ -68,14 +75,23 @@ def test_nlp_optimum_is_the_brute_force_maximum_at_chapter_6(setup, hydro, headi
     assert res.scenarios[0].family == "waves"
     # the collocation power is the CVODES orbit's (an independent discretisation)
     assert res.verified_power == pytest.approx(res.power, rel=1e-4)
+    # a design must be realisable: an unstable periodic orbit is not a steady state
+    # (165 deg on main: the bound optimum c_theta = 0, 0.2424 W, is unstable; the
+    # interior 0.040 / 0.062 N m s/rad, 0.2279 W, is stable - measured by CVODES)
+    assert res.stability == "stable", (res.stability, res.power, dict(res.damping))
     for axis, c_opt in res.damping.items():
         if axis in res.unexcited_axes:
             continue
-        assert c_opt > 0  # interior optimum at these conditions
-        curve = [res.verified_power if f == 1.0 else _orbit_power(
-            m, res, exc, dict(res.design) | {f"c_pto_{axis}": c_opt * f}) for f in GRID]
+        assert c_opt >= 0
+        # at the bound c = 0 a relative step is no step: one-sided, 5 % of the other
+        # axis's damping (or of 0.1 N m s/rad) into the feasible side
+        other = [c for a, c in res.damping.items() if a != axis and c]
+        grid = [c_opt * f for f in GRID] if c_opt > 0 else [
+            0.0, 0.05 * (other[0] if other else 0.1)]
+        curve = [res.verified_power if c == c_opt else _orbit_power(
+            m, res, exc, dict(res.design) | {f"c_pto_{axis}": c}) for c in grid]
         best = int(np.argmax(curve))
-        assert GRID[best] == 1.0, (axis, curve)  # the grid's maximum is the NLP's
+        assert grid[best] == c_opt, (axis, grid, curve)  # the grid's maximum is the NLP's
     if heading == 180.0:  # head seas: the roll axis does not move
         assert res.unexcited_axes == ("phi_p",)
         assert res.to_dict()["damping"]["phi_p"] is None
@@ -126,7 +142,10 @@ def test_cli_ship_model_takes_the_wave_options(tmp_path, capsys):
     assert sc["family"] == "waves" and sc["wave_heading_deg"] == 165.0
     assert sc["wave_amplitude_m"] == 0.035 and sc["freq_hz"] == 0.9
     assert set(out["angle_amplitude_deg"][0]) == {"theta_p", "phi_p"}  # not the hull's
-    assert all(out["damping_n_m_s_rad"][j] > 0 for j in ("theta_p", "phi_p"))
+    # guaranteed: dampings within their bounds and a positive harvest (both axes are
+    # excited at 165 deg); which axis carries it is a property of the local optimum
+    assert all(out["damping_n_m_s_rad"][j] >= 0 for j in ("theta_p", "phi_p"))
+    assert out["power_w"] > 0
     assert {c["axis"] for c in out["constraints"] if c["name"] == "max_angle"} == {
         "theta_p", "phi_p"}
 
