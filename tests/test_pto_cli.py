@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from gimbalsym.cli import main
 
 
@@ -95,3 +97,34 @@ def test_map_units_and_unexcited_axis(tmp_path):
     fig = maps.plot_map(pm, path=str(tmp_path / "map.png"))
     bars = [ax.get_ylabel() for ax in fig.axes if ax.get_label() == "<colorbar>"]
     assert bars == ["mean power [W]", "c_pto_theta_p [N m s/rad]", "c_pto_phi_p [N m s/rad]"]
+
+
+def test_unstable_optimum_is_untrusted_exit_1(monkeypatch, capsys):
+    """Every verified orbit made unstable (multipliers scaled to modulus 1.5): the
+    restarts find no stable optimum, the result says why and the CLI exits 1."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    import gimbalsym.linear.floquet as floquet
+
+    real = floquet.periodic_orbit
+    calls = []
+
+    def unstable(*a, **k):
+        orb = real(*a, **k)
+        calls.append(orb)
+        return replace(orb, multipliers=orb.multipliers * 1.5 / np.abs(orb.multipliers).max())
+
+    monkeypatch.setattr(floquet, "periodic_orbit", unstable)
+    rc = main(["optimise-pto", "--model", "driven_pendulum", "--freq-hz", "0.8",
+               "--amplitude-m", "0.01", "--starts", "1", "--json"])
+    cap = capsys.readouterr()
+    out = json.loads(cap.out)
+    assert rc == 1 and out["stability"] == "unstable" and out["stable"] is False
+    assert out["spectral_radius"] == pytest.approx(1.5) and not out["trusted"]
+    assert "UNSTABLE" in out["untrusted_reason"] and "none of the 3 local optima" in \
+        out["untrusted_reason"]
+    assert len(calls) >= 3  # the optimum and the two restarts (x 0.5, x 2) verified
+    (line,) = cap.err.strip().splitlines()
+    assert line.startswith("gimbalsym optimise-pto: result cannot be trusted: ")

@@ -11,7 +11,9 @@ Checks that cannot be faked:
 * at small amplitude it is the linear optimum ``c = |Z_th|`` of
   :func:`gimbalsym.linear.ship_pto.optimal_pto_damping` (the linear model is exact
   there);
-* head seas leave phi_p at rest: no optimum on that axis;
+* the verified optimum is on a stable orbit (165 deg: found by the restarts);
+* head seas: the planar orbit (phi_p at rest) is unstable, the optimum swings phi_p;
+* the unexcited-axis threshold is relative to the largest swing;
 * wrong excitations are refused with one line.
 """
 
@@ -75,10 +77,12 @@ def test_nlp_optimum_is_the_brute_force_maximum_at_chapter_6(setup, hydro, headi
     assert res.scenarios[0].family == "waves"
     # the collocation power is the CVODES orbit's (an independent discretisation)
     assert res.verified_power == pytest.approx(res.power, rel=1e-4)
-    # a design must be realisable: an unstable periodic orbit is not a steady state
-    # (165 deg on main: the bound optimum c_theta = 0, 0.2424 W, is unstable; the
-    # interior 0.040 / 0.062 N m s/rad, 0.2279 W, is stable - measured by CVODES)
+    # a design must be realisable: an unstable periodic orbit is not a steady state.
+    # 165 deg: the default start reaches the bound optimum c_theta = 0, c_phi = 0.081,
+    # 0.2424 W on an unstable orbit (|mu| 1.21); solve() then restarts (x 0.5, x 2)
+    # and returns the stable interior 0.040 / 0.062 N m s/rad, 0.2279 W (|mu| 0.80).
     assert res.stability == "stable", (res.stability, res.power, dict(res.damping))
+    assert res.spectral_radius < 1 and res.stable and res.untrusted_reason is None
     for axis, c_opt in res.damping.items():
         if axis in res.unexcited_axes:
             continue
@@ -92,15 +96,45 @@ def test_nlp_optimum_is_the_brute_force_maximum_at_chapter_6(setup, hydro, headi
             m, res, exc, dict(res.design) | {f"c_pto_{axis}": c}) for c in grid]
         best = int(np.argmax(curve))
         assert grid[best] == c_opt, (axis, grid, curve)  # the grid's maximum is the NLP's
-    if heading == 180.0:  # head seas: the roll axis does not move
-        assert res.unexcited_axes == ("phi_p",)
-        assert res.to_dict()["damping"]["phi_p"] is None
+    if heading == 165.0:
+        assert res.damping["theta_p"] > 0.01  # the interior (stable) optimum, not c = 0
+    if heading == 180.0:
+        # head seas: the planar orbit (phi_p at rest, by symmetry) is UNSTABLE at the
+        # optimum design - the roll axis is pumped (symmetry breaking, as the whirl of
+        # full_gimbal) - so the stable optimum swings phi_p too (8.3 deg, measured)
+        assert not res.unexcited_axes and res.angle_amplitude[0]["phi_p"] > 0.05
+        x0 = np.array(res.x[0][0])
+        i_phi, n_q = m.coordinates.index("phi_p"), len(m.coordinates)
+        x0[[i_phi, n_q + i_phi]] = 0.0  # states: coordinates, then their rates
+        planar = periodic_orbit(m, np.array(res.parameters), excitation=exc, x_guess=x0,
+                                transient_periods=0, rtol=1e-8, atol=1e-10, tol=ORBIT_TOL)
+        assert planar.amplitudes()[i_phi] < 1e-6
+        assert planar.stability == "unstable"
 
 
-def test_small_amplitude_nlp_optimum_is_the_linear_optimum(setup, hydro):
-    m, prob = setup
+def test_unexcited_axis_threshold_is_relative(small):
+    """An axis at rest up to round-off beside a large swing is unexcited; the same
+    swing beside a small one is not (threshold: 1e-6 rad or 1e-4 of the largest)."""
+    from dataclasses import replace
+
+    res = small[0]
+    big = replace(res, angle_amplitude=({"theta_p": 0.5, "phi_p": 2e-5},))
+    small = replace(res, angle_amplitude=({"theta_p": 0.1, "phi_p": 2e-5},))
+    tiny = replace(res, angle_amplitude=({"theta_p": 1e-3, "phi_p": 5e-7},))
+    assert big.unexcited_axes == ("phi_p",) and big.to_dict()["damping"]["phi_p"] is None
+    assert small.unexcited_axes == () and tiny.unexcited_axes == ("phi_p",)
+
+
+@pytest.fixture(scope="module")
+def small(setup, hydro):
+    """The optimum at 150 deg, 1 mm (the linear regime) and its amplitude [m]."""
     za = 0.001
-    res = prob.solve(_waves(hydro, 150.0, za))
+    return setup[1].solve(_waves(hydro, 150.0, za)), za
+
+
+def test_small_amplitude_nlp_optimum_is_the_linear_optimum(setup, hydro, small):
+    m = setup[0]
+    res, za = small
     lin = optimal_pto_damping(m, hydrodynamics=hydro, frequency_hz=0.9, heading_deg=150.0,
                               wave_amplitude=za, parameters=NO_FRICTION)
     assert res.success and not res.unexcited_axes

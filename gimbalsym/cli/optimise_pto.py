@@ -398,10 +398,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"gimbalsym optimise-pto: NLP failed ({res.status}); the best feasible point "
               "is shown", file=sys.stderr)
         return 1
-    if res.stability == "unstable":
-        import numpy as np
-
-        print("gimbalsym optimise-pto: warning: the optimal periodic orbit is UNSTABLE "
-              f"(largest Floquet multiplier {np.abs(res.multipliers).max():.4g})",
+    if res.untrusted_reason is not None:
+        print(f"gimbalsym optimise-pto: result cannot be trusted: {res.untrusted_reason}",
               file=sys.stderr)
+        return 1
     return 0

@@ -57,6 +57,10 @@ Point = Scenario | HarmonicExcitation | RegularWaveForces
 
 #: Initial designs of a multistart: the initial design scaled by these factors.
 _START_FACTORS = (1.0, 0.1, 3.0, 0.3, 10.0, 0.03)
+#: Restarts (initial design scaled by these factors) tried only when the verified
+#: optimum is on an unstable orbit: coexisting orbits near resonance give local optima
+#: of different stability, and the nearby starts reach the neighbouring ones.
+_STABLE_RESTART_FACTORS = (0.5, 2.0)
 
 
 class PTOProblem:
@@ -275,7 +279,11 @@ class PTOProblem:
             its primal(-dual) solution starts IPOPT.
         verify
             Recompute the objective by CVODES shooting at the optimum and classify the
-            periodic orbit's Floquet stability.
+            periodic orbit's Floquet stability.  An unstable orbit is not a steady state
+            the device can run in: the other starts' optima and two restarts (initial
+            design x 0.5 and x 2) are then verified too and the most powerful *stable*
+            one is returned; if none is stable, the best is returned with
+            ``untrusted_reason`` saying so.  A stable first answer costs nothing extra.
         n_starts
             Number of initial designs tried (the initial design scaled by 1, 0.1, 3, 0.3,
             10, 0.03); the best successful optimum is returned.  Near resonance the
@@ -284,25 +292,65 @@ class PTOProblem:
         """
         check_integer("n_starts", n_starts, lower=1, upper=len(_START_FACTORS))
         scs = self._scenarios(scenarios)
+        t0 = time.perf_counter()
         if n_starts == 1:
-            res = self._solve_once(scs, initial, warm_start)
+            cands = [self._solve_once(scs, initial, warm_start)]
         else:
-            t0 = time.perf_counter()
-            d0 = dict(zip(self.design_names, self.initial_design(initial)))
-            res, total_it = None, 0
-            for k, fac in enumerate(_START_FACTORS[:n_starts]):
-                init = {v.name: d0[v.name] * (fac if v.role != "extra" else 1.0)
-                        for v in self.variables}
-                r = self._solve_once(scs, init, warm_start if k == 0 else None)
-                total_it += r.iterations
-                if res is None or (r.success and (not res.success or r.power > res.power)):
-                    res = r
-            res = replace(res, iterations=total_it, solve_time=time.perf_counter() - t0)
-        if verify and res.feasible:
-            from .shooting import verify as _verify
+            cands = [self._solve_once(scs, self._scaled(initial, fac),
+                                      warm_start if k == 0 else None)
+                     for k, fac in enumerate(_START_FACTORS[:n_starts])]
+        res = cands[0]
+        for r in cands[1:]:
+            if r.success and (not res.success or r.power > res.power):
+                res = r
+        if n_starts > 1:
+            res = replace(res, iterations=sum(r.iterations for r in cands),
+                          solve_time=time.perf_counter() - t0)
+        if not (verify and res.feasible):
+            return res
+        from .shooting import verify as _verify
 
-            res = _verify(self, res)
-        return res
+        res = _verify(self, res)
+        if res.stability != "unstable":
+            return res
+        return self._prefer_stable(scs, initial, res, cands, n_starts, t0)
+
+    def _scaled(self, initial: Mapping[str, float] | None, fac: float) -> dict[str, float]:
+        """The initial design with its PTO variables scaled by ``fac`` (extras kept)."""
+        d0 = dict(zip(self.design_names, self.initial_design(initial)))
+        return {v.name: d0[v.name] * (fac if v.role != "extra" else 1.0)
+                for v in self.variables}
+
+    def _prefer_stable(self, scs: tuple[Scenario, ...], initial: Mapping[str, float] | None,
+                       best: PTOOptimum, cands: list[PTOOptimum], n_starts: int,
+                       t0: float) -> PTOOptimum:
+        """The best optimum ``best`` is on an unstable orbit (not a steady state the
+        device can run in): verify the other starts' optima and the restarts of
+        :data:`_STABLE_RESTART_FACTORS`, and return the most powerful stable one; if
+        none is stable, ``best`` marked untrusted with the reason."""
+        from .shooting import verify as _verify
+
+        tried = set(_START_FACTORS[:n_starts])
+        extra = [f for f in _STABLE_RESTART_FACTORS if f not in tried]
+        others = [r for r in cands if r is not best and r.success]
+        iters = sum(r.iterations for r in cands)
+        restarts = (self._solve_once(scs, self._scaled(initial, f), None) for f in extra)
+        stable = None
+        for k, r in enumerate([*others, *restarts]):
+            iters += r.iterations if k >= len(others) else 0
+            if not r.success:
+                continue
+            v = _verify(self, r)
+            if v.stability == "stable" and (stable is None or v.power > stable.power):
+                stable = v
+        n = len(cands) + len(extra)
+        if stable is not None:
+            return replace(stable, iterations=iters, solve_time=time.perf_counter() - t0)
+        why = (f"{best.untrusted_reason}; none of the {n} local optima tried (initial "
+               f"design x {', '.join(f'{f:g}' for f in (*sorted(tried), *extra))}) is "
+               "on a stable orbit")
+        return replace(best, iterations=iters, solve_time=time.perf_counter() - t0,
+                       untrusted_reason=why)
 
     def verify(self, result: PTOOptimum) -> PTOOptimum:
         """Re-simulate ``result`` by CVODES shooting (see :func:`gimbalsym.pto.shooting.verify`)."""

@@ -13,12 +13,17 @@ import numpy as np
 from .design import DesignVariable
 from .scenario import Scenario
 
-__all__ = ["ACTIVE_RTOL", "FEAS_TOL", "ConstraintReport", "PTOOptimum"]
+__all__ = ["ACTIVE_RTOL", "FEAS_TOL", "UNEXCITED_ABS", "UNEXCITED_REL", "ConstraintReport",
+           "PTOOptimum"]
 
 ACTIVE_RTOL = 1e-3
 """A constraint is active within this fraction of its limit."""
 FEAS_TOL = 1e-6
 """Relative tolerance of constraint satisfaction."""
+UNEXCITED_ABS = 1e-6
+"""A PTO axis swinging less than this [rad] is unexcited."""
+UNEXCITED_REL = 1e-4
+"""... or less than this fraction of the largest PTO-axis swing [-]."""
 
 
 @dataclass(frozen=True)
@@ -113,6 +118,9 @@ class PTOOptimum:
         Design name -> (lower, upper) search bounds.
     variables
         The decision variables (name, axis, unit, bounds, initial value).
+    untrusted_reason
+        Why the verified design cannot be trusted (an unstable periodic orbit is not a
+        steady state the device can run in), else ``None``.
     """
 
     model_name: str
@@ -141,15 +149,37 @@ class PTOOptimum:
     design_bounds: Mapping[str, tuple[float, float]] = field(
         default_factory=lambda: MappingProxyType({}))
     variables: tuple[DesignVariable, ...] = ()
+    untrusted_reason: str | None = None
     _warm: Any = field(default=None, repr=False, compare=False)
 
     @property
+    def spectral_radius(self) -> float | None:
+        """Largest Floquet multiplier modulus [-] of the verified orbit, else ``None``."""
+        return None if self.multipliers is None else float(np.abs(self.multipliers).max())
+
+    @property
+    def stable(self) -> bool | None:
+        """True for an asymptotically stable verified orbit, ``None`` if not verified."""
+        return None if self.stability is None else self.stability == "stable"
+
+    @property
     def unexcited_axes(self) -> tuple[str, ...]:
-        """PTO axes that do not move in any scenario (swing below 1e-6 rad): the power
-        does not depend on their design variable, so it has no optimum."""
+        """PTO axes that do not move in any scenario: the power does not depend on their
+        design variable, so it has no optimum.
+
+        "Does not move": a swing below ``UNEXCITED_ABS`` [rad], or below
+        ``UNEXCITED_REL`` times the largest swing of the PTO axes.  The relative test
+        makes it robust to round-off at large amplitude: an axis that is at rest by
+        symmetry moves only by round-off of the solve, and an axis swinging 1e-4 of
+        the main one harvests (power ~ c w^2 A^2) ~1e-8 of its power at comparable
+        damping - below the NLP tolerance, so its design variable has no measurable
+        optimum either.
+        """
         axes = [v.axis for v in self.variables if v.axis is not None] or list(self.damping)
-        return tuple(a for a in dict.fromkeys(axes)
-                     if max(amp.get(a, 0.0) for amp in self.angle_amplitude) < 1e-6)
+        axes = list(dict.fromkeys(axes))
+        swing = {a: max(amp.get(a, 0.0) for amp in self.angle_amplitude) for a in axes}
+        floor = max(UNEXCITED_ABS, UNEXCITED_REL * max(swing.values(), default=0.0))
+        return tuple(a for a in axes if swing[a] < floor)
 
     def variable(self, name: str) -> DesignVariable | None:
         """The decision variable called ``name`` (``None`` if unknown)."""
@@ -211,6 +241,8 @@ class PTOOptimum:
                         f"{np.abs(self.multipliers).max():.4g} > 1): this steady state "
                         "would not persist")
             lines.append(msg)
+        if self.untrusted_reason is not None:
+            lines.append(f"  UNTRUSTED: {self.untrusted_reason}")
         if self.verified_power is not None:
             lines.append(f"  verified by shooting: {self.verified_power:.6g} W")
         lines.append(f"  IPOPT: {self.status}, {self.iterations} iterations, "
@@ -242,5 +274,8 @@ class PTOOptimum:
             "feasible": self.feasible, "success": self.success, "status": self.status,
             "iterations": self.iterations, "solve_time": self.solve_time,
             "stability": self.stability, "verified_power": self.verified_power,
+            "spectral_radius": self.spectral_radius, "stable": self.stable,
+            "trusted": self.untrusted_reason is None,
+            "untrusted_reason": self.untrusted_reason,
             "unexcited_axes": list(self.unexcited_axes),
         }

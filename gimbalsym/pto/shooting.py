@@ -41,4 +41,9 @@ def verify(problem: Any, result: PTOOptimum) -> PTOOptimum:
         wsum += sc.weight
         if s_i == 0 or orb.stability == "unstable":
             stab, mult = orb.stability, orb.multipliers
-    return replace(result, stability=stab, verified_power=total / wsum, multipliers=mult)
+    why = None
+    if stab == "unstable":
+        why = ("the optimal periodic orbit is UNSTABLE (largest Floquet multiplier modulus "
+               f"{np.abs(mult).max():.4g} > 1): not a steady state the device can run in")
+    return replace(result, stability=stab, verified_power=total / wsum, multipliers=mult,
+                   untrusted_reason=why)
