@@ -28,9 +28,9 @@ def counted(monkeypatch):
     calls = []
     real = bem._compute
 
-    def wrapper(problem, progress=None):
+    def wrapper(problem, progress=None, executor=None):
         calls.append(problem)
-        return real(problem, progress)
+        return real(problem, progress, executor)
 
     monkeypatch.setattr(bem, "_compute", wrapper)
     return calls
