@@ -466,7 +466,7 @@ def from_capytaine(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
                          "are zero-speed only; valid range [0, 0] m/s")
     w = _grid("omega", omega, "rad/s")
     h = _headings(heading_deg)
-    solver_options = {k: kwargs[k] for k in ("use_cache", "progress") if k in kwargs}
+    solver_options = {k: kwargs[k] for k in ("use_cache", "progress", "executor") if k in kwargs}
     problem_options = dict(
         length=ship.length_wl, beam=ship.beam, draft=ship.draft,
         block_coefficient=ship.block_coefficient, vcg=ship.vcg, kxx=ship.kxx, kyy=ship.kyy,

@@ -101,11 +101,13 @@ def _remove_abandoned(so: Path) -> None:
             pass
 
 
-def _build(cc: str, c_path: Path, so: Path) -> str | None:
-    """Compile ``c_path`` into ``so`` (hash sidecar first); the error text on failure."""
+def _build(cc: str, c_path: Path, so: Path, flags: tuple[str, ...] = tuple(_FLAGS)
+           ) -> str | None:
+    """Compile ``c_path`` into ``so`` with ``flags`` (hash sidecar first); the error text
+    on failure."""
     _remove_abandoned(so)
     def build(tmp_so: Path) -> None:
-        subprocess.run([cc, *_FLAGS, str(c_path), "-o", str(tmp_so), "-lm"], check=True,
+        subprocess.run([cc, *flags, str(c_path), "-o", str(tmp_so), "-lm"], check=True,
                        capture_output=True, text=True)
         atomic_write_text(sidecar(so), file_sha256(tmp_so) + "\n")  # sidecar before object
 
@@ -114,6 +116,41 @@ def _build(cc: str, c_path: Path, so: Path) -> str | None:
     except (subprocess.CalledProcessError, OSError) as exc:
         return (getattr(exc, "stderr", "") or str(exc)).strip()[:200]
     return None
+
+
+def cached_object(cc: str, c_path: Path, cname: str, flags: tuple[str, ...], root: Path,
+                  key_extra: str = "") -> tuple[Path | None, str]:
+    """The verified shared object of the C file ``c_path`` in the cache ``root``, built
+    if missing or failing its integrity check (one-line notice); ``(None, why)`` if it
+    cannot be built or stored.
+
+    The cache key is the SHA-256 of the source, the compiler command and ``key_extra``.
+    """
+    source = c_path.read_bytes()
+    command = " ".join([cc, *flags]) + (f" {key_extra}" if key_extra else "")
+    key = hashlib.sha256(source + command.encode()).hexdigest()[:24]
+    so = root / f"{cname}_{key}.so"
+    if verify_object(so):
+        return so, ""
+    if sidecar(so).exists():
+        warnings.warn(f"gimbalsym: compiled cache entry {so} fails its integrity "
+                      f"check (truncated or modified); rebuilding it",
+                      CompileCacheWarning, stacklevel=4)
+    elif so.exists():
+        warnings.warn(f"gimbalsym: compiled cache entry {so} has no stored hash "
+                      f"(older gimbalsym or interrupted build); rebuilding it",
+                      CompileCacheWarning, stacklevel=4)
+    why = _usable_dir(root)
+    if why is not None:
+        return None, f"compiled-code cache {root} is unusable ({why})"
+    for stale in (so, sidecar(so)):
+        stale.unlink(missing_ok=True)
+    err = _build(cc, c_path, so, flags)
+    if err is not None:
+        return None, f"C compilation of {cname!r} failed ({err})"
+    if not verify_object(so):  # e.g. another process replaced it meanwhile
+        return None, f"compiled object {so} changed while loading"
+    return so, ""
 
 
 def compile_functions(
@@ -138,28 +175,9 @@ def compile_functions(
     root = Path(cache_dir) if cache_dir else default_cache_dir() / "compiled"
     with tempfile.TemporaryDirectory() as tmp:
         c_path = Path(gen.generate(tmp + os.sep))
-        source = c_path.read_bytes()
-        key = hashlib.sha256(source + " ".join([cc, *_FLAGS]).encode()).hexdigest()[:24]
-        so = root / f"{cname}_{key}.so"
-        if not verify_object(so):
-            if sidecar(so).exists():
-                warnings.warn(f"gimbalsym: compiled cache entry {so} fails its integrity "
-                              f"check (truncated or modified); rebuilding it",
-                              CompileCacheWarning, stacklevel=3)
-            elif so.exists():
-                warnings.warn(f"gimbalsym: compiled cache entry {so} has no stored hash "
-                              f"(older gimbalsym or interrupted build); rebuilding it",
-                              CompileCacheWarning, stacklevel=3)
-            why = _usable_dir(root)
-            if why is not None:
-                return _vm(functions, prefix, f"compiled-code cache {root} is unusable ({why})")
-            for stale in (so, sidecar(so)):
-                stale.unlink(missing_ok=True)
-            err = _build(cc, c_path, so)
-            if err is not None:
-                return _vm(functions, prefix, f"C compilation of {prefix!r} failed ({err})")
-            if not verify_object(so):  # e.g. another process replaced it meanwhile
-                return _vm(functions, prefix, f"compiled object {so} changed while loading")
+        so, why = cached_object(cc, c_path, cname, tuple(_FLAGS), root)
+    if so is None:
+        return _vm(functions, prefix, why)
     try:
         out = {name: ca.external(f.name(), str(so)) for name, f in functions.items()}
     except RuntimeError as exc:

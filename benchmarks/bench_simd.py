@@ -1,0 +1,103 @@
+"""Benchmark: RK4 output steps of ``ship_full_gimbal`` (energy system, the Chapter 6 ``pto``
+block as the grid runs it: configuration parameters folded, 24 (frequency, heading) runs)
+- CasADi's compiled ``Function.map`` of the scalar chunk (today's scalar path) against
+the SIMD batch kernel (:mod:`gimbalsym.numeric.simd`), same inputs, one thread each.
+
+Reports the time per run-step of both (best of ``--repeats``, measured in the same run,
+alternating), their ratio, and the max relative difference of the states (the kernel
+does the same IEEE operations in the same order, so it is expected to be 0).
+Absolute times are pessimistic on a shared machine; the ratio is the result.
+Run: ``python benchmarks/bench_simd.py [--repeats 7] [--json out.json]``.
+Not a timed test.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+os.environ.setdefault("GIMBALSYM_CACHE_DIR", str(Path.home() / ".cache" / "gimbalsym"))
+
+from gimbalsym.numeric.simd import LANES, build_kernel  # noqa: E402
+from gimbalsym.simulation.integrators import (  # noqa: E402
+    _mapped,
+    _rk4_run_function,
+    _thetas,
+    excitation_grid,
+)
+from gimbalsym.simulation.rk4_step import CHUNK_STEPS, folded_rhs, shared_entries  # noqa: E402
+from gimbalsym.simulation.ship_configs import run_spec  # noqa: E402
+from gimbalsym.simulation.ship_runs import _excitations, spec_system  # noqa: E402
+from gimbalsym.simulation.ship_settings import ShipCampaignSettings, hydrodynamics  # noqa: E402
+
+
+def _best(fn, repeats: int) -> float:
+    best = np.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=7)
+    ap.add_argument("--json", type=Path, default=None)
+    args = ap.parse_args()
+    s = ShipCampaignSettings()
+    hydro = hydrodynamics(s)
+    spec = run_spec("ship_full_gimbal", "pto")
+    system = spec_system(spec)
+    pairs = [(f, h) for f in s.frequencies_hz for h in s.headings_deg]
+    excs, params = _excitations(spec, hydro, s, pairs)
+    P = np.array([system.parameter_vector(p) for p in params]).T
+    folded = shared_entries(P)
+    h = s.dt / s.substeps
+    rhs = folded_rhs(system, folded)
+    kernel = build_kernel(rhs, excitation_grid(excs[0], h, s.substeps), h, s.substeps,
+                          "bench_full_gimbal")
+    if kernel is None:
+        raise SystemExit("no SIMD kernel (no compiler?)")
+    n = len(pairs)
+    thetas = _thetas(excs)
+    z0 = np.tile(system.initial_state(None)[:, None], (1, n))
+    tg = np.arange(CHUNK_STEPS) * s.dt
+    scalar = _mapped(_rk4_run_function(system, excs[0], s.dt, s.substeps, True, folded), n, 1)
+
+    def run_scalar() -> np.ndarray:
+        flat = np.asarray(scalar(z0, np.tile(tg, n), thetas, P)).ravel(order="F")
+        return flat.reshape(n, CHUNK_STEPS, system.n_z)
+
+    def run_simd() -> np.ndarray:
+        return kernel.run(z0, tg, thetas, P, n_threads=1)
+
+    a, b = run_scalar(), run_simd()
+    rel = float(np.max(np.abs(a - b)) / np.max(np.abs(a)))
+    t_scalar, t_simd = np.inf, np.inf
+    for _ in range(args.repeats):  # alternate, so load changes hit both
+        t_scalar = min(t_scalar, _best(run_scalar, 1))
+        t_simd = min(t_simd, _best(run_simd, 1))
+    per = n * CHUNK_STEPS
+    report = {"model": "ship_full_gimbal (energy, pto block, folded)", "runs": n,
+              "steps": CHUNK_STEPS, "lanes": LANES, "substeps": s.substeps,
+              "rhs_instructions": int(rhs.n_instructions()),
+              "scalar_map_us_per_run_step": t_scalar / per * 1e6,
+              "simd_us_per_run_step": t_simd / per * 1e6,
+              "ratio": t_scalar / t_simd, "max_relative_difference": rel,
+              "bit_identical": bool(np.array_equal(a, b)), "threads": 1,
+              "cpu_count": os.cpu_count()}
+    print(json.dumps(report, indent=2))
+    if args.json:
+        args.json.write_text(json.dumps(report, indent=2))
+
+
+if __name__ == "__main__":
+    main()
