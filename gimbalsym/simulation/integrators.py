@@ -33,6 +33,7 @@ import numpy as np
 from ..errors import InputError, IntegrationError
 from ..excitation import Excitation
 from ..numeric.buffers import call_buffered  # noqa: F401 - part of this module's interface
+from ..numeric.simd import LANES as SIMD_LANES
 from ..validation import check_choice, check_integer
 from . import trust
 from .cvodes import _cvodes
@@ -84,6 +85,27 @@ def _rk4_run_function(system: System, excitation: Excitation, dt: float, substep
         _MAP_CACHE.clear()
     _RUN_CACHE[key] = (system, run)
     return run
+
+
+def _simd_kernel(system: System, excitation: Excitation, dt: float, substeps: int,
+                 folded: tuple[tuple[int, float], ...]):
+    """Cached :class:`~..numeric.simd.SimdKernel` of an excitation family (``None``: no
+    kernel can be built here - the scalar path runs, a notice was given)."""
+    from ..numeric.simd import build_kernel
+
+    system.check_excitation(excitation)
+    key = ("simd", id(system), excitation.family, excitation.theta.size, dt, substeps, folded)
+    hit = _RUN_CACHE.get(key)
+    if hit is not None and hit[0] is system:
+        return hit[1]
+    h = dt / substeps
+    kernel = build_kernel(folded_rhs(system, folded), excitation_grid(excitation, h, substeps),
+                          h, substeps, system.model.name)
+    if len(_RUN_CACHE) > 32:
+        _RUN_CACHE.clear()
+        _MAP_CACHE.clear()
+    _RUN_CACHE[key] = (system, kernel)
+    return kernel
 
 
 def _mapped(run: ca.Function, n_runs: int, n_threads: int) -> ca.Function:
@@ -162,6 +184,7 @@ def simulate_batch(
     substeps: int = DEFAULT_SUBSTEPS,
     n_threads: int = 2,
     compiled: bool = True,
+    vectorised: bool = True,
     fold_parameters: bool = True,
     assess: bool = True,
     accuracy_sample: int = 0,
@@ -191,6 +214,12 @@ def simulate_batch(
         Threads of ``Function.map``.
     compiled
         Compile the run function to C (cached); ``False`` runs on the CasADi VM.
+    vectorised
+        With ``compiled`` and at least :data:`~..numeric.simd.LANES` runs, integrate
+        the runs in SIMD groups (:mod:`gimbalsym.numeric.simd`: the same IEEE operations
+        in the same order as the scalar compiled code, about 2.6x less time per
+        run-step on ``ship_full_gimbal``, ``benchmarks/bench_simd.py``); falls back to
+        the scalar path, with a notice, when the kernel cannot be built.
     fold_parameters
         Fold the parameters that are the same in every run into the graph as
         constants (about 3x fewer operations when all runs share one vector; one
@@ -232,15 +261,21 @@ def simulate_batch(
     P = _parameter_matrix(system, parameters, n_runs)
     z0 = system.initial_state(x0)
     thetas = _thetas(excitations)
-    run = _rk4_run_function(system, excitations[0], dt, substeps, bool(compiled),
-                            shared_entries(P) if fold_parameters else ())
-    tgrid = np.arange(n_steps + CHUNK_STEPS) * dt
+    folded = shared_entries(P) if fold_parameters else ()
     Z0 = np.tile(z0[:, None], (1, n_runs))
-    f = run if n_runs == 1 else _mapped(run, n_runs, int(n_threads))
-    out = run_chunks(f, Z0, n_steps, lambda sl: [np.tile(tgrid[sl], n_runs), thetas, P])
+    kernel = None
+    if vectorised and compiled and n_runs >= SIMD_LANES:
+        kernel = _simd_kernel(system, excitations[0], dt, substeps, folded)
+    if kernel is not None:
+        out = kernel.run(Z0, np.arange(n_steps) * dt, thetas, P, int(n_threads))
+    else:
+        run = _rk4_run_function(system, excitations[0], dt, substeps, bool(compiled), folded)
+        tgrid = np.arange(n_steps + CHUNK_STEPS) * dt
+        f = run if n_runs == 1 else _mapped(run, n_runs, int(n_threads))
+        out = run_chunks(f, Z0, n_steps, lambda sl: [np.tile(tgrid[sl], n_runs), thetas, P])
     t = np.arange(n_steps + 1) * dt
     settings = {"dt": dt, "substeps": substeps, "internal_step": dt / substeps,
-                "compiled": bool(compiled)}
+                "compiled": bool(compiled), "vectorised": kernel is not None}
     check_choice("nonfinite", nonfinite, ("raise", "flag"))
     sims, broken = [], {}
     for r, exc in enumerate(excitations):

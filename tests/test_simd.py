@@ -1,0 +1,162 @@
+"""SIMD batch kernel (gimbalsym.numeric.simd): equals the scalar compiled path on a
+Chapter 6 block, the energy audit closes, a corrupt cached kernel is rebuilt, and every
+way the kernel cannot be built falls back to the scalar path with a notice."""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from gimbalsym.errors import CompileCacheWarning, InputError
+from gimbalsym.numeric import simd
+from gimbalsym.simulation.integrators import excitation_grid, simulate_batch
+from gimbalsym.simulation.rk4_step import folded_rhs, shared_entries
+from gimbalsym.simulation.ship_configs import run_spec
+from gimbalsym.simulation.ship_runs import _excitations, run_block, spec_system
+from gimbalsym.simulation.ship_settings import ShipCampaignSettings, hydrodynamics
+
+TOLERANCE = 1e-12
+"""Documented bound on the relative difference to the scalar path (observed: 0)."""
+
+SETTINGS = ShipCampaignSettings(duration=6.0, window=3.0, hydro_source="analytic")
+
+
+@pytest.fixture(scope="module")
+def block():
+    """The ship_full_gimbal ``pto`` block of the Chapter 6 grid: 24 (frequency, heading)
+    runs, energy system, configuration parameters folded."""
+    hydro = hydrodynamics(SETTINGS)
+    spec = run_spec("ship_full_gimbal", "pto")
+    system = spec_system(spec)
+    pairs = [(f, h) for f in SETTINGS.frequencies_hz for h in SETTINGS.headings_deg]
+    excs, params = _excitations(spec, hydro, SETTINGS, pairs)
+    P = np.array([system.parameter_vector(p) for p in params])
+    return hydro, spec, system, excs, P
+
+
+def _states(sims) -> np.ndarray:
+    return np.stack([s.x for s in sims])
+
+
+def _batch(system, excs, P, **kw):
+    return simulate_batch(system, excs, parameters=P, duration=SETTINGS.duration,
+                          dt=SETTINGS.dt, substeps=SETTINGS.substeps, assess=False, **kw)
+
+
+def test_block_equals_the_scalar_path(block):
+    _, _, system, excs, P = block
+    vec = _batch(system, excs, P, vectorised=True)
+    ref = _batch(system, excs, P, vectorised=False)
+    assert all(s.settings["vectorised"] for s in vec)
+    assert not any(s.settings["vectorised"] for s in ref)
+    a, b = _states(vec), _states(ref)
+    assert np.max(np.abs(b)) > 1e-3  # the runs move
+    assert np.max(np.abs(a - b)) <= TOLERANCE * np.max(np.abs(b))
+
+
+def test_runs_not_a_whole_number_of_groups(block):
+    """5 runs: one full group and one padded with the last run repeated."""
+    _, _, system, excs, P = block
+    sel = [0, 4, 9, 17, 23]
+    vec = _batch(system, [excs[i] for i in sel], P[sel], vectorised=True, n_threads=2)
+    ref = _batch(system, [excs[i] for i in sel], P[sel], vectorised=False)
+    assert vec[0].settings["vectorised"]
+    a, b = _states(vec), _states(ref)
+    assert np.max(np.abs(a - b)) <= TOLERANCE * np.max(np.abs(b))
+    assert not np.allclose(a[0], a[-1])  # distinct runs stayed distinct
+
+
+def test_fewer_runs_than_lanes_use_the_scalar_path(block):
+    _, _, system, excs, P = block
+    sims = _batch(system, excs[:simd.LANES - 1], P[:simd.LANES - 1], vectorised=True)
+    assert not sims[0].settings["vectorised"]
+
+
+def test_energy_audit_closes_on_the_full_model(block):
+    hydro, spec, _, _, _ = block
+    ds = run_block(spec, hydro, SETTINGS, SETTINGS.frequencies_hz, histories=False)
+    closure = ds["energy_closure"].values
+    assert closure.size == 24 and np.all(np.isfinite(closure))
+    assert float(np.max(closure)) <= 1e-6
+
+
+def _kernel_inputs(block):
+    _, _, system, excs, P = block
+    h = SETTINGS.dt / SETTINGS.substeps
+    rhs = folded_rhs(system, shared_entries(P.T))
+    return rhs, excitation_grid(excs[0], h, SETTINGS.substeps), h, SETTINGS.substeps
+
+
+def test_corrupt_cached_kernel_is_rebuilt(block, tmp_path):
+    args = _kernel_inputs(block)
+    first = simd.build_kernel(*args, "corrupt", cache_dir=tmp_path)
+    assert first is not None
+    data = bytearray(first.path.read_bytes())
+    data[len(data) // 2] ^= 0xFF
+    first.path.write_bytes(bytes(data))
+    with pytest.warns(CompileCacheWarning, match="fails its integrity check"):
+        again = simd.build_kernel(*args, "corrupt", cache_dir=tmp_path)
+    assert again is not None and again.path == first.path
+    from gimbalsym.numeric.compile import verify_object
+
+    assert verify_object(again.path)
+
+
+def test_no_compiler_falls_back_with_a_notice(block, monkeypatch):
+    _, _, system, excs, P = block
+    monkeypatch.setattr(simd, "find_compiler", lambda: None)
+    with pytest.warns(CompileCacheWarning, match="no C compiler found; .* scalar path"):
+        assert simd.build_kernel(*_kernel_inputs(block), "nocc") is None
+
+
+def test_unusable_cache_falls_back_with_a_notice(block, tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.warns(CompileCacheWarning, match="unusable.*scalar path"):
+        assert simd.build_kernel(*_kernel_inputs(block), "ro", cache_dir=blocker / "c") is None
+
+
+def test_printer_refuses_mx_and_unknown_operations():
+    x = ca.MX.sym("x")
+    with pytest.raises(InputError, match="not an SX function"):
+        simd.print_function(ca.Function("f", [x], [2 * x]), "f")
+    y = ca.SX.sym("y")
+    with pytest.raises(InputError, match="no batched C form"):
+        simd.print_function(ca.Function("g", [y], [ca.erf(y)]), "g")
+
+
+def test_printer_matches_casadi_on_every_supported_operation(tmp_path):
+    """Each printed operation, compiled with the kernel's flags, against CasADi's own
+    evaluation of the same SX function on 4 lanes of inputs."""
+    import ctypes
+    import subprocess
+
+    from gimbalsym.numeric.compile import find_compiler
+
+    a, b = ca.SX.sym("a"), ca.SX.sym("b")
+    exprs = [a + b, a - b, a * b, a / b, a ** 2, 2 * a, -a, 1 / a, ca.sqrt(a), ca.fabs(-a),
+             ca.sin(a), ca.cos(b), ca.tanh(a - b), ca.exp(-a), ca.log(a), ca.atan2(a, b),
+             ca.fmin(a, b), ca.fmax(a, b), a ** b, ca.if_else(a < b, a, b), a * 0.1 + 3.7]
+    f = ca.Function("f", [a, b], [ca.vertcat(*exprs)])
+    n = len(exprs)
+    c = tmp_path / "ops.c"
+    c.write_text(f"""#include <math.h>
+#define NB {simd.LANES}
+{simd.print_function(f, "f")}
+void call(const double *a, const double *b, double *out) {{
+  const double *arg[2] = {{a, b}};
+  double w[{f.sz_w()} * NB];
+  f(arg, out, w);
+}}
+""")
+    so = tmp_path / "ops.so"
+    subprocess.run([find_compiler(), *simd.FLAGS, str(c), "-o", str(so), "-lm"], check=True)
+    xa = np.array([0.3, 1.7, 2.5, 0.9])[:simd.LANES]
+    xb = np.array([1.1, 0.2, 2.5, -0.4])[:simd.LANES]
+    out = np.zeros((n, simd.LANES))
+    ptr = ctypes.POINTER(ctypes.c_double)
+    ctypes.CDLL(str(so)).call(xa.ctypes.data_as(ptr), xb.ctypes.data_as(ptr),
+                              out.ctypes.data_as(ptr))
+    ref = np.hstack([np.asarray(f(xa[k], xb[k])) for k in range(simd.LANES)])
+    np.testing.assert_allclose(out, ref, rtol=TOLERANCE, atol=0)
