@@ -2,12 +2,14 @@
 models = 192 runs of 60 s, converged RK4: 0.01 s output, 4 substeps) after the
 hydrodynamics are cached, against scipy ``solve_ivp`` on a lambdify'd right-hand side.
 
-(a) gimbalsym: one compiled, mapped RK4 call per chunk of 500 steps per (model,
-    configuration) over all 24 (frequency, heading) runs (``ship_runs.run_block``; the
-    configuration's parameters folded, the frequency's hydrodynamic coefficients
-    inputs), measures, energy audit and trust checks included.  A first pass over the
-    whole grid builds (or loads from the disk cache) the C and is reported separately
-    as the warm-up; the second pass is timed.
+(a) gimbalsym: one batched RK4 call per (model, configuration) over all 24 (frequency,
+    heading) runs (``ship_runs.run_block``; the configuration's parameters folded, the
+    frequency's hydrodynamic coefficients inputs), measures, energy audit and trust
+    checks included: the SIMD kernel (default, :mod:`gimbalsym.numeric.simd`, 6 groups
+    of 4 runs on ``--threads`` threads) and, in the same run, the scalar compiled
+    ``Function.map`` path (``vectorised=False``).  A first pass over the whole grid
+    builds (or loads from the disk cache) the C and is reported separately as the
+    warm-up; the second pass is timed.
 (b) baseline: ``sympy.lambdify`` of the same generated mass matrix and forcing (built on
     sympy symbols, ``cse=True``), ``M^-1 f`` by ``numpy.linalg.solve`` in the right-hand
     side, ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6, atol 1e-9), on a representative
@@ -30,6 +32,7 @@ import os
 import sys
 import time
 import types
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -158,6 +161,9 @@ def main() -> None:
     hydro = hydrodynamics(s)
     t_hydro = time.perf_counter() - t0
     a = bench_gimbalsym(s, hydro)
+    a_scalar = bench_gimbalsym(replace(s, vectorised=False), hydro)
+    same = max(float(np.nanmax(np.abs(a["results"][k][v] - a_scalar["results"][k][v])))
+               for k in a["results"] for v in a["results"][k].data_vars)
     b = bench_scipy(s, hydro, args.baseline_runs)
     rate = _flops.reference_rate()
     ops = grid_operations(s, hydro)
@@ -165,6 +171,10 @@ def main() -> None:
     report = {"grid_runs": N_RUNS, "hydro_source": hydro.source, "hydro_seconds": t_hydro,
               "gimbalsym_seconds": a["seconds"], "gimbalsym_cpu_seconds": a["cpu_seconds"],
               "gimbalsym_warmup_seconds": a["warmup_seconds"],
+              "scalar_path_seconds": a_scalar["seconds"],
+              "scalar_path_cpu_seconds": a_scalar["cpu_seconds"],
+              "simd_speedup_over_scalar_path": a_scalar["seconds"] / a["seconds"],
+              "max_abs_measure_difference_simd_vs_scalar": same,
               "full_model_max_energy_closure": a["full_model_max_energy_closure"],
               "scipy_seconds_scaled": b["seconds"], "scipy": b["per_model"],
               "speedup": b["seconds"] / a["seconds"], "goal_seconds": 2.0,

@@ -162,7 +162,7 @@ def _simulate(system: System, excs: list[Any], P: np.ndarray, s: ShipCampaignSet
     from ..errors import IntegrationError
 
     kw = {"duration": s.duration, "dt": s.dt, "substeps": s.substeps,
-          "n_threads": s.n_threads, "compiled": s.compiled,
+          "n_threads": s.n_threads, "compiled": s.compiled, "vectorised": s.vectorised,
           # the configuration's parameters are folded (the hydrodynamic coefficients
           # of each frequency stay inputs): one ~1 s C build per block's shared set
           "fold_parameters": True}

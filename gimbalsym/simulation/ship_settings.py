@@ -70,6 +70,10 @@ class ShipCampaignSettings:
     compiled
         Compile the batched RK4 to C (default; ``False`` runs on the CasADi VM: no
         compilation, slower steps - short test runs).  Does not change the numbers.
+    vectorised
+        Integrate the runs of a block in SIMD groups (:mod:`gimbalsym.numeric.simd`,
+        default, with ``compiled``); ``False`` runs the scalar compiled path.  Does not
+        change the numbers (tested to 1e-12 relative; bit-identical as measured).
     """
 
     frequencies_hz: tuple[float, ...] = field(default=FREQUENCIES_HZ, kw_only=True)
@@ -85,6 +89,7 @@ class ShipCampaignSettings:
     panel_size: float = field(default=0.12, kw_only=True)
     n_threads: int = field(default=2, kw_only=True)
     compiled: bool = field(default=True, kw_only=True)
+    vectorised: bool = field(default=True, kw_only=True)
 
     def __post_init__(self) -> None:
         from ..ship.catalogue import ship_names
@@ -116,7 +121,8 @@ class ShipCampaignSettings:
                           ("wave_amplitude", amp), ("window", win), ("duration", dur),
                           ("dt", dt), ("substeps", sub), ("panel_size", panel),
                           ("n_threads", thr), ("pivot", pivot),
-                          ("compiled", bool(self.compiled))):
+                          ("compiled", bool(self.compiled)),
+                          ("vectorised", bool(self.vectorised))):
             object.__setattr__(self, name, val)
 
     def as_dict(self) -> dict[str, Any]:
@@ -127,6 +133,7 @@ class ShipCampaignSettings:
         rec = self.as_dict()
         rec.pop("n_threads")
         rec.pop("compiled")
+        rec.pop("vectorised")
         return rec
 
 
