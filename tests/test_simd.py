@@ -48,11 +48,24 @@ def test_block_equals_the_scalar_path(block):
     _, _, system, excs, P = block
     vec = _batch(system, excs, P, vectorised=True)
     ref = _batch(system, excs, P, vectorised=False)
-    assert all(s.settings["vectorised"] for s in vec)
-    assert not any(s.settings["vectorised"] for s in ref)
+    assert all(s.settings["simd_kernel"] for s in vec)
+    assert not any(s.settings["simd_kernel"] for s in ref)
     a, b = _states(vec), _states(ref)
     assert np.max(np.abs(b)) > 1e-3  # the runs move
     assert np.max(np.abs(a - b)) <= TOLERANCE * np.max(np.abs(b))
+    # sampled outputs (SIMD lanes over samples; 601 samples: a padded last group)
+    assert vec[0].t.size % simd.LANES != 0
+    for v, r in zip(vec[::5], ref[::5], strict=True):
+        sv, sr = v.signals(), r.signals()
+        assert sv.keys() == sr.keys()
+        for k in sr:
+            scale = max(float(np.max(np.abs(sr[k]))), 1e-300)
+            assert np.max(np.abs(sv[k] - sr[k])) <= TOLERANCE * scale, k
+        mv = v.system.sampled("singularity", v.z.T, v.excitation.values(v.t).T, v.p,
+                              compiled=True, vectorised=True)[0]
+        mr = r.system.sampled("singularity", r.z.T, r.excitation.values(r.t).T, r.p,
+                              compiled=True, vectorised=False)[0]
+        np.testing.assert_allclose(mv, mr, rtol=TOLERANCE, atol=0)
 
 
 def test_runs_not_a_whole_number_of_groups(block):
@@ -61,7 +74,7 @@ def test_runs_not_a_whole_number_of_groups(block):
     sel = [0, 4, 9, 17, 23]
     vec = _batch(system, [excs[i] for i in sel], P[sel], vectorised=True, n_threads=2)
     ref = _batch(system, [excs[i] for i in sel], P[sel], vectorised=False)
-    assert vec[0].settings["vectorised"]
+    assert vec[0].settings["simd_kernel"]
     a, b = _states(vec), _states(ref)
     assert np.max(np.abs(a - b)) <= TOLERANCE * np.max(np.abs(b))
     assert not np.allclose(a[0], a[-1])  # distinct runs stayed distinct
@@ -70,7 +83,7 @@ def test_runs_not_a_whole_number_of_groups(block):
 def test_fewer_runs_than_lanes_use_the_scalar_path(block):
     _, _, system, excs, P = block
     sims = _batch(system, excs[:simd.LANES - 1], P[:simd.LANES - 1], vectorised=True)
-    assert not sims[0].settings["vectorised"]
+    assert not sims[0].settings["simd_kernel"]
 
 
 def test_energy_audit_closes_on_the_full_model(block):
@@ -146,8 +159,9 @@ def test_printer_matches_casadi_on_every_supported_operation(tmp_path):
 {simd.print_function(f, "f")}
 void call(const double *a, const double *b, double *out) {{
   const double *arg[2] = {{a, b}};
+  double *res[1] = {{out}};
   double w[{f.sz_w()} * NB];
-  f(arg, out, w);
+  f(arg, res, w);
 }}
 """)
     so = tmp_path / "ops.so"

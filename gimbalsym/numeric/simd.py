@@ -37,7 +37,8 @@ from ..errors import CompileCacheWarning, InputError
 from ..paths import cache_dir as default_cache_dir
 from .compile import cached_object, find_compiler
 
-__all__ = ["LANES", "SimdKernel", "build_kernel", "print_function", "rk4_source"]
+__all__ = ["LANES", "SimdKernel", "SimdMap", "build_kernel", "build_map", "map_source",
+           "print_function", "rk4_source"]
 
 LANES = 4
 """Runs per SIMD group (AVX2: 4 doubles per vector register)."""
@@ -65,27 +66,25 @@ _UNARY = {ca.OP_ASSIGN: "{0}", ca.OP_NEG: "-{0}", ca.OP_SQ: "{0} * {0}",
 
 
 def print_function(f: ca.Function, name: str) -> str:
-    """C of ``static void name(const double **arg, double *res0, double *w)``: the SX
-    function ``f`` (one output) on :data:`LANES` runs side by side.
+    """C of ``static void name(const double **arg, double **res, double *w)``: the SX
+    function ``f`` on :data:`LANES` runs (or samples) side by side.
 
-    ``arg[i]`` points at input ``i`` as ``[nnz][LANES]`` (run ``k`` of entry ``j`` at
-    ``j*LANES + k``), ``res0`` at the output likewise, ``w`` at ``f.sz_w() * LANES``
+    ``arg[i]`` points at input ``i`` as ``[nnz][LANES]`` (lane ``k`` of entry ``j`` at
+    ``j*LANES + k``), ``res[i]`` at output ``i`` likewise, ``w`` at ``f.sz_w() * LANES``
     doubles of work.  Raises :class:`InputError` for an MX function or an SX operation
     without a C form here (the caller then keeps the scalar path).
     """
     if not f.is_a("SXFunction"):
         raise InputError(f"function {f.name()!r} is not an SX function; expand it first")
-    if f.n_out() != 1:
-        raise InputError(f"function {f.name()!r} has {f.n_out()} outputs; one is supported")
-    lines = [f"static void {name}(const double **arg, double *restrict res0, "
-             "double *restrict w) {", "  int k;"]
+    lines = [f"static void {name}(const double **arg, double **res, double *restrict w) {{",
+             "  int k;"]
     loop = "  for (k = 0; k < NB; ++k) "
     for i in range(f.n_instructions()):
         op, ins, out = f.instruction_id(i), f.instruction_input(i), f.instruction_output(i)
         if op == ca.OP_INPUT:
             lines.append(f"{loop}w[{out[0]}*NB+k] = arg[{ins[0]}][{ins[1]}*NB+k];")
         elif op == ca.OP_OUTPUT:
-            lines.append(f"{loop}res0[{out[1]}*NB+k] = w[{ins[0]}*NB+k];")
+            lines.append(f"{loop}res[{out[0]}][{out[1]}*NB+k] = w[{ins[0]}*NB+k];")
         elif op == ca.OP_CONST:
             lines.append(f"{loop}w[{out[0]}*NB+k] = {float(f.instruction_constant(i)).hex()};")
         elif op in _BINARY or op in _UNARY:
@@ -128,21 +127,22 @@ int gimbalsym_simd_run(long n_steps, const double *tgrid, const double *theta,
   double t[NB], U[NCH * {2 * substeps + 1} * NB];
   double wr[{max(rhs.sz_w(), 1)} * NB], wg[{max(grid.sz_w(), 1)} * NB];
   const double *a[3];
+  double *r[1];
   long s, i, k, j;
   memcpy(z, z0, sizeof z);
   for (s = 0; s < n_steps; ++s) {{
     for (k = 0; k < NB; ++k) t[k] = tgrid[s];
     a[0] = t; a[1] = theta;
-    grid(a, U, wg);
+    r[0] = U; grid(a, r, wg);
     a[2] = p;
     for (j = 0; j < {substeps}; ++j) {{
-      a[0] = z; a[1] = U + (2 * j) * NCH * NB; rhs(a, k1, wr);
+      a[0] = z; a[1] = U + (2 * j) * NCH * NB; r[0] = k1; rhs(a, r, wr);
       stage(z, k1, {half}, zs);
-      a[0] = zs; a[1] = U + (2 * j + 1) * NCH * NB; rhs(a, k2, wr);
+      a[0] = zs; a[1] = U + (2 * j + 1) * NCH * NB; r[0] = k2; rhs(a, r, wr);
       stage(z, k2, {half}, zs);
-      rhs(a, k3, wr);
+      r[0] = k3; rhs(a, r, wr);
       stage(z, k3, {full}, zs);
-      a[1] = U + (2 * j + 2) * NCH * NB; rhs(a, k4, wr);
+      a[1] = U + (2 * j + 2) * NCH * NB; r[0] = k4; rhs(a, r, wr);
       for (i = 0; i < NZ * NB; ++i)
         z[i] = z[i] + {sixth} * (((k1[i] + 2.0 * k2[i]) + 2.0 * k3[i]) + k4[i]);
     }}
@@ -152,6 +152,90 @@ int gimbalsym_simd_run(long n_steps, const double *tgrid, const double *theta,
   return 0;
 }}
 """
+
+
+def map_source(f: ca.Function, shared: tuple[int, ...]) -> str:
+    """C of ``gimbalsym_simd_map(n, arg, res)``: ``f`` at ``n`` columns of its inputs
+    (column ``j`` of input ``i`` at ``arg[i] + j * nnz_in(i)``; the inputs in ``shared``
+    are one column for all), :data:`LANES` columns side by side, outputs likewise."""
+    n_in, n_out = f.n_in(), f.n_out()
+    for i in range(n_out):
+        if not f.sparsity_out(i).is_dense():
+            raise InputError(f"output {f.name_out(i)} of {f.name()!r} is not dense")
+    rows = [max(f.nnz_in(i), 1) for i in range(n_in)]
+    cols = [max(f.nnz_out(i), 1) for i in range(n_out)]
+    decl = [f"  double in{i}[{rows[i]} * NB];" for i in range(n_in)]
+    decl += [f"  double o{i}[{cols[i]} * NB];" for i in range(n_out)]
+    fill = [f"  for (i = 0; i < {f.nnz_in(i)}; ++i) for (k = 0; k < NB; ++k) "
+            f"in{i}[i * NB + k] = arg[{i}][i];" for i in shared]
+    load = [f"      for (i = 0; i < {f.nnz_in(i)}; ++i) in{i}[i * NB + k] = "
+            f"arg[{i}][j * {f.nnz_in(i)} + i];" for i in range(n_in) if i not in shared]
+    store = [f"        for (i = 0; i < {f.nnz_out(i)}; ++i) res[{i}][(g + k) * "
+             f"{f.nnz_out(i)} + i] = o{i}[i * NB + k];" for i in range(n_out)]
+    return f"""/* generated by gimbalsym.numeric.simd - do not edit */
+#include <math.h>
+#define NB {LANES}
+{print_function(f, "f")}
+int gimbalsym_simd_map(long n, const double **arg, double **res) {{
+{chr(10).join(decl)}
+  double w[{max(f.sz_w(), 1)} * NB];
+  const double *a[{max(n_in, 1)}] = {{{", ".join(f"in{i}" for i in range(n_in))}}};
+  double *r[{max(n_out, 1)}] = {{{", ".join(f"o{i}" for i in range(n_out))}}};
+  long g, i, j, k;
+{chr(10).join(fill)}
+  for (g = 0; g < n; g += NB) {{
+    for (k = 0; k < NB; ++k) {{
+      j = g + k < n ? g + k : n - 1;
+{chr(10).join(load)}
+    }}
+    f(a, r, w);
+    for (k = 0; k < NB; ++k)
+      if (g + k < n) {{
+{chr(10).join(store)}
+      }}
+  }}
+  return 0;
+}}
+"""
+
+
+@dataclass(frozen=True)
+class SimdMap:
+    """A loaded :func:`map_source` kernel: ``f`` at every column of its inputs.
+
+    Attributes
+    ----------
+    path
+        The cached shared object.
+    rows_in, rows_out
+        Nonzeros of every input and output of ``f``.
+    shared
+        Inputs given once for all columns.
+    """
+
+    path: Path
+    rows_in: tuple[int, ...]
+    rows_out: tuple[int, ...]
+    shared: tuple[int, ...]
+
+    def __call__(self, args: list[np.ndarray]) -> list[np.ndarray]:
+        """Every output ``(rows, n)`` at the ``n`` columns of the (non-shared) inputs."""
+        n = next(np.shape(a)[1] for i, a in enumerate(args) if i not in self.shared)
+        keep = [np.ascontiguousarray(np.asarray(a, dtype=float).T if i not in self.shared
+                                     else np.asarray(a, dtype=float).ravel())
+                for i, a in enumerate(args)]
+        for i, a in enumerate(keep):
+            want = self.rows_in[i] * (1 if i in self.shared else n)
+            if a.size != want:
+                raise ValueError(f"input {i} needs {want} values, got {a.size}")
+        outs = [np.empty((n, r)) for r in self.rows_out]
+        vp = ctypes.c_void_p
+        arg = (vp * len(keep))(*[a.ctypes.data for a in keep])
+        res = (vp * len(outs))(*[o.ctypes.data for o in outs])
+        fn = ctypes.CDLL(str(self.path)).gimbalsym_simd_map
+        fn.restype = ctypes.c_int
+        fn(ctypes.c_long(n), arg, res)
+        return [o.T for o in outs]
 
 
 @dataclass(frozen=True)
@@ -214,21 +298,19 @@ def _cpu_flags() -> str:
         return ""
 
 
-def build_kernel(rhs: ca.Function, grid: ca.Function, h: float, substeps: int, name: str,
-                 *, cache_dir: str | os.PathLike[str] | None = None) -> SimdKernel | None:
-    """The compiled, cached kernel of :func:`rk4_source`, or ``None`` (with a one-line
-    :class:`CompileCacheWarning`) when it cannot be built: no compiler, an unusable
-    cache, a failed compilation or an operation without a batched C form."""
+def _compile(source_of, name: str, cache_dir) -> Path | None:
+    """The cached object of the C ``source_of()`` (``None`` with a notice if it cannot be
+    built: no compiler, an operation without a C form, an unusable cache)."""
     cc = find_compiler()
     if cc is None:
         warnings.warn(f"gimbalsym: no C compiler found; {name!r} runs the scalar path",
-                      CompileCacheWarning, stacklevel=2)
+                      CompileCacheWarning, stacklevel=3)
         return None
     try:
-        source = rk4_source(rhs, grid, h, substeps)
+        source = source_of()
     except InputError as exc:
         warnings.warn(f"gimbalsym: {exc}; {name!r} runs the scalar path",
-                      CompileCacheWarning, stacklevel=2)
+                      CompileCacheWarning, stacklevel=3)
         return None
     root = Path(cache_dir) if cache_dir else default_cache_dir() / "compiled"
     cname = f"gimbalsym_simd_{name}"
@@ -238,6 +320,27 @@ def build_kernel(rhs: ca.Function, grid: ca.Function, h: float, substeps: int, n
         so, why = cached_object(cc, c_path, cname, FLAGS, root, key_extra=_cpu_flags())
     if so is None:
         warnings.warn(f"gimbalsym: {why}; {name!r} runs the scalar path",
-                      CompileCacheWarning, stacklevel=2)
+                      CompileCacheWarning, stacklevel=3)
+    return so
+
+
+def build_kernel(rhs: ca.Function, grid: ca.Function, h: float, substeps: int, name: str,
+                 *, cache_dir: str | os.PathLike[str] | None = None) -> SimdKernel | None:
+    """The compiled, cached kernel of :func:`rk4_source`, or ``None`` (with a one-line
+    :class:`CompileCacheWarning`) when it cannot be built: no compiler, an unusable
+    cache, a failed compilation or an operation without a batched C form."""
+    so = _compile(lambda: rk4_source(rhs, grid, h, substeps), name, cache_dir)
+    if so is None:
         return None
     return SimdKernel(so, int(rhs.nnz_in(0)), int(grid.nnz_in(1)), int(rhs.nnz_in(2)))
+
+
+def build_map(f: ca.Function, name: str, shared: tuple[int, ...] = (), *,
+              cache_dir: str | os.PathLike[str] | None = None) -> SimdMap | None:
+    """The compiled, cached :func:`map_source` of ``f``, or ``None`` (with a notice) as
+    :func:`build_kernel`."""
+    so = _compile(lambda: map_source(f, shared), name, cache_dir)
+    if so is None:
+        return None
+    return SimdMap(so, tuple(int(f.nnz_in(i)) for i in range(f.n_in())),
+                   tuple(int(f.nnz_out(i)) for i in range(f.n_out())), tuple(shared))

@@ -219,7 +219,10 @@ def simulate_batch(
         the runs in SIMD groups (:mod:`gimbalsym.numeric.simd`: the same IEEE operations
         in the same order as the scalar compiled code, about 2.6x less time per
         run-step on ``ship_full_gimbal``, ``benchmarks/bench_simd.py``); falls back to
-        the scalar path, with a notice, when the kernel cannot be built.
+        the scalar path, with a notice, when the kernel cannot be built
+        (``settings["simd_kernel"]`` says which ran).  The runs' sampled outputs and
+        singularity margins are then evaluated in SIMD lanes too
+        (:meth:`~.system.System.sampled`).
     fold_parameters
         Fold the parameters that are the same in every run into the graph as
         constants (about 3x fewer operations when all runs share one vector; one
@@ -275,7 +278,8 @@ def simulate_batch(
         out = run_chunks(f, Z0, n_steps, lambda sl: [np.tile(tgrid[sl], n_runs), thetas, P])
     t = np.arange(n_steps + 1) * dt
     settings = {"dt": dt, "substeps": substeps, "internal_step": dt / substeps,
-                "compiled": bool(compiled), "vectorised": kernel is not None}
+                "compiled": bool(compiled), "vectorised": bool(vectorised),
+                "simd_kernel": kernel is not None}
     check_choice("nonfinite", nonfinite, ("raise", "flag"))
     sims, broken = [], {}
     for r, exc in enumerate(excitations):

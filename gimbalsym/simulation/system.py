@@ -234,7 +234,7 @@ class System:
         return self._fns["outputs"]
 
     def sampled(self, name: str, z: np.ndarray, channels: np.ndarray, p: np.ndarray, *,
-                compiled: bool) -> list[np.ndarray]:
+                compiled: bool, vectorised: bool = False) -> list[np.ndarray]:
         """``outputs`` or ``singularity`` at every column of ``z`` (n_z x n) and
         ``channels`` (n_channels x n), with one parameter vector ``p``.
 
@@ -242,7 +242,10 @@ class System:
         (cached; the last block padded with its last column): neither the map nor its
         CasADi work memory grows with the run.  ``compiled``: the function is compiled
         to C once per system (disk cache of :mod:`gimbalsym.numeric.compile`, about a
-        second); otherwise it runs on the CasADi VM.
+        second); otherwise it runs on the CasADi VM.  ``compiled`` and ``vectorised``:
+        the samples are evaluated :data:`~..numeric.simd.LANES` at a time in SIMD lanes
+        (:func:`~..numeric.simd.build_map`, the same IEEE operations as the scalar C)
+        when that kernel builds, else by the map.
 
         Returns
         -------
@@ -251,8 +254,17 @@ class System:
         """
         from ..numeric.buffers import call_numpy
 
-        key = ("sampled", name, bool(compiled))
         cache = self._fns
+        if compiled and vectorised:
+            simd_key = ("sampled-simd", name)
+            if simd_key not in cache:
+                from ..numeric.simd import build_map
+
+                cache[simd_key] = build_map(cache[name], f"{name}_{self.model.name}",
+                                            shared=(2,))
+            if cache[simd_key] is not None:
+                return cache[simd_key]([z, channels, p])
+        key = ("sampled", name, bool(compiled))
         if key not in cache:
             fn = cache[name]
             if compiled:

@@ -111,7 +111,9 @@ class Simulation:
             return self._cache["signals"]
         chans = self.excitation.values(self.t).T
         y, T, V, u = self.system.sampled("outputs", self.z.T, chans, self.p,
-                                         compiled=bool(self.settings.get("compiled", False)))
+                                         compiled=bool(self.settings.get("compiled", False)),
+                                         vectorised=bool(self.settings.get("vectorised",
+                                                                           False)))
         m = self.system.model
         out = {name: y[i] for i, name in enumerate(m.outputs)}
         out |= {"kinetic": T.ravel(), "potential": V.ravel()}

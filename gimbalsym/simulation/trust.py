@@ -53,7 +53,8 @@ def singular_state(sim) -> str | None:
     chans = sim.excitation.values(sim.t).T
     u = system.selection() @ chans
     margins = system.sampled("singularity", sim.z.T, chans, sim.p,
-                             compiled=bool(sim.settings.get("compiled", False)))[0]
+                             compiled=bool(sim.settings.get("compiled", False)),
+                             vectorised=bool(sim.settings.get("vectorised", False)))[0]
     from ..numeric.model import _SINGULAR_RTOL, _SINGULARITY_ATOL
 
     bad = ~(np.abs(margins[0]) > _SINGULAR_RTOL)
