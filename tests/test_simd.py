@@ -116,18 +116,35 @@ def test_corrupt_cached_kernel_is_rebuilt(block, tmp_path):
     assert verify_object(again.path)
 
 
-def test_no_compiler_falls_back_with_a_notice(block, monkeypatch):
+def test_no_compiler_falls_back_to_the_scalar_path_with_its_notice(block, monkeypatch):
     _, _, system, excs, P = block
+    from gimbalsym.numeric import compile as comp
+    from gimbalsym.simulation import integrators
+
     monkeypatch.setattr(simd, "find_compiler", lambda: None)
-    with pytest.warns(CompileCacheWarning, match="no C compiler found; .* scalar path"):
-        assert simd.build_kernel(*_kernel_inputs(block), "nocc") is None
+    assert simd.build_kernel(*_kernel_inputs(block), "nocc") is None
+    monkeypatch.setattr(comp, "find_compiler", lambda compiler=None: None)
+    monkeypatch.setattr(integrators, "_RUN_CACHE", {})
+    with pytest.warns(UserWarning, match="no C compiler found; .* CasADi VM"):
+        sims = simulate_batch(system, excs[:4], parameters=P[:4], duration=0.5,
+                              assess=False)
+    assert not sims[0].settings["simd_kernel"]
 
 
-def test_unusable_cache_falls_back_with_a_notice(block, tmp_path):
+def test_unusable_cache_gives_no_kernel(block, tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("x")
-    with pytest.warns(CompileCacheWarning, match="unusable.*scalar path"):
-        assert simd.build_kernel(*_kernel_inputs(block), "ro", cache_dir=blocker / "c") is None
+    assert simd.build_kernel(*_kernel_inputs(block), "ro", cache_dir=blocker / "c") is None
+
+
+def test_failed_compilation_falls_back_with_a_notice(block, tmp_path, monkeypatch):
+    monkeypatch.setattr(simd, "FLAGS", ("-O3", "-no-such-flag-for-gimbalsym", "-shared"))
+    with pytest.warns(CompileCacheWarning, match="C compilation .* failed .*scalar path"):
+        assert simd.build_kernel(*_kernel_inputs(block), "bad", cache_dir=tmp_path) is None
+    with pytest.warns(CompileCacheWarning, match="no batched C form.*scalar path"):
+        y = ca.SX.sym("y")
+        assert simd.build_map(ca.Function("g", [y], [ca.erf(y)]), "erf",
+                              cache_dir=tmp_path) is None
 
 
 def test_printer_refuses_mx_and_unknown_operations():

@@ -16,8 +16,8 @@ therefore IEEE-identical to the compiled scalar CasADi code (tested bit for bit 
 Steps: :func:`print_function` (printer: one SX function -> C) -> :func:`rk4_source`
 (writer: the run kernel) -> :func:`build_kernel` (compiler: cached by content hash in
 the compiled-code cache with an integrity sidecar, :func:`..numeric.compile.cached_object`;
-``None`` with a one-line notice when there is no compiler or the cache is unusable, and
-the caller runs the scalar path).
+``None`` when it cannot be built, and the caller runs the scalar path, which gives the
+notice for a missing compiler or an unusable cache).
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ import numpy as np
 
 from ..errors import CompileCacheWarning, InputError
 from ..paths import cache_dir as default_cache_dir
-from .compile import cached_object, find_compiler
+from .compile import _usable_dir, cached_object, find_compiler
 
 __all__ = ["LANES", "SimdKernel", "SimdMap", "build_kernel", "build_map", "map_source",
            "print_function", "rk4_source"]
@@ -299,12 +299,13 @@ def _cpu_flags() -> str:
 
 
 def _compile(source_of, name: str, cache_dir) -> Path | None:
-    """The cached object of the C ``source_of()`` (``None`` with a notice if it cannot be
-    built: no compiler, an operation without a C form, an unusable cache)."""
+    """The cached object of the C ``source_of()``, or ``None``: silently without a
+    compiler or with an unusable cache (the scalar path that runs instead gives the
+    notice), with a one-line notice for an operation without a C form or a failed
+    compilation."""
     cc = find_compiler()
-    if cc is None:
-        warnings.warn(f"gimbalsym: no C compiler found; {name!r} runs the scalar path",
-                      CompileCacheWarning, stacklevel=3)
+    root = Path(cache_dir) if cache_dir else default_cache_dir() / "compiled"
+    if cc is None or _usable_dir(root) is not None:
         return None
     try:
         source = source_of()
@@ -312,7 +313,6 @@ def _compile(source_of, name: str, cache_dir) -> Path | None:
         warnings.warn(f"gimbalsym: {exc}; {name!r} runs the scalar path",
                       CompileCacheWarning, stacklevel=3)
         return None
-    root = Path(cache_dir) if cache_dir else default_cache_dir() / "compiled"
     cname = f"gimbalsym_simd_{name}"
     with tempfile.TemporaryDirectory() as tmp:
         c_path = Path(tmp) / f"{cname}.c"
@@ -326,9 +326,10 @@ def _compile(source_of, name: str, cache_dir) -> Path | None:
 
 def build_kernel(rhs: ca.Function, grid: ca.Function, h: float, substeps: int, name: str,
                  *, cache_dir: str | os.PathLike[str] | None = None) -> SimdKernel | None:
-    """The compiled, cached kernel of :func:`rk4_source`, or ``None`` (with a one-line
-    :class:`CompileCacheWarning`) when it cannot be built: no compiler, an unusable
-    cache, a failed compilation or an operation without a batched C form."""
+    """The compiled, cached kernel of :func:`rk4_source`, or ``None`` when it cannot be
+    built: no compiler or an unusable cache (no notice here: the scalar path gives it),
+    a failed compilation or an operation without a batched C form (a one-line
+    :class:`CompileCacheWarning`)."""
     so = _compile(lambda: rk4_source(rhs, grid, h, substeps), name, cache_dir)
     if so is None:
         return None
