@@ -4,6 +4,8 @@ way the kernel cannot be built falls back to the scalar path with a notice."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import casadi as ca
 import numpy as np
 import pytest
@@ -46,13 +48,18 @@ def _batch(system, excs, P, **kw):
 
 def test_block_equals_the_scalar_path(block):
     _, _, system, excs, P = block
-    vec = _batch(system, excs, P, vectorised=True)
+    vec = _batch(system, excs, P, vectorised=True, vector_math=False)
     ref = _batch(system, excs, P, vectorised=False)
     assert all(s.settings["simd_kernel"] for s in vec)
     assert not any(s.settings["simd_kernel"] for s in ref)
+    assert not vec[0].settings["vector_math"]
     a, b = _states(vec), _states(ref)
     assert np.max(np.abs(b)) > 1e-3  # the runs move
-    assert np.max(np.abs(a - b)) <= TOLERANCE * np.max(np.abs(b))
+    assert np.array_equal(a, b)  # libm per lane, no FMA: the same IEEE operations
+    fast = _batch(system, excs, P, vectorised=True, vector_math=True)
+    assert fast[0].settings["vector_math"] and fast[0].settings["simd_kernel"]
+    c = _states(fast)
+    assert 0 < np.max(np.abs(c - b)) <= TOLERANCE * np.max(np.abs(b))  # libmvec: 4 ulp
     # sampled outputs (SIMD lanes over samples; 601 samples: a padded last group)
     assert vec[0].t.size % simd.LANES != 0
     for v, r in zip(vec[::5], ref[::5], strict=True):
@@ -92,6 +99,29 @@ def test_energy_audit_closes_on_the_full_model(block):
     closure = ds["energy_closure"].values
     assert closure.size == 24 and np.all(np.isfinite(closure))
     assert float(np.max(closure)) <= 1e-6
+
+
+AUDIT_TERMS = ("wave_work", "hull_losses", "joint_losses", "harvest", "delta_energy")
+"""Energy-audit terms [J]: the residual is their (cancelling) sum, so its difference is
+measured against their scale (the closure is already relative to it)."""
+
+
+def test_grid_measures_of_a_60_s_block(block):
+    """The Chapter 6 durations (60 s, 30 s window): every measure and audit entry of the
+    block with the SIMD kernel (libmvec) within the tolerance of the scalar path's."""
+    hydro, spec, _, _, _ = block
+    s = ShipCampaignSettings(hydro_source="analytic")
+    ds = run_block(spec, hydro, s, s.frequencies_hz, histories=False)
+    ref = run_block(spec, hydro, replace(s, vectorised=False), s.frequencies_hz,
+                    histories=False)
+    assert sorted(ds.data_vars) == sorted(ref.data_vars)
+    energy = max(float(np.nanmax(np.abs(ref[v].values))) for v in AUDIT_TERMS)
+    for v in ref.data_vars:
+        a, b = ds[v].values, ref[v].values
+        assert np.array_equal(np.isnan(a), np.isnan(b)), v
+        scale = (energy if v == "energy_residual" else 1.0 if v == "energy_closure"
+                 else float(np.nanmax(np.abs(b))) if np.any(np.isfinite(b)) else 0.0)
+        assert np.nanmax(np.abs(a - b), initial=0.0) <= TOLERANCE * max(scale, 1e-300), v
 
 
 def _kernel_inputs(block):

@@ -88,19 +88,24 @@ def _rk4_run_function(system: System, excitation: Excitation, dt: float, substep
 
 
 def _simd_kernel(system: System, excitation: Excitation, dt: float, substeps: int,
-                 folded: tuple[tuple[int, float], ...]):
+                 folded: tuple[tuple[int, float], ...], vector_math: bool):
     """Cached :class:`~..numeric.simd.SimdKernel` of an excitation family (``None``: no
-    kernel can be built here - the scalar path runs, a notice was given)."""
+    kernel can be built here - the scalar path runs).  Without libmvec (or AVX2) the
+    ``vector_math`` kernel fails to build (one notice) and the libm one is used."""
     from ..numeric.simd import build_kernel
 
     system.check_excitation(excitation)
-    key = ("simd", id(system), excitation.family, excitation.theta.size, dt, substeps, folded)
+    key = ("simd", id(system), excitation.family, excitation.theta.size, dt, substeps, folded,
+           vector_math)
     hit = _RUN_CACHE.get(key)
     if hit is not None and hit[0] is system:
         return hit[1]
     h = dt / substeps
-    kernel = build_kernel(folded_rhs(system, folded), excitation_grid(excitation, h, substeps),
-                          h, substeps, system.model.name)
+    rhs, grid = folded_rhs(system, folded), excitation_grid(excitation, h, substeps)
+    kernel = build_kernel(rhs, grid, h, substeps, system.model.name,
+                          vector_math=vector_math) if vector_math else None
+    if kernel is None:
+        kernel = build_kernel(rhs, grid, h, substeps, system.model.name)
     if len(_RUN_CACHE) > 32:
         _RUN_CACHE.clear()
         _MAP_CACHE.clear()
@@ -185,6 +190,7 @@ def simulate_batch(
     n_threads: int = 2,
     compiled: bool = True,
     vectorised: bool = True,
+    vector_math: bool = True,
     fold_parameters: bool = True,
     assess: bool = True,
     accuracy_sample: int = 0,
@@ -216,13 +222,21 @@ def simulate_batch(
         Compile the run function to C (cached); ``False`` runs on the CasADi VM.
     vectorised
         With ``compiled`` and at least :data:`~..numeric.simd.LANES` runs, integrate
-        the runs in SIMD groups (:mod:`gimbalsym.numeric.simd`: the same IEEE operations
-        in the same order as the scalar compiled code, about 2.6x less time per
-        run-step on ``ship_full_gimbal``, ``benchmarks/bench_simd.py``); falls back to
+        the runs in SIMD groups (:mod:`gimbalsym.numeric.simd`; with ``vector_math=False``
+        the same IEEE operations in the same order as the scalar compiled code, about
+        2.6x less time per run-step on ``ship_full_gimbal``, ``benchmarks/bench_simd.py``);
+        falls back to
         the scalar path, with a notice, when the kernel cannot be built
         (``settings["simd_kernel"]`` says which ran).  The runs' sampled outputs and
         singularity margins are then evaluated in SIMD lanes too
-        (:meth:`~.system.System.sampled`).
+        (:meth:`~.system.System.sampled`, bit-identical).
+    vector_math
+        With ``vectorised``: sin, cos and tanh of the kernel by glibc's libmvec AVX2
+        variants (4 ulp) instead of one scalar libm call per run: about 1.9x faster
+        again on ``ship_full_gimbal``, not bit-identical - within 1e-12 relative of the
+        scalar path on the Chapter 6 block, its measures and audit (measured: 2e-14
+        after 60 s; ``tests/test_simd.py``).  ``False``: bit-identical to the scalar
+        path.
     fold_parameters
         Fold the parameters that are the same in every run into the graph as
         constants (about 3x fewer operations when all runs share one vector; one
@@ -268,7 +282,7 @@ def simulate_batch(
     Z0 = np.tile(z0[:, None], (1, n_runs))
     kernel = None
     if vectorised and compiled and n_runs >= SIMD_LANES:
-        kernel = _simd_kernel(system, excitations[0], dt, substeps, folded)
+        kernel = _simd_kernel(system, excitations[0], dt, substeps, folded, bool(vector_math))
     if kernel is not None:
         out = kernel.run(Z0, np.arange(n_steps) * dt, thetas, P, int(n_threads))
     else:
@@ -279,7 +293,8 @@ def simulate_batch(
     t = np.arange(n_steps + 1) * dt
     settings = {"dt": dt, "substeps": substeps, "internal_step": dt / substeps,
                 "compiled": bool(compiled), "vectorised": bool(vectorised),
-                "simd_kernel": kernel is not None}
+                "simd_kernel": kernel is not None,
+                "vector_math": kernel is not None and kernel.vector_math}
     check_choice("nonfinite", nonfinite, ("raise", "flag"))
     sims, broken = [], {}
     for r, exc in enumerate(excitations):
