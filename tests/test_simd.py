@@ -57,9 +57,11 @@ def test_block_equals_the_scalar_path(block):
     assert np.max(np.abs(b)) > 1e-3  # the runs move
     assert np.array_equal(a, b)  # libm per lane, no FMA: the same IEEE operations
     fast = _batch(system, excs, P, vectorised=True, vector_math=True)
-    assert fast[0].settings["vector_math"] and fast[0].settings["simd_kernel"]
+    assert fast[0].settings["simd_kernel"]
     c = _states(fast)
-    assert 0 < np.max(np.abs(c - b)) <= TOLERANCE * np.max(np.abs(b))  # libmvec: 4 ulp
+    assert np.max(np.abs(c - b)) <= TOLERANCE * np.max(np.abs(b))  # libmvec: 4 ulp
+    # libmvec built (glibc >= 2.35, AVX2) <=> the numbers differ
+    assert fast[0].settings["vector_math"] == bool(np.max(np.abs(c - b)) > 0)
     # sampled outputs (SIMD lanes over samples; 601 samples: a padded last group)
     assert vec[0].t.size % simd.LANES != 0
     for v, r in zip(vec[::5], ref[::5], strict=True):
@@ -221,3 +223,19 @@ void call(const double *a, const double *b, double *out) {{
                               out.ctypes.data_as(ptr))
     ref = np.hstack([np.asarray(f(xa[k], xb[k])) for k in range(simd.LANES)])
     np.testing.assert_allclose(out, ref, rtol=TOLERANCE, atol=0)
+
+
+def test_tabulated_inputs_equal_the_scalar_path(block):
+    """simulate_tabulated (irregular runs): the SIMD kernel reading the stage inputs
+    from the table, 5 runs (a padded group), against the scalar compiled chunks."""
+    from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
+
+    _, _, system, excs, P = block
+    sel = [1, 6, 11, 16, 21]
+    kw = {"duration": 3.0, "dt": 0.01, "substeps": 4, "parameters": P[sel]}
+    vec = simulate_tabulated(system, [excs[i] for i in sel], n_threads=2, **kw)
+    ref = simulate_tabulated(system, [excs[i] for i in sel], vectorised=False, **kw)
+    assert vec[0].settings["simd_kernel"] and not ref[0].settings["simd_kernel"]
+    a, b = _states(vec), _states(ref)
+    assert np.max(np.abs(b)) > 1e-3
+    assert np.max(np.abs(a - b)) <= TOLERANCE * np.max(np.abs(b))

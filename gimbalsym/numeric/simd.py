@@ -113,17 +113,29 @@ def print_function(f: ca.Function, name: str, *, vector_math: bool = False) -> s
     return "\n".join(lines)
 
 
-def rk4_source(rhs: ca.Function, grid: ca.Function, h: float, substeps: int, *,
+def rk4_source(rhs: ca.Function, grid: ca.Function | None, h: float, substeps: int, *,
                vector_math: bool = False) -> str:
     """C of the run kernel ``gimbalsym_simd_run`` (see :class:`SimdKernel`).
 
     ``rhs`` is ``(z, channels, p) -> zdot`` and ``grid`` ``(t, theta) -> U`` (channels x
-    ``2 substeps + 1`` stage times), both SX; ``h`` [s] is the RK4 step.  The stage and
+    ``2 substeps + 1`` stage times), both SX, or ``grid`` ``None``: the stage inputs are
+    tabulated (``utab[k]``: run ``k``'s ``(n_steps, channels x stage times)``, as
+    :mod:`..simulation.sampled_rk4`); ``h`` [s] is the RK4 step.  The stage and
     update arithmetic is that of :func:`..simulation.rk4_step.rk4_substeps`.
     ``vector_math``: see :func:`print_function`.
     """
     n_z, n_ch = rhs.nnz_in(0), rhs.nnz_in(1)
-    if grid.nnz_out(0) != n_ch * (2 * substeps + 1):
+    n_u = n_ch * (2 * substeps + 1)
+    if grid is None:
+        grid_c = ""
+        inputs = ("    for (k = 0; k < NB; ++k)\n"
+                  f"      for (i = 0; i < {n_u}; ++i) U[i * NB + k] = utab[k][s * {n_u} + i];")
+    else:
+        grid_c = print_function(grid, "grid", vector_math=vector_math)
+        inputs = ("    for (k = 0; k < NB; ++k) t[k] = tgrid[s];\n"
+                  "    a[0] = t; a[1] = theta;\n"
+                  "    r[0] = U; grid(a, r, wg);")
+    if grid is not None and grid.nnz_out(0) != n_u:
         raise InputError(f"excitation grid gives {grid.nnz_out(0)} values, expected "
                          f"{n_ch} channels x {2 * substeps + 1} stage times")
     half, full, sixth = (float(v).hex() for v in (0.5 * h, h, h / 6.0))
@@ -135,24 +147,24 @@ def rk4_source(rhs: ca.Function, grid: ca.Function, h: float, substeps: int, *,
 #define NZ {n_z}
 #define NCH {n_ch}
 {print_function(rhs, "rhs", vector_math=vector_math)}
-{print_function(grid, "grid", vector_math=vector_math)}
+{grid_c}
 static void stage(const double *z, const double *k, double c, double *out) {{
   int i;
   for (i = 0; i < NZ * NB; ++i) out[i] = z[i] + c * k[i];
 }}
 int gimbalsym_simd_run(long n_steps, const double *tgrid, const double *theta,
-                       const double *p, const double *z0, double *out, long stride) {{
+                       const double *const *utab, const double *p, const double *z0,
+                       double *out, long stride) {{
   double z[NZ * NB], zs[NZ * NB], k1[NZ * NB], k2[NZ * NB], k3[NZ * NB], k4[NZ * NB];
   double t[NB], U[NCH * {2 * substeps + 1} * NB];
-  double wr[{max(rhs.sz_w(), 1)} * NB], wg[{max(grid.sz_w(), 1)} * NB];
+  double wr[{max(rhs.sz_w(), 1)} * NB], wg[{max(grid.sz_w() if grid else 1, 1)} * NB];
   const double *a[3];
   double *r[1];
   long s, i, k, j;
+  (void)tgrid; (void)theta; (void)utab; (void)t; (void)wg;
   memcpy(z, z0, sizeof z);
   for (s = 0; s < n_steps; ++s) {{
-    for (k = 0; k < NB; ++k) t[k] = tgrid[s];
-    a[0] = t; a[1] = theta;
-    r[0] = U; grid(a, r, wg);
+{inputs}
     a[2] = p;
     for (j = 0; j < {substeps}; ++j) {{
       a[0] = z; a[1] = U + (2 * j) * NCH * NB; r[0] = k1; rhs(a, r, wr);
@@ -278,18 +290,24 @@ class SimdKernel:
     vector_math: bool = False
 
     def run(self, z0: np.ndarray, tgrid: np.ndarray, thetas: np.ndarray, P: np.ndarray,
-            n_threads: int = 1) -> np.ndarray:
+            n_threads: int = 1, tabulated: np.ndarray | None = None) -> np.ndarray:
         """States ``(n_runs, n_steps, n_z)`` after each output step at ``tgrid`` [s].
 
         ``z0`` is ``(n_z, n_runs)``, ``thetas`` ``(n_theta, n_runs)``, ``P`` ``(n_p,
-        n_runs)``; the runs are padded to whole groups of :data:`LANES` (the last run
-        repeated) and the groups shared by ``n_threads`` threads (ctypes releases the GIL).
+        n_runs)``; a kernel without grid takes ``tabulated`` ``(n_runs, n_steps,
+        n_inputs)`` (C-contiguous) instead of ``thetas``.  The runs are padded to whole
+        groups of :data:`LANES` (the last run repeated) and the groups shared by
+        ``n_threads`` threads (ctypes releases the GIL).
         """
         n_runs = z0.shape[1]
         n_groups = -(-n_runs // LANES)
         pad = np.minimum(np.arange(n_groups * LANES), n_runs - 1)
         tg = np.ascontiguousarray(tgrid, dtype=float)
         n_steps = tg.size
+        if tabulated is not None and (not tabulated.flags.c_contiguous
+                                      or tabulated.shape[:2] != (n_runs, n_steps)):
+            raise ValueError(f"tabulated inputs must be C-contiguous (n_runs, n_steps, "
+                             f"n_inputs) = ({n_runs}, {n_steps}, ...), got {tabulated.shape}")
         out = np.empty((n_groups * LANES, n_steps, self.n_z))
         fn = ctypes.CDLL(str(self.path)).gimbalsym_simd_run
         fn.restype = ctypes.c_int
@@ -302,8 +320,11 @@ class SimdKernel:
             th, p, z = soa(thetas, g), soa(P, g), soa(z0, g)
             if th.size == 0:
                 th = np.zeros(LANES)
+            lanes = pad[g * LANES:(g + 1) * LANES]
+            utab = (ctypes.c_void_p * LANES)(*[
+                tabulated[r].ctypes.data if tabulated is not None else None for r in lanes])
             fn(ctypes.c_long(n_steps), tg.ctypes.data_as(ptr), th.ctypes.data_as(ptr),
-               p.ctypes.data_as(ptr), z.ctypes.data_as(ptr),
+               utab, p.ctypes.data_as(ptr), z.ctypes.data_as(ptr),
                out[g * LANES:].ctypes.data_as(ptr), ctypes.c_long(n_steps * self.n_z))
 
         with ThreadPoolExecutor(max(1, min(int(n_threads), n_groups))) as pool:
@@ -348,7 +369,7 @@ def _compile(source_of, name: str, cache_dir, extra_flags: tuple[str, ...] = ()
     return so
 
 
-def build_kernel(rhs: ca.Function, grid: ca.Function, h: float, substeps: int, name: str,
+def build_kernel(rhs: ca.Function, grid: ca.Function | None, h: float, substeps: int, name: str,
                  *, cache_dir: str | os.PathLike[str] | None = None,
                  vector_math: bool = False) -> SimdKernel | None:
     """The compiled, cached kernel of :func:`rk4_source`, or ``None`` when it cannot be
@@ -360,7 +381,8 @@ def build_kernel(rhs: ca.Function, grid: ca.Function, h: float, substeps: int, n
                   cache_dir, VECTOR_MATH_FLAGS if vm else ())
     if so is None:
         return None
-    return SimdKernel(so, int(rhs.nnz_in(0)), int(grid.nnz_in(1)), int(rhs.nnz_in(2)), vm)
+    n_theta = int(grid.nnz_in(1)) if grid is not None else 0
+    return SimdKernel(so, int(rhs.nnz_in(0)), n_theta, int(rhs.nnz_in(2)), vm)
 
 
 def build_map(f: ca.Function, name: str, shared: tuple[int, ...] = (), *,

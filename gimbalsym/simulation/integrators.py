@@ -87,21 +87,24 @@ def _rk4_run_function(system: System, excitation: Excitation, dt: float, substep
     return run
 
 
-def _simd_kernel(system: System, excitation: Excitation, dt: float, substeps: int,
+def _simd_kernel(system: System, excitation: Excitation | None, dt: float, substeps: int,
                  folded: tuple[tuple[int, float], ...], vector_math: bool):
-    """Cached :class:`~..numeric.simd.SimdKernel` of an excitation family (``None``: no
-    kernel can be built here - the scalar path runs).  Without libmvec (or AVX2) the
+    """Cached :class:`~..numeric.simd.SimdKernel` of an excitation family (``None``:
+    tabulated stage inputs; the kernel ``None``: none can be built here - the scalar
+    path runs).  Without libmvec (or AVX2) the
     ``vector_math`` kernel fails to build (one notice) and the libm one is used."""
     from ..numeric.simd import build_kernel
 
-    system.check_excitation(excitation)
-    key = ("simd", id(system), excitation.family, excitation.theta.size, dt, substeps, folded,
-           vector_math)
+    if excitation is not None:
+        system.check_excitation(excitation)
+    family = (excitation.family, excitation.theta.size) if excitation is not None else None
+    key = ("simd", id(system), family, dt, substeps, folded, vector_math)
     hit = _RUN_CACHE.get(key)
     if hit is not None and hit[0] is system:
         return hit[1]
     h = dt / substeps
-    rhs, grid = folded_rhs(system, folded), excitation_grid(excitation, h, substeps)
+    rhs = folded_rhs(system, folded)
+    grid = excitation_grid(excitation, h, substeps) if excitation is not None else None
     kernel = build_kernel(rhs, grid, h, substeps, system.model.name,
                           vector_math=vector_math) if vector_math else None
     if kernel is None:

@@ -18,8 +18,9 @@ import numpy as np
 
 from ..errors import InputError
 from ..excitation import Excitation
+from ..numeric.simd import LANES as SIMD_LANES
 from ..validation import check_integer
-from .integrators import _parameter_matrix
+from .integrators import _parameter_matrix, _simd_kernel
 from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks
 from .steps import _n_steps, _positive, _raise_if_nonfinite, check_step
 from .system import System
@@ -98,7 +99,7 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
                        duration: float, dt: float = 0.05, substeps: int = 5,
                        parameters=None, x0: Sequence[float] | None = None,
                        compiled: bool = True, batch: bool = True,
-                       n_threads: int = 1) -> list[Simulation]:
+                       n_threads: int = 1, vectorised: bool = True) -> list[Simulation]:
     """RK4 runs (one per excitation) with the channels tabulated at the stage times.
 
     Parameters
@@ -121,6 +122,11 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
         per run and chunk.  Does not change the numbers.
     n_threads
         Threads of the batched call (1: serial).
+    vectorised
+        With ``compiled`` and ``batch`` and at least :data:`~..numeric.simd.LANES` runs:
+        the runs in SIMD groups (:mod:`gimbalsym.numeric.simd`, sin/cos/tanh by libmvec
+        when it builds: within 1e-12 relative of the scalar path, not bit-identical;
+        ``settings["simd_kernel"]`` says whether it ran).
     """
     excs = [excitations] if isinstance(excitations, Excitation) else list(excitations)
     if not excs:
@@ -137,13 +143,23 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
     h = dt / substeps
     P = _parameter_matrix(system, parameters, len(excs))
     z0 = system.initial_state(x0)
-    chunk = _chunk_function(system, substeps, h, bool(compiled))
+    kernel = None
+    if vectorised and compiled and batch and len(excs) >= SIMD_LANES:
+        kernel = _simd_kernel(system, None, dt, substeps, (), True)
+    chunk = _chunk_function(system, substeps, h, bool(compiled)) if kernel is None else None
     t = np.arange(n_steps + 1) * dt
     groups = [list(range(len(excs)))] if batch else [[r] for r in range(len(excs))]
     states: dict[int, np.ndarray] = {}
     for g in groups:
-        U = np.stack([_stage_inputs(excs[r], dt, substeps, n_steps) for r in g])
-        for r, zs in zip(g, _integrate(chunk, z0, U, P[:, g], n_threads), strict=True):
+        if kernel is not None:  # (n_runs, n_steps, n_inputs), C order
+            U = np.ascontiguousarray(
+                np.stack([_stage_inputs(excs[r], dt, substeps, n_steps).T for r in g]))
+            Z = kernel.run(np.tile(z0[:, None], (1, len(g))), np.zeros(n_steps),
+                           np.zeros((0, len(g))), P[:, g], n_threads, tabulated=U)
+        else:
+            U = np.stack([_stage_inputs(excs[r], dt, substeps, n_steps) for r in g])
+            Z = _integrate(chunk, z0, U, P[:, g], n_threads)
+        for r, zs in zip(g, Z, strict=True):
             states[r] = zs
     sims = []
     for r, exc in enumerate(excs):
@@ -151,5 +167,7 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
         _raise_if_nonfinite(system, exc, t, z, P[:, r], f"tabulated RK4 run {r}")
         sims.append(Simulation(system, exc, t, z, P[:, r].copy(), "rk4",
                                {"dt": dt, "substeps": substeps, "internal_step": h,
-                                "compiled": bool(compiled), "inputs": "tabulated"}))
+                                "compiled": bool(compiled), "inputs": "tabulated",
+                                "vectorised": bool(vectorised),
+                                "simd_kernel": kernel is not None}))
     return sims
