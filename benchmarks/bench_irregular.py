@@ -24,8 +24,11 @@ reported beside the wall time - it is what a free core would take):
    friction RK4 converges at 4th order; the tanh transition (crossed in much less than
    a step at every velocity reversal) makes the friction runs converge at about first
    order until the step resolves it (~3 ms).
-3. Realisations batched: 4 seeds of the sea, one mapped call per chunk
-   (``batch=True``, 1 and 2 threads) against one run per call (``batch=False``).
+3. Realisations batched: 4 seeds of the sea, one mapped call per chunk of the scalar
+   compiled step (``batch=True, vectorised=False``, 1 and 2 threads) and the SIMD kernel
+   (``batch=True``, default ``vectorised=True``: one group of 4 runs, libmvec
+   transcendentals), against one run per call (``batch=False``); the real-time factor
+   is run-seconds simulated per wall second.
 4. Baseline in the same run, on the bare hull (ship_3dof's linear equations): scipy's
    ``solve_ivp`` (RK45, rtol 1e-6) with the radiation convolution ``∫ K(t-τ) q̇(τ) dτ``
    evaluated directly over the stored velocity history at every right-hand-side call,
@@ -151,9 +154,14 @@ def batched_realisations(hydro, memory, duration: float = 600.0, n: int = 4) -> 
     system = _coupled(memory)
     p = system.parameter_vector({"c_pto_theta_p": 0.05, "c_pto_phi_p": 0.05})
     excs = [_sea_forces(hydro, duration, seed=s) for s in range(1, n + 1)]
-    simulate_tabulated(system, excs[:1], duration=10.0, dt=0.05, substeps=5, parameters=p)
+    for warm in (excs[:1], excs):  # builds (or loads) the scalar chunk and the SIMD kernel
+        simulate_tabulated(system, warm, duration=10.0, dt=0.05, substeps=5, parameters=p)
     out, powers = {}, {}
     for label, kw in (("one_run_per_call", {"batch": False}),
+                      ("batched_scalar_1_thread", {"batch": True, "n_threads": 1,
+                                                   "vectorised": False}),
+                      ("batched_scalar_2_threads", {"batch": True, "n_threads": 2,
+                                                    "vectorised": False}),
                       ("batched_1_thread", {"batch": True, "n_threads": 1}),
                       ("batched_2_threads", {"batch": True, "n_threads": 2})):
         t0, c0 = time.perf_counter(), time.process_time()
@@ -162,9 +170,18 @@ def batched_realisations(hydro, memory, duration: float = 600.0, n: int = 4) -> 
         out[label + "_s"] = time.perf_counter() - t0
         out[label + "_cpu_s"] = time.process_time() - c0
         powers[label] = [_mean_power(s, duration) for s in sims]
-    out["identical_results"] = all(powers[k] == powers["one_run_per_call"] for k in powers)
-    for k in ("batched_1_thread", "batched_2_threads"):
+    ref = np.array(powers["one_run_per_call"])
+    out["identical_results_scalar"] = all(powers[k] == powers["one_run_per_call"]
+                                          for k in powers if "scalar" in k)
+    out["simd_max_relative_power_difference"] = max(
+        float(np.max(np.abs(np.array(powers[k]) - ref) / np.abs(ref)))
+        for k in ("batched_1_thread", "batched_2_threads"))
+    for k in ("batched_scalar_1_thread", "batched_scalar_2_threads", "batched_1_thread",
+              "batched_2_threads"):
         out[f"speedup_{k}"] = out["one_run_per_call_s"] / out[k + "_s"]
+    out["simd_over_scalar_batch_2_threads"] = (out["batched_scalar_2_threads_s"]
+                                              / out["batched_2_threads_s"])
+    out["real_time_factor_simd_2_threads"] = n * duration / out["batched_2_threads_s"]
     out["realisations"] = n
     return out
 
@@ -235,8 +252,17 @@ def main() -> None:
     ap.add_argument("--baseline-s", type=float, default=60.0)
     ap.add_argument("--cache", default="/tmp/gimbalsym-bench-bem")
     ap.add_argument("--json", default=None)
+    ap.add_argument("--batching-only", action="store_true",
+                    help="only item 3 (realisations batched)")
     a = ap.parse_args()
     hydro, memory = _setup(a.cache)
+    if a.batching_only:
+        out = {"batched_realisations": batched_realisations(hydro, memory)}
+        print(json.dumps(out, indent=2))
+        if a.json:
+            with open(a.json, "w", encoding="utf-8") as fh:
+                json.dump(out, fh, indent=2)
+        return
     T = 600.0 if a.quick else 3 * 3600.0
     rate = _flops.reference_rate()
     out = {"memory_order": memory.order, "single_core_rate": rate,
