@@ -46,8 +46,9 @@ def _batch(system, excs, P, **kw):
                           dt=SETTINGS.dt, substeps=SETTINGS.substeps, assess=False, **kw)
 
 
-def test_block_equals_the_scalar_path(block):
+def test_block_equals_the_scalar_path(block, monkeypatch):
     _, _, system, excs, P = block
+    monkeypatch.setattr(simd, "SEGMENT_STEPS", 97)  # 600 steps: 7 segments, a short last
     vec = _batch(system, excs, P, vectorised=True, vector_math=False)
     ref = _batch(system, excs, P, vectorised=False)
     assert all(s.settings["simd_kernel"] for s in vec)

@@ -25,6 +25,7 @@ from __future__ import annotations
 import ctypes
 import os
 import tempfile
+import threading
 import warnings
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -42,6 +43,10 @@ __all__ = ["LANES", "SimdKernel", "SimdMap", "build_kernel", "build_map", "map_s
 
 LANES = 4
 """Runs per SIMD group (AVX2: 4 doubles per vector register)."""
+
+SEGMENT_STEPS = 2000
+"""Output steps per kernel call: a run is a Python loop over segments (the state handed
+on exactly), so an interrupt stops the workers within one segment (~0.1 s)."""
 
 FLAGS = ("-O3", "-march=native", "-ffp-contract=off", "-fno-math-errno", "-shared", "-fPIC")
 """Compiler flags: vectorise for this CPU, never fuse ``a*b + c`` (bit-identical to the
@@ -316,19 +321,36 @@ class SimdKernel:
         def soa(a: np.ndarray, g: int) -> np.ndarray:
             return np.ascontiguousarray(a[:, pad[g * LANES:(g + 1) * LANES]], dtype=float)
 
+        stop = threading.Event()
+        rows = out.reshape(n_groups * LANES, n_steps * self.n_z)
+
         def group(g: int) -> None:
             th, p, z = soa(thetas, g), soa(P, g), soa(z0, g)
             if th.size == 0:
                 th = np.zeros(LANES)
             lanes = pad[g * LANES:(g + 1) * LANES]
-            utab = (ctypes.c_void_p * LANES)(*[
-                tabulated[r].ctypes.data if tabulated is not None else None for r in lanes])
-            fn(ctypes.c_long(n_steps), tg.ctypes.data_as(ptr), th.ctypes.data_as(ptr),
-               utab, p.ctypes.data_as(ptr), z.ctypes.data_as(ptr),
-               out[g * LANES:].ctypes.data_as(ptr), ctypes.c_long(n_steps * self.n_z))
+            row = g * LANES
+            for s0 in range(0, n_steps, SEGMENT_STEPS):
+                if stop.is_set():
+                    return
+                m = min(SEGMENT_STEPS, n_steps - s0)
+                utab = (ctypes.c_void_p * LANES)(*[
+                    tabulated[r, s0].ctypes.data if tabulated is not None else None
+                    for r in lanes])
+                fn(ctypes.c_long(m), tg[s0:].ctypes.data_as(ptr), th.ctypes.data_as(ptr),
+                   utab, p.ctypes.data_as(ptr), z.ctypes.data_as(ptr),
+                   rows[row, s0 * self.n_z:].ctypes.data_as(ptr),
+                   ctypes.c_long(n_steps * self.n_z))
+                z = np.ascontiguousarray(out[row:row + LANES, s0 + m - 1, :].T)
 
         with ThreadPoolExecutor(max(1, min(int(n_threads), n_groups))) as pool:
-            list(pool.map(group, range(n_groups)))
+            jobs = [pool.submit(group, g) for g in range(n_groups)]
+            try:
+                for job in jobs:
+                    job.result()
+            except BaseException:  # Ctrl-C: the workers stop after their segment
+                stop.set()
+                raise
         return out[:n_runs]
 
 
