@@ -306,7 +306,7 @@ def test_lid_is_automatic_only_near_irregular_frequencies():
     ],
 )
 def test_invalid_input_is_rejected_before_solving(override, name, monkeypatch):
-    def boom(_problem, _progress=None):  # pragma: no cover - must not be reached
+    def boom(_problem, _progress=None, _executor=None):  # pragma: no cover - must not be reached
         raise AssertionError("BEM was run for invalid input")
 
     monkeypatch.setattr(bem, "_compute", boom)

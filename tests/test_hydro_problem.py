@@ -110,7 +110,8 @@ def test_progress_counts_every_problem_and_matches_the_batch_solve():
 
 def test_solve_ship_raos_is_solve_of_the_problem(monkeypatch):
     seen = []
-    monkeypatch.setattr(bem, "_compute", lambda problem, progress=None, executor=None: seen.append(problem))
+    monkeypatch.setattr(bem, "_compute",
+                        lambda problem, progress=None, executor=None: seen.append(problem))
     monkeypatch.setattr(bem._cache, "normalise", lambda ds, **_: ds)
     bem.solve_ship_raos(**SMALL, use_cache=False)
     assert seen == [BEMProblem(**SMALL)]
