@@ -96,8 +96,9 @@ def average_peak(values: np.ndarray) -> float:
     cuts = np.flatnonzero(s[1:] != s[:-1]) + 1
     if cuts.size < 2:
         return 0.0
-    peaks = [np.max(np.abs(seg)) for seg in np.split(v, cuts)[1:-1] if seg.size]
-    return float(np.mean(peaks)) if peaks else 0.0
+    # max |v| of every segment between consecutive crossings, in one reduction
+    peaks = np.maximum.reduceat(np.abs(v[:cuts[-1]]), cuts[:-1])
+    return float(np.mean(peaks))
 
 
 def _mean(t: np.ndarray, v: np.ndarray) -> float:
@@ -120,12 +121,14 @@ def steady_state(sim, *, window: float = STEADY_WINDOW) -> dict[str, float]:
     t = sim.t[sel]
     m = sim.system.model
     out: dict[str, float] = {}
+    X = sim.x[sel]  # (time, state): RMS and peaks of every state in one reduction each
+    rms_all = np.sqrt(np.mean(X * X, axis=0))
+    peaks = np.max(np.abs(X[:, :m.n_q]), axis=0)
     for i, c in enumerate(m.coordinates):
-        q = sim.x[sel, i]
-        out[f"rms_{c}"] = rms(q)
-        out[f"peak_{c}"] = float(np.max(np.abs(q)))
-        out[f"avg_peak_{c}"] = average_peak(q)
-        out[f"rms_{c}_dot"] = rms(sim.x[sel, m.n_q + i])
+        out[f"rms_{c}"] = float(rms_all[i])
+        out[f"peak_{c}"] = float(peaks[i])
+        out[f"avg_peak_{c}"] = average_peak(X[:, i])
+        out[f"rms_{c}_dot"] = float(rms_all[m.n_q + i])
     sig = sim.signals()
     for c in m.coordinates:  # per-axis powers the model has
         for name in (f"P_pto_{c}", f"P_elec_{c}"):

@@ -72,11 +72,15 @@ def _excitations(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
     return excs, params
 
 
-def harmonic(t: np.ndarray, y: np.ndarray, omega: float) -> complex:
-    """Complex amplitude ``Y`` of ``y ~ Re(Y e^{i omega t}) + c`` (least squares)."""
+def harmonics(t: np.ndarray, y: np.ndarray, omega: float) -> np.ndarray:
+    """Complex amplitudes ``Y_j`` of every column ``y[:, j] ~ Re(Y_j e^{i omega t}) + c_j``.
+
+    One least-squares solve with a right-hand side per column (the design matrix is
+    shared); ``t`` [s] of shape ``(n,)``, ``y`` of shape ``(n, k)``, ``omega`` [rad/s].
+    """
     A = np.column_stack([np.cos(omega * t), -np.sin(omega * t), np.ones_like(t)])
     c, *_ = np.linalg.lstsq(A, y, rcond=None)
-    return complex(c[0], c[1])
+    return c[0] + 1j * c[1]
 
 
 def _ship_measures(sim: Any, spec: RunSpec, hydro: Any, f: float, h: float,
@@ -88,8 +92,8 @@ def _ship_measures(sim: Any, spec: RunSpec, hydro: Any, f: float, h: float,
     else:
         sel = _window(sim.t, s.window)
         m = sim.system.model
-        X = np.array([harmonic(sim.t[sel], sim.x[sel, m.coordinates.index(q)], w)
-                      for q in SHIP])
+        cols = [m.coordinates.index(q) for q in SHIP]
+        X = harmonics(sim.t[sel], sim.x[sel][:, cols], w)
     out: dict[str, float] = {}
     za = max(s.wave_amplitude, 1e-300)
     for q, x in zip(SHIP, X, strict=True):

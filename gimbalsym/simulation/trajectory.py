@@ -105,11 +105,19 @@ class Simulation:
         """Whether :attr:`work` was integrated with the state."""
         return bool(self.system.energy)
 
+    def channels(self) -> np.ndarray:
+        """Excitation channel values at :attr:`t`, ``(n_channels, n_t)`` (cached, read-only)."""
+        if "channels" not in self._cache:
+            chans = np.asarray(self.excitation.values(self.t)).T
+            chans.setflags(write=False)
+            self._cache["channels"] = chans
+        return self._cache["channels"]
+
     def signals(self) -> dict[str, np.ndarray]:
         """Outputs, energies and inputs evaluated along the trajectory (vectorised, cached)."""
         if "signals" in self._cache:
             return self._cache["signals"]
-        chans = self.excitation.values(self.t).T
+        chans = self.channels()
         y, T, V, u = self.system.sampled("outputs", self.z.T, chans, self.p,
                                          compiled=bool(self.settings.get("compiled", False)),
                                          vectorised=bool(self.settings.get("vectorised",

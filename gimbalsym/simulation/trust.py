@@ -50,8 +50,7 @@ def energy_closure(sim) -> float:
 def singular_state(sim) -> str | None:
     """The first sampled state at a singularity of the model (message), else ``None``."""
     m, system = sim.system.model, sim.system
-    chans = sim.excitation.values(sim.t).T
-    u = system.selection() @ chans
+    chans = sim.channels()
     margins = system.sampled("singularity", sim.z.T, chans, sim.p,
                              compiled=bool(sim.settings.get("compiled", False)),
                              vectorised=bool(sim.settings.get("vectorised", False)))[0]
@@ -63,6 +62,7 @@ def singular_state(sim) -> str | None:
     if not np.any(bad):
         return None
     k = int(np.argmax(bad))
+    u = system.selection() @ chans
     try:
         m.check_state(sim.x[k], u[:, k], sim.p)
     except ModelEvaluationError as exc:
