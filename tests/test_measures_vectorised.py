@@ -46,3 +46,33 @@ def test_harmonics_recovers_amplitudes_and_phases_of_every_column():
     np.testing.assert_allclose(X, Y, rtol=1e-12, atol=1e-12)
     for j in range(3):  # one column alone gives the same amplitude
         np.testing.assert_allclose(harmonics(t, y[:, j:j + 1], omega)[0], X[j], rtol=1e-12)
+
+
+def test_signals_evaluated_on_threads_equal_the_serial_evaluation():
+    """The trust checks' outputs evaluated for all runs of a block on 2 threads (SIMD map)
+    are those of each run evaluated alone, bit for bit, and the assessment is unchanged."""
+    from gimbalsym.simulation.integrators import simulate_batch
+    from gimbalsym.simulation.ship_configs import run_spec
+    from gimbalsym.simulation.ship_runs import _excitations, spec_system
+    from gimbalsym.simulation.ship_settings import ShipCampaignSettings, hydrodynamics
+    from gimbalsym.simulation.trajectory import Simulation
+
+    s = ShipCampaignSettings(duration=4.0, window=2.0, hydro_source="analytic")
+    hydro = hydrodynamics(s)
+    spec = run_spec("ship_full_gimbal", "pto")
+    system = spec_system(spec)
+    pairs = [(f, h) for f in s.frequencies_hz[:3] for h in s.headings_deg]
+    excs, params = _excitations(spec, hydro, s, pairs)
+    P = np.array([system.parameter_vector(p) for p in params])
+    kw = {"parameters": P, "duration": s.duration, "dt": s.dt, "substeps": s.substeps}
+    threaded = simulate_batch(system, excs, n_threads=2, **kw)
+    assert system.sampled_in_lanes("outputs")
+    assert all("signals" in sim._cache for sim in threaded)  # prefetched for the checks
+    serial = simulate_batch(system, excs, n_threads=1, **kw)
+    for a, b in zip(threaded, serial, strict=True):
+        fresh = Simulation(b.system, b.excitation, b.t, b.z, b.p, b.method, b.settings)
+        sa, sb = a.signals(), fresh.signals()
+        assert sa.keys() == sb.keys()
+        for k in sa:
+            np.testing.assert_array_equal(sa[k], sb[k])
+        assert (a.status, a.reasons) == (b.status, b.reasons)

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from concurrent.futures import ThreadPoolExecutor
 
 import casadi as ca
 import numpy as np
@@ -181,6 +182,19 @@ def _thetas(excitations: Sequence[Excitation]) -> np.ndarray:
     return np.stack([e.theta for e in excitations], axis=1)
 
 
+def _signals_in_threads(system: System, sims: list[Simulation], n_threads: int) -> None:
+    """Every run's :meth:`~.trajectory.Simulation.signals` (cached on the run, read by the
+    trust checks and the measures) on ``n_threads`` threads when the outputs run in the
+    SIMD map (thread-safe C, GIL released); serially otherwise."""
+    if not sims:
+        return
+    sims[0].signals()  # builds (or loads) the map once, before any thread
+    if n_threads < 2 or len(sims) < 2 or not system.sampled_in_lanes("outputs"):
+        return
+    with ThreadPoolExecutor(min(n_threads, len(sims) - 1)) as pool:
+        list(pool.map(Simulation.signals, sims[1:]))
+
+
 def simulate_batch(
     system: System,
     excitations: Sequence[Excitation],
@@ -312,6 +326,9 @@ def simulate_batch(
         sims.append(Simulation(system, exc, t, z, P[:, r].copy(), "rk4", settings))
     if not assess:
         return sims
+    if kernel is not None:
+        _signals_in_threads(system, [s for r, s in enumerate(sims) if r not in broken],
+                            int(n_threads))
     vigour = [-float(np.max(np.abs(s.x))) if r not in broken else math.inf
               for r, s in enumerate(sims)]
     sample = {int(r) for r in np.argsort(vigour)[:accuracy_sample] if int(r) not in broken}

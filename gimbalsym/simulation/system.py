@@ -284,6 +284,12 @@ class System:
         return [np.concatenate([b[i] for b in blocks], axis=1)[:, :n]
                 for i in range(len(blocks[0]))]
 
+    def sampled_in_lanes(self, name: str) -> bool:
+        """Whether :meth:`sampled` of ``name`` (compiled, vectorised) runs the SIMD map:
+        C with its work memory on the stack, the GIL released, so safe to call from
+        several threads at once.  Known after its first such call (``False`` before)."""
+        return self._fns.get(("sampled-simd", name)) is not None
+
     def rhs_of_time(self, excitation: Excitation) -> ca.Function:
         """``(z, t, theta, p) -> zdot`` with the excitation inlined as a CasADi expression."""
         self.check_excitation(excitation)
