@@ -45,6 +45,19 @@ _SINGLE_ARGS = ["optimise-pto", "--model", "full_gimbal", "--freq-hz", "0.9",
                 "--no-verify"]
 
 
+#: Runs the CLI from the source tree in argv[1] (empty: the installed/editable current
+#: one), with any editable-install finder removed first for a baseline tree.
+_RUNNER = (
+    "import sys\n"
+    "tree = sys.argv.pop(1)\n"
+    "if tree:\n"
+    "    sys.meta_path[:] = [f for f in sys.meta_path if '__editable__' not in repr(f)]\n"
+    "    sys.path.insert(0, tree)\n"
+    "from gimbalsym.cli import main\n"
+    "sys.exit(main(sys.argv[1:]))\n"
+)
+
+
 def _single_point_bench(repeats: int) -> list[tuple[str, float, float]]:
     """Median wall and CPU time [s] of the single-point call: baseline and current,
     interleaved, each in a fresh process, after one warm-up run each."""
@@ -59,19 +72,24 @@ def _single_point_bench(repeats: int) -> list[tuple[str, float, float]]:
         base = Path(tmp) / "baseline"
         base.mkdir()
         archive = subprocess.run(["git", "-C", str(root), "archive", BASELINE_CLI,
-                                  "gimbalsym", "generated"], check=True,
+                                  "gimbalsym", "generated", "derivations"], check=True,
                                  capture_output=True).stdout
         subprocess.run(["tar", "-x", "-C", str(base)], input=archive, check=True)
-        runs = {f"baseline {BASELINE_CLI}": str(base), "current": str(root)}
+        # The baseline is a plain source tree: its artefacts inside the package, as an
+        # install lays them out, so that an editable install of the current tree (whose
+        # finder maps gimbalsym.generated to the current, differently stamped artefacts)
+        # cannot hand the old engine the new artefacts.
+        for sub in ("generated", "derivations"):
+            (base / sub).rename(base / "gimbalsym" / sub)
+        runs = {f"baseline {BASELINE_CLI}": str(base), "current": ""}
         times: dict[str, tuple[list[float], list[float]]] = {k: ([], []) for k in runs}
         for k in range(repeats + 1):  # the first round warms the caches
             for name, path in runs.items():
-                env = dict(os.environ, PYTHONPATH=path)
+                args = [*_SINGLE_ARGS, "--out", str(Path(tmp) / name.split()[0])]
                 r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
                 t0 = time.perf_counter()
-                subprocess.run([sys.executable, "-m", "gimbalsym", *_SINGLE_ARGS, "--out",
-                                str(Path(tmp) / name.split()[0])], check=True,
-                               capture_output=True, env=env, cwd=tmp)
+                subprocess.run([sys.executable, "-c", _RUNNER, path, *args], check=True,
+                               capture_output=True, cwd=tmp)
                 wall = time.perf_counter() - t0
                 r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
                 if k:
