@@ -121,6 +121,7 @@ def coupled_run(hydro, memory, duration: float, substeps: int = 5, rate=None) ->
 
 def step_study(hydro, memory, duration: float = 600.0) -> dict:
     """Mean PTO power and state against substeps 32, with and without friction."""
+    from gimbalsym.errors import IntegrationError
     from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
 
     system = _coupled(memory)
@@ -130,18 +131,27 @@ def step_study(hydro, memory, duration: float = 600.0) -> dict:
     out = {}
     for name, extra in cases.items():
         p = system.parameter_vector({"c_pto_theta_p": 0.05, "c_pto_phi_p": 0.05, **extra})
-        runs = {n: simulate_tabulated(system, exc, duration=duration, dt=0.05, substeps=n,
-                                      parameters=p)[0] for n in (1, 2, 4, 8, 16, 32)}
+        runs = {}
+        rows = []
+        for n in (1, 2, 4, 8, 16, 32):
+            try:
+                runs[n] = simulate_tabulated(system, exc, duration=duration, dt=0.05,
+                                             substeps=n, parameters=p)[0]
+            except IntegrationError as err:  # beyond RK4's stability limit: say so
+                rows.append({"substeps": n, "internal_step_s": 0.05 / n,
+                             "diverged": str(err).split(";")[0][:120]})
         ref = runs[32]
         p_ref = _mean_power(ref, duration)
-        rows = []
         for n in (1, 2, 4, 8, 16):
+            if n not in runs:
+                continue
             rows.append({"substeps": n, "internal_step_s": 0.05 / n,
                          "power_rel_error": abs(_mean_power(runs[n], duration) - p_ref)
                          / abs(p_ref),
                          "state_rel_error": float(np.max(np.abs(runs[n].x - ref.x))
                                                   / np.max(np.abs(ref.x)))})
-        errs = [r["power_rel_error"] for r in rows]
+        rows.sort(key=lambda r: r["substeps"])
+        errs = [r["power_rel_error"] for r in rows if "power_rel_error" in r]
         out[name] = {"mean_pto_power_w": p_ref, "rows": rows,
                      "observed_order": [float(np.log2(a / b)) if b > 0 else None
                                         for a, b in zip(errs[:-1], errs[1:], strict=True)]}
