@@ -149,10 +149,7 @@ def time_domain_cells(model_name: str, hydrodynamics: Any, *,
     cummins_parameters(cummins_model(load_model(model), mem), pv, settings.coulomb)  # check
     tasks = [Task(f"cell{k:05d}", cell_block, (model, mem, a, b, h, settings, pv, kind, spec))
              for k, (a, b, h) in enumerate(cells)]
-    store = None
-    if result is not None:
-        store = PartStore(Path(result), _record(model, mem, cells, settings, pv, kind, spec))
-        store.prepare()
+    store = PartStore.prepared(result, _record(model, mem, cells, settings, pv, kind, spec))
     run = run_parts(tasks, store=store, settings=executor, progress=progress,
                     desc=f"time-domain cells {model}", on_part=on_part)
     per = np.array([run.blocks[t.name]["power_per_seed"].values[0, 0] for t in tasks])

@@ -95,10 +95,7 @@ def sweep_transfer(model_name: str, hydrodynamics: Any, *, omega: Sequence[float
     tasks = [Task(f"w_{i:05d}", transfer_block,
                   (model_name, hydrodynamics, w[i:i + n], h, pv, output))
              for i in range(0, w.size, n)]
-    store = None
-    if result is not None:
-        store = PartStore(Path(result), _record(model_name, hydrodynamics, w, h, pv, output, n))
-        store.prepare()
+    store = PartStore.prepared(result, _record(model_name, hydrodynamics, w, h, pv, output, n))
     run = run_parts(tasks, store=store, settings=executor, progress=progress,
                     desc=f"transfer {model_name}", on_part=on_part)
     ds = xr.concat(list(run.blocks.values()), dim="omega")

@@ -162,6 +162,14 @@ def estimated_size(ds: Any) -> int:
     return int(sum(v.nbytes for v in ds.variables.values())) + 2**20
 
 
+def _target(path: str | os.PathLike, nbytes: int) -> Path:
+    """The output path, its directory made and checked to hold ``nbytes`` [bytes]."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    check_free_space(path.parent, nbytes, str(path))
+    return path
+
+
 def save_netcdf(ds: Any, path: str | os.PathLike) -> Path:
     """Save a dataset as netCDF-4 (zlib-compressed), atomically.
 
@@ -170,9 +178,7 @@ def save_netcdf(ds: Any, path: str | os.PathLike) -> Path:
     InsufficientSpaceError
         The disk cannot take the (uncompressed) dataset; nothing is written.
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    check_free_space(path.parent, estimated_size(ds), str(path))
+    path = _target(path, estimated_size(ds))
     enc = {v: {"zlib": True, "complevel": 4} for v in ds.data_vars
            if np.issubdtype(ds[v].dtype, np.number)}
     engine = _engine()
@@ -203,11 +209,8 @@ def save_netcdf_arrays(variables: Mapping[str, tuple[tuple[str, ...], np.ndarray
     InsufficientSpaceError
         The disk cannot take the (uncompressed) arrays; nothing is written.
     """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     arrays = {k: (dims, np.asarray(v), dict(a)) for k, (dims, v, a) in variables.items()}
-    check_free_space(path.parent, sum(v.nbytes for _, v, _ in arrays.values()) + 2**20,
-                     str(path))
+    path = _target(path, sum(v.nbytes for _, v, _ in arrays.values()) + 2**20)
     if _engine() == "netcdf4":
         from netCDF4 import Dataset
     else:

@@ -191,6 +191,16 @@ class PartStore:
         self.root = self.final.parent / f".{self.final.stem}.parts"
         self.dir = self.root / self.key
 
+    @classmethod
+    def prepared(cls, final: str | os.PathLike | None,
+                 record: dict[str, Any]) -> PartStore | None:
+        """A :meth:`prepare`-d store of ``final``, or ``None`` when there is no result file."""
+        if final is None:
+            return None
+        store = cls(final, record)
+        store.prepare()
+        return store
+
     def finished(self) -> int:
         """Number of finished parts already stored under this key (resumable work)."""
         return len(list(self.dir.glob("*.nc"))) if self.dir.is_dir() else 0
