@@ -123,7 +123,7 @@ def test_cli_writes_netcdf_and_map_equal_to_the_library(tmp_path, capsys, hydro,
     argv = ["harvest", *GRID, *TD, "--sea-area", "71", "--wave-heading-deg", "135",
             "--length-ratio", "40", "--dt-s", "0.02", "--substeps", "2", "--out",
             str(tmp_path), "--json"]
-    assert main(argv) == 0
+    assert main(argv) == 1  # analytic data: untrusted memory fit (the exit-code contract)
     out = json.loads(capsys.readouterr().out)
     ref, _ = time_domain_area_harvest(MODEL, hydro, [71],
                                       headings=HeadingDistribution.fixed(135.0),
@@ -181,7 +181,7 @@ def test_power_matrix_time_domain_takes_the_step_options(tmp_path, capsys, hydro
 
     argv = ["power-matrix", *GRID, *TD, "--hs-m", "0.03", "--tz-s", "1",
             "--wave-heading-deg", "135", "--substeps", "4", "--out", str(tmp_path), "--json"]
-    assert main(argv) == 0
+    assert main(argv) == 1  # analytic data: untrusted memory fit (the exit-code contract)
     out = json.loads(capsys.readouterr().out)
     assert (out["dt_s"], out["substeps"]) == (0.02, 4)
     ds = xr.load_dataset(tmp_path / "power_matrix_time_domain_ship_gimbal_2dof.nc")

@@ -102,7 +102,7 @@ def test_time_domain_at_small_hs_is_its_realised_linear_limit(memory):
 
 def test_power_matrix_time_domain_says_untrusted(capsys, tmp_path):
     assert main(["power-matrix", *TD, "--hs-m", "0.01", "--tz-s", "0.6", "--out",
-                 str(tmp_path), "--no-plots"]) == 0
+                 str(tmp_path), "--no-plots"]) == 1  # ran, but cannot be trusted
     cap = capsys.readouterr()
     notes = [ln for ln in cap.err.splitlines() if "not trustworthy" in ln]
     assert len(notes) == 1 and "28 %" in notes[0] and "Capytaine" in notes[0]
@@ -110,7 +110,7 @@ def test_power_matrix_time_domain_says_untrusted(capsys, tmp_path):
     with xr.open_dataset(tmp_path / f"power_matrix_time_domain_{MODEL}.nc") as ds:
         assert ds.attrs["trusted"] == 0 and "ratio_realised" in ds
     assert main(["power-matrix", *TD, "--hs-m", "0.01", "--tz-s", "0.6", "--json",
-                 "--out", str(tmp_path), "--no-plots"]) == 0
+                 "--out", str(tmp_path), "--no-plots"]) == 1
     out = json.loads(capsys.readouterr().out)
     assert out["trusted"] is False and out["memory_max_fit_error"] > FIT_TRUST
     assert out["trust_reason"] in out["notes"]
@@ -119,7 +119,7 @@ def test_power_matrix_time_domain_says_untrusted(capsys, tmp_path):
 
 def test_harvest_time_domain_says_untrusted(capsys):
     assert main(["harvest", *TD, "--sea-area", "16", "--length-ratio", "40",
-                 "--json"]) == 0
+                 "--json"]) == 1
     cap = capsys.readouterr()
     assert sum("not trustworthy" in ln for ln in cap.err.splitlines()) == 1
     out = json.loads(cap.out)

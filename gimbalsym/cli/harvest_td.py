@@ -98,4 +98,4 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
               f"{float(ds['route_power_linear_realised']):.4g}")
         for f in files:
             print(f"  wrote {f}")
-    return 0
+    return 0 if trusted else 1  # the contract: 1 = ran, but cannot be trusted

@@ -85,4 +85,4 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
                                           for j in range(td.shape[1])))
         for f in files:
             print(f"  wrote {f}")
-    return 0
+    return 0 if trusted else 1  # the contract: 1 = ran, but cannot be trusted
