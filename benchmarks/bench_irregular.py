@@ -201,7 +201,7 @@ def baseline_ratio(hydro, memory, duration: float) -> dict:
 
     import gimbalsym
     from gimbalsym.excitation.irregular_waves import discretise_sea, irregular_wave_forces
-    from gimbalsym.hydro.memory import _kernel_grid
+    from gimbalsym.hydro.memory_fit import kernel_grid as _kernel_grid
     from gimbalsym.hydro.radiation import impulse_response
     from gimbalsym.simulation.cummins import cummins_model
     from gimbalsym.simulation.sampled_rk4 import simulate_tabulated

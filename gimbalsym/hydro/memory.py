@@ -28,13 +28,16 @@ reported):
    realisation reproduce the added mass too, which the RAO depends on near resonance.
    With a solved (Capytaine ω = ∞, ``hydro.added_mass_inf``, the default when present) or
    given ``A∞`` and passivity on, three fixed real poles at ``-(1.5, 3, 6) ω_N``
-   (:data:`TAIL_POLES`) join the basis of the diagonal pairs: the unknown damping above the
-   data shifts ``A(ω) - A∞`` over the data, which a fitted ``A∞`` absorbs and a solved one
-   cannot; the fitted ``A∞`` is still reported;
+   (:data:`~gimbalsym.hydro.memory_fit.TAIL_POLES`) join the basis of the diagonal pairs:
+   the unknown damping above the data shifts ``A(ω) - A∞`` over the data, which a fitted
+   ``A∞`` absorbs and a solved one cannot; the fitted ``A∞`` is still reported;
 4. passivity (default): the residues are re-fitted subject to ``B_ii(ω) >= 0`` on a dense
-   grid to 100 ω_N and at ω → ∞ (:mod:`gimbalsym.hydro.passivity`), with one
-   :class:`~gimbalsym.errors.PassivityCorrectionWarning` line naming the corrected pairs
-   and the fit errors before and after.
+   grid to 100 ω_N and at ω → ∞ (:mod:`gimbalsym.hydro.passivity`); then, for every
+   block of DOFs coupled by a pair (heave-pitch through 35/53), the whole damping matrix
+   ``sym Re K̂(ω)`` is made positive semidefinite by a joint re-fit of all the block's
+   pairs (:mod:`gimbalsym.hydro.passivity_matrix`; a passive block is left as it is).
+   One :class:`~gimbalsym.errors.PassivityCorrectionWarning` line names the corrected
+   pairs / blocks and the fit errors before and after.
 
 :class:`RadiationMemory` reports, per pair, the relative error of the realised
 ``B(ω)`` and ``A(ω) - A∞`` against the data (max over the data range, normalised by the
@@ -47,7 +50,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -56,7 +59,9 @@ from scipy.linalg import block_diag
 from ..errors import InputError, PassivityCorrectionWarning
 from ..validation import check_integer, check_number
 from .coefficients import ShipHydrodynamics
-from .passivity import PassivityResult, enforce_passivity, response_basis
+from .memory_fit import Refined, errors, kernel_grid, kramers_kronig, matrix_passive, refine
+from .passivity import PassivityResult
+from .passivity_matrix import MatrixPassivityResult
 from .radiation import KernelRealisation, impulse_response, realise_kernel
 
 __all__ = ["FIT_TRUST", "PAIRS", "PairMemory", "RadiationMemory", "radiation_memory"]
@@ -141,6 +146,9 @@ class RadiationMemory:
         data's highest-frequency value).
     viscous_damping
         ``B_v`` (3×3), kept as instantaneous damping.
+    matrix_passivity
+        The matrix passivity check / correction of each block of coupled DOFs
+        (empty with ``passive=False``).
     """
 
     hydrodynamics: ShipHydrodynamics = field(repr=False)
@@ -148,6 +156,7 @@ class RadiationMemory:
     neglected: dict[str, float]
     added_mass_inf: NDArray[np.float64]
     viscous_damping: NDArray[np.float64]
+    matrix_passivity: tuple[MatrixPassivityResult, ...] = ()
 
     @property
     def order(self) -> int:
@@ -206,7 +215,23 @@ class RadiationMemory:
                                   float(self.hydrodynamics.omega[-1])],
             "pairs": {p.name: _pair_report(p) for p in self.pairs},
             "neglected": dict(self.neglected),
+            "matrix_passivity": {block_name(m.dofs): _matrix_report(m)
+                                 for m in self.matrix_passivity},
         }
+
+
+def block_name(dofs: tuple[int, ...]) -> str:
+    """``"35"`` for the heave-pitch block, ``"4"`` for roll alone."""
+    return "".join(_NAMES[d] for d in dofs)
+
+
+def _matrix_report(m: MatrixPassivityResult) -> dict[str, object]:
+    return {"corrected": m.corrected, "margin_before": m.margin_before,
+            "margin_after": m.margin_after, "asymptote_margin_before": m.asymptote_before,
+            "asymptote_margin_after": m.asymptote_after, "worst_omega_rad_s": m.worst_omega,
+            "relative_change_of_c": m.relative_change,
+            "fit_residual_before": m.residual_before, "fit_residual_after": m.residual_after,
+            "rounds": m.rounds}
 
 
 def _pair_report(p: PairMemory) -> dict[str, object]:
@@ -229,98 +254,20 @@ def _pair_report(p: PairMemory) -> dict[str, object]:
     return out
 
 
-#: Beyond the data, ``B(ω) = B(ω_N) (ω_N / ω)^TAIL_POWER`` up to ``TAIL_SPAN ω_N``: the
-#: kernel of a damping cut off at ω_N rings at ω_N for a long time (its Hankel matrix then
-#: has no low-order structure); 3D radiation damping decays fast at high frequency.
-TAIL_POWER = 4.0
-TAIL_SPAN = 10.0
-#: Real poles ``-k ω_N`` added to the realisation of a pair with a solved or given ``A∞``
-#: (multiples ``k`` of the data's highest frequency ``ω_N``).
-TAIL_POLES: tuple[float, ...] = (1.5, 3.0, 6.0)
-
-
-def _kernel_grid(omega: NDArray, b: NDArray) -> tuple[NDArray, NDArray]:
-    """Data with ``B(0) = 0`` prepended (radiation damping vanishes at zero frequency)
-    and the high-frequency tail appended."""
-    w, bb = omega, b
-    if w[0] > 0.0:
-        w, bb = np.concatenate([[0.0], w]), np.concatenate([[0.0], bb])
-    step = float(np.min(np.diff(w)))
-    tail = np.arange(w[-1] + step, TAIL_SPAN * w[-1], step)
-    return (np.concatenate([w, tail]),
-            np.concatenate([bb, bb[-1] * (w[-1] / tail) ** TAIL_POWER]))
-
-
-def _kramers_kronig(omega: NDArray, a: NDArray, b: NDArray, a_inf: float, t: NDArray
-                    ) -> float:
-    w, bb = _kernel_grid(omega, b)
-    k = impulse_response(w, bb, t)
-    a_kk = a_inf - np.trapezoid(k[None, :] * np.sin(np.outer(omega, t)), t, axis=1) / omega
-    return float(np.max(np.abs(a - a_kk)) / max(np.max(np.abs(a - a_inf)), 1e-300))
-
-
-@dataclass(frozen=True)
-class _Refined:
-    realisation: KernelRealisation
-    added_mass_inf: float
-    passivity: PassivityResult | None
-    unconstrained: KernelRealisation
-    unconstrained_added_mass_inf: float
-
-
-def _refine(real: KernelRealisation, omega: NDArray, a: NDArray, b: NDArray,
-            a_inf: float | None, *, passive: bool) -> _Refined:
-    """Residues (and ``A∞``) by least squares on ``B + iω A`` with the poles fixed; with
-    ``passive`` subject to ``B(ω) >= 0`` (:func:`~gimbalsym.hydro.passivity.enforce_passivity`)."""
-    if a_inf is not None and passive and TAIL_POLES:
-        # a solved/given A∞: the damping beyond the data (unknown) still shifts A(ω) - A∞
-        # over the data; real poles above the data carry it (their residues are fitted,
-        # and only with the passivity constraints: free, they make B < 0 above the data)
-        p = float(omega[-1]) * np.asarray(TAIL_POLES)
-        real = replace(real, a=block_diag(real.a, np.diag(-p)),
-                       b=np.concatenate([real.b, np.ones(p.size)]),
-                       c=np.concatenate([real.c, np.zeros(p.size)]))
-    # K̂(ω) = c · g(ω), g(ω) = V diag(1/(iω - λ)) V^{-1} b: linear in the real vector c
-    resp = response_basis(real, omega)
-    target = b + 1j * omega * a
-    cols = [resp]
-    if a_inf is None:
-        cols.append(1j * omega[:, None])
-    else:
-        target = target - 1j * omega * a_inf
-    design = np.concatenate(cols, axis=1)
-    scale = np.max(np.abs(target))
-    lhs = np.concatenate([design.real, design.imag]) / scale
-    rhs = np.concatenate([target.real, target.imag]) / scale
-    sol = np.linalg.lstsq(lhs, rhs, rcond=None)[0]
-    free = replace(real, c=np.real(sol[:real.order]))
-    free_ainf = float(sol[-1]) if a_inf is None else float(a_inf)
-    check = None
-    if passive:
-        check = enforce_passivity(free, lhs, rhs, sol, omega_max=float(omega[-1]))
-        sol = check.x
-    ainf = float(sol[-1]) if a_inf is None else float(a_inf)
-    return _Refined(replace(real, c=np.real(sol[:real.order])), ainf, check, free, free_ainf)
-
-
-def _errors(real: KernelRealisation, omega: NDArray, a: NDArray, b: NDArray, ainf: float
-            ) -> tuple[float, float]:
-    resp = real.frequency_response(omega)
-    data = b + 1j * omega * (a - ainf)
-    norm = float(np.max(np.abs(data)))
-    return (float(np.max(np.abs(resp.real - b)) / norm),
-            float(np.max(np.abs(resp.imag - data.imag)) / norm))
-
-
-def _notice_corrections(pairs: list[PairMemory]) -> None:
-    """One line naming the pairs whose realisation was made passive."""
+def _notice_corrections(pairs: list[PairMemory],
+                        matrix: tuple[MatrixPassivityResult, ...]) -> None:
+    """One line naming the pairs / blocks whose realisation was made passive."""
     done = [p for p in pairs if p.passivity is not None and p.passivity.corrected]
-    if not done:
+    fixed = [m for m in matrix if m.corrected]
+    if not done and not fixed:
         return
     parts = [f"{p.name} (min B {p.passivity.margin_before:+.2%} of peak at "
              f"{p.passivity.worst_omega:.3g} rad/s; fit error B {p.unconstrained_damping_error:.2%}"
              f" -> {p.damping_error:.2%}, A {p.unconstrained_added_mass_error:.2%} -> "
              f"{p.added_mass_error:.2%})" for p in done if p.passivity is not None]
+    parts += [f"matrix {block_name(m.dofs)} (min eigenvalue {m.margin_before:+.2%} -> "
+              f"{m.margin_after:+.2%} of peak, at {m.worst_omega:.3g} rad/s; fit residual "
+              f"{m.residual_before:.2%} -> {m.residual_after:.2%})" for m in fixed]
     warnings.warn("radiation memory made passive: " + "; ".join(parts),
                   PassivityCorrectionWarning, stacklevel=3)
 
@@ -352,9 +299,10 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
         Pairs whose ``max |B_rad|`` is below this fraction of ``sqrt(max B_ii max B_jj)``
         get no memory.
     passive
-        Enforce ``B_ii(ω) >= 0`` for the diagonal pairs (default; one
+        Enforce ``B_ii(ω) >= 0`` for the diagonal pairs and a positive semidefinite
+        damping matrix ``sym Re K̂(ω)`` (default; one
         :class:`~gimbalsym.errors.PassivityCorrectionWarning` line when a correction was
-        applied), :mod:`gimbalsym.hydro.passivity`.
+        applied), :mod:`gimbalsym.hydro.passivity`, :mod:`gimbalsym.hydro.passivity_matrix`.
     """
     if not isinstance(hydro, ShipHydrodynamics):
         raise InputError(f"hydro must be a ShipHydrodynamics, got {type(hydro).__name__}")
@@ -393,7 +341,7 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
     check_number("negligible", negligible, "-", lower=0.0, upper=1.0)
     t = np.arange(0.0, t_max + 0.5 * step, step)
     A_inf = np.array(hydro.added_mass[-1])
-    pairs: list[PairMemory] = []
+    refs: dict[tuple[int, int], tuple[Refined, float]] = {}
     neglected: dict[str, float] = {}
     for i, j in PAIRS:
         b, a = brad[:, i, j], np.asarray(hydro.added_mass[:, i, j])
@@ -404,26 +352,34 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
             if ainf_given is not None:
                 A_inf[i, j] = ainf_given[i, j]
             continue
-        kw, kb = _kernel_grid(w, b)
+        kw, kb = kernel_grid(w, b)
         kernel = impulse_response(kw, kb, t)
         real = realise_kernel(t, kernel, tolerance=tolerance, max_order=max_order)
         fixed = None if ainf_given is None else float(ainf_given[i, j])
-        ref = _refine(real, w, a, b, fixed, passive=passive and i == j)
-        fitted = ref.added_mass_inf if fixed is None else _refine(
-            real, w, a, b, None, passive=False).added_mass_inf
+        ref = refine(real, w, a, b, fixed, passive=passive and i == j)
+        refs[(i, j)] = ref, (math.nan if fixed is None else refine(
+            real, w, a, b, None, passive=False).added_mass_inf)
+    matrix: tuple[MatrixPassivityResult, ...] = ()
+    if passive and refs:
+        done, matrix = matrix_passive({k: v[0] for k, v in refs.items()}, float(w[-1]))
+        refs = {k: (done[k], v[1]) for k, v in refs.items()}
+    pairs: list[PairMemory] = []
+    for (i, j), (ref, fitted) in refs.items():
+        b, a = brad[:, i, j], np.asarray(hydro.added_mass[:, i, j])
         ainf = ref.added_mass_inf
+        fitted = ainf if math.isnan(fitted) else fitted
         A_inf[i, j] = ainf
-        d_err, a_err = _errors(ref.realisation, w, a, b, ainf)
-        d_free, a_free = _errors(ref.unconstrained, w, a, b, ref.unconstrained_added_mass_inf)
+        d_err, a_err = errors(ref.realisation, w, a, b, ainf)
+        d_free, a_free = errors(ref.unconstrained, w, a, b, ref.unconstrained_added_mass_inf)
         pairs.append(PairMemory(
             pair=(i, j), realisation=ref.realisation, added_mass_inf=ainf,
             damping_error=d_err, added_mass_error=a_err,
-            kramers_kronig_error=_kramers_kronig(w, a, b, ainf, t),
+            kramers_kronig_error=kramers_kronig(w, a, b, ainf, t),
             added_mass_inf_fitted=fitted, added_mass_inf_source=ainf_source,
             passivity=ref.passivity, unconstrained_damping_error=d_free,
             unconstrained_added_mass_error=a_free))
-    _notice_corrections(pairs)
+    _notice_corrections(pairs, matrix)
     A_inf.setflags(write=False)
     bv.setflags(write=False)
     return RadiationMemory(hydrodynamics=hydro, pairs=tuple(pairs), neglected=neglected,
-                           added_mass_inf=A_inf, viscous_damping=bv)
+                           added_mass_inf=A_inf, viscous_damping=bv, matrix_passivity=matrix)

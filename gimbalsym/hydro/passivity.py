@@ -30,7 +30,8 @@ from scipy.optimize import nnls
 from ..errors import InputError
 from .radiation import KernelRealisation
 
-__all__ = ["GRID_SPAN", "PassivityResult", "check_grid", "enforce_passivity", "response_basis"]
+__all__ = ["GRID_SPAN", "MARGIN", "MAX_ROUNDS", "PassivityResult", "check_grid",
+           "diagonal_rows", "enforce_passivity", "lsi", "response_basis"]
 
 #: Linear constraint grid up to this multiple of the data's highest frequency.
 GRID_SPAN = 10.0
@@ -61,6 +62,13 @@ def check_grid(omega_max: float, real: KernelRealisation, *, points: int = _POIN
     return np.unique(np.concatenate([lin, tail, poles]))
 
 
+def diagonal_rows(real: KernelRealisation, omega_max: float) -> NDArray[np.float64]:
+    """Rows ``R`` of the constraints ``R c >= 0`` of ``B(ω) = Re K̂(ω) >= 0``: one per
+    frequency of :func:`check_grid`, the last one the ``ω → ∞`` asymptote ``-(a b) · c``."""
+    grid = check_grid(omega_max, real)
+    return np.vstack([response_basis(real, grid).real, -(real.a @ real.b)[None, :]])
+
+
 @dataclass(frozen=True)
 class PassivityResult:
     """Outcome of :func:`enforce_passivity`.
@@ -87,7 +95,7 @@ class PassivityResult:
     relative_change: float
 
 
-def _lsi(lhs: NDArray, rhs: NDArray, con: NDArray, low: NDArray) -> NDArray:
+def lsi(lhs: NDArray, rhs: NDArray, con: NDArray, low: NDArray) -> NDArray:
     """``min |lhs x - rhs|`` subject to ``con x >= low`` (Lawson & Hanson LSI via NNLS)."""
     scale = np.linalg.norm(lhs, axis=0)
     scale[scale == 0.0] = 1.0
@@ -140,15 +148,14 @@ def enforce_passivity(real: KernelRealisation, lhs: NDArray[np.float64],
     worst = float(dense[int(np.argmin(b0))])
     if before >= 0.0 and float(asym @ x0[:n]) >= 0.0:
         return PassivityResult(x0, False, before, before, worst, 0.0)
-    grid = check_grid(omega_max, real)
-    rows = np.vstack([response_basis(real, grid).real, asym[None, :]])
+    rows = diagonal_rows(real, omega_max)
     x = x0
     for _ in range(MAX_ROUNDS):
         con = np.zeros((rows.shape[0], x0.size))
         con[:, :n] = rows
         low = np.full(rows.shape[0], MARGIN * peak)
         low[-1] = 0.0
-        x = _lsi(lhs, rhs, con, low)
+        x = lsi(lhs, rhs, con, low)
         b = margins(x[:n])
         bad = dense[b < 0.0]
         if bad.size == 0:
