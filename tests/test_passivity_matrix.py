@@ -129,6 +129,9 @@ def test_matrix_passivity_is_enforced_on_an_indefinite_coupling(indefinite):
     assert set(rep) == {"35", "4"} and not rep["4"]["corrected"]
     assert rep["35"]["margin_before"] == block.margin_before
     assert rep["35"]["fit_residual_after"] > rep["35"]["fit_residual_before"]
+    # the fitted response moved by about the data's distance from passivity (0.6 %)
+    assert 1e-3 < rep["35"]["relative_change_of_fit"] < 0.02
+    assert rep["4"]["relative_change_of_fit"] == 0.0
     assert len(notices) == 1 and "matrix 35" in str(notices[0].message)
     assert "\n" not in str(notices[0].message)
 

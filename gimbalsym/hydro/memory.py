@@ -231,6 +231,7 @@ def _matrix_report(m: MatrixPassivityResult) -> dict[str, object]:
             "asymptote_margin_after": m.asymptote_after, "worst_omega_rad_s": m.worst_omega,
             "relative_change_of_c": m.relative_change,
             "fit_residual_before": m.residual_before, "fit_residual_after": m.residual_after,
+            "relative_change_of_fit": m.fit_change,
             "rounds": m.rounds}
 
 
@@ -254,6 +255,11 @@ def _pair_report(p: PairMemory) -> dict[str, object]:
     return out
 
 
+def _share(x: float) -> str:
+    """A signed fraction as a percentage, or in e-notation when it rounds to 0.00 %."""
+    return f"{x:+.2%}" if abs(x) >= 5e-5 else f"{x:+.1e}"
+
+
 def _notice_corrections(pairs: list[PairMemory],
                         matrix: tuple[MatrixPassivityResult, ...]) -> None:
     """One line naming the pairs / blocks whose realisation was made passive."""
@@ -265,8 +271,8 @@ def _notice_corrections(pairs: list[PairMemory],
              f"{p.passivity.worst_omega:.3g} rad/s; fit error B {p.unconstrained_damping_error:.2%}"
              f" -> {p.damping_error:.2%}, A {p.unconstrained_added_mass_error:.2%} -> "
              f"{p.added_mass_error:.2%})" for p in done if p.passivity is not None]
-    parts += [f"matrix {block_name(m.dofs)} (min eigenvalue {m.margin_before:+.2%} -> "
-              f"{m.margin_after:+.2%} of peak, at {m.worst_omega:.3g} rad/s; fit residual "
+    parts += [f"matrix {block_name(m.dofs)} (min eigenvalue {_share(m.margin_before)} -> "
+              f"{_share(m.margin_after)} of peak, at {m.worst_omega:.3g} rad/s; fit residual "
               f"{m.residual_before:.2%} -> {m.residual_after:.2%})" for m in fixed]
     warnings.warn("radiation memory made passive: " + "; ".join(parts),
                   PassivityCorrectionWarning, stacklevel=3)

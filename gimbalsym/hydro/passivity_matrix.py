@@ -87,6 +87,9 @@ class MatrixPassivityResult:
         ``|c - c0| / |c0|`` of the block's stacked residues [-].
     residual_before, residual_after
         The joint fit's residual ``|L x - r| / |r|`` [-].
+    fit_change
+        The relative change of the fitted response over the data, ``|L (x - x0)| / |r|``
+        (``L``, ``r`` each pair's system normalised by its max ``|K̂|``) [-].
     rounds
         Cutting-plane rounds solved (0: unchanged).
     """
@@ -102,6 +105,7 @@ class MatrixPassivityResult:
     relative_change: float
     residual_before: float
     residual_after: float
+    fit_change: float
     rounds: int
 
 
@@ -187,7 +191,7 @@ def enforce_matrix_passivity(fits: Sequence[PairFit], *, dofs: tuple[int, ...],
     res0 = float(np.linalg.norm(lhs @ stacked0 - rhs) / max(np.linalg.norm(rhs), 1e-300))
     if before >= 0.0 and abefore >= 0.0:
         return MatrixPassivityResult(dofs, tuple(x0), False, before, before, abefore, abefore,
-                                     worst, 0.0, res0, res0, 0)
+                                     worst, 0.0, res0, res0, 0.0, 0)
     # the diagonal pairs' own constraints (B_ii >= MARGIN peak on the grid, asymptote >= 0)
     rows, low = [], []
     for f, s in zip(fits, dense.start):
@@ -215,11 +219,13 @@ def enforce_matrix_passivity(fits: Sequence[PairFit], *, dofs: tuple[int, ...],
     ascale_after = max(float(np.max(np.abs(np.diag(dense.matrices(xs)[1])))), 1e-300)
     c0 = np.concatenate([v[:f.realisation.order] for v, f in zip(x0, fits)])
     c1 = np.concatenate([v[:f.realisation.order] for v, f in zip(xs, fits)])
+    rnorm = max(float(np.linalg.norm(rhs)), 1e-300)
     return MatrixPassivityResult(
         dofs, tuple(xs), True, before, float(np.min(lam)) / peak, abefore,
         float(alam[0]) / ascale_after, worst,
         float(np.linalg.norm(c1 - c0) / max(np.linalg.norm(c0), 1e-300)), res0,
-        float(np.linalg.norm(lhs @ x - rhs) / max(np.linalg.norm(rhs), 1e-300)), rounds)
+        float(np.linalg.norm(lhs @ x - rhs)) / rnorm,
+        float(np.linalg.norm(lhs @ (x - stacked0))) / rnorm, rounds)
 
 
 def enforce_blocks(fits: Sequence[PairFit], *, omega_max: float
