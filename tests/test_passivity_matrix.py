@@ -28,6 +28,7 @@ from gimbalsym.errors import PassivityCorrectionWarning
 from gimbalsym.hydro.coefficients import ShipHydrodynamics
 from gimbalsym.hydro.memory import radiation_memory
 from gimbalsym.hydro.passivity_matrix import (
+    ROUND_OFF,
     PairFit,
     blocks,
     enforce_blocks,
@@ -122,7 +123,7 @@ def test_matrix_passivity_is_enforced_on_an_indefinite_coupling(indefinite):
     assert block.margin_before < -0.004
     assert free.passivity_margin(DENSE) < -0.004
     # after: PSD on 26,000 frequencies to 100 omega_N and at omega -> infinity
-    assert block.margin_after >= 0.0 and block.asymptote_after >= 0.0
+    assert block.margin_after >= 0.0 and block.asymptote_after >= -ROUND_OFF
     assert memory.passivity_margin(DENSE) >= -1e-5
     assert memory.stable
     rep = memory.report()["matrix_passivity"]
@@ -218,6 +219,10 @@ def test_catalogue_ship_memory_is_matrix_passive_and_radiates_positive_energy(co
     # after the diagonal step already (nothing changed)
     assert set(rep) == {"3", "4", "5"}
     assert all(not r["corrected"] and r["margin_after"] >= 0.0 for r in rep.values())
+    # a coarse realisation whose roll asymptote constraint is active (-(a b) . c = -6e-14,
+    # round-off): counted as passive, no futile cutting-plane rounds
+    coarse, _ = _memory(coarse_hydro, viscous_damping=viscous, tolerance=0.05)
+    assert all(m.rounds == 0 and m.asymptote_after >= -1e-12 for m in coarse.matrix_passivity)
     rng = np.random.default_rng(3)
     scale = np.array([0.05, 0.2, 0.1])         # m/s, rad/s, rad/s
     u = rng.standard_normal((30000, 3)) * scale

@@ -34,11 +34,14 @@ from scipy.linalg import block_diag
 from .passivity import MARGIN, check_grid, diagonal_rows, lsi, response_basis
 from .radiation import KernelRealisation
 
-__all__ = ["MAX_ROUNDS", "MatrixPassivityResult", "PairFit", "blocks",
+__all__ = ["MAX_ROUNDS", "ROUND_OFF", "MatrixPassivityResult", "PairFit", "blocks",
            "enforce_matrix_passivity"]
 
 #: Cutting-plane rounds of the joint problem.
 MAX_ROUNDS = 10
+#: An asymptote margin above ``-ROUND_OFF`` is zero within the LSI's round-off (a diagonal
+#: constraint ``-(a b) · c >= 0`` active at the solution comes out ``-1e-16`` relative).
+ROUND_OFF = 1e-12
 _POINTS = 8000
 
 
@@ -80,7 +83,9 @@ class MatrixPassivityResult:
     margin_before, margin_after
         ``min_ω λ_min(B(ω)) / max_ω max_i B_ii(ω)`` on the dense grid [-].
     asymptote_before, asymptote_after
-        ``λ_min / max |diag|`` of ``-sym(c a b)`` (the ``ω → ∞`` asymptote) [-].
+        ``λ_min`` of ``-sym(c a b)`` (the ``ω → ∞`` asymptote) relative to the largest
+        ``Σ_k |c_k| |(a b)_k|`` of the block's pairs (the size of its terms: round-off is
+        ~1e-16; ``>= -`` :data:`ROUND_OFF` counts as PSD) [-].
     worst_omega
         Frequency of the most negative eigenvalue before [rad/s].
     relative_change
@@ -157,12 +162,15 @@ class _Block:
 
 def _margins(block: _Block, xs: Sequence[NDArray]
              ) -> tuple[NDArray, NDArray, NDArray, NDArray, float]:
-    """Eigen-decomposition on the grid and of the asymptote, and the peak diagonal."""
+    """Eigen-decomposition on the grid and of the asymptote (eigenvalues relative to
+    the size of its terms), and the peak diagonal."""
     mats, asym = block.matrices(xs)
     lam, vec = np.linalg.eigh(mats)
     alam, avec = np.linalg.eigh(asym)
+    size = max(max(float(np.abs(h) @ np.abs(x[:f.realisation.order]))
+                   for f, h, x in zip(block.fits, block.asym, xs)), 1e-300)
     peak = max(float(np.max(np.diagonal(mats, axis1=1, axis2=2))), 1e-300)
-    return lam[:, 0], vec[:, :, 0], alam, avec, peak
+    return lam[:, 0], vec[:, :, 0], alam / size, avec, peak
 
 
 def enforce_matrix_passivity(fits: Sequence[PairFit], *, dofs: tuple[int, ...],
@@ -182,14 +190,13 @@ def enforce_matrix_passivity(fits: Sequence[PairFit], *, dofs: tuple[int, ...],
     dense = _Block(fits, dofs, np.unique(np.concatenate(grids)))
     x0 = [f.x for f in fits]
     lam, vec, alam, avec, peak = _margins(dense, x0)
-    ascale = max(float(np.max(np.abs(np.diag(dense.matrices(x0)[1])))), 1e-300)
-    before, abefore = float(np.min(lam)) / peak, float(alam[0]) / ascale
+    before, abefore = float(np.min(lam)) / peak, float(alam[0])
     worst = float(dense.omega[int(np.argmin(lam))])
     lhs = block_diag(*[f.lhs for f in fits])
     rhs = np.concatenate([f.rhs for f in fits])
     stacked0 = np.concatenate(x0)
     res0 = float(np.linalg.norm(lhs @ stacked0 - rhs) / max(np.linalg.norm(rhs), 1e-300))
-    if before >= 0.0 and abefore >= 0.0:
+    if before >= 0.0 and abefore >= -ROUND_OFF:
         return MatrixPassivityResult(dofs, tuple(x0), False, before, before, abefore, abefore,
                                      worst, 0.0, res0, res0, 0.0, 0)
     # the diagonal pairs' own constraints (B_ii >= MARGIN peak on the grid, asymptote >= 0)
@@ -208,21 +215,20 @@ def enforce_matrix_passivity(fits: Sequence[PairFit], *, dofs: tuple[int, ...],
         if np.any(bad):
             rows.append(dense.cut_rows(vec[bad], [g[bad] for g in dense.basis]))
             low.append(np.full(int(np.sum(bad)), MARGIN * peak))
-        if alam[0] < 0.0:
+        if alam[0] < -ROUND_OFF:
             rows.append(dense.cut_rows(avec[:, :1].T, dense.asym))
             low.append(np.zeros(1))
         x = lsi(lhs, rhs, np.vstack(rows), np.concatenate(low))
         lam, vec, alam, avec, _ = _margins(dense, dense.split(x))
-        if float(np.min(lam)) >= 0.0 and alam[0] >= 0.0:
+        if float(np.min(lam)) >= 0.0 and alam[0] >= -ROUND_OFF:
             break
     xs = dense.split(x)
-    ascale_after = max(float(np.max(np.abs(np.diag(dense.matrices(xs)[1])))), 1e-300)
     c0 = np.concatenate([v[:f.realisation.order] for v, f in zip(x0, fits)])
     c1 = np.concatenate([v[:f.realisation.order] for v, f in zip(xs, fits)])
     rnorm = max(float(np.linalg.norm(rhs)), 1e-300)
     return MatrixPassivityResult(
         dofs, tuple(xs), True, before, float(np.min(lam)) / peak, abefore,
-        float(alam[0]) / ascale_after, worst,
+        float(alam[0]), worst,
         float(np.linalg.norm(c1 - c0) / max(np.linalg.norm(c0), 1e-300)), res0,
         float(np.linalg.norm(lhs @ x - rhs)) / rnorm,
         float(np.linalg.norm(lhs @ (x - stacked0))) / rnorm, rounds)
