@@ -98,3 +98,32 @@ def test_optimum_at_a_fold_other_branch_reached_from_the_far_end():
     for s in c.shooting:
         k = int(np.argmin(np.abs(c.values - s.value)))
         assert s.converged and s.power == pytest.approx(c.power[k], rel=2e-3)
+
+
+def test_curves_side_by_side_equal_curves_one_after_another(monkeypatch):
+    """The per-axis threads change the time, never the numbers."""
+    import gimbalsym.pto.checkplot as cp
+
+    m = gimbalsym.load_model("full_gimbal")
+    prob = PTOProblem(m, n_intervals=16)
+    res = prob.solve(Scenario(frequency_hz=0.9, amplitude=0.01, heading_deg=45.0),
+                     verify=False)
+    monkeypatch.setattr(cp.os, "cpu_count", lambda: 2)
+    two = cp.check_curves(prob, res)
+    monkeypatch.setattr(cp.os, "cpu_count", lambda: 1)
+    one = cp.check_curves(prob, res)
+    assert list(two) == list(one) == list(prob.design_names)
+    for name in one:
+        for field in ("values", "power", "converged", "restarted", "within_limits"):
+            assert np.array_equal(getattr(two[name], field), getattr(one[name], field),
+                                  equal_nan=True), (name, field)
+        assert two[name].shooting == one[name].shooting
+
+
+def test_prefetch_imports_in_the_background():
+    import sys
+
+    from gimbalsym.cli._io import prefetch
+
+    prefetch(["colorsys", "no_such_module_gimbalsym"]).join(timeout=10)
+    assert "colorsys" in sys.modules  # and the missing module raised nothing

@@ -8,10 +8,12 @@ nothing: :func:`check_out_dir` and :func:`check_out_file` raise
 
 from __future__ import annotations
 
+import importlib
 import json
 import math
 import os
 import shutil
+import threading
 from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
@@ -165,3 +167,29 @@ def write_resumable(final: Path | None, compute: Callable[[Path | None], tuple[A
         save_netcdf(ds, final)
         shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)
     return ds, run
+
+
+#: What the check plots import (~0.3-0.6 s): prefetched while the NLP runs.
+PLOT_MODULES = ("matplotlib.figure", "matplotlib.backends.backend_agg", "matplotlib.lines",
+                "matplotlib.ticker")
+
+
+def prefetch(modules: Iterable[str] = PLOT_MODULES) -> threading.Thread:
+    """Import ``modules`` in a background (daemon) thread and return it.
+
+    A command that will plot after a long CasADi computation starts this first: CasADi's
+    calls release the GIL, so the import overlaps them on a second core instead of
+    following them.  An import error is left for the real import to report.
+    """
+    names = tuple(modules)
+
+    def run() -> None:
+        for name in names:
+            try:
+                importlib.import_module(name)
+            except Exception:  # noqa: BLE001 - the plotting code's own import reports it
+                return
+
+    thread = threading.Thread(target=run, name="gimbalsym-prefetch", daemon=True)
+    thread.start()
+    return thread

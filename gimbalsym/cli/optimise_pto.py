@@ -347,7 +347,7 @@ def run(args: argparse.Namespace) -> int:
     """Handler of ``gimbalsym optimise-pto``."""
     from ..errors import InputError
     from ..pto import PTOProblem, Scenario
-    from ._io import make_dir, print_json
+    from ._io import make_dir, prefetch, print_json
 
     model, overrides, out = _check(args)
     if args.map:
@@ -366,6 +366,8 @@ def run(args: argparse.Namespace) -> int:
     if not (args.json or args.no_progress):
         print(f"optimising the PTO of {args.model} at {point.describe()} "
               f"({args.starts} start{'s' if args.starts > 1 else ''}) ...", file=sys.stderr)
+    if out is not None:
+        prefetch()  # the check plot's matplotlib, imported while the NLP runs
     res = prob.solve(point, verify=not args.no_verify, n_starts=args.starts)
     files = []
     if res.feasible and out is not None:

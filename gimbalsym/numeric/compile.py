@@ -67,7 +67,7 @@ def verify_object(so: Path) -> bool:
         return False
 
 
-def _usable_dir(root: Path) -> str | None:
+def usable_dir(root: Path) -> str | None:
     """``None`` if ``root`` is (made) a writable directory, else the reason it is not."""
     try:
         root.mkdir(parents=True, exist_ok=True)
@@ -140,7 +140,7 @@ def cached_object(cc: str, c_path: Path, cname: str, flags: tuple[str, ...], roo
         warnings.warn(f"gimbalsym: compiled cache entry {so} has no stored hash "
                       f"(older gimbalsym or interrupted build); rebuilding it",
                       CompileCacheWarning, stacklevel=4)
-    why = _usable_dir(root)
+    why = usable_dir(root)
     if why is not None:
         return None, f"compiled-code cache {root} is unusable ({why})"
     for stale in (so, sidecar(so)):

@@ -36,7 +36,7 @@ import numpy as np
 
 from ..errors import CompileCacheWarning, InputError
 from ..paths import cache_dir as default_cache_dir
-from .compile import _usable_dir, cached_object, find_compiler
+from .compile import cached_object, find_compiler, usable_dir
 
 __all__ = ["LANES", "SimdKernel", "SimdMap", "build_kernel", "build_map", "map_source",
            "print_function", "rk4_source"]
@@ -371,7 +371,7 @@ def _compile(source_of, name: str, cache_dir, extra_flags: tuple[str, ...] = ()
     compilation."""
     cc = find_compiler()
     root = Path(cache_dir) if cache_dir else default_cache_dir() / "compiled"
-    if cc is None or _usable_dir(root) is not None:
+    if cc is None or usable_dir(root) is not None:
         return None
     try:
         source = source_of()

@@ -18,7 +18,9 @@ optimum: their curve is flat and is drawn without one.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -165,17 +167,44 @@ def check_curves(problem: PTOProblem, result: PTOOptimum, *,
         raise InputError("check curves need a parametric PTO (pto='linear' or 'generator')")
     tr = problem.transcription
     jac_g = problem._solver(False).get_function("nlp_jac_g")
+    tr._newton_functions(jac_g)  # built once, before the threads share it
     scs = result.scenarios
     pnlp = tr.nlp_parameters(scs, problem.fixed_for(scs))
     w_opt = _state_vector(problem, result)
-    d_opt = w_opt[:tr.n_design].copy()
-    p_opt = float(tr.post(w_opt, pnlp)[0])
-    unexcited = set(result.unexcited_axes)
-    others = [abs(v) for v in d_opt if v > 0]
-    out: dict[str, CheckCurve] = {}
-    for i, var in enumerate(problem.variables):
+    ctx = _Context(problem=problem, result=result, jac_g=jac_g, pnlp=pnlp, w_opt=w_opt,
+                   d_opt=w_opt[:tr.n_design].copy(), p_opt=float(tr.post(w_opt, pnlp)[0]),
+                   shooting_factors=tuple(shooting_factors))
+    n_var = len(problem.variables)
+    # The curves are independent and their time is in CasADi calls (Newton, CVODES),
+    # which release the GIL: one thread per curve runs them side by side.
+    with ThreadPoolExecutor(max_workers=max(1, min(n_var, os.cpu_count() or 1)),
+                            thread_name_prefix="gimbalsym-check") as pool:
+        curves = list(pool.map(ctx.curve, range(n_var)))
+    return {c.variable.name: c for c in curves}
+
+
+@dataclass(frozen=True)
+class _Context:
+    """What every check curve of one optimum shares (read-only)."""
+
+    problem: PTOProblem
+    result: PTOOptimum
+    jac_g: Any
+    pnlp: np.ndarray
+    w_opt: np.ndarray
+    d_opt: np.ndarray
+    p_opt: float
+    shooting_factors: tuple[float, ...]
+
+    def curve(self, i: int) -> CheckCurve:
+        """The check curve of design variable ``i``."""
+        problem, result, pnlp, jac_g = self.problem, self.result, self.pnlp, self.jac_g
+        w_opt, d_opt = self.w_opt, self.d_opt
+        tr, scs = problem.transcription, result.scenarios
+        var = problem.variables[i]
         opt = float(d_opt[i])
-        excited = var.axis not in unexcited
+        excited = var.axis not in set(result.unexcited_axes)
+        others = [abs(v) for v in d_opt if v > 0]
         ref = opt if opt > var.lower else max([*others, var.initial - var.lower, 1e-3])
         vals = _grid(var, opt, ref, excited)
         n = vals.size
@@ -208,16 +237,15 @@ def check_curves(problem: PTOProblem, result: PTOOptimum, *,
             checks.append(ShootingCheck(opt, float(result.verified_power), result.stability,
                                         True))
         if excited:
-            for fac in shooting_factors:
+            for fac in self.shooting_factors:
                 target = (opt if opt > var.lower else ref) * fac
                 k = int(np.argmin(np.abs(vals - target)))
                 if k != k0 and conv[k]:
                     checks.append(_shoot(problem, scs, ws[k], vals[k]))
-        out[var.name] = CheckCurve(
+        return CheckCurve(
             variable=var, values=vals, power=power, converged=conv, restarted=restart,
-            within_limits=within, optimum=opt, optimum_power=p_opt, excited=excited,
+            within_limits=within, optimum=opt, optimum_power=self.p_opt, excited=excited,
             shooting=tuple(checks))
-    return out
 
 
 def _continue(problem: PTOProblem, d_opt: np.ndarray, i: int, vals: np.ndarray,

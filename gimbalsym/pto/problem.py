@@ -187,7 +187,7 @@ class PTOProblem:
 
     # -- set-up ---------------------------------------------------------------------------
     def _solver(self, warm: bool) -> Any:
-        import casadi as ca
+        from ..numeric.solver_cache import cached_nlpsol
 
         if warm not in self._solvers:
             opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
@@ -200,7 +200,7 @@ class PTOProblem:
                          "ipopt.mu_init": 1e-5}
             opts |= {k if k.startswith("ipopt.") else f"ipopt.{k}": v
                      for k, v in self._ipopt.items()}
-            self._solvers[warm] = ca.nlpsol("pto", "ipopt", dict(self.transcription.nlp), opts)
+            self._solvers[warm] = cached_nlpsol("pto", "ipopt", self.transcription.nlp, opts)
         return self._solvers[warm]
 
     def design_bounds(self) -> tuple[np.ndarray, np.ndarray]:
