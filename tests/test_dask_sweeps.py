@@ -104,7 +104,7 @@ def test_ship_sweep_cli_on_the_scheduler_equals_in_process(capsys, tmp_path, on_
 @pytest.mark.parametrize("argv", [
     ["ship-sweep", "--model", "ship_gimbal_2dof", "--config", "pto", "--freq-hz", "0.9",
      "--hydro-source", "analytic", "--vm"],
-    ["power-matrix", "--n-omega", "4"],
+    ["power-matrix", "--hydro-source", "analytic", "--n-omega", "4"],
     ["sweep", "--case", "A3", "--model", "gimbal_2dof", "--freq-hz", "0.9"],
 ], ids=["ship-sweep", "power-matrix", "sweep"])
 def test_unreachable_scheduler_leaves_nothing_behind(capsys, tmp_path, argv):

@@ -32,7 +32,8 @@ from gimbalsym.waves.sea_areas import sea_area
 MODEL = "ship_gimbal_2dof"
 QUICK = TimeDomainSettings(seeds=(0, 1), duration_s=40.0, transient_s=10.0)
 R = 40.0  # Froude scale: the areas' ~1.5 m, 6 s seas act on the model as ~4 cm, 0.95 s
-GRID = ["--n-omega", "49", "--omega-min", "1", "--omega-max", "25", "--no-progress"]
+GRID = ["--hydro-source", "analytic", "--n-omega", "49",
+        "--omega-min", "1", "--omega-max", "25", "--no-progress"]
 TD = ["--time-domain", "--seeds", "2", "--duration-s", "40", "--transient-s", "10"]
 
 

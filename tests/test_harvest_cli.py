@@ -17,7 +17,8 @@ from gimbalsym.harvest import (
     power_transfer,
 )
 
-GRID = ["--n-omega", "25", "--omega-min", "1", "--omega-max", "25", "--no-progress"]
+GRID = ["--hydro-source", "analytic", "--n-omega", "25",
+        "--omega-min", "1", "--omega-max", "25", "--no-progress"]
 
 
 def _json(capsys, argv):

@@ -192,7 +192,8 @@ def test_a_run_too_short_for_the_spectrum_is_refused(hydro, memory):
 def test_cli_bad_input_is_one_line(capsys, argv, match):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        code = main(["power-matrix", "--time-domain", "--n-omega", "12", "--hs-m", "0.01",
+        code = main(["power-matrix", "--hydro-source", "analytic", "--time-domain",
+                     "--n-omega", "12", "--hs-m", "0.01",
                      "--tz-s", "1", "--no-progress", *argv])
     err = capsys.readouterr().err.strip()
     assert code == 2 and match in err and len(err.splitlines()) == 1

@@ -35,7 +35,8 @@ from gimbalsym.harvest.transfer import DEFAULT_PTO
 from gimbalsym.hydro.memory import FIT_TRUST
 
 MODEL = "ship_gimbal_2dof"
-TD = ["--time-domain", "--seeds", "2", "--duration-s", "30", "--transient-s", "10",
+TD = ["--hydro-source", "analytic", "--time-domain", "--seeds", "2",
+      "--duration-s", "30", "--transient-s", "10",
       "--n-omega", "97", "--omega-min", "1", "--omega-max", "25", "--no-progress"]
 
 

@@ -110,27 +110,59 @@ def add_amplitude(parser: argparse.ArgumentParser, *, default: float = 0.01) -> 
     _alias(parser, "--amplitude", "--amplitude-m", "amplitude_m", type=float)
 
 
+# -- ship and hydrodynamics --------------------------------------------------------------
+HYDRO_SOURCES: tuple[str, ...] = ("auto", "capytaine", "analytic")
+"""``--hydro-source`` choices (spelled here so that ``--help`` does not import the library;
+tests/test_ship_cli_ch6.py checks they agree with ``simulation.ship_settings``)."""
+
+DEFAULT_SHIP = "hms_queen_mary_model"
+
+
+def add_hydro_source(parser: argparse.ArgumentParser, *, what: str = "") -> None:
+    """``--hydro-source {auto,capytaine,analytic}``; ``what`` prefixes the help text."""
+    parser.add_argument("--hydro-source", dest="hydro_source", default="auto",
+                        choices=HYDRO_SOURCES,
+                        help=f"{what}hydrodynamics: capytaine (cached BEM of --ship), "
+                             "analytic (strip theory, not Kramers-Kronig consistent), or "
+                             "auto (capytaine when installed; default)")
+
+
+def add_ship(parser: argparse.ArgumentParser) -> None:
+    """``--ship NAME`` (``gimbalsym.ship.catalogue``)."""
+    parser.add_argument("--ship", default=DEFAULT_SHIP, metavar="NAME",
+                        help=f"ship of gimbalsym.ship.catalogue (default {DEFAULT_SHIP})")
+
+
 # -- time ------------------------------------------------------------------------------
 def add_duration(parser: argparse.ArgumentParser, *, default: float = 60.0,
                  what: str = "simulated time per run [s]",
                  valid: str = ">= the 30 s averaging window") -> None:
     """``--duration-s T``."""
+    dflt = "" if default is None else f"default {default:g}; "
     parser.add_argument("--duration-s", dest="duration_s", type=float, default=default,
-                        metavar="T", help=f"{what} (default {default:g}; {valid})")
+                        metavar="T", help=f"{what} ({dflt}{valid})")
     _alias(parser, "--duration", "--duration-s", "duration_s", type=float)
 
 
 def add_time_domain_harvest(parser: argparse.ArgumentParser) -> None:
-    """``--time-domain`` with ``--seeds N``, ``--duration-s``, ``--transient-s``,
-    ``--dt-s``, ``--substeps``, ``--coulomb`` (read by :func:`time_domain_settings`)."""
+    """``--time-domain`` with ``--seeds N`` and :func:`add_irregular_run`'s options (read
+    by :func:`time_domain_settings`)."""
     parser.add_argument("--time-domain", action="store_true",
                         help="also compute the nonlinear time-domain harvest (Cummins "
                              "radiation memory, seeded irregular seas) beside the linear one")
     parser.add_argument("--seeds", type=int, default=3, metavar="N",
                         help="seeds 0 .. N-1 per cell for the confidence interval (>= 2; "
                              "default 3)")
-    add_duration(parser, default=60.0, what="averaging window per seed = the repeat period "
-                 "of its sea [s]", valid="a whole number of --dt-s steps")
+    add_irregular_run(parser)
+
+
+def add_irregular_run(parser: argparse.ArgumentParser, *, duration_default: float | None = 60.0,
+                      duration_what: str = "averaging window per seed = the repeat period "
+                                           "of its sea [s]") -> None:
+    """``--duration-s``, ``--transient-s``, ``--dt-s``, ``--substeps``, ``--coulomb`` of a
+    Cummins irregular-sea run (``--dt-s``/``--substeps`` default to ``TimeDomainSettings``')."""
+    add_duration(parser, default=duration_default, what=duration_what,
+                 valid="a whole number of --dt-s steps")
     parser.add_argument("--transient-s", dest="transient_s", type=float, default=20.0,
                         metavar="T", help="discarded start of each run [s] (default 20)")
     # default None: TimeDomainSettings' own defaults (0.02 s x 2) apply

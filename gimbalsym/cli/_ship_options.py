@@ -27,7 +27,7 @@ CONFIGURATIONS = ("bare", "locked", "free", "pto", "pto_thesis")
 FREQUENCIES_HZ = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2)
 HEADINGS_DEG = (180.0, 165.0, 150.0)
 WAVE_AMPLITUDE = 0.035
-HYDRO_SOURCES = ("auto", "capytaine", "analytic")
+HYDRO_SOURCES = shared.HYDRO_SOURCES
 
 #: Relative energy residual above which an energy-consistent run is not trusted (the
 #: converged RK4 of the grid closes to ~1e-7; CVODES at tight tolerance to < 1e-6).
@@ -48,16 +48,12 @@ def add_common(parser: argparse.ArgumentParser, *, default_duration: float = 60.
                         help="output step [s] (default 0.01)")
     parser.add_argument("--substeps", type=int, default=4, metavar="N",
                         help="RK4 steps per output step (default 4, converged)")
-    parser.add_argument("--ship", default="hms_queen_mary_model", metavar="NAME",
-                        help="ship of gimbalsym.ship.catalogue (default hms_queen_mary_model)")
+    shared.add_ship(parser)
     parser.add_argument("--pivot-m", dest="pivot_m", type=float, nargs=3, default=None,
                         metavar=("X", "Y", "Z"),
                         help="pivot (x_pp, y_pp, z_pp) from the ship's CG [m] (default "
                              "Table 6.1: -0.141 0 0.414; inside the hull's bounding box)")
-    parser.add_argument("--hydro-source", dest="hydro_source", default="auto",
-                        choices=HYDRO_SOURCES,
-                        help="hydrodynamics: capytaine (cached BEM), analytic, or auto "
-                             "(capytaine when installed; default)")
+    shared.add_hydro_source(parser)
     shared.add_set(parser)
     shared.add_threads(parser, default=2)
     parser.add_argument("--vm", action="store_true",

@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from ._options import add_time_domain_harvest, executor_from_args, run_guarded
-from .power_matrix import add_common, finite, transfer_from_args
+from .power_matrix import add_common, finite, hydro_from_args, model_and_set, transfer_from_args
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -75,15 +75,18 @@ def _run(args: argparse.Namespace) -> int:
         from .harvest_td import run_time_domain_harvest
 
         return run_time_domain_harvest(args, dist, executor=executor_from_args(args))
+    model_and_set(args)  # bad input fails before any work (a BEM solve)
     final = None if args.out is None else Path(args.out) / f"harvest_{args.model}.nc"
+    hydro = hydro_from_args(args, dist.heading_deg)
 
     def compute(result: Path | None) -> tuple[Any, Any]:
-        pt, run = transfer_from_args(args, dist.heading_deg, result)
+        pt, run = transfer_from_args(args, dist.heading_deg, result, hydro)
         ds = area_harvest(pt, args.sea_area, headings=dist, spectrum=args.spectrum,
                           length_ratio=args.length_ratio)
         ds["route_power"] = ((), route_harvest(ds, args.area_weight),
                              {"units": "W", "long_name": "occurrence-weighted mean over "
                               "the areas"})
+        ds.attrs["hydro_source"] = hydro[0].source
         ds["area_weight"] = (("area",), route_weights(ds.sizes["area"], args.area_weight),
                              {"units": "-", "long_name": "occurrence weight on the route "
                               "(normalised)"})
@@ -104,7 +107,8 @@ def _run(args: argparse.Namespace) -> int:
     areas = [int(a) for a in ds["area"].values]
     power = [finite(v) for v in ds["power"].values]
     if args.json:
-        print(json.dumps({"model": args.model, "sea_area": areas, "power_w": power,
+        print(json.dumps({"model": args.model, "hydro_source": ds.attrs["hydro_source"],
+                          "sea_area": areas, "power_w": power,
                           "route_power_w": finite(route),
                           "wave_heading_deg": list(dist.heading_deg),
                           "heading_weight": list(dist.weights),
@@ -113,7 +117,8 @@ def _run(args: argparse.Namespace) -> int:
                                                ds["variance_outside"].values],
                           "notes": notes, "files": files}, indent=2))
     else:
-        print(f"expected mean harvest of {args.model} (linear spectral)")
+        print(f"expected mean harvest of {args.model} (linear spectral, "
+              f"{ds.attrs['hydro_source']} hydrodynamics)")
         for a, p, hs, tz in zip(areas, power, ds["hs"].values, ds["tz"].values, strict=True):
             print(f"  area {a:3d} (Hs {hs:g} m, Tz {tz:g} s): {p:.4g} W")
         print(f"  route (occurrence-weighted mean): {route:.4g} W")

@@ -43,7 +43,7 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
         ds, run = write_resumable(final, lambda result: time_domain_area_harvest(
-            model, hydro_from_args(args), args.sea_area, headings=headings,
+            model, hydro_from_args(args, headings.heading_deg)[0], args.sea_area, headings=headings,
             settings=settings, spectrum=args.spectrum, length_ratio=args.length_ratio,
             area_weight=args.area_weight, parameters=parameters, result=result,
             executor=executor, progress=not args.no_progress))
@@ -65,7 +65,8 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
 
     if args.json:
         print(json.dumps({
-            "model": model, "method": "time domain (Cummins)", "sea_area": areas,
+            "model": model, "method": "time domain (Cummins)",
+            "hydro_source": ds.attrs["hydro_source"], "sea_area": areas,
             "power_w": col("power_time_domain"), "ci_half_width_w": col("power_ci_half_width"),
             "power_linear_w": col("power_linear"),
             "power_linear_realised_w": col("power_linear_realised"),

@@ -53,10 +53,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         default=None, metavar="A",
                         help="ship-coupled models: wave amplitude zeta_a [m] (>= 0; default "
                              "0.035, Chapter 6)")
-    parser.add_argument("--hydro-source", dest="hydro_source", default="auto",
-                        choices=("auto", "capytaine", "analytic"),
-                        help="ship-coupled models: hydrodynamics, capytaine (cached BEM), "
-                             "analytic, or auto (capytaine when installed; default)")
+    opt.add_hydro_source(parser, what="ship-coupled models: ")
     parser.add_argument("--max-angle-deg", type=float, default=60.0, metavar="DEG",
                         help="swing-angle limit [deg] (default 60; 0 = none; valid range "
                              "[0, 180])")

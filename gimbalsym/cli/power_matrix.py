@@ -25,7 +25,13 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ._options import add_executor_options, executor_from_args, run_guarded
+from ._options import (
+    add_executor_options,
+    add_hydro_source,
+    add_ship,
+    executor_from_args,
+    run_guarded,
+)
 
 DEFAULT_HS_M = (0.01, 0.02, 0.03, 0.04, 0.05)
 DEFAULT_TZ_S = (0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0)
@@ -70,14 +76,17 @@ def add_common(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--omega-min", type=float, default=1.0, metavar="W",
                         help="lowest wave frequency of the hydrodynamic data [rad/s] "
                              "(default 1)")
-    parser.add_argument("--omega-max", type=float, default=25.0, metavar="W",
-                        help="highest wave frequency [rad/s] (default 25)")
+    parser.add_argument("--omega-max", type=float, default=None, metavar="W",
+                        help="highest wave frequency [rad/s] (default 25 analytic, 12 "
+                             "capytaine: the 0.12 m panels' limit, also its maximum)")
     parser.add_argument("--n-omega", type=int, default=97, metavar="N",
                         help="frequencies of the transfer function (default 97)")
     parser.add_argument("--chunk", type=int, default=8, metavar="N",
                         help="frequencies per task (default 8)")
     parser.add_argument("--spectrum", choices=("bretschneider", "jonswap"),
                         default="bretschneider", help="spectrum shape (default bretschneider)")
+    add_hydro_source(parser)
+    add_ship(parser)
     add_set_option(parser)
     add_executor_options(parser)
     parser.add_argument("--out", default=None, metavar="DIR",
@@ -87,12 +96,19 @@ def add_common(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
 
 
-def hydro_from_args(args: argparse.Namespace) -> Any:
-    """The analytic hydrodynamic data of ``--omega-min/--omega-max/--n-omega``."""
-    from ..harvest import default_hydrodynamics
+def hydro_from_args(args: argparse.Namespace, headings: Any) -> tuple[Any, Any]:
+    """The hydrodynamic data of ``--hydro-source``/``--ship`` for ``headings`` [deg] and
+    the transfer-function grid of ``--omega-min/--omega-max/--n-omega`` [rad/s]
+    (:mod:`gimbalsym.harvest.hydro_source`; a BEM solve runs where the executor says)."""
+    from ..harvest.hydro_source import harvest_hydrodynamics, harvest_omega
+    from ..simulation.ship_settings import resolve_hydro_source
 
-    return default_hydrodynamics(omega_min=args.omega_min, omega_max=args.omega_max,
-                                 n_omega=args.n_omega)
+    source = resolve_hydro_source(args.hydro_source)
+    omega = harvest_omega(source, omega_min=args.omega_min, omega_max=args.omega_max,
+                          n_omega=args.n_omega)
+    hydro = harvest_hydrodynamics(source, ship=args.ship, omega=omega, heading_deg=headings,
+                                  executor=executor_from_args(args))
+    return hydro, omega
 
 
 def model_and_set(args: argparse.Namespace) -> tuple[str, dict[str, float]]:
@@ -105,14 +121,15 @@ def model_and_set(args: argparse.Namespace) -> tuple[str, dict[str, float]]:
 
 
 def transfer_from_args(args: argparse.Namespace, headings: tuple[float, ...],
-                       result: Path | None) -> Any:
-    """The transfer function of the options (parts beside ``result`` if given)."""
+                       result: Path | None, hydro: tuple[Any, Any]) -> Any:
+    """The transfer function of the options on ``hydro`` = :func:`hydro_from_args`
+    (parts beside ``result`` if given)."""
     from ..harvest import sweep_transfer
 
     model, params = model_and_set(args)
-    pt, run = sweep_transfer(model, hydro_from_args(args), heading_deg=headings, parameters=params,
-                             chunk=args.chunk, result=result, executor=executor_from_args(args),
-                             progress=not args.no_progress)
+    pt, run = sweep_transfer(model, hydro[0], omega=hydro[1], heading_deg=headings,
+                             parameters=params, chunk=args.chunk, result=result,
+                             executor=executor_from_args(args), progress=not args.no_progress)
     return pt, run
 
 
@@ -128,8 +145,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "power-matrix",
         help="mean harvested power against Hs and Tz/Te (linear spectral), netCDF + heat map",
         description="Power matrix in the wave-energy convention for a ship-coupled harvester "
-                    "(the HMS Queen Mary model, analytic hydrodynamics) at one heading, by "
-                    "the linear frequency-domain model linearised about rest.")
+                    "(the HMS Queen Mary model; Capytaine BEM or analytic hydrodynamics) at one "
+                    "heading, by the linear frequency-domain model linearised about rest.")
     add_common(parser)
     parser.add_argument("--wave-heading-deg", type=float, default=180.0, metavar="H",
                         help="ship heading relative to the waves [deg] (180 = head seas; "
@@ -162,15 +179,18 @@ def _run(args: argparse.Namespace) -> int:
 
         model, params = model_and_set(args)  # bad input fails before any work
         return run_time_domain(args, h, kind, periods, model=model, parameters=params,
-                               hydrodynamics=hydro_from_args(args),
+                               hydrodynamics=hydro_from_args(args, [h])[0],
                                executor=executor_from_args(args))
+    model_and_set(args)  # bad input fails before any work (a BEM solve)
     final = None if args.out is None else Path(args.out) / f"power_matrix_{args.model}.nc"
+    hydro = hydro_from_args(args, [h])
 
     def compute(result: Path | None) -> tuple[Any, Any]:
-        pt, run = transfer_from_args(args, (h,), result)
+        pt, run = transfer_from_args(args, (h,), result, hydro)
         ds = power_matrix(pt, hs_m=args.hs_m, period_s=periods, period_kind=kind,
                           spectrum=args.spectrum)
         ds["power_transfer"] = (("omega", "heading"), pt.power, {"units": "W/m^2"})
+        ds.attrs["hydro_source"] = hydro[0].source
         return ds.assign_coords(omega=("omega", pt.omega, {"units": "rad/s"})), run
 
     with warnings.catch_warnings(record=True) as caught:
@@ -188,14 +208,15 @@ def _run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({
             "model": args.model, "wave_heading_deg": h, "period_kind": kind,
+            "hydro_source": ds.attrs["hydro_source"],
             "hs_m": [float(x) for x in ds["hs"].values],
             f"{kind}_s": [float(x) for x in ds["period"].values],
             "power_w": [[finite(v) for v in row] for row in p],
             "computed_parts": len(run.computed), "parts": len(run.blocks),
             "notes": notes, "files": files}, indent=2))
     else:
-        print(f"power matrix of {args.model} at heading {h:g} deg (linear spectral), "
-              f"mean harvested power [W]")
+        print(f"power matrix of {args.model} at heading {h:g} deg (linear spectral, "
+              f"{ds.attrs['hydro_source']} hydrodynamics), mean harvested power [W]")
         print(f"  Hs [m] \\ {kind} [s]" + "".join(f"{t:>10g}" for t in ds["period"].values))
         for i, hs in enumerate(ds["hs"].values):
             print(f"  {hs:>14g}" + "".join(f"{v:>10.4g}" for v in p[i]))

@@ -63,7 +63,8 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
     if args.json:
         print(json.dumps({
             "model": args.model, "wave_heading_deg": h, "period_kind": kind,
-            "method": "time domain (Cummins)", "hs_m": [float(x) for x in ds["hs"].values],
+            "method": "time domain (Cummins)", "hydro_source": ds.attrs["hydro_source"],
+            "hs_m": [float(x) for x in ds["hs"].values],
             f"{kind}_s": [float(x) for x in ds["period"].values],
             "seeds": [int(s) for s in ds["seed"].values], "dt_s": settings.dt_s,
             "substeps": settings.substeps,
@@ -76,7 +77,8 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
             "trust_reason": ds.attrs["trust_reason"], "computed_parts": len(run.computed),
             "parts": len(run.blocks), "notes": notes, "files": files}, indent=2))
     else:
-        print(f"power matrix of {args.model} at heading {h:g} deg, time domain (Cummins, "
+        print(f"power matrix of {args.model} at heading {h:g} deg ({ds.attrs['hydro_source']} "
+              f"hydrodynamics), time domain (Cummins, "
               f"{ds.sizes['seed']} seeds, {100 * settings.level:g} % interval) / its linear "
               "limit (realised Cummins model, same seas) [W]")
         print(f"  Hs [m] \\ {kind} [s]" + "".join(f"{t:>26g}" for t in ds["period"].values))

@@ -269,7 +269,7 @@ def time_domain_attrs(settings: TimeDomainSettings, memory: Any) -> dict[str, An
             "memory_max_fit_error": max([max(p.damping_error, p.added_mass_error)
                                          for p in memory.pairs] or [0.0]),
             "trusted": int(trusted), "trust_reason": reason,
-            "source": "gimbalsym.harvest"}
+            "hydro_source": str(memory.hydrodynamics.source), "source": "gimbalsym.harvest"}
 
 
 def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[float],

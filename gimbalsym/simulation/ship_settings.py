@@ -19,7 +19,8 @@ from .integrators import check_step
 from .results import STEADY_WINDOW
 
 __all__ = ["FREQUENCIES_HZ", "HEADINGS_DEG", "HYDRO_SOURCES", "WAVE_AMPLITUDE",
-           "ShipCampaignSettings", "check_pivot", "hydrodynamics"]
+           "SHIP_PANEL_SIZE", "ShipCampaignSettings", "check_pivot", "hydrodynamics",
+           "resolve_hydro_source"]
 
 FREQUENCIES_HZ: tuple[float, ...] = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2)
 """Section 6.2.4 wave frequencies [Hz]."""
@@ -31,6 +32,9 @@ WAVE_AMPLITUDE = 0.035
 """Section 6.2.4 wave amplitude ``zeta_a`` [m]."""
 
 HYDRO_SOURCES: tuple[str, ...] = ("auto", "capytaine", "analytic")
+
+SHIP_PANEL_SIZE = 0.12
+"""Capytaine panel size of the ship-coupled runs [m] (88 panels on the Queen Mary model)."""
 
 #: Converged RK4 for the ship grid: 0.01 s output, 4 substeps (2.5 ms internal step;
 #: halving it changes pendulum RMS, transfer functions and P_thesis by < 2e-4 relative,
@@ -86,7 +90,7 @@ class ShipCampaignSettings:
     ship: str = field(default="hms_queen_mary_model", kw_only=True)
     pivot: tuple[float, float, float] = field(default=THESIS_PIVOT, kw_only=True)
     hydro_source: str = field(default="auto", kw_only=True)
-    panel_size: float = field(default=0.12, kw_only=True)
+    panel_size: float = field(default=SHIP_PANEL_SIZE, kw_only=True)
     n_threads: int = field(default=2, kw_only=True)
     compiled: bool = field(default=True, kw_only=True)
     vectorised: bool = field(default=True, kw_only=True)
@@ -192,14 +196,7 @@ def hydrodynamics(settings: ShipCampaignSettings, *, frequencies_hz: Any = None,
                    else settings.headings_deg)
     f = f[(f >= FREQUENCIES_HZ[0] - 1e-12) & (f <= FREQUENCIES_HZ[-1] + 1e-12)]
     h = h[(h >= min(HEADINGS_DEG)) & (h <= max(HEADINGS_DEG))]
-    source = settings.hydro_source
-    if source == "auto":
-        try:
-            import capytaine  # noqa: F401
-            source = "capytaine"
-        except ImportError:
-            source = "analytic"
-    if source == "capytaine":
+    if resolve_hydro_source(settings.hydro_source) == "capytaine":
         return from_capytaine(ship, omega=2 * np.pi * f, heading_deg=h,
                               panel_size=settings.panel_size, executor=executor)
     return from_analytic(ship, omega=2 * np.pi * f, heading_deg=h)
@@ -218,6 +215,18 @@ def check_inside(hydro: Any, settings: ShipCampaignSettings) -> None:
             if not h_lo - 1e-9 <= h <= h_hi + 1e-9:
                 v.fail(f"wave_heading_deg = {h:g} deg is not covered by the hydrodynamic data "
                        f"({hydro.source}); valid range [{h_lo:g}, {h_hi:g}] deg")
+
+
+def resolve_hydro_source(name: str) -> str:
+    """``"capytaine"`` or ``"analytic"``: ``"auto"`` is Capytaine when it is importable."""
+    source = check_source(name)
+    if source == "auto":
+        try:
+            import capytaine  # noqa: F401
+        except ImportError:
+            return "analytic"
+        return "capytaine"
+    return source
 
 
 def check_source(name: str) -> str:
