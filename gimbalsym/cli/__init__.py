@@ -30,7 +30,7 @@ _COMMAND_MODULES: tuple[str, ...] = (
     "compare",
     "ship_power",
     "optimise_pto",
-    "ship_simulate", "ship_sweep", "power_matrix", "harvest",
+    "ship_simulate", "ship_sweep", "power_matrix", "harvest", "sea_simulate",
 )
 
 

@@ -133,6 +133,37 @@ def add_ship(parser: argparse.ArgumentParser) -> None:
                         help=f"ship of gimbalsym.ship.catalogue (default {DEFAULT_SHIP})")
 
 
+def add_hydro_data(parser: argparse.ArgumentParser) -> None:
+    """``--hydro-source``, ``--ship`` and the frequency grid ``--omega-min``,
+    ``--omega-max``, ``--n-omega`` of a harvest (:mod:`gimbalsym.harvest.hydro_source`)."""
+    add_hydro_source(parser)
+    add_ship(parser)
+    parser.add_argument("--omega-min", type=float, default=1.0, metavar="W",
+                        help="lowest wave frequency of the hydrodynamic data [rad/s] "
+                             "(default 1)")
+    parser.add_argument("--omega-max", type=float, default=None, metavar="W",
+                        help="highest wave frequency [rad/s] (default 25 analytic, 12 "
+                             "capytaine: the 0.12 m panels' limit, also its maximum)")
+    parser.add_argument("--n-omega", type=int, default=97, metavar="N",
+                        help="frequencies of the transfer function (default 97; the BEM "
+                             "solves the same range in <= 0.5 rad/s steps)")
+
+
+# -- sea states ---------------------------------------------------------------------------
+def add_spectrum(parser: argparse.ArgumentParser) -> None:
+    """``--spectrum {bretschneider,jonswap}``."""
+    parser.add_argument("--spectrum", choices=("bretschneider", "jonswap"),
+                        default="bretschneider", help="spectrum shape (default bretschneider)")
+
+
+def add_length_ratio(parser: argparse.ArgumentParser) -> None:
+    """``--length-ratio R``: Froude scale of the Appendix A seas to the model."""
+    parser.add_argument("--length-ratio", type=float, default=1.0, metavar="R",
+                        help="Froude scale full-scale/model length (>= 1): the areas' "
+                             "full-scale seas act on the model as Hs/R, Tz/sqrt(R) "
+                             "(default 1)")
+
+
 # -- time ------------------------------------------------------------------------------
 def add_duration(parser: argparse.ArgumentParser, *, default: float = 60.0,
                  what: str = "simulated time per run [s]",
@@ -176,17 +207,25 @@ def add_irregular_run(parser: argparse.ArgumentParser, *, duration_default: floa
 def time_domain_settings(args: argparse.Namespace) -> Any:
     """The :class:`~gimbalsym.harvest.timedomain.TimeDomainSettings` of the options
     (``--dt-s`` / ``--substeps`` not given: the settings' defaults)."""
+    from ..harvest.timedomain import TimeDomainSettings
+
+    n = check_integer("seeds", args.seeds, lower=2, upper=10000)
+    dt, substeps = irregular_step(args)
+    return TimeDomainSettings(
+        seeds=tuple(range(n)), duration_s=args.duration_s, transient_s=args.transient_s,
+        dt_s=dt, substeps=substeps, coulomb=args.coulomb)
+
+
+def irregular_step(args: argparse.Namespace) -> tuple[float, int]:
+    """``(--dt-s, --substeps)`` of :func:`add_irregular_run`; not given: the defaults of
+    :class:`~gimbalsym.harvest.timedomain.TimeDomainSettings`."""
     from dataclasses import fields
 
     from ..harvest.timedomain import TimeDomainSettings
 
     default = {f.name: f.default for f in fields(TimeDomainSettings)}
-    n = check_integer("seeds", args.seeds, lower=2, upper=10000)
-    return TimeDomainSettings(
-        seeds=tuple(range(n)), duration_s=args.duration_s, transient_s=args.transient_s,
-        dt_s=default["dt_s"] if args.dt_s is None else args.dt_s,
-        substeps=default["substeps"] if args.substeps is None else args.substeps,
-        coulomb=args.coulomb)
+    return (default["dt_s"] if args.dt_s is None else args.dt_s,
+            default["substeps"] if args.substeps is None else args.substeps)
 
 
 def add_dt(parser: argparse.ArgumentParser, *, default: float | None = None,

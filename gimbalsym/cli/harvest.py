@@ -23,7 +23,12 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ._options import add_time_domain_harvest, executor_from_args, run_guarded
+from ._options import (
+    add_length_ratio,
+    add_time_domain_harvest,
+    executor_from_args,
+    run_guarded,
+)
 from .power_matrix import add_common, finite, hydro_from_args, model_and_set, transfer_from_args
 
 
@@ -45,10 +50,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                                           "(180 = head seas; default 180)")
     parser.add_argument("--heading-weight", type=float, nargs="+", default=None, metavar="W",
                         help="probabilities of the headings (default equal)")
-    parser.add_argument("--length-ratio", type=float, default=1.0, metavar="R",
-                        help="Froude scale full-scale/model length (>= 1): the areas' "
-                             "full-scale seas act on the model as Hs/R, Tz/sqrt(R) "
-                             "(default 1)")
+    add_length_ratio(parser)
     add_time_domain_harvest(parser)
     parser.set_defaults(handler=lambda a: run_guarded(_run, a))
     return parser
@@ -77,7 +79,7 @@ def _run(args: argparse.Namespace) -> int:
         return run_time_domain_harvest(args, dist, executor=executor_from_args(args))
     model_and_set(args)  # bad input fails before any work (a BEM solve)
     final = None if args.out is None else Path(args.out) / f"harvest_{args.model}.nc"
-    hydro = hydro_from_args(args, dist.heading_deg)
+    hydro = hydro_from_args(args, dist.heading_deg, executor_from_args(args))
 
     def compute(result: Path | None) -> tuple[Any, Any]:
         pt, run = transfer_from_args(args, dist.heading_deg, result, hydro)

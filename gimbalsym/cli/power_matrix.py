@@ -27,8 +27,8 @@ from typing import Any
 
 from ._options import (
     add_executor_options,
-    add_hydro_source,
-    add_ship,
+    add_hydro_data,
+    add_spectrum,
     executor_from_args,
     run_guarded,
 )
@@ -73,20 +73,10 @@ def add_common(parser: argparse.ArgumentParser) -> None:
     """Model, hydrodynamic grid, PTO overrides, execution and output options."""
     parser.add_argument("--model", default="ship_gimbal_2dof", metavar="NAME",
                         help="ship_gimbal_2dof or ship_full_gimbal (default ship_gimbal_2dof)")
-    parser.add_argument("--omega-min", type=float, default=1.0, metavar="W",
-                        help="lowest wave frequency of the hydrodynamic data [rad/s] "
-                             "(default 1)")
-    parser.add_argument("--omega-max", type=float, default=None, metavar="W",
-                        help="highest wave frequency [rad/s] (default 25 analytic, 12 "
-                             "capytaine: the 0.12 m panels' limit, also its maximum)")
-    parser.add_argument("--n-omega", type=int, default=97, metavar="N",
-                        help="frequencies of the transfer function (default 97)")
+    add_hydro_data(parser)
     parser.add_argument("--chunk", type=int, default=8, metavar="N",
                         help="frequencies per task (default 8)")
-    parser.add_argument("--spectrum", choices=("bretschneider", "jonswap"),
-                        default="bretschneider", help="spectrum shape (default bretschneider)")
-    add_hydro_source(parser)
-    add_ship(parser)
+    add_spectrum(parser)
     add_set_option(parser)
     add_executor_options(parser)
     parser.add_argument("--out", default=None, metavar="DIR",
@@ -96,10 +86,11 @@ def add_common(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print a JSON summary")
 
 
-def hydro_from_args(args: argparse.Namespace, headings: Any) -> tuple[Any, Any]:
+def hydro_from_args(args: argparse.Namespace, headings: Any, executor: Any
+                    ) -> tuple[Any, Any]:
     """The hydrodynamic data of ``--hydro-source``/``--ship`` for ``headings`` [deg] and
     the transfer-function grid of ``--omega-min/--omega-max/--n-omega`` [rad/s]
-    (:mod:`gimbalsym.harvest.hydro_source`; a BEM solve runs where the executor says)."""
+    (:mod:`gimbalsym.harvest.hydro_source`; a BEM solve runs where ``executor`` says)."""
     from ..harvest.hydro_source import harvest_hydrodynamics, harvest_omega
     from ..simulation.ship_settings import resolve_hydro_source
 
@@ -107,7 +98,7 @@ def hydro_from_args(args: argparse.Namespace, headings: Any) -> tuple[Any, Any]:
     omega = harvest_omega(source, omega_min=args.omega_min, omega_max=args.omega_max,
                           n_omega=args.n_omega)
     hydro = harvest_hydrodynamics(source, ship=args.ship, omega=omega, heading_deg=headings,
-                                  executor=executor_from_args(args))
+                                  executor=executor)
     return hydro, omega
 
 
@@ -178,12 +169,13 @@ def _run(args: argparse.Namespace) -> int:
         from .power_matrix_td import run_time_domain
 
         model, params = model_and_set(args)  # bad input fails before any work
+        executor = executor_from_args(args)
         return run_time_domain(args, h, kind, periods, model=model, parameters=params,
-                               hydrodynamics=hydro_from_args(args, [h])[0],
-                               executor=executor_from_args(args))
+                               hydrodynamics=hydro_from_args(args, [h], executor)[0],
+                               executor=executor)
     model_and_set(args)  # bad input fails before any work (a BEM solve)
     final = None if args.out is None else Path(args.out) / f"power_matrix_{args.model}.nc"
-    hydro = hydro_from_args(args, [h])
+    hydro = hydro_from_args(args, [h], executor_from_args(args))
 
     def compute(result: Path | None) -> tuple[Any, Any]:
         pt, run = transfer_from_args(args, (h,), result, hydro)

@@ -56,8 +56,8 @@ from .timedomain import (
 )
 from .transfer import DEFAULT_PTO, SHIP_MODELS, power_transfer
 
-__all__ = ["PART_FORMAT", "compare_irregular", "memory_checksum", "memory_trust",
-           "realised_cell_power", "time_domain_attrs", "time_domain_cells",
+__all__ = ["PART_FORMAT", "compare_irregular", "memory_checksum", "memory_fit_error",
+           "memory_trust", "realised_cell_power", "time_domain_attrs", "time_domain_cells",
            "time_domain_matrix", "time_domain_variables"]
 
 PART_FORMAT = 2
@@ -199,6 +199,11 @@ def realised_cell_power(model_name: str, memory: Any, *,
     return out
 
 
+def memory_fit_error(memory: Any) -> float:
+    """The realisation's largest relative fit error [-] (damping or added mass, any pair)."""
+    return max([max(p.damping_error, p.added_mass_error) for p in memory.pairs] or [0.0])
+
+
 def memory_trust(memory: Any) -> tuple[bool, str]:
     """Whether time-domain results on ``memory`` can be trusted, and why (one line).
 
@@ -207,7 +212,7 @@ def memory_trust(memory: Any) -> tuple[bool, str]:
     """
     from ..hydro.memory import FIT_TRUST as MEMORY_FIT_TRUST
 
-    err = max([max(p.damping_error, p.added_mass_error) for p in memory.pairs] or [0.0])
+    err = memory_fit_error(memory)
     if err <= MEMORY_FIT_TRUST:
         return True, (f"the radiation memory fits the hydrodynamic data within "
                       f"{100 * err:.1f} % (<= {100 * MEMORY_FIT_TRUST:g} %)")
@@ -266,8 +271,7 @@ def time_domain_attrs(settings: TimeDomainSettings, memory: Any) -> dict[str, An
             "dt_s": settings.dt_s, "substeps": settings.substeps,
             "coulomb": int(settings.coulomb), "level": settings.level,
             "memory_order": int(memory.order),
-            "memory_max_fit_error": max([max(p.damping_error, p.added_mass_error)
-                                         for p in memory.pairs] or [0.0]),
+            "memory_max_fit_error": memory_fit_error(memory),
             "trusted": int(trusted), "trust_reason": reason,
             "hydro_source": str(memory.hydrodynamics.source), "source": "gimbalsym.harvest"}
 

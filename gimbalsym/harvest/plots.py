@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["plot_area_harvest", "plot_power_matrix", "plot_time_domain_matrix"]
+__all__ = ["plot_area_harvest", "plot_power_matrix", "plot_sea_run", "plot_time_domain_matrix"]
 
 
 def plot_power_matrix(ds: Any, *, heading_deg: float | None = None, path: str | None = None):
@@ -125,4 +125,40 @@ def plot_time_domain_matrix(ds: Any, *, path: str | None = None):
     fig.tight_layout()
     if path is not None:
         fig.savefig(path, dpi=120)
+    return fig
+
+
+def plot_sea_run(ds: Any):
+    """Elevation [m], ship motions [m, deg], pendulum angles [deg] and power [W] of one
+    :func:`~gimbalsym.harvest.sea_run.sea_run` against time [s] (the transient shaded)."""
+    import matplotlib.pyplot as plt
+
+    t = ds["time"].values
+    fig, axes = plt.subplots(4, 1, figsize=(8, 8), sharex=True)
+    axes[0].plot(t, ds["eta"].values, lw=0.7)
+    axes[0].set_ylabel("elevation [m]")
+    ax = axes[1]
+    ax.plot(t, ds["z_s"].values, lw=0.7, label="heave [m]")
+    ax2 = ax.twinx()
+    for name, label in (("phi_s", "roll"), ("theta_s", "pitch")):
+        ax2.plot(t, np.degrees(ds[name].values), lw=0.7, ls="--", label=f"{label} [deg]")
+    ax.set_ylabel("heave [m]")
+    ax2.set_ylabel("roll, pitch [deg]")
+    ax.legend(loc="upper left", fontsize=7)
+    ax2.legend(loc="upper right", fontsize=7)
+    for name in ("theta_p", "phi_p"):
+        axes[2].plot(t, np.degrees(ds[name].values), lw=0.7, label=name)
+    axes[2].set_ylabel("pendulum [deg]")
+    axes[2].legend(fontsize=7)
+    for name in ("P_pto", "P_elec"):
+        axes[3].plot(t, ds[name].values, lw=0.7,
+                     label=f"{name} (mean {float(ds[f'mean_{name}']):.3g} W)")
+    axes[3].set_ylabel("power [W]")
+    axes[3].set_xlabel("time [s]")
+    axes[3].legend(fontsize=7)
+    for a in axes:
+        a.axvspan(t[0], float(ds.attrs["transient_s"]), color="0.9", zorder=0)
+    fig.suptitle(f"{ds.attrs['model']}, heading {ds.attrs['heading_deg']:g} deg, "
+                 f"{ds.attrs['sea']} ({ds.attrs['hydro_source']})", fontsize=9)
+    fig.tight_layout()
     return fig

@@ -34,11 +34,12 @@ from ..errors import InputError
 from ..validation import check_integer, collect
 from .transfer import DEFAULT_PTO, PowerTransfer
 
-__all__ = ["TimeDomainSettings", "cell_block", "cummins_parameters", "cummins_transfer",
-           "harvest_memory", "sea_of_cell"]
+__all__ = ["TimeDomainSettings", "cell_block", "check_whole_steps", "cummins_parameters",
+           "cummins_transfer", "harvest_memory", "sea_of_cell"]
 
 
-def _whole(name: str, value: float, dt: float) -> None:
+def check_whole_steps(name: str, value: float, dt: float) -> None:
+    """One-line ``InputError`` unless ``value`` [s] is a whole number of steps ``dt`` [s]."""
     n = value / dt
     if abs(n - round(n)) > 1e-9 * max(1.0, n):
         raise InputError(f"{name} = {value:g} s is not a whole number of output steps "
@@ -91,8 +92,8 @@ class TimeDomainSettings:
                      upper_inclusive=False)
         if not isinstance(self.coulomb, bool):
             raise InputError(f"coulomb = {self.coulomb!r} must be True or False")
-        _whole("duration_s", self.duration_s, self.dt_s)
-        _whole("transient_s", self.transient_s, self.dt_s)
+        check_whole_steps("duration_s", self.duration_s, self.dt_s)
+        check_whole_steps("transient_s", self.transient_s, self.dt_s)
         object.__setattr__(self, "seeds", seeds)
         for name in ("duration_s", "transient_s", "dt_s", "level"):
             object.__setattr__(self, name, float(getattr(self, name)))

@@ -1,0 +1,239 @@
+"""``gimbalsym sea-simulate``: one irregular-sea time-domain run of a ship-coupled harvester.
+
+Examples::
+
+    gimbalsym sea-simulate --hs-m 0.03 --tz-s 1 --seed 0 --duration-s 60
+    gimbalsym sea-simulate --sea-area 16 --length-ratio 40 --wave-heading-deg 150 --json
+    gimbalsym sea-simulate --elevation-record tank.csv --record-column eta --out results
+
+The ship-coupled model with the radiation memory of its hydrodynamic data (Cummins), driven
+by a seeded sea of a spectrum, the mean sea state of an Appendix A area, or a measured
+elevation record (:func:`gimbalsym.harvest.sea_run.sea_run`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import warnings
+from typing import Any
+
+from . import _options as opt
+from ._ship_options import EXIT_UNTRUSTED
+from .power_matrix import add_set_option, finite, hydro_from_args, model_and_set
+
+__all__ = ["add_parser"]
+
+
+def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    """Register ``sea-simulate``."""
+    parser = subparsers.add_parser(
+        "sea-simulate",
+        help="one irregular-sea time-domain run (Cummins): spectrum, sea area or "
+             "elevation record",
+        description="Simulate a ship-coupled harvester (the HMS Queen Mary model by "
+                    "default) in one irregular sea with the radiation memory of its "
+                    "hydrodynamics (Cummins) and report the mean PTO and electrical power, "
+                    "the RMS ship motions and pendulum angles and whether the memory fits "
+                    "the data. One sea: --hs-m with --tz-s or --te-s, --sea-area N, or "
+                    "--elevation-record FILE. Exit 1 when the memory fit is not trusted.")
+    opt.add_model(parser, default="ship_gimbal_2dof",
+                  help="ship_gimbal_2dof (the thesis's Chapter 6 coupled harvester) or "
+                       "ship_full_gimbal")
+    sea = parser.add_argument_group("sea (give exactly one kind)")
+    sea.add_argument("--hs-m", dest="hs_m", type=float, default=None, metavar="HS",
+                     help="significant wave height [m] of a spectrum sea (> 0)")
+    per = sea.add_mutually_exclusive_group()
+    per.add_argument("--tz-s", dest="tz_s", type=float, default=None, metavar="TZ",
+                     help="zero-crossing period [s] (> 0)")
+    per.add_argument("--te-s", dest="te_s", type=float, default=None, metavar="TE",
+                     help="energy period [s] instead of --tz-s")
+    opt.add_spectrum(sea)
+    sea.add_argument("--seed", type=int, default=None, metavar="N",
+                     help="integer seed (>= 0) of the random phases of a spectrum or "
+                          "sea-area sea (default 0)")
+    sea.add_argument("--sea-area", dest="sea_area", type=int, default=None, metavar="N",
+                     help="Appendix A sea area 1-104: its mean Hs and Tz (Bretschneider "
+                          "unless --spectrum), Froude-scaled by --length-ratio")
+    opt.add_length_ratio(sea)
+    sea.add_argument("--elevation-record", dest="elevation_record", default=None,
+                     metavar="FILE", help="measured wave elevation at the ship's origin: "
+                     ".csv (time column, elevation column) or netCDF")
+    sea.add_argument("--record-column", dest="record_column", default=None, metavar="NAME",
+                     help="elevation column / variable of the record (default: the second "
+                          "CSV column, the first 1-D netCDF variable)")
+    opt.add_wave_heading(parser, default=180.0)
+    opt.add_irregular_run(parser, duration_default=None,
+                          duration_what="averaging window after the transient [s] (a "
+                                        "spectrum sea: its repeat period, default 60; a "
+                                        "record: default all of its force span)")
+    opt.add_hydro_data(parser)
+    add_set_option(parser)
+    opt.add_out(parser, what="write the time histories (netCDF) and a PNG there")
+    parser.add_argument("--no-plots", action="store_true", help="do not write the PNG plot")
+    opt.add_json(parser)
+    opt.add_progress(parser)
+    parser.set_defaults(handler=lambda a: opt.run_guarded(run, a), workers=None,
+                        scheduler=None)
+    return parser
+
+
+def _sea_kind(args: argparse.Namespace) -> str:
+    """``"spectrum"``, ``"sea area"`` or ``"record"``; one-line errors otherwise."""
+    from ..errors import InputError
+
+    given = [k for k, on in (("spectrum", args.hs_m is not None),
+                             ("sea area", args.sea_area is not None),
+                             ("record", args.elevation_record is not None)) if on]
+    if len(given) != 1:
+        raise InputError(f"give exactly one sea: --hs-m with --tz-s/--te-s, --sea-area N or "
+                         f"--elevation-record FILE (got {' and '.join(given) or 'none'})")
+    kind = given[0]
+    period = args.tz_s is not None or args.te_s is not None
+    if kind == "spectrum" and not period:
+        raise InputError("--hs-m needs a period: --tz-s or --te-s")
+    if kind != "spectrum" and period:
+        raise InputError(f"--tz-s/--te-s belong to a spectrum sea (--hs-m), not a {kind}")
+    if kind != "record" and args.record_column is not None:
+        raise InputError("--record-column needs --elevation-record")
+    if kind == "record" and args.seed is not None:
+        raise InputError("--seed belongs to a spectrum or sea-area sea, not a record")
+    return kind
+
+
+def _sea(args: argparse.Namespace, kind: str) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Keyword arguments of :func:`sea_run` for the sea and the attributes it adds."""
+    import numpy as np
+
+    from ..excitation.elevation_record import load_elevation_record
+    from ..harvest.matrix import sea_state_density
+    from ..validation import check_integer, check_number
+    from ..waves.sea_areas import sea_area
+
+    if kind == "record":
+        rec = load_elevation_record(args.elevation_record, column=args.record_column)
+        return {"record": rec}, {"record_column": args.record_column or ""}
+    seed = check_integer("seed", 0 if args.seed is None else args.seed, lower=0)
+    if kind == "sea area":
+        a = sea_area(args.sea_area)
+        r = check_number("length_ratio", args.length_ratio, "-", lower=1.0, upper=1e4)
+        hs, period, pk = a.hs / r, a.tz / math.sqrt(r), "tz"
+        extra = {"sea_area": int(args.sea_area), "length_ratio": r}
+    else:
+        hs, period, pk = args.hs_m, args.tz_s or args.te_s, "tz" if args.tz_s else "te"
+        extra = {}
+    _, spec = sea_state_density(np.ones(1), hs, period, period_kind=pk,
+                                spectrum=args.spectrum)
+    return ({"spectrum": spec, "seed": seed},
+            extra | {f"{pk}_s": float(period), "spectrum_shape": args.spectrum})
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..files import atomic_write
+    from ..simulation.results import save_netcdf
+    from ._io import check_out_dir, dumps, make_dir
+
+    kind = _sea_kind(args)
+    model, params = model_and_set(args)
+    h = opt.check_angle("wave_heading_deg", args.wave_heading_deg)
+    out = check_out_dir(args.out)
+    sea, extra = _sea(args, kind)  # a missing record / unknown column fails before any work
+    duration = args.duration_s if args.duration_s is not None else (
+        None if kind == "record" else 60.0)
+    hydro = hydro_from_args(args, [h], None)[0]
+    if not args.no_progress:
+        print(f"gimbalsym sea-simulate: {model} in a {kind} sea, {hydro.source} "
+              "hydrodynamics ...", file=sys.stderr)
+    from ..harvest.sea_run import sea_run
+
+    dt, substeps = opt.irregular_step(args)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        ds = sea_run(model, hydro, heading_deg=h, transient_s=args.transient_s, dt_s=dt,
+                     substeps=substeps, coulomb=args.coulomb, parameters=params,
+                     duration_s=duration, **sea)
+    ds.attrs.update(extra)
+    notes = list(dict.fromkeys(" ".join(str(w.message).split()) for w in caught))
+    outside = float(ds.attrs.get("variance_outside", 0.0))
+    if outside > 0.01:
+        notes.append(f"{100 * outside:.1f} % of the wave variance lies outside the "
+                     f"hydrodynamic data range and drives no forces")
+    trusted = bool(ds.attrs["trusted"])
+    files: list[str] = []
+    if out is not None:
+        make_dir(out)
+        nc = out / f"sea_simulate_{model}.nc"
+        files.append(str(save_netcdf(ds, nc)))
+        if not args.no_plots:
+            import matplotlib
+
+            matplotlib.use("Agg")  # the CLI edge chooses the backend, never the library
+            import matplotlib.pyplot as plt
+
+            from ..harvest.plots import plot_sea_run
+
+            fig = plot_sea_run(ds)
+            png = atomic_write(nc.with_suffix(".png"),
+                               lambda p: fig.savefig(p, format="png", dpi=120))
+            plt.close(fig)
+            files.append(str(png))
+    for n in notes:
+        print(f"gimbalsym sea-simulate: note: {n}", file=sys.stderr)
+    doc = _summary(ds, notes, files)
+    if args.json:
+        print(dumps(doc))
+    else:
+        _print_text(doc)
+    if not trusted:
+        print(f"gimbalsym sea-simulate: {ds.attrs['trust_reason']}", file=sys.stderr)
+        return EXIT_UNTRUSTED
+    return 0
+
+
+def _summary(ds: Any, notes: list[str], files: list[str]) -> dict[str, Any]:
+    """The unit-suffixed JSON document of a run."""
+    from ..harvest.sea_run import MOTIONS
+
+    a = ds.attrs
+    doc: dict[str, Any] = {"model": a["model"], "hydro_source": a["hydro_source"],
+                           "sea": a["sea"], "wave_heading_deg": float(a["heading_deg"])}
+    for k in ("hs_m", "tz_s", "te_s", "seed", "sea_area", "length_ratio", "record",
+              "record_column", "components", "record_offset_s", "spectrum_shape"):
+        if k in a:
+            doc[k] = a[k].item() if hasattr(a[k], "item") else a[k]
+    doc |= {"duration_s": float(a["duration_s"]), "transient_s": float(a["transient_s"]),
+            "dt_s": float(a["dt_s"]), "substeps": int(a["substeps"]),
+            "coulomb": bool(a["coulomb"]),
+            "mean_p_pto_w": finite(float(ds["mean_P_pto"])),
+            "mean_p_elec_w": finite(float(ds["mean_P_elec"]))}
+    for name, unit in MOTIONS.items():
+        v = float(ds[f"rms_{name}"])
+        doc[f"rms_{name}_{unit}"] = finite(v)
+        if unit == "rad":
+            doc[f"rms_{name}_deg"] = finite(math.degrees(v))
+    doc |= {"variance_outside": float(a.get("variance_outside", 0.0)),
+            "memory_order": int(a["memory_order"]),
+            "memory_max_fit_error": float(a["memory_max_fit_error"]),
+            "trusted": bool(a["trusted"]), "trust_reason": a["trust_reason"],
+            "notes": notes, "files": files}
+    return doc
+
+
+def _print_text(doc: dict[str, Any]) -> None:
+    sea = doc["sea"] if "hs_m" not in doc else (
+        f"{doc['sea']} Hs {doc['hs_m']:.4g} m, "
+        + (f"Tz {doc['tz_s']:.4g} s" if "tz_s" in doc else f"Te {doc['te_s']:.4g} s")
+        + f", seed {doc['seed']}")
+    if "record" in doc:
+        sea = f"elevation record {doc['record']}"
+    print(f"{doc['model']} ({doc['hydro_source']}), heading {doc['wave_heading_deg']:g} deg, "
+          f"{sea}: {doc['duration_s']:g} s after a {doc['transient_s']:g} s transient "
+          f"(RK4 {doc['dt_s']:g} s x {doc['substeps']})")
+    print(f"  mean P_pto {doc['mean_p_pto_w']:.6g} W, mean P_elec {doc['mean_p_elec_w']:.6g} W")
+    print(f"  RMS heave {doc['rms_z_s_m']:.4g} m, roll {doc['rms_phi_s_deg']:.4g} deg, "
+          f"pitch {doc['rms_theta_s_deg']:.4g} deg; theta_p {doc['rms_theta_p_deg']:.4g} deg, "
+          f"phi_p {doc['rms_phi_p_deg']:.4g} deg")
+    print(f"  memory: {'trusted' if doc['trusted'] else 'NOT trusted'}: {doc['trust_reason']}")
+    for f in doc["files"]:
+        print(f"  wrote {f}")

@@ -1,0 +1,187 @@
+"""One irregular-sea time-domain run of a ship-coupled harvester (``gimbalsym sea-simulate``).
+
+The ship-coupled model composed with the radiation memory of its hydrodynamic data
+(:func:`~.timedomain.harvest_memory`, :func:`~gimbalsym.simulation.cummins.cummins_model`)
+is driven by either
+
+* a seeded random-phase sea of a spectrum (:func:`~.timedomain.sea_of_cell`: components on
+  ``k 2 pi / duration_s``, so the averaging window is exactly one repeat period, as every
+  cell of the time-domain power matrix), its forces the BEM per-frequency sum
+  (:func:`~gimbalsym.excitation.irregular_waves.irregular_wave_forces`); or
+* a measured elevation record through the excitation impulse response
+  (:func:`~gimbalsym.excitation.elevation_record.elevation_record_forces`; the forces exist
+  on the record minus twice the kernel half-length),
+
+and integrated by the tabulated RK4 of long irregular runs
+(:func:`~gimbalsym.simulation.sampled_rk4.simulate_tabulated`), the PTO and electrical
+energy integrated with the state.  The result is an ``xarray.Dataset`` of time histories
+(with units) and the run's summary (mean powers over the window after ``transient_s``,
+RMS motions, the memory's fit and whether it is trusted).
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from ..errors import InputError
+from ..validation import check_number, collect
+from .timedomain import check_whole_steps, cummins_parameters, harvest_memory, sea_of_cell
+
+__all__ = ["MOTIONS", "sea_run"]
+
+#: Coordinates of the ship-coupled models whose RMS is reported, with units.
+MOTIONS: Mapping[str, str] = {"z_s": "m", "phi_s": "rad", "theta_s": "rad",
+                              "theta_p": "rad", "phi_p": "rad"}
+_LONG = {"z_s": "ship heave", "phi_s": "ship roll", "theta_s": "ship pitch",
+         "theta_p": "pendulum angle theta_p", "phi_p": "pendulum angle phi_p"}
+
+
+def _record_forces(hydro: Any, record: Any, heading: float, transient: float,
+                   duration: float | None, dt: float) -> tuple[Any, float, Any]:
+    """Forces, averaging window [s] and elevation-at-run-time function of a record."""
+    from ..excitation.elevation_record import elevation_record_forces
+
+    exc = elevation_record_forces(hydro, record, heading_deg=heading)
+    span = float(exc.duration_s)
+    if not transient < span:
+        raise InputError(f"transient_s = {transient:g} s is not shorter than the record's "
+                         f"force span {span:g} s (the record minus twice the kernel "
+                         f"half-length {exc.half_length_s:g} s); valid range [0, {span:g}) s")
+    if duration is None:
+        duration = math.floor((span - transient) / dt + 1e-9) * dt
+    elif transient + duration > span * (1 + 1e-12):
+        raise InputError(f"duration_s = {duration:g} s is out of range: the record's forces "
+                         f"last {span:g} s, {span - transient:g} s after transient_s = "
+                         f"{transient:g} s; valid range (0, {span - transient:g}] s")
+    if not duration > 0.0:
+        raise InputError(f"the record's force span {span:g} s leaves no averaging window "
+                         f"after transient_s = {transient:g} s at dt_s = {dt:g} s")
+    t0 = exc.record_offset_s
+
+    def elevation(t: np.ndarray) -> np.ndarray:
+        return np.interp(t + t0, record.t, record.elevation)
+
+    return exc, float(duration), elevation
+
+
+def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transient_s: float,
+            dt_s: float, substeps: int, coulomb: bool, parameters: Mapping[str, float],
+            duration_s: float | None = None, spectrum: Any = None, seed: int | None = None,
+            record: Any = None, memory: Any = None) -> Any:
+    """One Cummins run in an irregular sea (module docstring) as an ``xarray.Dataset``.
+
+    Parameters
+    ----------
+    model_name
+        ``"ship_gimbal_2dof"`` or ``"ship_full_gimbal"``.
+    hydrodynamics
+        :class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics` of the ship.
+    heading_deg
+        Ship heading relative to the waves [deg] (180 = head seas).
+    transient_s, duration_s
+        Discarded start and averaging window [s] (whole numbers of ``dt_s``).  With a
+        spectrum ``duration_s`` is required (= the sea's repeat period); with a record the
+        default is all of the record's force span after the transient.
+    dt_s, substeps
+        RK4 output step [s] and steps per output step.
+    coulomb
+        Keep the joints' Coulomb friction (default in the harvest: dropped).
+    parameters
+        Harvester overrides on top of :data:`~.transfer.DEFAULT_PTO`.
+    spectrum, seed
+        A :class:`~gimbalsym.waves.spectra.WaveSpectrum` and the integer seed of its phases.
+    record
+        An :class:`~gimbalsym.excitation.elevation_record.ElevationRecord` instead.
+    memory
+        The ship's radiation memory (default :func:`~.timedomain.harvest_memory`).
+
+    Returns
+    -------
+    xarray.Dataset
+        On ``time`` [s] (0 = start of the run): ``eta`` [m], the coordinates of
+        :data:`MOTIONS`, the wave forces ``F3`` [N], ``F4``, ``F5`` [N m], ``P_pto`` and
+        ``P_elec`` [W]; scalars ``mean_P_pto``, ``mean_P_elec`` [W] (energy over the window
+        / its length) and ``rms_<coordinate>``; attributes of the run and the memory's
+        ``memory_max_fit_error``, ``trusted`` (1/0) and ``trust_reason``.
+    """
+    import xarray as xr
+
+    from ..excitation.irregular_waves import irregular_wave_forces, variance_outside
+    from ..numeric.loader import load_model
+    from ..simulation.cummins import WAVE_INPUTS, cummins_model
+    from ..simulation.sampled_rk4 import simulate_tabulated
+    from ..simulation.system import System
+    from .nonlinear_matrix import memory_fit_error, memory_trust
+    from .transfer import DEFAULT_PTO, SHIP_MODELS
+
+    if (spectrum is None) == (record is None):
+        raise InputError("give either a spectrum (with a seed) or an elevation record")
+    with collect() as v:
+        v.choice("model", model_name, SHIP_MODELS)
+        h = v.number("wave_heading_deg", heading_deg, "deg", lower=0.0, upper=360.0)
+        dt = v.number("dt_s", dt_s, "s", lower=0.0, lower_inclusive=False, upper=1.0)
+        skip = v.number("transient_s", transient_s, "s", lower=0.0, upper=1e6)
+        n_sub = v.integer("substeps", substeps, lower=1, upper=50)
+        if duration_s is not None:
+            v.number("duration_s", duration_s, "s", lower=0.0, lower_inclusive=False,
+                     upper=1e6)
+    check_whole_steps("transient_s", skip, dt)
+    mem = harvest_memory(hydrodynamics) if memory is None else memory
+    model = cummins_model(load_model(model_name), mem)
+    pv = dict(DEFAULT_PTO) | {k: float(x) for k, x in parameters.items()}
+    system = System(model, channels=WAVE_INPUTS, energy=True)
+    p = system.parameter_vector(cummins_parameters(model, pv, bool(coulomb)))
+    attrs: dict[str, Any] = {"model": model_name, "heading_deg": h}
+    if record is not None:
+        exc, T, elevation = _record_forces(hydrodynamics, record, h, skip, duration_s, dt)
+        attrs |= {"sea": "elevation record", "record": str(record.source),
+                  "record_offset_s": float(exc.record_offset_s)}
+    else:
+        if duration_s is None:
+            raise InputError("duration_s is required with a spectrum (the repeat period "
+                             "of the sea) [s]")
+        T = check_number("duration_s", duration_s, "s", lower=0.0, lower_inclusive=False)
+        sea = sea_of_cell(spectrum, T, seed=0 if seed is None else seed)
+        outside = variance_outside(sea, hydrodynamics)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # reported as variance_outside below
+            exc = irregular_wave_forces(hydrodynamics, sea, heading_deg=h)
+        elevation = sea.elevation
+        attrs |= {"sea": "spectrum", "spectrum": type(spectrum).__name__,
+                  "hs_m": float(spectrum.hs), "seed": int(sea.seed),
+                  "components": int(sea.omega.size), "variance_outside": float(outside)}
+    check_whole_steps("duration_s", T, dt)
+    sim = simulate_tabulated(system, exc, duration=skip + T, dt=dt, substeps=n_sub,
+                             parameters=p)[0]
+    k = int(round(skip / dt))
+    t = np.asarray(sim.t, dtype=float)
+    sig = sim.signals()
+    coords = list(model.coordinates)
+    data: dict[str, Any] = {"eta": ("time", elevation(t), {"units": "m",
+                                                           "long_name": "wave elevation"})}
+    for name, unit in MOTIONS.items():
+        data[name] = ("time", sim.x[:, coords.index(name)], {"units": unit,
+                                                              "long_name": _LONG[name]})
+        data[f"rms_{name}"] = ((), float(np.sqrt(np.mean(sim.x[k:, coords.index(name)]**2))),
+                               {"units": unit, "long_name": f"RMS of {_LONG[name]} over "
+                                "the averaging window"})
+    for name, unit in (("F3", "N"), ("F4", "N m"), ("F5", "N m")):
+        data[name] = ("time", sig[name], {"units": unit, "long_name": "wave force"})
+    for name in ("P_pto", "P_elec"):
+        w = sim.work["W" + name[1:]]
+        data[name] = ("time", sig[name], {"units": "W"})
+        data[f"mean_{name}"] = ((), float((w[-1] - w[k]) / T),
+                                {"units": "W", "long_name": f"mean {name} over the "
+                                 "averaging window (energy integrated with the state)"})
+    trusted, reason = memory_trust(mem)
+    attrs |= {"hydro_source": str(hydrodynamics.source), "duration_s": T,
+              "transient_s": skip, "dt_s": dt, "substeps": n_sub, "coulomb": int(bool(coulomb)),
+              "memory_order": int(mem.order),
+              "memory_max_fit_error": memory_fit_error(mem),
+              "trusted": int(trusted), "trust_reason": reason, "source": "gimbalsym.harvest"}
+    return xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})}, attrs=attrs)
