@@ -109,3 +109,19 @@ def test_harvest_linear_and_time_domain_record_the_source(capsys, tmp_path):
                         "--time-domain", "--seeds", "2", "--duration-s", "30",
                         "--transient-s", "10"])
     assert td["trusted"] is True and td["hydro_source"] == lin["hydro_source"]
+
+
+def test_a_cold_bem_keeps_stdout_valid_json(tmp_path, repo):
+    """Capytaine's import installs a Rich log handler on stdout unless the root logger has
+    one; the CLI gives it a stderr one first (the mesh warnings above 10 rad/s)."""
+    import subprocess
+    import sys
+
+    env = {**__import__("os").environ, "GIMBALSYM_CACHE_DIR": str(tmp_path)}
+    run = subprocess.run([sys.executable, "-m", "gimbalsym", "power-matrix", "--hydro-source",
+                          "capytaine", "--omega-min", "9", "--omega-max", "11", "--n-omega",
+                          "3", "--hs-m", "0.02", "--tz-s", "0.8", "--json", "--no-progress"],
+                         cwd=repo, env=env, capture_output=True, text=True, check=False)
+    assert run.returncode == 0, run.stderr
+    assert json.loads(run.stdout)["hydro_source"].startswith("capytaine")
+    assert "gimbalsym: warning: capytaine" in run.stderr  # one line per record

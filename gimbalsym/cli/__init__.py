@@ -75,6 +75,9 @@ def _os_message(exc: OSError) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
     from ..errors import ArtefactError, GimbalsymError
     from . import _interrupt
+    from ._io import route_library_logs
+
+    route_library_logs()  # before Capytaine's import could claim stdout for its logs
 
     prog = "gimbalsym"
     with _interrupt.handling():  # from the first moment the CLI controls

@@ -9,9 +9,11 @@ nothing: :func:`check_out_dir` and :func:`check_out_file` raise
 from __future__ import annotations
 
 import json
+import logging
 import math
 import os
 import shutil
+import sys
 from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
@@ -165,3 +167,30 @@ def write_resumable(final: Path | None, compute: Callable[[Path | None], tuple[A
         save_netcdf(ds, final)
         shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)
     return ds, run
+
+
+class _StderrLines(logging.Handler):
+    """Log records as one line each on the *current* ``sys.stderr``."""
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            text = " ".join(record.getMessage().split())
+            print(f"gimbalsym: {record.levelname.lower()}: {record.name}: {text}",
+                  file=sys.stderr)
+        except Exception:  # noqa: BLE001 - logging's own convention
+            self.handleError(record)
+
+
+def route_library_logs() -> None:
+    """Send library log records (warnings and above) to stderr, one line each.
+
+    Called by the CLI before any library import: Capytaine configures the root logger
+    with a Rich handler on *stdout* when it is imported into a process whose root logger
+    has no handler, which would break ``--json`` (stdout is the JSON document only).
+    """
+    root = logging.getLogger()
+    if not any(isinstance(h, _StderrLines) for h in root.handlers):
+        handler = _StderrLines(level=logging.WARNING)
+        root.addHandler(handler)
+        if root.level > logging.WARNING or root.level == logging.NOTSET:
+            root.setLevel(logging.WARNING)

@@ -40,14 +40,14 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
     settings = time_domain_settings(args)
     route_weights(len(args.sea_area), args.area_weight)
     final = None if args.out is None else Path(args.out) / f"harvest_time_domain_{model}.nc"
-    hydro = hydro_from_args(args, headings.heading_deg, executor)[0]
+    hydro, omega = hydro_from_args(args, headings.heading_deg, executor)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
         ds, run = write_resumable(final, lambda result: time_domain_area_harvest(
             model, hydro, args.sea_area, headings=headings,
             settings=settings, spectrum=args.spectrum, length_ratio=args.length_ratio,
             area_weight=args.area_weight, parameters=parameters, result=result,
-            executor=executor, progress=not args.no_progress))
+            executor=executor, progress=not args.no_progress, omega=omega))
     notes = [str(w.message) for w in caught if issubclass(w.category, SpectrumRangeWarning)]
     trusted = bool(ds.attrs["trusted"])
     if not trusted:

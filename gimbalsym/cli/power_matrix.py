@@ -171,7 +171,7 @@ def _run(args: argparse.Namespace) -> int:
         model, params = model_and_set(args)  # bad input fails before any work
         executor = executor_from_args(args)
         return run_time_domain(args, h, kind, periods, model=model, parameters=params,
-                               hydrodynamics=hydro_from_args(args, [h], executor)[0],
+                               hydrodynamics=hydro_from_args(args, [h], executor),
                                executor=executor)
     model_and_set(args)  # bad input fails before any work (a BEM solve)
     final = None if args.out is None else Path(args.out) / f"power_matrix_{args.model}.nc"

@@ -28,8 +28,9 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
                     executor: Any) -> int:
     """The ``--time-domain`` branch of ``power-matrix`` (exit code).
 
-    ``model``, ``parameters`` (the ``--set`` overrides), ``hydrodynamics`` and
-    ``executor`` (the Dask settings) come from the caller's option helpers.
+    ``model``, ``parameters`` (the ``--set`` overrides), ``hydrodynamics`` (the data and
+    the transfer-function grid of ``hydro_from_args``) and ``executor`` (the Dask
+    settings) come from the caller's option helpers.
     """
     from ..errors import SpectrumRangeWarning
     from ..harvest.nonlinear_matrix import time_domain_matrix
@@ -43,10 +44,10 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
         ds, run = write_resumable(final, lambda result: time_domain_matrix(
-            model, hydrodynamics, hs_m=args.hs_m, period_s=periods, heading_deg=h,
+            model, hydrodynamics[0], hs_m=args.hs_m, period_s=periods, heading_deg=h,
             settings=settings, period_kind=kind, spectrum=args.spectrum,
             parameters=parameters, result=result, executor=executor,
-            progress=not args.no_progress))
+            progress=not args.no_progress, omega=hydrodynamics[1]))
     notes = [str(w.message) for w in caught if issubclass(w.category, SpectrumRangeWarning)]
     trusted = bool(ds.attrs["trusted"])
     if not trusted:

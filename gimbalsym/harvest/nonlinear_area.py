@@ -60,8 +60,8 @@ def time_domain_area_harvest(model_name: str, hydrodynamics: Any, areas: Sequenc
                              parameters: Mapping[str, float] | None = None,
                              memory: Any = None, result: str | Path | None = None,
                              executor: ExecutorSettings | None = None, progress: bool = True,
-                             on_part: Callable[[str], None] | None = None
-                             ) -> tuple[Any, PartRun]:
+                             on_part: Callable[[str], None] | None = None,
+                             omega: Sequence[float] | None = None) -> tuple[Any, PartRun]:
     """Nonlinear expected mean harvest [W] per sea area and on the route, beside the linear.
 
     Parameters
@@ -92,6 +92,9 @@ def time_domain_area_harvest(model_name: str, hydrodynamics: Any, areas: Sequenc
         nothing is written.
     executor, progress, on_part
         Where the cells run, progress bar, called with each finished cell's name.
+    omega
+        Grid [rad/s] of the data's linear transfer function behind ``power_linear``
+        (default the data's frequencies).
 
     Returns
     -------
@@ -132,8 +135,9 @@ def time_domain_area_harvest(model_name: str, hydrodynamics: Any, areas: Sequenc
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", SpectrumRangeWarning)  # time_domain_cells warned
         hd = list(headings.heading_deg)
-        lin = area_harvest(power_transfer(model_name, hydrodynamics, heading_deg=hd,
-                                          parameters=pv), objs, headings=headings,
+        lin = area_harvest(power_transfer(model_name, hydrodynamics, omega=omega,
+                                          heading_deg=hd, parameters=pv), objs,
+                           headings=headings,
                            spectrum=spec, length_ratio=r)
     p_lin = lin["power"].values
     p_real = prob @ realised_cell_power(model_name, mem, cells=cells, settings=settings,

@@ -283,7 +283,8 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
                        parameters: Mapping[str, float] | None = None, memory: Any = None,
                        result: str | Path | None = None,
                        executor: ExecutorSettings | None = None, progress: bool = True,
-                       on_part: Callable[[str], None] | None = None) -> tuple[Any, PartRun]:
+                       on_part: Callable[[str], None] | None = None,
+                       omega: Sequence[float] | None = None) -> tuple[Any, PartRun]:
     """Nonlinear Cummins power matrix with its confidence interval, beside the linear one.
 
     Parameters
@@ -308,6 +309,9 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
         nothing is written.
     executor, progress, on_part
         Where the cells run, progress bar, called with each finished cell's name.
+    omega
+        Grid [rad/s] of the data's linear transfer function behind ``power_linear``
+        (default the data's frequencies; a BEM set is coarser than the transfer grid).
 
     Returns
     -------
@@ -331,7 +335,7 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
     outside = outside.reshape(hs.size, tp.size)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", SpectrumRangeWarning)  # warned above
-        lin = power_matrix(power_transfer(model, hydrodynamics, heading_deg=[h],
+        lin = power_matrix(power_transfer(model, hydrodynamics, omega=omega, heading_deg=[h],
                                           parameters=pv), hs_m=hs, period_s=tp,
                            period_kind=kind, spectrum=spec)
     real = realised_cell_power(model, mem, cells=[(float(a), float(b), h) for a in hs

@@ -316,10 +316,23 @@ def _drop_if_empty(store: Any) -> None:
         store.discard()
 
 
+def _worker_logs_to_stderr() -> None:
+    """(Run on every worker) give the root logger a stderr handler before any task
+    unpickles Capytaine objects: Capytaine's import otherwise installs a Rich handler on
+    the worker's stdout, which for a local cluster is the CLI's stdout (``--json``)."""
+    import logging
+    import sys
+
+    root = logging.getLogger()
+    if not root.handlers:
+        root.addHandler(logging.StreamHandler(sys.stderr))
+
+
 def _run_distributed(todo: Sequence[Task], s: ExecutorSettings,
                      finish: Callable[[str, Any], None]) -> None:
     distributed = _dask()
     client, cluster = _client(s)
+    client.run(_worker_logs_to_stderr)
     futures: list[Any] = []
     by_key: dict[str, Task] = {}
     lost: dict[str, int] = {}
