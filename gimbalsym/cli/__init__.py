@@ -30,7 +30,7 @@ _COMMAND_MODULES: tuple[str, ...] = (
     "compare",
     "ship_power",
     "optimise_pto",
-    "ship_simulate", "ship_sweep", "power_matrix", "harvest",
+    "ship_simulate", "ship_sweep", "power_matrix", "harvest", "sea_simulate",
 )
 
 
@@ -75,6 +75,9 @@ def _os_message(exc: OSError) -> str:
 def main(argv: Sequence[str] | None = None) -> int:
     from ..errors import ArtefactError, GimbalsymError
     from . import _interrupt
+    from ._io import route_library_logs
+
+    route_library_logs()  # before Capytaine's import could claim stdout for its logs
 
     prog = "gimbalsym"
     with _interrupt.handling():  # from the first moment the CLI controls

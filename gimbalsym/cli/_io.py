@@ -10,9 +10,11 @@ from __future__ import annotations
 
 import importlib
 import json
+import logging
 import math
 import os
 import shutil
+import sys
 import threading
 from collections.abc import Callable, Iterable
 from pathlib import Path
@@ -193,3 +195,30 @@ def prefetch(modules: Iterable[str] = PLOT_MODULES) -> threading.Thread:
     thread = threading.Thread(target=run, name="gimbalsym-prefetch", daemon=True)
     thread.start()
     return thread
+
+
+class _StderrLines(logging.Handler):
+    """Log records as one line each on the *current* ``sys.stderr``."""
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            text = " ".join(record.getMessage().split())
+            print(f"gimbalsym: {record.levelname.lower()}: {record.name}: {text}",
+                  file=sys.stderr)
+        except Exception:  # noqa: BLE001 - logging's own convention
+            self.handleError(record)
+
+
+def route_library_logs() -> None:
+    """Send library log records (warnings and above) to stderr, one line each.
+
+    Called by the CLI before any library import: Capytaine configures the root logger
+    with a Rich handler on *stdout* when it is imported into a process whose root logger
+    has no handler, which would break ``--json`` (stdout is the JSON document only).
+    """
+    root = logging.getLogger()
+    if not any(isinstance(h, _StderrLines) for h in root.handlers):
+        handler = _StderrLines(level=logging.WARNING)
+        root.addHandler(handler)
+        if root.level > logging.WARNING or root.level == logging.NOTSET:
+            root.setLevel(logging.WARNING)

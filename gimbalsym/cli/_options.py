@@ -110,27 +110,90 @@ def add_amplitude(parser: argparse.ArgumentParser, *, default: float = 0.01) -> 
     _alias(parser, "--amplitude", "--amplitude-m", "amplitude_m", type=float)
 
 
+# -- ship and hydrodynamics --------------------------------------------------------------
+HYDRO_SOURCES: tuple[str, ...] = ("auto", "capytaine", "analytic")
+"""``--hydro-source`` choices (spelled here so that ``--help`` does not import the library;
+tests/test_ship_cli_ch6.py checks they agree with ``simulation.ship_settings``)."""
+
+DEFAULT_SHIP = "hms_queen_mary_model"
+
+
+def add_hydro_source(parser: argparse.ArgumentParser, *, what: str = "") -> None:
+    """``--hydro-source {auto,capytaine,analytic}``; ``what`` prefixes the help text."""
+    parser.add_argument("--hydro-source", dest="hydro_source", default="auto",
+                        choices=HYDRO_SOURCES,
+                        help=f"{what}hydrodynamics: capytaine (cached BEM of --ship), "
+                             "analytic (strip theory, not Kramers-Kronig consistent), or "
+                             "auto (capytaine when installed; default)")
+
+
+def add_ship(parser: argparse.ArgumentParser) -> None:
+    """``--ship NAME`` (``gimbalsym.ship.catalogue``)."""
+    parser.add_argument("--ship", default=DEFAULT_SHIP, metavar="NAME",
+                        help=f"ship of gimbalsym.ship.catalogue (default {DEFAULT_SHIP})")
+
+
+def add_hydro_data(parser: argparse.ArgumentParser) -> None:
+    """``--hydro-source``, ``--ship`` and the frequency grid ``--omega-min``,
+    ``--omega-max``, ``--n-omega`` of a harvest (:mod:`gimbalsym.harvest.hydro_source`)."""
+    add_hydro_source(parser)
+    add_ship(parser)
+    parser.add_argument("--omega-min", type=float, default=1.0, metavar="W",
+                        help="lowest wave frequency of the hydrodynamic data [rad/s] "
+                             "(default 1)")
+    parser.add_argument("--omega-max", type=float, default=None, metavar="W",
+                        help="highest wave frequency [rad/s] (default 25 analytic, 12 "
+                             "capytaine: the 0.12 m panels' limit, also its maximum)")
+    parser.add_argument("--n-omega", type=int, default=97, metavar="N",
+                        help="frequencies of the transfer function (default 97; the BEM "
+                             "solves the same range in <= 0.5 rad/s steps)")
+
+
+# -- sea states ---------------------------------------------------------------------------
+def add_spectrum(parser: argparse.ArgumentParser) -> None:
+    """``--spectrum {bretschneider,jonswap}``."""
+    parser.add_argument("--spectrum", choices=("bretschneider", "jonswap"),
+                        default="bretschneider", help="spectrum shape (default bretschneider)")
+
+
+def add_length_ratio(parser: argparse.ArgumentParser) -> None:
+    """``--length-ratio R``: Froude scale of the Appendix A seas to the model."""
+    parser.add_argument("--length-ratio", type=float, default=1.0, metavar="R",
+                        help="Froude scale full-scale/model length (>= 1): the areas' "
+                             "full-scale seas act on the model as Hs/R, Tz/sqrt(R) "
+                             "(default 1)")
+
+
 # -- time ------------------------------------------------------------------------------
 def add_duration(parser: argparse.ArgumentParser, *, default: float = 60.0,
                  what: str = "simulated time per run [s]",
                  valid: str = ">= the 30 s averaging window") -> None:
     """``--duration-s T``."""
+    dflt = "" if default is None else f"default {default:g}; "
     parser.add_argument("--duration-s", dest="duration_s", type=float, default=default,
-                        metavar="T", help=f"{what} (default {default:g}; {valid})")
+                        metavar="T", help=f"{what} ({dflt}{valid})")
     _alias(parser, "--duration", "--duration-s", "duration_s", type=float)
 
 
 def add_time_domain_harvest(parser: argparse.ArgumentParser) -> None:
-    """``--time-domain`` with ``--seeds N``, ``--duration-s``, ``--transient-s``,
-    ``--dt-s``, ``--substeps``, ``--coulomb`` (read by :func:`time_domain_settings`)."""
+    """``--time-domain`` with ``--seeds N`` and :func:`add_irregular_run`'s options (read
+    by :func:`time_domain_settings`)."""
     parser.add_argument("--time-domain", action="store_true",
                         help="also compute the nonlinear time-domain harvest (Cummins "
                              "radiation memory, seeded irregular seas) beside the linear one")
     parser.add_argument("--seeds", type=int, default=3, metavar="N",
                         help="seeds 0 .. N-1 per cell for the confidence interval (>= 2; "
                              "default 3)")
-    add_duration(parser, default=60.0, what="averaging window per seed = the repeat period "
-                 "of its sea [s]", valid="a whole number of --dt-s steps")
+    add_irregular_run(parser)
+
+
+def add_irregular_run(parser: argparse.ArgumentParser, *, duration_default: float | None = 60.0,
+                      duration_what: str = "averaging window per seed = the repeat period "
+                                           "of its sea [s]") -> None:
+    """``--duration-s``, ``--transient-s``, ``--dt-s``, ``--substeps``, ``--coulomb`` of a
+    Cummins irregular-sea run (``--dt-s``/``--substeps`` default to ``TimeDomainSettings``')."""
+    add_duration(parser, default=duration_default, what=duration_what,
+                 valid="a whole number of --dt-s steps")
     parser.add_argument("--transient-s", dest="transient_s", type=float, default=20.0,
                         metavar="T", help="discarded start of each run [s] (default 20)")
     # default None: TimeDomainSettings' own defaults (0.02 s x 2) apply
@@ -144,17 +207,25 @@ def add_time_domain_harvest(parser: argparse.ArgumentParser) -> None:
 def time_domain_settings(args: argparse.Namespace) -> Any:
     """The :class:`~gimbalsym.harvest.timedomain.TimeDomainSettings` of the options
     (``--dt-s`` / ``--substeps`` not given: the settings' defaults)."""
+    from ..harvest.timedomain import TimeDomainSettings
+
+    n = check_integer("seeds", args.seeds, lower=2, upper=10000)
+    dt, substeps = irregular_step(args)
+    return TimeDomainSettings(
+        seeds=tuple(range(n)), duration_s=args.duration_s, transient_s=args.transient_s,
+        dt_s=dt, substeps=substeps, coulomb=args.coulomb)
+
+
+def irregular_step(args: argparse.Namespace) -> tuple[float, int]:
+    """``(--dt-s, --substeps)`` of :func:`add_irregular_run`; not given: the defaults of
+    :class:`~gimbalsym.harvest.timedomain.TimeDomainSettings`."""
     from dataclasses import fields
 
     from ..harvest.timedomain import TimeDomainSettings
 
     default = {f.name: f.default for f in fields(TimeDomainSettings)}
-    n = check_integer("seeds", args.seeds, lower=2, upper=10000)
-    return TimeDomainSettings(
-        seeds=tuple(range(n)), duration_s=args.duration_s, transient_s=args.transient_s,
-        dt_s=default["dt_s"] if args.dt_s is None else args.dt_s,
-        substeps=default["substeps"] if args.substeps is None else args.substeps,
-        coulomb=args.coulomb)
+    return (default["dt_s"] if args.dt_s is None else args.dt_s,
+            default["substeps"] if args.substeps is None else args.substeps)
 
 
 def add_dt(parser: argparse.ArgumentParser, *, default: float | None = None,

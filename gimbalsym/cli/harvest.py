@@ -23,8 +23,13 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ._options import add_time_domain_harvest, executor_from_args, run_guarded
-from .power_matrix import add_common, finite, transfer_from_args
+from ._options import (
+    add_length_ratio,
+    add_time_domain_harvest,
+    executor_from_args,
+    run_guarded,
+)
+from .power_matrix import add_common, finite, hydro_from_args, model_and_set, transfer_from_args
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -45,10 +50,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                                           "(180 = head seas; default 180)")
     parser.add_argument("--heading-weight", type=float, nargs="+", default=None, metavar="W",
                         help="probabilities of the headings (default equal)")
-    parser.add_argument("--length-ratio", type=float, default=1.0, metavar="R",
-                        help="Froude scale full-scale/model length (>= 1): the areas' "
-                             "full-scale seas act on the model as Hs/R, Tz/sqrt(R) "
-                             "(default 1)")
+    add_length_ratio(parser)
     add_time_domain_harvest(parser)
     parser.set_defaults(handler=lambda a: run_guarded(_run, a))
     return parser
@@ -75,15 +77,18 @@ def _run(args: argparse.Namespace) -> int:
         from .harvest_td import run_time_domain_harvest
 
         return run_time_domain_harvest(args, dist, executor=executor_from_args(args))
+    model_and_set(args)  # bad input fails before any work (a BEM solve)
     final = None if args.out is None else Path(args.out) / f"harvest_{args.model}.nc"
+    hydro = hydro_from_args(args, dist.heading_deg, executor_from_args(args))
 
     def compute(result: Path | None) -> tuple[Any, Any]:
-        pt, run = transfer_from_args(args, dist.heading_deg, result)
+        pt, run = transfer_from_args(args, dist.heading_deg, result, hydro)
         ds = area_harvest(pt, args.sea_area, headings=dist, spectrum=args.spectrum,
                           length_ratio=args.length_ratio)
         ds["route_power"] = ((), route_harvest(ds, args.area_weight),
                              {"units": "W", "long_name": "occurrence-weighted mean over "
                               "the areas"})
+        ds.attrs["hydro_source"] = hydro[0].source
         ds["area_weight"] = (("area",), route_weights(ds.sizes["area"], args.area_weight),
                              {"units": "-", "long_name": "occurrence weight on the route "
                               "(normalised)"})
@@ -104,7 +109,8 @@ def _run(args: argparse.Namespace) -> int:
     areas = [int(a) for a in ds["area"].values]
     power = [finite(v) for v in ds["power"].values]
     if args.json:
-        print(json.dumps({"model": args.model, "sea_area": areas, "power_w": power,
+        print(json.dumps({"model": args.model, "hydro_source": ds.attrs["hydro_source"],
+                          "sea_area": areas, "power_w": power,
                           "route_power_w": finite(route),
                           "wave_heading_deg": list(dist.heading_deg),
                           "heading_weight": list(dist.weights),
@@ -113,7 +119,8 @@ def _run(args: argparse.Namespace) -> int:
                                                ds["variance_outside"].values],
                           "notes": notes, "files": files}, indent=2))
     else:
-        print(f"expected mean harvest of {args.model} (linear spectral)")
+        print(f"expected mean harvest of {args.model} (linear spectral, "
+              f"{ds.attrs['hydro_source']} hydrodynamics)")
         for a, p, hs, tz in zip(areas, power, ds["hs"].values, ds["tz"].values, strict=True):
             print(f"  area {a:3d} (Hs {hs:g} m, Tz {tz:g} s): {p:.4g} W")
         print(f"  route (occurrence-weighted mean): {route:.4g} W")

@@ -28,8 +28,9 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
                     executor: Any) -> int:
     """The ``--time-domain`` branch of ``power-matrix`` (exit code).
 
-    ``model``, ``parameters`` (the ``--set`` overrides), ``hydrodynamics`` and
-    ``executor`` (the Dask settings) come from the caller's option helpers.
+    ``model``, ``parameters`` (the ``--set`` overrides), ``hydrodynamics`` (the data and
+    the transfer-function grid of ``hydro_from_args``) and ``executor`` (the Dask
+    settings) come from the caller's option helpers.
     """
     from ..errors import SpectrumRangeWarning
     from ..harvest.nonlinear_matrix import time_domain_matrix
@@ -43,10 +44,10 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
         ds, run = write_resumable(final, lambda result: time_domain_matrix(
-            model, hydrodynamics, hs_m=args.hs_m, period_s=periods, heading_deg=h,
+            model, hydrodynamics[0], hs_m=args.hs_m, period_s=periods, heading_deg=h,
             settings=settings, period_kind=kind, spectrum=args.spectrum,
             parameters=parameters, result=result, executor=executor,
-            progress=not args.no_progress))
+            progress=not args.no_progress, omega=hydrodynamics[1]))
     notes = [str(w.message) for w in caught if issubclass(w.category, SpectrumRangeWarning)]
     trusted = bool(ds.attrs["trusted"])
     if not trusted:
@@ -63,7 +64,8 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
     if args.json:
         print(json.dumps({
             "model": args.model, "wave_heading_deg": h, "period_kind": kind,
-            "method": "time domain (Cummins)", "hs_m": [float(x) for x in ds["hs"].values],
+            "method": "time domain (Cummins)", "hydro_source": ds.attrs["hydro_source"],
+            "hs_m": [float(x) for x in ds["hs"].values],
             f"{kind}_s": [float(x) for x in ds["period"].values],
             "seeds": [int(s) for s in ds["seed"].values], "dt_s": settings.dt_s,
             "substeps": settings.substeps,
@@ -76,7 +78,8 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
             "trust_reason": ds.attrs["trust_reason"], "computed_parts": len(run.computed),
             "parts": len(run.blocks), "notes": notes, "files": files}, indent=2))
     else:
-        print(f"power matrix of {args.model} at heading {h:g} deg, time domain (Cummins, "
+        print(f"power matrix of {args.model} at heading {h:g} deg ({ds.attrs['hydro_source']} "
+              f"hydrodynamics), time domain (Cummins, "
               f"{ds.sizes['seed']} seeds, {100 * settings.level:g} % interval) / its linear "
               "limit (realised Cummins model, same seas) [W]")
         print(f"  Hs [m] \\ {kind} [s]" + "".join(f"{t:>26g}" for t in ds["period"].values))

@@ -56,8 +56,8 @@ from .timedomain import (
 )
 from .transfer import DEFAULT_PTO, SHIP_MODELS, power_transfer
 
-__all__ = ["PART_FORMAT", "compare_irregular", "memory_checksum", "memory_trust",
-           "realised_cell_power", "time_domain_attrs", "time_domain_cells",
+__all__ = ["PART_FORMAT", "compare_irregular", "memory_checksum", "memory_fit_error",
+           "memory_trust", "realised_cell_power", "time_domain_attrs", "time_domain_cells",
            "time_domain_matrix", "time_domain_variables"]
 
 PART_FORMAT = 2
@@ -199,6 +199,11 @@ def realised_cell_power(model_name: str, memory: Any, *,
     return out
 
 
+def memory_fit_error(memory: Any) -> float:
+    """The realisation's largest relative fit error [-] (damping or added mass, any pair)."""
+    return max([max(p.damping_error, p.added_mass_error) for p in memory.pairs] or [0.0])
+
+
 def memory_trust(memory: Any) -> tuple[bool, str]:
     """Whether time-domain results on ``memory`` can be trusted, and why (one line).
 
@@ -207,7 +212,7 @@ def memory_trust(memory: Any) -> tuple[bool, str]:
     """
     from ..hydro.memory import FIT_TRUST as MEMORY_FIT_TRUST
 
-    err = max([max(p.damping_error, p.added_mass_error) for p in memory.pairs] or [0.0])
+    err = memory_fit_error(memory)
     if err <= MEMORY_FIT_TRUST:
         return True, (f"the radiation memory fits the hydrodynamic data within "
                       f"{100 * err:.1f} % (<= {100 * MEMORY_FIT_TRUST:g} %)")
@@ -266,10 +271,9 @@ def time_domain_attrs(settings: TimeDomainSettings, memory: Any) -> dict[str, An
             "dt_s": settings.dt_s, "substeps": settings.substeps,
             "coulomb": int(settings.coulomb), "level": settings.level,
             "memory_order": int(memory.order),
-            "memory_max_fit_error": max([max(p.damping_error, p.added_mass_error)
-                                         for p in memory.pairs] or [0.0]),
+            "memory_max_fit_error": memory_fit_error(memory),
             "trusted": int(trusted), "trust_reason": reason,
-            "source": "gimbalsym.harvest"}
+            "hydro_source": str(memory.hydrodynamics.source), "source": "gimbalsym.harvest"}
 
 
 def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[float],
@@ -279,7 +283,8 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
                        parameters: Mapping[str, float] | None = None, memory: Any = None,
                        result: str | Path | None = None,
                        executor: ExecutorSettings | None = None, progress: bool = True,
-                       on_part: Callable[[str], None] | None = None) -> tuple[Any, PartRun]:
+                       on_part: Callable[[str], None] | None = None,
+                       omega: Sequence[float] | None = None) -> tuple[Any, PartRun]:
     """Nonlinear Cummins power matrix with its confidence interval, beside the linear one.
 
     Parameters
@@ -304,6 +309,9 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
         nothing is written.
     executor, progress, on_part
         Where the cells run, progress bar, called with each finished cell's name.
+    omega
+        Grid [rad/s] of the data's linear transfer function behind ``power_linear``
+        (default the data's frequencies; a BEM set is coarser than the transfer grid).
 
     Returns
     -------
@@ -327,7 +335,7 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
     outside = outside.reshape(hs.size, tp.size)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", SpectrumRangeWarning)  # warned above
-        lin = power_matrix(power_transfer(model, hydrodynamics, heading_deg=[h],
+        lin = power_matrix(power_transfer(model, hydrodynamics, omega=omega, heading_deg=[h],
                                           parameters=pv), hs_m=hs, period_s=tp,
                            period_kind=kind, spectrum=spec)
     real = realised_cell_power(model, mem, cells=[(float(a), float(b), h) for a in hs
