@@ -1,0 +1,135 @@
+"""Benchmark: the issue's time-domain power matrix (100 sea states x 5 seeds x 3 h).
+
+What ``gimbalsym power-matrix --time-domain`` runs, with the command's defaults for
+everything the issue does not fix: ``ship_gimbal_2dof`` on the analytic hydrodynamics
+(:func:`gimbalsym.harvest.default_hydrodynamics`, 1-25 rad/s, 97 frequencies), heading
+180 deg, Bretschneider seas, RK4 0.02 s x 2, no Coulomb friction, 20 s transient; the
+issue's grid: 10 H_s (0.01 ... 0.05 m) x 10 T_z (0.6 ... 2.0 s) model-scale cells, 5
+seeds, 3-hour averaging windows (10800 s), through the public
+:func:`gimbalsym.harvest.nonlinear_matrix.time_domain_matrix` on a local Dask cluster
+(:func:`gimbalsym.simulation.executor.local_cluster`) of ``--workers`` processes
+(0 = this process, no Dask).  Reported per worker count, in one run: wall time of the
+matrix (cluster start-up, memory realisation and the compile/load warm-up reported
+separately), cells/s, and the 1 -> 2 worker efficiency ``t1 / (2 t2)``; the results of
+all worker counts are checked to be identical bit for bit.
+
+A quick subset (``--cells N``: N cells spread over the grid, ``--duration-s``) gives
+an estimate of the full matrix, scaled by cells and simulated time (printed).  The
+machine is shared: absolute times are pessimistic; read the ratios.
+
+    python benchmarks/bench_power_matrix_td.py --cells 8 --duration-s 600   # estimate
+    python benchmarks/bench_power_matrix_td.py                              # the full job
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+import warnings
+
+import numpy as np
+
+HS_M = tuple(float(x) for x in np.round(np.linspace(0.01, 0.05, 10), 6))
+TZ_S = tuple(float(x) for x in np.round(np.linspace(0.6, 2.0, 10), 6))
+FULL_DURATION_S = 10800.0
+
+
+def _subset(n: int) -> list[tuple[float, float]]:
+    """``n`` cells spread evenly over the 10 x 10 grid (all of them for n >= 100)."""
+    cells = [(a, b) for a in HS_M for b in TZ_S]
+    if n >= len(cells):
+        return cells
+    idx = np.unique(np.round(np.linspace(0, len(cells) - 1, n)).astype(int))
+    return [cells[i] for i in idx]
+
+
+def _matrix(cells, hydro, memory, settings, executor):
+    """Per-seed powers [W] of ``cells`` (one heading) through ``time_domain_matrix``.
+
+    ``time_domain_matrix`` takes a rectangular H_s x T_z grid; a subset that is not
+    rectangular runs as the rectangle of its H_s and T_z values restricted by
+    :func:`time_domain_cells` (the matrix's own part path)."""
+    from gimbalsym.harvest.nonlinear_matrix import time_domain_cells, time_domain_matrix
+
+    hs = sorted({c[0] for c in cells})
+    tz = sorted({c[1] for c in cells})
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        if len(hs) * len(tz) == len(cells):
+            ds, _ = time_domain_matrix("ship_gimbal_2dof", hydro, hs_m=hs, period_s=tz,
+                                       heading_deg=180.0, settings=settings, memory=memory,
+                                       executor=executor, progress=False)
+            return ds["power_per_seed"].values.reshape(len(cells), -1)
+        per, *_ = time_domain_cells("ship_gimbal_2dof", hydro,
+                                    cells=[(a, b, 180.0) for a, b in cells],
+                                    settings=settings, memory=memory, executor=executor,
+                                    progress=False)
+        return per
+
+
+def main() -> None:
+    from gimbalsym.harvest import default_hydrodynamics
+    from gimbalsym.harvest.timedomain import TimeDomainSettings, harvest_memory
+    from gimbalsym.simulation.executor import ExecutorSettings, session
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--cells", type=int, default=100, help="cells of the 10 x 10 grid "
+                    "(spread over it; default 100 = the full matrix)")
+    ap.add_argument("--duration-s", type=float, default=FULL_DURATION_S,
+                    help="averaging window per seed [s] (default 10800 = 3 h)")
+    ap.add_argument("--transient-s", type=float, default=20.0)
+    ap.add_argument("--seeds", type=int, default=5)
+    ap.add_argument("--workers", type=int, nargs="+", default=[1, 2],
+                    help="worker counts of the local Dask cluster (0: this process)")
+    ap.add_argument("--json", default=None, metavar="FILE")
+    a = ap.parse_args()
+    cells = _subset(a.cells)
+    hydro = default_hydrodynamics(omega_min=1.0, omega_max=25.0, n_omega=97)
+    t0 = time.perf_counter()
+    memory = harvest_memory(hydro)
+    t_memory = time.perf_counter() - t0
+    settings = TimeDomainSettings(seeds=tuple(range(a.seeds)), duration_s=a.duration_s,
+                                  transient_s=a.transient_s)
+    t0 = time.perf_counter()  # compile (or load) the kernels once, on a short run
+    _matrix(cells[:1], hydro, memory, TimeDomainSettings(
+        seeds=settings.seeds, duration_s=20.0, transient_s=0.0), None)
+    t_warm = time.perf_counter() - t0
+    sim_s = len(cells) * a.seeds * (a.duration_s + a.transient_s)
+    full_s = 100 * 5 * (FULL_DURATION_S + a.transient_s)
+    print(f"ship_gimbal_2dof, analytic hydrodynamics (97 frequencies), heading 180 deg, "
+          f"RK4 {settings.dt_s:g} s x {settings.substeps}; {len(cells)} cells x {a.seeds} "
+          f"seeds x ({a.duration_s:g} + {a.transient_s:g}) s; memory order {memory.order} "
+          f"({t_memory:.2f} s), warm-up {t_warm:.2f} s")
+    rows, ref = [], None
+    for w in a.workers:
+        t0 = time.perf_counter()
+        with session(ExecutorSettings(workers=w) if w > 0 else None) as ex:
+            t_start = time.perf_counter() - t0
+            t1 = time.perf_counter()
+            per = _matrix(cells, hydro, memory, settings, ex)
+            t_run = time.perf_counter() - t1
+        same = ref is None or bool(np.array_equal(per, ref))
+        ref = per if ref is None else ref
+        est = t_run * full_s / sim_s
+        rows.append({"workers": w, "wall_s": t_run, "cluster_start_s": t_start,
+                     "cells_per_s": len(cells) / t_run, "real_time_factor": sim_s / t_run,
+                     "full_matrix_estimate_s": est, "identical": same})
+        print(f"workers {w} ({'this process' if w == 0 else 'local Dask cluster'}): "
+              f"{t_run:.2f} s wall (cluster start {t_start:.1f} s), "
+              f"{len(cells) / t_run:.3f} cells/s, {sim_s / t_run:.0f}x real time; full "
+              f"matrix estimate {est / 60:.1f} min (goal <= 10 min); identical to the "
+              f"first: {same}")
+    by = {r["workers"]: r["wall_s"] for r in rows}
+    eff = by[1] / (2 * by[2]) if 1 in by and 2 in by else None
+    if eff is not None:
+        print(f"1 -> 2 worker efficiency t1 / (2 t2) = {eff:.3f}")
+    if a.json:
+        with open(a.json, "w", encoding="utf-8") as fh:
+            json.dump({"cells": len(cells), "seeds": a.seeds, "duration_s": a.duration_s,
+                       "transient_s": a.transient_s, "runs": rows,
+                       "efficiency_1_to_2": eff}, fh, indent=2)
+
+
+if __name__ == "__main__":
+    main()
