@@ -57,6 +57,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..waves.spectra import WaveSpectrum
 
 __all__ = ["SPACINGS", "PhasorSum", "SeaComponents", "discretise_sea", "excitation_per_metre",
+           "excitation_table",
            "irregular_ship_motion", "irregular_wave_forces", "variance_outside"]
 
 SPACINGS: tuple[str, str] = ("equal_spacing", "equal_energy")
@@ -371,19 +372,56 @@ def _in_range(sea: SeaComponents, hydro: ShipHydrodynamics) -> SeaComponents:
     return sea.select(keep)
 
 
-def excitation_per_metre(hydro: ShipHydrodynamics, omega: float, heading: float) -> NDArray:
-    """Excitation per metre at one frequency and heading, using the mirror image."""
+def _mirrored(hydro: ShipHydrodynamics, heading: float) -> tuple[float, bool]:
+    """The data heading [deg] of ``heading`` and whether it is the port-starboard mirror
+    image; InputError when neither is inside the data."""
     h = heading % 360.0
     lo, hi = float(hydro.heading_deg[0]), float(hydro.heading_deg[-1])
     if lo - 1e-9 <= h <= hi + 1e-9:
-        return np.asarray(hydro.at(omega, h).excitation)
-    m = 360.0 - h
-    if lo - 1e-9 <= m <= hi + 1e-9:
-        x = np.array(hydro.at(omega, m).excitation)
-        x[1] = -x[1]  # port-starboard mirror image: roll moment changes sign
-        return x
+        return h, False
+    if lo - 1e-9 <= 360.0 - h <= hi + 1e-9:
+        return 360.0 - h, True
     raise InputError(f"wave_heading_deg = {heading:g} deg is out of range; valid range "
                      f"[{lo:g}, {hi:g}] deg or its mirror image (the hydrodynamic data)")
+
+
+def excitation_per_metre(hydro: ShipHydrodynamics, omega: float, heading: float) -> NDArray:
+    """Excitation per metre at one frequency and heading, using the mirror image."""
+    h, mirror = _mirrored(hydro, heading)
+    x = np.array(hydro.at(omega, h).excitation)
+    if mirror:
+        x[1] = -x[1]  # port-starboard mirror image: roll moment changes sign
+    return x
+
+
+def excitation_table(hydro: ShipHydrodynamics, omega: Any, heading: float) -> NDArray:
+    """:func:`excitation_per_metre` at every ``omega`` [rad/s] (one heading [deg]),
+    ``(n, 3)`` complex: the same interpolation arithmetic as
+    :meth:`~gimbalsym.hydro.coefficients.ShipHydrodynamics.at`, vectorised (equal bit
+    for bit), for the thousands of components of a long equal-spacing sea."""
+    from ..hydro.coefficients import _TOL, _weights
+    from ..validation import check_array
+
+    h, mirror = _mirrored(hydro, heading)
+    grid = hydro.omega
+    span = max(abs(float(grid[-1])), 1.0) * _TOL
+    v = check_array("omega", omega, "rad/s", lower=float(grid[0]) - span,
+                    upper=float(grid[-1]) + span, allow_empty=True)
+    j0, j1, wj = _weights("heading_deg", hydro.heading_deg, h, "deg")
+    F = hydro.excitation
+    if grid.size == 1:
+        i0 = i1 = np.zeros(v.size, dtype=int)
+        wi = np.zeros(v.size)
+    else:
+        i0 = np.clip(np.searchsorted(grid, v) - 1, 0, grid.size - 2)
+        i1 = i0 + 1
+        wi = np.clip((v - grid[i0]) / (grid[i1] - grid[i0]), 0.0, 1.0)
+    wi = wi[:, None]
+    x = ((1 - wi) * ((1 - wj) * F[i0, j0] + wj * F[i0, j1])
+         + wi * ((1 - wj) * F[i1, j0] + wj * F[i1, j1])).astype(complex)
+    if mirror:
+        x[:, 1] = -x[:, 1]  # port-starboard mirror image: roll moment changes sign
+    return x
 
 
 def irregular_wave_forces(hydro: ShipHydrodynamics, sea: SeaComponents, *,
@@ -391,8 +429,11 @@ def irregular_wave_forces(hydro: ShipHydrodynamics, sea: SeaComponents, *,
     """Channels ``F3`` [N], ``F4``, ``F5`` [N*m] of ``sea`` on the ship at ``heading_deg``."""
     h = check_number("wave_heading_deg", heading_deg, "deg")
     part = _in_range(sea, hydro)
-    X = np.array([excitation_per_metre(hydro, w, h - d) for w, d in zip(part.omega,
-                                                               part.direction_deg, strict=True)])
+    rel = h - np.asarray(part.direction_deg, dtype=float)
+    X = np.empty((part.omega.size, 3), dtype=complex)
+    for r in np.unique(rel):  # one heading per spreading direction
+        at = rel == r
+        X[at] = excitation_table(hydro, part.omega[at], float(r))
     return PhasorSum(channels=WAVE_FORCE_CHANNELS, phasors=(part.amplitude[:, None] * X).T,
                      omega=part.omega, phase=part.phase, period_s=sea.period_s,
                      units={"F3": "N", "F4": "N*m", "F5": "N*m"})

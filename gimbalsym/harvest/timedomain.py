@@ -38,6 +38,10 @@ __all__ = ["TimeDomainSettings", "cell_block", "cummins_parameters", "cummins_tr
            "harvest_memory", "sea_of_cell"]
 
 
+_TRANSFER_CHUNK = 1024
+"""Frequencies per batched solve of :func:`cummins_transfer`."""
+
+
 def _whole(name: str, value: float, dt: float) -> None:
     n = value / dt
     if abs(n - round(n)) > 1e-9 * max(1.0, n):
@@ -144,6 +148,7 @@ def cummins_transfer(model_name: str, memory: Any, *, omega: Sequence[float],
     """
     import casadi as ca
 
+    from ..excitation.irregular_waves import excitation_table
     from ..excitation.waves import WAVE_FORCE_CHANNELS
     from ..numeric.loader import load_model
     from ..simulation.cummins import cummins_model
@@ -161,10 +166,12 @@ def cummins_transfer(model_name: str, memory: Any, *, omega: Sequence[float],
     hydro = memory.hydrodynamics
     out = np.empty((w.size, h.size))
     eye = np.eye(model.n_x)
-    for i, wi in enumerate(w):
-        U = np.array([hydro.at(float(wi), float(hj)).excitation[col] for hj in h]).T
-        Z = np.vstack([np.linalg.solve(1j * wi * eye - A, B @ U), U])
-        out[i] = 0.25 * np.einsum("ih,ij,jh->h", Z.conj(), H, Z).real
+    for s in range(0, w.size, _TRANSFER_CHUNK):  # frequencies batched (bounded memory)
+        ws = w[s:s + _TRANSFER_CHUNK]
+        U = np.stack([excitation_table(hydro, ws, float(hj))[:, col] for hj in h], axis=2)
+        X = np.linalg.solve(1j * ws[:, None, None] * eye - A, B @ U)
+        Z = np.concatenate([X, U], axis=1)
+        out[s:s + ws.size] = 0.25 * np.einsum("wih,ij,wjh->wh", Z.conj(), H, Z).real
     for a in (w, h, out):
         a.setflags(write=False)
     return PowerTransfer(model_name=model.name, output="P_pto", omega=w, heading_deg=h,

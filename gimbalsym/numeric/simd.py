@@ -27,6 +27,7 @@ import os
 import tempfile
 import threading
 import warnings
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
@@ -40,6 +41,9 @@ from .compile import _usable_dir, cached_object, find_compiler
 
 __all__ = ["LANES", "SimdKernel", "SimdMap", "build_kernel", "build_map", "map_source",
            "print_function", "rk4_source"]
+
+Tabulated = Callable[[int, int, int], np.ndarray]
+"""``(run, s0, m) -> (m, n_inputs)``: a run's tabulated stage inputs of steps ``s0 ..``."""
 
 LANES = 4
 """Runs per SIMD group (AVX2: 4 doubles per vector register)."""
@@ -295,25 +299,34 @@ class SimdKernel:
     vector_math: bool = False
 
     def run(self, z0: np.ndarray, tgrid: np.ndarray, thetas: np.ndarray, P: np.ndarray,
-            n_threads: int = 1, tabulated: np.ndarray | None = None) -> np.ndarray:
+            n_threads: int = 1, tabulated: np.ndarray | Tabulated | None = None,
+            keep: np.ndarray | None = None) -> np.ndarray:
         """States ``(n_runs, n_steps, n_z)`` after each output step at ``tgrid`` [s].
 
         ``z0`` is ``(n_z, n_runs)``, ``thetas`` ``(n_theta, n_runs)``, ``P`` ``(n_p,
         n_runs)``; a kernel without grid takes ``tabulated`` ``(n_runs, n_steps,
-        n_inputs)`` (C-contiguous) instead of ``thetas``.  The runs are padded to whole
-        groups of :data:`LANES` (the last run repeated) and the groups shared by
-        ``n_threads`` threads (ctypes releases the GIL).
+        n_inputs)`` (C-contiguous) instead of ``thetas``, or a callable ``(run, s0, m)
+        -> (m, n_inputs)`` C-contiguous inputs of output steps ``s0 .. s0 + m - 1`` (made
+        per segment: long runs never hold all their inputs).  ``keep`` (sorted step
+        indices): only the states after those steps, ``(n_runs, keep.size, n_z)`` (the
+        others are never stored).  The runs are padded to whole groups of :data:`LANES`
+        (the last run repeated) and the groups shared by ``n_threads`` threads (ctypes
+        releases the GIL).
         """
         n_runs = z0.shape[1]
         n_groups = -(-n_runs // LANES)
         pad = np.minimum(np.arange(n_groups * LANES), n_runs - 1)
         tg = np.ascontiguousarray(tgrid, dtype=float)
         n_steps = tg.size
-        if tabulated is not None and (not tabulated.flags.c_contiguous
-                                      or tabulated.shape[:2] != (n_runs, n_steps)):
+        if isinstance(tabulated, np.ndarray) and (
+                not tabulated.flags.c_contiguous or tabulated.shape[:2] != (n_runs, n_steps)):
             raise ValueError(f"tabulated inputs must be C-contiguous (n_runs, n_steps, "
                              f"n_inputs) = ({n_runs}, {n_steps}, ...), got {tabulated.shape}")
-        out = np.empty((n_groups * LANES, n_steps, self.n_z))
+        kept = None if keep is None else np.asarray(keep, dtype=np.int64)
+        if kept is not None and (np.any(np.diff(kept) <= 0) or kept.size == 0
+                                 or kept[0] < 0 or kept[-1] >= n_steps):
+            raise ValueError(f"keep must be increasing step indices in [0, {n_steps})")
+        out = np.empty((n_groups * LANES, n_steps if kept is None else kept.size, self.n_z))
         fn = ctypes.CDLL(str(self.path)).gimbalsym_simd_run
         fn.restype = ctypes.c_int
         ptr = ctypes.POINTER(ctypes.c_double)
@@ -322,7 +335,16 @@ class SimdKernel:
             return np.ascontiguousarray(a[:, pad[g * LANES:(g + 1) * LANES]], dtype=float)
 
         stop = threading.Event()
-        rows = out.reshape(n_groups * LANES, n_steps * self.n_z)
+        rows = out.reshape(n_groups * LANES, -1)
+
+        def inputs(r: int, s0: int, m: int) -> np.ndarray:
+            if isinstance(tabulated, np.ndarray):
+                return tabulated[r, s0]
+            a = tabulated(int(r), s0, m)
+            if not a.flags.c_contiguous or a.shape[0] != m:
+                raise ValueError(f"tabulated({r}, {s0}, {m}) must be C-contiguous (m, "
+                                 f"n_inputs), got {a.shape}")
+            return a
 
         def group(g: int) -> None:
             th, p, z = soa(thetas, g), soa(P, g), soa(z0, g)
@@ -330,18 +352,29 @@ class SimdKernel:
                 th = np.zeros(LANES)
             lanes = pad[g * LANES:(g + 1) * LANES]
             row = g * LANES
+            seg = None if kept is None else np.empty((LANES, SEGMENT_STEPS, self.n_z))
             for s0 in range(0, n_steps, SEGMENT_STEPS):
                 if stop.is_set():
                     return
                 m = min(SEGMENT_STEPS, n_steps - s0)
-                utab = (ctypes.c_void_p * LANES)(*[
-                    tabulated[r, s0].ctypes.data if tabulated is not None else None
-                    for r in lanes])
+                made: dict[int, np.ndarray] = {}
+                for r in lanes if tabulated is not None else ():  # pad lanes: made once
+                    if int(r) not in made:
+                        made[int(r)] = inputs(r, s0, m)
+                held = [made[int(r)] for r in lanes] if made else []
+                utab = (ctypes.c_void_p * LANES)(*[a.ctypes.data for a in held]
+                                                 if held else [None] * LANES)
+                dest, stride = ((rows[row, s0 * self.n_z:], n_steps * self.n_z)
+                                if seg is None else (seg, SEGMENT_STEPS * self.n_z))
                 fn(ctypes.c_long(m), tg[s0:].ctypes.data_as(ptr), th.ctypes.data_as(ptr),
                    utab, p.ctypes.data_as(ptr), z.ctypes.data_as(ptr),
-                   rows[row, s0 * self.n_z:].ctypes.data_as(ptr),
-                   ctypes.c_long(n_steps * self.n_z))
-                z = np.ascontiguousarray(out[row:row + LANES, s0 + m - 1, :].T)
+                   dest.ctypes.data_as(ptr), ctypes.c_long(stride))
+                if seg is None:
+                    z = np.ascontiguousarray(out[row:row + LANES, s0 + m - 1, :].T)
+                    continue
+                at = (kept >= s0) & (kept < s0 + m)
+                out[row:row + LANES, at] = seg[:, kept[at] - s0]
+                z = np.ascontiguousarray(seg[:, m - 1, :].T)
 
         with ThreadPoolExecutor(max(1, min(int(n_threads), n_groups))) as pool:
             jobs = [pool.submit(group, g) for g in range(n_groups)]

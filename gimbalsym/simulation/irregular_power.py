@@ -20,14 +20,15 @@ from scipy import stats
 
 from ..errors import InputError
 from ..validation import check_integer, check_number
-from .sampled_rk4 import simulate_tabulated
+from .sampled_rk4 import tabulated_states
 from .system import System
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..hydro.coefficients import ShipHydrodynamics
     from ..waves.spectra import WaveSpectrum
 
-__all__ = ["MeanPower", "confidence_interval", "mean_harvested_power"]
+__all__ = ["MeanPower", "confidence_interval", "mean_harvested_power", "seed_excitations",
+           "window_powers"]
 
 
 @dataclass(frozen=True)
@@ -90,8 +91,6 @@ def mean_harvested_power(system: System, hydro: ShipHydrodynamics, spectrum: Wav
     ``sum_k a_k^2 P_1(w_k)`` for every seed (the transient runs on the same periodic
     forces; ``transient`` and ``duration`` should be whole multiples of ``dt``).
     """
-    from ..excitation.irregular_waves import discretise_sea, irregular_wave_forces
-
     if not system.energy:
         raise InputError("mean_harvested_power needs a System with energy=True (the PTO "
                          "energy is integrated with the state)")
@@ -106,17 +105,49 @@ def mean_harvested_power(system: System, hydro: ShipHydrodynamics, spectrum: Wav
             raise InputError("one_period sets domega = 2 pi / duration; do not give domega")
         sea_options = dict(sea_options, domega=2.0 * math.pi / T)
     span = T if one_period else T + skip
+    exc = seed_excitations(hydro, spectrum, heading_deg=heading_deg, seeds=seeds, span=span,
+                           **sea_options)
+    per = window_powers(system, exc, duration=T, transient=skip, dt=dt, substeps=substeps,
+                        parameters=parameters)
+    mean, half = confidence_interval(per, level=level)
+    per.setflags(write=False)
+    return MeanPower(per, seeds, mean, half, float(level), T)
+
+
+def seed_excitations(hydro: ShipHydrodynamics, spectrum: WaveSpectrum, *,
+                     heading_deg: float, seeds: Sequence[int], span: float,
+                     **sea_options: Any) -> list[Any]:
+    """The wave forces of each seed's sea of ``spectrum`` (discretised for ``span`` [s]):
+    :func:`~gimbalsym.excitation.irregular_waves.irregular_wave_forces`, its warnings
+    given once (not once per seed)."""
+    from ..excitation.irregular_waves import discretise_sea, irregular_wave_forces
+
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         exc = [irregular_wave_forces(hydro, discretise_sea(spectrum, seed=s, duration=span,
                                                            **sea_options),
                                      heading_deg=heading_deg) for s in seeds]
     for msg, cat in {str(w.message): w.category for w in caught}.items():
-        warnings.warn(msg, cat, stacklevel=2)  # once, not once per seed
-    sims = simulate_tabulated(system, exc, duration=T + skip, dt=dt, substeps=substeps,
-                              parameters=parameters)
-    k = int(round(skip / dt))
-    per = np.array([(s.work["W_pto"][-1] - s.work["W_pto"][k]) / T for s in sims])
-    mean, half = confidence_interval(per, level=level)
-    per.setflags(write=False)
-    return MeanPower(per, seeds, mean, half, float(level), T)
+        warnings.warn(msg, cat, stacklevel=3)
+    return exc
+
+
+def window_powers(system: System, excitations: Sequence[Any], *, duration: float,
+                  transient: float, dt: float, substeps: int, parameters: Any = None
+                  ) -> NDArray[np.float64]:
+    """Time-mean PTO power [W] of each run over ``duration`` [s] after ``transient`` [s].
+
+    The PTO energy integrated with the state (``system.energy``) at the end of the
+    transient and of the run (:func:`~.sampled_rk4.tabulated_states`: only those two
+    states are kept), divided by ``duration``.  All runs are one batch (SIMD groups of
+    runs of any seeds or sea states).
+    """
+    from .steps import _n_steps
+    from .system import QUADRATURES
+
+    k = int(round(transient / dt))
+    n = _n_steps(duration + transient, dt)
+    w = system.n_x + QUADRATURES.index("W_pto")
+    z = tabulated_states(system, excitations, duration=duration + transient, dt=dt,
+                         substeps=substeps, parameters=parameters, keep=[k, n])
+    return np.asarray((z[:, -1, w] - z[:, 0, w]) / duration, dtype=float)

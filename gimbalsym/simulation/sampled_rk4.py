@@ -16,7 +16,7 @@ from collections.abc import Sequence
 import casadi as ca
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, IntegrationError
 from ..excitation import Excitation
 from ..numeric.simd import LANES as SIMD_LANES
 from ..validation import check_integer
@@ -26,7 +26,7 @@ from .steps import _n_steps, _positive, _raise_if_nonfinite, check_step
 from .system import System
 from .trajectory import Simulation
 
-__all__ = ["simulate_tabulated"]
+__all__ = ["simulate_tabulated", "tabulated_states"]
 
 _CACHE: dict = {}
 
@@ -171,3 +171,79 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
                                 "vectorised": bool(vectorised),
                                 "simd_kernel": kernel is not None}))
     return sims
+
+
+def _segment_inputs(excs: Sequence[Excitation], dt: float, substeps: int, n_steps: int):
+    """``(run, s0, m) -> (m, n_inputs)``: the stage inputs of one segment of a run (the
+    layout of :func:`_stage_inputs`), from the run's FFT grid, made when the run's first
+    segment is asked for and dropped after its last: a long run's inputs are never held
+    whole for more than the runs in flight."""
+    h = dt / substeps
+    n_k = 2 * substeps + 1
+    grids: dict[int, np.ndarray] = {}
+
+    def inputs(r: int, s0: int, m: int) -> np.ndarray:
+        exc = excs[r]
+        if not hasattr(exc, "values_on_grid"):
+            ts = (s0 + np.arange(m))[:, None] * dt + np.arange(n_k)[None, :] * 0.5 * h
+            return np.ascontiguousarray(exc.values(ts.ravel()).reshape(m, -1))
+        grid = grids.get(r)
+        if grid is None:
+            grid = grids[r] = exc.values_on_grid(0.0, 0.5 * h, 2 * substeps * n_steps + 1)
+        idx = (s0 + np.arange(m))[:, None] * (2 * substeps) + np.arange(n_k)[None, :]
+        if s0 + m >= n_steps:
+            del grids[r]
+        return np.ascontiguousarray(grid[idx].reshape(m, -1))
+
+    return inputs
+
+
+def tabulated_states(system: System, excitations: Sequence[Excitation], *,
+                     duration: float, dt: float, substeps: int, parameters=None,
+                     keep: Sequence[int]) -> np.ndarray:
+    """States ``(n_runs, len(keep), n_z)`` of :func:`simulate_tabulated` runs after the
+    output steps ``keep`` (0 = the initial state, at rest), and no others.
+
+    The long-run form for time means of integrated quantities (e.g. the PTO energy at
+    the end of the transient and of the run): with at least
+    :data:`~..numeric.simd.LANES` runs and a compiler, the runs go through the SIMD
+    kernel in groups (same numbers as ``simulate_tabulated``'s vectorised path, whatever
+    the runs' grouping: the lanes are independent) with their inputs made per segment and
+    only the kept states stored; otherwise ``simulate_tabulated``.  A run that becomes
+    non-finite is re-run by ``simulate_tabulated`` for its diagnosis
+    (:class:`~gimbalsym.errors.IntegrationError`).
+    """
+    excs = list(excitations)
+    if not excs:
+        raise InputError("tabulated_states needs at least one excitation")
+    n_steps = _n_steps(_positive("duration", duration, "s"), check_step(dt, excs))
+    k = np.asarray(keep, dtype=np.int64)
+    if k.size == 0 or np.any(np.diff(k) <= 0) or k[0] < 0 or k[-1] > n_steps:
+        raise InputError(f"keep = {list(keep)!r}: give increasing output steps in "
+                         f"[0, {n_steps}]")
+    kw = {"duration": duration, "dt": dt, "substeps": substeps, "parameters": parameters}
+    if len(excs) < SIMD_LANES:
+        return np.stack([s.z[k] for s in simulate_tabulated(system, excs, **kw)])
+    for e in excs:
+        system.check_excitation(e)
+    dt = check_step(dt, excs)
+    substeps = check_integer("substeps", substeps, lower=1)
+    kernel = _simd_kernel(system, None, dt, substeps, (), True)
+    if kernel is None:
+        return np.stack([s.z[k] for s in simulate_tabulated(system, excs, **kw)])
+    P = _parameter_matrix(system, parameters, len(excs))
+    z0 = system.initial_state(None)
+    out = np.empty((len(excs), k.size, system.n_z))
+    out[:, k == 0] = z0
+    later = k[k > 0] - 1
+    if later.size:
+        out[:, k > 0] = kernel.run(np.tile(z0[:, None], (1, len(excs))), np.zeros(n_steps),
+                                   np.zeros((0, len(excs))), P,
+                                   tabulated=_segment_inputs(excs, dt, substeps, n_steps),
+                                   keep=later)
+    bad = ~np.all(np.isfinite(out), axis=(1, 2))
+    for r in np.flatnonzero(bad):
+        simulate_tabulated(system, [excs[r]], **(kw | {"parameters": P[:, r]}))
+        raise IntegrationError(f"tabulated RK4 run {r}: {system.name} became non-finite "
+                               "in the SIMD kernel (not in the scalar re-run)")
+    return out
