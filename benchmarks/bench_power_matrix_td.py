@@ -14,10 +14,14 @@ separately), cells/s, and the 1 -> 2 worker efficiency ``t1 / (2 t2)``; the resu
 all worker counts are checked to be identical bit for bit.
 
 A quick subset (``--cells N``: N cells spread over the grid, ``--duration-s``) gives
-an estimate of the full matrix, scaled by cells and simulated time (printed).  The
-machine is shared: absolute times are pessimistic; read the ratios.
+an estimate of the full matrix, scaled by cells and simulated time (printed; at least 32
+cells so that 5 seeds are grouped 4 cells per part as in the full matrix).
+``--baseline-src DIR`` runs the same job first from another source tree (e.g. ``git
+archive`` of the previous commit, with its own ``GIMBALSYM_CACHE_DIR``) in a
+subprocess, worker count by worker count, and prints the ratios.  The machine is
+shared: absolute times are pessimistic; read the ratios.
 
-    python benchmarks/bench_power_matrix_td.py --cells 8 --duration-s 600   # estimate
+    python benchmarks/bench_power_matrix_td.py --cells 32 --duration-s 300  # estimate
     python benchmarks/bench_power_matrix_td.py                              # the full job
 """
 
@@ -25,6 +29,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import subprocess
+import sys
+import tempfile
 import time
 import warnings
 
@@ -83,7 +91,14 @@ def main() -> None:
     ap.add_argument("--workers", type=int, nargs="+", default=[1, 2],
                     help="worker counts of the local Dask cluster (0: this process)")
     ap.add_argument("--json", default=None, metavar="FILE")
+    ap.add_argument("--baseline-src", default=None, metavar="DIR",
+                    help="also run the job from this source tree (subprocess), side by side")
+    ap.add_argument("--baseline-cache", default=None, metavar="DIR",
+                    help="GIMBALSYM_CACHE_DIR of the baseline (default: a temporary one)")
     a = ap.parse_args()
+    if a.baseline_src:
+        _side_by_side(a)
+        return
     cells = _subset(a.cells)
     hydro = default_hydrodynamics(omega_min=1.0, omega_max=25.0, n_omega=97)
     t0 = time.perf_counter()
@@ -129,6 +144,28 @@ def main() -> None:
             json.dump({"cells": len(cells), "seeds": a.seeds, "duration_s": a.duration_s,
                        "transient_s": a.transient_s, "runs": rows,
                        "efficiency_1_to_2": eff}, fh, indent=2)
+
+
+def _side_by_side(a: argparse.Namespace) -> None:
+    """The job from ``--baseline-src`` and from this tree, alternating per worker count."""
+    common = ["--cells", str(a.cells), "--duration-s", str(a.duration_s), "--transient-s",
+              str(a.transient_s), "--seeds", str(a.seeds)]
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    with tempfile.TemporaryDirectory() as tmp:
+        cache = a.baseline_cache or os.path.join(tmp, "cache")
+        wall = {}
+        for w in a.workers:
+            for label, src, env in (("baseline", a.baseline_src, {"GIMBALSYM_CACHE_DIR": cache}),
+                                    ("this tree", here, {})):
+                out = os.path.join(tmp, f"{label[0]}{w}.json")
+                subprocess.run([sys.executable, os.path.abspath(__file__), *common,
+                                "--workers", str(w), "--json", out], check=True,
+                               env=os.environ | env | {"PYTHONPATH": src})
+                with open(out, encoding="utf-8") as fh:
+                    wall[label, w] = json.load(fh)["runs"][0]["wall_s"]
+            print(f"== workers {w}: baseline {wall['baseline', w]:.2f} s, this tree "
+                  f"{wall['this tree', w]:.2f} s, speed-up "
+                  f"{wall['baseline', w] / wall['this tree', w]:.2f}x", flush=True)
 
 
 if __name__ == "__main__":

@@ -1,9 +1,10 @@
 """The nonlinear (Cummins, time-domain) power matrix beside the linear one.
 
-Every (H_s, period) cell is one resumable part (:func:`~.timedomain.cell_block`: all
-seeds of the cell), run through :func:`~gimbalsym.simulation.executor.run_parts` here or
-on a Dask cluster; the parts are keyed by everything that determines them (model content
-hash, the hydrodynamic data's checksum, the realised memory, the cell, the settings,
+The (H_s, period) cells are resumable parts (:func:`~.timedomain.cells_block`: all
+seeds of :func:`cells_per_part` cells, so that their runs fill whole SIMD groups), run
+through :func:`~gimbalsym.simulation.executor.run_parts` here or on a Dask cluster; the
+parts are keyed by everything that determines them (model content hash, the
+hydrodynamic data's checksum, the realised memory, the cells, the settings,
 parameters, versions).  The result holds, on ``hs`` [m] x ``period`` [s]:
 
 * ``power_per_seed`` [W] (``seed`` too) and its mean ``power_time_domain`` [W] with the
@@ -26,6 +27,7 @@ fits the data within :data:`~gimbalsym.hydro.memory.FIT_TRUST` (:func:`memory_tr
 from __future__ import annotations
 
 import hashlib
+import math
 import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict
@@ -48,7 +50,7 @@ from .matrix import (
 from .sweep import hydro_checksum
 from .timedomain import (
     TimeDomainSettings,
-    cell_block,
+    cells_block,
     cummins_parameters,
     cummins_transfer,
     harvest_memory,
@@ -56,12 +58,28 @@ from .timedomain import (
 )
 from .transfer import DEFAULT_PTO, SHIP_MODELS, power_transfer
 
-__all__ = ["PART_FORMAT", "compare_irregular", "memory_checksum", "memory_trust",
-           "realised_cell_power", "time_domain_attrs", "time_domain_cells",
+__all__ = ["MIN_PARTS", "PART_FORMAT", "cells_per_part", "compare_irregular",
+           "memory_checksum", "memory_trust", "realised_cell_power", "time_domain_attrs",
+           "time_domain_cells",
            "time_domain_matrix", "time_domain_variables"]
 
-PART_FORMAT = 2
+PART_FORMAT = 3
 """Layout version of the time-domain cell parts (part of the resume key)."""
+
+MIN_PARTS = 8
+"""Cells are grouped into parts only while at least this many parts remain (a small
+matrix keeps one cell per part: resumable cell by cell, spread over a cluster)."""
+
+
+def cells_per_part(n_cells: int, n_seeds: int) -> int:
+    """Cells per part: the fewest whose runs fill whole SIMD groups of
+    :data:`~gimbalsym.numeric.simd.LANES` (5 seeds: 4 cells = 20 runs = 5 full groups,
+    instead of 4 + 1 runs in 2 groups per cell), or 1 when that would leave fewer than
+    :data:`MIN_PARTS` parts."""
+    from ..numeric.simd import LANES
+
+    g = LANES // math.gcd(int(n_seeds), LANES)
+    return g if n_cells >= MIN_PARTS * g else 1
 
 
 def memory_checksum(memory: Any) -> str:
@@ -104,8 +122,8 @@ def time_domain_cells(model_name: str, hydrodynamics: Any, *,
     """Per-seed mean PTO power [W] of ``(H_s [m], period [s], heading [deg])`` cells.
 
     The one path of every time-domain harvest (:func:`time_domain_matrix`, the sea-area
-    harvest of :mod:`.nonlinear_area`): each cell (all its seeds) is one resumable part
-    of :func:`~gimbalsym.simulation.executor.run_parts`; arguments as
+    harvest of :mod:`.nonlinear_area`): all seeds of :func:`cells_per_part` cells are
+    one resumable part of :func:`~gimbalsym.simulation.executor.run_parts`; arguments as
     :func:`time_domain_matrix`.  Warns (:class:`SpectrumRangeWarning`) when more than 1 %
     of a cell's wave variance lies outside the data.
 
@@ -147,14 +165,15 @@ def time_domain_cells(model_name: str, hydrodynamics: Any, *,
                          "hydrodynamics; give the memory of the same data")
     pv = dict(DEFAULT_PTO) | {k: float(v) for k, v in (parameters or {}).items()}
     cummins_parameters(cummins_model(load_model(model), mem), pv, settings.coulomb)  # check
-    tasks = [Task(f"cell{k:05d}", cell_block, (model, mem, a, b, h, settings, pv, kind, spec))
-             for k, (a, b, h) in enumerate(cells)]
+    g = cells_per_part(len(cells), len(settings.seeds))
+    tasks = [Task(f"cells{k:05d}-{min(k + g, len(cells)) - 1:05d}", cells_block,
+                  (model, mem, tuple(cells[k:k + g]), settings, pv, kind, spec))
+             for k in range(0, len(cells), g)]
     store = PartStore.prepared(result, _record(model, mem, cells, settings, pv, kind, spec))
     run = run_parts(tasks, store=store, settings=executor, progress=progress,
                     desc=f"time-domain cells {model}", on_part=on_part)
-    per = np.array([run.blocks[t.name]["power_per_seed"].values[0, 0] for t in tasks])
-    outside = np.array([float(run.blocks[t.name]["variance_outside"].values[0, 0])
-                        for t in tasks])
+    per = np.concatenate([run.blocks[t.name]["power_per_seed"].values for t in tasks])
+    outside = np.concatenate([run.blocks[t.name]["variance_outside"].values for t in tasks])
     if outside.max() > _OUTSIDE_WARN:
         warnings.warn(f"up to {100 * outside.max():.1f} % of the wave variance lies outside "
                       f"the hydrodynamic data range {hydrodynamics.omega[0]:g}-"

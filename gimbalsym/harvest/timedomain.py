@@ -34,7 +34,7 @@ from ..errors import InputError
 from ..validation import check_integer, collect
 from .transfer import DEFAULT_PTO, PowerTransfer
 
-__all__ = ["TimeDomainSettings", "cell_block", "cummins_parameters", "cummins_transfer",
+__all__ = ["TimeDomainSettings", "cells_block", "cummins_parameters", "cummins_transfer",
            "harvest_memory", "sea_of_cell"]
 
 
@@ -143,7 +143,7 @@ def cummins_transfer(model_name: str, memory: Any, *, omega: Sequence[float],
                      ) -> PowerTransfer:
     """Linear ``P_1`` [W/m^2] of the Cummins model (memory states included) about rest.
 
-    The linear counterpart of :func:`cell_block` on the same (realised) ship: the
+    The linear counterpart of :func:`cells_block` on the same (realised) ship: the
     Coulomb torques are dropped; excitation per metre from the memory's data.
     """
     import casadi as ca
@@ -178,44 +178,58 @@ def cummins_transfer(model_name: str, memory: Any, *, omega: Sequence[float],
                          power=out)
 
 
-def cell_block(model_name: str, memory: Any, hs: float, period: float, heading_deg: float,
-               settings: TimeDomainSettings, parameters: Mapping[str, float],
-               period_kind: str, spectrum: str) -> Any:
-    """Per-seed mean PTO power [W] of one (H_s, period) cell as an xarray Dataset.
+def cells_block(model_name: str, memory: Any,
+                cells: Sequence[tuple[float, float, float]], settings: TimeDomainSettings,
+                parameters: Mapping[str, float], period_kind: str, spectrum: str) -> Any:
+    """Per-seed mean PTO power [W] of ``(H_s [m], period [s], heading [deg])`` cells as an
+    xarray Dataset on ``cell`` x ``seed``.
 
     A top-level function of picklable arguments (one part of
-    :func:`~gimbalsym.harvest.nonlinear_matrix.time_domain_matrix`; runs on Dask
-    workers too).  A sea with no variance inside the data's frequency range drives no
-    forces: its power is 0 W (``variance_outside`` = 1; the caller warns).
+    :func:`~gimbalsym.harvest.nonlinear_matrix.time_domain_cells`; runs on Dask workers
+    too).  The runs of all the cells' seeds are one batch
+    (:func:`~gimbalsym.simulation.irregular_power.window_powers`: SIMD groups of
+    :data:`~gimbalsym.numeric.simd.LANES` runs across cells, each run's numbers
+    independent of its group).  A sea with no variance inside the data's frequency range
+    drives no forces: its power is 0 W (``variance_outside`` = 1; the caller warns).
     """
     import xarray as xr
 
     from ..excitation.irregular_waves import variance_outside
     from ..numeric.loader import load_model
     from ..simulation.cummins import WAVE_INPUTS, cummins_model
-    from ..simulation.irregular_power import mean_harvested_power
+    from ..simulation.irregular_power import seed_excitations, window_powers
     from ..simulation.system import System
     from .matrix import sea_state_density
 
-    _, spec = sea_state_density(np.ones(1), hs, period, period_kind=period_kind,
-                                spectrum=spectrum)
     hydro = memory.hydrodynamics
-    outside = variance_outside(sea_of_cell(spec, settings.duration_s), hydro)
-    per = np.zeros(len(settings.seeds))
-    if outside < 1.0:
+    n_seeds = len(settings.seeds)
+    outside = np.zeros(len(cells))
+    excs: list[Any] = []
+    driven: list[int] = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the caller warns from variance_outside
+        for c, (hs, period, heading) in enumerate(cells):
+            _, spec = sea_state_density(np.ones(1), hs, period, period_kind=period_kind,
+                                        spectrum=spectrum)
+            outside[c] = variance_outside(sea_of_cell(spec, settings.duration_s), hydro)
+            if outside[c] < 1.0:
+                driven.append(c)
+                excs += seed_excitations(hydro, spec, heading_deg=heading,
+                                         seeds=settings.seeds, span=settings.duration_s,
+                                         domega=2.0 * math.pi / settings.duration_s)
+    per = np.zeros((len(cells), n_seeds))
+    if driven:
         model = cummins_model(load_model(model_name), memory)
         system = System(model, channels=WAVE_INPUTS, energy=True)
         p = system.parameter_vector(cummins_parameters(model, parameters, settings.coulomb))
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # the caller warns from variance_outside
-            run = mean_harvested_power(
-                system, hydro, spec, heading_deg=heading_deg, seeds=settings.seeds,
-                duration=settings.duration_s, transient=settings.transient_s,
-                dt=settings.dt_s, substeps=settings.substeps, parameters=p,
-                level=settings.level, one_period=True)
-        per = np.asarray(run.per_seed, dtype=float)
+        per[driven] = window_powers(system, excs, duration=settings.duration_s,
+                                    transient=settings.transient_s, dt=settings.dt_s,
+                                    substeps=settings.substeps,
+                                    parameters=p).reshape(len(driven), n_seeds)
     return xr.Dataset(
-        {"power_per_seed": (("hs", "period", "seed"), per[None, None, :], {"units": "W"}),
-         "variance_outside": (("hs", "period"), np.array([[outside]]), {"units": "-"})},
-        coords={"hs": ("hs", [float(hs)]), "period": ("period", [float(period)]),
+        {"power_per_seed": (("cell", "seed"), per, {"units": "W"}),
+         "variance_outside": (("cell",), outside, {"units": "-"})},
+        coords={"hs": ("cell", [float(c[0]) for c in cells]),
+                "period": ("cell", [float(c[1]) for c in cells]),
+                "heading": ("cell", [float(c[2]) for c in cells]),
                 "seed": ("seed", np.array(settings.seeds, dtype=np.int64))})
