@@ -32,6 +32,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..hydro.memory import RadiationMemory
+from ..hydro.modal_form import modal_matrices
 from ..numeric.model import ModelMetadata, NumericModel
 from ..specs import SignalSpec
 
@@ -129,7 +130,7 @@ def cummins_model(base: NumericModel, memory: RadiationMemory) -> CumminsModel:
                    notes=tuple(m.metadata.notes) + (
                        "Cummins form: a_ij = A-infinity, b_ij = viscous only; radiation "
                        "memory states in the state vector.",))
-    ar, br, cr = memory.matrices()
+    ar, br, cr = modal_matrices(memory)  # same transfer function, fewer operations
     n, nr = m.n_q, memory.order
     x = ca.SX.sym("x", 2 * n + nr)
     u = ca.SX.sym("u", m.n_u)
