@@ -116,3 +116,25 @@ def test_harmonic_inputs_numeric_symbolic_and_mapped(dp):
     np.testing.assert_allclose(mapped[:3], u[:3], atol=1e-15)
     with pytest.raises(InputError, match="driven by no excitation channel"):
         harmonic_inputs(dp, 0.3, ZeroExcitation(channels=("F3",)))
+
+
+def test_settled_trajectory_lands_on_the_stable_orbit():
+    """Periods from rest land (to the decay left) on periodic_orbit's stable orbit."""
+    from gimbalsym.errors import InputError
+    from gimbalsym.excitation import HarmonicExcitation
+    from gimbalsym.linear.floquet import settled_trajectory
+    from gimbalsym.numeric.loader import load_model
+
+    m = load_model("driven_pendulum")
+    ex = HarmonicExcitation(frequency_hz=0.9, amplitude=0.01, heading_deg=0.0)
+    p = m.parameter_vector({})
+    orb = periodic_orbit(m, p, excitation=ex, transient_periods=20)
+    t, x = settled_trajectory(m, p, excitation=ex, periods=1000)  # multipliers 0.985
+    assert t.shape == (201,) and x.shape == (201, m.n_x)
+    assert t[0] == 0.0 and t[-1] == pytest.approx(1 / 0.9)
+    scale = np.abs(orb.x).max()
+    assert np.abs(x - orb.x).max() < 1e-3 * scale
+    t0, x0 = settled_trajectory(m, p, excitation=ex, periods=0)
+    assert np.array_equal(x0[0], np.zeros(m.n_x))  # from rest
+    with pytest.raises(InputError, match="periods"):
+        settled_trajectory(m, p, excitation=ex, periods=-1)

@@ -311,3 +311,43 @@ def periodic_orbit(
         t=t, x=xs, converged=bool(converged), residual=res, newton_iterations=int(it),
         parameters=p,
     )
+
+
+def settled_trajectory(model: NumericModel, parameters: np.ndarray, *,
+                       excitation: Excitation, periods: int, rtol: float = 1e-7,
+                       atol: float = 1e-9, n_grid: int = 200
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """One period of the motion after ``periods`` periods from rest, without Newton.
+
+    The state a real harvester settles on (approximately, when ``periods`` exceeds the
+    decay time): a cheap start for a Newton solve elsewhere, e.g. on the collocation
+    equations, where :func:`periodic_orbit`'s shooting Newton (one sensitivity period
+    per iteration) would cost several times more.
+
+    Parameters
+    ----------
+    model
+        A model whose inputs the excitation drives.
+    parameters
+        Full parameter vector.
+    excitation
+        The periodic excitation.
+    periods
+        Periods integrated from rest first (>= 0).
+    rtol, atol, n_grid
+        CVODES tolerances and samples of the returned period.
+
+    Returns
+    -------
+    t, x
+        Times [s] of the ``n_grid + 1`` samples from 0 to the period and the states
+        there, shape ``(n_grid + 1, n_x)``.
+    """
+    periods = check_integer("periods", periods, lower=0)
+    p = np.asarray(parameters, dtype=float).ravel()
+    _, step, traj = _flow(model, excitation, (), float(rtol), float(atol), int(n_grid))
+    x = np.zeros(model.n_x)
+    for _ in range(periods):
+        x = np.asarray(step(x, p)[0]).ravel()
+    t = np.linspace(0.0, _periodic(excitation), n_grid + 1)
+    return t, np.vstack([x, np.asarray(traj(x, p)).T])

@@ -221,8 +221,12 @@ class _Context:
                 d[i] = vals[lost[-1]]
                 guess = initial_point(tr, scs, d, problem.fixed_for(scs), max_angle_deg=None)
                 rest = _continue(problem, d_opt, i, vals, lost[::-1], guess, pnlp, jac_g, ws)
-                if rest == lost[::-1]:  # the linear response is no start either: settle
-                    guess = _settled_start(problem, scs, d)
+                # the linear response is no start either: settle from rest - the
+                # settled motion itself first, its CVODES shooting orbit if need be
+                for newton in (False, True):
+                    if rest != lost[::-1]:
+                        break
+                    guess = _settled_start(problem, scs, d, newton=newton)
                     if guess is not None:
                         rest = _continue(problem, d_opt, i, vals, lost[::-1], guess, pnlp,
                                          jac_g, ws)
@@ -292,25 +296,31 @@ def _reach(problem: PTOProblem, d_opt: np.ndarray, i: int, v_from: float, v_to: 
     return _reach(problem, d_opt, i, mid, v_to, w_mid, pnlp, jac_g, depth - 1)
 
 
-def _settled_start(problem: PTOProblem, scenarios: Sequence[Any], design: np.ndarray
-                   ) -> np.ndarray | None:
-    """Decision vector from CVODES orbits reached from rest after 20 periods (the stable
-    orbit a real harvester settles on), sampled at the mesh points; ``None`` if any
-    shooting fails."""
-    from ..linear.floquet import periodic_orbit
+def _settled_start(problem: PTOProblem, scenarios: Sequence[Any], design: np.ndarray, *,
+                   newton: bool) -> np.ndarray | None:
+    """Decision vector from the motion reached from rest after 20 periods (the stable
+    orbit a real harvester settles on), sampled at the mesh points: that motion itself
+    (``newton=False``: 20 plain CVODES periods) or the periodic orbit its shooting Newton
+    converges to (several sensitivity periods more); ``None`` if that Newton fails."""
+    from ..linear.floquet import periodic_orbit, settled_trajectory
 
     tr = problem.transcription
     pvec = tr.parameter_vector(design, problem.fixed_for(scenarios))
     xs = []
     for sc in scenarios:
-        orb = periodic_orbit(problem.model, pvec, excitation=sc.excitation,
-                             transient_periods=20, rtol=1e-7, atol=1e-9, max_newton=8,
-                             tol=1e-6, raise_on_failure=False)
-        if not orb.converged:
-            return None
+        if newton:
+            orb = periodic_orbit(problem.model, pvec, excitation=sc.excitation,
+                                 transient_periods=20, rtol=1e-7, atol=1e-9, max_newton=8,
+                                 tol=1e-6, raise_on_failure=False)
+            if not orb.converged:
+                return None
+            t_s, x_s = orb.t, orb.x
+        else:
+            t_s, x_s = settled_trajectory(problem.model, pvec, excitation=sc.excitation,
+                                          periods=20)
         t = tr.times(sc)
-        X = np.array([np.interp(t, orb.t, orb.x[:, j], period=sc.period)
-                      for j in range(orb.x.shape[1])])
+        X = np.array([np.interp(t, t_s, x_s[:, j], period=sc.period)
+                      for j in range(x_s.shape[1])])
         xs.append(X.ravel(order="F"))
     return np.concatenate([design, np.zeros(tr.n_slack), *xs])
 
