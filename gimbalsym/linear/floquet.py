@@ -279,8 +279,10 @@ def periodic_orbit(
     res = np.inf
     it = 0
     eye = np.eye(model.n_x)
+    last = None  # mono at the current x (reused when Newton stops there)
     for it in range(1, max_newton + 1):  # noqa: B007
-        xf, J, _ = (np.asarray(v) for v in mono(x, p))
+        last = tuple(np.asarray(v) for v in mono(x, p))
+        xf, J, _ = last
         r = xf.ravel() - x
         res = float(np.abs(r).max())
         if res < tol:
@@ -290,7 +292,8 @@ def periodic_orbit(
         # Damp very large steps (far from the orbit).
         scale = min(1.0, 1.0 / max(np.abs(dx[: model.n_q]).max(), 1e-300))
         x = x + scale * dx
-    xf, J, qmean = (np.asarray(v) for v in mono(x, p))
+        last = None
+    xf, J, qmean = last if last is not None else (np.asarray(v) for v in mono(x, p))
     res = float(np.abs(xf.ravel() - x).max())
     converged = res < max(tol, 10 * tol)
     if not converged and raise_on_failure:
