@@ -58,9 +58,10 @@ _RUNNER = (
 )
 
 
-def _single_point_bench(repeats: int) -> list[tuple[str, float, float]]:
-    """Median wall and CPU time [s] of the single-point call: baseline and current,
-    interleaved, each in a fresh process, after one warm-up run each."""
+def _single_point_bench(repeats: int) -> list[tuple[str, float, float, float, float]]:
+    """Median wall and CPU time [s] of the single-point call, and the fastest and slowest
+    wall time [s]: baseline and current, interleaved, each in a fresh process, after one
+    warm-up run each."""
     import resource
     import subprocess
     import sys
@@ -96,7 +97,7 @@ def _single_point_bench(repeats: int) -> list[tuple[str, float, float]]:
                     times[name][0].append(wall)
                     times[name][1].append(r1.ru_utime - r0.ru_utime + r1.ru_stime
                                           - r0.ru_stime)
-    return [(name, statistics.median(w), statistics.median(c))
+    return [(name, statistics.median(w), statistics.median(c), min(w), max(w))
             for name, (w, c) in times.items()]
 
 
@@ -162,14 +163,16 @@ def main() -> None:
     single = _single_point_bench(max(5, args.repeats))
     base, cur = single[0], single[-1]
     if args.markdown:
-        print("| single-point optimise-pto | wall [s] | CPU [s] |\n|---|---|---|")
-        for name, wall, cpu in single:
-            print(f"| {name} | {wall:.2f} | {cpu:.2f} |")
-        print(f"| ratio baseline / current | {base[1] / cur[1]:.2f} | {base[2] / cur[2]:.2f} |")
+        print("| single-point optimise-pto | wall [s] (median) | CPU [s] | wall min-max [s] |\n"
+              "|---|---|---|---|")
+        for name, wall, cpu, lo, hi in single:
+            print(f"| {name} | {wall:.2f} | {cpu:.2f} | {lo:.2f}-{hi:.2f} |")
+        print(f"| ratio baseline / current | {base[1] / cur[1]:.2f} | {base[2] / cur[2]:.2f} | |")
     else:
-        print(f"{'single-point optimise-pto':35s} {'wall s':>8s} {'CPU s':>8s}")
-        for name, wall, cpu in single:
-            print(f"{name:35s} {wall:8.2f} {cpu:8.2f}")
+        print(f"{'single-point optimise-pto':35s} {'wall s':>8s} {'CPU s':>8s} "
+              f"{'wall min':>9s} {'wall max':>9s}")
+        for name, wall, cpu, lo, hi in single:
+            print(f"{name:35s} {wall:8.2f} {cpu:8.2f} {lo:9.2f} {hi:9.2f}")
         print(f"{'ratio baseline / current':35s} {base[1] / cur[1]:8.2f} {base[2] / cur[2]:8.2f}")
     if args.skip_nlp:
         return
