@@ -1,8 +1,10 @@
 """Benchmark: the issue's time-domain power matrix (100 sea states x 5 seeds x 3 h).
 
 What ``gimbalsym power-matrix --time-domain`` runs, with the command's defaults for
-everything the issue does not fix: ``ship_gimbal_2dof`` on the analytic hydrodynamics
-(:func:`gimbalsym.harvest.default_hydrodynamics`, 1-25 rad/s, 97 frequencies), heading
+everything the issue does not fix: ``ship_gimbal_2dof`` on the command's default
+hydrodynamics (``--hydro-source capytaine``: the Queen Mary model's cached BEM, 1-12 rad/s,
+97-point transfer grid, 0.5 rad/s BEM set, :mod:`gimbalsym.harvest.hydro_source`; or
+``analytic``: 1-25 rad/s, 97 frequencies, whose memory fit is untrusted), heading
 180 deg, Bretschneider seas, RK4 0.02 s x 2, no Coulomb friction, 20 s transient; the
 issue's grid: 10 H_s (0.01 ... 0.05 m) x 10 T_z (0.6 ... 2.0 s) model-scale cells, 5
 seeds, 3-hour averaging windows (10800 s), through the public
@@ -77,7 +79,8 @@ def _matrix(cells, hydro, memory, settings, executor):
 
 
 def main() -> None:
-    from gimbalsym.harvest import default_hydrodynamics
+    from gimbalsym.harvest.hydro_source import harvest_hydrodynamics, harvest_omega
+    from gimbalsym.harvest.nonlinear_matrix import memory_fit_error
     from gimbalsym.harvest.timedomain import TimeDomainSettings, harvest_memory
     from gimbalsym.simulation.executor import ExecutorSettings, session
 
@@ -93,6 +96,8 @@ def main() -> None:
     ap.add_argument("--json", default=None, metavar="FILE")
     ap.add_argument("--baseline-src", default=None, metavar="DIR",
                     help="also run the job from this source tree (subprocess), side by side")
+    ap.add_argument("--hydro-source", choices=("capytaine", "analytic"), default="capytaine",
+                    help="hydrodynamic data (default capytaine, the CLI's default)")
     ap.add_argument("--baseline-cache", default=None, metavar="DIR",
                     help="GIMBALSYM_CACHE_DIR of the baseline (default: a temporary one)")
     a = ap.parse_args()
@@ -100,7 +105,9 @@ def main() -> None:
         _side_by_side(a)
         return
     cells = _subset(a.cells)
-    hydro = default_hydrodynamics(omega_min=1.0, omega_max=25.0, n_omega=97)
+    omega = harvest_omega(a.hydro_source, omega_min=1.0, omega_max=None, n_omega=97)
+    hydro = harvest_hydrodynamics(a.hydro_source, ship="hms_queen_mary_model", omega=omega,
+                                  heading_deg=[180.0])
     t0 = time.perf_counter()
     memory = harvest_memory(hydro)
     t_memory = time.perf_counter() - t0
@@ -112,7 +119,8 @@ def main() -> None:
     t_warm = time.perf_counter() - t0
     sim_s = len(cells) * a.seeds * (a.duration_s + a.transient_s)
     full_s = 100 * 5 * (FULL_DURATION_S + a.transient_s)
-    print(f"ship_gimbal_2dof, analytic hydrodynamics (97 frequencies), heading 180 deg, "
+    print(f"ship_gimbal_2dof, {a.hydro_source} hydrodynamics ({hydro.omega.size} "
+          f"frequencies, memory fit error {memory_fit_error(memory):.1%}), heading 180 deg, "
           f"RK4 {settings.dt_s:g} s x {settings.substeps}; {len(cells)} cells x {a.seeds} "
           f"seeds x ({a.duration_s:g} + {a.transient_s:g}) s; memory order {memory.order} "
           f"({t_memory:.2f} s), warm-up {t_warm:.2f} s")
