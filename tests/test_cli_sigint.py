@@ -116,3 +116,43 @@ def test_sigint_during_simulate(tmp_path):
         assert code == 130 and lines[-1] == "gimbalsym simulate: interrupted", err
         assert all(ln.startswith("simulating 400 s") for ln in lines[:-1]), err  # status
         assert not out.exists() or list(out.iterdir()) == []
+
+
+def test_interrupt_swallowed_inside_a_call_still_ends_as_interrupted(monkeypatch, capsys):
+    """A Ctrl-C that a CasADi call swallowed, the command running to its end: exit 130."""
+    import argparse
+
+    import gimbalsym.cli as cli
+    from gimbalsym.cli import _interrupt
+
+    def handler(args):
+        _interrupt._requested = True  # as SIGINT recorded, its exception swallowed
+        return 0
+
+    def parser():
+        p = argparse.ArgumentParser(prog="gimbalsym")
+        sub = p.add_subparsers(dest="command")
+        sub.add_parser("models").set_defaults(handler=handler)
+        return p
+
+    monkeypatch.setattr(cli, "build_parser", parser)
+    assert cli.main(["models"]) == 130
+    assert capsys.readouterr().err.strip() == "gimbalsym models: interrupted"
+
+
+def test_a_late_ctrl_c_is_ignored_once_the_process_command_ended():
+    from gimbalsym.cli import _interrupt
+
+    before = signal.getsignal(signal.SIGINT)
+    try:
+        with _interrupt.handling(ignore_after=True):
+            assert signal.getsignal(signal.SIGINT) is _interrupt._handler
+        assert signal.getsignal(signal.SIGINT) == signal.SIG_IGN
+        with _interrupt.handling():  # in process (tests, notebooks): restored
+            pass
+        assert signal.getsignal(signal.SIGINT) == signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, before)
+    with _interrupt.handling():
+        pass
+    assert signal.getsignal(signal.SIGINT) is before

@@ -80,11 +80,19 @@ def main(argv: Sequence[str] | None = None) -> int:
     route_library_logs()  # before Capytaine's import could claim stdout for its logs
 
     prog = "gimbalsym"
-    with _interrupt.handling():  # from the first moment the CLI controls
+    # From the first moment the CLI controls; as a process (argv None), a Ctrl-C after the
+    # command has ended is ignored, so that it cannot turn its exit code into death by
+    # SIGINT during the interpreter's shutdown.
+    with _interrupt.handling(ignore_after=argv is None):
         try:
             args = build_parser().parse_args(argv)
             prog = f"gimbalsym {args.command}"
-            return int(args.handler(args) or 0)
+            code = int(args.handler(args) or 0)
+            if not _interrupt.requested():
+                return code
+            # Ctrl-C landed inside a CasADi call that swallowed it and the command ran to
+            # its end (its files are complete): still the interrupt the user asked for
+            raise KeyboardInterrupt
         except BrokenPipeError:  # stdout closed early (e.g. `| head`): nothing left to say
             import os
 

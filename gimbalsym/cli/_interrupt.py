@@ -43,8 +43,11 @@ def check(*_: Any) -> None:
 
 
 @contextmanager
-def handling() -> Iterator[None]:
-    """Install the SIGINT handler for the duration of a command (main thread only)."""
+def handling(*, ignore_after: bool = False) -> Iterator[None]:
+    """Install the SIGINT handler for the duration of a command (main thread only).
+
+    ``ignore_after``: ignore SIGINT afterwards instead of restoring the previous handler
+    (a process that is about to exit)."""
     global _requested
     _requested = False
     try:
@@ -64,4 +67,4 @@ def handling() -> Iterator[None]:
         yield
     finally:
         sys.unraisablehook = hook
-        signal.signal(signal.SIGINT, previous)
+        signal.signal(signal.SIGINT, signal.SIG_IGN if ignore_after else previous)
