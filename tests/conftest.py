@@ -73,3 +73,20 @@ def coarse_hydro(tmp_path_factory):
     cache.mkdir(exist_ok=True)
     return from_capytaine(get_ship("hms_queen_mary_model"), omega=COARSE_OMEGA,
                           heading_deg=list(COARSE_HEADINGS), panel_size=0.12, cache_dir=cache)
+
+
+@pytest.fixture
+def bem_runs(monkeypatch):
+    """The BEM problems ``bem._compute`` is asked to solve, in order (the real computation
+    still runs): a count of the runs a cache did not serve."""
+    from gimbalsym.hydro import bem
+
+    calls = []
+    real = bem._compute
+
+    def wrapper(problem, progress=None, executor=None):
+        calls.append(problem)
+        return real(problem, progress, executor)
+
+    monkeypatch.setattr(bem, "_compute", wrapper)
+    return calls

@@ -10,7 +10,6 @@ import xarray as xr
 
 from gimbalsym.cli import main
 from gimbalsym.harvest.hydro_source import BEM_DOMEGA, BEM_OMEGA_MAX, bem_omega, harvest_omega
-from gimbalsym.hydro import bem
 
 pytest.importorskip("capytaine")
 
@@ -51,18 +50,10 @@ def test_hydro_source_options_validate(capsys, argv, code, match):
 
 
 @pytest.fixture
-def counted(monkeypatch, tmp_path):
+def counted(monkeypatch, tmp_path, bem_runs):
     """A fresh hydro cache and a count of the BEM runs (the real solve still runs)."""
     monkeypatch.setenv("GIMBALSYM_CACHE_DIR", str(tmp_path / "cache"))
-    calls = []
-    real = bem._compute
-
-    def wrapper(problem, progress=None, executor=None):
-        calls.append(problem)
-        return real(problem, progress, executor)
-
-    monkeypatch.setattr(bem, "_compute", wrapper)
-    return calls
+    return bem_runs
 
 
 def test_capytaine_source_solves_the_bem_set_once_and_reaches_the_result(capsys, tmp_path,

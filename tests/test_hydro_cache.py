@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gimbalsym.hydro import HydroCacheWarning, bem, default_cache_dir, solve_ship_raos
+from gimbalsym.hydro import HydroCacheWarning, default_cache_dir, solve_ship_raos
 from gimbalsym.hydro import cache as hcache
 
 cpt = pytest.importorskip("capytaine")
@@ -23,17 +23,9 @@ SMALL = dict(
 
 
 @pytest.fixture
-def counted(monkeypatch):
+def counted(bem_runs):
     """Count the BEM runs (the real computation is still done)."""
-    calls = []
-    real = bem._compute
-
-    def wrapper(problem, progress=None, executor=None):
-        calls.append(problem)
-        return real(problem, progress, executor)
-
-    monkeypatch.setattr(bem, "_compute", wrapper)
-    return calls
+    return bem_runs
 
 
 def _only_file(d: Path) -> Path:
