@@ -117,7 +117,7 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
     from ..simulation.sampled_rk4 import simulate_tabulated
     from ..simulation.system import System
     from .nonlinear_matrix import memory_fit_error, memory_trust
-    from .transfer import DEFAULT_PTO, SHIP_MODELS
+    from .transfer import SHIP_MODELS
 
     if (spectrum is None) == (record is None):
         raise InputError("give either a spectrum (with a seed) or an elevation record")
@@ -133,9 +133,8 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
     check_whole_steps("transient_s", skip, dt)
     mem = harvest_memory(hydrodynamics) if memory is None else memory
     model = cummins_model(load_model(model_name), mem)
-    pv = dict(DEFAULT_PTO) | {k: float(x) for k, x in parameters.items()}
     system = System(model, channels=WAVE_INPUTS, energy=True)
-    p = system.parameter_vector(cummins_parameters(model, pv, bool(coulomb)))
+    p = system.parameter_vector(cummins_parameters(model, parameters, bool(coulomb)))
     attrs: dict[str, Any] = {"model": model_name, "heading_deg": h}
     if record is not None:
         exc, T, elevation = _record_forces(hydrodynamics, record, h, skip, duration_s, dt)

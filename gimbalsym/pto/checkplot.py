@@ -167,7 +167,6 @@ def check_curves(problem: PTOProblem, result: PTOOptimum, *,
         raise InputError("check curves need a parametric PTO (pto='linear' or 'generator')")
     tr = problem.transcription
     jac_g = problem._solver(False).get_function("nlp_jac_g")
-    tr._newton_functions(jac_g)  # built once, before the threads share it
     scs = result.scenarios
     pnlp = tr.nlp_parameters(scs, problem.fixed_for(scs))
     w_opt = _state_vector(problem, result)

@@ -24,6 +24,7 @@ with one column per scenario: the family vector ``theta`` of its excitation
 from __future__ import annotations
 
 import math
+import threading
 from collections.abc import Callable, Mapping
 from types import MappingProxyType
 from typing import Any
@@ -206,6 +207,7 @@ class Transcription:
         self.torques = ca.Function("pto_torques", [w, p], torques)
         self.constraints = ca.Function("pto_g", [w, p], [self.nlp["g"]])
         self._newton: tuple[ca.Function, ca.Function] | None = None
+        self._newton_lock = threading.Lock()
 
     # -- pieces ---------------------------------------------------------------------------
     def _parameter_function(self, derived) -> ca.Function:
@@ -291,22 +293,23 @@ class Transcription:
         Newton step in the states and the states' tangent to the design (one sparse LU,
         CSparse); ``(w, p) -> r``: the residual alone.  Built once from the solver's
         ``nlp_jac_g`` (no new derivatives)."""
-        if self._newton is None:
-            nd, ns = self.n_design, self.n_slack
-            n_x = self.n_states * self.n_scenarios
-            eq = np.flatnonzero((self.lbg == 0) & (self.ubg == 0)).tolist()
-            cols = list(range(nd + ns, nd + ns + n_x))
-            w = ca.MX.sym("w", self.nlp["x"].shape[0])
-            p = ca.MX.sym("p", self.nlp["p"].shape[0])
-            g, jac = jac_g(w, p)
-            r = g[eq]
-            sol = ca.solve(jac[eq, cols], -ca.horzcat(r, jac[eq, list(range(nd))]),
-                           "csparse")
-            self._newton = (ca.Function("pto_orbit_newton", [w, p],
-                                        [r, sol[:, 0], sol[:, 1:]]),
-                            ca.Function("pto_orbit_residual", [w, p],
-                                        [self.constraints(w, p)[eq]]))
-        return self._newton
+        with self._newton_lock:  # check curves ask for it from several threads
+            if self._newton is None:
+                nd, ns = self.n_design, self.n_slack
+                n_x = self.n_states * self.n_scenarios
+                eq = np.flatnonzero((self.lbg == 0) & (self.ubg == 0)).tolist()
+                cols = list(range(nd + ns, nd + ns + n_x))
+                w = ca.MX.sym("w", self.nlp["x"].shape[0])
+                p = ca.MX.sym("p", self.nlp["p"].shape[0])
+                g, jac = jac_g(w, p)
+                r = g[eq]
+                sol = ca.solve(jac[eq, cols], -ca.horzcat(r, jac[eq, list(range(nd))]),
+                               "csparse")
+                self._newton = (ca.Function("pto_orbit_newton", [w, p],
+                                            [r, sol[:, 0], sol[:, 1:]]),
+                                ca.Function("pto_orbit_residual", [w, p],
+                                            [self.constraints(w, p)[eq]]))
+            return self._newton
 
     def orbit_tangent(self, w: np.ndarray, pnlp: np.ndarray, jac_g: Any) -> np.ndarray:
         """Derivative of the periodic states to the design at the orbit ``w``,
