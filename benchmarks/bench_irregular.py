@@ -12,18 +12,22 @@ reported beside the wall time - it is what a free core would take):
 
 1. The unit of work: ``ship_full_gimbal`` + Cummins memory (Capytaine, coarse panels,
    cached), a model-scale Bretschneider sea (H_s 0.04 m, T_z 1.2 s) at 150 deg with
-   equal spacing (repeat period twice the run), fixed-step RK4 with the forces tabulated
-   at the stage times (:func:`gimbalsym.simulation.sampled_rk4.simulate_tabulated`,
-   compiled C chunks of 500 steps, FFT inputs), at ``dt = 0.05 s`` x ``--substeps``
-   (default 5); wall time, real-time factor, and the single-core operation-count limit
+   equal spacing (repeat period twice the run), Table 5.1 Coulomb friction, fixed-step
+   RK4 with the forces tabulated at the stage times
+   (:func:`gimbalsym.simulation.sampled_rk4.simulate_tabulated`, compiled C chunks of
+   500 steps, FFT inputs), scheme ``rk4-coulomb`` (``simulation/coulomb_rk4.py``: stick-
+   stable stages, refined friction crossings) at ``dt = 0.05 s`` x ``--substeps``
+   (default 2), and beside it classical RK4 at dt 0.05 s x 5 (the previous converged
+   setting); wall time, real-time factor, and the single-core operation-count limit
    (``benchmarks/_flops.py``: CasADi instruction count of the step x steps / a measured
    single-core rate of compiled straight-line code) with the ratio ``wall / limit``.
-2. Step-size study (600 s, substeps 1 ... 16 against 32): the mean PTO power and the
-   state, with the Table 5.1 smoothed Coulomb friction (width 1e-3 rad/s) and, as the
-   diagnosis of its order, without friction and with a 10x wider smoothing.  Without
-   friction RK4 converges at 4th order; the tanh transition (crossed in much less than
-   a step at every velocity reversal) makes the friction runs converge at about first
-   order until the step resolves it (~3 ms).
+2. Step-size study (600 s, substeps 1 ... 16 against classical RK4 at 64): the mean PTO
+   power, the state and the energy-audit closure, with the Table 5.1 smoothed Coulomb
+   friction (width 1e-3 rad/s) by classical RK4 and by ``rk4-coulomb`` and, as the
+   diagnosis of classical RK4's order, without friction and with a 10x wider smoothing.
+   Without friction RK4 converges at 4th order; the tanh transition (crossed in much
+   less than a step at every velocity reversal) and the stiff stick band make classical
+   RK4 with friction converge at about first order until the step resolves them (~3 ms).
 3. Realisations batched: 4 seeds of the sea, one mapped call per chunk of the scalar
    compiled step (``batch=True, vectorised=False``, 1 and 2 threads) and the SIMD kernel
    (``batch=True``, default ``vectorised=True``: one group of 4 runs, libmvec
@@ -90,28 +94,72 @@ def _mean_power(sim, duration: float) -> float:
     return float((sim.work["W_pto"][-1] - sim.work["W_pto"][k]) / (duration - 30.0))
 
 
-def coupled_run(hydro, memory, duration: float, substeps: int = 5, rate=None) -> dict:
-    from gimbalsym.simulation.rk4_step import folded_rhs, step_operations
+def _scheme_supported() -> bool:
+    """Whether this tree has ``simulate_tabulated(scheme=...)`` (a baseline tree may not)."""
+    import inspect
+
     from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
 
+    return "scheme" in inspect.signature(simulate_tabulated).parameters
+
+
+def _rhs_of_run(system, p, scheme: str, h: float):
+    """The right-hand side the run's compiled chunk evaluates (zero parameters folded
+    where the tree folds them), for the operation count."""
+    import inspect
+
+    from gimbalsym.simulation import sampled_rk4
+    from gimbalsym.simulation.rk4_step import folded_rhs
+
+    zeros = tuple((int(i), 0.0) for i in np.flatnonzero(p == 0.0))
+    if "zeros" not in inspect.signature(sampled_rk4._chunk_function).parameters:
+        zeros = ()
+    if scheme == "rk4-coulomb":
+        from gimbalsym.simulation.coulomb_rk4 import coulomb_joints, stick_stable_rhs
+
+        return stick_stable_rhs(system, coulomb_joints(system), h, zeros)
+    return folded_rhs(system, zeros)
+
+
+def coupled_run(hydro, memory, duration: float, substeps: int | None = None, rate=None,
+                scheme: str | None = None) -> dict:
+    """The unit of work; default: this tree's converged setting (``rk4-coulomb`` at
+    dt 0.05 s x 2 where the tree has it, else classical RK4 x 5)."""
+    from gimbalsym.simulation.rk4_step import step_operations
+    from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
+
+    if scheme is None:
+        scheme = "rk4-coulomb" if _scheme_supported() else "rk4"
+    if substeps is None:
+        substeps = 2 if scheme == "rk4-coulomb" else 5
+    kw = {"scheme": scheme} if _scheme_supported() else {}
     system = _coupled(memory)
     p = system.parameter_vector({"c_pto_theta_p": 0.05, "c_pto_phi_p": 0.05})
     t0 = time.perf_counter()
     exc = _sea_forces(hydro, duration)
     t_exc = time.perf_counter() - t0
     simulate_tabulated(system, exc, duration=10.0, dt=0.05, substeps=substeps,
-                       parameters=p)  # compile (cached) outside the timing
+                       parameters=p, **kw)  # compile (cached) outside the timing
     t0, c0 = time.perf_counter(), time.process_time()
     sim = simulate_tabulated(system, exc, duration=duration, dt=0.05, substeps=substeps,
-                             parameters=p)[0]
+                             parameters=p, **kw)[0]
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    refined = float(sim.settings.get("refined_fraction", 0.0))
+    rhs = _rhs_of_run(system, p, scheme, 0.05 / substeps)
     out = {"duration_s": duration, "components": exc.n_components, "substeps": substeps,
+           "scheme": scheme, "refined_fraction": refined,
+           "rhs_operations": int(rhs.n_instructions()),
            "forces_s": t_exc, "wall_s": wall, "real_time_factor": duration / wall,
            "cpu_s": cpu, "real_time_factor_cpu": duration / cpu,
            "mean_pto_power_w": _mean_power(sim, duration)}
     if rate is not None:
         n_steps = int(round(duration / 0.05))
-        ops = step_operations(folded_rhs(system), substeps, system.n_z) * n_steps
+        if scheme == "rk4-coulomb":
+            from gimbalsym.simulation.coulomb_rk4 import step_operations as coulomb_ops
+
+            ops = coulomb_ops(rhs, substeps, system.n_z, refined) * n_steps
+        else:
+            ops = step_operations(rhs, substeps, system.n_z) * n_steps
         lim = _flops.limit(ops, rate)
         out |= {"operations": float(ops), "single_core_limit_s": lim,
                 "limit_real_time_factor": duration / lim, "wall_over_limit": wall / lim,
@@ -120,41 +168,75 @@ def coupled_run(hydro, memory, duration: float, substeps: int = 5, rate=None) ->
 
 
 def step_study(hydro, memory, duration: float = 600.0) -> dict:
-    """Mean PTO power and state against substeps 32, with and without friction."""
-    from gimbalsym.errors import IntegrationError
+    """Mean PTO power, state and energy-audit closure against classical RK4 at 64
+    substeps (0.78 ms): classical RK4 with and without friction and with a 10x wider
+    smoothing, and ``rk4-coulomb`` with the Table 5.1 friction."""
+    from gimbalsym.errors import InputError, IntegrationError
+    from gimbalsym.simulation.audit import audit
     from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
 
     system = _coupled(memory)
     exc = _sea_forces(hydro, duration)
-    cases = {"friction_1e-3": {}, "no_friction": {"tau_c_theta_p": 0.0, "tau_c_phi_p": 0.0},
-             "friction_width_1e-2": {"friction_width": 1e-2}}
+    friction = {}
+    cases = {"friction_1e-3": ("rk4", friction),
+             "rk4_coulomb_friction_1e-3": ("rk4-coulomb", friction),
+             "no_friction": ("rk4", {"tau_c_theta_p": 0.0, "tau_c_phi_p": 0.0}),
+             "friction_width_1e-2": ("rk4", {"friction_width": 1e-2})}
+    refs: dict = {}
     out = {}
-    for name, extra in cases.items():
+    for name, (scheme, extra) in cases.items():
         p = system.parameter_vector({"c_pto_theta_p": 0.05, "c_pto_phi_p": 0.05, **extra})
-        runs = {}
-        rows = []
-        for n in (1, 2, 4, 8, 16, 32):
-            try:
-                runs[n] = simulate_tabulated(system, exc, duration=duration, dt=0.05,
-                                             substeps=n, parameters=p)[0]
-            except IntegrationError as err:  # beyond RK4's stability limit: say so
-                rows.append({"substeps": n, "internal_step_s": 0.05 / n,
-                             "diverged": str(err).split(";")[0][:120]})
-        ref = runs[32]
+        key = tuple(p)
+        if key not in refs:
+            refs[key] = simulate_tabulated(system, exc, duration=duration, dt=0.05,
+                                           substeps=64, parameters=p)[0]
+        ref = refs[key]
         p_ref = _mean_power(ref, duration)
+        rows = []
         for n in (1, 2, 4, 8, 16):
-            if n not in runs:
+            try:
+                sim = simulate_tabulated(system, exc, duration=duration, dt=0.05,
+                                         substeps=n, parameters=p, scheme=scheme)[0]
+            except (InputError, IntegrationError) as err:  # beyond RK4's stability limit
+                rows.append({"substeps": n, "internal_step_s": 0.05 / n,
+                             "refused": str(err)[:160]})
                 continue
             rows.append({"substeps": n, "internal_step_s": 0.05 / n,
-                         "power_rel_error": abs(_mean_power(runs[n], duration) - p_ref)
+                         "power_rel_error": abs(_mean_power(sim, duration) - p_ref)
                          / abs(p_ref),
-                         "state_rel_error": float(np.max(np.abs(runs[n].x - ref.x))
-                                                  / np.max(np.abs(ref.x)))})
-        rows.sort(key=lambda r: r["substeps"])
+                         "state_rel_error": float(np.max(np.abs(sim.x - ref.x))
+                                                  / np.max(np.abs(ref.x))),
+                         "audit_closure": float(audit(sim).relative_closure),
+                         "refined_fraction": float(sim.settings.get("refined_fraction",
+                                                                    0.0))})
         errs = [r["power_rel_error"] for r in rows if "power_rel_error" in r]
-        out[name] = {"mean_pto_power_w": p_ref, "rows": rows,
+        out[name] = {"scheme": scheme, "mean_pto_power_w": p_ref,
+                     "reference_audit_closure": float(audit(ref).relative_closure),
+                     "rows": rows,
                      "observed_order": [float(np.log2(a / b)) if b > 0 else None
                                         for a, b in zip(errs[:-1], errs[1:], strict=True)]}
+    return out
+
+
+def unit_accuracy(hydro, memory, duration: float) -> dict:
+    """The unit of work's mean PTO power by ``rk4-coulomb`` x 2 and classical RK4 x 5
+    against classical RK4 x 64 (0.78 ms) over the whole run."""
+    from gimbalsym.simulation.audit import audit
+    from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
+
+    system = _coupled(memory)
+    p = system.parameter_vector({"c_pto_theta_p": 0.05, "c_pto_phi_p": 0.05})
+    exc = _sea_forces(hydro, duration)
+    out = {}
+    for label, (scheme, n) in {"reference_rk4_x64": ("rk4", 64), "rk4_coulomb_x2":
+                               ("rk4-coulomb", 2), "rk4_x5": ("rk4", 5)}.items():
+        sim = simulate_tabulated(system, exc, duration=duration, dt=0.05, substeps=n,
+                                 parameters=p, scheme=scheme)[0]
+        out[label] = {"mean_pto_power_w": _mean_power(sim, duration),
+                      "audit_closure": float(audit(sim).relative_closure)}
+    ref = out["reference_rk4_x64"]["mean_pto_power_w"]
+    for label in ("rk4_coulomb_x2", "rk4_x5"):
+        out[label]["power_rel_error"] = abs(out[label]["mean_pto_power_w"] / ref - 1)
     return out
 
 
@@ -258,12 +340,17 @@ def baseline_ratio(hydro, memory, duration: float) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--substeps", type=int, default=5)
+    ap.add_argument("--substeps", type=int, default=None,
+                    help="default: 2 with rk4-coulomb, 5 with rk4")
+    ap.add_argument("--scheme", choices=("rk4", "rk4-coulomb"), default=None,
+                    help="default rk4-coulomb (the friction joints stepped accurately)")
     ap.add_argument("--baseline-s", type=float, default=60.0)
     ap.add_argument("--cache", default="/tmp/gimbalsym-bench-bem")
     ap.add_argument("--json", default=None)
     ap.add_argument("--batching-only", action="store_true",
                     help="only item 3 (realisations batched)")
+    ap.add_argument("--accuracy-only", action="store_true",
+                    help="only the unit of work's accuracy against classical RK4 x 64")
     a = ap.parse_args()
     hydro, memory = _setup(a.cache)
     if a.batching_only:
@@ -274,9 +361,14 @@ def main() -> None:
                 json.dump(out, fh, indent=2)
         return
     T = 600.0 if a.quick else 3 * 3600.0
+    if a.accuracy_only:
+        print(json.dumps({"unit_accuracy": unit_accuracy(hydro, memory, T)}, indent=2))
+        return
     rate = _flops.reference_rate()
     out = {"memory_order": memory.order, "single_core_rate": rate,
-           "coupled": coupled_run(hydro, memory, T, a.substeps, rate=rate),
+           "coupled": coupled_run(hydro, memory, T, a.substeps, rate=rate, scheme=a.scheme),
+           "coupled_classical_x5": coupled_run(hydro, memory, T, 5, rate=rate, scheme="rk4"),
+           "unit_accuracy": unit_accuracy(hydro, memory, T),
            "step_study": step_study(hydro, memory),
            "batched_realisations": batched_realisations(hydro, memory),
            "baseline": baseline_ratio(hydro, memory, a.baseline_s)}

@@ -2,9 +2,10 @@
 
 The unit of work of ``benchmarks/bench_irregular.py`` (``ship_full_gimbal`` + Cummins
 memory, Capytaine coarse panels, H_s 0.04 m, T_z 1.2 s, 150 deg, Table 5.1 Coulomb
-friction, RK4 0.05 s x 5, ``coupled_run``) run in a subprocess per tree, alternating
-``--repeats`` times: operations per right-hand side (CasADi instruction count, load
-independent), operations per output step, wall and process CPU time, real-time factor,
+friction, ``coupled_run`` at each tree's converged setting: ``rk4-coulomb`` at 0.05 s x 2
+where the tree has it, else classical RK4 at 0.05 s x 5) run in a subprocess per tree,
+alternating ``--repeats`` times: operations per right-hand side (CasADi instruction
+count, load independent), wall and process CPU time, real-time factor,
 the single-core operation limit (``_flops.py``) and the mean PTO power, with the ratios
 this tree / baseline.  The baseline is another source tree (``git archive`` of the
 previous commit) with its own ``--baseline-cache``.  The machine is shared: the CPU
@@ -33,12 +34,10 @@ def _one(duration: float, out: str) -> None:
     import bench_irregular as bi
 
     from gimbalsym.paths import cache_dir
-    from gimbalsym.simulation.rk4_step import folded_rhs
 
     hydro, memory = bi._setup(str(cache_dir() / "hydro"))
     rate = _flops.reference_rate()
-    res = bi.coupled_run(hydro, memory, duration, rate=rate)
-    res["rhs_operations"] = int(folded_rhs(bi._coupled(memory)).n_instructions())
+    res = bi.coupled_run(hydro, memory, duration, rate=rate)  # the tree's own setting
     Path(out).write_text(json.dumps(res), encoding="utf-8")
 
 
@@ -66,7 +65,9 @@ def main() -> None:
                 subprocess.run([sys.executable, __file__, "--duration-s", str(a.duration_s),
                                 "--one", out], check=True, env=env)
                 res = json.loads(Path(out).read_text(encoding="utf-8"))
-                print(f"{label:9s} run {r}: {res['rhs_operations']} ops/RHS, wall "
+                print(f"{label:9s} run {r}: {res.get('scheme', 'rk4')} x {res['substeps']}"
+                      f" (refined {res.get('refined_fraction', 0.0):.3f}), "
+                      f"{res['rhs_operations']} ops/RHS, wall "
                       f"{res['wall_s']:.2f} s, cpu {res['cpu_s']:.2f} s, "
                       f"{res['real_time_factor_cpu']:.0f}x real time (cpu), limit "
                       f"{res['single_core_limit_s']:.2f} s, cpu/limit "

@@ -130,6 +130,41 @@ def test_analytic_data_are_untrusted_exit_1(capsys):
     assert cap.err.strip().splitlines()[-1].startswith("gimbalsym sea-simulate: the radiation")
 
 
+def test_coulomb_runs_step_the_friction_with_rk4_coulomb(capsys):
+    """--coulomb picks the scheme that steps stick and crossings accurately (auto); at
+    the default 0.02 s x 2 it agrees with classical RK4 at 0.02 s x 8 better than
+    classical RK4 at the default step does."""
+    runs = {k: _json(capsys, ["sea-simulate", "--hs-m", "0.03", "--tz-s", "1", "--coulomb",
+                              "--wave-heading-deg", "150", *QUICK, *argv])
+            for k, argv in {"auto": [], "rk4": ["--scheme", "rk4"],
+                            "fine": ["--scheme", "rk4", "--substeps", "8"]}.items()}
+    assert runs["auto"]["scheme"] == "rk4-coulomb" and runs["rk4"]["scheme"] == "rk4"
+    assert 0.0 < runs["auto"]["refined_fraction"] < 0.3 and runs["rk4"]["refined_fraction"] == 0
+    ref = runs["fine"]["mean_p_pto_w"]
+    assert ref > 0.0
+    err = {k: abs(runs[k]["mean_p_pto_w"] / ref - 1) for k in ("auto", "rk4")}
+    assert err["auto"] < err["rk4"] and err["auto"] < 1e-3, err
+    plain = _json(capsys, ["sea-simulate", "--hs-m", "0.03", "--tz-s", "1", *QUICK])
+    assert plain["scheme"] == "rk4" and plain["coulomb"] is False
+
+
+def test_the_full_model_audits_its_energy_and_a_failed_audit_is_untrusted(capsys,
+                                                                          monkeypatch):
+    """ship_full_gimbal (one Lagrangian) reports the closure of its energy audit and is
+    untrusted (exit 1, one line) when it misses AUDIT_TRUST; ship_gimbal_2dof has no
+    energy theorem: no closure."""
+    import gimbalsym.harvest.sea_run as sr
+
+    argv = ["sea-simulate", "--hs-m", "0.03", "--tz-s", "1", "--wave-heading-deg", "150",
+            "--coulomb", *QUICK]
+    full = _json(capsys, [*argv, "--model", "ship_full_gimbal"])
+    assert full["trusted"] is True and 0.0 < full["audit_closure"] < 1e-4  # measured 1.5e-6
+    assert _json(capsys, argv)["audit_closure"] is None
+    monkeypatch.setattr(sr, "AUDIT_TRUST", 1e-9)
+    out = _json(capsys, [*argv, "--model", "ship_full_gimbal"], code=1)
+    assert out["trusted"] is False and "energy audit" in out["trust_reason"]
+
+
 @pytest.fixture(scope="module")
 def record(tmp_path_factory):
     csv = tmp_path_factory.mktemp("rec") / "short.csv"
@@ -155,6 +190,11 @@ def record(tmp_path_factory):
     (["--hs-m", "0.02", "--tz-s", "1", "--omega-max", "20"], "omega_max = 20"),
     (["--hs-m", "0.02", "--tz-s", "1", "--set", "nope=1"], "nope"),
     (["--sea-area", "3", "--record-column", "eta"], "--record-column needs"),
+    (["--hs-m", "0.02", "--tz-s", "1", "--coulomb", "--set", "friction_width=0"],
+     "friction_width = 0 rad/s is out of range for scheme 'rk4-coulomb'"),
+    (["--hs-m", "0.02", "--tz-s", "1", "--dt-s", "0.05", "--substeps", "1"],
+     "beyond the stability limit of the radiation memory's pole at 72 rad/s; valid range "
+     "(0, 0.03868] s"),
 ])
 def test_bad_input_is_one_line_exit_2(capsys, record, argv, match):
     argv = [a.replace("{rec}", record) for a in argv]

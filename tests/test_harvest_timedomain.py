@@ -209,3 +209,47 @@ def test_a_grid_longer_than_the_repeat_period_repeats_the_inverse_fft_exactly():
                     phase=rng.uniform(0, 2 * math.pi, 4), period_s=T)
     grid = exc.values_on_grid(0.3, 0.05, 500)  # 25 s: three periods and a bit
     np.testing.assert_allclose(grid, exc.values(0.3 + 0.05 * np.arange(500)), atol=1e-12)
+
+
+@pytest.mark.parametrize("period", [8.0, 8.05])  # 160 and 161 steps of 0.05 s: even, odd N
+def test_the_real_inverse_fft_grid_equals_the_direct_sum_on_every_channel(period):
+    from gimbalsym.excitation.irregular_waves import PhasorSum
+
+    j = np.array([1, 2, 5, 40, 79])  # up to the top bin below N / 2
+    w = 2.0 * math.pi / period * j
+    rng = np.random.default_rng(7)
+    exc = PhasorSum(channels=("F3", "F4", "F5"),
+                    phasors=rng.normal(size=(3, 5)) + 1j * rng.normal(size=(3, 5)),
+                    omega=w, phase=rng.uniform(0, 2 * math.pi, 5), period_s=period)
+    for n in (50, 400):  # shorter and longer than the period
+        grid = exc.values_on_grid(0.3, 0.05, n)
+        direct = exc.values(0.3 + 0.05 * np.arange(n))
+        np.testing.assert_allclose(grid, direct, atol=1e-12 * np.max(np.abs(direct)))
+
+
+def test_a_runs_channels_come_from_the_grid_and_equal_the_direct_sum():
+    """Simulation.channels of a run on an equal-spacing sea: the inverse FFT (a 3-hour
+    run's 216,000 samples of 39,534 components in seconds, not minutes), same values."""
+    from gimbalsym.excitation.irregular_waves import PhasorSum
+    from gimbalsym.simulation.trajectory import Simulation
+
+    T = 8.0
+    w = 2.0 * math.pi / T * np.array([1, 3, 7, 12])
+    rng = np.random.default_rng(5)
+    exc = PhasorSum(channels=("F3", "F4", "F5"), phasors=rng.normal(size=(3, 4)) + 0j,
+                    omega=w, phase=rng.uniform(0, 2 * math.pi, 4), period_s=T)
+    calls = []
+    grid = exc.values_on_grid
+
+    class Spy(PhasorSum):
+        def values_on_grid(self, *a):
+            calls.append(a)
+            return grid(*a)
+
+    spy = Spy(channels=exc.channels, phasors=exc._S, omega=exc._w, phase=exc._p,
+              period_s=T)
+    t = 0.05 * np.arange(300)
+    sim = Simulation(system=None, excitation=spy, t=t, z=np.zeros((300, 1)),
+                     p=np.zeros(1), method="rk4")
+    np.testing.assert_allclose(sim.channels(), exc.values(t).T, atol=1e-12)
+    assert calls == [(0.0, 0.05, 300)]

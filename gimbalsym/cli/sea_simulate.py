@@ -68,6 +68,10 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                           duration_what="averaging window after the transient [s] (a "
                                         "spectrum sea: its repeat period, default 60; a "
                                         "record: default all of its force span)")
+    parser.add_argument("--scheme", choices=("auto", "rk4", "rk4-coulomb"), default="auto",
+                        help="fixed-step scheme: rk4-coulomb steps the friction joints' "
+                             "stick and crossings accurately (default auto: rk4-coulomb "
+                             "with --coulomb, else rk4)")
     opt.add_hydro_data(parser)
     add_set_option(parser)
     opt.add_out(parser, what="write the time histories (netCDF) and a PNG there")
@@ -152,7 +156,7 @@ def run(args: argparse.Namespace) -> int:
         warnings.simplefilter("always")
         ds = sea_run(model, hydro, heading_deg=h, transient_s=args.transient_s, dt_s=dt,
                      substeps=substeps, coulomb=args.coulomb, parameters=params,
-                     duration_s=duration, **sea)
+                     duration_s=duration, scheme=args.scheme, **sea)
     ds.attrs.update(extra)
     notes = list(dict.fromkeys(" ".join(str(w.message).split()) for w in caught))
     outside = float(ds.attrs.get("variance_outside", 0.0))
@@ -204,7 +208,8 @@ def _summary(ds: Any, notes: list[str], files: list[str]) -> dict[str, Any]:
             doc[k] = a[k].item() if hasattr(a[k], "item") else a[k]
     doc |= {"duration_s": float(a["duration_s"]), "transient_s": float(a["transient_s"]),
             "dt_s": float(a["dt_s"]), "substeps": int(a["substeps"]),
-            "coulomb": bool(a["coulomb"]),
+            "coulomb": bool(a["coulomb"]), "scheme": str(a["scheme"]),
+            "refined_fraction": float(a["refined_fraction"]),
             "mean_p_pto_w": finite(float(ds["mean_P_pto"])),
             "mean_p_elec_w": finite(float(ds["mean_P_elec"]))}
     for name, unit in MOTIONS.items():
@@ -215,6 +220,7 @@ def _summary(ds: Any, notes: list[str], files: list[str]) -> dict[str, Any]:
     doc |= {"variance_outside": float(a.get("variance_outside", 0.0)),
             "memory_order": int(a["memory_order"]),
             "memory_max_fit_error": float(a["memory_max_fit_error"]),
+            "audit_closure": finite(float(a["audit_closure"])),
             "trusted": bool(a["trusted"]), "trust_reason": a["trust_reason"],
             "notes": notes, "files": files}
     return doc
@@ -229,11 +235,14 @@ def _print_text(doc: dict[str, Any]) -> None:
         sea = f"elevation record {doc['record']}"
     print(f"{doc['model']} ({doc['hydro_source']}), heading {doc['wave_heading_deg']:g} deg, "
           f"{sea}: {doc['duration_s']:g} s after a {doc['transient_s']:g} s transient "
-          f"(RK4 {doc['dt_s']:g} s x {doc['substeps']})")
+          f"({doc['scheme']} {doc['dt_s']:g} s x {doc['substeps']})")
     print(f"  mean P_pto {doc['mean_p_pto_w']:.6g} W, mean P_elec {doc['mean_p_elec_w']:.6g} W")
     print(f"  RMS heave {doc['rms_z_s_m']:.4g} m, roll {doc['rms_phi_s_deg']:.4g} deg, "
           f"pitch {doc['rms_theta_s_deg']:.4g} deg; theta_p {doc['rms_theta_p_deg']:.4g} deg, "
           f"phi_p {doc['rms_phi_p_deg']:.4g} deg")
-    print(f"  memory: {'trusted' if doc['trusted'] else 'NOT trusted'}: {doc['trust_reason']}")
+    audit = ("" if doc["audit_closure"] is None
+             else f" (energy audit closes to {doc['audit_closure']:.2g})")
+    print(f"  run {'trusted' if doc['trusted'] else 'NOT trusted'}: {doc['trust_reason']}"
+          f"{audit}")
     for f in doc["files"]:
         print(f"  wrote {f}")

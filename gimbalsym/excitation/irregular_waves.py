@@ -316,12 +316,15 @@ class PhasorSum(Excitation):
         if not ok:
             return self.values(t0 + step * np.arange(n))
         coef = self._S * np.exp(1j * (self._p + self._w * t0))[None, :]
-        out = np.empty((n, len(self.channels)))
+        # Re sum_j c_j exp(2 pi i j k / N) as one real inverse FFT of all channels (half
+        # the work of a complex one): irfft weighs the bins j >= 1 twice
+        spec = np.zeros((len(self.channels), N // 2 + 1), dtype=complex)
         for c in range(len(self.channels)):
-            spec = np.zeros(N, dtype=complex)
-            np.add.at(spec, j, coef[c])
-            out[:, c] = (np.fft.ifft(spec) * N).real[np.arange(n) % N]
-        return out
+            np.add.at(spec[c], j, coef[c])
+        spec[:, 1:] *= 0.5
+        grid = np.fft.irfft(spec * N, n=N, axis=1)
+        idx = slice(0, n) if n <= N else np.arange(n) % N
+        return np.ascontiguousarray(grid[:, idx].T)
 
     def _sum(self, re, im, c, s):
         return ca.vertcat(*[ca.dot(a, c) - ca.dot(b, s) for a, b in zip(re, im, strict=True)])

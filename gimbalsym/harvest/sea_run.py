@@ -32,11 +32,16 @@ from ..errors import InputError
 from ..validation import check_number, collect
 from .timedomain import check_whole_steps, cummins_parameters, harvest_memory, sea_of_cell
 
-__all__ = ["MOTIONS", "sea_run"]
+__all__ = ["AUDIT_TRUST", "MOTIONS", "sea_run"]
 
 #: Coordinates of the ship-coupled models whose RMS is reported, with units.
 MOTIONS: Mapping[str, str] = {"z_s": "m", "phi_s": "rad", "theta_s": "rad",
                               "theta_p": "rad", "phi_p": "rad"}
+
+AUDIT_TRUST = 1e-3
+"""Largest relative closure of the run's energy audit that a trusted run may have (a run
+at its converged step closes to ~1e-5 .. 2e-4; a step near RK4's stability limit does not)."""
+
 _LONG = {"z_s": "ship heave", "phi_s": "ship roll", "theta_s": "ship pitch",
          "theta_p": "pendulum angle theta_p", "phi_p": "pendulum angle phi_p"}
 
@@ -72,7 +77,7 @@ def _record_forces(hydro: Any, record: Any, heading: float, transient: float,
 def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transient_s: float,
             dt_s: float, substeps: int, coulomb: bool, parameters: Mapping[str, float],
             duration_s: float | None = None, spectrum: Any = None, seed: int | None = None,
-            record: Any = None, memory: Any = None) -> Any:
+            record: Any = None, memory: Any = None, scheme: str = "auto") -> Any:
     """One Cummins run in an irregular sea (module docstring) as an ``xarray.Dataset``.
 
     Parameters
@@ -99,6 +104,10 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
         An :class:`~gimbalsym.excitation.elevation_record.ElevationRecord` instead.
     memory
         The ship's radiation memory (default :func:`~.timedomain.harvest_memory`).
+    scheme
+        ``"rk4"``, ``"rk4-coulomb"`` (:mod:`gimbalsym.simulation.coulomb_rk4`: the
+        friction joints' stick and crossings stepped accurately) or ``"auto"`` (default:
+        ``"rk4-coulomb"`` with ``coulomb``, else ``"rk4"``).
 
     Returns
     -------
@@ -106,13 +115,17 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
         On ``time`` [s] (0 = start of the run): ``eta`` [m], the coordinates of
         :data:`MOTIONS`, the wave forces ``F3`` [N], ``F4``, ``F5`` [N m], ``P_pto`` and
         ``P_elec`` [W]; scalars ``mean_P_pto``, ``mean_P_elec`` [W] (energy over the window
-        / its length) and ``rms_<coordinate>``; attributes of the run and the memory's
-        ``memory_max_fit_error``, ``trusted`` (1/0) and ``trust_reason``.
+        / its length) and ``rms_<coordinate>``; attributes of the run, the memory's
+        ``memory_max_fit_error``, the energy audit's ``audit_closure`` (NaN for a model
+        without one Lagrangian, ``ship_gimbal_2dof``), ``trusted`` (1/0: the memory fits
+        and the audit closes to :data:`AUDIT_TRUST`) and ``trust_reason``.
     """
     import xarray as xr
 
     from ..excitation.irregular_waves import irregular_wave_forces, variance_outside
     from ..numeric.loader import load_model
+    from ..simulation.audit import audit
+    from ..simulation.coulomb_rk4 import SCHEMES
     from ..simulation.cummins import WAVE_INPUTS, cummins_model
     from ..simulation.sampled_rk4 import simulate_tabulated
     from ..simulation.system import System
@@ -127,6 +140,7 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
         dt = v.number("dt_s", dt_s, "s", lower=0.0, lower_inclusive=False, upper=1.0)
         skip = v.number("transient_s", transient_s, "s", lower=0.0, upper=1e6)
         n_sub = v.integer("substeps", substeps, lower=1, upper=50)
+        scheme = v.choice("scheme", scheme, ("auto", *SCHEMES))
         if duration_s is not None:
             v.number("duration_s", duration_s, "s", lower=0.0, lower_inclusive=False,
                      upper=1e6)
@@ -155,8 +169,10 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
                   "hs_m": float(spectrum.hs), "seed": int(sea.seed),
                   "components": int(sea.omega.size), "variance_outside": float(outside)}
     check_whole_steps("duration_s", T, dt)
+    if scheme == "auto":
+        scheme = "rk4-coulomb" if coulomb else "rk4"
     sim = simulate_tabulated(system, exc, duration=skip + T, dt=dt, substeps=n_sub,
-                             parameters=p)[0]
+                             parameters=p, scheme=scheme)[0]
     k = int(round(skip / dt))
     t = np.asarray(sim.t, dtype=float)
     sig = sim.signals()
@@ -178,9 +194,19 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
                                 {"units": "W", "long_name": f"mean {name} over the "
                                  "averaging window (energy integrated with the state)"})
     trusted, reason = memory_trust(mem)
+    # the audit is an energy theorem of single-Lagrangian models only (ship_full_gimbal;
+    # the thesis's ship_gimbal_2dof couples two planes without one)
+    closure = (audit(sim).relative_closure if model.metadata.single_lagrangian
+               else float("nan"))
+    if trusted and not closure <= AUDIT_TRUST and not math.isnan(closure):
+        trusted, reason = False, (
+            f"the energy audit of the run closes only to {closure:.2g} of its energy (> "
+            f"{AUDIT_TRUST:g}): the step is too coarse; lower dt_s or raise substeps")
     attrs |= {"hydro_source": str(hydrodynamics.source), "duration_s": T,
               "transient_s": skip, "dt_s": dt, "substeps": n_sub, "coulomb": int(bool(coulomb)),
+              "scheme": scheme,
+              "refined_fraction": float(sim.settings.get("refined_fraction", 0.0)),
               "memory_order": int(mem.order),
-              "memory_max_fit_error": memory_fit_error(mem),
+              "memory_max_fit_error": memory_fit_error(mem), "audit_closure": closure,
               "trusted": int(trusted), "trust_reason": reason, "source": "gimbalsym.harvest"}
     return xr.Dataset(data, coords={"time": ("time", t, {"units": "s"})}, attrs=attrs)

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..errors import IntegrationError
 
-__all__ = ["call_buffered", "call_numpy"]
+__all__ = ["call_buffered", "call_into", "call_numpy"]
 
 
 def _evaluate(f: ca.Function, args: Sequence[np.ndarray], outs: Sequence[np.ndarray]) -> None:
@@ -44,6 +44,15 @@ def call_buffered(f: ca.Function, args: Sequence[np.ndarray], n_out: int) -> np.
     out = np.zeros(n_out)
     _evaluate(f, args, [out])
     return out
+
+
+def call_into(f: ca.Function, args: Sequence[np.ndarray], out: np.ndarray) -> None:
+    """Evaluate ``f`` on numpy inputs, its first output written into ``out`` (a
+    C-contiguous float array of ``f.nnz_out(0)`` values, filled column-major)."""
+    if out.size != f.nnz_out(0) or out.dtype != np.float64 or not out.flags.c_contiguous:
+        raise ValueError(f"output of {f.name()} needs a contiguous float array of "
+                         f"{f.nnz_out(0)} values, got {out.size} ({out.dtype})")
+    _evaluate(f, args, [out.reshape(-1)])
 
 
 def call_numpy(f: ca.Function, args: Sequence[np.ndarray]) -> list[np.ndarray]:

@@ -20,7 +20,7 @@ import numpy as np
 
 from .system import System
 
-__all__ = ["CHUNK_STEPS", "folded_rhs", "rk4_substeps", "run_chunks", "shared_entries",
+__all__ = ["CHUNK_STEPS", "fold", "folded_rhs", "rk4_substeps", "run_chunks", "shared_entries",
            "step_operations"]
 
 CHUNK_STEPS = 500
@@ -38,15 +38,20 @@ def folded_rhs(system: System, folded: Sequence[tuple[int, float]] = ()) -> ca.F
     products of constants are evaluated once at build time); the ``p`` input keeps its
     size and its folded entries are ignored.
     """
-    n_p = system.model.n_p
     z = ca.SX.sym("z", system.n_z)
     ch = ca.SX.sym("channels", len(system.channels))
-    p = ca.SX.sym("p", n_p)
-    fixed = dict(folded)
-    p_used = ca.vertcat(*[ca.SX(float(fixed[i])) if i in fixed else p[i]
-                          for i in range(n_p)]) if n_p else p
-    zdot = ca.cse(system.rhs(z, ch, p_used))
+    p = ca.SX.sym("p", system.model.n_p)
+    zdot = ca.cse(system.rhs(z, ch, fold(p, folded)))
     return ca.Function("rhs_folded", [z, ch, p], [zdot], ["z", "channels", "p"], ["zdot"])
+
+
+def fold(p: ca.SX, folded: Sequence[tuple[int, float]]) -> ca.SX:
+    """``p`` with the entries ``(i, value)`` of ``folded`` replaced by constants."""
+    fixed = dict(folded)
+    if not fixed:
+        return p
+    return ca.vertcat(*[ca.SX(float(fixed[i])) if i in fixed else p[i]
+                        for i in range(p.numel())])
 
 
 def rk4_substeps(f: Callable[[ca.MX, int], ca.MX], z: ca.MX, h: float, substeps: int
@@ -89,24 +94,36 @@ def shared_entries(P: np.ndarray) -> tuple[tuple[int, float], ...]:
 
 
 def run_chunks(f: ca.Function, z0: np.ndarray, n_steps: int,
-               inputs: Callable[[slice], list[np.ndarray]]) -> np.ndarray:
-    """States ``(n_runs, n_steps, n_z)``: ``f`` (one chunk of :data:`CHUNK_STEPS`
-    steps, mapped over the runs) called chunk after chunk.
+               inputs: Callable[[slice], list[np.ndarray]], extra: int = 0,
+               start: bool = False) -> np.ndarray:
+    """States ``(n_runs, n_steps, n_z + extra)``: ``f`` (one chunk of
+    :data:`CHUNK_STEPS` steps, mapped over the runs) called chunk after chunk.
 
     ``z0`` is ``(n_z, n_runs)``; ``inputs(sl)`` gives the further inputs of ``f`` for the
     output steps ``sl`` (always :data:`CHUNK_STEPS` long: the last chunk runs past
-    ``n_steps`` and its extra steps are discarded).
+    ``n_steps`` and its extra steps are discarded).  ``extra`` rows per step follow the
+    state in ``f``'s output (per-step diagnostics, not fed back, zero at the start).
+    ``start``: the result begins with ``z0`` (``n_steps + 1`` rows).  One run is written
+    by the compiled code straight into the result (a 3-hour run's states are ~90 MB).
     """
-    from ..numeric.buffers import call_buffered
+    from ..numeric.buffers import call_buffered, call_into
 
     n_z, n_runs = z0.shape
+    width = n_z + int(extra)
     n_chunks = -(-n_steps // CHUNK_STEPS)
-    out = np.empty((n_runs, n_chunks * CHUNK_STEPS, n_z))
+    off = int(bool(start))
+    out = np.empty((n_runs, off + n_chunks * CHUNK_STEPS, width))
+    if start:
+        out[:, 0, :n_z] = z0.T
+        out[:, 0, n_z:] = 0.0
     z = z0
     for c in range(n_chunks):
         sl = slice(c * CHUNK_STEPS, (c + 1) * CHUNK_STEPS)
-        flat = call_buffered(f, [z, *inputs(sl)], n_z * CHUNK_STEPS * n_runs)
-        block = flat.reshape(n_runs, CHUNK_STEPS, n_z)
-        out[:, sl] = block
-        z = block[:, -1, :].T
-    return out[:, :n_steps]
+        rows = slice(off + sl.start, off + sl.stop)
+        if n_runs == 1:
+            call_into(f, [z, *inputs(sl)], out[0, rows])
+        else:
+            flat = call_buffered(f, [z, *inputs(sl)], width * CHUNK_STEPS * n_runs)
+            out[:, rows] = flat.reshape(n_runs, CHUNK_STEPS, width)
+        z = out[:, rows.stop - 1, :n_z].T
+    return out[:, :off + n_steps]

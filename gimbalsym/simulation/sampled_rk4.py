@@ -19,10 +19,11 @@ import numpy as np
 from ..errors import InputError, IntegrationError
 from ..excitation import Excitation
 from ..numeric.simd import LANES as SIMD_LANES
-from ..validation import check_integer
+from ..validation import check_choice, check_integer
+from .coulomb_rk4 import SCHEMES, coulomb_joints
 from .integrators import _parameter_matrix, _simd_kernel
 from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks
-from .steps import _n_steps, _positive, _raise_if_nonfinite, check_step
+from .steps import _n_steps, _positive, _raise_if_nonfinite, check_memory_step, check_step
 from .system import System
 from .trajectory import Simulation
 
@@ -30,14 +31,18 @@ __all__ = ["simulate_tabulated", "tabulated_states"]
 
 _CACHE: dict = {}
 
-def _chunk_function(system: System, substeps: int, h: float, compiled: bool) -> ca.Function:
+def _chunk_function(system: System, substeps: int, h: float, compiled: bool,
+                    scheme: str = "rk4", zeros: tuple[int, ...] = ()) -> ca.Function:
     """``(z, U, p) -> Z``: :data:`CHUNK_STEPS` output steps (U: one column per step).
 
     One output step is ``4 substeps`` calls of the CSE'd right-hand side
-    (:mod:`.rk4_step`); the chunk is compiled to one C loop, cached per system and
-    step size.
+    (:mod:`.rk4_step`), or the ``"rk4-coulomb"`` step of :mod:`.coulomb_rk4` (then ``Z``
+    has one more row: the refined substeps of each step); the parameters ``zeros`` (zero
+    in every run) are folded into the graph (their terms vanish: the full ship model's
+    right-hand side drops from 2475 to 1803 operations).  The chunk is compiled to one
+    C loop, cached per system, step size, scheme and zero pattern.
     """
-    key = (id(system), substeps, h, compiled)
+    key = (id(system), substeps, h, compiled, scheme, zeros)
     hit = _CACHE.get(key)
     if hit is not None and hit[0] is system:
         return hit[1]
@@ -45,18 +50,28 @@ def _chunk_function(system: System, substeps: int, h: float, compiled: bool) -> 
     z = ca.MX.sym("z", n_z)
     U = ca.MX.sym("U", n_c * (2 * substeps + 1))
     p = ca.MX.sym("p", n_p)
-    rhs = folded_rhs(system)
-    Um = ca.reshape(U, n_c, 2 * substeps + 1)
-    z1 = rk4_substeps(lambda zz, k: rhs(zz, Um[:, k], p), z, h, substeps)
-    step = ca.Function("step", [z, U, p], [z1])
     zc, pc = ca.MX.sym("z", n_z), ca.MX.sym("p", n_p)
     Uc = ca.MX.sym("U", U.numel(), CHUNK_STEPS)
-    Z = step.mapaccum("accum", CHUNK_STEPS)(zc, Uc, ca.repmat(pc, 1, CHUNK_STEPS))
+    folded = tuple((i, 0.0) for i in zeros)
+    if scheme == "rk4-coulomb":
+        from .coulomb_rk4 import coulomb_substeps
+
+        step = coulomb_substeps(system, coulomb_joints(system), h, substeps, folded)
+        Z, n_ref = step.mapaccum("accum", CHUNK_STEPS, 1)(zc, Uc,
+                                                         ca.repmat(pc, 1, CHUNK_STEPS))
+        Z = ca.vertcat(Z, n_ref)
+    else:
+        rhs = folded_rhs(system, folded)
+        Um = ca.reshape(U, n_c, 2 * substeps + 1)
+        z1 = rk4_substeps(lambda zz, k: rhs(zz, Um[:, k], p), z, h, substeps)
+        step = ca.Function("step", [z, U, p], [z1])
+        Z = step.mapaccum("accum", CHUNK_STEPS)(zc, Uc, ca.repmat(pc, 1, CHUNK_STEPS))
     chunk = ca.Function("chunk_tab", [zc, Uc, pc], [Z], ["z", "U", "p"], ["Z"])
     if compiled:
         from ..numeric.compile import compile_functions
 
-        chunk = compile_functions({"chunk": chunk}, f"tab_{system.model.name}")[0]["chunk"]
+        tag = "tabc" if scheme == "rk4-coulomb" else "tab"
+        chunk = compile_functions({"chunk": chunk}, f"{tag}_{system.model.name}")[0]["chunk"]
     if len(_CACHE) > 16:
         _CACHE.clear()
     _CACHE[key] = (system, chunk)
@@ -79,8 +94,9 @@ def _stage_inputs(exc: Excitation, dt: float, substeps: int, n_steps: int) -> np
 
 
 def _integrate(chunk: ca.Function, z0: np.ndarray, U: np.ndarray, P: np.ndarray,
-               n_threads: int) -> np.ndarray:
-    """States ``(n_runs, n_steps, n_z)`` of all runs: one (mapped) call per chunk.
+               n_threads: int, extra: int = 0) -> np.ndarray:
+    """States ``(n_runs, n_steps + 1, n_z + extra)`` of all runs from ``z0``: one
+    (mapped) call per chunk.
 
     ``U`` is ``(n_runs, n_u, n_steps)``; the last chunk is padded with its last input
     column (the padded steps are computed and discarded).
@@ -92,15 +108,20 @@ def _integrate(chunk: ca.Function, z0: np.ndarray, U: np.ndarray, P: np.ndarray,
     f = chunk if n_runs == 1 else chunk.map(n_runs, "thread", int(n_threads))
     Z0 = np.tile(z0[:, None], (1, n_runs))
     return run_chunks(f, Z0, n_steps,
-                      lambda sl: [np.concatenate(list(U[:, :, sl]), axis=1), P])
+                      lambda sl: [np.concatenate(list(U[:, :, sl]), axis=1), P], extra,
+                      start=True)
 
 
 def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excitation, *,
                        duration: float, dt: float = 0.05, substeps: int = 5,
                        parameters=None, x0: Sequence[float] | None = None,
                        compiled: bool = True, batch: bool = True,
-                       n_threads: int = 1, vectorised: bool = True) -> list[Simulation]:
+                       n_threads: int = 1, vectorised: bool = True,
+                       scheme: str = "rk4") -> list[Simulation]:
     """RK4 runs (one per excitation) with the channels tabulated at the stage times.
+
+    The parameters that are zero in every run are folded into the compiled chunk (their
+    terms vanish; one build per zero pattern, cached).
 
     Parameters
     ----------
@@ -126,7 +147,22 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
         With ``compiled`` and ``batch`` and at least :data:`~..numeric.simd.LANES` runs:
         the runs in SIMD groups (:mod:`gimbalsym.numeric.simd`, sin/cos/tanh by libmvec
         when it builds: within 1e-12 relative of the scalar path, not bit-identical;
-        ``settings["simd_kernel"]`` says whether it ran).
+        ``settings["simd_kernel"]`` says whether it ran).  Not with ``"rk4-coulomb"``
+        (its refined substeps are branches; the runs are mapped).
+    scheme
+        ``"rk4"`` (classical) or ``"rk4-coulomb"`` (:mod:`.coulomb_rk4`: stick-stable
+        stages and refined friction-band crossings, for models with Coulomb joints and
+        ``friction_width > 0``; ``settings["refined_fraction"]`` is the share of refined
+        substeps).
+
+    Raises
+    ------
+    InputError
+        Bad settings, among them an RK4 step ``dt / substeps`` outside the stability
+        region for a pole of a Cummins model's radiation memory (the message names the
+        largest stable step).
+    IntegrationError
+        A run that became non-finite (with its last finite state).
     """
     excs = [excitations] if isinstance(excitations, Excitation) else list(excitations)
     if not excs:
@@ -139,14 +175,26 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
         raise InputError(f"substeps = {substeps!r} is out of range; valid range 1, 2, 3, ...")
     substeps = int(substeps)
     n_threads = check_integer("n_threads", n_threads, lower=1)
+    scheme = check_choice("scheme", scheme, SCHEMES)
     n_steps = _n_steps(duration, dt)
     h = dt / substeps
+    check_memory_step(system, h)
     P = _parameter_matrix(system, parameters, len(excs))
     z0 = system.initial_state(x0)
+    extra = 0
+    if scheme == "rk4-coulomb":
+        width = P[coulomb_joints(system).width]
+        if not np.all(width > 0.0):
+            raise InputError(f"friction_width = {float(np.min(width)):g} rad/s is out of range "
+                             f"for scheme 'rk4-coulomb'; valid range (0, inf) (use scheme "
+                             f"'rk4' for the exact sign)")
+        extra = 1
     kernel = None
-    if vectorised and compiled and batch and len(excs) >= SIMD_LANES:
+    if vectorised and compiled and batch and len(excs) >= SIMD_LANES and not extra:
         kernel = _simd_kernel(system, None, dt, substeps, (), True)
-    chunk = _chunk_function(system, substeps, h, bool(compiled)) if kernel is None else None
+    zeros = tuple(int(i) for i in np.flatnonzero(np.all(P == 0.0, axis=1)))
+    chunk = (_chunk_function(system, substeps, h, bool(compiled), scheme, zeros)
+             if kernel is None else None)
     t = np.arange(n_steps + 1) * dt
     groups = [list(range(len(excs)))] if batch else [[r] for r in range(len(excs))]
     states: dict[int, np.ndarray] = {}
@@ -156,20 +204,26 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
                 np.stack([_stage_inputs(excs[r], dt, substeps, n_steps).T for r in g]))
             Z = kernel.run(np.tile(z0[:, None], (1, len(g))), np.zeros(n_steps),
                            np.zeros((0, len(g))), P[:, g], n_threads, tabulated=U)
+            Z = np.concatenate([np.broadcast_to(z0, (len(g), 1, z0.size)), Z], axis=1)
         else:
             U = np.stack([_stage_inputs(excs[r], dt, substeps, n_steps) for r in g])
-            Z = _integrate(chunk, z0, U, P[:, g], n_threads)
+            Z = _integrate(chunk, z0, U, P[:, g], n_threads, extra)
         for r, zs in zip(g, Z, strict=True):
             states[r] = zs
     sims = []
     for r, exc in enumerate(excs):
-        z = np.concatenate([z0[None, :], states[r]], axis=0)
+        z, refined = states.pop(r), {}  # z: (n_steps + 1, n_z [+ 1]), from z0
+        if extra:
+            refined = {"refined_fraction": float(np.sum(z[:, -1])) / (n_steps * substeps)}
+            z = z[:, :-1]
+        z.setflags(write=False)  # the run's own array: the Simulation takes it uncopied
         _raise_if_nonfinite(system, exc, t, z, P[:, r], f"tabulated RK4 run {r}")
         sims.append(Simulation(system, exc, t, z, P[:, r].copy(), "rk4",
                                {"dt": dt, "substeps": substeps, "internal_step": h,
                                 "compiled": bool(compiled), "inputs": "tabulated",
                                 "vectorised": bool(vectorised),
-                                "simd_kernel": kernel is not None}))
+                                "simd_kernel": kernel is not None, "scheme": scheme,
+                                **refined}))
     return sims
 
 
@@ -228,6 +282,7 @@ def tabulated_states(system: System, excitations: Sequence[Excitation], *,
         system.check_excitation(e)
     dt = check_step(dt, excs)
     substeps = check_integer("substeps", substeps, lower=1)
+    check_memory_step(system, dt / substeps)
     kernel = _simd_kernel(system, None, dt, substeps, (), True)
     if kernel is None:
         return np.stack([s.z[k] for s in simulate_tabulated(system, excs, **kw)])

@@ -57,8 +57,10 @@ class Simulation:
 
     def __post_init__(self) -> None:
         for name in ("t", "z", "p"):
-            arr = np.array(getattr(self, name), dtype=float)
-            arr.setflags(write=False)
+            arr = np.asarray(getattr(self, name), dtype=float)
+            if arr.flags.writeable:  # a read-only array is taken as it is (no 90 MB copy)
+                arr = arr.copy()
+                arr.setflags(write=False)
             object.__setattr__(self, name, arr)
 
     @property
@@ -108,7 +110,15 @@ class Simulation:
     def channels(self) -> np.ndarray:
         """Excitation channel values at :attr:`t`, ``(n_channels, n_t)`` (cached, read-only)."""
         if "channels" not in self._cache:
-            chans = np.asarray(self.excitation.values(self.t)).T
+            t, on_grid = self.t, getattr(self.excitation, "values_on_grid", None)
+            step = (t[-1] - t[0]) / (t.size - 1) if t.size > 2 else 0.0
+            if on_grid is not None and step > 0.0 and np.allclose(
+                    np.diff(t), step, rtol=0.0, atol=1e-9 * max(1.0, abs(float(t[-1])))):
+                # an irregular sea's thousands of components by one inverse FFT, not a
+                # sum per sample (a 3-hour run: seconds instead of minutes)
+                chans = np.asarray(on_grid(float(t[0]), float(step), t.size)).T
+            else:
+                chans = np.asarray(self.excitation.values(t)).T
             chans.setflags(write=False)
             self._cache["channels"] = chans
         return self._cache["channels"]
