@@ -12,14 +12,16 @@ where it matters, so that a 3-4x longer step keeps the accuracy:
 
 1. **Stick-stable stages.**  Where a joint can stick (its friction-free acceleration
    ``|a0_j|`` below what the friction holds, ``W_jj tau_c``; ramped over the last
-   :data:`STICK_RAMP` of it), its stiff friction direction is taken linearly implicit
-   in every stage: the stage derivative ``k`` solves ``(I - h J) k = f`` with ``J``
-   the friction torque's velocity Jacobian through ``M^-1`` (rank one per joint, a 2x2
-   solve; W-method form).  Equilibria are unchanged (``k = 0`` iff ``f = 0``), and so
-   is the quasi-static creep of a stuck joint; the band's fast transient relaxes in
-   ``1/lambda + h`` instead of ``1/lambda``, so RK4 stays stable there.  Sliding
-   joints (``|qd| >> w``: slope zero) and joints loaded beyond the friction are plain
-   RK4.
+   :data:`STICK_RAMP` of it) and its band is stiffer than RK4 handles (``lambda_j h >``
+   :data:`STABLE`), its stiff friction direction is taken linearly implicit in every
+   stage: the stage derivative ``k`` solves ``(I - Gamma J) k = f`` with ``J`` the
+   friction torque's velocity Jacobian through ``M^-1`` (rank one per joint, a 2x2
+   solve; W-method form) and ``gamma_j = h / STABLE - 1 / lambda_j``, just enough that
+   the joint's rate becomes ``STABLE / h``.  Equilibria are unchanged (``k = 0`` iff
+   ``f = 0``), and so is the quasi-static creep of a stuck joint; the band's fast
+   transient relaxes in ``h / STABLE`` instead of ``1 / lambda``.  Where RK4 is stable
+   anyway (``gamma = 0``), for sliding joints (``|qd| >> w``: slope zero) and joints
+   loaded beyond the friction, the stages are classical RK4's.
 2. **Refined crossings.**  A substep whose start velocity and first stage predict that
    a joint crosses, enters or leaves the band ``|qd| < BAND w`` (linear prediction over
    the substep) is replaced by :data:`REFINE` RK4 steps of ``h / REFINE``
@@ -29,11 +31,12 @@ where it matters, so that a 3-4x longer step keeps the accuracy:
 As ``h -> 0`` the scheme is classical RK4 on the same equations.  ``W_friction`` (and a
 driven pivot's ``W_base``) integrate what the stages apply, so the energy audit closes
 as for the model without friction.  Measured (``benchmarks/bench_irregular.py``'s step
-study, ``tests/test_coulomb_rk4.py``): on slipping joints the mean PTO power at 25 ms
-is within 1e-4 of classical RK4 at 0.8 ms, where classical RK4 at 10 ms is 1e-3 off.
+study, ``tests/test_coulomb_rk4.py``): the mean PTO power at 25 ms is within 3e-4 of
+classical RK4 at 0.8 ms (1.8-2.6e-4 for the ship-coupled unit of work, 6e-6 for
+full_gimbal), where classical RK4 at 10 ms is 8e-4 - 1e-3 off.
 Limitation: a joint that only creeps (never loaded beyond its friction) lags by about
-``h``, so its creep power - an artefact of the smoothing, zero for the exact sign -
-is off by several per cent at 25 ms; classical RK4 is accurate there.  Every run
+``h / 2``, so its creep power - an artefact of the smoothing, zero for the exact sign -
+is off by 1.3 % at 25 ms (tested case); classical RK4 is accurate there.  Every run
 returns the refined fraction of its substeps.
 """
 
@@ -116,11 +119,12 @@ def stick_stable_rhs(system: System, joints: CoulombJoints, h: float,
     """``(z, channels, p) -> k``: the stage derivative of item 1 of the module docstring.
 
     ``k = f`` except in the joints' velocity rows and the coupled accelerations, where
-    ``(I - h J) k = f`` with ``J = M^-1 E D``, ``D = diag(sigma_j dtau_j/dqd_j)`` and
-    ``sigma_j`` going from 1 (the joint's friction-free acceleration below ``1 -
-    STICK_RAMP`` of what the friction can hold, ``W_jj tau_c``) to 0 (above it: the
-    joint slips; a continuous ramp, so the stages stay a continuous function).
-    ``M (k_qdd - f_qdd) = E h D k_j`` is a joint torque ``h D k_j`` (the friction
+    ``(I - Gamma J) k = f`` with ``J = M^-1 E D``, ``D = diag(sigma_j dtau_j/dqd_j)``,
+    ``Gamma = diag(gamma_j)``, ``gamma_j = max(0, h / STABLE - 1 / lambda_j)``,
+    ``lambda_j = -W_jj D_jj``, and ``sigma_j`` going from 1 (the joint's friction-free
+    acceleration below ``1 - STICK_RAMP`` of what the friction can hold, ``W_jj tau_c``)
+    to 0 (above it: the joint slips; a continuous ramp, so the stages stay a continuous
+    function).  ``M (k_qdd - f_qdd) = E Gamma D k_j`` is a joint torque (the friction
     torque's implicit part); ``W_friction`` integrates its power too, and a driven pivot's
     ``W_base`` the reaction of the accelerations ``k`` (so the energy audit closes as
     for the model without friction).  ``folded``: parameter entries ``(i, value)`` made
