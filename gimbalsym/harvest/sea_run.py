@@ -198,7 +198,7 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
     # the thesis's ship_gimbal_2dof couples two planes without one)
     closure = (audit(sim).relative_closure if model.metadata.single_lagrangian
                else float("nan"))
-    if trusted and not closure <= AUDIT_TRUST and not math.isnan(closure):
+    if trusted and closure > AUDIT_TRUST:  # NaN (no audit) compares False
         trusted, reason = False, (
             f"the energy audit of the run closes only to {closure:.2g} of its energy (> "
             f"{AUDIT_TRUST:g}): the step is too coarse; lower dt_s or raise substeps")

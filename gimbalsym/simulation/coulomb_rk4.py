@@ -149,18 +149,16 @@ def stick_stable_rhs(system: System, joints: CoulombJoints, h: float,
     th = ca.tanh(qd / w)
     fj = ca.vertcat(*[f[n + i] for i in joints.coordinates])
     a0 = fj + ca.mtimes(W, tc * th)  # the joints' accelerations without their friction
-    d = []
+    gd = []  # gamma_j D_jj
     for k in range(nj):
         cap = W[k, k] * tc[k]
         ramp = ca.fmax(STICK_RAMP * cap, 1e-300)  # tau_c = 0: sigma = 0, no NaN
         sigma = ca.fmin(1.0, ca.fmax(0.0, (cap - ca.fabs(a0[k])) / ramp))
-        d.append(-sigma * tc[k] / w * (1.0 - th[k] ** 2))
-    # gamma_j: just enough implicitness that the joint's rate lambda_j becomes
-    # lambda_j / (1 + gamma_j lambda_j) <= STABLE / h; zero where RK4 is stable anyway
-    gd = []
-    for k in range(nj):
-        lam = -W[k, k] * d[k]
-        gd.append(ca.fmax(0.0, h / STABLE - 1.0 / lam) * d[k])
+        d = -sigma * tc[k] / w * (1.0 - th[k] ** 2)
+        # gamma_j: just enough implicitness that the joint's rate lambda_j becomes
+        # lambda_j / (1 + gamma_j lambda_j) <= STABLE / h; zero where RK4 is stable anyway
+        lam = ca.fmax(-W[k, k] * d, 1e-300)  # not stiff (d = 0): gamma = 0, no NaN
+        gd.append(ca.fmax(0.0, h / STABLE - 1.0 / lam) * d)
     GD = ca.diag(ca.vertcat(*gd))
     kj = ca.solve(ca.DM.eye(nj) - ca.mtimes(W, GD), fj)
     tau_implicit = ca.mtimes(GD, kj)  # the stages' extra joint torque [N m]

@@ -20,7 +20,7 @@ from ..errors import InputError, IntegrationError
 from ..excitation import Excitation
 from ..numeric.simd import LANES as SIMD_LANES
 from ..validation import check_choice, check_integer
-from .coulomb_rk4 import SCHEMES, coulomb_joints
+from .coulomb_rk4 import SCHEMES, coulomb_joints, coulomb_substeps
 from .integrators import _parameter_matrix, _simd_kernel
 from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks
 from .steps import _n_steps, _positive, _raise_if_nonfinite, check_memory_step, check_step
@@ -47,25 +47,22 @@ def _chunk_function(system: System, substeps: int, h: float, compiled: bool,
     if hit is not None and hit[0] is system:
         return hit[1]
     n_z, n_c, n_p = system.n_z, len(system.channels), system.model.n_p
-    z = ca.MX.sym("z", n_z)
-    U = ca.MX.sym("U", n_c * (2 * substeps + 1))
-    p = ca.MX.sym("p", n_p)
+    n_u = n_c * (2 * substeps + 1)
     zc, pc = ca.MX.sym("z", n_z), ca.MX.sym("p", n_p)
-    Uc = ca.MX.sym("U", U.numel(), CHUNK_STEPS)
+    Uc = ca.MX.sym("U", n_u, CHUNK_STEPS)
+    Pc = ca.repmat(pc, 1, CHUNK_STEPS)
     folded = tuple((i, 0.0) for i in zeros)
     if scheme == "rk4-coulomb":
-        from .coulomb_rk4 import coulomb_substeps
-
         step = coulomb_substeps(system, coulomb_joints(system), h, substeps, folded)
-        Z, n_ref = step.mapaccum("accum", CHUNK_STEPS, 1)(zc, Uc,
-                                                         ca.repmat(pc, 1, CHUNK_STEPS))
+        Z, n_ref = step.mapaccum("accum", CHUNK_STEPS, 1)(zc, Uc, Pc)
         Z = ca.vertcat(Z, n_ref)
     else:
+        z, U, p = ca.MX.sym("z", n_z), ca.MX.sym("U", n_u), ca.MX.sym("p", n_p)
         rhs = folded_rhs(system, folded)
         Um = ca.reshape(U, n_c, 2 * substeps + 1)
         z1 = rk4_substeps(lambda zz, k: rhs(zz, Um[:, k], p), z, h, substeps)
         step = ca.Function("step", [z, U, p], [z1])
-        Z = step.mapaccum("accum", CHUNK_STEPS)(zc, Uc, ca.repmat(pc, 1, CHUNK_STEPS))
+        Z = step.mapaccum("accum", CHUNK_STEPS)(zc, Uc, Pc)
     chunk = ca.Function("chunk_tab", [zc, Uc, pc], [Z], ["z", "U", "p"], ["Z"])
     if compiled:
         from ..numeric.compile import compile_functions
