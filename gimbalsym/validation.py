@@ -205,6 +205,11 @@ class Collector:
             self.errors.append(str(exc))
             return None
 
+    def check(self, fn, *args: Any, **kwargs: Any) -> Any:
+        """``fn(*args, **kwargs)``, recording an :class:`InputError` instead of raising
+        (returns ``None`` then)."""
+        return self._run(fn, *args, **kwargs)
+
     def number(self, name: str, value: Any, unit: str = "", **bounds: Any) -> float | None:
         """:func:`check_number`, recording a failure instead of raising (returns ``None``)."""
         return self._run(check_number, name, value, unit, **bounds)

@@ -87,6 +87,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         try:
             args = build_parser().parse_args(argv)
             prog = f"gimbalsym {args.command}"
+            from ._options import check_args
+
+            check_args(args)  # the one validation step: before any work, load or write
             code = int(args.handler(args) or 0)
             if not _interrupt.requested():
                 return code

@@ -19,6 +19,15 @@ from typing import Any
 
 from ..errors import InputError
 from ..validation import check_integer, check_number, collect
+from ._work import (  # noqa: F401 - the work limits, re-exported for the commands
+    BYTES_PER_SAMPLE,
+    MAX_SAMPLES,
+    MAX_STEPS,
+    MAX_SUBSTEPS,
+    add_allow_large,
+    check_work,
+    work_limits,
+)
 
 _NOTED: set[str] = set()
 
@@ -329,18 +338,105 @@ def run_guarded(fn: Any, args: argparse.Namespace) -> int:
 
 
 # -- checks ----------------------------------------------------------------------------
-MAX_SUBSTEPS = 1000
-"""Largest ``--substeps`` accepted (10 is converged; 1000 is already 100x the work)."""
+_INF = math.inf
+#: The one rule of each option, by ``dest``: (unit, lower, upper, lower_inclusive,
+#: upper_inclusive, each value once).  :func:`check_args` applies it to every command that
+#: has the option, before the command's own cross-option check; a new command's options
+#: are checked by the same rules.  Upper bounds are far beyond any physical use (a
+#: harvester's wave or base motion, a model-scale sea) and stop overflows and runaway
+#: work before it starts.
+RULES: dict[str, tuple[str, float, float, bool, bool, bool]] = {
+    "freq_hz": ("Hz", 0.0, 100.0, False, True, True),
+    "base_angle_deg": ("deg", 0.0, 360.0, True, False, True),
+    "wave_heading_deg": ("deg", 0.0, 360.0, True, False, True),
+    "amplitude_m": ("m", 0.0, 100.0, True, True, False),
+    "wave_amplitude_m": ("m", 0.0, 100.0, True, True, False),
+    "duration_s": ("s", 0.0, 1e7, False, True, False),
+    "window_s": ("s", 0.0, 1e7, False, True, False),
+    "transient_s": ("s", 0.0, 1e7, True, True, False),
+    "dt_s": ("s", 0.0, 1.0, False, True, False),
+    "hs_m": ("m", 0.0, 100.0, False, True, True),
+    "tz_s": ("s", 0.0, 100.0, False, True, True),
+    "te_s": ("s", 0.0, 100.0, False, True, True),
+    "length_ratio": ("-", 1.0, 1e4, True, True, False),
+    "area_weight": ("-", 0.0, 1e6, True, True, False),
+    "heading_weight": ("-", 0.0, 1e6, True, True, False),
+    "omega_min": ("rad/s", 0.0, 1e3, False, True, False),
+    "omega_max": ("rad/s", 0.0, 1e3, False, True, False),
+    "rtol": ("-", 0.0, 1.0, False, False, False),
+    "atol": ("-", 0.0, 1.0, False, False, False),
+    "tolerance": ("-", 0.0, 1.0, False, True, False),
+    "max_angle_deg": ("deg", 0.0, 180.0, False, True, False),
+    "friction_width": ("rad/s", 0.0, 1e3, False, True, False),
+    "speed": ("m/s", 0.0, 100.0, True, True, False),
+    "scale": ("-", 0.0, 1e4, False, True, False),
+    "fraction": ("-", 0.0, 1.0, False, True, False),
+    "heading_step": ("deg", 0.0, 180.0, False, True, False),
+    "history": ("s", 0.0, 1e7, True, True, False),
+    "x0": ("", -1e3, 1e3, True, True, False),
+    "pivot_m": ("m", -1e3, 1e3, True, True, False),
+    "gamma": ("-", 1.0, 20.0, True, True, False),
+    "depth": ("m", 0.0, _INF, False, True, False),
+    "hs": ("m", 0.0, 100.0, False, True, False),
+    "tz": ("s", 0.0, 100.0, False, True, False),
+}
+#: Integer options: (lower, upper, each value once).
+INTEGER_RULES: dict[str, tuple[int, int, bool]] = {
+    "substeps": (1, MAX_SUBSTEPS, False), "threads": (1, 256, False),
+    "workers": (1, 1024, False), "seeds": (2, 10000, False), "seed": (0, 2**63 - 1, False),
+    "chunk": (1, 100000, False), "n_omega": (2, 100000, False),
+    "sea_area": (1, 104, True), "area": (1, 104, False), "intervals": (2, 10000, False),
+    "starts": (1, 1000, False),
+}
 
-MAX_STEPS = 50_000_000
-"""Largest number of RK4 steps (all runs together) a command starts without complaint."""
 
-MAX_SAMPLES = 500_000
-"""Largest number of output samples (all runs together) a command keeps without complaint."""
+def _option(args: argparse.Namespace, dest: str) -> str:
+    """``--freq-hz`` for ``freq_hz`` (the spelling the user typed is in the parser)."""
+    return getattr(args, "_options", {}).get(dest, "--" + dest.replace("_", "-"))
 
-BYTES_PER_SAMPLE = 4.6e3
-"""Measured peak memory per output sample of a simulate run [bytes] (full_gimbal, 1e6
-samples: 4.5 GB), which the integrators' estimate undercounts."""
+
+def check_args(args: argparse.Namespace) -> None:
+    """The one validation step of every command, before any work, load or write.
+
+    Every option with a :data:`RULES` / :data:`INTEGER_RULES` entry is checked (all
+    problems in one line), then ``--set`` (:func:`parse_set`), ``--out`` (that it can be
+    created; it is created only after this), then the command's own cross-option check
+    (``args.check``, set by its parser: physics such as the steepness of its waves, the
+    work estimate, the overrides against the model's parameter specs).
+    """
+    from ._io import check_out_dir
+
+    with collect() as v:
+        for dest, (unit, lo, hi, lo_in, hi_in, unique) in RULES.items():
+            value = getattr(args, dest, None)
+            if value is None or isinstance(value, bool | str):
+                continue
+            name = _option(args, dest)
+            if isinstance(value, list | tuple):
+                v.check(check_values, name, value, unit, lower=lo, upper=hi,
+                       lower_inclusive=lo_in, upper_inclusive=hi_in, unique=unique)
+            else:
+                v.number(name, value, unit, lower=lo, upper=hi, lower_inclusive=lo_in,
+                         upper_inclusive=hi_in)
+        for dest, (lo, hi, unique) in INTEGER_RULES.items():
+            value = getattr(args, dest, None)
+            if value is None or isinstance(value, bool | str):
+                continue
+            name = _option(args, dest)
+            values = value if isinstance(value, list | tuple) else [value]
+            for x in values:
+                v.integer(name, x, lower=lo, upper=hi)
+            dup = sorted({x for x in values if values.count(x) > 1})
+            if unique and dup:
+                v.fail(f"{name} lists {', '.join(map(str, dup))} more than once; give each "
+                       "value once")
+        if isinstance(getattr(args, "set", None), list):
+            v.check(parse_set, args.set)
+    if isinstance(getattr(args, "out", None), str):
+        check_out_dir(args.out)
+    hook = getattr(args, "check", None)
+    if hook is not None:
+        hook(args)
 
 
 def check_values(name: str, values: Sequence[float] | None, unit: str, *,
@@ -379,42 +475,6 @@ def check_substeps(value: int | None) -> int | None:
 
 def check_threads(value: int) -> int:
     return check_integer("--threads", value, lower=1, upper=256)
-
-
-def check_work(steps: float, samples: float = 0.0, *, allow: bool = False) -> None:
-    """Refuse, before starting, more than :data:`MAX_STEPS` integration steps or
-    :data:`MAX_SAMPLES` output samples (all runs together) unless ``allow`` is true
-    (``--allow-large-runs``)."""
-    if allow:
-        return
-    fix = "or pass --allow-large-runs to lift this limit"
-    if not steps <= MAX_STEPS:
-        raise InputError(f"the requested runs need {steps:.3g} integration steps; the limit "
-                         f"is {MAX_STEPS:.3g} (shorten --duration-s or use fewer --substeps, "
-                         f"frequencies or angles, {fix})")
-    if not samples <= MAX_SAMPLES:
-        raise InputError(f"the requested runs keep {samples:.3g} output samples (about "
-                         f"{samples * BYTES_PER_SAMPLE / 2**30:.2g} GiB of memory); the limit "
-                         f"is {MAX_SAMPLES:.3g} (shorten --duration-s or raise --dt-s, {fix})")
-
-
-def add_allow_large(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--allow-large-runs", action="store_true",
-                        help=f"lift the work limits ({MAX_STEPS:.3g} integration steps, "
-                             f"{MAX_SAMPLES:.3g} output samples held at once): for deliberate "
-                             "long or finely sampled runs")
-
-
-def work_limits(allow: bool) -> Any:
-    """The integrators' :class:`~gimbalsym.simulation.steps.WorkLimits` for the CLI: their
-    refusals name ``--allow-large-runs``, which lifts the step and memory limits."""
-    from ..simulation.steps import WorkLimits
-
-    hint = "pass --allow-large-runs to override"
-    if allow:
-        return WorkLimits(max_substeps=MAX_SUBSTEPS, max_memory_bytes=math.inf,
-                          max_steps=math.inf, hint=hint)
-    return WorkLimits(hint=hint)
 
 
 def parse_set(items: Iterable[str]) -> dict[str, float]:

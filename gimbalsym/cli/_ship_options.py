@@ -79,6 +79,57 @@ def settings_from(args: argparse.Namespace, *, frequencies: Any, headings: Any) 
         hydro_source=args.hydro_source, n_threads=args.threads, compiled=not args.vm)
 
 
+def check_runs(args: argparse.Namespace, *, pairs: Any, frequencies: Any,
+               headings: Any) -> Any:
+    """The ship commands' cross-option rules, before any work (:func:`._options.check_args`
+    has checked every option's range); returns the settings.
+
+    The frequencies and headings inside the hydrodynamic data (the Section 6.2.4 grid,
+    0.5-1.2 Hz, 150-180 deg, whatever the source), each wave within the breaking limit
+    (:func:`gimbalsym.waves.steepness.check_regular_wave`), ``--set`` against every
+    (model, configuration)'s parameter specs, and the integrators' work and memory
+    estimate of the runs.
+    """
+    from dataclasses import replace
+
+    from ..numeric.loader import load_model
+    from ..simulation.ship_campaign import spec_system
+    from ..simulation.ship_configs import run_spec
+    from ..validation import collect
+    from ..waves.steepness import check_regular_wave
+
+    s = settings_from(args, frequencies=frequencies, headings=headings)
+    with collect() as v:
+        for f in s.frequencies_hz:
+            if not FREQUENCIES_HZ[0] - 1e-9 <= f <= FREQUENCIES_HZ[-1] + 1e-9:
+                v.fail(f"--freq-hz = {f:g} Hz is outside the hydrodynamic data; valid range "
+                       f"[{FREQUENCIES_HZ[0]:g}, {FREQUENCIES_HZ[-1]:g}] Hz")
+        for h in s.headings_deg:
+            if not min(HEADINGS_DEG) <= h <= max(HEADINGS_DEG):
+                v.fail(f"--wave-heading-deg = {h:g} deg is outside the hydrodynamic data; "
+                       f"valid range [{min(HEADINGS_DEG):g}, {max(HEADINGS_DEG):g}] deg")
+    for f in s.frequencies_hz:
+        check_regular_wave(amplitude_m=s.wave_amplitude, frequency_hz=f)
+    overrides = parse_set(args.set)
+    n = s.duration / s.dt
+    for model, config in pairs:
+        spec = run_spec(model, config)
+        if overrides:
+            spec = replace(spec, parameters={**spec.parameters, **overrides})
+            try:
+                spec_system(spec, energy=False).parameter_vector(spec.parameters)
+            except ValueError as exc:
+                raise InputError(f"--set: {' '.join(str(exc).split())}") from None
+        try:
+            shared.work_limits(False).check(
+                n_steps=n, n_z=load_model(spec.catalogue).n_x, substeps=s.substeps,
+                n_runs=len(s.frequencies_hz) * len(s.headings_deg))
+        except InputError as exc:
+            raise InputError(f"--duration-s {s.duration:g} s at --dt-s {s.dt:g} s: "
+                             f"{exc}") from None
+    return s
+
+
 def environment_error(command: str, exc: OSError) -> int:
     text = f"{exc.strerror}: {exc.filename}" if exc.strerror and exc.filename else \
         " ".join(str(exc).split()) or type(exc).__name__

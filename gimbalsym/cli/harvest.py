@@ -23,6 +23,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from ..errors import InputError
 from ._options import (
     add_length_ratio,
     add_time_domain_harvest,
@@ -52,8 +53,43 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         help="probabilities of the headings (default equal)")
     add_length_ratio(parser)
     add_time_domain_harvest(parser)
-    parser.set_defaults(handler=lambda a: run_guarded(_run, a))
+    parser.set_defaults(handler=lambda a: run_guarded(_run, a), check=check)
     return parser
+
+
+def check(args: argparse.Namespace) -> None:
+    """``harvest``'s cross-option rules, before any work (:func:`._options.check_args` has
+    checked every option's range): the model's ``--set``, the hydrodynamic grid, the
+    route's and headings' weights, the areas' seas (steepness) and the time-domain
+    settings with their work estimate."""
+    import numpy as np
+
+    from ..harvest import HeadingDistribution
+    from ..harvest.matrix import route_weights, sea_state_density
+    from ..waves.sea_areas import sea_area
+    from ..waves.steepness import check_sea_state
+    from ._options import time_domain_settings
+    from ._sea_checks import check_irregular_work, check_omega_grid
+
+    model, _ = model_and_set(args)
+    check_omega_grid(args)
+    try:
+        route_weights(len(args.sea_area), args.area_weight)
+    except InputError as exc:
+        raise InputError(f"--{str(exc).replace('_', '-', 1)}") from None
+    try:
+        HeadingDistribution(tuple(args.wave_heading_deg), tuple(args.heading_weight or ()))
+    except InputError as exc:
+        raise InputError(f"--{str(exc).replace('_', '-', 1)}") from None
+    for a in args.sea_area:
+        area = sea_area(a)
+        r = args.length_ratio
+        spec = sea_state_density(np.ones(1), area.hs / r, area.tz / r**0.5,
+                                 spectrum=args.spectrum)[1]
+        check_sea_state(spec, what=f"--sea-area {a}")
+    time_domain_settings(args)  # its options are checked with or without --time-domain
+    if args.time_domain:
+        check_irregular_work(args, model, runs=1)
 
 
 def _run(args: argparse.Namespace) -> int:

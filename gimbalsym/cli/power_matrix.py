@@ -39,34 +39,10 @@ DEFAULT_TZ_S = (0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0)
 
 # -- shared helpers --------------------------------------------------------------------
 def add_set_option(parser: argparse.ArgumentParser) -> None:
-    """``--set NAME=VALUE`` (repeatable)."""
+    """``--set NAME=VALUE`` (repeatable; parsed by :func:`._options.parse_set`)."""
     parser.add_argument("--set", dest="set", action="append", default=[], metavar="NAME=VALUE",
                         help="override a harvester parameter (repeatable), e.g. "
                              "--set c_pto_theta_p=0.5")
-
-
-def parse_set(items: list[str], model_name: str) -> dict[str, float]:
-    """``NAME=VALUE`` items as a mapping, names checked against the model's parameters."""
-    from ..errors import InputError
-    from ..numeric.loader import load_model
-
-    known = load_model(model_name).parameters
-    out: dict[str, float] = {}
-    for item in items:
-        name, sep, text = item.partition("=")
-        name = name.strip()
-        if not sep or not name:
-            raise InputError(f"--set {item!r}: expected NAME=VALUE")
-        if name not in known:
-            raise InputError(f"--set {name}: not a parameter of {model_name}")
-        try:
-            value = float(text)
-        except ValueError:
-            raise InputError(f"--set {name}={text!r}: not a number") from None
-        if not math.isfinite(value):
-            raise InputError(f"--set {name}={text}: must be finite")
-        out[name] = value
-    return out
 
 
 def add_common(parser: argparse.ArgumentParser) -> None:
@@ -103,12 +79,35 @@ def hydro_from_args(args: argparse.Namespace, headings: Any, executor: Any
 
 
 def model_and_set(args: argparse.Namespace) -> tuple[str, dict[str, float]]:
-    """``--model`` (a ship-coupled model) and its ``--set`` overrides, checked."""
-    from ..harvest import SHIP_MODELS
-    from ..validation import check_choice
+    """``--model`` (a ship-coupled model) and its ``--set`` overrides, checked against the
+    model's parameter specs (:func:`._sea_checks.check_model_set`)."""
+    from ._sea_checks import check_model_set
 
-    model = check_choice("model", args.model, SHIP_MODELS)
-    return model, parse_set(args.set, model)
+    return check_model_set(args)
+
+
+def periods_of(args: argparse.Namespace) -> tuple[str, list[float]]:
+    """``("te", --te-s)`` or ``("tz", --tz-s or the default periods)``."""
+    if args.te_s is not None:
+        return "te", list(args.te_s)
+    return "tz", list(args.tz_s) if args.tz_s is not None else list(DEFAULT_TZ_S)
+
+
+def check(args: argparse.Namespace) -> None:
+    """``power-matrix``'s cross-option rules, before any work (:func:`._options.check_args`
+    has checked every option's range): the model's ``--set``, the hydrodynamic grid, the
+    grid's steepness (every cell beyond breaking: refused; some: left blank) and the
+    time-domain settings with their work estimate."""
+    from ._options import time_domain_settings
+    from ._sea_checks import check_grid, check_irregular_work, check_omega_grid
+
+    model, _ = model_and_set(args)
+    check_omega_grid(args)
+    kind, periods = periods_of(args)
+    check_grid(list(args.hs_m), periods, kind, args.spectrum, every=not args.time_domain)
+    time_domain_settings(args)  # its options are checked with or without --time-domain
+    if args.time_domain:
+        check_irregular_work(args, model, runs=1)
 
 
 def transfer_from_args(args: argparse.Namespace, headings: tuple[float, ...],
@@ -152,7 +151,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     from ._options import add_time_domain_harvest
 
     add_time_domain_harvest(parser)
-    parser.set_defaults(handler=lambda a: run_guarded(_run, a))
+    parser.set_defaults(handler=lambda a: run_guarded(_run, a), check=check)
     return parser
 
 
@@ -160,11 +159,10 @@ def _run(args: argparse.Namespace) -> int:
     import warnings
 
     from ..harvest import SpectrumRangeWarning, plot_power_matrix, power_matrix
-    from ..validation import check_number
     from ._io import write_resumable
 
-    h = check_number("wave_heading_deg", args.wave_heading_deg, "deg", lower=0.0, upper=360.0)
-    kind, periods = ("te", args.te_s) if args.te_s else ("tz", args.tz_s or list(DEFAULT_TZ_S))
+    h = float(args.wave_heading_deg)  # checked by check_args
+    kind, periods = periods_of(args)
     if args.time_domain:
         from .power_matrix_td import run_time_domain
 

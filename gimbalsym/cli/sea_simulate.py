@@ -19,6 +19,7 @@ import sys
 import warnings
 from typing import Any
 
+from ..errors import InputError
 from . import _options as opt
 from ._ship_options import EXIT_UNTRUSTED
 from .power_matrix import add_set_option, finite, hydro_from_args, model_and_set
@@ -78,15 +79,34 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser.add_argument("--no-plots", action="store_true", help="do not write the PNG plot")
     opt.add_json(parser)
     opt.add_progress(parser)
+    opt.add_allow_large(parser)
     parser.set_defaults(handler=lambda a: opt.run_guarded(run, a), workers=None,
-                        scheduler=None)
+                        scheduler=None, check=check)
     return parser
+
+
+def check(args: argparse.Namespace) -> None:
+    """``sea-simulate``'s cross-option rules, before any work (:func:`._options.check_args`
+    has checked every option's range): one kind of sea, the model's ``--set``, the
+    hydrodynamic grid, the sea itself (a record is read and its units converted; every sea
+    within the breaking limit) and the run's work and memory estimate."""
+    import numpy as np
+
+    from ._sea_checks import check_irregular_work, check_omega_grid
+
+    kind = _sea_kind(args)
+    if args.record_column is not None and not args.record_column.strip():
+        raise InputError("--record-column is empty; give the elevation column's name")
+    model, _ = model_and_set(args)
+    check_omega_grid(args)
+    args.sea = _sea(args, kind)  # read once: the record, or the spectrum of the sea
+    rec = args.sea[0].get("record")
+    span = None if rec is None or args.duration_s is not None else float(np.ptp(rec.t))
+    check_irregular_work(args, model, runs=1, allow=args.allow_large_runs, duration=span)
 
 
 def _sea_kind(args: argparse.Namespace) -> str:
     """``"spectrum"``, ``"sea area"`` or ``"record"``; one-line errors otherwise."""
-    from ..errors import InputError
-
     given = [k for k, on in (("spectrum", args.hs_m is not None),
                              ("sea area", args.sea_area is not None),
                              ("record", args.elevation_record is not None)) if on]
@@ -112,23 +132,27 @@ def _sea(args: argparse.Namespace, kind: str) -> tuple[dict[str, Any], dict[str,
 
     from ..excitation.elevation_record import load_elevation_record
     from ..harvest.matrix import sea_state_density
-    from ..validation import check_integer, check_number
     from ..waves.sea_areas import sea_area
+    from ..waves.steepness import check_sea_state
 
     if kind == "record":
         rec = load_elevation_record(args.elevation_record, column=args.record_column)
         return {"record": rec}, {"record_column": args.record_column or ""}
-    seed = check_integer("seed", 0 if args.seed is None else args.seed, lower=0)
+    seed = 0 if args.seed is None else args.seed
     if kind == "sea area":
         a = sea_area(args.sea_area)
-        r = check_number("length_ratio", args.length_ratio, "-", lower=1.0, upper=1e4)
+        r = args.length_ratio
         hs, period, pk = a.hs / r, a.tz / math.sqrt(r), "tz"
         extra = {"sea_area": int(args.sea_area), "length_ratio": r}
+        what = f"--sea-area {args.sea_area}"
     else:
-        hs, period, pk = args.hs_m, args.tz_s or args.te_s, "tz" if args.tz_s else "te"
+        pk = "tz" if args.tz_s is not None else "te"
+        hs, period = args.hs_m, getattr(args, f"{pk}_s")
         extra = {}
+        what = f"--hs-m {hs:g} with --{pk}-s {period:g}"
     _, spec = sea_state_density(np.ones(1), hs, period, period_kind=pk,
                                 spectrum=args.spectrum)
+    check_sea_state(spec, what=what)
     return ({"spectrum": spec, "seed": seed},
             extra | {f"{pk}_s": float(period), "spectrum_shape": args.spectrum})
 
@@ -140,9 +164,9 @@ def run(args: argparse.Namespace) -> int:
 
     kind = _sea_kind(args)
     model, params = model_and_set(args)
-    h = opt.check_angle("wave_heading_deg", args.wave_heading_deg)
+    h = float(args.wave_heading_deg)  # checked by check_args
     out = check_out_dir(args.out)
-    sea, extra = _sea(args, kind)  # a missing record / unknown column fails before any work
+    sea, extra = args.sea if hasattr(args, "sea") else _sea(args, kind)  # read by check
     duration = args.duration_s if args.duration_s is not None else (
         None if kind == "record" else 60.0)
     hydro = hydro_from_args(args, [h], None)[0]

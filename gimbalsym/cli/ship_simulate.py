@@ -48,8 +48,17 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         help="write the run (measures + time histories, netCDF) into DIR "
                              "(nothing is written without it)")
     opt.add_common(parser)
-    parser.set_defaults(handler=run)
+    parser.set_defaults(handler=run, check=check)
     return parser
+
+
+def check(args: argparse.Namespace) -> None:
+    """``ship-simulate``'s cross-option rules (:func:`._ship_options.check_runs`)."""
+    from ..simulation.ship_configs import check_combination
+
+    check_combination(args.model, args.config)
+    opt.check_runs(args, pairs=[(args.model, args.config)], frequencies=[args.freq_hz],
+                   headings=[args.wave_heading_deg])
 
 
 def summary(ds: Any) -> dict[str, Any]:

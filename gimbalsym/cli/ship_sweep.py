@@ -55,8 +55,21 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         help="write the netCDF files only")
     opt.add_common(parser)
     shared.add_executor_options(parser)
-    parser.set_defaults(handler=lambda a: shared.run_guarded(run, a))
+    parser.set_defaults(handler=lambda a: shared.run_guarded(run, a), check=check)
     return parser
+
+
+def check(args: argparse.Namespace) -> None:
+    """``ship-sweep``'s cross-option rules (:func:`._ship_options.check_runs`)."""
+    from ..errors import InputError
+
+    for name, values in (("--model", args.model), ("--config", args.config)):
+        dup = sorted({v for v in values if values.count(v) > 1})
+        if dup:
+            raise InputError(f"{name} lists {', '.join(dup)} more than once; give each "
+                             "value once")
+    opt.check_runs(args, pairs=_pairs(list(args.model), list(args.config)),
+                   frequencies=args.freq_hz, headings=args.wave_heading_deg)
 
 
 def _pairs(models: list[str], configs: list[str]) -> list[tuple[str, str]]:

@@ -59,6 +59,7 @@ from numpy.typing import NDArray
 from ..errors import InputError
 from ..validation import check_number
 from .base import as_times
+from .record_units import split_header, to_si
 from .sampled import SampledExcitation
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -118,11 +119,12 @@ def _csv_record(path: Path, column: str | None) -> ElevationRecord:
         rows = [r for r in csv.reader(fh) if r]
     if len(rows) < 2:
         raise InputError(f"elevation record {path} has no data rows")
-    header = [h.strip().split(" [")[0] for h in rows[0]]
     try:
         float(rows[0][0])
-        header, body = [], rows
+        header, units, body = [], [None] * len(rows[0]), rows
     except ValueError:
+        header, units = (list(x) for x in zip(*(split_header(h) for h in rows[0]),
+                                              strict=True))
         body = rows[1:]
     try:
         data = np.array([[float(v) for v in r] for r in body])
@@ -136,7 +138,15 @@ def _csv_record(path: Path, column: str | None) -> ElevationRecord:
             raise InputError(f"elevation record {path} has no column {column!r}; columns "
                              f"{header}")
         k = header.index(column)
-    return ElevationRecord(t=data[:, 0], elevation=data[:, k], source=path.name)
+        if k == 0:
+            raise InputError(f"--record-column {column!r} is the time column of {path}; "
+                             f"give an elevation column of {header[1:]}")
+    t_si = to_si(units[0], kind="time", what=f"elevation record {path.name} column "
+                                               f"{header[0] if header else 1}")
+    eta_si = to_si(units[k], kind="length", what=f"elevation record {path.name} column "
+                                                  f"{header[k] if header else k + 1}")
+    return ElevationRecord(t=data[:, 0] * t_si, elevation=data[:, k] * eta_si,
+                           source=path.name)
 
 
 def _netcdf_record(path: Path, column: str | None) -> ElevationRecord:
@@ -152,8 +162,26 @@ def _netcdf_record(path: Path, column: str | None) -> ElevationRecord:
         raise InputError(f"elevation record {path} has no 1-D variable {column!r}; "
                          f"1-D variables {names}")
     da = ds[name]
-    return ElevationRecord(t=np.asarray(da[da.dims[0]].values, dtype=float),
-                           elevation=np.asarray(da.values, dtype=float), source=path.name)
+    time = da[da.dims[0]]
+    if np.issubdtype(time.dtype, np.datetime64) or np.issubdtype(time.dtype, np.timedelta64):
+        raise InputError(f"elevation record {path}: its time coordinate {da.dims[0]!r} is "
+                         "a date; give seconds (a numeric coordinate with units s, ms or min)")
+    t_si = to_si(time.attrs.get("units"), kind="time",
+                 what=f"elevation record {path.name} coordinate {da.dims[0]!r}")
+    eta_si = to_si(da.attrs.get("units"), kind="length",
+                   what=f"elevation record {path.name} variable {name!r}")
+    return ElevationRecord(t=np.asarray(time.values, dtype=float) * t_si,
+                           elevation=np.asarray(da.values, dtype=float) * eta_si,
+                           source=path.name)
+
+
+def _checked(record: ElevationRecord) -> ElevationRecord:
+    """``record`` if its sea is not beyond breaking (:mod:`gimbalsym.waves.steepness`)."""
+    from ..waves.steepness import check_hs_tp, record_sea_state
+
+    hs, tp = record_sea_state(record.t, record.elevation)
+    check_hs_tp(hs, tp, what=f"elevation record {record.source}")
+    return record
 
 
 def load_elevation_record(path: str | Path, *, column: str | None = None) -> ElevationRecord:
@@ -161,7 +189,10 @@ def load_elevation_record(path: str | Path, *, column: str | None = None) -> Ele
 
     CSV: first column time, elevation the column named ``column`` (header names without
     ``[unit]``) or else the second; netCDF: the 1-D variable ``column`` (default the first
-    1-D variable) over its time coordinate.
+    1-D variable) over its time coordinate.  Units (CSV ``name [unit]`` headers, netCDF
+    ``units`` attributes) are converted to SI by :mod:`.record_units` (none given: m and
+    s); an unknown unit is refused.  A record beyond breaking
+    (:func:`gimbalsym.waves.steepness.check_hs_tp`) is refused.
     """
     from ..ship.netcdf_io import NC_SUFFIXES
 
@@ -169,9 +200,9 @@ def load_elevation_record(path: str | Path, *, column: str | None = None) -> Ele
     if not p.is_file():
         raise InputError(f"elevation record {p} does not exist")
     if p.suffix.lower() == ".csv":
-        return _csv_record(p, column)
+        return _checked(_csv_record(p, column))
     if p.suffix.lower() in NC_SUFFIXES:
-        return _netcdf_record(p, column)
+        return _checked(_netcdf_record(p, column))
     raise InputError(f"elevation record {p}: unknown format {p.suffix!r}; valid "
                      f"['.csv', {', '.join(sorted(NC_SUFFIXES))}]")
 

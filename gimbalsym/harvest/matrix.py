@@ -135,17 +135,25 @@ def power_matrix(pt: PowerTransfer, *, hs_m: Sequence[float], period_s: Sequence
         Zero-crossing (``period_kind="tz"``) or energy (``"te"``) periods [s].
     period_kind, spectrum
         Period convention and spectrum shape (Bretschneider/ITTC or JONSWAP 3.3).
+
+    Cells beyond breaking (:mod:`gimbalsym.waves.steepness`) are left blank (NaN, marked in
+    ``beyond_breaking``, with a :class:`SpectrumRangeWarning`); a grid of such cells only
+    is refused.
     """
     import xarray as xr
+
+    from ..waves.steepness import check_hs_tp, steep_cells
 
     hs = check_array("hs_m", hs_m, "m", lower=0.0, lower_inclusive=False, unique=True)
     tp = check_array(f"{period_kind}_s", period_s, "s", lower=0.0, lower_inclusive=False,
                      unique=True)
     dens = np.empty((hs.size, tp.size, pt.omega.size))
     outside = np.empty(tp.size)
+    specs = []
     for j, t in enumerate(tp):
         d1, spec = sea_state_density(pt.omega, 1.0, float(t), period_kind=period_kind,
                                      spectrum=spectrum)
+        specs.append(spec)
         outside[j] = _outside_fraction(spec, pt.omega)
         dens[:, j] = hs[:, None] ** 2 * d1[None]  # S is exactly proportional to Hs^2
     worst = float(outside.max())
@@ -154,9 +162,23 @@ def power_matrix(pt: PowerTransfer, *, hs_m: Sequence[float], period_s: Sequence
                       f"hydrodynamic data range {pt.omega[0]:g}-{pt.omega[-1]:g} rad/s and "
                       "is not counted", SpectrumRangeWarning, stacklevel=2)
     p = pt.expected_power(dens)
+    steep = steep_cells(hs, specs)
+    if steep.all():
+        i, j = (int(x) for x in np.argwhere(steep)[0])
+        check_hs_tp(float(hs[i]), 2 * np.pi / specs[j].peak_frequency,
+                    what=f"hs_m {hs[i]:g} with {period_kind}_s {tp[j]:g} (every cell of "
+                         "the grid)")
+    if steep.any():  # blank, as in published power matrices: such seas cannot exist
+        p[steep] = np.nan
+        warnings.warn(f"{int(steep.sum())} of {steep.size} cells are beyond breaking "
+                      "(significant steepness 2 pi H_s/(g T_p^2) > 1/15, DNV-RP-C205) and "
+                      "left blank (NaN)", SpectrumRangeWarning, stacklevel=2)
     return xr.Dataset(
         {"power": (("hs", "period", "heading"), p,
                    {"units": "W", "long_name": f"expected mean {pt.output} (linear spectral)"}),
+         "beyond_breaking": (("hs", "period"), steep.astype(np.int8),
+                             {"units": "-", "long_name": "1 where the sea state is beyond "
+                              "breaking (power left blank)"}),
          "variance_outside": (("period",), outside,
                               {"units": "-", "long_name": "fraction of wave variance outside "
                                "the hydrodynamic data (not counted)"})},
@@ -227,7 +249,7 @@ def route_weights(n_areas: int, weights: Sequence[float] | None = None) -> np.nd
          else check_array("area_weight", weights, "-", lower=0.0))
     if w.size != n_areas or not w.sum() > 0:
         raise InputError(f"area_weight: need {n_areas} non-negative weights with a positive "
-                         f"sum, got {list(w)}")
+                         f"sum, got {[float(x) for x in w]}")
     return w / w.sum()
 
 

@@ -24,7 +24,8 @@ from ..errors import InputError, SchedulerError
 from ..validation import check_integer, check_number
 
 __all__ = ["DEFAULT_CONNECT_TIMEOUT", "LOCAL_WORKER_CONFIG", "ExecutorSettings", "PartRun",
-           "SchedulerError", "Task", "local_cluster", "run_parts", "session"]
+           "SchedulerError", "Task", "local_cluster", "probe_scheduler", "run_parts",
+           "scheduler_address", "session"]
 
 DEFAULT_CONNECT_TIMEOUT = 5.0
 """Seconds to wait for a scheduler before giving up [s]."""
@@ -172,18 +173,118 @@ def _client(settings: ExecutorSettings):
     if settings.workers is not None:
         cluster = local_cluster(settings.workers)
         return distributed.Client(cluster), cluster
-    address = settings.scheduler
-    kw: dict[str, Any] = {"timeout": settings.connect_timeout}
-    if address.endswith(".json"):
-        kw["scheduler_file"] = address
-    else:
-        kw["address"] = address
+    given = settings.scheduler
+    address = scheduler_address(given)
+    probe_scheduler(address, settings.connect_timeout, given=given)
     try:
-        return distributed.Client(**kw), None
+        return distributed.Client(address=address, timeout=settings.connect_timeout), None
     except (OSError, TimeoutError, ValueError) as exc:
         why = " ".join(str(exc).split())[:160] or type(exc).__name__
-        raise SchedulerError(f"cannot reach the Dask scheduler {address!r} within "
+        raise SchedulerError(f"cannot reach the Dask scheduler {given!r} within "
                              f"{settings.connect_timeout:g} s ({why})") from None
+
+
+def scheduler_address(given: str) -> str:
+    """The ``tcp://``/``tls://`` address of ``--scheduler``: itself, or read from a scheduler
+    file (``*.json``, the ``"address"`` Dask writes).  Checked before any connection, so a
+    missing or malformed file, or a transport this installation cannot use, is one
+    :class:`SchedulerError` line (Dask itself waits for a missing file forever)."""
+    import json
+    from pathlib import Path
+
+    address = given.strip()
+    if address.lower().endswith(".json"):
+        path = Path(address)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise SchedulerError(f"scheduler file {given!r} cannot be read "
+                                 f"({exc.strerror or type(exc).__name__})") from None
+        try:
+            doc = json.loads(text)
+        except ValueError:
+            doc = None
+        if not isinstance(doc, dict) or not isinstance(doc.get("address"), str):
+            raise SchedulerError(f"scheduler file {given!r} is not a Dask scheduler file "
+                                 '(a JSON object with an "address" such as '
+                                 '"tcp://HOST:PORT")')
+        address = doc["address"].strip()
+    scheme, sep, rest = address.partition("://")
+    if not sep:
+        scheme, rest = "tcp", address
+    if scheme not in _SCHEMES:
+        raise SchedulerError(f"scheduler {given!r}: transport {scheme!r} is not supported "
+                             f"here; give {' or '.join(f'{k}://HOST:PORT' for k in _SCHEMES)}"
+                             " or a scheduler file *.json")
+    host, colon, port = rest.rpartition(":")
+    if not colon or not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise SchedulerError(f"scheduler {given!r}: {address!r} is not HOST:PORT with a port "
+                             "in [1, 65535]")
+    return f"{scheme}://{rest}"
+
+
+_SCHEMES = ("tcp", "tls")
+_MAX_HANDSHAKE = 1 << 20
+"""Largest first message a Dask scheduler sends (its handshake, ~100 bytes) [bytes]."""
+
+
+def probe_scheduler(address: str, timeout: float, *, given: str = "") -> None:
+    """Raise :class:`SchedulerError` unless ``address`` answers as a Dask scheduler within
+    ``timeout`` [s].
+
+    A Dask scheduler sends its handshake as soon as a connection is accepted: 8 bytes of
+    frame length, then the frames.  Dask's client waits for it without a timeout, so a
+    listener that never answers (or an HTTP server, which waits for a request) would hang
+    it, and one that sends other bytes first makes it allocate whatever length those bytes
+    spell.  This probe reads the handshake itself with a deadline (``tls``: the connection
+    only; its bytes are encrypted).
+    """
+    import socket
+    import struct
+    import time
+
+    scheme, _, rest = address.partition("://")
+    host, _, port = rest.rpartition(":")
+    host = host.strip("[]")
+    label = given or address
+    deadline = time.monotonic() + timeout
+
+    def fail(why: str) -> SchedulerError:
+        return SchedulerError(f"cannot reach the Dask scheduler {label!r} within "
+                              f"{timeout:g} s ({why})")
+
+    try:
+        sock = socket.create_connection((host, int(port)), timeout=timeout)
+    except OSError as exc:
+        raise fail(" ".join(str(exc).split()) or type(exc).__name__) from None
+    with sock:
+        if scheme != "tcp":
+            return
+
+        def read(n: int) -> bytes:
+            data = b""
+            while len(data) < n:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    raise fail("it accepted the connection but sent no Dask handshake")
+                sock.settimeout(left)
+                try:
+                    chunk = sock.recv(n - len(data))
+                except TimeoutError:
+                    raise fail("it accepted the connection but sent no Dask "
+                               "handshake") from None
+                except OSError as exc:
+                    raise fail(" ".join(str(exc).split()) or type(exc).__name__) from None
+                if not chunk:
+                    raise fail("it closed the connection without a Dask handshake")
+                data += chunk
+            return data
+
+        (length,) = struct.unpack("<Q", read(8))
+        if not 0 < length <= _MAX_HANDSHAKE:
+            raise fail("it does not speak Dask's protocol: its first bytes are not a "
+                       "handshake")
+        read(length)
 
 
 @contextlib.contextmanager

@@ -1,0 +1,99 @@
+"""Cross-option checks of the sea-state commands (``power-matrix``, ``harvest``,
+``sea-simulate``), run by :func:`._options.check_args` before any work.
+
+Per-option ranges are :data:`._options.RULES`; here are the rules that need several
+options or the model: ``--set`` against the model's parameter specs, the steepness of
+every sea (:mod:`gimbalsym.waves.steepness`), the hydrodynamic grid, the time-domain
+settings and their work estimate (:func:`._work.work_limits`, the integrators' own).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from typing import Any
+
+from ..errors import InputError
+
+__all__ = ["check_grid", "check_irregular_work", "check_model_set", "check_omega_grid",
+           "grid_spectra"]
+
+MEMORY_STATES = 12
+"""Radiation-memory states assumed by the work estimate of a Cummins run (the Queen Mary
+fits have 6-12; the estimate is of the order of the real use, not a bound)."""
+
+
+def check_model_set(args: argparse.Namespace) -> tuple[str, dict[str, float]]:
+    """``--model`` (a ship-coupled model) and its ``--set`` overrides, checked against
+    the model's parameter names and specs (one line naming the parameter)."""
+    from ..harvest import SHIP_MODELS
+    from ..numeric.loader import load_model
+    from ..validation import check_choice
+    from ._options import check_set, parse_set
+
+    model = check_choice("--model", args.model, SHIP_MODELS)
+    overrides = parse_set(args.set)
+    check_set(load_model(model), overrides)
+    return model, overrides
+
+
+def check_omega_grid(args: argparse.Namespace) -> None:
+    """``--omega-min``/``--omega-max``/``--n-omega`` of the ``--hydro-source``'s data."""
+    from ..harvest.hydro_source import harvest_omega
+    from ..simulation.ship_settings import resolve_hydro_source
+
+    try:
+        harvest_omega(resolve_hydro_source(args.hydro_source), omega_min=args.omega_min,
+                      omega_max=args.omega_max, n_omega=args.n_omega)
+    except InputError as exc:
+        raise InputError(f"--{str(exc).replace('_', '-', 1)}") from None
+
+
+def grid_spectra(periods: Any, kind: str, spectrum: str) -> list[Any]:
+    """Unit-height spectra of ``periods`` [s] (``kind`` ``"tz"``/``"te"``)."""
+    import numpy as np
+
+    from ..harvest.matrix import sea_state_density
+
+    return [sea_state_density(np.ones(1), 1.0, float(t), period_kind=kind,
+                              spectrum=spectrum)[1] for t in periods]
+
+
+def check_grid(hs_m: Any, periods: Any, kind: str, spectrum: str, *,
+               every: bool) -> Any:
+    """The ``(n_hs, n_period)`` mask of grid cells beyond breaking; refuse the command
+    when every cell is (``every=False``: when any is) beyond breaking, naming a cell."""
+    import numpy as np
+
+    from ..waves.steepness import check_hs_tp, steep_cells
+
+    spectra = grid_spectra(periods, kind, spectrum)
+    mask = steep_cells(hs_m, spectra)
+    if mask.all() or (not every and mask.any()):
+        i, j = (int(x) for x in np.argwhere(mask)[0])
+        tp = 2.0 * math.pi / float(spectra[j].peak_frequency)
+        which = "every cell of the grid" if mask.all() else (
+            "a cell of the grid; the time-domain matrix runs physical seas only: drop it")
+        what = f"--hs-m {hs_m[i]:g} with --{kind}-s {periods[j]:g} ({which})"
+        check_hs_tp(float(hs_m[i]), tp, what=what)
+    return mask
+
+
+def check_irregular_work(args: argparse.Namespace, model: str, *, runs: int,
+                         allow: bool = False, duration: float | None = None) -> None:
+    """The work and memory estimate of ``runs`` Cummins runs of ``--transient-s`` +
+    ``--duration-s`` (or ``duration`` [s]) at ``--dt-s`` x ``--substeps`` (refused before
+    any work)."""
+    from ..numeric.loader import load_model
+    from ._options import irregular_step, work_limits
+
+    dt, substeps = irregular_step(args)
+    if duration is None:
+        duration = 60.0 if args.duration_s is None else args.duration_s
+    n = (args.transient_s + duration) / dt
+    try:
+        work_limits(allow).check(n_steps=n, n_z=load_model(model).n_x + MEMORY_STATES,
+                                 n_runs=runs, substeps=substeps)
+    except InputError as exc:
+        raise InputError(f"--duration-s {duration:g} s + --transient-s {args.transient_s:g} "
+                         f"s at --dt-s {dt:g} s: {exc}") from None
