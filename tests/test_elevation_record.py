@@ -189,3 +189,62 @@ def test_record_driven_cummins_run_equals_the_frequency_domain_rao(coarse_hydro)
         worst_amp = max(worst_amp, float(np.max(np.abs(np.abs(got / want) - 1.0))))
         worst_phase = max(worst_phase, float(np.max(np.abs(np.degrees(np.angle(got / want))))))
     assert worst_amp < 0.01 and worst_phase < 2.0, (worst_amp, worst_phase)
+
+
+def _sine(t, a=0.001, f=0.8):
+    return a * np.sin(2 * np.pi * f * t)
+
+
+@pytest.mark.parametrize(("t_unit", "t_scale", "eta_unit", "eta_scale"), [
+    ("s", 1.0, "cm", 100.0), ("ms", 1000.0, "mm", 1000.0), ("min", 1 / 60, "ft", 1 / 0.3048),
+    ("s", 1.0, "in", 1 / 0.0254), ("s", 1.0, "m", 1.0)])
+def test_record_units_are_converted_to_si(tmp_path, t_unit, t_scale, eta_unit, eta_scale):
+    """Issue 18 item 3: a 1 mm sea written in cm (or ft, in, mm; t in ms, min) is 1 mm."""
+    import xarray as xr
+
+    t = np.arange(0.0, 200.0, 0.05)
+    eta = _sine(t)
+    path = tmp_path / "probe.csv"
+    rows = "\n".join(f"{float(a * t_scale)!r},{float(b * eta_scale)!r}"
+                     for a, b in zip(t, eta, strict=True))
+    path.write_text(f"t [{t_unit}],eta [{eta_unit}]\n{rows}\n", encoding="utf-8")
+    rec = load_elevation_record(path)
+    np.testing.assert_allclose(rec.t, t, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(rec.elevation, eta, rtol=1e-12, atol=1e-15)
+    nc = tmp_path / "probe.nc"
+    xr.Dataset({"eta": ("t", eta * eta_scale, {"units": eta_unit})},
+               coords={"t": ("t", t * t_scale, {"units": t_unit})}).to_netcdf(nc)
+    rec = load_elevation_record(nc)
+    np.testing.assert_allclose(rec.elevation, eta, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(rec.t, t, rtol=1e-12, atol=1e-12)
+
+
+def test_unknown_record_units_are_refused_naming_the_accepted(tmp_path):
+    import xarray as xr
+
+    t = np.arange(0.0, 50.0, 0.05)
+    path = tmp_path / "probe.csv"
+    path.write_text("t [s],eta [furlong]\n" + "\n".join(f"{a},{b}" for a, b in
+                                                        zip(t, _sine(t), strict=True)))
+    with pytest.raises(InputError, match=r"unit 'furlong' .*accepted: m, cm, mm, ft, in"):
+        load_elevation_record(path)
+    path.write_text("t [h],eta [m]\n" + "\n".join(f"{a},{b}" for a, b in
+                                                  zip(t, _sine(t), strict=True)))
+    with pytest.raises(InputError, match=r"unit 'h' .*accepted: s, ms, min"):
+        load_elevation_record(path)
+    nc = tmp_path / "probe.nc"
+    xr.Dataset({"eta": ("t", _sine(t), {"units": "km"})}, coords={"t": t}).to_netcdf(nc)
+    with pytest.raises(InputError, match=r"unit 'km'"):
+        load_elevation_record(nc)
+
+
+def test_record_beyond_breaking_and_time_column_are_refused(tmp_path):
+    t = np.arange(0.0, 200.0, 0.02)
+    path = tmp_path / "probe.csv"
+    # 1.2 Hz at 0.3 m amplitude: H_s/lambda_p far beyond the sea-state limit
+    path.write_text("t [s],eta [m]\n" + "\n".join(
+        f"{a},{b}" for a, b in zip(t, _sine(t, a=0.3, f=1.2), strict=True)))
+    with pytest.raises(InputError, match="beyond breaking"):
+        load_elevation_record(path)
+    with pytest.raises(InputError, match="time column"):
+        load_elevation_record(path, column="t")

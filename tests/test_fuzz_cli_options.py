@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import signal
+import time
 from collections import Counter
 from pathlib import Path
 
@@ -196,6 +197,7 @@ def test_bad_numeric_values_of_every_option_are_refused_before_work(capsys, tmp_
     tried: Counter = Counter()
     held: Counter = Counter()
     failures: list[str] = []
+    seconds: Counter = Counter()
     for k, (command, parser, action, category, bad) in enumerate(_cases()):
         option = action.option_strings[0]
         has_out = any("--out" in a.option_strings for a in parser._actions)
@@ -207,7 +209,9 @@ def test_bad_numeric_values_of_every_option_are_refused_before_work(capsys, tmp_
         argv = _argv(command, base, option, _values(action, category, bad), out,
                      exclusive)
         tried[category] += 1
+        t0 = time.perf_counter()
         rc = _call(argv)
+        seconds[command] += time.perf_counter() - t0
         err = capsys.readouterr().err
         lines = [ln for ln in err.strip().splitlines() if ": note: " not in ln]
         names = {option, option.lstrip("-"), option.lstrip("-").replace("-", "_")}
@@ -232,6 +236,7 @@ def test_bad_numeric_values_of_every_option_are_refused_before_work(capsys, tmp_
     print("\ncategory        tried  held")
     for c in tried:
         print(f"{c:<14} {tried[c]:>6} {held[c]:>5}")
+    print("seconds per command: " + ", ".join(f"{c} {t:.1f}" for c, t in seconds.items()))
     print("\n".join(failures))
     assert not failures, f"{len(failures)} of {sum(tried.values())} not refused as the " \
                          "contract says:\n" + "\n".join(failures)
@@ -239,10 +244,12 @@ def test_bad_numeric_values_of_every_option_are_refused_before_work(capsys, tmp_
 
 @pytest.mark.parametrize("command", [c for c, p in _commands().items()
                                      if any("--out" in a.option_strings for a in p._actions)])
-def test_empty_out_is_bad_input(command, capsys, tmp_path, monkeypatch):
+def test_empty_out_writes_nothing(command, capsys, tmp_path, monkeypatch):
+    """``--out ''`` is refused in one line with exit 3 (docs/cli.md: "--out ... empty"),
+    never taken as the working directory."""
     monkeypatch.chdir(tmp_path)
     argv = _argv(command, BASE[command], "--out", [""], None, set())
     rc = _call(argv)
     err = capsys.readouterr().err.strip().splitlines()
-    assert rc == 2 and len(err) == 1 and "--out" in err[0], (rc, err)
+    assert rc == 3 and len(err) == 1 and "--out" in err[0], (rc, err)
     assert list(tmp_path.iterdir()) == []

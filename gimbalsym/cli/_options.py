@@ -376,10 +376,13 @@ RULES: dict[str, tuple[str, float, float, bool, bool, bool]] = {
     "x0": ("", -1e3, 1e3, True, True, False),
     "pivot_m": ("m", -1e3, 1e3, True, True, False),
     "gamma": ("-", 1.0, 20.0, True, True, False),
-    "depth": ("m", 0.0, _INF, False, True, False),
+    "depth": ("m", 0.0, 1.1e4, False, True, False),  # inf (deep water) passes: _INFINITE_OK
     "hs": ("m", 0.0, 100.0, False, True, False),
     "tz": ("s", 0.0, 100.0, False, True, False),
 }
+_INFINITE_OK = frozenset({"depth"})
+"""Options whose ``inf`` is a documented value (``--depth inf``: deep water)."""
+
 #: Integer options: (lower, upper, each value once).
 INTEGER_RULES: dict[str, tuple[int, int, bool]] = {
     "substeps": (1, MAX_SUBSTEPS, False), "threads": (1, 256, False),
@@ -409,7 +412,8 @@ def check_args(args: argparse.Namespace) -> None:
     with collect() as v:
         for dest, (unit, lo, hi, lo_in, hi_in, unique) in RULES.items():
             value = getattr(args, dest, None)
-            if value is None or isinstance(value, bool | str):
+            if value is None or isinstance(value, bool | str) or (
+                    dest in _INFINITE_OK and value == _INF):
                 continue
             name = _option(args, dest)
             if isinstance(value, list | tuple):
