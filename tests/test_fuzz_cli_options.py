@@ -189,7 +189,11 @@ def _warm_imports() -> None:
 
 def test_bad_numeric_values_of_every_option_are_refused_before_work(capsys, tmp_path,
                                                                     monkeypatch):
+    import gimbalsym.cli as cli
+
     _warm_imports()
+    top = build_parser()  # one parser for every call: its construction is 50-100 ms
+    monkeypatch.setattr(cli, "build_parser", lambda: top)
     monkeypatch.chdir(tmp_path)
     work = tmp_path / "cwd"
     work.mkdir()
