@@ -34,6 +34,7 @@ SHIP = ["--model", "ship_gimbal_2dof", "--config", "free", "--no-progress"]
     (["sea-simulate", "--hs-m", "0.3", "--tz-s", "0.6"], "> 1/15"),
     # item 8: huge values
     (["ship-simulate", *SHIP, "--freq-hz", "0.9", "--duration-s", "1e308"], "--duration-s"),
+    (["ship-simulate", *SHIP, "--freq-hz", "0.9", "--duration-s", "1e9"], "GiB of memory"),
     (["ship-sweep", *SHIP, "--freq-hz", "0.9", "--duration-s", "1e308"], "--duration-s"),
     (["power-matrix", "--hs-m", "1e308", "--tz-s", "1"], "--hs-m"),
     (["sea-simulate", "--hs-m", "0.03", "--tz-s", "1", "--duration-s", "1e6"], "GiB"),

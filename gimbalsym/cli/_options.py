@@ -19,6 +19,12 @@ from typing import Any
 
 from ..errors import InputError
 from ..validation import check_integer, check_number, collect
+from ._executor_options import (  # noqa: F401 - re-exported for the commands
+    EXIT_ENVIRONMENT,
+    add_executor_options,
+    executor_from_args,
+    run_guarded,
+)
 from ._work import (  # noqa: F401 - the work limits, re-exported for the commands
     BYTES_PER_SAMPLE,
     MAX_SAMPLES,
@@ -291,52 +297,6 @@ def add_set(parser: argparse.ArgumentParser) -> None:
                              "against the model's parameter specs (`gimbalsym show MODEL`)")
 
 
-def add_executor_options(parser: argparse.ArgumentParser) -> None:
-    """``--workers N`` (a local Dask cluster) and ``--scheduler ADDRESS`` (exclusive)."""
-    g = parser.add_mutually_exclusive_group()
-    g.add_argument("--workers", type=int, default=None, metavar="N",
-                   help="run the parts on a local Dask cluster of N worker processes "
-                        "(needs gimbalsym[dask]; default: this process)")
-    g.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                   help="run the parts on the Dask scheduler at ADDRESS (tcp://host:8786) "
-                        "or given by a scheduler file (*.json); see docs/scale_out.md")
-
-
-def executor_from_args(args: argparse.Namespace) -> Any:
-    """:class:`~gimbalsym.simulation.executor.ExecutorSettings` of the options (or None)."""
-    from ..simulation.executor import ExecutorSettings
-
-    if args.workers is None and args.scheduler is None:
-        return None
-    return ExecutorSettings(workers=args.workers, scheduler=args.scheduler)
-
-
-EXIT_ENVIRONMENT = 3
-"""Exit code of an unreachable scheduler or an unwritable output (docs/cli.md)."""
-
-
-def run_guarded(fn: Any, args: argparse.Namespace) -> int:
-    """Run ``fn(args)`` inside one Dask session of the executor options.
-
-    The scheduler is reached (or the local cluster of ``--workers N`` started, once for
-    every sweep of the command) *before* ``fn`` creates any file, so an unreachable
-    ``--scheduler`` leaves nothing behind; it and an unwritable output end with one line
-    and exit code 3.
-    """
-    from ..errors import StorageError
-    from ..simulation.executor import SchedulerError, session
-
-    try:
-        with session(executor_from_args(args)) as ex:
-            if ex is not None:  # --workers N now names the cluster started here
-                args.workers, args.scheduler = None, ex.scheduler
-            return fn(args)
-    except (SchedulerError, StorageError) as exc:
-        print(f"gimbalsym {args.command}: error: {' '.join(str(exc).split())}",
-              file=sys.stderr)
-        return EXIT_ENVIRONMENT
-
-
 # -- checks ----------------------------------------------------------------------------
 _INF = math.inf
 #: The one rule of each option, by ``dest``: (unit, lower, upper, lower_inclusive,
@@ -351,9 +311,9 @@ RULES: dict[str, tuple[str, float, float, bool, bool, bool]] = {
     "wave_heading_deg": ("deg", 0.0, 360.0, True, False, True),
     "amplitude_m": ("m", 0.0, 100.0, True, True, False),
     "wave_amplitude_m": ("m", 0.0, 100.0, True, True, False),
-    "duration_s": ("s", 0.0, 1e7, False, True, False),
-    "window_s": ("s", 0.0, 1e7, False, True, False),
-    "transient_s": ("s", 0.0, 1e7, True, True, False),
+    "duration_s": ("s", 0.0, 1e10, False, True, False),
+    "window_s": ("s", 0.0, 1e10, False, True, False),
+    "transient_s": ("s", 0.0, 1e10, True, True, False),
     "dt_s": ("s", 0.0, 1.0, False, True, False),
     "hs_m": ("m", 0.0, 100.0, False, True, True),
     "tz_s": ("s", 0.0, 100.0, False, True, True),
@@ -372,7 +332,7 @@ RULES: dict[str, tuple[str, float, float, bool, bool, bool]] = {
     "scale": ("-", 0.0, 1e4, False, True, False),
     "fraction": ("-", 0.0, 1.0, False, True, False),
     "heading_step": ("deg", 0.0, 180.0, False, True, False),
-    "history": ("s", 0.0, 1e7, True, True, False),
+    "history": ("s", 0.0, 1e10, True, True, False),
     "x0": ("", -1e3, 1e3, True, True, False),
     "pivot_m": ("m", -1e3, 1e3, True, True, False),
     "gamma": ("-", 1.0, 20.0, True, True, False),

@@ -87,7 +87,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     opt.add_progress(parser)
     opt.add_json(parser)
     opt.add_executor_options(parser)
-    parser.set_defaults(handler=lambda a: opt.run_guarded(run, a))
+    parser.set_defaults(handler=lambda a: opt.run_guarded(run, a), check=_check)
     return parser
 
 
@@ -155,10 +155,25 @@ def _check(args: argparse.Namespace) -> tuple[Any, dict[str, float], Path | None
         args.wave_amplitude_m = check_number(
             "--wave-amplitude-m", 0.035 if args.wave_amplitude_m is None
             else args.wave_amplitude_m, "m", lower=0.0)
+        _check_wave(args.wave_amplitude_m, (args.freq_hz or (0.9,))[0],
+                    args.wave_heading_deg)
     if not model.inputs:
         raise InputError(f"model {args.model!r} has no pivot inputs: nothing excites it")
     overrides = opt.check_set(model, opt.parse_set(args.set))
     return model, overrides, check_out_dir(args.out)
+
+
+def _check_wave(amplitude: float, f_hz: float, heading: float) -> None:
+    """A ship-coupled point: inside the hydrodynamic data (the Section 6.2.4 grid) and a
+    wave within the breaking limit (:mod:`gimbalsym.waves.steepness`)."""
+    from ..validation import check_number
+    from ..waves.steepness import check_regular_wave
+    from ._ship_options import FREQUENCIES_HZ, HEADINGS_DEG
+
+    check_number("--freq-hz", f_hz, "Hz", lower=FREQUENCIES_HZ[0], upper=FREQUENCIES_HZ[-1])
+    check_number("--wave-heading-deg", heading, "deg", lower=min(HEADINGS_DEG),
+                 upper=max(HEADINGS_DEG))
+    check_regular_wave(amplitude_m=amplitude, frequency_hz=f_hz)
 
 
 def _problem_options(args: argparse.Namespace, overrides: dict[str, float]) -> dict[str, Any]:

@@ -1,0 +1,55 @@
+"""The Dask execution options of the CLI contract (``--workers N`` / ``--scheduler
+ADDRESS``) and the session that reaches the scheduler before any file is written
+(docs/scale_out.md).  Re-exported by :mod:`._options`."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Any
+
+
+def add_executor_options(parser: argparse.ArgumentParser) -> None:
+    """``--workers N`` (a local Dask cluster) and ``--scheduler ADDRESS`` (exclusive)."""
+    g = parser.add_mutually_exclusive_group()
+    g.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="run the parts on a local Dask cluster of N worker processes "
+                        "(needs gimbalsym[dask]; default: this process)")
+    g.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="run the parts on the Dask scheduler at ADDRESS (tcp://host:8786) "
+                        "or given by a scheduler file (*.json); see docs/scale_out.md")
+
+
+def executor_from_args(args: argparse.Namespace) -> Any:
+    """:class:`~gimbalsym.simulation.executor.ExecutorSettings` of the options (or None)."""
+    from ..simulation.executor import ExecutorSettings
+
+    if args.workers is None and args.scheduler is None:
+        return None
+    return ExecutorSettings(workers=args.workers, scheduler=args.scheduler)
+
+
+EXIT_ENVIRONMENT = 3
+"""Exit code of an unreachable scheduler or an unwritable output (docs/cli.md)."""
+
+
+def run_guarded(fn: Any, args: argparse.Namespace) -> int:
+    """Run ``fn(args)`` inside one Dask session of the executor options.
+
+    The scheduler is reached (or the local cluster of ``--workers N`` started, once for
+    every sweep of the command) *before* ``fn`` creates any file, so an unreachable
+    ``--scheduler`` leaves nothing behind; it and an unwritable output end with one line
+    and exit code 3.
+    """
+    from ..errors import StorageError
+    from ..simulation.executor import SchedulerError, session
+
+    try:
+        with session(executor_from_args(args)) as ex:
+            if ex is not None:  # --workers N now names the cluster started here
+                args.workers, args.scheduler = None, ex.scheduler
+            return fn(args)
+    except (SchedulerError, StorageError) as exc:
+        print(f"gimbalsym {args.command}: error: {' '.join(str(exc).split())}",
+              file=sys.stderr)
+        return EXIT_ENVIRONMENT
