@@ -181,7 +181,7 @@ PTO = ["optimise-pto", "--model", "driven_pendulum"]
     ([*SIM, "--plane", "phi_p"], "--plane applies to driven_pendulum only"),
     ([*SIM, "--save", "run.txt"], "the file type must be one of .nc, .csv"),
     ([*SIM, "--base-angle-deg", "720"], "--base-angle-deg = 720 deg"),
-    ([*SIM, "--freq-hz", "nan"], "frequency"),
+    ([*SIM, "--freq-hz", "nan"], "--freq-hz = nan Hz"),
     ([*SIM, "--set", "m_pend=-1"], "m_pend"),
     ([*SIM, "--set", "nope=1"], "has no parameter(s) ['nope']"),
     ([*SIM, "--set", "m_pend"], "must be NAME=VALUE"),

@@ -309,7 +309,7 @@ RULES: dict[str, tuple[str, float, float, bool, bool, bool]] = {
     "freq_hz": ("Hz", 0.0, 100.0, False, True, True),
     "base_angle_deg": ("deg", 0.0, 360.0, True, False, True),
     "wave_heading_deg": ("deg", 0.0, 360.0, True, False, True),
-    "amplitude_m": ("m", 0.0, 100.0, True, True, False),
+    "amplitude_m": ("m", 0.0, 1e6, True, True, False),
     "wave_amplitude_m": ("m", 0.0, 100.0, True, True, False),
     "duration_s": ("s", 0.0, 1e10, False, True, False),
     "window_s": ("s", 0.0, 1e10, False, True, False),
@@ -333,7 +333,6 @@ RULES: dict[str, tuple[str, float, float, bool, bool, bool]] = {
     "fraction": ("-", 0.0, 1.0, False, True, False),
     "heading_step": ("deg", 0.0, 180.0, False, True, False),
     "history": ("s", 0.0, 1e10, True, True, False),
-    "x0": ("", -1e3, 1e3, True, True, False),
     "pivot_m": ("m", -1e3, 1e3, True, True, False),
     "gamma": ("-", 1.0, 20.0, True, True, False),
     "depth": ("m", 0.0, 1.1e4, False, True, False),  # inf (deep water) passes: _INFINITE_OK
