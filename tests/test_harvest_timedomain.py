@@ -253,3 +253,20 @@ def test_a_runs_channels_come_from_the_grid_and_equal_the_direct_sum():
                      p=np.zeros(1), method="rk4")
     np.testing.assert_allclose(sim.channels(), exc.values(t).T, atol=1e-12)
     assert calls == [(0.0, 0.05, 300)]
+
+
+def test_cells_beyond_breaking_are_left_blank_and_not_run(small, hydro, memory):
+    """Issue 18 item 2: H_s 0.3 m at T_z 1 s (2 pi H_s/(g T_p^2) = 0.097 > 1/15) cannot
+    exist; the matrix is still computed for the physical cell, identical to its run in a
+    grid without the steep one."""
+    with pytest.warns(SpectrumRangeWarning, match="1 of 2 cells are beyond breaking"):
+        ds, run = time_domain_matrix(MODEL, hydro, hs_m=[0.01, 0.3], period_s=[1.0],
+                                     heading_deg=HEADING, settings=QUICK, memory=memory,
+                                     progress=False)
+    assert ds["beyond_breaking"].values.tolist() == [[0], [1]]
+    for name in ("power_time_domain", "power_linear", "power_linear_realised"):
+        assert np.isnan(ds[name].values[1, 0])
+        assert ds[name].values[0, 0] == small[name].sel(hs=0.01).values[0]
+    with pytest.raises(InputError, match="every cell of the grid"):
+        time_domain_matrix(MODEL, hydro, hs_m=[0.3], period_s=[0.6], heading_deg=HEADING,
+                           settings=QUICK, memory=memory, progress=False)

@@ -10,13 +10,11 @@ settings and their work estimate (:func:`._work.work_limits`, the integrators' o
 from __future__ import annotations
 
 import argparse
-import math
 from typing import Any
 
 from ..errors import InputError
 
-__all__ = ["check_grid", "check_irregular_work", "check_model_set", "check_omega_grid",
-           "grid_spectra"]
+__all__ = ["check_grid", "check_irregular_work", "check_model_set", "check_omega_grid"]
 
 MEMORY_STATES = 12
 """Radiation-memory states assumed by the work estimate of a Cummins run (the Queen Mary
@@ -49,34 +47,16 @@ def check_omega_grid(args: argparse.Namespace) -> None:
         raise InputError(f"--{str(exc).replace('_', '-', 1)}") from None
 
 
-def grid_spectra(periods: Any, kind: str, spectrum: str) -> list[Any]:
-    """Unit-height spectra of ``periods`` [s] (``kind`` ``"tz"``/``"te"``)."""
-    import numpy as np
+def check_grid(hs_m: Any, periods: Any, kind: str, spectrum: str) -> None:
+    """Refuse a grid whose every cell is beyond breaking, naming one (the others are left
+    blank by the matrices: :func:`gimbalsym.harvest.matrix.steep_grid`)."""
+    from ..harvest.matrix import steep_grid
 
-    from ..harvest.matrix import sea_state_density
-
-    return [sea_state_density(np.ones(1), 1.0, float(t), period_kind=kind,
-                              spectrum=spectrum)[1] for t in periods]
-
-
-def check_grid(hs_m: Any, periods: Any, kind: str, spectrum: str, *,
-               every: bool) -> Any:
-    """The ``(n_hs, n_period)`` mask of grid cells beyond breaking; refuse the command
-    when every cell is (``every=False``: when any is) beyond breaking, naming a cell."""
-    import numpy as np
-
-    from ..waves.steepness import check_hs_tp, steep_cells
-
-    spectra = grid_spectra(periods, kind, spectrum)
-    mask = steep_cells(hs_m, spectra)
-    if mask.all() or (not every and mask.any()):
-        i, j = (int(x) for x in np.argwhere(mask)[0])
-        tp = 2.0 * math.pi / float(spectra[j].peak_frequency)
-        which = "every cell of the grid" if mask.all() else (
-            "a cell of the grid; the time-domain matrix runs physical seas only: drop it")
-        what = f"--hs-m {hs_m[i]:g} with --{kind}-s {periods[j]:g} ({which})"
-        check_hs_tp(float(hs_m[i]), tp, what=what)
-    return mask
+    try:
+        steep_grid(hs_m, periods, period_kind=kind, spectrum=spectrum)
+    except InputError as exc:
+        text = str(exc).replace("hs_m ", "--hs-m ", 1).replace(f"{kind}_s ", f"--{kind}-s ", 1)
+        raise InputError(text) from None
 
 
 def check_irregular_work(args: argparse.Namespace, model: str, *, runs: int,

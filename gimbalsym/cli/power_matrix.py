@@ -96,7 +96,7 @@ def periods_of(args: argparse.Namespace) -> tuple[str, list[float]]:
 def check(args: argparse.Namespace) -> None:
     """``power-matrix``'s cross-option rules, before any work (:func:`._options.check_args`
     has checked every option's range): the model's ``--set``, the hydrodynamic grid, the
-    grid's steepness (every cell beyond breaking: refused; some: left blank) and the
+    grid's steepness (every cell beyond breaking: refused; some: left blank by the matrix) and the
     time-domain settings with their work estimate."""
     from ._options import time_domain_settings
     from ._sea_checks import check_grid, check_irregular_work, check_omega_grid
@@ -104,7 +104,7 @@ def check(args: argparse.Namespace) -> None:
     model, _ = model_and_set(args)
     check_omega_grid(args)
     kind, periods = periods_of(args)
-    check_grid(list(args.hs_m), periods, kind, args.spectrum, every=not args.time_domain)
+    check_grid(list(args.hs_m), periods, kind, args.spectrum)
     time_domain_settings(args)  # its options are checked with or without --time-domain
     if args.time_domain:
         check_irregular_work(args, model, runs=1)

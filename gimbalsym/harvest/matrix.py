@@ -27,7 +27,7 @@ from .transfer import PowerTransfer
 
 __all__ = ["PERIOD_KINDS", "SPECTRUM_KINDS", "HeadingDistribution", "SpectrumRangeWarning",
            "area_harvest", "area_states", "cell_coords", "power_matrix", "route_harvest",
-           "route_weights", "sea_state_density"]
+           "route_weights", "sea_state_density", "steep_grid", "steep_note"]
 
 PERIOD_KINDS = ("tz", "te")
 SPECTRUM_KINDS = ("bretschneider", "jonswap")
@@ -82,6 +82,31 @@ def sea_state_density(omega: np.ndarray, hs: float, period: float, *, period_kin
     s = (Bretschneider(hs=hs, tz=period) if spec == "bretschneider"
          else Jonswap.from_zero_crossing_period(hs, period))
     return np.asarray(s.density(omega), dtype=float), s
+
+
+def steep_grid(hs_m: Sequence[float], period_s: Sequence[float], *, period_kind: str = "tz",
+               spectrum: str = "bretschneider") -> np.ndarray:
+    """``(n_hs, n_period)`` mask of the cells beyond breaking
+    (:func:`gimbalsym.waves.steepness.steep_cells` on each period's peak period); a grid
+    of such cells only is refused, naming one."""
+    from ..waves.steepness import check_hs_tp, steep_cells
+
+    hs = np.asarray(hs_m, dtype=float)
+    specs = [sea_state_density(np.ones(1), 1.0, float(t), period_kind=period_kind,
+                               spectrum=spectrum)[1] for t in period_s]
+    steep = steep_cells(hs, specs)
+    if steep.all():
+        i, j = (int(x) for x in np.argwhere(steep)[0])
+        check_hs_tp(float(hs[i]), 2 * np.pi / specs[j].peak_frequency,
+                    what=f"hs_m {hs[i]:g} with {period_kind}_s {period_s[j]:g} (every cell of "
+                         "the grid)")
+    return steep
+
+
+def steep_note(steep: np.ndarray) -> str:
+    """The one-line note of the blank cells of a grid."""
+    return (f"{int(steep.sum())} of {steep.size} cells are beyond breaking (significant "
+            "steepness 2 pi H_s/(g T_p^2) > 1/15, DNV-RP-C205) and left blank (NaN)")
 
 
 def _outside_fraction(spectrum: Any, omega: np.ndarray) -> float:
@@ -142,18 +167,14 @@ def power_matrix(pt: PowerTransfer, *, hs_m: Sequence[float], period_s: Sequence
     """
     import xarray as xr
 
-    from ..waves.steepness import check_hs_tp, steep_cells
-
     hs = check_array("hs_m", hs_m, "m", lower=0.0, lower_inclusive=False, unique=True)
     tp = check_array(f"{period_kind}_s", period_s, "s", lower=0.0, lower_inclusive=False,
                      unique=True)
     dens = np.empty((hs.size, tp.size, pt.omega.size))
     outside = np.empty(tp.size)
-    specs = []
     for j, t in enumerate(tp):
         d1, spec = sea_state_density(pt.omega, 1.0, float(t), period_kind=period_kind,
                                      spectrum=spectrum)
-        specs.append(spec)
         outside[j] = _outside_fraction(spec, pt.omega)
         dens[:, j] = hs[:, None] ** 2 * d1[None]  # S is exactly proportional to Hs^2
     worst = float(outside.max())
@@ -162,17 +183,10 @@ def power_matrix(pt: PowerTransfer, *, hs_m: Sequence[float], period_s: Sequence
                       f"hydrodynamic data range {pt.omega[0]:g}-{pt.omega[-1]:g} rad/s and "
                       "is not counted", SpectrumRangeWarning, stacklevel=2)
     p = pt.expected_power(dens)
-    steep = steep_cells(hs, specs)
-    if steep.all():
-        i, j = (int(x) for x in np.argwhere(steep)[0])
-        check_hs_tp(float(hs[i]), 2 * np.pi / specs[j].peak_frequency,
-                    what=f"hs_m {hs[i]:g} with {period_kind}_s {tp[j]:g} (every cell of "
-                         "the grid)")
+    steep = steep_grid(hs, tp, period_kind=period_kind, spectrum=spectrum)
     if steep.any():  # blank, as in published power matrices: such seas cannot exist
         p[steep] = np.nan
-        warnings.warn(f"{int(steep.sum())} of {steep.size} cells are beyond breaking "
-                      "(significant steepness 2 pi H_s/(g T_p^2) > 1/15, DNV-RP-C205) and "
-                      "left blank (NaN)", SpectrumRangeWarning, stacklevel=2)
+        warnings.warn(steep_note(steep), SpectrumRangeWarning, stacklevel=2)
     return xr.Dataset(
         {"power": (("hs", "period", "heading"), p,
                    {"units": "W", "long_name": f"expected mean {pt.output} (linear spectral)"}),

@@ -46,6 +46,8 @@ from .matrix import (
     cell_coords,
     power_matrix,
     sea_state_density,
+    steep_grid,
+    steep_note,
 )
 from .sweep import hydro_checksum
 from .timedomain import (
@@ -253,7 +255,8 @@ def time_domain_variables(dims: tuple[str, ...], per_seed: np.ndarray, linear: n
     from ..simulation.irregular_power import confidence_interval
 
     flat = per_seed.reshape(-1, per_seed.shape[-1])
-    ci = np.array([confidence_interval(row, level=level) for row in flat])
+    ci = np.array([confidence_interval(row, level=level) if np.isfinite(row).all()
+                   else (np.nan, np.nan) for row in flat])  # NaN: a blank (steep) cell
     mean, half = (ci[:, k].reshape(per_seed.shape[:-1]) for k in (0, 1))
     return {
         "power_time_domain": (dims, mean, {"units": "W", "long_name": "mean harvested PTO "
@@ -345,25 +348,38 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
     tp = check_array(f"{kind}_s", period_s, "s", lower=0.0, lower_inclusive=False,
                      unique=True)
     h = check_number("wave_heading_deg", heading_deg, "deg", lower=0.0, upper=360.0)
-    per, outside, mem, pv, run = time_domain_cells(
-        model_name, hydrodynamics, cells=[(float(a), float(b), h) for a in hs for b in tp],
+    steep = steep_grid(hs, tp, period_kind=kind, spectrum=spec)  # refuses an all-steep grid
+    keep = ~steep.ravel()
+    cells = [(float(a), float(b), h) for a in hs for b in tp]
+    cells = [c for c, k in zip(cells, keep, strict=True) if k]  # blank the rest, unrun
+    if steep.any():
+        warnings.warn(steep_note(steep), SpectrumRangeWarning, stacklevel=2)
+    per_k, outside_k, mem, pv, run = time_domain_cells(
+        model_name, hydrodynamics, cells=cells,
         settings=settings, period_kind=kind, spectrum=spec, parameters=parameters,
         memory=memory, result=result, executor=executor, progress=progress, on_part=on_part)
     model = model_name
+    per = np.full((keep.size, per_k.shape[-1]), np.nan)
+    per[keep] = per_k
     per = per.reshape(hs.size, tp.size, -1)
+    outside = np.full(keep.size, np.nan)
+    outside[keep] = outside_k
     outside = outside.reshape(hs.size, tp.size)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", SpectrumRangeWarning)  # warned above
         lin = power_matrix(power_transfer(model, hydrodynamics, omega=omega, heading_deg=[h],
                                           parameters=pv), hs_m=hs, period_s=tp,
                            period_kind=kind, spectrum=spec)
-    real = realised_cell_power(model, mem, cells=[(float(a), float(b), h) for a in hs
-                                                  for b in tp],
-                               settings=settings, parameters=pv, period_kind=kind,
-                               spectrum=spec).reshape(hs.size, tp.size)
+    real = np.full(keep.size, np.nan)
+    real[keep] = realised_cell_power(model, mem, cells=cells, settings=settings,
+                                     parameters=pv, period_kind=kind, spectrum=spec)
+    real = real.reshape(hs.size, tp.size)
     ds = xr.Dataset(
         time_domain_variables(("hs", "period"), per, lin["power"].values[..., 0],
-                              real, outside, settings.level),
+                              real, outside, settings.level)
+        | {"beyond_breaking": (("hs", "period"), steep.astype(np.int8),
+                               {"units": "-", "long_name": "1 where the sea state is beyond "
+                                "breaking (cell not run, left blank)"})},
         coords=cell_coords(hs, tp, kind) | {
                 "seed": ("seed", np.array(settings.seeds, dtype=np.int64),
                          {"long_name": "seed of the random phases"})},
