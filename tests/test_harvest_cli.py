@@ -63,7 +63,7 @@ def test_power_matrix_on_a_local_cluster_equals_one_machine(capsys, tmp_path):
 @pytest.mark.parametrize("argv, code, match", [
     (["harvest", "--sea-area", "105"], 2, "105"),
     (["harvest", "--sea-area", "1", "--wave-heading-deg", "90", "--heading-weight", "1", "2"],
-     2, "heading_weight"),
+     2, "--heading-weight"),
     (["power-matrix", "--model", "gimbal_2dof"], 2, "model"),
     (["power-matrix", "--set", "no_such=1"], 2, "no_such"),
     (["power-matrix", "--scheduler", "tcp://127.0.0.1:9"], 3, "cannot reach the Dask"),

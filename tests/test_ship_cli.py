@@ -84,7 +84,7 @@ def test_file_rao_source(tmp_path, capsys):
         (["--rao-source", "file"], "needs exactly one PATH"),
         (["--rao-source", "magic"], "--rao-source must be"),
         (["--fraction", "0.5", "--sea", "area:5"], "--fraction needs --sea"),
-        (["--heading-step", "0"], "--heading-step must be"),
+        (["--heading-step", "0"], "--heading-step = 0 deg is out of range; valid range (0, 90]"),
         (["--wave-heading-deg", "720"], "--wave-heading-deg = 720 deg is out of range"),
         (["--n-omega", "0"], "--n-omega = 0 is out of range"),
     ],

@@ -25,14 +25,14 @@ def run(capsys, *argv):
      "config = 'rigid' is not a Chapter 6 configuration; valid configurations are bare, "
      "locked, free, pto, pto_thesis"),
     (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "2.0"],
-     "freq_hz = 2 Hz is outside the hydrodynamic data (analytic); valid range [0.5, 1.2] Hz"),
+     "--freq-hz = 2 Hz is outside the hydrodynamic data; valid range [0.5, 1.2] Hz"),
     (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "0.9",
       "--wave-amplitude-m", "-0.1"],
-     "wave_amplitude_m = -0.1 m is out of range; valid range [0, inf) m"),
+     "--wave-amplitude-m = -0.1 m is out of range; valid range [0, 100] m"),
     (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "0.9",
       "--wave-heading-deg", "90"],
-     "wave_heading_deg = 90 deg is not covered by the hydrodynamic data (analytic); valid "
-     "range [150, 180] deg"),
+     "--wave-heading-deg = 90 deg is outside the hydrodynamic data; valid range [150, 180] "
+     "deg"),
     (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "0.9",
       "--pivot-m", "-0.141", "0", "2.5"],
      "z_pp = 2.5 m is outside the hull's bounding box of hms_queen_mary_model; valid range"),
