@@ -120,7 +120,8 @@ class RegularWaveForces(PhasorExcitation):
         Ship heading relative to the waves [deg] (180 = head seas; the CLI's
         ``--wave-heading-deg``).
     wave_amplitude
-        Wave amplitude ``zeta_a`` [m] (>= 0); the thesis's experiment uses 0.035 m.
+        Wave amplitude ``zeta_a`` [m] (>= 0, within the breaking limit ``H/lambda <= 1/7``
+        of :mod:`gimbalsym.waves.steepness`); the thesis's experiment uses 0.035 m.
     """
 
     hydrodynamics: ShipHydrodynamics = field(kw_only=True, repr=False)
@@ -143,6 +144,10 @@ class RegularWaveForces(PhasorExcitation):
                          lower_inclusive=False)
             h = v.number("wave_heading_deg", self.heading_deg, "deg")
             a = v.number("wave_amplitude_m", self.wave_amplitude, "m", lower=0.0)
+        from ..waves.steepness import check_regular_wave
+
+        check_regular_wave(amplitude_m=a, frequency_hz=f,
+                           names=("wave_amplitude_m", "frequency_hz"))
         object.__setattr__(self, "frequency_hz", f)
         object.__setattr__(self, "heading_deg", h)
         object.__setattr__(self, "wave_amplitude", a)

@@ -159,6 +159,9 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
             raise InputError("duration_s is required with a spectrum (the repeat period "
                              "of the sea) [s]")
         T = check_number("duration_s", duration_s, "s", lower=0.0, lower_inclusive=False)
+        from ..waves.steepness import check_sea_state
+
+        check_sea_state(spectrum, what="the spectrum's sea")  # the one breaking rule
         sea = sea_of_cell(spectrum, T, seed=0 if seed is None else seed)
         outside = variance_outside(sea, hydrodynamics)
         with warnings.catch_warnings():
