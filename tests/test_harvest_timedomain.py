@@ -74,7 +74,9 @@ def test_small_seas_equal_the_linear_spectral_cell_of_the_same_components(small,
     np.testing.assert_allclose(per, discrete, rtol=1e-4)  # every seed, not only the mean
     # harvest/matrix.py on the components' frequencies: the same sum but for the
     # trapezoid rule's half end weights (dw/2 (f_0 + f_N), computed exactly)
-    cell = float(power_matrix(pt, hs_m=[1.0], period_s=[1.0])["power"].values[0, 0, 0])
+    # (at H_s = 1 mm scaled by 1e6: S is exactly proportional to H_s^2, and H_s = 1 m at
+    # T_z = 1 s is beyond breaking, a blank cell)
+    cell = 1e6 * float(power_matrix(pt, hs_m=[0.001], period_s=[1.0])["power"].values[0, 0, 0])
     dw = 2.0 * math.pi / QUICK.duration_s
     _, spec = sea_state_density(pt.omega, 1.0, 1.0)
     f = 2.0 * spec.density(pt.omega) * pt.power[:, 0]
