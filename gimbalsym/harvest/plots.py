@@ -8,6 +8,31 @@ import numpy as np
 
 __all__ = ["plot_area_harvest", "plot_power_matrix", "plot_sea_run", "plot_time_domain_matrix"]
 
+#: Smallest relative colour-bar span: a near-constant field (e.g. a time-domain / linear
+#: ratio of 0.99855 +- 1e-7 over the areas) is drawn on a readable span around its value
+#: instead of an axis whose ticks need an offset ("1e-7 + 9.9855e-1").
+MIN_RELATIVE_SPAN = 1e-3
+
+
+def _plain_colorbar(fig: Any, mappable: Any, *, ax: Any, label: str) -> Any:
+    """A colour bar whose ticks are plain numbers: no offset, no common exponent."""
+    from matplotlib.ticker import ScalarFormatter
+
+    fmt = ScalarFormatter(useOffset=False)
+    fmt.set_scientific(False)
+    bar = fig.colorbar(mappable, ax=ax, label=label, format=fmt)
+    return bar
+
+
+def _span(lo: float, hi: float) -> tuple[float, float]:
+    """``(lo, hi)`` widened to at least :data:`MIN_RELATIVE_SPAN` of the magnitude."""
+    scale = max(abs(lo), abs(hi))
+    need = MIN_RELATIVE_SPAN * scale if scale > 0 else 1.0
+    if hi - lo >= need:
+        return lo, hi
+    mid = 0.5 * (lo + hi)
+    return mid - 0.5 * need, mid + 0.5 * need
+
 
 def plot_power_matrix(ds: Any, *, heading_deg: float | None = None, path: str | None = None):
     """Heat map of ``power`` [W] against ``H_s`` and the period, with a colour bar in W.
@@ -25,15 +50,14 @@ def plot_power_matrix(ds: Any, *, heading_deg: float | None = None, path: str | 
 
     h = float(ds["heading"].values[0]) if heading_deg is None else float(heading_deg)
     p = ds["power"].sel(heading=h)
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = plt.subplots(figsize=(7, 4.5), layout="constrained")
     mesh = ax.pcolormesh(ds["period"].values, ds["hs"].values, p.values, shading="nearest",
                          cmap="viridis")
-    fig.colorbar(mesh, ax=ax, label="mean harvested power [W]")
+    _plain_colorbar(fig, mesh, ax=ax, label="mean harvested power [W]")
     ax.set_xlabel(f"{ds['period'].attrs.get('long_name', 'period')} [s]")
     ax.set_ylabel("significant wave height H_s [m]")
     ax.set_title(f"{ds.attrs.get('model', '')}: power matrix, heading {h:g} deg "
                  f"({ds.attrs.get('method', '')})", fontsize=9)
-    fig.tight_layout()
     if path is not None:
         fig.savefig(path, dpi=120)
     return fig
@@ -59,10 +83,9 @@ def plot_area_harvest(ds: Any, *, variable: str = "power", path: str | None = No
     from matplotlib.patches import Rectangle
 
     p = ds[variable].values
-    lo, hi = float(np.nanmin(p)), float(np.nanmax(p))
-    norm = Normalize(vmin=lo, vmax=hi if hi > lo else lo + (abs(lo) or 1.0))
+    norm = Normalize(*_span(float(np.nanmin(p)), float(np.nanmax(p))))
     cmap = plt.get_cmap("viridis")
-    fig, ax = plt.subplots(figsize=(9, 4.8))
+    fig, ax = plt.subplots(figsize=(9, 4.8), layout="constrained")
     for k, num in enumerate(ds["area"].values):
         lat = ds["lat_corner"].values[k]
         lon = ds["lon_corner"].values[k]
@@ -79,13 +102,12 @@ def plot_area_harvest(ds: Any, *, variable: str = "power", path: str | None = No
     ax.set_ylabel("latitude [deg N]")
     sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
     attrs = ds[variable].attrs
-    fig.colorbar(sm, ax=ax, label=("mean harvested power" if variable == "power"
-                                   else attrs.get("long_name", variable))
-                 + f" [{attrs.get('units', '-')}]")
+    name = "mean harvested power" if variable == "power" else attrs.get("long_name", variable)
+    _plain_colorbar(fig, sm, ax=ax, label=_wrap(f"{name} [{attrs.get('units', '-')}]", 45))
     what = "harvest" if variable == "power" else attrs.get("long_name", variable)
-    ax.set_title(f"{ds.attrs.get('model', '')}: {what} per sea area (Appendix A)", fontsize=9)
+    ax.set_title(_wrap(f"{ds.attrs.get('model', '')}: {what} per sea area (Appendix A)", 90),
+                 fontsize=10)
     ax.grid(True, alpha=0.3)
-    fig.tight_layout()
     if path is not None:
         fig.savefig(path, dpi=120)
     return fig
@@ -103,7 +125,7 @@ def plot_time_domain_matrix(ds: Any, *, path: str | None = None):
     """
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), sharey=True)
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2), sharey=True, layout="constrained")
     panels = (("power_time_domain", "time domain (Cummins), mean over seeds", "viridis"),
               ("power_linear", "linear spectral", "viridis"),
               ("difference", "time domain - linear", "coolwarm"))
@@ -115,17 +137,22 @@ def plot_time_domain_matrix(ds: Any, *, path: str | None = None):
             kw = {"vmin": -m, "vmax": m}
         mesh = ax.pcolormesh(ds["period"].values, ds["hs"].values, v, shading="nearest",
                              cmap=cmap, **kw)
-        fig.colorbar(mesh, ax=ax, label="[W]")
+        _plain_colorbar(fig, mesh, ax=ax, label="[W]")
         ax.set_title(title, fontsize=9)
         ax.set_xlabel(f"{ds['period'].attrs.get('long_name', 'period')} [s]")
     axes[0].set_ylabel("significant wave height H_s [m]")
     fig.suptitle(f"{ds.attrs.get('model', '')}: power matrix, heading "
                  f"{ds.attrs.get('heading_deg', 0):g} deg, {ds.sizes['seed']} seeds",
                  fontsize=10)
-    fig.tight_layout()
     if path is not None:
         fig.savefig(path, dpi=120)
     return fig
+
+
+def _wrap(text: str, width: int) -> str:
+    import textwrap
+
+    return "\n".join(textwrap.wrap(text, width)) or text
 
 
 def plot_sea_run(ds: Any):

@@ -29,6 +29,17 @@ HISTORY_FIGURES = {"A1": "5.18-5.20", "A2": "5.22-5.24", "A3": "5.26-5.28",
 
 _SYMBOL = {"theta_p": r"\theta_p", "phi_p": r"\phi_p"}
 
+#: Base angle at which each free axis of the coupled gimbal moves as a 1-DOF pendulum: the
+#: base motion lies along its plane and the other angle stays zero (thesis Section 5.5.1,
+#: "for mu = 0 and 90 deg ... the pendulum system behaves as a simple pendulum").
+ONE_DOF_ANGLE = {"theta_p": 0.0, "phi_p": 90.0}
+
+#: Base angles of the thesis's B3 time histories (Figs 5.38-5.40) and powers (5.43-5.45).
+THESIS_ANGLES = (30.0, 45.0, 60.0)
+
+#: Legend text size [pt].
+LEGEND_FONTSIZE = 9.0
+
 
 def _sym(c: str) -> str:
     return _SYMBOL.get(c, c.replace("_", r"\_"))
@@ -58,70 +69,147 @@ def _free(ds: Any) -> list[str]:
 
 
 def _title(ds: Any) -> str:
-    return f"{ds.attrs.get('case_description', '')} - {ds.attrs.get('model', '')}"
+    mode = " - THESIS PTO MODE" if ds.attrs.get("pto_mode") == "thesis" else ""
+    return f"{ds.attrs.get('case_description', '')} - {ds.attrs.get('model', '')}{mode}"
+
+
+def thesis_mode_ratio(ds: Any) -> float | None:
+    """Largest ratio of the thesis's post-hoc power to the base's mean input power.
+
+    In the thesis PTO mode the generators are not in the dynamics and the "generated"
+    power ``(k_e N qd)^2 / R_t`` (eqs 5.18-5.19) is computed afterwards: nothing removes it
+    from the pendulum, so it can exceed what the base puts in.  ``None`` outside that mode
+    or without both powers.
+    """
+    if ds.attrs.get("pto_mode") != "thesis" or "mean_P_thesis" not in ds \
+            or "mean_P_base" not in ds:
+        return None
+    base = np.asarray(ds["mean_P_base"].values, float)
+    post = np.asarray(ds["mean_P_thesis"].values, float)
+    ok = np.isfinite(base) & np.isfinite(post) & (base > 0)
+    return float(np.max(post[ok] / base[ok])) if ok.any() else None
+
+
+def _thesis_note(ds: Any) -> str:
+    """A second title line saying what the thesis mode's power is (and is not), or ``""``."""
+    ratio = thesis_mode_ratio(ds)
+    if ratio is None:
+        return ""
+    return ("\nthesis PTO mode: generators left out of the dynamics (Coulomb friction only); "
+            "the power (k_e N qd)$^2$/R$_t$ computed afterwards\nis up to "
+            f"{ratio:.0f}x the mean power the base puts in (not energy-consistent; the "
+            "default connected mode is)")
+
+
+def _one_dof_label(ds: Any, c: str, mu: float) -> str:
+    label = rf"$\mu$ = {mu:g}$^\circ$"
+    coupled = ds.attrs.get("locked", "") in ("", "none", None) and len(_free(ds)) == 2
+    if coupled and np.isclose(mu, ONE_DOF_ANGLE[c]):
+        label += " (1-DOF)"
+    return label
 
 
 def plot_rms(ds: Any, path: str | Path) -> Path:
     """RMS of the last 30 s vs frequency, one line per heading, one panel per free axis."""
     plt = _pyplot()
     free = _free(ds)
-    fig, axes = plt.subplots(1, len(free), figsize=(5.5 * len(free), 4), squeeze=False)
+    fig, axes = plt.subplots(1, len(free), figsize=(5.5 * len(free), 4.6), squeeze=False,
+                             layout="constrained")
     f = ds["frequency"].values
     for ax, c in zip(axes[0], free):
         for mu in ds["heading"].values:
-            ax.plot(f, np.degrees(ds[f"rms_{c}"].sel(heading=mu).values), "o-",
-                    label=rf"$\mu$ = {mu:g}$^\circ$")
+            one = "(1-DOF)" in _one_dof_label(ds, c, float(mu))
+            ax.plot(f, np.degrees(ds[f"rms_{c}"].sel(heading=mu).values),
+                    "k--" if one else "-", marker="s" if one else "o", ms=4, lw=2 if one else 1,
+                    label=_one_dof_label(ds, c, float(mu)))
+        ax.set_title(rf"${_sym(c)}$-plane pendulum", fontsize=10)
         ax.set_xlabel(r"excitation frequency $\Omega$ [Hz]")
         ax.set_ylabel(rf"RMS ${_sym(c)}$ [deg]")
         ax.grid(True, alpha=0.3)
-    axes[0][-1].legend(fontsize=8)
-    fig.suptitle(_title(ds) + _cf(ds, RMS_FIGURES), fontsize=10)
-    fig.tight_layout()
+        ax.legend(fontsize=LEGEND_FONTSIZE)
+    fig.suptitle(_title(ds) + _cf(ds, RMS_FIGURES) + _thesis_note(ds), fontsize=10)
     return _save(fig, path)
 
 
-def plot_power(ds: Any, path: str | Path, *, headings: Sequence[float] = (30.0, 45.0, 60.0),
+def _angles(ds: Any, headings: Sequence[float]) -> list[float]:
+    avail = [float(h) for h in headings if np.any(np.isclose(ds["heading"].values, h))]
+    return avail or [float(ds["heading"].values[len(ds["heading"]) // 2])]
+
+
+def _one_dof_reference(ds: Any) -> dict[str, Any]:
+    """``{axis: selection}`` of the swept runs in which a coupled gimbal's axis is 1-DOF."""
+    if len(_free(ds)) != 2:
+        return {}
+    out = {}
+    for c in _free(ds):
+        hit = np.isclose(ds["heading"].values, ONE_DOF_ANGLE[c])
+        if hit.any():
+            out[c] = ds.isel(heading=int(np.flatnonzero(hit)[0]))
+    return out
+
+
+def plot_power(ds: Any, path: str | Path, *, headings: Sequence[float] = THESIS_ANGLES,
                kind: str = "elec") -> Path:
-    """Mean generated power of the last 30 s vs frequency per axis and total (Figs 5.43-5.45)."""
+    """Mean generated power of the last 30 s vs frequency per axis and total (Figs 5.43-5.45).
+
+    One panel per base angle ``mu``; for a coupled gimbal each panel also shows, in grey,
+    the 1-DOF power of each axis from the swept runs with the whole base motion along its
+    plane (``mu`` = 0 deg for ``theta_p``, 90 deg for ``phi_p``), so that the coupled and
+    1-DOF powers compare as in the thesis's Section 5.5.2 at no extra run.
+    """
     plt = _pyplot()
-    avail = [h for h in headings if np.any(np.isclose(ds["heading"].values, h))]
-    if not avail:
-        avail = [float(ds["heading"].values[len(ds["heading"]) // 2])]
-    fig, axes = plt.subplots(1, len(avail), figsize=(5 * len(avail), 4), squeeze=False)
+    avail = _angles(ds, headings)
+    fig, axes = plt.subplots(1, len(avail), figsize=(5 * len(avail), 4.6), squeeze=False,
+                             layout="constrained", sharey=True)
     f = ds["frequency"].values
+    ref = _one_dof_reference(ds)
     for ax, mu in zip(axes[0], avail):
         sel = ds.sel(heading=mu, method="nearest")
         for c in _free(ds):
             ax.plot(f, 1e3 * sel[f"mean_P_{kind}_{c}"].values, "o-", label=rf"${_sym(c)}$")
         ax.plot(f, 1e3 * sel[f"mean_P_{kind}"].values, "k--", label="total")
+        for c, one in ref.items():
+            ax.plot(f, 1e3 * one[f"mean_P_{kind}_{c}"].values, color="0.55",
+                    ls=":" if c == "phi_p" else "-.", marker="s" if c == "phi_p" else "D",
+                    ms=3, label=rf"1-DOF ${_sym(c)}$ ($\mu$ = {ONE_DOF_ANGLE[c]:g}$^\circ$)")
         ax.set_title(rf"$\mu$ = {mu:g}$^\circ$", fontsize=9)
         ax.set_xlabel(r"excitation frequency $\Omega$ [Hz]")
         label = {"elec": "electrical", "pto": "mechanical PTO",
                  "thesis": r"thesis eqs 5.18-5.19 ($V^2/R_t$)"}.get(kind, kind)
-        ax.set_ylabel(f"mean {label} power [mW]")
         ax.grid(True, alpha=0.3)
-    axes[0][-1].legend(fontsize=8)
+    axes[0][0].set_ylabel(f"mean {label} power [mW]")
+    axes[0][-1].legend(fontsize=LEGEND_FONTSIZE)
     power_figs = {"B3": "5.43-5.45"} if kind in ("elec", "thesis") else {}
-    fig.suptitle(_title(ds) + _cf(ds, power_figs, "Figs"), fontsize=10)
-    fig.tight_layout()
+    fig.suptitle(_title(ds) + _cf(ds, power_figs, "Figs") + _thesis_note(ds), fontsize=10)
     return _save(fig, path)
 
 
-def plot_history(ds: Any, path: str | Path, *, frequency_hz: float, heading_deg: float
-                 ) -> Path:
-    """Time history of the free coordinates at the nearest (frequency, heading)."""
+def plot_history(ds: Any, path: str | Path, *, frequency_hz: float, heading_deg: float,
+                 headings: Sequence[float] = THESIS_ANGLES) -> Path:
+    """Time histories at one frequency: one row per base angle, one column per free axis.
+
+    The rows are the swept ones of ``headings`` (the thesis's mu = 30/45/60 deg, Figs
+    5.38-5.40, whose rows are the two axes) and ``heading_deg``; the nearest swept
+    frequency to ``frequency_hz`` is drawn.
+    """
     plt = _pyplot()
-    sel = ds.sel(frequency=frequency_hz, heading=heading_deg, method="nearest")
-    fig, ax = plt.subplots(figsize=(9, 3.5))
+    rows = sorted({*_angles(ds, [*headings, heading_deg])})
+    free = _free(ds)
+    fig, axes = plt.subplots(len(rows), len(free), figsize=(5.5 * len(free), 2.3 * len(rows) + 1),
+                             squeeze=False, sharex=True, sharey="col", layout="constrained")
     t = ds["time"].values
-    for c in _free(ds):
-        ax.plot(t, np.degrees(sel[c].values.astype(float)), lw=0.8, label=rf"${_sym(c)}$")
-    ax.set_xlabel("time $t$ [s]")
-    ax.set_ylabel("angle [deg]")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    ax.set_title(f"{_title(ds)}: {float(sel['frequency']):g} Hz, "
-                 rf"$\mu$ = {float(sel['heading']):g}$^\circ$"
-                 + _cf(ds, HISTORY_FIGURES, "Figs"), fontsize=10)
-    fig.tight_layout()
+    f_sel = float(ds["frequency"].sel(frequency=frequency_hz, method="nearest"))
+    for i, mu in enumerate(rows):
+        sel = ds.sel(frequency=f_sel, heading=mu, method="nearest")
+        for j, c in enumerate(free):
+            ax = axes[i, j]
+            ax.plot(t, np.degrees(sel[c].values.astype(float)), lw=0.8)
+            ax.set_title(rf"${_sym(c)}$, $\mu$ = {float(sel['heading']):g}$^\circ$",
+                         fontsize=10)
+            ax.set_ylabel(rf"${_sym(c)}$ [deg]")
+            ax.grid(True, alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("time $t$ [s]")
+    fig.suptitle(f"{_title(ds)}: {f_sel:g} Hz" + _cf(ds, HISTORY_FIGURES, "Figs")
+                 + _thesis_note(ds), fontsize=10)
     return _save(fig, path)

@@ -20,6 +20,17 @@ __all__ = ["PLOT_FILES", "plot_history", "plot_pendulum_rms", "plot_power", "plo
 
 PLOT_FILES = ("ch6_transfer.png", "ch6_pendulum_rms.png", "ch6_power.png", "ch6_history.png")
 
+#: Legend text size [pt]: readable in a thesis-width figure at the saved dpi.
+LEGEND_FONTSIZE = 9.0
+
+#: Physical y-scale of a panel that is zero by symmetry (roll in head / following seas,
+#: the phi_p pendulum there): its lines are drawn on [0, this] instead of autoscaling
+#: onto round-off.  Roll transfer function Phi_a/(k zeta_a) [-] and RMS [deg].
+SYMMETRY_FLOOR = {"tf_roll": 0.1, "rms_phi_p": 0.1}
+
+#: Below this fraction of its physical floor a panel's data are round-off.
+_ROUND_OFF = 1e-6
+
 _STYLE = {"ship_gimbal_2dof": "--", "ship_full_gimbal": "-", "gimbal_2dof": ":",
           "full_gimbal": "-."}
 _MARK = {"bare": "s", "locked": "x", "free": "o", "pto": "^", "pto_thesis": "v"}
@@ -34,6 +45,41 @@ def _finish(fig: Any, path: str | Path | None) -> Any:
         return atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=100))
     finally:
         plt.close(fig)
+
+
+def zero_by_symmetry(heading_deg: float) -> bool:
+    """Roll (and the athwartships pendulum angle) vanish by port-starboard symmetry in head
+    (180 deg) and following (0 deg) seas: the wave forcing has no roll moment there."""
+    return bool(abs(np.sin(np.radians(heading_deg))) < 1e-9)
+
+
+def _symmetry_floor(ax: Any, var: str, h: float) -> None:
+    """Draw a panel that is zero by symmetry on its physical scale (in the plotted unit),
+    and say so."""
+    floor = SYMMETRY_FLOOR.get(var)
+    if floor is None or not zero_by_symmetry(h):
+        return
+    data = [np.abs(np.asarray(line.get_ydata(), float)) for line in ax.get_lines()]
+    top = max((float(np.nanmax(d)) for d in data if d.size and np.isfinite(d).any()),
+              default=0.0)
+    if top > _ROUND_OFF * floor:
+        return  # a real (non-symmetric) response: leave the autoscale
+    ax.set_ylim(-0.05 * floor, floor)
+    ax.text(0.5, 0.5, "zero by symmetry\n(head / following seas)", transform=ax.transAxes,
+            ha="center", va="center", fontsize=LEGEND_FONTSIZE, color="0.35")
+
+
+def _legend(fig: Any, axes: Any) -> None:
+    """One readable legend for the figure, below the panels (the labels of every panel)."""
+    handles, labels = {}, []
+    for ax in np.ravel(axes):
+        for hnd, lab in zip(*ax.get_legend_handles_labels(), strict=True):
+            if lab not in handles:
+                handles[lab] = hnd
+                labels.append(lab)
+    if labels:
+        fig.legend([handles[lab] for lab in labels], labels, loc="outside lower center",
+                   ncol=min(4, len(labels)), fontsize=LEGEND_FONTSIZE)
 
 
 def _headings(results: Mapping[tuple[str, str], Any]) -> list[float]:
@@ -54,7 +100,8 @@ def plot_transfer(results: Mapping[tuple[str, str], Any], path: str | Path | Non
     heads = _headings(results)
     rows = (("tf_heave", "heave Z_a/zeta_a [m/m]"), ("tf_pitch", "pitch Theta_a/(k zeta_a)"),
             ("tf_roll", "roll Phi_a/(k zeta_a)"))
-    fig, axes = plt.subplots(3, len(heads), figsize=(4.2 * len(heads), 9), squeeze=False)
+    fig, axes = plt.subplots(3, len(heads), figsize=(4.2 * len(heads), 9.5), squeeze=False,
+                             layout="constrained")
     for (m, c), ds in results.items():
         if ds.attrs.get("coupling") == "one-way" and c != "free":
             continue  # one-way ship motion is the bare hull's; draw it once
@@ -63,13 +110,13 @@ def plot_transfer(results: Mapping[tuple[str, str], Any], path: str | Path | Non
                 _line(axes[i, j], ds, var, h, f"{m} {c}")
     for j, h in enumerate(heads):
         axes[0, j].set_title(f"wave heading {h:g} deg")
-        for i, (_, lab) in enumerate(rows):
+        for i, (var, lab) in enumerate(rows):
             axes[i, j].set_ylabel(lab)
             axes[i, j].grid(alpha=0.3)
+            _symmetry_floor(axes[i, j], var, h)
         axes[-1, j].set_xlabel("wave frequency [Hz]")
-    axes[0, -1].legend(fontsize=6)
+    _legend(fig, axes)
     fig.suptitle("Ship motion transfer functions (cf. thesis Figs 6.8-6.16)")
-    fig.tight_layout()
     return _finish(fig, path)
 
 
@@ -79,7 +126,8 @@ def plot_pendulum_rms(results: Mapping[tuple[str, str], Any], path: str | Path |
     import matplotlib.pyplot as plt
 
     heads = _headings(results)
-    fig, axes = plt.subplots(2, len(heads), figsize=(4.2 * len(heads), 6.5), squeeze=False)
+    fig, axes = plt.subplots(2, len(heads), figsize=(4.2 * len(heads), 7), squeeze=False,
+                             layout="constrained")
     for (m, c), ds in results.items():
         if c not in ("free", "pto", "pto_thesis"):
             continue
@@ -93,9 +141,9 @@ def plot_pendulum_rms(results: Mapping[tuple[str, str], Any], path: str | Path |
         axes[1, j].set_xlabel("wave frequency [Hz]")
         for ax in axes[:, j]:
             ax.grid(alpha=0.3)
-    axes[0, -1].legend(fontsize=6)
+        _symmetry_floor(axes[1, j], "rms_phi_p", h)
+    _legend(fig, axes)
     fig.suptitle("Pendulum RMS without / with PTO (cf. thesis Figs 6.20-6.25)")
-    fig.tight_layout()
     return _finish(fig, path)
 
 
@@ -104,7 +152,8 @@ def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None =
     import matplotlib.pyplot as plt
 
     heads = _headings(results)
-    fig, axes = plt.subplots(1, len(heads), figsize=(4.2 * len(heads), 3.8), squeeze=False)
+    fig, axes = plt.subplots(1, len(heads), figsize=(4.2 * len(heads), 4.4), squeeze=False,
+                             layout="constrained")
     for (m, c), ds in results.items():
         var = {"pto": "mean_P_elec", "pto_thesis": "mean_P_thesis"}.get(c)
         if var is None or var not in ds:
@@ -117,9 +166,8 @@ def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None =
         axes[0, j].set_yscale("log")
         axes[0, j].grid(alpha=0.3)
     axes[0, 0].set_ylabel("mean power, last 30 s [W]")
-    axes[0, -1].legend(fontsize=6)
+    _legend(fig, axes)
     fig.suptitle("Mean generated power: P_elec (connected) and P_thesis (eqs 5.18-5.19)")
-    fig.tight_layout()
     return _finish(fig, path)
 
 
@@ -132,7 +180,7 @@ def plot_history(ds: Any, path: str | Path | None = None, *, frequency_hz: float
 
     sel = ds.sel(frequency=frequency_hz, heading=heading_deg, method="nearest")
     t = sel["time"].values
-    fig, axes = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
+    fig, axes = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True, layout="constrained")
     for q in ("theta_p", "phi_p"):
         if q in sel:
             axes[0].plot(t, np.degrees(sel[q].values), lw=0.8, label=q)
@@ -152,11 +200,10 @@ def plot_history(ds: Any, path: str | Path | None = None, *, frequency_hz: float
     axes[1].set_xlabel("time [s]")
     for ax in axes:
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=LEGEND_FONTSIZE)
     fig.suptitle(f"{ds.attrs.get('model')} {ds.attrs.get('config')}: "
                  f"{float(sel['frequency']):g} Hz, wave heading {float(sel['heading']):g} deg "
                  "(cf. thesis Figs 6.29-6.30)")
-    fig.tight_layout()
     return _finish(fig, path)
 
 
