@@ -158,6 +158,7 @@ def run(args: argparse.Namespace) -> int:
     from ..ship.sweeps import assess_ship, heading_sweep, scale_sweep, sea_state_sweep
     from ..validation import check_integer, check_number
     from ._io import check_out_dir, make_dir, print_json
+    from ._progress import Status
 
     source, path = _rao_source(args.rao_source)
     if args.heading_step <= 0 or args.heading_step > 90:
@@ -172,6 +173,7 @@ def run(args: argparse.Namespace) -> int:
     headings = np.unique(np.concatenate([np.arange(0.0, 360.0 + 1e-9, args.heading_step),
                                          [heading]]))  # fmt: skip
     out = check_out_dir(args.out)
+    status = Status("ship-power", enabled=not args.no_progress)
     kwargs: dict[str, Any] = {}
     if source == "bem" and args.cache_dir is not None:
         kwargs["cache_dir"] = check_out_dir(args.cache_dir, "--cache-dir")
@@ -179,6 +181,8 @@ def run(args: argparse.Namespace) -> int:
         print("solving the ship's radiation/diffraction problem with Capytaine (cached after "
               "the first run; the first solve takes a minute or more) ...", file=sys.stderr)
         kwargs["progress"] = BemProgress()
+    status(f"assessing {ship.name} in the {args.sea} sea ({source} RAOs, {len(headings)} "
+           f"headings x {args.n_omega} frequencies)")
     result = assess_ship(
         ship, args.sea, heading_deg=headings, rao_source=source, rao_path=path,
         n_omega=args.n_omega, **kwargs,
@@ -186,8 +190,8 @@ def run(args: argparse.Namespace) -> int:
     summary = result.at_heading(heading)
     files: list[str] = []
     sweep_ds = None
-    if args.sweep is not None and not args.no_progress:
-        print(f"computing the {args.sweep} sweep ...", file=sys.stderr)
+    if args.sweep is not None:
+        status(f"computing the {args.sweep} sweep")
     if args.sweep == "headings":
         sweep_ds = heading_sweep(
             sea=args.sea, ratio=_ratio(args), heading_deg=headings,
@@ -208,6 +212,7 @@ def run(args: argparse.Namespace) -> int:
             save_netcdf(sweep_ds, target)
             files.append(str(target))
     if out is not None and not args.no_plots:
+        status(f"writing the figures into {out}")
         for suffix, fn in (
             ("transfer_functions", plots.plot_transfer_functions),  # Fig. 4.11
             ("efficiency", plots.plot_efficiency),  # Fig. 4.12
@@ -215,7 +220,7 @@ def run(args: argparse.Namespace) -> int:
             ("heading", plots.plot_power_vs_heading),  # Fig. 4.14
         ):
             target = out / f"{stem}_{suffix}.png"
-            fn(result, path=target)
+            fn(result, path=target, selected=heading)  # the figures show this heading
             files.append(str(target))
         if args.sweep == "headings":
             target = out / "ship_power_sweep_headings.png"
@@ -227,6 +232,7 @@ def run(args: argparse.Namespace) -> int:
                     target = out / f"ship_power_sweep_{args.sweep}_{dof.lower()}_{quantity}.png"
                     plots.plot_sweep(sweep_ds, dof=dof, quantity=quantity, path=target)
                     files.append(str(target))
+    status.done()
     if args.json:
         payload = {
             "ship": ship.name,

@@ -112,12 +112,19 @@ def run(args: argparse.Namespace) -> int:
             out.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             return opt.environment_error("ship-simulate", exc)
+    from ._progress import Status
+
+    status = Status("ship-simulate", enabled=not args.no_progress)
+    # the first run of a model also builds (or loads) its compiled functions
+    status(f"simulating {args.duration_s:g} s of {args.model} {args.config} at "
+           f"{args.freq_hz:g} Hz, wave heading {args.wave_heading_deg:g} deg")
     try:
         ds = run_ship_campaign(args.model, args.config, settings=s, progress=False,
                                parameters=overrides, histories=out is not None)
     except IntegrationError as exc:
         print(f"gimbalsym ship-simulate: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return opt.EXIT_UNTRUSTED
+    status.done("simulated")
     doc = summary(ds)
     if out is not None:
         name = (f"ship_simulate_{args.model}_{args.config}_{args.freq_hz:g}Hz_"
@@ -141,7 +148,8 @@ def run(args: argparse.Namespace) -> int:
 def _print_text(doc: dict[str, Any], zeta: float) -> None:
     m = doc["measures"]
     print(f"{doc['model']} {doc['config']} ({doc['coupling']}, {doc['hydro_source']}): "
-          f"{doc['freq_hz']:g} Hz, mu = {doc['wave_heading_deg']:g} deg, zeta_a = {zeta:g} m")
+          f"{doc['freq_hz']:g} Hz, wave heading {doc['wave_heading_deg']:g} deg, "
+          f"zeta_a = {zeta:g} m")
     if "tf_heave_m_per_m" not in m:
         print("  diverged: no measures")
         return

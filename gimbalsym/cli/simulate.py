@@ -27,9 +27,6 @@ from typing import Any
 
 from . import _options as opt
 
-STATUS_STEPS = 100_000
-"""RK4 steps above which a status line is printed before the run (about 2 s and more)."""
-
 SPHERICAL_START = (0.01, 0.0, 0.0, 0.0)
 """Default initial state of ``driven_spherical_pendulum`` [rad, rad, rad/s, rad/s]: 0.01 rad
 off the pole theta_p = 0, where the azimuth psi_p is undefined (singular mass matrix)."""
@@ -239,19 +236,22 @@ def run(args: argparse.Namespace) -> int:
     from ..simulation.results import STEADY_WINDOW, save_csv, save_netcdf, steady_state
     from . import _interrupt
     from ._io import make_dir, print_json
+    from ._progress import Status
 
     exc, system, params, x0, out, save = _check(args)
     mode = pto_mode(args)
     substeps = args.substeps or DEFAULT_SUBSTEPS
     steps = args.duration_s / args.dt_s * substeps
-    if not args.no_progress and args.method == "rk4" and steps > STATUS_STEPS:
-        print(f"simulating {args.duration_s:g} s of {system.name} ({steps:.3g} RK4 steps) ...",
-              file=sys.stderr)
+    status = Status("simulate", enabled=not args.no_progress)
+    # the first run of a model also builds (or loads) its compiled functions
+    status(f"simulating {args.duration_s:g} s of {system.name} ("
+           + (f"{steps:.3g} RK4 steps" if args.method == "rk4" else "CVODES") + ")")
     sim = simulate(system, exc, duration=args.duration_s, parameters=params, x0=x0,
                    limits=opt.work_limits(args.allow_large_runs), method=args.method,
                    dt=args.dt_s, substeps=substeps, rtol=args.rtol, atol=args.atol,
                    compiled=args.method == "rk4")
     _interrupt.check()
+    status.done("simulated")
     ss = steady_state(sim)
     if args.pto and mode == "thesis":
         ss |= thesis_power(sim)

@@ -71,6 +71,19 @@ def _marks(x: np.ndarray, k: int, n: int = 12) -> list[int]:
     return sorted({int(i) for i in idx})
 
 
+def _with_selected(headings: Sequence[float], selected: float | None) -> list[float]:
+    """``headings`` plus the selected one (once), in increasing order."""
+    out = [float(h) for h in headings]
+    if selected is not None and not np.any(np.isclose(np.mod(out, 360.0),
+                                                      float(selected) % 360.0)):
+        out.append(float(selected))
+    return sorted(out)
+
+
+def _selected_title(selected: float | None) -> str:
+    return "" if selected is None else f", wave heading {float(selected):g} deg"
+
+
 def _per_dof_lines(
     result: ShipPower,
     values: np.ndarray,
@@ -81,8 +94,9 @@ def _per_dof_lines(
     logy: bool = False,
     x: np.ndarray | None = None,
     xlabel: str = r"encounter frequency $\omega_e$ [rad/s]",
+    selected: float | None = None,
 ) -> Figure:
-    sel = _heading_indices(result, headings)
+    sel = _heading_indices(result, _with_selected(headings, selected))
     fig = _figure(4.2 * len(result.dofs), 3.6)
     axes = fig.subplots(1, len(result.dofs))
     axes = np.atleast_1d(axes)
@@ -90,8 +104,12 @@ def _per_dof_lines(
         for k, (i, h) in enumerate(sel):
             ls, marker = _STYLES[k % len(_STYLES)]
             xs = result.omega_e[:, i] if x is None else x
+            mine = selected is not None and np.isclose(h % 360.0, float(selected) % 360.0)
+            # the selected heading: drawn over the others, thick, and named (gid) for tests
             ax.plot(xs, values[:, i, j], ls=ls, marker=marker, markevery=_marks(xs, k),
-                    markersize=4, markerfacecolor="none", label=rf"$\mu$ = {h:g}$^\circ$")
+                    markersize=4, markerfacecolor="none", lw=2.6 if mine else 1.3,
+                    zorder=3 if mine else 2, gid="selected" if mine else None,
+                    label=rf"$\mu$ = {h:g}$^\circ$" + (" (selected)" if mine else ""))
         ax.set_title(dof)
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel[dof] if isinstance(ylabel, dict) else ylabel)
@@ -101,35 +119,44 @@ def _per_dof_lines(
             if np.isfinite(top) and top > 0:
                 ax.set_ylim(top * 1e-8, top * 3.0)
         ax.grid(True, alpha=0.3)
-    axes[0].legend(title=r"wave heading $\mu$", fontsize=8)
-    fig.suptitle(f"{title} -- {result.ship.name}, {result.sea_state}")
+    axes[0].legend(title=r"wave heading $\mu$", fontsize=9)
+    fig.suptitle(f"{title} -- {result.ship.name}, {result.sea_state}"
+                 f"{_selected_title(selected)}")
     fig.tight_layout()
     return _finish(fig, path)
 
 
 def plot_transfer_functions(
-    result: ShipPower, *, headings: Sequence[float] = MAIN_HEADINGS, path: str | Path | None = None
+    result: ShipPower, *, headings: Sequence[float] = MAIN_HEADINGS,
+    path: str | Path | None = None, selected: float | None = None,
 ) -> Figure:
-    """Fig. 4.11: motion transfer functions (Eqs. 3.47-3.49) for the main headings."""
+    """Fig. 4.11: motion transfer functions (Eqs. 3.47-3.49) for the main headings.
+
+    ``selected`` [deg]: a heading drawn thick and named in the title (added if not main).
+    """
     units = {d: _UNITS_TF.get(d, "TF") for d in result.dofs}
     return _per_dof_lines(
-        result, result.transfer_function, units, "Motion transfer functions", headings, path
+        result, result.transfer_function, units, "Motion transfer functions", headings, path,
+        selected=selected,
     )
 
 
 def plot_efficiency(
-    result: ShipPower, *, headings: Sequence[float] = MAIN_HEADINGS, path: str | Path | None = None
+    result: ShipPower, *, headings: Sequence[float] = MAIN_HEADINGS,
+    path: str | Path | None = None, selected: float | None = None,
 ) -> Figure:
-    """Fig. 4.12: wave-power conversion efficiency (Eq. 4.9, log scale)."""
+    """Fig. 4.12: wave-power conversion efficiency (Eq. 4.9, log scale); ``selected`` as in
+    :func:`plot_transfer_functions`."""
     eta = np.where(result.efficiency > 0, result.efficiency, np.nan)
     return _per_dof_lines(
         result, eta, r"$\eta_{P_w}$ [-]", "Wave power conversion efficiency", headings, path,
-        logy=True,
+        logy=True, selected=selected,
     )  # fmt: skip
 
 
 def plot_power_spectra(
-    result: ShipPower, *, headings: Sequence[float] = MAIN_HEADINGS, path: str | Path | None = None
+    result: ShipPower, *, headings: Sequence[float] = MAIN_HEADINGS,
+    path: str | Path | None = None, selected: float | None = None,
 ) -> Figure:
     """Fig. 4.13: response mechanical power spectra ``S_Pmech`` (Eq. 4.10).
 
@@ -145,11 +172,17 @@ def plot_power_spectra(
         result, result.power_spectrum,
         r"$S_{P_{mech}}(\omega)$ [m$^3$/rad] = [m$^3$ s$^{-1}$ per rad/s]",
         "Motion mechanical power spectra", headings, path, x=result.omega, xlabel=axis,
+        selected=selected,
     )  # fmt: skip
 
 
-def plot_power_vs_heading(result: ShipPower, *, path: str | Path | None = None) -> Figure:
-    """Fig. 4.14: peak power (Eq. 4.11) and power per volume vs heading (polar)."""
+def plot_power_vs_heading(result: ShipPower, *, path: str | Path | None = None,
+                          selected: float | None = None) -> Figure:
+    """Fig. 4.14: peak power (Eq. 4.11) and power per volume vs heading (polar).
+
+    ``selected`` [deg]: a heading marked on every curve (a radial line and points, its
+    values in the title).
+    """
     mu = np.deg2rad(result.heading_deg)
     order = np.argsort(mu)
     fig = _figure(10, 4.8)
@@ -162,11 +195,20 @@ def plot_power_vs_heading(result: ShipPower, *, path: str | Path | None = None) 
         for j, dof in enumerate(result.dofs):
             ax.plot(mu[order], data[order, j] * scale, label=dof)
         ax.plot(mu[order], data[order].sum(axis=1) * scale, "k--", label="total")
+        if selected is not None:
+            i = int(np.argmin(np.abs(np.mod(result.heading_deg - float(selected) + 180.0,
+                                            360.0) - 180.0)))
+            r = np.append(data[i], data[i].sum()) * scale
+            ax.plot(np.full(r.size, mu[i]), r, "o", ms=7, mfc="none", mec="k", mew=1.5,
+                    gid="selected", label=f"wave heading {float(selected):g}$^\\circ$: "
+                    f"total {r[-1]:.3g} {label.split('[')[1][:-1]}")
+            ax.plot([mu[i], mu[i]], [0.0, float(r.max())], color="k", lw=0.8)
         ax.set_theta_zero_location("N")
         ax.set_theta_direction(-1)
         ax.set_title(label, fontsize=10)
-    axes[1].legend(loc="upper left", bbox_to_anchor=(1.05, 1.0), fontsize=8)
-    fig.suptitle(f"Available mechanical power -- {result.ship.name}, {result.sea_state}")
+    axes[1].legend(loc="upper left", bbox_to_anchor=(1.05, 1.0), fontsize=9)
+    fig.suptitle(f"Available mechanical power -- {result.ship.name}, {result.sea_state}"
+                 f"{_selected_title(selected)}")
     fig.tight_layout()
     return _finish(fig, path)
 

@@ -1,0 +1,213 @@
+"""What the figures show (issue 17 item 5): their content, not their pixels.
+
+Each test builds the figure from small data and inspects its artists: titles, labels, the
+rows of a grid, the data of the selected heading, the colour-bar formatter, legend sizes.
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")  # the tests' backend; the library never chooses one
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+import xarray as xr  # noqa: E402
+
+
+# --------------------------------------------------------------------- ship-power (Ch. 4)
+@pytest.fixture(scope="module")
+def ship_result():
+    from gimbalsym.ship.catalogue import get_ship
+    from gimbalsym.ship.sweeps import assess_ship
+
+    return assess_ship(get_ship("reference"), "mean", heading_deg=np.arange(0.0, 361.0, 15.0),
+                       n_omega=60)
+
+
+def _selected(fig):
+    return [line for ax in fig.axes for line in ax.get_lines() if line.get_gid() == "selected"]
+
+
+@pytest.mark.parametrize("name", ["plot_transfer_functions", "plot_efficiency",
+                                  "plot_power_spectra", "plot_power_vs_heading"])
+def test_ship_power_figures_depend_on_the_heading(ship_result, name):
+    from gimbalsym.ship import plots
+
+    fn = getattr(plots, name)
+    beam, head = fn(ship_result, selected=90.0), fn(ship_result, selected=180.0)
+    assert "wave heading 90 deg" in beam._suptitle.get_text()
+    assert "wave heading 180 deg" in head._suptitle.get_text()
+    a, b = _selected(beam), _selected(head)
+    assert a and len(a) == len(b)
+    # beam seas roll, head seas do not: the selected curves carry different data
+    assert any(not np.allclose(np.asarray(x.get_ydata(), float),
+                               np.asarray(y.get_ydata(), float), equal_nan=True)
+               for x, y in zip(a, b, strict=True))
+
+
+def test_ship_power_selected_heading_outside_the_main_five_is_drawn(ship_result):
+    from gimbalsym.ship import plots
+
+    fig = plots.plot_transfer_functions(ship_result, selected=150.0)
+    labels = [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert any("150" in t and "selected" in t for t in labels)
+    assert min(t.get_fontsize() for t in fig.axes[0].get_legend().get_texts()) >= 8
+
+
+# ------------------------------------------------------------------- Chapter 6 grid plots
+def _ch6(config: str, noise: float) -> xr.Dataset:
+    f = np.array([0.6, 0.9, 1.2])
+    h = np.array([180.0, 150.0])
+    rng = np.random.default_rng(3)
+    roll = np.stack([noise * rng.standard_normal(f.size), [0.05, 0.08, 0.01]], axis=1)
+    def grid(v):
+        return (("frequency", "heading"), np.asarray(v, float))
+    return xr.Dataset({"tf_heave": grid(np.ones((3, 2))), "tf_pitch": grid(0.5 * np.ones((3, 2))),
+                       "tf_roll": grid(roll),
+                       "rms_theta_p": grid(np.full((3, 2), 0.02)),
+                       "rms_phi_p": grid(np.stack([noise * np.ones(3), [1e-4, 2e-4, 5e-5]], 1)),
+                       "mean_P_elec": grid(np.full((3, 2), 1e-3))},
+                      coords={"frequency": f, "heading": h},
+                      attrs={"model": "ship_full_gimbal", "config": config,
+                             "coupling": "two-way"})
+
+
+def test_ch6_roll_in_head_seas_is_drawn_on_a_physical_floor():
+    import matplotlib.pyplot as plt
+
+    from gimbalsym.simulation import ship_plots as sp
+
+    results = {("ship_full_gimbal", "bare"): _ch6("bare", 1e-9),
+               ("ship_full_gimbal", "pto"): _ch6("pto", 1e-9)}
+    fig = sp.plot_transfer(results)
+    head_roll, oblique_roll = fig.axes[2 * 2], fig.axes[2 * 2 + 1]  # row 3 (roll)
+    assert head_roll.get_ylim()[1] == pytest.approx(sp.SYMMETRY_FLOOR["tf_roll"])
+    assert any("zero by symmetry" in t.get_text() for t in head_roll.texts)
+    assert oblique_roll.get_ylim()[1] < 0.1 and not oblique_roll.texts  # a real response
+    (legend,) = fig.legends
+    assert min(t.get_fontsize() for t in legend.get_texts()) >= 8
+    assert sorted(t.get_text() for t in legend.get_texts()) == [
+        "ship_full_gimbal bare", "ship_full_gimbal pto"]
+    plt.close(fig)
+
+
+def test_ch6_a_real_head_seas_roll_keeps_its_scale():
+    import matplotlib.pyplot as plt
+
+    from gimbalsym.simulation import ship_plots as sp
+
+    fig = sp.plot_transfer({("ship_full_gimbal", "bare"): _ch6("bare", 0.02)})
+    assert not fig.axes[4].texts  # 0.02 is not round-off: no "zero by symmetry"
+    plt.close(fig)
+
+
+def test_zero_by_symmetry_headings():
+    from gimbalsym.simulation.ship_plots import zero_by_symmetry
+
+    assert zero_by_symmetry(180.0) and zero_by_symmetry(0.0) and zero_by_symmetry(360.0)
+    assert not zero_by_symmetry(165.0) and not zero_by_symmetry(90.0)
+
+
+# ------------------------------------------------------------------ harvest colour bars
+def test_area_harvest_colour_bar_has_no_offset():
+    from gimbalsym.harvest.plots import plot_area_harvest
+
+    ratio = 0.99855 + 1e-7 * np.array([0.0, 1.0, -0.5])
+    ds = xr.Dataset(
+        {"ratio": ("area", ratio, {"long_name": "time domain / linear harvest", "units": "-"}),
+         "lat_corner": (("area", "corner"), [[10, 20], [20, 30], [-10, 0]]),
+         "lon_corner": (("area", "corner"), [[0, 10], [10, 20], [170, -170]])},
+        coords={"area": [1, 2, 3]}, attrs={"model": "full_gimbal"})
+    fig = plot_area_harvest(ds, variable="ratio")
+    fig.canvas.draw()
+    (bar_ax,) = [ax for ax in fig.axes if ax.get_label() == "<colorbar>"]
+    fmt = bar_ax.yaxis.get_major_formatter()
+    assert fmt.get_offset() == ""
+    ticks = [t.get_text() for t in bar_ax.get_yticklabels() if t.get_text()]
+    assert ticks and all("e" not in t.lower() for t in ticks)
+    lo, hi = bar_ax.get_ylim()
+    assert lo < 0.99855 < hi and hi - lo >= 0.99 * 1e-3 * 0.99855  # a readable span
+    import matplotlib.pyplot as plt
+
+    plt.close(fig)
+
+
+# --------------------------------------------------------------- the Chapter 5 sweep plots
+def _campaign(pto_mode: str = "connected") -> xr.Dataset:
+    f = np.array([0.8, 0.9, 1.0])
+    mu = np.array([0.0, 30.0, 45.0, 60.0, 90.0])
+    t = np.linspace(0.0, 10.0, 101)
+    shape = (f.size, mu.size)
+    c, s = np.cos(np.radians(mu)), np.sin(np.radians(mu))
+    p_t = 1e-3 * np.outer(f, c ** 2)
+    p_p = 1e-3 * np.outer(f, s ** 2)
+    hist = np.sin(2 * np.pi * t)[None, None, :] * np.ones(shape)[..., None]
+    data = {"rms_theta_p": (("frequency", "heading"), 0.01 * np.outer(f, c)),
+            "rms_phi_p": (("frequency", "heading"), 0.01 * np.outer(f, s)),
+            "theta_p": (("frequency", "heading", "time"), 0.1 * c[None, :, None] * hist),
+            "phi_p": (("frequency", "heading", "time"), 0.1 * s[None, :, None] * hist),
+            "mean_P_base": (("frequency", "heading"), np.full(shape, 2e-4))}
+    kind = "thesis" if pto_mode == "thesis" else "elec"
+    data |= {f"mean_P_{kind}_theta_p": (("frequency", "heading"), p_t),
+             f"mean_P_{kind}_phi_p": (("frequency", "heading"), p_p),
+             f"mean_P_{kind}": (("frequency", "heading"), p_t + p_p)}
+    return xr.Dataset(data, coords={"frequency": f, "heading": mu, "time": t},
+                      attrs={"case": "B3", "case_description": "case B3: coupled 2-DOF, with "
+                             "PTO units", "model": "full_gimbal", "locked": "",
+                             "free": "theta_p,phi_p", "pto_mode": pto_mode})
+
+
+@pytest.fixture
+def figures(monkeypatch):
+    """The sweep plots' figures (their writer replaced by one that keeps them)."""
+    from gimbalsym.simulation import plots
+
+    kept = []
+    monkeypatch.setattr(plots, "_save", lambda fig, path: kept.append(fig) or fig)
+    return kept
+
+
+def test_sweep_history_has_one_row_per_thesis_angle(figures):
+    from gimbalsym.simulation import plots
+
+    fig = plots.plot_history(_campaign(), "x.png", frequency_hz=0.9, heading_deg=45.0)
+    grid = fig.axes[0].get_subplotspec().get_gridspec()
+    assert (grid.nrows, grid.ncols) == (3, 2)
+    titles = [ax.get_title() for ax in fig.axes]
+    for mu in (30, 45, 60):
+        assert sum(f"= {mu}$" in t for t in titles) == 2  # theta_p and phi_p of that row
+    assert "0.9 Hz" in fig._suptitle.get_text()
+
+
+def test_sweep_rms_and_power_show_the_one_dof_runs(figures):
+    from gimbalsym.simulation import plots
+
+    ds = _campaign()
+    rms = plots.plot_rms(ds, "x.png")
+    labels = [t.get_text() for ax in rms.axes for t in ax.get_legend().get_texts()]
+    assert any("= 0$" in t and "1-DOF" in t for t in labels)   # theta_p panel
+    assert any("= 90$" in t and "1-DOF" in t for t in labels)  # phi_p panel
+    power = plots.plot_power(ds, "x.png")
+    assert [ax.get_title() for ax in power.axes] == [
+        r"$\mu$ = 30$^\circ$", r"$\mu$ = 45$^\circ$", r"$\mu$ = 60$^\circ$"]
+    one = [ln for ln in power.axes[0].get_lines() if "1-DOF" in str(ln.get_label())]
+    assert len(one) == 2
+    theta_1dof = [ln for ln in one if "theta" in ln.get_label()][0]
+    np.testing.assert_allclose(theta_1dof.get_ydata(),
+                               1e3 * ds["mean_P_elec_theta_p"].sel(heading=0.0).values)
+    assert "THESIS" not in power._suptitle.get_text()
+
+
+def test_thesis_mode_figures_say_what_their_power_is(figures):
+    from gimbalsym.simulation import plots
+
+    ds = _campaign("thesis")
+    ratio = plots.thesis_mode_ratio(ds)
+    expected = float((ds["mean_P_thesis"] / ds["mean_P_base"]).max())
+    assert ratio == pytest.approx(expected)
+    for fig in (plots.plot_rms(ds, "x.png"), plots.plot_power(ds, "x.png", kind="thesis"),
+                plots.plot_history(ds, "x.png", frequency_hz=0.9, heading_deg=45.0)):
+        title = fig._suptitle.get_text()
+        assert "THESIS PTO MODE" in title and f"{expected:.0f}x the mean power" in title
+    assert plots.thesis_mode_ratio(_campaign()) is None
