@@ -2,13 +2,14 @@
 
 Examples::
 
-    gimbalsym compare --case B3 --out results --report docs/comparison.md
+    gimbalsym compare --case B3 --out results --report results/comparison.md
     gimbalsym compare --case A3 --duration-s 40 --freq-hz 0.8 0.9 1.2
 """
 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 from typing import Any
 
 from . import _options as opt
@@ -118,6 +119,7 @@ def run(args: argparse.Namespace) -> int:
                    allow=args.allow_large_runs)
     out = check_out_dir(args.out)
     report = check_out_file(args.report, "--report", (".md", ".markdown", ".txt"))
+    _refuse_own_files(report)
     if report is None and out is not None:
         report = Path(out) / "comparison.md"
     parts, summary = [], []
@@ -141,6 +143,25 @@ def run(args: argparse.Namespace) -> int:
     if report is not None:
         print(f"wrote {report}")
     return 0
+
+
+def _refuse_own_files(report: Path | None) -> None:
+    """A report may not overwrite gimbalsym's own files: the installed package, or the
+    ``docs/`` of the source tree it runs from (docs/comparison.md is a tracked page)."""
+    from ..errors import InputError
+    from ..paths import PACKAGE_DIR
+
+    if report is None:
+        return
+    own = [PACKAGE_DIR]
+    if (PACKAGE_DIR.parent / "pyproject.toml").is_file():
+        own.append(PACKAGE_DIR.parent / "docs")
+    target = report.resolve()
+    for d in own:
+        if target.is_relative_to(d.resolve()):
+            raise InputError(f"--report {str(report)!r} is inside gimbalsym's own files "
+                             f"({d}); write it elsewhere, e.g. --report results/comparison.md "
+                             "(or --out DIR: DIR/comparison.md)")
 
 
 def _case_summary(cmp, tolerance: float) -> dict[str, Any]:

@@ -4,6 +4,7 @@ Examples::
 
     gimbalsym sea-simulate --hs-m 0.03 --tz-s 1 --seed 0 --duration-s 60
     gimbalsym sea-simulate --sea-area 16 --length-ratio 40 --wave-heading-deg 150 --json
+    gimbalsym sea-simulate --write-example-record tank.csv      # a 300 s tank-scale record
     gimbalsym sea-simulate --elevation-record tank.csv --record-column eta --out results
 
 The ship-coupled model with the radiation memory of its hydrodynamic data (Cummins), driven
@@ -60,6 +61,12 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     sea.add_argument("--elevation-record", dest="elevation_record", default=None,
                      metavar="FILE", help="measured wave elevation at the ship's origin: "
                      ".csv (time column, elevation column) or netCDF")
+    parser.add_argument("--write-example-record", dest="write_example_record", default=None,
+                        metavar="FILE.csv",
+                        help="write an example elevation record (a seeded Bretschneider "
+                             f"sea, Hs {EXAMPLE_RECORD['hs_m']:g} m, Tz "
+                             f"{EXAMPLE_RECORD['tz_s']:g} s, {EXAMPLE_RECORD['duration_s']:g}"
+                             " s; columns 'time [s]', 'eta [m]') to FILE.csv and exit")
     sea.add_argument("--record-column", dest="record_column", default=None, metavar="NAME",
                      help="elevation column / variable of the record (default: the second "
                           "CSV column, the first 1-D netCDF variable)")
@@ -81,6 +88,41 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser.set_defaults(handler=lambda a: opt.run_guarded(run, a), workers=None,
                         scheduler=None)
     return parser
+
+
+#: The example record of ``--write-example-record``: a tank-scale sea (the README's spectrum
+#: example), long enough for the 2 x 60 s force-kernel margin, the transient and a window.
+#: Its components span the harvest's BEM data range, 1-12 rad/s (no variance outside it).
+EXAMPLE_RECORD = {"hs_m": 0.03, "tz_s": 1.0, "duration_s": 300.0, "dt_s": 0.05, "seed": 0,
+                  "omega_range": (1.0, 12.0)}
+
+
+def write_example_record(path: Any) -> tuple[Any, float]:
+    """Write :data:`EXAMPLE_RECORD` as CSV (``time [s]``, ``eta [m]``); ``(path, Hs)``.
+
+    The elevation is the sum of seeded random-phase components of the Bretschneider
+    spectrum (:func:`~gimbalsym.excitation.irregular_waves.discretise_sea`), so the same
+    file comes out on every machine; the returned ``Hs = 4 std(eta)`` [m] is its measure.
+    """
+    import io
+
+    import numpy as np
+
+    from ..excitation.irregular_waves import discretise_sea
+    from ..files import atomic_write_text
+    from ..harvest.matrix import sea_state_density
+
+    e = EXAMPLE_RECORD
+    _, spectrum = sea_state_density(np.ones(1), e["hs_m"], e["tz_s"])
+    sea = discretise_sea(spectrum, seed=int(e["seed"]), duration=e["duration_s"],
+                         omega_range=e["omega_range"])
+    t = np.arange(0.0, e["duration_s"] + 0.5 * e["dt_s"], e["dt_s"])
+    eta = sea.elevation(t)
+    buf = io.StringIO()
+    buf.write("time [s],eta [m]\n")
+    for ti, yi in zip(t, eta, strict=True):
+        buf.write(f"{ti:.4f},{yi:.8e}\n")
+    return atomic_write_text(path, buf.getvalue()), float(4.0 * np.std(eta))
 
 
 def _sea_kind(args: argparse.Namespace) -> str:
@@ -136,7 +178,16 @@ def _sea(args: argparse.Namespace, kind: str) -> tuple[dict[str, Any], dict[str,
 def run(args: argparse.Namespace) -> int:
     from ..files import atomic_write
     from ..simulation.results import save_netcdf
-    from ._io import check_out_dir, dumps, make_dir
+    from ._io import check_out_dir, check_out_file, dumps, make_dir
+
+    if args.write_example_record is not None:
+        target = check_out_file(args.write_example_record, "--write-example-record", (".csv",))
+        path, hs = write_example_record(target)
+        e = EXAMPLE_RECORD
+        print(f"wrote {path}: {e['duration_s']:g} s at {e['dt_s']:g} s of a seeded "
+              f"Bretschneider sea (Hs {e['hs_m']:g} m, Tz {e['tz_s']:g} s; measured Hs "
+              f"{hs:.4f} m); columns 'time [s]', 'eta [m]'")
+        return 0
 
     kind = _sea_kind(args)
     model, params = model_and_set(args)
