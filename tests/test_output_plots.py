@@ -211,3 +211,30 @@ def test_thesis_mode_figures_say_what_their_power_is(figures):
         title = fig._suptitle.get_text()
         assert "THESIS PTO MODE" in title and f"{expected:.0f}x the mean power" in title
     assert plots.thesis_mode_ratio(_campaign()) is None
+
+
+def test_power_matrix_colour_bars_use_a_unit_with_plain_numbers():
+    import matplotlib.pyplot as plt
+
+    from gimbalsym.harvest.plots import plot_time_domain_matrix, power_unit
+
+    assert power_unit([3.2e-5]) == (1e-6, "\u00b5W")
+    assert power_unit([-4e-12, 1e-12]) == (1e-12, "pW")
+    assert power_unit([12.0]) == (1.0, "W") and power_unit([0.0]) == (1.0, "W")
+    hs, tz = np.array([0.02, 0.03]), np.array([0.8, 1.0, 1.2])
+    v = 1e-3 * np.outer(hs, tz)
+    ds = xr.Dataset({"power_time_domain": (("hs", "period"), v),
+                     "power_linear": (("hs", "period"), v * (1 + 1e-7)),
+                     "difference": (("hs", "period"), -1e-7 * v)},
+                    coords={"hs": hs, "period": tz, "seed": [0, 1]},
+                    attrs={"model": "m", "heading_deg": 135.0})
+    fig = plot_time_domain_matrix(ds)
+    fig.canvas.draw()
+    bars = [ax for ax in fig.axes if ax.get_label() == "<colorbar>"]
+    assert [b.get_ylabel() for b in bars] == ["[\u00b5W]", "[\u00b5W]", "[pW]"]
+    for b in bars:
+        ticks = [float(t.get_text().replace("\u2212", "-")) for t in b.get_yticklabels()
+                 if t.get_text()]
+        assert b.yaxis.get_major_formatter().get_offset() == ""
+        assert len(set(ticks)) == len(ticks) > 2  # distinct, readable numbers
+    plt.close(fig)

@@ -19,9 +19,23 @@ def _plain_colorbar(fig: Any, mappable: Any, *, ax: Any, label: str) -> Any:
     from matplotlib.ticker import ScalarFormatter
 
     fmt = ScalarFormatter(useOffset=False)
-    fmt.set_scientific(False)
-    bar = fig.colorbar(mappable, ax=ax, label=label, format=fmt)
-    return bar
+    fmt.set_scientific(False)  # callers scale their data into a unit with plain numbers
+    return fig.colorbar(mappable, ax=ax, label=label, format=fmt)
+
+
+_PREFIXES = ((1.0, ""), (1e-3, "m"), (1e-6, "\u00b5"), (1e-9, "n"), (1e-12, "p"),
+             (1e-15, "f"))
+
+
+def power_unit(values: Any) -> tuple[float, str]:
+    """``(factor, unit)`` that shows powers [W] as plain numbers of at most three integer
+    digits: ``W``, ``mW``, ``\u00b5W``, ... (values are multiplied by ``1 / factor``)."""
+    v = np.abs(np.asarray(values, float))
+    top = float(np.nanmax(v)) if np.isfinite(v).any() else 0.0
+    for factor, prefix in _PREFIXES:
+        if top >= factor:
+            return factor, f"{prefix}W"
+    return (1.0, "W") if top == 0.0 else (_PREFIXES[-1][0], f"{_PREFIXES[-1][1]}W")
 
 
 def _span(lo: float, hi: float) -> tuple[float, float]:
@@ -50,10 +64,11 @@ def plot_power_matrix(ds: Any, *, heading_deg: float | None = None, path: str | 
 
     h = float(ds["heading"].values[0]) if heading_deg is None else float(heading_deg)
     p = ds["power"].sel(heading=h)
+    factor, unit = power_unit(p.values)
     fig, ax = plt.subplots(figsize=(7, 4.5), layout="constrained")
-    mesh = ax.pcolormesh(ds["period"].values, ds["hs"].values, p.values, shading="nearest",
-                         cmap="viridis")
-    _plain_colorbar(fig, mesh, ax=ax, label="mean harvested power [W]")
+    mesh = ax.pcolormesh(ds["period"].values, ds["hs"].values, p.values / factor,
+                         shading="nearest", cmap="viridis")
+    _plain_colorbar(fig, mesh, ax=ax, label=f"mean harvested power [{unit}]")
     ax.set_xlabel(f"{ds['period'].attrs.get('long_name', 'period')} [s]")
     ax.set_ylabel("significant wave height H_s [m]")
     ax.set_title(f"{ds.attrs.get('model', '')}: power matrix, heading {h:g} deg "
@@ -82,7 +97,12 @@ def plot_area_harvest(ds: Any, *, variable: str = "power", path: str | None = No
     from matplotlib.colors import Normalize
     from matplotlib.patches import Rectangle
 
-    p = ds[variable].values
+    attrs = ds[variable].attrs
+    units = attrs.get("units", "W" if variable == "power" else "-")
+    factor = 1.0
+    if units == "W":
+        factor, units = power_unit(ds[variable].values)
+    p = ds[variable].values / factor
     norm = Normalize(*_span(float(np.nanmin(p)), float(np.nanmax(p))))
     cmap = plt.get_cmap("viridis")
     fig, ax = plt.subplots(figsize=(9, 4.8), layout="constrained")
@@ -95,15 +115,15 @@ def plot_area_harvest(ds: Any, *, variable: str = "power", path: str | None = No
         for a, b in spans:  # a box over the date line is drawn as two
             ax.add_patch(Rectangle((a, south), b - a, north - south, facecolor=cmap(norm(p[k])),
                                    edgecolor="k", lw=0.5))
-        ax.text(spans[0][0] + 1, south + 1, str(int(num)), fontsize=6)
+        # the area number and its value: a near-constant field reads off the boxes
+        ax.text(spans[0][0] + 1, north + 1, f"{int(num)}: {p[k]:.5g}", fontsize=8)
     ax.set_xlim(-180, 180)
     ax.set_ylim(-90, 90)
     ax.set_xlabel("longitude [deg E]")
     ax.set_ylabel("latitude [deg N]")
     sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
-    attrs = ds[variable].attrs
     name = "mean harvested power" if variable == "power" else attrs.get("long_name", variable)
-    _plain_colorbar(fig, sm, ax=ax, label=_wrap(f"{name} [{attrs.get('units', '-')}]", 45))
+    _plain_colorbar(fig, sm, ax=ax, label=_wrap(f"{name} [{units}]", 45))
     what = "harvest" if variable == "power" else attrs.get("long_name", variable)
     ax.set_title(_wrap(f"{ds.attrs.get('model', '')}: {what} per sea area (Appendix A)", 90),
                  fontsize=10)
@@ -130,14 +150,15 @@ def plot_time_domain_matrix(ds: Any, *, path: str | None = None):
               ("power_linear", "linear spectral", "viridis"),
               ("difference", "time domain - linear", "coolwarm"))
     for ax, (name, title, cmap) in zip(axes, panels, strict=True):
-        v = ds[name].values
+        factor, unit = power_unit(ds[name].values)  # each panel its own unit (mW, nW, ...)
+        v = ds[name].values / factor
         kw = {}
         if name == "difference":
             m = float(np.nanmax(np.abs(v))) or 1.0
             kw = {"vmin": -m, "vmax": m}
         mesh = ax.pcolormesh(ds["period"].values, ds["hs"].values, v, shading="nearest",
                              cmap=cmap, **kw)
-        _plain_colorbar(fig, mesh, ax=ax, label="[W]")
+        _plain_colorbar(fig, mesh, ax=ax, label=f"[{unit}]")
         ax.set_title(title, fontsize=9)
         ax.set_xlabel(f"{ds['period'].attrs.get('long_name', 'period')} [s]")
     axes[0].set_ylabel("significant wave height H_s [m]")
