@@ -238,3 +238,50 @@ def test_power_matrix_colour_bars_use_a_unit_with_plain_numbers():
         assert b.yaxis.get_major_formatter().get_offset() == ""
         assert len(set(ticks)) == len(ticks) > 2  # distinct, readable numbers
     plt.close(fig)
+
+
+def test_sweep_power_uses_same_mu_one_dof_campaigns(figures):
+    import json
+
+    from gimbalsym.simulation import plots
+
+    ds = _campaign()
+    settings = {"frequencies_hz": [0.8, 0.9, 1.0], "amplitude": 0.01, "duration": 60.0,
+                "dt": 0.01, "substeps": 10, "window": 30.0, "pto_mode": "connected"}
+    ds.attrs["settings"] = json.dumps(settings | {"headings_deg": [0, 30, 45, 60, 90]})
+    ref = ds[["mean_P_elec_theta_p", "rms_theta_p"]].sel(heading=[30.0, 45.0]) * 0.5
+    ref.attrs = {"case": "B1", "settings": json.dumps(settings | {"headings_deg": [30, 45]})}
+    assert plots.matching_reference(ds, ref)
+    other = ref.copy()
+    other.attrs = {"case": "B1", "settings": json.dumps(settings | {"amplitude": 0.02})}
+    assert not plots.matching_reference(ds, other)
+    fig = plots.plot_power(ds, "x.png", one_dof={"theta_p": ref})
+    by_mu = {}
+    for ax in fig.axes:
+        by_mu[ax.get_title()] = {ln.get_label(): ln for ln in ax.get_lines()}
+    same = by_mu[r"$\mu$ = 30$^\circ$"][r"1-DOF $\theta_p$ (case B1, same $\mu$)"]
+    np.testing.assert_allclose(same.get_ydata(),
+                               1e3 * ref["mean_P_elec_theta_p"].sel(heading=30.0).values)
+    # mu = 60 deg is not in the reference: the mu = 0 run stands in, and says so
+    assert r"1-DOF $\theta_p$ ($\mu$ = 0$^\circ$)" in by_mu[r"$\mu$ = 60$^\circ$"]
+
+
+def test_sweep_finds_the_one_dof_campaigns_in_its_out_dir(tmp_path):
+    import json
+
+    from gimbalsym.cli.sweep import one_dof_references
+    from gimbalsym.simulation.campaign import get_case, result_path
+    from gimbalsym.simulation.results import save_netcdf
+
+    ds = _campaign()
+    settings = {"frequencies_hz": [0.8, 0.9, 1.0], "amplitude": 0.01, "duration": 60.0,
+                "dt": 0.01, "substeps": 10, "window": 30.0, "pto_mode": "connected"}
+    ds.attrs["settings"] = json.dumps(settings)
+    ref = ds[["mean_P_elec_theta_p", "rms_theta_p"]]
+    ref.attrs = {"case": "B1", "settings": json.dumps(settings)}
+    save_netcdf(ref, result_path(tmp_path, "B1", "driven_pendulum"))
+    found = one_dof_references(tmp_path, get_case("B3"), ds, "connected", {})
+    assert list(found) == ["theta_p"] and found["theta_p"].attrs["case"] == "B1"
+    assert one_dof_references(tmp_path, get_case("B3"), ds, "thesis", {}) == {}
+    assert one_dof_references(tmp_path, get_case("B3"), ds, "connected", {"m_p": 1.0}) == {}
+    assert one_dof_references(tmp_path, get_case("B1"), ds, "connected", {}) == {}

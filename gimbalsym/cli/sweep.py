@@ -128,6 +128,34 @@ def _history(args: argparse.Namespace, s) -> tuple[float, float]:
     return f, a
 
 
+def one_dof_references(out, case, ds, pto_mode: str, overrides) -> dict[str, Any]:
+    """The locked-case campaigns (B1/B2 for B3, A1/A2 for A3) already in ``out``.
+
+    ``gimbalsym sweep --case B1 --model driven_pendulum --out DIR`` (and B2) or
+    ``gimbalsym compare --case B3 --out DIR`` write them; the power figure compares them
+    with the coupled runs at the same base angle (Figs 5.43-5.45).  Only campaigns of the
+    same settings (:func:`~gimbalsym.simulation.plots.matching_reference`) and no ``--set``
+    are used; nothing is run.
+    """
+    from ..simulation.campaign import result_path
+    from ..simulation.plots import matching_reference
+    from ..simulation.results import load_netcdf
+
+    if out is None or case.locked is not None or overrides:
+        return {}
+    found = {}
+    for c, n in (("theta_p", "1"), ("phi_p", "2")):
+        path = result_path(out, f"{case.name[0]}{n}", "driven_pendulum", pto_mode)
+        if path.is_file():
+            try:
+                ref = load_netcdf(path)
+            except (OSError, ValueError):
+                continue  # an unreadable file is not a reference
+            if matching_reference(ds, ref) and f"rms_{c}" in ref:
+                found[c] = ref
+    return found
+
+
 def run(args: argparse.Namespace) -> int:
 
     import numpy as np
@@ -169,11 +197,14 @@ def run(args: argparse.Namespace) -> int:
 
     power = "thesis" if args.pto_mode == "thesis" else "elec"
     files = [] if path is None else [str(path)]
+    refs: dict[str, Any] = {}
     if path is not None and not args.no_plots:
         stem = path.with_suffix("")
         files.append(str(plots.plot_rms(ds, f"{stem}_rms.png")))
         if case.pto:
-            files.append(str(plots.plot_power(ds, f"{stem}_power.png", kind=power)))
+            refs = one_dof_references(out, case, ds, args.pto_mode, overrides)
+            files.append(str(plots.plot_power(ds, f"{stem}_power.png", kind=power,
+                                              one_dof=refs)))
         files.append(str(plots.plot_history(ds, f"{stem}_history.png",
                                             frequency_hz=history[0], heading_deg=history[1])))
     worst = float(ds["energy_closure"].max())
@@ -197,6 +228,7 @@ def run(args: argparse.Namespace) -> int:
                 "base_angle_deg": float(ds["heading"][idx[1]])}
     note = resonance_note(case.name, model, args.pto_mode, args.out)
     summary["note"] = note
+    summary["one_dof_references"] = sorted(str(r.attrs.get("case", "")) for r in refs.values())
     n_bad = int(ds.attrs.get("n_untrusted", 0))
     summary["untrusted_runs"] = n_bad
     summary["trust_summary"] = ds.attrs.get("trust_summary", "")
@@ -225,6 +257,13 @@ def run(args: argparse.Namespace) -> int:
           + ("" if model != "gimbal_2dof" else " (gimbal_2dof has no energy theorem)"))
     if note:
         print(f"  {note}")
+    if case.pto and case.locked is None and path is not None and not args.no_plots:
+        p = case.name[0]
+        print("  1-DOF powers in the power figure: " + "; ".join(
+            f"{c}: case {refs[c].attrs.get('case')} at the same base angle" if c in refs
+            else f"{c}: the run at mu = {a:g} deg (same-mu 1-DOF: `gimbalsym sweep --case "
+                 f"{p}{n} --model driven_pendulum --out {shlex.quote(args.out)}` first)"
+            for c, a, n in (("theta_p", 0, 1), ("phi_p", 90, 2))))
     for f in files:
         print(f"  wrote {f}")
     if path is None:

@@ -11,7 +11,7 @@ figure is written atomically.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -148,14 +148,34 @@ def _one_dof_reference(ds: Any) -> dict[str, Any]:
     return out
 
 
+#: Settings a 1-DOF reference campaign must share with the coupled one to be compared.
+SAME_SETTINGS = ("frequencies_hz", "amplitude", "duration", "dt", "substeps", "window",
+                 "pto_mode")
+
+
+def matching_reference(ds: Any, ref: Any) -> bool:
+    """Whether the 1-DOF campaign ``ref`` ran the coupled ``ds``'s frequencies, amplitude,
+    duration, step, window and PTO mode (its base angles may differ) with the Table 5.1
+    parameters (no ``--set`` on either)."""
+    import json
+
+    try:
+        a, b = json.loads(ds.attrs["settings"]), json.loads(ref.attrs["settings"])
+    except (KeyError, ValueError):
+        return False
+    return all(a.get(k) == b.get(k) for k in SAME_SETTINGS)
+
+
 def plot_power(ds: Any, path: str | Path, *, headings: Sequence[float] = THESIS_ANGLES,
-               kind: str = "elec") -> Path:
+               kind: str = "elec", one_dof: Mapping[str, Any] | None = None) -> Path:
     """Mean generated power of the last 30 s vs frequency per axis and total (Figs 5.43-5.45).
 
-    One panel per base angle ``mu``; for a coupled gimbal each panel also shows, in grey,
-    the 1-DOF power of each axis from the swept runs with the whole base motion along its
-    plane (``mu`` = 0 deg for ``theta_p``, 90 deg for ``phi_p``), so that the coupled and
-    1-DOF powers compare as in the thesis's Section 5.5.2 at no extra run.
+    One panel per base angle ``mu``.  For a coupled gimbal each panel also shows, in grey,
+    the 1-DOF power of each axis: from ``one_dof`` (``{"theta_p": B1 dataset, "phi_p": B2
+    dataset}``, campaigns of the locked cases at the same ``mu``, as the thesis's
+    Section 5.5.2 compares them) where it has that ``mu``, otherwise from the swept runs
+    with the whole base motion along the axis's plane (``mu`` = 0 deg for ``theta_p``,
+    90 deg for ``phi_p``), at no extra run.
     """
     plt = _pyplot()
     avail = _angles(ds, headings)
@@ -168,17 +188,25 @@ def plot_power(ds: Any, path: str | Path, *, headings: Sequence[float] = THESIS_
         for c in _free(ds):
             ax.plot(f, 1e3 * sel[f"mean_P_{kind}_{c}"].values, "o-", label=rf"${_sym(c)}$")
         ax.plot(f, 1e3 * sel[f"mean_P_{kind}"].values, "k--", label="total")
-        for c, one in ref.items():
-            ax.plot(f, 1e3 * one[f"mean_P_{kind}_{c}"].values, color="0.55",
-                    ls=":" if c == "phi_p" else "-.", marker="s" if c == "phi_p" else "D",
-                    ms=3, label=rf"1-DOF ${_sym(c)}$ ($\mu$ = {ONE_DOF_ANGLE[c]:g}$^\circ$)")
+        for c in _free(ds) if len(_free(ds)) == 2 else ():
+            style = {"color": "0.5", "ls": ":" if c == "phi_p" else "-.", "ms": 3,
+                     "marker": "s" if c == "phi_p" else "D"}
+            same = None if one_dof is None else one_dof.get(c)
+            if same is not None and np.any(np.isclose(same["heading"].values, mu)):
+                one = same.sel(heading=mu, method="nearest")
+                ax.plot(f, 1e3 * one[f"mean_P_{kind}_{c}"].values, **style,
+                        label=rf"1-DOF ${_sym(c)}$ (case {same.attrs.get('case', '')}, "
+                              rf"same $\mu$)")
+            elif c in ref:
+                ax.plot(f, 1e3 * ref[c][f"mean_P_{kind}_{c}"].values, **style,
+                        label=rf"1-DOF ${_sym(c)}$ ($\mu$ = {ONE_DOF_ANGLE[c]:g}$^\circ$)")
         ax.set_title(rf"$\mu$ = {mu:g}$^\circ$", fontsize=9)
         ax.set_xlabel(r"excitation frequency $\Omega$ [Hz]")
         label = {"elec": "electrical", "pto": "mechanical PTO",
                  "thesis": r"thesis eqs 5.18-5.19 ($V^2/R_t$)"}.get(kind, kind)
         ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=LEGEND_FONTSIZE - 1)  # per panel: the 1-DOF source may differ
     axes[0][0].set_ylabel(f"mean {label} power [mW]")
-    axes[0][-1].legend(fontsize=LEGEND_FONTSIZE)
     power_figs = {"B3": "5.43-5.45"} if kind in ("elec", "thesis") else {}
     fig.suptitle(_title(ds) + _cf(ds, power_figs, "Figs") + _thesis_note(ds), fontsize=10)
     return _save(fig, path)
