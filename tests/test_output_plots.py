@@ -285,3 +285,25 @@ def test_sweep_finds_the_one_dof_campaigns_in_its_out_dir(tmp_path):
     assert one_dof_references(tmp_path, get_case("B3"), ds, "thesis", {}) == {}
     assert one_dof_references(tmp_path, get_case("B3"), ds, "connected", {"m_p": 1.0}) == {}
     assert one_dof_references(tmp_path, get_case("B1"), ds, "connected", {}) == {}
+
+
+def test_ch6_power_says_the_thesis_reading_is_post_hoc():
+    import matplotlib.pyplot as plt
+
+    from gimbalsym.simulation import ship_plots as sp
+
+    ds = _ch6("pto_thesis", 0.0).rename({"mean_P_elec": "mean_P_thesis"})
+    fig = sp.plot_power({("ship_full_gimbal", "pto_thesis"): ds})
+    assert "not energy-consistent" in fig._suptitle.get_text()
+    plt.close(fig)
+
+
+def test_ship_simulate_text_names_the_wave_heading(capsys):
+    from gimbalsym.cli.ship_simulate import _print_text
+
+    doc = {"model": "ship_full_gimbal", "config": "pto", "coupling": "two-way",
+           "hydro_source": "capytaine", "freq_hz": 0.9, "wave_heading_deg": 165.0,
+           "pto_reading": "elec", "measures": {}}
+    _print_text(doc, 0.035)
+    first = capsys.readouterr().out.splitlines()[0]
+    assert "wave heading 165 deg" in first and "mu" not in first

@@ -310,8 +310,8 @@ def _untrusted(sim, ss: dict[str, float]) -> str | None:
 
 
 def _print_text(system, exc, args, sim, ss, a, files, window) -> None:
-    drive = (f"X_o = {exc.amplitude:g} m, {exc.frequency_hz:g} Hz, mu = {exc.heading_deg:g} "
-             "deg" if system.model.inputs else "free motion (no inputs)")
+    drive = (f"X_o = {exc.amplitude:g} m, {exc.frequency_hz:g} Hz, base-motion direction mu = "
+             f"{exc.heading_deg:g} deg" if system.model.inputs else "free motion (no inputs)")
     start = "" if not sim.x[0].any() else " from x0 = [" + ", ".join(
         f"{v:g}" for v in sim.x[0]) + "]"
     print(f"{system.name}: {drive}{start}, {args.duration_s:g} s ({sim.method}); last "

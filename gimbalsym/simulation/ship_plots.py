@@ -31,6 +31,10 @@ SYMMETRY_FLOOR = {"tf_roll": 0.1, "rms_phi_p": 0.1}
 #: Below this fraction of its physical floor a panel's data are round-off.
 _ROUND_OFF = 1e-6
 
+#: What the thesis reading of the PTO is (a second title line).
+_THESIS_READING = ("\nP_thesis = (k_e N qd)^2/R_t computed afterwards from a run without "
+                   "generators in the dynamics: not energy-consistent")
+
 _STYLE = {"ship_gimbal_2dof": "--", "ship_full_gimbal": "-", "gimbal_2dof": ":",
           "full_gimbal": "-."}
 _MARK = {"bare": "s", "locked": "x", "free": "o", "pto": "^", "pto_thesis": "v"}
@@ -167,7 +171,8 @@ def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None =
         axes[0, j].grid(alpha=0.3)
     axes[0, 0].set_ylabel("mean power, last 30 s [W]")
     _legend(fig, axes)
-    fig.suptitle("Mean generated power: P_elec (connected) and P_thesis (eqs 5.18-5.19)")
+    fig.suptitle("Mean generated power: P_elec (connected) and P_thesis (eqs 5.18-5.19)"
+                 + _THESIS_READING)
     return _finish(fig, path)
 
 
@@ -203,7 +208,8 @@ def plot_history(ds: Any, path: str | Path | None = None, *, frequency_hz: float
         ax.legend(fontsize=LEGEND_FONTSIZE)
     fig.suptitle(f"{ds.attrs.get('model')} {ds.attrs.get('config')}: "
                  f"{float(sel['frequency']):g} Hz, wave heading {float(sel['heading']):g} deg "
-                 "(cf. thesis Figs 6.29-6.30)")
+                 "(cf. thesis Figs 6.29-6.30)" + (_THESIS_READING if ds.attrs.get("config")
+                                                  == "pto_thesis" else ""))
     return _finish(fig, path)
 
 
