@@ -75,6 +75,11 @@ def test_readme_input_files_come_from_earlier_examples(tmp_path, monkeypatch):
                 column = _value(argv, "--record-column")
                 rec = load_elevation_record(tmp_path / name, column=column)
                 assert rec.t[-1] - rec.t[0] > 2 * 60.0  # longer than the force-kernel margin
+                # and the example runs on it (a short window after the transient)
+                assert main([*argv, "--duration-s", "10", "--no-progress"]) == 0
+                out = _value(argv, "--out")
+                if out is not None:
+                    assert any((tmp_path / out).glob("*.nc"))
         target = _value(argv, "--write-example-record")
         if target is not None:
             assert main(argv) == 0  # cheap: it writes the record and exits
