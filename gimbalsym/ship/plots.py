@@ -114,7 +114,13 @@ def _per_dof_lines(
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel[dof] if isinstance(ylabel, dict) else ylabel)
         if logy:
+            from matplotlib.ticker import LogLocator, NullFormatter
+
             ax.set_yscale("log")
+            # one labelled tick every two decades and unlabelled minor ticks: the default
+            # lays out ~100 tick labels per axis, most of the figure's time
+            ax.yaxis.set_major_locator(LogLocator(numticks=6))
+            ax.yaxis.set_minor_formatter(NullFormatter())
             top = np.nanmax(values[:, [i for i, _ in sel], j]) if np.any(np.isfinite(values)) else 1
             if np.isfinite(top) and top > 0:
                 ax.set_ylim(top * 1e-8, top * 3.0)
