@@ -17,24 +17,35 @@ WRITES = ("--out", "--report", "--save", "--write-example-record")
 READS = ("--elevation-record",)
 
 
-def readme_commands() -> list[list[str]]:
-    """Every complete ``gimbalsym ...`` command in README.md (code spans and blocks)."""
-    text = README.read_text(encoding="utf-8")
-    spans = re.findall(r"```(?:bash|sh)?\n(.*?)```", text, flags=re.S)
-    spans += re.findall(r"`([^`\n]+)`", text)
+def _commands(text: str, *, inline: bool) -> list[list[str]]:
+    spans = re.findall(r"```(?:bash|sh|console)?\n(.*?)```", text, flags=re.S)
+    if inline:
+        spans += re.findall(r"`([^`\n]+)`", text)
     out = []
     for span in spans:
         for line in span.replace("\\\n", " ").splitlines():
             line = line.split(" #")[0].strip()
             if "&&" in line:
                 line = line.split("&&")[-1].strip()
-            if not line.startswith("gimbalsym ") or re.search(r"[\[\]…<>]|MODEL", line):
-                continue  # a placeholder synopsis, not a runnable example
+            if not line.startswith("gimbalsym ") or re.search(r"[\[\]…<>|{}]", line) \
+                    or re.search(r"(^| )[A-Z][A-Z_]{2,}( |$)", line):
+                continue  # a placeholder synopsis (MODEL, FILE, [..]), not a runnable example
             argv = shlex.split(line)[1:]
             if argv and argv[0].startswith("--"):
                 continue  # `gimbalsym --version`: no sub-command
             out.append(argv)
     return out
+
+
+def readme_commands() -> list[list[str]]:
+    """Every complete ``gimbalsym ...`` command in README.md (code spans and blocks)."""
+    return _commands(README.read_text(encoding="utf-8"), inline=True)
+
+
+def docs_commands() -> list[list[str]]:
+    """Every complete ``gimbalsym ...`` command in the code blocks of docs/*.md."""
+    return [argv for page in sorted((README.parent / "docs").glob("*.md"))
+            for argv in _commands(page.read_text(encoding="utf-8"), inline=False)]
 
 
 def _value(argv: list[str], option: str) -> str | None:
@@ -47,7 +58,8 @@ def test_readme_has_the_record_examples():
     assert any("--elevation-record" in c for c in cmds)
 
 
-@pytest.mark.parametrize("argv", readme_commands(), ids=lambda a: " ".join(a)[:60])
+@pytest.mark.parametrize("argv", readme_commands() + docs_commands(),
+                         ids=lambda a: " ".join(a)[:60])
 def test_readme_command_parses_and_writes_outside_the_repository(argv):
     from gimbalsym.cli import build_parser
 
