@@ -212,6 +212,18 @@ def plot_power(ds: Any, path: str | Path, *, headings: Sequence[float] = THESIS_
     return _save(fig, path)
 
 
+def _window(ds: Any) -> float:
+    """The steady-state window of a campaign [s] (its settings; 30 s, the thesis's)."""
+    import json
+
+    try:
+        return float(json.loads(ds.attrs["settings"])["window"])
+    except (KeyError, ValueError, TypeError):
+        from .results import STEADY_WINDOW
+
+        return float(STEADY_WINDOW)
+
+
 def plot_history(ds: Any, path: str | Path, *, frequency_hz: float, heading_deg: float,
                  headings: Sequence[float] = THESIS_ANGLES) -> Path:
     """Time histories at one frequency: one row per base angle, one column per free axis.
@@ -226,18 +238,21 @@ def plot_history(ds: Any, path: str | Path, *, frequency_hz: float, heading_deg:
     fig, axes = plt.subplots(len(rows), len(free), figsize=(5.5 * len(free), 2.3 * len(rows) + 1),
                              squeeze=False, sharex=True, sharey="col", layout="constrained")
     t = ds["time"].values
+    window = _window(ds)
     f_sel = float(ds["frequency"].sel(frequency=frequency_hz, method="nearest"))
     for i, mu in enumerate(rows):
         sel = ds.sel(frequency=f_sel, heading=mu, method="nearest")
         for j, c in enumerate(free):
             ax = axes[i, j]
             ax.plot(t, np.degrees(sel[c].values.astype(float)), lw=0.8)
+            ax.axvspan(max(float(t[0]), float(t[-1]) - window), float(t[-1]), color="0.92",
+                       zorder=0)  # the steady-state window the RMS and powers average
             ax.set_title(rf"${_sym(c)}$, $\mu$ = {float(sel['heading']):g}$^\circ$",
                          fontsize=10)
             ax.set_ylabel(rf"${_sym(c)}$ [deg]")
             ax.grid(True, alpha=0.3)
     for ax in axes[-1]:
-        ax.set_xlabel("time $t$ [s]")
+        ax.set_xlabel(f"time $t$ [s] (shaded: the last {window:g} s, the steady-state window)")
     fig.suptitle(f"{_title(ds)}: {f_sel:g} Hz" + _cf(ds, HISTORY_FIGURES, "Figs")
                  + _thesis_note(ds), fontsize=10)
     return _save(fig, path)
