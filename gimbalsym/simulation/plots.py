@@ -235,8 +235,14 @@ def plot_history(ds: Any, path: str | Path, *, frequency_hz: float, heading_deg:
     plt = _pyplot()
     rows = sorted({*_angles(ds, [*headings, heading_deg])})
     free = _free(ds)
-    fig, axes = plt.subplots(len(rows), len(free), figsize=(5.5 * len(free), 2.3 * len(rows) + 1),
-                             squeeze=False, sharex=True, sharey="col", layout="constrained")
+    # a fixed layout (inches): a layout engine would add ~40 % to this many-panel figure
+    top = 0.75 + 0.35 * _thesis_note(ds).count("\n")
+    height = 2.3 * len(rows) + 0.55 + top
+    width = max(5.5 * len(free), 9.0)  # room for the title of a 1-DOF case
+    fig, axes = plt.subplots(len(rows), len(free), figsize=(width, height),
+                             squeeze=False, sharex=True, sharey="col")
+    fig.subplots_adjust(left=0.75 / width, right=1 - 0.15 / width,
+                        bottom=0.55 / height, top=1 - top / height, hspace=0.32, wspace=0.22)
     t = ds["time"].values
     window = _window(ds)
     f_sel = float(ds["frequency"].sel(frequency=frequency_hz, method="nearest"))
