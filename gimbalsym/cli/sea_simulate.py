@@ -197,9 +197,10 @@ def run(args: argparse.Namespace) -> int:
     duration = args.duration_s if args.duration_s is not None else (
         None if kind == "record" else 60.0)
     hydro = hydro_from_args(args, [h], None)[0]
-    if not args.no_progress:
-        print(f"gimbalsym sea-simulate: {model} in a {kind} sea, {hydro.source} "
-              "hydrodynamics ...", file=sys.stderr)
+    from ._progress import Status
+
+    status = Status("sea-simulate", enabled=not args.no_progress)
+    status(f"{model} in a {kind} sea, {hydro.source} hydrodynamics")
     from ..harvest.sea_run import sea_run
 
     dt, substeps = opt.irregular_step(args)
@@ -208,6 +209,7 @@ def run(args: argparse.Namespace) -> int:
         ds = sea_run(model, hydro, heading_deg=h, transient_s=args.transient_s, dt_s=dt,
                      substeps=substeps, coulomb=args.coulomb, parameters=params,
                      duration_s=duration, scheme=args.scheme, **sea)
+    status.done("simulated")
     ds.attrs.update(extra)
     notes = list(dict.fromkeys(" ".join(str(w.message).split()) for w in caught))
     outside = float(ds.attrs.get("variance_outside", 0.0))
