@@ -307,3 +307,22 @@ def test_ship_simulate_text_names_the_wave_heading(capsys):
     _print_text(doc, 0.035)
     first = capsys.readouterr().out.splitlines()[0]
     assert "wave heading 165 deg" in first and "mu" not in first
+
+
+def test_ship_power_cli_passes_its_heading_to_every_figure(tmp_path, monkeypatch, capsys):
+    from gimbalsym.cli import main
+    from gimbalsym.ship import plots
+
+    seen = []
+    for name in ("plot_transfer_functions", "plot_efficiency", "plot_power_spectra",
+                 "plot_power_vs_heading"):
+        monkeypatch.setattr(plots, name,
+                            lambda result, *, path, selected, _n=name: seen.append(
+                                (_n, selected)))
+    for h in (90, 180):
+        assert main(["ship-power", "--wave-heading-deg", str(h), "--n-omega", "40",
+                     "--heading-step", "45", "--out", str(tmp_path / str(h)),
+                     "--no-progress"]) == 0
+    assert [s for _, s in seen] == [90.0] * 4 + [180.0] * 4
+    out, err = capsys.readouterr()
+    assert err == "" and "heading    : 180 deg" in out
