@@ -79,16 +79,19 @@ def test_failed_points_are_marked_not_dropped(pendulum_optimum):
 
 @pytest.mark.slow
 def test_optimum_at_a_fold_other_branch_reached_from_the_far_end():
-    """full_gimbal, 0.9 Hz, 45 deg: the optimum sits at the edge of the large-amplitude
-    branch; past it the curve continues on the lower branch instead of stopping."""
+    """full_gimbal, 0.9 Hz, 45 deg: the best *stable* optimum (the multi-start rule) damps
+    phi_p only and sits at the edge of the large-amplitude branch; past it the curve
+    continues on the lower branch instead of stopping.  The other local optima (theta_p
+    only, 0.10257 W; interior, 0.10257-0.10258 W) are on unstable orbits."""
     m = gimbalsym.load_model("full_gimbal")
     prob = PTOProblem(m)
-    res = prob.solve(Scenario(frequency_hz=0.9, amplitude=0.01, heading_deg=45.0))
-    assert res.success
+    res = prob.solve(Scenario(frequency_hz=0.9, amplitude=0.01, heading_deg=45.0),
+                     verify=True, n_starts=2)
+    assert res.success and res.stability == "stable" and res.untrusted_reason is None
+    assert res.verified_power == pytest.approx(res.power, rel=1e-3)
+    assert res.damping["theta_p"] == 0.0 and res.damping["phi_p"] > 0.01
     curves = check_curves(prob, res)
-    (name,) = [k for k, v in res.design.items() if prob.variables[
-        prob.design_names.index(k)].at_bound(v) is None]
-    c = curves[name]
+    c = curves["c_pto_phi_p"]
     k0 = int(np.argmin(np.abs(c.values - c.optimum)))
     assert c.is_local_maximum and c.restarted.any()
     assert c.converged[:k0].any() and c.converged[k0 + 1:].any()
@@ -98,6 +101,9 @@ def test_optimum_at_a_fold_other_branch_reached_from_the_far_end():
     for s in c.shooting:
         k = int(np.argmin(np.abs(c.values - s.value)))
         assert s.converged and s.power == pytest.approx(c.power[k], rel=2e-3)
+    # theta_p at its lower bound: damping it at all loses power (one-sided optimum)
+    t = curves["c_pto_theta_p"]
+    assert np.all(t.power[t.converged & (t.values > 0)] < res.power)
 
 
 def test_curves_side_by_side_equal_curves_one_after_another(monkeypatch):

@@ -123,8 +123,8 @@ def test_unstable_optimum_is_untrusted_exit_1(monkeypatch, capsys):
     out = json.loads(cap.out)
     assert rc == 1 and out["stability"] == "unstable" and out["stable"] is False
     assert out["spectral_radius"] == pytest.approx(1.5) and not out["trusted"]
-    assert "UNSTABLE" in out["untrusted_reason"] and "none of the 3 local optima" in \
-        out["untrusted_reason"]
-    assert len(calls) >= 3  # the optimum and the two restarts (x 0.5, x 2) verified
+    assert "UNSTABLE" in out["untrusted_reason"]
+    assert "and their Floquet restarts is on a stable orbit" in out["untrusted_reason"]
+    assert len(calls) >= 1  # every distinct optimum (start and restarts) verified
     (line,) = cap.err.strip().splitlines()
     assert line.startswith("gimbalsym optimise-pto: result cannot be trusted: ")

@@ -112,3 +112,25 @@ def test_pto_problem_uses_the_cache(tmp_path, monkeypatch):
     loaded = PTOProblem(model, n_intervals=12).solve(point, verify=False)
     assert loaded.power == built.power
     assert dict(loaded.design) == dict(built.design)
+
+
+def test_large_entries_are_compressed_and_huge_ones_not_stored(tmp_path, monkeypatch):
+    """Over COMPRESS_ABOVE_BYTES an entry is stored zlib-compressed and loads back to the
+    same solver; over MAX_ENTRY_BYTES (compressed) it is not stored at all."""
+    fresh = _solve(ca.nlpsol("s", "ipopt", _nlp(), OPTS))
+    monkeypatch.setattr(sc, "COMPRESS_ABOVE_BYTES", 0)
+    sc.cached_nlpsol("s", "ipopt", _nlp(), OPTS, cache_dir=tmp_path, min_build_s=0)
+    assert _entries(tmp_path) == []
+    (entry,) = (tmp_path / "nlpsol").glob("*.casadi.zlib")
+    assert sidecar(entry).exists()
+    assert entry.stat().st_size < 0.5 * len(ca.nlpsol("s", "ipopt", _nlp(), OPTS).serialize())
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        loaded = sc.cached_nlpsol("s", "ipopt", _nlp(), OPTS, cache_dir=tmp_path,
+                                  min_build_s=0)
+    assert np.array_equal(_solve(loaded), fresh)
+    other = tmp_path / "other"
+    monkeypatch.setattr(sc, "MAX_ENTRY_BYTES", 1)
+    solver = sc.cached_nlpsol("s", "ipopt", _nlp(), OPTS, cache_dir=other, min_build_s=0)
+    assert np.array_equal(_solve(solver), fresh)
+    assert list((other / "nlpsol").iterdir()) == []

@@ -51,7 +51,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     opt.add_wave_heading(parser, default=None, alias=False)
     parser.add_argument("--wave-amplitude-m", dest="wave_amplitude_m", type=float,
                         default=None, metavar="A",
-                        help="ship-coupled models: wave amplitude zeta_a [m] (>= 0; default "
+                        help="ship-coupled models: wave amplitude zeta_a [m] (> 0; default "
                              "0.035, Chapter 6)")
     opt.add_hydro_source(parser, what="ship-coupled models: ")
     parser.add_argument("--max-angle-deg", type=float, default=60.0, metavar="DEG",
@@ -70,9 +70,11 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser.add_argument("--intervals", type=int, default=40, metavar="N",
                         help="collocation intervals per period (default 40; valid range "
                              "[4, 400])")
-    parser.add_argument("--starts", type=int, default=3, metavar="N",
-                        help="initial designs tried per point (non-convex near resonance; "
-                             "default 3, --map uses 1; valid range [1, 20])")
+    parser.add_argument("--starts", type=int, default=2, metavar="N",
+                        help="base starts per point: the initial design x 2, 10, 0.5, 1, "
+                             "0.1, 3 (the first N), plus restarts kicked along the unstable "
+                             "Floquet direction of an unstable optimum; the best stable "
+                             "optimum wins (default 2, --map uses 1; valid range [1, 6])")
     parser.add_argument("--map", action="store_true",
                         help="optimise over a grid (default Table 5.2: 8 frequencies x 7 "
                              "base angles)")
@@ -108,6 +110,7 @@ def _check(args: argparse.Namespace) -> tuple[Any, dict[str, float], Path | None
     import gimbalsym
 
     from ..errors import InputError
+    from ..pto.multistart import START_FACTORS
     from ..pto.problem import friction_width_range
     from ..validation import check_number, collect
     from ._io import check_out_dir
@@ -118,9 +121,10 @@ def _check(args: argparse.Namespace) -> tuple[Any, dict[str, float], Path | None
         # the NLP's own range (one definition: gimbalsym.pto.problem.friction_width_range)
         lo, hi = friction_width_range(n if n is not None else 40)
         v.number("--friction-width", args.friction_width, "rad/s", lower=lo, upper=hi)
-        v.integer("--starts", args.starts, lower=1, upper=20)
+        v.integer("--starts", args.starts, lower=1, upper=len(START_FACTORS))
         v.integer("--threads", args.threads, lower=1, upper=256)
-        v.number("--amplitude-m", args.amplitude_m, "m", lower=0.0)
+        # zero excitation: nothing moves, every design harvests 0 W (no optimum to find)
+        v.number("--amplitude-m", args.amplitude_m, "m", lower=0.0, lower_inclusive=False)
     freqs = opt.check_values("--freq-hz", args.freq_hz, "Hz", lower=0.0, lower_inclusive=False)
     angles = opt.check_angles("--base-angle-deg", args.base_angle_deg)
     if not args.map:
@@ -152,9 +156,10 @@ def _check(args: argparse.Namespace) -> tuple[Any, dict[str, float], Path | None
         args.wave_heading_deg = opt.check_angles(
             "--wave-heading-deg", [180.0 if args.wave_heading_deg is None
                                    else args.wave_heading_deg])[0]
+        # zero waves: nothing moves, every design harvests 0 W (no optimum to find)
         args.wave_amplitude_m = check_number(
             "--wave-amplitude-m", 0.035 if args.wave_amplitude_m is None
-            else args.wave_amplitude_m, "m", lower=0.0)
+            else args.wave_amplitude_m, "m", lower=0.0, lower_inclusive=False)
     if not model.inputs:
         raise InputError(f"model {args.model!r} has no pivot inputs: nothing excites it")
     overrides = opt.check_set(model, opt.parse_set(args.set))
@@ -342,6 +347,12 @@ def _wave_forces(args: argparse.Namespace, f_hz: float) -> Any:
 
 def run(args: argparse.Namespace) -> int:
     """Handler of ``gimbalsym optimise-pto``."""
+    import os
+
+    # IPOPT's MUMPS and BLAS single-threaded (unless the user chose): the same sums in
+    # the same order on every run; effective when CasADi is not loaded yet.
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
     from ..errors import InputError
     from ..pto import PTOProblem, Scenario
     from ._io import make_dir, prefetch, print_json
@@ -360,12 +371,14 @@ def run(args: argparse.Namespace) -> int:
     else:
         mu = (args.base_angle_deg or (0.0,))[0]
         point = Scenario(frequency_hz=f_hz, amplitude=args.amplitude_m, heading_deg=mu)
-    if not (args.json or args.no_progress):
-        print(f"optimising the PTO of {args.model} at {point.describe()} "
-              f"({args.starts} start{'s' if args.starts > 1 else ''}) ...", file=sys.stderr)
+    show = not (args.json or args.no_progress)
+    say = (lambda msg: print(msg, file=sys.stderr, flush=True)) if show else None
+    if say:
+        say(f"optimising the PTO of {args.model} at {point.describe()} "
+            f"({args.starts} start{'s' if args.starts > 1 else ''}) ...")
     if out is not None:
         prefetch()  # the check plot's matplotlib, imported while the NLP runs
-    res = prob.solve(point, verify=not args.no_verify, n_starts=args.starts)
+    res = prob.solve(point, verify=not args.no_verify, n_starts=args.starts, progress=say)
     files = []
     if res.feasible and out is not None:
         from ..pto.maps import plot_power_curves, power_curves
@@ -373,6 +386,8 @@ def run(args: argparse.Namespace) -> int:
         make_dir(out)
         stem = f"pto_power_{args.model}_{f_hz:g}Hz_{mu:g}deg"
         nc, png = out / f"{stem}.nc", out / f"{stem}.png"
+        if say:
+            say("check curves around the optimum and the plot ...")
         curves = power_curves(model, res, problem=prob)
         _save_result(res, curves, nc)
         plot_power_curves(curves, res, path=str(png))

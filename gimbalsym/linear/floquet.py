@@ -318,9 +318,11 @@ def periodic_orbit(
 
 def settled_trajectory(model: NumericModel, parameters: np.ndarray, *,
                        excitation: Excitation, periods: int, rtol: float = 1e-7,
-                       atol: float = 1e-9, n_grid: int = 200
+                       atol: float = 1e-9, n_grid: int = 200,
+                       x_start: np.ndarray | None = None
                        ) -> tuple[np.ndarray, np.ndarray]:
-    """One period of the motion after ``periods`` periods from rest, without Newton.
+    """One period of the motion after ``periods`` periods from rest (or from
+    ``x_start``), without Newton.
 
     The state a real harvester settles on (approximately, when ``periods`` exceeds the
     decay time): a cheap start for a Newton solve elsewhere, e.g. on the collocation
@@ -339,6 +341,9 @@ def settled_trajectory(model: NumericModel, parameters: np.ndarray, *,
         Periods integrated from rest first (>= 0).
     rtol, atol, n_grid
         CVODES tolerances and samples of the returned period.
+    x_start
+        State at ``t = 0`` (default rest), e.g. an unstable orbit kicked along its
+        unstable Floquet direction: the motion the device falls into from there.
 
     Returns
     -------
@@ -349,7 +354,9 @@ def settled_trajectory(model: NumericModel, parameters: np.ndarray, *,
     periods = check_integer("periods", periods, lower=0)
     p = np.asarray(parameters, dtype=float).ravel()
     _, step, traj = _flow(model, excitation, (), float(rtol), float(atol), int(n_grid))
-    x = np.zeros(model.n_x)
+    x = np.zeros(model.n_x) if x_start is None else np.array(x_start, dtype=float).ravel()
+    if x.size != model.n_x:
+        raise ValueError(f"x_start must have {model.n_x} entries, got {x.size}")
     for _ in range(periods):
         x = np.asarray(step(x, p)[0]).ravel()
     t = np.linspace(0.0, _periodic(excitation), n_grid + 1)

@@ -19,6 +19,15 @@ a one-line :class:`~gimbalsym.errors.CompileCacheWarning`.  An unusable cache di
 is never fatal: the solver is built in memory.  Only solvers that took longer than
 :data:`MIN_BUILD_S` to build are stored (a small NLP builds faster than it loads), and at
 most :data:`MAX_ENTRIES` of them (least recently used go first).
+
+Size
+----
+A serialised solver is its whole SX graph (the NLP, its Jacobian and the Hessian of the
+Lagrangian).  ``full_gimbal`` (40 intervals): 38 MB, stored as it is (loading it takes
+less than decompressing it would).  ``ship_full_gimbal`` (10 states): 646 MB, which a
+cache must not hold; the graph's text compresses ~8x (zlib level 1, measured 38 MB ->
+5.0 MB), so an entry over :data:`COMPRESS_ABOVE_BYTES` is stored compressed
+(``.casadi.zlib``) and one still over :data:`MAX_ENTRY_BYTES` is not stored at all.
 """
 
 from __future__ import annotations
@@ -28,6 +37,7 @@ import json
 import os
 import time
 import warnings
+import zlib
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -39,10 +49,19 @@ from ..files import atomic_write, atomic_write_text
 from ..paths import cache_dir as default_cache_dir
 from .compile import file_sha256, sidecar, usable_dir, verify_object
 
-__all__ = ["MAX_ENTRIES", "MIN_BUILD_S", "cached_nlpsol", "nlpsol_key"]
+__all__ = ["COMPRESS_ABOVE_BYTES", "MAX_ENTRIES", "MAX_ENTRY_BYTES", "MIN_BUILD_S",
+           "cached_nlpsol", "nlpsol_key"]
 
 MAX_ENTRIES = 8
 """Solvers kept in the cache (each ~40 MB for the PTO NLP of ``full_gimbal``)."""
+
+COMPRESS_ABOVE_BYTES = 64_000_000
+"""Serialised solvers larger than this [bytes] are stored zlib-compressed."""
+
+MAX_ENTRY_BYTES = 128_000_000
+"""Entries larger than this [bytes] after compression are not stored (built each run)."""
+
+_ZSUFFIX = ".zlib"
 
 MIN_BUILD_S = 0.3
 """Build time [s] above which a solver is stored (loading takes ~40 % of building)."""
@@ -63,17 +82,32 @@ def nlpsol_key(plugin: str, nlp: Mapping[str, Any], options: Mapping[str, Any]) 
 
 def _prune(root: Path, keep: Path) -> None:
     """Delete all but the :data:`MAX_ENTRIES` most recently used entries."""
-    entries = sorted(root.glob("*.casadi"), key=lambda p: p.stat().st_mtime, reverse=True)
+    entries = sorted([*root.glob("*.casadi"), *root.glob(f"*.casadi{_ZSUFFIX}")],
+                     key=lambda p: p.stat().st_mtime, reverse=True)
     for old in [p for p in entries if p != keep][MAX_ENTRIES - 1:]:
         for f in (old, sidecar(old)):
             f.unlink(missing_ok=True)
 
 
+def _compressed(path: Path) -> Path:
+    return path.with_name(path.name + _ZSUFFIX)
+
+
+def _read(path: Path) -> ca.Function:
+    """A stored solver: ``Function.save``'s file, or its zlib-compressed serialisation."""
+    if path.name.endswith(_ZSUFFIX):
+        text = zlib.decompress(path.read_bytes()).decode("utf-8", "surrogateescape")
+        return ca.Function.deserialize(text)
+    return ca.Function.load(str(path))
+
+
 def _load(path: Path) -> ca.Function | None:
+    if not path.exists() and not sidecar(path).exists():
+        path = _compressed(path)
     if verify_object(path):
         try:
-            solver = ca.Function.load(str(path))
-        except RuntimeError:
+            solver = _read(path)
+        except (RuntimeError, zlib.error):
             reason = "cannot be loaded by this CasADi"
         else:
             os.utime(path)  # most recently used
@@ -126,13 +160,34 @@ def cached_nlpsol(name: str, plugin: str, nlp: Mapping[str, Any],
     solver = ca.nlpsol(name, plugin, dict(nlp), dict(options))
     slow = time.perf_counter() - t0 > (MIN_BUILD_S if min_build_s is None else min_build_s)
     if slow and usable_dir(root) is None:
-        def write(tmp: Path) -> None:
-            solver.save(str(tmp))
-            atomic_write_text(sidecar(path), file_sha256(tmp) + "\n")  # sidecar first
-
         try:
-            atomic_write(path, write)
-            _prune(root, path)
-        except (OSError, RuntimeError):
+            stored = _store(solver, path)
+            if stored is not None:
+                _prune(root, stored)
+        except (OSError, RuntimeError, MemoryError):
             pass  # a full disk or a racing writer: the solver in memory serves this run
     return solver
+
+
+def _store(solver: ca.Function, path: Path) -> Path | None:
+    """Write ``solver`` to ``path`` (or compressed beside it, or not at all: see Size);
+    the file written, or ``None``."""
+    text = solver.serialize()
+    if len(text) <= COMPRESS_ABOVE_BYTES:
+        target, data = path, None
+    else:
+        target = _compressed(path)
+        data = zlib.compress(text.encode("utf-8", "surrogateescape"), 1)
+        if len(data) > MAX_ENTRY_BYTES:
+            return None
+    del text
+
+    def write(tmp: Path) -> None:
+        if data is None:
+            solver.save(str(tmp))
+        else:
+            tmp.write_bytes(data)
+        atomic_write_text(sidecar(target), file_sha256(tmp) + "\n")  # sidecar first
+
+    atomic_write(target, write)
+    return target

@@ -373,12 +373,13 @@ def plot_check_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
 
     # No pyplot (its import and figure manager cost more than the figure); fixed
     # margins instead of tight_layout (which cost more than the curves themselves).
+    # The legends go below the axes (never over the curves or the bound's label).
     n = len(curves)
-    fig = Figure(figsize=(5.2 * n, 4.0))
+    width = max(5.2 * n, 6.4)
+    fig = Figure(figsize=(width, 5.0))
     FigureCanvasAgg(fig)
     axs = fig.subplots(1, n, squeeze=False)
-    fig.subplots_adjust(left=0.11 / n ** 0.5, right=0.98, bottom=0.13, top=0.88,
-                        wspace=0.3)
+    fig.subplots_adjust(left=0.9 / width, right=0.98, bottom=0.28, top=0.90, wspace=0.3)
     for ax, (name, c) in zip(axs[0], curves.items()):
         extra = []
         ok = c.converged
@@ -416,8 +417,12 @@ def plot_check_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
             side = c.variable.at_bound(c.optimum)
             if side is not None:
                 ax.axvline(c.optimum, color="r", ls=":", lw=1)
-                ax.annotate(f"optimum at the {side} bound", (c.optimum, c.optimum_power),
-                            textcoords="offset points", xytext=(6, 6), fontsize=7, color="r")
+                # along the bound's line, inside the axes (clear of the star and legend)
+                ax.annotate(f"optimum at the {side} bound", (c.optimum, 0.5),
+                            xycoords=("data", "axes fraction"), textcoords="offset points",
+                            xytext=(4 if side == "lower" else -4, 0), rotation=90,
+                            ha="left" if side == "lower" else "right", va="center",
+                            fontsize=7, color="r")
         else:
             ax.text(0.5, 0.5, f"axis {c.variable.axis} not excited:\nthe power does not "
                     f"depend on {name}", transform=ax.transAxes, ha="center", va="center",
@@ -435,12 +440,14 @@ def plot_check_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
         ax.set_xlabel(c.variable.label)
         ax.set_ylabel(f"mean {result.objective} power [W]")
         ax.grid(True, alpha=0.3)
+        ax.margins(y=0.08)  # the star and the shooting diamonds clear of the frame
         handles, _ = ax.get_legend_handles_labels()
         handles += extra
-        ax.legend(handles=handles, fontsize=7)
+        ax.legend(handles=handles, fontsize=7, loc="upper center", ncol=2,
+                  bbox_to_anchor=(0.5, -0.16), frameon=False)
     sc = result.scenarios[0]
-    fig.suptitle(f"{result.model_name}: {sc.describe()} (others at the optimum)",
-                 fontsize=10)
+    others = " (others at the optimum)" if n > 1 else ""
+    fig.suptitle(f"{result.model_name}: {sc.describe()}{others}", fontsize=10)
     if path is not None:
         fig.savefig(path, dpi=100)
     return fig

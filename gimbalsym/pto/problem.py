@@ -3,9 +3,9 @@
 Strategy of :meth:`PTOProblem.solve`: an exact-penalty solve (constraint slacks in the
 objective) from the linear-response guess (or a neighbour's optimum); if it leaves a
 violation or fails, a feasibility phase minimises the violations from several starts,
-and from a feasible point the power is optimised with hard constraints.  Several
-initial designs (``n_starts``) guard against the local optima of the non-convex NLP
-near resonance.
+and from a feasible point the power is optimised with hard constraints.  The
+multi-start rule over the local optima of the non-convex NLP near resonance (a fixed
+set of starts, the best *stable* optimum) is :mod:`gimbalsym.pto.multistart`.
 """
 
 from __future__ import annotations
@@ -28,6 +28,7 @@ from .design import OBJECTIVES, PTO_KINDS, DesignVariable, default_axes, design_
 from .design import pto_parameter as _param
 from .guess import initial_point
 from .limits import DEFAULT_LIMITS, Limits, constraint_groups
+from .multistart import START_FACTORS, best_power, best_stable
 from .postprocess import assemble_result
 from .result import FEAS_TOL, PTOOptimum
 from .scenario import Scenario, as_scenario, excitation_family
@@ -54,14 +55,6 @@ FRICTION_WIDTH_RANGE = friction_width_range(40)
 
 #: An operating point: a scenario or an excitation (weight 1).
 Point = Scenario | HarmonicExcitation | RegularWaveForces
-
-#: Initial designs of a multistart: the initial design scaled by these factors.
-_START_FACTORS = (1.0, 0.1, 3.0, 0.3, 10.0, 0.03)
-#: Restarts (initial design scaled by these factors) tried only when the verified
-#: optimum is on an unstable orbit: coexisting orbits near resonance give local optima
-#: of different stability, and the nearby starts reach the neighbouring ones.
-_STABLE_RESTART_FACTORS = (0.5, 2.0)
-
 
 class PTOProblem:
     """A reusable PTO-design NLP (build once, solve for many operating points).
@@ -231,6 +224,10 @@ class PTOProblem:
         if bad:
             raise InputError(f"model {self.model.name!r} is driven by "
                              f"{need[self.family]}, got a {bad[0]} scenario")
+        if all(s.amplitude == 0 and s.vertical_amplitude == 0 for s in scs):
+            raise InputError("the excitation amplitude is 0 m at every operating point: "
+                             "nothing moves the harvester and every design harvests 0 W "
+                             "(no optimum); give an amplitude > 0 m")
         self.fixed_for(scs)  # one set of wave-frequency coefficients (checked here)
         return scs
 
@@ -260,6 +257,7 @@ class PTOProblem:
         warm_start: PTOOptimum | None = None,
         verify: bool = False,
         n_starts: int = 1,
+        progress: Callable[[str], None] | None = None,
     ) -> PTOOptimum:
         """Optimise the design for the given operating point(s).
 
@@ -270,87 +268,48 @@ class PTOProblem:
             (excitation and weight), :class:`~gimbalsym.excitation.HarmonicExcitation`
             objects (pivot-driven models) or
             :class:`~gimbalsym.excitation.waves.RegularWaveForces` objects (ship-coupled
-            models; their hydrodynamic coefficients set the model's)
-            objects (weight 1).
+            models; their hydrodynamic coefficients set the model's).
         initial
             Initial design values (name -> value); default 0.1 N m s/rad / 5 ohm.
         warm_start
             A previous result of this problem (e.g. a neighbouring operating point):
-            its primal(-dual) solution starts IPOPT.
+            its primal(-dual) solution starts IPOPT (the first start only).
         verify
-            Recompute the objective by CVODES shooting at the optimum and classify the
-            periodic orbit's Floquet stability.  An unstable orbit is not a steady state
-            the device can run in: the other starts' optima and two restarts (initial
-            design x 0.5 and x 2) are then verified too and the most powerful *stable*
-            one is returned; if none is stable, the best is returned with
-            ``untrusted_reason`` saying so.  A stable first answer costs nothing extra.
+            Recompute the objective by CVODES shooting and classify the periodic
+            orbit's Floquet stability, and return the best *stable* optimum by the
+            multi-start rule of :mod:`gimbalsym.pto.multistart` (unstable optima are
+            kicked along their unstable Floquet direction and re-solved); if none is
+            stable, the best is returned with ``untrusted_reason`` saying so.
         n_starts
-            Number of initial designs tried (the initial design scaled by 1, 0.1, 3, 0.3,
-            10, 0.03); the best successful optimum is returned.  Near resonance the
-            nonlinear pendulum has coexisting periodic orbits and the NLP is non-convex:
-            each start returns a *local* optimum.
+            Base starts: the initial design's PTO variables scaled by the first
+            ``n_starts`` factors of :data:`~gimbalsym.pto.multistart.START_FACTORS`
+            (2, 10, 0.5, 1, 0.1, 3).  Without ``verify`` the most powerful successful
+            optimum is returned (the earlier start on a tie).
+        progress
+            Called with a one-line status message after each start and check.
         """
-        check_integer("n_starts", n_starts, lower=1, upper=len(_START_FACTORS))
+        check_integer("n_starts", n_starts, lower=1, upper=len(START_FACTORS))
         scs = self._scenarios(scenarios)
+        say = progress or (lambda _msg: None)
         t0 = time.perf_counter()
-        if n_starts == 1:
-            cands = [self._solve_once(scs, initial, warm_start)]
-        else:
-            cands = [self._solve_once(scs, self._scaled(initial, fac),
-                                      warm_start if k == 0 else None)
-                     for k, fac in enumerate(_START_FACTORS[:n_starts])]
-        res = cands[0]
-        for r in cands[1:]:
-            if r.success and (not res.success or r.power > res.power):
-                res = r
-        if n_starts > 1:
-            res = replace(res, iterations=sum(r.iterations for r in cands),
-                          solve_time=time.perf_counter() - t0)
-        if not (verify and res.feasible):
-            return res
-        from .shooting import verify as _verify
-
-        res = _verify(self, res)
-        if res.stability != "unstable":
-            return res
-        return self._prefer_stable(scs, initial, res, cands, n_starts, t0)
+        cands = []
+        for k, fac in enumerate(START_FACTORS[:n_starts]):
+            r = self._solve_once(scs, self._scaled(initial, fac),
+                                 warm_start if k == 0 else None)
+            cands.append(r)
+            say(f"start {k + 1}/{n_starts} (initial design x {fac:g}): {r.power:.6g} W, "
+                f"{r.iterations} IPOPT iterations" + ("" if r.success else f" ({r.status})"))
+        if verify and any(r.feasible for r in cands):
+            return best_stable(self, scs, cands, t0=t0, progress=progress)
+        res = best_power(cands)
+        return replace(res, iterations=sum(r.iterations for r in cands),
+                       solve_time=time.perf_counter() - t0)
 
     def _scaled(self, initial: Mapping[str, float] | None, fac: float) -> dict[str, float]:
         """The initial design with its PTO variables scaled by ``fac`` (extras kept)."""
         d0 = dict(zip(self.design_names, self.initial_design(initial)))
         return {v.name: d0[v.name] * (fac if v.role != "extra" else 1.0)
                 for v in self.variables}
-
-    def _prefer_stable(self, scs: tuple[Scenario, ...], initial: Mapping[str, float] | None,
-                       best: PTOOptimum, cands: list[PTOOptimum], n_starts: int,
-                       t0: float) -> PTOOptimum:
-        """The best optimum ``best`` is on an unstable orbit (not a steady state the
-        device can run in): verify the other starts' optima and the restarts of
-        :data:`_STABLE_RESTART_FACTORS`, and return the most powerful stable one; if
-        none is stable, ``best`` marked untrusted with the reason."""
-        from .shooting import verify as _verify
-
-        tried = set(_START_FACTORS[:n_starts])
-        extra = [f for f in _STABLE_RESTART_FACTORS if f not in tried]
-        others = [r for r in cands if r is not best and r.success]
-        iters = sum(r.iterations for r in cands)
-        restarts = (self._solve_once(scs, self._scaled(initial, f), None) for f in extra)
-        stable = None
-        for k, r in enumerate([*others, *restarts]):
-            iters += r.iterations if k >= len(others) else 0
-            if not r.success:
-                continue
-            v = _verify(self, r)
-            if v.stability == "stable" and (stable is None or v.power > stable.power):
-                stable = v
-        n = len(cands) + len(extra)
-        if stable is not None:
-            return replace(stable, iterations=iters, solve_time=time.perf_counter() - t0)
-        why = (f"{best.untrusted_reason}; none of the {n} local optima tried (initial "
-               f"design x {', '.join(f'{f:g}' for f in (*sorted(tried), *extra))}) is "
-               "on a stable orbit")
-        return replace(best, iterations=iters, solve_time=time.perf_counter() - t0,
-                       untrusted_reason=why)
 
     def verify(self, result: PTOOptimum) -> PTOOptimum:
         """Re-simulate ``result`` by CVODES shooting (see :func:`gimbalsym.pto.shooting.verify`)."""
@@ -359,7 +318,10 @@ class PTOProblem:
         return _verify(self, result)
 
     def _solve_once(self, scs: tuple[Scenario, ...], initial: Mapping[str, float] | None,
-                    warm_start: PTOOptimum | None) -> PTOOptimum:
+                    warm_start: PTOOptimum | None, *, start: np.ndarray | None = None
+                    ) -> PTOOptimum:
+        """One IPOPT solve from the linear response of ``initial``, from ``warm_start``
+        or from the decision vector ``start`` (whose design then is the initial one)."""
         tr = self.transcription
         t0 = time.perf_counter()
         nd, ns = tr.n_design, tr.n_slack
@@ -378,7 +340,9 @@ class PTOProblem:
             if not primal_dual:
                 lam_x0 = lam_g0 = None
         else:
-            w0 = self._start(scs, self.initial_design(initial))
+            w0 = self._start(scs, self.initial_design(initial)) if start is None else start
+            if start is not None:
+                initial = dict(zip(self.design_names, start[:nd]))
             solver = self._solver(False)
         if jscale is None:  # objective scale: the guess's power
             p0 = tr.nlp_parameters(scs, self.fixed_for(scs), alpha=0.0, jscale=1.0)

@@ -9,7 +9,7 @@ import numpy as np
 
 from .result import PTOOptimum
 
-__all__ = ["objective_output", "verify"]
+__all__ = ["objective_output", "verify", "verify_orbits"]
 
 
 def objective_output(objective: str) -> str:
@@ -18,25 +18,34 @@ def objective_output(objective: str) -> str:
 
 
 def verify(problem: Any, result: PTOOptimum) -> PTOOptimum:
+    """Re-simulate the optimum by CVODES shooting; add stability and verified power
+    (:func:`verify_orbits` without the orbits)."""
+    return verify_orbits(problem, result)[0]
+
+
+def verify_orbits(problem: Any, result: PTOOptimum) -> tuple[PTOOptimum, tuple[Any, ...]]:
     """Re-simulate the optimum by CVODES shooting; add stability and verified power.
 
     Each scenario's periodic orbit is found by Newton shooting from the collocation
     state at ``t = 0`` (no transient), so an unstable optimal orbit is found too and
     reported as such.  Only for ``pto`` ``"linear"``/``"generator"`` (the reactive
     torque history is not a model parameter): a reactive result is returned unchanged.
+    Also returns each scenario's :class:`~gimbalsym.linear.floquet.PeriodicOrbit`.
     """
     if result.pto == "reactive":
-        return result
+        return result, ()
     from ..linear.floquet import periodic_orbit
 
     total, wsum = 0.0, 0.0
     stab, mult = None, None
+    orbits = []
     key = objective_output(result.objective)
     for s_i, sc in enumerate(result.scenarios):
         orb = periodic_orbit(
             problem.model, np.array(result.parameters), excitation=sc.excitation,
             x_guess=result.x[s_i][0],
             transient_periods=0, raise_on_failure=False)
+        orbits.append(orb)
         total += sc.weight * orb.mean_outputs[key]
         wsum += sc.weight
         if s_i == 0 or orb.stability == "unstable":
@@ -46,4 +55,4 @@ def verify(problem: Any, result: PTOOptimum) -> PTOOptimum:
         why = ("the optimal periodic orbit is UNSTABLE (largest Floquet multiplier modulus "
                f"{np.abs(mult).max():.4g} > 1): not a steady state the device can run in")
     return replace(result, stability=stab, verified_power=total / wsum, multipliers=mult,
-                   untrusted_reason=why)
+                   untrusted_reason=why), tuple(orbits)
