@@ -5,6 +5,13 @@ Run: ``python benchmarks/bench_pto.py [--model full_gimbal] [--repeats 5] [--job
 
 Reports
 
+* the README's command ``gimbalsym optimise-pto --model full_gimbal --freq-hz 0.9
+  --base-angle-deg 45 --amplitude-m 0.01`` as a user types it (default starts and the
+  Floquet check; goal of issues 17/18: <= 3 s wall when warm) against the named baseline
+  ``BASELINE_README`` in the same run, interleaved, beside its kernel (one process:
+  ``PTOProblem.solve(verify=True, n_starts=2)``), which is also run from the start
+  scaled by ``1 +- 1e-12`` with its power and IPOPT iteration count printed (they must
+  not change: ``--readme-only`` runs just these),
 * the single-point ``gimbalsym optimise-pto --model full_gimbal --freq-hz 0.9
   --base-angle-deg 45 --amplitude-m 0.01 --starts 1 --no-verify --out DIR`` call (NLP,
   check curves, netCDF and check plot; each run a fresh process) against the named
@@ -44,6 +51,15 @@ _SINGLE_ARGS = ["optimise-pto", "--model", "full_gimbal", "--freq-hz", "0.9",
                 "--base-angle-deg", "45", "--amplitude-m", "0.01", "--starts", "1",
                 "--no-verify"]
 
+#: The package before the deterministic multi-start of issues 17/18 (default 3 starts
+#: x 1, 0.1, 3 whose optimum depended on round-off, restarts x 0.5, x 2 after an
+#: unstable answer): the baseline of the README command.
+BASELINE_README = "45eb07a"
+
+#: The README's command as a user types it (default starts, Floquet check, no files).
+_README_ARGS = ["optimise-pto", "--model", "full_gimbal", "--freq-hz", "0.9",
+                "--base-angle-deg", "45", "--amplitude-m", "0.01"]
+
 
 #: Runs the CLI from the source tree in argv[1] (empty: the installed/editable current
 #: one), with any editable-install finder removed first for a baseline tree.
@@ -58,10 +74,13 @@ _RUNNER = (
 )
 
 
-def _single_point_bench(repeats: int) -> list[tuple[str, float, float, float, float]]:
-    """Median wall and CPU time [s] of the single-point call, and the fastest and slowest
-    wall time [s]: baseline and current, interleaved, each in a fresh process, after one
-    warm-up run each."""
+def _single_point_bench(repeats: int, argv: list[str] | None = None,
+                        baseline: str = BASELINE_CLI, out: bool = True
+                        ) -> list[tuple[str, float, float, float, float]]:
+    """Median wall and CPU time [s] of a single-point call (default the ``--out`` one),
+    and the fastest and slowest wall time [s]: ``baseline`` and current, interleaved,
+    each in a fresh process, after one warm-up run each."""
+    argv = _SINGLE_ARGS if argv is None else argv
     import resource
     import subprocess
     import sys
@@ -72,7 +91,7 @@ def _single_point_bench(repeats: int) -> list[tuple[str, float, float, float, fl
     with tempfile.TemporaryDirectory() as tmp:
         base = Path(tmp) / "baseline"
         base.mkdir()
-        archive = subprocess.run(["git", "-C", str(root), "archive", BASELINE_CLI,
+        archive = subprocess.run(["git", "-C", str(root), "archive", baseline,
                                   "gimbalsym", "generated", "derivations"], check=True,
                                  capture_output=True).stdout
         subprocess.run(["tar", "-x", "-C", str(base)], input=archive, check=True)
@@ -82,11 +101,11 @@ def _single_point_bench(repeats: int) -> list[tuple[str, float, float, float, fl
         # cannot hand the old engine the new artefacts.
         for sub in ("generated", "derivations"):
             (base / sub).rename(base / "gimbalsym" / sub)
-        runs = {f"baseline {BASELINE_CLI}": str(base), "current": ""}
+        runs = {f"baseline {baseline}": str(base), "current": ""}
         times: dict[str, tuple[list[float], list[float]]] = {k: ([], []) for k in runs}
         for k in range(repeats + 1):  # the first round warms the caches
             for name, path in runs.items():
-                args = [*_SINGLE_ARGS, "--out", str(Path(tmp) / name.split()[0])]
+                args = [*argv, *(["--out", str(Path(tmp) / name.split()[0])] if out else [])]
                 r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
                 t0 = time.perf_counter()
                 subprocess.run([sys.executable, "-c", _RUNNER, path, *args], check=True,
@@ -99,6 +118,29 @@ def _single_point_bench(repeats: int) -> list[tuple[str, float, float, float, fl
                                           - r0.ru_stime)
     return [(name, statistics.median(w), statistics.median(c), min(w), max(w))
             for name, (w, c) in times.items()]
+
+
+def _kernel_bench(repeats: int) -> list[tuple[str, float, float, int, float]]:
+    """The README command's NLP kernel in one process (problem built, solver loaded):
+    ``solve(verify=True, n_starts=2)``, also from the initial design scaled by
+    ``1 +- 1e-12`` - the answer and the iteration count must not change."""
+    import gimbalsym
+    from gimbalsym.pto import PTOProblem, Scenario
+
+    prob = PTOProblem(gimbalsym.load_model("full_gimbal"))
+    sc = Scenario(frequency_hz=0.9, amplitude=0.01, heading_deg=45.0)
+    d0 = dict(zip(prob.design_names, prob.initial_design()))
+    rows = []
+    for pert in (0.0, 1e-12, -1e-12):
+        init = {k: v * (1 + pert) for k, v in d0.items()}
+        ts, r = [], None
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            r = prob.solve(sc, initial=init, verify=True, n_starts=2)
+            ts.append(time.perf_counter() - t0)
+        rows.append((f"solve+verify start x (1{pert:+g})", statistics.median(ts), max(ts),
+                     r.iterations, r.power))
+    return rows
 
 
 def _point_bench(model_name: str, repeats: int) -> list[tuple[str, float, float, int]]:
@@ -159,7 +201,23 @@ def main() -> None:
     ap.add_argument("--skip-map", action="store_true")
     ap.add_argument("--skip-nlp", action="store_true")
     ap.add_argument("--markdown", action="store_true")
+    ap.add_argument("--readme-only", action="store_true",
+                    help="only the README command, its kernel and its baseline")
     args = ap.parse_args()
+    readme = _single_point_bench(max(5, args.repeats), _README_ARGS, BASELINE_README,
+                                 out=False)
+    print(f"{'README optimise-pto (end to end)':35s} {'wall s':>8s} {'CPU s':>8s} "
+          f"{'wall min':>9s} {'wall max':>9s}")
+    for name, wall, cpu, lo, hi in readme:
+        print(f"{name:35s} {wall:8.2f} {cpu:8.2f} {lo:9.2f} {hi:9.2f}")
+    print(f"{'ratio baseline / current':35s} {readme[0][1] / readme[-1][1]:8.2f} "
+          f"{readme[0][2] / readme[-1][2]:8.2f}")
+    print(f"\n{'README kernel (in process)':35s} {'median s':>9s} {'max s':>8s} "
+          f"{'iters':>6s} {'power W':>12s}")
+    for name, med, mx, it, pw in _kernel_bench(max(1, args.repeats // 2)):
+        print(f"{name:35s} {med:9.3f} {mx:8.3f} {it:6d} {pw:12.9f}")
+    if args.readme_only:
+        return
     single = _single_point_bench(max(5, args.repeats))
     base, cur = single[0], single[-1]
     if args.markdown:

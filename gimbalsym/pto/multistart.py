@@ -22,7 +22,11 @@ moves one run from an interior optimum (0.10257 W, unstable) to ``c_theta = 0``
    :data:`MAX_KICK_DEPTH` deep.
 4. Steps 2-3 repeat until no unverified optimum beats the best stable one, which is
    returned; powers within :data:`TIE_RTOL` count as equal and the earlier start wins.
-   If none is stable, the most powerful optimum is returned, untrusted, saying so.
+5. While no optimum in the pool is stable, the next base start of
+   :data:`START_FACTORS` is added (a stable optimum can be a lower local maximum that
+   IPOPT never reaches from an unstable one: kicked, it climbs back).  If none is
+   stable after the whole list, the most powerful optimum is returned, untrusted,
+   saying so.
 
 Every step is a deterministic function of the pool, so the answer is the best stable
 optimum among the local optima the documented starts reach, not the one a run's
@@ -33,7 +37,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import replace
 from typing import Any
 
@@ -131,8 +135,10 @@ def kick_starts(problem: Any, result: PTOOptimum, orbits: tuple[Any, ...]) -> li
 
 
 def best_stable(problem: Any, scenarios: tuple[Any, ...], base: list[PTOOptimum], *,
-                t0: float, progress: Callable[[str], None] | None = None) -> PTOOptimum:
-    """Steps 2-4 of the rule over the base starts' optima ``base`` (see the module)."""
+                t0: float, progress: Callable[[str], None] | None = None,
+                reserve: Iterator[Callable[[], PTOOptimum]] | None = None) -> PTOOptimum:
+    """Steps 2-5 of the rule over the base starts' optima ``base`` (see the module);
+    ``reserve`` yields the solves of the remaining base starts, in order."""
     from .shooting import verify_orbits
 
     say = progress or (lambda _msg: None)
@@ -147,13 +153,22 @@ def best_stable(problem: Any, scenarios: tuple[Any, ...], base: list[PTOOptimum]
 
     for r in base:
         add(r, 0)
-    if not pool:
-        return replace(best_power(base), iterations=iters, solve_time=time.perf_counter() - t0)
+    n_base = len(base)
     checked: dict[int, PTOOptimum] = {}
     best: PTOOptimum | None = None
     while True:
         open_ = [i for i in range(len(pool)) if i not in checked
                  and (best is None or pool[i].power > best.power * (1 + TIE_RTOL))]
+        if not open_ and best is None:  # step 5: the next base start, if any
+            solve = next(reserve, None) if reserve is not None else None
+            if solve is not None:
+                r = solve()
+                n_base += 1
+                iters += r.iterations
+                say(f"no stable optimum yet: base start {n_base}: {r.power:.6g} W, "
+                    f"{r.iterations} iterations" + ("" if r.success else f" ({r.status})"))
+                add(r, 0)
+                continue
         if not open_:
             break
         i = open_[_first_best([pool[k] for k in open_])]
@@ -177,7 +192,9 @@ def best_stable(problem: Any, scenarios: tuple[Any, ...], base: list[PTOOptimum]
     elapsed = time.perf_counter() - t0
     if best is not None:
         return replace(best, iterations=iters, solve_time=elapsed)
+    if not checked:
+        return replace(best_power(base), iterations=iters, solve_time=elapsed)
     top = checked[min(checked, key=lambda k: (-pool[k].power, k))]
     why = (f"{top.untrusted_reason}; none of the {len(pool)} local optima found from the "
-           f"{len(base)} start(s) and their Floquet restarts is on a stable orbit")
+           f"{n_base} base start(s) and their Floquet restarts is on a stable orbit")
     return replace(top, iterations=iters, solve_time=elapsed, untrusted_reason=why)

@@ -278,8 +278,9 @@ class PTOProblem:
             Recompute the objective by CVODES shooting and classify the periodic
             orbit's Floquet stability, and return the best *stable* optimum by the
             multi-start rule of :mod:`gimbalsym.pto.multistart` (unstable optima are
-            kicked along their unstable Floquet direction and re-solved); if none is
-            stable, the best is returned with ``untrusted_reason`` saying so.
+            kicked along their unstable Floquet direction and re-solved; while none is
+            stable, the further base starts are tried in order); if none is stable,
+            the best is returned with ``untrusted_reason`` saying so.
         n_starts
             Base starts: the initial design's PTO variables scaled by the first
             ``n_starts`` factors of :data:`~gimbalsym.pto.multistart.START_FACTORS`
@@ -300,7 +301,9 @@ class PTOProblem:
             say(f"start {k + 1}/{n_starts} (initial design x {fac:g}): {r.power:.6g} W, "
                 f"{r.iterations} IPOPT iterations" + ("" if r.success else f" ({r.status})"))
         if verify and any(r.feasible for r in cands):
-            return best_stable(self, scs, cands, t0=t0, progress=progress)
+            reserve = ((lambda f=f: self._solve_once(scs, self._scaled(initial, f), None))
+                       for f in START_FACTORS[n_starts:])
+            return best_stable(self, scs, cands, t0=t0, progress=progress, reserve=reserve)
         res = best_power(cands)
         return replace(res, iterations=sum(r.iterations for r in cands),
                        solve_time=time.perf_counter() - t0)
