@@ -128,3 +128,32 @@ def test_unstable_optimum_is_untrusted_exit_1(monkeypatch, capsys):
     assert len(calls) >= 1  # every distinct optimum (start and restarts) verified
     (line,) = cap.err.strip().splitlines()
     assert line.startswith("gimbalsym optimise-pto: result cannot be trusted: ")
+
+
+@pytest.mark.parametrize(("argv", "text"), [
+    (["--model", "ship_full_gimbal", "--wave-amplitude-m", "0", "--hydro-source",
+      "analytic"], "--wave-amplitude-m = 0 m"),
+    (["--model", "full_gimbal", "--amplitude-m", "0"], "--amplitude-m = 0 m"),
+])
+def test_zero_excitation_is_refused_at_once(argv, text, capsys):
+    """Zero amplitude: nothing moves, every design harvests 0 W - one line, exit 2,
+    before any hydrodynamics or NLP (this used to run 169 s and exit 0)."""
+    import time
+
+    t0 = time.perf_counter()
+    rc = main(["optimise-pto", *argv])
+    err = capsys.readouterr().err
+    assert rc == 2 and text in err and len(err.strip().splitlines()) == 1
+    assert time.perf_counter() - t0 < 20.0
+
+
+def test_progress_lines_on_stderr_and_none_with_no_progress(capsys):
+    argv = ["optimise-pto", "--model", "driven_pendulum", "--freq-hz", "0.8",
+            "--amplitude-m", "0.01", "--intervals", "12"]
+    assert main(argv) == 0
+    err = capsys.readouterr().err.splitlines()
+    assert err[0].startswith("optimising the PTO of driven_pendulum")
+    assert any(ln.startswith("start 1/2 (initial design x 2)") for ln in err)
+    assert any("CVODES shooting (Floquet stability)" in ln for ln in err)
+    assert main([*argv, "--no-progress"]) == 0
+    assert capsys.readouterr().err == ""

@@ -130,6 +130,9 @@ def test_validation():
     with pytest.raises(ValueError, match="scenario"):
         prob.solve([Scenario(frequency_hz=0.8, amplitude=0.01),
                     Scenario(frequency_hz=0.9, amplitude=0.01)])
+    # no excitation: every design harvests 0 W - refused at once, no NLP
+    with pytest.raises(ValueError, match="amplitude is 0 m"):
+        prob.solve(Scenario(frequency_hz=0.8, amplitude=0.0))
 
 
 def test_optimum_matches_independent_time_domain_simulator():

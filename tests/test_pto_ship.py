@@ -11,7 +11,9 @@ Checks that cannot be faked:
 * at small amplitude it is the linear optimum ``c = |Z_th|`` of
   :func:`gimbalsym.linear.ship_pto.optimal_pto_damping` (the linear model is exact
   there);
-* the verified optimum is on a stable orbit (165 deg: found by the restarts);
+* the verified optimum is on a stable orbit (the multi-start rule; 165 deg: found by
+  the further base starts, 180 deg: by the restarts along the unstable Floquet
+  direction of the planar orbit);
 * head seas: the planar orbit (phi_p at rest) is unstable, the optimum swings phi_p;
 * the unexcited-axis threshold is relative to the largest swing;
 * wrong excitations are refused with one line.
@@ -77,10 +79,13 @@ def test_nlp_optimum_is_the_brute_force_maximum_at_chapter_6(setup, hydro, headi
     assert res.scenarios[0].family == "waves"
     # the collocation power is the CVODES orbit's (an independent discretisation)
     assert res.verified_power == pytest.approx(res.power, rel=1e-4)
-    # a design must be realisable: an unstable periodic orbit is not a steady state.
-    # 165 deg: the default start reaches the bound optimum c_theta = 0, c_phi = 0.081,
-    # 0.2424 W on an unstable orbit (|mu| 1.21); solve() then restarts (x 0.5, x 2)
-    # and returns the stable interior 0.040 / 0.062 N m s/rad, 0.2279 W (|mu| 0.80).
+    # a design must be realisable: an unstable periodic orbit is not a steady state,
+    # and the multi-start rule returns the best stable optimum (gimbalsym.pto.multistart).
+    # 165 deg (measured): the x 2 start reaches c_theta = 0, c_phi = 0.081, 0.2424 W
+    # (|mu| 1.21), its Floquet kicks 0.3175 W (|mu| 1.04), both unstable; the next base
+    # starts give the stable interior 0.040 / 0.062 N m s/rad, 0.2279 W (|mu| 0.80).
+    # 180 deg: the planar optimum 0.05618 W (|mu| 1.17) kicked along its unstable
+    # direction reaches the symmetry-broken stable 0.05636 W (|mu| 0.95).
     assert res.stability == "stable", (res.stability, res.power, dict(res.damping))
     assert res.spectral_radius < 1 and res.stable and res.untrusted_reason is None
     for axis, c_opt in res.damping.items():
