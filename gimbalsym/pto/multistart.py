@@ -195,6 +195,8 @@ def best_stable(problem: Any, scenarios: tuple[Any, ...], base: list[PTOOptimum]
     if not checked:
         return replace(best_power(base), iterations=iters, solve_time=elapsed)
     top = checked[min(checked, key=lambda k: (-pool[k].power, k))]
-    why = (f"{top.untrusted_reason}; none of the {len(pool)} local optima found from the "
-           f"{n_base} base start(s) and their Floquet restarts is on a stable orbit")
+    why = "; ".join([*([top.untrusted_reason] if top.untrusted_reason else [
+        f"the optimal periodic orbit is {str(top.stability).upper()}"]),
+        f"none of the {len(pool)} local optima found from the {n_base} base start(s) and "
+        "their Floquet restarts is on a stable orbit"])
     return replace(top, iterations=iters, solve_time=elapsed, untrusted_reason=why)

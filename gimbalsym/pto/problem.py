@@ -300,7 +300,8 @@ class PTOProblem:
             cands.append(r)
             say(f"start {k + 1}/{n_starts} (initial design x {fac:g}): {r.power:.6g} W, "
                 f"{r.iterations} IPOPT iterations" + ("" if r.success else f" ({r.status})"))
-        if verify and any(r.feasible for r in cands):
+        # reactive control: no model parameter to re-simulate (verify is a no-op)
+        if verify and self.pto != "reactive" and any(r.feasible for r in cands):
             reserve = ((lambda f=f: self._solve_once(scs, self._scaled(initial, f), None))
                        for f in START_FACTORS[n_starts:])
             return best_stable(self, scs, cands, t0=t0, progress=progress, reserve=reserve)
