@@ -4,6 +4,7 @@ Examples::
 
     gimbalsym sea-simulate --hs-m 0.03 --tz-s 1 --seed 0 --duration-s 60
     gimbalsym sea-simulate --sea-area 16 --length-ratio 40 --wave-heading-deg 150 --json
+    gimbalsym sea-simulate --write-example-record tank.csv      # a 300 s tank-scale record
     gimbalsym sea-simulate --elevation-record tank.csv --record-column eta --out results
 
 The ship-coupled model with the radiation memory of its hydrodynamic data (Cummins), driven
@@ -61,6 +62,12 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     sea.add_argument("--elevation-record", dest="elevation_record", default=None,
                      metavar="FILE", help="measured wave elevation at the ship's origin: "
                      ".csv (time column, elevation column) or netCDF")
+    parser.add_argument("--write-example-record", dest="write_example_record", default=None,
+                        metavar="FILE.csv",
+                        help="write an example elevation record (a seeded Bretschneider "
+                             f"sea, Hs {EXAMPLE_RECORD['hs_m']:g} m, Tz "
+                             f"{EXAMPLE_RECORD['tz_s']:g} s, {EXAMPLE_RECORD['duration_s']:g}"
+                             " s; columns 'time [s]', 'eta [m]') to FILE.csv and exit")
     sea.add_argument("--record-column", dest="record_column", default=None, metavar="NAME",
                      help="elevation column / variable of the record (default: the second "
                           "CSV column, the first 1-D netCDF variable)")
@@ -89,11 +96,16 @@ def check(args: argparse.Namespace) -> None:
     """``sea-simulate``'s cross-option rules, before any work (:func:`._options.check_args`
     has checked every option's range): one kind of sea, the model's ``--set``, the
     hydrodynamic grid, the sea itself (a record is read and its units converted; every sea
-    within the breaking limit) and the run's work and memory estimate."""
+    within the breaking limit) and the run's work and memory estimate.
+    ``--write-example-record`` alone: its file name only."""
     import numpy as np
 
+    from ._io import check_out_file
     from ._sea_checks import check_irregular_work, check_omega_grid
 
+    if args.write_example_record is not None:
+        check_out_file(args.write_example_record, "--write-example-record", (".csv",))
+        return
     kind = _sea_kind(args)
     if args.record_column is not None and not args.record_column.strip():
         raise InputError("--record-column is empty; give the elevation column's name")
@@ -103,6 +115,41 @@ def check(args: argparse.Namespace) -> None:
     rec = args.sea[0].get("record")
     span = None if rec is None or args.duration_s is not None else float(np.ptp(rec.t))
     check_irregular_work(args, model, runs=1, allow=args.allow_large_runs, duration=span)
+
+
+#: The example record of ``--write-example-record``: a tank-scale sea (the README's spectrum
+#: example), long enough for the 2 x 60 s force-kernel margin, the transient and a window.
+#: Its components span the harvest's BEM data range, 1-12 rad/s (no variance outside it).
+EXAMPLE_RECORD = {"hs_m": 0.03, "tz_s": 1.0, "duration_s": 300.0, "dt_s": 0.05, "seed": 0,
+                  "omega_range": (1.0, 12.0)}
+
+
+def write_example_record(path: Any) -> tuple[Any, float]:
+    """Write :data:`EXAMPLE_RECORD` as CSV (``time [s]``, ``eta [m]``); ``(path, Hs)``.
+
+    The elevation is the sum of seeded random-phase components of the Bretschneider
+    spectrum (:func:`~gimbalsym.excitation.irregular_waves.discretise_sea`), so the same
+    file comes out on every machine; the returned ``Hs = 4 std(eta)`` [m] is its measure.
+    """
+    import io
+
+    import numpy as np
+
+    from ..excitation.irregular_waves import discretise_sea
+    from ..files import atomic_write_text
+    from ..harvest.matrix import sea_state_density
+
+    e = EXAMPLE_RECORD
+    _, spectrum = sea_state_density(np.ones(1), e["hs_m"], e["tz_s"])
+    sea = discretise_sea(spectrum, seed=int(e["seed"]), duration=e["duration_s"],
+                         omega_range=e["omega_range"])
+    t = np.arange(0.0, e["duration_s"] + 0.5 * e["dt_s"], e["dt_s"])
+    eta = sea.elevation(t)
+    buf = io.StringIO()
+    buf.write("time [s],eta [m]\n")
+    for ti, yi in zip(t, eta, strict=True):
+        buf.write(f"{ti:.4f},{yi:.8e}\n")
+    return atomic_write_text(path, buf.getvalue()), float(4.0 * np.std(eta))
 
 
 def _sea_kind(args: argparse.Namespace) -> str:
@@ -160,7 +207,16 @@ def _sea(args: argparse.Namespace, kind: str) -> tuple[dict[str, Any], dict[str,
 def run(args: argparse.Namespace) -> int:
     from ..files import atomic_write
     from ..simulation.results import save_netcdf
-    from ._io import check_out_dir, dumps, make_dir
+    from ._io import check_out_dir, check_out_file, dumps, make_dir
+
+    if args.write_example_record is not None:
+        target = check_out_file(args.write_example_record, "--write-example-record", (".csv",))
+        path, hs = write_example_record(target)
+        e = EXAMPLE_RECORD
+        print(f"wrote {path}: {e['duration_s']:g} s at {e['dt_s']:g} s of a seeded "
+              f"Bretschneider sea (Hs {e['hs_m']:g} m, Tz {e['tz_s']:g} s; measured Hs "
+              f"{hs:.4f} m); columns 'time [s]', 'eta [m]'")
+        return 0
 
     kind = _sea_kind(args)
     model, params = model_and_set(args)
@@ -170,9 +226,10 @@ def run(args: argparse.Namespace) -> int:
     duration = args.duration_s if args.duration_s is not None else (
         None if kind == "record" else 60.0)
     hydro = hydro_from_args(args, [h], None)[0]
-    if not args.no_progress:
-        print(f"gimbalsym sea-simulate: {model} in a {kind} sea, {hydro.source} "
-              "hydrodynamics ...", file=sys.stderr)
+    from ._progress import Status
+
+    status = Status("sea-simulate", enabled=not args.no_progress)
+    status(f"{model} in a {kind} sea, {hydro.source} hydrodynamics")
     from ..harvest.sea_run import sea_run
 
     dt, substeps = opt.irregular_step(args)
@@ -181,6 +238,7 @@ def run(args: argparse.Namespace) -> int:
         ds = sea_run(model, hydro, heading_deg=h, transient_s=args.transient_s, dt_s=dt,
                      substeps=substeps, coulomb=args.coulomb, parameters=params,
                      duration_s=duration, scheme=args.scheme, **sea)
+    status.done("simulated")
     ds.attrs.update(extra)
     notes = list(dict.fromkeys(" ".join(str(w.message).split()) for w in caught))
     outside = float(ds.attrs.get("variance_outside", 0.0))
