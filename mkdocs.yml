@@ -10,6 +10,7 @@ exclude_docs: |
   *.py
 theme:
   name: material
+  font: false  # system fonts: the site loads nothing from the network (tests/test_docs_site.py)
   features:
     - navigation.sections
 # The topic files are collected into ERRATA.md; they stay reachable by its links.
@@ -17,6 +18,7 @@ not_in_nav: |
   errata/*.md
 hooks:
   - docs/hooks/site.py
+  - docs/hooks/maths.py  # TeX -> MathML at build time (no MathJax, no CDN)
 markdown_extensions:
   - tables
   - toc:
@@ -24,8 +26,6 @@ markdown_extensions:
   - admonition
   - pymdownx.arithmatex:
       generic: true
-extra_javascript:
-  - https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js
 plugins:
   - search
   - mkdocstrings:
@@ -40,6 +40,9 @@ plugins:
             show_if_no_docstring: false
             members_order: source
             merge_init_into_class: true
+            # the docstrings' Sphinx roles (:func:`x`, :math:`x`) as cross-references and maths
+            extensions:
+              - docs/hooks/sphinx_roles.py:SphinxRoles
   - mkdocs-jupyter:
       include: ["*.ipynb"]
       execute: false

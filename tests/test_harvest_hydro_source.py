@@ -104,7 +104,7 @@ def test_harvest_linear_and_time_domain_record_the_source(capsys, tmp_path):
 
 def test_a_cold_bem_keeps_stdout_valid_json(tmp_path, repo):
     """Capytaine's import installs a Rich log handler on stdout unless the root logger has
-    one; the CLI gives it a stderr one first (the mesh warnings above 10 rad/s)."""
+    one; the CLI gives it a stderr one first (the mesh-resolution note above 10 rad/s)."""
     import subprocess
     import sys
 
@@ -115,4 +115,8 @@ def test_a_cold_bem_keeps_stdout_valid_json(tmp_path, repo):
                          cwd=repo, env=env, capture_output=True, text=True, check=False)
     assert run.returncode == 0, run.stderr
     assert json.loads(run.stdout)["hydro_source"].startswith("capytaine")
-    assert "gimbalsym: warning: capytaine" in run.stderr  # one line per record
+    # Capytaine's per-frequency mesh-resolution warnings (10 and 11 rad/s) as one line
+    lines = [ln for ln in run.stderr.splitlines() if "mesh resolution" in ln.lower()]
+    assert len(lines) == 1, run.stderr
+    assert lines[0].startswith("gimbalsym: warning: gimbalsym.hydro.bem: mesh resolution:")
+    assert "2 of 3 wave frequencies, omega 10-11 rad/s" in lines[0]

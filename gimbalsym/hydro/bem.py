@@ -62,6 +62,7 @@ from .hull import HULL_FORM_VERSION
 from .mesh import HullMesh, mesh_hull
 from .postpro import add_raos, extra_roll_damping, rao_per_wave_slope, roll_natural_frequency
 from .problem import BEMProblem, default_panel_size
+from .resolution_note import mesh_resolution_note, quiet_mesh_resolution
 
 if TYPE_CHECKING:  # pragma: no cover
     import os
@@ -197,7 +198,8 @@ def _solve_group(group: list[Any], solver: Any = None) -> list[Any]:
     """
     if solver is None:
         solver = require_capytaine().BEMSolver()
-    return solver.solve_all(group, progress_bar=False)
+    with quiet_mesh_resolution():  # one line for the whole run instead (_solve_problems)
+        return solver.solve_all(group, progress_bar=False)
 
 
 def _solve_problems(body: ShipBody, problem: BEMProblem, progress: Progress | None,
@@ -227,6 +229,8 @@ def _solve_problems(body: ShipBody, problem: BEMProblem, progress: Progress | No
     solver = cpt.BEMSolver()
     attrs = {"start_of_computation": datetime.now().isoformat(), **solver.exportable_settings}
     problems = problems_from_dataset(test_matrix, body.body)
+    if (note := mesh_resolution_note(problems)) is not None:
+        LOG.warning(note)
     total = len(problems)
     groups = {f"omega_{i:05d}": [pb for pb in problems if pb.omega == omega]
               for i, omega in enumerate(problem.omega)}

@@ -159,10 +159,16 @@ def local_cluster(n_workers: int) -> Any:
     :data:`LOCAL_WORKER_CONFIG` (no dashboard, quiet logs)."""
     import dask
 
+    from gimbalsym.simulation.main_guard import require_main_guard
+
+    require_main_guard()  # before any worker process re-imports an unguarded script
     distributed = _dask()
     with dask.config.set(LOCAL_WORKER_CONFIG):  # the nannies copy it to their workers
+        # The scheduler's HTTP server (health/metrics, no dashboard) on a free port: its
+        # default 8787 prints a multi-line "Port 8787 is already in use" when taken.
         return distributed.LocalCluster(n_workers=n_workers, threads_per_worker=1,
                                         processes=True, dashboard_address=None,
+                                        scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
                                         silence_logs=40)
 
 
