@@ -52,8 +52,7 @@ plugins:
 validation:
   omitted_files: warn
   absolute_links: warn
-  # ERRATA.md links the errata/ folder (a directory listing on a forge): mkdocs' default level.
-  unrecognized_links: info
+  unrecognized_links: warn  # a link to a folder or a missing file fails the build
   anchors: warn
 nav:
   - Home: index.md

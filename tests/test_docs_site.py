@@ -1,8 +1,9 @@
 """The documentation site builds from the repository, warnings as errors (mkdocs --strict).
 
 API reference from the docstrings, every docs/ page, and the notebooks executed and rendered
-with their figures inline.  The notebooks run with their short settings, as in
-tests/test_notebooks.py.
+with their figures inline, the maths as MathML, nothing loaded from the network and every
+internal link resolving.  The notebooks run with their short settings, as in
+tests/test_notebooks.py (a plain ``mkdocs build`` runs their full settings).
 """
 
 from __future__ import annotations
@@ -84,6 +85,114 @@ def test_notebooks_are_executed_and_rendered_with_inline_figures(site):
     assert "matplotlib.use" not in "".join(c.source for c in ch5.cells)
     html = (root / "notebooks" / "chapter5_gimbal_experiments" / "index.html").read_text()
     assert len(re.findall(r'<img[^>]+src="data:image/png;base64,', html)) >= 2
+    # Chapter 4's plots are Figure objects made without pyplot: shown as figures, not reprs
+    ch4 = (root / "notebooks" / "chapter4_ship_power" / "index.html").read_text()
+    assert len(re.findall(r'<img[^>]+src="data:image/png;base64,', ch4)) == 7
+    for page in root.glob("notebooks/*/index.html"):
+        assert "&lt;Figure size" not in page.read_text(encoding="utf-8"), page.parent.name
+
+
+@pytest.mark.slow
+def test_chapter5_report_is_shown_whole_with_its_tables(site):
+    root, _ = site
+    html = (root / "notebooks" / "chapter5_gimbal_experiments" / "index.html").read_text()
+    report = html[html.index("gimbal_2dof vs full_gimbal - case A3"):]
+    # both tables of compare.report_markdown rendered as tables, the last one to its end
+    assert report.count("<table") >= 2
+    last = report[report.index("Coupled vs 1-DOF"):]
+    assert "phi_p full</th>" in last and last.index("</table>") > last.index("<td>1.2</td>")
+
+
+_PAGES = "**/*.html"
+
+
+def _pages(root: Path):
+    for page in sorted(root.glob(_PAGES)):
+        yield page, page.read_text(encoding="utf-8")
+
+
+@pytest.mark.slow
+def test_api_pages_show_no_literal_sphinx_roles(site):
+    """The docstrings' ``:func:`x``` etc. are cross-references and maths on the site."""
+    root, _ = site
+    literal = re.compile(r":(?:mod|func|class|meth|attr|data|exc|obj|const|math):(?:`|<code>)"
+                         r"|\.\. math::")
+    links = 0
+    for page, html in _pages(root / "api"):
+        assert not literal.search(html), (page, literal.search(html).group(0))
+        links += html.count('class="autorefs autorefs-internal"')
+    assert links > 500  # the roles became links to the documented objects
+    executor = (root / "api" / "gimbalsym.simulation" / "index.html").read_text()
+    assert re.search(r'<a class="autorefs autorefs-internal"[^>]*href="[^"]*'
+                     r'#gimbalsym\.simulation\.executor\.run_parts"><code>run_parts\(\)</code>',
+                     executor)
+
+
+@pytest.mark.slow
+def test_maths_is_mathml_rendered_at_build_time(site):
+    root, _ = site
+    harvest = (root / "harvest" / "index.html").read_text()
+    assert harvest.count("<math ") > 20 and "\\(" not in harvest and "\\[" not in harvest
+    symbolic = (root / "api" / "gimbalsym.symbolic" / "index.html").read_text()
+    assert '<math xmlns="http://www.w3.org/1998/Math/MathML" display="block">' in symbolic
+    nb = (root / "notebooks" / "irregular_seas" / "index.html").read_text()
+    assert "$H_s$" not in nb and nb.count("<math ") >= 6
+    assert "x-mathjax-config" not in nb
+
+
+_EXTERNAL = re.compile(
+    r"<script\b[^>]*\bsrc=[\"']?(?:https?:)?//"
+    r"|<link\b(?=[^>]*\brel=[\"']?(?:stylesheet|preconnect|preload|modulepreload|icon))"
+    r"[^>]*\bhref=[\"']?(?:https?:)?//"
+    r"|<(?:img|iframe|source|video|audio)\b[^>]*\bsrc=[\"']?(?:https?:)?//", re.I)
+
+
+@pytest.mark.slow
+def test_site_loads_nothing_from_the_network(site):
+    """Offline-capable: no script, stylesheet, font or image from another host."""
+    root, _ = site
+    for page, html in _pages(root):
+        hit = _EXTERNAL.search(html)
+        assert hit is None, (str(page.relative_to(root)), html[hit.start():hit.start() + 120])
+    for css in root.rglob("*.css"):
+        text = css.read_text(encoding="utf-8", errors="replace")
+        assert not re.search(r"@import\s+(?:url\()?[\"']?(?:https?:)?//|url\([\"']?(?:https?:)?//",
+                             text), css
+
+
+_LINK = re.compile(r"""\b(?:href|src)=(?:"([^"]*)"|'([^']*)')""")
+_ID = re.compile(r"""\bid=(?:"([^"]*)"|'([^']*)')""")
+
+
+@pytest.mark.slow
+def test_every_internal_link_reaches_a_page_and_its_anchor(site):
+    from urllib.parse import unquote, urlsplit
+
+    root, _ = site
+    ids: dict[Path, set[str]] = {}
+
+    def anchors(page: Path) -> set[str]:
+        if page not in ids:
+            text = page.read_text(encoding="utf-8")
+            ids[page] = {a or b for a, b in _ID.findall(text)}
+        return ids[page]
+
+    broken = []
+    for page, html in _pages(root):
+        for a, b in _LINK.findall(html):
+            url = a or b
+            parts = urlsplit(url)
+            if parts.scheme or parts.netloc or url.startswith(("data:", "mailto:")) or not url:
+                continue
+            target = (page.parent / unquote(parts.path)).resolve() if parts.path else page
+            if target.is_dir():
+                target = target / "index.html"
+            if not target.is_file():
+                broken.append(f"{page.relative_to(root)} -> {url}")
+            elif parts.fragment and target.suffix == ".html" and \
+                    unquote(parts.fragment) not in anchors(target):
+                broken.append(f"{page.relative_to(root)} -> {url} (no such anchor)")
+    assert broken == []
 
 
 def test_docs_extra_is_part_of_the_test_extra():

@@ -53,6 +53,29 @@ def test_chapter5_notebook_runs(tmp_path, monkeypatch):
     assert "coulomb tau_c" in text
 
 
+def test_chapter5_notebook_defaults_to_the_full_table_5_2_settings(monkeypatch):
+    """Without GIMBALSYM_NOTEBOOK_QUICK (a reader, the documentation site) it runs Table 5.2
+    in full; the short settings are the tests' choice only."""
+    from gimbalsym.simulation import campaign as cp
+
+    nb = nbformat.read(ROOT / "notebooks" / "chapter5_gimbal_experiments.ipynb", as_version=4)
+    settings = next(c.source for c in nb.cells if c.cell_type == "code" and "QUICK" in c.source)
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    for env, full in ((None, True), ("1", False)):
+        if env is None:
+            monkeypatch.delenv("GIMBALSYM_NOTEBOOK_QUICK", raising=False)
+        else:
+            monkeypatch.setenv("GIMBALSYM_NOTEBOOK_QUICK", env)
+        ns: dict = {}
+        exec(compile(settings, "chapter5 settings cell", "exec"), ns)
+        assert ns["QUICK"] is not full
+        assert (ns["DURATION"], tuple(ns["FREQS"]), tuple(ns["HEADS"])) == (
+            (60.0, tuple(cp.FREQUENCIES_HZ), tuple(cp.HEADINGS_DEG)) if full
+            else (30.0, (0.8, 0.9, 1.2), (0.0, 45.0, 90.0)))
+    report = next(c.source for c in nb.cells if "report_markdown(cmp)" in c.source)
+    assert "report_markdown(cmp)[" not in report  # the whole report, never a slice
+
+
 def test_pto_design_notebook_runs(tmp_path, monkeypatch):
     text = run_notebook(ROOT / "notebooks" / "pto_design.ipynb", tmp_path, monkeypatch)
     assert "complex conjugate: P_max" in text

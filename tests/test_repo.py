@@ -15,8 +15,8 @@ _INTRO = """# Errata of the thesis
 The thesis has misprints.  gimbalsym never bends a derivation to match one: the test
 named in each row transcribes the printed form, and asserts the exact difference from
 the derived (correct) form, so it fails if either side changes.  This page collects the
-topic files in [`errata/`](errata/); edit those and run `python tests/test_repo.py` to
-rebuild it.
+topic files of `docs/errata/` (each section links its source); edit those and run
+`python tests/test_repo.py` to rebuild it.
 
 Contents: {contents}
 """
