@@ -28,6 +28,10 @@ markdown_extensions:
       generic: true
 plugins:
   - search
+  # The face page documents its lazy functions where they are defined, so those also have
+  # an anchor on their package's page: a cross-reference takes the closer one.
+  - autorefs:
+      resolve_closest: true
   - mkdocstrings:
       default_handler: python
       handlers:

@@ -112,13 +112,13 @@ def _pages(root: Path):
 
 
 @pytest.mark.slow
-def test_api_pages_show_no_literal_sphinx_roles(site):
+def test_no_page_shows_literal_sphinx_roles(site):
     """The docstrings' ``:func:`x``` etc. are cross-references and maths on the site."""
     root, _ = site
     literal = re.compile(r":(?:mod|func|class|meth|attr|data|exc|obj|const|math):(?:`|<code>)"
                          r"|\.\. math::")
     links = 0
-    for page, html in _pages(root / "api"):
+    for page, html in _pages(root):
         assert not literal.search(html), (page, literal.search(html).group(0))
         links += html.count('class="autorefs autorefs-internal"')
     assert links > 500  # the roles became links to the documented objects
@@ -184,7 +184,9 @@ def test_every_internal_link_reaches_a_page_and_its_anchor(site):
             parts = urlsplit(url)
             if parts.scheme or parts.netloc or url.startswith(("data:", "mailto:")) or not url:
                 continue
-            target = (page.parent / unquote(parts.path)).resolve() if parts.path else page
+            path = unquote(parts.path)
+            base = root if path.startswith("/") else page.parent  # 404.html links from the root
+            target = (base / path.lstrip("/")).resolve() if path else page
             if target.is_dir():
                 target = target / "index.html"
             if not target.is_file():
@@ -192,7 +194,7 @@ def test_every_internal_link_reaches_a_page_and_its_anchor(site):
             elif parts.fragment and target.suffix == ".html" and \
                     unquote(parts.fragment) not in anchors(target):
                 broken.append(f"{page.relative_to(root)} -> {url} (no such anchor)")
-    assert broken == []
+    assert broken == [], f"{len(broken)} broken: {broken[:40]}"
 
 
 def test_docs_extra_is_part_of_the_test_extra():

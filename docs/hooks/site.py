@@ -5,8 +5,12 @@
 - The notebooks in ``notebooks/`` are executed top to bottom (in a temporary working directory,
   with the repository on ``PYTHONPATH`` and the inline matplotlib backend, so their figures are
   embedded) and handed to mkdocs-jupyter, which renders them with their outputs.  A failing
-  cell fails the build.  ``GIMBALSYM_NOTEBOOK_QUICK=1`` in the environment selects the
-  notebooks' short settings, as the test suite does.
+  cell fails the build.  The notebooks run their full settings (the published site);
+  ``GIMBALSYM_NOTEBOOK_QUICK=1`` in the environment selects their short ones, as the test
+  suite does.
+
+docs/hooks/maths.py renders the maths to MathML and docs/hooks/sphinx_roles.py (a griffe
+extension, mkdocs.yml) turns the docstrings' Sphinx roles into cross-references.
 """
 
 from __future__ import annotations
