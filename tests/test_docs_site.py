@@ -251,3 +251,50 @@ def test_one_docstring_convention_numpy():
                 if len(under.strip()) != len(head.strip()):
                     bad.append(f"{where} {head.strip()!r}")
     assert bad == [], f"numpy section underlines of the wrong length: {bad}"
+
+
+def _hook(name: str):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(f"docs_hook_{name}",
+                                                  REPO / "docs" / "hooks" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_sphinx_roles_become_cross_references_in_every_docstring():
+    """The griffe extension of mkdocs.yml, on the package as mkdocstrings loads it."""
+    import griffe
+
+    roles = _hook("sphinx_roles")
+    pkg = griffe.load("gimbalsym", search_paths=[str(REPO)], docstring_parser="numpy",
+                      extensions=griffe.load_extensions(roles.SphinxRoles()))
+    docs = {o.path: o.docstring.value for o in roles._objects(pkg) if o.docstring}
+    left = {p: m.group(0) for p, d in docs.items()
+            if (m := re.search(r":[a-z]+:`|^\s*\.\. math::", d, re.M))}
+    assert left == {}
+    executor = docs["gimbalsym.simulation.executor"]
+    # `:func:`run_parts`` (same module), `:class:`~gimbalsym.simulation.store.PartStore``
+    assert ('<autoref identifier="gimbalsym.simulation.executor.run_parts" optional>'
+            "<code>run_parts()</code></autoref>") in executor
+    assert ('<autoref identifier="gimbalsym.simulation.store.PartStore" optional>'
+            "<code>PartStore</code></autoref>") in executor
+    bem = docs["gimbalsym.hydro.bem"]
+    assert "`capytaine.BEMSolver`" in bem  # outside the package: a code span
+    assert "$$\n" in bem and r"\(\hat\xi / \zeta_a\)" in bem  # block and inline maths
+
+
+def test_maths_hook_renders_mathml_and_rejects_what_it_cannot_read():
+    maths = _hook("maths")
+    page = maths.render_maths('<p><span class="arithmatex">\\(a &lt; b_1\\)</span></p>'
+                              '<div class="arithmatex">\\[\\frac{1}{2}\\]</div>')
+    assert page.count("<math ") == 2 and 'display="block"' in page and "\\(" not in page
+    assert "<mo>&#x0003C;</mo>" in page and "<mfrac>" in page
+    nb = ('<div class="jp-RenderedHTMLCommon jp-RenderedMarkdown jp-MarkdownOutput">'
+          "<p>$H_s$ costs <code>$5</code></p></div>")
+    out = maths.render_maths(nb)
+    assert out.count("<math ") == 1 and "<code>$5</code>" in out
+    for bad in (r"\unknowncmd x", "a^"):
+        with pytest.raises(ValueError, match="cannot render the formula"):
+            maths.mathml(bad, display=False)

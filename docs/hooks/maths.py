@@ -5,7 +5,8 @@ docs/*.md and the docstrings, ``$...$`` in the notebooks' markdown cells) is con
 latex2mathml (pure Python) into ``<math>`` elements, which browsers render natively; no
 MathJax/KaTeX is loaded from anywhere.  The notebook template's MathJax stubs (an empty
 ``<script src="">`` and its configuration) are dropped.  A formula the converter cannot
-read fails the build (a silently raw formula would be a broken page).
+read, or one with a command it does not know, fails the build (a silently raw formula
+would be a broken page).
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ _ARITHMATEX = re.compile(
 _NB_MARKDOWN = re.compile(r'(<div class="[^"]*jp-MarkdownOutput[^"]*"[^>]*>)(.*?)(</div>)', re.S)
 _NB_CODE = re.compile(r"(<code>.*?</code>|<pre>.*?</pre>)", re.S)
 _NB_MATH = re.compile(r"\$\$(?P<block>.+?)\$\$|(?<![\\$])\$(?P<inline>[^$\n]+?)\$", re.S)
+_UNKNOWN = re.compile(r"<m[ion][^>]*>(\\[A-Za-z]+)</m[ion]>")
 _NB_MATHJAX = re.compile(
     r'<!-- Load mathjax -->\s*<script src="">\s*</script>\s*<!-- MathJax configuration -->\s*'
     r'<script type="text/x-mathjax-config">.*?</script>', re.S)
@@ -33,6 +35,10 @@ def mathml(tex: str, *, display: bool) -> str:
         out = convert(source, display="block" if display else "inline")
     except Exception as exc:  # the converter's errors have no common base class
         raise ValueError(f"cannot render the formula {source!r} to MathML: {exc}") from None
+    unknown = _UNKNOWN.search(out)  # latex2mathml prints a command it lacks as a token
+    if unknown:
+        raise ValueError(f"cannot render the formula {source!r} to MathML: no "
+                         f"{html.unescape(unknown.group(1))} command")
     return out
 
 
