@@ -2,9 +2,10 @@
 
 - One API page per package under ``gimbalsym/`` (found on disk, so a new sub-package appears
   without editing anything), rendered by mkdocstrings from the numpy-style docstrings.
-- The notebooks in ``notebooks/`` are executed top to bottom (in a temporary working directory,
-  with the repository on ``PYTHONPATH`` and the inline matplotlib backend, so their figures are
-  embedded) and handed to mkdocs-jupyter, which renders them with their outputs.  A failing
+- The notebooks in ``notebooks/`` are executed top to bottom, one kernel per core at a time
+  (``GIMBALSYM_DOCS_JOBS`` kernels if set), each in a temporary working directory with the
+  repository on ``PYTHONPATH`` and the inline matplotlib backend, so their figures are
+  embedded, and handed to mkdocs-jupyter, which renders them with their outputs.  A failing
   cell fails the build.  The notebooks run their full settings (the published site);
   ``GIMBALSYM_NOTEBOOK_QUICK=1`` in the environment selects their short ones, as the test
   suite does.
@@ -18,6 +19,7 @@ from __future__ import annotations
 import os
 import shutil
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from mkdocs.plugins import event_priority
@@ -81,8 +83,12 @@ def on_files(files: Files, config) -> Files:
         files.append(File.generated(config, f"api/{package}.md", content=_api_page(package)))
     out_dir = Path(tempfile.mkdtemp(prefix="gimbalsym-docs-"))
     _tmp.append(out_dir)
-    for path in sorted((REPO / "notebooks").glob("*.ipynb")):
-        _execute(path, out_dir)
+    paths = sorted((REPO / "notebooks").glob("*.ipynb"))
+    # One kernel per core at a time: the build mostly waits on the notebooks' computations.
+    jobs = int(os.environ.get("GIMBALSYM_DOCS_JOBS") or os.cpu_count() or 1)
+    with ThreadPoolExecutor(max_workers=max(1, min(len(paths), jobs))) as pool:
+        list(pool.map(lambda path: _execute(path, out_dir), paths))  # re-raises a failure
+    for path in paths:
         # A real file under a temporary src_dir (mkdocs-jupyter wraps it and reads its path).
         files.append(File(f"notebooks/{path.name}", src_dir=str(out_dir),
                           dest_dir=config["site_dir"],
