@@ -16,6 +16,8 @@ theme:
 # The topic files are collected into ERRATA.md; they stay reachable by its links.
 not_in_nav: |
   errata/*.md
+extra_css:
+  - css/notebooks.css
 hooks:
   - docs/hooks/site.py
   - docs/hooks/maths.py  # TeX -> MathML at build time (no MathJax, no CDN)

@@ -101,6 +101,8 @@ def test_chapter5_report_is_shown_whole_with_its_tables(site):
     assert report.count("<table") >= 2
     last = report[report.index("Coupled vs 1-DOF"):]
     assert "phi_p full</th>" in last and last.index("</table>") > last.index("<td>1.2</td>")
+    # the report's wide tables fit the column (docs/css/notebooks.css)
+    assert (root / "css" / "notebooks.css").is_file() and "css/notebooks.css" in html
 
 
 _PAGES = "**/*.html"
