@@ -10,13 +10,17 @@ exclude_docs: |
   *.py
 theme:
   name: material
+  font: false  # system fonts: the site loads nothing from the network (tests/test_docs_site.py)
   features:
     - navigation.sections
 # The topic files are collected into ERRATA.md; they stay reachable by its links.
 not_in_nav: |
   errata/*.md
+extra_css:
+  - css/notebooks.css
 hooks:
   - docs/hooks/site.py
+  - docs/hooks/maths.py  # TeX -> MathML at build time (no MathJax, no CDN)
 markdown_extensions:
   - tables
   - toc:
@@ -24,10 +28,12 @@ markdown_extensions:
   - admonition
   - pymdownx.arithmatex:
       generic: true
-extra_javascript:
-  - https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js
 plugins:
   - search
+  # The face page documents its lazy functions where they are defined, so those also have
+  # an anchor on their package's page: a cross-reference takes the closer one.
+  - autorefs:
+      resolve_closest: true
   - mkdocstrings:
       default_handler: python
       handlers:
@@ -40,6 +46,9 @@ plugins:
             show_if_no_docstring: false
             members_order: source
             merge_init_into_class: true
+            # the docstrings' Sphinx roles (:func:`x`, :math:`x`) as cross-references and maths
+            extensions:
+              - docs/hooks/sphinx_roles.py:SphinxRoles
   - mkdocs-jupyter:
       include: ["*.ipynb"]
       execute: false
@@ -49,8 +58,7 @@ plugins:
 validation:
   omitted_files: warn
   absolute_links: warn
-  # ERRATA.md links the errata/ folder (a directory listing on a forge): mkdocs' default level.
-  unrecognized_links: info
+  unrecognized_links: warn  # a link to a folder or a missing file fails the build
   anchors: warn
 nav:
   - Home: index.md
