@@ -24,6 +24,7 @@ from gimbalsym.harvest import default_hydrodynamics, sweep_transfer  # noqa: E40
 from gimbalsym.simulation.executor import ExecutorSettings, SchedulerError  # noqa: E402
 from gimbalsym.simulation.ship_campaign import (  # noqa: E402
     RUN_KEY_ATTR,
+    load_result,
     result_path,
     run_ship_campaign,
     run_ship_grid,
@@ -47,7 +48,7 @@ def test_ship_grid_on_the_cluster_equals_one_machine_bit_for_bit(tmp_path, on_cl
                                                                  ship_reference):
     ds = run_ship_campaign(*PAIR, settings=SHIP, progress=False, out_dir=tmp_path,
                            executor=on_cluster)
-    saved = xr.load_dataset(result_path(tmp_path, *PAIR))
+    saved = load_result(result_path(tmp_path, *PAIR))  # stacked on disk
     ref = ship_reference
     assert ds.attrs.pop(RUN_KEY_ATTR)  # the file's resume key, absent in memory
     xr.testing.assert_identical(ds, ref)  # histories included

@@ -128,12 +128,14 @@ def run(args: argparse.Namespace) -> int:
         for k in _KEYS:
             if k in ds:
                 entry[opt.json_key(k, ds[k].attrs.get("units", ""))] = ds[k].values.tolist()
+        entry["key_results"] = _key_results(ds)
         doc["runs"].append(entry)
     if args.json:
         print(opt.dumps(doc))
     else:
         print(f"{len(pairs)} (model, configuration) pairs x {len(s.frequencies_hz)} "
               f"frequencies x {len(s.headings_deg)} headings, hydrodynamics {hydro.source}")
+        _print_table(doc["runs"])
         for p in written:
             print(f"  wrote {p}")
     if untrusted:
@@ -141,3 +143,56 @@ def run(args: argparse.Namespace) -> int:
             print(f"gimbalsym ship-sweep: {k}: {why}", file=sys.stderr)
         return opt.EXIT_UNTRUSTED
     return 0
+
+
+def _peak(ds: Any, name: str, scale: float = 1.0) -> dict[str, Any] | None:
+    """Largest finite value of ``name`` over the grid, with its frequency and heading."""
+    import numpy as np
+
+    if name not in ds:
+        return None
+    v = np.abs(np.asarray(ds[name].values, dtype=float)) * scale
+    if not np.any(np.isfinite(v)):
+        return None
+    i, j = np.unravel_index(int(np.nanargmax(v)), v.shape)
+    return {"value": float(v[i, j]), "freq_hz": float(ds["frequency"].values[i]),
+            "wave_heading_deg": float(ds["heading"].values[j])}
+
+
+def _key_results(ds: Any) -> dict[str, Any]:
+    """The grid's headline numbers: peak transfer functions, pendulum RMS [deg], mean
+    power [W] and the worst energy-audit closure, each with where it occurs."""
+    import math
+
+    reading = ds.attrs.get("pto_reading")  # "connected", "thesis" or "none"
+    power = "mean_P_thesis" if reading == "thesis" else "mean_P_elec"
+    out = {"peak_tf_heave_m_per_m": _peak(ds, "tf_heave"),
+           "peak_tf_pitch": _peak(ds, "tf_pitch"),
+           "max_rms_theta_p_deg": _peak(ds, "rms_theta_p", math.degrees(1.0)),
+           "max_rms_phi_p_deg": _peak(ds, "rms_phi_p", math.degrees(1.0)),
+           f"max_{power}_w": _peak(ds, power) if reading in ("connected", "thesis") else None,
+           "max_energy_closure": _peak(ds, "energy_closure")}
+    return {k: v for k, v in out.items() if v is not None}
+
+
+def _print_table(runs: list[dict[str, Any]]) -> None:
+    """One line per (model, configuration): value (frequency Hz / heading deg)."""
+    cols = (("peak_tf_heave_m_per_m", "tf_heave", "{:.3g}"),
+            ("peak_tf_pitch", "tf_pitch", "{:.3g}"),
+            ("max_rms_theta_p_deg", "RMS th_p deg", "{:.3g}"),
+            ("max_rms_phi_p_deg", "RMS ph_p deg", "{:.3g}"), ("max_mean_P", "mean P mW", "{:.3g}"),
+            ("max_energy_closure", "closure", "{:.1e}"))
+    print(f"  {'model':<18}{'config':<11}" + "".join(f"{h:>22}" for _, h, _ in cols))
+    for r in runs:
+        kr = r["key_results"]
+        cells = []
+        for key, _, fmt in cols:
+            hit = next((v for k, v in kr.items() if k.startswith(key)), None)
+            if hit is None:
+                cells.append(f"{'-':>22}")
+                continue
+            value = hit["value"] * (1e3 if key == "max_mean_P" else 1.0)
+            where = f"{hit['freq_hz']:g}/{hit['wave_heading_deg']:g}"
+            cells.append(f"{fmt.format(value) + ' (' + where + ')':>22}")
+        print(f"  {r['model']:<18}{r['config']:<11}" + "".join(cells))
+    print("  (peak over the grid; in brackets its frequency [Hz] / wave heading [deg])")

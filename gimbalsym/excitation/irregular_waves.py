@@ -57,13 +57,61 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..waves.spectra import WaveSpectrum
 
 __all__ = ["SPACINGS", "PhasorSum", "SeaComponents", "discretise_sea", "excitation_per_metre",
-           "excitation_table",
+           "excitation_table", "periodic_sum_on_grid",
            "irregular_ship_motion", "irregular_wave_forces", "variance_outside"]
 
 SPACINGS: tuple[str, str] = ("equal_spacing", "equal_energy")
 WAVE_FORCE_CHANNELS: tuple[str, str, str] = ("F3", "F4", "F5")
 #: Warn when more than this fraction of the variance is outside the hydrodynamic data.
 OUTSIDE_WARNING = 0.01
+
+
+def periodic_sum_on_grid(coef: NDArray, omega: NDArray, period_s: float | None, t0: float,
+                         step: float, n: int) -> NDArray | None:
+    """``Re sum_k coef_ck e^{i w_k t}`` at ``t = t0 + j step``, ``j < n``, by inverse FFT.
+
+    Parameters
+    ----------
+    coef
+        Complex amplitudes ``(channels, components)`` (phases included).
+    omega
+        Component frequencies [rad/s], each a whole multiple of ``2 pi / period_s``.
+    period_s, t0, step, n
+        Repeat period [s] (a whole number ``N`` of steps), first time [s], step [s] and
+        number of samples.
+
+    Returns
+    -------
+    numpy.ndarray or None
+        ``(n, channels)``; ``None`` when the sum does not repeat on this grid (the caller
+        sums directly).  The FFT is ``N * m`` long with the smallest whole ``m`` that puts
+        every component below its Nyquist bin; every ``m``-th sample is kept (exact: the
+        components above ``pi / step`` are not aliased), and a grid longer than the period
+        repeats it exactly.
+    """
+    if period_s is None or omega.size == 0:
+        return None
+    N = int(round(period_s / step))
+    ratio = omega * (period_s / (2.0 * math.pi))
+    j = np.round(ratio).astype(np.int64)
+    if (N < 1 or abs(N * step - period_s) > 1e-9 * period_s
+            or not np.allclose(ratio, j, rtol=0.0, atol=1e-6) or np.any(j < 0)):
+        return None
+    top = int(np.max(j))
+    m = max(1, (2 * top) // N)
+    while top >= (N * m) // 2:  # strictly below the Nyquist bin (weighed once by irfft)
+        m += 1
+    M = N * m
+    c = np.asarray(coef, dtype=complex) * np.exp(1j * omega * t0)[None, :]
+    # Re sum_j c_j exp(2 pi i j k / M) as one real inverse FFT of all channels (half the
+    # work of a complex one): irfft weighs the bins j >= 1 twice
+    spec = np.zeros((c.shape[0], M // 2 + 1), dtype=complex)
+    for r in range(c.shape[0]):
+        np.add.at(spec[r], j, c[r])
+    spec[:, 1:] *= 0.5
+    grid = np.fft.irfft(spec * M, n=M, axis=1)[:, ::m]
+    idx = slice(0, n) if n <= N else np.arange(n) % N
+    return np.ascontiguousarray(grid[:, idx].T)
 
 
 @dataclass(frozen=True)
@@ -109,6 +157,15 @@ class SeaComponents:
             arg = np.outer(tt[s:s + chunk], self.omega) + self.phase
             out[s:s + chunk] = np.cos(arg) @ self.amplitude
         return out
+
+    def elevation_on_grid(self, t0: float, step: float, n: int) -> NDArray[np.float64]:
+        """:meth:`elevation` at ``t0 + j step``, ``j = 0 .. n-1`` [m]: one inverse FFT
+        when the sea repeats on the grid (:func:`periodic_sum_on_grid`), else the sum."""
+        step = check_number("step", step, "s", lower=0.0, lower_inclusive=False)
+        n = check_integer("n", n, lower=1)
+        coef = (self.amplitude * np.exp(1j * self.phase))[None, :]
+        grid = periodic_sum_on_grid(coef, self.omega, self.period_s, t0, step, n)
+        return self.elevation(t0 + step * np.arange(n)) if grid is None else grid[:, 0]
 
     def select(self, keep: NDArray[np.bool_]) -> SeaComponents:
         """The components where ``keep`` is true."""
@@ -299,32 +356,14 @@ class PhasorSum(Excitation):
     def values_on_grid(self, t0: float, step: float, n: int) -> np.ndarray:
         """Channels at ``t0 + j step``, ``j = 0 .. n-1`` (``(n, channels)``).
 
-        One inverse FFT per channel when the sum repeats (equal-spacing seas: every
-        ``w_k`` a multiple of ``2 pi / period_s``) and ``period_s`` is a whole number ``N``
-        of steps (a grid longer than the period repeats it exactly), else :meth:`values`.
+        One inverse FFT per channel when the sum repeats (equal-spacing seas, see
+        :func:`periodic_sum_on_grid`), else :meth:`values`.
         """
         step = check_number("step", step, "s", lower=0.0, lower_inclusive=False)
         n = check_integer("n", n, lower=1)
-        ok = self._period is not None
-        if ok:
-            N = int(round(self._period / step))
-            base = 2.0 * math.pi / self._period  # the equal-spacing step domega
-            m = self._w / base
-            j = np.round(m).astype(np.int64)
-            ok = (N >= 1 and abs(N * step - self._period) < 1e-9 * self._period
-                  and bool(np.allclose(m, j, rtol=0.0, atol=1e-6)) and bool(np.all(j < N // 2)))
-        if not ok:
-            return self.values(t0 + step * np.arange(n))
-        coef = self._S * np.exp(1j * (self._p + self._w * t0))[None, :]
-        # Re sum_j c_j exp(2 pi i j k / N) as one real inverse FFT of all channels (half
-        # the work of a complex one): irfft weighs the bins j >= 1 twice
-        spec = np.zeros((len(self.channels), N // 2 + 1), dtype=complex)
-        for c in range(len(self.channels)):
-            np.add.at(spec[c], j, coef[c])
-        spec[:, 1:] *= 0.5
-        grid = np.fft.irfft(spec * N, n=N, axis=1)
-        idx = slice(0, n) if n <= N else np.arange(n) % N
-        return np.ascontiguousarray(grid[:, idx].T)
+        coef = self._S * np.exp(1j * self._p)[None, :]
+        grid = periodic_sum_on_grid(coef, self._w, self._period, t0, step, n)
+        return self.values(t0 + step * np.arange(n)) if grid is None else grid
 
     def _sum(self, re, im, c, s):
         return ca.vertcat(*[ca.dot(a, c) - ca.dot(b, s) for a, b in zip(re, im, strict=True)])

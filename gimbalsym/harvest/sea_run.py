@@ -164,7 +164,11 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # reported as variance_outside below
             exc = irregular_wave_forces(hydrodynamics, sea, heading_deg=h)
-        elevation = sea.elevation
+        def elevation(t: np.ndarray) -> np.ndarray:
+            # the run's times are j dt: one inverse FFT of all components, as the forces
+            # (a direct sum is O(components x samples): hours for a 3-hour run)
+            return sea.elevation_on_grid(float(t[0]), dt, t.size)
+
         attrs |= {"sea": "spectrum", "spectrum": type(spectrum).__name__,
                   "hs_m": float(spectrum.hs), "seed": int(sea.seed),
                   "components": int(sea.omega.size), "variance_outside": float(outside)}

@@ -171,7 +171,7 @@ def _target(path: str | os.PathLike, nbytes: int) -> Path:
 
 
 def save_netcdf(ds: Any, path: str | os.PathLike) -> Path:
-    """Save a dataset as netCDF-4 (zlib-compressed), atomically.
+    """Save a dataset as netCDF-4 (shuffled, zlib-compressed), atomically.
 
     Raises
     ------
@@ -179,7 +179,8 @@ def save_netcdf(ds: Any, path: str | os.PathLike) -> Path:
         The disk cannot take the (uncompressed) dataset; nothing is written.
     """
     path = _target(path, estimated_size(ds))
-    enc = {v: {"zlib": True, "complevel": 4} for v in ds.data_vars
+    # shuffle + level 1: as small as level 4 on sampled floats, at a fraction of the time
+    enc = {v: {"zlib": True, "complevel": 1, "shuffle": True} for v in ds.data_vars
            if np.issubdtype(ds[v].dtype, np.number)}
     engine = _engine()
     return atomic_write(path, lambda p: ds.to_netcdf(p, engine=engine, encoding=enc))
@@ -223,8 +224,8 @@ def save_netcdf_arrays(variables: Mapping[str, tuple[tuple[str, ...], np.ndarray
                     if dim not in nc.dimensions:
                         nc.createDimension(dim, n)
                 fill = {"fill_value": np.nan} if values.dtype.kind == "f" else {}
-                var = nc.createVariable(name, values.dtype, dims, zlib=True, complevel=4,
-                                        **fill)
+                var = nc.createVariable(name, values.dtype, dims, zlib=True, complevel=1,
+                                        shuffle=True, **fill)
                 var[...] = values
                 for key, value in var_attrs.items():
                     var.setncattr(key, value)

@@ -8,8 +8,11 @@ Chapter 5 campaign (:mod:`.campaign`): finished frequencies are written atomical
 ``<out>/.<stem>.parts/<key>/`` (key = everything that determines the numbers: settings,
 model, configuration, parameters, hydrodynamic data, model content hash, versions;
 checksummed), the result ``<out>/ch6_<model>_<config>.nc`` atomically at the end, under
-an output lock.  A result already in ``<out>`` with the same key is loaded instead of
-recomputed, so an interrupted grid resumes at the pair and frequency it stopped at.
+an output lock.  Parts and result are stored stacked (:mod:`.ship_parts`: ``measures`` on
+``(frequency, heading, measure)``, ``histories`` on ``(frequency, heading, state, time)``;
+:func:`load_result` reads a result back as one variable per measure).  A result already
+in ``<out>`` with the same key is loaded instead of recomputed, so an interrupted grid
+resumes at the pair and frequency it stopped at.
 :func:`run_ship_grid` runs every (model, configuration) of the grid.
 Models and configurations: :mod:`.ship_configs`; settings and hydrodynamics:
 :mod:`.ship_settings`; the measures: :mod:`.ship_runs`.
@@ -26,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from . import ship_parts
 from .executor import ExecutorSettings, Task, run_parts, session
 from .results import save_netcdf
 from .ship_configs import CONFIGURATIONS, MODELS, ONE_WAY, RunSpec, run_spec
@@ -33,9 +37,10 @@ from .ship_runs import run_block, spec_system
 from .ship_settings import ShipCampaignSettings, check_inside, hydrodynamics
 from .store import PartStore, output_lock, record_key, remove_stale_temporaries
 
-__all__ = ["GRID", "hydro_digest", "result_path", "run_ship_campaign", "run_ship_grid"]
+__all__ = ["GRID", "hydro_digest", "load_result", "result_path", "run_ship_campaign",
+           "run_ship_grid"]
 
-PART_FORMAT = 1
+PART_FORMAT = 2  # 2: stacked parts (.ship_parts)
 
 GRID: tuple[tuple[str, str], ...] = tuple(
     (m, c) for m in MODELS for c in CONFIGURATIONS
@@ -147,11 +152,11 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
         remove_stale_temporaries(final.parent, [final.name], store.root)
         store.prepare()
         blocks = _blocks(spec, hydro, s, store, progress, histories, on_block, executor)
-        ds = _merge(blocks, spec, s, hydro)
-        ds.attrs[RUN_KEY_ATTR] = store.key
-        save_netcdf(ds, final)
+        stacked = ship_parts.concat(blocks)  # the file: a few stacked variables (cheap)
+        stacked.attrs.update(_attrs(spec, s, hydro) | {RUN_KEY_ATTR: store.key})
+        save_netcdf(stacked, final)
         store.discard()
-    return ds
+    return ship_parts.unstack(stacked)
 
 
 RUN_KEY_ATTR = "gimbalsym_run_key"
@@ -167,13 +172,23 @@ def _finished(final: Path, key: str) -> Any | None:
         ds = load_netcdf(final)
     except Exception:  # noqa: BLE001 - an unreadable result is simply recomputed
         return None
-    return ds if ds.attrs.get(RUN_KEY_ATTR) == key else None
+    if ds.attrs.get(RUN_KEY_ATTR) != key or "measures" not in ds:
+        return None
+    return ship_parts.unstack(ds)
+
+
+def load_result(path: str | Path) -> Any:
+    """A result file ``ch6_<model>_<config>.nc`` (stacked, :mod:`.ship_parts`) as the
+    dataset :func:`run_ship_campaign` returns: one variable per measure and per state."""
+    from .results import load_netcdf
+
+    return ship_parts.unstack(load_netcdf(path))
 
 
 def _ship_part(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, f: float,
                histories: bool) -> Any:
-    """One frequency's block (a picklable task of :func:`run_parts`)."""
-    return run_block(spec, hydro, s, (f,), histories=histories)
+    """One frequency's block, stacked (a picklable task of :func:`run_parts`)."""
+    return ship_parts.stack(run_block(spec, hydro, s, (f,), histories=histories))
 
 
 def _blocks(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, store: PartStore | None,
@@ -198,10 +213,7 @@ def _same_grid(f: float, s: ShipCampaignSettings) -> Callable[[Any], str | None]
 
 
 def _merge(blocks: list[Any], spec: RunSpec, s: ShipCampaignSettings, hydro: Any) -> Any:
-    import xarray as xr
-
-    ds = xr.concat(blocks, dim="frequency")
-    ds["frequency"].attrs["units"] = "Hz"
+    ds = ship_parts.merge(blocks)
     ds.attrs.update(_attrs(spec, s, hydro))
     return ds
 
