@@ -4,6 +4,7 @@ compared bit for bit with an uninterrupted run."""
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -127,7 +128,11 @@ def test_damaged_part_is_recomputed_with_a_notice(settings, reference, tmp_path,
     else:
         ds = load_netcdf(part)
         if damage == "alter":  # a changed value, stamp kept: the checksum catches it
-            ds["rms_theta_p"].values[0, 1] *= 1.0001
+            # parts are stored stacked (store.stack_variables): alter rms_theta_p there
+            (name,) = [v for v in ds.data_vars if "rms_theta_p" in
+                       json.loads(ds[v].attrs.get("gimbalsym_names", "[]"))]
+            k = json.loads(ds[name].attrs["gimbalsym_names"]).index("rms_theta_p")
+            ds[name].values[k, 0, 1] *= 1.0001
         else:
             ds.attrs[store.KEY_ATTR] = "0" * 16
         part.unlink()

@@ -155,6 +155,61 @@ def remove_stale_temporaries(directory: str | os.PathLike, names: Sequence[str],
     return removed
 
 
+STACKED_ATTR = "gimbalsym_stacked_variables"
+"""Dataset attribute of a stored part: the JSON list of its data variables in order."""
+
+
+def _plain(attrs: Any) -> bool:
+    return all(isinstance(v, (str, int, float)) for v in attrs.values())
+
+
+def stack_variables(ds: Any) -> Any:
+    """``ds`` with its numeric data variables of one shape stacked into one variable each.
+
+    HDF5's cost per variable (and the growing dimension-scale lists) makes a part of ~60
+    small variables cost ~6x one of a few; the stacked part is what is stored and
+    :func:`unstack_variables` restores ``ds`` exactly (values, dtypes, attributes, order).
+    """
+    import xarray as xr
+
+    groups: dict[tuple, list[str]] = {}
+    for name, var in ds.data_vars.items():
+        if var.dtype.kind in "iuf" and _plain(var.attrs) and not var.encoding.get("dtype"):
+            groups.setdefault((var.dims, var.dtype.str), []).append(str(name))
+    groups = {k: v for k, v in groups.items() if len(v) > 1}
+    if not groups:
+        return ds
+    stacked = {n for names in groups.values() for n in names}
+    out = ds.drop_vars(sorted(stacked))
+    for i, ((dims, _), names) in enumerate(groups.items()):
+        out[f"gimbalsym_stack_{i}"] = xr.Variable(
+            (f"gimbalsym_stack_{i}_variable", *dims), np.stack([ds[n].values for n in names]),
+            {"gimbalsym_names": json.dumps(names),
+             "gimbalsym_attrs": json.dumps([dict(ds[n].attrs) for n in names])})
+    out.attrs[STACKED_ATTR] = json.dumps([str(n) for n in ds.data_vars])
+    return out
+
+
+def unstack_variables(ds: Any) -> Any:
+    """The dataset :func:`stack_variables` stacked (``ds`` itself if it was not)."""
+    import xarray as xr
+
+    order = ds.attrs.get(STACKED_ATTR)
+    if order is None:
+        return ds
+    data = {}
+    for name, var in ds.data_vars.items():
+        if not str(name).startswith("gimbalsym_stack_"):
+            data[str(name)] = var.variable
+            continue
+        names = json.loads(var.attrs["gimbalsym_names"])
+        attrs = json.loads(var.attrs["gimbalsym_attrs"])
+        for k, (n, a) in enumerate(zip(names, attrs, strict=True)):
+            data[n] = xr.Variable(var.dims[1:], var.values[k], a)
+    attrs = {k: v for k, v in ds.attrs.items() if k != STACKED_ATTR}
+    return xr.Dataset({n: data[n] for n in json.loads(order)}, coords=ds.coords, attrs=attrs)
+
+
 def record_key(record: dict[str, Any]) -> str:
     """Hash (16 hex digits) of a JSON-able run record."""
     return hashlib.sha256(json.dumps(record, sort_keys=True).encode()).hexdigest()[:16]
@@ -249,7 +304,7 @@ class PartStore:
         else:
             reason = stamp_problem(ds, self.key) or (check(ds) if check else None)
         if reason is None:
-            return unstamp(ds)
+            return unstack_variables(unstamp(ds))
         _notice(f"finished part {path} is {reason}; recomputing it"
                 if reason.startswith("unreadable") else
                 f"finished part {path} is not used: {reason}; recomputing it")
@@ -257,10 +312,11 @@ class PartStore:
         return None
 
     def save(self, name: str, ds: Any) -> None:
-        """Write part ``name`` atomically (fsync'ed) with its key and checksum."""
+        """Write part ``name`` atomically (fsync'ed) with its key and checksum, its
+        variables stacked (:func:`stack_variables`: a few HDF5 variables, cheap)."""
         from .results import save_netcdf
 
-        save_netcdf(stamp(ds, self.key), self.path(name))
+        save_netcdf(stamp(stack_variables(ds), self.key), self.path(name))
 
     def discard(self) -> None:
         """Remove every part (after the result has been written)."""

@@ -1,0 +1,197 @@
+"""Benchmark: the commands users type, end to end, beside the kernel they wrap (issue 17.3).
+
+Run from the repository root::
+
+    python benchmarks/bench_commands.py                  # every command, 3 runs each
+    python benchmarks/bench_commands.py --runs 5 --only sweep-B3
+    python benchmarks/bench_commands.py --quick          # sea-simulate of 300 s, not 3 h
+    python benchmarks/bench_commands.py --json bench.json
+
+Each command is started as a user types it (``python -m gimbalsym ...`` in a fresh
+process, a new ``--out`` directory per run so that nothing is resumed, warm caches: one
+warm-up run not counted builds or loads the hydrodynamics and the compiled C), and
+timed from outside: wall clock (monotonic, start to reap) and the process's CPU time
+(user + system of it and its children, the kernel's own accounting), min / median / max
+over ``--runs`` runs.  Beside it, in the same run and the same process layout, the
+kernel the command wraps (in-process, second pass, no files):
+
+* ``sea-simulate-3h``: ``gimbalsym sea-simulate --hs-m 0.03 --tz-s 1 --duration-s 10800
+  --out DIR`` against its ``simulate_tabulated`` call (the unit of work of
+  ``bench_irregular.py``; timed inside ``sea_run`` on the same sea); the command's
+  real-time factor is simulated seconds / wall seconds;
+* ``ship-sweep-<model>``: ``gimbalsym ship-sweep --model M --out DIR`` (the whole Chapter 6
+  grid of the model, every configuration, plots) against ``run_block`` of every
+  configuration over all 24 (frequency, heading) runs without histories (the unit of
+  ``bench_ship_campaign.py``);
+* ``sweep-B3``: the README's ``gimbalsym sweep --case B3 --model full_gimbal --out DIR``
+  against ``run_campaign`` of the case in memory (no files, no plots).
+
+Printed: per command its wall and CPU figures, the kernel's, and the ratios command /
+kernel (how much of the command is not the kernel).  On a shared machine quote the
+medians and the ratios; absolute times are pessimistic.  Not a timed test.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+SEA_ARGS = ["--hs-m", "0.03", "--tz-s", "1"]
+
+
+def commands(quick: bool) -> dict[str, tuple[list[str], Callable[[], float], float | None]]:
+    """Name -> (argv after ``gimbalsym``, kernel timer, simulated seconds or None)."""
+    duration = 300.0 if quick else 10800.0
+    name = "sea-simulate-300s" if quick else "sea-simulate-3h"
+    return {
+        name: (["sea-simulate", *SEA_ARGS, "--duration-s", f"{duration:g}"],
+               lambda: _sea_kernel(duration), duration + 20.0),
+        "ship-sweep-ship_gimbal_2dof": (["ship-sweep", "--model", "ship_gimbal_2dof"],
+                                        lambda: _ship_kernel("ship_gimbal_2dof"), None),
+        "ship-sweep-ship_full_gimbal": (["ship-sweep", "--model", "ship_full_gimbal"],
+                                        lambda: _ship_kernel("ship_full_gimbal"), None),
+        "sweep-B3": (["sweep", "--case", "B3", "--model", "full_gimbal"], _sweep_kernel,
+                     None),
+    }
+
+
+def _sea_kernel(duration: float) -> float:
+    """Wall seconds of the ``simulate_tabulated`` call inside the command's own run (the
+    command's handler in this process, no files)."""
+    import contextlib
+    import io
+
+    from gimbalsym.cli import main as cli
+    from gimbalsym.simulation import sampled_rk4
+
+    real = sampled_rk4.simulate_tabulated
+    spent: list[float] = []
+
+    def timed(*a, **k):
+        t0 = time.perf_counter()
+        out = real(*a, **k)
+        spent.append(time.perf_counter() - t0)
+        return out
+
+    sampled_rk4.simulate_tabulated = timed
+    try:
+        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+            cli(["sea-simulate", *SEA_ARGS, "--duration-s", f"{duration:g}", "--no-progress"])
+    finally:
+        sampled_rk4.simulate_tabulated = real
+    return spent[-1]
+
+
+def _ship_kernel(model: str) -> float:
+    from gimbalsym.simulation.ship_configs import CONFIGURATIONS, ONE_WAY, run_spec
+    from gimbalsym.simulation.ship_runs import run_block
+    from gimbalsym.simulation.ship_settings import ShipCampaignSettings, hydrodynamics
+
+    s = ShipCampaignSettings()
+    hydro = hydrodynamics(s)
+    configs = [c for c in CONFIGURATIONS if not (model in ONE_WAY and c in ("bare", "locked"))]
+
+    def grid() -> None:
+        for c in configs:
+            run_block(run_spec(model, c), hydro, s, s.frequencies_hz, histories=False)
+
+    grid()  # builds or loads the C
+    t0 = time.perf_counter()
+    grid()
+    return time.perf_counter() - t0
+
+
+def _sweep_kernel() -> float:
+    from gimbalsym.simulation import campaign as cp
+
+    def once() -> None:
+        cp.run_campaign("B3", "full_gimbal", progress=False)
+
+    once()
+    t0 = time.perf_counter()
+    once()
+    return time.perf_counter() - t0
+
+
+def _run(argv: list[str], out: str) -> tuple[float, float, int]:
+    """(wall s, CPU s, exit code) of one ``python -m gimbalsym`` process."""
+    cmd = [sys.executable, "-m", "gimbalsym", *argv, "--out", out, "--no-progress"]
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.perf_counter() - t0
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    return wall, usage.ru_utime + usage.ru_stime, proc.returncode
+
+
+def _stats(values: list[float]) -> dict[str, float]:
+    return {"min": min(values), "median": statistics.median(values), "max": max(values)}
+
+
+def _kernel_in_child(name: str, quick: bool) -> float:
+    """The kernel in a fresh process (the same import and cache state as the command)."""
+    code = (f"import sys; sys.path.insert(0, {str(ROOT / 'benchmarks')!r}); "
+            f"import bench_commands as b; print(b.commands({quick!r})[{name!r}][1]())")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    return float(out.stdout.strip().splitlines()[-1])
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--warmup", type=int, default=1)
+    ap.add_argument("--only", nargs="+", default=None, metavar="NAME")
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--json", default=None)
+    a = ap.parse_args()
+    table = commands(a.quick)
+    names = a.only or list(table)
+    report: dict[str, dict] = {}
+    for name in names:
+        argv, _, simulated = table[name]
+        walls, cpus, codes = [], [], []
+        with tempfile.TemporaryDirectory() as tmp:
+            for i in range(a.warmup + a.runs):
+                wall, cpu, code = _run(argv, str(Path(tmp) / f"run{i}"))
+                if i >= a.warmup:
+                    walls.append(wall)
+                    cpus.append(cpu)
+                    codes.append(code)
+        kernel = _kernel_in_child(name, a.quick)
+        row = {"command": "gimbalsym " + " ".join(argv) + " --out DIR --no-progress",
+               "wall_s": _stats(walls), "cpu_s": _stats(cpus), "exit_codes": codes,
+               "kernel_wall_s": kernel,
+               "command_over_kernel": statistics.median(walls) / kernel}
+        if simulated is not None:
+            row["real_time_factor"] = simulated / statistics.median(walls)
+            row["kernel_real_time_factor"] = simulated / kernel
+        report[name] = row
+        w, c = row["wall_s"], row["cpu_s"]
+        print(f"{name}: {row['command']}")
+        print(f"  wall {w['median']:.2f} s (min {w['min']:.2f}, max {w['max']:.2f}), "
+              f"CPU {c['median']:.2f} s (min {c['min']:.2f}, max {c['max']:.2f}), "
+              f"exit {codes}")
+        print(f"  kernel {kernel:.2f} s wall; command / kernel {row['command_over_kernel']:.2f}"
+              + (f"; real time x{row['real_time_factor']:.0f} (kernel "
+                 f"x{row['kernel_real_time_factor']:.0f})" if simulated else ""))
+    load = os.getloadavg()[0]
+    print(f"load average {load:.1f} on {os.cpu_count()} cores (a loaded machine inflates "
+          "wall times; quote the ratios)")
+    if a.json:
+        Path(a.json).write_text(json.dumps(report | {"load_average": load}, indent=1))
+
+
+if __name__ == "__main__":
+    main()
