@@ -124,11 +124,14 @@ def _sweep_kernel() -> float:
     return time.perf_counter() - t0
 
 
-def _run(argv: list[str], out: str) -> tuple[float, float, int]:
-    """(wall s, CPU s, exit code) of one ``python -m gimbalsym`` process."""
+def _run(argv: list[str], out: str, tree: Path) -> tuple[float, float, int]:
+    """(wall s, CPU s, exit code) of one ``python -m gimbalsym`` process of ``tree``."""
     cmd = [sys.executable, "-m", "gimbalsym", *argv, "--out", out, "--no-progress"]
+    env = os.environ | {"PYTHONPATH": str(tree),
+                        "GIMBALSYM_GENERATED_DIR": str(tree / "generated")}
     t0 = time.perf_counter()
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env=env)
     _, status, usage = os.wait4(proc.pid, 0)
     wall = time.perf_counter() - t0
     proc.returncode = os.waitstatus_to_exitcode(status)
@@ -155,6 +158,10 @@ def main() -> None:
     ap.add_argument("--only", nargs="+", default=None, metavar="NAME")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--json", default=None)
+    ap.add_argument("--tree", type=Path, default=ROOT,
+                    help="source tree the commands run (a baseline checkout; default this "
+                         "one); the kernels always run this tree")
+    ap.add_argument("--no-kernel", action="store_true", help="time the commands only")
     a = ap.parse_args()
     table = commands(a.quick)
     names = a.only or list(table)
@@ -164,28 +171,33 @@ def main() -> None:
         walls, cpus, codes = [], [], []
         with tempfile.TemporaryDirectory() as tmp:
             for i in range(a.warmup + a.runs):
-                wall, cpu, code = _run(argv, str(Path(tmp) / f"run{i}"))
+                wall, cpu, code = _run(argv, str(Path(tmp) / f"run{i}"), a.tree.resolve())
                 if i >= a.warmup:
                     walls.append(wall)
                     cpus.append(cpu)
                     codes.append(code)
-        kernel = _kernel_in_child(name, a.quick)
         row = {"command": "gimbalsym " + " ".join(argv) + " --out DIR --no-progress",
-               "wall_s": _stats(walls), "cpu_s": _stats(cpus), "exit_codes": codes,
-               "kernel_wall_s": kernel,
-               "command_over_kernel": statistics.median(walls) / kernel}
+               "tree": str(a.tree), "wall_s": _stats(walls), "cpu_s": _stats(cpus),
+               "exit_codes": codes}
         if simulated is not None:
             row["real_time_factor"] = simulated / statistics.median(walls)
-            row["kernel_real_time_factor"] = simulated / kernel
-        report[name] = row
         w, c = row["wall_s"], row["cpu_s"]
-        print(f"{name}: {row['command']}")
+        print(f"{name}: {row['command']}  [{a.tree}]")
         print(f"  wall {w['median']:.2f} s (min {w['min']:.2f}, max {w['max']:.2f}), "
               f"CPU {c['median']:.2f} s (min {c['min']:.2f}, max {c['max']:.2f}), "
-              f"exit {codes}")
-        print(f"  kernel {kernel:.2f} s wall; command / kernel {row['command_over_kernel']:.2f}"
-              + (f"; real time x{row['real_time_factor']:.0f} (kernel "
-                 f"x{row['kernel_real_time_factor']:.0f})" if simulated else ""))
+              f"exit {codes}" + (f"; real time x{row['real_time_factor']:.0f}"
+                                 if simulated else ""))
+        if not a.no_kernel:
+            kernel = _kernel_in_child(name, a.quick)
+            row |= {"kernel_wall_s": kernel,
+                    "command_over_kernel": statistics.median(walls) / kernel}
+            if simulated is not None:
+                row["kernel_real_time_factor"] = simulated / kernel
+            print(f"  kernel {kernel:.2f} s wall; command / kernel "
+                  f"{row['command_over_kernel']:.2f}"
+                  + (f" (kernel real time x{row['kernel_real_time_factor']:.0f})"
+                     if simulated else ""))
+        report[name] = row
     load = os.getloadavg()[0]
     print(f"load average {load:.1f} on {os.cpu_count()} cores (a loaded machine inflates "
           "wall times; quote the ratios)")

@@ -40,11 +40,11 @@ def test_elevation_on_a_grid_is_the_direct_sum_above_the_grids_nyquist_too(n):
 
 def test_a_sum_that_does_not_repeat_on_the_grid_is_left_to_the_direct_sum():
     w = np.array([1.0, 2.0])
-    coef = np.ones((1, 2), dtype=complex)
-    assert periodic_sum_on_grid(coef, w, None, 0.0, 0.1, 10) is None
-    assert periodic_sum_on_grid(coef, w, 2 * math.pi, 0.0, 0.3, 10) is None  # not k steps
+    coef, p = np.ones((1, 2), dtype=complex), np.zeros(2)
+    assert periodic_sum_on_grid(coef, p, w, None, 0.0, 0.1, 10) is None
+    assert periodic_sum_on_grid(coef, p, w, 2 * math.pi, 0.0, 0.3, 10) is None  # not k steps
     T = 2 * math.pi
-    assert periodic_sum_on_grid(coef, w + 0.5, T, 0.0, T / 100, 10) is None  # off the grid
+    assert periodic_sum_on_grid(coef, p, w + 0.5, T, 0.0, T / 100, 10) is None  # off grid
     sea = _sea(8.0, np.array([1, 2]))
     sea_free = SeaComponents(sea.omega * 1.01, sea.amplitude, sea.phase, sea.direction_deg,
                              8.0, sea.spacing, sea.seed)

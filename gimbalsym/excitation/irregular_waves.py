@@ -66,14 +66,18 @@ WAVE_FORCE_CHANNELS: tuple[str, str, str] = ("F3", "F4", "F5")
 OUTSIDE_WARNING = 0.01
 
 
-def periodic_sum_on_grid(coef: NDArray, omega: NDArray, period_s: float | None, t0: float,
-                         step: float, n: int) -> NDArray | None:
-    """``Re sum_k coef_ck e^{i w_k t}`` at ``t = t0 + j step``, ``j < n``, by inverse FFT.
+def periodic_sum_on_grid(coef: NDArray, phase: NDArray, omega: NDArray,
+                         period_s: float | None, t0: float, step: float, n: int
+                         ) -> NDArray | None:
+    """``Re sum_k coef_ck e^{i (w_k t + p_k)}`` at ``t = t0 + j step``, ``j < n``, by
+    inverse FFT.
 
     Parameters
     ----------
     coef
-        Complex amplitudes ``(channels, components)`` (phases included).
+        Complex amplitudes ``(channels, components)``.
+    phase
+        Phases ``p_k`` [rad].
     omega
         Component frequencies [rad/s], each a whole multiple of ``2 pi / period_s``.
     period_s, t0, step, n
@@ -102,7 +106,7 @@ def periodic_sum_on_grid(coef: NDArray, omega: NDArray, period_s: float | None, 
     while top >= (N * m) // 2:  # strictly below the Nyquist bin (weighed once by irfft)
         m += 1
     M = N * m
-    c = np.asarray(coef, dtype=complex) * np.exp(1j * omega * t0)[None, :]
+    c = np.asarray(coef, dtype=complex) * np.exp(1j * (phase + omega * t0))[None, :]
     # Re sum_j c_j exp(2 pi i j k / M) as one real inverse FFT of all channels (half the
     # work of a complex one): irfft weighs the bins j >= 1 twice
     spec = np.zeros((c.shape[0], M // 2 + 1), dtype=complex)
@@ -163,8 +167,8 @@ class SeaComponents:
         when the sea repeats on the grid (:func:`periodic_sum_on_grid`), else the sum."""
         step = check_number("step", step, "s", lower=0.0, lower_inclusive=False)
         n = check_integer("n", n, lower=1)
-        coef = (self.amplitude * np.exp(1j * self.phase))[None, :]
-        grid = periodic_sum_on_grid(coef, self.omega, self.period_s, t0, step, n)
+        grid = periodic_sum_on_grid(self.amplitude[None, :], self.phase, self.omega,
+                                    self.period_s, t0, step, n)
         return self.elevation(t0 + step * np.arange(n)) if grid is None else grid[:, 0]
 
     def select(self, keep: NDArray[np.bool_]) -> SeaComponents:
@@ -361,8 +365,7 @@ class PhasorSum(Excitation):
         """
         step = check_number("step", step, "s", lower=0.0, lower_inclusive=False)
         n = check_integer("n", n, lower=1)
-        coef = self._S * np.exp(1j * self._p)[None, :]
-        grid = periodic_sum_on_grid(coef, self._w, self._period, t0, step, n)
+        grid = periodic_sum_on_grid(self._S, self._p, self._w, self._period, t0, step, n)
         return self.values(t0 + step * np.arange(n)) if grid is None else grid
 
     def _sum(self, re, im, c, s):
