@@ -6,6 +6,7 @@ Run from the repository root::
     python benchmarks/bench_commands.py --runs 5 --only sweep-B3
     python benchmarks/bench_commands.py --quick          # sea-simulate of 300 s, not 3 h
     python benchmarks/bench_commands.py --json bench.json
+    python benchmarks/bench_commands.py --tree /path/to/baseline --no-kernel   # before
 
 Each command is started as a user types it (``python -m gimbalsym ...`` in a fresh
 process, a new ``--out`` directory per run so that nothing is resumed, warm caches: one
@@ -66,8 +67,8 @@ def commands(quick: bool) -> dict[str, tuple[list[str], Callable[[], float], flo
     }
 
 
-def _sea_kernel(duration: float) -> float:
-    """Wall seconds of the ``simulate_tabulated`` call inside the command's own run (the
+def _sea_kernel(duration: float) -> tuple[float, float]:
+    """(wall, CPU) seconds of the ``simulate_tabulated`` call inside the command's own run (the
     command's handler in this process, no files)."""
     import contextlib
     import io
@@ -76,12 +77,12 @@ def _sea_kernel(duration: float) -> float:
     from gimbalsym.simulation import sampled_rk4
 
     real = sampled_rk4.simulate_tabulated
-    spent: list[float] = []
+    spent: list[tuple[float, float]] = []
 
     def timed(*a, **k):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = real(*a, **k)
-        spent.append(time.perf_counter() - t0)
+        spent.append((time.perf_counter() - t0, time.process_time() - c0))
         return out
 
     sampled_rk4.simulate_tabulated = timed
@@ -93,7 +94,7 @@ def _sea_kernel(duration: float) -> float:
     return spent[-1]
 
 
-def _ship_kernel(model: str) -> float:
+def _ship_kernel(model: str) -> tuple[float, float]:
     from gimbalsym.simulation.ship_configs import CONFIGURATIONS, ONE_WAY, run_spec
     from gimbalsym.simulation.ship_runs import run_block
     from gimbalsym.simulation.ship_settings import ShipCampaignSettings, hydrodynamics
@@ -107,21 +108,24 @@ def _ship_kernel(model: str) -> float:
             run_block(run_spec(model, c), hydro, s, s.frequencies_hz, histories=False)
 
     grid()  # builds or loads the C
-    t0 = time.perf_counter()
-    grid()
-    return time.perf_counter() - t0
+    return _timed(grid)
 
 
-def _sweep_kernel() -> float:
+def _timed(fn: Callable[[], None]) -> tuple[float, float]:
+    """(wall, process CPU) seconds of ``fn()``."""
+    t0, c0 = time.perf_counter(), time.process_time()
+    fn()
+    return time.perf_counter() - t0, time.process_time() - c0
+
+
+def _sweep_kernel() -> tuple[float, float]:
     from gimbalsym.simulation import campaign as cp
 
     def once() -> None:
         cp.run_campaign("B3", "full_gimbal", progress=False)
 
     once()
-    t0 = time.perf_counter()
-    once()
-    return time.perf_counter() - t0
+    return _timed(once)
 
 
 def _run(argv: list[str], out: str, tree: Path) -> tuple[float, float, int]:
@@ -142,13 +146,14 @@ def _stats(values: list[float]) -> dict[str, float]:
     return {"min": min(values), "median": statistics.median(values), "max": max(values)}
 
 
-def _kernel_in_child(name: str, quick: bool) -> float:
+def _kernel_in_child(name: str, quick: bool) -> tuple[float, float]:
     """The kernel in a fresh process (the same import and cache state as the command)."""
     code = (f"import sys; sys.path.insert(0, {str(ROOT / 'benchmarks')!r}); "
             f"import bench_commands as b; print(b.commands({quick!r})[{name!r}][1]())")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True)
-    return float(out.stdout.strip().splitlines()[-1])
+    wall, cpu = out.stdout.strip().splitlines()[-1].strip("()").split(",")
+    return float(wall), float(cpu)
 
 
 def main() -> None:
@@ -181,6 +186,7 @@ def main() -> None:
                "exit_codes": codes}
         if simulated is not None:
             row["real_time_factor"] = simulated / statistics.median(walls)
+            row["real_time_factor_cpu"] = simulated / statistics.median(cpus)
         w, c = row["wall_s"], row["cpu_s"]
         print(f"{name}: {row['command']}  [{a.tree}]")
         print(f"  wall {w['median']:.2f} s (min {w['min']:.2f}, max {w['max']:.2f}), "
@@ -188,13 +194,15 @@ def main() -> None:
               f"exit {codes}" + (f"; real time x{row['real_time_factor']:.0f}"
                                  if simulated else ""))
         if not a.no_kernel:
-            kernel = _kernel_in_child(name, a.quick)
-            row |= {"kernel_wall_s": kernel,
-                    "command_over_kernel": statistics.median(walls) / kernel}
+            kernel, kcpu = _kernel_in_child(name, a.quick)
+            row |= {"kernel_wall_s": kernel, "kernel_cpu_s": kcpu,
+                    "command_over_kernel_wall": statistics.median(walls) / kernel,
+                    "command_over_kernel_cpu": statistics.median(cpus) / kcpu}
             if simulated is not None:
                 row["kernel_real_time_factor"] = simulated / kernel
-            print(f"  kernel {kernel:.2f} s wall; command / kernel "
-                  f"{row['command_over_kernel']:.2f}"
+            print(f"  kernel {kernel:.2f} s wall, {kcpu:.2f} s CPU; command / kernel "
+                  f"{row['command_over_kernel_wall']:.2f} wall, "
+                  f"{row['command_over_kernel_cpu']:.2f} CPU"
                   + (f" (kernel real time x{row['kernel_real_time_factor']:.0f})"
                      if simulated else ""))
         report[name] = row
