@@ -7,6 +7,7 @@ Run from the repository root::
     python benchmarks/bench_commands.py --quick          # sea-simulate of 300 s, not 3 h
     python benchmarks/bench_commands.py --json bench.json
     python benchmarks/bench_commands.py --tree /path/to/baseline --no-kernel   # before
+    python benchmarks/bench_commands.py --only --elevation-s 1200   # the synthesis only
 
 Each command is started as a user types it (``python -m gimbalsym ...`` in a fresh
 process, a new ``--out`` directory per run so that nothing is resumed, warm caches: one
@@ -128,6 +129,30 @@ def _sweep_kernel() -> tuple[float, float]:
     return _timed(once)
 
 
+def elevation_synthesis(duration: float) -> dict[str, float]:
+    """CPU seconds of the output elevation of a ``sea-simulate`` run of ``duration`` [s]
+    (``--hs-m 0.03 --tz-s 1``, 20 s transient, 0.02 s output step): the direct sum the
+    command used before against the inverse FFT it uses now, and their largest
+    difference relative to the largest elevation."""
+    import numpy as np
+
+    from gimbalsym.harvest.matrix import sea_state_density
+    from gimbalsym.harvest.timedomain import sea_of_cell
+
+    _, spec = sea_state_density(np.ones(1), 0.03, 1.0, period_kind="tz",
+                                spectrum="bretschneider")
+    sea = sea_of_cell(spec, duration, seed=0)
+    n = int(round((duration + 20.0) / 0.02)) + 1
+    c0 = time.process_time()
+    fft = sea.elevation_on_grid(0.0, 0.02, n)
+    c1 = time.process_time()
+    direct = sea.elevation(0.02 * np.arange(n))
+    c2 = time.process_time()
+    return {"components": int(sea.omega.size), "samples": n, "fft_cpu_s": c1 - c0,
+            "direct_cpu_s": c2 - c1, "ratio": (c2 - c1) / max(c1 - c0, 1e-9),
+            "max_rel_difference": float(np.max(np.abs(fft - direct)) / np.max(np.abs(direct)))}
+
+
 def _run(argv: list[str], out: str, tree: Path) -> tuple[float, float, int]:
     """(wall s, CPU s, exit code) of one ``python -m gimbalsym`` process of ``tree``."""
     cmd = [sys.executable, "-m", "gimbalsym", *argv, "--out", out, "--no-progress"]
@@ -160,16 +185,26 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--warmup", type=int, default=1)
-    ap.add_argument("--only", nargs="+", default=None, metavar="NAME")
+    ap.add_argument("--only", nargs="*", default=None, metavar="NAME",
+                    help="commands to time (none: only --elevation-s)")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--json", default=None)
     ap.add_argument("--tree", type=Path, default=ROOT,
                     help="source tree the commands run (a baseline checkout; default this "
                          "one); the kernels always run this tree")
     ap.add_argument("--no-kernel", action="store_true", help="time the commands only")
+    ap.add_argument("--elevation-s", type=float, default=None, metavar="T",
+                    help="also time the output elevation of a T-second run: direct sum "
+                         "(before) against the inverse FFT (now)")
     a = ap.parse_args()
+    if a.elevation_s is not None:
+        e = elevation_synthesis(a.elevation_s)
+        print(f"elevation of a {a.elevation_s:g} s run ({e['components']} components x "
+              f"{e['samples']} samples): direct sum {e['direct_cpu_s']:.2f} s CPU, inverse "
+              f"FFT {e['fft_cpu_s']:.3f} s ({e['ratio']:.0f}x), max difference "
+              f"{e['max_rel_difference']:.1e} of the largest elevation")
     table = commands(a.quick)
-    names = a.only or list(table)
+    names = list(table) if a.only is None else a.only
     report: dict[str, dict] = {}
     for name in names:
         argv, _, simulated = table[name]
