@@ -128,6 +128,10 @@ def plot_time_domain_matrix(ds: Any, *, path: str | None = None):
     return fig
 
 
+_ABOVE = {"loc": "lower right", "bbox_to_anchor": (1.0, 1.0), "ncol": 2, "fontsize": 7,
+          "frameon": False, "borderaxespad": 0.1}
+
+
 def plot_sea_run(ds: Any):
     """Elevation [m], ship motions [m, deg], pendulum angles [deg] and power [W] of one
     :func:`~gimbalsym.harvest.sea_run.sea_run` against time [s] (the transient shaded)."""
@@ -149,14 +153,14 @@ def plot_sea_run(ds: Any):
     for name in ("theta_p", "phi_p"):
         axes[2].plot(t, np.degrees(ds[name].values), lw=0.7, label=name)
     axes[2].set_ylabel("pendulum [deg]")
-    # a fixed corner: loc="best" scans every sample (minutes for a 3-hour run)
-    axes[2].legend(loc="upper right", fontsize=7)
+    # above the axes, not loc="best": that scans every sample (minutes for a 3-hour run)
+    axes[2].legend(**_ABOVE)
     for name in ("P_pto", "P_elec"):
         axes[3].plot(t, ds[name].values, lw=0.7,
                      label=f"{name} (mean {float(ds[f'mean_{name}']):.3g} W)")
     axes[3].set_ylabel("power [W]")
     axes[3].set_xlabel("time [s]")
-    axes[3].legend(loc="upper right", fontsize=7)
+    axes[3].legend(**_ABOVE)
     for a in axes:
         a.axvspan(t[0], float(ds.attrs["transient_s"]), color="0.9", zorder=0)
     fig.suptitle(f"{ds.attrs['model']}, heading {ds.attrs['heading_deg']:g} deg, "
