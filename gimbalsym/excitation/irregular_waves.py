@@ -50,6 +50,7 @@ from ..errors import InputError
 from ..validation import check_choice, check_integer, check_number
 from .base import Excitation, as_times
 from .channels import PIVOT_CHANNELS
+from .periodic_grid import periodic_sum_on_grid
 from .ship import THESIS_PIVOT, ShipMotionExcitation
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -57,7 +58,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..waves.spectra import WaveSpectrum
 
 __all__ = ["SPACINGS", "PhasorSum", "SeaComponents", "discretise_sea", "excitation_per_metre",
-           "excitation_table",
+           "excitation_table", "periodic_sum_on_grid",
            "irregular_ship_motion", "irregular_wave_forces", "variance_outside"]
 
 SPACINGS: tuple[str, str] = ("equal_spacing", "equal_energy")
@@ -109,6 +110,15 @@ class SeaComponents:
             arg = np.outer(tt[s:s + chunk], self.omega) + self.phase
             out[s:s + chunk] = np.cos(arg) @ self.amplitude
         return out
+
+    def elevation_on_grid(self, t0: float, step: float, n: int) -> NDArray[np.float64]:
+        """:meth:`elevation` at ``t0 + j step``, ``j = 0 .. n-1`` [m]: one inverse FFT
+        when the sea repeats on the grid (:func:`periodic_sum_on_grid`), else the sum."""
+        step = check_number("step", step, "s", lower=0.0, lower_inclusive=False)
+        n = check_integer("n", n, lower=1)
+        grid = periodic_sum_on_grid(self.amplitude[None, :], self.phase, self.omega,
+                                    self.period_s, t0, step, n)
+        return self.elevation(t0 + step * np.arange(n)) if grid is None else grid[:, 0]
 
     def select(self, keep: NDArray[np.bool_]) -> SeaComponents:
         """The components where ``keep`` is true."""
@@ -299,32 +309,13 @@ class PhasorSum(Excitation):
     def values_on_grid(self, t0: float, step: float, n: int) -> np.ndarray:
         """Channels at ``t0 + j step``, ``j = 0 .. n-1`` (``(n, channels)``).
 
-        One inverse FFT per channel when the sum repeats (equal-spacing seas: every
-        ``w_k`` a multiple of ``2 pi / period_s``) and ``period_s`` is a whole number ``N``
-        of steps (a grid longer than the period repeats it exactly), else :meth:`values`.
+        One inverse FFT per channel when the sum repeats (equal-spacing seas, see
+        :func:`periodic_sum_on_grid`), else :meth:`values`.
         """
         step = check_number("step", step, "s", lower=0.0, lower_inclusive=False)
         n = check_integer("n", n, lower=1)
-        ok = self._period is not None
-        if ok:
-            N = int(round(self._period / step))
-            base = 2.0 * math.pi / self._period  # the equal-spacing step domega
-            m = self._w / base
-            j = np.round(m).astype(np.int64)
-            ok = (N >= 1 and abs(N * step - self._period) < 1e-9 * self._period
-                  and bool(np.allclose(m, j, rtol=0.0, atol=1e-6)) and bool(np.all(j < N // 2)))
-        if not ok:
-            return self.values(t0 + step * np.arange(n))
-        coef = self._S * np.exp(1j * (self._p + self._w * t0))[None, :]
-        # Re sum_j c_j exp(2 pi i j k / N) as one real inverse FFT of all channels (half
-        # the work of a complex one): irfft weighs the bins j >= 1 twice
-        spec = np.zeros((len(self.channels), N // 2 + 1), dtype=complex)
-        for c in range(len(self.channels)):
-            np.add.at(spec[c], j, coef[c])
-        spec[:, 1:] *= 0.5
-        grid = np.fft.irfft(spec * N, n=N, axis=1)
-        idx = slice(0, n) if n <= N else np.arange(n) % N
-        return np.ascontiguousarray(grid[:, idx].T)
+        grid = periodic_sum_on_grid(self._S, self._p, self._w, self._period, t0, step, n)
+        return self.values(t0 + step * np.arange(n)) if grid is None else grid
 
     def _sum(self, re, im, c, s):
         return ca.vertcat(*[ca.dot(a, c) - ca.dot(b, s) for a, b in zip(re, im, strict=True)])
