@@ -113,3 +113,51 @@ def test_state_space_selection(fg):
     assert C[0, 1] == 1.0 and C[1, 3] == pytest.approx(-0.2)
     with pytest.raises(ValueError, match="unknown output"):
         lin.state_space(["nope"])
+
+
+# -- the mass-matrix guard is scale-free (issue 17 item 4.2) ------------------------------
+def _margin(M: np.ndarray) -> float:
+    import casadi as ca
+
+    from gimbalsym.numeric.model import mass_matrix_margin
+
+    S = ca.SX.sym("M", *M.shape)
+    return float(ca.Function("g", [S], [mass_matrix_margin(S)])(M))
+
+
+def test_mass_matrix_margin_is_unit_free():
+    """Rescaling a coordinate (kg against kg m^2, m against mm) leaves the margin alone;
+    a singular matrix has margin 0, a diagonal one 1."""
+    rng = np.random.default_rng(17)
+    A = rng.normal(size=(5, 5))
+    M = A @ A.T + 0.5 * np.eye(5)
+    s = np.diag([1e-3, 1.0, 30.0, 1e3, 2e-2])
+    assert _margin(s @ M @ s) == pytest.approx(_margin(M), rel=1e-9)
+    assert _margin(np.diag([1e4, 1e-4, 1.0])) == pytest.approx(1.0)
+    Ms = M.copy()
+    Ms[4] = Ms[3]
+    Ms[:, 4] = Ms[:, 3]
+    assert abs(_margin(Ms)) < 1e-12
+    lam = np.linalg.eigvalsh(np.diag(np.diag(M) ** -0.5) @ M @ np.diag(np.diag(M) ** -0.5))
+    assert lam[0] ** 5 <= _margin(M) < np.e * lam[0]
+
+
+def test_ship_full_gimbal_light_heave_added_mass_is_not_singular():
+    """a33 = 200 kg (Capytaine: 169.7 kg at 0.5 rad/s) is a well-conditioned mass matrix:
+    the old det(M) / max(M_ii)^n (kg beside kg m^2) refused it."""
+    m = gimbalsym.load_model("ship_full_gimbal")
+    lin = linearise(m, parameters={"a33": 200.0})
+    M = np.asarray(m.mass_matrix(lin.x0, lin.u0, lin.parameters))
+    d = np.diag(M) ** -0.5
+    assert np.linalg.cond(d[:, None] * M * d[None, :]) < 100.0
+    assert np.all(np.isfinite(lin.A))
+
+
+def test_spherical_pole_is_still_refused():
+    """The spherical pendulum's pole (azimuth undefined: a zero row of M) stays singular."""
+    from gimbalsym.errors import ModelEvaluationError
+
+    m = gimbalsym.load_model("driven_spherical_pendulum")
+    with pytest.raises(ModelEvaluationError, match="mass matrix is singular"):
+        m.check_state(np.zeros(4), np.zeros(m.n_u), None)
+    m.check_state([0.01, 0.0, 0.0, 0.0], np.zeros(m.n_u), None)

@@ -15,10 +15,33 @@ from ..errors import InputError, ModelEvaluationError
 from ..specs import ConstraintSpec, ParameterSpec, SignalSpec
 from ..validation import Collector, collect
 
-# Relative floor on det(M) / prod(diag(M)) below which the mass matrix counts as singular.
+# Floor on the scale-free mass-matrix margin (:func:`mass_matrix_margin`) below which the
+# mass matrix counts as singular.
 _SINGULAR_RTOL = 1e-10
 _SINGULARITY_ATOL = 1e-9
 _CONSTRAINT_ATOL = 1e-14
+
+
+def mass_matrix_margin(M: ca.SX) -> ca.SX:
+    """Scale-free singularity margin of a mass matrix: ``det(C)`` of the scaled matrix
+    ``C = D^-1/2 M D^-1/2``, ``D = diag(|M_ii|)``, i.e. ``det(M) / prod(|M_ii|)``.
+
+    Unchanged by the units of each coordinate (a ship's heave in kg beside its pitch in
+    kg m^2: scaling coordinate ``i`` by ``s_i`` scales ``det(M)`` and ``M_ii`` by
+    ``s_i^2``); 1 for a diagonal matrix, in ``(0, 1]`` for a positive definite one
+    (Hadamard), 0 for a singular one.  For ``n`` coordinates and the smallest eigenvalue
+    ``lambda_min`` of ``C`` (whose trace is ``n``): ``lambda_min^n <= det(C) < e
+    lambda_min``, so a margin above :data:`_SINGULAR_RTOL` keeps ``lambda_min`` of ``C``
+    above ``_SINGULAR_RTOL / e``.  The one place the mass-matrix guard is computed (the
+    models' ``singularity`` function, read by ``check_state``, the trajectories' trust
+    check and the linearisation).
+    """
+    n = M.shape[0]
+    diag = ca.vertcat(*[ca.fabs(M[i, i]) for i in range(n)])
+    scale = diag[0]
+    for i in range(1, n):
+        scale = scale * diag[i]
+    return ca.det(M) / ca.fmax(scale, 1e-300)
 
 
 @dataclass(frozen=True)
@@ -156,9 +179,7 @@ class NumericModel:
         xdot = ca.vertcat(x[n:], qdd)
         outs = ca.vertcat(*parts["outputs"]) if parts["outputs"] else ca.SX(0, 1)
         outs = ca.substitute(outs, qdd_s, qdd)
-        diag = ca.vertcat(*[ca.fabs(M[i, i]) for i in range(n)])
-        det_ratio = ca.det(M) / ca.fmax(ca.mmax(diag) ** n, 1e-300)
-        sing = ca.vertcat(det_ratio, *parts["singularities"])
+        sing = ca.vertcat(mass_matrix_margin(M), *parts["singularities"])
         cons = ca.vertcat(*parts["constraints"]) if parts["constraints"] else ca.SX(0, 1)
         xup, names = [x, u, p], ["x", "u", "p"]
         return {
@@ -381,7 +402,8 @@ class NumericModel:
         if not abs(margins[0]) > _SINGULAR_RTOL:
             raise ModelEvaluationError(
                 f"model {self.name!r}: mass matrix is singular at state "
-                f"{self._state_text(x)} (det ratio {margins[0]:.3g})"
+                f"{self._state_text(x)} (scaled determinant det(M) / prod(M_ii) = "
+                f"{margins[0]:.3g}, valid range ({_SINGULAR_RTOL:g}, 1])"
                 + (f"; {'; '.join(hits)}" if hits else "")
             )
         if hits:
