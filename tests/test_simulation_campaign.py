@@ -82,6 +82,20 @@ def test_simulate_cli_json(capsys):
     assert "theta_p: RMS" in capsys.readouterr().out
 
 
+def test_simulate_cli_cvodes_adams(capsys):
+    """``--multistep adams`` reaches CVODES (settings) and matches BDF on a smooth run."""
+    out = {}
+    for lmm in ("bdf", "adams"):
+        rc = main(["simulate", "--model", "driven_pendulum", "--freq-hz", "0.9", "--duration",
+                   "30", "--method", "cvodes", "--multistep", lmm, "--rtol", "1e-9",
+                   "--set", "tau_c_theta_p=0", "--set", "c_visc_theta_p=0.02", "--json"])
+        assert rc == 0
+        s = json.loads(capsys.readouterr().out)
+        assert s["settings"]["multistep"] == lmm
+        out[lmm] = s["steady_state"]["rms_theta_p_deg"]
+    assert out["adams"] == pytest.approx(out["bdf"], rel=1e-6)
+
+
 @pytest.mark.parametrize("argv, match", [
     (["simulate", "--model", "full_gimbal", "--freq-hz", "0"], "frequency_hz = 0 Hz"),
     (["simulate", "--model", "full_gimbal", "--freq-hz", "1", "--amplitude", "-1"],
@@ -91,6 +105,8 @@ def test_simulate_cli_json(capsys):
     (["simulate", "--model", "full_gimbal", "--freq-hz", "1", "--dt", "0.5"],
      r"dt = 0.5 s is too coarse"),
     (["simulate", "--model", "nope", "--freq-hz", "1"], r"unknown model 'nope'; valid models"),
+    (["simulate", "--model", "full_gimbal", "--freq-hz", "1", "--multistep", "adams"],
+     r"--multistep adams applies to --method cvodes, not --method rk4"),
     (["sweep", "--case", "C9", "--model", "full_gimbal"], "unknown case 'C9'"),
     (["sweep", "--case", "B3", "--model", "simple_pendulum"], "unknown model 'simple_pendulum'"),
     (["sweep", "--case", "B3", "--model", "driven_pendulum"], "driven_pendulum is 1-DOF"),

@@ -202,3 +202,39 @@ def test_sampled_excitation_plugs_in(full, method):
     a = simulate(S, h, duration=10.0, method=method)
     b = simulate(S, s, duration=10.0, method=method)
     assert np.max(np.abs(a.x[:, :2] - b.x[:, :2])) < 1e-4 * np.max(np.abs(a.x[:, :2]))
+
+
+# -- CVODES: Adams (non-stiff) or BDF (stiff) -----------------------------------------------
+def test_cvodes_adams_and_bdf_agree_on_a_smooth_model_and_reach_cvodes(driven, monkeypatch):
+    """A smooth (viscous, no Coulomb) pendulum: both multistep families give the linear
+    closed form, and the choice is the option CVODES is built with."""
+    import casadi as ca
+
+    from gimbalsym.simulation import cvodes as cv
+
+    seen, real = [], ca.integrator
+
+    def spy(name, plugin, dae, t0, grid, opts):
+        seen.append(opts["linear_multistep_method"])
+        return real(name, plugin, dae, t0, grid, opts)
+
+    monkeypatch.setattr(cv.ca, "integrator", spy)
+    pv = driven.parameters
+    c, x_o, f_hz = 0.01, 1e-4, 0.85
+    A = _linear_steady_state(pv["m_p"], pv["l_p"], pv["I_p"], c, x_o, f_hz)
+    exc = HarmonicExcitation(amplitude=x_o, frequency_hz=f_hz)
+    x0 = [A.imag, exc.omega * A.real]
+    runs = {}
+    for lmm in ("bdf", "adams"):
+        sim = simulate(System(driven), exc, duration=20.0, x0=x0, method="cvodes",
+                       multistep=lmm, rtol=1e-10, atol=1e-12,
+                       parameters={"c_visc_theta_p": c, "tau_c_theta_p": 0.0})
+        assert sim.settings["multistep"] == lmm and sim.trusted
+        exact = np.imag(A * np.exp(1j * exc.omega * sim.t))
+        assert np.max(np.abs(sim.x[:, 0] - exact)) / abs(A) < 2e-4
+        runs[lmm] = sim.x
+    assert seen == ["bdf", "adams"]
+    # both at rtol 1e-10 over 20 s (17 periods): agree to ~3e-7 of the largest state
+    assert np.max(np.abs(runs["adams"] - runs["bdf"])) < 1e-6 * np.max(np.abs(runs["bdf"]))
+    with pytest.raises(ValueError, match="multistep = 'rk4' is not valid"):
+        simulate(System(driven), exc, duration=1.0, method="cvodes", multistep="rk4")

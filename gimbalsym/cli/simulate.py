@@ -74,6 +74,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                              "(default theta_p)")
     parser.add_argument("--method", choices=("rk4", "cvodes"), default="rk4",
                         help="integrator (default rk4, converged default step)")
+    parser.add_argument("--multistep", choices=("bdf", "adams"), default=None,
+                        help="with --method cvodes: CVODES's multistep family, 'bdf' "
+                             "(stiff, default) or 'adams' (non-stiff Adams-Moulton)")
     opt.add_dt(parser, default=0.01)
     opt.add_substeps(parser)
     parser.add_argument("--rtol", type=float, default=1e-8,
@@ -216,6 +219,9 @@ def _check(args: argparse.Namespace) -> tuple[Any, Any, Any, Any, Any]:
                          f"[{STEADY_WINDOW:g}, inf) s")
     check_number("--duration-s", args.duration_s, "s", lower=STEADY_WINDOW)
     opt.check_substeps(args.substeps)
+    if args.multistep is not None and args.method != "cvodes":
+        raise ValueError(f"--multistep {args.multistep} applies to --method cvodes, not "
+                         f"--method {args.method}")
     if args.method == "cvodes":
         check_number("--rtol", args.rtol, lower=0.0, upper=0.1, lower_inclusive=False)
         check_number("--atol", args.atol, lower=0.0, upper=0.1, lower_inclusive=False)
@@ -250,7 +256,7 @@ def run(args: argparse.Namespace) -> int:
     sim = simulate(system, exc, duration=args.duration_s, parameters=params, x0=x0,
                    limits=opt.work_limits(args.allow_large_runs), method=args.method,
                    dt=args.dt_s, substeps=substeps, rtol=args.rtol, atol=args.atol,
-                   compiled=args.method == "rk4")
+                   compiled=args.method == "rk4", multistep=args.multistep or "bdf")
     _interrupt.check()
     ss = steady_state(sim)
     if args.pto and mode == "thesis":

@@ -1,4 +1,10 @@
-"""Adaptive integration with CVODES (BDF, Newton), output on a fixed grid."""
+"""Adaptive integration with CVODES, output on a fixed grid.
+
+Two linear multistep families (:data:`MULTISTEP`): ``"bdf"`` (backward differentiation,
+orders 1-5, stiff: the default, for the Coulomb friction's steep ``tanh``) and
+``"adams"`` (Adams-Moulton, orders 1-12, non-stiff: fewer right-hand sides on a smooth
+model).  Both use Newton iteration on the dense Jacobian.
+"""
 
 from __future__ import annotations
 
@@ -14,9 +20,13 @@ from .system import System
 from .trajectory import Simulation
 
 
+MULTISTEP = ("bdf", "adams")
+"""CVODES's linear multistep methods (``linear_multistep_method``)."""
+
+
 def _cvodes(system: System, excitation: Excitation, *, duration: float, p: np.ndarray,
-            x0, dt: float, rtol: float, atol: float, max_steps: int, chunk: float
-            ) -> Simulation:
+            x0, dt: float, rtol: float, atol: float, max_steps: int, chunk: float,
+            multistep: str = "bdf") -> Simulation:
     rhs_t = system.rhs_of_time(excitation)
     z = ca.SX.sym("z", system.n_z)
     tau = ca.SX.sym("t")
@@ -27,7 +37,8 @@ def _cvodes(system: System, excitation: Excitation, *, duration: float, p: np.nd
     n_steps = _n_steps(duration, dt)
     per_chunk = max(1, min(n_steps, round(chunk / dt)))
     grid = np.arange(1, per_chunk + 1) * dt
-    opts = {"reltol": rtol, "abstol": atol, "max_num_steps": int(max_steps)}
+    opts = {"reltol": rtol, "abstol": atol, "max_num_steps": int(max_steps),
+            "linear_multistep_method": multistep, "nonlinear_solver_iteration": "newton"}
     dae = {"x": z, "t": tau, "p": ca.vertcat(th, pp, t_off), "ode": ode}
     F = ca.integrator("F", "cvodes", dae, 0.0, grid, opts)
     zk = system.initial_state(x0)
@@ -66,6 +77,7 @@ def _cvodes(system: System, excitation: Excitation, *, duration: float, p: np.nd
     zz = np.concatenate(zs, axis=0)
     _raise_if_nonfinite(system, excitation, t, zz, p, "CVODES")
     return Simulation(system, excitation, t, zz, p, "cvodes",
-                      {"dt": dt, "rtol": rtol, "atol": atol, "max_steps": max_steps})
+                      {"dt": dt, "rtol": rtol, "atol": atol, "max_steps": max_steps,
+                       "multistep": multistep})
 
 

@@ -10,8 +10,8 @@ Fixed step
     steps.  Many runs (different excitations of one family and/or parameters) are
     evaluated by ``Function.map(n, "thread", n_threads)`` of the chunk.
 Adaptive
-    ``casadi.integrator("cvodes")`` (BDF, Newton) with user tolerances, output on the
-    same grid.
+    ``casadi.integrator("cvodes")`` (BDF or Adams, ``multistep``; Newton) with user
+    tolerances, output on the same grid.
 
 Coulomb friction ``tau_c tanh(qd / w)`` with the default width ``w = 1e-3 rad/s`` is
 stiff (``d(qdd)/d(qd) ~ tau_c / (w I) ~ 550 1/s``): the thesis's RK4 at 0.01 s is at its
@@ -37,7 +37,7 @@ from ..numeric.buffers import call_buffered  # noqa: F401 - part of this module'
 from ..numeric.simd import LANES as SIMD_LANES
 from ..validation import check_choice, check_integer
 from . import trust
-from .cvodes import _cvodes
+from .cvodes import MULTISTEP, _cvodes
 from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks, shared_entries
 from .steps import (  # noqa: F401 - part of this module's interface
     DEFAULT_FIXED_STEP,
@@ -355,6 +355,7 @@ def simulate(
     compiled: bool = False,
     check_accuracy: bool = True,
     limits: WorkLimits | None = None,
+    multistep: str = "bdf",
 ) -> Simulation:
     """Simulate one run.
 
@@ -388,6 +389,10 @@ def simulate(
     limits
         :class:`~.steps.WorkLimits` checked before any work (default
         :data:`~.steps.DEFAULT_LIMITS`).
+    multistep
+        ``"cvodes"`` only: ``"bdf"`` (stiff, default) or ``"adams"`` (non-stiff
+        Adams-Moulton; fewer steps on a smooth model, many more on a stiff one such as
+        the default Coulomb friction width).
 
     Returns
     -------
@@ -400,6 +405,7 @@ def simulate(
     duration = _positive("duration", duration, "s")
     dt = check_step(dt, excitation)
     method = check_choice("method", method, ("rk4", "cvodes"))
+    multistep = check_choice("multistep", multistep, MULTISTEP)
     lim = limits or DEFAULT_LIMITS
     if method == "rk4":
         return simulate_batch(system, [excitation], duration=duration, parameters=p, x0=x0,
@@ -411,7 +417,7 @@ def simulate(
     lim.check(n_steps=_n_steps(duration, dt), n_z=system.n_z, n_runs=1,
               n_signals=signal_rows(system))
     sim = _cvodes(system, excitation, duration=duration, p=p, x0=x0, dt=dt, rtol=rtol,
-                  atol=atol, max_steps=max_steps, chunk=10.0)
+                  atol=atol, max_steps=max_steps, chunk=10.0, multistep=multistep)
     return trust.assess(sim)
 
 
