@@ -193,8 +193,7 @@ def record(tmp_path_factory):
     (["--hs-m", "0.02", "--tz-s", "1", "--coulomb", "--set", "friction_width=0"],
      "friction_width = 0 rad/s is out of range for scheme 'rk4-coulomb'"),
     (["--hs-m", "0.02", "--tz-s", "1", "--dt-s", "0.05", "--substeps", "1"],
-     "beyond the stability limit of the radiation memory's pole at 72 rad/s; valid range "
-     "(0, 0.03868] s"),
+     "dt / substeps = 0.05 s is beyond the stability limit of the linearised dynamics"),
 ])
 def test_bad_input_is_one_line_exit_2(capsys, record, argv, match):
     argv = [a.replace("{rec}", record) for a in argv]

@@ -56,10 +56,27 @@ def test_estimate_bounds_the_true_error_of_a_converged_run(b3):
     sim = simulate(system, exc, duration=10.0, parameters=params)
     ref = simulate(system, exc, duration=10.0, parameters=params, method="cvodes",
                    rtol=1e-11, atol=1e-13)
-    true = trust.relative_difference(sim.x, ref.x)
+    # the true error of the same measures (RMS, average peaks, mean powers)
+    true = 15.0 / 16.0 * trust.measure_error(sim, ref, window=10.0)
     assert sim.trusted and sim.error_estimate < 1e-5
     # the estimate is the right size: within a factor 3 of the true error
     assert true / 3 < sim.error_estimate < 3 * true
+
+
+def test_default_run_is_trusted_and_its_estimate_bounds_the_reported_error(fg):
+    """`simulate --model full_gimbal --freq-hz 0.9 --base-angle-deg 45` exited 1 on a
+    pointwise estimate 6.4e-3 while its RMS is 2.3e-4 from CVODES: the estimate is of
+    what is reported, and bounds it."""
+    system, params = cp.case_system("A3", "full_gimbal")
+    exc = HarmonicExcitation(amplitude=0.01, frequency_hz=0.9, heading_deg=45.0)
+    sim = simulate(system, exc, duration=60.0, parameters=params, compiled=True)
+    ref = simulate(system, exc, duration=60.0, parameters=params, method="cvodes",
+                   rtol=1e-10, atol=1e-12)
+    assert sim.trusted, sim.reasons
+    true = 15.0 / 16.0 * trust.measure_error(sim, ref, window=30.0)
+    assert 2e-4 < true < sim.error_estimate < trust.ACCURACY_TOLERANCE
+    # the pointwise state difference is what overstated it
+    assert trust.relative_difference(sim.x, ref.x) > 3e-3
 
 
 def test_free_conservative_run_is_trusted(fg):

@@ -80,6 +80,14 @@ def _trusted(ds: Any) -> str:
                           for h in bad["heading"] if float(ds["diverged"].sel(
                               frequency=f, heading=h)) > 0)
         return f"diverged at {where} (non-finite state; see the dataset's 'diverged')"
+    from ..simulation.trust import ACCURACY_TOLERANCE
+
+    if "accuracy_estimate" in ds:  # sampled runs of a model without an energy audit
+        est = float(ds["accuracy_estimate"].fillna(0.0).max())
+        if not est <= ACCURACY_TOLERANCE:
+            return (f"estimated RK4 error {est:.3g} > {ACCURACY_TOLERANCE:g} (step doubling "
+                    "of the RMS and mean powers; no energy audit for this model): use more "
+                    "--substeps or a smaller --dt-s")
     closure = float(ds["energy_closure"].max()) if "energy_closure" in ds else 0.0
     if (ds.attrs.get("coupling") != "two-way"
             or not load_model(ds.attrs["catalogue"]).metadata.single_lagrangian):

@@ -230,7 +230,7 @@ def _frequency_block(system: System, params: dict[str, float], case: Case, model
     sims = simulate_batch(system, excs, duration=s.duration, parameters=p, dt=s.dt,
                           substeps=s.substeps, n_threads=s.n_threads,
                           accuracy_sample=s.accuracy_sample, nonfinite="flag",
-                          limits=limits)
+                          limits=limits, accuracy_window=s.window)
     with np.errstate(all="ignore"):  # a diverged run's measures are NaN (missing)
         measures = [steady_state(sim, window=s.window) for sim in sims]
         if case.pto and s.pto_mode == "thesis":

@@ -19,7 +19,6 @@ from .steps import _diagnosis, _n_steps, _raise_if_nonfinite, _state_text
 from .system import System
 from .trajectory import Simulation
 
-
 MULTISTEP = ("bdf", "adams")
 """CVODES's linear multistep methods (``linear_multistep_method``)."""
 

@@ -53,6 +53,8 @@ from .steps import (  # noqa: F401 - part of this module's interface
     check_substeps,
     signal_rows,
 )
+from .results import STEADY_WINDOW
+from .stability import check_rk4_step
 from .system import System
 from .trajectory import Simulation
 
@@ -213,6 +215,7 @@ def simulate_batch(
     accuracy_sample: int = 0,
     limits: WorkLimits | None = None,
     nonfinite: str = "raise",
+    accuracy_window: float = STEADY_WINDOW,
 ) -> list[Simulation]:
     """Fixed-step RK4 of many runs at once (no Python loop over time or runs).
 
@@ -263,8 +266,10 @@ def simulate_batch(
         singular states); ``False`` leaves them ``"unchecked"``.
     accuracy_sample
         Number of runs (the most vigorous: largest state magnitude) whose RK4 error is
-        estimated by step doubling (each costs a second run at twice the sub-steps);
-        their :attr:`~Simulation.error_estimate` is set and checked.
+        estimated by step doubling of their steady-state measures over the last
+        ``accuracy_window`` seconds (:func:`.trust.measure_error`; each costs a second
+        run at twice the sub-steps); their :attr:`~Simulation.error_estimate` is set
+        and checked.
     limits
         :class:`~.steps.WorkLimits` (default :data:`~.steps.DEFAULT_LIMITS`), checked
         before any work.
@@ -273,6 +278,9 @@ def simulate_batch(
         ``"flag"``: it is returned as ``"failed"`` with the same message as its reason
         (its state is NaN from the first non-finite sample on), and the other runs
         are kept (sweeps).
+    accuracy_window
+        Averaging window [s] of the measures whose error is estimated (default the
+        thesis's 30 s; the whole run when shorter).
 
     Raises
     ------
@@ -294,6 +302,7 @@ def simulate_batch(
               n_signals=signal_rows(system))
     P = _parameter_matrix(system, parameters, n_runs)
     z0 = system.initial_state(x0)
+    check_rk4_step(system, dt / substeps, P, z0)
     thetas = _thetas(excitations)
     folded = shared_entries(P) if fold_parameters else ()
     Z0 = np.tile(z0[:, None], (1, n_runs))
@@ -334,8 +343,8 @@ def simulate_batch(
     sample = {int(r) for r in np.argsort(vigour)[:accuracy_sample] if int(r) not in broken}
     return [trust.failed(s, broken[r]) if r in broken else
             trust.assess(s, error_estimate=_step_doubling_error(
-                s, n_threads=n_threads, fold_parameters=fold_parameters, limits=limits)
-                if r in sample else None)
+                s, accuracy_window, n_threads=n_threads, fold_parameters=fold_parameters,
+                limits=limits) if r in sample else None)
             for r, s in enumerate(sims)]
 
 
@@ -421,11 +430,11 @@ def simulate(
     return trust.assess(sim)
 
 
-def _step_doubling_error(sim, **run_options) -> float:
-    """Estimated max relative error of an RK4 run (re-run with twice the sub-steps)."""
+def _step_doubling_error(sim, window: float, **run_options) -> float:
+    """Estimated relative error of an RK4 run's measures (re-run at twice the sub-steps)."""
     st = sim.settings
     fine = simulate_batch(sim.system, [sim.excitation], duration=float(sim.t[-1] - sim.t[0]),
                           parameters=sim.p, x0=sim.x[0], dt=st["dt"],
                           substeps=2 * int(st["substeps"]), compiled=st.get("compiled", False),
                           assess=False, accuracy_sample=0, **run_options)[0]
-    return 16.0 / 15.0 * trust.relative_difference(sim.x, fine.x)
+    return trust.measure_error(sim, fine, window=window)

@@ -23,7 +23,8 @@ from ..validation import check_choice, check_integer
 from .coulomb_rk4 import SCHEMES, coulomb_joints, coulomb_substeps
 from .integrators import _parameter_matrix, _simd_kernel
 from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks
-from .steps import _n_steps, _positive, _raise_if_nonfinite, check_memory_step, check_step
+from .stability import check_rk4_step
+from .steps import _n_steps, _positive, _raise_if_nonfinite, check_step
 from .system import System
 from .trajectory import Simulation
 
@@ -156,8 +157,9 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
     ------
     InputError
         Bad settings, among them an RK4 step ``dt / substeps`` outside the stability
-        region for a pole of a Cummins model's radiation memory (the message names the
-        largest stable step).
+        region of the linearised dynamics (:func:`.stability.check_rk4_step`: PTO
+        damping, a Cummins model's radiation memory, ...; the message names the largest
+        stable step).
     IntegrationError
         A run that became non-finite (with its last finite state).
     """
@@ -175,9 +177,9 @@ def simulate_tabulated(system: System, excitations: Sequence[Excitation] | Excit
     scheme = check_choice("scheme", scheme, SCHEMES)
     n_steps = _n_steps(duration, dt)
     h = dt / substeps
-    check_memory_step(system, h)
     P = _parameter_matrix(system, parameters, len(excs))
     z0 = system.initial_state(x0)
+    check_rk4_step(system, h, P, z0)
     extra = 0
     if scheme == "rk4-coulomb":
         width = P[coulomb_joints(system).width]
@@ -279,12 +281,12 @@ def tabulated_states(system: System, excitations: Sequence[Excitation], *,
         system.check_excitation(e)
     dt = check_step(dt, excs)
     substeps = check_integer("substeps", substeps, lower=1)
-    check_memory_step(system, dt / substeps)
+    P = _parameter_matrix(system, parameters, len(excs))
+    z0 = system.initial_state(None)
+    check_rk4_step(system, dt / substeps, P, z0)
     kernel = _simd_kernel(system, None, dt, substeps, (), True)
     if kernel is None:
         return np.stack([s.z[k] for s in simulate_tabulated(system, excs, **kw)])
-    P = _parameter_matrix(system, parameters, len(excs))
-    z0 = system.initial_state(None)
     out = np.empty((len(excs), k.size, system.n_z))
     out[:, k == 0] = z0
     later = k[k > 0] - 1

@@ -140,7 +140,7 @@ def _audit_measures(sim: Any) -> dict[str, float]:
 
 
 UNITS = {"amp_z_s": "m", "amp_phi_s": "rad", "amp_theta_s": "rad", "tf_heave": "m/m",
-         "tf_roll": "-", "tf_pitch": "-", "energy_closure": "-"}
+         "tf_roll": "-", "tf_pitch": "-", "energy_closure": "-", "accuracy_estimate": "-"}
 
 
 def _unit(name: str) -> str:
@@ -160,12 +160,18 @@ def _unit(name: str) -> str:
     return ""
 
 
-def _simulate(system: System, excs: list[Any], P: np.ndarray, s: ShipCampaignSettings
-              ) -> list[Any]:
-    """One batched call; if a run diverges, every run alone (``None`` for the diverged)."""
+def _simulate(system: System, excs: list[Any], P: np.ndarray, s: ShipCampaignSettings,
+              audited: bool) -> list[Any]:
+    """One batched call; if a run diverges, every run alone (``None`` for the diverged).
+
+    A model without an energy theorem (``ship_gimbal_2dof``, the one-way runs: the audit
+    cannot judge the integration) has its most vigorous run of the block step-doubled
+    (:func:`.trust.measure_error`), an energy-consistent one is judged by its audit.
+    """
     from ..errors import IntegrationError
 
     kw = {"duration": s.duration, "dt": s.dt, "substeps": s.substeps,
+          "accuracy_sample": 0 if audited else 1, "accuracy_window": s.window,
           "n_threads": s.n_threads, "compiled": s.compiled, "vectorised": s.vectorised,
           # the configuration's parameters are folded (the hydrodynamic coefficients
           # of each frequency stay inputs): one ~1 s C build per block's shared set
@@ -191,7 +197,8 @@ def run_block(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
     pairs = [(f, h) for f in frequencies_hz for h in s.headings_deg]
     excs, params = _excitations(spec, hydro, s, pairs)
     P = np.array([system.parameter_vector(p) for p in params])
-    sims = _simulate(system, excs, P, s)
+    audited = not spec.one_way and system.model.metadata.single_lagrangian
+    sims = _simulate(system, excs, P, s, audited)
     rows = []
     for (f, h), sim in zip(pairs, sims, strict=True):
         if sim is None:  # diverged: NaN measures, flagged
@@ -202,6 +209,8 @@ def run_block(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
         mm |= _ship_measures(sim, spec, hydro, f, h, s)
         mm |= _power_measures(sim, spec, s)
         mm |= _audit_measures(sim)
+        est = sim.error_estimate
+        mm["accuracy_estimate"] = float(est) if est is not None else math.nan
         rows.append(mm | {"diverged": 0.0})
     keys = list(dict.fromkeys(k for r in rows for k in r))
     nf, nh = len(frequencies_hz), len(s.headings_deg)

@@ -60,31 +60,6 @@ def check_step(dt: float, excitation: Excitation | Sequence[Excitation]) -> floa
     return dt
 
 
-def _rk4_amplification(z: np.ndarray) -> np.ndarray:
-    return np.abs(1.0 + z + z**2 / 2.0 + z**3 / 6.0 + z**4 / 24.0)
-
-
-def check_memory_step(system: System, h: float) -> None:
-    """Refuse an RK4 step ``h`` [s] outside the stability region for a pole of the
-    system's radiation memory (a Cummins model; others pass): such a run grows without
-    bound, or - where refined substeps damp it now and then - runs on as nonsense."""
-    memory = getattr(system.model, "memory", None)
-    if memory is None or not getattr(memory, "order", 0):
-        return
-    poles = np.linalg.eigvals(memory.matrices()[0])
-    bad = _rk4_amplification(poles * h) > 1.0 + 1e-12
-    if not np.any(bad):
-        return
-    worst = poles[bad][np.argmax(np.abs(poles[bad]))]
-    lo, hi = 0.0, h  # the largest stable step for that pole, by bisection
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if _rk4_amplification(np.array([worst * mid]))[0] <= 1.0 else (lo, mid)
-    raise InputError(f"RK4 step dt / substeps = {h:g} s is beyond the stability limit of the "
-                     f"radiation memory's pole at {abs(worst):.4g} rad/s; valid range (0, "
-                     f"{lo:.4g}] s: raise substeps or lower dt")
-
-
 def _n_steps(duration: float, dt: float) -> int:
     n = round(duration / dt)
     if n < 1 or abs(n * dt - duration) > 1e-9 * max(1.0, duration):

@@ -39,7 +39,8 @@ class Simulation:
     reasons
         One line per failed check (energy audit, valid range, accuracy estimate).
     error_estimate
-        Estimated maximum relative error of the sampled state (RK4 step doubling), or
+        Estimated relative error of the run's steady-state measures (RMS, average
+        peaks, mean powers; RK4 step doubling, :func:`.trust.measure_error`), or
         ``None`` when not estimated.
     """
 

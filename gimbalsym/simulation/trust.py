@@ -11,12 +11,21 @@ A run is marked ``"failed"`` (:attr:`Simulation.status`, one line per reason in
 * its trajectory reaches a singular state of the model (the margins of
   ``NumericModel.check_state``: e.g. gimbal lock, a singular mass matrix);
 * the estimated error of a fixed-step RK4 run exceeds :data:`ACCURACY_TOLERANCE`.
-  The estimate is *step doubling*: the run is repeated with twice the sub-steps and the
-  difference, scaled by Richardson's ``16/15`` for a fourth-order method, is taken
-  relative to each state's largest magnitude (plus :data:`ACCURACY_ATOL`).  Near gimbal
-  lock (``x0 = [pi/2 - 1e-9, 0, 0, 5]``, 5 s) the default RK4 gives max
-  ``|phi_p|`` = 1.094 rad against 0.0147 rad under CVODES (rtol 1e-10): its estimate
-  is of order 70, far above the tolerance; converged Table 5.2 runs estimate ~1e-6.
+  The estimate is *step doubling* of what a run reports (:func:`measure_error`): the
+  run is repeated with twice the sub-steps and the steady-state measures of the
+  averaging window (:func:`~.results.steady_state`: the RMS of every coordinate and
+  rate, the average peaks, the mean PTO, electrical and friction powers) are compared,
+  the largest relative change scaled by Richardson's ``16/15`` for a fourth-order
+  method.  A pointwise state difference overstates the error of these measures by an
+  order of magnitude on a lightly damped or chaotic swing (a phase drift of the state
+  is no error of its RMS): the default ``full_gimbal`` run at 0.9 Hz, mu = 45 deg
+  estimates 6.4e-3 pointwise where its RMS differs from CVODES (rtol 1e-10) by 2.3e-4;
+  its measure estimate is 3.3e-4 (true RMS error 2.4e-4, mean friction power 8e-5).
+  Near gimbal lock (``x0 = [pi/2 - 1e-9, 0, 0, 5]``, 5 s) the default RK4 gives max
+  ``|phi_p|`` = 1.094 rad against 0.0147 rad under CVODES: its estimate is far above
+  the tolerance.  Not covered: the single largest sample ``peak_<q>`` (a maximum over
+  samples, not a smooth functional of the run) and ``mean_P_base`` over a finite
+  window (the losses plus ``Delta(T + V) / window``, a pointwise end-state term).
 """
 
 from __future__ import annotations
@@ -70,6 +79,35 @@ def singular_state(sim) -> str | None:
     return f"reaches a singular state at t = {sim.t[k]:.6g} s"
 
 
+def measure_error(sim, fine, *, window: float) -> float:
+    """``16/15`` x the largest relative change of the reported measures from ``sim`` to
+    ``fine`` (the same run at twice the sub-steps) over the last ``window`` seconds.
+
+    RMS and average peaks relative to their own size (plus :data:`ACCURACY_ATOL`), the
+    mean powers relative to the power the run moves (``max(|P_base|, |P_friction| +
+    |P_pto|)`` of ``fine``); NaN measures (a run that diverged) give ``inf``.
+    """
+    from .results import steady_state
+
+    span = float(sim.t[-1] - sim.t[0])
+    w = min(float(window), span)
+    with np.errstate(all="ignore"):
+        a, b = steady_state(sim, window=w), steady_state(fine, window=w)
+    flow = max(abs(b.get("mean_P_base", 0.0)),
+               abs(b.get("mean_P_friction", 0.0)) + abs(b.get("mean_P_pto", 0.0)), 1e-300)
+    worst = 0.0
+    for key, ref in b.items():
+        if key.startswith(("rms_", "avg_peak_")):
+            scale = abs(ref) + ACCURACY_ATOL
+        elif key.startswith(("mean_P_pto", "mean_P_elec", "mean_P_friction")):
+            scale = flow
+        else:
+            continue
+        d = abs(a[key] - ref) / scale
+        worst = max(worst, d if np.isfinite(d) else np.inf)
+    return 16.0 / 15.0 * worst
+
+
 def relative_difference(x: np.ndarray, ref: np.ndarray) -> float:
     """``max |x - ref| / (max |ref| + ACCURACY_ATOL)`` per state, maximised over states."""
     scale = np.max(np.abs(ref), axis=0) + ACCURACY_ATOL
@@ -98,7 +136,7 @@ def assess(sim, *, error_estimate: float | None = None):
             reasons.append(where)
     if error_estimate is not None and not error_estimate <= ACCURACY_TOLERANCE:
         reasons.append(f"estimated RK4 error {error_estimate:.3g} > {ACCURACY_TOLERANCE:g} "
-                       f"(step doubling); use more substeps or method='cvodes' (command line: "
+                       f"(step doubling of the RMS and mean powers); use more substeps or method='cvodes' (command line: "
                        "--substeps N, --method cvodes)")
     return sim.assessed("failed" if reasons else "ok", tuple(reasons), error_estimate)
 
