@@ -38,7 +38,9 @@ from ..numeric.simd import LANES as SIMD_LANES
 from ..validation import check_choice, check_integer
 from . import trust
 from .cvodes import MULTISTEP, _cvodes
+from .results import STEADY_WINDOW
 from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks, shared_entries
+from .stability import check_rk4_step
 from .steps import (  # noqa: F401 - part of this module's interface
     DEFAULT_FIXED_STEP,
     DEFAULT_LIMITS,
@@ -53,8 +55,6 @@ from .steps import (  # noqa: F401 - part of this module's interface
     check_substeps,
     signal_rows,
 )
-from .results import STEADY_WINDOW
-from .stability import check_rk4_step
 from .system import System
 from .trajectory import Simulation
 

@@ -136,8 +136,8 @@ def assess(sim, *, error_estimate: float | None = None):
             reasons.append(where)
     if error_estimate is not None and not error_estimate <= ACCURACY_TOLERANCE:
         reasons.append(f"estimated RK4 error {error_estimate:.3g} > {ACCURACY_TOLERANCE:g} "
-                       f"(step doubling of the RMS and mean powers); use more substeps or method='cvodes' (command line: "
-                       "--substeps N, --method cvodes)")
+                       "(step doubling of the RMS and mean powers); use more substeps or "
+                       "method='cvodes' (command line: --substeps N, --method cvodes)")
     return sim.assessed("failed" if reasons else "ok", tuple(reasons), error_estimate)
 
 
