@@ -56,7 +56,7 @@ def test_estimate_bounds_the_true_error_of_a_converged_run(b3):
     sim = simulate(system, exc, duration=10.0, parameters=params)
     ref = simulate(system, exc, duration=10.0, parameters=params, method="cvodes",
                    rtol=1e-11, atol=1e-13)
-    # the true error of the same measures (RMS, average peaks, mean powers)
+    # the true error of the same measures (RMS, mean powers)
     true = 15.0 / 16.0 * trust.measure_error(sim, ref, window=10.0)
     assert sim.trusted and sim.error_estimate < 1e-5
     # the estimate is the right size: within a factor 3 of the true error

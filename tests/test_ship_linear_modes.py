@@ -163,3 +163,55 @@ def test_bad_input(models, hydro):
         harvester_mass_sweep(models["ship_full_gimbal"], scale=[0.0])
     with pytest.raises(InputError, match="no known harvester parameters"):
         harvester_mass_sweep(models["ship_3dof"], scale=[1.0])
+
+
+# -- every mode listed, one labelling rule (issue 17 item 4.3) ------------------------------
+def test_show_lists_every_mode_of_ship_full_gimbal(capsys):
+    """`show ship_full_gimbal` listed 4 frequencies for 5 modes: the roll mode, labelled
+    phi_p by its largest entry, overwrote the pendulum's 0.8789 Hz."""
+    import json
+
+    from gimbalsym.cli import main
+
+    assert main(["show", "ship_full_gimbal", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    modes = doc["natural_frequencies_hz"]
+    assert len(modes) == 5
+    assert sorted(m["mode"] for m in modes) == sorted(("z_s", "phi_s", "theta_s", "theta_p",
+                                                       "phi_p"))
+    got = {m["mode"]: m["freq_hz"] for m in modes}
+    assert got["phi_p"] == pytest.approx(0.8789, abs=1e-4)
+
+
+@pytest.mark.parametrize("name", ["ship_full_gimbal", "ship_gimbal_2dof", "full_gimbal"])
+def test_one_labelling_rule_for_show_modes_and_ship_modes(models, name):
+    """The undamped frequencies (show), the damped linearisation's modes and the coupled
+    ship modes name the same modes alike (kinetic-energy share, numeric.modal)."""
+    from gimbalsym.numeric.modal import energy_fractions, natural_frequencies
+
+    m = models.get(name) or gimbalsym.load_model(name)
+    undamped = natural_frequencies(m)
+    lin = linearise(m)
+    md = lin.modes()
+    order = np.argsort(md.natural_frequencies_hz)
+    assert tuple(md.dominant[k] for k in order) == undamped.coordinates
+    # the rule itself: the coordinate of the largest kinetic-energy share
+    e = energy_fractions(lin.mass_matrix, np.asarray(md.mode_shapes))
+    assert md.dominant == tuple(lin.coordinates[int(np.argmax(e[:, k]))]
+                                for k in range(e.shape[1]))
+    if name.startswith("ship_"):
+        assert ship_modes(m).labels == undamped.coordinates
+
+
+def test_undamped_and_damped_frequencies_are_named_for_what_they_are(models):
+    """natural_frequencies: sqrt(eig(M^-1 K)) with damping off; Modes: |lambda| of the
+    damped system - with the ship's (non-proportional) radiation damping they differ."""
+    from gimbalsym.numeric.modal import natural_frequencies
+
+    m = models["ship_full_gimbal"]
+    lin = linearise(m)
+    K = lin.stiffness
+    w_und = np.sort(np.sqrt(np.linalg.eigvals(K).real)) / (2 * np.pi)
+    np.testing.assert_allclose(natural_frequencies(m).frequencies_hz, w_und, rtol=1e-9)
+    lam = np.sort(lin.modes().natural_frequencies_hz)
+    assert np.max(np.abs(lam - w_und) / w_und) > 1e-6  # damping moves |lambda|

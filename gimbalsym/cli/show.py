@@ -49,17 +49,18 @@ def _label_blocks(text: str, labels: list[str]) -> str:
     return _BLOCK.sub(lambda m: f"**{next(it, 'equation')}**\n\n$$\n{m.group(1)}\n$$", text)
 
 
-def _frequencies(model) -> dict[str, float] | str:
+def _frequencies(model) -> list[tuple[str, float]] | str:
+    """Every undamped mode ``(label, Hz)``, ascending (two modes may share a label)."""
     from ..numeric.modal import natural_frequencies
 
     try:
         fr = natural_frequencies(model)
     except ValueError as exc:
         return str(exc)
-    return {mode: float(hz) for mode, hz in zip(fr.coordinates, fr.frequencies_hz)}
+    return [(mode, float(hz)) for mode, hz in zip(fr.coordinates, fr.frequencies_hz)]
 
 
-def _json(model, text: str, labels: list[str], freqs: dict[str, float] | str | None
+def _json(model, text: str, labels: list[str], freqs: list[tuple[str, float]] | str | None
           ) -> dict[str, Any]:
     specs = model.parameter_specs
     return {
@@ -72,7 +73,8 @@ def _json(model, text: str, labels: list[str], freqs: dict[str, float] | str | N
                        for s in specs.values()],
         "equations_latex": [{"label": lab, "latex": b}
                             for lab, b in zip(labels, _BLOCK.findall(text))],
-        "natural_frequencies_hz": freqs if isinstance(freqs, dict) else None,
+        "natural_frequencies_hz": ([{"mode": m, "freq_hz": f} for m, f in freqs]
+                                   if isinstance(freqs, list) else None),
     }
 
 
@@ -98,7 +100,9 @@ def run(args) -> int:
     if isinstance(freqs, str):
         print(f"natural frequencies: not available ({freqs})")
     elif freqs:
-        print("## Small-angle natural frequencies (hanging equilibrium, default parameters)\n")
-        for mode, hz in freqs.items():
+        print("## Small-angle undamped natural frequencies (hanging equilibrium, default "
+              "parameters, damping and friction off; each mode named by the coordinate "
+              "with the largest share of its kinetic energy)\n")
+        for mode, hz in freqs:
             print(f"- {mode}: {hz:.5f} Hz")
     return 0

@@ -26,6 +26,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from ..numeric.modal import mode_labels
 from ..numeric.model import NumericModel
 
 # Parameter prefixes of the Coulomb friction torques.  Their smooth sign tanh(qd/w)
@@ -50,7 +51,13 @@ class Modes:
         Eigenvalues ``lambda`` [1/s], one per oscillatory mode (``Im >= 0``) or per real
         eigenvalue, ordered by ``|lambda|``.
     natural_frequencies_hz
-        Undamped natural frequencies ``|lambda| / (2 pi)`` [Hz].
+        ``|lambda| / (2 pi)`` of the damped system [Hz]: each mode's ``omega_n`` in
+        ``lambda = -zeta omega_n +- i omega_n sqrt(1 - zeta^2)``.  It is the undamped
+        natural frequency of ``K``, ``M`` without damping or with proportional damping
+        (one coordinate); with non-proportional damping (a ship's radiation damping, a
+        PTO on one axis) it differs from ``sqrt(eig(M^-1 K)) / (2 pi)``
+        (:func:`gimbalsym.numeric.modal.natural_frequencies`, undamped) at second order
+        in the damping.
     damped_frequencies_hz
         Damped frequencies ``Im(lambda) / (2 pi)`` [Hz] (0 for real eigenvalues).
     damping_ratios
@@ -60,7 +67,9 @@ class Modes:
     coordinates
         Names of the free coordinates (rows of ``mode_shapes``).
     dominant
-        Coordinate with the largest mode-shape entry, per mode.
+        Label per mode: the coordinate with the largest kinetic-energy share
+        (:func:`~gimbalsym.numeric.modal.mode_labels`; the largest mode-shape entry when
+        no mass matrix is given).
     """
 
     eigenvalues: np.ndarray
@@ -103,6 +112,9 @@ class LinearModel:
         Indices of the free coordinates in the model's coordinate list.
     residual
         ``xdot`` of the free states at the operating point (0 at an equilibrium).
+    mass_matrix
+        Mass matrix of the free coordinates at the operating point (SI; ``None`` when
+        not known), the kinetic-energy weight that labels the modes.
     """
 
     model_name: str
@@ -121,6 +133,7 @@ class LinearModel:
     held: tuple[str, ...] = ()
     free_index: tuple[int, ...] = field(default=())
     residual: np.ndarray = field(default_factory=lambda: _readonly(np.zeros(0)))
+    mass_matrix: np.ndarray | None = field(default=None)
 
     @property
     def n_q(self) -> int:
@@ -150,8 +163,10 @@ class LinearModel:
             raise ValueError(f"unknown output {name!r}; outputs are {self.outputs}") from None
 
     def modes(self) -> Modes:
-        """Eigenvalues, natural frequencies, damping ratios and mode shapes of ``A``."""
-        return modes(self.A, self.coordinates)
+        """Eigenvalues, modal frequencies, damping ratios and mode shapes of ``A``, each
+        mode labelled by its kinetic energy (:func:`~gimbalsym.numeric.modal.mode_labels`
+        with :attr:`mass_matrix`)."""
+        return modes(self.A, self.coordinates, mass_matrix=self.mass_matrix)
 
     def state_space(self, outputs: Sequence[str] | None = None
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -178,7 +193,8 @@ class LinearModel:
         return np.array(self.A), np.array(self.B), C, D
 
 
-def modes(A: np.ndarray, coordinates: Sequence[str]) -> Modes:
+def modes(A: np.ndarray, coordinates: Sequence[str],
+          mass_matrix: np.ndarray | None = None) -> Modes:
     """Modal decomposition of a first-order system matrix ``A`` with states ``[q, qd]``.
 
     Parameters
@@ -187,6 +203,9 @@ def modes(A: np.ndarray, coordinates: Sequence[str]) -> Modes:
         ``(2n, 2n)`` system matrix [1/s blocks].
     coordinates
         ``n`` coordinate names.
+    mass_matrix
+        ``(n, n)`` mass matrix [SI] weighting the labels (kinetic energy); ``None``:
+        the identity (largest mode-shape entry).
     """
     A = np.asarray(A, dtype=float)
     n = len(coordinates)
@@ -200,12 +219,11 @@ def modes(A: np.ndarray, coordinates: Sequence[str]) -> Modes:
     order = np.lexsort((lam.real, np.abs(lam)))
     lam, vec = lam[order], vec[:n, order]
     shapes = np.empty_like(vec)
-    dominant = []
     for k in range(vec.shape[1]):
         v = vec[:, k]
         i = int(np.argmax(np.abs(v)))
         shapes[:, k] = v / v[i] if abs(v[i]) > 0 else v
-        dominant.append(coordinates[i])
+    dominant = mode_labels(shapes, tuple(coordinates), mass_matrix)
     wn = np.abs(lam)
     with np.errstate(invalid="ignore", divide="ignore"):
         zeta = np.where(wn > 0, -lam.real / np.where(wn > 0, wn, 1.0), 0.0)
@@ -371,6 +389,8 @@ def linearise(
         held=tuple(h for h in model.coordinates if h in hold),
         free_index=free,
         residual=_readonly(residual),
+        mass_matrix=_readonly(np.asarray(model.mass_matrix(x, u, p), dtype=float)[
+            np.ix_(list(free), list(free))]),
     )
 
 

@@ -10,11 +10,15 @@ with the mode followed from one iterate to the next by its shape (modal assuranc
 criterion), until ``|f_k' - f_k| < tol_hz``.  Without hydrodynamic data the model's
 parameters (the Table 6.1-6.3 defaults) are used as they are.
 
-Each mode is labelled by the coordinate carrying most of its kinetic energy
-``Re(conj(v_i) (M_s v)_i)`` (``M_s`` the symmetric part of the mass matrix at rest) - a
-unit-consistent measure, unlike the largest mode-shape entry, which would call the roll
-mode of the full model a "phi_p" mode (the pendulum hangs nearly still in space while
-the ship rolls under it, so ``phi_p ~ 1.1 phi_s``).
+Each mode is labelled by the one rule of :func:`gimbalsym.numeric.modal.mode_labels`
+(also used by ``gimbalsym show`` and :meth:`LinearModel.modes`): the coordinate carrying
+most of its kinetic energy ``|Re(conj(v_i) (M_s v)_i)|`` (``M_s`` the symmetric part of
+the mass matrix at rest) - a unit-consistent measure, unlike the largest mode-shape
+entry, which would call the roll mode of the full model a "phi_p" mode (the pendulum
+hangs nearly still in space while the ship rolls under it, so ``phi_p ~ 1.1 phi_s``).
+The frequencies are ``|lambda| / 2 pi`` of the damped linearisation (radiation and
+viscous damping included): the modal ``omega_n`` of each eigenvalue, not the undamped
+``sqrt(eig(M^-1 K))`` (see :class:`~gimbalsym.linear.linearise.Modes`).
 """
 
 from __future__ import annotations
@@ -27,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConvergenceError, InputError
+from ..numeric.modal import energy_fractions
 from ..numeric.model import NumericModel
 from ..validation import check_choice, check_integer, check_number
 from .linearise import LinearModel, linearise
@@ -110,19 +115,6 @@ def ship_linearisation(model: NumericModel, *, configuration: str = "free",
     return linearise(model, parameters=dict(parameters or {}), hold=hold)
 
 
-def _mass_matrix(model: NumericModel, lin: LinearModel) -> np.ndarray:
-    p = lin.parameters
-    M = np.asarray(model.mass_matrix(np.asarray(lin.x0), np.asarray(lin.u0), p), dtype=float)
-    idx = list(lin.free_index)
-    M = M[np.ix_(idx, idx)]
-    return 0.5 * (M + M.T)
-
-
-def _energy_fractions(M: np.ndarray, shapes: np.ndarray) -> np.ndarray:
-    e = np.abs(np.real(np.conj(shapes) * (M @ shapes)))
-    return e / np.maximum(e.sum(axis=0, keepdims=True), 1e-300)
-
-
 def _mac(a: np.ndarray, b: np.ndarray) -> float:
     return float(abs(np.vdot(a, b)) ** 2 / (np.vdot(a, a).real * np.vdot(b, b).real))
 
@@ -140,9 +132,11 @@ class ShipModes:
     coordinates
         Free coordinates (rows of ``mode_shapes`` and ``energy_fractions``).
     labels
-        Per mode, the coordinate carrying most of its kinetic energy.
+        Per mode, the coordinate carrying most of its kinetic energy
+        (:func:`~gimbalsym.numeric.modal.mode_labels`).
     natural_frequencies_hz
-        Undamped natural frequencies ``|lambda| / 2 pi`` [Hz], ascending.
+        ``|lambda| / 2 pi`` of the damped linearisation [Hz] (each mode's ``omega_n``;
+        the undamped natural frequency only without damping), ascending.
     damped_frequencies_hz
         ``Im(lambda) / 2 pi`` [Hz].
     damping_ratios
@@ -200,8 +194,7 @@ class ShipModes:
 
 def _modal(model: NumericModel, lin: LinearModel):
     m = lin.modes()
-    M = _mass_matrix(model, lin)
-    return m, _energy_fractions(M, np.asarray(m.mode_shapes))
+    return m, energy_fractions(lin.mass_matrix, np.asarray(m.mode_shapes))
 
 
 def ship_modes(
@@ -272,7 +265,7 @@ def ship_modes(
     for k in range(n):
         shape = np.asarray(m0.mode_shapes[:, k])
         f = float(m0.natural_frequencies_hz[k])
-        label = m0.coordinates[int(np.argmax(e0[:, k]))]
+        label = m0.dominant[k]
         it = 0
         while True:
             it += 1
@@ -305,7 +298,8 @@ def _result(model, configuration, lin, mods, fracs, picks, f_used, its) -> ShipM
     z = np.array([m.damping_ratios[j] for m, j in zip(mods, picks, strict=True)])
     order = np.argsort(fn, kind="stable")
     coords = lin.coordinates
-    labels = tuple(coords[int(np.argmax(e[:, k]))] for k in order)
+    dominant = [m.dominant[j] for m, j in zip(mods, picks, strict=True)]
+    labels = tuple(dominant[k] for k in order)
     return ShipModes(
         model_name=model.name, configuration=configuration, coordinates=coords, labels=labels,
         natural_frequencies_hz=_readonly(fn[order]), damped_frequencies_hz=_readonly(fd[order]),

@@ -14,7 +14,7 @@ A run is marked ``"failed"`` (:attr:`Simulation.status`, one line per reason in
   The estimate is *step doubling* of what a run reports (:func:`measure_error`): the
   run is repeated with twice the sub-steps and the steady-state measures of the
   averaging window (:func:`~.results.steady_state`: the RMS of every coordinate and
-  rate, the average peaks, the mean PTO, electrical and friction powers) are compared,
+  rate, the mean PTO, electrical and friction powers) are compared,
   the largest relative change scaled by Richardson's ``16/15`` for a fourth-order
   method.  A pointwise state difference overstates the error of these measures by an
   order of magnitude on a lightly damped or chaotic swing (a phase drift of the state
@@ -23,9 +23,11 @@ A run is marked ``"failed"`` (:attr:`Simulation.status`, one line per reason in
   its measure estimate is 3.3e-4 (true RMS error 2.4e-4, mean friction power 8e-5).
   Near gimbal lock (``x0 = [pi/2 - 1e-9, 0, 0, 5]``, 5 s) the default RK4 gives max
   ``|phi_p|`` = 1.094 rad against 0.0147 rad under CVODES: its estimate is far above
-  the tolerance.  Not covered: the single largest sample ``peak_<q>`` (a maximum over
-  samples, not a smooth functional of the run) and ``mean_P_base`` over a finite
-  window (the losses plus ``Delta(T + V) / window``, a pointwise end-state term).
+  the tolerance.  Not covered: ``peak_<q>`` and ``avg_peak_<q>`` (extremal statistics,
+  not smooth functionals of the run: a zero crossing that appears or vanishes in a
+  small wiggle moves the average peak by 1e-3 where the run is converged to 1e-5 -
+  full_gimbal A1 at 1.0 Hz, mu = 30 deg, against CVODES) and ``mean_P_base`` over a
+  finite window (the losses plus ``Delta(T + V) / window``, a pointwise end-state term).
 """
 
 from __future__ import annotations
@@ -83,7 +85,7 @@ def measure_error(sim, fine, *, window: float) -> float:
     """``16/15`` x the largest relative change of the reported measures from ``sim`` to
     ``fine`` (the same run at twice the sub-steps) over the last ``window`` seconds.
 
-    RMS and average peaks relative to their own size (plus :data:`ACCURACY_ATOL`), the
+    RMS values relative to their own size (plus :data:`ACCURACY_ATOL`), the
     mean powers relative to the power the run moves (``max(|P_base|, |P_friction| +
     |P_pto|)`` of ``fine``); NaN measures (a run that diverged) give ``inf``.
     """
@@ -97,7 +99,7 @@ def measure_error(sim, fine, *, window: float) -> float:
                abs(b.get("mean_P_friction", 0.0)) + abs(b.get("mean_P_pto", 0.0)), 1e-300)
     worst = 0.0
     for key, ref in b.items():
-        if key.startswith(("rms_", "avg_peak_")):
+        if key.startswith("rms_"):
             scale = abs(ref) + ACCURACY_ATOL
         elif key.startswith(("mean_P_pto", "mean_P_elec", "mean_P_friction")):
             scale = flow
