@@ -194,6 +194,9 @@ def record(tmp_path_factory):
      "friction_width = 0 rad/s is out of range for scheme 'rk4-coulomb'"),
     (["--hs-m", "0.02", "--tz-s", "1", "--dt-s", "0.05", "--substeps", "1"],
      "dt / substeps = 0.05 s is beyond the stability limit of the linearised dynamics"),
+    # a PTO damping past RK4's limit at the default 0.02 s x 2: reported 1534 W, trusted
+    (["--hs-m", "0.03", "--tz-s", "1", "--duration-s", "20", "--transient-s", "5", "--set",
+      "c_pto_theta_p=28.5"], "in the theta_p_dot mode; stable up to 0.00999"),
 ])
 def test_bad_input_is_one_line_exit_2(capsys, record, argv, match):
     argv = [a.replace("{rec}", record) for a in argv]

@@ -86,6 +86,24 @@ def test_ship_simulate_diverged_run_exits_1(capsys):
     assert code == 1 and "diverged at 0.9 Hz/150 deg" in err
 
 
+def test_ship_gimbal_2dof_coarse_step_is_untrusted(capsys):
+    """No energy audit for the thesis model: at 0.08 s x 1 its P_pto was 34 % off (3.20
+    against 2.39 mW) with exit 0; the step-doubling estimate of its measures flags it,
+    and the default step stays trusted with the same power to 1e-3."""
+    argv = ["ship-simulate", "--model", "ship_gimbal_2dof", "--config", "pto", "--freq-hz",
+            "1.2", "--json", "--no-progress"]
+    code, out, err = run(capsys, *argv, "--dt-s", "0.08", "--substeps", "1")
+    assert code == 1 and "estimated RK4 error" in err and len(err.splitlines()) == 1, err
+    coarse = json.loads(out)
+    assert not coarse["trusted"] and coarse["measures"]["accuracy_estimate"] > 0.3
+    code, out, err = run(capsys, *argv)
+    assert code == 0, err
+    fine = json.loads(out)
+    assert fine["trusted"] and fine["measures"]["accuracy_estimate"] < 1e-4
+    ratio = coarse["measures"]["mean_P_pto_w"] / fine["measures"]["mean_P_pto_w"]
+    assert ratio > 1.3  # the coarse run really is that wrong
+
+
 def test_ship_sweep_writes_netcdf_and_plots_and_resumes(capsys, tmp_path):
     argv = ["ship-sweep", "--model", "ship_full_gimbal", "full_gimbal", "--config", "free",
             "pto_thesis", "--freq-hz", "0.8", "0.9", "--wave-heading-deg", "180", "150",
