@@ -52,7 +52,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "friction only, as the thesis) and the power (k_e N qd)^2/R_t (eqs 5.18-5.19) "
             "is computed from the speed afterwards. Models without pivot inputs move freely "
             "from --x0; the ship-coupled models (wave forces F3-F5) are for ship-simulate. "
-            "Exit 1 when the energy audit does not close or a measure is not finite."
+            "Exit 1 when the energy audit does not close, the step-doubling estimate of the "
+            "RMS and mean powers exceeds 1e-3 or a measure is not finite; exit 2 for a step "
+            "beyond RK4's stability limit."
         ),
     )
     opt.add_model(parser)
@@ -296,6 +298,7 @@ def run(args: argparse.Namespace) -> int:
             "x0": None if x0 is None else list(x0),
             "settings": dict(sim.settings), "parameters_set": opt.parse_set(args.set),
             "steady_state": measures_json(ss), "energy_audit": audit_json(a),
+            "accuracy_estimate": sim.error_estimate,
             "trusted": untrusted is None, "files": files})
     else:
         _print_text(system, exc, args, sim, ss, a, files, STEADY_WINDOW)
