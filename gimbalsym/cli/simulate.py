@@ -243,7 +243,7 @@ def run(args: argparse.Namespace) -> int:
     from ..simulation import simulate
     from ..simulation.audit import audit
     from ..simulation.campaign import thesis_power, thesis_power_factor
-    from ..simulation.integrators import DEFAULT_SUBSTEPS
+    from ..simulation.integrators import DEFAULT_REFINE, DEFAULT_SUBSTEPS
     from ..simulation.results import STEADY_WINDOW, save_csv, save_netcdf, steady_state
     from . import _interrupt
     from ._io import make_dir, print_json
@@ -258,7 +258,8 @@ def run(args: argparse.Namespace) -> int:
     sim = simulate(system, exc, duration=args.duration_s, parameters=params, x0=x0,
                    limits=opt.work_limits(args.allow_large_runs), method=args.method,
                    dt=args.dt_s, substeps=substeps, rtol=args.rtol, atol=args.atol,
-                   compiled=args.method == "rk4", multistep=args.multistep or "bdf")
+                   compiled=args.method == "rk4", multistep=args.multistep or "bdf",
+                   refine=DEFAULT_REFINE if args.substeps is None else 0)
     _interrupt.check()
     ss = steady_state(sim)
     if args.pto and mode == "thesis":

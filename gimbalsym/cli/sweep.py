@@ -100,6 +100,7 @@ def _settings(args: argparse.Namespace, cp) -> Any:
         kw["dt"] = args.dt_s
     if args.substeps is not None:
         kw["substeps"] = opt.check_substeps(args.substeps)
+        kw["refine"] = 0  # the step as chosen: a failing run is marked, not refined
     freqs = opt.check_values("--freq-hz", args.freq_hz, "Hz", lower=0.0,
                              lower_inclusive=False)
     angles = opt.check_angles("--base-angle-deg", args.base_angle_deg)

@@ -69,7 +69,13 @@ from .cases import (  # noqa: F401 - part of the campaign interface
     get_case,
 )
 from .executor import ExecutorSettings, Task, run_parts
-from .integrators import DEFAULT_SUBSTEPS, THESIS_STEP, check_step, simulate_batch
+from .integrators import (
+    DEFAULT_REFINE,
+    DEFAULT_SUBSTEPS,
+    THESIS_STEP,
+    check_step,
+    simulate_batch,
+)
 from .results import STEADY_WINDOW, save_netcdf, steady_state
 from .steps import WorkLimits, check_substeps
 from .store import PartStore, output_lock, record_key, remove_stale_temporaries
@@ -122,7 +128,14 @@ class CampaignSettings:
         :data:`PTO_MODES`.
     accuracy_sample
         Runs per frequency (the most vigorous) whose RK4 error is estimated by step
-        doubling (:mod:`.trust`); ``0`` skips the estimate.
+        doubling (:mod:`.trust`; one batched run of them at twice the sub-steps);
+        ``None`` (default): every run - a run near a bifurcation can be far off while the
+        most vigorous one is converged (gimbal_2dof A3 at 0.9 Hz: mu = 45 deg 1.2 % off
+        at the default step, the most vigorous run 7e-6); ``0`` skips the estimate.
+    refine
+        Doublings of ``substeps`` allowed at a frequency whose sampled estimate fails
+        (the whole frequency re-run, its sampled runs reported at the finer step;
+        :func:`~.integrators.simulate_batch`); ``0`` keeps the step as given.
     """
 
     frequencies_hz: tuple[float, ...] = field(default=FREQUENCIES_HZ, kw_only=True)
@@ -134,7 +147,8 @@ class CampaignSettings:
     window: float = field(default=STEADY_WINDOW, kw_only=True)
     n_threads: int = field(default=2, kw_only=True)
     pto_mode: str = field(default="connected", kw_only=True)
-    accuracy_sample: int = field(default=1, kw_only=True)
+    accuracy_sample: int | None = field(default=None, kw_only=True)
+    refine: int = field(default=DEFAULT_REFINE, kw_only=True)
 
     def __post_init__(self) -> None:
         with collect() as v:  # every problem at once, in the validator's format
@@ -150,8 +164,9 @@ class CampaignSettings:
             dur = v.number("duration", self.duration, "s", lower=0.0, lower_inclusive=False)
             v.number("dt", self.dt, "s", lower=0.0, lower_inclusive=False)
             v.integer("n_threads", self.n_threads, lower=1)
-            v.integer("accuracy_sample", self.accuracy_sample, lower=0,
-                      upper=max(len(heads), 1))
+            sample = len(heads) if self.accuracy_sample is None else v.integer(
+                "accuracy_sample", self.accuracy_sample, lower=0, upper=max(len(heads), 1))
+            v.integer("refine", self.refine, lower=0, upper=10)
             for check, value in ((check_pto_mode, self.pto_mode),
                                  (check_substeps, self.substeps)):
                 try:
@@ -169,6 +184,7 @@ class CampaignSettings:
         object.__setattr__(self, "window", win)
         object.__setattr__(self, "dt", float(self.dt))
         object.__setattr__(self, "substeps", int(self.substeps))
+        object.__setattr__(self, "accuracy_sample", int(sample))
         object.__setattr__(self, "n_threads", int(self.n_threads))
 
     def as_dict(self) -> dict[str, Any]:
@@ -199,7 +215,7 @@ class CampaignSettings:
         return record_key(self.record(case, model, parameters, model_hash=model_hash))
 
 
-PART_FORMAT = 2
+PART_FORMAT = 3
 """Layout version of sweep parts (part of the resume key)."""
 
 PLOT_SUFFIXES: tuple[str, ...] = ("_rms.png", "_power.png", "_history.png")
@@ -230,7 +246,7 @@ def _frequency_block(system: System, params: dict[str, float], case: Case, model
     sims = simulate_batch(system, excs, duration=s.duration, parameters=p, dt=s.dt,
                           substeps=s.substeps, n_threads=s.n_threads,
                           accuracy_sample=s.accuracy_sample, nonfinite="flag",
-                          limits=limits, accuracy_window=s.window)
+                          limits=limits, accuracy_window=s.window, refine=s.refine)
     with np.errstate(all="ignore"):  # a diverged run's measures are NaN (missing)
         measures = [steady_state(sim, window=s.window) for sim in sims]
         if case.pto and s.pto_mode == "thesis":
@@ -251,6 +267,9 @@ def _frequency_block(system: System, params: dict[str, float], case: Case, model
     data["failure"] = (("heading",), np.array(["; ".join(sim.reasons) for sim in sims],
                                               dtype=object),
                        {"long_name": "why the run cannot be trusted (empty if trusted)"})
+    data["substeps_used"] = ((), int(min(sim.settings["substeps"] for sim in sims)), {
+        "units": "-", "long_name": "RK4 sub-steps per output step of this frequency's runs "
+        "(above the setting where the step adapted; the sampled runs at twice that)"})
     est = [sim.error_estimate for sim in sims if sim.error_estimate is not None]
     data["accuracy_estimate"] = ((), float(max(est)) if est else 0.0, {
         "units": "-", "long_name": f"largest RK4 step-doubling error estimate of the "

@@ -58,6 +58,11 @@ from .steps import (  # noqa: F401 - part of this module's interface
 from .system import System
 from .trajectory import Simulation
 
+DEFAULT_REFINE = 3
+"""Doublings of the sub-steps the commands allow at their default step when a run's
+estimate fails (up to 8x: gimbal_2dof A3 at 0.9 Hz, mu = 45 deg, is 1.2 % off at the
+default 0.001 s and converged only at 0.000125 s)."""
+
 # -- fixed-step RK4 -----------------------------------------------------------------------
 _RUN_CACHE: dict[tuple, tuple] = {}
 _MAP_CACHE: dict[tuple, ca.Function] = {}
@@ -216,6 +221,8 @@ def simulate_batch(
     limits: WorkLimits | None = None,
     nonfinite: str = "raise",
     accuracy_window: float = STEADY_WINDOW,
+    refine: int = 0,
+    report_fine: bool = False,
 ) -> list[Simulation]:
     """Fixed-step RK4 of many runs at once (no Python loop over time or runs).
 
@@ -281,6 +288,15 @@ def simulate_batch(
     accuracy_window
         Averaging window [s] of the measures whose error is estimated (default the
         thesis's 30 s; the whole run when shorter).
+    refine
+        Doublings of ``substeps`` allowed when a sampled run's estimate exceeds
+        :data:`.trust.ACCURACY_TOLERANCE` (the step adapts): the whole batch is run again
+        at twice the sub-steps, its sampled runs reported from their step-doubling run
+        (``report_fine``), until every estimate passes or ``refine`` doublings are
+        spent.  ``0`` (default): the step is as given and a failing run is marked.
+    report_fine
+        Report each sampled run from its step-doubling run (twice the sub-steps; the
+        estimate, the difference of the two, bounds that finer run conservatively).
 
     Raises
     ------
@@ -341,11 +357,22 @@ def simulate_batch(
     vigour = [-float(np.max(np.abs(s.x))) if r not in broken else math.inf
               for r, s in enumerate(sims)]
     sample = {int(r) for r in np.argsort(vigour)[:accuracy_sample] if int(r) not in broken}
-    return [trust.failed(s, broken[r]) if r in broken else
-            trust.assess(s, error_estimate=_step_doubling_error(
-                s, accuracy_window, n_threads=n_threads, fold_parameters=fold_parameters,
-                limits=limits) if r in sample else None)
-            for r, s in enumerate(sims)]
+    fines = _step_doubling_errors(sims, sorted(sample), accuracy_window, n_threads=n_threads,
+                                  fold_parameters=fold_parameters, limits=limits,
+                                  vectorised=vectorised, vector_math=vector_math)
+    out = [trust.failed(s, broken[r]) if r in broken else
+           trust.assess(fines[r][1] if report_fine else s, error_estimate=fines[r][0])
+           if r in fines else trust.assess(s)
+           for r, s in enumerate(sims)]
+    inaccurate = any(not fines[r][0] <= trust.ACCURACY_TOLERANCE for r in fines)
+    if inaccurate and int(refine) > 0 and 2 * substeps <= lim.max_substeps:
+        return simulate_batch(
+            system, excitations, duration=duration, parameters=P.T, x0=x0, dt=dt,
+            substeps=2 * substeps, n_threads=n_threads, compiled=compiled,
+            vectorised=vectorised, vector_math=vector_math, fold_parameters=fold_parameters,
+            assess=True, accuracy_sample=accuracy_sample, limits=limits, nonfinite=nonfinite,
+            accuracy_window=accuracy_window, refine=int(refine) - 1, report_fine=True)
+    return out
 
 
 def simulate(
@@ -365,6 +392,7 @@ def simulate(
     check_accuracy: bool = True,
     limits: WorkLimits | None = None,
     multistep: str = "bdf",
+    refine: int = 0,
 ) -> Simulation:
     """Simulate one run.
 
@@ -398,6 +426,11 @@ def simulate(
     limits
         :class:`~.steps.WorkLimits` checked before any work (default
         :data:`~.steps.DEFAULT_LIMITS`).
+    refine
+        RK4 with ``check_accuracy``: doublings of ``substeps`` allowed when the
+        estimate fails (:func:`simulate_batch`; the run is then reported at the finer
+        step, ``sim.settings["substeps"]``).  The command line's ``simulate`` uses
+        :data:`DEFAULT_REFINE` when ``--substeps`` is not given.
     multistep
         ``"cvodes"`` only: ``"bdf"`` (stiff, default) or ``"adams"`` (non-stiff
         Adams-Moulton; fewer steps on a smooth model, many more on a stiff one such as
@@ -419,7 +452,8 @@ def simulate(
     if method == "rk4":
         return simulate_batch(system, [excitation], duration=duration, parameters=p, x0=x0,
                               dt=dt, substeps=substeps, compiled=compiled, limits=limits,
-                              accuracy_sample=1 if check_accuracy else 0)[0]
+                              accuracy_sample=1 if check_accuracy else 0,
+                              refine=refine if check_accuracy else 0)[0]
     rtol = _positive("rtol", rtol, "-")
     atol = _positive("atol", atol, "-")
     max_steps = check_integer("max_steps", max_steps, lower=1)
@@ -430,11 +464,19 @@ def simulate(
     return trust.assess(sim)
 
 
-def _step_doubling_error(sim, window: float, **run_options) -> float:
-    """Estimated relative error of an RK4 run's measures (re-run at twice the sub-steps)."""
-    st = sim.settings
-    fine = simulate_batch(sim.system, [sim.excitation], duration=float(sim.t[-1] - sim.t[0]),
-                          parameters=sim.p, x0=sim.x[0], dt=st["dt"],
-                          substeps=2 * int(st["substeps"]), compiled=st.get("compiled", False),
-                          assess=False, accuracy_sample=0, **run_options)[0]
-    return trust.measure_error(sim, fine, window=window)
+def _step_doubling_errors(sims: list[Simulation], runs: list[int], window: float,
+                          **run_options) -> dict[int, tuple[float, Simulation]]:
+    """Per run ``r`` of ``runs``: the estimated relative error of its measures and the
+    run at twice the sub-steps it was estimated with (one batched call for all)."""
+    if not runs:
+        return {}
+    first = sims[runs[0]]
+    st = first.settings
+    fine = simulate_batch(first.system, [sims[r].excitation for r in runs],
+                          duration=float(first.t[-1] - first.t[0]),
+                          parameters=np.stack([sims[r].p for r in runs]), x0=first.x[0],
+                          dt=st["dt"], substeps=2 * int(st["substeps"]),
+                          compiled=st.get("compiled", False), assess=False,
+                          accuracy_sample=0, nonfinite="flag", **run_options)
+    return {r: (trust.measure_error(sims[r], f, window=window), f)
+            for r, f in zip(runs, fine, strict=True)}
