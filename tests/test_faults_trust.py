@@ -170,3 +170,23 @@ def test_zero_amplitude_at_an_absurd_frequency_is_refused(fg):
     with pytest.raises(InputError, match=r"^dt = 0.01 s is too coarse for excitation "
                                          r"frequency 100000 Hz; valid range \(0, 1e-06\] s"):
         simulate(fg, exc, duration=1.0)
+
+
+def test_the_step_adapts_where_the_default_is_not_converged():
+    """gimbal_2dof A3 at 0.9 Hz, mu = 45 deg: 1.2 % RMS error at the default 0.001 s
+    (estimate 1.8e-2, exit 1); the command's default step adapts (doubling the
+    sub-steps while the estimate fails) and the reported run is within the tolerance of
+    CVODES; an explicit --substeps keeps its step and is marked."""
+    system, params = cp.case_system("A3", "gimbal_2dof")
+    exc = HarmonicExcitation(amplitude=0.01, frequency_hz=0.9, heading_deg=45.0)
+    fixed = simulate(system, exc, duration=60.0, parameters=params, compiled=True)
+    assert not fixed.trusted and fixed.error_estimate > 1e-2
+    sim = simulate(system, exc, duration=60.0, parameters=params, compiled=True, refine=3)
+    assert sim.trusted and sim.settings["substeps"] > 10
+    ref = simulate(system, exc, duration=60.0, parameters=params, method="cvodes",
+                   rtol=1e-10, atol=1e-12)
+    true = 15.0 / 16.0 * trust.measure_error(sim, ref, window=30.0)
+    assert true < trust.ACCURACY_TOLERANCE
+    assert 15.0 / 16.0 * trust.measure_error(fixed, ref, window=30.0) > 1e-2
+    # the sweep estimates every heading (the most vigorous run there was converged)
+    assert cp.CampaignSettings().accuracy_sample == len(cp.CampaignSettings().headings_deg)

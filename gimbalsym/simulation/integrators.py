@@ -63,6 +63,9 @@ DEFAULT_REFINE = 3
 estimate fails (up to 8x: gimbal_2dof A3 at 0.9 Hz, mu = 45 deg, is 1.2 % off at the
 default 0.001 s and converged only at 0.000125 s)."""
 
+REFINED_SAFETY = 2.0
+"""Safety factor on the tolerance of a run once its step had to be refined."""
+
 # -- fixed-step RK4 -----------------------------------------------------------------------
 _RUN_CACHE: dict[tuple, tuple] = {}
 _MAP_CACHE: dict[tuple, ca.Function] = {}
@@ -292,7 +295,8 @@ def simulate_batch(
         Doublings of ``substeps`` allowed when a sampled run's estimate exceeds
         :data:`.trust.ACCURACY_TOLERANCE` (the step adapts): the whole batch is run again
         at twice the sub-steps, its sampled runs reported from their step-doubling run
-        (``report_fine``), until every estimate passes or ``refine`` doublings are
+        (``report_fine``), until every estimate passes (after the first doubling:
+        half the tolerance, :data:`REFINED_SAFETY`) or ``refine`` doublings are
         spent.  ``0`` (default): the step is as given and a failing run is marked.
     report_fine
         Report each sampled run from its step-doubling run (twice the sub-steps; the
@@ -364,7 +368,11 @@ def simulate_batch(
            trust.assess(fines[r][1] if report_fine else s, error_estimate=fines[r][0])
            if r in fines else trust.assess(s)
            for r, s in enumerate(sims)]
-    inaccurate = any(not fines[r][0] <= trust.ACCURACY_TOLERANCE for r in fines)
+    # a run that needed a finer step has shown it is not in RK4's asymptotic range
+    # (gimbal_2dof A3, 0.9 Hz, mu = 45 deg: 20 vs 40 sub-steps differ by 6.7e-4, the
+    # 40-step run is 1.1e-3 from CVODES): refined levels refine on at half the tolerance
+    bar = trust.ACCURACY_TOLERANCE / (REFINED_SAFETY if report_fine else 1.0)
+    inaccurate = any(not fines[r][0] <= bar for r in fines)
     if inaccurate and int(refine) > 0 and 2 * substeps <= lim.max_substeps:
         return simulate_batch(
             system, excitations, duration=duration, parameters=P.T, x0=x0, dt=dt,
