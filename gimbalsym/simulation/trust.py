@@ -45,6 +45,15 @@ ACCURACY_TOLERANCE = 1e-3
 ACCURACY_ATOL = 1e-6
 """Absolute floor [rad, rad/s] of the accuracy scale (states that stay ~0)."""
 
+RMS_FLOOR = 0.1
+"""Relative floor of an RMS's accuracy scale: this fraction of the largest RMS of the
+run's coordinates (for a coordinate) or rates (for a rate) of the same unit (m or rad).
+Every RMS is thus accurate to ``ACCURACY_TOLERANCE`` of itself or ``ACCURACY_TOLERANCE x
+RMS_FLOOR`` (1e-4) of the run's largest motion of its unit, whichever is larger: the
+ship's roll and the pendulum's phi_p in head seas, zero by symmetry, grow from round-off
+to ~1e-5 rad at one step and not at another (ship_gimbal_2dof pto_thesis at 0.9 Hz,
+theta_p swinging 62 deg) - no error of what the run reports."""
+
 
 def energy_closure(sim) -> float:
     """``|residual|`` of the energy audit over a scale that exists for every run."""
@@ -81,11 +90,17 @@ def singular_state(sim) -> str | None:
     return f"reaches a singular state at t = {sim.t[k]:.6g} s"
 
 
+def _unit(coordinate: str) -> str:
+    """``"m"`` for a translation coordinate (the ship's heave ``z_s``), else ``"rad"``."""
+    return "m" if coordinate in ("z_s", "x_s", "y_s") else "rad"
+
+
 def measure_error(sim, fine, *, window: float) -> float:
     """``16/15`` x the largest relative change of the reported measures from ``sim`` to
     ``fine`` (the same run at twice the sub-steps) over the last ``window`` seconds.
 
-    RMS values relative to their own size (plus :data:`ACCURACY_ATOL`), the
+    RMS values relative to their own size (plus :data:`ACCURACY_ATOL` or, when larger,
+    :data:`RMS_FLOOR` of the largest coordinate's or rate's RMS of the same unit), the
     mean powers relative to the power the run moves (``max(|P_base|, |P_friction| +
     |P_pto|)`` of ``fine``); NaN measures (a run that diverged) give ``inf``.
     """
@@ -97,10 +112,16 @@ def measure_error(sim, fine, *, window: float) -> float:
         a, b = steady_state(sim, window=w), steady_state(fine, window=w)
     flow = max(abs(b.get("mean_P_base", 0.0)),
                abs(b.get("mean_P_friction", 0.0)) + abs(b.get("mean_P_pto", 0.0)), 1e-300)
+    floor: dict[tuple[str, bool], float] = {}
+    for c in sim.system.model.coordinates:
+        for rate in (False, True):
+            k = (_unit(c), rate)
+            floor[k] = max(floor.get(k, 0.0), RMS_FLOOR * abs(b[f"rms_{c}{'_dot' * rate}"]))
     worst = 0.0
     for key, ref in b.items():
         if key.startswith("rms_"):
-            scale = abs(ref) + ACCURACY_ATOL
+            c = key[4:-4] if key.endswith("_dot") else key[4:]
+            scale = abs(ref) + max(ACCURACY_ATOL, floor[(_unit(c), key.endswith("_dot"))])
         elif key.startswith(("mean_P_pto", "mean_P_elec", "mean_P_friction")):
             scale = flow
         else:
