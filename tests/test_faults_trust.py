@@ -102,7 +102,8 @@ def test_sweep_flags_failed_runs_and_summarises(tmp_path):
     assert ds.attrs["n_untrusted"] == 3
     assert ds.attrs["trust_summary"].startswith("3 of 3 runs NOT trusted")
     why = [str(v) for v in ds["failure"].values[0]]
-    assert "energy audit does not close" in why[0]
+    # the blown-up run: its step adapts, and neither the audit nor the estimate passes
+    assert "energy audit does not close" in why[0] or "estimated RK4 error" in why[0]
     assert "became non-finite" in why[1]
     for k, v in ds.attrs.items():  # NaN-free metadata
         assert not (isinstance(v, float) and not math.isfinite(v)), k
