@@ -309,7 +309,9 @@ def test_blow_up_is_exit_1_untrusted(capsys):
     assert code == 1
     assert _strict(out)["trusted"] is False
     lines = err.strip().splitlines()
-    assert len(lines) == 1 and "cannot be trusted: energy audit does not close" in lines[0]
+    # the default step adapts first; the blown-up run passes neither audit nor estimate
+    assert len(lines) == 1 and ("cannot be trusted: energy audit does not close" in lines[0]
+                                or "cannot be trusted: estimated RK4 error" in lines[0])
 
 
 def test_simulate_writes_only_where_asked(tmp_path, capsys):
