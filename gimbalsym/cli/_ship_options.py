@@ -65,7 +65,8 @@ def add_common(parser: argparse.ArgumentParser, *, default_duration: float = 60.
 
 def settings_from(args: argparse.Namespace, *, frequencies: Any, headings: Any) -> Any:
     from ..excitation.ship import THESIS_PIVOT
-    from ..simulation.ship_settings import ShipCampaignSettings
+    from ..simulation.integrators import DEFAULT_REFINE
+    from ..simulation.ship_settings import SHIP_SUBSTEPS, ShipCampaignSettings
 
     for name in ("threads", "substeps"):
         v = getattr(args, name)
@@ -76,7 +77,9 @@ def settings_from(args: argparse.Namespace, *, frequencies: Any, headings: Any) 
         wave_amplitude=args.wave_amplitude_m, duration=args.duration_s, window=args.window_s,
         dt=args.dt_s, substeps=args.substeps, ship=args.ship,
         pivot=tuple(args.pivot_m) if args.pivot_m else THESIS_PIVOT,
-        hydro_source=args.hydro_source, n_threads=args.threads, compiled=not args.vm)
+        hydro_source=args.hydro_source, n_threads=args.threads, compiled=not args.vm,
+        # the default step adapts where its estimate fails; a chosen step is kept
+        refine=DEFAULT_REFINE if (args.dt_s, args.substeps) == (0.01, SHIP_SUBSTEPS) else 0)
 
 
 def environment_error(command: str, exc: OSError) -> int:

@@ -172,6 +172,7 @@ def _simulate(system: System, excs: list[Any], P: np.ndarray, s: ShipCampaignSet
 
     kw = {"duration": s.duration, "dt": s.dt, "substeps": s.substeps,
           "accuracy_sample": 0 if audited else 1, "accuracy_window": s.window,
+          "refine": 0 if audited else s.refine,
           "n_threads": s.n_threads, "compiled": s.compiled, "vectorised": s.vectorised,
           # the configuration's parameters are folded (the hydrodynamic coefficients
           # of each frequency stay inputs): one ~1 s C build per block's shared set

@@ -15,7 +15,7 @@ import numpy as np
 from ..errors import InputError
 from ..excitation.ship import THESIS_PIVOT
 from ..validation import check_choice, collect
-from .integrators import check_step
+from .integrators import DEFAULT_REFINE, check_step
 from .results import STEADY_WINDOW
 
 __all__ = ["FREQUENCIES_HZ", "HEADINGS_DEG", "HYDRO_SOURCES", "WAVE_AMPLITUDE",
@@ -74,6 +74,11 @@ class ShipCampaignSettings:
     compiled
         Compile the batched RK4 to C (default; ``False`` runs on the CasADi VM: no
         compilation, slower steps - short test runs).  Does not change the numbers.
+    refine
+        Models without an energy audit (``ship_gimbal_2dof``, the one-way runs): doublings
+        of ``substeps`` allowed in a block whose sampled estimate fails (the step
+        adapts, :func:`~.integrators.simulate_batch`); ``0`` keeps the step as given.
+        The command line passes 0 for a step other than its default.
     vectorised
         Integrate the runs of a block in SIMD groups (:mod:`gimbalsym.numeric.simd`,
         default, with ``compiled``); ``False`` runs the scalar compiled path.  Does not
@@ -92,6 +97,7 @@ class ShipCampaignSettings:
     hydro_source: str = field(default="auto", kw_only=True)
     panel_size: float = field(default=SHIP_PANEL_SIZE, kw_only=True)
     n_threads: int = field(default=2, kw_only=True)
+    refine: int = field(default=DEFAULT_REFINE, kw_only=True)
     compiled: bool = field(default=True, kw_only=True)
     vectorised: bool = field(default=True, kw_only=True)
 
@@ -114,6 +120,7 @@ class ShipCampaignSettings:
             panel = v.number("panel_size_m", self.panel_size, "m", lower=0.0,
                              lower_inclusive=False)
             thr = v.integer("threads", self.n_threads, lower=1)
+            v.integer("refine", self.refine, lower=0, upper=10)
             if not freqs or not heads:
                 v.fail("freq_hz and wave_heading_deg need at least one value each")
         pivot = tuple(float(x) for x in self.pivot)
