@@ -56,10 +56,27 @@ def test_estimate_bounds_the_true_error_of_a_converged_run(b3):
     sim = simulate(system, exc, duration=10.0, parameters=params)
     ref = simulate(system, exc, duration=10.0, parameters=params, method="cvodes",
                    rtol=1e-11, atol=1e-13)
-    true = trust.relative_difference(sim.x, ref.x)
+    # the true error of the same measures (RMS, mean powers)
+    true = 15.0 / 16.0 * trust.measure_error(sim, ref, window=10.0)
     assert sim.trusted and sim.error_estimate < 1e-5
     # the estimate is the right size: within a factor 3 of the true error
     assert true / 3 < sim.error_estimate < 3 * true
+
+
+def test_default_run_is_trusted_and_its_estimate_bounds_the_reported_error(fg):
+    """`simulate --model full_gimbal --freq-hz 0.9 --base-angle-deg 45` exited 1 on a
+    pointwise estimate 6.4e-3 while its RMS is 2.3e-4 from CVODES: the estimate is of
+    what is reported, and bounds it."""
+    system, params = cp.case_system("A3", "full_gimbal")
+    exc = HarmonicExcitation(amplitude=0.01, frequency_hz=0.9, heading_deg=45.0)
+    sim = simulate(system, exc, duration=60.0, parameters=params, compiled=True)
+    ref = simulate(system, exc, duration=60.0, parameters=params, method="cvodes",
+                   rtol=1e-10, atol=1e-12)
+    assert sim.trusted, sim.reasons
+    true = 15.0 / 16.0 * trust.measure_error(sim, ref, window=30.0)
+    assert 2e-4 < true < sim.error_estimate < trust.ACCURACY_TOLERANCE
+    # the pointwise state difference is what overstated it
+    assert trust.relative_difference(sim.x, ref.x) > 3e-3
 
 
 def test_free_conservative_run_is_trusted(fg):
@@ -85,7 +102,8 @@ def test_sweep_flags_failed_runs_and_summarises(tmp_path):
     assert ds.attrs["n_untrusted"] == 3
     assert ds.attrs["trust_summary"].startswith("3 of 3 runs NOT trusted")
     why = [str(v) for v in ds["failure"].values[0]]
-    assert "energy audit does not close" in why[0]
+    # the blown-up run: its step adapts, and neither the audit nor the estimate passes
+    assert "energy audit does not close" in why[0] or "estimated RK4 error" in why[0]
     assert "became non-finite" in why[1]
     for k, v in ds.attrs.items():  # NaN-free metadata
         assert not (isinstance(v, float) and not math.isfinite(v)), k
@@ -153,3 +171,23 @@ def test_zero_amplitude_at_an_absurd_frequency_is_refused(fg):
     with pytest.raises(InputError, match=r"^dt = 0.01 s is too coarse for excitation "
                                          r"frequency 100000 Hz; valid range \(0, 1e-06\] s"):
         simulate(fg, exc, duration=1.0)
+
+
+def test_the_step_adapts_where_the_default_is_not_converged():
+    """gimbal_2dof A3 at 0.9 Hz, mu = 45 deg: 1.2 % RMS error at the default 0.001 s
+    (estimate 1.8e-2, exit 1); the command's default step adapts (doubling the
+    sub-steps while the estimate fails) and the reported run is within the tolerance of
+    CVODES; an explicit --substeps keeps its step and is marked."""
+    system, params = cp.case_system("A3", "gimbal_2dof")
+    exc = HarmonicExcitation(amplitude=0.01, frequency_hz=0.9, heading_deg=45.0)
+    fixed = simulate(system, exc, duration=60.0, parameters=params, compiled=True)
+    assert not fixed.trusted and fixed.error_estimate > 1e-2
+    sim = simulate(system, exc, duration=60.0, parameters=params, compiled=True, refine=3)
+    assert sim.trusted and sim.settings["substeps"] > 10
+    ref = simulate(system, exc, duration=60.0, parameters=params, method="cvodes",
+                   rtol=1e-10, atol=1e-12)
+    true = 15.0 / 16.0 * trust.measure_error(sim, ref, window=30.0)
+    assert true < trust.ACCURACY_TOLERANCE
+    assert 15.0 / 16.0 * trust.measure_error(fixed, ref, window=30.0) > 1e-2
+    # the sweep estimates every heading (the most vigorous run there was converged)
+    assert cp.CampaignSettings().accuracy_sample == len(cp.CampaignSettings().headings_deg)

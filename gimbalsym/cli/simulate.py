@@ -49,7 +49,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "friction only, as the thesis) and the power (k_e N qd)^2/R_t (eqs 5.18-5.19) "
             "is computed from the speed afterwards. Models without pivot inputs move freely "
             "from --x0; the ship-coupled models (wave forces F3-F5) are for ship-simulate. "
-            "Exit 1 when the energy audit does not close or a measure is not finite."
+            "Exit 1 when the energy audit does not close, the step-doubling estimate of the "
+            "RMS and mean powers exceeds 1e-3 or a measure is not finite; exit 2 for a step "
+            "beyond RK4's stability limit."
         ),
     )
     opt.add_model(parser)
@@ -71,6 +73,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                              "(default theta_p)")
     parser.add_argument("--method", choices=("rk4", "cvodes"), default="rk4",
                         help="integrator (default rk4, converged default step)")
+    parser.add_argument("--multistep", choices=("bdf", "adams"), default=None,
+                        help="with --method cvodes: CVODES's multistep family, 'bdf' "
+                             "(stiff, default) or 'adams' (non-stiff Adams-Moulton)")
     opt.add_dt(parser, default=0.01)
     opt.add_substeps(parser)
     parser.add_argument("--rtol", type=float, default=1e-8,
@@ -213,6 +218,9 @@ def _check(args: argparse.Namespace) -> tuple[Any, Any, Any, Any, Any]:
                          f"[{STEADY_WINDOW:g}, inf) s")
     check_number("--duration-s", args.duration_s, "s", lower=STEADY_WINDOW)
     opt.check_substeps(args.substeps)
+    if args.multistep is not None and args.method != "cvodes":
+        raise ValueError(f"--multistep {args.multistep} applies to --method cvodes, not "
+                         f"--method {args.method}")
     if args.method == "cvodes":
         check_number("--rtol", args.rtol, lower=0.0, upper=0.1, lower_inclusive=False)
         check_number("--atol", args.atol, lower=0.0, upper=0.1, lower_inclusive=False)
@@ -232,7 +240,7 @@ def run(args: argparse.Namespace) -> int:
     from ..simulation import simulate
     from ..simulation.audit import audit
     from ..simulation.campaign import thesis_power, thesis_power_factor
-    from ..simulation.integrators import DEFAULT_SUBSTEPS
+    from ..simulation.integrators import DEFAULT_REFINE, DEFAULT_SUBSTEPS
     from ..simulation.results import STEADY_WINDOW, save_csv, save_netcdf, steady_state
     from . import _interrupt
     from ._io import make_dir, print_json
@@ -249,7 +257,8 @@ def run(args: argparse.Namespace) -> int:
     sim = simulate(system, exc, duration=args.duration_s, parameters=params, x0=x0,
                    limits=opt.work_limits(args.allow_large_runs), method=args.method,
                    dt=args.dt_s, substeps=substeps, rtol=args.rtol, atol=args.atol,
-                   compiled=args.method == "rk4")
+                   compiled=args.method == "rk4", multistep=args.multistep or "bdf",
+                   refine=DEFAULT_REFINE if args.substeps is None else 0)
     _interrupt.check()
     status.done("simulated")
     ss = steady_state(sim)
@@ -290,6 +299,7 @@ def run(args: argparse.Namespace) -> int:
             "x0": None if x0 is None else list(x0),
             "settings": dict(sim.settings), "parameters_set": opt.parse_set(args.set),
             "steady_state": measures_json(ss), "energy_audit": audit_json(a),
+            "accuracy_estimate": sim.error_estimate,
             "trusted": untrusted is None, "files": files})
     else:
         _print_text(system, exc, args, sim, ss, a, files, STEADY_WINDOW)

@@ -27,6 +27,7 @@ import casadi as ca
 import numpy as np
 
 from ..numeric.model import NumericModel
+from .modes import Modes, modes
 
 # Parameter prefixes of the Coulomb friction torques.  Their smooth sign tanh(qd/w)
 # has slope 1/w at rest: linearising it gives a spurious viscous damping tau_c/w.
@@ -38,43 +39,6 @@ def _readonly(a: Any) -> np.ndarray:
     arr = np.array(a, dtype=float)
     arr.setflags(write=False)
     return arr
-
-
-@dataclass(frozen=True)
-class Modes:
-    """Modal data of a linear model ``xdot = A x``.
-
-    Attributes
-    ----------
-    eigenvalues
-        Eigenvalues ``lambda`` [1/s], one per oscillatory mode (``Im >= 0``) or per real
-        eigenvalue, ordered by ``|lambda|``.
-    natural_frequencies_hz
-        Undamped natural frequencies ``|lambda| / (2 pi)`` [Hz].
-    damped_frequencies_hz
-        Damped frequencies ``Im(lambda) / (2 pi)`` [Hz] (0 for real eigenvalues).
-    damping_ratios
-        ``zeta = -Re(lambda) / |lambda|`` [-] (negative: unstable).
-    mode_shapes
-        Columns: complex coordinate mode shapes (unit max-norm, largest entry real).
-    coordinates
-        Names of the free coordinates (rows of ``mode_shapes``).
-    dominant
-        Coordinate with the largest mode-shape entry, per mode.
-    """
-
-    eigenvalues: np.ndarray
-    natural_frequencies_hz: np.ndarray
-    damped_frequencies_hz: np.ndarray
-    damping_ratios: np.ndarray
-    mode_shapes: np.ndarray
-    coordinates: tuple[str, ...]
-    dominant: tuple[str, ...]
-
-    @property
-    def stable(self) -> bool:
-        """True when every eigenvalue has a negative real part (asymptotic stability)."""
-        return bool(np.all(self.eigenvalues.real < 0))
 
 
 @dataclass(frozen=True)
@@ -103,6 +67,9 @@ class LinearModel:
         Indices of the free coordinates in the model's coordinate list.
     residual
         ``xdot`` of the free states at the operating point (0 at an equilibrium).
+    mass_matrix
+        Mass matrix of the free coordinates at the operating point (SI; ``None`` when
+        not known), the kinetic-energy weight that labels the modes.
     """
 
     model_name: str
@@ -121,6 +88,7 @@ class LinearModel:
     held: tuple[str, ...] = ()
     free_index: tuple[int, ...] = field(default=())
     residual: np.ndarray = field(default_factory=lambda: _readonly(np.zeros(0)))
+    mass_matrix: np.ndarray | None = field(default=None)
 
     @property
     def n_q(self) -> int:
@@ -150,8 +118,10 @@ class LinearModel:
             raise ValueError(f"unknown output {name!r}; outputs are {self.outputs}") from None
 
     def modes(self) -> Modes:
-        """Eigenvalues, natural frequencies, damping ratios and mode shapes of ``A``."""
-        return modes(self.A, self.coordinates)
+        """Eigenvalues, modal frequencies, damping ratios and mode shapes of ``A``, each
+        mode labelled by its kinetic energy (:func:`~gimbalsym.numeric.modal.mode_labels`
+        with :attr:`mass_matrix`)."""
+        return modes(self.A, self.coordinates, mass_matrix=self.mass_matrix)
 
     def state_space(self, outputs: Sequence[str] | None = None
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -176,50 +146,6 @@ class LinearModel:
                 k = self.output_index(n)
                 C[r], D[r] = self.C[k], self.D[k]
         return np.array(self.A), np.array(self.B), C, D
-
-
-def modes(A: np.ndarray, coordinates: Sequence[str]) -> Modes:
-    """Modal decomposition of a first-order system matrix ``A`` with states ``[q, qd]``.
-
-    Parameters
-    ----------
-    A
-        ``(2n, 2n)`` system matrix [1/s blocks].
-    coordinates
-        ``n`` coordinate names.
-    """
-    A = np.asarray(A, dtype=float)
-    n = len(coordinates)
-    if A.shape != (2 * n, 2 * n):
-        raise ValueError(f"A must have shape {(2 * n, 2 * n)}, got {A.shape}")
-    lam, vec = np.linalg.eig(A)
-    scale = max(1.0, float(np.abs(lam).max(initial=0.0)))
-    keep = lam.imag >= -1e-12 * scale
-    # Drop the conjugate partner of each complex pair (keep Im > 0) but keep real ones.
-    lam, vec = lam[keep], vec[:, keep]
-    order = np.lexsort((lam.real, np.abs(lam)))
-    lam, vec = lam[order], vec[:n, order]
-    shapes = np.empty_like(vec)
-    dominant = []
-    for k in range(vec.shape[1]):
-        v = vec[:, k]
-        i = int(np.argmax(np.abs(v)))
-        shapes[:, k] = v / v[i] if abs(v[i]) > 0 else v
-        dominant.append(coordinates[i])
-    wn = np.abs(lam)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        zeta = np.where(wn > 0, -lam.real / np.where(wn > 0, wn, 1.0), 0.0)
-    lam.setflags(write=False)
-    shapes.setflags(write=False)
-    return Modes(
-        eigenvalues=lam,
-        natural_frequencies_hz=_readonly(wn / (2 * np.pi)),
-        damped_frequencies_hz=_readonly(np.abs(lam.imag) / (2 * np.pi)),
-        damping_ratios=_readonly(zeta),
-        mode_shapes=shapes,
-        coordinates=tuple(coordinates),
-        dominant=tuple(dominant),
-    )
 
 
 def _operating_point(model: NumericModel, x0, u0) -> tuple[np.ndarray, np.ndarray]:
@@ -371,6 +297,8 @@ def linearise(
         held=tuple(h for h in model.coordinates if h in hold),
         free_index=free,
         residual=_readonly(residual),
+        mass_matrix=_readonly(np.asarray(model.mass_matrix(x, u, p), dtype=float)[
+            np.ix_(list(free), list(free))]),
     )
 
 

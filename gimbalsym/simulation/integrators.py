@@ -10,8 +10,8 @@ Fixed step
     steps.  Many runs (different excitations of one family and/or parameters) are
     evaluated by ``Function.map(n, "thread", n_threads)`` of the chunk.
 Adaptive
-    ``casadi.integrator("cvodes")`` (BDF, Newton) with user tolerances, output on the
-    same grid.
+    ``casadi.integrator("cvodes")`` (BDF or Adams, ``multistep``; Newton) with user
+    tolerances, output on the same grid.
 
 Coulomb friction ``tau_c tanh(qd / w)`` with the default width ``w = 1e-3 rad/s`` is
 stiff (``d(qdd)/d(qd) ~ tau_c / (w I) ~ 550 1/s``): the thesis's RK4 at 0.01 s is at its
@@ -37,8 +37,10 @@ from ..numeric.buffers import call_buffered  # noqa: F401 - part of this module'
 from ..numeric.simd import LANES as SIMD_LANES
 from ..validation import check_choice, check_integer
 from . import trust
-from .cvodes import _cvodes
+from .cvodes import MULTISTEP, _cvodes
+from .results import STEADY_WINDOW
 from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks, shared_entries
+from .stability import check_rk4_step
 from .steps import (  # noqa: F401 - part of this module's interface
     DEFAULT_FIXED_STEP,
     DEFAULT_LIMITS,
@@ -55,6 +57,14 @@ from .steps import (  # noqa: F401 - part of this module's interface
 )
 from .system import System
 from .trajectory import Simulation
+
+DEFAULT_REFINE = 3
+"""Doublings of the sub-steps the commands allow at their default step when a run's
+estimate fails (up to 8x: gimbal_2dof A3 at 0.9 Hz, mu = 45 deg, is 1.2 % off at the
+default 0.001 s and converged only at 0.000125 s)."""
+
+REFINED_SAFETY = 2.0
+"""Safety factor on the tolerance of a run once its step had to be refined."""
 
 # -- fixed-step RK4 -----------------------------------------------------------------------
 _RUN_CACHE: dict[tuple, tuple] = {}
@@ -213,6 +223,9 @@ def simulate_batch(
     accuracy_sample: int = 0,
     limits: WorkLimits | None = None,
     nonfinite: str = "raise",
+    accuracy_window: float = STEADY_WINDOW,
+    refine: int = 0,
+    report_fine: bool = False,
 ) -> list[Simulation]:
     """Fixed-step RK4 of many runs at once (no Python loop over time or runs).
 
@@ -263,8 +276,10 @@ def simulate_batch(
         singular states); ``False`` leaves them ``"unchecked"``.
     accuracy_sample
         Number of runs (the most vigorous: largest state magnitude) whose RK4 error is
-        estimated by step doubling (each costs a second run at twice the sub-steps);
-        their :attr:`~Simulation.error_estimate` is set and checked.
+        estimated by step doubling of their steady-state measures over the last
+        ``accuracy_window`` seconds (:func:`.trust.measure_error`; each costs a second
+        run at twice the sub-steps); their :attr:`~Simulation.error_estimate` is set
+        and checked.
     limits
         :class:`~.steps.WorkLimits` (default :data:`~.steps.DEFAULT_LIMITS`), checked
         before any work.
@@ -273,6 +288,19 @@ def simulate_batch(
         ``"flag"``: it is returned as ``"failed"`` with the same message as its reason
         (its state is NaN from the first non-finite sample on), and the other runs
         are kept (sweeps).
+    accuracy_window
+        Averaging window [s] of the measures whose error is estimated (default the
+        thesis's 30 s; the whole run when shorter).
+    refine
+        Doublings of ``substeps`` allowed when a sampled run's estimate exceeds
+        :data:`.trust.ACCURACY_TOLERANCE` (the step adapts): the whole batch is run again
+        at twice the sub-steps, its sampled runs reported from their step-doubling run
+        (``report_fine``), until every estimate passes (after the first doubling:
+        half the tolerance, :data:`REFINED_SAFETY`) or ``refine`` doublings are
+        spent.  ``0`` (default): the step is as given and a failing run is marked.
+    report_fine
+        Report each sampled run from its step-doubling run (twice the sub-steps; the
+        estimate, the difference of the two, bounds that finer run conservatively).
 
     Raises
     ------
@@ -294,6 +322,7 @@ def simulate_batch(
               n_signals=signal_rows(system))
     P = _parameter_matrix(system, parameters, n_runs)
     z0 = system.initial_state(x0)
+    check_rk4_step(system, dt / substeps, P, z0)
     thetas = _thetas(excitations)
     folded = shared_entries(P) if fold_parameters else ()
     Z0 = np.tile(z0[:, None], (1, n_runs))
@@ -332,11 +361,26 @@ def simulate_batch(
     vigour = [-float(np.max(np.abs(s.x))) if r not in broken else math.inf
               for r, s in enumerate(sims)]
     sample = {int(r) for r in np.argsort(vigour)[:accuracy_sample] if int(r) not in broken}
-    return [trust.failed(s, broken[r]) if r in broken else
-            trust.assess(s, error_estimate=_step_doubling_error(
-                s, n_threads=n_threads, fold_parameters=fold_parameters, limits=limits)
-                if r in sample else None)
-            for r, s in enumerate(sims)]
+    fines = _step_doubling_errors(sims, sorted(sample), accuracy_window, n_threads=n_threads,
+                                  fold_parameters=fold_parameters, limits=limits,
+                                  vectorised=vectorised, vector_math=vector_math)
+    out = [trust.failed(s, broken[r]) if r in broken else
+           trust.assess(fines[r][1] if report_fine else s, error_estimate=fines[r][0])
+           if r in fines else trust.assess(s)
+           for r, s in enumerate(sims)]
+    # a run that needed a finer step has shown it is not in RK4's asymptotic range
+    # (gimbal_2dof A3, 0.9 Hz, mu = 45 deg: 20 vs 40 sub-steps differ by 6.7e-4, the
+    # 40-step run is 1.1e-3 from CVODES): refined levels refine on at half the tolerance
+    bar = trust.ACCURACY_TOLERANCE / (REFINED_SAFETY if report_fine else 1.0)
+    inaccurate = any(not fines[r][0] <= bar for r in fines)
+    if inaccurate and int(refine) > 0 and 2 * substeps <= lim.max_substeps:
+        return simulate_batch(
+            system, excitations, duration=duration, parameters=P.T, x0=x0, dt=dt,
+            substeps=2 * substeps, n_threads=n_threads, compiled=compiled,
+            vectorised=vectorised, vector_math=vector_math, fold_parameters=fold_parameters,
+            assess=True, accuracy_sample=accuracy_sample, limits=limits, nonfinite=nonfinite,
+            accuracy_window=accuracy_window, refine=int(refine) - 1, report_fine=True)
+    return out
 
 
 def simulate(
@@ -355,6 +399,8 @@ def simulate(
     compiled: bool = False,
     check_accuracy: bool = True,
     limits: WorkLimits | None = None,
+    multistep: str = "bdf",
+    refine: int = 0,
 ) -> Simulation:
     """Simulate one run.
 
@@ -388,6 +434,15 @@ def simulate(
     limits
         :class:`~.steps.WorkLimits` checked before any work (default
         :data:`~.steps.DEFAULT_LIMITS`).
+    refine
+        RK4 with ``check_accuracy``: doublings of ``substeps`` allowed when the
+        estimate fails (:func:`simulate_batch`; the run is then reported at the finer
+        step, ``sim.settings["substeps"]``).  The command line's ``simulate`` uses
+        :data:`DEFAULT_REFINE` when ``--substeps`` is not given.
+    multistep
+        ``"cvodes"`` only: ``"bdf"`` (stiff, default) or ``"adams"`` (non-stiff
+        Adams-Moulton; fewer steps on a smooth model, many more on a stiff one such as
+        the default Coulomb friction width).
 
     Returns
     -------
@@ -400,26 +455,36 @@ def simulate(
     duration = _positive("duration", duration, "s")
     dt = check_step(dt, excitation)
     method = check_choice("method", method, ("rk4", "cvodes"))
+    multistep = check_choice("multistep", multistep, MULTISTEP)
     lim = limits or DEFAULT_LIMITS
     if method == "rk4":
         return simulate_batch(system, [excitation], duration=duration, parameters=p, x0=x0,
                               dt=dt, substeps=substeps, compiled=compiled, limits=limits,
-                              accuracy_sample=1 if check_accuracy else 0)[0]
+                              accuracy_sample=1 if check_accuracy else 0,
+                              refine=refine if check_accuracy else 0)[0]
     rtol = _positive("rtol", rtol, "-")
     atol = _positive("atol", atol, "-")
     max_steps = check_integer("max_steps", max_steps, lower=1)
     lim.check(n_steps=_n_steps(duration, dt), n_z=system.n_z, n_runs=1,
               n_signals=signal_rows(system))
     sim = _cvodes(system, excitation, duration=duration, p=p, x0=x0, dt=dt, rtol=rtol,
-                  atol=atol, max_steps=max_steps, chunk=10.0)
+                  atol=atol, max_steps=max_steps, chunk=10.0, multistep=multistep)
     return trust.assess(sim)
 
 
-def _step_doubling_error(sim, **run_options) -> float:
-    """Estimated max relative error of an RK4 run (re-run with twice the sub-steps)."""
-    st = sim.settings
-    fine = simulate_batch(sim.system, [sim.excitation], duration=float(sim.t[-1] - sim.t[0]),
-                          parameters=sim.p, x0=sim.x[0], dt=st["dt"],
-                          substeps=2 * int(st["substeps"]), compiled=st.get("compiled", False),
-                          assess=False, accuracy_sample=0, **run_options)[0]
-    return 16.0 / 15.0 * trust.relative_difference(sim.x, fine.x)
+def _step_doubling_errors(sims: list[Simulation], runs: list[int], window: float,
+                          **run_options) -> dict[int, tuple[float, Simulation]]:
+    """Per run ``r`` of ``runs``: the estimated relative error of its measures and the
+    run at twice the sub-steps it was estimated with (one batched call for all)."""
+    if not runs:
+        return {}
+    first = sims[runs[0]]
+    st = first.settings
+    fine = simulate_batch(first.system, [sims[r].excitation for r in runs],
+                          duration=float(first.t[-1] - first.t[0]),
+                          parameters=np.stack([sims[r].p for r in runs]), x0=first.x[0],
+                          dt=st["dt"], substeps=2 * int(st["substeps"]),
+                          compiled=st.get("compiled", False), assess=False,
+                          accuracy_sample=0, nonfinite="flag", **run_options)
+    return {r: (trust.measure_error(sims[r], f, window=window), f)
+            for r, f in zip(runs, fine, strict=True)}
