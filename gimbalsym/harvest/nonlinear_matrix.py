@@ -4,8 +4,8 @@ The (H_s, period) cells are resumable parts (:func:`~.timedomain.cells_block`: a
 seeds of :func:`cells_per_part` cells, so that their runs fill whole SIMD groups), run
 through :func:`~gimbalsym.simulation.executor.run_parts` here or on a Dask cluster; the
 parts are keyed by everything that determines them (model content hash, the
-hydrodynamic data's checksum, the realised memory, the cells, the settings,
-parameters, versions).  The result holds, on ``hs`` [m] x ``period`` [s]:
+hydrodynamic data's checksum, the memory's fit inputs - never a hash of fitted floats -,
+the cells, the settings, parameters, versions).  The result holds, on ``hs`` [m] x ``period`` [s]:
 
 * ``power_per_seed`` [W] (``seed`` too) and its mean ``power_time_domain`` [W] with the
   Student-t half-width ``power_ci_half_width`` [W] of the ``level`` interval over seeds;
@@ -63,7 +63,7 @@ __all__ = ["MIN_PARTS", "PART_FORMAT", "cells_per_part", "compare_irregular",
            "time_domain_attrs", "time_domain_cells",
            "time_domain_matrix", "time_domain_variables"]
 
-PART_FORMAT = 3
+PART_FORMAT = 4
 """Layout version of the time-domain cell parts (part of the resume key)."""
 
 MIN_PARTS = 8
@@ -101,7 +101,9 @@ def _record(model_name: str, memory: Any, cells: Sequence[tuple[float, float, fl
     return {"kind": "time_domain_cells", "model": model_name,
             "model_sha256": load_model(model_name).content_hash,
             "hydro_sha256": hydro_checksum(memory.hydrodynamics),
-            "memory_sha256": memory_checksum(memory),
+            # the memory's inputs, not a hash of its fitted floats (issue 18): the key
+            # depends only on what the user gave
+            "memory_inputs": dict(memory.inputs),
             "cells": [[repr(float(x)) for x in c] for c in cells],
             "period_kind": period_kind, "spectrum": spectrum,
             "settings": {k: (list(v) if isinstance(v, tuple) else v)

@@ -50,7 +50,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -59,19 +59,32 @@ from scipy.linalg import block_diag
 from ..errors import InputError, PassivityCorrectionWarning
 from ..validation import check_integer, check_number
 from .coefficients import ShipHydrodynamics
-from .memory_fit import Refined, errors, kernel_grid, kramers_kronig, matrix_passive, refine
+from .memory_fit import (
+    Refined,
+    data_kernel,
+    errors,
+    fit_added_mass_inf,
+    fit_residues,
+    kernel_error,
+    kramers_kronig,
+    matrix_passive,
+)
 from .passivity import PassivityResult
 from .passivity_matrix import MatrixPassivityResult
-from .radiation import KernelRealisation, impulse_response, realise_kernel
+from .radiation import KernelRealisation, realisations
 
-__all__ = ["FIT_TRUST", "PAIRS", "PairMemory", "RadiationMemory", "radiation_memory"]
+__all__ = ["FIT_FORMAT", "FIT_TRUST", "PAIRS", "PairMemory", "RadiationMemory", "radiation_memory"]
 
 #: DOF pairs (row = force, column = motion; 0 heave, 1 roll, 2 pitch) that may carry memory.
 PAIRS: tuple[tuple[int, int], ...] = ((0, 0), (1, 1), (2, 2), (0, 2), (2, 0))
+FIT_FORMAT = 2
+"""Version of the fitting method (part of :attr:`RadiationMemory.inputs`)."""
 FIT_TRUST: float = 0.05
 """Largest relative fit error [-] of a realisation (any pair's damping or added mass)
 for which results of the time-domain (Cummins) model are called trustworthy."""
 _NAMES = {0: "3", 1: "4", 2: "5"}
+#: The residues are fitted (and the kernel error reported) on ``dt / FINE``.
+FINE = 4
 
 
 def pair_name(i: int, j: int) -> str:
@@ -119,6 +132,7 @@ class PairMemory:
     passivity: PassivityResult | None = None
     unconstrained_damping_error: float = math.nan
     unconstrained_added_mass_error: float = math.nan
+    unconstrained_kernel_error: float = math.nan
 
     @property
     def name(self) -> str:
@@ -149,6 +163,11 @@ class RadiationMemory:
     matrix_passivity
         The matrix passivity check / correction of each block of coupled DOFs
         (empty with ``passive=False``).
+    inputs
+        Everything besides the data that determined the fit (the arguments of
+        :func:`radiation_memory`, floats as ``repr`` strings, and :data:`FIT_FORMAT`):
+        with the data's checksum it identifies the memory without hashing fitted floats
+        (a resume key, issue 18).
     """
 
     hydrodynamics: ShipHydrodynamics = field(repr=False)
@@ -157,6 +176,7 @@ class RadiationMemory:
     added_mass_inf: NDArray[np.float64]
     viscous_damping: NDArray[np.float64]
     matrix_passivity: tuple[MatrixPassivityResult, ...] = ()
+    inputs: dict[str, object] = field(default_factory=dict)
 
     @property
     def order(self) -> int:
@@ -278,6 +298,33 @@ def _notice_corrections(pairs: list[PairMemory],
                   PassivityCorrectionWarning, stacklevel=3)
 
 
+def _fit_pair(w: NDArray, b: NDArray, t: NDArray, fine: NDArray, tolerance: float,
+              max_order: int, *, passive: bool) -> tuple[Refined, NDArray]:
+    """The lowest order whose delivered (passive) realisation fits the data-consistent
+    kernel within ``tolerance`` on ``fine``, else the best one (module docstring).
+
+    The poles come from the kernel's samples on ``t``, the residues from the same kernel
+    on the 4x finer ``fine`` (so also between the samples and at ``t -> 0``)."""
+    kf = data_kernel(w, b, fine)
+    best: tuple[float, Refined] | None = None
+    for real in realisations(t, data_kernel(w, b, t), max_order=max_order):
+        free = fit_residues(real, fine, kf, passive=False, omega_max=float(w[-1]))
+        if kernel_error(free.realisation, fine, kf) > tolerance and (
+                best is not None or real.order < max_order):
+            continue  # not even the unconstrained residues fit: a higher order
+        ref = fit_residues(real, fine, kf, passive=passive, omega_max=float(w[-1])) \
+            if passive else free
+        err = kernel_error(ref.realisation, fine, kf)
+        if best is None or err < best[0]:
+            best = err, ref
+        if err <= tolerance:
+            break
+    if best is None:
+        raise InputError(f"no stable realisation of the radiation kernel up to max_order = "
+                         f"{max_order}; sample it finer (dt) or longer (t_max)")
+    return best[1], kf
+
+
 def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | None = None,
                      added_mass_inf: ArrayLike | None = None, dt: float | None = None,
                      t_max: float | None = None, tolerance: float = 2e-3, max_order: int = 16,
@@ -346,11 +393,12 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
     max_order = check_integer("max_order", max_order, lower=1, upper=60)
     check_number("negligible", negligible, "-", lower=0.0, upper=1.0)
     t = np.arange(0.0, t_max + 0.5 * step, step)
+    fine = np.arange(0.0, t_max + 0.5 * step / FINE, step / FINE)
     A_inf = np.array(hydro.added_mass[-1])
-    refs: dict[tuple[int, int], tuple[Refined, float]] = {}
+    refs: dict[tuple[int, int], tuple[Refined, NDArray]] = {}
     neglected: dict[str, float] = {}
     for i, j in PAIRS:
-        b, a = brad[:, i, j], np.asarray(hydro.added_mass[:, i, j])
+        b = brad[:, i, j]
         size = float(np.max(np.abs(b)))
         scale = math.sqrt(max(diag[i] * diag[j], 0.0)) or 1.0
         if size <= negligible * scale:
@@ -358,34 +406,42 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
             if ainf_given is not None:
                 A_inf[i, j] = ainf_given[i, j]
             continue
-        kw, kb = kernel_grid(w, b)
-        kernel = impulse_response(kw, kb, t)
-        real = realise_kernel(t, kernel, tolerance=tolerance, max_order=max_order)
-        fixed = None if ainf_given is None else float(ainf_given[i, j])
-        ref = refine(real, w, a, b, fixed, passive=passive and i == j)
-        refs[(i, j)] = ref, (math.nan if fixed is None else refine(
-            real, w, a, b, None, passive=False).added_mass_inf)
+        refs[(i, j)] = _fit_pair(w, b, t, fine, tolerance, max_order,
+                                 passive=passive and i == j)
     matrix: tuple[MatrixPassivityResult, ...] = ()
     if passive and refs:
         done, matrix = matrix_passive({k: v[0] for k, v in refs.items()}, float(w[-1]))
         refs = {k: (done[k], v[1]) for k, v in refs.items()}
     pairs: list[PairMemory] = []
-    for (i, j), (ref, fitted) in refs.items():
+    for (i, j), (ref, kf) in refs.items():
         b, a = brad[:, i, j], np.asarray(hydro.added_mass[:, i, j])
-        ainf = ref.added_mass_inf
-        fitted = ainf if math.isnan(fitted) else fitted
+        fitted = fit_added_mass_inf(ref.realisation, w, a)
+        ainf = fitted if ainf_given is None else float(ainf_given[i, j])
         A_inf[i, j] = ainf
-        d_err, a_err = errors(ref.realisation, w, a, b, ainf)
-        d_free, a_free = errors(ref.unconstrained, w, a, b, ref.unconstrained_added_mass_inf)
+        # every figure reported is of the delivered realisation (after all corrections)
+        real = replace(ref.realisation, fit_error=kernel_error(ref.realisation, fine, kf))
+        d_err, a_err = errors(real, w, a, b, ainf)
+        free_ainf = (fit_added_mass_inf(ref.unconstrained, w, a) if ainf_given is None
+                     else ainf)
+        d_free, a_free = errors(ref.unconstrained, w, a, b, free_ainf)
         pairs.append(PairMemory(
-            pair=(i, j), realisation=ref.realisation, added_mass_inf=ainf,
+            pair=(i, j), realisation=real, added_mass_inf=ainf,
             damping_error=d_err, added_mass_error=a_err,
-            kramers_kronig_error=kramers_kronig(w, a, b, ainf, t),
+            kramers_kronig_error=kramers_kronig(w, a, b, ainf, fine),
             added_mass_inf_fitted=fitted, added_mass_inf_source=ainf_source,
             passivity=ref.passivity, unconstrained_damping_error=d_free,
-            unconstrained_added_mass_error=a_free))
+            unconstrained_added_mass_error=a_free,
+            unconstrained_kernel_error=kernel_error(ref.unconstrained, fine, kf)))
     _notice_corrections(pairs, matrix)
     A_inf.setflags(write=False)
     bv.setflags(write=False)
+    inputs: dict[str, object] = {
+        "viscous_damping": [[repr(float(x)) for x in row] for row in bv],
+        "added_mass_inf": ainf_source if ainf_given is None or ainf_source == "solved"
+        else [[repr(float(x)) for x in row] for row in ainf_given],
+        "dt": repr(float(step)), "t_max": repr(float(t_max)), "tolerance": repr(float(tolerance)),
+        "max_order": int(max_order), "negligible": repr(float(negligible)),
+        "passive": passive, "fit_format": FIT_FORMAT}
     return RadiationMemory(hydrodynamics=hydro, pairs=tuple(pairs), neglected=neglected,
-                           added_mass_inf=A_inf, viscous_damping=bv, matrix_passivity=matrix)
+                           added_mass_inf=A_inf, viscous_damping=bv, matrix_passivity=matrix,
+                           inputs=inputs)

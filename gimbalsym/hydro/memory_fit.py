@@ -1,9 +1,11 @@
 """Per-pair fitting steps of the radiation memory (:mod:`gimbalsym.hydro.memory`).
 
-The data's kernel grid (``B(0) = 0`` and the high-frequency tail), the residue (and
-``A∞``) least squares with the poles fixed and its passivity constraints
-(:mod:`gimbalsym.hydro.passivity`, :mod:`gimbalsym.hydro.passivity_matrix`), the fit
-errors and the Kramers-Kronig check of the data.
+The data-consistent kernel (the documented extension of ``B(ω)``: 0 at ``ω = 0``, linear
+between the data, ``B(ω_N) (ω_N/ω)^TAIL_POWER`` above the last frequency ``ω_N``,
+transformed exactly), the residues by least squares on that kernel with the poles fixed
+and the passivity constraints (:mod:`gimbalsym.hydro.passivity`,
+:mod:`gimbalsym.hydro.passivity_matrix`), ``A∞`` fitted to the data's added mass when not
+solved, the fit errors and the Kramers-Kronig check of the data.
 """
 
 from __future__ import annotations
@@ -12,95 +14,113 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import block_diag
 
-from .passivity import PassivityResult, enforce_passivity, response_basis
+from .passivity import PassivityResult, enforce_passivity
 from .passivity_matrix import MatrixPassivityResult, PairFit, enforce_blocks
-from .radiation import KernelRealisation, impulse_response
+from .radiation import KernelRealisation
 
-__all__ = ["TAIL_POLES", "TAIL_POWER", "TAIL_SPAN", "Refined", "errors", "kernel_grid",
-           "kramers_kronig", "matrix_passive", "refine"]
+__all__ = ["TAIL_POWER", "TAIL_SPAN", "Refined", "data_kernel", "errors", "extended_damping",
+           "fit_added_mass_inf", "fit_residues", "kernel_basis", "kernel_error",
+           "kramers_kronig", "matrix_passive"]
 
-#: Beyond the data, ``B(ω) = B(ω_N) (ω_N / ω)^TAIL_POWER`` up to ``TAIL_SPAN ω_N``: the
-#: kernel of a damping cut off at ω_N rings at ω_N for a long time (its Hankel matrix then
-#: has no low-order structure); 3D radiation damping decays fast at high frequency.
+#: Beyond the data, ``B(ω) = B(ω_N) (ω_N / ω)^TAIL_POWER`` (3D radiation damping decays
+#: fast at high frequency; a damping cut off at ω_N would make the kernel ring at ω_N).
 TAIL_POWER = 4.0
-TAIL_SPAN = 10.0
-#: Real poles ``-k ω_N`` added to the realisation of a pair with a solved or given ``A∞``
-#: (multiples ``k`` of the data's highest frequency ``ω_N``).
-TAIL_POLES: tuple[float, ...] = (1.5, 3.0, 6.0)
+#: The tail is integrated to ``TAIL_SPAN ω_N``; the rest, ``B_N ω_N / (3 TAIL_SPAN³)``,
+#: is below 1e-5 of the tail's own integral.
+TAIL_SPAN = 50.0
+_TAIL_POINTS = 2000
 
 
-def kernel_grid(omega: NDArray, b: NDArray) -> tuple[NDArray, NDArray]:
-    """Data with ``B(0) = 0`` prepended (radiation damping vanishes at zero frequency)
-    and the high-frequency tail appended."""
-    w, bb = omega, b
+def extended_damping(omega: NDArray, b: NDArray) -> tuple[NDArray, NDArray]:
+    """Nodes ``(ω, B)`` of the piecewise-linear extension of the data: ``B(0) = 0``
+    prepended, the ``ω^-TAIL_POWER`` tail on a geometric grid to ``TAIL_SPAN ω_N``."""
+    w, bb = np.asarray(omega, dtype=float), np.asarray(b, dtype=float)
     if w[0] > 0.0:
         w, bb = np.concatenate([[0.0], w]), np.concatenate([[0.0], bb])
-    step = float(np.min(np.diff(w)))
-    tail = np.arange(w[-1] + step, TAIL_SPAN * w[-1], step)
+    tail = np.geomspace(w[-1], TAIL_SPAN * w[-1], _TAIL_POINTS + 1)[1:]
     return (np.concatenate([w, tail]),
             np.concatenate([bb, bb[-1] * (w[-1] / tail) ** TAIL_POWER]))
 
 
-def kramers_kronig(omega: NDArray, a: NDArray, b: NDArray, a_inf: float, t: NDArray
-                    ) -> float:
-    w, bb = kernel_grid(omega, b)
-    k = impulse_response(w, bb, t)
-    a_kk = a_inf - np.trapezoid(k[None, :] * np.sin(np.outer(omega, t)), t, axis=1) / omega
-    return float(np.max(np.abs(a - a_kk)) / max(np.max(np.abs(a - a_inf)), 1e-300))
+def data_kernel(omega: NDArray, b: NDArray, t: NDArray) -> NDArray[np.float64]:
+    """``K(t) = (2/π) ∫_0^∞ B(ω) cos ωt dω`` of :func:`extended_damping`, integrated exactly
+    segment by segment (no quadrature in ω, so no aliasing at ``2π/Δω``)."""
+    w, bb = extended_damping(omega, b)
+    tt = np.atleast_1d(np.asarray(t, dtype=float))
+    h = np.diff(w)
+    slope = np.diff(bb) / h
+    out = np.empty(tt.size)
+    zero = tt == 0.0
+    out[zero] = np.sum(0.5 * (bb[1:] + bb[:-1]) * h)
+    s = tt[~zero][:, None]
+    # ∫ (b0 + m (ω - ω0)) cos ωt dω = [B sin ωt / t + m cos ωt / t²]; B is continuous, so
+    # the first terms telescope; cos x1 - cos x0 = -2 sin((x1+x0)/2) sin((x1-x0)/2)
+    ends = (bb[-1] * np.sin(w[-1] * s[:, 0]) - bb[0] * np.sin(w[0] * s[:, 0])) / s[:, 0]
+    dcos = -2.0 * np.sin(0.5 * (w[1:] + w[:-1])[None, :] * s) * np.sin(0.5 * h[None, :] * s)
+    out[~zero] = ends + (dcos @ slope) / s[:, 0] ** 2
+    return (2.0 / np.pi) * out
+
+
+def kernel_basis(real: KernelRealisation, t: NDArray) -> NDArray[np.float64]:
+    """``E`` with ``c e^{a t_k} b = E[k] @ c`` (``(n_t, n)``)."""
+    lam, vec = np.linalg.eig(real.a)
+    right = np.linalg.solve(vec, real.b)
+    modal = np.exp(np.outer(np.asarray(t, dtype=float), lam)) * right[None, :]
+    return np.real(np.einsum("ik,tk->ti", vec, modal))
+
+
+def kernel_error(real: KernelRealisation, t: NDArray, k: NDArray) -> float:
+    """Relative L2 error of the realised kernel against ``k`` on the times ``t`` [-]."""
+    return float(np.linalg.norm(real.kernel(t) - k) / max(np.linalg.norm(k), 1e-300))
 
 
 @dataclass(frozen=True)
 class Refined:
     realisation: KernelRealisation
-    added_mass_inf: float
     passivity: PassivityResult | None
     unconstrained: KernelRealisation
-    unconstrained_added_mass_inf: float
     lhs: NDArray[np.float64]
     rhs: NDArray[np.float64]
     x: NDArray[np.float64]
 
 
-def refine(real: KernelRealisation, omega: NDArray, a: NDArray, b: NDArray,
-            a_inf: float | None, *, passive: bool) -> Refined:
-    """Residues (and ``A∞``) by least squares on ``B + iω A`` with the poles fixed; with
-    ``passive`` subject to ``B(ω) >= 0`` (:func:`~gimbalsym.hydro.passivity.enforce_passivity`)."""
-    if a_inf is not None and passive and TAIL_POLES:
-        # a solved/given A∞: the damping beyond the data (unknown) still shifts A(ω) - A∞
-        # over the data; real poles above the data carry it (their residues are fitted,
-        # and only with the passivity constraints: free, they make B < 0 above the data)
-        p = float(omega[-1]) * np.asarray(TAIL_POLES)
-        real = replace(real, a=block_diag(real.a, np.diag(-p)),
-                       b=np.concatenate([real.b, np.ones(p.size)]),
-                       c=np.concatenate([real.c, np.zeros(p.size)]))
-    # K̂(ω) = c · g(ω), g(ω) = V diag(1/(iω - λ)) V^{-1} b: linear in the real vector c
-    resp = response_basis(real, omega)
-    target = b + 1j * omega * a
-    cols = [resp]
-    if a_inf is None:
-        cols.append(1j * omega[:, None])
-    else:
-        target = target - 1j * omega * a_inf
-    design = np.concatenate(cols, axis=1)
-    scale = np.max(np.abs(target))
-    lhs = np.concatenate([design.real, design.imag]) / scale
-    rhs = np.concatenate([target.real, target.imag]) / scale
+def fit_residues(real: KernelRealisation, t: NDArray, k: NDArray, *, passive: bool,
+                 omega_max: float) -> Refined:
+    """Residues ``c`` by least squares on the kernel samples ``k(t)`` with the poles fixed;
+    with ``passive`` subject to ``B(ω) >= 0`` at every frequency
+    (:func:`~gimbalsym.hydro.passivity.enforce_passivity`)."""
+    scale = max(float(np.max(np.abs(k))), 1e-300)
+    lhs = kernel_basis(real, t) / scale
+    rhs = np.asarray(k, dtype=float) / scale
     sol = np.linalg.lstsq(lhs, rhs, rcond=None)[0]
-    free = replace(real, c=np.real(sol[:real.order]))
-    free_ainf = float(sol[-1]) if a_inf is None else float(a_inf)
+    free = replace(real, c=sol)
     check = None
     if passive:
-        check = enforce_passivity(free, lhs, rhs, sol, omega_max=float(omega[-1]))
+        check = enforce_passivity(free, lhs, rhs, sol, omega_max=omega_max)
         sol = check.x
-    ainf = float(sol[-1]) if a_inf is None else float(a_inf)
-    return Refined(replace(real, c=np.real(sol[:real.order])), ainf, check, free, free_ainf,
-                    lhs, rhs, sol)
+    return Refined(replace(real, c=np.array(sol)), check, free, lhs, rhs, sol)
+
+
+def fit_added_mass_inf(real: KernelRealisation, omega: NDArray, a: NDArray) -> float:
+    """``A∞`` minimising ``Σ |ω (A(ω) - A∞) - Im K̂(ω)|²`` over the data (the realised
+    ``ω (A - A∞)`` against the data's) [kg, kg*m, kg*m^2]."""
+    w = np.asarray(omega, dtype=float)
+    im = real.frequency_response(w).imag
+    return float(np.sum(w * (w * np.asarray(a) - im)) / np.sum(w * w))
+
+
+def kramers_kronig(omega: NDArray, a: NDArray, b: NDArray, a_inf: float, t: NDArray
+                   ) -> float:
+    """Max ``|A - A_KK|`` of the data relative to its ``max |A - A∞|``, ``A_KK = A∞ -
+    (1/ω) ∫ K sin ωt dt`` with the data-consistent kernel on ``t`` [-]."""
+    k = data_kernel(omega, b, t)
+    a_kk = a_inf - np.trapezoid(k[None, :] * np.sin(np.outer(omega, t)), t, axis=1) / omega
+    return float(np.max(np.abs(a - a_kk)) / max(np.max(np.abs(a - a_inf)), 1e-300))
 
 
 def matrix_passive(refs: dict[tuple[int, int], Refined], omega_max: float
-                    ) -> tuple[dict[tuple[int, int], Refined], tuple[MatrixPassivityResult, ...]]:
+                   ) -> tuple[dict[tuple[int, int], Refined], tuple[MatrixPassivityResult, ...]]:
     """Refits of the pairs of every non-passive block (:mod:`.passivity_matrix`)."""
     xs, results = enforce_blocks(
         [PairFit(pair, r.realisation, r.lhs, r.rhs, r.x) for pair, r in refs.items()],
@@ -108,16 +128,15 @@ def matrix_passive(refs: dict[tuple[int, int], Refined], omega_max: float
     out = {}
     for pair, r in refs.items():
         x = xs[pair]
-        n = r.realisation.order
         if x is not r.x:
-            r = replace(r, realisation=replace(r.realisation, c=np.array(x[:n])), x=x,
-                        added_mass_inf=float(x[-1]) if x.size > n else r.added_mass_inf)
+            r = replace(r, realisation=replace(r.realisation, c=np.array(x)), x=x)
         out[pair] = r
     return out, results
 
 
 def errors(real: KernelRealisation, omega: NDArray, a: NDArray, b: NDArray, ainf: float
-            ) -> tuple[float, float]:
+           ) -> tuple[float, float]:
+    """Max ``|B_fit - B|`` and ``|ω (A_fit - A)|`` over the data, relative to max ``|K̂|``."""
     resp = real.frequency_response(omega)
     data = b + 1j * omega * (a - ainf)
     norm = float(np.max(np.abs(data)))

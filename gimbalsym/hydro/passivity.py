@@ -12,8 +12,9 @@ the asymptote ``B(ω) ≈ -c a b / ω²`` (``ω → ∞``) one more, ``-(a b) ·
 :func:`enforce_passivity` solves the fit's least-squares problem ``min |L x - r|`` (``x``
 = ``c`` and any further unknowns, e.g. a fitted ``A∞``) subject to these inequalities
 (Lawson & Hanson's LSI -> LDP -> NNLS reduction, exact for the constraints given), on a
-grid from 0 to :data:`GRID_SPAN` times the data's highest frequency (linear) and on to
-:data:`TAIL_SPAN` times it (geometric), plus the poles' frequencies.  The result is checked
+grid from 0 to :data:`GRID_SPAN` times the data's highest frequency (linear), from
+:data:`LOG_LOW` to :data:`TAIL_SPAN` times it (geometric), plus points across every
+pole's resonance.  The result is checked
 on a 4× denser grid; frequencies where it still dips below zero are added and the problem
 solved again (at most :data:`MAX_ROUNDS` rounds).  The poles, hence stability, are
 unchanged.
@@ -30,18 +31,23 @@ from scipy.optimize import nnls
 from ..errors import InputError
 from .radiation import KernelRealisation
 
-__all__ = ["GRID_SPAN", "MARGIN", "MAX_ROUNDS", "PassivityResult", "check_grid",
-           "diagonal_rows", "enforce_passivity", "lsi", "response_basis"]
+__all__ = ["GRID_SPAN", "LOG_LOW", "MARGIN", "MAX_ROUNDS", "PassivityResult", "check_grid",
+           "diagonal_rows", "enforce_passivity", "floor", "lsi", "response_basis"]
 
 #: Linear constraint grid up to this multiple of the data's highest frequency.
 GRID_SPAN = 10.0
-#: Geometric continuation of the grid up to this multiple (the asymptote covers the rest).
-TAIL_SPAN = 100.0
+#: Geometric grid from ``LOG_LOW`` to ``TAIL_SPAN`` times the data's highest frequency
+#: (the asymptote covers the rest).
+LOG_LOW = 1e-3
+TAIL_SPAN = 1e3
 MAX_ROUNDS = 6
 _POINTS = 2000
 #: Margin ``B >= MARGIN * max B`` required at the constraint frequencies, so that the
 #: realised damping between them stays non-negative (checked on the denser grid).
 MARGIN = 1e-6
+#: Singular values of the fit's design below this fraction of the largest are dropped by
+#: :func:`lsi`.
+RANK_CUT = 1e-10
 
 
 def response_basis(real: KernelRealisation, omega: NDArray[np.float64]
@@ -55,11 +61,23 @@ def response_basis(real: KernelRealisation, omega: NDArray[np.float64]
 
 def check_grid(omega_max: float, real: KernelRealisation, *, points: int = _POINTS
                ) -> NDArray[np.float64]:
-    """Frequencies [rad/s] on which passivity is imposed / checked (module docstring)."""
+    """Frequencies [rad/s] on which passivity is imposed / checked (module docstring): linear
+    0 … :data:`GRID_SPAN` ``ω_max``, geometric :data:`LOG_LOW` … :data:`TAIL_SPAN` ``ω_max``
+    (below the data too), and around every pole ``σ ± iω_p`` the points
+    ``ω_p + k |σ| / 2``, ``|k| <= 8`` (a lightly damped pole's resonance is narrower than
+    any fixed grid)."""
     lin = np.linspace(0.0, GRID_SPAN * omega_max, points + 1)
-    tail = np.geomspace(GRID_SPAN * omega_max, TAIL_SPAN * omega_max, points // 10)
-    poles = np.abs(np.linalg.eigvals(real.a).imag)
-    return np.unique(np.concatenate([lin, tail, poles]))
+    logs = np.geomspace(LOG_LOW * omega_max, TAIL_SPAN * omega_max, points // 2)
+    lam = np.linalg.eigvals(real.a)
+    lam = lam[lam.imag >= 0.0]
+    near = (lam.imag[:, None] + 0.5 * np.abs(lam.real)[:, None] * np.arange(-8, 9)[None, :])
+    return np.unique(np.concatenate([lin, logs, near[near >= 0.0]]))
+
+
+def floor(omega: NDArray, omega_max: float) -> NDArray[np.float64]:
+    """Required ``B(ω) / max B`` at the constraint frequencies: :data:`MARGIN` up to the
+    data's highest frequency, 0 above (where the damping itself decays to 0)."""
+    return np.where(np.asarray(omega) <= omega_max, MARGIN, 0.0)
 
 
 def diagonal_rows(real: KernelRealisation, omega_max: float) -> NDArray[np.float64]:
@@ -96,12 +114,19 @@ class PassivityResult:
 
 
 def lsi(lhs: NDArray, rhs: NDArray, con: NDArray, low: NDArray) -> NDArray:
-    """``min |lhs x - rhs|`` subject to ``con x >= low`` (Lawson & Hanson LSI via NNLS)."""
+    """``min |lhs x - rhs|`` subject to ``con x >= low`` (Lawson & Hanson LSI via NNLS).
+
+    In the coordinates ``z = S Vᵀ x`` of the (column-scaled) SVD ``lhs = U S Vᵀ`` the
+    problem is the least-distance problem ``min |z - Uᵀ rhs|``; directions with
+    ``S < RANK_CUT max S`` do not change the fit and are left out (their inverse would
+    amplify round-off: kernel bases of close poles are nearly collinear)."""
     scale = np.linalg.norm(lhs, axis=0)
     scale[scale == 0.0] = 1.0
-    q, r = np.linalg.qr(lhs / scale)
-    f = q.T @ rhs
-    rinv = np.linalg.solve(r, np.eye(r.shape[0]))
+    u, sv, vt = np.linalg.svd(lhs / scale, full_matrices=False)
+    keep = sv > RANK_CUT * sv[0]
+    u, sv, vt = u[:, keep], sv[keep], vt[keep]
+    f = u.T @ rhs
+    rinv = vt.T / sv[None, :]
     e = (con / scale) @ rinv
     g = low - e @ f
     norm = np.linalg.norm(e, axis=1)
@@ -109,8 +134,8 @@ def lsi(lhs: NDArray, rhs: NDArray, con: NDArray, low: NDArray) -> NDArray:
     m = np.vstack([(e / norm[:, None]).T, (g / norm)[None, :]])
     target = np.zeros(m.shape[0])
     target[-1] = 1.0
-    u, _ = nnls(m, target, maxiter=50 * m.shape[1])
-    res = m @ u - target
+    w, _ = nnls(m, target, maxiter=50 * m.shape[1])
+    res = m @ w - target
     if abs(res[-1]) < 1e-12:
         raise InputError("the passivity constraints cannot be met with the realisation's "
                          "poles; raise max_order or pass passive=False")
@@ -149,18 +174,18 @@ def enforce_passivity(real: KernelRealisation, lhs: NDArray[np.float64],
     if before >= 0.0 and float(asym @ x0[:n]) >= 0.0:
         return PassivityResult(x0, False, before, before, worst, 0.0)
     rows = diagonal_rows(real, omega_max)
+    low = np.r_[floor(check_grid(omega_max, real), omega_max), 0.0] * peak
     x = x0
     for _ in range(MAX_ROUNDS):
         con = np.zeros((rows.shape[0], x0.size))
         con[:, :n] = rows
-        low = np.full(rows.shape[0], MARGIN * peak)
-        low[-1] = 0.0
         x = lsi(lhs, rhs, con, low)
         b = margins(x[:n])
         bad = dense[b < 0.0]
         if bad.size == 0:
             break
         rows = np.vstack([response_basis(real, bad).real, rows])
+        low = np.r_[floor(bad, omega_max) * peak, low]
     after = float(np.min(margins(x[:n]))) / peak
     change = float(np.linalg.norm(x[:n] - x0[:n]) / max(np.linalg.norm(x0[:n]), 1e-300))
     return PassivityResult(x, True, before, after, worst, change)

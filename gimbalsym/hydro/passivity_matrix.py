@@ -31,7 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import block_diag
 
-from .passivity import MARGIN, check_grid, diagonal_rows, lsi, response_basis
+from .passivity import check_grid, diagonal_rows, floor, lsi, response_basis
 from .radiation import KernelRealisation
 
 __all__ = ["MAX_ROUNDS", "ROUND_OFF", "MatrixPassivityResult", "PairFit", "blocks",
@@ -207,14 +207,15 @@ def enforce_matrix_passivity(fits: Sequence[PairFit], *, dofs: tuple[int, ...],
             r = np.zeros((diag.shape[0], dense.size))
             r[:, s:s + f.realisation.order] = diag
             rows.append(r)
-            low.append(np.r_[np.full(diag.shape[0] - 1, MARGIN * peak), 0.0])
+            low.append(np.r_[floor(check_grid(omega_max, f.realisation), omega_max) * peak,
+                             0.0])
     x, rounds = stacked0, 0
     while rounds < MAX_ROUNDS:
         rounds += 1
         bad = lam < 0.0
         if np.any(bad):
             rows.append(dense.cut_rows(vec[bad], [g[bad] for g in dense.basis]))
-            low.append(np.full(int(np.sum(bad)), MARGIN * peak))
+            low.append(floor(dense.omega[bad], omega_max) * peak)
         if alam[0] < -ROUND_OFF:
             rows.append(dense.cut_rows(avec[:, :1].T, dense.asym))
             low.append(np.zeros(1))

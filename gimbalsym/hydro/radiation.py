@@ -13,8 +13,11 @@ compiled code serve.
 Realisation: Kung's Hankel-SVD / eigensystem realisation of the sampled kernel (as WEC-Sim's
 BEMIO does), with the order raised until the kernel's relative L2 fit error is below a
 threshold, up to a maximum order.  The discrete system is made continuous by the impulse-
-invariant map ``A_r = log(A_d)/Δt`` (exact for a kernel that *is* a sum of exponentials; the
-bilinear map BEMIO uses warps frequencies).  It is implemented here (numpy/scipy, ~40 lines)
+invariant map ``λ = log(μ)/Δt`` of every eigenvalue ``μ`` of ``A_d`` (exact for a kernel that
+*is* a sum of exponentials; the bilinear map BEMIO uses warps frequencies), taken from the
+eigen-decomposition into a real block-diagonal (modal) form in a fixed order - not through
+``scipy.linalg.logm``, whose result differed between calls on the same matrix (issue 17):
+the realisation is a deterministic function of the kernel samples.  It is implemented here (numpy/scipy, ~40 lines)
 rather than through python-control's ``eigensys_realization`` so that no extra dependency is
 needed and the order selection and continuous conversion are explicit and tested.
 
@@ -25,17 +28,17 @@ grid), and :func:`kramers_kronig_added_mass` tests the *input data* for causalit
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.linalg import logm
 
 from ..errors import InputError
 from ..validation import check_integer, check_number
 
 __all__ = ["impulse_response", "kramers_kronig_added_mass", "KernelRealisation",
-           "realise_kernel", "fit_radiation"]
+           "continuous_modal", "realisations", "realise_kernel", "fit_radiation"]
 
 
 def _grid(omega: ArrayLike, values: ArrayLike, name: str) -> tuple[NDArray, NDArray]:
@@ -182,6 +185,80 @@ def _era(svd, order: int):
     return ad, ctr[:, 0], obs[0, :], s
 
 
+def continuous_modal(ad: NDArray, bd: NDArray, cd: NDArray, dt: float
+                     ) -> tuple[NDArray, NDArray, NDArray] | None:
+    """``(a, b, c)`` of the continuous system sampled by ``(ad, bd, cd)`` at ``dt``, in a
+    real block-diagonal form: a pole pair ``σ ± iω`` the block ``[[σ, ω], [-ω, σ]]``, a real
+    pole a 1 x 1 block, ``λ = log(μ)/dt`` per eigenvalue ``μ`` of ``ad``; blocks ordered by
+    decreasing ``|Im λ|``, then decreasing ``Re λ`` (deterministic).  ``None`` when ``ad`` has
+    an eigenvalue on the closed negative real axis (no real continuous system samples to
+    it) or a defective eigenbasis."""
+    mu, vec = np.linalg.eig(ad)
+    if np.any((mu.imag == 0.0) & (mu.real <= 0.0)):
+        return None
+    lam = np.log(mu.astype(complex)) / dt
+    keep = [k for k in range(mu.size) if mu[k].imag >= 0.0]  # one of each conjugate pair
+    keep.sort(key=lambda k: (-abs(lam[k].imag), -lam[k].real, k))
+    n = ad.shape[0]
+    a = np.zeros((n, n))
+    cols: list[NDArray] = []
+    s = 0
+    for k in keep:
+        if mu[k].imag > 0.0:
+            a[s:s + 2, s:s + 2] = [[lam[k].real, lam[k].imag], [-lam[k].imag, lam[k].real]]
+            cols += [vec[:, k].real, vec[:, k].imag]
+            s += 2
+        else:
+            a[s, s] = lam[k].real
+            cols.append(vec[:, k].real)
+            s += 1
+    t = np.array(cols).T
+    if t.shape != (n, n) or np.linalg.cond(t) > 1e10:
+        return None
+    return a, np.linalg.solve(t, bd), cd @ t
+
+
+def _checked(t: ArrayLike, kernel: ArrayLike, max_order: int
+             ) -> tuple[NDArray, NDArray, float, int]:
+    tt = np.asarray(t, dtype=float)
+    k = np.asarray(kernel, dtype=float)
+    if tt.ndim != 1 or tt.shape != k.shape or tt.size < 8:
+        raise InputError("t and kernel must be 1-D of equal length, at least 8 samples")
+    dt = float(tt[1] - tt[0])
+    if abs(tt[0]) > 1e-12 * dt or not np.allclose(np.diff(tt), dt, rtol=1e-9, atol=0.0):
+        raise InputError("t must be uniform and start at 0 s")
+    max_order = check_integer("max_order", max_order, lower=1, upper=200)
+    if float(np.linalg.norm(k)) == 0.0:
+        raise InputError("kernel is identically zero: no radiation memory to realise")
+    return tt, k, dt, max_order
+
+
+def realisations(t: ArrayLike, kernel: ArrayLike, *, max_order: int = 20
+                 ) -> Iterator[KernelRealisation]:
+    """The stable realisations of a sampled kernel (uniform ``t_k = k Δt`` from 0) of
+    orders 1 … ``max_order``, lowest first (an order whose ``A_d`` has no real continuous
+    counterpart or is unstable is skipped), in the real modal form of
+    :func:`continuous_modal`."""
+    tt, k, dt, max_order = _checked(t, kernel, max_order)
+    norm = float(np.linalg.norm(k))
+    rows = (k.size + 1) // 2
+    svd = _hankel_svd(k, rows)
+    for order in range(1, min(max_order, rows - 1) + 1):
+        ad, bd, cd, s = _era(svd, order)
+        modal = continuous_modal(ad, bd, cd, dt)
+        if modal is None:
+            continue  # a pole on the negative real axis of A_d: not a sampled ODE
+        a, bd, cd = modal
+        # c e^{a t} b sampled at t_k equals cd ad^k bd, which the Hankel fit made K(t_k)
+        fit = KernelRealisation(a=a, b=bd, c=cd, dt=dt, fit_error=np.inf,
+                                hankel_singular_values=s / s[0])
+        if not fit.stable:
+            continue
+        err = float(np.linalg.norm(fit.kernel(tt) - k) / norm)
+        yield KernelRealisation(a=a, b=bd, c=cd, dt=dt, fit_error=err,
+                                hankel_singular_values=s / s[0])
+
+
 def realise_kernel(t: ArrayLike, kernel: ArrayLike, *, tolerance: float = 1e-2,
                    max_order: int = 20) -> KernelRealisation:
     """Realise a sampled kernel ``K(t_k)`` (uniform ``t_k = k Δt`` from 0) as a state space.
@@ -190,38 +267,12 @@ def realise_kernel(t: ArrayLike, kernel: ArrayLike, *, tolerance: float = 1e-2,
     ``max_order`` is reached first the best realisation is returned with its ``fit_error``
     (callers decide whether to trust it).
     """
-    tt = np.asarray(t, dtype=float)
-    k = np.asarray(kernel, dtype=float)
-    if tt.ndim != 1 or tt.shape != k.shape or tt.size < 8:
-        raise InputError("t and kernel must be 1-D of equal length, at least 8 samples")
-    dt = float(tt[1] - tt[0])
-    if abs(tt[0]) > 1e-12 * dt or not np.allclose(np.diff(tt), dt, rtol=1e-9, atol=0.0):
-        raise InputError("t must be uniform and start at 0 s")
     check_number("tolerance", tolerance, "-", lower=0.0, lower_inclusive=False, upper=1.0)
-    max_order = check_integer("max_order", max_order, lower=1, upper=200)
-    norm = float(np.linalg.norm(k))
-    if norm == 0.0:
-        raise InputError("kernel is identically zero: no radiation memory to realise")
-    rows = (k.size + 1) // 2
     best = None
-    svd = _hankel_svd(k, rows)
-    for order in range(1, min(max_order, rows - 1) + 1):
-        ad, bd, cd, s = _era(svd, order)
-        with np.errstate(all="ignore"):
-            a = logm(ad) / dt
-        if np.iscomplexobj(a):
-            if np.max(np.abs(a.imag)) > 1e-8 * max(np.max(np.abs(a.real)), 1.0):
-                continue  # a pole on the negative real axis of A_d: not a sampled ODE
-            a = a.real
-        # c e^{a t} b sampled at t_k equals cd ad^k bd, which the Hankel fit made K(t_k)
-        fit = KernelRealisation(a=a, b=bd, c=cd, dt=dt, fit_error=np.inf,
-                                hankel_singular_values=s / s[0])
-        err = float(np.linalg.norm(fit.kernel(tt) - k) / norm)
-        fit = KernelRealisation(a=a, b=bd, c=cd, dt=dt, fit_error=err,
-                                hankel_singular_values=s / s[0])
-        if fit.stable and (best is None or err < best.fit_error):
+    for fit in realisations(t, kernel, max_order=max_order):
+        if best is None or fit.fit_error < best.fit_error:
             best = fit
-        if fit.stable and err <= tolerance:
+        if fit.fit_error <= tolerance:
             return fit
     if best is None:
         raise InputError("no stable realisation found up to max_order = "
