@@ -82,11 +82,13 @@ def test_realisation_with_solved_added_mass_inf_reproduces_bem_added_mass(solved
         assert p.added_mass_inf == coarse_hydro.added_mass_inf[i, j]
         realised = p.added_mass_inf + K[:, i, j].imag / w
         data = coarse_hydro.added_mass[:, i, j]
-        # measured: 33 0.9 %, 44 0.6 %, 55 0.4 % of the pair's max |A(omega) - A_inf|... and
-        # relative to A itself 0.2-0.5 %: the state space + solved A_inf *is* the BEM A(omega)
+        # the realisation follows the data-consistent kernel (B extended), so its A(omega)
+        # is the data's Kramers-Kronig A: it differs from the BEM A by the data's own KK
+        # error (plus the fit's); measured 33 1.3 %, 44 0.6 %, 55 0.5 % of A
+        dev = np.max(np.abs(realised - data)) / np.max(np.abs(data - p.added_mass_inf))
+        assert dev < p.kramers_kronig_error + 0.01, (p.name, dev, p.kramers_kronig_error)
         err = np.max(np.abs(realised - data)) / np.max(np.abs(data))
-        assert err < 0.01, (p.name, err)
-        assert p.added_mass_error < 0.015, (p.name, p.added_mass_error)
+        assert err < 0.02, (p.name, err)
         # the fitted A_inf (fallback) is reported: within 4 % of the solved one here
         diff = rep["pairs"][p.name]["added_mass_inf_fitted_minus_used_relative"]
         assert 0.0 < abs(diff) < 0.04, (p.name, diff)
@@ -100,7 +102,8 @@ def test_fit_is_the_fallback_without_a_solved_added_mass_inf(coarse_hydro):
     for p in memory.pairs:
         assert p.added_mass_inf_source == "fitted"
         assert p.added_mass_inf == p.added_mass_inf_fitted
-        assert p.damping_error < 0.025 and p.added_mass_error < 0.025, p
+        # B follows the data; A(omega) - A_inf is the data's KK one (measured <= 5.0 %)
+        assert p.damping_error < 0.01 and p.added_mass_error < 0.06, p
     assert min(float(np.min(memory.frequency_response(DENSE)[:, i, i].real))
                for i in range(3)) >= 0.0
 
@@ -115,24 +118,18 @@ def test_passivity_is_enforced_by_default(solved, unconstrained):
         i = p.pair[0]
         peak = float(np.max(K[:, i, i]))
         assert float(np.min(K[:, i, i])) >= 0.0, (p.name, float(np.min(K[:, i, i])) / peak)
-        assert p.passivity is not None and p.passivity.corrected
-        assert p.passivity.margin_after >= 0.0
-        # the same poles with the unconstrained residues: B < 0 above the data, measured
-        # -32 % (33), -7.5 % (44), -16 % (55) of the peak near 21-27 rad/s (the residues of
-        # the poles above the data, TAIL_POLES, are free there)
-        assert p.passivity.margin_before < -0.05, (p.name, p.passivity.margin_before)
-        # fit error still within the Cummins tolerances; measured change: B 0.44 -> 1.58 %
-        # (33), 0.34 -> 0.38 % (44), 0.24 -> 0.56 % (55); A 0.33 -> 0.85, 0.37 -> 0.41,
-        # 0.20 -> 0.29 %
-        assert p.damping_error < 0.025 and p.added_mass_error < 0.025, p
-        assert abs(p.damping_error - p.unconstrained_damping_error) < 0.015, p
-        assert abs(p.added_mass_error - p.unconstrained_added_mass_error) < 0.01, p
+        assert p.passivity is not None and p.passivity.margin_after >= 0.0
+        # the correction is small: the residues fit the data-consistent kernel, whose
+        # damping is >= 0 (measured unconstrained margins -0.08 % at most)
+        assert p.passivity.margin_before > -0.01, (p.name, p.passivity.margin_before)
+        assert p.damping_error < 0.01, p
+        assert abs(p.damping_error - p.unconstrained_damping_error) < 0.005, p
+        assert p.realisation.fit_error <= max(p.unconstrained_kernel_error, 2e-3) + 1e-3, p
+    assert any(p.passivity.corrected for p in memory.pairs)
     assert memory.stable and memory.passivity_margin(DENSE) >= 0.0
-    # passive=False: no correction, no tail poles, and the realisation is not passive
-    # (measured margins -0.9 % (33), -0.4 % (44), -0.5 % (55) of the peak)
+    # passive=False: no correction, and the realisation is not passive
     assert all(q.passivity is None for q in unconstrained.pairs)
-    assert unconstrained.order == memory.order - 9
-    assert unconstrained.passivity_margin(DENSE) < -1e-3
+    assert unconstrained.passivity_margin(DENSE) < 0.0
 
 
 def test_a_passive_realisation_is_left_unchanged():

@@ -39,9 +39,10 @@ __all__ = ["MAX_ROUNDS", "ROUND_OFF", "MatrixPassivityResult", "PairFit", "block
 
 #: Cutting-plane rounds of the joint problem.
 MAX_ROUNDS = 10
-#: An asymptote margin above ``-ROUND_OFF`` is zero within the LSI's round-off (a diagonal
-#: constraint ``-(a b) · c >= 0`` active at the solution comes out ``-1e-16`` relative).
-ROUND_OFF = 1e-12
+#: An asymptote margin above ``-ROUND_OFF`` is zero within the LSI's round-off: residues
+#: fitted to a kernel with ``K'(0) = 0`` make ``c a b`` a cancellation of terms ~1e8
+#: times larger (its sign is then round-off; the dense grid to 1e3 ω_N decides).
+ROUND_OFF = 1e-8
 _POINTS = 8000
 
 
