@@ -132,6 +132,34 @@ def test_resume_computes_only_the_missing_cells(tmp_path, hydro, memory):
     assert ds["power_time_domain"].attrs["units"] == "W" and ds["hs"].attrs["units"] == "m"
 
 
+def test_a_rerun_in_a_new_process_resumes_every_part(tmp_path):
+    # the part key holds the memory's inputs, not a hash of its fitted floats (issue 18
+    # item 5: 6 of 11 reruns recomputed everything when the last bits differed)
+    import subprocess
+    import sys
+    import textwrap
+
+    script = textwrap.dedent(f"""
+        import warnings
+        from gimbalsym.harvest import default_hydrodynamics
+        from gimbalsym.harvest.nonlinear_matrix import time_domain_matrix
+        from gimbalsym.harvest.timedomain import TimeDomainSettings
+        from gimbalsym.simulation.store import output_lock
+        warnings.simplefilter("ignore")
+        hydro = default_hydrodynamics(omega_min=1.0, omega_max=25.0, n_omega=49)
+        result = {str(tmp_path / "td.nc")!r}
+        with output_lock(result):
+            _, run = time_domain_matrix({MODEL!r}, hydro, hs_m=[0.01, 0.02], period_s=[1.0],
+                                        heading_deg={HEADING!r}, result=result,
+                                        settings=TimeDomainSettings(seeds=(0, 1),
+                                        duration_s=60.0, transient_s=20.0), progress=False)
+        print(len(run.computed), len(run.blocks))
+    """)
+    runs = [subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                           check=True).stdout.split() for _ in range(2)]
+    assert runs[0] == ["2", "2"] and runs[1] == ["0", "2"], runs
+
+
 def test_spectrum_outside_the_data_warns_with_the_fraction(hydro, memory):
     s = TimeDomainSettings(seeds=(0, 1), duration_s=60.0, transient_s=0.0)
     with pytest.warns(SpectrumRangeWarning, match=r"up to \d+\.\d % of the wave variance "

@@ -221,15 +221,20 @@ def realised_cell_power(model_name: str, memory: Any, *,
 
 
 def memory_fit_error(memory: Any) -> float:
-    """The realisation's largest relative fit error [-] (damping or added mass, any pair)."""
-    return max([max(p.damping_error, p.added_mass_error) for p in memory.pairs] or [0.0])
+    """The realisation's largest relative error [-]: any pair's damping or kernel fit
+    error, or the realised model's response against the data's frequency-domain one
+    (:meth:`~gimbalsym.hydro.memory.RadiationMemory.response_error`, which carries the
+    added mass's difference - the data's Kramers-Kronig inconsistency - as the equations
+    of motion see it)."""
+    pairs = [max(p.damping_error, p.realisation.fit_error) for p in memory.pairs]
+    return max([*pairs, memory.response_error()] if pairs else [0.0])
 
 
 def memory_trust(memory: Any) -> tuple[bool, str]:
     """Whether time-domain results on ``memory`` can be trusted, and why (one line).
 
-    Trusted when the realisation's largest relative fit error (damping or added mass,
-    any pair) is at most :data:`~gimbalsym.hydro.memory.FIT_TRUST`.
+    Trusted when the realisation's largest relative error (:func:`memory_fit_error`) is
+    at most :data:`~gimbalsym.hydro.memory.FIT_TRUST`.
     """
     from ..hydro.memory import FIT_TRUST as MEMORY_FIT_TRUST
 

@@ -225,10 +225,32 @@ class RadiationMemory:
         scale = max(float(np.max(np.abs(np.diagonal(re, axis1=1, axis2=2)))), 1e-300)
         return float(np.min(np.linalg.eigvalsh(sym))) / scale
 
+    def response_error(self) -> float:
+        """Largest difference of the realised model's steady response to the data's
+        excitation, ``(-ω²(M + A∞) + iω(B_v + K̂) + C)⁻¹ F``, from the data's own
+        frequency-domain response (``A(ω)``, ``B(ω)``), over the data's frequencies and
+        headings, relative to each DOF's largest response [-]: the fit error *and* the
+        data's Kramers-Kronig inconsistency as the equations of motion see them."""
+        h = self.hydrodynamics
+        w = np.asarray(h.omega, dtype=float)
+        k_hat = self.frequency_response(w)
+        w2, iw = (w * w)[:, None, None], (1j * w)[:, None, None]
+        z_real = -w2 * (h.inertia + self.added_mass_inf) + iw * (self.viscous_damping + k_hat) \
+            + h.restoring
+        z_data = -w2 * (h.inertia + h.added_mass) + iw * h.damping + h.restoring
+        f = np.asarray(h.excitation)  # (n_ω, headings, 3)
+        x_real = np.linalg.solve(z_real[:, None], f[..., None])[..., 0]
+        x_data = np.linalg.solve(z_data[:, None], f[..., None])[..., 0]
+        peak = np.max(np.abs(x_data), axis=0, keepdims=True)
+        live = peak > 1e-9 * max(float(np.max(peak)), 1e-300)  # e.g. roll in head seas
+        diff = np.abs(x_real - x_data) / np.where(live, peak, 1.0)
+        return float(np.max(np.where(live, diff, 0.0)))
+
     def report(self) -> dict[str, object]:
         """JSON-able summary of the checks (orders, errors, stability, passivity)."""
         return {
             "order": self.order,
+            "response_error": self.response_error(),
             "stable": self.stable,
             "passivity_margin": self.passivity_margin(),
             "omega_range_rad_s": [float(self.hydrodynamics.omega[0]),
