@@ -144,8 +144,9 @@ def test_fit_error_stays_within_the_datas_distance_from_passivity(indefinite):
     gap = -float(np.min(matrix_margin(k)))
     for p, q in zip(memory.pairs, free.pairs):
         assert p.pair == q.pair
-        assert p.damping_error < 3.0 * gap + 2e-3, (p.name, p.damping_error)
-        assert p.added_mass_error < 3.0 * gap + 2e-3, (p.name, p.added_mass_error)
+        # (plus the unconstrained fit's own distance: the omega^-4 extension above 6 rad/s)
+        assert p.damping_error < 3.0 * gap + q.damping_error + 2e-3, (p.name, p.damping_error)
+        assert p.added_mass_error < 3.0 * gap + q.added_mass_error + 2e-3, p.name
         # the unconstrained fit reproduces the data up to the omega^-4 extension above
         # 6 rad/s (these resonances decay like omega^-2): measured 1.7 %
         assert q.damping_error < 0.025
@@ -155,7 +156,8 @@ def test_fit_error_stays_within_the_datas_distance_from_passivity(indefinite):
     w = hydro.omega
     realised = memory.frequency_response(w)
     err = np.max(np.abs(realised - k)) / np.max(np.abs(k))
-    assert err < 3.0 * gap + 2e-3
+    free_err = np.max(np.abs(free.frequency_response(w) - k)) / np.max(np.abs(k))
+    assert err < 3.0 * gap + free_err + 2e-3
 
 
 def test_radiated_energy_is_positive_only_when_the_matrix_is_passive(indefinite):

@@ -16,23 +16,21 @@ Per DOF pair ``ij`` with radiation damping (heave 33, roll 44, pitch 55 and the 
 35, 53; a pair whose damping is below ``negligible`` of its diagonal scale is left out and
 reported):
 
-1. the kernel ``K_ij(t)`` of the data (``B`` linear from 0 at ω = 0 to the first frequency,
-   zero above the last: the data must reach where ``B`` has decayed, the fit error below
-   says how well it did);
-2. Hankel-SVD (Kung / eigensystem) realisation of the sampled kernel,
-   :func:`~gimbalsym.hydro.radiation.realise_kernel`, order raised until the kernel's
-   relative L2 error is below ``tolerance`` (at most ``max_order``);
-3. with the poles of step 2 fixed, the residues and (unless given) ``A∞_ij`` are refined by
-   linear least squares on the complex data ``K̂_ij(ω) = B_ij + iω (A_ij - A∞_ij)`` over the
-   data range - step 2 sees only ``B`` and the truncated kernel; step 3 makes the
-   realisation reproduce the added mass too, which the RAO depends on near resonance.
-   With a solved (Capytaine ω = ∞, ``hydro.added_mass_inf``, the default when present) or
-   given ``A∞`` and passivity on, three fixed real poles at ``-(1.5, 3, 6) ω_N``
-   (:data:`~gimbalsym.hydro.memory_fit.TAIL_POLES`) join the basis of the diagonal pairs:
-   the unknown damping above the data shifts ``A(ω) - A∞`` over the data, which a fitted
-   ``A∞`` absorbs and a solved one cannot; the fitted ``A∞`` is still reported;
+1. the data-consistent kernel ``K_ij(t)`` (:func:`~gimbalsym.hydro.memory_fit.data_kernel`:
+   ``B`` 0 at ω = 0, linear between the data, ``B_N (ω_N/ω)^4`` above the last frequency,
+   integrated exactly);
+2. Hankel-SVD (Kung / eigensystem) realisation of its samples,
+   :func:`~gimbalsym.hydro.radiation.realisations` (the poles, deterministic: no ``logm``);
+3. with those poles fixed, the residues by least squares on the same kernel on a 4x finer
+   time grid (:func:`~gimbalsym.hydro.memory_fit.fit_residues`); the order is the lowest
+   whose delivered (passive) realisation is within ``tolerance`` of the kernel.  ``A∞`` is
+   the data's solved one (Capytaine ω = ∞, ``hydro.added_mass_inf``) or the given one, else
+   fitted to the data's ``A(ω)`` (:func:`~gimbalsym.hydro.memory_fit.fit_added_mass_inf`);
+   no poles are added above the data, so the damping there is the tail's and the realised
+   ``A(ω) = A∞ + Im K̂/ω`` is the Kramers-Kronig one of the extended damping;
 4. passivity (default): the residues are re-fitted subject to ``B_ii(ω) >= 0`` on a dense
-   grid to 100 ω_N and at ω → ∞ (:mod:`gimbalsym.hydro.passivity`); then, for every
+   grid 1e-3 … 1e3 ω_N (and across every pole) and at ω → ∞
+   (:mod:`gimbalsym.hydro.passivity`); then, for every
    block of DOFs coupled by a pair (heave-pitch through 35/53), the whole damping matrix
    ``sym Re K̂(ω)`` is made positive semidefinite by a joint re-fit of all the block's
    pairs (:mod:`gimbalsym.hydro.passivity_matrix`; a passive block is left as it is).
@@ -69,7 +67,7 @@ from .memory_fit import (
     kramers_kronig,
     matrix_passive,
 )
-from .passivity import PassivityResult
+from .passivity import PassivityResult, check_grid
 from .passivity_matrix import MatrixPassivityResult
 from .radiation import KernelRealisation, realisations
 
@@ -215,11 +213,15 @@ class RadiationMemory:
         return all(p.realisation.stable for p in self.pairs)
 
     def passivity_margin(self, omega: ArrayLike | None = None) -> float:
-        """Smallest eigenvalue of ``sym(Re K̂(ω))`` over ``omega`` (default: a fine grid
-        from 0 to 3× the data's highest frequency), relative to the largest diagonal
-        ``B``; ``>= 0`` is passive."""
+        """Smallest eigenvalue of ``sym(Re K̂(ω))`` over ``omega`` (default: the union of
+        every pair's dense passivity grid, :func:`~gimbalsym.hydro.passivity.check_grid`:
+        0 … 10 ω_N, 1e-3 … 1e3 ω_N and across every pole), relative to the largest
+        diagonal ``B``; ``>= 0`` is passive."""
         if omega is None:
-            omega = np.linspace(0.0, 3.0 * float(self.hydrodynamics.omega[-1]), 3000)
+            wn = float(self.hydrodynamics.omega[-1])
+            omega = np.unique(np.concatenate(
+                [np.linspace(0.0, 3.0 * wn, 3001)]
+                + [check_grid(wn, p.realisation, points=8000) for p in self.pairs]))
         re = self.frequency_response(omega).real
         sym = 0.5 * (re + np.swapaxes(re, 1, 2))
         scale = max(float(np.max(np.abs(np.diagonal(re, axis1=1, axis2=2)))), 1e-300)

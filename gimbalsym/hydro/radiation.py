@@ -17,9 +17,10 @@ invariant map ``λ = log(μ)/Δt`` of every eigenvalue ``μ`` of ``A_d`` (exact 
 *is* a sum of exponentials; the bilinear map BEMIO uses warps frequencies), taken from the
 eigen-decomposition into a real block-diagonal (modal) form in a fixed order - not through
 ``scipy.linalg.logm``, whose result differed between calls on the same matrix (issue 17):
-the realisation is a deterministic function of the kernel samples.  It is implemented here (numpy/scipy, ~40 lines)
-rather than through python-control's ``eigensys_realization`` so that no extra dependency is
-needed and the order selection and continuous conversion are explicit and tested.
+the realisation is a deterministic function of the kernel samples.  It is implemented here
+(numpy/scipy, ~40 lines) rather than through python-control's ``eigensys_realization`` so
+that no extra dependency is needed and the order selection and continuous conversion are
+explicit and tested.
 
 Checks reported by :class:`KernelRealisation`: its frequency response against the data's
 ``B(ω)`` and ``A(ω) - A∞``, stability (eigenvalues of ``A_r``), passivity (``Re K̂ >= 0`` on a
