@@ -41,21 +41,33 @@ TD = ["--hydro-source", "analytic", "--time-domain", "--seeds", "2",
 
 
 @dataclass(frozen=True)
+class _Real:
+    fit_error: float = 0.0
+
+
+@dataclass(frozen=True)
 class _Pair:
     damping_error: float
     added_mass_error: float
+    realisation: _Real = _Real()
 
 
 @dataclass(frozen=True)
 class _Memory:
     pairs: tuple[_Pair, ...]
+    response: float = 0.0
+
+    def response_error(self) -> float:
+        return self.response
 
 
 @pytest.mark.parametrize("err, trusted", [(0.0, True), (FIT_TRUST, True),
                                           (1.01 * FIT_TRUST, False), (0.28, False)])
 def test_memory_trust_threshold(err, trusted):
-    ok, reason = memory_trust(_Memory((_Pair(0.001, 0.0), _Pair(0.0, err))))
+    ok, reason = memory_trust(_Memory((_Pair(0.001, 0.0), _Pair(0.0, 0.0)), response=err))
     assert ok is trusted
+    # the damping's fit error counts the same
+    assert memory_trust(_Memory((_Pair(err, 0.0),)))[0] is trusted
     assert f"{100 * err:.0f}" in reason and "\n" not in reason
     assert ("Capytaine" in reason) is not trusted
 
@@ -67,7 +79,9 @@ def memory():
 
 def test_analytic_memory_is_not_trusted(memory):
     ok, reason = memory_trust(memory)
-    assert not ok and "28 %" in reason and "A_inf" in reason
+    # the realised response against the data's: measured 86 % (the analytic data are not
+    # Kramers-Kronig consistent; the damping itself is fitted within 0.3 %)
+    assert not ok and "86 %" in reason and "A_inf" in reason
 
 
 def test_realised_power_is_the_discrete_sum_of_the_cells_sea(memory):
@@ -97,7 +111,7 @@ def test_time_domain_at_small_hs_is_its_realised_linear_limit(memory):
                                heading_deg=180.0, settings=settings, memory=memory,
                                progress=False)
     assert abs(float(ds["ratio_realised"][0, 0]) - 1.0) < 1e-3  # was 0.96
-    assert float(ds["ratio"][0, 0]) < 0.8  # vs the data: the 28 % memory fit shows
+    assert float(ds["ratio"][0, 0]) < 0.8  # vs the data: the 86 % response error shows
     assert ds.attrs["trusted"] == 0 and "Capytaine" in ds.attrs["trust_reason"]
 
 
@@ -106,7 +120,7 @@ def test_power_matrix_time_domain_says_untrusted(capsys, tmp_path):
                  str(tmp_path), "--no-plots"]) == 1  # ran, but cannot be trusted
     cap = capsys.readouterr()
     notes = [ln for ln in cap.err.splitlines() if "not trustworthy" in ln]
-    assert len(notes) == 1 and "28 %" in notes[0] and "Capytaine" in notes[0]
+    assert len(notes) == 1 and "86 %" in notes[0] and "Capytaine" in notes[0]
     assert "realised Cummins" in cap.out
     with xr.open_dataset(tmp_path / f"power_matrix_time_domain_{MODEL}.nc") as ds:
         assert ds.attrs["trusted"] == 0 and "ratio_realised" in ds

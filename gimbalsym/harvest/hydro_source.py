@@ -3,8 +3,8 @@
 ``power-matrix`` and ``harvest`` (linear and ``--time-domain``) and ``sea-simulate`` take
 their :class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics` from here
 (``--hydro-source``).  The analytic strip coefficients are cheap but not Kramers-Kronig
-consistent (the radiation memory fits them only within ~28 %: time-domain results on them
-are flagged untrusted); Capytaine's are.
+consistent (the realised memory's response differs from theirs by ~86 %: time-domain
+results on them are flagged untrusted); Capytaine's are.
 
 The BEM frequency set is not the requested transfer-function grid: Capytaine solves on at
 most :data:`BEM_DOMEGA` spacing over the same range (the transfer function is evaluated on
