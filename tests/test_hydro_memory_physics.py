@@ -77,6 +77,13 @@ def test_kernel_follows_the_data_consistent_kernel(case):
         assert abs(p.realisation.fit_error - err) < 0.01, (p.name, p.realisation.fit_error)
         # no invented damping above the data: at 50 rad/s about the tail's (measured
         # heave 0.66 kg/s against 0.60; was 114 kg/s)
+        # Kramers-Kronig: the realised ω(A - A∞) = Im K̂ is the causal completion of the
+        # data-consistent damping, -∫ K_data(t) sin ωt dt (measured <= 0.5 % of max |K̂|)
+        w = hydro.omega
+        kk = -np.trapezoid(ref[None, :] * np.sin(np.outer(w, T)), T, axis=1)
+        k_hat = p.realisation.frequency_response(w)
+        kk_err = np.max(np.abs(k_hat.imag - kk)) / np.max(np.abs(k_hat))
+        assert kk_err < 0.02, (p.name, kk_err)
         tail = b[-1] * (hydro.omega[-1] / 50.0) ** 4
         b50 = float(p.realisation.damping([50.0])[0])
         assert b50 <= 1.5 * tail + 2e-3 * np.max(np.abs(b)), (p.name, b50, tail)

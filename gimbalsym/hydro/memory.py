@@ -99,7 +99,9 @@ class PairMemory:
     pair
         ``(row, column)``: force DOF, motion DOF (0 heave, 1 roll, 2 pitch).
     realisation
-        State space ``(a, b, c)`` with ``c (iω - a)^{-1} b ≈ K̂(ω)``.
+        State space ``(a, b, c)`` with ``c (iω - a)^{-1} b ≈ K̂(ω)``, in real modal form;
+        its ``fit_error`` is the delivered kernel's relative L2 error against the
+        data-consistent kernel on ``dt / FINE`` over ``0 … t_max`` [-].
     added_mass_inf
         ``A∞`` of the pair [kg, kg*m, kg*m^2].
     damping_error, added_mass_error
@@ -115,8 +117,9 @@ class PairMemory:
     passivity
         The passivity check / correction of a diagonal pair (``None`` for couplings or
         with ``passive=False``).
-    unconstrained_damping_error, unconstrained_added_mass_error
-        ``damping_error`` and ``added_mass_error`` before the passivity correction [-].
+    unconstrained_damping_error, unconstrained_added_mass_error, unconstrained_kernel_error
+        ``damping_error``, ``added_mass_error`` and the kernel error before the passivity
+        correction [-].
     """
 
     pair: tuple[int, int]
@@ -289,7 +292,8 @@ def _pair_report(p: PairMemory) -> dict[str, object]:
         "added_mass_inf_fitted_minus_used_relative":
             (p.added_mass_inf_fitted - p.added_mass_inf) / max(abs(p.added_mass_inf), 1e-300),
         "unconstrained_damping_error": p.unconstrained_damping_error,
-        "unconstrained_added_mass_error": p.unconstrained_added_mass_error}
+        "unconstrained_added_mass_error": p.unconstrained_added_mass_error,
+        "unconstrained_kernel_error": p.unconstrained_kernel_error}
     if p.passivity is not None:
         out["passivity"] = {"corrected": p.passivity.corrected,
                             "margin_before": p.passivity.margin_before,
