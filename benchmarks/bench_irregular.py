@@ -283,8 +283,7 @@ def baseline_ratio(hydro, memory, duration: float) -> dict:
 
     import gimbalsym
     from gimbalsym.excitation.irregular_waves import discretise_sea, irregular_wave_forces
-    from gimbalsym.hydro.memory_fit import kernel_grid as _kernel_grid
-    from gimbalsym.hydro.radiation import impulse_response
+    from gimbalsym.hydro.memory_fit import data_kernel
     from gimbalsym.simulation.cummins import cummins_model
     from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
     from gimbalsym.simulation.system import System
@@ -307,9 +306,9 @@ def baseline_ratio(hydro, memory, duration: float) -> dict:
     tk = np.arange(0.0, t_k, dk)
     K = np.zeros((tk.size, 3, 3))
     for p in memory.pairs:
-        w, b = _kernel_grid(hydro.omega, hydro.damping[:, p.pair[0], p.pair[1]]
-                            - memory.viscous_damping[p.pair])
-        K[:, p.pair[0], p.pair[1]] = impulse_response(w, b, tk)
+        K[:, p.pair[0], p.pair[1]] = data_kernel(
+            hydro.omega, hydro.damping[:, p.pair[0], p.pair[1]] - memory.viscous_damping[p.pair],
+            tk)
     M = hydro.inertia + memory.added_mass_inf
     Minv, C, Bv = np.linalg.inv(M), hydro.restoring, memory.viscous_damping
     hist_t, hist_v = [0.0], [np.zeros(3)]
