@@ -11,6 +11,7 @@ damping viscous).
 from __future__ import annotations
 
 import json
+import os
 import pickle
 import subprocess
 import sys
@@ -127,11 +128,12 @@ def _bytes(memory) -> str:
                    for m in (*memory.matrices(), memory.added_mass_inf))
 
 
-def test_fit_is_bit_reproducible_in_process_and_across_processes(coarse_hydro, tmp_path):
-    here = {_bytes(_quiet(coarse_hydro)) for _ in range(5)}
+def test_fit_is_bit_reproducible_in_process_and_across_processes(case, tmp_path):
+    hydro, _ = case
+    here = {_bytes(_quiet(hydro)) for _ in range(5)}
     assert len(here) == 1
     data = tmp_path / "hydro.pkl"
-    data.write_bytes(pickle.dumps(coarse_hydro))
+    data.write_bytes(pickle.dumps(hydro))
     script = textwrap.dedent(f"""
         import pickle, warnings, numpy as np
         from gimbalsym.harvest.timedomain import harvest_memory
@@ -140,8 +142,12 @@ def test_fit_is_bit_reproducible_in_process_and_across_processes(coarse_hydro, t
         print("".join(np.ascontiguousarray(x, dtype=float).tobytes().hex()
                       for x in (*m.matrices(), m.added_mass_inf)))
     """)
+    # one process as here, one with single-threaded BLAS (as a Dask worker's nanny sets it:
+    # a BLAS product's bits depended on its thread count for the analytic data)
+    single = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
     outs = {subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
-                           check=True).stdout.strip() for _ in range(2)}
+                           check=True, env=os.environ | extra).stdout.strip()
+            for extra in ({}, single)}
     assert outs == here
 
 

@@ -58,7 +58,8 @@ def data_kernel(omega: NDArray, b: NDArray, t: NDArray) -> NDArray[np.float64]:
     # the first terms telescope; cos x1 - cos x0 = -2 sin((x1+x0)/2) sin((x1-x0)/2)
     ends = (bb[-1] * np.sin(w[-1] * s[:, 0]) - bb[0] * np.sin(w[0] * s[:, 0])) / s[:, 0]
     dcos = -2.0 * np.sin(0.5 * (w[1:] + w[:-1])[None, :] * s) * np.sin(0.5 * h[None, :] * s)
-    out[~zero] = ends + (dcos @ slope) / s[:, 0] ** 2
+    # numpy's pairwise sum, not a BLAS product: the bits must not depend on BLAS threads
+    out[~zero] = ends + np.sum(dcos * slope[None, :], axis=1) / s[:, 0] ** 2
     return (2.0 / np.pi) * out
 
 
