@@ -192,9 +192,10 @@ def record(tmp_path_factory):
     (["--sea-area", "3", "--record-column", "eta"], "--record-column needs"),
     (["--hs-m", "0.02", "--tz-s", "1", "--coulomb", "--set", "friction_width=0"],
      "friction_width = 0 rad/s is out of range for scheme 'rk4-coulomb'"),
-    (["--hs-m", "0.02", "--tz-s", "1", "--dt-s", "0.05", "--substeps", "1"],
-     "beyond the stability limit of the radiation memory's pole at 72 rad/s; valid range "
-     "(0, 0.03868] s"),
+    # the memory's fastest pole is 17.9 /s since issue 17 (was 72 /s, a pole at 6 omega_N):
+    # its RK4 limit, 0.155 s, is now beyond the sea's own step limit, which refuses first
+    (["--hs-m", "0.02", "--tz-s", "1", "--dt-s", "0.2", "--substeps", "1"],
+     "dt = 0.2 s is too coarse for excitation frequency"),
 ])
 def test_bad_input_is_one_line_exit_2(capsys, record, argv, match):
     argv = [a.replace("{rec}", record) for a in argv]
