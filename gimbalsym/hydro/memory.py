@@ -16,23 +16,21 @@ Per DOF pair ``ij`` with radiation damping (heave 33, roll 44, pitch 55 and the 
 35, 53; a pair whose damping is below ``negligible`` of its diagonal scale is left out and
 reported):
 
-1. the kernel ``K_ij(t)`` of the data (``B`` linear from 0 at ω = 0 to the first frequency,
-   zero above the last: the data must reach where ``B`` has decayed, the fit error below
-   says how well it did);
-2. Hankel-SVD (Kung / eigensystem) realisation of the sampled kernel,
-   :func:`~gimbalsym.hydro.radiation.realise_kernel`, order raised until the kernel's
-   relative L2 error is below ``tolerance`` (at most ``max_order``);
-3. with the poles of step 2 fixed, the residues and (unless given) ``A∞_ij`` are refined by
-   linear least squares on the complex data ``K̂_ij(ω) = B_ij + iω (A_ij - A∞_ij)`` over the
-   data range - step 2 sees only ``B`` and the truncated kernel; step 3 makes the
-   realisation reproduce the added mass too, which the RAO depends on near resonance.
-   With a solved (Capytaine ω = ∞, ``hydro.added_mass_inf``, the default when present) or
-   given ``A∞`` and passivity on, three fixed real poles at ``-(1.5, 3, 6) ω_N``
-   (:data:`~gimbalsym.hydro.memory_fit.TAIL_POLES`) join the basis of the diagonal pairs:
-   the unknown damping above the data shifts ``A(ω) - A∞`` over the data, which a fitted
-   ``A∞`` absorbs and a solved one cannot; the fitted ``A∞`` is still reported;
+1. the data-consistent kernel ``K_ij(t)`` (:func:`~gimbalsym.hydro.memory_fit.data_kernel`:
+   ``B`` 0 at ω = 0, linear between the data, ``B_N (ω_N/ω)^4`` above the last frequency,
+   integrated exactly);
+2. Hankel-SVD (Kung / eigensystem) realisation of its samples,
+   :func:`~gimbalsym.hydro.radiation.realisations` (the poles, deterministic: no ``logm``);
+3. with those poles fixed, the residues by least squares on the same kernel on a 4x finer
+   time grid (:func:`~gimbalsym.hydro.memory_fit.fit_residues`); the order is the lowest
+   whose delivered (passive) realisation is within ``tolerance`` of the kernel.  ``A∞`` is
+   the data's solved one (Capytaine ω = ∞, ``hydro.added_mass_inf``) or the given one, else
+   fitted to the data's ``A(ω)`` (:func:`~gimbalsym.hydro.memory_fit.fit_added_mass_inf`);
+   no poles are added above the data, so the damping there is the tail's and the realised
+   ``A(ω) = A∞ + Im K̂/ω`` is the Kramers-Kronig one of the extended damping;
 4. passivity (default): the residues are re-fitted subject to ``B_ii(ω) >= 0`` on a dense
-   grid to 100 ω_N and at ω → ∞ (:mod:`gimbalsym.hydro.passivity`); then, for every
+   grid 1e-3 … 1e3 ω_N (and across every pole) and at ω → ∞
+   (:mod:`gimbalsym.hydro.passivity`); then, for every
    block of DOFs coupled by a pair (heave-pitch through 35/53), the whole damping matrix
    ``sym Re K̂(ω)`` is made positive semidefinite by a joint re-fit of all the block's
    pairs (:mod:`gimbalsym.hydro.passivity_matrix`; a passive block is left as it is).
@@ -50,7 +48,7 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -59,19 +57,32 @@ from scipy.linalg import block_diag
 from ..errors import InputError, PassivityCorrectionWarning
 from ..validation import check_integer, check_number
 from .coefficients import ShipHydrodynamics
-from .memory_fit import Refined, errors, kernel_grid, kramers_kronig, matrix_passive, refine
-from .passivity import PassivityResult
+from .memory_fit import (
+    Refined,
+    data_kernel,
+    errors,
+    fit_added_mass_inf,
+    fit_residues,
+    kernel_error,
+    kramers_kronig,
+    matrix_passive,
+)
+from .passivity import PassivityResult, check_grid
 from .passivity_matrix import MatrixPassivityResult
-from .radiation import KernelRealisation, impulse_response, realise_kernel
+from .radiation import KernelRealisation, realisations
 
-__all__ = ["FIT_TRUST", "PAIRS", "PairMemory", "RadiationMemory", "radiation_memory"]
+__all__ = ["FIT_FORMAT", "FIT_TRUST", "PAIRS", "PairMemory", "RadiationMemory", "radiation_memory"]
 
 #: DOF pairs (row = force, column = motion; 0 heave, 1 roll, 2 pitch) that may carry memory.
 PAIRS: tuple[tuple[int, int], ...] = ((0, 0), (1, 1), (2, 2), (0, 2), (2, 0))
+FIT_FORMAT = 2
+"""Version of the fitting method (part of :attr:`RadiationMemory.inputs`)."""
 FIT_TRUST: float = 0.05
 """Largest relative fit error [-] of a realisation (any pair's damping or added mass)
 for which results of the time-domain (Cummins) model are called trustworthy."""
 _NAMES = {0: "3", 1: "4", 2: "5"}
+#: The residues are fitted (and the kernel error reported) on ``dt / FINE``.
+FINE = 4
 
 
 def pair_name(i: int, j: int) -> str:
@@ -88,7 +99,9 @@ class PairMemory:
     pair
         ``(row, column)``: force DOF, motion DOF (0 heave, 1 roll, 2 pitch).
     realisation
-        State space ``(a, b, c)`` with ``c (iω - a)^{-1} b ≈ K̂(ω)``.
+        State space ``(a, b, c)`` with ``c (iω - a)^{-1} b ≈ K̂(ω)``, in real modal form;
+        its ``fit_error`` is the delivered kernel's relative L2 error against the
+        data-consistent kernel on ``dt / FINE`` over ``0 … t_max`` [-].
     added_mass_inf
         ``A∞`` of the pair [kg, kg*m, kg*m^2].
     damping_error, added_mass_error
@@ -104,8 +117,9 @@ class PairMemory:
     passivity
         The passivity check / correction of a diagonal pair (``None`` for couplings or
         with ``passive=False``).
-    unconstrained_damping_error, unconstrained_added_mass_error
-        ``damping_error`` and ``added_mass_error`` before the passivity correction [-].
+    unconstrained_damping_error, unconstrained_added_mass_error, unconstrained_kernel_error
+        ``damping_error``, ``added_mass_error`` and the kernel error before the passivity
+        correction [-].
     """
 
     pair: tuple[int, int]
@@ -119,6 +133,7 @@ class PairMemory:
     passivity: PassivityResult | None = None
     unconstrained_damping_error: float = math.nan
     unconstrained_added_mass_error: float = math.nan
+    unconstrained_kernel_error: float = math.nan
 
     @property
     def name(self) -> str:
@@ -149,6 +164,11 @@ class RadiationMemory:
     matrix_passivity
         The matrix passivity check / correction of each block of coupled DOFs
         (empty with ``passive=False``).
+    inputs
+        Everything besides the data that determined the fit (the arguments of
+        :func:`radiation_memory`, floats as ``repr`` strings, and :data:`FIT_FORMAT`):
+        with the data's checksum it identifies the memory without hashing fitted floats
+        (a resume key, issue 18).
     """
 
     hydrodynamics: ShipHydrodynamics = field(repr=False)
@@ -157,6 +177,7 @@ class RadiationMemory:
     added_mass_inf: NDArray[np.float64]
     viscous_damping: NDArray[np.float64]
     matrix_passivity: tuple[MatrixPassivityResult, ...] = ()
+    inputs: dict[str, object] = field(default_factory=dict)
 
     @property
     def order(self) -> int:
@@ -195,20 +216,46 @@ class RadiationMemory:
         return all(p.realisation.stable for p in self.pairs)
 
     def passivity_margin(self, omega: ArrayLike | None = None) -> float:
-        """Smallest eigenvalue of ``sym(Re K̂(ω))`` over ``omega`` (default: a fine grid
-        from 0 to 3× the data's highest frequency), relative to the largest diagonal
-        ``B``; ``>= 0`` is passive."""
+        """Smallest eigenvalue of ``sym(Re K̂(ω))`` over ``omega`` (default: the union of
+        every pair's dense passivity grid, :func:`~gimbalsym.hydro.passivity.check_grid`:
+        0 … 10 ω_N, 1e-3 … 1e3 ω_N and across every pole), relative to the largest
+        diagonal ``B``; ``>= 0`` is passive."""
         if omega is None:
-            omega = np.linspace(0.0, 3.0 * float(self.hydrodynamics.omega[-1]), 3000)
+            wn = float(self.hydrodynamics.omega[-1])
+            omega = np.unique(np.concatenate(
+                [np.linspace(0.0, 3.0 * wn, 3001)]
+                + [check_grid(wn, p.realisation, points=8000) for p in self.pairs]))
         re = self.frequency_response(omega).real
         sym = 0.5 * (re + np.swapaxes(re, 1, 2))
         scale = max(float(np.max(np.abs(np.diagonal(re, axis1=1, axis2=2)))), 1e-300)
         return float(np.min(np.linalg.eigvalsh(sym))) / scale
 
+    def response_error(self) -> float:
+        """Largest difference of the realised model's steady response to the data's
+        excitation, ``(-ω²(M + A∞) + iω(B_v + K̂) + C)⁻¹ F``, from the data's own
+        frequency-domain response (``A(ω)``, ``B(ω)``), over the data's frequencies and
+        headings, relative to each DOF's largest response [-]: the fit error *and* the
+        data's Kramers-Kronig inconsistency as the equations of motion see them."""
+        h = self.hydrodynamics
+        w = np.asarray(h.omega, dtype=float)
+        k_hat = self.frequency_response(w)
+        w2, iw = (w * w)[:, None, None], (1j * w)[:, None, None]
+        z_real = -w2 * (h.inertia + self.added_mass_inf) + iw * (self.viscous_damping + k_hat) \
+            + h.restoring
+        z_data = -w2 * (h.inertia + h.added_mass) + iw * h.damping + h.restoring
+        f = np.asarray(h.excitation)  # (n_ω, headings, 3)
+        x_real = np.linalg.solve(z_real[:, None], f[..., None])[..., 0]
+        x_data = np.linalg.solve(z_data[:, None], f[..., None])[..., 0]
+        peak = np.max(np.abs(x_data), axis=0, keepdims=True)
+        live = peak > 1e-9 * max(float(np.max(peak)), 1e-300)  # e.g. roll in head seas
+        diff = np.abs(x_real - x_data) / np.where(live, peak, 1.0)
+        return float(np.max(np.where(live, diff, 0.0)))
+
     def report(self) -> dict[str, object]:
         """JSON-able summary of the checks (orders, errors, stability, passivity)."""
         return {
             "order": self.order,
+            "response_error": self.response_error(),
             "stable": self.stable,
             "passivity_margin": self.passivity_margin(),
             "omega_range_rad_s": [float(self.hydrodynamics.omega[0]),
@@ -245,7 +292,8 @@ def _pair_report(p: PairMemory) -> dict[str, object]:
         "added_mass_inf_fitted_minus_used_relative":
             (p.added_mass_inf_fitted - p.added_mass_inf) / max(abs(p.added_mass_inf), 1e-300),
         "unconstrained_damping_error": p.unconstrained_damping_error,
-        "unconstrained_added_mass_error": p.unconstrained_added_mass_error}
+        "unconstrained_added_mass_error": p.unconstrained_added_mass_error,
+        "unconstrained_kernel_error": p.unconstrained_kernel_error}
     if p.passivity is not None:
         out["passivity"] = {"corrected": p.passivity.corrected,
                             "margin_before": p.passivity.margin_before,
@@ -276,6 +324,33 @@ def _notice_corrections(pairs: list[PairMemory],
               f"{m.residual_before:.2%} -> {m.residual_after:.2%})" for m in fixed]
     warnings.warn("radiation memory made passive: " + "; ".join(parts),
                   PassivityCorrectionWarning, stacklevel=3)
+
+
+def _fit_pair(w: NDArray, b: NDArray, t: NDArray, fine: NDArray, tolerance: float,
+              max_order: int, *, passive: bool) -> tuple[Refined, NDArray]:
+    """The lowest order whose delivered (passive) realisation fits the data-consistent
+    kernel within ``tolerance`` on ``fine``, else the best one (module docstring).
+
+    The poles come from the kernel's samples on ``t``, the residues from the same kernel
+    on the 4x finer ``fine`` (so also between the samples and at ``t -> 0``)."""
+    kf = data_kernel(w, b, fine)
+    best: tuple[float, Refined] | None = None
+    for real in realisations(t, data_kernel(w, b, t), max_order=max_order):
+        free = fit_residues(real, fine, kf, passive=False, omega_max=float(w[-1]))
+        if kernel_error(free.realisation, fine, kf) > tolerance and (
+                best is not None or real.order < max_order):
+            continue  # not even the unconstrained residues fit: a higher order
+        ref = fit_residues(real, fine, kf, passive=passive, omega_max=float(w[-1])) \
+            if passive else free
+        err = kernel_error(ref.realisation, fine, kf)
+        if best is None or err < best[0]:
+            best = err, ref
+        if err <= tolerance:
+            break
+    if best is None:
+        raise InputError(f"no stable realisation of the radiation kernel up to max_order = "
+                         f"{max_order}; sample it finer (dt) or longer (t_max)")
+    return best[1], kf
 
 
 def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | None = None,
@@ -346,11 +421,12 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
     max_order = check_integer("max_order", max_order, lower=1, upper=60)
     check_number("negligible", negligible, "-", lower=0.0, upper=1.0)
     t = np.arange(0.0, t_max + 0.5 * step, step)
+    fine = np.arange(0.0, t_max + 0.5 * step / FINE, step / FINE)
     A_inf = np.array(hydro.added_mass[-1])
-    refs: dict[tuple[int, int], tuple[Refined, float]] = {}
+    refs: dict[tuple[int, int], tuple[Refined, NDArray]] = {}
     neglected: dict[str, float] = {}
     for i, j in PAIRS:
-        b, a = brad[:, i, j], np.asarray(hydro.added_mass[:, i, j])
+        b = brad[:, i, j]
         size = float(np.max(np.abs(b)))
         scale = math.sqrt(max(diag[i] * diag[j], 0.0)) or 1.0
         if size <= negligible * scale:
@@ -358,34 +434,42 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
             if ainf_given is not None:
                 A_inf[i, j] = ainf_given[i, j]
             continue
-        kw, kb = kernel_grid(w, b)
-        kernel = impulse_response(kw, kb, t)
-        real = realise_kernel(t, kernel, tolerance=tolerance, max_order=max_order)
-        fixed = None if ainf_given is None else float(ainf_given[i, j])
-        ref = refine(real, w, a, b, fixed, passive=passive and i == j)
-        refs[(i, j)] = ref, (math.nan if fixed is None else refine(
-            real, w, a, b, None, passive=False).added_mass_inf)
+        refs[(i, j)] = _fit_pair(w, b, t, fine, tolerance, max_order,
+                                 passive=passive and i == j)
     matrix: tuple[MatrixPassivityResult, ...] = ()
     if passive and refs:
         done, matrix = matrix_passive({k: v[0] for k, v in refs.items()}, float(w[-1]))
         refs = {k: (done[k], v[1]) for k, v in refs.items()}
     pairs: list[PairMemory] = []
-    for (i, j), (ref, fitted) in refs.items():
+    for (i, j), (ref, kf) in refs.items():
         b, a = brad[:, i, j], np.asarray(hydro.added_mass[:, i, j])
-        ainf = ref.added_mass_inf
-        fitted = ainf if math.isnan(fitted) else fitted
+        fitted = fit_added_mass_inf(ref.realisation, w, a)
+        ainf = fitted if ainf_given is None else float(ainf_given[i, j])
         A_inf[i, j] = ainf
-        d_err, a_err = errors(ref.realisation, w, a, b, ainf)
-        d_free, a_free = errors(ref.unconstrained, w, a, b, ref.unconstrained_added_mass_inf)
+        # every figure reported is of the delivered realisation (after all corrections)
+        real = replace(ref.realisation, fit_error=kernel_error(ref.realisation, fine, kf))
+        d_err, a_err = errors(real, w, a, b, ainf)
+        free_ainf = (fit_added_mass_inf(ref.unconstrained, w, a) if ainf_given is None
+                     else ainf)
+        d_free, a_free = errors(ref.unconstrained, w, a, b, free_ainf)
         pairs.append(PairMemory(
-            pair=(i, j), realisation=ref.realisation, added_mass_inf=ainf,
+            pair=(i, j), realisation=real, added_mass_inf=ainf,
             damping_error=d_err, added_mass_error=a_err,
-            kramers_kronig_error=kramers_kronig(w, a, b, ainf, t),
+            kramers_kronig_error=kramers_kronig(w, a, b, ainf, fine),
             added_mass_inf_fitted=fitted, added_mass_inf_source=ainf_source,
             passivity=ref.passivity, unconstrained_damping_error=d_free,
-            unconstrained_added_mass_error=a_free))
+            unconstrained_added_mass_error=a_free,
+            unconstrained_kernel_error=kernel_error(ref.unconstrained, fine, kf)))
     _notice_corrections(pairs, matrix)
     A_inf.setflags(write=False)
     bv.setflags(write=False)
+    inputs: dict[str, object] = {
+        "viscous_damping": [[repr(float(x)) for x in row] for row in bv],
+        "added_mass_inf": ainf_source if ainf_given is None or ainf_source == "solved"
+        else [[repr(float(x)) for x in row] for row in ainf_given],
+        "dt": repr(float(step)), "t_max": repr(float(t_max)), "tolerance": repr(float(tolerance)),
+        "max_order": int(max_order), "negligible": repr(float(negligible)),
+        "passive": passive, "fit_format": FIT_FORMAT}
     return RadiationMemory(hydrodynamics=hydro, pairs=tuple(pairs), neglected=neglected,
-                           added_mass_inf=A_inf, viscous_damping=bv, matrix_passivity=matrix)
+                           added_mass_inf=A_inf, viscous_damping=bv, matrix_passivity=matrix,
+                           inputs=inputs)

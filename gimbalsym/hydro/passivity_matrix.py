@@ -31,7 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import block_diag
 
-from .passivity import MARGIN, check_grid, diagonal_rows, lsi, response_basis
+from .passivity import check_grid, diagonal_rows, floor, lsi, response_basis
 from .radiation import KernelRealisation
 
 __all__ = ["MAX_ROUNDS", "ROUND_OFF", "MatrixPassivityResult", "PairFit", "blocks",
@@ -39,9 +39,10 @@ __all__ = ["MAX_ROUNDS", "ROUND_OFF", "MatrixPassivityResult", "PairFit", "block
 
 #: Cutting-plane rounds of the joint problem.
 MAX_ROUNDS = 10
-#: An asymptote margin above ``-ROUND_OFF`` is zero within the LSI's round-off (a diagonal
-#: constraint ``-(a b) · c >= 0`` active at the solution comes out ``-1e-16`` relative).
-ROUND_OFF = 1e-12
+#: An asymptote margin above ``-ROUND_OFF`` is zero within the LSI's round-off: residues
+#: fitted to a kernel with ``K'(0) = 0`` make ``c a b`` a cancellation of terms ~1e8
+#: times larger (its sign is then round-off; the dense grid to 1e3 ω_N decides).
+ROUND_OFF = 1e-8
 _POINTS = 8000
 
 
@@ -207,14 +208,15 @@ def enforce_matrix_passivity(fits: Sequence[PairFit], *, dofs: tuple[int, ...],
             r = np.zeros((diag.shape[0], dense.size))
             r[:, s:s + f.realisation.order] = diag
             rows.append(r)
-            low.append(np.r_[np.full(diag.shape[0] - 1, MARGIN * peak), 0.0])
+            low.append(np.r_[floor(check_grid(omega_max, f.realisation), omega_max) * peak,
+                             0.0])
     x, rounds = stacked0, 0
     while rounds < MAX_ROUNDS:
         rounds += 1
         bad = lam < 0.0
         if np.any(bad):
             rows.append(dense.cut_rows(vec[bad], [g[bad] for g in dense.basis]))
-            low.append(np.full(int(np.sum(bad)), MARGIN * peak))
+            low.append(floor(dense.omega[bad], omega_max) * peak)
         if alam[0] < -ROUND_OFF:
             rows.append(dense.cut_rows(avec[:, :1].T, dense.asym))
             low.append(np.zeros(1))
