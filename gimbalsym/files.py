@@ -1,22 +1,31 @@
 """Durable file writes, in one place: atomic replacement with fsync, and a free-space check.
 
 Every file gimbalsym writes — sweep parts and results, generated artefacts, the hydro
-cache, compiled objects and their hash sidecars, plots — goes through :func:`atomic_write`,
-so an interrupted or crashed run never leaves a partial file under a final name.
+cache, compiled objects and their hash sidecars, plots (:func:`atomic_savefig`) — goes
+through :func:`atomic_write`, so an interrupted or crashed run never leaves a partial file
+under a final name.  Its temporary ``.<name>.<pid>.<random>.tmp`` names the writing
+process, so a later write of the same file removes the temporaries of writers that no
+longer run (a SIGKILL's leftovers) and never those of a live one.
 """
 
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from pathlib import Path
+from typing import Any
 
-from .errors import InsufficientSpaceError
+from .errors import GimbalsymWarning, InsufficientSpaceError
 
-__all__ = ["atomic_write", "atomic_write_text", "check_free_space", "fsync_dir",
-           "SPACE_MARGIN", "SPACE_RESERVE"]
+__all__ = ["atomic_savefig", "atomic_write", "atomic_write_text", "check_free_space",
+           "fsync_dir", "process_alive", "remove_stale_temporaries", "TEMP_PATTERN", "SPACE_MARGIN",
+           "SPACE_RESERVE"]
+
+TEMP_PATTERN = re.compile(r"^\.(?P<name>.+)\.(?P<pid>\d+)\.[^.]+\.tmp$")
+"""``.<name>.<pid>.<random>.tmp``: a temporary of :func:`atomic_write`."""
 
 SPACE_MARGIN = 1.25
 """Free space required as a multiple of the estimated file size [-]."""
@@ -39,17 +48,68 @@ def fsync_dir(directory: str | os.PathLike) -> None:
         os.close(fd)
 
 
+def process_alive(pid: int) -> bool:
+    """Whether process ``pid`` runs (this one, or another, possibly of another user)."""
+    if pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # e.g. EPERM: it exists, owned by someone else
+        return True
+    return True
+
+
+def remove_stale_temporaries(directory: str | os.PathLike,
+                             names: Iterable[str] | None = None) -> list[Path]:
+    """Delete the temporaries of :func:`atomic_write` in ``directory`` whose writer is dead.
+
+    Only files of our naming pattern ``.<name>.<pid>.<random>.tmp`` (for ``names``, or
+    any name) whose process ``pid`` no longer runs are removed, with one notice; a live
+    writer's temporaries are never touched.  Returns the removed paths.
+    """
+    root = Path(directory)
+    wanted = None if names is None else set(names)
+    removed: list[Path] = []
+    try:
+        entries = list(os.scandir(root))
+    except OSError:
+        return removed
+    for e in entries:
+        m = TEMP_PATTERN.match(e.name)
+        if m is None or (wanted is not None and m["name"] not in wanted):
+            continue
+        if process_alive(int(m["pid"])):
+            continue
+        try:
+            os.unlink(e.path)
+        except OSError:
+            continue
+        removed.append(Path(e.path))
+    if removed:
+        from .notices import notice
+
+        notice(f"removed {len(removed)} stale temporary file(s) an interrupted run left in "
+               f"{root} ({', '.join(p.name for p in removed[:3])}"
+               f"{', ...' if len(removed) > 3 else ''})", GimbalsymWarning)
+    return removed
+
+
 def atomic_write(path: str | os.PathLike, writer: Callable[[Path], None]) -> Path:
     """Write a file atomically: ``writer(tmp_path)`` then ``os.replace`` onto ``path``.
 
     An interrupted write leaves no partial file at ``path``: the temporary file
-    ``.<name>.<random>.tmp`` is removed (or, after SIGKILL, left for the next run's clean-up).
-    The bytes are fsync'ed before the rename and the directory after it, so a crash never
-    leaves a renamed but empty file.  The file gets the usual permissions (umask applied).
+    ``.<name>.<pid>.<random>.tmp`` is removed (or, after SIGKILL, left until the next write
+    of ``path`` removes it: :func:`remove_stale_temporaries`).  The bytes are fsync'ed
+    before the rename and the directory after it, so a crash never leaves a renamed but
+    empty file.  The file gets the usual permissions (umask applied).
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    remove_stale_temporaries(path.parent, [path.name])
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.{os.getpid()}.",
+                               suffix=".tmp")
     os.close(fd)
     tmp_path = Path(tmp)
     umask = os.umask(0)
@@ -65,6 +125,13 @@ def atomic_write(path: str | os.PathLike, writer: Callable[[Path], None]) -> Pat
         raise
     fsync_dir(path.parent)
     return path
+
+
+def atomic_savefig(fig: Any, path: str | os.PathLike, **kwargs: Any) -> Path:
+    """``fig.savefig`` through :func:`atomic_write` (the format from ``path``'s suffix)."""
+    path = Path(path)
+    fmt = kwargs.pop("format", None) or (path.suffix[1:].lower() or "png")
+    return atomic_write(path, lambda p: fig.savefig(p, format=fmt, **kwargs))
 
 
 def atomic_write_text(path: str | os.PathLike, text: str, *, encoding: str = "utf-8") -> Path:

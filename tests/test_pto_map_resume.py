@@ -9,13 +9,14 @@ notice); a held output lock refuses a second writer.
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 import xarray as xr
 
 import gimbalsym.pto.maps as maps
 from gimbalsym.cli import _interrupt, main
-from gimbalsym.errors import SweepPartWarning
 from gimbalsym.simulation.store import output_lock
 
 ARGV = ["optimise-pto", "--model", "driven_pendulum", "--map", "--freq-hz", "0.8", "1.0",
@@ -83,10 +84,13 @@ def test_a_changed_set_parameter_recomputes_every_column(tmp_path, monkeypatch, 
     seen: list[float] = []
     solve = maps._solve_heading
     monkeypatch.setattr(maps, "_solve_heading", lambda a: seen.append(a[3]) or solve(a))
-    with pytest.warns(SweepPartWarning, match=r"1 finished part\(s\) .* were computed for "
-                      r"a different run \(changed: problem_options\); recomputing them"):
-        assert main([*argv, "--set", "m_p=1.3"]) == 0
-    assert "resuming" not in capsys.readouterr().err
+    assert main([*argv, "--set", "m_p=1.3"]) == 0
+    err = capsys.readouterr().err
+    assert "resuming" not in err
+    # the notice is one line (not Python's two-line warning form)
+    assert re.fullmatch(r"gimbalsym optimise-pto: note: 1 finished part\(s\) .* were computed "
+                        r"for a different run \(changed: problem_options\); recomputing them\n",
+                        err), err
     assert seen == [0.0, 45.0]
     ds = xr.load_dataset(tmp_path / NC)
     assert not np.array_equal(ds["power"].values, reference["power"].values)

@@ -87,7 +87,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         try:
             args = build_parser().parse_args(argv)
             prog = f"gimbalsym {args.command}"
-            code = int(args.handler(args) or 0)
+            from ._notice import as_notes
+
+            with as_notes(prog):
+                code = int(args.handler(args) or 0)
             if not _interrupt.requested():
                 return code
             # Ctrl-C landed inside a CasADi call that swallowed it and the command ran to

@@ -155,16 +155,19 @@ def write_resumable(final: Path | None, compute: Callable[[Path | None], tuple[A
 
     With ``final``: its directory is created, ``compute`` runs under the result's
     :func:`~gimbalsym.simulation.store.output_lock` with its parts beside it, the
-    dataset is saved atomically and the finished parts are removed.  Without: nothing is
-    written (``compute(None)``).
+    dataset is saved atomically and the finished parts are removed; temporaries a killed
+    writer left in the directory are removed first (only those whose writing process is
+    gone).  Without: nothing is written (``compute(None)``).
     """
     if final is None:
         return compute(None)
+    from ..files import remove_stale_temporaries
     from ..simulation.results import save_netcdf
     from ..simulation.store import output_lock
 
     final.parent.mkdir(parents=True, exist_ok=True)
     with output_lock(final):
+        remove_stale_temporaries(final.parent)  # of writers that died (SIGKILL) here
         ds, run = compute(final)
         save_netcdf(ds, final)
         shutil.rmtree(final.parent / f".{final.stem}.parts", ignore_errors=True)

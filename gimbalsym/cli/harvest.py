@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from pathlib import Path
 from typing import Any
 
@@ -69,6 +68,7 @@ def _run(args: argparse.Namespace) -> int:
     from ..harvest.matrix import route_weights
     from ..waves.sea_areas import sea_area
     from ._io import write_resumable
+    from ._notice import note, one_line
 
     for a in args.sea_area:
         sea_area(a)  # a sea area that does not exist fails before any work
@@ -98,9 +98,9 @@ def _run(args: argparse.Namespace) -> int:
         warnings.simplefilter("always", SpectrumRangeWarning)
         ds, _ = write_resumable(final, compute)
     route = float(ds["route_power"])
-    notes = [str(w.message) for w in caught]
+    notes = [one_line(w.message) for w in caught]
     for n in notes:
-        print(f"gimbalsym harvest: note: {n}", file=sys.stderr)
+        note("gimbalsym harvest", n)
     files = [] if final is None else [str(final)]
     if final is not None and not args.no_plots:
         png = final.with_suffix(".png")

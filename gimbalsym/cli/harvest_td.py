@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 import warnings
 from pathlib import Path
 from typing import Any
@@ -33,6 +32,7 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
     from ..harvest.nonlinear_area import time_domain_area_harvest
     from ..harvest.plots import plot_area_harvest
     from ._io import write_resumable
+    from ._notice import note, one_line
     from ._options import time_domain_settings
     from .power_matrix import hydro_from_args, model_and_set
 
@@ -48,12 +48,12 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
             settings=settings, spectrum=args.spectrum, length_ratio=args.length_ratio,
             area_weight=args.area_weight, parameters=parameters, result=result,
             executor=executor, progress=not args.no_progress, omega=omega))
-    notes = [str(w.message) for w in caught if issubclass(w.category, SpectrumRangeWarning)]
+    notes = [one_line(w.message) for w in caught]  # every notice, not only the spectrum's
     trusted = bool(ds.attrs["trusted"])
     if not trusted:
         notes.append(ds.attrs["trust_reason"])
     for n in notes:
-        print(f"gimbalsym harvest: note: {n}", file=sys.stderr)
+        note("gimbalsym harvest", n)
     files = [] if final is None else [str(final)]
     if final is not None and not args.no_plots:
         png = final.with_suffix(".png")

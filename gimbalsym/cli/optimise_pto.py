@@ -209,7 +209,7 @@ def _compute_map(args: argparse.Namespace, overrides: dict[str, float], out: Pat
     are recomputed with a notice, and the parts are discarded once the netCDF and the
     PNG are written (atomically).
     """
-    from ..files import atomic_write
+    from ..files import atomic_savefig
     from ..pto.maps import (
         TABLE_5_2_FREQUENCIES_HZ,
         TABLE_5_2_HEADINGS_DEG,
@@ -241,7 +241,7 @@ def _compute_map(args: argparse.Namespace, overrides: dict[str, float], out: Pat
         pmap = optimise_map(args.model, **common, **run, result=nc, on_part=_interrupt.check)
         _atomic_netcdf(_map_dataset(pmap), nc)
         fig = plot_map(pmap)
-        atomic_write(png, lambda p: fig.savefig(p, format="png", dpi=120))
+        atomic_savefig(fig, png, format="png", dpi=120)
         import matplotlib.pyplot as plt
 
         plt.close(fig)

@@ -21,7 +21,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import sys
 from pathlib import Path
 from typing import Any
 
@@ -162,6 +161,7 @@ def _run(args: argparse.Namespace) -> int:
     from ..harvest import SpectrumRangeWarning, plot_power_matrix, power_matrix
     from ..validation import check_number
     from ._io import write_resumable
+    from ._notice import note, one_line
 
     h = check_number("wave_heading_deg", args.wave_heading_deg, "deg", lower=0.0, upper=360.0)
     kind, periods = ("te", args.te_s) if args.te_s else ("tz", args.tz_s or list(DEFAULT_TZ_S))
@@ -188,9 +188,9 @@ def _run(args: argparse.Namespace) -> int:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
         ds, run = write_resumable(final, compute)
-    notes = [str(w.message) for w in caught]
+    notes = [one_line(w.message) for w in caught]
     for n in notes:
-        print(f"gimbalsym power-matrix: note: {n}", file=sys.stderr)
+        note("gimbalsym power-matrix", n)
     files = [] if final is None else [str(final)]
     if final is not None and not args.no_plots:
         png = final.with_suffix(".png")

@@ -11,7 +11,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import sys
 import warnings
 from pathlib import Path
 from typing import Any
@@ -36,6 +35,7 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
     from ..harvest.nonlinear_matrix import time_domain_matrix
     from ..harvest.plots import plot_time_domain_matrix
     from ._io import write_resumable
+    from ._notice import note, one_line
     from ._options import time_domain_settings
 
     settings = time_domain_settings(args)
@@ -48,12 +48,12 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
             settings=settings, period_kind=kind, spectrum=args.spectrum,
             parameters=parameters, result=result, executor=executor,
             progress=not args.no_progress, omega=hydrodynamics[1]))
-    notes = [str(w.message) for w in caught if issubclass(w.category, SpectrumRangeWarning)]
+    notes = [one_line(w.message) for w in caught]  # every notice, not only the spectrum's
     trusted = bool(ds.attrs["trusted"])
     if not trusted:
         notes.append(ds.attrs["trust_reason"])
     for n in notes:
-        print(f"gimbalsym power-matrix: note: {n}", file=sys.stderr)
+        note("gimbalsym power-matrix", n)
     files = [] if final is None else [str(final)]
     if final is not None and not args.no_plots:
         png = final.with_suffix(".png")

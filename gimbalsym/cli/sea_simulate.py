@@ -134,9 +134,10 @@ def _sea(args: argparse.Namespace, kind: str) -> tuple[dict[str, Any], dict[str,
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..files import atomic_write
+    from ..files import atomic_savefig
     from ..simulation.results import save_netcdf
     from ._io import check_out_dir, dumps, make_dir
+    from ._notice import note
 
     kind = _sea_kind(args)
     model, params = model_and_set(args)
@@ -178,12 +179,11 @@ def run(args: argparse.Namespace) -> int:
             from ..harvest.plots import plot_sea_run
 
             fig = plot_sea_run(ds)
-            png = atomic_write(nc.with_suffix(".png"),
-                               lambda p: fig.savefig(p, format="png", dpi=120))
+            png = atomic_savefig(fig, nc.with_suffix(".png"), format="png", dpi=120)
             plt.close(fig)
             files.append(str(png))
     for n in notes:
-        print(f"gimbalsym sea-simulate: note: {n}", file=sys.stderr)
+        note("gimbalsym sea-simulate", n)
     doc = _summary(ds, notes, files)
     if args.json:
         print(dumps(doc))

@@ -135,10 +135,10 @@ def figure(spec, summary: dict[str, Any], depth: float):
 
 
 def _plot(spec, summary: dict[str, Any], depth: float, path: Path) -> None:
-    from ..simulation.results import atomic_write
+    from ..files import atomic_savefig
 
     fig = figure(spec, summary, depth)
-    atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=120))
+    atomic_savefig(fig, path, format="png", dpi=120)
 
 
 def run(args: argparse.Namespace) -> int:

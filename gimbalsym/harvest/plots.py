@@ -35,7 +35,9 @@ def plot_power_matrix(ds: Any, *, heading_deg: float | None = None, path: str | 
                  f"({ds.attrs.get('method', '')})", fontsize=9)
     fig.tight_layout()
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig
 
 
@@ -87,7 +89,9 @@ def plot_area_harvest(ds: Any, *, variable: str = "power", path: str | None = No
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig
 
 
@@ -124,7 +128,9 @@ def plot_time_domain_matrix(ds: Any, *, path: str | None = None):
                  fontsize=10)
     fig.tight_layout()
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig
 
 

@@ -435,5 +435,7 @@ def plot_validity(comparisons: Sequence[ValidityComparison], *, path: str | None
     fig.suptitle("Validity of the linearised model")
     fig.tight_layout()
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig

@@ -492,5 +492,7 @@ def plot_tilt_sweep(sweeps: Sequence[TiltSweep], *, path: str | None = None, ax:
     ax.legend(fontsize=8)
     fig.tight_layout()
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig

@@ -196,5 +196,7 @@ def plot_roll_damping(results: Sequence[RollDamping], *, wave_amplitude: float |
     fig.suptitle("Roll with the harvester: bare, locked, free, PTO at its optimum")
     fig.tight_layout()
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig

@@ -13,7 +13,9 @@ Integrity
   silently different numbers) is deleted and rebuilt, with a one-line notice.
 * A cache directory that cannot be created or written (read-only, below a regular
   file, no permission) is never fatal: the functions run on the CasADi VM with a
-  one-line notice, as without a C compiler.
+  one-line notice, as without a C compiler.  So is one whose objects cannot be loaded
+  (a ``noexec`` mount: "failed to map segment from shared object"): every loader of a
+  cached object (:func:`load_object`, ``casadi.external``) falls back the same way.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ import tempfile
 import warnings
 from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import casadi as ca
 
@@ -65,6 +68,35 @@ def verify_object(so: Path) -> bool:
         return len(expected) == 64 and file_sha256(so) == expected
     except (OSError, UnicodeDecodeError):
         return False
+
+
+def load_object(so: Path) -> Any:
+    """``ctypes.CDLL`` of a verified cached object (raises ``OSError`` when it cannot be
+    mapped, e.g. from a ``noexec`` mount)."""
+    import ctypes
+
+    return ctypes.CDLL(str(so))
+
+
+def unloadable(so: Path) -> str | None:
+    """``None`` if ``so`` can be loaded into this process, else the one-line notice.
+
+    The notice names the cache directory and the loader's reason, not the object, and
+    is raised from one place, so a run whose every object fails to load (a ``noexec``
+    cache) prints it once, however many functions fall back.
+    """
+    try:
+        load_object(so)
+    except OSError as exc:
+        reason = " ".join(str(exc).split()).rsplit(": ", 1)[-1][:120]
+        return (f"gimbalsym: compiled code in {so.parent} cannot be loaded ({reason}; a "
+                f"noexec mount? set GIMBALSYM_CACHE_DIR elsewhere); running on the CasADi VM")
+    return None
+
+
+def warn_unloadable(why: str) -> None:
+    """Raise the notice of :func:`unloadable` (from this one line: shown once a run)."""
+    warnings.warn(why, CompileCacheWarning, stacklevel=1)
 
 
 def usable_dir(root: Path) -> str | None:
@@ -178,6 +210,9 @@ def compile_functions(
         so, why = cached_object(cc, c_path, cname, tuple(_FLAGS), root)
     if so is None:
         return _vm(functions, prefix, why)
+    if (why := unloadable(so)) is not None:
+        warn_unloadable(why)
+        return dict(functions), "casadi-vm"
     try:
         out = {name: ca.external(f.name(), str(so)) for name, f in functions.items()}
     except RuntimeError as exc:

@@ -37,7 +37,14 @@ import numpy as np
 
 from ..errors import CompileCacheWarning, InputError
 from ..paths import cache_dir as default_cache_dir
-from .compile import cached_object, find_compiler, usable_dir
+from .compile import (
+    cached_object,
+    find_compiler,
+    load_object,
+    unloadable,
+    usable_dir,
+    warn_unloadable,
+)
 
 __all__ = ["LANES", "SimdKernel", "SimdMap", "build_kernel", "build_map", "map_source",
            "print_function", "rk4_source"]
@@ -272,7 +279,7 @@ class SimdMap:
         vp = ctypes.c_void_p
         arg = (vp * len(keep))(*[a.ctypes.data for a in keep])
         res = (vp * len(outs))(*[o.ctypes.data for o in outs])
-        fn = ctypes.CDLL(str(self.path)).gimbalsym_simd_map
+        fn = load_object(self.path).gimbalsym_simd_map
         fn.restype = ctypes.c_int
         fn(ctypes.c_long(n), arg, res)
         return [o.T for o in outs]
@@ -327,7 +334,7 @@ class SimdKernel:
                                  or kept[0] < 0 or kept[-1] >= n_steps):
             raise ValueError(f"keep must be increasing step indices in [0, {n_steps})")
         out = np.empty((n_groups * LANES, n_steps if kept is None else kept.size, self.n_z))
-        fn = ctypes.CDLL(str(self.path)).gimbalsym_simd_run
+        fn = load_object(self.path).gimbalsym_simd_run
         fn.restype = ctypes.c_int
         ptr = ctypes.POINTER(ctypes.c_double)
 
@@ -418,6 +425,9 @@ def _compile(source_of, name: str, cache_dir, extra_flags: tuple[str, ...] = ()
         c_path.write_text(source, encoding="ascii")
         so, why = cached_object(cc, c_path, cname, (*FLAGS, *extra_flags), root,
                                 key_extra=_cpu_flags())
+    if so is not None and (unusable := unloadable(so)) is not None:
+        warn_unloadable(unusable)  # e.g. a noexec cache: the scalar path (on the VM) runs
+        return None
     if so is None:
         warnings.warn(f"gimbalsym: {why}; {name!r} runs the scalar path",
                       CompileCacheWarning, stacklevel=3)

@@ -442,5 +442,7 @@ def plot_check_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
     fig.suptitle(f"{result.model_name}: {sc.describe()} (others at the optimum)",
                  fontsize=10)
     if path is not None:
-        fig.savefig(path, dpi=100)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=100)
     return fig

@@ -273,7 +273,9 @@ def plot_map(pmap: PTOMap, *, path: str | None = None):
                  f"X_o = {pmap.amplitude * 1e3:g} mm")
     fig.tight_layout()
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig
 
 

@@ -143,7 +143,9 @@ def plot_design_lengths(frequency_hz=None, *, fractions: Sequence[float] = (1.0,
     for ax in (a, b):
         ax.grid(True, which="both", alpha=0.3)
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig
 
 
@@ -172,5 +174,7 @@ def plot_length_to_beam(frequency_hz=None, *, fractions: Sequence[float] = (1.0,
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig

@@ -44,7 +44,9 @@ def _figure(width: float, height: float) -> Figure:
 
 def _finish(fig: Figure, path: str | Path | None) -> Figure:
     if path is not None:
-        fig.savefig(Path(path), dpi=120, bbox_inches="tight")
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, Path(path), dpi=120, bbox_inches="tight")
     return fig
 
 

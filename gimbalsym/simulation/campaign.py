@@ -72,7 +72,7 @@ from .executor import ExecutorSettings, Task, run_parts
 from .integrators import DEFAULT_SUBSTEPS, THESIS_STEP, check_step, simulate_batch
 from .results import STEADY_WINDOW, save_netcdf, steady_state
 from .steps import WorkLimits, check_substeps
-from .store import PartStore, output_lock, record_key, remove_stale_temporaries
+from .store import PartStore, output_lock, record_key, remove_stale_temporaries, seal
 from .system import System
 from .thesis_pto import thesis_power, thesis_power_factor  # noqa: F401 - public here too
 from .trust import dataset_summary
@@ -361,7 +361,7 @@ def run_campaign(
         blocks = _run_blocks(system, params, case, model, s, store, progress, on_block,
                              limits, executor)
         ds = _merge(blocks, case, model, s, params)
-        save_netcdf(ds, final)
+        save_netcdf(seal(ds), final)  # checksummed: `compare` reuses it
         store.discard()
     return ds
 

@@ -20,8 +20,8 @@ from typing import Any
 import numpy as np
 
 from .campaign import CampaignSettings, get_case, result_path, run_campaign
-from .results import load_netcdf
 from .steps import WorkLimits
+from .store import load_result
 
 TOLERANCE = 0.05
 """Relative difference below which the models "agree"."""
@@ -38,13 +38,15 @@ def _load_or_run(case: str, model: str, settings: CampaignSettings, out_dir: Pat
     names = set(load_model(model).parameter_specs)
     own = {k: v for k, v in (parameters or {}).items() if k in names}
     if out_dir is not None:
-        path = result_path(out_dir, case, model)
-        if path.is_file():
-            ds = load_netcdf(path)
-            if (ds.attrs.get("settings") == _settings_json(settings)
-                    and json.loads(ds.attrs.get("parameters", "{}"))
-                    == run_parameters(case, model, settings, own)):
-                return ds
+        want = (_settings_json(settings), run_parameters(case, model, settings, own))
+
+        def same_run(ds: Any) -> str | None:
+            got = (ds.attrs.get("settings"), json.loads(ds.attrs.get("parameters", "{}")))
+            return None if got == want else "it was computed with other settings"
+
+        ds = load_result(result_path(out_dir, case, model), same_run)
+        if ds is not None:
+            return ds
     return run_campaign(case, model, settings=settings, out_dir=out_dir, progress=progress,
                         parameters=own, on_block=on_block, limits=limits)
 

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from ..files import atomic_write
+from ..files import atomic_savefig
 
 RMS_FIGURES = {"A1": "5.17", "A2": "5.21", "A3": "5.25", "B1": "5.29", "B2": "5.33",
                "B3": "5.37"}
@@ -48,7 +48,7 @@ def _pyplot():
 def _save(fig, path: str | Path) -> Path:
     plt = _pyplot()
     try:
-        return atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=110))
+        return atomic_savefig(fig, path, format="png", dpi=110)
     finally:
         plt.close(fig)
 

@@ -8,8 +8,9 @@ Chapter 5 campaign (:mod:`.campaign`): finished frequencies are written atomical
 ``<out>/.<stem>.parts/<key>/`` (key = everything that determines the numbers: settings,
 model, configuration, parameters, hydrodynamic data, model content hash, versions;
 checksummed), the result ``<out>/ch6_<model>_<config>.nc`` atomically at the end, under
-an output lock.  A result already in ``<out>`` with the same key is loaded instead of
-recomputed, so an interrupted grid resumes at the pair and frequency it stopped at.
+an output lock.  A result already in ``<out>`` with the same key and an intact content
+checksum (:func:`~.store.load_result`) is loaded instead of recomputed, so an interrupted grid
+resumes at the pair and frequency it stopped at.
 :func:`run_ship_grid` runs every (model, configuration) of the grid.
 Models and configurations: :mod:`.ship_configs`; settings and hydrodynamics:
 :mod:`.ship_settings`; the measures: :mod:`.ship_runs`.
@@ -31,7 +32,7 @@ from .results import save_netcdf
 from .ship_configs import CONFIGURATIONS, MODELS, ONE_WAY, RunSpec, run_spec
 from .ship_runs import run_block, spec_system
 from .ship_settings import ShipCampaignSettings, check_inside, hydrodynamics
-from .store import PartStore, output_lock, record_key, remove_stale_temporaries
+from .store import PartStore, load_result, output_lock, record_key, remove_stale_temporaries, seal
 
 __all__ = ["GRID", "hydro_digest", "result_path", "run_ship_campaign", "run_ship_grid"]
 
@@ -141,7 +142,8 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
         model_hash = spec_system(spec, energy=False).model.content_hash
         rec = _record(spec, s, hydro, model_hash) | {"histories": bool(histories)}
         store = PartStore(final, rec)
-        done = _finished(final, store.key)
+        done = load_result(final, lambda d: None if d.attrs.get(RUN_KEY_ATTR) == store.key
+                           else "it belongs to another run")
         if done is not None:
             return done
         remove_stale_temporaries(final.parent, [final.name], store.root)
@@ -149,25 +151,12 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
         blocks = _blocks(spec, hydro, s, store, progress, histories, on_block, executor)
         ds = _merge(blocks, spec, s, hydro)
         ds.attrs[RUN_KEY_ATTR] = store.key
-        save_netcdf(ds, final)
+        save_netcdf(seal(ds), final)
         store.discard()
     return ds
 
 
 RUN_KEY_ATTR = "gimbalsym_run_key"
-
-
-def _finished(final: Path, key: str) -> Any | None:
-    """The existing result of the same run (same key), else ``None`` (recompute it)."""
-    if not final.is_file():
-        return None
-    from .results import load_netcdf
-
-    try:
-        ds = load_netcdf(final)
-    except Exception:  # noqa: BLE001 - an unreadable result is simply recomputed
-        return None
-    return ds if ds.attrs.get(RUN_KEY_ATTR) == key else None
 
 
 def _ship_part(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, f: float,

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from .results import atomic_write
+from ..files import atomic_savefig
 
 __all__ = ["PLOT_FILES", "plot_history", "plot_pendulum_rms", "plot_power", "plot_transfer",
            "write_plots"]
@@ -31,7 +31,7 @@ def _finish(fig: Any, path: str | Path | None) -> Any:
     if path is None:
         return fig
     try:
-        return atomic_write(path, lambda p: fig.savefig(p, format="png", dpi=100))
+        return atomic_savefig(fig, path, format="png", dpi=100)
     finally:
         plt.close(fig)
 

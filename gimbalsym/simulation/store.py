@@ -2,12 +2,16 @@
 and a free-space check.
 
 A resumable sweep writes one *part* per finished frequency.  Each part carries the key of
-the run that produced it (``gimbalsym_part_key``: a hash of everything that determines
-its numbers) and a SHA-256 of its stored content (``gimbalsym_checksum``); a part that is
-unreadable, from another key, or whose content does not match its checksum is
-recomputed, never merged.  One process at a time writes a result (an advisory
-``flock`` on ``.<stem>.lock`` beside it); files a killed process left half-written
-(``.<name>.<random>.tmp``) are removed by the next run that holds the lock.
+its inputs (``gimbalsym_part_key``: a hash of the run's key — everything that determines
+its numbers — and the part's name, so a part copied under another part's name is
+caught) and a SHA-256 of its full stored content, every variable's bytes and every
+attribute (``gimbalsym_checksum``, :func:`dataset_checksum`: independent of the layout);
+a part that is unreadable, of other inputs, or whose content does not match its checksum
+is recomputed with a one-line notice, never merged.  A final result is reused only
+under the same conditions (:func:`seal`, :func:`load_result`).  One process at a time
+writes a result (an advisory ``flock`` on ``.<stem>.lock`` beside it); files a killed
+process left half-written (``.<name>.<pid>.<random>.tmp``, its process gone) are
+removed by the next run that holds the lock.
 """
 
 from __future__ import annotations
@@ -27,7 +31,8 @@ from typing import Any
 import numpy as np
 
 from ..errors import OutputLockedError
-from ..files import atomic_write_text
+from ..files import TEMP_PATTERN, atomic_write_text, process_alive
+from ..files import remove_stale_temporaries as files_remove_stale
 
 KEY_ATTR = "gimbalsym_part_key"
 CHECKSUM_ATTR = "gimbalsym_checksum"
@@ -74,7 +79,8 @@ def stamp_problem(ds: Any, key: str) -> str | None:
     """Why a loaded part must not be used (``None``: it is intact and of ``key``)."""
     got = ds.attrs.get(KEY_ATTR)
     if got != key:
-        return f"it belongs to another run (key {got!r}, expected {key!r})"
+        return (f"it belongs to other inputs (another run or another part: key {got!r}, "
+                f"expected {key!r})")
     if ds.attrs.get(CHECKSUM_ATTR) != dataset_checksum(ds):
         return "its content does not match its checksum (modified or damaged)"
     return None
@@ -149,10 +155,62 @@ def remove_stale_temporaries(directory: str | os.PathLike, names: Sequence[str],
         found += Path(parts_root).rglob(".*.tmp")
     removed = []
     for p in found:
+        m = TEMP_PATTERN.match(p.name)
+        if m is not None and process_alive(int(m["pid"])):
+            continue  # a live writer's (e.g. a plot another command is saving)
         with contextlib.suppress(OSError):
             p.unlink()
             removed.append(p)
+    if removed:
+        _notice(f"removed {len(removed)} stale temporary file(s) an interrupted run left "
+                f"in {root}")
     return removed
+
+
+def part_key(run_key: str, name: str) -> str:
+    """The key a part ``name`` of run ``run_key`` carries (its inputs: the run and which part)."""
+    return hashlib.sha256(f"{run_key}/{name}".encode()).hexdigest()[:16]
+
+
+def seal(ds: Any) -> Any:
+    """A copy of ``ds`` carrying the checksum of its content (a result to be reused)."""
+    out = ds.copy()
+    out.attrs.pop(CHECKSUM_ATTR, None)
+    out.attrs[CHECKSUM_ATTR] = dataset_checksum(out)
+    return out
+
+
+def seal_problem(ds: Any) -> str | None:
+    """Why a loaded :func:`seal`-ed result must not be reused (``None``: intact)."""
+    got = ds.attrs.get(CHECKSUM_ATTR)
+    if got is None:
+        return "it has no checksum (written by an older gimbalsym)"
+    if got != dataset_checksum(ds):
+        return "its content does not match its checksum (modified or damaged)"
+    return None
+
+
+def load_result(final: str | os.PathLike, match: Any) -> Any | None:
+    """The :func:`seal`-ed result ``final`` (checksum removed) if it is intact and
+    ``match(ds) -> reason | None`` accepts it (same run), else ``None`` with a one-line
+    notice (recompute it; a missing file says nothing)."""
+    from .results import load_netcdf
+
+    final = Path(final)
+    if not final.is_file():
+        return None
+    try:
+        ds = load_netcdf(final)
+    except Exception as exc:  # noqa: BLE001 - any reader error means a damaged file
+        reason = f"unreadable ({type(exc).__name__})"
+    else:
+        reason = seal_problem(ds) or match(ds)
+        if reason is None:
+            out = ds.copy()
+            out.attrs.pop(CHECKSUM_ATTR)
+            return out
+    _notice(f"finished result {final} is not reused: {reason}; recomputing it")
+    return None
 
 
 def record_key(record: dict[str, Any]) -> str:
@@ -161,11 +219,10 @@ def record_key(record: dict[str, Any]) -> str:
 
 
 def _notice(message: str) -> None:
-    import warnings
-
     from ..errors import SweepPartWarning
+    from ..notices import notice
 
-    warnings.warn(message, SweepPartWarning, stacklevel=3)
+    notice(message, SweepPartWarning, stacklevel=2)
 
 
 class PartStore:
@@ -215,6 +272,7 @@ class PartStore:
                         f"({self._difference(other)}); recomputing them")
             shutil.rmtree(other, ignore_errors=True) if other.is_dir() else other.unlink()
         self.dir.mkdir(exist_ok=True)
+        files_remove_stale(self.dir)  # a killed writer's half-written parts
         rec = self.dir / "key.json"
         if not rec.is_file():
             atomic_write_text(rec, json.dumps(self.record, sort_keys=True, indent=1))
@@ -247,7 +305,8 @@ class PartStore:
         except Exception as exc:  # noqa: BLE001 - any reader error means a damaged part
             reason = f"unreadable ({type(exc).__name__}: {' '.join(str(exc).split())[:120]})"
         else:
-            reason = stamp_problem(ds, self.key) or (check(ds) if check else None)
+            reason = (stamp_problem(ds, part_key(self.key, name))
+                      or (check(ds) if check else None))
         if reason is None:
             return unstamp(ds)
         _notice(f"finished part {path} is {reason}; recomputing it"
@@ -257,10 +316,10 @@ class PartStore:
         return None
 
     def save(self, name: str, ds: Any) -> None:
-        """Write part ``name`` atomically (fsync'ed) with its key and checksum."""
+        """Write part ``name`` atomically (fsync'ed) with its key and checksums."""
         from .results import save_netcdf
 
-        save_netcdf(stamp(ds, self.key), self.path(name))
+        save_netcdf(stamp(ds, part_key(self.key, name)), self.path(name))
 
     def discard(self) -> None:
         """Remove every part (after the result has been written)."""
