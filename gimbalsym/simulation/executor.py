@@ -160,10 +160,55 @@ def local_cluster(n_workers: int) -> Any:
     import dask
 
     distributed = _dask()
-    with dask.config.set(LOCAL_WORKER_CONFIG):  # the nannies copy it to their workers
+    with dask.config.set(LOCAL_WORKER_CONFIG), _workers_ignore_sigint():
         return distributed.LocalCluster(n_workers=n_workers, threads_per_worker=1,
                                         processes=True, dashboard_address=None,
-                                        silence_logs=40)
+                                        silence_logs=50)  # task errors reach the client
+
+
+@contextlib.contextmanager
+def _workers_ignore_sigint() -> Iterator[None]:
+    """Start worker processes with SIGINT ignored (inherited through ``exec``).
+
+    A terminal's Ctrl-C reaches the whole process group: workers that handle it print a
+    KeyboardInterrupt traceback each.  The interrupt is this process's to handle (one
+    line, exit 130; it then closes the cluster), so the workers ignore it from birth.
+    A Ctrl-C during the cluster's start (seconds) is ignored too; the next one counts.
+    """
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def _close(client: Any, cluster: Any) -> None:
+    """Close a client and the cluster it owns without Dask's log lines (a busy worker
+    killed after its grace period, dangling streams: expected when a sweep stops).
+
+    Called from ``finally``: while an exception (an interrupt, a failed part) is on its
+    way out, Dask stays silenced, since its late lines (connections closed during the
+    interpreter's exit) would follow the command's own one-line message.
+    """
+    import logging
+    import sys
+
+    log = logging.getLogger("distributed")
+    level = log.level
+    log.setLevel(logging.CRITICAL)
+    try:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    finally:
+        if sys.exc_info()[1] is None:
+            log.setLevel(level)
 
 
 def _client(settings: ExecutorSettings):
@@ -208,8 +253,7 @@ def session(settings: ExecutorSettings | None) -> Iterator[ExecutorSettings | No
     try:
         yield replace(settings, workers=None, scheduler=cluster.scheduler_address)
     finally:
-        client.close()
-        cluster.close()
+        _close(client, cluster)
 
 
 def run_parts(
@@ -365,6 +409,4 @@ def _run_distributed(todo: Sequence[Task], s: ExecutorSettings,
     finally:
         for fut in futures:
             fut.cancel()
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        _close(client, cluster)
