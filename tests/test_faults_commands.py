@@ -42,7 +42,7 @@ WRITERS: dict[str, list[str]] = {
     "compare": ["compare", "--case", "B3", "--freq-hz", "0.9", "--base-angle-deg", "0", "45",
                 "--duration-s", "30", "--no-progress"],
     "ship-power": ["ship-power", "--n-omega", "40", "--heading-step", "90", "--sweep",
-                   "headings"],
+                   "headings", "--no-plots"],  # its plots: test_faults_results
     "optimise-pto": ["optimise-pto", "--model", "driven_pendulum", "--map", "--freq-hz",
                      "0.8", "1.0", "--base-angle-deg", "0", "45", "--no-progress"],
     "ship-simulate": ["ship-simulate", "--model", "ship_gimbal_2dof", "--config", "pto",

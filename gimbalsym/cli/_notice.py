@@ -26,10 +26,18 @@ def note(prog: str, message: object) -> None:
 
 @contextlib.contextmanager
 def as_notes(prog: str) -> Iterator[None]:
-    """Show every warning raised inside as one :func:`note` line (restored on exit)."""
+    """Show every warning raised inside as one :func:`note` line (restored on exit),
+    each distinct text once: a fallback that every compiled function of a run takes (a
+    ``noexec`` cache) is one line, however often ``catch_warnings`` blocks inside reset
+    Python's own once-per-location registry."""
+    shown: set[str] = set()
+
     def show(message: Any, category: Any, filename: str, lineno: int, file: Any = None,
              line: Any = None) -> None:
-        note(prog, message)
+        text = one_line(message)
+        if text not in shown:
+            shown.add(text)
+            note(prog, text)
 
     with warnings.catch_warnings():
         warnings.showwarning = show
