@@ -21,7 +21,6 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import warnings
 from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -30,6 +29,7 @@ import numpy as np
 
 from ..errors import HydroCacheWarning
 from ..files import atomic_write
+from ..notices import notice
 from ..paths import CACHE_ENV_VAR, cache_dir
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -194,7 +194,7 @@ def _check(stored: xr.Dataset, *, key: str) -> str | None:
 
 
 def _warn(path: Path, reason: str) -> None:
-    warnings.warn(
+    notice(
         f"Ignoring hydro cache file {path}: {reason}; recomputing.",
         HydroCacheWarning,
         stacklevel=4,

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import logging
 import os
-import warnings
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -26,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import HydroCacheWarning
+from ..notices import notice
 from . import cache as _cache
 from .adapters import require_capytaine
 from .body import build_body
@@ -103,9 +103,9 @@ def solve_added_mass_inf(problem: BEMProblem, *, cache_dir: str | os.PathLike[st
             try:
                 _cache.store_cached(path, ds)
             except (OSError, ImportError, ValueError) as exc:
-                warnings.warn(f"could not write the hydro cache file {path} "
-                              f"({type(exc).__name__}: {exc}); A_inf is returned but not cached",
-                              HydroCacheWarning, stacklevel=2)
+                notice(f"could not write the hydro cache file {path} "
+                       f"({type(exc).__name__}: {exc}); A_inf is returned but not cached",
+                       HydroCacheWarning, stacklevel=2)
     da = ds["added_mass"].sel(influenced_dof=names, radiating_dof=names)
     out = np.asarray(da.transpose("influenced_dof", "radiating_dof").values, dtype=float)
     out.setflags(write=False)

@@ -25,7 +25,6 @@ import os
 import shutil
 import subprocess
 import tempfile
-import warnings
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -34,6 +33,7 @@ import casadi as ca
 
 from ..errors import CompileCacheWarning
 from ..files import atomic_write, atomic_write_text
+from ..notices import notice
 from ..paths import cache_dir as default_cache_dir
 
 _FLAGS = ["-O2", "-shared", "-fPIC"]
@@ -96,7 +96,7 @@ def unloadable(so: Path) -> str | None:
 
 def warn_unloadable(why: str) -> None:
     """Raise the notice of :func:`unloadable` (from this one line: shown once a run)."""
-    warnings.warn(why, CompileCacheWarning, stacklevel=1)
+    notice(why, CompileCacheWarning, stacklevel=1)
 
 
 def usable_dir(root: Path) -> str | None:
@@ -111,8 +111,8 @@ def usable_dir(root: Path) -> str | None:
 
 
 def _vm(functions, prefix: str, why: str) -> tuple[dict[str, ca.Function], str]:
-    warnings.warn(f"gimbalsym: {why}; model {prefix!r} runs on the CasADi VM",
-                  CompileCacheWarning, stacklevel=4)
+    notice(f"gimbalsym: {why}; model {prefix!r} runs on the CasADi VM",
+           CompileCacheWarning, stacklevel=4)
     return dict(functions), "casadi-vm"
 
 
@@ -165,13 +165,13 @@ def cached_object(cc: str, c_path: Path, cname: str, flags: tuple[str, ...], roo
     if verify_object(so):
         return so, ""
     if sidecar(so).exists():
-        warnings.warn(f"gimbalsym: compiled cache entry {so} fails its integrity "
-                      f"check (truncated or modified); rebuilding it",
-                      CompileCacheWarning, stacklevel=4)
+        notice(f"gimbalsym: compiled cache entry {so} fails its integrity "
+               f"check (truncated or modified); rebuilding it",
+               CompileCacheWarning, stacklevel=4)
     elif so.exists():
-        warnings.warn(f"gimbalsym: compiled cache entry {so} has no stored hash "
-                      f"(older gimbalsym or interrupted build); rebuilding it",
-                      CompileCacheWarning, stacklevel=4)
+        notice(f"gimbalsym: compiled cache entry {so} has no stored hash "
+               f"(older gimbalsym or interrupted build); rebuilding it",
+               CompileCacheWarning, stacklevel=4)
     why = usable_dir(root)
     if why is not None:
         return None, f"compiled-code cache {root} is unusable ({why})"
@@ -197,8 +197,8 @@ def compile_functions(
     """
     cc = find_compiler(compiler)
     if cc is None:
-        warnings.warn(f"gimbalsym: no C compiler found; model {prefix!r} runs on the CasADi VM",
-                      stacklevel=3)
+        notice(f"gimbalsym: no C compiler found; model {prefix!r} runs on the CasADi VM",
+               stacklevel=3)
         return dict(functions), "casadi-vm"
     cname = f"gimbalsym_{prefix}"
     gen = ca.CodeGenerator(f"{cname}.c", {"with_header": False})

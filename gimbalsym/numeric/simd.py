@@ -26,7 +26,6 @@ import ctypes
 import os
 import tempfile
 import threading
-import warnings
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -36,6 +35,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import CompileCacheWarning, InputError
+from ..notices import notice
 from ..paths import cache_dir as default_cache_dir
 from .compile import (
     cached_object,
@@ -416,8 +416,8 @@ def _compile(source_of, name: str, cache_dir, extra_flags: tuple[str, ...] = ()
     try:
         source = source_of()
     except InputError as exc:
-        warnings.warn(f"gimbalsym: {exc}; {name!r} runs the scalar path",
-                      CompileCacheWarning, stacklevel=3)
+        notice(f"gimbalsym: {exc}; {name!r} runs the scalar path",
+               CompileCacheWarning, stacklevel=3)
         return None
     cname = f"gimbalsym_simd_{name}"
     with tempfile.TemporaryDirectory() as tmp:
@@ -429,8 +429,8 @@ def _compile(source_of, name: str, cache_dir, extra_flags: tuple[str, ...] = ()
         warn_unloadable(unusable)  # e.g. a noexec cache: the scalar path (on the VM) runs
         return None
     if so is None:
-        warnings.warn(f"gimbalsym: {why}; {name!r} runs the scalar path",
-                      CompileCacheWarning, stacklevel=3)
+        notice(f"gimbalsym: {why}; {name!r} runs the scalar path",
+               CompileCacheWarning, stacklevel=3)
     return so
 
 

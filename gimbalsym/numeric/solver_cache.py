@@ -27,7 +27,6 @@ import hashlib
 import json
 import os
 import time
-import warnings
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -36,6 +35,7 @@ import casadi as ca
 
 from ..errors import CompileCacheWarning
 from ..files import atomic_write, atomic_write_text
+from ..notices import notice
 from ..paths import cache_dir as default_cache_dir
 from .compile import file_sha256, sidecar, usable_dir, verify_object
 
@@ -84,8 +84,8 @@ def _load(path: Path) -> ca.Function | None:
         reason = "has no stored hash (interrupted write)"
     else:
         return None
-    warnings.warn(f"gimbalsym: cached NLP solver {path} {reason}; rebuilding it",
-                  CompileCacheWarning, stacklevel=4)
+    notice(f"gimbalsym: cached NLP solver {path} {reason}; rebuilding it",
+           CompileCacheWarning, stacklevel=4)
     for f in (path, sidecar(path)):
         f.unlink(missing_ok=True)
     return None
