@@ -252,3 +252,34 @@ def test_damaged_parts_are_noticed_and_recomputed(cmd, references, tmp_path, mon
             assert victim.name in notes[0] and "recomputing it" in notes[0], err
         assert "Warning" not in err, err
         assert snapshot(out) == ref_files, damage
+
+
+CACHE_FAULTS = [("simulate", "truncate"), ("simulate", "bit-flip"),
+                ("optimise-pto", "truncate"), ("sea-simulate", "bit-flip")]
+
+
+@pytest.mark.parametrize("cmd, damage", CACHE_FAULTS, ids=["-".join(f) for f in CACHE_FAULTS])
+def test_damaged_caches_are_rebuilt_with_a_note(cmd, damage, cache, references, tmp_path):
+    """Every entry of a copy of the warm cache (compiled objects, NLP solvers) damaged;
+    a fresh process (no entry held in memory) rebuilds what it uses, says so in one line
+    each, and delivers the reference's files."""
+    ref_code, ref_files = references[cmd]
+    copy = tmp_path / "cache"
+    shutil.copytree(cache, copy)
+    entries = [p for p in copy.rglob("*") if p.is_file() and p.suffix != ".sha256"]
+    assert entries
+    for i, p in enumerate(entries):
+        if damage == "truncate":
+            p.write_bytes(p.read_bytes()[: p.stat().st_size // 3])
+        else:
+            _flip(p, seed=i)
+    out = tmp_path / "out"
+    env = {**os.environ, "GIMBALSYM_CACHE_DIR": str(copy), "PYTHONPATH": os.pathsep.join(
+        [str(HERE.parent), os.environ.get("PYTHONPATH", "")])}
+    res = subprocess.run([sys.executable, "-m", "gimbalsym", *WRITERS[cmd], "--out", str(out)],
+                         capture_output=True, text=True, env=env, timeout=600)
+    assert res.returncode == ref_code, res.stderr
+    notes = [ln for ln in _lines(res.stderr) if "rebuilding it" in ln]
+    assert notes and all(ln.startswith(f"gimbalsym {cmd}: note: ") for ln in notes), res.stderr
+    assert "Traceback" not in res.stderr and "Warning" not in res.stderr, res.stderr
+    assert snapshot(out) == ref_files

@@ -270,8 +270,12 @@ def test_interrupted_sweeps_resume_bit_for_bit(settings, reference, tmp_path, re
     assert not final.exists()
     parts = sorted(tmp_path.glob(f".{CASE}_{MODEL}.parts/*/f_*.nc"))
     assert len(parts) == after
+    killed_mid_write = after == 0 and sig != signal.SIGINT
     ds, notes = _resume(settings, tmp_path)
-    assert notes == []
+    # the only notice: the half-written part's temporary, removed (its writer is dead)
+    assert notes == ([f"removed 1 stale temporary file(s) an interrupted run left in "
+                      f"{notes[0].split(' left in ')[1]}"] if killed_mid_write and notes else [])
+    assert len(notes) == int(killed_mid_write)
     assert_bitwise_equal(ds, reference)
     left = sorted(p.name for p in tmp_path.iterdir())
     assert left == [final.name], left  # no temporaries, lock or parts left behind
