@@ -189,7 +189,11 @@ def test_ctrl_c_with_two_workers_is_one_line(tmp_path):
     text = err.read_text()
     lines = [ln for ln in text.replace("\r", "\n").splitlines() if ln.strip()]
     assert lines[-1] == "gimbalsym ship-sweep: interrupted", text
-    assert all("ship_gimbal_2dof pto" in ln for ln in lines[:-1]), text  # the progress bar
+    assert "Traceback" not in text and "KeyboardInterrupt" not in text, text
+    # before it only the progress bar (and, on a loaded machine, Dask's note that its
+    # event loop was slow, which is about the load, not the interrupt)
+    assert all("ship_gimbal_2dof pto" in ln or "unresponsive" in ln
+               for ln in lines[:-1]), text
     t0 = time.monotonic()
     while True:  # and no worker outlives the command
         try:
