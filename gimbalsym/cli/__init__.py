@@ -87,10 +87,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         try:
             args = build_parser().parse_args(argv)
             prog = f"gimbalsym {args.command}"
+            from ._notice import as_notes
             from ._options import check_args
 
             check_args(args)  # the one validation step: before any work, load or write
-            code = int(args.handler(args) or 0)
+            with as_notes(prog):
+                code = int(args.handler(args) or 0)
             if not _interrupt.requested():
                 return code
             # Ctrl-C landed inside a CasADi call that swallowed it and the command ran to

@@ -21,7 +21,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import sys
 from pathlib import Path
 from typing import Any
 
@@ -160,6 +159,7 @@ def _run(args: argparse.Namespace) -> int:
 
     from ..harvest import SpectrumRangeWarning, plot_power_matrix, power_matrix
     from ._io import write_resumable
+    from ._notice import note, one_line
 
     h = float(args.wave_heading_deg)  # checked by check_args
     kind, periods = periods_of(args)
@@ -186,9 +186,9 @@ def _run(args: argparse.Namespace) -> int:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
         ds, run = write_resumable(final, compute)
-    notes = [str(w.message) for w in caught]
+    notes = [one_line(w.message) for w in caught]
     for n in notes:
-        print(f"gimbalsym power-matrix: note: {n}", file=sys.stderr)
+        note("gimbalsym power-matrix", n)
     files = [] if final is None else [str(final)]
     if final is not None and not args.no_plots:
         png = final.with_suffix(".png")

@@ -74,7 +74,9 @@ def plot_power_matrix(ds: Any, *, heading_deg: float | None = None, path: str | 
     ax.set_title(f"{ds.attrs.get('model', '')}: power matrix, heading {h:g} deg "
                  f"({ds.attrs.get('method', '')})", fontsize=9)
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig
 
 
@@ -129,7 +131,9 @@ def plot_area_harvest(ds: Any, *, variable: str = "power", path: str | None = No
                  fontsize=10)
     ax.grid(True, alpha=0.3)
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig
 
 
@@ -166,7 +170,9 @@ def plot_time_domain_matrix(ds: Any, *, path: str | None = None):
                  f"{ds.attrs.get('heading_deg', 0):g} deg, {ds.sizes['seed']} seeds",
                  fontsize=10)
     if path is not None:
-        fig.savefig(path, dpi=120)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=120)
     return fig
 
 

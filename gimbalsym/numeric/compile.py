@@ -13,7 +13,9 @@ Integrity
   silently different numbers) is deleted and rebuilt, with a one-line notice.
 * A cache directory that cannot be created or written (read-only, below a regular
   file, no permission) is never fatal: the functions run on the CasADi VM with a
-  one-line notice, as without a C compiler.
+  one-line notice, as without a C compiler.  So is one whose objects cannot be loaded
+  (a ``noexec`` mount: "failed to map segment from shared object"): every loader of a
+  cached object (:func:`load_object`, ``casadi.external``) falls back the same way.
 """
 
 from __future__ import annotations
@@ -23,14 +25,15 @@ import os
 import shutil
 import subprocess
 import tempfile
-import warnings
 from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import casadi as ca
 
 from ..errors import CompileCacheWarning
 from ..files import atomic_write, atomic_write_text
+from ..notices import notice
 from ..paths import cache_dir as default_cache_dir
 
 _FLAGS = ["-O2", "-shared", "-fPIC"]
@@ -67,6 +70,35 @@ def verify_object(so: Path) -> bool:
         return False
 
 
+def load_object(so: Path) -> Any:
+    """``ctypes.CDLL`` of a verified cached object (raises ``OSError`` when it cannot be
+    mapped, e.g. from a ``noexec`` mount)."""
+    import ctypes
+
+    return ctypes.CDLL(str(so))
+
+
+def unloadable(so: Path) -> str | None:
+    """``None`` if ``so`` can be loaded into this process, else the one-line notice.
+
+    The notice names the cache directory and the loader's reason, not the object, and
+    is raised from one place, so a run whose every object fails to load (a ``noexec``
+    cache) prints it once, however many functions fall back.
+    """
+    try:
+        load_object(so)
+    except OSError as exc:
+        reason = " ".join(str(exc).split()).rsplit(": ", 1)[-1][:120]
+        return (f"gimbalsym: compiled code in {so.parent} cannot be loaded ({reason}; a "
+                f"noexec mount? set GIMBALSYM_CACHE_DIR elsewhere); running on the CasADi VM")
+    return None
+
+
+def warn_unloadable(why: str) -> None:
+    """Raise the notice of :func:`unloadable` (from this one line: shown once a run)."""
+    notice(why, CompileCacheWarning, stacklevel=1)
+
+
 def usable_dir(root: Path) -> str | None:
     """``None`` if ``root`` is (made) a writable directory, else the reason it is not."""
     try:
@@ -79,8 +111,8 @@ def usable_dir(root: Path) -> str | None:
 
 
 def _vm(functions, prefix: str, why: str) -> tuple[dict[str, ca.Function], str]:
-    warnings.warn(f"gimbalsym: {why}; model {prefix!r} runs on the CasADi VM",
-                  CompileCacheWarning, stacklevel=4)
+    notice(f"gimbalsym: {why}; model {prefix!r} runs on the CasADi VM",
+           CompileCacheWarning, stacklevel=4)
     return dict(functions), "casadi-vm"
 
 
@@ -133,13 +165,13 @@ def cached_object(cc: str, c_path: Path, cname: str, flags: tuple[str, ...], roo
     if verify_object(so):
         return so, ""
     if sidecar(so).exists():
-        warnings.warn(f"gimbalsym: compiled cache entry {so} fails its integrity "
-                      f"check (truncated or modified); rebuilding it",
-                      CompileCacheWarning, stacklevel=4)
+        notice(f"gimbalsym: compiled cache entry {so} fails its integrity "
+               f"check (truncated or modified); rebuilding it",
+               CompileCacheWarning, stacklevel=4)
     elif so.exists():
-        warnings.warn(f"gimbalsym: compiled cache entry {so} has no stored hash "
-                      f"(older gimbalsym or interrupted build); rebuilding it",
-                      CompileCacheWarning, stacklevel=4)
+        notice(f"gimbalsym: compiled cache entry {so} has no stored hash "
+               f"(older gimbalsym or interrupted build); rebuilding it",
+               CompileCacheWarning, stacklevel=4)
     why = usable_dir(root)
     if why is not None:
         return None, f"compiled-code cache {root} is unusable ({why})"
@@ -165,8 +197,8 @@ def compile_functions(
     """
     cc = find_compiler(compiler)
     if cc is None:
-        warnings.warn(f"gimbalsym: no C compiler found; model {prefix!r} runs on the CasADi VM",
-                      stacklevel=3)
+        notice(f"gimbalsym: no C compiler found; model {prefix!r} runs on the CasADi VM",
+               stacklevel=3)
         return dict(functions), "casadi-vm"
     cname = f"gimbalsym_{prefix}"
     gen = ca.CodeGenerator(f"{cname}.c", {"with_header": False})
@@ -178,6 +210,9 @@ def compile_functions(
         so, why = cached_object(cc, c_path, cname, tuple(_FLAGS), root)
     if so is None:
         return _vm(functions, prefix, why)
+    if (why := unloadable(so)) is not None:
+        warn_unloadable(why)
+        return dict(functions), "casadi-vm"
     try:
         out = {name: ca.external(f.name(), str(so)) for name, f in functions.items()}
     except RuntimeError as exc:

@@ -449,5 +449,7 @@ def plot_check_curves(curves: Mapping[str, CheckCurve], result: PTOOptimum, *,
     others = " (others at the optimum)" if n > 1 else ""
     fig.suptitle(f"{result.model_name}: {sc.describe()}{others}", fontsize=10)
     if path is not None:
-        fig.savefig(path, dpi=100)
+        from ..files import atomic_savefig
+
+        atomic_savefig(fig, path, dpi=100)
     return fig

@@ -78,7 +78,7 @@ from .integrators import (
 )
 from .results import STEADY_WINDOW, save_netcdf, steady_state
 from .steps import WorkLimits, check_substeps
-from .store import PartStore, output_lock, record_key, remove_stale_temporaries
+from .store import PartStore, output_lock, record_key, remove_stale_temporaries, seal
 from .system import System
 from .thesis_pto import thesis_power, thesis_power_factor  # noqa: F401 - public here too
 from .trust import dataset_summary
@@ -380,7 +380,7 @@ def run_campaign(
         blocks = _run_blocks(system, params, case, model, s, store, progress, on_block,
                              limits, executor)
         ds = _merge(blocks, case, model, s, params)
-        save_netcdf(ds, final)
+        save_netcdf(seal(ds), final)  # checksummed: `compare` reuses it
         store.discard()
     return ds
 

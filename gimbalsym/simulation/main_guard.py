@@ -65,6 +65,9 @@ def unguarded_main_line() -> int | None:
     path = getattr(main, "__file__", None)
     if main is None or not isinstance(path, str) or not path.endswith(".py"):
         return None
+    spec = getattr(main, "__spec__", None)
+    if spec is not None and (spec.name == "__main__" or spec.name.endswith(".__main__")):
+        return None  # `python -m package`: spawn does not re-run a package's __main__
     frame = _module_frame(vars(main))
     if frame is None:
         return None

@@ -11,7 +11,8 @@ checksummed), the result ``<out>/ch6_<model>_<config>.nc`` atomically at the end
 an output lock.  Parts and result are stored stacked (:mod:`.ship_parts`: ``measures`` on
 ``(frequency, heading, measure)``, ``histories`` on ``(frequency, heading, state, time)``;
 :func:`load_result` reads a result back as one variable per measure).  A result already
-in ``<out>`` with the same key is loaded instead of recomputed, so an interrupted grid
+in ``<out>`` with the same key and an intact content checksum (:func:`.store.load_result`)
+is loaded instead of recomputed, so an interrupted grid
 resumes at the pair and frequency it stopped at.
 :func:`run_ship_grid` runs every (model, configuration) of the grid.
 Models and configurations: :mod:`.ship_configs`; settings and hydrodynamics:
@@ -35,7 +36,8 @@ from .results import save_netcdf
 from .ship_configs import CONFIGURATIONS, MODELS, ONE_WAY, RunSpec, run_spec
 from .ship_runs import run_block, spec_system
 from .ship_settings import ShipCampaignSettings, check_inside, hydrodynamics
-from .store import PartStore, output_lock, record_key, remove_stale_temporaries
+from .store import PartStore, output_lock, record_key, remove_stale_temporaries, seal
+from .store import load_result as load_checked
 
 __all__ = ["GRID", "hydro_digest", "load_result", "result_path", "run_ship_campaign",
            "run_ship_grid"]
@@ -146,35 +148,21 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
         model_hash = spec_system(spec, energy=False).model.content_hash
         rec = _record(spec, s, hydro, model_hash) | {"histories": bool(histories)}
         store = PartStore(final, rec)
-        done = _finished(final, store.key)
+        done = load_checked(final, lambda d: None if d.attrs.get(RUN_KEY_ATTR) == store.key
+                            and "measures" in d else "it belongs to another run")
         if done is not None:
-            return done
+            return ship_parts.unstack(done)
         remove_stale_temporaries(final.parent, [final.name], store.root)
         store.prepare()
         blocks = _blocks(spec, hydro, s, store, progress, histories, on_block, executor)
         stacked = ship_parts.concat(blocks)  # the file: a few stacked variables (cheap)
         stacked.attrs.update(_attrs(spec, s, hydro) | {RUN_KEY_ATTR: store.key})
-        save_netcdf(stacked, final)
+        save_netcdf(seal(stacked), final)
         store.discard()
     return ship_parts.unstack(stacked)
 
 
 RUN_KEY_ATTR = "gimbalsym_run_key"
-
-
-def _finished(final: Path, key: str) -> Any | None:
-    """The existing result of the same run (same key), else ``None`` (recompute it)."""
-    if not final.is_file():
-        return None
-    from .results import load_netcdf
-
-    try:
-        ds = load_netcdf(final)
-    except Exception:  # noqa: BLE001 - an unreadable result is simply recomputed
-        return None
-    if ds.attrs.get(RUN_KEY_ATTR) != key or "measures" not in ds:
-        return None
-    return ship_parts.unstack(ds)
 
 
 def load_result(path: str | Path) -> Any:
