@@ -114,7 +114,7 @@ def test_sigint_during_simulate(tmp_path):
     if code != 0:
         lines = err.strip().splitlines()
         assert code == 130 and lines[-1] == "gimbalsym simulate: interrupted", err
-        assert all(ln.startswith("simulating 400 s") for ln in lines[:-1]), err  # status
+        assert all(ln.startswith("gimbalsym simulate: simulat") for ln in lines[:-1]), err  # status
         assert not out.exists() or list(out.iterdir()) == []
 
 

@@ -167,7 +167,7 @@ def test_record_driven_cummins_run_equals_the_frequency_domain_rao(coarse_hydro)
     import gimbalsym
     from gimbalsym.excitation.waves import WAVE_FORCE_CHANNELS
     from gimbalsym.hydro.memory import radiation_memory
-    from gimbalsym.simulation.cummins import cummins_model
+    from gimbalsym.simulation.cummins import cummins_model, memory_impedance
     from gimbalsym.simulation.sampled_rk4 import simulate_tabulated
     from gimbalsym.simulation.system import System
 
@@ -177,7 +177,7 @@ def test_record_driven_cummins_run_equals_the_frequency_domain_rao(coarse_hydro)
     system = System(cummins_model(gimbalsym.load_model("ship_3dof"), memory),
                     channels=WAVE_FORCE_CHANNELS, energy=False)
     t = np.arange(0.0, 250.0, DT)
-    worst_amp = worst_phase = 0.0
+    worst_amp = worst_phase = worst_own = 0.0
     for w in (3.0, 6.0, 9.0):
         rec = ElevationRecord(t=t, elevation=0.01 * np.cos(w * t))
         forces = elevation_record_forces(coarse_hydro, rec, heading_deg=150.0)
@@ -188,7 +188,14 @@ def test_record_driven_cummins_run_equals_the_frequency_domain_rao(coarse_hydro)
         want = 0.01 * coarse_hydro.rao(omega=[w], heading_deg=[150.0])[0, 0]
         worst_amp = max(worst_amp, float(np.max(np.abs(np.abs(got / want) - 1.0))))
         worst_phase = max(worst_phase, float(np.max(np.abs(np.degrees(np.angle(got / want))))))
-    assert worst_amp < 0.01 and worst_phase < 2.0, (worst_amp, worst_phase)
+        exc = coarse_hydro.at(w, 150.0).excitation
+        own = np.linalg.solve(memory_impedance(memory, w), 0.01 * exc)
+        worst_own = max(worst_own, float(np.max(np.abs(got / own - 1.0))))
+    # the memory follows the data-consistent kernel, so the RAO differs from the data's by
+    # the data's Kramers-Kronig inconsistency (as in test_cummins: measured 1.2 %); the run
+    # equals the delivered model's own frequency response to the integrator's accuracy
+    assert worst_amp < 0.03 and worst_phase < 2.0, (worst_amp, worst_phase)
+    assert worst_own < 2e-3, worst_own
 
 
 def _sine(t, a=0.001, f=0.8):

@@ -94,14 +94,17 @@ def test_every_exception_class_lives_in_errors():
 
 
 def _raised_names() -> set[str]:
-    """Names used in ``raise X``/``raise X(...)`` or passed to ``warnings.warn``."""
+    """Names used in ``raise X``/``raise X(...)`` or passed to ``warnings.warn`` or
+    :func:`gimbalsym.notices.notice`."""
     names: set[str] = set()
     for _rel, tree in _modules():
         for node in ast.walk(tree):
             if isinstance(node, ast.Raise) and node.exc is not None:
                 exc = node.exc.func if isinstance(node.exc, ast.Call) else node.exc
                 names.add(getattr(exc, "id", getattr(exc, "attr", "")))
-            elif (isinstance(node, ast.Call) and getattr(node.func, "attr", "") == "warn"):
+            elif (isinstance(node, ast.Call)
+                  and getattr(node.func, "attr", getattr(node.func, "id", "")) in
+                  ("warn", "notice")):  # notices.notice(message, Category): one line
                 names |= {getattr(a, "id", getattr(a, "attr", ""))
                           for a in [*node.args, *(k.value for k in node.keywords)]}
     return names

@@ -144,7 +144,7 @@ def test_cli_writes_netcdf_and_map_equal_to_the_library(tmp_path, capsys, hydro,
 def test_step_options_reach_the_settings(capsys):
     """--dt-s / --substeps are checked (one line, exit 2) before any work."""
     base = ["harvest", *GRID, *TD, "--sea-area", "71", "--length-ratio", "40"]
-    for extra, match in ((["--dt-s", "0"], "dt_s"), (["--substeps", "0"], "substeps"),
+    for extra, match in ((["--dt-s", "0"], "--dt-s"), (["--substeps", "0"], "substeps"),
                          (["--substeps", "51"], "substeps"),
                          (["--dt-s", "0.03"], "whole number")):
         assert main([*base, *extra]) == 2
@@ -155,8 +155,8 @@ def test_step_options_reach_the_settings(capsys):
 @pytest.mark.parametrize("argv, match", [
     (["--sea-area", "105"], "105"),
     (["--sea-area", "71", "--seeds", "1"], "seeds"),
-    (["--sea-area", "71", "55", "--area-weight", "1"], "area_weight"),
-    (["--sea-area", "71", "--length-ratio", "0.5"], "length_ratio"),
+    (["--sea-area", "71", "55", "--area-weight", "1"], "--area-weight"),
+    (["--sea-area", "71", "--length-ratio", "0.5"], "--length-ratio"),
 ])
 def test_bad_input_one_line(capsys, argv, match):
     assert main(["harvest", *GRID, *TD, *argv]) == 2

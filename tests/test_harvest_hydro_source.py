@@ -36,7 +36,7 @@ def test_bem_frequency_set_is_the_range_in_half_radian_steps():
 @pytest.mark.parametrize("argv, code, match", [
     (["--hydro-source", "bem"], 2, "invalid choice: 'bem'"),
     (["--hydro-source", "capytaine", "--omega-max", "20"], 2,
-     "omega_max = 20 rad/s is out of range; valid range (0, 12]"),
+     "--omega-max = 20 rad/s is out of range; valid range (0, 12]"),
     (["--hydro-source", "capytaine", "--omega-min", "13"], 2, "must exceed omega_min"),
 ])
 def test_hydro_source_options_validate(capsys, argv, code, match):

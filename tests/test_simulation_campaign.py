@@ -97,9 +97,9 @@ def test_simulate_cli_cvodes_adams(capsys):
 
 
 @pytest.mark.parametrize("argv, match", [
-    (["simulate", "--model", "full_gimbal", "--freq-hz", "0"], "frequency_hz = 0 Hz"),
+    (["simulate", "--model", "full_gimbal", "--freq-hz", "0"], "--freq-hz = 0 Hz"),
     (["simulate", "--model", "full_gimbal", "--freq-hz", "1", "--amplitude", "-1"],
-     "amplitude = -1 m"),
+     "--amplitude-m = -1 m"),
     (["simulate", "--model", "full_gimbal", "--freq-hz", "1", "--duration", "20"],
      r"shorter than the 30 s averaging window"),
     (["simulate", "--model", "full_gimbal", "--freq-hz", "1", "--dt", "0.5"],

@@ -49,6 +49,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -326,6 +327,15 @@ def _notice_corrections(pairs: list[PairMemory],
                   PassivityCorrectionWarning, stacklevel=3)
 
 
+def _better(best: tuple[float, Refined] | None, real: Any, fine: NDArray, kf: NDArray,
+            w: NDArray, passive: bool, free: Refined | None) -> tuple[float, Refined]:
+    """``best`` or the (passive) residue fit of ``real``, whichever fits ``kf`` closer."""
+    ref = (fit_residues(real, fine, kf, passive=passive, omega_max=float(w[-1]))
+           if passive or free is None else free)
+    err = kernel_error(ref.realisation, fine, kf)
+    return (err, ref) if best is None or err < best[0] else best
+
+
 def _fit_pair(w: NDArray, b: NDArray, t: NDArray, fine: NDArray, tolerance: float,
               max_order: int, *, passive: bool) -> tuple[Refined, NDArray]:
     """The lowest order whose delivered (passive) realisation fits the data-consistent
@@ -335,18 +345,21 @@ def _fit_pair(w: NDArray, b: NDArray, t: NDArray, fine: NDArray, tolerance: floa
     on the 4x finer ``fine`` (so also between the samples and at ``t -> 0``)."""
     kf = data_kernel(w, b, fine)
     best: tuple[float, Refined] | None = None
+    closest: tuple[float, Any] | None = None  # best unconstrained fit, if none is close
     for real in realisations(t, data_kernel(w, b, t), max_order=max_order):
         free = fit_residues(real, fine, kf, passive=False, omega_max=float(w[-1]))
-        if kernel_error(free.realisation, fine, kf) > tolerance and (
-                best is not None or real.order < max_order):
+        free_err = kernel_error(free.realisation, fine, kf)
+        if free_err > tolerance and (best is not None or real.order < max_order):
+            if closest is None or free_err < closest[0]:
+                closest = free_err, real
             continue  # not even the unconstrained residues fit: a higher order
-        ref = fit_residues(real, fine, kf, passive=passive, omega_max=float(w[-1])) \
-            if passive else free
-        err = kernel_error(ref.realisation, fine, kf)
-        if best is None or err < best[0]:
-            best = err, ref
-        if err <= tolerance:
+        best = _better(best, real, fine, kf, w, passive, free)
+        if best[0] <= tolerance:
             break
+    if best is None and closest is not None:
+        # the realisations stopped (unstable ones skipped) before max_order: deliver the
+        # closest one; its reported kernel error says how far it is (trust checks read it)
+        best = _better(None, closest[1], fine, kf, w, passive, None)
     if best is None:
         raise InputError(f"no stable realisation of the radiation kernel up to max_order = "
                          f"{max_order}; sample it finer (dt) or longer (t_max)")
