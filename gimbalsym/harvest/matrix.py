@@ -150,6 +150,10 @@ def power_matrix(pt: PowerTransfer, *, hs_m: Sequence[float], period_s: Sequence
                  period_kind: str = "tz", spectrum: str = "bretschneider") -> Any:
     """Mean harvested power [W] on ``(hs, period, heading)`` as an xarray Dataset.
 
+    Cells beyond breaking (:mod:`gimbalsym.waves.steepness`) are left blank (NaN, marked in
+    ``beyond_breaking``, with a :class:`SpectrumRangeWarning`); a grid of such cells only
+    is refused.
+
     Parameters
     ----------
     pt
@@ -161,9 +165,6 @@ def power_matrix(pt: PowerTransfer, *, hs_m: Sequence[float], period_s: Sequence
     period_kind, spectrum
         Period convention and spectrum shape (Bretschneider/ITTC or JONSWAP 3.3).
 
-    Cells beyond breaking (:mod:`gimbalsym.waves.steepness`) are left blank (NaN, marked in
-    ``beyond_breaking``, with a :class:`SpectrumRangeWarning`); a grid of such cells only
-    is refused.
     """
     import xarray as xr
 
