@@ -73,17 +73,37 @@ def _symmetry_floor(ax: Any, var: str, h: float) -> None:
             ha="center", va="center", fontsize=LEGEND_FONTSIZE, color="0.35")
 
 
-def _legend(fig: Any, axes: Any) -> None:
-    """One readable legend for the figure, below the panels (the labels of every panel)."""
+def _legend(fig: Any, axes: Any) -> int:
+    """One readable legend for the figure, below the panels (the labels of every panel);
+    returns its number of rows."""
     handles, labels = {}, []
     for ax in np.ravel(axes):
         for hnd, lab in zip(*ax.get_legend_handles_labels(), strict=True):
             if lab not in handles:
                 handles[lab] = hnd
                 labels.append(lab)
-    if labels:
-        fig.legend([handles[lab] for lab in labels], labels, loc="outside lower center",
-                   ncol=min(4, len(labels)), fontsize=LEGEND_FONTSIZE)
+    if not labels:
+        return 0
+    ncol = min(4, len(labels))
+    fig.legend([handles[lab] for lab in labels], labels, loc="lower center",
+               bbox_to_anchor=(0.5, 0.005), ncol=ncol, fontsize=LEGEND_FONTSIZE)
+    return -(-len(labels) // ncol)
+
+
+def _layout(fig: Any, nrows: int, ncols: int, *, title_lines: int, legend_rows: int,
+            right_in: float = 0.2, panel_titles: bool = True) -> None:
+    """Fixed margins [in] around a grid of panels (tick labels, axis labels, titles, the
+    legend below).  Not ``layout="constrained"``: that measures every tick label's extent
+    several times per figure and was most of the time of writing these plots; these
+    panels' labels are short, so fixed room is enough."""
+    w, h = fig.get_size_inches()
+    left, gap_w, gap_h = 0.8, 0.8, 0.45
+    top = 0.2 + 0.25 * title_lines + (0.3 if panel_titles else 0.0)
+    bottom = 0.55 + (0.22 * legend_rows + 0.15 if legend_rows else 0.0)
+    aw = (w - left - right_in - (ncols - 1) * gap_w) / ncols
+    ah = (h - top - bottom - (nrows - 1) * gap_h) / nrows
+    fig.subplots_adjust(left=left / w, right=1 - right_in / w, top=1 - top / h,
+                        bottom=bottom / h, wspace=gap_w / aw, hspace=gap_h / ah)
 
 
 def _headings(results: Mapping[tuple[str, str], Any]) -> list[float]:
@@ -104,8 +124,7 @@ def plot_transfer(results: Mapping[tuple[str, str], Any], path: str | Path | Non
     heads = _headings(results)
     rows = (("tf_heave", "heave Z_a/zeta_a [m/m]"), ("tf_pitch", "pitch Theta_a/(k zeta_a)"),
             ("tf_roll", "roll Phi_a/(k zeta_a)"))
-    fig, axes = plt.subplots(3, len(heads), figsize=(4.2 * len(heads), 9.5), squeeze=False,
-                             layout="constrained")
+    fig, axes = plt.subplots(3, len(heads), figsize=(4.2 * len(heads), 9.5), squeeze=False)
     for (m, c), ds in results.items():
         if ds.attrs.get("coupling") == "one-way" and c != "free":
             continue  # one-way ship motion is the bare hull's; draw it once
@@ -119,8 +138,9 @@ def plot_transfer(results: Mapping[tuple[str, str], Any], path: str | Path | Non
             axes[i, j].grid(alpha=0.3)
             _symmetry_floor(axes[i, j], var, h)
         axes[-1, j].set_xlabel("wave frequency [Hz]")
-    _legend(fig, axes)
+    rows_legend = _legend(fig, axes)
     fig.suptitle("Ship motion transfer functions (cf. thesis Figs 6.8-6.16)")
+    _layout(fig, 3, len(heads), title_lines=1, legend_rows=rows_legend)
     return _finish(fig, path)
 
 
@@ -130,8 +150,7 @@ def plot_pendulum_rms(results: Mapping[tuple[str, str], Any], path: str | Path |
     import matplotlib.pyplot as plt
 
     heads = _headings(results)
-    fig, axes = plt.subplots(2, len(heads), figsize=(4.2 * len(heads), 7), squeeze=False,
-                             layout="constrained")
+    fig, axes = plt.subplots(2, len(heads), figsize=(4.2 * len(heads), 7), squeeze=False)
     for (m, c), ds in results.items():
         if c not in ("free", "pto", "pto_thesis"):
             continue
@@ -146,8 +165,9 @@ def plot_pendulum_rms(results: Mapping[tuple[str, str], Any], path: str | Path |
         for ax in axes[:, j]:
             ax.grid(alpha=0.3)
         _symmetry_floor(axes[1, j], "rms_phi_p", h)
-    _legend(fig, axes)
+    rows_legend = _legend(fig, axes)
     fig.suptitle("Pendulum RMS without / with PTO (cf. thesis Figs 6.20-6.25)")
+    _layout(fig, 2, len(heads), title_lines=1, legend_rows=rows_legend)
     return _finish(fig, path)
 
 
@@ -156,8 +176,7 @@ def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None =
     import matplotlib.pyplot as plt
 
     heads = _headings(results)
-    fig, axes = plt.subplots(1, len(heads), figsize=(4.2 * len(heads), 4.4), squeeze=False,
-                             layout="constrained")
+    fig, axes = plt.subplots(1, len(heads), figsize=(4.2 * len(heads), 4.4), squeeze=False)
     for (m, c), ds in results.items():
         var = {"pto": "mean_P_elec", "pto_thesis": "mean_P_thesis"}.get(c)
         if var is None or var not in ds:
@@ -170,9 +189,10 @@ def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None =
         axes[0, j].set_yscale("log")
         axes[0, j].grid(alpha=0.3)
     axes[0, 0].set_ylabel("mean power, last 30 s [W]")
-    _legend(fig, axes)
+    rows_legend = _legend(fig, axes)
     fig.suptitle("Mean generated power: P_elec (connected) and P_thesis (eqs 5.18-5.19)"
                  + _THESIS_READING)
+    _layout(fig, 1, len(heads), title_lines=2, legend_rows=rows_legend)
     return _finish(fig, path)
 
 
@@ -185,7 +205,7 @@ def plot_history(ds: Any, path: str | Path | None = None, *, frequency_hz: float
 
     sel = ds.sel(frequency=frequency_hz, heading=heading_deg, method="nearest")
     t = sel["time"].values
-    fig, axes = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True, layout="constrained")
+    fig, axes = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
     for q in ("theta_p", "phi_p"):
         if q in sel:
             axes[0].plot(t, np.degrees(sel[q].values), lw=0.8, label=q)
@@ -205,11 +225,15 @@ def plot_history(ds: Any, path: str | Path | None = None, *, frequency_hz: float
     axes[1].set_xlabel("time [s]")
     for ax in axes:
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=LEGEND_FONTSIZE)
+        # beside the panel: loc="best" scans every sample of the long histories
+        ax.legend(fontsize=LEGEND_FONTSIZE, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    thesis = ds.attrs.get("config") == "pto_thesis"
     fig.suptitle(f"{ds.attrs.get('model')} {ds.attrs.get('config')}: "
                  f"{float(sel['frequency']):g} Hz, wave heading {float(sel['heading']):g} deg "
-                 "(cf. thesis Figs 6.29-6.30)" + (_THESIS_READING if ds.attrs.get("config")
-                                                  == "pto_thesis" else ""))
+                 "(cf. thesis Figs 6.29-6.30)" + (_THESIS_READING if thesis else ""),
+                 fontsize=10)  # the long second line fits the width
+    _layout(fig, 2, 1, title_lines=2 if thesis else 1, legend_rows=0, right_in=1.2,
+            panel_titles=False)
     return _finish(fig, path)
 
 
