@@ -90,10 +90,18 @@ def test_runs_not_a_whole_number_of_groups(block):
     assert not np.allclose(a[0], a[-1])  # distinct runs stayed distinct
 
 
-def test_fewer_runs_than_lanes_use_the_scalar_path(block):
+def test_fewer_runs_than_lanes_run_one_padded_group_bit_identical(block):
+    """Three runs (a Chapter 6 block of three headings) take one padded SIMD group with
+    libm: the scalar path's numbers bit for bit; two runs stay on the scalar map."""
     _, _, system, excs, P = block
-    sims = _batch(system, excs[:simd.LANES - 1], P[:simd.LANES - 1], vectorised=True)
-    assert not sims[0].settings["simd_kernel"]
+    n = simd.LANES - 1
+    vec = _batch(system, excs[:n], P[:n], vectorised=True)
+    ref = _batch(system, excs[:n], P[:n], vectorised=False)
+    assert vec[0].settings["simd_kernel"] and not vec[0].settings["vector_math"]
+    assert not ref[0].settings["simd_kernel"]
+    assert np.array_equal(_states(vec), _states(ref))
+    two = _batch(system, excs[:2], P[:2], vectorised=True)
+    assert not two[0].settings["simd_kernel"]
 
 
 def test_energy_audit_closes_on_the_full_model(block):

@@ -67,6 +67,11 @@ REFINED_SAFETY = 2.0
 """Safety factor on the tolerance of a run once its step had to be refined."""
 
 # -- fixed-step RK4 -----------------------------------------------------------------------
+SIMD_MIN_RUNS = 3
+"""Fewest runs of a batch integrated in SIMD lanes (below :data:`SIMD_LANES` padded to one
+group, with libm: bit-identical to the scalar path; two runs are faster on the scalar
+map's two threads)."""
+
 _RUN_CACHE: dict[tuple, tuple] = {}
 _MAP_CACHE: dict[tuple, ca.Function] = {}
 
@@ -251,7 +256,7 @@ def simulate_batch(
     compiled
         Compile the run function to C (cached); ``False`` runs on the CasADi VM.
     vectorised
-        With ``compiled`` and at least :data:`~..numeric.simd.LANES` runs, integrate
+        With ``compiled`` and at least :data:`SIMD_MIN_RUNS` runs, integrate
         the runs in SIMD groups (:mod:`gimbalsym.numeric.simd`; with ``vector_math=False``
         the same IEEE operations in the same order as the scalar compiled code, about
         2.6x less time per run-step on ``ship_full_gimbal``, ``benchmarks/bench_simd.py``);
@@ -261,7 +266,8 @@ def simulate_batch(
         singularity margins are then evaluated in SIMD lanes too
         (:meth:`~.system.System.sampled`, bit-identical).
     vector_math
-        With ``vectorised``: sin, cos and tanh of the kernel by glibc's libmvec AVX2
+        With ``vectorised`` and at least :data:`~..numeric.simd.LANES` runs (fewer: the
+        scalar libm, bit-identical): sin, cos and tanh of the kernel by glibc's libmvec AVX2
         variants (4 ulp) instead of one scalar libm call per run: about 1.9x faster
         again on ``ship_full_gimbal``, not bit-identical - within 1e-12 relative of the
         scalar path on the Chapter 6 block, its measures and audit (measured: 2e-14
@@ -327,8 +333,12 @@ def simulate_batch(
     folded = shared_entries(P) if fold_parameters else ()
     Z0 = np.tile(z0[:, None], (1, n_runs))
     kernel = None
-    if vectorised and compiled and n_runs >= SIMD_LANES:
-        kernel = _simd_kernel(system, excitations[0], dt, substeps, folded, bool(vector_math))
+    if vectorised and compiled and n_runs >= SIMD_MIN_RUNS:
+        # fewer runs than lanes (a Chapter 6 block: 3 headings) still gain from one padded
+        # group (ship_full_gimbal, 3 runs: 0.14 s vs 0.34 s of the scalar map); with libm
+        # there, so the numbers are the scalar path's bit for bit
+        kernel = _simd_kernel(system, excitations[0], dt, substeps, folded,
+                              bool(vector_math) and n_runs >= SIMD_LANES)
     if kernel is not None:
         out = kernel.run(Z0, np.arange(n_steps) * dt, thetas, P, int(n_threads))
     else:

@@ -20,6 +20,7 @@ one excitation family.  Measures of the last ``window`` seconds:
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Any
 
@@ -40,14 +41,27 @@ _DEG = {"z_s": False, "phi_s": True, "theta_s": True}
 
 
 def spec_system(spec: RunSpec, *, energy: bool = True) -> System:
-    """The :class:`System` of a run spec (wave-force channels, or pivot channels one-way)."""
-    from ..excitation.channels import PIVOT_CHANNELS
-    from ..excitation.waves import WAVE_FORCE_CHANNELS
+    """The :class:`System` of a run spec (wave-force channels, or pivot channels one-way).
+
+    One per (catalogue model, locks, coupling, energy) in a process: a System is
+    immutable, and building its CasADi functions (~40 ms) once per frequency block was a
+    tenth of a warm ``ship-sweep``; sharing it also shares its compiled-function caches.
+    """
     from ..numeric.loader import load_model
 
-    channels = PIVOT_CHANNELS if spec.one_way else WAVE_FORCE_CHANNELS
-    return System(load_model(spec.catalogue), locked=spec.locked, channels=channels,
-                  energy=energy)
+    # keyed on the loaded model (load_model's own cache is keyed on the artefact's stamp):
+    # a regenerated artefact gets a new System
+    return _system(load_model(spec.catalogue), tuple(spec.locked), bool(spec.one_way),
+                   bool(energy))
+
+
+@functools.lru_cache(maxsize=32)
+def _system(model: Any, locked: tuple[str, ...], one_way: bool, energy: bool) -> System:
+    from ..excitation.channels import PIVOT_CHANNELS
+    from ..excitation.waves import WAVE_FORCE_CHANNELS
+
+    channels = PIVOT_CHANNELS if one_way else WAVE_FORCE_CHANNELS
+    return System(model, locked=locked, channels=channels, energy=energy)
 
 
 def _excitations(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
