@@ -109,12 +109,22 @@ def _one_dof_label(ds: Any, c: str, mu: float) -> str:
     return label
 
 
+def _fixed_layout(fig: Any, ds: Any, ncols: int, gap_in: float) -> None:
+    """Fixed margins [in] for a row of panels under a title (the campaign's title, its
+    thesis note): ``layout="constrained"`` measured every tick label several times and
+    was most of the time of writing these small figures."""
+    width, height = fig.get_size_inches()
+    top = 0.75 + 0.3 * _thesis_note(ds).count("\n")
+    aw = (width - 0.75 - 0.15 - (ncols - 1) * gap_in) / ncols
+    fig.subplots_adjust(left=0.75 / width, right=1 - 0.15 / width, bottom=0.55 / height,
+                        top=1 - top / height, wspace=gap_in / aw)
+
+
 def plot_rms(ds: Any, path: str | Path) -> Path:
     """RMS of the last 30 s vs frequency, one line per heading, one panel per free axis."""
     plt = _pyplot()
     free = _free(ds)
-    fig, axes = plt.subplots(1, len(free), figsize=(5.5 * len(free), 4.6), squeeze=False,
-                             layout="constrained")
+    fig, axes = plt.subplots(1, len(free), figsize=(5.5 * len(free), 4.6), squeeze=False)
     f = ds["frequency"].values
     for ax, c in zip(axes[0], free):
         for mu in ds["heading"].values:
@@ -128,6 +138,7 @@ def plot_rms(ds: Any, path: str | Path) -> Path:
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=LEGEND_FONTSIZE)
     fig.suptitle(_title(ds) + _cf(ds, RMS_FIGURES) + _thesis_note(ds), fontsize=10)
+    _fixed_layout(fig, ds, len(free), 0.8)
     return _save(fig, path)
 
 
@@ -180,7 +191,7 @@ def plot_power(ds: Any, path: str | Path, *, headings: Sequence[float] = THESIS_
     plt = _pyplot()
     avail = _angles(ds, headings)
     fig, axes = plt.subplots(1, len(avail), figsize=(5 * len(avail), 4.6), squeeze=False,
-                             layout="constrained", sharey=True)
+                             sharey=True)
     f = ds["frequency"].values
     ref = _one_dof_reference(ds)
     for ax, mu in zip(axes[0], avail):
@@ -209,6 +220,7 @@ def plot_power(ds: Any, path: str | Path, *, headings: Sequence[float] = THESIS_
     axes[0][0].set_ylabel(f"mean {label} power [mW]")
     power_figs = {"B3": "5.43-5.45"} if kind in ("elec", "thesis") else {}
     fig.suptitle(_title(ds) + _cf(ds, power_figs, "Figs") + _thesis_note(ds), fontsize=10)
+    _fixed_layout(fig, ds, len(avail), 0.2)  # shared y: no tick labels between the panels
     return _save(fig, path)
 
 
