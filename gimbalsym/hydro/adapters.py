@@ -14,7 +14,8 @@ import numpy as np
 if TYPE_CHECKING:  # pragma: no cover
     from capytaine.meshes.abstract_meshes import AbstractMesh
 
-__all__ = ["HYDRO_INSTALL_HINT", "hull_mesh", "lid_mesh", "require_capytaine"]
+__all__ = ["HYDRO_INSTALL_HINT", "capytaine_version", "hull_mesh", "lid_mesh",
+           "require_capytaine"]
 
 HYDRO_INSTALL_HINT = "pip install gimbalsym[hydro]"
 
@@ -48,6 +49,23 @@ def require_capytaine() -> Any:
             f"Upgrade with: {HYDRO_INSTALL_HINT} --upgrade (or pip install 'capytaine>=3')"
         )
     return capytaine
+
+
+def capytaine_version() -> str:
+    """Capytaine's version (a cache key's entry) without importing it: the import is about
+    half a second of a warm command that only reads cached BEM data.  Imports it (naming
+    the extra to install) when its package metadata are missing; once imported, its
+    ``__version__``."""
+    import sys
+    from importlib import metadata
+
+    loaded = sys.modules.get("capytaine")
+    if loaded is not None:
+        return str(loaded.__version__)
+    try:
+        return metadata.version("capytaine")
+    except metadata.PackageNotFoundError:
+        return str(require_capytaine().__version__)
 
 
 def hull_mesh(vertices: np.ndarray, faces: np.ndarray, *, name: str = "gimbalsym_hull",

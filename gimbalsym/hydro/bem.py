@@ -56,7 +56,7 @@ from typing import TYPE_CHECKING, Any
 from ..dofs import RIGID_BODY_DOFS
 from ..errors import HydroCacheWarning
 from . import cache as _cache
-from .adapters import require_capytaine
+from .adapters import capytaine_version, require_capytaine
 from .body import ShipBody, build_body
 from .hull import HULL_FORM_VERSION
 from .mesh import HullMesh, mesh_hull
@@ -127,10 +127,9 @@ def solve(
     ImportError
         If Capytaine is not installed (``pip install gimbalsym[hydro]``).
     """
-    cpt = require_capytaine()
     inputs = {
         **problem.cache_inputs(),
-        "capytaine_version": str(cpt.__version__),
+        "capytaine_version": capytaine_version(),
         "hull_form_version": HULL_FORM_VERSION,
         "cache_format": _cache.CACHE_FORMAT_VERSION,
         "function": "gimbalsym.hydro.solve_ship_raos",

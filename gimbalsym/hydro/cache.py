@@ -120,14 +120,30 @@ def normalise(ds: xr.Dataset, *, key: str, inputs: Mapping[str, Any]) -> xr.Data
     The returned dataset is exactly what :func:`load_cached` returns for the stored file, so
     that a cache hit and a fresh computation are indistinguishable.
     """
-    from capytaine.io.xarray import merge_complex_values
-
     stored = _to_storable(ds)
     stored.attrs[_FORMAT_ATTR] = CACHE_FORMAT_VERSION
     stored.attrs[_HASH_ATTR] = key
     stored.attrs[_INPUTS_ATTR] = canonical_json(inputs)
     stored.attrs[_CHECKSUM_ATTR] = _data_checksum(stored)
-    return merge_complex_values(stored)
+    return _merge_complex_values(stored)
+
+
+def _merge_complex_values(ds: xr.Dataset) -> xr.Dataset:
+    """The inverse of Capytaine's ``separate_complex_values`` (the same operations as its
+    ``merge_complex_values``): a variable on a ``complex`` = (re, im) dimension becomes
+    one complex variable.  Here so that a cache hit does not import Capytaine."""
+    import xarray as xr
+
+    if "complex" not in ds.coords:
+        return ds
+    ds = ds.copy()
+    for name in ds.data_vars:
+        if "complex" in ds[name].coords:
+            da = ds[name]
+            dims = [d for d in da.dims if d != "complex"]
+            ds[name] = xr.DataArray(da.sel(complex="re").data + 1j * da.sel(complex="im").data,
+                                    dims=dims)
+    return ds.drop_vars("complex")
 
 
 def store_cached(path: Path, ds: xr.Dataset) -> None:
@@ -166,7 +182,6 @@ def load_cached(path: Path, *, key: str) -> xr.Dataset | None:
     if not path.exists():
         return None
     import xarray as xr
-    from capytaine.io.xarray import merge_complex_values
 
     try:
         with xr.open_dataset(path) as handle:
@@ -178,7 +193,7 @@ def load_cached(path: Path, *, key: str) -> xr.Dataset | None:
     if reason is not None:
         _warn(path, reason)
         return None
-    return merge_complex_values(stored)
+    return _merge_complex_values(stored)
 
 
 def _check(stored: xr.Dataset, *, key: str) -> str | None:

@@ -27,7 +27,7 @@ from numpy.typing import NDArray
 from ..errors import HydroCacheWarning
 from ..notices import notice
 from . import cache as _cache
-from .adapters import require_capytaine
+from .adapters import capytaine_version, require_capytaine
 from .body import build_body
 from .hull import HULL_FORM_VERSION
 from .mesh import mesh_hull
@@ -84,10 +84,9 @@ def solve_added_mass_inf(problem: BEMProblem, *, cache_dir: str | os.PathLike[st
     numpy.ndarray
         ``(len(dofs), len(dofs))``, rows = influenced dof (force), columns = radiating dof.
     """
-    cpt = require_capytaine()
     names = list(problem.dofs if dofs is None else dofs)
     inputs = {**problem.cache_inputs(), "omega_limit": "inf",
-              "capytaine_version": str(cpt.__version__), "hull_form_version": HULL_FORM_VERSION,
+              "capytaine_version": capytaine_version(), "hull_form_version": HULL_FORM_VERSION,
               "cache_format": _cache.CACHE_FORMAT_VERSION,
               "function": "gimbalsym.hydro.limits.solve_added_mass_inf"}
     key = _cache.input_hash(inputs)

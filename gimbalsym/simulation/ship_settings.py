@@ -228,11 +228,10 @@ def resolve_hydro_source(name: str) -> str:
     """``"capytaine"`` or ``"analytic"``: ``"auto"`` is Capytaine when it is importable."""
     source = check_source(name)
     if source == "auto":
-        try:
-            import capytaine  # noqa: F401
-        except ImportError:
-            return "analytic"
-        return "capytaine"
+        import importlib.util
+
+        # found, not imported: the import is ~0.5 s a cached BEM read does not need
+        return "capytaine" if importlib.util.find_spec("capytaine") is not None else "analytic"
     return source
 
 
