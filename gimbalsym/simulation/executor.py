@@ -22,6 +22,7 @@ from typing import Any
 
 from ..errors import InputError, SchedulerError
 from ..validation import check_integer, check_number
+from .dask_process import close_quietly, workers_ignore_sigint
 
 __all__ = ["DEFAULT_CONNECT_TIMEOUT", "LOCAL_WORKER_CONFIG", "ExecutorSettings", "PartRun",
            "SchedulerError", "Task", "local_cluster", "probe_scheduler", "run_parts",
@@ -164,7 +165,7 @@ def local_cluster(n_workers: int) -> Any:
 
     require_main_guard()  # before any worker process re-imports an unguarded script
     distributed = _dask()
-    with dask.config.set(LOCAL_WORKER_CONFIG), _workers_ignore_sigint():
+    with dask.config.set(LOCAL_WORKER_CONFIG), workers_ignore_sigint():
         return distributed.LocalCluster(n_workers=n_workers, threads_per_worker=1,
                                         processes=True, dashboard_address=None,
                                         # the scheduler's HTTP server (health/metrics, no
@@ -172,51 +173,6 @@ def local_cluster(n_workers: int) -> Any:
                                         # a multi-line "Port 8787 is already in use" if taken
                                         scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
                                         silence_logs=50)  # task errors reach the client
-
-
-@contextlib.contextmanager
-def _workers_ignore_sigint() -> Iterator[None]:
-    """Start worker processes with SIGINT ignored (inherited through ``exec``).
-
-    A terminal's Ctrl-C reaches the whole process group: workers that handle it print a
-    KeyboardInterrupt traceback each.  The interrupt is this process's to handle (one
-    line, exit 130; it then closes the cluster), so the workers ignore it from birth.
-    A Ctrl-C during the cluster's start (seconds) is ignored too; the next one counts.
-    """
-    import signal
-    import threading
-
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
-
-
-def _close(client: Any, cluster: Any) -> None:
-    """Close a client and the cluster it owns without Dask's log lines (a busy worker
-    killed after its grace period, dangling streams: expected when a sweep stops).
-
-    Called from ``finally``: while an exception (an interrupt, a failed part) is on its
-    way out, Dask stays silenced, since its late lines (connections closed during the
-    interpreter's exit) would follow the command's own one-line message.
-    """
-    import logging
-    import sys
-
-    log = logging.getLogger("distributed")
-    level = log.level
-    log.setLevel(logging.CRITICAL)
-    try:
-        client.close()
-        if cluster is not None:
-            cluster.close()
-    finally:
-        if sys.exc_info()[1] is None:
-            log.setLevel(level)
 
 
 def _client(settings: ExecutorSettings):
@@ -361,7 +317,7 @@ def session(settings: ExecutorSettings | None) -> Iterator[ExecutorSettings | No
     try:
         yield replace(settings, workers=None, scheduler=cluster.scheduler_address)
     finally:
-        _close(client, cluster)
+        close_quietly(client, cluster)
 
 
 def run_parts(
@@ -517,4 +473,4 @@ def _run_distributed(todo: Sequence[Task], s: ExecutorSettings,
     finally:
         for fut in futures:
             fut.cancel()
-        _close(client, cluster)
+        close_quietly(client, cluster)
