@@ -245,20 +245,25 @@ def seal_problem(ds: Any) -> str | None:
     return None
 
 
+def _read(path: Path) -> tuple[Any, str | None]:
+    """``(dataset, None)``, or ``(None, reason)`` when the file cannot be read."""
+    from .results import load_netcdf
+
+    try:
+        return load_netcdf(path), None
+    except Exception as exc:  # noqa: BLE001 - any reader error means a damaged file
+        return None, f"unreadable ({type(exc).__name__}: {' '.join(str(exc).split())[:120]})"
+
+
 def load_result(final: str | os.PathLike, match: Any) -> Any | None:
     """The :func:`seal`-ed result ``final`` (checksum removed) if it is intact and
     ``match(ds) -> reason | None`` accepts it (same run), else ``None`` with a one-line
     notice (recompute it; a missing file says nothing)."""
-    from .results import load_netcdf
-
     final = Path(final)
     if not final.is_file():
         return None
-    try:
-        ds = load_netcdf(final)
-    except Exception as exc:  # noqa: BLE001 - any reader error means a damaged file
-        reason = f"unreadable ({type(exc).__name__})"
-    else:
+    ds, reason = _read(final)
+    if ds is not None:
         reason = seal_problem(ds) or match(ds)
         if reason is None:
             out = ds.copy()
@@ -350,16 +355,11 @@ class PartStore:
         A part that cannot be read, is from another key, fails its checksum or fails
         ``check(ds) -> reason | None`` is deleted with a one-line notice.
         """
-        from .results import load_netcdf
-
         path = self.path(name)
         if not path.is_file():
             return None
-        try:
-            ds = load_netcdf(path)
-        except Exception as exc:  # noqa: BLE001 - any reader error means a damaged part
-            reason = f"unreadable ({type(exc).__name__}: {' '.join(str(exc).split())[:120]})"
-        else:
+        ds, reason = _read(path)
+        if ds is not None:
             reason = (stamp_problem(ds, part_key(self.key, name))
                       or (check(ds) if check else None))
         if reason is None:
