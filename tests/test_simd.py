@@ -4,6 +4,7 @@ way the kernel cannot be built falls back to the scalar path with a notice."""
 
 from __future__ import annotations
 
+import os
 from dataclasses import replace
 
 import casadi as ca
@@ -148,7 +149,12 @@ def test_corrupt_cached_kernel_is_rebuilt(block, tmp_path):
     assert first is not None
     data = bytearray(first.path.read_bytes())
     data[len(data) // 2] ^= 0xFF
-    first.path.write_bytes(bytes(data))
+    # the damaged file replaces the cached one (a new inode, as a disk error or another
+    # writer leaves it): rewriting it in place would also corrupt the copy this process
+    # mapped when the build checked it loads, and crash the interpreter at exit
+    damaged = first.path.with_name(first.path.name + ".damaged")
+    damaged.write_bytes(bytes(data))
+    os.replace(damaged, first.path)
     with pytest.warns(CompileCacheWarning, match="fails its integrity check"):
         again = simd.build_kernel(*args, "corrupt", cache_dir=tmp_path)
     assert again is not None and again.path == first.path
