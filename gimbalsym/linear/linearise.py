@@ -27,18 +27,12 @@ import casadi as ca
 import numpy as np
 
 from ..numeric.model import NumericModel
-from .modes import Modes, modes
+from .modes import Modes, _readonly, modes
 
 # Parameter prefixes of the Coulomb friction torques.  Their smooth sign tanh(qd/w)
 # has slope 1/w at rest: linearising it gives a spurious viscous damping tau_c/w.
 _COULOMB_PREFIX = "tau_c_"
 _EQUILIBRIUM_ATOL = 1e-8
-
-
-def _readonly(a: Any) -> np.ndarray:
-    arr = np.array(a, dtype=float)
-    arr.setflags(write=False)
-    return arr
 
 
 @dataclass(frozen=True)
