@@ -41,6 +41,7 @@ def check_name(name: str) -> str:
     """Return ``name`` if it is in the catalogue, else raise listing the models."""
     if name not in MODELS:
         raise ModelNotFoundError(
-            f"unknown model {name!r}; available models: {', '.join(MODELS)}"
+            f"unknown model {name!r}; available models: {', '.join(MODELS)}; or a user "
+            f"model path/to/file.py:FUNCTION (docs/own_models.md)"
         )
     return name

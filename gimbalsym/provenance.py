@@ -52,12 +52,17 @@ def _digest_files(h, files: list[Path], root: Path) -> None:
         h.update(b"\0")
 
 
-def source_hash(model: str) -> str:
-    """Hash of everything that produces the artefact of catalogue model ``model``."""
+def _engine_digest():
     h = hashlib.sha256()
     h.update(f"gimbalsym {__version__}; casadi {casadi_minor_version()}\n".encode())
     engine = sorted({p for g in _ENGINE_GLOBS for p in PACKAGE_DIR.glob(g)})
     _digest_files(h, engine, PACKAGE_DIR)
+    return h
+
+
+def source_hash(model: str) -> str:
+    """Hash of everything that produces the artefact of catalogue model ``model``."""
+    h = _engine_digest()
     ddir = derivations_dir()
     helpers = {p for p in ddir.glob("_*.py") if p.name != "__init__.py"}
     sources = set(_derivation_sources(ddir, model)) | helpers
@@ -65,15 +70,34 @@ def source_hash(model: str) -> str:
     return h.hexdigest()
 
 
+def user_source_hash(sources: list[Path], function: str) -> str:
+    """Hash of everything that produces the artefact of a user model.
+
+    Parameters
+    ----------
+    sources
+        The user's defining file and the files next to it that it imports (all in one
+        folder; hashed by name and content, so moving the folder keeps the artefact current).
+    function
+        Name of the function that returns the model definition.
+    """
+    h = _engine_digest()
+    h.update(f"user model {function}\n".encode())
+    _digest_files(h, sorted(sources), Path(sources[0]).parent)
+    return h.hexdigest()
+
+
 def content_hash(body: str) -> str:
     return hashlib.sha256(body.encode("utf-8")).hexdigest()
 
 
-def make_header(model: str, body: str, source: str) -> str:
+def make_header(model: str, body: str, source: str, *, reference: str | None = None) -> str:
+    """The four stamp lines; ``reference`` is what ``gimbalsym regenerate`` takes (default
+    ``model``, a catalogue name; a user model's ``file.py:FUNCTION``)."""
     return (
         f"{HEADER_PREFIX} model={model} gimbalsym={__version__} "
         f"casadi={casadi_minor_version()}\n"
-        f"# DO NOT EDIT: regenerate with `gimbalsym regenerate {model}`\n"
+        f"# DO NOT EDIT: regenerate with `gimbalsym regenerate {reference or model}`\n"
         f"# source-sha256: {source}\n"
         f"# content-sha256: {content_hash(body)}\n"
     )

@@ -25,6 +25,7 @@ from ._executor_options import (  # noqa: F401 - re-exported for the commands
     executor_from_args,
     run_guarded,
 )
+from ._models import USER_MODEL_HELP, resolve_args
 from ._work import (  # noqa: F401 - the work limits, re-exported for the commands
     BYTES_PER_SAMPLE,
     MAX_SAMPLES,
@@ -61,10 +62,16 @@ def _alias(parser: argparse.ArgumentParser, old: str, new: str, dest: str, **kwa
 
 # -- model and case ---------------------------------------------------------------------
 def add_model(parser: argparse.ArgumentParser, *, default: str | None = None,
-              help: str = "catalogue model name (see `gimbalsym models`)") -> None:
-    """``--model NAME``."""
-    parser.add_argument("--model", required=default is None, default=default, metavar="NAME",
-                        help=help + ("" if default is None else f" (default {default})"))
+              help: str = "catalogue model name (see `gimbalsym models`)",
+              user: bool = False) -> None:
+    """``--model NAME``; ``user``: also user models (:mod:`._models`, resolved by
+    :func:`check_args`)."""
+    parser.add_argument("--model", required=default is None, default=default,
+                        metavar="MODEL" if user else "NAME",
+                        help=(USER_MODEL_HELP if user else help)
+                        + ("" if default is None else f" (default {default})"))
+    if user:
+        parser.set_defaults(user_models=True)
 
 
 def add_case(parser: argparse.ArgumentParser, *, nargs: str | None = None,
@@ -364,7 +371,9 @@ def check_args(args: argparse.Namespace) -> None:
     problems in one line), then ``--set`` (:func:`parse_set`), ``--out`` (that it can be
     created; it is created only after this), then the command's own cross-option check
     (``args.check``, set by its parser: physics such as the steepness of its waves, the
-    work estimate, the overrides against the model's parameter specs).
+    work estimate, the overrides against the model's parameter specs).  ``--model`` is
+    resolved before that hook (:func:`._models.resolve_args`: a user model is derived on
+    first use).
     """
     from ._io import check_out_dir
 
@@ -397,6 +406,7 @@ def check_args(args: argparse.Namespace) -> None:
             v.check(parse_set, args.set)
     if isinstance(getattr(args, "out", None), str):
         check_out_dir(args.out)
+    resolve_args(args)
     hook = getattr(args, "check", None)
     if hook is not None:
         hook(args)

@@ -42,7 +42,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "found or the NLP did not converge."
         ),
     )
-    opt.add_model(parser, default="full_gimbal")
+    opt.add_model(parser, default="full_gimbal", user=True)
     opt.add_freq(parser, many=True, default=None,
                  note="one for a single point, default 0.9; a list with --map, default "
                       "Table 5.2")
@@ -216,7 +216,10 @@ def _map_dataset(pmap) -> Any:
 
 
 def _map_stem(args: argparse.Namespace) -> str:
-    return f"pto_map_{args.model}_{args.objective}"
+    import gimbalsym
+
+    # the model's own name (a user model's --model is a path)
+    return f"pto_map_{gimbalsym.load_model(args.model).name}_{args.objective}"
 
 
 def _compute_map(args: argparse.Namespace, overrides: dict[str, float], out: Path | None
@@ -389,7 +392,7 @@ def run(args: argparse.Namespace) -> int:
     show = not (args.json or args.no_progress)
     say = (lambda msg: print(msg, file=sys.stderr, flush=True)) if show else None
     if say:
-        say(f"optimising the PTO of {args.model} at {point.describe()} "
+        say(f"optimising the PTO of {model.name} at {point.describe()} "
             f"({args.starts} start{'s' if args.starts > 1 else ''}) ...")
     if out is not None:
         prefetch()  # the check plot's matplotlib, imported while the NLP runs
@@ -399,7 +402,7 @@ def run(args: argparse.Namespace) -> int:
         from ..pto.maps import plot_power_curves, power_curves
 
         make_dir(out)
-        stem = f"pto_power_{args.model}_{f_hz:g}Hz_{mu:g}deg"
+        stem = f"pto_power_{model.name}_{f_hz:g}Hz_{mu:g}deg"
         nc, png = out / f"{stem}.nc", out / f"{stem}.png"
         if say:
             say("check curves around the optimum and the plot ...")

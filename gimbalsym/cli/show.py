@@ -1,6 +1,8 @@
 """``gimbalsym show MODEL``: the derived equations, parameters and natural frequencies.
 
-The text is the model's generated markdown (``generated/<model>.md``) made readable:
+``MODEL`` is a catalogue or entry-point name or a user model ``file.py:FUNCTION``.  The
+text is the model's generated markdown (``generated/<model>.md``, for a user model next to
+its file) made readable:
 numbers are printed to 10 significant digits (no ``0.9965900000000001``) and every
 displayed equation carries a label saying what it is.
 """
@@ -18,12 +20,12 @@ _BLOCK = re.compile(r"\$\$\n(.*?)\n\$\$", flags=re.S)
 
 def add_parser(sub) -> None:
     p = sub.add_parser("show", help="show a model's derived equations")
-    p.add_argument("model", help="catalogue model name (see `gimbalsym models`)")
+    p.add_argument("model", metavar="MODEL", help=opt.USER_MODEL_HELP)
     p.add_argument("--latex", action="store_true", help="print only the LaTeX equations")
     p.add_argument("--no-frequencies", action="store_true",
                    help="skip the small-angle natural frequencies")
     opt.add_json(p)
-    p.set_defaults(handler=run)
+    p.set_defaults(handler=run, user_models=True)
 
 
 def tidy_number(text: str) -> str:
@@ -79,14 +81,13 @@ def _json(model, text: str, labels: list[str], freqs: list[tuple[str, float]] | 
 
 
 def run(args) -> int:
-    from ..catalogue import check_name
-    from ..numeric.loader import load_model
-    from ..paths import generated_dir
+    from ..numeric.loader import artefact_path, load_model
     from ._io import print_json
 
-    name = check_name(args.model)
-    model = load_model(name)  # verifies the artefact is present, intact and current
-    text = tidy_number((generated_dir() / f"{name}.md").read_text(encoding="utf-8"))
+    # args.model is resolved (a user model derived on first use) by the validation step
+    model = load_model(args.model)  # verifies the artefact is present, intact and current
+    md = artefact_path(args.model).with_suffix(".md")
+    text = tidy_number(md.read_text(encoding="utf-8"))
     labels = _labels(text, model.coordinates)
     freqs = None if args.no_frequencies else _frequencies(model)
     if args.json:

@@ -54,7 +54,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "beyond RK4's stability limit."
         ),
     )
-    opt.add_model(parser)
+    opt.add_model(parser, user=True)
     opt.add_freq(parser, many=False,
                  note="required for models driven by the pivot; none for --x0-only models")
     opt.add_base_angle(parser, many=False, default=0.0)
@@ -112,9 +112,6 @@ def build_system(args: argparse.Namespace):
     from ..simulation import campaign as cp
     from ..simulation.system import System
 
-    known = gimbalsym.list_models()
-    if args.model not in known:
-        raise ValueError(f"unknown model {args.model!r}; valid models are {', '.join(known)}")
     _refuse_wave_driven(gimbalsym.load_model(args.model))
     mode = pto_mode(args)
     if args.plane is not None and args.model != "driven_pendulum":
