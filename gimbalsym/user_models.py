@@ -258,3 +258,4 @@ def listing() -> list[tuple[str, str, str]]:
         rows.append((name, f"user model {ep.value}{shadow}",
                      f"entry point of {_distribution(ep)}"))
     return rows
+

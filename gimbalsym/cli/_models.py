@@ -45,7 +45,7 @@ def prepare_model(text: str, *, command: str, quiet: bool = False) -> str:
         return text
     path = artefact_path(user.reference)
     if not path.is_file():
-        from ..codegen.user import regenerate_user
+        from ..user_artefacts import regenerate_user
 
         status = Status(command, enabled=not quiet)
         status(f"first use of model {text}: deriving it from {user.origin} into {path}")

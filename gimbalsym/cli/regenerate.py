@@ -29,9 +29,9 @@ def run(args) -> int:
 
     from ..catalogue import check_name
     from ..codegen.generate import regenerate
-    from ..codegen.user import regenerate_user
     from ..errors import StorageError
     from ..paths import regenerate_dir
+    from ..user_artefacts import regenerate_user
     from ..user_models import resolve_model
     from ._io import check_out_dir, print_json
 

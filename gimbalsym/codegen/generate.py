@@ -45,20 +45,18 @@ def define_catalogue_model(name: str) -> ModelDefinition:
     return defn
 
 
-def write_artefact(defn: ModelDefinition, directory: Path, *, source: str,
-                   reference: str | None = None, stem: str | None = None) -> GeneratedFiles:
-    """Write ``<stem>.py`` (CasADi artefact) and ``<stem>.md`` (equations) atomically
-    (``stem`` defaults to the model's name; ``reference``: what ``regenerate`` takes)."""
+def write_artefact(defn: ModelDefinition, directory: Path, *, source: str) -> GeneratedFiles:
+    """Write ``<name>.py`` (CasADi artefact) and ``<name>.md`` (equations) atomically."""
     t0 = time.perf_counter()
     body = artefact_body(defn)
-    header = make_header(defn.name, body, source, reference=reference)
+    header = make_header(defn.name, body, source)
     md = equations_markdown(defn, "<!-- " + header.splitlines()[2].lstrip("# ") + " -->")
     seconds = time.perf_counter() - t0
-    directory, stem = Path(directory), stem or defn.name
-    atomic_write_text(directory / f"{stem}.py", header + body)
-    atomic_write_text(directory / f"{stem}.md", md)
-    return GeneratedFiles(defn.name, directory / f"{stem}.py", directory / f"{stem}.md",
-                          seconds)
+    directory = Path(directory)
+    atomic_write_text(directory / f"{defn.name}.py", header + body)
+    atomic_write_text(directory / f"{defn.name}.md", md)
+    return GeneratedFiles(defn.name, directory / f"{defn.name}.py",
+                          directory / f"{defn.name}.md", seconds)
 
 
 def regenerate(names: Iterable[str] | None = None, directory: Path | None = None
