@@ -1,7 +1,7 @@
 """User models on the CLI: ``--model file.py:FUNCTION`` and the ``gimbalsym.models`` entry points.
 
-The model is a double pendulum harvester written the way docs/own_models.md shows (bodies,
-frames, force elements, ``build_model``), in a file of the test's own folder; its checks
+The model is the double pendulum harvester of docs/own_models.md, its file copied from the
+page into the test's own folder; its checks
 are physics: the small-angle frequencies equal the analytic double pendulum's, a run's
 energy audit closes and its mean PTO power is ``c <theta_dot^2>``, and the optimiser's
 optimum is the power a simulation at that damping harvests.
@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 import textwrap
@@ -21,55 +22,20 @@ import pytest
 
 from gimbalsym.cli import main
 
-MODEL_SOURCE = '''\
-"""A double pendulum harvester: two point masses, a linear PTO on the upper joint."""
-
-import sympy as sp
-
-import gimbalsym
-from gimbalsym.specs import nonnegative, positive
-from gimbalsym.symbolic import (Frame, LinearPTO, PointMass, ViscousDamping, build_model,
-                                pivot_inputs)
-
-t = sp.Symbol("t", real=True)
-
-
-def define_double_pendulum():
-    th1, th2 = (sp.Function(n, real=True)(t) for n in ("theta_1", "theta_2"))
-    X, Z = (sp.Function(n, real=True)(t) for n in ("X_p", "Z_p"))
-    m1, m2, l1, l2, g, c_pto, c_v = sp.symbols(
-        "m_1 m_2 l_1 l_2 g c_pto_theta_1 c_visc_theta_2", real=True)
-    base = Frame.translating((X, 0, Z), t)
-    bob1 = PointMass("bob1", m1, base.rotated("y", -th1, "arm1"), (0, 0, -l1))
-    elbow = Frame.translating((X + l1 * sp.sin(th1), 0, Z - l1 * sp.cos(th1)), t)
-    bob2 = PointMass("bob2", m2, elbow.rotated("y", -th2, "arm2"), (0, 0, -l2))
-    L = (bob1.kinetic_energy() + bob2.kinetic_energy()
-         - bob1.potential_energy(g) - bob2.potential_energy(g))
-    forces = [LinearPTO(th1, c_pto), ViscousDamping(th2, c_v)]
-    eom = gimbalsym.derive(L, [th1, th2], forces=forces, inputs=[X, Z])
-    specs = {{
-        "m_1": positive("m_1", "kg", "upper mass", 1.0),
-        "m_2": positive("m_2", "kg", "lower mass", {m2}),
-        "l_1": positive("l_1", "m", "upper link length", 0.3),
-        "l_2": positive("l_2", "m", "lower link length", 0.2),
-        "g": positive("g", "m/s^2", "gravitational acceleration", 9.81),
-        "c_pto_theta_1": nonnegative("c_pto_theta_1", "N*m*s/rad", "PTO damping", 0.05),
-        "c_visc_theta_2": nonnegative("c_visc_theta_2", "N*m*s/rad", "elbow damping", 0.01),
-    }}
-    return build_model(name="double_pendulum_pto", description="double pendulum with a PTO",
-                       eom=eom, parameters=specs, inputs=pivot_inputs(("X_p", "Z_p")),
-                       forces=forces)
-
-
-def define():
-    return define_double_pendulum()
-'''
+ROOT = Path(__file__).resolve().parent.parent
+# the model file exactly as the docs page shows it (its first python block)
+MODEL_SOURCE = re.search(r"```python\n(.*?)```",
+                         (ROOT / "docs" / "own_models.md").read_text(encoding="utf-8"),
+                         flags=re.S).group(1)
+M2_DEFAULT = '"lower mass", 0.5)'
 M1, L1, L2, G = 1.0, 0.3, 0.2, 9.81
 
 
 def write_model(folder: Path, *, m2: float = 0.5, name: str = "harvester.py") -> Path:
     path = folder / name
-    path.write_text(MODEL_SOURCE.format(m2=m2), encoding="utf-8")
+    assert MODEL_SOURCE.count(M2_DEFAULT) == 1
+    path.write_text(MODEL_SOURCE.replace(M2_DEFAULT, f'"lower mass", {m2!r})'),
+                    encoding="utf-8")
     return path
 
 
