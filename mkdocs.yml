@@ -64,6 +64,7 @@ nav:
   - Home: index.md
   - Guides:
       - Command line: cli.md
+      - Your own model: own_models.md
       - The full gimbal: full_gimbal.md
       - Waves and sea states: waves.md
       - Ship power: ship_power.md
