@@ -40,9 +40,9 @@ ENTRY_POINT_GROUP = "gimbalsym.models"
 DEFAULT_FUNCTION = "define"
 """Function called when a file reference gives none (``file.py`` = ``file.py:define``)."""
 
-# ``import x`` / ``from x import ...`` of a plain (non-relative) module; a module that is a
-# file next to the model's file is part of its source.
-_IMPORT = re.compile(r"^\s*(?:from\s+(\w+)[\w.]*\s+import|import\s+(\w+))", re.M)
+# ``import x``, ``from x import ...``, ``from .x import ...``: a module that is a file next
+# to the model's file is part of its source.
+_IMPORT = re.compile(r"^\s*(?:from\s+\.?(\w+)[\w.]*\s+import|import\s+(\w+))", re.M)
 
 
 @dataclass(frozen=True)
@@ -196,12 +196,19 @@ def _import(user: UserModel) -> Any:
         name = "gimbalsym_user_model_" + hashlib.sha256(str(user.path).encode()).hexdigest()[:16]
         spec = importlib.util.spec_from_file_location(name, user.path)
         module = importlib.util.module_from_spec(spec)
+        before = set(sys.modules)
         sys.modules[name] = module
         try:
             with _importable_from(user.path.parent):
                 spec.loader.exec_module(module)
         finally:
-            sys.modules.pop(name, None)  # the next import reads the file again
+            # the next import reads the file, and the files next to it, again (they are
+            # in its stamp: an edited sibling must not be derived from a cached copy)
+            sys.modules.pop(name, None)
+            for key in set(sys.modules) - before:
+                origin = getattr(sys.modules[key], "__file__", None)
+                if origin and Path(origin).resolve().parent == user.path.parent:
+                    del sys.modules[key]
         return module
     except SyntaxError as exc:
         raise InputError(f"model file {where}: syntax error at line {exc.lineno}: "

@@ -39,10 +39,10 @@ def write_model(folder: Path, *, m2: float = 0.5, name: str = "harvester.py") ->
     return path
 
 
-def analytic_frequencies_hz(m2: float) -> np.ndarray:
+def analytic_frequencies_hz(m2: float, l2: float = L2) -> np.ndarray:
     """Small-angle modes of the double pendulum: M q'' + K q = 0 about the hanging rest."""
-    mass = np.array([[(M1 + m2) * L1**2, m2 * L1 * L2], [m2 * L1 * L2, m2 * L2**2]])
-    stiffness = np.diag([(M1 + m2) * G * L1, m2 * G * L2])
+    mass = np.array([[(M1 + m2) * L1**2, m2 * L1 * l2], [m2 * L1 * l2, m2 * l2**2]])
+    stiffness = np.diag([(M1 + m2) * G * L1, m2 * G * l2])
     w2 = np.linalg.eigvals(np.linalg.solve(mass, stiffness)).real
     return np.sort(np.sqrt(w2)) / (2 * np.pi)
 
@@ -140,6 +140,29 @@ def test_an_edited_model_file_makes_its_artefact_stale(tmp_path, capsys):
     assert code == 0, err
     hz = sorted(f["freq_hz"] for f in json.loads(out)["natural_frequencies_hz"])
     np.testing.assert_allclose(hz, analytic_frequencies_hz(0.75), rtol=1e-9)
+
+
+def test_an_edited_file_next_to_it_that_it_imports_makes_it_stale(tmp_path, capsys):
+    """``import links`` of a ``links.py`` beside the model file is part of its stamp, and a
+    regenerate in the same process derives from the edited file, not a cached module."""
+    source = MODEL_SOURCE.replace('"lower link length", 0.2)', '"lower link length", links.L2)')
+    assert source != MODEL_SOURCE
+    path = tmp_path / "linked.py"
+    path.write_text("import links\n" + source, encoding="utf-8")
+    (tmp_path / "links.py").write_text("L2 = 0.2\n", encoding="utf-8")
+    ref = f"{path}:define"
+    code, out, err = run(["show", ref, "--json"], capsys)
+    assert code == 0, err
+    hz = sorted(f["freq_hz"] for f in json.loads(out)["natural_frequencies_hz"])
+    np.testing.assert_allclose(hz, analytic_frequencies_hz(0.5, 0.2), rtol=1e-9)
+    (tmp_path / "links.py").write_text("L2 = 0.25\n", encoding="utf-8")
+    code, _, err = run(["show", ref], capsys)
+    assert code == 3 and "is stale" in err
+    assert run(["regenerate", ref], capsys)[0] == 0
+    code, out, err = run(["show", ref, "--json"], capsys)
+    assert code == 0, err
+    hz = sorted(f["freq_hz"] for f in json.loads(out)["natural_frequencies_hz"])
+    np.testing.assert_allclose(hz, analytic_frequencies_hz(0.5, 0.25), rtol=1e-9)
 
 
 BAD_FILES = {
