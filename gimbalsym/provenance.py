@@ -3,7 +3,9 @@
 An artefact's *source hash* covers the derivation module, the derivation modules it
 imports (transitively: ``ship_full_gimbal`` builds on ``ship_3dof``), the shared derivation
 helpers, the symbolic engine, code generator, specs, prototype and constants sources, the
-gimbalsym version and the CasADi minor version.  Any change to those makes the artefact stale.  Its
+gimbalsym version and the CasADi minor version.  Any change to those makes the artefact stale.
+A user model's source hash covers its own file and the files next to it that it imports
+in place of the derivation (:func:`user_source_hash`).  The
 *content hash* covers the artefact body, so corruption is detected before loading.
 No sympy is needed to check either.
 """
@@ -13,6 +15,7 @@ from __future__ import annotations
 import hashlib
 import re
 from pathlib import Path
+from typing import Any
 
 from ._version import __version__
 from .paths import PACKAGE_DIR, derivations_dir
@@ -52,7 +55,8 @@ def _digest_files(h, files: list[Path], root: Path) -> None:
         h.update(b"\0")
 
 
-def _engine_digest():
+def _engine_digest() -> Any:
+    """SHA-256 state over the versions and the engine sources (shared by every stamp)."""
     h = hashlib.sha256()
     h.update(f"gimbalsym {__version__}; casadi {casadi_minor_version()}\n".encode())
     engine = sorted({p for g in _ENGINE_GLOBS for p in PACKAGE_DIR.glob(g)})
