@@ -257,3 +257,12 @@ def test_a_process_reports_a_broken_model_file_in_one_line(tmp_path):
     assert "first use of model" in status and "Traceback" not in proc.stderr
     assert line.startswith("gimbalsym show: error: model file ") and "syntax error" in line
     assert "broken.py" in line
+
+
+def test_loading_a_user_model_needs_no_sympy(model_file, capsys):
+    ref = f"{model_file}:define_double_pendulum"
+    assert run(["regenerate", ref], capsys)[0] == 0
+    code = (f"import sys, gimbalsym; m = gimbalsym.load_model({ref!r}); "
+            "assert m.name == 'double_pendulum_pto', m.name; "
+            "assert 'sympy' not in sys.modules, 'sympy imported'")
+    subprocess.run([sys.executable, "-c", code], check=True, timeout=120)
