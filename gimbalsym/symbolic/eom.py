@@ -20,6 +20,8 @@ from typing import Any, Protocol
 
 import sympy as sp
 
+from .constraints import HolonomicConstraints, reduce_constraints
+from .loads import load_forces
 from .simplify import simplify_expression, simplify_matrix
 from .tmt import RigidBodyLagrangian, body_terms
 
@@ -74,6 +76,13 @@ class EquationsOfMotion:
         2-DOF gimbal); such a system has no energy theorem.
     time
         The time symbol.
+    constraints
+        Holonomic constraints ``g(q, p)`` (zero along solutions) the equations were
+        reduced with (:mod:`.constraints`); ``M qdd = f`` is then the reduced system.
+    extra_outputs
+        Outputs that come with the derivation as ``(name, unit, description, expression)``:
+        ``P_loads`` (power of the applied loads) and, with constraints, the residuals
+        ``g_<k>``, their rates ``g_<k>_dot`` and the multipliers ``lambda_<k>``.
     """
 
     coordinates: tuple[sp.Symbol, ...]
@@ -90,6 +99,8 @@ class EquationsOfMotion:
     single_lagrangian: bool
     time: sp.Symbol
     plain_map: tuple[tuple[sp.Expr, sp.Symbol], ...] = ()
+    constraints: tuple[sp.Expr, ...] = ()
+    extra_outputs: tuple[tuple[str, str, str, sp.Expr], ...] = ()
 
     def __post_init__(self) -> None:
         n = len(self.coordinates)
@@ -140,6 +151,8 @@ class EquationsOfMotion:
             single_lagrangian=self.single_lagrangian,
             time=self.time,
             plain_map=self.plain_map,
+            constraints=tuple(s(g) for g in self.constraints),
+            extra_outputs=tuple((*o[:3], s(o[3])) for o in self.extra_outputs),
         )
 
     def locked(self, coordinate: sp.Symbol | str, value: float | sp.Expr = 0) -> EquationsOfMotion:
@@ -152,6 +165,9 @@ class EquationsOfMotion:
         key = coordinate if isinstance(coordinate, str) else coordinate.name
         if key not in names:
             raise ValueError(f"unknown coordinate {key!r}; coordinates are {names}")
+        if self.constraints:
+            raise ValueError("cannot lock a coordinate of constrained equations; add the "
+                             "lock as a constraint (or lock it before deriving)")
         i = names.index(key)
         rep = {
             self.coordinates[i]: sp.sympify(value),
@@ -186,6 +202,7 @@ class EquationsOfMotion:
             single_lagrangian=self.single_lagrangian,
             time=self.time,
             plain_map=self.plain_map,
+            extra_outputs=tuple((*o[:3], s(o[3])) for o in self.extra_outputs),
         )
 
 
@@ -206,6 +223,8 @@ def derive(
     coordinates: Sequence[sp.Expr],
     *,
     forces: Sequence[GeneralisedForce] | Mapping[sp.Expr, sp.Expr] = (),
+    loads: Sequence[Any] = (),
+    constraints: HolonomicConstraints | Sequence[sp.Expr] = (),
     inputs: Sequence[sp.Expr] = (),
     parameters: Sequence[sp.Symbol] | None = None,
     kinetic_energy: sp.Expr | None = None,
@@ -232,6 +251,13 @@ def derive(
     forces
         Generalised-force elements (:mod:`gimbalsym.symbolic.forces`) or a mapping
         ``{q_i: Q_i}`` of raw generalised forces [N or N*m].
+    loads
+        Applied loads (:class:`~.loads.PointLoad`, :class:`~.loads.FrameTorque`): their
+        generalised forces join ``Q``; their power is the ``P_loads`` extra output.
+    constraints
+        Holonomic constraints ``g(q, p) = 0`` (expressions or ``sympy.Eq``), or a
+        :class:`~.constraints.HolonomicConstraints` with its Baumgarte gains; the
+        equations are reduced by Lagrange multipliers (:mod:`.constraints`).
     inputs
         Prescribed functions of time (e.g. pivot displacements ``X_p(t)`` [m]) and
         plain input symbols (e.g. an external torque [N*m]).
@@ -323,6 +349,14 @@ def derive(
         plain[w.diff(t, 2)], plain[w.diff(t)], plain[w] = s2, s1, s0
         us += [s0, s1, s2]
         prescribed.append(w)
+    loads = tuple(loads)
+    Q_in, P_loads = [], sp.S.Zero
+    if loads:  # Q_i = F . dv/dqd_i (resp. T . dw/dqd_i), :mod:`.loads`
+        Q_loads, Q_in, P_loads = load_forces(loads, coordinates, t, inputs=prescribed)
+        for q, e in zip(coordinates, Q_loads):
+            Q[q] += e
+    if per_coordinate and constraints:
+        raise ValueError("constraints need one Lagrangian, not one per coordinate")
 
     def to_plain(e: sp.Expr) -> sp.Expr:
         out = sp.sympify(e).xreplace(plain)
@@ -372,6 +406,8 @@ def derive(
     for w in prescribed:
         lam = sp.diff(sp.diff(L_total, w.diff(t)), t) - sp.diff(L_total, w)
         P_in += lam * w.diff(t)
+    # Loads pushing along a prescribed motion take over that share of the base's force.
+    P_in -= sp.Add(*(Qw * w.diff(t) for Qw, w in zip(Q_in, prescribed)))
     T, V, P_in = to_plain(T), to_plain(V), to_plain(P_in)
 
     if simplify:
@@ -386,8 +422,23 @@ def derive(
             T = terms.kinetic_energy + T
         P_in += sp.Add(*(lam * plain[w.diff(t)] for lam, w in zip(terms.reactions, prescribed)))
 
+    extra: list[tuple[str, str, str, sp.Expr]] = []
+    if loads:
+        extra.append(("P_loads", "W", "power delivered by the applied loads",
+                      to_plain(P_loads)))
+    g_plain: tuple[sp.Expr, ...] = ()
+    if constraints:
+        red = reduce_constraints(constraints, M, f, coordinates=qs, speeds=qds,
+                                 accelerations=qdds, to_plain=to_plain,
+                                 forbidden={*qds, *qdds, *us, t}, simplify=simplify)
+        M, f, g_plain = red.mass_matrix, red.forcing, red.residuals
+        for k, (g, gd, lam) in enumerate(zip(red.residuals, red.rates, red.multipliers), 1):
+            extra += [(f"g_{k}", "", f"residual of constraint {k} (zero along solutions)", g),
+                      (f"g_{k}_dot", "", f"rate of constraint residual {k} (per s)", gd),
+                      (f"lambda_{k}", "", f"Lagrange multiplier of constraint {k}", lam)]
     known = set(qs) | set(qds) | set(qdds) | set(us) | {t}
-    free = set().union(*(sp.sympify(e).free_symbols for e in (M, f, T, V, P_in))) - known
+    free = set().union(*(sp.sympify(e).free_symbols
+                         for e in (M, f, T, V, P_in, *(o[3] for o in extra)))) - known
     if parameters is None:
         params = tuple(sorted(free, key=lambda s: s.name))
     else:
@@ -418,4 +469,6 @@ def derive(
         single_lagrangian=not per_coordinate,
         time=t,
         plain_map=tuple(plain.items()),
+        constraints=g_plain,
+        extra_outputs=tuple(extra),
     )

@@ -196,7 +196,8 @@ def build_model(
         eom=eom,
         parameters=tuple(parameters[p.name] for p in eom.parameters),
         inputs=tuple(inputs[u.name] for u in eom.inputs),
-        outputs=tuple(force_outputs(eom, forces)) + tuple(outputs),
+        outputs=tuple(force_outputs(eom, forces)) + tuple(outputs) + tuple(
+            Output(SignalSpec(nm, unit, desc), e) for nm, unit, desc, e in eom.extra_outputs),
         constraints=tuple(constraints),
         singularities=tuple(singularities),
         references=references,
