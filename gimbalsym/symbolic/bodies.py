@@ -7,7 +7,8 @@ exact (``omega_child = R_rel^T omega_parent + axis * angle_dot``) and kinetic
 energies are assembled in body axes, so no ``sin**2 + cos**2`` pairs are created
 that would need heuristic simplification.
 
-World axes: ``z`` up, gravity ``-g z``.  Inertia tensors are about the body's
+World axes: ``z`` up, gravity ``-g z`` by default; any gravity vector with ``gravity=``
+(a y-up model as PyDy writes them: ``gravity=(0, -g, 0)``).  Inertia tensors are about the body's
 centre of gravity, in the axes of the frame the body is attached to, entered as
 tensor components (``ixy`` is the (x, y) entry, i.e. minus the product of inertia).
 """
@@ -18,6 +19,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import sympy as sp
+
+from ..errors import InputError
 
 _AXES = {"x": (1, 0, 0), "y": (0, 1, 0), "z": (0, 0, 1)}
 
@@ -43,6 +46,30 @@ def rotation_matrix(axis: str | Sequence[sp.Expr], angle: sp.Expr) -> sp.Immutab
 def inertia_tensor(ixx, iyy, izz, ixy=0, iyz=0, ixz=0) -> sp.ImmutableMatrix:
     """Symmetric 3x3 inertia tensor [kg*m^2] from its six components."""
     return sp.ImmutableMatrix([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+
+
+def gravity_vector(g: sp.Expr | None = None, *,
+                   gravity: Sequence[sp.Expr] | None = None) -> sp.ImmutableMatrix:
+    """The gravitational acceleration [m/s^2] in world axes: ``(0, 0, -g)`` or ``gravity``.
+
+    Exactly one of ``g`` (magnitude, along ``-z``) and ``gravity`` (any direction) is
+    given.  A vector that is identically zero is refused: a weightless model leaves the
+    potential out instead.
+    """
+    if (g is None) == (gravity is None):
+        raise InputError("give either g (gravity along -z) or gravity=(g_x, g_y, g_z), "
+                         "not both or neither")
+    if gravity is None:
+        return sp.ImmutableMatrix([0, 0, -sp.sympify(g)])
+    try:
+        v = _vec(gravity)
+    except (TypeError, ValueError, sp.SympifyError):
+        raise InputError(f"gravity = {gravity!r} must be a 3-vector (g_x, g_y, g_z) "
+                         f"[m/s^2]") from None
+    if all(sp.sympify(c).is_zero for c in v):
+        raise InputError(f"gravity = {tuple(v)} m/s^2 has zero norm; give a non-zero "
+                         f"vector, or leave the potential out for a weightless model")
+    return v
 
 
 def _cross(a: sp.MatrixBase, b: sp.MatrixBase) -> sp.ImmutableMatrix:
@@ -196,9 +223,14 @@ class RigidBody:
         """World position of the CG [m]."""
         return self.frame.point(self.cg)
 
-    def potential_energy(self, g: sp.Expr) -> sp.Expr:
-        """Gravitational potential ``m g z_cg`` [J] (world ``z`` up)."""
-        return sp.expand(self.mass * g * self.cg_position()[2])
+    def potential_energy(self, g: sp.Expr | None = None, *,
+                         gravity: Sequence[sp.Expr] | None = None) -> sp.Expr:
+        """Gravitational potential [J]: ``m g z_cg`` (``g`` along ``-z``), or
+        ``-m gravity . r_cg`` for a gravity vector [m/s^2] in world axes."""
+        if gravity is None and g is not None:  # the z-up form, term for term as before
+            return sp.expand(self.mass * g * self.cg_position()[2])
+        a = gravity_vector(g, gravity=gravity)
+        return sp.expand(-self.mass * (a.T * self.cg_position())[0])
 
 
 def PointMass(name: str, mass: sp.Expr, frame: Frame, position: Sequence[sp.Expr]) -> RigidBody:
@@ -211,6 +243,9 @@ def kinetic_energy(bodies: Sequence[RigidBody]) -> sp.Expr:
     return sp.Add(*(b.kinetic_energy() for b in bodies))
 
 
-def gravity_potential(bodies: Sequence[RigidBody], g: sp.Expr) -> sp.Expr:
-    """Total gravitational potential energy [J]."""
-    return sp.Add(*(b.potential_energy(g) for b in bodies))
+def gravity_potential(bodies: Sequence[RigidBody], g: sp.Expr | None = None, *,
+                      gravity: Sequence[sp.Expr] | None = None) -> sp.Expr:
+    """Total gravitational potential energy [J] (``g`` along ``-z``, or ``gravity``)."""
+    if gravity is not None or g is None:
+        gravity_vector(g, gravity=gravity)  # one message for a bad vector, even without bodies
+    return sp.Add(*(b.potential_energy(g, gravity=gravity) for b in bodies))

@@ -150,12 +150,12 @@ def reduce_constraints(
             gp = to_plain(e)
         except ValueError as err:
             raise InputError(f"constraint {e} = 0: {err}") from None
-        if not gp.free_symbols & set(q):
-            raise InputError(f"constraint {e} = 0 does not depend on the coordinates {names}")
         bad = gp.free_symbols & forbidden
         if bad:
             raise InputError(f"constraint {e} = 0 depends on {sorted(map(str, bad))}; only "
                              f"holonomic constraints g(q, p) = 0 are supported")
+        if not gp.free_symbols & set(q):
+            raise InputError(f"constraint {e} = 0 does not depend on the coordinates {names}")
         g.append(gp)
     m = len(g)
     if m >= n:
