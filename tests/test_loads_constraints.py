@@ -31,7 +31,8 @@ PEND = {"m": 0.7, "g": 9.81, "l": 0.5}
 
 
 def _zero(e) -> bool:
-    return sp.simplify(sp.sympify(e)) == 0
+    e = sp.expand(sp.sympify(e))
+    return e == 0 or sp.simplify(e) == 0
 
 
 def _same_matrix(a, b) -> bool:
@@ -159,7 +160,8 @@ def _fourbar_by_hand():
     t1dd = (-along(m_r) / 2 * qd[0] ** 2 - along(V)) / m_r
     qdd = J * t1dd + J.applyfunc(along) * qd[0] ** 2
     args = (q, qd[0], a, b, c, d, m1, m2, m3, g)
-    return sp.lambdify(args, list(qdd)), sp.lambdify(args, list(J)), phi, q
+    return (sp.lambdify(args, list(qdd), cse=True), sp.lambdify(args, list(J), cse=True),
+            phi, q)
 
 
 def _assemble(t1: float, p: dict) -> np.ndarray:
@@ -179,16 +181,21 @@ def _assemble(t1: float, p: dict) -> np.ndarray:
 
 
 @pytest.fixture(scope="module")
+def by_hand():
+    return _fourbar_by_hand()
+
+
+@pytest.fixture(scope="module")
 def fourbar():
     eom = _fourbar_gimbalsym()
     return eom, gimbalsym.generate(eom, name="four_bar", parameters=FOURBAR)
 
 
-def test_four_bar_accelerations_equal_the_hand_reduction(fourbar):
+def test_four_bar_accelerations_equal_the_hand_reduction(fourbar, by_hand):
     """On the constraint manifold (g = 0, G qd = 0) Baumgarte's terms vanish: the
     accelerations must equal the one-DOF reduction's to round-off."""
     _, model = fourbar
-    qdd_hand, J_hand, _, _ = _fourbar_by_hand()
+    qdd_hand, J_hand, _, _ = by_hand
     p = FOURBAR
     pv = model.parameter_vector()
     args = [p[k] for k in ("a", "b", "c", "d", "m1", "m2", "m3", "g")]
@@ -200,9 +207,9 @@ def test_four_bar_accelerations_equal_the_hand_reduction(fourbar):
         np.testing.assert_allclose(xdot[3:], qdd_hand(q, w, *args), rtol=1e-9, atol=1e-9)
 
 
-def test_four_bar_motion_equals_the_hand_reduction(fourbar):
+def test_four_bar_motion_equals_the_hand_reduction(fourbar, by_hand):
     _, model = fourbar
-    qdd_hand, J_hand, _, _ = _fourbar_by_hand()
+    qdd_hand, J_hand, _, _ = by_hand
     p = FOURBAR
     args = [p[k] for k in ("a", "b", "c", "d", "m1", "m2", "m3", "g")]
     q0 = _assemble(0.3, p)

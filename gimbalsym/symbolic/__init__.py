@@ -3,10 +3,12 @@
 Importing this package imports sympy; the numeric side never does.
 """
 
-from .bodies import Frame, PointMass, RigidBody, inertia_tensor, rotation_matrix
+from .bodies import Frame, PointMass, RigidBody, gravity_vector, inertia_tensor, rotation_matrix
+from .constraints import HolonomicConstraints
 from .eom import EquationsOfMotion, derive
 from .forces import CoulombFriction, DCGenerator, LinearPTO, ViscousDamping
 from .functions import SmoothSign
+from .loads import FrameTorque, PointLoad
 from .model import (
     Constraint,
     ModelDefinition,
@@ -23,9 +25,12 @@ __all__ = [
     "DCGenerator",
     "EquationsOfMotion",
     "Frame",
+    "FrameTorque",
+    "HolonomicConstraints",
     "LinearPTO",
     "ModelDefinition",
     "Output",
+    "PointLoad",
     "PointMass",
     "RigidBody",
     "RigidBodyLagrangian",
@@ -34,6 +39,7 @@ __all__ = [
     "ViscousDamping",
     "build_model",
     "derive",
+    "gravity_vector",
     "inertia_tensor",
     "pivot_inputs",
     "rotation_matrix",

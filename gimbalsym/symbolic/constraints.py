@@ -162,19 +162,22 @@ def reduce_constraints(
         raise InputError(f"{m} constraints on {n} coordinates {names} leave no motion; "
                          f"at most {n - 1} are allowed")
     tidy = simplify_expression if simplify else (lambda e: e)
-    gv = sp.Matrix(g)
-    G = gv.jacobian(q)
-    gd = G * sp.Matrix(qd)
+    gv = sp.Matrix(g).applyfunc(tidy)
+    G = gv.jacobian(q).applyfunc(tidy)
+    gd = (G * sp.Matrix(qd)).applyfunc(tidy)
     gamma = (-gd.jacobian(q) * sp.Matrix(qd) - 2 * constraints.alpha * gd
-             - constraints.beta**2 * gv)
-    A = G * G.T
-    det = A.det(method="berkowitz")
-    adj = A.adjugate(method="berkowitz")
-    P = sp.eye(n) - G.T * adj * G / det
+             - constraints.beta**2 * gv).applyfunc(tidy)
+    A = (G * G.T).applyfunc(tidy)
+    det = tidy(A.det(method="berkowitz"))
+    adj = A.adjugate(method="berkowitz").applyfunc(tidy)
     M, f = sp.Matrix(mass_matrix), sp.Matrix(forcing)
-    c = M.trace() / A.trace()
-    Mc = (P * M + c * G.T * G).applyfunc(tidy)
-    fc = (P * f + c * G.T * gamma).applyfunc(tidy)
+    c = M.trace() / tidy(A.trace())
+    # P M = M - G^T (G G^T)^-1 (G M), assembled unexpanded: the products share factors
+    # that code generation's common-subexpression pass keeps once (expanding them
+    # multiplies the size of the equations).
+    W = G.T * adj / det
+    Mc = M - W * (G * M) + c * (G.T * G)
+    fc = f - W * (G * f) + c * (G.T * gamma)
     lam = adj * G * (M * sp.Matrix(qdd) - f) / det
     return ReducedSystem(
         sp.ImmutableMatrix(Mc), sp.ImmutableMatrix(fc),
