@@ -20,7 +20,15 @@ from gimbalsym.errors import InputError
 from gimbalsym.excitation import ZeroExcitation
 from gimbalsym.simulation import System, simulate
 from gimbalsym.simulation.audit import audit
-from gimbalsym.symbolic import Frame, PointMass, RigidBody, inertia_tensor
+from gimbalsym.specs import ParameterSpec
+from gimbalsym.symbolic import (
+    Frame,
+    PointMass,
+    RigidBody,
+    ViscousDamping,
+    build_model,
+    inertia_tensor,
+)
 from gimbalsym.symbolic.bodies import gravity_potential, kinetic_energy
 from gimbalsym.symbolic.constraints import HolonomicConstraints
 from gimbalsym.symbolic.loads import FrameTorque, PointLoad
@@ -310,6 +318,34 @@ def test_loads_keep_the_energy_theorem_on_a_moving_base():
     assert eom.input_power.has(F)  # the base no longer supplies the load's share
 
 
+def test_loaded_pendulum_settles_where_the_loads_balance_gravity():
+    """A damped pendulum pushed by a constant horizontal force F at the bob and a torque
+    tau about +y settles at m g l sin th = F l cos th - tau; the run's energy audit closes
+    with the loads' work counted as input (P_base includes P_loads)."""
+    th = sp.Function("theta")(t)
+    F, tau, c = sp.symbols("F tau c")
+    arm = Frame.world(t).rotated("y", -th)
+    bob = PointMass("bob", m, arm, (0, 0, -l))
+    eom = gimbalsym.derive(bob.kinetic_energy() - bob.potential_energy(g), [th],
+                           forces=[ViscousDamping(th, c)],
+                           loads=[PointLoad(bob, (F, 0, 0)), FrameTorque(arm, (0, tau, 0))])
+    pv = {**PEND, "F": 3.0, "tau": 0.4, "c": 0.2}
+    model = gimbalsym.generate(build_model(
+        name="pushed_pendulum", description="pendulum pushed by a force and a torque",
+        eom=eom, parameters={k: ParameterSpec(k, "", k, v) for k, v in pv.items()},
+        forces=[ViscousDamping(th, c)]))
+    assert {"P_loads", "P_base", "P_friction"} <= set(model.outputs)
+    sim = simulate(System(model), ZeroExcitation(), duration=40.0, x0=[0.0, 0.0],
+                   method="cvodes", rtol=1e-10, atol=1e-12)
+    assert sim.trusted, sim.reasons
+    a = audit(sim)
+    assert a.closes and a.base_work > 0 and a.friction > 0
+    mg, Fv, tv, lv = pv["m"] * pv["g"], pv["F"], pv["tau"], pv["l"]
+    th_eq = np.arcsin(-tv / (lv * np.hypot(mg, Fv))) + np.arctan2(Fv, mg)
+    assert abs(mg * lv * np.sin(th_eq) - Fv * lv * np.cos(th_eq) + tv) < 1e-12
+    assert sim.x[-1, 0] == pytest.approx(th_eq, abs=1e-6)
+
+
 # ---------------------------------------------------------------- gravity vector
 
 
@@ -376,6 +412,9 @@ def test_bad_loads_constraints_and_gravity_give_one_line_errors():
         with pytest.raises(InputError, match=msg) as exc:
             call()
         _one_line(exc)
+    with pytest.raises(TypeError, match="pass point loads and frame torques as loads=") as exc:
+        gimbalsym.derive(L, [x, y], forces=[PointLoad(bob, (F, 0, 0))])
+    _one_line(exc)
     cart, _ = _pendulums()
     with pytest.raises(ValueError, match="cannot lock a coordinate of constrained"):
         cart.locked("x")

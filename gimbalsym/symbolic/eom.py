@@ -315,7 +315,10 @@ def derive(
             Q[q] += sp.sympify(expr)
     else:
         for force in forces:
-            q = force.coordinate
+            q = getattr(force, "coordinate", None)
+            if q is None:
+                raise TypeError(f"forces: a {type(force).__name__} acts on no single "
+                                f"coordinate; pass point loads and frame torques as loads=")
             if q not in Q:
                 raise ValueError(f"force {force!r} acts on unknown coordinate {q!r}")
             Q[q] += force.generalised_force(t)

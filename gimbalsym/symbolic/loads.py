@@ -221,7 +221,8 @@ def load_forces(loads: Sequence[_Load], coordinates: Sequence[sp.Expr], time: sp
     names = [str(q) for q in coordinates]
     for load in loads:
         if not isinstance(load, _Load):
-            raise InputError(f"loads: {load!r} is not a PointLoad or FrameTorque")
+            raise InputError(f"loads: a {type(load).__name__} is not a PointLoad or "
+                             f"FrameTorque")
         qd = [sp.diff(q, time) for q in coordinates]
         if all(sp.diff(v, s) == 0 for v in load.velocity for s in qd):
             what = "point" if isinstance(load, PointLoad) else "frame"

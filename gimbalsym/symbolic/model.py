@@ -109,7 +109,8 @@ def force_outputs(eom: EquationsOfMotion, forces: Sequence[ForceElement]) -> lis
     ``tau_pto_<q>`` (PTO torque on the joint), ``P_pto_<q>`` (mechanical PTO
     power), ``P_elec_<q>``/``P_load_<q>`` (electrical, generators only),
     ``P_friction_<q>`` (friction dissipation), their totals, and ``P_base`` (power
-    delivered by the prescribed base motion) when the model has prescribed inputs.
+    delivered by the prescribed base motion and any applied loads) when the model has
+    prescribed inputs or loads.
     """
     t = eom.time
     per: dict[str, dict[str, sp.Expr]] = {}
@@ -142,11 +143,12 @@ def force_outputs(eom: EquationsOfMotion, forces: Sequence[ForceElement]) -> lis
     for key, expr in totals.items():
         unit, desc = meta[key]
         outs.append(Output(SignalSpec(key, unit, f"{desc} (all joints)"), expr))
-    if eom.input_power != 0:
-        outs.append(
-            Output(SignalSpec("P_base", "W", "power delivered by the prescribed motion"),
-                   eom.input_power)
-        )
+    # Applied loads (derive(loads=...)) are inputs of work too: the audit counts them here.
+    loads = [o[3] for o in eom.extra_outputs if o[0] == "P_loads"]
+    if eom.input_power != 0 or loads:
+        desc = "power delivered by the prescribed motion" + (
+            " and the applied loads (P_loads)" if loads else "")
+        outs.append(Output(SignalSpec("P_base", "W", desc), eom.input_power + sum(loads)))
     return outs
 
 
