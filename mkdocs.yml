@@ -77,6 +77,7 @@ nav:
       - Linear analysis on the ship: ship_linear.md
       - Harvest in irregular seas: harvest.md
       - Sweeps on a Dask cluster: scale_out.md
+      - "Own models: loads, constraints, gravity": loads_constraints.md
       - Thesis errata: ERRATA.md
   - Notebooks:
       - Chapter 4 ship power: notebooks/chapter4_ship_power.ipynb
