@@ -25,6 +25,7 @@ from gimbalsym.symbolic import (
     Frame,
     PointMass,
     RigidBody,
+    RigidBodyLagrangian,
     ViscousDamping,
     build_model,
     inertia_tensor,
@@ -127,8 +128,9 @@ FOURBAR = {"a": 0.1, "b": 0.35, "c": 0.3, "d": 0.4, "m1": 0.5, "m2": 1.2, "m3": 
            "g": 9.81}  # Grashof crank-rocker: 0.1 + 0.4 <= 0.35 + 0.3, no dead point
 
 
-def _fourbar_gimbalsym():
-    """Three bars as rigid bodies in the x-y plane, y up (gravity (0, -g, 0))."""
+def _fourbar_gimbalsym(*, tmt: bool = False):
+    """Three bars as rigid bodies in the x-y plane, y up (gravity (0, -g, 0)); with ``tmt``
+    the bodies' share of the equations comes from the TMT identity."""
     q = [sp.Function(f"t{i}")(t) for i in (1, 2, 3)]
     a, b, c, d, m1, m2, m3 = sp.symbols("a b c d m1 m2 m3", positive=True)
     world = Frame.world(t)
@@ -139,7 +141,8 @@ def _fourbar_gimbalsym():
                                                                  mm * ln**2 / 12))
             for nm, mm, fr, ln in (("crank", m1, crank, a), ("coupler", m2, coupler, b),
                                    ("rocker", m3, rocker, c))]
-    L = kinetic_energy(bars) - gravity_potential(bars, gravity=(0, -g, 0))
+    V = gravity_potential(bars, gravity=(0, -g, 0))
+    L = RigidBodyLagrangian(tuple(bars), -V) if tmt else kinetic_energy(bars) - V
     closure = [a * sp.cos(q[0]) + b * sp.cos(q[1]) - c * sp.cos(q[2]) - d,
                a * sp.sin(q[0]) + b * sp.sin(q[1]) - c * sp.sin(q[2])]
     return gimbalsym.derive(L, q, constraints=closure)
@@ -213,6 +216,20 @@ def test_four_bar_accelerations_equal_the_hand_reduction(fourbar, by_hand):
         qd = np.asarray(J_hand(q, w, *args), float) * w
         xdot = np.asarray(model.ode(np.r_[q, qd], [], pv)).ravel()
         np.testing.assert_allclose(xdot[3:], qdd_hand(q, w, *args), rtol=1e-9, atol=1e-9)
+
+
+def test_four_bar_through_the_tmt_path_is_the_same_model(fourbar):
+    """RigidBodyLagrangian (body-axes kinematics) and the expanded Lagrangian give the same
+    constrained model: the same state derivative at arbitrary states, on or off the
+    constraint manifold (Baumgarte's terms included)."""
+    _, model = fourbar
+    tmt = gimbalsym.generate(_fourbar_gimbalsym(tmt=True), name="four_bar",
+                             parameters=FOURBAR)
+    pv = model.parameter_vector()
+    rng = np.random.default_rng(7)
+    for x in rng.uniform(-2.0, 2.0, (5, 6)):
+        a, b = (np.asarray(mm.ode(x, [], pv)).ravel() for mm in (model, tmt))
+        np.testing.assert_allclose(a, b, rtol=1e-10, atol=1e-10 * np.max(np.abs(a)))
 
 
 def test_four_bar_motion_equals_the_hand_reduction(fourbar, by_hand):
