@@ -120,6 +120,13 @@ def test_constraint_rates_may_be_parameters():
                            constraints=HolonomicConstraints([x**2 + y**2 - l**2], alpha=a,
                                                             beta=a))
     assert a in eom.parameters
+    # one relation needs no list, and sympy.Eq is its expression lhs - rhs
+    L = m * (x.diff(t) ** 2 + y.diff(t) ** 2) / 2 - m * g * y
+    one = gimbalsym.derive(L, [x, y], constraints=sp.Eq(x**2 + y**2, l**2))
+    listed = gimbalsym.derive(L, [x, y], constraints=[x**2 + y**2 - l**2])
+    assert one.mass_matrix == listed.mass_matrix and one.forcing == listed.forcing
+    assert gimbalsym.derive(L, [x, y], constraints=[]).forcing == gimbalsym.derive(
+        L, [x, y]).forcing
 
 
 # ---------------------------------------------------------------- four-bar linkage
@@ -432,6 +439,8 @@ def test_bad_loads_constraints_and_gravity_give_one_line_errors():
     with pytest.raises(TypeError, match="pass point loads and frame torques as loads=") as exc:
         gimbalsym.derive(L, [x, y], forces=[PointLoad(bob, (F, 0, 0))])
     _one_line(exc)
+    with pytest.raises(ValueError, match="constraints need one Lagrangian"):
+        gimbalsym.derive({x: L, y: L}, [x, y], constraints=[x**2 + y**2 - l**2])
     cart, _ = _pendulums()
     with pytest.raises(ValueError, match="cannot lock a coordinate of constrained"):
         cart.locked("x")

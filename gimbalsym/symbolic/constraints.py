@@ -42,7 +42,8 @@ from ..errors import InputError
 from ..validation import check_number
 from .simplify import simplify_expression
 
-__all__ = ["DEFAULT_RATE", "HolonomicConstraints", "ReducedSystem", "reduce_constraints"]
+__all__ = ["DEFAULT_RATE", "HolonomicConstraints", "ReducedSystem", "as_constraints",
+           "reduce_constraints"]
 
 DEFAULT_RATE = 10
 """Default Baumgarte rates ``alpha = beta`` [1/s] (critically damped, 0.1 s time constant)."""
@@ -96,6 +97,17 @@ class HolonomicConstraints:
         object.__setattr__(self, "beta", _rate("beta", self.beta))
 
 
+def as_constraints(value: HolonomicConstraints | Sequence[sp.Expr] | sp.Expr | None
+                   ) -> HolonomicConstraints | None:
+    """``value`` as :class:`HolonomicConstraints`; ``None`` for none (``()``, ``[]``)."""
+    if value is None or isinstance(value, HolonomicConstraints):
+        return value
+    if isinstance(value, (sp.Basic, str)):
+        return HolonomicConstraints((value,))
+    value = tuple(value)
+    return HolonomicConstraints(value) if value else None
+
+
 @dataclass(frozen=True)
 class ReducedSystem:
     """The constrained equations in plain symbols.
@@ -120,7 +132,7 @@ class ReducedSystem:
 
 
 def reduce_constraints(
-    constraints: HolonomicConstraints | Sequence[sp.Expr],
+    constraints: HolonomicConstraints,
     mass_matrix: sp.MatrixBase,
     forcing: sp.MatrixBase,
     *,
@@ -139,8 +151,6 @@ def reduce_constraints(
     coordinates or depends on anything else that moves, and for as many constraints as
     coordinates (no motion left).
     """
-    if not isinstance(constraints, HolonomicConstraints):
-        constraints = HolonomicConstraints(constraints)
     q, qd, qdd = list(coordinates), list(speeds), list(accelerations)
     n = len(q)
     names = [s.name for s in q]

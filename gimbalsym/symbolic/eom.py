@@ -20,7 +20,7 @@ from typing import Any, Protocol
 
 import sympy as sp
 
-from .constraints import HolonomicConstraints, reduce_constraints
+from .constraints import HolonomicConstraints, as_constraints, reduce_constraints
 from .loads import load_forces
 from .simplify import simplify_expression, simplify_matrix
 from .tmt import RigidBodyLagrangian, body_terms
@@ -63,14 +63,17 @@ class EquationsOfMotion:
     mass_matrix, forcing
         ``M`` (n x n) and ``f`` (n x 1); ``f`` includes the generalised forces.
     generalised_forces
-        The non-conservative generalised forces ``Q`` (n x 1) contained in ``f``.
+        The non-conservative generalised forces ``Q`` (n x 1) contained in ``f``
+        (force elements and loads; with constraints, in the unreduced ``f``).
     kinetic_energy, potential_energy
         Energies [J] in terms of ``q``, ``qd``, ``u``, ``p``.
     input_power
         Power [W] delivered to the system by the prescribed motions (the work rate
         of the base), an expression that may contain ``qdd``.  ``d(T+V)/dt =
         input_power + Q . qd`` holds along solutions when the equations come from a
-        single Lagrangian.
+        single Lagrangian; with loads, ``input_power + P_loads + Q_e . qd`` (``Q_e``
+        the force elements' share; a load pushing along a prescribed motion takes over
+        that share of the base's force, so ``input_power`` excludes it).
     single_lagrangian
         ``False`` when each equation came from its own Lagrangian (the thesis's
         2-DOF gimbal); such a system has no energy theorem.
@@ -358,7 +361,8 @@ def derive(
         Q_loads, Q_in, P_loads = load_forces(loads, coordinates, t, inputs=prescribed)
         for q, e in zip(coordinates, Q_loads):
             Q[q] += e
-    if per_coordinate and constraints:
+    constraints = as_constraints(constraints)
+    if per_coordinate and constraints is not None:
         raise ValueError("constraints need one Lagrangian, not one per coordinate")
 
     def to_plain(e: sp.Expr) -> sp.Expr:
@@ -427,10 +431,11 @@ def derive(
 
     extra: list[tuple[str, str, str, sp.Expr]] = []
     if loads:
+        P_loads = to_plain(P_loads)
         extra.append(("P_loads", "W", "power delivered by the applied loads",
-                      to_plain(P_loads)))
+                      simplify_expression(P_loads) if simplify else P_loads))
     g_plain: tuple[sp.Expr, ...] = ()
-    if constraints:
+    if constraints is not None:
         red = reduce_constraints(constraints, M, f, coordinates=qs, speeds=qds,
                                  accelerations=qdds, to_plain=to_plain,
                                  forbidden={*qds, *qdds, *us, t}, simplify=simplify)
