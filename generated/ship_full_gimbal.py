@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: f2aa3aa985ed44887a5bec0cb76923082d9dbd4fde0db5aba3c09925a7da9ddd
+# source-sha256: 0eb013d811cca8f148b9275d363d2d4605e97cf8aa1272457152d1107abc99a6
 # content-sha256: 5e6e5a0700984cddc5302c629a13133873c0a182e688f646dfa07274c52f90f6
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: af8966c0793606d5b76cd8bd74d36d6876b72d18a7abfb52cfa2f6db3941ac72
+# source-sha256: e56d77d2946f64406157a08570624e6e4bdb617e383b5b4f68c699d70ace50a3
 # content-sha256: 790d5986adc0f2c55cdc1c6b5558e71cb2231de6de5e78407c0685c0e30e4bc9
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 
