@@ -113,6 +113,19 @@ def test_baumgarte_drift_obeys_its_own_law():
         np.testing.assert_allclose(sim.signals()["g_1"], law, rtol=0, atol=5e-7 * abs(g0))
 
 
+def test_linearised_cartesian_pendulum_has_the_pendulum_and_the_drift_modes():
+    """About the hanging rest: the pendulum's +-i sqrt(g/l), and the constraint's drift
+    modes at Baumgarte's roots -alpha +- sqrt(alpha^2 - beta^2) (here -1 and -9 1/s)."""
+    from gimbalsym.linear.linearise import linearise
+
+    cart, _ = _pendulums(alpha=5, beta=3)
+    model = gimbalsym.generate(cart, name="cartesian_pendulum", parameters=PEND)
+    lam = np.linalg.eigvals(linearise(model, x0=[0.0, -PEND["l"], 0.0, 0.0]).A)
+    w = np.sqrt(PEND["g"] / PEND["l"])
+    want = np.array([-9.0, -1.0, -1j * w, 1j * w])
+    np.testing.assert_allclose(np.sort_complex(lam), np.sort_complex(want), atol=1e-9)
+
+
 def test_constraint_rates_may_be_parameters():
     x, y = sp.Function("x")(t), sp.Function("y")(t)
     a = sp.Symbol("alpha_c", positive=True)
