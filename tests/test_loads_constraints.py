@@ -113,6 +113,39 @@ def test_baumgarte_drift_obeys_its_own_law():
         np.testing.assert_allclose(sim.signals()["g_1"], law, rtol=0, atol=5e-7 * abs(g0))
 
 
+def test_solved_constraint_eliminates_its_coordinate():
+    """constraints={y: -sqrt(l^2 - x^2)} gives the pendulum in x alone, as derived by hand
+    (T = m xd^2 l^2 / (2 (l^2 - x^2)), V = -m g sqrt(l^2 - x^2)), with loads substituted
+    too; and the same motion as the multiplier form on the manifold."""
+    x, y = sp.Function("x")(t), sp.Function("y")(t)
+    F = sp.Symbol("F")
+    bob = PointMass("bob", m, Frame.translating((x, y, 0), t), (0, 0, 0))
+    L = bob.kinetic_energy() - bob.potential_energy(gravity=(0, -g, 0))
+    h = -sp.sqrt(l**2 - x**2)
+    got = gimbalsym.derive(L, [x, y], constraints={y: h}, loads=[PointLoad(bob, (F, F, 0))])
+    root = sp.sqrt(l**2 - x**2)
+    L_hand = m * x.diff(t) ** 2 * l**2 / (2 * (l**2 - x**2)) + m * g * root
+    Q_hand = F * (1 + x / root)  # F . dr/dxd with r = (x, -sqrt(l^2 - x^2))
+    want = gimbalsym.derive(L_hand, [x], forces={x: Q_hand})
+    assert [c.name for c in got.coordinates] == ["x"]
+    assert _zero(got.forcing[0] / got.mass_matrix[0, 0]
+                 - want.forcing[0] / want.mass_matrix[0, 0])
+    # on the circle with a tangent velocity the multiplier form accelerates x the same way
+    cart, _ = _pendulums()
+    xs, xd, lv = sp.Rational(3, 10), sp.Rational(7, 10), sp.Rational(1, 2)
+    ys, yd = -sp.sqrt(lv**2 - xs**2), xs * xd / sp.sqrt(lv**2 - xs**2)
+    at = {**dict(zip(cart.state, (xs, ys, xd, yd))), l: lv, g: 9.81, m: 0.7}
+    qdd = cart.mass_matrix.subs(at).LUsolve(cart.forcing.subs(at))
+    free = gimbalsym.derive(L, [x, y], constraints={y: h})
+    one = (free.forcing[0] / free.mass_matrix[0, 0]).subs(
+        {free.coordinates[0]: xs, free.speeds[0]: xd, **at})
+    assert abs(float(qdd[0] - one)) < 1e-12
+    for bad, msg in [({sp.Function("z")(t): x}, "is not one of the coordinates"),
+                     ({x: y, y: x}, "contains eliminated"), ({x: 0, y: 0}, "leaves no")]:
+        with pytest.raises(InputError, match=msg):
+            gimbalsym.derive(L, [x, y], constraints=bad)
+
+
 def test_linearised_cartesian_pendulum_has_the_pendulum_and_the_drift_modes():
     """About the hanging rest: the pendulum's +-i sqrt(g/l), and the constraint's drift
     modes at Baumgarte's roots -alpha +- sqrt(alpha^2 - beta^2) (here -1 and -9 1/s)."""

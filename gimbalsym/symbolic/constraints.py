@@ -29,21 +29,27 @@ and ``G qdd = gamma``; it is non-singular when ``M`` is positive definite and ``
 full rank, for any ``c > 0``; ``c`` only balances the two parts' units.  The multipliers
 are recovered as ``lambda = (G G^T)^-1 G (M qdd - f)`` (the generalised constraint force
 is ``G^T lambda``).  Only ``G G^T`` (m x m) is inverted, never ``M``.
+
+Where the constraints can be solved symbolically, :func:`eliminate` substitutes the
+solution ``{q_dep: h(q_ind)}`` instead (``derive(..., constraints={y: ...})``): the
+minimal-coordinate equations, with nothing to stabilise.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import KW_ONLY, dataclass
+from typing import Any
 
 import sympy as sp
 
 from ..errors import InputError
 from ..validation import check_number
 from .simplify import simplify_expression
+from .tmt import RigidBodyLagrangian
 
 __all__ = ["DEFAULT_RATE", "HolonomicConstraints", "ReducedSystem", "as_constraints",
-           "reduce_constraints"]
+           "eliminate", "reduce_constraints"]
 
 DEFAULT_RATE = 10
 """Default Baumgarte rates ``alpha = beta`` [1/s] (critically damped, 0.1 s time constant)."""
@@ -106,6 +112,44 @@ def as_constraints(value: HolonomicConstraints | Sequence[sp.Expr] | sp.Expr | N
         return HolonomicConstraints((value,))
     value = tuple(value)
     return HolonomicConstraints(value) if value else None
+
+
+def eliminate(
+    solved: Mapping[sp.Expr, sp.Expr],
+    lagrangian: Any,
+    coordinates: Sequence[sp.Expr],
+    loads: Sequence[Any],
+    time: sp.Symbol,
+) -> tuple[sp.Expr, tuple[sp.Expr, ...], tuple[Any, ...]]:
+    """Eliminate coordinates by constraints solved for them: ``{q_dep: h(q_ind, t)}``.
+
+    The Lagrangian (a :class:`~.tmt.RigidBodyLagrangian` is expanded first) and the loads'
+    velocities and vectors get ``q_dep = h`` with its time derivatives (the chain rule),
+    and the remaining coordinates are returned: the minimal-coordinate equations, exact,
+    with nothing left to drift.  Raises :class:`~gimbalsym.errors.InputError` for a key
+    that is not a coordinate, a solution that contains an eliminated coordinate, or no
+    coordinate left.
+    """
+    names = [str(q) for q in coordinates]
+    rep: dict[sp.Expr, sp.Expr] = {}
+    for q, h in solved.items():
+        if q not in coordinates:
+            raise InputError(f"constraints: {q} is not one of the coordinates {names}")
+        h = sp.sympify(h)
+        bad = [k for k in solved if h.has(k)]
+        if bad:
+            raise InputError(f"constraints: the solution for {q} contains eliminated "
+                             f"coordinate(s) {bad}; give each in the remaining ones")
+        rep.update({q.diff(time, 2): h.diff(time, 2), q.diff(time): h.diff(time), q: h})
+    kept = tuple(q for q in coordinates if q not in solved)
+    if not kept:
+        raise InputError(f"constraints: eliminating {names} leaves no coordinate")
+    if isinstance(lagrangian, Mapping):
+        raise InputError("constraints: elimination needs one Lagrangian, not one per "
+                         "coordinate")
+    L = lagrangian.expression() if isinstance(lagrangian, RigidBodyLagrangian) else lagrangian
+    return (sp.sympify(L).xreplace(rep), kept,
+            tuple(load.substituted(rep) for load in loads))
 
 
 @dataclass(frozen=True)

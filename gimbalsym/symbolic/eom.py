@@ -20,7 +20,7 @@ from typing import Any, Protocol
 
 import sympy as sp
 
-from .constraints import HolonomicConstraints, as_constraints, reduce_constraints
+from .constraints import HolonomicConstraints, as_constraints, eliminate, reduce_constraints
 from .loads import load_forces
 from .simplify import simplify_expression, simplify_matrix
 from .tmt import RigidBodyLagrangian, body_terms
@@ -227,7 +227,7 @@ def derive(
     *,
     forces: Sequence[GeneralisedForce] | Mapping[sp.Expr, sp.Expr] = (),
     loads: Sequence[Any] = (),
-    constraints: HolonomicConstraints | Sequence[sp.Expr] = (),
+    constraints: HolonomicConstraints | Sequence[sp.Expr] | Mapping[sp.Expr, sp.Expr] = (),
     inputs: Sequence[sp.Expr] = (),
     parameters: Sequence[sp.Symbol] | None = None,
     kinetic_energy: sp.Expr | None = None,
@@ -260,7 +260,8 @@ def derive(
     constraints
         Holonomic constraints ``g(q, p) = 0`` (expressions or ``sympy.Eq``), or a
         :class:`~.constraints.HolonomicConstraints` with its Baumgarte gains; the
-        equations are reduced by Lagrange multipliers (:mod:`.constraints`).
+        equations are reduced by Lagrange multipliers (:mod:`.constraints`).  A mapping
+        ``{q_dep: h(q_ind)}`` of solved constraints eliminates ``q_dep`` instead.
     inputs
         Prescribed functions of time (e.g. pivot displacements ``X_p(t)`` [m]) and
         plain input symbols (e.g. an external torque [N*m]).
@@ -288,6 +289,10 @@ def derive(
     if time is None:
         time = coordinates[0].args[0]
     t = time
+    if isinstance(constraints, Mapping):  # solved for dependent coordinates: substitute
+        lagrangian, coordinates, loads = eliminate(constraints, lagrangian, coordinates,
+                                                   tuple(loads), t)
+        constraints = ()
     if len({_name(q) for q in coordinates}) != len(coordinates):
         raise ValueError("coordinate names must be unique")
 

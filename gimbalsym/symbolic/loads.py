@@ -24,6 +24,7 @@ vectors are world components [N, N*m] or a sympy ``Vector``.
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Sequence
 from dataclasses import KW_ONLY, dataclass, field
 from typing import Any
@@ -96,6 +97,12 @@ class _Load:
     def kinetic_energy(self, time: sp.Symbol) -> sp.Expr:
         """A load carries no kinetic energy (the :class:`~.eom.GeneralisedForce` protocol)."""
         return sp.S.Zero
+
+    def substituted(self, replacements: dict) -> _Load:
+        """A copy with ``replacements`` (``xreplace``) applied to its velocity and vector."""
+        out = copy.copy(self)
+        out._set(self.velocity.xreplace(replacements), self.vector.xreplace(replacements))
+        return out
 
 
 def _time_of(obj: Any, time: sp.Symbol | None) -> sp.Symbol:
