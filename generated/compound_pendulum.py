@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: fa8a6f1f806a5f630252e3c3d22357a5adfff1e025473b475492b7c94edde487
+# source-sha256: 317b055ca2903c32ef430634b4fd859791681ebe732507591b287035369be39a
 # content-sha256: a73c1f955169ae0f3a76411f564cb927f6156441d93ce2ea43322959c4227597
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 

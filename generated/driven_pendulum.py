@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_pendulum`
-# source-sha256: d06d3d760530d6439aad4dbb3efc04c0bbd80d004ef51821ff8c22925999b4af
+# source-sha256: fa500021946f39fdc4ed5374ed3e1bb07f7f8c8ca569db56860e6cd7755d4350
 # content-sha256: 6ca9e53dc12887310feba728aa3d8af5947a1d98dfd41f7c26953b86a2950be6
 """Generated CasADi artefact of model 'driven_pendulum': compound pendulum with a pivot moving in X_p, Z_p.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_spherical_pendulum`
-# source-sha256: df3f9853ad8911734b15eb05aea171a1685b7a177cb4e829ac819cb0b8604002
+# source-sha256: 6e1ad5388e2d1eeab43857b2fb69e86a7872e75586e20f62f94017e0f1181cd9
 # content-sha256: 7f1e5cfdbc95f0747526146038ca93e3a2ff0068a1eebb1bb6cd73145c898571
 """Generated CasADi artefact of model 'driven_spherical_pendulum': spherical pendulum with a pivot moving in X_p, Y_p, Z_p.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: 2d1d4cdbe98279ccec3489d1eb84d26a1eb5b3276852790fa2cb853a75bc139d
+# source-sha256: 54ae944b121f79c4ab3cdbb4df04cffbdacaedf410f7048805b1ba1301348448
 # content-sha256: 97252dcee37e79989a0546d864f2899f51e80bdbc4f5de4d0425b8abf2541c73
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate gimbal_2dof`
-# source-sha256: 4a4ed7d30358cc326fddc25a87603669a6fbe2100e08b31f51adc66279809e40
+# source-sha256: 77d02d8ebe7c103676401444ee4ef50d3fd16a3510d7766fba7cb2cc405af8ed
 # content-sha256: 66251438ed08a8c3fd3bc7349ec9edde5d5d58bd7c32de7cd1f67e5b863b2d62
 """Generated CasADi artefact of model 'gimbal_2dof': thesis 2-DOF gimballed pendulum (per-plane Lagrangians, eqs 5.15-5.16).
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_3dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_3dof`
-# source-sha256: 265516744a37d976b3511c715a34df77bb75f5eba4386636cf95ff0f1f6f8836
+# source-sha256: 88a0b297d1aa9a926a962998715daf54eab0cc69476ff689434c844d0297c416
 # content-sha256: b62ed75419d73ca2eddd1f298916e08d00be6a7737818208eab72fba2874651b
 """Generated CasADi artefact of model 'ship_3dof': bare hull in heave, roll and pitch with linear hydrodynamics.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_gimbal_2dof`
-# source-sha256: 1ef3b7ea5814aa12401a6701e18f4da5a6c426aae2416692c9f9def49a386d46
+# source-sha256: 42b98331f87781cda1b27a25b81055c1a9f91cb79167ab06048a45f787b8bd4e
 # content-sha256: b036993a73532ff098d1379e55f46084f9dfdf62a324b54d7deb08d964847f30
 """Generated CasADi artefact of model 'ship_gimbal_2dof': thesis coupled ship (heave, roll, pitch) + 2-DOF gimballed pendulum (6.1-6.15 with 5.15-5.16).
 

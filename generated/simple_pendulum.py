@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: e56d77d2946f64406157a08570624e6e4bdb617e383b5b4f68c699d70ace50a3
+# source-sha256: 108d2eb22f2ffa2dda09e85f18ef84528c8e77372f6a61b5e2bdad1871743409
 # content-sha256: 790d5986adc0f2c55cdc1c6b5558e71cb2231de6de5e78407c0685c0e30e4bc9
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 

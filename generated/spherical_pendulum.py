@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate spherical_pendulum`
-# source-sha256: 6b35ffe29c6419f192a9501cf803bc5b37851b7f02addbfbef8a1f9e1f395ade
+# source-sha256: 72aa2661e5dc40eae53e7f7c61185457f5284a71593a5548aa798b60f19fab00
 # content-sha256: 37018e796259231f161cd31e174e570e2c8cf02620f11dc9549bad0fb4010767
 """Generated CasADi artefact of model 'spherical_pendulum': point-mass spherical pendulum about a fixed pivot.
 
