@@ -173,6 +173,11 @@ def test_constraint_rates_may_be_parameters():
     assert one.mass_matrix == listed.mass_matrix and one.forcing == listed.forcing
     assert gimbalsym.derive(L, [x, y], constraints=[]).forcing == gimbalsym.derive(
         L, [x, y]).forcing
+    raw = gimbalsym.derive(L, [x, y], constraints=[x**2 + y**2 - l**2], simplify=False)
+    at = {**dict(zip(raw.state, (0.3, -0.35, 0.7, -0.2))), l: 0.5, g: 9.81, m: 0.7}
+    for e_raw, e in zip([*raw.mass_matrix, *raw.forcing],
+                        [*listed.mass_matrix, *listed.forcing]):
+        assert float(e_raw.subs(at)) == pytest.approx(float(e.subs(at)), rel=1e-13)
 
 
 # ---------------------------------------------------------------- four-bar linkage
