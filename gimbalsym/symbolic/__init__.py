@@ -4,6 +4,7 @@ Importing this package imports sympy; the numeric side never does.
 """
 
 from .bodies import Frame, PointMass, RigidBody, inertia_tensor, rotation_matrix
+from .compose import Harvester, HarvesterParts, Mount, ShipParts, catalogue_ship, compose
 from .eom import EquationsOfMotion, derive
 from .forces import CoulombFriction, DCGenerator, LinearPTO, ViscousDamping
 from .functions import SmoothSign
@@ -22,17 +23,23 @@ __all__ = [
     "CoulombFriction",
     "DCGenerator",
     "EquationsOfMotion",
+    "Harvester",
+    "HarvesterParts",
     "Frame",
     "LinearPTO",
     "ModelDefinition",
+    "Mount",
     "Output",
     "PointMass",
     "RigidBody",
     "RigidBodyLagrangian",
+    "ShipParts",
     "Singularity",
     "SmoothSign",
     "ViscousDamping",
     "build_model",
+    "catalogue_ship",
+    "compose",
     "derive",
     "inertia_tensor",
     "pivot_inputs",
