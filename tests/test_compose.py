@@ -23,6 +23,7 @@ from gimbalsym.errors import InputError
 from gimbalsym.excitation import ZeroExcitation
 from gimbalsym.paths import import_derivation
 from gimbalsym.prototype import full_gimbal_parameters, plane
+from gimbalsym.ship.composition import catalogue_ship
 from gimbalsym.simulation import System, simulate
 from gimbalsym.specs import nonnegative, positive
 from gimbalsym.symbolic import (
@@ -32,7 +33,6 @@ from gimbalsym.symbolic import (
     Mount,
     PointMass,
     RigidBody,
-    catalogue_ship,
     compose,
     inertia_tensor,
 )

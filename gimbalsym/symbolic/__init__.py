@@ -4,7 +4,7 @@ Importing this package imports sympy; the numeric side never does.
 """
 
 from .bodies import Frame, PointMass, RigidBody, inertia_tensor, rotation_matrix
-from .compose import Harvester, HarvesterParts, Mount, ShipParts, catalogue_ship, compose
+from .compose import Harvester, HarvesterParts, Mount, ShipParts, compose
 from .eom import EquationsOfMotion, derive
 from .forces import CoulombFriction, DCGenerator, LinearPTO, ViscousDamping
 from .functions import SmoothSign
@@ -38,7 +38,6 @@ __all__ = [
     "SmoothSign",
     "ViscousDamping",
     "build_model",
-    "catalogue_ship",
     "compose",
     "derive",
     "inertia_tensor",

@@ -5,10 +5,10 @@ frame (:class:`Harvester`): the frame carries the pivot's exact motion - the shi
 heave, roll and pitch seen at a point fixed in the ship - so the harvester's joint axes
 turn with the ship and its angles are relative to it.  A **ship** is a rigid body with
 its added mass, hydrostatics and hydrodynamic forces (:class:`ShipParts`;
-:func:`catalogue_ship` gives ``ship_3dof``'s).  :func:`compose` puts harvesters on the
-ship at pivots ``(x, y, z)`` [m] (ship axes, from the ship's reference point O) and
-derives one Lagrangian ``L = sum_b T_b + T_add - V``: the pivot forces and moments on
-the ship come out of it exactly (no feedback-moment approximation).
+:func:`gimbalsym.ship.composition.catalogue_ship` gives ``ship_3dof``'s).  :func:`compose`
+puts harvesters on the ship at pivots ``(x, y, z)`` [m] (ship axes, from the ship's
+reference point O) and derives one Lagrangian ``L = sum_b T_b + T_add - V``: the pivot
+forces and moments on the ship come out of it exactly (no feedback-moment approximation).
 
 Every weight once (the convention of ``ship_full_gimbal``): the ship's mass, inertia and
 hydrostatics are those of the *complete* ship with every harvester locked at rest, so
@@ -33,17 +33,13 @@ import math
 import re
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, fields, replace
-from types import SimpleNamespace
 
 import sympy as sp
 
-from ..constants import G
 from ..errors import InputError
-from ..paths import import_derivation
-from ..ship.catalogue import get_ship
-from ..specs import ParameterSpec, SignalSpec, positive
+from ..specs import ParameterSpec, SignalSpec
 from ..validation import check_number
-from .bodies import Frame, RigidBody, inertia_tensor
+from .bodies import Frame, RigidBody
 from .eom import derive
 from .forces import ForceElement
 from .model import Constraint, ModelDefinition, Output, build_model
@@ -379,7 +375,8 @@ def compose(ship: ShipParts, mounts: Sequence[Mount], *, name: str,
     Parameters
     ----------
     ship
-        The ship (:class:`ShipParts`, e.g. :func:`catalogue_ship`).
+        The ship (:class:`ShipParts`, e.g.
+        :func:`gimbalsym.ship.composition.catalogue_ship`).
     mounts
         One :class:`Mount` per harvester (distinct labels when there are several).
     name, description, references
@@ -448,40 +445,3 @@ def compose(ship: ShipParts, mounts: Sequence[Mount], *, name: str,
         raise InputError(f"output names {dup} are declared twice; give each mount its own "
                          f"label")
     return model
-
-
-# -- the catalogue's ship ----------------------------------------------------------------
-SHIPS = ("ship_3dof",)
-
-
-def catalogue_ship(name: str = "ship_3dof") -> ShipParts:
-    """The rigid ship of a catalogue ship model, for :func:`compose`.
-
-    ``ship_3dof``: heave ``z_s``, roll ``phi_s``, pitch ``theta_s`` of the complete ship's
-    CG O (its mass, inertia and hydrostatics with the harvesters locked at rest), added
-    mass, buoyancy, radiation damping and the wave inputs ``F3, F4, F5``, as in
-    ``ship_full_gimbal``.  Pivots may lie from the keel up to half a ship length above O,
-    within the overall length and beam.
-    """
-    if name not in SHIPS:
-        raise InputError(f"unknown ship model {name!r}; available: {', '.join(SHIPS)}")
-    mod = import_derivation(name)
-    q = mod.ship_coordinates()
-    frame = mod.ship_frame(q)
-    m_ship, g = sp.Symbol("m_ship", real=True), sp.Symbol("g", real=True)
-    inertia = inertia_tensor(*(sp.Symbol(n, real=True) for n in ("I44", "I55", "I66")))
-    T_add, V_b, hydro, P_wave, P_hull = mod.hydrodynamics(q, m_ship, g)
-    # the outputs in time functions: compose maps them to the model's plain symbols
-    outputs = mod.power_outputs(SimpleNamespace(plain=lambda e: e), P_wave, P_hull,
-                                joints=True)
-    particulars = get_ship("hms_queen_mary_model")
-    L, B = particulars.length_overall, particulars.beam
-    return ShipParts(
-        name=name, coordinates=tuple(q), frame=frame,
-        bodies=(RigidBody("complete_ship", m_ship, frame, (0, 0, 0), inertia),),
-        parameters=mod.ship_specs(mod.ship_defaults())
-        | {"g": positive("g", "m/s^2", "gravitational acceleration", G)},
-        inputs=tuple(sp.Symbol(n, real=True) for n in mod.WAVE_INPUTS),
-        input_specs=mod.wave_inputs(), forces=tuple(hydro), kinetic_energy=T_add,
-        potential_energy=V_b, outputs=tuple(outputs), constraints=tuple(mod.ship_constraints()),
-        extent=((-L / 2, L / 2), (-B / 2, B / 2), (-particulars.vcg, L / 2)), gravity=g)
