@@ -19,11 +19,10 @@ import sympy as sp
 from sympy.physics import mechanics as me
 
 import gimbalsym
+from gimbalsym.composition import catalogue_harvester, catalogue_ship
 from gimbalsym.errors import InputError
 from gimbalsym.excitation import ZeroExcitation
 from gimbalsym.paths import import_derivation
-from gimbalsym.prototype import full_gimbal_parameters, plane
-from gimbalsym.ship.composition import catalogue_ship
 from gimbalsym.simulation import System, simulate
 from gimbalsym.specs import nonnegative, positive
 from gimbalsym.symbolic import (
@@ -32,9 +31,8 @@ from gimbalsym.symbolic import (
     LinearPTO,
     Mount,
     PointMass,
-    RigidBody,
     compose,
-    inertia_tensor,
+    on_pivot,
 )
 
 SHIP_Q = ("z_s", "phi_s", "theta_s")
@@ -44,37 +42,6 @@ FNS = [{"SmoothSign": lambda v, w: np.tanh(v / w)}, "numpy"]
 
 
 # -- harvesters --------------------------------------------------------------------------
-def full_gimbal_harvester() -> Harvester:
-    """``full_gimbal``'s two bodies and joint elements, as ``ship_full_gimbal`` builds them."""
-    fg = import_derivation("full_gimbal")
-    from gimbalsym.derivations._common import GRAVITY, coordinate, joint_elements
-
-    def build(pivot):
-        theta, phi = coordinate("theta_p"), coordinate("phi_p")
-        outer_frame = pivot.rotated("x", phi, "outer")
-        pend_frame = outer_frame.rotated("y", -theta, "pendulum")
-        m_p, cg_p, I_p = fg._body_symbols("pend")
-        m_o, cg_o, I_o = fg._body_symbols("outer")
-        Ip = inertia_tensor(*(I_p[c] for c in fg._COMPONENTS))
-        Io = inertia_tensor(*(I_o[c] for c in fg._COMPONENTS))
-        f_t, s_t = joint_elements(theta, "theta_p", plane=plane("theta_p", pto=False))
-        f_f, s_f = joint_elements(phi, "phi_p", plane=plane("phi_p", pto=False))
-        d = full_gimbal_parameters(pto=False)
-        specs = (s_t | s_f | GRAVITY
-                 | fg._body_specs("pend", "pendulum body", d, massless_ok=True)
-                 | fg._body_specs("outer", "outer gimbal body", d, massless_ok=True))
-        return HarvesterParts(
-            coordinates=(theta, phi),
-            bodies=(RigidBody("pendulum", m_p, pend_frame, cg_p, Ip),
-                    RigidBody("outer", m_o, outer_frame, cg_o, Io)),
-            parameters=specs, forces=(*f_t, *f_f),
-            constraints=(*fg._realisability("pendulum", I_p),
-                         *fg._realisability("outer body", I_o)),
-            keep_parameters=tuple(n for n in specs if n.endswith(("_pend", "_outer"))))
-
-    return Harvester("full_gimbal", build)
-
-
 def chain_harvester(axis: str, links: int) -> Harvester:
     """Point masses on a chain of ``links`` hinges about the ship's ``axis``, PTO on the first."""
     def build(pivot):
@@ -218,7 +185,7 @@ def fore_aft(*, aft: bool = True):
 
 # -- (a) ---------------------------------------------------------------------------------
 def test_full_gimbal_on_ship_3dof_is_ship_full_gimbal():
-    model = compose(ship(), [Mount(full_gimbal_harvester(), THESIS_PIVOT)],
+    model = compose(ship(), [Mount(catalogue_harvester("full_gimbal"), THESIS_PIVOT)],
                     name="composed_full_gimbal")
     ref = import_derivation("ship_full_gimbal").define()
     e, r = model.eom, ref.eom
@@ -240,6 +207,25 @@ def test_full_gimbal_on_ship_3dof_is_ship_full_gimbal():
     # for any ship body here
     mine_c = {sp.expand(c.expression) for c in model.constraints}
     assert {sp.expand(c.expression) for c in ref.constraints} <= mine_c
+
+
+@pytest.mark.parametrize("name, inputs", [("full_gimbal", ("X_p", "Y_p", "Z_p")),
+                                           ("driven_pendulum", ("X_p", None, "Z_p"))])
+def test_catalogue_harvester_on_a_moving_pivot_is_the_catalogue_model(name, inputs):
+    model = on_pivot(catalogue_harvester(name), name=f"{name}_again", inputs=inputs)
+    ref = import_derivation(name).define()
+    assert model.eom.coordinates == ref.eom.coordinates and model.eom.inputs == ref.eom.inputs
+    assert {s.name: s.default for s in model.parameters} == \
+        {s.name: s.default for s in ref.parameters}
+    assert_same_equations(model, ref.eom.mass_matrix, ref.eom.forcing)
+    mine = {o.spec.name: o.expression for o in model.outputs}
+    names = _names(model.eom) + [a.name for a in model.eom.accelerations]
+    for o in ref.outputs:
+        if o.spec.name.startswith(("P_", "tau_")):
+            a, b = (_numeric(e, names) for e in (mine[o.spec.name], o.expression))
+            for seed in range(3):
+                x = [_random_point(names, seed)[n] for n in names]
+                assert abs(a(*x) - b(*x)) <= 1e-12 * (1 + abs(b(*x))), o.spec.name
 
 
 # -- (b) ---------------------------------------------------------------------------------

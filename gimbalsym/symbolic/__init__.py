@@ -4,7 +4,7 @@ Importing this package imports sympy; the numeric side never does.
 """
 
 from .bodies import Frame, PointMass, RigidBody, inertia_tensor, rotation_matrix
-from .compose import Harvester, HarvesterParts, Mount, ShipParts, compose
+from .compose import Harvester, HarvesterParts, Mount, ShipParts, compose, on_pivot
 from .eom import EquationsOfMotion, derive
 from .forces import CoulombFriction, DCGenerator, LinearPTO, ViscousDamping
 from .functions import SmoothSign
@@ -41,6 +41,7 @@ __all__ = [
     "compose",
     "derive",
     "inertia_tensor",
+    "on_pivot",
     "pivot_inputs",
     "rotation_matrix",
 ]

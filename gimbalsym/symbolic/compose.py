@@ -32,7 +32,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
@@ -42,7 +42,15 @@ from ..validation import check_number
 from .bodies import Frame, RigidBody
 from .eom import derive
 from .forces import ForceElement
-from .model import Constraint, ModelDefinition, Output, build_model
+from .model import (
+    Constraint,
+    ModelDefinition,
+    Output,
+    Singularity,
+    build_model,
+    pivot_inputs,
+)
+from .namespace import function_name, map_body, map_fields, renamer, rest_map
 from .tmt import RigidBodyLagrangian
 
 _AXES = "xyz"
@@ -67,8 +75,9 @@ class HarvesterParts:
         Force elements on its coordinates (joint friction, PTOs, generators ...).
     kinetic_energy, potential_energy
         Further energies [J] beyond the bodies' (a spring's potential ...).
-    constraints, outputs
-        Parameter relations and output expressions (in time functions or plain symbols).
+    constraints, outputs, singularities
+        Parameter relations, output expressions (in time functions or plain symbols) and
+        expressions of the coordinates whose zero makes the equations singular.
     rest
         Coordinate -> value [rad or m] of the configuration at rest (the one in which the
         complete ship's mass data include it); coordinates not given rest at 0.
@@ -86,13 +95,14 @@ class HarvesterParts:
     potential_energy: sp.Expr = sp.S.Zero
     constraints: tuple[Constraint, ...] = ()
     outputs: tuple[Output, ...] = ()
+    singularities: tuple[Singularity, ...] = ()
     rest: Mapping[sp.Expr, float] = field(default_factory=dict)
     shared: tuple[str, ...] = ("g",)
     keep_parameters: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
-        for name in ("coordinates", "bodies", "forces", "constraints", "outputs", "shared",
-                     "keep_parameters"):
+        for name in ("coordinates", "bodies", "forces", "constraints", "outputs",
+                     "singularities", "shared", "keep_parameters"):
             object.__setattr__(self, name, tuple(getattr(self, name)))
 
 
@@ -186,52 +196,6 @@ class ShipParts:
     gravity: sp.Symbol = sp.Symbol("g", real=True)
 
 
-# -- names -------------------------------------------------------------------------------
-def _fname(f: sp.Expr) -> str:
-    return type(f).__name__
-
-
-def _renamer(coordinates: set[str], parameters: set[str], suffix: str):
-    """``expr -> expr`` with the harvester's coordinates and parameters suffixed."""
-    def rename(e):
-        if not suffix or not isinstance(e, sp.Basic):
-            return e
-        rep = {}
-        for a in e.atoms(sp.core.function.AppliedUndef):
-            if _fname(a) in coordinates:
-                rep[a] = sp.Function(_fname(a) + suffix, **type(a)._kwargs)(*a.args)
-        for s in e.free_symbols:
-            if isinstance(s, sp.Symbol) and s.name in parameters:
-                rep[s] = sp.Symbol(s.name + suffix, **s.assumptions0)
-        return e.xreplace(rep) if rep else e
-    return rename
-
-
-def _map_frame(fr: Frame, fn) -> Frame:
-    return replace(fr, rotation=fn(fr.rotation), origin=fn(fr.origin), omega=fn(fr.omega),
-                   velocity=fn(fr.velocity), speed2=fn(sp.sympify(fr.speed2)))
-
-
-def _map_body(b: RigidBody, fn, name: str, sign: int = 1) -> RigidBody:
-    return RigidBody(name, sign * fn(sp.sympify(b.mass)), _map_frame(b.frame, fn), fn(b.cg),
-                     sign * fn(b.inertia))
-
-
-def _map_dataclass(obj, fn):
-    changes = {f.name: fn(getattr(obj, f.name)) for f in fields(obj)
-               if isinstance(getattr(obj, f.name), sp.Basic)}
-    return replace(obj, **changes)
-
-
-def _rest_map(coordinates, values: Mapping, t) -> dict:
-    rep = {}
-    for q in coordinates:
-        rep[q.diff(t, 2)] = 0
-        rep[q.diff(t)] = 0
-        rep[q] = sp.sympify(values.get(q, 0))
-    return rep
-
-
 # -- one mount ---------------------------------------------------------------------------
 @dataclass(frozen=True)
 class _Placed:
@@ -247,6 +211,7 @@ class _Placed:
     parameters: dict[str, ParameterSpec]
     constraints: tuple[Constraint, ...]
     outputs: tuple[Output, ...]
+    singularities: tuple[Singularity, ...]
     rest: dict
     keep: tuple[str, ...]
     own: frozenset[str]
@@ -289,13 +254,13 @@ def _place(ship: ShipParts, mount: Mount, k: int) -> _Placed:
         if (not isinstance(q, sp.core.function.AppliedUndef) or q.args != (t,)):
             raise InputError(f"{where}: coordinate {q!r} must be a function of the pivot "
                              f"frame's time {t!r} (same symbol and assumptions)")
-    coords = {_fname(q) for q in parts.coordinates}
+    coords = {function_name(q) for q in parts.coordinates}
     own = set(parts.parameters) - set(parts.shared)
-    rn = _renamer(coords, own, sfx)
-    rest = _rest_map([rn(q) for q in parts.coordinates],
+    rn = renamer(coords, own, sfx)
+    rest = rest_map([rn(q) for q in parts.coordinates],
                      {rn(q): v for q, v in parts.rest.items()}, t)
-    bodies = tuple(_map_body(b, rn, b.name + sfx) for b in parts.bodies)
-    frozen = tuple(_map_body(b, lambda e: e.xreplace(rest) if isinstance(e, sp.Basic) else e,
+    bodies = tuple(map_body(b, rn, b.name + sfx) for b in parts.bodies)
+    frozen = tuple(map_body(b, lambda e: e.xreplace(rest) if isinstance(e, sp.Basic) else e,
                              b.name + "_frozen", -1) for b in bodies)
     params = {(n + sfx if n in own else n): (replace(s, name=n + sfx) if n in own else s)
               for n, s in parts.parameters.items()}
@@ -306,30 +271,32 @@ def _place(ship: ShipParts, mount: Mount, k: int) -> _Placed:
                     for o in parts.outputs)
     return _Placed(
         label=mount.label, coordinates=tuple(rn(q) for q in parts.coordinates), bodies=bodies,
-        frozen=frozen, forces=tuple(_map_dataclass(f, rn) for f in parts.forces),
+        frozen=frozen, forces=tuple(map_fields(f, rn) for f in parts.forces),
         kinetic_energy=rn(sp.sympify(parts.kinetic_energy)),
         potential_energy=rn(sp.sympify(parts.potential_energy)),
         parameters=params | pivot_specs,
         constraints=tuple(Constraint(c.description + (f" ({mount.label})" if sfx else ""),
                                      rn(c.expression)) for c in parts.constraints),
         outputs=outputs, rest=rest,
+        singularities=tuple(Singularity(c.description + (f" ({mount.label})" if sfx else ""),
+                                        rn(c.expression)) for c in parts.singularities),
         keep=tuple(n + sfx if n in own else n for n in parts.keep_parameters) + tuple(names),
         own=frozenset({n + sfx for n in own} | set(names)))
 
 
 def _check_unique(ship: ShipParts, placed: Sequence[_Placed], mounts: Sequence[Mount]) -> None:
     """Coordinates and own parameters (all but the shared ones) declared once."""
-    owner = {_fname(q): f"ship {ship.name!r}" for q in ship.coordinates}
+    owner = {function_name(q): f"ship {ship.name!r}" for q in ship.coordinates}
     owner |= {n: f"ship {ship.name!r}" for n in ship.parameters}
     for k, (p, m) in enumerate(zip(placed, mounts), 1):
-        mine = [(_fname(q), "coordinate") for q in p.coordinates]
+        mine = [(function_name(q), "coordinate") for q in p.coordinates]
         mine += [(n, "parameter") for n in sorted(p.own)]
         for n, kind in mine:
             if n in owner:
                 raise InputError(f"{kind} {n!r} of {_where(m, k)} is already a name of "
                                  f"{owner[n]}; give each mount its own label")
             owner[n] = _where(m, k)
-    coords = {_fname(q) for q in ship.coordinates} | {_fname(q) for p in placed
+    coords = {function_name(q) for q in ship.coordinates} | {function_name(q) for p in placed
                                                        for q in p.coordinates}
     for k, (p, m) in enumerate(zip(placed, mounts), 1):
         for n in sorted(set(p.parameters) - p.own):
@@ -405,7 +372,7 @@ def compose(ship: ShipParts, mounts: Sequence[Mount], *, name: str,
     _check_unique(ship, placed, mounts)
     t, g = ship.frame.time, ship.gravity
     coords = [*ship.coordinates, *(q for p in placed for q in p.coordinates)]
-    rest = _rest_map(ship.coordinates, {}, t)
+    rest = rest_map(ship.coordinates, {}, t)
     for p in placed:
         rest |= p.rest
     bodies = [*ship.bodies, *(b for p in placed for b in p.frozen),
@@ -432,6 +399,7 @@ def compose(ship: ShipParts, mounts: Sequence[Mount], *, name: str,
         outputs=outputs,
         constraints=[*ship.constraints, *_hull_constraints(ship, placed, rest),
                      *(c for p in placed for c in p.constraints)],
+        singularities=[c for p in placed for c in p.singularities],
         references=references or "composed (gimbalsym.symbolic.compose): one Lagrangian",
         keep_parameters=[n for p in placed for n in p.keep],
         notes=(f"The mass data and hydrostatics of ship {ship.name!r} are those of the "
@@ -445,3 +413,57 @@ def compose(ship: ShipParts, mounts: Sequence[Mount], *, name: str,
         raise InputError(f"output names {dup} are declared twice; give each mount its own "
                          f"label")
     return model
+
+
+def on_pivot(harvester: Harvester, *, name: str, inputs: Sequence[str | None] = (
+        "X_p", "Y_p", "Z_p"), description: str = "", time: sp.Symbol | None = None
+        ) -> ModelDefinition:
+    """The harvester alone, on a pivot translating by prescribed inputs (world axes).
+
+    The same description a ship composition uses, as a base-driven model: the pivot frame
+    is ``Frame.translating((X_p, Y_p, Z_p), t)``; an input name ``None`` fixes that axis
+    (``("X_p", None, "Z_p")`` for a plane pendulum).
+
+    Parameters
+    ----------
+    harvester
+        The :class:`Harvester`.
+    name, description
+        Of the model.
+    inputs
+        Names of the pivot displacements [m] along world x, y, z (or ``None``).
+    time
+        The time symbol of the harvester's coordinates (default ``Symbol("t", real=True)``,
+        the catalogue's).
+
+    Returns
+    -------
+    ModelDefinition
+        Inputs ``X_p, X_p_dot, X_p_ddot, ...``; power outputs of the force elements and
+        ``P_base`` (the work rate of the prescribed motion).
+    """
+    if len(inputs) != 3:
+        raise InputError(f"inputs must name the pivot displacement along x, y, z (or None), "
+                         f"got {tuple(inputs)!r}")
+    t = time if time is not None else sp.Symbol("t", real=True)
+    fns = [sp.Function(n, real=True)(t) if n else sp.S.Zero for n in inputs]
+    frame = Frame.translating(fns, t, "pivot")
+    parts = harvester.build(frame)
+    if not isinstance(parts, HarvesterParts):
+        raise InputError(f"harvester {harvester.name!r}: build(pivot) must return "
+                         f"HarvesterParts, got {type(parts).__name__}")
+    driven = [f for f in fns if f != 0]
+    rest = rest_map(parts.coordinates, parts.rest, t) | {f: 0 for f in driven}
+    V = sp.Add(*(b.potential_energy(sp.Symbol("g", real=True)) for b in parts.bodies))
+    V += parts.potential_energy
+    V = sp.expand(V - V.xreplace(rest))
+    eom = derive(RigidBodyLagrangian(parts.bodies, parts.kinetic_energy - V),
+                 list(parts.coordinates), forces=list(parts.forces), inputs=driven)
+    outputs = [Output(o.spec, sp.expand(eom.plain(o.expression))) for o in parts.outputs]
+    return build_model(
+        name=name, description=description or f"{harvester.name} on a moving pivot",
+        eom=eom, parameters=dict(parts.parameters),
+        inputs=pivot_inputs([n for n in inputs if n]), forces=parts.forces, outputs=outputs,
+        constraints=parts.constraints, singularities=parts.singularities,
+        references="harvester on a translating pivot (gimbalsym.symbolic.compose.on_pivot)",
+        keep_parameters=parts.keep_parameters)
