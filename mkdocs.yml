@@ -72,6 +72,7 @@ nav:
       - 2-DOF vs full gimbal: comparison.md
       - PTO design: pto_design.md
       - Ship-coupled pendulums: ship_coupled.md
+      - "Harvesters on a ship: composition": composition.md
       - Irregular seas: irregular_seas.md
       - Ship design (Chapter 7): ship_design.md
       - Linear analysis on the ship: ship_linear.md

@@ -12,6 +12,7 @@ point masses (the tests are about composition, not about rigid-body kinematics).
 from __future__ import annotations
 
 import functools
+import re
 
 import numpy as np
 import pytest
@@ -326,3 +327,13 @@ def test_unknown_ship_and_wrong_time_symbol():
 
     with pytest.raises(InputError, match="must be a function of the pivot frame's time"):
         compose(ship(), [Mount(Harvester("bad_t", build), FORE)], name="bad")
+
+
+def test_the_docs_example_runs_and_its_audit_closes(repo):
+    text = (repo / "docs" / "composition.md").read_text(encoding="utf-8")
+    code = "\n".join(re.findall(r"```python\n(.*?)```", text, re.S))
+    ns: dict = {}
+    exec(compile(code, "docs/composition.md", "exec"), ns)  # noqa: S102 - the page's own code
+    assert [q.name for q in ns["model"].eom.coordinates] == [*SHIP_Q, "theta_p_fore", "a_aft"]
+    a = ns["audit"](ns["sim"])
+    assert a.closes and a.pto > 0 and a.base_work > 0, a
