@@ -12,7 +12,9 @@ point masses (the tests are about composition, not about rigid-body kinematics).
 from __future__ import annotations
 
 import functools
+import math
 import re
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -327,6 +329,23 @@ def test_unknown_ship_and_wrong_time_symbol():
 
     with pytest.raises(InputError, match="must be a function of the pivot frame's time"):
         compose(ship(), [Mount(Harvester("bad_t", build), FORE)], name="bad")
+
+
+def test_a_harvester_parameter_named_as_a_ship_parameter_is_refused():
+    def build(pivot):
+        a = sp.Function("a", real=True)(pivot.time)
+        c33 = sp.Symbol("c33", real=True)  # the ship's heave stiffness, reused by mistake
+        bob = PointMass("bob", c33, pivot.rotated("x", a), (0, 0, -1))
+        return HarvesterParts(coordinates=(a,), bodies=(bob,),
+                              parameters={"c33": positive("c33", "kg", "bob mass", 1.0)})
+
+    with pytest.raises(InputError) as err:
+        compose(ship(), [Mount(Harvester("clash", build), FORE)], name="bad")
+    assert str(err.value) == ("parameter 'c33' of harvester 'clash' of mount 1 is already a "
+                              "name of ship 'ship_3dof'; give each mount its own label")
+    unbounded = replace(ship(), extent=((-math.inf, math.inf),) * 3)
+    with pytest.raises(InputError, match=r"pivot z .* = inf m is out of range"):
+        compose(unbounded, [Mount(chain_harvester("x", 1), (0.0, 0.0, math.inf))], name="b")
 
 
 def test_the_docs_example_runs_and_its_audit_closes(repo):

@@ -227,8 +227,10 @@ def _pivot(ship: ShipParts, mount: Mount, k: int) -> tuple[float, ...]:
     if len(p) != 3:
         raise InputError(f"pivot of {_where(mount, k)} must be (x, y, z) in m, got "
                          f"{mount.pivot!r}")
+    # an open side of the ship's box is None: a pivot at infinity is never valid
     return tuple(check_number(f"pivot {a} of {_where(mount, k)} (ship {ship.name!r} axes)", v,
-                              "m", lower=lo, upper=hi)
+                              "m", lower=lo if math.isfinite(lo) else None,
+                              upper=hi if math.isfinite(hi) else None)
                  for a, v, (lo, hi) in zip(_AXES, p, ship.extent))
 
 
