@@ -186,6 +186,11 @@ def fore_aft(*, aft: bool = True):
     return compose(ship(), mounts, name="fore_aft" if aft else "fore_only")
 
 
+@functools.cache
+def numeric_fore_aft():
+    return gimbalsym.generate(fore_aft())
+
+
 # -- (a) ---------------------------------------------------------------------------------
 def test_full_gimbal_on_ship_3dof_is_ship_full_gimbal():
     model = compose(ship(), [Mount(catalogue_harvester("full_gimbal"), THESIS_PIVOT)],
@@ -282,8 +287,23 @@ def test_massless_aft_harvester_reduces_to_the_fore_one():
 
 
 # -- (d) ---------------------------------------------------------------------------------
+def test_weights_once_the_ship_floats_level_at_rest():
+    """The complete ship's displacement already carries the harvesters: rest is equilibrium,
+    and the heave stiffness seen at rest is the ship's c33 (no weight counted twice)."""
+    num = numeric_fore_aft()
+    p = num.parameter_vector()
+    xdot = np.asarray(num.ode(np.zeros(num.n_x), np.zeros(num.n_u), p)).ravel()
+    assert np.all(np.abs(xdot) < 1e-12), xdot
+    V = lambda x: float(np.asarray(num.energy(x, np.zeros(num.n_u), p)[1]).ravel()[0])  # noqa: E731
+    dz = 1e-4
+    x = np.zeros(num.n_x)
+    x[0] = dz
+    c33 = num.parameters["c33"]
+    assert V(x) == pytest.approx(0.5 * c33 * dz**2, rel=1e-6)
+
+
 def test_undamped_composed_model_conserves_energy():
-    num = gimbalsym.generate(fore_aft())
+    num = numeric_fore_aft()
     no_loss = {n: 0.0 for n in num.parameters if n[:1] == "b" and n[1:].isdigit()}
     no_loss |= {"c_fore": 0.0, "c_aft": 0.0}
     system = System(num, channel_map={"F3": "X_p", "F4": "Y_p", "F5": "Z_p"})
