@@ -75,6 +75,16 @@ def _rot(axis: str, a):
             "y": sp.Matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]])}[axis]
 
 
+@functools.cache
+def _ship_kinematics():
+    """Ship coordinates, rotation R = R_x(phi) R_y(theta) and body rates from R^T dR/dt."""
+    t = me.dynamicsymbols._t
+    z, ph, th = me.dynamicsymbols("z_s phi_s theta_s")
+    R = _rot("x", ph) * _rot("y", th)
+    W = (R.T * R.diff(t)).applyfunc(sp.trigsimp)
+    return z, ph, th, R, sp.Matrix([W[2, 1], W[0, 2], W[1, 0]])
+
+
 def hand_derivation(chains):
     """``(M, f, symbols)`` of ship_3dof + point-mass chains by LagrangesMethod.
 
@@ -84,11 +94,8 @@ def hand_derivation(chains):
     """
     t = me.dynamicsymbols._t
     S = lambda n: sp.Symbol(n, real=True)  # noqa: E731
-    z, ph, th = me.dynamicsymbols("z_s phi_s theta_s")
+    z, ph, th, R, w = _ship_kinematics()
     qs = [z, ph, th]
-    R = _rot("x", ph) * _rot("y", th)
-    W = (R.T * R.diff(t)).applyfunc(sp.trigsimp)
-    w = sp.Matrix([W[2, 1], W[0, 2], W[1, 0]])
     m, g = S("m_ship"), S("g")
     I = sp.diag(S("I44"), S("I55"), S("I66"))
     T = m * z.diff(t) ** 2 / 2 + (w.T * I * w)[0] / 2
@@ -180,7 +187,7 @@ def ship():
 
 @functools.cache
 def fore_aft(*, aft: bool = True):
-    mounts = [Mount(chain_harvester("x", 2), FORE, "fore")]
+    mounts = [Mount(chain_harvester("x", 1), FORE, "fore")]
     if aft:
         mounts.append(Mount(chain_harvester("y", 1), AFT, "aft"))
     return compose(ship(), mounts, name="fore_aft" if aft else "fore_only")
@@ -260,12 +267,12 @@ def test_user_double_pendulum_on_the_ship_equals_lagranges_method():
 # -- (c) ---------------------------------------------------------------------------------
 def test_fore_and_aft_harvesters_equal_lagranges_method():
     model = fore_aft()
-    assert [c.name for c in model.eom.coordinates] == [*SHIP_Q, "a1_fore", "a2_fore", "a1_aft"]
+    assert [c.name for c in model.eom.coordinates] == [*SHIP_Q, "a1_fore", "a1_aft"]
     params = {s.name: s.default for s in model.parameters}
     assert params["x_pp_fore"] == FORE[0] and params["z_pp_aft"] == AFT[2]
-    assert {"m1_fore", "m2_fore", "m1_aft", "c_fore", "c_aft", "g"} <= set(params)
+    assert {"m1_fore", "l1_fore", "m1_aft", "c_fore", "c_aft", "g"} <= set(params)
     assert "g_fore" not in params  # gravity is shared
-    M, f = hand_derivation([("x", 2, "_fore"), ("y", 1, "_aft")])
+    M, f = hand_derivation([("x", 1, "_fore"), ("y", 1, "_aft")])
     assert_same_equations(model, M, f)
     assert {"P_pto_a1_fore", "P_pto_a1_aft", "P_pto", "P_base"} <= {
         o.spec.name for o in model.outputs}
@@ -307,7 +314,7 @@ def test_undamped_composed_model_conserves_energy():
     no_loss = {n: 0.0 for n in num.parameters if n[:1] == "b" and n[1:].isdigit()}
     no_loss |= {"c_fore": 0.0, "c_aft": 0.0}
     system = System(num, channel_map={"F3": "X_p", "F4": "Y_p", "F5": "Z_p"})
-    x0 = [0.01, 0.05, -0.03, 0.4, -0.3, 0.25] + [0.0] * num.n_q
+    x0 = [0.01, 0.05, -0.03, 0.4, 0.25] + [0.0] * num.n_q
     sim = simulate(system, ZeroExcitation(), duration=4.0, parameters=no_loss, x0=x0,
                    method="cvodes", rtol=1e-12, atol=1e-12, dt=0.01)
     p = num.parameter_vector(no_loss)
