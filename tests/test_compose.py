@@ -169,8 +169,11 @@ def _random_point(names, seed):
 
 
 def assert_same_equations(model, M_ref, f_ref, *, seeds=range(5)):
-    names = _names(model.eom)
-    a = _numeric([model.eom.mass_matrix, model.eom.forcing], names)
+    """``model`` (a ModelDefinition or its equations) has ``M_ref``, ``f_ref`` at random
+    states, inputs and parameters (seeded), to 1e-12 of the largest entry."""
+    eom = getattr(model, "eom", model)
+    names = _names(eom)
+    a = _numeric([eom.mass_matrix, eom.forcing], names)
     b = _numeric([M_ref, f_ref], names)
     for seed in seeds:
         v = _random_point(names, seed)
@@ -291,6 +294,23 @@ def test_massless_aft_harvester_reduces_to_the_fore_one():
         np.testing.assert_allclose(M2[:n, :n], M1, rtol=0, atol=1e-13 * np.abs(M1).max())
         np.testing.assert_allclose(f2[:n], f1, rtol=0, atol=1e-13 * np.abs(f1).max())
         assert np.all(M2[n:, :] == 0) and np.all(M2[:, n:] == 0)  # a massless bob
+
+
+def test_a_harvester_locked_at_its_rest_angle_leaves_the_bare_ship():
+    """Frozen and real bodies cancel at the rest configuration, whatever its angle."""
+    chain = chain_harvester("x", 1)
+
+    def build(pivot):
+        parts = chain.build(pivot)
+        return replace(parts, rest={parts.coordinates[0]: 0.4})
+
+    model = compose(ship(), [Mount(Harvester("tilted", build), FORE)], name="tilted")
+    locked = model.eom.locked("a1", 0.4)
+    bare = import_derivation("ship_3dof").define().eom
+    assert locked.coordinates == bare.coordinates
+    # exact cancellation: no harvester parameter (not even its pivot) is left
+    assert set(locked.parameters) <= set(bare.parameters)
+    assert_same_equations(locked, bare.mass_matrix, bare.forcing)
 
 
 # -- (d) ---------------------------------------------------------------------------------
