@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: 5c38a3d3193c9003a7420eddcae23988f2613e6964f06ca8bdfc5b58f1bafe70
+# source-sha256: 8ba3e5fb7e2c1fe903cd7dc5cda02c9dd5a4dd68d822195d8920abc93ef5a490
 # content-sha256: a73c1f955169ae0f3a76411f564cb927f6156441d93ce2ea43322959c4227597
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 

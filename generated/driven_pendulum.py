@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_pendulum`
-# source-sha256: 81a3d60db5253f88e73dac26faf3129fc22fc665ebf248168f44d34b531bd58c
+# source-sha256: fce7d57119b3abcdcce1d6aa7e84251366c3e02819ef2f8bba1b223aa1f0b828
 # content-sha256: 6ca9e53dc12887310feba728aa3d8af5947a1d98dfd41f7c26953b86a2950be6
 """Generated CasADi artefact of model 'driven_pendulum': compound pendulum with a pivot moving in X_p, Z_p.
 

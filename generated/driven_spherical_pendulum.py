@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_spherical_pendulum`
-# source-sha256: 23bb5fc0c3b68882939795f447c39fa6dc85402ab2454e88d168f30557ff3ef9
+# source-sha256: 464591e8e391dd6bd18ed6d8743ac67097e6a234a621d822fd6b9ee0115df9b4
 # content-sha256: 7f1e5cfdbc95f0747526146038ca93e3a2ff0068a1eebb1bb6cd73145c898571
 """Generated CasADi artefact of model 'driven_spherical_pendulum': spherical pendulum with a pivot moving in X_p, Y_p, Z_p.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: 992b97df43240aa2c83a0a3349b3fff016461723d009e6a7720efe15fbee5ead
+# source-sha256: 65d37eff422d8843fb47b0e1629647b0bb7c6a7316abc9b6c8f251454fce3184
 # content-sha256: 97252dcee37e79989a0546d864f2899f51e80bdbc4f5de4d0425b8abf2541c73
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 

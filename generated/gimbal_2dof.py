@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate gimbal_2dof`
-# source-sha256: 2ca3263f004be0d2f1cf2edf8d3770af25369862eda6bb4a7618a390b0a30720
+# source-sha256: 7541ab28def11549f70103ca887d43af10b06ef12c46f9ea6fdf7e4626b7963c
 # content-sha256: 66251438ed08a8c3fd3bc7349ec9edde5d5d58bd7c32de7cd1f67e5b863b2d62
 """Generated CasADi artefact of model 'gimbal_2dof': thesis 2-DOF gimballed pendulum (per-plane Lagrangians, eqs 5.15-5.16).
 

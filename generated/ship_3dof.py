@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_3dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_3dof`
-# source-sha256: 629e70e09d47ccfb694e4a211f5d7cd536c57111f0c49a5627fc7d305c8a63a7
+# source-sha256: cba11b81cfd3dc4a6c06972133f4041e040352ff6a955cc4b2e55f070c80e94e
 # content-sha256: b62ed75419d73ca2eddd1f298916e08d00be6a7737818208eab72fba2874651b
 """Generated CasADi artefact of model 'ship_3dof': bare hull in heave, roll and pitch with linear hydrodynamics.
 

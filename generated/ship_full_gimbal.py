@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: 561a59ccdaff782ec88578605591900b57aac53ec25535a9528ae45b4423b659
+# source-sha256: 45ca429f74766634b1dfe33b05b1fa66d986a8932d4edb9a41c97bcff23ae6c6
 # content-sha256: 5e6e5a0700984cddc5302c629a13133873c0a182e688f646dfa07274c52f90f6
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 

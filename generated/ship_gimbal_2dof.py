@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_gimbal_2dof`
-# source-sha256: 98fa0705457dc9435e695e785957fcc1a82a61000ef346a043b2364aaaf08b90
+# source-sha256: d9053e7012b21900b05da2d1829717a10d78cd5e0f21a5156bf28476ba1819be
 # content-sha256: b036993a73532ff098d1379e55f46084f9dfdf62a324b54d7deb08d964847f30
 """Generated CasADi artefact of model 'ship_gimbal_2dof': thesis coupled ship (heave, roll, pitch) + 2-DOF gimballed pendulum (6.1-6.15 with 5.15-5.16).
 

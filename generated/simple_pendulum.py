@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: 069ee965d818c3634f93baf5d5bb4d5bb7cd5f49015c3d579b745a7038b173f1
+# source-sha256: e49338a6f2b459a496fb8fb3acd2a02e4365645772ff74bfa70c0c873584a871
 # content-sha256: 790d5986adc0f2c55cdc1c6b5558e71cb2231de6de5e78407c0685c0e30e4bc9
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 

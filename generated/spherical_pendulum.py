@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate spherical_pendulum`
-# source-sha256: f0b55431d2e7c55117d38054e3c8dd60339d824d5c5d1824b2c2d36f805bf7c9
+# source-sha256: f6c7cf0ebaae7ee32aae283ac008c0993e591de3a051b0f2d19cd01e18c02bca
 # content-sha256: 37018e796259231f161cd31e174e570e2c8cf02620f11dc9549bad0fb4010767
 """Generated CasADi artefact of model 'spherical_pendulum': point-mass spherical pendulum about a fixed pivot.
 

@@ -5,7 +5,7 @@ frame (:class:`Harvester`): the frame carries the pivot's exact motion - the shi
 heave, roll and pitch seen at a point fixed in the ship - so the harvester's joint axes
 turn with the ship and its angles are relative to it.  A **ship** is a rigid body with
 its added mass, hydrostatics and hydrodynamic forces (:class:`ShipParts`;
-:func:`gimbalsym.ship.composition.catalogue_ship` gives ``ship_3dof``'s).  :func:`compose`
+:func:`gimbalsym.composition.catalogue_ship` gives ``ship_3dof``'s).  :func:`compose`
 puts harvesters on the ship at pivots ``(x, y, z)`` [m] (ship axes, from the ship's
 reference point O) and derives one Lagrangian ``L = sum_b T_b + T_add - V``: the pivot
 forces and moments on the ship come out of it exactly (no feedback-moment approximation).
@@ -345,7 +345,7 @@ def compose(ship: ShipParts, mounts: Sequence[Mount], *, name: str,
     ----------
     ship
         The ship (:class:`ShipParts`, e.g.
-        :func:`gimbalsym.ship.composition.catalogue_ship`).
+        :func:`gimbalsym.composition.catalogue_ship`).
     mounts
         One :class:`Mount` per harvester (distinct labels when there are several).
     name, description, references
