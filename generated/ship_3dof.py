@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_3dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_3dof`
-# source-sha256: 88a0b297d1aa9a926a962998715daf54eab0cc69476ff689434c844d0297c416
+# source-sha256: 2a26576a12b0aaccad1f063efd49562d8b1f6b02750b6e70f38bc13a8981d3f0
 # content-sha256: b62ed75419d73ca2eddd1f298916e08d00be6a7737818208eab72fba2874651b
 """Generated CasADi artefact of model 'ship_3dof': bare hull in heave, roll and pitch with linear hydrodynamics.
 

@@ -4,6 +4,7 @@ Importing this package imports sympy; the numeric side never does.
 """
 
 from .bodies import Frame, PointMass, RigidBody, gravity_vector, inertia_tensor, rotation_matrix
+from .compose import Harvester, HarvesterParts, Mount, ShipParts, compose, on_pivot
 from .constraints import HolonomicConstraints
 from .eom import EquationsOfMotion, derive
 from .forces import CoulombFriction, DCGenerator, LinearPTO, ViscousDamping
@@ -24,23 +25,29 @@ __all__ = [
     "CoulombFriction",
     "DCGenerator",
     "EquationsOfMotion",
+    "Harvester",
+    "HarvesterParts",
     "Frame",
     "FrameTorque",
     "HolonomicConstraints",
     "LinearPTO",
     "ModelDefinition",
+    "Mount",
     "Output",
     "PointLoad",
     "PointMass",
     "RigidBody",
     "RigidBodyLagrangian",
+    "ShipParts",
     "Singularity",
     "SmoothSign",
     "ViscousDamping",
     "build_model",
+    "compose",
     "derive",
     "gravity_vector",
     "inertia_tensor",
+    "on_pivot",
     "pivot_inputs",
     "rotation_matrix",
 ]
