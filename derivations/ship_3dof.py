@@ -232,8 +232,7 @@ def define():
     T = hull.kinetic_energy() + T_add
     V = sp.expand(hull.potential_energy(g) + V_b)  # = 1/2 q^T C_s q: g cancels
     eom = derive(T - V, list(q), forces=hydro, inputs=[symbol(n) for n in WAVE_INPUTS])
-    specs = ship_specs(ship_defaults()) | {
-        "g": positive("g", "m/s^2", "gravitational acceleration", G)}
+    specs = ship_specs(ship_defaults())  # g cancels from V (no spec: it is no parameter)
     return build_model(
         name=NAME,
         description="bare hull in heave, roll and pitch with linear hydrodynamics",

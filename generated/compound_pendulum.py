@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: fedaafe0683c17bc873bde95fa8322c9af9316f049710d0426c17fc716228e27
+# source-sha256: 22d0071761c641984566261573bf0b882c22b90a2a14f00cbfddedba374a0c85
 # content-sha256: a73c1f955169ae0f3a76411f564cb927f6156441d93ce2ea43322959c4227597
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 

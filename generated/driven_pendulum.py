@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_pendulum`
-# source-sha256: 6ff6bfcce4896360067e4c80898ae8c1856b9d888ae3cfdfbeb79a1afbe03da8
+# source-sha256: 3963ae03a1b7241331f38d6e1d97b4f0b718b98bcb326e61e94bf0e02203b899
 # content-sha256: 6ca9e53dc12887310feba728aa3d8af5947a1d98dfd41f7c26953b86a2950be6
 """Generated CasADi artefact of model 'driven_pendulum': compound pendulum with a pivot moving in X_p, Z_p.
 

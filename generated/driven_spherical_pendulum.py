@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_spherical_pendulum`
-# source-sha256: 42606bfca613c8b7211f5007f2ef6f1513797b0e765db8aa3bfaf4aa74253bd1
+# source-sha256: 015e578657e63d76c70dd3dbef8f7ad9051526b07be40c5ea83676fbc97cdc2a
 # content-sha256: 7f1e5cfdbc95f0747526146038ca93e3a2ff0068a1eebb1bb6cd73145c898571
 """Generated CasADi artefact of model 'driven_spherical_pendulum': spherical pendulum with a pivot moving in X_p, Y_p, Z_p.
 

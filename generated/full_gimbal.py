@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: 300ff75b640274869d2e4d8c92aea2da1d2f2586f365c0f8f043009a459030cf
+# source-sha256: cc9f19d793b6f86f0aea02d086408be82356193650c101f41bbb81b0cae62d76
 # content-sha256: 97252dcee37e79989a0546d864f2899f51e80bdbc4f5de4d0425b8abf2541c73
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 

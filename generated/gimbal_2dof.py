@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate gimbal_2dof`
-# source-sha256: 2f09b041d9725f479532be2e4098ff395ebadbab0a798919c443a77658573361
+# source-sha256: a54041be7935e7dbe3f084fc27cf9454f6fe369acef44abab9c1c358676f3b1a
 # content-sha256: 66251438ed08a8c3fd3bc7349ec9edde5d5d58bd7c32de7cd1f67e5b863b2d62
 """Generated CasADi artefact of model 'gimbal_2dof': thesis 2-DOF gimballed pendulum (per-plane Lagrangians, eqs 5.15-5.16).
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_3dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_3dof`
-# source-sha256: ebe133c202a9977bd72aa1af34ffe0f3f707c8d5e277df9e032c993227a97491
+# source-sha256: 962f9150e12b4800863ee5116cddfbf39b854959f0ed786345fac311a1c20557
 # content-sha256: b62ed75419d73ca2eddd1f298916e08d00be6a7737818208eab72fba2874651b
 """Generated CasADi artefact of model 'ship_3dof': bare hull in heave, roll and pitch with linear hydrodynamics.
 

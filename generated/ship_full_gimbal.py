@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: 9dc47626abe8da0a164e0fb6b5d3714f257d1e841e351a284b4aaffc1980dbfa
+# source-sha256: 4e63bd27e5d8445cd55a7bca898a58402f37961a776cb363ae4df33b27c64c36
 # content-sha256: 5e6e5a0700984cddc5302c629a13133873c0a182e688f646dfa07274c52f90f6
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_gimbal_2dof`
-# source-sha256: b7bb71fab567ab1fb0c6a223c1664a95ca6a615fb865e5389a34e2981f2cbe82
+# source-sha256: 62e3ac2888f0f5309efb09db8ce875d14a65804c9eed0a832e796451f48720fb
 # content-sha256: b036993a73532ff098d1379e55f46084f9dfdf62a324b54d7deb08d964847f30
 """Generated CasADi artefact of model 'ship_gimbal_2dof': thesis coupled ship (heave, roll, pitch) + 2-DOF gimballed pendulum (6.1-6.15 with 5.15-5.16).
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: 18bf95ac127da0d7391a6525b335f9a7f4e9f2cfb8f6925c1a551b708844054d
+# source-sha256: 2573c684b66582a1a2edc72b48f1bc4033e53495d2b4a8744c3ff25fc946355f
 # content-sha256: 790d5986adc0f2c55cdc1c6b5558e71cb2231de6de5e78407c0685c0e30e4bc9
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate spherical_pendulum`
-# source-sha256: 6c346d475c546872ef5c5f4e2e2912559ebd7b77d7401ab28a0be9783bf6268c
+# source-sha256: 89326bc479be4fa0549e374449c9525f3caa9d447117d0d4b9aa68ade245dfcd
 # content-sha256: 37018e796259231f161cd31e174e570e2c8cf02620f11dc9549bad0fb4010767
 """Generated CasADi artefact of model 'spherical_pendulum': point-mass spherical pendulum about a fixed pivot.
 

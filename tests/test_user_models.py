@@ -83,8 +83,12 @@ def test_cart_pendulum_user_model_generates_and_runs():
         xs, u = rng.uniform(-1, 1, 4), rng.uniform(-1, 1, 1)
         np.testing.assert_allclose(np.asarray(model.ode(xs, u, p)).ravel()[2:],
                                    f(xs, u, p), rtol=1e-12)
-    # There are no silent defaults: a parameter without default must be given.
-    bare = gimbalsym.generate(eom, name="cart2", parameters={"M": 2.0, "m": 0.5, "l": 0.4})
+    # There are no silent defaults: a parameter without default (None) must be given, and
+    # leaving one out of the mapping is an error naming it.
+    with pytest.raises(ValueError, match=r"no parameter value for \['g'\]"):
+        gimbalsym.generate(eom, name="cart2", parameters={"M": 2.0, "m": 0.5, "l": 0.4})
+    bare = gimbalsym.generate(eom, name="cart2",
+                              parameters={"M": 2.0, "m": 0.5, "l": 0.4, "g": None})
     with pytest.raises(ValueError, match="'g'.*no default"):
         bare.parameter_vector()
 

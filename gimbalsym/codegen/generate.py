@@ -20,6 +20,7 @@ from ..numeric.model import ModelMetadata, NumericModel
 from ..paths import generated_dir, import_derivation
 from ..provenance import make_header, source_hash
 from ..specs import ParameterSpec, SignalSpec
+from ..symbolic.checks import check_parameter_names
 from ..symbolic.eom import EquationsOfMotion
 from ..symbolic.model import ModelDefinition, build_model
 from .latex import equations_markdown
@@ -83,26 +84,25 @@ def _as_definition(
     description: str,
     parameters: Mapping[str, float | ParameterSpec | None] | None,
     inputs: Mapping[str, SignalSpec | str] | None,
+    keep: tuple[str, ...] = (),
 ) -> ModelDefinition:
     if isinstance(model, ModelDefinition):
         return model
     if not isinstance(model, EquationsOfMotion):
         raise TypeError("generate() takes a ModelDefinition or an EquationsOfMotion")
-    given = dict(parameters or {})
-    specs = {}
-    for sym in model.parameters:
-        v = given.pop(sym.name, None)
-        specs[sym.name] = v if isinstance(v, ParameterSpec) else ParameterSpec(
-            sym.name, "", "user parameter", None if v is None else float(v))
-    if given:
-        raise ValueError(f"parameters {sorted(given)} are not in the equations "
-                         f"({[s.name for s in model.parameters]})")
+    given = dict.fromkeys((s.name for s in model.parameters), None) if parameters is None \
+        else dict(parameters)  # None: every parameter without a default
+    check_parameter_names(name, [s.name for s in model.parameters], given, keep=keep,
+                          what="parameter values", fix="give each a value (None: no "
+                          "default, to be passed at every evaluation)")
+    specs = {n: v if isinstance(v, ParameterSpec) else ParameterSpec(
+        n, "", "user parameter", None if v is None else float(v)) for n, v in given.items()}
     ins = {}
     for sym in model.inputs:
         v = (inputs or {}).get(sym.name)
         ins[sym.name] = v if isinstance(v, SignalSpec) else SignalSpec(sym.name, v or "", "input")
     return build_model(name=name, description=description, eom=model, parameters=specs,
-                       inputs=ins)
+                       inputs=ins, keep_parameters=keep)
 
 
 def generate(
@@ -113,6 +113,7 @@ def generate(
     parameters: Mapping[str, float | ParameterSpec | None] | None = None,
     inputs: Mapping[str, SignalSpec | str] | None = None,
     compiled: bool = False,
+    keep_parameters: Iterable[str] = (),
 ) -> NumericModel:
     """CasADi functions for a user model, through the same printer as the catalogue.
 
@@ -123,14 +124,20 @@ def generate(
         :class:`~gimbalsym.symbolic.EquationsOfMotion` (then give ``parameters``).
     parameters
         Parameter name -> default value [SI] or :class:`~gimbalsym.specs.ParameterSpec`.
-        A parameter without a default must be passed whenever the model is evaluated
-        (there are no silent defaults).
+        Every parameter of the equations is named (``None``: no default, to be passed
+        whenever the model is evaluated; there are no silent defaults), and a name the
+        equations do not use is an error unless in ``keep_parameters`` - the rule
+        :func:`~gimbalsym.symbolic.checks.check_parameter_names` shared with
+        ``build_model``.  ``parameters=None``: every parameter without a default.
+    keep_parameters
+        Parameters kept in the parameter vector although the equations do not use them.
     inputs
         Input name -> unit string or :class:`~gimbalsym.specs.SignalSpec`.
     compiled
         Compile the functions to C (falls back to the CasADi VM without a compiler).
     """
-    defn = _as_definition(model, name, description, parameters, inputs)
+    defn = _as_definition(model, name, description, parameters, inputs,
+                          tuple(keep_parameters))
     body = artefact_body(defn)
     meta, build = exec_artefact_body(body, f"<generated {defn.name}>")
     m = NumericModel(ModelMetadata.from_dict(meta), build)

@@ -20,6 +20,7 @@ from typing import Any, Protocol
 
 import sympy as sp
 
+from .checks import check_mass_matrix, check_time
 from .simplify import simplify_expression, simplify_matrix
 from .tmt import RigidBodyLagrangian, body_terms
 
@@ -259,6 +260,7 @@ def derive(
     if time is None:
         time = coordinates[0].args[0]
     t = time
+    check_time(lagrangian, coordinates, t, forces=forces, inputs=inputs)
     if len({_name(q) for q in coordinates}) != len(coordinates):
         raise ValueError("coordinate names must be unique")
 
@@ -386,6 +388,7 @@ def derive(
             T = terms.kinetic_energy + T
         P_in += sp.Add(*(lam * plain[w.diff(t)] for lam, w in zip(terms.reactions, prescribed)))
 
+    check_mass_matrix(M, qs)
     known = set(qs) | set(qds) | set(qdds) | set(us) | {t}
     free = set().union(*(sp.sympify(e).free_symbols for e in (M, f, T, V, P_in))) - known
     if parameters is None:

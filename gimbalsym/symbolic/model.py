@@ -15,6 +15,7 @@ from dataclasses import dataclass, field, replace
 import sympy as sp
 
 from ..specs import ParameterSpec, SignalSpec
+from .checks import check_parameter_names
 from .eom import EquationsOfMotion
 from .forces import PTO, ForceElement
 from .simplify import simplify_expression
@@ -167,10 +168,12 @@ def build_model(
 ) -> ModelDefinition:
     """Assemble a :class:`ModelDefinition`, ordering specs as the equations need them.
 
-    ``parameters`` may contain specs for symbols that dropped out of the
-    equations (for instance a locked joint's damping); those are ignored unless named
-    in ``keep_parameters`` (parameters that describe the model but do not enter its
-    dynamics, e.g. an inertia component about an axis the body never turns about).
+    ``parameters`` needs one spec per parameter of the equations, and a spec for a
+    symbol the equations do not use (for instance a locked joint's damping) is an error
+    unless named in ``keep_parameters`` (parameters that describe the model but do not
+    enter its dynamics, e.g. an inertia component about an axis the body never turns
+    about): the rule of :func:`~.checks.check_parameter_names`, shared with
+    :func:`gimbalsym.generate`.
     """
     # Parameters that only appear in constraints/outputs (e.g. inertia components that do
     # not enter the dynamics) still belong to the model's parameter vector.
@@ -183,9 +186,7 @@ def build_model(
     if extra:
         eom = replace(eom, parameters=tuple(sorted({*eom.parameters, *extra},
                                                    key=lambda x: x.name)))
-    missing = [p.name for p in eom.parameters if p.name not in parameters]
-    if missing:
-        raise ValueError(f"model {name!r}: no parameter spec for {missing}")
+    check_parameter_names(name, [p.name for p in eom.parameters], parameters)  # one rule
     inputs = dict(inputs or {})
     missing_u = [u.name for u in eom.inputs if u.name not in inputs]
     if missing_u:

@@ -1,0 +1,124 @@
+"""Robust defaults for any model (issue 20, item 5).
+
+Derive-time checks (one time symbol, a mass matrix that is not singular for every
+state, one rule for parameter specs and values), an idempotent ``compiled()``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import sympy as sp
+
+import gimbalsym
+from gimbalsym.errors import InputError
+from gimbalsym.specs import ParameterSpec
+from gimbalsym.symbolic import build_model
+
+
+def _pendulum(t_coordinate: sp.Symbol, t_lagrangian: sp.Symbol, **kw):
+    th = sp.Function("th")(t_coordinate)
+    th_l = sp.Function("th")(t_lagrangian)
+    m, l, g = sp.symbols("m l g", positive=True)
+    L = m * l**2 * th_l.diff(t_lagrangian) ** 2 / 2 + m * g * l * sp.cos(th_l)
+    return gimbalsym.derive(L, [th], **kw)
+
+
+# -- derive-time checks -----------------------------------------------------------------
+def test_one_time_symbol_derives_the_pendulum():
+    for t in (sp.Symbol("t"), sp.Symbol("t", real=True)):
+        eom = _pendulum(t, t)
+        m, l = sp.symbols("m l", positive=True)
+        assert sp.simplify(eom.mass_matrix[0] - m * l**2) == 0
+
+
+@pytest.mark.parametrize("coord_t, lagr_t", [
+    (sp.Symbol("t"), sp.Symbol("t", real=True)),
+    (sp.Symbol("t", real=True), sp.Symbol("t")),
+])
+def test_time_symbol_mismatch_is_one_line_naming_both(coord_t, lagr_t):
+    with pytest.raises(InputError) as err:
+        _pendulum(coord_t, lagr_t)
+    msg = str(err.value)
+    assert "\n" not in msg and "time-symbol mismatch" in msg
+    assert sp.srepr(coord_t) in msg and sp.srepr(lagr_t) in msg
+
+
+def test_given_time_differs_from_the_coordinates_argument():
+    t, t_real = sp.Symbol("t"), sp.Symbol("t", real=True)
+    with pytest.raises(InputError, match=r"th\(t\) is a function of Symbol\('t'\) but the "
+                                         r"time is Symbol\('t', real=True\)"):
+        _pendulum(t, t, time=t_real)
+
+
+def test_coordinate_written_on_another_time_variable():
+    t, tau = sp.symbols("t tau")
+    with pytest.raises(InputError, match=r"use th\(tau\).*function of Symbol\('t'\)"):
+        _pendulum(t, tau)
+
+
+def test_zero_row_of_the_mass_matrix_names_the_coordinate():
+    t = sp.Symbol("t")
+    a, b = sp.Function("a")(t), sp.Function("b")(t)
+    with pytest.raises(InputError, match=r"coordinate 'b' has no inertia") as err:
+        gimbalsym.derive(a.diff(t) ** 2 / 2 - b**2, [a, b])
+    assert "\n" not in str(err.value)
+
+
+def test_redundant_coordinates_give_a_singular_mass_matrix():
+    t = sp.Symbol("t")
+    a, b = sp.Function("a")(t), sp.Function("b")(t)
+    m, l = sp.symbols("m l", positive=True)
+    L = m * l**2 * (a.diff(t) + b.diff(t)) ** 2 / 2 + sp.cos(a + b)
+    with pytest.raises(InputError, match=r"det M = 0\): coordinates \['a', 'b'\]"):
+        gimbalsym.derive(L, [a, b])
+
+
+def test_regular_two_link_mass_matrix_passes():
+    # the double pendulum's M is singular nowhere for positive masses: no false alarm
+    t = sp.Symbol("t")
+    a, b = sp.Function("a")(t), sp.Function("b")(t)
+    m1, m2, l1, l2, g = sp.symbols("m1 m2 l1 l2 g", positive=True)
+    x1, y1 = l1 * sp.sin(a), -l1 * sp.cos(a)
+    x2, y2 = x1 + l2 * sp.sin(b), y1 - l2 * sp.cos(b)
+    T = (m1 * (x1.diff(t) ** 2 + y1.diff(t) ** 2) + m2 * (x2.diff(t) ** 2 + y2.diff(t) ** 2)) / 2
+    eom = gimbalsym.derive(T - g * (m1 * y1 + m2 * y2), [a, b])
+    det = sp.simplify(eom.mass_matrix.det())
+    assert sp.simplify(det - m2 * l1**2 * l2**2 * (m1 + m2 * sp.sin(eom.coordinates[0]
+                                                                   - eom.coordinates[1]) ** 2)) == 0
+
+
+# -- one rule for parameters -------------------------------------------------------------
+def _specs(*names):
+    return {n: ParameterSpec(n, "", "test", 1.0) for n in names}
+
+
+def test_unused_spec_is_an_error_in_build_model_and_generate():
+    eom = _pendulum(sp.Symbol("t"), sp.Symbol("t"))
+    with pytest.raises(InputError, match=r"parameter specs \['c'\] are not in the equations"):
+        build_model(name="p", description="", eom=eom, parameters=_specs("g", "l", "m", "c"))
+    with pytest.raises(InputError, match=r"parameter values \['c'\] are not in the equations"):
+        gimbalsym.generate(eom, name="p", parameters={"g": 9.81, "l": 1.0, "m": 1.0, "c": 0.1})
+
+
+def test_keep_parameters_keeps_an_unused_one_in_both():
+    eom = _pendulum(sp.Symbol("t"), sp.Symbol("t"))
+    defn = build_model(name="p", description="", eom=eom,
+                       parameters=_specs("g", "l", "m", "c"), keep_parameters=["c"])
+    assert [s.name for s in defn.parameters] == ["c", "g", "l", "m"]
+    model = gimbalsym.generate(eom, name="p", parameters={"g": 9.81, "l": 1.0, "m": 1.0,
+                                                          "c": 0.1}, keep_parameters=["c"])
+    assert tuple(model.parameters) == ("c", "g", "l", "m")
+
+
+def test_missing_parameter_is_an_error_in_build_model_and_generate():
+    eom = _pendulum(sp.Symbol("t"), sp.Symbol("t"))
+    with pytest.raises(InputError, match=r"no parameter spec for \['m'\]"):
+        build_model(name="p", description="", eom=eom, parameters=_specs("g", "l"))
+    with pytest.raises(InputError, match=r"no parameter value for \['m'\]"):
+        gimbalsym.generate(eom, name="p", parameters={"g": 9.81, "l": 1.0})
+    # None: no default (to be passed at every evaluation), and parameters=None: none has one
+    for given in ({"g": 9.81, "l": 1.0, "m": None}, None):
+        model = gimbalsym.generate(eom, name="p", parameters=given)
+        with pytest.raises(ValueError, match="'m'.*no default"):
+            model.parameter_vector()
