@@ -122,3 +122,21 @@ def test_missing_parameter_is_an_error_in_build_model_and_generate():
         model = gimbalsym.generate(eom, name="p", parameters=given)
         with pytest.raises(ValueError, match="'m'.*no default"):
             model.parameter_vector()
+
+
+# -- compiled() is idempotent --------------------------------------------------------------
+def test_compiled_twice_is_the_same_model(tmp_path):
+    m = gimbalsym.load_model("driven_pendulum")
+    once = m.compiled(cache_dir=tmp_path)
+    twice = once.compiled()
+    assert twice is once
+    again = once.compiled(cache_dir=tmp_path)  # recompiled from its VM functions
+    assert again.backend == once.backend
+    rng = np.random.default_rng(5)
+    p = m.parameter_vector()
+    for _ in range(3):
+        x, u = rng.uniform(-1, 1, m.n_x), rng.uniform(-1, 1, m.n_u)
+        ref = np.asarray(m.ode(x, u, p)).ravel()
+        for other in (once, again):
+            np.testing.assert_allclose(np.asarray(other.ode(x, u, p)).ravel(), ref,
+                                       rtol=1e-13, atol=1e-13)

@@ -450,10 +450,17 @@ class NumericModel:
 
     # -- backends -----------------------------------------------------------------------
     def compiled(self, *, cache_dir=None, compiler: str | None = None) -> NumericModel:
-        """A copy whose functions run as compiled C (falls back to the VM with a notice)."""
+        """A copy whose functions run as compiled C (falls back to the VM with a notice).
+
+        Idempotent: an already compiled model is returned as it is; given a
+        ``cache_dir`` or ``compiler`` it is recompiled from its CasADi-VM functions
+        (compiled functions are external C and cannot be code-generated again).
+        """
         from .compile import compile_functions
 
-        fns, backend = compile_functions(self._fns, self._meta.name, cache_dir=cache_dir,
-                                         compiler=compiler)
+        if self._backend == "compiled-c" and cache_dir is None and compiler is None:
+            return self
+        fns, backend = compile_functions(self.traceable()._fns, self._meta.name,
+                                         cache_dir=cache_dir, compiler=compiler)
         return NumericModel(self._meta, self._build, functions=fns, backend=backend,
                             artefact_hash=self._artefact_hash)
