@@ -140,3 +140,47 @@ def test_compiled_twice_is_the_same_model(tmp_path):
         for other in (once, again):
             np.testing.assert_allclose(np.asarray(other.ode(x, u, p)).ravel(), ref,
                                        rtol=1e-13, atol=1e-13)
+
+
+# -- steady-state windows of whole periods -----------------------------------------------
+def test_default_window_is_whole_periods_and_removes_the_power_bias():
+    # linear damped oscillator I qdd + (c_int + c) qd + k q = -F_a a(t): its steady mean PTO
+    # power is P = c |F|^2 / (2 ((c_int + c)^2 + (k/W - I W)^2)) (pto.analytic)
+    from gimbalsym.excitation import HarmonicExcitation
+    from gimbalsym.pto.analytic import OneDOFPendulum, linear_one_dof_model
+    from gimbalsym.simulation import System, simulate
+    from gimbalsym.simulation.results import STEADY_WINDOW, steady_state, steady_window
+
+    pend = OneDOFPendulum(inertia=0.1, stiffness=3.4, intrinsic_damping=0.05, forcing=0.34)
+    model = linear_one_dof_model(pend)
+    exc = HarmonicExcitation(amplitude=0.01, frequency_hz=0.71)
+    c = 0.1
+    sim = simulate(System(model), exc, duration=100.0, method="cvodes", rtol=1e-11,
+                   atol=1e-13, parameters={"c_pto_theta_p": c})  # transient: e^-75 left
+    w = exc.omega
+    exact = pend.power(damping=c, omega=w, acceleration_amplitude=exc.amplitude * w**2)
+    window = steady_window(sim)
+    periods = window * exc.frequency_hz
+    assert periods == pytest.approx(round(periods), abs=1e-9) and window >= STEADY_WINDOW
+    assert round(periods) == 22  # 30 s is 21.3 periods at 0.71 Hz
+    default = steady_state(sim)["mean_P_pto"]
+    fixed = steady_state(sim, window=STEADY_WINDOW)["mean_P_pto"]
+    assert abs(default / exact - 1) < 1e-6
+    assert abs(fixed / exact - 1) > 3e-4  # the bias the whole periods remove (1.4e-3 order)
+    per_axis = steady_state(sim)["mean_P_pto_theta_p"]  # sampled output, trapezoid
+    assert abs(per_axis / exact - 1) < 1e-5
+
+
+def test_short_run_takes_the_whole_periods_that_fit():
+    from gimbalsym.excitation import HarmonicExcitation
+    from gimbalsym.simulation import System, simulate
+    from gimbalsym.simulation.results import steady_state, steady_window
+
+    m = gimbalsym.load_model("driven_pendulum")
+    exc = HarmonicExcitation(amplitude=0.002, frequency_hz=0.71)
+    sim = simulate(System(m), exc, duration=30.0, method="cvodes")  # 21.3 periods
+    assert steady_window(sim) == pytest.approx(21 / 0.71, rel=1e-12)
+    assert np.isfinite(steady_state(sim)["rms_theta_p"])
+    short = simulate(System(m), exc, duration=1.0, method="cvodes")
+    with pytest.raises(ValueError, match=r"shorter than one excitation period"):
+        steady_state(short)

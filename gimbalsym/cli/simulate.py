@@ -241,7 +241,7 @@ def run(args: argparse.Namespace) -> int:
     from ..simulation.audit import audit
     from ..simulation.campaign import thesis_power, thesis_power_factor
     from ..simulation.integrators import DEFAULT_REFINE, DEFAULT_SUBSTEPS
-    from ..simulation.results import STEADY_WINDOW, save_csv, save_netcdf, steady_state
+    from ..simulation.results import save_csv, save_netcdf, steady_state, steady_window
     from . import _interrupt
     from ._io import make_dir, print_json
     from ._progress import Status
@@ -302,7 +302,7 @@ def run(args: argparse.Namespace) -> int:
             "accuracy_estimate": sim.error_estimate,
             "trusted": untrusted is None, "files": files})
     else:
-        _print_text(system, exc, args, sim, ss, a, files, STEADY_WINDOW)
+        _print_text(system, exc, args, sim, ss, a, files, steady_window(sim))
     if untrusted:
         print(f"gimbalsym simulate: result cannot be trusted: {untrusted}", file=sys.stderr)
         return 1

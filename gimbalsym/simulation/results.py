@@ -4,7 +4,8 @@ A run becomes an :class:`xarray.Dataset` on dimension ``time`` with the coordina
 [rad], velocities [rad/s], inputs, per-axis PTO torque and powers, friction power,
 base power, energies and the running energy integrals; units are ``attrs["units"]``.
 :func:`steady_state` reduces a run to the Section 5.5 measures over the last
-``window`` seconds (30 s in the thesis): RMS of each coordinate, mean mechanical and
+``window`` seconds (30 s in the thesis; by default the whole excitation periods covering
+30 s, :func:`steady_window`): RMS of each coordinate, mean mechanical and
 electrical PTO power per axis and in total, peak and average peak.
 
 xarray is imported inside the functions (``import gimbalsym`` stays light).
@@ -13,6 +14,7 @@ xarray is imported inside the functions (``import gimbalsym`` stays light).
 from __future__ import annotations
 
 import json
+import math
 import os
 from collections.abc import Mapping
 from pathlib import Path
@@ -24,7 +26,9 @@ from ..excitation import excitation_record
 from ..files import atomic_write, check_free_space
 
 STEADY_WINDOW = 30.0
-"""Averaging window of the thesis's steady-state measures (last 30 s) [s]."""
+"""Averaging window of the thesis's steady-state measures (last 30 s) [s]; the default
+window of :func:`steady_state` is the whole excitation periods covering it
+(:func:`steady_window`)."""
 
 _UNITS = {"tau_pto": "N*m", "P_": "W", "cg_": "m", "kinetic": "J", "potential": "J", "W_": "J"}
 
@@ -72,6 +76,29 @@ def to_dataset(sim) -> Any:
 
 
 # -- steady-state measures -------------------------------------------------------------
+def steady_window(sim) -> float:
+    """Default averaging window of :func:`steady_state` [s]: whole excitation periods.
+
+    The fewest whole periods ``T`` of a periodic excitation lasting at least
+    :data:`STEADY_WINDOW` (30 s), or, in a shorter run, the most whole periods that fit
+    in it.  A fixed 30 s window cuts a period (21.04 periods at 0.70 Hz) and biases the
+    mean power of a steady oscillation by the cut part's share (1.4e-3 at 0.70 Hz).
+    Without a period (irregular, transient or no excitation), or with one longer than
+    30 s (the repeat length of an irregular record), the window is 30 s.
+    """
+    period = getattr(sim.excitation, "period_s", None)
+    if period is None or not 0 < period <= STEADY_WINDOW:
+        return STEADY_WINDOW
+    span = float(sim.t[-1] - sim.t[0])
+    n = math.ceil(STEADY_WINDOW / period - 1e-9)
+    if n * period > span * (1 + 1e-12):
+        n = math.floor(span / period * (1 + 1e-12))
+    if n < 1:
+        raise ValueError(f"the run lasts {span:g} s, shorter than one excitation period "
+                         f"({period:g} s); valid durations >= {period:g} s")
+    return n * period
+
+
 def _window(t: np.ndarray, window: float) -> np.ndarray:
     t = np.asarray(t, dtype=float)
     span = t[-1] - t[0]
@@ -105,8 +132,36 @@ def _mean(t: np.ndarray, v: np.ndarray) -> float:
     return float(np.trapezoid(v, t) / (t[-1] - t[0])) if t.size > 1 else float(v[0])
 
 
-def steady_state(sim, *, window: float = STEADY_WINDOW) -> dict[str, float]:
+def _from(t: np.ndarray, v: np.ndarray, t0: float) -> tuple[np.ndarray, np.ndarray]:
+    """Samples ``(t, v)`` from ``t0`` on, starting exactly at ``t0`` (linear interpolation
+    between the two samples around it), so a mean covers exactly ``[t0, t[-1]]``."""
+    k = int(np.searchsorted(t, t0))
+    if k == 0 or t[k] - t0 <= 1e-9 * max(1.0, abs(t0)):
+        return t[k:], v[k:]
+    v0 = v[k - 1] + (v[k] - v[k - 1]) * (t0 - t[k - 1]) / (t[k] - t[k - 1])
+    return np.concatenate([[t0], t[k:]]), np.concatenate([[v0], v[k:]])
+
+
+def _work_at(t: np.ndarray, W: np.ndarray, P: np.ndarray | None, t0: float) -> float:
+    """A running work integral ``W`` at ``t0``: cubic Hermite interpolation with its rate
+    ``P`` (error ``O(dt^4)``; linear without ``P``)."""
+    k = int(np.searchsorted(t, t0))
+    if k == 0 or t[k] - t0 <= 1e-9 * max(1.0, abs(t0)):
+        return float(W[k])
+    h = t[k] - t[k - 1]
+    s = (t0 - t[k - 1]) / h
+    if P is None:
+        return float(W[k - 1] + s * (W[k] - W[k - 1]))
+    return float((2 * s**3 - 3 * s**2 + 1) * W[k - 1] + (s**3 - 2 * s**2 + s) * h * P[k - 1]
+                 + (3 * s**2 - 2 * s**3) * W[k] + (s**3 - s**2) * h * P[k])
+
+
+def steady_state(sim, *, window: float | None = None) -> dict[str, float]:
     """Steady-state measures of a run over its last ``window`` seconds.
+
+    ``window=None`` (default): the whole excitation periods of :func:`steady_window`
+    (at least 30 s).  The mean powers cover exactly the window (the work integrals and
+    the per-axis powers are interpolated at its start).
 
     Returns
     -------
@@ -117,8 +172,10 @@ def steady_state(sim, *, window: float = STEADY_WINDOW) -> dict[str, float]:
         (totals from the energy integrals, exact to the integration accuracy).  Powers
         the model has no output for are left out.
     """
+    if window is None:
+        window = steady_window(sim)
     sel = _window(sim.t, window)
-    t = sim.t[sel]
+    t0 = float(sim.t[-1]) - float(window)
     m = sim.system.model
     out: dict[str, float] = {}
     X = sim.x[sel]  # (time, state): RMS and peaks of every state in one reduction each
@@ -133,15 +190,16 @@ def steady_state(sim, *, window: float = STEADY_WINDOW) -> dict[str, float]:
     for c in m.coordinates:  # per-axis powers the model has
         for name in (f"P_pto_{c}", f"P_elec_{c}"):
             if name in sig:
-                out[f"mean_{name}"] = _mean(t, np.asarray(sig[name]).ravel()[sel])
-    k0 = int(np.argmax(sel))
-    dur = sim.t[-1] - sim.t[k0]
+                out[f"mean_{name}"] = _mean(*_from(sim.t, np.asarray(sig[name]).ravel(), t0))
     present = set(sim.system.power_outputs)
     for key, w, pname in (("base", "W_base", "P_base"), ("friction", "W_friction", "P_friction"),
                           ("pto", "W_pto", "P_pto"), ("elec", "W_elec", "P_elec")):
         if pname in present:
             W = sim.work[w]
-            out[f"mean_P_{key}"] = float((W[-1] - W[k0]) / dur)
+            rate = np.asarray(sig[pname]).ravel() if pname in sig else None
+            start = max(t0, float(sim.t[0]))
+            out[f"mean_P_{key}"] = float((W[-1] - _work_at(sim.t, W, rate, start))
+                                         / (sim.t[-1] - start))
     return out
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
-from .results import STEADY_WINDOW, _mean, _window
+from .results import _from, _mean, _window, steady_window
 
 __all__ = ["thesis_power", "thesis_power_factor"]
 
@@ -26,22 +26,25 @@ def thesis_power_factor(parameters: Mapping[str, float]) -> float:
     return (k_e * float(parameters["N_gear"])) ** 2 / float(parameters["R_t"])
 
 
-def thesis_power(sim, *, window: float = STEADY_WINDOW) -> dict[str, float]:
+def thesis_power(sim, *, window: float | None = None) -> dict[str, float]:
     """The thesis's post-hoc generated power of a run (eqs 5.18-5.19).
 
     Returns ``mean_P_thesis_<q>`` per coordinate and the total ``mean_P_thesis`` [W]:
-    the mean over the last ``window`` seconds of ``(k_e N qd)^2 / R_t`` computed from the
-    simulated speed, with ``k_n``, ``N_gear``, ``R_t`` from the run's parameters.  It is
+    the mean over the last ``window`` seconds (default: the whole excitation periods of
+    :func:`~.results.steady_window`, as :func:`~.results.steady_state`) of
+    ``(k_e N qd)^2 / R_t`` computed from the simulated speed, with ``k_n``, ``N_gear``,
+    ``R_t`` from the run's parameters.  It is
     *not* an energy flow of the simulated dynamics unless the generator torque is in
     them (``pto_mode="connected"``, where it equals ``mean_P_elec_<q>``).
     """
     m = sim.system.model
     factor = thesis_power_factor(m.parameter_dict(sim.p))
-    sel = _window(sim.t, window)
-    t = sim.t[sel]
+    window = steady_window(sim) if window is None else window
+    _window(sim.t, window)  # checks the run covers it
+    t0 = float(sim.t[-1]) - float(window)
     out: dict[str, float] = {}
     for i, c in enumerate(m.coordinates):
-        qd = sim.x[sel, m.n_q + i]
-        out[f"mean_P_thesis_{c}"] = _mean(t, factor * qd * qd)
+        qd = sim.x[:, m.n_q + i]
+        out[f"mean_P_thesis_{c}"] = _mean(*_from(sim.t, factor * qd * qd, t0))
     out["mean_P_thesis"] = float(sum(out[f"mean_P_thesis_{c}"] for c in m.coordinates))
     return out
