@@ -19,12 +19,13 @@ from typing import TYPE_CHECKING, Any
 
 from ._version import __version__
 
-__all__ = ["__version__", "derive", "generate", "list_models", "load_model"]
+__all__ = ["__version__", "derive", "equilibrium", "generate", "list_models", "load_model"]
 
 # Public name -> module defining it (imported lazily; the attribute *is* that function, so
 # help() and inspect.signature() show its real signature and docstring).
 _LAZY = {
     "derive": "gimbalsym.symbolic.eom",
+    "equilibrium": "gimbalsym.numeric.equilibrium",
     "generate": "gimbalsym.codegen.generate",
     "list_models": "gimbalsym.catalogue",
     "load_model": "gimbalsym.numeric.loader",
@@ -33,6 +34,7 @@ _LAZY = {
 if TYPE_CHECKING:  # pragma: no cover
     from .catalogue import list_models
     from .codegen.generate import generate
+    from .numeric.equilibrium import equilibrium
     from .numeric.loader import load_model
     from .symbolic.eom import derive
 

@@ -184,3 +184,56 @@ def test_short_run_takes_the_whole_periods_that_fit():
     short = simulate(System(m), exc, duration=1.0, method="cvodes")
     with pytest.raises(ValueError, match=r"shorter than one excitation period"):
         steady_state(short)
+
+
+# -- static equilibrium with joints locked at any angle --------------------------------------
+def _offset_mass_body():
+    # one rigid body: m1 on an arm l below the pivot, m2 on a perpendicular arm d; the
+    # static angle is tan(theta) = -m2 d / (m1 l) (dV/dtheta = g (m1 l s + m2 d c) = 0)
+    t = sp.Symbol("t")
+    th = sp.Function("th")(t)
+    m1, m2, l, d, g = sp.symbols("m1 m2 l d g", positive=True)
+    x1, z1 = l * sp.sin(th), -l * sp.cos(th)
+    x2, z2 = d * sp.cos(th), d * sp.sin(th)
+    T = (m1 * (x1.diff(t) ** 2 + z1.diff(t) ** 2) + m2 * (x2.diff(t) ** 2 + z2.diff(t) ** 2)) / 2
+    eom = gimbalsym.derive(T - g * (m1 * z1 + m2 * z2), [th])
+    return gimbalsym.generate(eom, name="offset_mass", parameters={
+        "m1": 1.0, "m2": 0.3, "l": 0.5, "d": 0.2, "g": 9.81})
+
+
+def test_equilibrium_of_an_offset_mass_is_the_analytic_angle():
+    m = _offset_mass_body()
+    eq = gimbalsym.equilibrium(m, guess={"th": 0.0})
+    assert eq.converged and eq.residual <= 1e-10, eq.message
+    assert eq.q["th"] == pytest.approx(-np.arctan2(0.3 * 0.2, 1.0 * 0.5), abs=1e-12)
+    other = gimbalsym.equilibrium(m, parameters={"m2": 0.0}, guess={"th": 0.4})
+    assert other.converged and abs(other.q["th"]) < 1e-12  # no offset: hanging straight
+    with pytest.raises(AttributeError):
+        eq.converged = False  # immutable
+
+
+def test_gimbal_locked_at_an_angle_holds_the_gravity_moment():
+    from gimbalsym.numeric.equilibrium import equilibrium
+    from gimbalsym.pto import OneDOFPendulum
+
+    m = gimbalsym.load_model("full_gimbal")
+    eq = equilibrium(m, locked={"phi_p": 0.3}, guess={"theta_p": 0.2})
+    assert eq.converged, eq.message
+    assert eq.q["phi_p"] == 0.3 and abs(eq.q["theta_p"]) < 1e-10
+    # the lock carries the pendulum's gravity moment m g l sin(phi) about the outer axis
+    k_phi = OneDOFPendulum.from_model(m, coordinate="phi_p").stiffness  # m g l [N m/rad]
+    assert abs(eq.reactions["phi_p"]) == pytest.approx(k_phi * np.sin(0.3), rel=1e-9)
+    xdot = m.evaluate_ode(eq.state(m), None, m.parameter_vector())
+    assert abs(xdot[m.n_q + m.coordinates.index("theta_p")]) < 1e-9  # at rest there
+
+
+def test_equilibrium_says_when_it_does_not_converge():
+    from gimbalsym.numeric.equilibrium import equilibrium
+
+    m = _offset_mass_body()
+    eq = equilibrium(m, guess={"th": 1.2}, max_iter=1)
+    assert not eq.converged and "not converged" in eq.message and eq.iterations == 1
+    with pytest.raises(InputError, match=r"locked: unknown name\(s\) \['phi'\]"):
+        equilibrium(m, locked={"phi": 0.1})
+    with pytest.raises(InputError, match="every coordinate"):
+        equilibrium(m, locked={"th": 0.1})
