@@ -6,6 +6,8 @@ state, one rule for parameter specs and values), an idempotent ``compiled()``.
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 import sympy as sp
@@ -184,6 +186,84 @@ def test_short_run_takes_the_whole_periods_that_fit():
     short = simulate(System(m), exc, duration=1.0, method="cvodes")
     with pytest.raises(ValueError, match=r"shorter than one excitation period"):
         steady_state(short)
+
+
+# -- the unlimited PTO solve converges from every start -----------------------------------
+def test_unlimited_pto_solve_converges_from_every_documented_start():
+    # README / docs/pto_design.md point: full_gimbal, 0.9 Hz, 45 deg, 10 mm.  Without the
+    # search domain (angle and speed), the damping bound and the one objective scale the
+    # x 0.1 start ran 2,538 IPOPT iterations into Maximum_Iterations_Exceeded.
+    from gimbalsym.excitation import HarmonicExcitation
+    from gimbalsym.pto import NO_LIMITS, OneDOFPendulum, PTOProblem
+    from gimbalsym.pto.limits import DAMPING_BOUND_FACTOR, critical_damping, search_domain
+    from gimbalsym.pto.multistart import START_FACTORS
+
+    m = gimbalsym.load_model("full_gimbal")
+    prob = PTOProblem(m, limits=NO_LIMITS)
+    crit = critical_damping(m)
+    for v in prob.variables:  # 10 critical dampings 2 sqrt(k I) of the linearised joint
+        assert v.upper == pytest.approx(DAMPING_BOUND_FACTOR * crit[v.axis], rel=1e-12)
+        one = OneDOFPendulum.from_model(m, coordinate=v.axis)  # the closed-form route
+        assert v.upper == pytest.approx(10 * 2 * np.sqrt(one.stiffness * one.inertia),
+                                        rel=1e-9)
+    dom = search_domain(m, m.coordinates)
+    for c in m.coordinates:  # |q| <= 180 deg, |qd| <= 4 sqrt(k / I)
+        one = OneDOFPendulum.from_model(m, coordinate=c)
+        assert dom[c] == pytest.approx(np.pi)
+        assert dom[f"{c}_dot"] == pytest.approx(4 * np.sqrt(one.stiffness / one.inertia),
+                                                rel=1e-9)
+    ex = HarmonicExcitation(amplitude=0.01, frequency_hz=0.9, heading_deg=45.0)
+    lines: list[str] = []
+    multi = prob.solve(ex, n_starts=len(START_FACTORS), progress=lines.append)
+    starts = [re.match(r"start \d+/\d+ \(initial design x ([\d.]+)\): ([-\d.e+]+) W, (\d+) "
+                       r"IPOPT iterations$", ln) for ln in lines]
+    print("\n".join(lines))
+    assert len(starts) == len(START_FACTORS) and all(starts), lines  # every start succeeded
+    factor = [float(s.group(1)) for s in starts]
+    power = [float(s.group(2)) for s in starts]
+    iters = [int(s.group(3)) for s in starts]
+    assert factor == list(START_FACTORS)
+    assert max(iters) < 100, iters  # was 2,538 from x 0.1 (Maximum_Iterations_Exceeded)
+    # Every start ends on a local optimum of this non-convex NLP (coexisting orbits near
+    # resonance, docs/pto_design.md): the PTO on phi_p alone (0.10453 W, theta_p at its
+    # lower bound) or on theta_p alone (0.10257 W); the best is reached from the x 0.1
+    # start that used to run into the iteration limit.
+    assert multi.success and multi.power == pytest.approx(max(power), rel=1e-5)  # %.6g
+    assert multi.design["c_pto_theta_p"] == 0.0
+    assert power[START_FACTORS.index(0.1)] == pytest.approx(multi.power, rel=1e-5)
+    assert all(0.97 * multi.power < p <= multi.power * (1 + 1e-5) for p in power), power
+    assert "no operating limits" not in multi.limits_note  # NO_LIMITS was given
+
+
+# -- limits explicit -----------------------------------------------------------------------
+def test_limits_default_by_one_rule_and_stated_in_the_result():
+    from gimbalsym.pto import DEFAULT_LIMITS, NO_LIMITS, Limits, OneDOFPendulum, PTOProblem
+    from gimbalsym.pto.analytic import linear_one_dof_model
+    from gimbalsym.pto.limits import resolve_limits
+
+    cat = gimbalsym.load_model("driven_pendulum")
+    lim, note = resolve_limits(cat, None)
+    assert lim == DEFAULT_LIMITS and "thesis prototype" in note and "60 deg" in note
+    user = linear_one_dof_model(OneDOFPendulum(inertia=0.1, stiffness=3.4,
+                                               intrinsic_damping=0.01, forcing=0.34))
+    lim, note = resolve_limits(user, None)
+    assert lim == NO_LIMITS and note.startswith("no operating limits: model 'linear_1dof'")
+    mine = Limits(max_angle_deg=30.0, max_motor_speed_rpm=None, max_peak_torque=None,
+                  max_rms_torque=None)
+    assert resolve_limits(user, mine) == (mine, "limits as given: swing 30 deg")
+    with pytest.raises(InputError, match="limits = 60 is not valid"):
+        resolve_limits(user, 60)
+    # a user model's optimum is the unconstrained resistive optimum (no prototype limits)
+    from gimbalsym.excitation import HarmonicExcitation
+
+    ex = HarmonicExcitation(amplitude=0.01, frequency_hz=0.7)
+    res = PTOProblem(user, friction_width=None).solve(ex)
+    w = ex.omega
+    one = OneDOFPendulum(inertia=0.1, stiffness=3.4, intrinsic_damping=0.01, forcing=0.34)
+    opt = one.resistive_optimum(omega=w, acceleration_amplitude=ex.amplitude * w**2)
+    assert res.design["c_pto_theta_p"] == pytest.approx(opt.damping, rel=1e-5)
+    assert res.constraints == () and "no operating limits" in res.report()
+    assert res.to_dict()["limits"] == res.limits_note
 
 
 # -- static equilibrium with joints locked at any angle --------------------------------------

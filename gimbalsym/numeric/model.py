@@ -215,6 +215,12 @@ class NumericModel:
         return self._backend
 
     @property
+    def artefact_hash(self) -> str | None:
+        """Content hash of the generated artefact the model was loaded from (``None`` for
+        a model built in memory, e.g. by :func:`gimbalsym.generate`)."""
+        return self._artefact_hash
+
+    @property
     def content_hash(self) -> str:
         """SHA-256 identifying the model's equations and metadata.
 

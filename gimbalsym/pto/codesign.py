@@ -27,7 +27,7 @@ from ..constants import G
 from ..errors import InputError
 from ..numeric.model import NumericModel
 from ..validation import check_number, collect
-from .limits import DEFAULT_LIMITS, Limits
+from .limits import Limits
 from .problem import PTOProblem
 from .result import PTOOptimum
 from .scenario import Scenario
@@ -118,7 +118,7 @@ def codesign(
     mass_bounds: tuple[float, float] = (0.5, 2.5),
     min_length: float = 0.05,
     parameters: Mapping[str, float] | None = None,
-    limits: Limits = DEFAULT_LIMITS,
+    limits: Limits | None = None,
     n_intervals: int = 30,
     initial: Mapping[str, float] | None = None,
 ) -> CoDesign:
@@ -142,7 +142,7 @@ def codesign(
     parameters
         Fixed parameter overrides.
     limits
-        Swing-angle / generator limits.
+        Swing-angle / generator limits (``None``: :func:`~.limits.resolve_limits`).
     n_intervals
         Collocation intervals per period.
     initial

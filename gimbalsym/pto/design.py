@@ -15,7 +15,7 @@ from typing import Any
 
 from ..errors import InputError
 from ..validation import check_number
-from .limits import Limits
+from .limits import Limits, damping_bounds
 
 __all__ = ["OBJECTIVES", "PTO_KINDS", "DesignVariable", "default_axes", "design_variables",
            "pto_parameter"]
@@ -107,7 +107,8 @@ def design_variables(model: Any, *, pto: str, axes: tuple[str, ...], limits: Lim
     axes
         PTO joints.
     limits
-        Gives the damping / load-resistance search bounds.
+        Gives the damping (:func:`~.limits.damping_bounds`) / load-resistance search
+        bounds.
     extra
         Co-design parameters: name -> (lower, upper) bounds.
     defaults
@@ -117,14 +118,15 @@ def design_variables(model: Any, *, pto: str, axes: tuple[str, ...], limits: Lim
     out: list[DesignVariable] = []
     role = {"linear": "damping", "generator": "load_resistance"}.get(pto)
     if role is not None:
-        upper = limits.max_damping if role == "damping" else limits.max_load_resistance
+        upper = (damping_bounds(limits, model, axes, defaults) if role == "damping"
+                 else dict.fromkeys(axes, limits.max_load_resistance))
         for a in axes:
             name = pto_parameter(role, a)
             if name not in specs:
                 raise InputError(f"model {model.name!r} has no PTO parameter {name!r} "
                                  f"(axes with one: {default_axes(model)})")
             out.append(DesignVariable(name=name, role=role, axis=a, unit=specs[name].unit,
-                                      lower=0.0, upper=upper, initial=_ROLES[role][1]))
+                                      lower=0.0, upper=upper[a], initial=_ROLES[role][1]))
     taken = {v.name for v in out}
     for name, bounds in (extra or {}).items():
         if name not in specs:

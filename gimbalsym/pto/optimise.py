@@ -77,7 +77,7 @@ def optimise_pto(
     pto: str = "linear",
     objective: str = "mechanical",
     axes: Sequence[str] | None = None,
-    limits: Limits = DEFAULT_LIMITS,
+    limits: Limits | None = None,
     n_intervals: int = 40,
     degree: int = 3,
     friction_width: float | None = 0.05,

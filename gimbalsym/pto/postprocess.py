@@ -108,5 +108,5 @@ def assemble_result(problem: Any, w: np.ndarray, pnlp: np.ndarray,
         residual=tr.violation(w_noslack, pnlp),
         design_bounds=MappingProxyType({v.name: (v.lower, v.upper)
                                         for v in problem.variables}),
-        variables=problem.variables, _warm=warm_data,
+        variables=problem.variables, limits_note=problem.limits_note, _warm=warm_data,
     )

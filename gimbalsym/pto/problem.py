@@ -27,7 +27,7 @@ from ..validation import check_integer, collect
 from .design import OBJECTIVES, PTO_KINDS, DesignVariable, default_axes, design_variables
 from .design import pto_parameter as _param
 from .guess import initial_point
-from .limits import DEFAULT_LIMITS, Limits, constraint_groups
+from .limits import ANGLE_DOMAIN_DEG, Limits, constraint_groups, resolve_limits, search_domain
 from .multistart import START_FACTORS, best_power, best_stable
 from .postprocess import assemble_result
 from .result import FEAS_TOL, PTOOptimum
@@ -78,7 +78,9 @@ class PTOProblem:
     n_gen
         Generators per PTO joint (generator mode) [-].
     limits
-        :class:`~gimbalsym.pto.limits.Limits`.
+        :class:`~gimbalsym.pto.limits.Limits`; ``None``: the thesis prototype's for a
+        catalogue model, none for any other (:func:`~gimbalsym.pto.limits.resolve_limits`;
+        the result's ``limits_note`` says which).
     n_intervals, degree
         Collocation intervals per period (>= 4) and Legendre degree (1-9).
     friction_width
@@ -106,7 +108,7 @@ class PTOProblem:
         objective: str = "mechanical",
         axes: Sequence[str] | None = None,
         n_gen: float = 1.0,
-        limits: Limits = DEFAULT_LIMITS,
+        limits: Limits | None = None,
         n_intervals: int = 40,
         degree: int = 3,
         friction_width: float | None = 0.05,
@@ -135,6 +137,7 @@ class PTOProblem:
                 v.fail("objective='electrical' needs pto='generator' (the load power of the "
                        "datasheet generator); a linear damper has no electrical side")
         self.model = model
+        limits, self.limits_note = resolve_limits(model, limits)  # the one rule
         self.pto, self.objective, self.limits = pto, objective, limits
         self.n_intervals, self.degree, self.n_scenarios = n_intervals, degree, n_scenarios
         self.axes = default_axes(model) if axes is None else tuple(axes)
@@ -166,11 +169,13 @@ class PTOProblem:
         #: coordinate but a ship-coupled model's hull motions (heave [m], roll, pitch).
         self.joints = tuple(c for c in model.coordinates if c not in SHIP_COORDINATES)
         gear = float(defaults["N_gear"]) if "N_gear" in defaults else None
+        groups = constraint_groups(limits, self.joints, self.axes, gear_ratio=gear)
         self.transcription = Transcription(
-            model, variables=self.variables, axes=self.axes,
-            groups=constraint_groups(limits, self.joints, self.axes, gear_ratio=gear),
+            model, variables=self.variables, axes=self.axes, groups=groups,
             reactive=pto == "reactive", objective=objective, n_intervals=n_intervals,
             degree=degree, n_scenarios=n_scenarios, derived=derived, family=self.family)
+        self.transcription.bound_states(search_domain(model, self.joints, defaults,
+                                                      groups=groups))
         self._ipopt = dict(ipopt_options or {})
         self._solvers: dict[bool, Any] = {}
         #: ``"primal"``: warm starts reuse the neighbour's states and design only (cold
@@ -246,7 +251,7 @@ class PTOProblem:
 
     def _start(self, scs: tuple[Scenario, ...], design: np.ndarray) -> np.ndarray:
         return initial_point(self.transcription, scs, design, self.fixed_for(scs),
-                             max_angle_deg=self.limits.max_angle_deg)
+                             max_angle_deg=self.limits.max_angle_deg or ANGLE_DOMAIN_DEG)
 
     # -- solve ----------------------------------------------------------------------------
     def solve(
@@ -330,8 +335,7 @@ class PTOProblem:
         t0 = time.perf_counter()
         nd, ns = tr.n_design, tr.n_slack
         lo, hi = self.design_bounds()
-        n_w = tr.nlp["x"].shape[0]
-        lbx, ubx = np.full(n_w, -np.inf), np.full(n_w, np.inf)
+        lbx, ubx = tr.lbw.copy(), tr.ubw.copy()  # the states' search bounds
         lbx[:nd], ubx[:nd] = lo, hi
         lbx[nd:nd + ns] = 0.0
         warm = (warm_start is not None and warm_start._warm is not None
@@ -348,9 +352,11 @@ class PTOProblem:
             if start is not None:
                 initial = dict(zip(self.design_names, start[:nd]))
             solver = self._solver(False)
-        if jscale is None:  # objective scale: the guess's power
+        if jscale is None:  # objective scale: the start's guess power; without limits the
+            # default design's, one scale for every start (docs/pto_design.md)
             p0 = tr.nlp_parameters(scs, self.fixed_for(scs), alpha=0.0, jscale=1.0)
-            jscale = max(abs(float(tr.post(w0, p0)[0])), 1e-6)
+            w_ref = w0 if tr.n_slack else self._start(scs, self.initial_design())
+            jscale = max(abs(float(tr.post(w_ref, p0)[0])), 1e-6)
         pnlp = tr.nlp_parameters(scs, self.fixed_for(scs), alpha=0.0, jscale=jscale)
         args = {"x0": w0, "p": pnlp, "lbx": lbx, "ubx": ubx, "lbg": tr.lbg, "ubg": tr.ubg}
         if lam_x0 is not None:

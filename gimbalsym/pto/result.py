@@ -121,6 +121,8 @@ class PTOOptimum:
     untrusted_reason
         Why the verified design cannot be trusted (an unstable periodic orbit is not a
         steady state the device can run in), else ``None``.
+    limits_note
+        Which operating limits applied and why (:func:`~.limits.resolve_limits`).
     """
 
     model_name: str
@@ -150,6 +152,7 @@ class PTOOptimum:
         default_factory=lambda: MappingProxyType({}))
     variables: tuple[DesignVariable, ...] = ()
     untrusted_reason: str | None = None
+    limits_note: str = ""
     _warm: Any = field(default=None, repr=False, compare=False)
 
     @property
@@ -209,6 +212,8 @@ class PTOOptimum:
         lines = [f"model {self.model_name}: PTO {self.pto}, objective {self.objective}"]
         for s in self.scenarios:
             lines.append(f"  scenario {s.describe()}")
+        if self.limits_note:
+            lines.append(f"  {self.limits_note}")
         if not self.feasible:
             if self.status == "Infeasible_Constraints":
                 lines.append("INFEASIBLE: the constraints cannot all be met; smallest "
@@ -278,4 +283,5 @@ class PTOOptimum:
             "trusted": self.untrusted_reason is None,
             "untrusted_reason": self.untrusted_reason,
             "unexcited_axes": list(self.unexcited_axes),
+            "limits": self.limits_note,
         }

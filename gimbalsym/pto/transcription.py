@@ -202,6 +202,10 @@ class Transcription:
         w = ca.vertcat(dvar, slack, *[ca.vec(X) for X in Xs], *[ca.vec(U) for U in Us])
         p = ca.vertcat(alpha, jscale, ca.vec(scen), pfix)
         self.nlp = MappingProxyType({"x": w, "p": p, "f": f, "g": ca.vertcat(*g)})
+        #: Search bounds of the decision vector (the design's and slacks' are set by the
+        #: problem; the states' default to none).
+        self.lbw = np.full(w.shape[0], -np.inf)
+        self.ubw = np.full(w.shape[0], np.inf)
         self.lbg, self.ubg = np.concatenate(lbg), np.concatenate(ubg)
         self.post = ca.Function("pto_post", [w, p], [J, *means])
         self.torques = ca.Function("pto_torques", [w, p], torques)
@@ -250,6 +254,17 @@ class Transcription:
             react = ca.SX(0.0)
         pw = ca.vertcat(*[y[outs.index(k)] if k in outs else ca.SX(0.0) for k in POWER_KEYS])
         return ca.Function("pto_point", [x, u, p, tq], [xd, pw, torque, react])
+
+    def bound_states(self, domain: Mapping[str, float]) -> None:
+        """Search bounds ``|x_i| <= domain[name]`` of states (by name) at every knot and
+        collocation point of every scenario (:func:`~.limits.search_domain`)."""
+        nx, off = self.model.n_x, self.n_design + self.n_slack
+        n_pts = self.n_states // nx
+        for s in range(self.n_scenarios):
+            for name, bound in domain.items():
+                idx = off + s * self.n_states + self.model.states.index(name) \
+                    + nx * np.arange(n_pts)
+                self.lbw[idx], self.ubw[idx] = -bound, bound
 
     # -- numeric helpers ------------------------------------------------------------------
     def parameter_vector(self, design: np.ndarray, fixed: np.ndarray) -> np.ndarray:
