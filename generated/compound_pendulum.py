@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: 3c69de6dd222a7c9a54bd0ea72dca5c488ef619a4220adf2417457f08328a8df
+# source-sha256: 71e47c6ef89a2c95648b434aacf672de2e97f74db5bcae5b746b78b72f3da4ad
 # content-sha256: a73c1f955169ae0f3a76411f564cb927f6156441d93ce2ea43322959c4227597
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 

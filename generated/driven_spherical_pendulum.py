@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_spherical_pendulum`
-# source-sha256: de6f12f7f75b494f185610f0db1df2e1d52c6d7fa812756d6dabf9326ac2477d
+# source-sha256: 92b7d43e8947d26882cf686260f0911886672a02cb5e09b6df7dc1d5387aa04c
 # content-sha256: 7f1e5cfdbc95f0747526146038ca93e3a2ff0068a1eebb1bb6cd73145c898571
 """Generated CasADi artefact of model 'driven_spherical_pendulum': spherical pendulum with a pivot moving in X_p, Y_p, Z_p.
 

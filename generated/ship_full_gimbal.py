@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: 209d5d036024217cca134ad2e6802e5fa65f6caec129bb1e357fea0e15a6d1b7
+# source-sha256: d05834e05de8756d6f3d15beb039d457bd1b078e2f4557ee65037bfdef8c4e10
 # content-sha256: 5e6e5a0700984cddc5302c629a13133873c0a182e688f646dfa07274c52f90f6
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 

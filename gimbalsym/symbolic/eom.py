@@ -20,6 +20,7 @@ from typing import Any, Protocol
 
 import sympy as sp
 
+from .checks import check_mass_matrix, check_time
 from .constraints import HolonomicConstraints, as_constraints, eliminate, reduce_constraints
 from .loads import load_forces
 from .simplify import simplify_expression, simplify_matrix
@@ -289,6 +290,7 @@ def derive(
     if time is None:
         time = coordinates[0].args[0]
     t = time
+    check_time(lagrangian, coordinates, t, forces=forces, inputs=inputs)
     if isinstance(constraints, Mapping):  # solved for dependent coordinates: substitute
         lagrangian, coordinates, loads = eliminate(constraints, lagrangian, coordinates,
                                                    tuple(loads), t)
@@ -449,6 +451,7 @@ def derive(
             extra += [(f"g_{k}", "", f"residual of constraint {k} (zero along solutions)", g),
                       (f"g_{k}_dot", "", f"rate of constraint residual {k} (per s)", gd),
                       (f"lambda_{k}", "", f"Lagrange multiplier of constraint {k}", lam)]
+    check_mass_matrix(M, qs)
     known = set(qs) | set(qds) | set(qdds) | set(us) | {t}
     free = set().union(*(sp.sympify(e).free_symbols
                          for e in (M, f, T, V, P_in, *(o[3] for o in extra)))) - known
