@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: fedaafe0683c17bc873bde95fa8322c9af9316f049710d0426c17fc716228e27
-# content-sha256: a73c1f955169ae0f3a76411f564cb927f6156441d93ce2ea43322959c4227597
+# source-sha256: 36b405eb5cb03d1a08776185176240451969a6bf79ecf25f1d583cdc28fc1c28
+# content-sha256: 10ae129ca59cfc5d379a52b5a5292fe08cd65d116dab4926c033d35fe0dec9a8
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 
 Produced from derivations/compound_pendulum.py by gimbalsym's code generator; the
@@ -168,7 +168,20 @@ METADATA = {'name': 'compound_pendulum',
  'singularities': [],
  'single_lagrangian': True,
  'references': 'D.10-D.11',
- 'notes': []}
+ 'notes': [],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p'}],
+           'base': [],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p']},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p']}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

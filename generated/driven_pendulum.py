@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=driven_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_pendulum`
-# source-sha256: 6ff6bfcce4896360067e4c80898ae8c1856b9d888ae3cfdfbeb79a1afbe03da8
-# content-sha256: 6ca9e53dc12887310feba728aa3d8af5947a1d98dfd41f7c26953b86a2950be6
+# source-sha256: d1c0658207414fcd0bbd1d212eab7b54adc2a17e79073f971cbcef3ff27e4ff2
+# content-sha256: 1632a2c4d2d417e438f363f77b914d42681c2a385fb70f8d2878a3440e9c6aef
 """Generated CasADi artefact of model 'driven_pendulum': compound pendulum with a pivot moving in X_p, Z_p.
 
 Produced from derivations/driven_pendulum.py by gimbalsym's code generator; the
@@ -180,7 +180,21 @@ METADATA = {'name': 'driven_pendulum',
  'singularities': [],
  'single_lagrangian': True,
  'references': 'D.13-D.19',
- 'notes': []}
+ 'notes': [],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p'}],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot']},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot']}],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p']},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p']}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

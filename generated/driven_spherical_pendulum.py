@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=driven_spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_spherical_pendulum`
-# source-sha256: 42606bfca613c8b7211f5007f2ef6f1513797b0e765db8aa3bfaf4aa74253bd1
-# content-sha256: 7f1e5cfdbc95f0747526146038ca93e3a2ff0068a1eebb1bb6cd73145c898571
+# source-sha256: f7790c9b6f7f09d52e37cffcf1ebca9810a533b723853476c9c5f2f46308d120
+# content-sha256: b3ed73ee1e81a9761335f8a152ddea23f5f1bfe5c80ddd7465a87f31a62de04b
 """Generated CasADi artefact of model 'driven_spherical_pendulum': spherical pendulum with a pivot moving in X_p, Y_p, Z_p.
 
 Produced from derivations/driven_spherical_pendulum.py by gimbalsym's code generator; the
@@ -89,7 +89,19 @@ METADATA = {'name': 'driven_spherical_pendulum',
  'singularities': ['sin(theta_p) = 0: azimuth psi_p undefined at the pole'],
  'single_lagrangian': True,
  'references': 'E.20-E.35',
- 'notes': []}
+ 'notes': [],
+ 'roles': {'pto': [],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot']},
+                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot']},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot']}],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p']},
+                        {'coordinate': 'psi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_psi_p']}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: 300ff75b640274869d2e4d8c92aea2da1d2f2586f365c0f8f043009a459030cf
-# content-sha256: 97252dcee37e79989a0546d864f2899f51e80bdbc4f5de4d0425b8abf2541c73
+# source-sha256: f0a1d739e6a85f53f1ec614623217141bde7028e6d6ee40bb803ddf100ee06a3
+# content-sha256: 0dde99d45f9ff6fb34748ff37519b534050efcb34a45e8e039c40b318ecddac2
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 
 Produced from derivations/full_gimbal.py by gimbalsym's code generator; the
@@ -439,7 +439,32 @@ METADATA = {'name': 'full_gimbal',
  'single_lagrangian': True,
  'references': 'beyond the thesis (Section 5.3 says it could not be derived)',
  'notes': ['x_outer, Iyy_outer, Izz_outer, Ixy_outer, Ixz_outer do not enter the dynamics: the '
-           'outer body only turns about x_p.']}
+           'outer body only turns about x_p.'],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p'},
+                   {'coordinate': 'phi_p',
+                    'damping': 'c_pto_phi_p',
+                    'load_resistance': 'R_load_phi_p',
+                    'generators': 'n_gen_phi_p'}],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot']},
+                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot']},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot']}],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p']},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p']},
+                        {'coordinate': 'phi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_phi_p']},
+                        {'coordinate': 'phi_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_phi_p']}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate gimbal_2dof`
-# source-sha256: 2f09b041d9725f479532be2e4098ff395ebadbab0a798919c443a77658573361
-# content-sha256: 66251438ed08a8c3fd3bc7349ec9edde5d5d58bd7c32de7cd1f67e5b863b2d62
+# source-sha256: cc8d03222c02278297aa28e01ccb3ca386aa82eaf284f44ebc7ef6102720210d
+# content-sha256: d709f44d9bf22971bc3f6bc0eaacf373840be7d96b3ab6465660bfaae958973b
 """Generated CasADi artefact of model 'gimbal_2dof': thesis 2-DOF gimballed pendulum (per-plane Lagrangians, eqs 5.15-5.16).
 
 Produced from derivations/gimbal_2dof.py by gimbalsym's code generator; the
@@ -267,7 +267,32 @@ METADATA = {'name': 'gimbal_2dof',
                    'cos(theta_p) = 0: the phi_p equation (5.16) is singular'],
  'single_lagrangian': False,
  'references': '5.7-5.17',
- 'notes': ['No single Lagrangian: energy is not conserved even without damping.']}
+ 'notes': ['No single Lagrangian: energy is not conserved even without damping.'],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p'},
+                   {'coordinate': 'phi_p',
+                    'damping': 'c_pto_phi_p',
+                    'load_resistance': 'R_load_phi_p',
+                    'generators': 'n_gen_phi_p'}],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot']},
+                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot']},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot']}],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p']},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p']},
+                        {'coordinate': 'phi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_phi_p']},
+                        {'coordinate': 'phi_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_phi_p']}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=ship_3dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_3dof`
-# source-sha256: ebe133c202a9977bd72aa1af34ffe0f3f707c8d5e277df9e032c993227a97491
-# content-sha256: b62ed75419d73ca2eddd1f298916e08d00be6a7737818208eab72fba2874651b
+# source-sha256: cb7dd49c0df437d7c08657facc72982f6578fac8cd771816b0789be12b86248a
+# content-sha256: 580b70ab18488fb252d7400ae9a06c7045050e86649d61a3e3eef56dc5141d37
 """Generated CasADi artefact of model 'ship_3dof': bare hull in heave, roll and pitch with linear hydrodynamics.
 
 Produced from derivations/ship_3dof.py by gimbalsym's code generator; the
@@ -212,7 +212,8 @@ METADATA = {'name': 'ship_3dof',
                'kinematics, linear hydrodynamics',
  'notes': ['Linearised about rest the equations are thesis eqs 6.1-6.3 without feedback.',
            'A and C enter through T and V by their symmetric parts; the antisymmetric parts '
-           '(zero at zero speed) act as generalised forces.']}
+           '(zero at zero speed) act as generalised forces.'],
+ 'roles': {'pto': [], 'base': [], 'input_forces': [], 'friction': [], 'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: 9dc47626abe8da0a164e0fb6b5d3714f257d1e841e351a284b4aaffc1980dbfa
-# content-sha256: 5e6e5a0700984cddc5302c629a13133873c0a182e688f646dfa07274c52f90f6
+# source-sha256: 5820cecc4ec89b2d7da34cb82a1ec202cc034aafd5ae2f08049d361c56066dae
+# content-sha256: 33a0462d305ff95a2a72b0453fd4112d366e292a7ef9c7ecd729b739e86c05b2
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 
 Produced from derivations/ship_full_gimbal.py by gimbalsym's code generator; the
@@ -699,7 +699,30 @@ METADATA = {'name': 'ship_full_gimbal',
  'notes': ['m_ship, I44, I55, I66 and c33..c55 describe the complete ship with the harvester '
            'locked at rest; the hull is that ship minus the frozen bodies.',
            'Joint angles theta_p, phi_p are relative to the ship; joint losses and PTOs act on '
-           'the relative rates.']}
+           'the relative rates.'],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p'},
+                   {'coordinate': 'phi_p',
+                    'damping': 'c_pto_phi_p',
+                    'load_resistance': 'R_load_phi_p',
+                    'generators': 'n_gen_phi_p'}],
+           'base': [],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p']},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p']},
+                        {'coordinate': 'phi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_phi_p']},
+                        {'coordinate': 'phi_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_phi_p']}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=ship_gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_gimbal_2dof`
-# source-sha256: b7bb71fab567ab1fb0c6a223c1664a95ca6a615fb865e5389a34e2981f2cbe82
-# content-sha256: b036993a73532ff098d1379e55f46084f9dfdf62a324b54d7deb08d964847f30
+# source-sha256: 7c39ffc39926b8e162b28d550b0b185deeb7cc211a70acf63884d84e38c1f784
+# content-sha256: 149a3de900326b6473308ef6103e83792e0a3128b386706684952d863debb5bb
 """Generated CasADi artefact of model 'ship_gimbal_2dof': thesis coupled ship (heave, roll, pitch) + 2-DOF gimballed pendulum (6.1-6.15 with 5.15-5.16).
 
 Produced from derivations/ship_gimbal_2dof.py by gimbalsym's code generator; the
@@ -436,7 +436,30 @@ METADATA = {'name': 'ship_gimbal_2dof',
  'references': '6.1-6.15, 5.15-5.16',
  'notes': ['Per-coordinate Lagrangians (thesis Section 6.1): no energy theorem.',
            "Feedback = moments of the pendulum's pivot forces at its mass point (6.4-6.5), "
-           'static weight removed; no heave feedback, no joint-torque reaction.']}
+           'static weight removed; no heave feedback, no joint-torque reaction.'],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p'},
+                   {'coordinate': 'phi_p',
+                    'damping': 'c_pto_phi_p',
+                    'load_resistance': 'R_load_phi_p',
+                    'generators': 'n_gen_phi_p'}],
+           'base': [],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p']},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p']},
+                        {'coordinate': 'phi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_phi_p']},
+                        {'coordinate': 'phi_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_phi_p']}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

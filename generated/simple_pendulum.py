@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: 18bf95ac127da0d7391a6525b335f9a7f4e9f2cfb8f6925c1a551b708844054d
-# content-sha256: 790d5986adc0f2c55cdc1c6b5558e71cb2231de6de5e78407c0685c0e30e4bc9
+# source-sha256: aa501baf51e850fd0699c443131b6979617e791be005ef39e33b97b774c11409
+# content-sha256: 6b0ab5086ff958a8c77d53a914036e5cf0c33b7fa326baa2713367345480e10f
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 
 Produced from derivations/simple_pendulum.py by gimbalsym's code generator; the
@@ -159,7 +159,20 @@ METADATA = {'name': 'simple_pendulum',
  'singularities': [],
  'single_lagrangian': True,
  'references': 'D.1-D.9',
- 'notes': []}
+ 'notes': [],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p'}],
+           'base': [],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p']},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p']}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

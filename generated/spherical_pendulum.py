@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate spherical_pendulum`
-# source-sha256: 6c346d475c546872ef5c5f4e2e2912559ebd7b77d7401ab28a0be9783bf6268c
-# content-sha256: 37018e796259231f161cd31e174e570e2c8cf02620f11dc9549bad0fb4010767
+# source-sha256: b753c7311d713c664c86a95c51463257d5413685441546baaf49f25dd5ca3256
+# content-sha256: d3e377b3c9a4a329c5bbb2581c2dda445c141fc1cf184a99aab84a42269ca313
 """Generated CasADi artefact of model 'spherical_pendulum': point-mass spherical pendulum about a fixed pivot.
 
 Produced from derivations/spherical_pendulum.py by gimbalsym's code generator; the
@@ -69,7 +69,17 @@ METADATA = {'name': 'spherical_pendulum',
  'singularities': ['sin(theta_p) = 0: azimuth psi_p undefined at the pole'],
  'single_lagrangian': True,
  'references': 'E.1-E.19',
- 'notes': []}
+ 'notes': [],
+ 'roles': {'pto': [],
+           'base': [],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p']},
+                        {'coordinate': 'psi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_psi_p']}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

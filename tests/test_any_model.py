@@ -47,12 +47,12 @@ def test_every_catalogue_model_simulates(name):
     assert all(np.isfinite(v) for v in ss.values())
     assert f"rms_{m.coordinates[0]}" in ss
     a = audit(sim)
-    assert set(a.missing) == {o for o in ("P_base", "P_friction", "P_pto", "P_elec")
-                              if o not in m.outputs}
+    # the roles say which powers the model has: every catalogue model declares them all
+    assert a.missing == () and a.note == ""
     if a.single_lagrangian:
         assert a.closes, a
     if not m.inputs:
-        assert "P_base" in a.missing and a.base_work == 0.0
+        assert "P_base" not in m.outputs and a.base_work == 0.0
 
 
 def _wave_forces():
@@ -111,11 +111,13 @@ def test_user_model_matches_the_catalogue_planar_pendulum(user_model):
     ss = steady_state(sim)
     assert ss["rms_theta"] == pytest.approx(amp / np.sqrt(2), rel=2e-3)
     a = audit(sim)
-    assert set(a.missing) == {"P_friction", "P_pto", "P_elec"} and not a.closes
-    # the missing term is exactly the PTO dissipation c int theta_dot^2 dt
+    # generate(eom) gives the PTO element's power (issue 20): the balance closes, and
+    # its PTO term is the dissipation c int theta_dot^2 dt
+    # (CVODES at rtol 1e-10 over 200 s: the balance closes to its tolerance, 1.3e-6)
+    assert a.missing == () and a.relative_closure < 1e-5, a
     qd = sim.x[:, 1]
     pto = np.trapezoid(0.02 * qd**2, sim.t)
-    assert a.residual == pytest.approx(pto, rel=1e-4)
+    assert a.pto == pytest.approx(pto, rel=1e-4)
 
 
 class _Renamed(Excitation):
@@ -179,7 +181,7 @@ def test_readme_python_blocks_run_as_written(tmp_path):
     assert m, res.stdout
     rms, base, pto = map(float, m.groups())
     assert rms > 0.5 and base == pto > 0  # driven, and the base power reaches the damper
-    assert "has no P_friction, P_pto, P_elec outputs" in res.stdout
+    assert "energy audit closes: True" in res.stdout  # the documented way is trusted
     assert list(tmp_path.iterdir()) == []  # nothing written
 
 
@@ -213,13 +215,14 @@ def test_sampled_work_of_a_model_without_power_outputs():
                    method="cvodes", rtol=1e-10, atol=1e-12)
     from gimbalsym.simulation.system import POWER_OUTPUTS, QUADRATURES
 
-    system = sim.system
-    assert system.missing_powers  # the point of the test
+    absent = [p for p in POWER_OUTPUTS if p not in m.outputs]
+    assert absent  # the point of the test (a fixed pivot: no P_base)
+    assert sim.system.missing_powers == ()  # ... which its roles do not call for
     work = sim.work
     assert tuple(work) == QUADRATURES
     for q, p in zip(QUADRATURES, POWER_OUTPUTS):
         assert np.all(np.isfinite(work[q]))
-        if p in system.missing_powers:
+        if p in absent:
             assert np.all(work[q] == 0.0)
 
 

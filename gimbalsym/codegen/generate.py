@@ -7,20 +7,23 @@ Separate steps, as in pydy's codegen: *print* (:mod:`.writer`, :mod:`.latex`),
 from __future__ import annotations
 
 import time
-from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import sympy as sp
 
 from ..catalogue import MODELS, check_name
+from ..errors import InputError
 from ..files import atomic_write_text
 from ..numeric.loader import exec_artefact_body
 from ..numeric.model import ModelMetadata, NumericModel
 from ..paths import generated_dir, import_derivation
 from ..provenance import make_header, source_hash
+from ..roles import ModelRoles
 from ..specs import ParameterSpec, SignalSpec
 from ..symbolic.eom import EquationsOfMotion
+from ..symbolic.forces import ForceElement
 from ..symbolic.model import ModelDefinition, build_model
 from .latex import equations_markdown
 from .writer import artefact_body, metadata_dict
@@ -83,8 +86,15 @@ def _as_definition(
     description: str,
     parameters: Mapping[str, float | ParameterSpec | None] | None,
     inputs: Mapping[str, SignalSpec | str] | None,
+    forces: Sequence[ForceElement] | None = None,
+    roles: ModelRoles | None = None,
 ) -> ModelDefinition:
     if isinstance(model, ModelDefinition):
+        if forces is not None or parameters is not None or inputs is not None:
+            raise InputError("generate(definition): forces, parameters and inputs belong to "
+                             "build_model(); give them there (or pass EquationsOfMotion)")
+        if roles is not None:
+            return replace(model, roles=model.roles.merged(roles))
         return model
     if not isinstance(model, EquationsOfMotion):
         raise TypeError("generate() takes a ModelDefinition or an EquationsOfMotion")
@@ -101,8 +111,9 @@ def _as_definition(
     for sym in model.inputs:
         v = (inputs or {}).get(sym.name)
         ins[sym.name] = v if isinstance(v, SignalSpec) else SignalSpec(sym.name, v or "", "input")
+    elements = model.force_elements if forces is None else tuple(forces)
     return build_model(name=name, description=description, eom=model, parameters=specs,
-                       inputs=ins)
+                       inputs=ins, forces=elements, roles=roles)
 
 
 def generate(
@@ -112,6 +123,8 @@ def generate(
     description: str = "user-defined model",
     parameters: Mapping[str, float | ParameterSpec | None] | None = None,
     inputs: Mapping[str, SignalSpec | str] | None = None,
+    forces: Sequence[ForceElement] | None = None,
+    roles: ModelRoles | None = None,
     compiled: bool = False,
 ) -> NumericModel:
     """CasADi functions for a user model, through the same printer as the catalogue.
@@ -127,10 +140,17 @@ def generate(
         (there are no silent defaults).
     inputs
         Input name -> unit string or :class:`~gimbalsym.specs.SignalSpec`.
+    forces
+        Force elements whose power outputs (``tau_pto_<q>``, ``P_pto``, ``P_friction``,
+        input-force work in ``P_base``) and roles the model gets; default: the elements
+        the equations were derived with (``eom.force_elements``).
+    roles
+        Roles declared on top of the derived ones (:class:`~gimbalsym.roles.ModelRoles`),
+        e.g. ``ModelRoles(pto=(PTOJoint("q1", damping="b_gen"),))``.
     compiled
         Compile the functions to C (falls back to the CasADi VM without a compiler).
     """
-    defn = _as_definition(model, name, description, parameters, inputs)
+    defn = _as_definition(model, name, description, parameters, inputs, forces, roles)
     body = artefact_body(defn)
     meta, build = exec_artefact_body(body, f"<generated {defn.name}>")
     m = NumericModel(ModelMetadata.from_dict(meta), build)

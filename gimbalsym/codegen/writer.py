@@ -29,6 +29,7 @@ def metadata_dict(defn: ModelDefinition) -> dict:
         "single_lagrangian": eom.single_lagrangian,
         "references": defn.references,
         "notes": list(defn.notes),
+        "roles": defn.roles.to_dict(),
     }
 
 

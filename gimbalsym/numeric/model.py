@@ -12,6 +12,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import InputError, ModelEvaluationError
+from ..roles import ModelRoles, model_roles
 from ..specs import ConstraintSpec, ParameterSpec, SignalSpec
 from ..validation import Collector, collect
 
@@ -59,6 +60,9 @@ class ModelMetadata:
     single_lagrangian: bool
     references: str = ""
     notes: tuple[str, ...] = ()
+    #: Declared roles (PTO joints, base inputs, ...); ``None`` for an artefact written
+    #: before roles existed (:func:`gimbalsym.roles.model_roles` falls back to names).
+    roles: ModelRoles | None = None
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> ModelMetadata:
@@ -74,6 +78,7 @@ class ModelMetadata:
             single_lagrangian=bool(d["single_lagrangian"]),
             references=d.get("references", ""),
             notes=tuple(d.get("notes", ())),
+            roles=ModelRoles.from_dict(d["roles"]) if "roles" in d else None,
         )
 
     def to_dict(self) -> dict[str, Any]:
@@ -89,7 +94,7 @@ class ModelMetadata:
             "single_lagrangian": self.single_lagrangian,
             "references": self.references,
             "notes": list(self.notes),
-        }
+        } | ({} if self.roles is None else {"roles": self.roles.to_dict()})
 
 
 def _solve_small(M: ca.SX, f: ca.SX) -> ca.SX:
@@ -236,6 +241,11 @@ class NumericModel:
     @property
     def coordinates(self) -> tuple[str, ...]:
         return self._meta.coordinates
+
+    @property
+    def roles(self) -> ModelRoles:
+        """What the model's parts are (:func:`gimbalsym.roles.model_roles`)."""
+        return model_roles(self)
 
     @property
     def velocities(self) -> tuple[str, ...]:

@@ -146,8 +146,17 @@ class System:
 
     @property
     def missing_powers(self) -> tuple[str, ...]:
-        """Those of :data:`POWER_OUTPUTS` the model lacks (their integrals stay zero)."""
-        return tuple(o for o in POWER_OUTPUTS if o not in self.model.outputs)
+        """Those of :data:`POWER_OUTPUTS` the model's roles call for but it lacks (their
+        integrals stay zero); every absent one for a model without declared roles."""
+        m = self.model
+        roles = getattr(m.metadata, "roles", None)
+        absent = tuple(o for o in POWER_OUTPUTS if o not in m.outputs)
+        if roles is None:
+            return absent
+        need = {"P_base": bool(roles.base or roles.input_forces), "P_pto": bool(roles.pto),
+                "P_friction": bool(roles.friction),
+                "P_elec": any(j.load_resistance for j in roles.pto)}
+        return tuple(o for o in absent if need[o])
 
     def selection(self) -> np.ndarray:
         """Matrix ``S`` (n_u x n_channels) with ``u = S @ channels``."""

@@ -15,7 +15,7 @@ velocity and acceleration are all inputs, so a moving base is fully described).
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Protocol
 
 import sympy as sp
@@ -74,6 +74,10 @@ class EquationsOfMotion:
         2-DOF gimbal); such a system has no energy theorem.
     time
         The time symbol.
+    force_elements
+        The force elements (:mod:`.forces`) the equations were derived with, so
+        :func:`gimbalsym.generate` gives their power outputs and roles by default
+        (empty when raw generalised forces were given).
     """
 
     coordinates: tuple[sp.Symbol, ...]
@@ -90,6 +94,7 @@ class EquationsOfMotion:
     single_lagrangian: bool
     time: sp.Symbol
     plain_map: tuple[tuple[sp.Expr, sp.Symbol], ...] = ()
+    force_elements: tuple[Any, ...] = ()
 
     def __post_init__(self) -> None:
         n = len(self.coordinates)
@@ -140,6 +145,7 @@ class EquationsOfMotion:
             single_lagrangian=self.single_lagrangian,
             time=self.time,
             plain_map=self.plain_map,
+            force_elements=tuple(_substituted(f, mapping) for f in self.force_elements),
         )
 
     def locked(self, coordinate: sp.Symbol | str, value: float | sp.Expr = 0) -> EquationsOfMotion:
@@ -186,7 +192,16 @@ class EquationsOfMotion:
             single_lagrangian=self.single_lagrangian,
             time=self.time,
             plain_map=self.plain_map,
+            force_elements=tuple(f for f in self.force_elements
+                                 if self.plain(f.coordinate) != self.coordinates[i]),
         )
+
+
+def _substituted(element: Any, mapping: Mapping[Any, Any]) -> Any:
+    """A force element with ``mapping`` substituted in its expressions (not its coordinate)."""
+    changes = {k: sp.sympify(v).subs(mapping) for k, v in vars(element).items()
+               if k != "coordinate" and isinstance(v, sp.Basic)}
+    return replace(element, **changes)
 
 
 def _split_energy(lagrangian: sp.Expr, velocities: Iterable[sp.Expr]) -> tuple[sp.Expr, sp.Expr]:
@@ -418,4 +433,5 @@ def derive(
         single_lagrangian=not per_coordinate,
         time=t,
         plain_map=tuple(plain.items()),
+        force_elements=() if isinstance(forces, Mapping) else tuple(forces),
     )

@@ -20,6 +20,7 @@ from .functions import SmoothSign
 
 FRICTION = "friction"
 PTO = "pto"
+INPUT = "input"
 
 
 def _speed(coordinate: sp.Expr, time: sp.Symbol) -> sp.Expr:
@@ -92,6 +93,22 @@ class LinearPTO(ForceElement):
 
     def generalised_force(self, time):
         return -self.damping * _speed(self.coordinate, time)
+
+
+@dataclass(frozen=True)
+class InputForce(ForceElement):
+    """An input that is a generalised force on one coordinate, ``Q = u`` [N or N*m].
+
+    ``force`` is the input symbol (give it to :func:`~gimbalsym.symbolic.derive` in
+    ``inputs`` too).  Its work ``u qd`` is power delivered to the system: it is part of
+    the model's ``P_base`` output, so the energy audit of a force-driven run closes.
+    """
+
+    force: sp.Expr = sp.S.Zero
+    category = INPUT
+
+    def generalised_force(self, time):
+        return self.force
 
 
 RPM_PER_RAD_S = sp.Integer(30) / sp.pi  # 60 / (2 pi): rpm per rad/s, kept exact

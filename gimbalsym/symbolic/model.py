@@ -14,9 +14,11 @@ from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
+from ..roles import ModelRoles
 from ..specs import ParameterSpec, SignalSpec
 from .eom import EquationsOfMotion
-from .forces import PTO, ForceElement
+from .forces import INPUT, PTO, ForceElement
+from .roles import roles_from_forces
 from .simplify import simplify_expression
 
 
@@ -62,6 +64,10 @@ class ModelDefinition:
         See :class:`Output`, :class:`Constraint`, :class:`Singularity`.
     references
         Thesis equations reproduced (free text).
+    roles
+        What the coordinates, inputs and parameters are (PTO joints, base motions,
+        input forces, friction): :class:`~gimbalsym.roles.ModelRoles`, read by every
+        tool instead of the names.
     """
 
     name: str
@@ -74,6 +80,7 @@ class ModelDefinition:
     singularities: tuple[Singularity, ...] = ()
     references: str = ""
     notes: tuple[str, ...] = field(default_factory=tuple)
+    roles: ModelRoles = field(default_factory=ModelRoles)
 
     def __post_init__(self) -> None:
         if not self.name.isidentifier():
@@ -97,6 +104,8 @@ class ModelDefinition:
             extra = o.expression.free_symbols - allowed
             if extra:
                 raise ValueError(f"output {o.spec.name!r} uses unknown symbols {extra}")
+        self.roles.check(model=self.name, coordinates=[q.name for q in self.eom.coordinates],
+                         inputs=got_u, parameters=got)
 
 
 def _coordinate_name(eom: EquationsOfMotion, coordinate: sp.Expr) -> str:
@@ -109,11 +118,16 @@ def force_outputs(eom: EquationsOfMotion, forces: Sequence[ForceElement]) -> lis
     ``tau_pto_<q>`` (PTO torque on the joint), ``P_pto_<q>`` (mechanical PTO
     power), ``P_elec_<q>``/``P_load_<q>`` (electrical, generators only),
     ``P_friction_<q>`` (friction dissipation), their totals, and ``P_base`` (power
-    delivered by the prescribed base motion) when the model has prescribed inputs.
+    delivered by the prescribed base motion and the input forces'
+    :class:`~.forces.InputForce` work ``u qd``) when the model has either.
     """
     t = eom.time
     per: dict[str, dict[str, sp.Expr]] = {}
+    input_work = sp.S.Zero
     for f in forces:
+        if f.category == INPUT:
+            input_work += -f.absorbed_power(t)
+            continue
         q = _coordinate_name(eom, f.coordinate)
         d = per.setdefault(q, {})
         kind = "pto" if f.category == PTO else "friction"
@@ -142,10 +156,11 @@ def force_outputs(eom: EquationsOfMotion, forces: Sequence[ForceElement]) -> lis
     for key, expr in totals.items():
         unit, desc = meta[key]
         outs.append(Output(SignalSpec(key, unit, f"{desc} (all joints)"), expr))
-    if eom.input_power != 0:
+    if eom.input_power != 0 or input_work != 0:
+        what = "the prescribed motion" + (" and the input forces" if input_work != 0 else "")
         outs.append(
-            Output(SignalSpec("P_base", "W", "power delivered by the prescribed motion"),
-                   eom.input_power)
+            Output(SignalSpec("P_base", "W", f"power delivered by {what}"),
+                   eom.input_power + simplify_expression(eom.plain(input_work)))
         )
     return outs
 
@@ -164,8 +179,14 @@ def build_model(
     references: str = "",
     notes: Sequence[str] = (),
     keep_parameters: Sequence[str] = (),
+    roles: ModelRoles | None = None,
 ) -> ModelDefinition:
     """Assemble a :class:`ModelDefinition`, ordering specs as the equations need them.
+
+    ``forces`` are the force elements whose power outputs and roles the model gets
+    (``tau_pto_<q>``, ``P_pto``, ``P_friction``, input-force work in ``P_base``; see
+    :func:`force_outputs` and :func:`~.roles.roles_from_forces`); ``roles`` adds or
+    overrides roles explicitly (e.g. a PTO whose damping is written as a raw force).
 
     ``parameters`` may contain specs for symbols that dropped out of the
     equations (for instance a locked joint's damping); those are ignored unless named
@@ -190,6 +211,7 @@ def build_model(
     missing_u = [u.name for u in eom.inputs if u.name not in inputs]
     if missing_u:
         raise ValueError(f"model {name!r}: no input spec for {missing_u}")
+    derived = roles_from_forces(eom, forces)
     return ModelDefinition(
         name=name,
         description=description,
@@ -201,6 +223,7 @@ def build_model(
         singularities=tuple(singularities),
         references=references,
         notes=tuple(notes),
+        roles=derived if roles is None else derived.merged(roles),
     )
 
 
