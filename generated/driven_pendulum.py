@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=driven_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_pendulum`
-# source-sha256: d1c0658207414fcd0bbd1d212eab7b54adc2a17e79073f971cbcef3ff27e4ff2
-# content-sha256: 1632a2c4d2d417e438f363f77b914d42681c2a385fb70f8d2878a3440e9c6aef
+# source-sha256: 12c9d53edc9149d205127682e7a3195a65e7542d574c0e3f3e1a139ca0592982
+# content-sha256: f5aa30fc4b8ad7462236b57b40e2515a7a9e4229de6a919c7b72b0281d24ee0e
 """Generated CasADi artefact of model 'driven_pendulum': compound pendulum with a pivot moving in X_p, Z_p.
 
 Produced from derivations/driven_pendulum.py by gimbalsym's code generator; the
@@ -185,8 +185,8 @@ METADATA = {'name': 'driven_pendulum',
                     'damping': 'c_pto_theta_p',
                     'load_resistance': 'R_load_theta_p',
                     'generators': 'n_gen_theta_p'}],
-           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot']},
-                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot']}],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot'], 'channel': None},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot'], 'channel': None}],
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',

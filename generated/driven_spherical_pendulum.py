@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=driven_spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_spherical_pendulum`
-# source-sha256: f7790c9b6f7f09d52e37cffcf1ebca9810a533b723853476c9c5f2f46308d120
-# content-sha256: b3ed73ee1e81a9761335f8a152ddea23f5f1bfe5c80ddd7465a87f31a62de04b
+# source-sha256: dd745f4e0b4867d42434737017893107941ebc5a2fb16944885eb6b9e378d4cb
+# content-sha256: 0dcc625da0a8c7ccaa7dffc4ab6aa55fba6f3ef65c4c9722814c1baed9cc4687
 """Generated CasADi artefact of model 'driven_spherical_pendulum': spherical pendulum with a pivot moving in X_p, Y_p, Z_p.
 
 Produced from derivations/driven_spherical_pendulum.py by gimbalsym's code generator; the
@@ -91,9 +91,9 @@ METADATA = {'name': 'driven_spherical_pendulum',
  'references': 'E.20-E.35',
  'notes': [],
  'roles': {'pto': [],
-           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot']},
-                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot']},
-                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot']}],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot'], 'channel': None},
+                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot'], 'channel': None},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot'], 'channel': None}],
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: f0a1d739e6a85f53f1ec614623217141bde7028e6d6ee40bb803ddf100ee06a3
-# content-sha256: 0dde99d45f9ff6fb34748ff37519b534050efcb34a45e8e039c40b318ecddac2
+# source-sha256: f14aafcb9a1733d100b8a1a3a51e465ed0c5834af0b350ec7de9fc64e61fde10
+# content-sha256: d56149814ef65121ff41e9dd1e5b37081e968a743db17a6cfe3e8fb81d9e3f08
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 
 Produced from derivations/full_gimbal.py by gimbalsym's code generator; the
@@ -448,9 +448,9 @@ METADATA = {'name': 'full_gimbal',
                     'damping': 'c_pto_phi_p',
                     'load_resistance': 'R_load_phi_p',
                     'generators': 'n_gen_phi_p'}],
-           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot']},
-                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot']},
-                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot']}],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot'], 'channel': None},
+                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot'], 'channel': None},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot'], 'channel': None}],
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',

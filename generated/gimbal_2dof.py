@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate gimbal_2dof`
-# source-sha256: cc8d03222c02278297aa28e01ccb3ca386aa82eaf284f44ebc7ef6102720210d
-# content-sha256: d709f44d9bf22971bc3f6bc0eaacf373840be7d96b3ab6465660bfaae958973b
+# source-sha256: fb83714870f85a04663928cdc34f52272f45b6ebb5f12ec98bd01615b1620288
+# content-sha256: 11c217bcb26ba13ec292fe2b678a310c250a68a459d41f9604ae1c1ce289a296
 """Generated CasADi artefact of model 'gimbal_2dof': thesis 2-DOF gimballed pendulum (per-plane Lagrangians, eqs 5.15-5.16).
 
 Produced from derivations/gimbal_2dof.py by gimbalsym's code generator; the
@@ -276,9 +276,9 @@ METADATA = {'name': 'gimbal_2dof',
                     'damping': 'c_pto_phi_p',
                     'load_resistance': 'R_load_phi_p',
                     'generators': 'n_gen_phi_p'}],
-           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot']},
-                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot']},
-                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot']}],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot'], 'channel': None},
+                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot'], 'channel': None},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot'], 'channel': None}],
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',

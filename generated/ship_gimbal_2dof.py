@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_gimbal_2dof`
-# source-sha256: 7c39ffc39926b8e162b28d550b0b185deeb7cc211a70acf63884d84e38c1f784
+# source-sha256: cfb352683b3edfa63c5cfb4726abace52a8123ec1ad1a40ccaca6d38ec5442f6
 # content-sha256: 149a3de900326b6473308ef6103e83792e0a3128b386706684952d863debb5bb
 """Generated CasADi artefact of model 'ship_gimbal_2dof': thesis coupled ship (heave, roll, pitch) + 2-DOF gimballed pendulum (6.1-6.15 with 5.15-5.16).
 

@@ -67,10 +67,15 @@ class BaseInput:
     chain
         Input names of position, velocity and acceleration (``name``, ``name_dot``,
         ``name_ddot`` as :func:`gimbalsym.derive` names them).
+    channel
+        Excitation channel (with its ``_dot``, ``_ddot``) that drives this motion by
+        default, e.g. ``"X_p"`` for a cart moving along the pivot's x axis (``None``: the
+        channel of the input's own name, or an explicit ``channel_map``).
     """
 
     name: str
     chain: tuple[str, str, str] = ()  # type: ignore[assignment]
+    channel: str | None = None
 
     def __post_init__(self) -> None:
         chain = tuple(self.chain) or tuple(self.name + s for s in DERIVATIVES)
@@ -98,7 +103,11 @@ class InputForceRole:
 
 @dataclass(frozen=True)
 class FrictionElement:
-    """A dissipative joint element (viscous or Coulomb friction) that is not the PTO."""
+    """A dissipative joint element (viscous or Coulomb friction) that is not the PTO.
+
+    ``parameters`` is its coefficient (viscous damping [N m s/rad], Coulomb torque
+    [N m]) when that is one parameter, else empty.
+    """
 
     coordinate: str
     kind: str
@@ -178,6 +187,11 @@ class ModelRoles:
         return tuple(p for j in self.pto for p in (j.damping, j.load_resistance)
                      if p is not None)
 
+    def channel_map(self) -> dict[str, str]:
+        """Input -> excitation channel for the base motions that declare a channel."""
+        return {u: b.channel + s for b in self.base if b.channel is not None
+                for u, s in zip(b.chain, DERIVATIVES)}
+
     @property
     def base_inputs(self) -> tuple[str, ...]:
         """Every input of a base motion (positions, velocities, accelerations)."""
@@ -229,9 +243,10 @@ class ModelRoles:
         """These roles with ``other``'s added (``other`` wins on a PTO coordinate)."""
         mine = {j.coordinate: j for j in self.pto}
         mine.update({j.coordinate: j for j in other.pto})
+        base = {b.name: b for b in self.base}
+        base.update({b.name: b for b in other.base})
         return replace(
-            self, pto=tuple(mine.values()),
-            base=self.base + tuple(b for b in other.base if b not in self.base),
+            self, pto=tuple(mine.values()), base=tuple(base.values()),
             input_forces=self.input_forces + tuple(f for f in other.input_forces
                                                    if f not in self.input_forces),
             friction=self.friction + other.friction, springs=self.springs + other.springs)

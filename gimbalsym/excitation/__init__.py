@@ -7,6 +7,7 @@ One concept per module:
 - :mod:`.base` - the :class:`Excitation` interface (numpy ``values(t)``, CasADi
   ``expression(t, theta)`` with a family parameter vector) and :class:`ZeroExcitation`;
 - :mod:`.harmonic` - :class:`HarmonicExcitation`, thesis eqs 5.28-5.31, with phasors;
+- :mod:`.input_force` - :class:`HarmonicForce`, a harmonic force on named model inputs;
 - :mod:`.sampled` - :class:`SampledExcitation`, spline-interpolated time series;
 - :mod:`.irregular` - :class:`IrregularExcitation`, a sum of harmonic accelerations
   (random-phase realisation of a spectrum);
@@ -23,6 +24,7 @@ from __future__ import annotations
 from .base import Excitation, ZeroExcitation
 from .channels import CHANNEL_UNITS, DERIVATIVE_SUFFIXES, PIVOT_CHANNELS, InputMap, follow
 from .harmonic import HarmonicExcitation
+from .input_force import HarmonicForce
 from .irregular import IrregularExcitation
 from .records import excitation_from_record, excitation_record
 from .sampled import SampledExcitation
@@ -33,6 +35,7 @@ __all__ = [
     "PIVOT_CHANNELS",
     "Excitation",
     "HarmonicExcitation",
+    "HarmonicForce",
     "InputMap",
     "IrregularExcitation",
     "SampledExcitation",

@@ -89,6 +89,21 @@ class InputMap:
         object.__setattr__(self, "channels", channels)
         object.__setattr__(self, "channel_map", MappingProxyType(cmap))
 
+    @classmethod
+    def for_model(cls, model: Any, channels: Sequence[str],
+                  channel_map: Mapping[str, str] | None = None) -> InputMap:
+        """The input map of ``model`` (a numeric or linear model): the channels its roles
+        declare for its base motions (:attr:`gimbalsym.roles.BaseInput.channel`, those in
+        ``channels``), overridden by ``channel_map``; the one place they are combined."""
+        from ..roles import model_roles
+
+        channels = tuple(channels)
+        declared = getattr(model, "channel_map", None)
+        if declared is None:  # a numeric model; a linear one carries its map
+            declared = model_roles(model).channel_map()
+        declared = {k: v for k, v in declared.items() if v in channels}
+        return cls(tuple(model.inputs), channels, {**declared, **dict(channel_map or {})})
+
     def channel_of(self, name: str) -> str | None:
         """The channel driving input ``name``, or ``None`` if no channel drives it."""
         ch = self.channel_map.get(name, name)

@@ -18,7 +18,7 @@ from .base import Excitation
 __all__ = ["excitation_from_record", "excitation_record"]
 
 # family modules of this package that may define further record kinds
-_FAMILY_MODULES = ("harmonic", "irregular", "sampled", "waves", "ship")
+_FAMILY_MODULES = ("harmonic", "input_force", "irregular", "sampled", "waves", "ship")
 
 
 def excitation_record(excitation: Excitation) -> dict[str, Any]:

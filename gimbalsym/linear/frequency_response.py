@@ -24,12 +24,13 @@ with ``P_1`` and ``H_q`` the per-unit-acceleration responses.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from types import MappingProxyType
 from typing import Any
 
 import numpy as np
 
+from ..errors import InputError
 from ..excitation import PIVOT_CHANNELS, HarmonicExcitation, InputMap
 from ..numeric.model import NumericModel
 from .linearise import LinearModel, linearise
@@ -45,7 +46,7 @@ def _readonly(a: Any) -> np.ndarray:
 
 
 def harmonic_input_phasor(
-    inputs: Sequence[str],
+    inputs: Sequence[str] | Any,
     excitation: HarmonicExcitation,
     *,
     channel_map: Mapping[str, str] | None = None,
@@ -55,7 +56,8 @@ def harmonic_input_phasor(
     Parameters
     ----------
     inputs
-        Model input names (e.g. ``lin.inputs``).
+        Model input names, or a (numeric or linear) model: then the channels its roles
+        and linearisation declare map its inputs too.
     excitation
         The harmonic excitation (eqs. 5.28-5.31), see
         :meth:`~gimbalsym.excitation.HarmonicExcitation.phasors`.
@@ -67,17 +69,28 @@ def harmonic_input_phasor(
     InputError
         An input that no channel of the excitation drives.
     """
-    imap = InputMap(tuple(inputs), excitation.channels, dict(channel_map or {}))
+    if hasattr(inputs, "inputs"):
+        imap = InputMap.for_model(inputs, excitation.channels, channel_map)
+    else:
+        imap = InputMap(tuple(inputs), excitation.channels, dict(channel_map or {}))
     imap.require_driven("the model")
     return imap.apply(excitation.phasor_vector())
 
 
-def _as_linear(model: NumericModel | LinearModel, parameters, **kw) -> LinearModel:
+def _as_linear(model: NumericModel | LinearModel, parameters,
+               channel_map: Mapping[str, str] | None = None, **kw) -> LinearModel:
     if isinstance(model, LinearModel):
         if parameters is not None:
             raise ValueError("parameters cannot be given with an already linearised model")
+        if channel_map:
+            stray = sorted(k for k in channel_map if k not in model.inputs)
+            if stray:
+                raise InputError(f"channel_map keys {stray} are not inputs of model "
+                                 f"{model.model_name!r}; inputs are {model.inputs}")
+            return replace(model, channel_map=MappingProxyType(
+                {**model.channel_map, **dict(channel_map)}))
         return model
-    return linearise(model, parameters=parameters, **kw)
+    return linearise(model, parameters=parameters, channel_map=channel_map, **kw)
 
 
 def _responses(lin: LinearModel, frequency_hz: np.ndarray, channel_phasors: np.ndarray):
@@ -86,7 +99,7 @@ def _responses(lin: LinearModel, frequency_hz: np.ndarray, channel_phasors: np.n
     ``channel_phasors`` (n_f, n_mu, 9) from
     :meth:`~gimbalsym.excitation.HarmonicExcitation.unit_acceleration_phasors`.
     """
-    imap = InputMap(lin.inputs, PIVOT_CHANNELS)
+    imap = InputMap.for_model(lin, PIVOT_CHANNELS)
     imap.require_driven(f"model {lin.model_name!r}")
     U = channel_phasors @ imap.selection().T  # (n_f, n_mu, n_u)
     w = 2 * np.pi * np.asarray(frequency_hz, dtype=float)
@@ -160,6 +173,7 @@ def frequency_response(
     heading_deg: Sequence[float] | np.ndarray | float = 0.0,
     parameters: Mapping[str, float] | np.ndarray | None = None,
     hold: Sequence[str] = (),
+    channel_map: Mapping[str, str] | None = None,
 ) -> FrequencyResponse:
     """Pendulum angles and mean PTO power per unit base acceleration vs frequency and heading.
 
@@ -176,12 +190,15 @@ def frequency_response(
         Parameter overrides (only with a catalogue model).
     hold
         Joints locked at rest (only with a catalogue model).
+    channel_map
+        Input name -> pivot channel for inputs not named as one (e.g.
+        ``follow("x_cart", "X_p")``), on top of the channels the model's roles declare.
     """
     # validated (and the phasors built) before the linearisation is paid for
     U_ch = HarmonicExcitation.unit_acceleration_phasors(frequency_hz, heading_deg)
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float)).ravel()
     mu = np.atleast_1d(np.asarray(heading_deg, dtype=float)).ravel()
-    lin = _as_linear(model, parameters, hold=hold)
+    lin = _as_linear(model, parameters, channel_map, hold=hold)
     X, U = _responses(lin, f, U_ch)
     powers = _quadratic_means(lin, X, U)
     return FrequencyResponse(
@@ -260,6 +277,7 @@ def spectral_response(
     omega: np.ndarray | None = None,
     parameters: Mapping[str, float] | np.ndarray | None = None,
     rao: Callable[[np.ndarray], np.ndarray] | None = None,
+    channel_map: Mapping[str, str] | None = None,
 ) -> SpectralResponse:
     """Expected mean powers and angle statistics for a base-acceleration spectrum.
 
@@ -278,11 +296,13 @@ def spectral_response(
         Parameter overrides (catalogue model only).
     rao
         Displacement transfer function for a wave spectrum object.
+    channel_map
+        Input name -> pivot channel (see :func:`frequency_response`).
     """
     w = np.linspace(0.05, 30.0, 3000) if omega is None else np.asarray(omega, dtype=float)
     if w.ndim != 1 or w.size < 2 or np.any(np.diff(w) <= 0) or w[0] <= 0:
         raise ValueError("omega must be an increasing 1-D grid of positive values [rad/s]")
-    lin = _as_linear(model, parameters)
+    lin = _as_linear(model, parameters, channel_map)
     sa = acceleration_spectrum(spectrum, w, rao=rao)
     f = w / (2 * np.pi)
     X, U = _responses(lin, f, HarmonicExcitation.unit_acceleration_phasors(f, heading_deg))

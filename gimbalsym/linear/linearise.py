@@ -21,17 +21,17 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import Any
 
 import casadi as ca
 import numpy as np
 
+from ..errors import InputError
 from ..numeric.model import NumericModel
+from ..roles import model_roles
 from .modes import Modes, _readonly, modes
 
-# Parameter prefixes of the Coulomb friction torques.  Their smooth sign tanh(qd/w)
-# has slope 1/w at rest: linearising it gives a spurious viscous damping tau_c/w.
-_COULOMB_PREFIX = "tau_c_"
 _EQUILIBRIUM_ATOL = 1e-8
 
 
@@ -64,6 +64,11 @@ class LinearModel:
     mass_matrix
         Mass matrix of the free coordinates at the operating point (SI; ``None`` when
         not known), the kinetic-energy weight that labels the modes.
+    channel_map
+        Input -> excitation channel for the inputs not named as a channel: the model's
+        declared base-motion channels and the ``channel_map`` given to :func:`linearise`
+        (read by the frequency responses through
+        :meth:`gimbalsym.excitation.InputMap.for_model`).
     """
 
     model_name: str
@@ -83,6 +88,7 @@ class LinearModel:
     free_index: tuple[int, ...] = field(default=())
     residual: np.ndarray = field(default_factory=lambda: _readonly(np.zeros(0)))
     mass_matrix: np.ndarray | None = field(default=None)
+    channel_map: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
 
     @property
     def n_q(self) -> int:
@@ -167,6 +173,7 @@ def linearise(
     coulomb: str = "drop",
     outputs: Sequence[str] | None = None,
     require_equilibrium: bool = True,
+    channel_map: Mapping[str, str] | None = None,
 ) -> LinearModel:
     """Linearise ``model`` about an operating point (default: hanging at rest).
 
@@ -185,14 +192,19 @@ def linearise(
         Coordinates locked at their ``x0`` angle (their rows and columns are removed;
         the remaining rows use the free block of the mass matrix).
     coulomb
-        ``"drop"`` (default) sets the Coulomb torques ``tau_c_*`` to zero: the smooth
-        sign ``tanh(qd / w)`` would otherwise linearise to a spurious viscous damping
+        ``"drop"`` (default) sets the Coulomb torques (the parameters of the model's
+        Coulomb friction roles, ``tau_c_*`` in the catalogue) to zero: the smooth sign
+        ``tanh(qd / w)`` would otherwise linearise to a spurious viscous damping
         ``tau_c / w``; ``"keep"`` linearises it as it is.
     outputs
         Output names for ``C, D, H`` (default: all model outputs).
     require_equilibrium
         Raise ``ValueError`` if the free states are not at rest at ``x0`` (``xdot != 0``);
         a free joint statically tilted under gravity is not an equilibrium - hold it.
+    channel_map
+        Input name -> excitation channel for inputs not named as a channel (e.g.
+        ``follow("X", "X_p")``), kept on the result for the frequency responses; added
+        to the channels the model's roles declare.
 
     Returns
     -------
@@ -207,8 +219,15 @@ def linearise(
         pdict = model.parameter_dict(p)
     else:
         pdict = model.parameter_dict(model.parameter_vector(dict(parameters or {})))
+    roles = model_roles(model)
     if coulomb == "drop":
-        pdict = {k: (0.0 if k.startswith(_COULOMB_PREFIX) else v) for k, v in pdict.items()}
+        dry = {n for f in roles.friction if f.kind == "coulomb" for n in f.parameters}
+        pdict = {k: (0.0 if k in dry else v) for k, v in pdict.items()}
+    cmap = {**roles.channel_map(), **dict(channel_map or {})}
+    stray = sorted(k for k in cmap if k not in model.inputs)
+    if stray:
+        raise InputError(f"channel_map keys {stray} are not inputs of model {model.name!r}; "
+                         f"inputs are {model.inputs}")
     p = model.parameter_vector(pdict)
     x, u = _operating_point(model, x0, u0)
     unknown = [h for h in hold if h not in model.coordinates]
@@ -293,6 +312,7 @@ def linearise(
         residual=_readonly(residual),
         mass_matrix=_readonly(np.asarray(model.mass_matrix(x, u, p), dtype=float)[
             np.ix_(list(free), list(free))]),
+        channel_map=MappingProxyType(cmap),
     )
 
 

@@ -3,7 +3,8 @@
 A :class:`DesignVariable` carries a model parameter's name, the joint it acts on (if
 any), its SI unit (from the model's :class:`~gimbalsym.specs.ParameterSpec`), its
 search bounds and its initial value.  :func:`design_variables` builds them for a PTO
-kind, so nothing downstream parses parameter names.
+kind from the model's roles (:mod:`gimbalsym.roles`), so nothing parses parameter names:
+a PTO damping called ``b_gen`` on a coordinate ``q1`` is found by what it is.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from ..errors import InputError
+from ..roles import model_roles
 from ..validation import check_number
 from .limits import Limits
 
@@ -23,19 +25,34 @@ __all__ = ["OBJECTIVES", "PTO_KINDS", "DesignVariable", "default_axes", "design_
 PTO_KINDS = ("linear", "generator", "reactive")
 OBJECTIVES = ("mechanical", "electrical")
 
-#: Design-variable role -> (parameter prefix, default initial value in SI units).
-_ROLES = {"damping": ("c_pto_", 0.1), "load_resistance": ("R_load_", 5.0)}
+#: Design-variable role -> default initial value in SI units.
+_INITIAL = {"damping": 0.1, "load_resistance": 5.0}
 
 
-def pto_parameter(role: str, axis: str) -> str:
-    """Model parameter of a PTO role on a joint (``"damping"``, ``"theta_p"`` ->
-    ``"c_pto_theta_p"``); the one place the catalogue's naming is spelt out."""
-    return _ROLES[role][0] + axis
+def pto_parameter(model: Any, role: str, axis: str) -> str:
+    """Model parameter of PTO ``role`` (``"damping"``, ``"load_resistance"``) on joint
+    ``axis``, read from the model's roles (:attr:`NumericModel.roles`).
+
+    Raises
+    ------
+    InputError
+        The joint has no PTO with that role (one line naming the joints that have one).
+    """
+    roles = model_roles(model)
+    name = roles.parameter(role, axis)
+    if name is None:
+        what = {"damping": "linear PTO damping", "load_resistance": "generator load "
+                "resistance"}[role]
+        raise InputError(f"model {model.name!r} has no {what} parameter on joint {axis!r} "
+                         f"(joints with one: {roles.axes_with(role)}); declare the PTO with "
+                         f"a LinearPTO/DCGenerator element or roles=")
+    return name
 
 
-def default_axes(model: Any) -> tuple[str, ...]:
-    """Every joint of ``model`` with a linear PTO damping parameter."""
-    return tuple(c for c in model.coordinates if pto_parameter("damping", c) in model.parameters)
+def default_axes(model: Any, role: str = "damping") -> tuple[str, ...]:
+    """Every joint of ``model`` whose PTO has a ``role`` parameter (a linear damping by
+    default), from its roles."""
+    return model_roles(model).axes_with(role)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -45,7 +62,7 @@ class DesignVariable:
     Attributes
     ----------
     name
-        Model parameter name (e.g. ``c_pto_theta_p``).
+        Model parameter name (e.g. ``c_pto_theta_p``, or a user model's ``b_gen``).
     role
         ``"damping"``, ``"load_resistance"`` or ``"extra"`` (co-design parameter).
     axis
@@ -119,12 +136,9 @@ def design_variables(model: Any, *, pto: str, axes: tuple[str, ...], limits: Lim
     if role is not None:
         upper = limits.max_damping if role == "damping" else limits.max_load_resistance
         for a in axes:
-            name = pto_parameter(role, a)
-            if name not in specs:
-                raise InputError(f"model {model.name!r} has no PTO parameter {name!r} "
-                                 f"(axes with one: {default_axes(model)})")
+            name = pto_parameter(model, role, a)
             out.append(DesignVariable(name=name, role=role, axis=a, unit=specs[name].unit,
-                                      lower=0.0, upper=upper, initial=_ROLES[role][1]))
+                                      lower=0.0, upper=upper, initial=_INITIAL[role]))
     taken = {v.name for v in out}
     for name, bounds in (extra or {}).items():
         if name not in specs:

@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from .design import pto_parameter
+from ..roles import model_roles
 from .scenario import Scenario
 from .transcription import Transcription
 
@@ -45,12 +45,12 @@ def linear_guess(tr: Transcription, scenario: Scenario, pvec: np.ndarray, *,
     pvd = m.parameter_dict(pvec)
     if tr.reactive:
         for a in tr.axes:
-            name = pto_parameter("damping", a)
-            if name in pvd:
+            name = model_roles(m).parameter("damping", a)
+            if name is not None:
                 pvd[name] = _REACTIVE_GUESS_DAMPING
-    lin = linearise(m, parameters=pvd, outputs=())
+    lin = linearise(m, parameters=pvd, outputs=(), channel_map=tr.channel_map)
     w = scenario.omega
-    U = harmonic_input_phasor(lin.inputs, scenario.excitation)
+    U = harmonic_input_phasor(lin, scenario.excitation)
     Xp = np.linalg.solve(1j * w * np.eye(m.n_x) - lin.A, lin.B @ U)
     t = tr.times(scenario)
     X = (Xp[:, None] * np.exp(1j * w * t)[None, :]).real

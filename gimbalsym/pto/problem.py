@@ -23,9 +23,9 @@ from ..excitation import HarmonicExcitation
 from ..excitation.waves import RegularWaveForces
 from ..linear.ship_modes import SHIP_COORDINATES
 from ..numeric.model import NumericModel
+from ..roles import model_roles
 from ..validation import check_integer, collect
 from .design import OBJECTIVES, PTO_KINDS, DesignVariable, default_axes, design_variables
-from .design import pto_parameter as _param
 from .guess import initial_point
 from .limits import DEFAULT_LIMITS, Limits, constraint_groups
 from .multistart import START_FACTORS, best_power, best_stable
@@ -62,19 +62,21 @@ class PTOProblem:
     Parameters
     ----------
     model
-        Catalogue model with pivot inputs (``driven_pendulum``, ``gimbal_2dof``,
-        ``full_gimbal``, ...) or any object with the same interface.
+        A model with pivot inputs (catalogue ``driven_pendulum``, ``full_gimbal``, ... or
+        a user's, e.g. from :func:`gimbalsym.generate`): its roles
+        (:attr:`~gimbalsym.numeric.model.NumericModel.roles`) say which parameter is
+        the PTO damping / load resistance of which joint, whatever their names.
     parameters
         Fixed parameter overrides (e.g. viscous damping, Coulomb torques).
     pto
-        ``"linear"`` (damping ``c_pto_<q>`` per axis), ``"generator"`` (load resistance
-        ``R_load_<q>`` of the datasheet generator) or ``"reactive"`` (free torque
-        history: the complex-conjugate bound).
+        ``"linear"`` (the PTO damping of each axis, ``c_pto_<q>`` in the catalogue),
+        ``"generator"`` (the load resistance of the axis's generator, ``R_load_<q>``) or
+        ``"reactive"`` (free torque history: the complex-conjugate bound).
     objective
         ``"mechanical"`` (mean ``P_pto``) or ``"electrical"`` (mean ``P_load``,
         generator only).
     axes
-        PTO joints (default: every coordinate with a ``c_pto_<q>`` parameter).
+        PTO joints (default: every joint whose PTO role has the parameter ``pto`` designs).
     n_gen
         Generators per PTO joint (generator mode) [-].
     limits
@@ -95,6 +97,9 @@ class PTOProblem:
         parameters (e.g. ``{"I_p": m_p * l_p**2 + I_hub}``).
     ipopt_options
         Extra IPOPT options.
+    channel_map
+        Model input -> excitation channel for inputs not named as a pivot channel (e.g.
+        ``follow("x_cart", "X_p")``), on top of the channels the model's roles declare.
     """
 
     def __init__(
@@ -114,6 +119,7 @@ class PTOProblem:
         extra_design: Mapping[str, tuple[float, float]] | None = None,
         derived: Callable[[Mapping[str, Any]], Mapping[str, Any]] | None = None,
         ipopt_options: Mapping[str, Any] | None = None,
+        channel_map: Mapping[str, str] | None = None,
     ) -> None:
         has_width = "friction_width" in model.parameters
         width = friction_width if friction_width is not None else (
@@ -137,19 +143,26 @@ class PTOProblem:
         self.model = model
         self.pto, self.objective, self.limits = pto, objective, limits
         self.n_intervals, self.degree, self.n_scenarios = n_intervals, degree, n_scenarios
-        self.axes = default_axes(model) if axes is None else tuple(axes)
+        roles = model_roles(model)
+        role = "load_resistance" if pto == "generator" else "damping"
+        self.axes = (default_axes(model, role) or (roles.pto_axes if pto == "reactive"
+                                                   else ())) if axes is None else tuple(axes)
         if not self.axes or any(a not in model.coordinates for a in self.axes):
             raise InputError(f"axes = {self.axes} is not valid; choose a non-empty subset of "
-                             f"{model.coordinates}")
+                             f"{model.coordinates} with a PTO (PTO joints: {roles.pto_axes})")
         fixed = dict(parameters or {})
         if friction_width is not None and has_width:
             fixed["friction_width"] = friction_width
         for a in self.axes:
+            joint = roles.pto_joint(a)
+            damping = None if joint is None else joint.damping
             if pto == "generator":
-                fixed[f"n_gen_{a}"] = n_gen
-                fixed.setdefault(_param("damping", a), 0.0)
-            elif pto == "reactive" and _param("damping", a) in model.parameters:
-                fixed[_param("damping", a)] = 0.0
+                if joint is not None and joint.generators is not None:
+                    fixed[joint.generators] = n_gen
+                if damping is not None:
+                    fixed.setdefault(damping, 0.0)
+            elif pto == "reactive" and damping is not None:
+                fixed[damping] = 0.0
         self._fixed = MappingProxyType(fixed)
         #: Fixed parameter vector; a wave scenario's coefficients at its frequency
         #: replace the model's defaults in :meth:`fixed_for` (overrides win).
@@ -170,7 +183,8 @@ class PTOProblem:
             model, variables=self.variables, axes=self.axes,
             groups=constraint_groups(limits, self.joints, self.axes, gear_ratio=gear),
             reactive=pto == "reactive", objective=objective, n_intervals=n_intervals,
-            degree=degree, n_scenarios=n_scenarios, derived=derived, family=self.family)
+            degree=degree, n_scenarios=n_scenarios, derived=derived, family=self.family,
+            channel_map=channel_map)
         self._ipopt = dict(ipopt_options or {})
         self._solvers: dict[bool, Any] = {}
         #: ``"primal"``: warm starts reuse the neighbour's states and design only (cold

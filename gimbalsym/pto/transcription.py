@@ -94,14 +94,18 @@ class Transcription:
         Excitation family (a key of :data:`~gimbalsym.pto.scenario.FAMILIES`).
     derived
         Symbolic overrides of dependent parameters (co-design).
+    channel_map
+        Model input -> excitation channel (on top of the model's declared ones).
     """
 
     def __init__(self, model: Any, *, variables: tuple[DesignVariable, ...],
                  axes: tuple[str, ...], groups: tuple[ConstraintGroup, ...], reactive: bool,
                  objective: str, n_intervals: int, degree: int, n_scenarios: int,
                  derived: Callable[[Mapping[str, Any]], Mapping[str, Any]] | None,
-                 family: str = "harmonic") -> None:
+                 family: str = "harmonic",
+                 channel_map: Mapping[str, str] | None = None) -> None:
         self.model, self.variables, self.axes, self.groups = model, variables, axes, groups
+        self.channel_map = dict(channel_map or {})
         self.reactive = reactive
         self.n_intervals, self.degree, self.n_scenarios = n_intervals, degree, n_scenarios
         N, d, S = n_intervals, degree, n_scenarios
@@ -135,7 +139,7 @@ class Transcription:
         self.family = family
         scen = ca.SX.sym("scen", n_theta + 2, S)  # family vector theta, omega, weight
         # Which excitation channel drives which model input (an undriven one is an error).
-        imap = InputMap(model.inputs, channels)
+        imap = InputMap.for_model(model, channels, self.channel_map)
         imap.require_driven(f"model {model.name!r}")
         select = ca.DM(imap.selection())
         pvec = self._pvec_fn(dvar, pfix)

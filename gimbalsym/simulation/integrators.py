@@ -27,6 +27,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -394,10 +395,11 @@ def simulate_batch(
 
 
 def simulate(
-    system: System,
+    system: System | Any,
     excitation: Excitation,
     *,
     duration: float,
+    channel_map: Mapping[str, str] | None = None,
     parameters: np.ndarray | Mapping[str, float] | None = None,
     x0: Sequence[float] | None = None,
     method: str = "rk4",
@@ -417,11 +419,16 @@ def simulate(
     Parameters
     ----------
     system
-        The model (see :class:`~.system.System`).
+        The model (see :class:`~.system.System`), or a numeric model: then it is
+        simulated as ``System(model, channels=excitation.channels,
+        channel_map=channel_map)``.
     excitation
-        Pivot motion.
+        Pivot motion (or any excitation: e.g. a
+        :class:`~gimbalsym.excitation.HarmonicForce` on a model's input force).
     duration
         Simulated time [s].
+    channel_map
+        Model input -> excitation channel (numeric model only; a ``System`` has its own).
     parameters
         Parameter vector or ``{name: value}`` overrides of the model defaults.
     x0
@@ -461,6 +468,12 @@ def simulate(
         says why - when the energy audit does not close, the run reaches a singular
         state or (RK4) its estimated error is above the tolerance.
     """
+    if not isinstance(system, System):
+        system = System(system, channels=tuple(excitation.channels),
+                        channel_map=dict(channel_map or {}))
+    elif channel_map:
+        raise InputError("channel_map belongs to the System (System(model, channel_map=...)) "
+                         "when simulate() is given one")
     p = system.parameter_vector(parameters)
     duration = _positive("duration", duration, "s")
     dt = check_step(dt, excitation)

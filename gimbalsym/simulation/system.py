@@ -78,7 +78,8 @@ class System:
     channel_map
         Model input name -> excitation channel for inputs whose name is not a channel
         (e.g. ``gimbalsym.excitation.follow("X", "X_p")`` for a user model whose pivot
-        input is ``X``).  Default: each input is driven by the channel of its name.
+        input is ``X``).  Default: the channels the model's roles declare for its base
+        motions, else each input is driven by the channel of its name.
     channels
         The channel set of the excitations this system will be driven by (default the
         nine pivot channels; wave-force or ship-motion families bring their own).
@@ -111,7 +112,7 @@ class System:
                              f"{m.coordinates}")
         object.__setattr__(self, "locked", locked)
         check_choice("undriven", self.undriven, ("raise", "warn"))
-        imap = InputMap(m.inputs, tuple(self.channels), dict(self.channel_map))
+        imap = InputMap.for_model(m, tuple(self.channels), dict(self.channel_map))
         object.__setattr__(self, "channels", imap.channels)
         object.__setattr__(self, "channel_map", imap.channel_map)
         object.__setattr__(self, "input_map", imap)

@@ -18,7 +18,7 @@ from ..roles import ModelRoles
 from ..specs import ParameterSpec, SignalSpec
 from .eom import EquationsOfMotion
 from .forces import INPUT, PTO, ForceElement
-from .roles import roles_from_forces
+from .roles import elements_for_roles, roles_from_forces
 from .simplify import simplify_expression
 
 
@@ -211,6 +211,8 @@ def build_model(
     missing_u = [u.name for u in eom.inputs if u.name not in inputs]
     if missing_u:
         raise ValueError(f"model {name!r}: no input spec for {missing_u}")
+    if roles is not None:  # declared roles of raw forces get their power outputs too
+        forces = (*forces, *elements_for_roles(eom, roles, forces))
     derived = roles_from_forces(eom, forces)
     return ModelDefinition(
         name=name,

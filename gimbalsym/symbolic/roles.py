@@ -42,9 +42,10 @@ def _parameter(expr: sp.Expr | None) -> str | None:
 
 
 def _names(expr: sp.Expr | None) -> tuple[str, ...]:
-    if expr is None:
-        return ()
-    return tuple(sorted(s.name for s in sp.sympify(expr).free_symbols))
+    """``(name,)`` when ``expr`` is one parameter (the element's own coefficient), else
+    ``()`` (an expression of parameters that also mean other things, e.g. ``mu m g``)."""
+    name = _parameter(expr)
+    return () if name is None else (name,)
 
 
 def base_chains(eom: EquationsOfMotion, exclude: Sequence[str] = ()) -> tuple[BaseInput, ...]:
@@ -110,3 +111,51 @@ def roles_from_forces(eom: EquationsOfMotion, forces: Sequence[ForceElement]) ->
         input_forces=tuple(input_forces),
         friction=tuple(friction),
     )
+
+
+def _function_of_time(eom: EquationsOfMotion, coordinate: str) -> sp.Expr:
+    """The coordinate ``q(t)`` whose plain symbol is ``coordinate``."""
+    for k, v in eom.plain_map:
+        if v.name == coordinate and isinstance(k, sp.core.function.AppliedUndef):
+            return k
+    raise ValueError(f"coordinate {coordinate!r} is not a coordinate of the equations")
+
+
+def elements_for_roles(eom: EquationsOfMotion, roles: ModelRoles,
+                       forces: Sequence[ForceElement]) -> tuple[ForceElement, ...]:
+    """Force elements standing for declared roles that no element in ``forces`` covers
+    (a PTO damping or an input force written as a raw generalised force), so the model
+    gets their power outputs; each is checked against the equations' generalised force.
+
+    Raises
+    ------
+    ValueError
+        A declared PTO damping ``b`` on ``q`` is not a term ``-b q_dot`` of ``Q_q``, or a
+        declared input force ``u`` on ``q`` is not a term ``+u`` of ``Q_q`` (one line).
+    """
+    have = roles_from_forces(eom, forces)
+    coords = [q.name for q in eom.coordinates]
+    syms = {s.name: s for s in (*eom.parameters, *eom.inputs)}
+    out: list[ForceElement] = []
+    for j in roles.pto:
+        if j.damping is None or have.parameter("damping", j.coordinate) is not None \
+                or j.coordinate not in coords or j.damping not in syms:
+            continue
+        i = coords.index(j.coordinate)
+        slope = sp.simplify(sp.diff(eom.generalised_forces[i], syms[j.damping])
+                            + eom.speeds[i])
+        if slope != 0:
+            raise ValueError(f"roles: PTO damping {j.damping!r} on {j.coordinate!r} is not a "
+                             f"linear damping -{j.damping}*{eom.speeds[i]} in the generalised "
+                             f"force Q_{j.coordinate} = {eom.generalised_forces[i]}")
+        out.append(LinearPTO(_function_of_time(eom, j.coordinate), syms[j.damping]))
+    for f in roles.input_forces:
+        if f in have.input_forces or f.coordinate not in coords or f.input not in syms:
+            continue
+        i = coords.index(f.coordinate)
+        if sp.simplify(sp.diff(eom.generalised_forces[i], syms[f.input]) - 1) != 0:
+            raise ValueError(f"roles: input force {f.input!r} on {f.coordinate!r} is not a "
+                             f"term +{f.input} of the generalised force Q_{f.coordinate} = "
+                             f"{eom.generalised_forces[i]}")
+        out.append(InputForce(_function_of_time(eom, f.coordinate), syms[f.input]))
+    return tuple(out)
