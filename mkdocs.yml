@@ -69,6 +69,7 @@ nav:
       - Ship power: ship_power.md
       - Hydrodynamics (BEM): hydro.md
       - Simulation: simulation.md
+      - Your own model: user_models.md
       - 2-DOF vs full gimbal: comparison.md
       - PTO design: pto_design.md
       - Ship-coupled pendulums: ship_coupled.md

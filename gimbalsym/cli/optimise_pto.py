@@ -137,7 +137,7 @@ def _check(args: argparse.Namespace) -> tuple[Any, dict[str, float], Path | None
     from .simulate import WAVE_INPUTS
 
     waves = any(u in WAVE_INPUTS for u in model.inputs)
-    if waves and not any(k.startswith("c_pto_") for k in model.parameters):
+    if waves and not model.roles.pto_axes:
         raise InputError(f"model {args.model!r} is driven by the wave forces F3-F5 and has "
                          "no PTO axis; choose a pivot-driven model (gimbal_2dof, "
                          "full_gimbal, driven_pendulum) or a ship-coupled pendulum "

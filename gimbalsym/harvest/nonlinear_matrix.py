@@ -58,7 +58,7 @@ from .timedomain import (
     harvest_memory,
     sea_of_cell,
 )
-from .transfer import DEFAULT_PTO, SHIP_MODELS, power_transfer
+from .transfer import SHIP_MODELS, default_pto, power_transfer
 
 __all__ = ["MIN_PARTS", "PART_FORMAT", "cells_per_part", "compare_irregular",
            "memory_checksum", "memory_fit_error", "memory_trust", "realised_cell_power",
@@ -167,7 +167,7 @@ def time_domain_cells(model_name: str, hydrodynamics: Any, *,
             hydro_checksum(mem.hydrodynamics) != hydro_checksum(hydrodynamics):
         raise InputError("memory was realised from other hydrodynamic data than "
                          "hydrodynamics; give the memory of the same data")
-    pv = dict(DEFAULT_PTO) | {k: float(v) for k, v in (parameters or {}).items()}
+    pv = default_pto(load_model(model)) | {k: float(v) for k, v in (parameters or {}).items()}
     cummins_parameters(cummins_model(load_model(model), mem), pv, settings.coulomb)  # check
     g = cells_per_part(len(cells), len(settings.seeds))
     tasks = [Task(f"cells{k:05d}-{min(k + g, len(cells)) - 1:05d}", cells_block,
@@ -329,7 +329,7 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
     settings
         Seeds, averaging window, transient, step (:class:`~.timedomain.TimeDomainSettings`).
     parameters
-        Harvester overrides on top of :data:`DEFAULT_PTO`.
+        Harvester overrides on top of :func:`~.transfer.default_pto`.
     memory
         The ship's :class:`~gimbalsym.hydro.memory.RadiationMemory` (default
         :func:`~.timedomain.harvest_memory` of ``hydrodynamics``).

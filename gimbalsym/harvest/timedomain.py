@@ -31,8 +31,9 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
+from ..roles import model_roles
 from ..validation import check_integer, collect
-from .transfer import DEFAULT_PTO, PowerTransfer
+from .transfer import PowerTransfer, default_pto
 
 __all__ = ["TimeDomainSettings", "cells_block", "check_whole_steps", "cummins_parameters",
            "cummins_transfer", "harvest_memory", "sea_of_cell"]
@@ -119,15 +120,17 @@ def harvest_memory(hydrodynamics: Any) -> Any:
 
 def cummins_parameters(model: Any, parameters: Mapping[str, float], coulomb: bool
                        ) -> dict[str, float]:
-    """:data:`DEFAULT_PTO` + ``parameters`` for a Cummins model (``tau_c_*`` = 0 unless
-    ``coulomb``); names the memory fixes (``a_ij``, radiation ``b_ij``) are refused."""
-    pv = dict(DEFAULT_PTO) | {k: float(v) for k, v in parameters.items()}
+    """:func:`~.transfer.default_pto` + ``parameters`` for a Cummins model (its Coulomb
+    torques, ``tau_c_*``, = 0 unless ``coulomb``); names the memory fixes (``a_ij``,
+    radiation ``b_ij``) are refused."""
+    pv = default_pto(model) | {k: float(v) for k, v in parameters.items()}
     bad = sorted(k for k in pv if k not in model.parameters)
     if bad:
         raise InputError(f"parameter {bad[0]} is not a parameter of {model.name} (the "
                          "radiation memory fixes the added mass and radiation damping)")
     if not coulomb:
-        pv |= {k: 0.0 for k in model.parameters if k.startswith("tau_c_")}
+        pv |= {n: 0.0 for f in model_roles(model).friction if f.kind == "coulomb"
+               for n in f.parameters}
     return pv
 
 

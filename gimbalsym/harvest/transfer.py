@@ -38,8 +38,20 @@ SHIP_MODELS: tuple[str, ...] = ("ship_gimbal_2dof", "ship_full_gimbal")
 #: PTO setting used unless overridden: a linear damper per axis [N*m*s/rad], the
 #: back-EMF damping of the Chapter 5 "connected" generator (one unit shorted through
 #: R_t, ``(k_e N)^2 / (eta R_t)`` = 0.67 N*m*s/rad); the ship models' own default is 0.
-DEFAULT_PTO: Mapping[str, float] = MappingProxyType({"c_pto_theta_p": 0.67,
-                                                     "c_pto_phi_p": 0.67})
+DEFAULT_PTO_DAMPING = 0.67
+
+
+def default_pto(model: Any) -> dict[str, float]:
+    """:data:`DEFAULT_PTO_DAMPING` on every PTO damping of ``model`` (from its roles)."""
+    from ..roles import model_roles
+
+    return {j.damping: DEFAULT_PTO_DAMPING for j in model_roles(model).pto
+            if j.damping is not None}
+
+
+#: :func:`default_pto` of the ship models (both have PTOs on ``theta_p`` and ``phi_p``).
+DEFAULT_PTO: Mapping[str, float] = MappingProxyType({"c_pto_theta_p": DEFAULT_PTO_DAMPING,
+                                                     "c_pto_phi_p": DEFAULT_PTO_DAMPING})
 
 
 def default_hydrodynamics(*, omega_min: float = 0.5, omega_max: float = 25.0,
@@ -183,7 +195,7 @@ def power_transfer(model_name: str, hydrodynamics: Any, *, omega: Sequence[float
     heading_deg
         Headings [deg].
     parameters
-        Overrides of the harvester's parameters on top of :data:`DEFAULT_PTO` (the
+        Overrides of the harvester's parameters on top of :func:`default_pto` (the
         ship's come from the data).
     output
         Power output to average.
@@ -193,7 +205,9 @@ def power_transfer(model_name: str, hydrodynamics: Any, *, omega: Sequence[float
     if w.ndim != 1 or w.size < 2 or np.any(np.diff(w) <= 0):
         raise InputError("omega must be an increasing grid of at least 2 frequencies [rad/s]")
     h = check_array("wave_heading_deg", np.atleast_1d(heading_deg), "deg")
-    pv = dict(DEFAULT_PTO) | dict(parameters or {})
+    from ..numeric.loader import load_model
+
+    pv = default_pto(load_model(model_name)) | dict(parameters or {})
     ds = transfer_block(model_name, hydrodynamics, w, h.ravel(), pv, output)
     return from_dataset(ds, model_name, output)
 

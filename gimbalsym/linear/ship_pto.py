@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
@@ -37,6 +37,7 @@ import numpy as np
 
 from ..errors import ConvergenceError, InputError, PeriodicOrbitError
 from ..numeric.model import NumericModel
+from ..roles import model_roles
 from ..validation import check_array, check_integer, check_number
 from .ship_modes import _check_hydro, _check_ship_model
 from .ship_response import SecondOrderShip, ship_second_order
@@ -51,7 +52,12 @@ _UNEXCITED = 1e-9
 
 def _zero_pto(model: NumericModel, parameters: Mapping[str, float] | None) -> dict[str, float]:
     over = dict(parameters or {})
-    return over | {k: 0.0 for k in model.parameters if k.startswith("c_pto_")}
+    return over | {p: 0.0 for p in _pto_names(model).values()}
+
+
+def _pto_names(model: NumericModel) -> dict[str, str]:
+    """Joint -> its PTO damping parameter, from the model's roles."""
+    return {j.coordinate: j.damping for j in model_roles(model).pto if j.damping is not None}
 
 
 @dataclass(frozen=True)
@@ -98,6 +104,8 @@ class ShipPTOOptimum:
     direct_damping: Mapping[str, float | None]
     iterations: int
     second_order: SecondOrderShip
+    #: Joint -> the model's PTO damping parameter (from its roles).
+    pto_parameters: Mapping[str, str] = field(default_factory=dict)
 
     @property
     def total_power(self) -> float:
@@ -106,7 +114,8 @@ class ShipPTOOptimum:
 
     def parameters(self) -> dict[str, float]:
         """``c_pto_*`` overrides of the optimum (unexcited axes: 0)."""
-        return {f"c_pto_{j}": (0.0 if c is None else float(c)) for j, c in self.damping.items()}
+        return {self.pto_parameters[j]: (0.0 if c is None else float(c))
+                for j, c in self.damping.items()}
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-able summary (units in the keys)."""
@@ -229,7 +238,8 @@ def optimal_pto_damping(
         fixed_base_damping=MappingProxyType({j: _fixed_base(so, j) for j in joints}),
         fixed_base_power=MappingProxyType(_fixed_base_power(so, F, za)),
         direct_damping=MappingProxyType({j: direct.get(j) for j in joints}),
-        iterations=it, second_order=so)
+        iterations=it, second_order=so,
+        pto_parameters=MappingProxyType({j: _pto_names(model)[j] for j in joints}))
 
 
 def _fixed_base_power(so: SecondOrderShip, F: np.ndarray, za: float) -> dict[str, float]:
@@ -360,7 +370,7 @@ def nonlinear_power_curve(
     x = None
     k = model.coordinates.index(axis)
     for n, f in enumerate(fac):
-        pars = base | {f"c_pto_{axis}": c_opt * f}
+        pars = base | {optimum.pto_parameters[axis]: c_opt * f}
         try:
             orb = periodic_orbit(model, pars, excitation=exc, x_guess=x,
                                  transient_periods=tp if n == 0 else 5)
@@ -374,7 +384,7 @@ def nonlinear_power_curve(
         pw.append(orb.mean_outputs[f"P_pto_{axis}"])
         amp.append(orb.amplitudes(model.n_q)[k])
         stab.append(orb.stable)
-        c = {j: float(pars[f"c_pto_{j}"]) for j in so.joints}
+        c = {j: float(pars[optimum.pto_parameters[j]]) for j in so.joints}
         lp.append(so.pto_power(so.response(F, c), c)[axis])
     pw_a = np.array(pw)
     i = int(np.argmax(pw_a))

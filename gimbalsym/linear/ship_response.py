@@ -28,6 +28,7 @@ import numpy as np
 from ..errors import InputError
 from ..excitation import InputMap
 from ..numeric.model import NumericModel
+from ..roles import model_roles
 from ..validation import check_array, check_number
 from .ship_modes import (
     PENDULUM_COORDINATES,
@@ -152,7 +153,8 @@ def ship_second_order(
     imap.require_driven(f"model {model.name!r}")
     S = imap.selection()  # inputs x channels
     pd = model.parameter_dict(lin.parameters)
-    pto = {j: float(pd.get(f"c_pto_{j}", 0.0)) for j in PENDULUM_COORDINATES
+    names = {j.coordinate: j.damping for j in model_roles(model).pto if j.damping is not None}
+    pto = {j: float(pd[names[j]]) if j in names else 0.0 for j in PENDULUM_COORDINATES
            if j in lin.coordinates}
     return SecondOrderShip(
         model_name=model.name, configuration=configuration, frequency_hz=f,

@@ -25,6 +25,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..numeric.model import NumericModel
+from ..roles import model_roles
 from ..validation import check_array
 from .ship_modes import _check_hydro, _check_ship_model
 from .ship_pto import optimal_pto_damping
@@ -102,7 +103,8 @@ def roll_damping(
         Wave frequencies [Hz] and headings [deg] (inside the data).
     pto
         ``"optimum"``: the linear optimum of each frequency (heading-independent); or a
-        mapping ``{"c_pto_theta_p": ..., "c_pto_phi_p": ...}`` [N m s/rad] for all.
+        mapping of the PTO damping parameters (``{"c_pto_theta_p": ..., "c_pto_phi_p":
+        ...}`` [N m s/rad] in the catalogue) for all.
     parameters
         Other overrides (every configuration).
     """
@@ -115,9 +117,10 @@ def roll_damping(
     kw = {"hydrodynamics": hydrodynamics, "heading_deg": h}
     rao = hydrodynamics.rao(omega=2 * np.pi * f, heading_deg=h)[..., 1]
     locked = wave_response(model, frequency_hz=f, configuration="locked", parameters=over, **kw)
+    names = {j.coordinate: j.damping for j in model_roles(model).pto if j.damping is not None}
     free = wave_response(model, frequency_hz=f, parameters=over
-                         | {k: 0.0 for k in model.parameters if k.startswith("c_pto_")}, **kw)
-    joints = [j for j in ("theta_p", "phi_p") if f"c_pto_{j}" in model.parameters]
+                         | dict.fromkeys(names.values(), 0.0), **kw)
+    joints = list(names)
     if not joints:
         raise InputError(f"model {model.name!r} has no PTO joints; valid models: "
                          "ship_gimbal_2dof, ship_full_gimbal")
@@ -135,12 +138,12 @@ def roll_damping(
             best = max(opts, key=lambda o: sum(c is not None for c in o.damping.values()))
             c = best.parameters()
         else:
-            c = {f"c_pto_{j}": float(pto.get(f"c_pto_{j}", 0.0)) for j in joints}
+            c = {names[j]: float(pto.get(names[j], 0.0)) for j in joints}
         r = wave_response(model, frequency_hz=[fi], parameters=over | c, **kw)
         roll_pto[i] = r.rao("phi_s")[0]
         power[i] = sum(v[0] for v in r.pto_power.values())
         for j in joints:
-            cs[j][i] = c[f"c_pto_{j}"]
+            cs[j][i] = c[names[j]]
     roll = {"bare": rao, "locked": locked.rao("phi_s"), "free": free.rao("phi_s"),
             "pto": roll_pto}
     return RollDamping(

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..roles import model_roles
 from .model import NumericModel
 
 
@@ -79,9 +80,11 @@ def natural_frequencies(
     Coulomb friction's sign function does not enter.
     """
     pv = dict(parameters or {})
-    for name in model.parameters:
-        if name.startswith(("c_visc_", "c_pto_", "tau_c_", "n_gen_")):
-            pv.setdefault(name, 0.0)
+    roles = model_roles(model)
+    off = [n for f in roles.friction for n in f.parameters]
+    off += [n for j in roles.pto for n in (j.damping, j.generators) if n is not None]
+    for name in off:
+        pv.setdefault(name, 0.0)
     p = model.parameter_vector(pv)
     n = model.n_q
     x0 = np.zeros(model.n_x)

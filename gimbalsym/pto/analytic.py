@@ -44,6 +44,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..prototype import MAXON_DCX22L, GeneratorDatasheet
+from ..roles import model_roles
 from ..validation import check_number
 
 
@@ -170,7 +171,8 @@ class OneDOFPendulum:
                    heading_deg: float = 0.0) -> OneDOFPendulum:
         """Extract ``I, k, c_int, F_a`` of one joint from a catalogue model's linearisation.
 
-        The other joints are held at rest; PTO damping (``c_pto_*``) is excluded from
+        The other joints are held at rest; PTO damping (the roles' PTO dampings,
+        ``c_pto_*`` in the catalogue) is excluded from
         ``c_int`` (it is the design variable), viscous damping and generator damping at
         the given ``n_gen``/``R_load`` are included, Coulomb friction is dropped.
 
@@ -192,7 +194,7 @@ class OneDOFPendulum:
 
         coord = model.coordinates[0] if coordinate is None else coordinate
         pv = dict(parameters or {})
-        pv |= {k: 0.0 for k in model.parameters if k.startswith("c_pto_")}
+        pv |= {j.damping: 0.0 for j in model_roles(model).pto if j.damping is not None}
         hold = [c for c in model.coordinates if c != coord]
         lin = linearise(model, parameters=pv, hold=hold, outputs=())
         # Inertia from the mass matrix at rest (includes reflected generator inertia).
@@ -204,7 +206,7 @@ class OneDOFPendulum:
         cint = float(lin.damping[0, 0]) * inertia
         # Torque per unit acceleration: B times the input phasor of unit acceleration.
         w = 1.0
-        U = harmonic_input_phasor(lin.inputs, HarmonicExcitation(
+        U = harmonic_input_phasor(lin, HarmonicExcitation(
             amplitude=1.0 / w**2, frequency_hz=w / (2 * math.pi), heading_deg=heading_deg))
         # Acceleration phasor is +i (a = -X_o W^2 sin -> Re(i e^{iWt}) for X_o W^2 = 1).
         # Displacement/velocity inputs do not enter a pendulum's dynamics at rest.
@@ -274,6 +276,7 @@ def linear_one_dof_model(pendulum: OneDOFPendulum, *, name: str = "linear_1dof")
         Model name.
     """
     from ..numeric.model import ModelMetadata, NumericModel
+    from ..roles import BaseInput, FrictionElement, ModelRoles, PTOJoint
     from ..specs import ParameterSpec, SignalSpec
 
     def spec(n, unit, desc, default, lower, inclusive=True):
@@ -299,6 +302,9 @@ def linear_one_dof_model(pendulum: OneDOFPendulum, *, name: str = "linear_1dof")
             ("tau_pto_theta_p", "N*m"), ("P_pto_theta_p", "W"), ("P_friction_theta_p", "W"),
             ("P_pto", "W"), ("P_friction", "W"))),
         constraints=(), singularities=(), single_lagrangian=True,
+        roles=ModelRoles(pto=(PTOJoint("theta_p", damping="c_pto_theta_p"),),
+                         base=(BaseInput("X_p"),),
+                         friction=(FrictionElement("theta_p", "viscous", ("c_int_theta_p",)),)),
     )
 
     def build(q, qd, qdd, u, p):

@@ -5,7 +5,8 @@ The natural frequency of a pendulum is set by its length (eq. D.11,
 on board the swing must fit inside the ship: the thesis bounds the pendulum length by
 half the ship beam, ``l <= B / 2`` (Figure 7.6).  :func:`codesign` chooses the length
 ``l_p``, mass ``m_p`` (bounded) and PTO damping of the ``driven_pendulum`` model (or
-any one-joint model with ``l_p``, ``m_p``, ``I_p``) maximising the mean harvested power
+any model with a PTO joint whose length, mass and inertia parameters are named by a
+:class:`PendulumParameters`) maximising the mean harvested power
 averaged over several operating points spanning a target frequency band, with the
 inertia tied to the design by ``I_p = m_p l_p^2 + I_hub`` (``I_hub``: the prototype's
 inertia about its own CG, kept fixed).
@@ -25,8 +26,10 @@ import numpy as np
 
 from ..constants import G
 from ..errors import InputError
+from ..linear.linearise import linearise
 from ..numeric.model import NumericModel
 from ..validation import check_number, collect
+from .design import default_axes, pto_parameter
 from .limits import DEFAULT_LIMITS, Limits
 from .problem import PTOProblem
 from .result import PTOOptimum
@@ -62,6 +65,25 @@ def length_to_beam_limit(frequency_hz: float | np.ndarray, *, waterline_fraction
     f = np.asarray(frequency_hz, dtype=float)
     wavelength = g / (2 * np.pi * f**2)
     return waterline_fraction * wavelength / (2 * required_length(f, g=g))
+
+
+@dataclass(frozen=True, kw_only=True)
+class PendulumParameters:
+    """Which model parameters are the pendulum's length, mass and pivot inertia.
+
+    Attributes
+    ----------
+    length, mass, inertia
+        Parameter names of the length [m], mass [kg] and inertia about the pivot
+        [kg m^2] (the catalogue's ``l_p``, ``m_p``, ``I_p`` by default).
+    joint
+        The PTO joint (default: the model's only joint with a PTO damping role).
+    """
+
+    length: str = "l_p"
+    mass: str = "m_p"
+    inertia: str = "I_p"
+    joint: str | None = None
 
 
 @dataclass(frozen=True)
@@ -121,14 +143,15 @@ def codesign(
     limits: Limits = DEFAULT_LIMITS,
     n_intervals: int = 30,
     initial: Mapping[str, float] | None = None,
+    design: PendulumParameters = PendulumParameters(),
 ) -> CoDesign:
     """Length, mass and PTO damping maximising the band-averaged mean power.
 
     Parameters
     ----------
     model
-        One-joint model with parameters ``l_p``, ``m_p``, ``I_p``, ``c_pto_theta_p``
-        (``driven_pendulum``).
+        A model with a PTO joint (a PTO damping role) and the length, mass and inertia
+        parameters named by ``design`` (``driven_pendulum``: ``l_p``, ``m_p``, ``I_p``).
     band_hz
         Frequencies [Hz] of the target band, equally weighted.
     amplitude
@@ -146,13 +169,23 @@ def codesign(
     n_intervals
         Collocation intervals per period.
     initial
-        Initial design (``l_p``, ``m_p``, ``c_pto_theta_p``).
+        Initial design (length, mass and PTO damping parameter -> value).
+    design
+        The parameters that are the pendulum's length, mass and inertia, and its PTO joint.
     """
-    need = ("l_p", "m_p", "I_p", "c_pto_theta_p")
+    axes = default_axes(model) if design.joint is None else (design.joint,)
+    if len(axes) != 1:
+        raise InputError(f"codesign designs one PTO joint; model {model.name!r} has PTO "
+                         f"dampings on {axes}: choose one with design=PendulumParameters("
+                         f"joint=...)")
+    joint = axes[0]
+    damping = pto_parameter(model, "damping", joint)
+    L, m, inertia = design.length, design.mass, design.inertia
+    need = (L, m, inertia)
     miss = [n for n in need if n not in model.parameters]
     if miss:
-        raise InputError(f"codesign needs a model with parameters {need}; {model.name!r} "
-                         f"lacks {miss}")
+        raise InputError(f"codesign needs the length, mass and inertia parameters {need}; "
+                         f"{model.name!r} lacks {miss} (name them with design=...)")
     with collect() as v:
         beam = v.number("beam", beam, "m", lower=0.0, lower_inclusive=False)
         m_lo, m_hi = (v.number(f"mass_bounds[{i}]", b, "kg", lower=0.0, lower_inclusive=False)
@@ -168,27 +201,31 @@ def codesign(
             v.fail("band_hz must name at least one frequency [Hz]")
     lmax = beam / 2
     d = model.parameter_dict(model.parameter_vector(dict(parameters or {})))
-    i_hub = d["I_p"] - d["m_p"] * d["l_p"] ** 2
+    i_hub = d[inertia] - d[m] * d[L] ** 2
     if i_hub < 0:
-        raise InputError(f"I_p < m_p l_p^2 in the base parameters (I_hub = {i_hub:.3g})")
+        raise InputError(f"{inertia} < {m} {L}^2 in the base parameters (I_hub = {i_hub:.3g})")
 
     def derived(pd):
-        return {"I_p": pd["m_p"] * pd["l_p"] ** 2 + i_hub}
+        return {inertia: pd[m] * pd[L] ** 2 + i_hub}
 
     prob = PTOProblem(model, parameters=parameters, pto="linear", limits=limits,
-                      n_intervals=n_intervals, n_scenarios=len(band),
-                      extra_design={"l_p": (min_length, lmax), "m_p": (m_lo, m_hi)},
+                      n_intervals=n_intervals, n_scenarios=len(band), axes=(joint,),
+                      extra_design={L: (min_length, lmax), m: (m_lo, m_hi)},
                       derived=derived)
     fc = float(np.mean(band))
-    init = {"l_p": float(np.clip(required_length(fc), min_length, lmax)),
-            "m_p": 0.5 * (m_lo + m_hi), "c_pto_theta_p": 0.1} | dict(initial or {})
+    init = {L: float(np.clip(required_length(fc), min_length, lmax)),
+            m: 0.5 * (m_lo + m_hi), damping: 0.1} | dict(initial or {})
     res = prob.solve([Scenario(frequency_hz=f, amplitude=amplitude) for f in band],
                      initial=init)
-    pd = model.parameter_dict(np.array(res.parameters))
-    wn = math.sqrt(pd["m_p"] * pd["g"] * pd["l_p"] / (pd["I_p"] + pd["J_gen"] * pd["N_gear"] ** 2
-                                                          * pd["n_gen_theta_p"]))
+    pvec = np.array(res.parameters)
+    pd = model.parameter_dict(pvec)
+    # small-angle natural frequency of the joint (others held): sqrt(K / M), with every
+    # inertia the joint carries (e.g. a generator rotor through its gearhead)
+    lin = linearise(model, parameters=pvec,
+                    hold=tuple(c for c in model.coordinates if c != joint), outputs=())
+    wn = math.sqrt(float(lin.stiffness[0, 0]))
     return CoDesign(
-        length=pd["l_p"], mass=pd["m_p"], inertia=pd["I_p"], damping=pd["c_pto_theta_p"],
+        length=pd[L], mass=pd[m], inertia=pd[inertia], damping=pd[damping],
         natural_frequency_hz=wn / (2 * math.pi), power=res.power,
         band_powers=tuple(mp["objective"] for mp in res.mean_powers), band_hz=band,
         max_length=lmax, optimum=res,

@@ -24,6 +24,7 @@ from ..excitation import InputMap, IrregularExcitation
 from ..linear.frequency_response import SpectralResponse, acceleration_spectrum, spectral_response
 from ..linear.linearise import linearise
 from ..numeric.model import NumericModel
+from ..roles import model_roles
 from ..validation import check_number, collect
 from .design import default_axes
 
@@ -79,7 +80,7 @@ def optimise_spectral_damping(
     parameters
         Fixed parameter overrides.
     axes
-        PTO axes (default: every coordinate with ``c_pto_<q>``).
+        PTO axes (default: every joint whose PTO role has a damping parameter).
     omega
         Quadrature grid [rad/s].
     max_damping
@@ -91,17 +92,19 @@ def optimise_spectral_damping(
 
     check_number("max_damping", max_damping, "N m s/rad", lower=0.0, lower_inclusive=False)
     ax = default_axes(model) if axes is None else tuple(axes)
-    bad = [a for a in ax if f"c_pto_{a}" not in model.parameters]
+    roles = model_roles(model)
+    bad = [a for a in ax if roles.parameter("damping", a) is None]
     if bad or not ax:
         raise InputError(f"axes = {ax} is not valid; choose joints with a PTO damping "
                          f"parameter: {default_axes(model)}")
+    names = [roles.parameter("damping", a) for a in ax]
     base = dict(parameters or {})
     w = np.linspace(0.05, 30.0, 3000) if omega is None else np.asarray(omega, dtype=float)
     sa = acceleration_spectrum(spectrum, w, rao=rao)
     tab = lambda _w: sa  # noqa: E731 - evaluated once on the grid
 
     def response(c):
-        pv = base | {f"c_pto_{a}": float(v) for a, v in zip(ax, c)}
+        pv = base | {n: float(v) for n, v in zip(names, c)}
         lin = linearise(model, parameters=pv, outputs=("P_pto",))
         return spectral_response(lin, tab, heading_deg=heading_deg, omega=w)
 
@@ -242,7 +245,7 @@ def simulate_irregular(
         T = exc.period_s if duration is None else v.number(
             "duration", duration, "s", lower=0.0, lower_inclusive=False)
         transient = v.number("transient", transient, "s", lower=0.0)
-    imap = InputMap(model.inputs, exc.channels)
+    imap = InputMap.for_model(model, exc.channels)
     imap.require_driven(f"model {model.name!r}")
     x, t = ca.SX.sym("x", model.n_x), ca.SX.sym("t")
     u = ca.mtimes(ca.DM(imap.selection()), exc.expression(t, exc.theta))
