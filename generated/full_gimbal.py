@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: f14aafcb9a1733d100b8a1a3a51e465ed0c5834af0b350ec7de9fc64e61fde10
+# source-sha256: 4212f80c00ee3fb2bf668bf72c278360645fe5768fab02b8d64a9303202ee4db
 # content-sha256: d56149814ef65121ff41e9dd1e5b37081e968a743db17a6cfe3e8fb81d9e3f08
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 

@@ -261,3 +261,64 @@ def test_harmonic_force_is_validated_and_recorded():
         HarmonicForce(inputs="F", amplitude=-1.0, frequency_hz=1.0)
     with pytest.raises(InputError, match="inputs = \\(\\)"):
         HarmonicForce(inputs=(), amplitude=1.0, frequency_hz=1.0)
+
+
+def test_pto_problem_names_missing_pto_outputs_in_one_line(cart):
+    """The old ``ValueError: 'tau_pto_q1' is not in list`` is a one-line InputError."""
+    meta = cart.metadata
+    bare = NumericModel(ModelMetadata(**{**vars(meta), "outputs": ()}),
+                        lambda q, qd, qdd, u, p: {**cart._build(q, qd, qdd, u, p),
+                                                  "outputs": []})
+    with pytest.raises(InputError, match="has no output tau_pto_q1, P_pto: build it") as e:
+        PTOProblem(bare)
+    assert "\n" not in str(e.value)
+
+
+def test_codesign_of_a_user_pendulum_equals_the_catalogue_one():
+    """A compound pendulum on a moving pivot with free names (``L_arm``, ``M_bob``,
+    ``J_piv``, PTO ``b``) co-designs as ``driven_pendulum`` with the same values and
+    its friction off: same length, mass, damping and power."""
+    from gimbalsym.pto.codesign import PendulumParameters, codesign
+
+    dp = gimbalsym.load_model("driven_pendulum")
+    d = dp.parameters
+    phi, xb = sp.Function("phi")(t), sp.Function("x_b")(t)
+    M, La, J, g, b = sp.symbols("M_bob L_arm J_piv g b", positive=True)
+    L = (sp.Rational(1, 2) * J * phi.diff(t) ** 2 + M * La * sp.cos(phi) * phi.diff(t)
+         * xb.diff(t) + sp.Rational(1, 2) * M * xb.diff(t) ** 2 + M * g * La * sp.cos(phi))
+    eom = gimbalsym.derive(L, [phi], inputs=[xb], forces=[LinearPTO(phi, b)])
+    user = gimbalsym.generate(
+        eom, name="user_pendulum", roles=ModelRoles(base=(BaseInput("x_b", channel="X_p"),)),
+        parameters={"M_bob": d["m_p"], "L_arm": d["l_p"], "J_piv": d["I_p"], "g": d["g"],
+                    "b": 0.0})
+    kw = {"band_hz": [0.6, 0.7], "amplitude": 0.01, "beam": 2.0, "n_intervals": 20}
+    got = codesign(user, design=PendulumParameters(length="L_arm", mass="M_bob",
+                                                   inertia="J_piv"), **kw)
+    ref = codesign(dp, parameters={"tau_c_theta_p": 0.0}, **kw)
+    assert got.optimum.success and ref.optimum.success
+    for k in ("length", "mass", "damping", "power", "natural_frequency_hz"):
+        assert getattr(got, k) == pytest.approx(getattr(ref, k), rel=1e-6), k
+
+
+def test_a_spring_element_is_potential_energy_and_a_role():
+    """``LinearSpring`` adds ``k (q - q0)^2 / 2`` to V: the undamped free run conserves
+    ``T + V`` (the audit closes with no power flowing) and oscillates at
+    ``sqrt((m g l + k) / (m l^2))``."""
+    from gimbalsym.excitation import ZeroExcitation
+    from gimbalsym.roles import SpringElement
+    from gimbalsym.symbolic import LinearSpring
+
+    th = sp.Function("th")(t)
+    m, l, g, k = sp.symbols("m l g k_s", positive=True)
+    L = sp.Rational(1, 2) * m * l**2 * th.diff(t) ** 2 + m * g * l * sp.cos(th)
+    eom = gimbalsym.derive(L, [th], forces=[LinearSpring(th, k)])
+    model = gimbalsym.generate(eom, name="spring_pendulum",
+                               parameters={"m": 1.0, "l": 0.5, "g": 9.81, "k_s": 2.0})
+    assert model.roles.springs == (SpringElement("th", ("k_s",)),)
+    assert not [o for o in model.outputs if o.startswith("P_")]
+    lin = linearise(model)
+    assert math.sqrt(lin.stiffness[0, 0]) == pytest.approx(math.sqrt((4.905 + 2.0) / 0.25),
+                                                           rel=1e-12)
+    sim = simulate(model, ZeroExcitation(channels=("none",)), duration=5.0, x0=[0.3, 0.0])
+    a = audit(sim)
+    assert a.closes and a.missing == () and np.ptp(sim.signals()["potential"]) > 0, a

@@ -60,7 +60,8 @@ def test_free_conservative_run_closes():
                    atol=1e-13)
     a = audit(sim)
     assert a.base_work == 0.0 and a.friction == 0.0 and a.pto == 0.0
-    assert a.missing == ("P_base",) and "P_base" in a.note
+    # a fixed pivot has no base motion: its roles call for no P_base, nothing is missing
+    assert "P_base" not in m.outputs and a.missing == () and a.note == ""
     # the scale is the stored-energy swing m g l (1 - cos 0.4), not a zero
     d = m.parameter_dict(sim.p)
     swing = d["m_p"] * d["g"] * d["l_p"] * (1 - np.cos(0.4))

@@ -58,7 +58,7 @@ def harmonic_inputs(
     InputError
         A model input that no channel of the excitation drives.
     """
-    imap = InputMap(model.inputs, excitation.channels, dict(channel_map or {}))
+    imap = InputMap.for_model(model, excitation.channels, channel_map)
     imap.require_driven(f"model {model.name!r}")
     if isinstance(t, (ca.SX, ca.MX)) or isinstance(theta, (ca.SX, ca.MX)):
         th = excitation.theta if theta is None else theta

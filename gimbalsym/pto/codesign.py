@@ -175,7 +175,7 @@ def codesign(
     """
     axes = default_axes(model) if design.joint is None else (design.joint,)
     if len(axes) != 1:
-        raise InputError(f"codesign designs one PTO joint; model {model.name!r} has PTO "
+        raise InputError(f"codesign needs one PTO joint; model {model.name!r} has PTO "
                          f"dampings on {axes}: choose one with design=PendulumParameters("
                          f"joint=...)")
     joint = axes[0]

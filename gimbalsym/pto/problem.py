@@ -150,6 +150,13 @@ class PTOProblem:
         if not self.axes or any(a not in model.coordinates for a in self.axes):
             raise InputError(f"axes = {self.axes} is not valid; choose a non-empty subset of "
                              f"{model.coordinates} with a PTO (PTO joints: {roles.pto_axes})")
+        need = [f"tau_pto_{a}" for a in self.axes] + ["P_load" if objective == "electrical"
+                                                      else "P_pto"]
+        lacking = [o for o in need if o not in model.outputs]
+        if lacking:
+            raise InputError(f"model {model.name!r} has no output {', '.join(lacking)}: build "
+                             f"it with its PTO force elements (LinearPTO/DCGenerator) or "
+                             f"declare them with roles= so their torque and power are outputs")
         fixed = dict(parameters or {})
         if friction_width is not None and has_width:
             fixed["friction_width"] = friction_width

@@ -27,7 +27,6 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -395,7 +394,7 @@ def simulate_batch(
 
 
 def simulate(
-    system: System | Any,
+    system: System | object,
     excitation: Excitation,
     *,
     duration: float,
@@ -419,16 +418,13 @@ def simulate(
     Parameters
     ----------
     system
-        The model (see :class:`~.system.System`), or a numeric model: then it is
-        simulated as ``System(model, channels=excitation.channels,
-        channel_map=channel_map)``.
+        The model (see :class:`~.system.System`), or a numeric model (``System.of``).
     excitation
-        Pivot motion (or any excitation: e.g. a
-        :class:`~gimbalsym.excitation.HarmonicForce` on a model's input force).
+        Pivot motion, or e.g. a :class:`~gimbalsym.excitation.HarmonicForce`.
     duration
         Simulated time [s].
     channel_map
-        Model input -> excitation channel (numeric model only; a ``System`` has its own).
+        Model input -> excitation channel (a numeric model only).
     parameters
         Parameter vector or ``{name: value}`` overrides of the model defaults.
     x0
@@ -468,12 +464,7 @@ def simulate(
         says why - when the energy audit does not close, the run reaches a singular
         state or (RK4) its estimated error is above the tolerance.
     """
-    if not isinstance(system, System):
-        system = System(system, channels=tuple(excitation.channels),
-                        channel_map=dict(channel_map or {}))
-    elif channel_map:
-        raise InputError("channel_map belongs to the System (System(model, channel_map=...)) "
-                         "when simulate() is given one")
+    system = System.of(system, excitation, channel_map)
     p = system.parameter_vector(parameters)
     duration = _positive("duration", duration, "s")
     dt = check_step(dt, excitation)

@@ -123,6 +123,19 @@ class System:
                           f"by no excitation channel and stay zero", stacklevel=3)
         object.__setattr__(self, "_fns", self._build_functions())
 
+    @classmethod
+    def of(cls, model: Any, excitation: Excitation,
+           channel_map: Mapping[str, str] | None = None) -> System:
+        """``model`` itself if it is a :class:`System` (then without ``channel_map``),
+        else ``System(model, channels=excitation.channels, channel_map=channel_map)``."""
+        if isinstance(model, System):
+            if channel_map:
+                raise InputError("channel_map belongs to the System (System(model, "
+                                 "channel_map=...)) when simulate() is given one")
+            return model
+        return cls(model, channels=tuple(excitation.channels),
+                   channel_map=dict(channel_map or {}))
+
     # -- layout ----------------------------------------------------------------------
     @property
     def name(self) -> str:

@@ -5,7 +5,14 @@ Importing this package imports sympy; the numeric side never does.
 
 from .bodies import Frame, PointMass, RigidBody, inertia_tensor, rotation_matrix
 from .eom import EquationsOfMotion, derive
-from .forces import CoulombFriction, DCGenerator, LinearPTO, ViscousDamping
+from .forces import (
+    CoulombFriction,
+    DCGenerator,
+    InputForce,
+    LinearPTO,
+    LinearSpring,
+    ViscousDamping,
+)
 from .functions import SmoothSign
 from .model import (
     Constraint,
@@ -23,7 +30,9 @@ __all__ = [
     "DCGenerator",
     "EquationsOfMotion",
     "Frame",
+    "InputForce",
     "LinearPTO",
+    "LinearSpring",
     "ModelDefinition",
     "Output",
     "PointMass",

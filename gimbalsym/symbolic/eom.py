@@ -28,7 +28,8 @@ DDOT = "_ddot"
 
 
 class GeneralisedForce(Protocol):
-    """What :func:`derive` needs from a force element (see :mod:`.forces`)."""
+    """What :func:`derive` needs from a force element (see :mod:`.forces`); an element
+    may also store potential energy (``potential_energy(time)``, a spring)."""
 
     coordinate: sp.Expr
 
@@ -297,6 +298,7 @@ def derive(
     # Generalised forces (and any kinetic energy they carry, e.g. generator rotors).
     Q = {q: sp.S.Zero for q in coordinates}
     extra_T = {q: sp.S.Zero for q in coordinates}
+    extra_V = {q: sp.S.Zero for q in coordinates}  # springs' potential energy
     if isinstance(forces, Mapping):
         for q, expr in forces.items():
             if q not in Q:
@@ -309,10 +311,11 @@ def derive(
                 raise ValueError(f"force {force!r} acts on unknown coordinate {q!r}")
             Q[q] += force.generalised_force(t)
             extra_T[q] += force.kinetic_energy(t)
+            extra_V[q] += getattr(force, "potential_energy", lambda _t: 0)(t)
     if per_coordinate:
-        lagr = {q: lagr[q] + extra_T[q] for q in coordinates}
+        lagr = {q: lagr[q] + extra_T[q] - extra_V[q] for q in coordinates}
     else:
-        L = L + sum(extra_T.values())
+        L = L + sum(extra_T.values()) - sum(extra_V.values())
         lagr = {q: L for q in coordinates}
 
     # Plain symbols for coordinates, inputs and their derivatives.
@@ -381,7 +384,8 @@ def derive(
         T_split, V_split = _split_energy(L_total, velocities)
     # Kinetic energy carried by force elements (generator rotors) belongs to T either way.
     T = T_split if kinetic_energy is None else sp.sympify(kinetic_energy) + sum(extra_T.values())
-    V = V_split if potential_energy is None else sp.sympify(potential_energy)
+    V = V_split if potential_energy is None else sp.sympify(potential_energy) + sum(
+        extra_V.values())
     # The force a prescribed motion w(t) must exert is its own Euler-Lagrange residual.
     P_in = sp.S.Zero
     for w in prescribed:

@@ -21,6 +21,7 @@ from .functions import SmoothSign
 FRICTION = "friction"
 PTO = "pto"
 INPUT = "input"
+SPRING = "spring"
 
 
 def _speed(coordinate: sp.Expr, time: sp.Symbol) -> sp.Expr:
@@ -39,6 +40,10 @@ class ForceElement:
         raise NotImplementedError
 
     def kinetic_energy(self, time: sp.Symbol) -> sp.Expr:
+        return sp.S.Zero
+
+    def potential_energy(self, time: sp.Symbol) -> sp.Expr:
+        """Potential energy [J] the element stores (springs; it enters the Lagrangian)."""
         return sp.S.Zero
 
     def absorbed_power(self, time: sp.Symbol) -> sp.Expr:
@@ -109,6 +114,25 @@ class InputForce(ForceElement):
 
     def generalised_force(self, time):
         return self.force
+
+
+@dataclass(frozen=True)
+class LinearSpring(ForceElement):
+    """A joint spring ``V = k (q - q0)^2 / 2`` (``k`` [N*m/rad], rest angle ``q0``).
+
+    Conservative: it enters the Lagrangian as potential energy (so ``V`` and the energy
+    audit include it) and exerts no separate generalised force.
+    """
+
+    stiffness: sp.Expr = sp.S.Zero
+    rest: sp.Expr = sp.S.Zero
+    category = SPRING
+
+    def generalised_force(self, time):
+        return sp.S.Zero
+
+    def potential_energy(self, time):
+        return sp.Rational(1, 2) * self.stiffness * (self.coordinate - self.rest) ** 2
 
 
 RPM_PER_RAD_S = sp.Integer(30) / sp.pi  # 60 / (2 pi): rpm per rad/s, kept exact

@@ -17,7 +17,7 @@ import sympy as sp
 from ..roles import ModelRoles
 from ..specs import ParameterSpec, SignalSpec
 from .eom import EquationsOfMotion
-from .forces import INPUT, PTO, ForceElement
+from .forces import INPUT, PTO, SPRING, ForceElement
 from .roles import elements_for_roles, roles_from_forces
 from .simplify import simplify_expression
 
@@ -127,6 +127,8 @@ def force_outputs(eom: EquationsOfMotion, forces: Sequence[ForceElement]) -> lis
     for f in forces:
         if f.category == INPUT:
             input_work += -f.absorbed_power(t)
+            continue
+        if f.category == SPRING:  # conservative: its energy is part of V
             continue
         q = _coordinate_name(eom, f.coordinate)
         d = per.setdefault(q, {})

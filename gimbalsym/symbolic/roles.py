@@ -21,6 +21,7 @@ from ..roles import (
     InputForceRole,
     ModelRoles,
     PTOJoint,
+    SpringElement,
 )
 from .eom import EquationsOfMotion
 from .forces import (
@@ -30,6 +31,7 @@ from .forces import (
     ForceElement,
     InputForce,
     LinearPTO,
+    LinearSpring,
     ViscousDamping,
 )
 
@@ -75,7 +77,7 @@ def roles_from_forces(eom: EquationsOfMotion, forces: Sequence[ForceElement]) ->
     coords = [q.name for q in eom.coordinates]
     inputs = {u.name for u in eom.inputs}
     pto: dict[str, dict[str, str | None]] = {}
-    friction, input_forces = [], []
+    friction, input_forces, springs = [], [], []
     for f in forces:
         q = eom.plain(f.coordinate)
         name = getattr(q, "name", None)
@@ -98,6 +100,8 @@ def roles_from_forces(eom: EquationsOfMotion, forces: Sequence[ForceElement]) ->
             elif isinstance(f, DCGenerator):
                 d["load_resistance"] = _parameter(f.load_resistance)
                 d["generators"] = _parameter(f.count)
+        elif isinstance(f, LinearSpring):
+            springs.append(SpringElement(name, _names(f.stiffness)))
         elif isinstance(f, ViscousDamping):
             friction.append(FrictionElement(name, "viscous", _names(f.coefficient)))
         elif isinstance(f, CoulombFriction):
@@ -110,6 +114,7 @@ def roles_from_forces(eom: EquationsOfMotion, forces: Sequence[ForceElement]) ->
         base=base_chains(eom, exclude=tuple(forced)),
         input_forces=tuple(input_forces),
         friction=tuple(friction),
+        springs=tuple(springs),
     )
 
 
