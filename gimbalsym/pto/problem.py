@@ -150,8 +150,9 @@ class PTOProblem:
         if not self.axes or any(a not in model.coordinates for a in self.axes):
             raise InputError(f"axes = {self.axes} is not valid; choose a non-empty subset of "
                              f"{model.coordinates} with a PTO (PTO joints: {roles.pto_axes})")
-        need = [f"tau_pto_{a}" for a in self.axes] + ["P_load" if objective == "electrical"
-                                                      else "P_pto"]
+        # (an axis without a PTO role is refused by design_variables, naming the role)
+        need = [f"tau_pto_{a}" for a in self.axes if roles.pto_joint(a) is not None]
+        need += ["P_load" if objective == "electrical" else "P_pto"]
         lacking = [o for o in need if o not in model.outputs]
         if lacking:
             raise InputError(f"model {model.name!r} has no output {', '.join(lacking)}: build "
