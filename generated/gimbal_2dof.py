@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate gimbal_2dof`
-# source-sha256: a5f4936969ff76f2c05a13c75264d1090f83f98eee7e29ee7a9f27843b15c4e0
+# source-sha256: 01c5148bb40c59d4ec1b908afeb1c0c3e75bee80d18612fc93e7062d6b2d678a
 # content-sha256: 11c217bcb26ba13ec292fe2b678a310c250a68a459d41f9604ae1c1ce289a296
 """Generated CasADi artefact of model 'gimbal_2dof': thesis 2-DOF gimballed pendulum (per-plane Lagrangians, eqs 5.15-5.16).
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate spherical_pendulum`
-# source-sha256: e974f430aca7858ad959b6626deec9a9d91176f7c0d7ec7fc17cd1e00e68c07c
+# source-sha256: 9c6232580ebc5272570f6f453328ad83f5eb6c35087fea942fedbcceb3ac43ae
 # content-sha256: d3e377b3c9a4a329c5bbb2581c2dda445c141fc1cf184a99aab84a42269ca313
 """Generated CasADi artefact of model 'spherical_pendulum': point-mass spherical pendulum about a fixed pivot.
 

@@ -11,6 +11,7 @@ Two models the catalogue does not have, written with free names:
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -18,6 +19,7 @@ import sympy as sp
 from scipy.optimize import minimize_scalar
 
 import gimbalsym
+from gimbalsym.codegen.generate import UnassignedForceWarning
 from gimbalsym.errors import InputError
 from gimbalsym.excitation import HarmonicExcitation, HarmonicForce, follow
 from gimbalsym.excitation.records import excitation_from_record
@@ -213,10 +215,14 @@ def test_declared_roles_of_raw_forces_are_checked_and_get_power_outputs():
     L = sp.Rational(1, 2) * m * l**2 * th.diff(t) ** 2 + m * g * l * sp.cos(th)
     eom = gimbalsym.derive(L, [th], forces={th: -k * th.diff(t)})
     pars = {"m": 1.0, "l": 0.5, "g": 9.81, "k": 0.1}
-    plain = gimbalsym.generate(eom, name="raw", parameters=pars)
+    with pytest.warns(UnassignedForceWarning, match="generalised forces on th are not "
+                                                    "force elements"):
+        plain = gimbalsym.generate(eom, name="raw", parameters=pars)
     assert "P_pto" not in plain.outputs  # nothing says what -k th_dot is
-    model = gimbalsym.generate(eom, name="raw", parameters=pars,
-                               roles=ModelRoles(pto=(PTOJoint("th", damping="k"),)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # declared: accounted for, no warning
+        model = gimbalsym.generate(eom, name="raw", parameters=pars,
+                                   roles=ModelRoles(pto=(PTOJoint("th", damping="k"),)))
     assert {"tau_pto_th", "P_pto"} <= set(model.outputs)
     sim = simulate(model, HarmonicExcitation(amplitude=0.0, frequency_hz=1.0), duration=5.0,
                    x0=[0.3, 0.0])

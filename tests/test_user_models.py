@@ -9,6 +9,8 @@ import sympy as sp
 from sympy.physics import mechanics as me
 
 import gimbalsym
+from gimbalsym.codegen.generate import UnassignedForceWarning
+from gimbalsym.roles import InputForceRole, ModelRoles
 from gimbalsym.symbolic import Frame, LinearPTO, PointMass, RigidBody, inertia_tensor
 from gimbalsym.symbolic.bodies import gravity_potential, kinetic_energy
 
@@ -69,9 +71,12 @@ def test_cart_pendulum_user_model_generates_and_runs():
     bob = PointMass("bob", m, arm, (0, 0, -l))
     L = kinetic_energy([cart, bob]) - gravity_potential([cart, bob], g)
     eom = gimbalsym.derive(L, [x, th], forces={x: F}, inputs=[F], parameters=[M, m, l, g])
+    # the raw force F on x is declared an input force: its work is the model's P_base
     model = gimbalsym.generate(eom, name="cart_pendulum",
                                parameters={"M": 2.0, "m": 0.5, "l": 0.4, "g": 9.81},
-                               inputs={"F": "N"})
+                               inputs={"F": "N"},
+                               roles=ModelRoles(input_forces=(InputForceRole("F", "x"),)))
+    assert "P_base" in model.outputs
     assert model.coordinates == ("x", "th")
     assert model.inputs == ("F",)
     # Compare with lambdified sympy at random points.
@@ -84,9 +89,19 @@ def test_cart_pendulum_user_model_generates_and_runs():
         np.testing.assert_allclose(np.asarray(model.ode(xs, u, p)).ravel()[2:],
                                    f(xs, u, p), rtol=1e-12)
     # There are no silent defaults: a parameter without default must be given.
-    bare = gimbalsym.generate(eom, name="cart2", parameters={"M": 2.0, "m": 0.5, "l": 0.4})
+    with pytest.warns(UnassignedForceWarning, match="generalised forces on x"):
+        bare = gimbalsym.generate(eom, name="cart2", parameters={"M": 2.0, "m": 0.5, "l": 0.4})
     with pytest.raises(ValueError, match="'g'.*no default"):
         bare.parameter_vector()
+    # a force on the cart drives it; its work closes the energy audit (issue 20)
+    from gimbalsym.excitation import HarmonicForce
+    from gimbalsym.simulation import simulate
+    from gimbalsym.simulation.audit import audit
+
+    sim = simulate(model, HarmonicForce(inputs="F", amplitude=0.5, frequency_hz=0.7),
+                   duration=10.0)
+    a = audit(sim)
+    assert sim.trusted and a.closes and a.base_work != 0.0, a
 
 
 def test_rigid_body_with_pto_in_user_model():

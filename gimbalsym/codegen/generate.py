@@ -7,6 +7,7 @@ Separate steps, as in pydy's codegen: *print* (:mod:`.writer`, :mod:`.latex`),
 from __future__ import annotations
 
 import time
+import warnings
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -25,8 +26,13 @@ from ..specs import ParameterSpec, SignalSpec
 from ..symbolic.eom import EquationsOfMotion
 from ..symbolic.forces import ForceElement
 from ..symbolic.model import ModelDefinition, build_model
+from ..symbolic.roles import elements_for_roles, unassigned_forces
 from .latex import equations_markdown
 from .writer import artefact_body, metadata_dict
+
+
+class UnassignedForceWarning(UserWarning):
+    """A user model has generalised forces whose power no output reports."""
 
 
 @dataclass(frozen=True)
@@ -112,8 +118,17 @@ def _as_definition(
         v = (inputs or {}).get(sym.name)
         ins[sym.name] = v if isinstance(v, SignalSpec) else SignalSpec(sym.name, v or "", "input")
     elements = model.force_elements if forces is None else tuple(forces)
-    return build_model(name=name, description=description, eom=model, parameters=specs,
+    defn = build_model(name=name, description=description, eom=model, parameters=specs,
                        inputs=ins, forces=elements, roles=roles)
+    covered = (*elements, *(elements_for_roles(model, roles, elements) if roles else ()))
+    loose = unassigned_forces(model, covered)
+    if loose:
+        warnings.warn(f"model {name!r}: the generalised forces on {', '.join(loose)} are not "
+                      f"force elements, so their power is in no output and an energy audit "
+                      f"will not close; derive with force elements (LinearPTO, "
+                      f"ViscousDamping, InputForce, ...) or declare their roles=",
+                      UnassignedForceWarning, stacklevel=3)
+    return defn
 
 
 def generate(
@@ -157,4 +172,5 @@ def generate(
     return m.compiled() if compiled else m
 
 
-__all__ = ["generate", "metadata_dict", "regenerate", "write_artefact", "sp"]
+__all__ = ["UnassignedForceWarning", "generate", "metadata_dict", "regenerate", "sp",
+           "write_artefact"]

@@ -164,3 +164,17 @@ def elements_for_roles(eom: EquationsOfMotion, roles: ModelRoles,
                              f"{eom.generalised_forces[i]}")
         out.append(InputForce(_function_of_time(eom, f.coordinate), syms[f.input]))
     return tuple(out)
+
+
+def unassigned_forces(eom: EquationsOfMotion, forces: Sequence[ForceElement]
+                      ) -> tuple[str, ...]:
+    """Coordinates whose generalised force is not (all) from ``forces``: their power is
+    in no output, so an energy audit cannot close."""
+    coords = [q.name for q in eom.coordinates]
+    covered = dict.fromkeys(coords, sp.S.Zero)
+    for f in forces:
+        q = eom.plain(f.coordinate)
+        if getattr(q, "name", None) in covered:
+            covered[q.name] += eom.plain(f.generalised_force(eom.time))
+    return tuple(c for i, c in enumerate(coords)
+                 if sp.simplify(eom.generalised_forces[i] - covered[c]) != 0)
