@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: 46ddb96786b0ecd8eb813ade82efc3d4130d9d74e8de30cc75041614ec1a1420
+# source-sha256: aae720250228049e6a14b157164d180fdb78320fc27d05c41bd384bec5ff1e39
 # content-sha256: 10ae129ca59cfc5d379a52b5a5292fe08cd65d116dab4926c033d35fe0dec9a8
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_pendulum`
-# source-sha256: a0956ab914f84607cd2534a5957da2ebc6124a918a758e819049a5e9a049ca64
+# source-sha256: 9b31f5e92ce56a6ade491ce6da20e238440f21c54bbe08a516f916ded2f0e668
 # content-sha256: f5aa30fc4b8ad7462236b57b40e2515a7a9e4229de6a919c7b72b0281d24ee0e
 """Generated CasADi artefact of model 'driven_pendulum': compound pendulum with a pivot moving in X_p, Z_p.
 

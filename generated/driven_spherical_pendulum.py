@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_spherical_pendulum`
-# source-sha256: 38fc65ee8e316daa453f8f7f6dc97f122621aab34f8994bbca0c9b9b176e6ac7
+# source-sha256: f497905ec964d49d08779071f1daafccace159401122b93dc3a28b8bad9f3ee7
 # content-sha256: 0dcc625da0a8c7ccaa7dffc4ab6aa55fba6f3ef65c4c9722814c1baed9cc4687
 """Generated CasADi artefact of model 'driven_spherical_pendulum': spherical pendulum with a pivot moving in X_p, Y_p, Z_p.
 

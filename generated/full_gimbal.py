@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: e25c929a23b6f7943c9488bda552de9fa337003147aa788f7f21d3d9c702d3b6
+# source-sha256: 07d336a685edbf4d17a7c7bcfe225874995b1777e36f3022f02cac27de48344c
 # content-sha256: d56149814ef65121ff41e9dd1e5b37081e968a743db17a6cfe3e8fb81d9e3f08
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate gimbal_2dof`
-# source-sha256: 01c5148bb40c59d4ec1b908afeb1c0c3e75bee80d18612fc93e7062d6b2d678a
+# source-sha256: 0f375a302a5de59c5aacf6ab7af4c85cbdeabd612bd7c79d76d3c3c37ffc851a
 # content-sha256: 11c217bcb26ba13ec292fe2b678a310c250a68a459d41f9604ae1c1ce289a296
 """Generated CasADi artefact of model 'gimbal_2dof': thesis 2-DOF gimballed pendulum (per-plane Lagrangians, eqs 5.15-5.16).
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: 21f93319ffa211ad165ea6fb5b98046441557021d6fc29b0dbc98019dc972439
+# source-sha256: bf7a8004a8884c02fa5859924d315d72016eda2a89e049715ffa012d74366562
 # content-sha256: 33a0462d305ff95a2a72b0453fd4112d366e292a7ef9c7ecd729b739e86c05b2
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_gimbal_2dof`
-# source-sha256: dc93a77aece6a670df8eaa5fa5488627bb52758fee4c0429192d69ffdedbf392
+# source-sha256: 111550a72871c61670bbf337819555028a9694ffb26188094a359489c67a4adb
 # content-sha256: 149a3de900326b6473308ef6103e83792e0a3128b386706684952d863debb5bb
 """Generated CasADi artefact of model 'ship_gimbal_2dof': thesis coupled ship (heave, roll, pitch) + 2-DOF gimballed pendulum (6.1-6.15 with 5.15-5.16).
 

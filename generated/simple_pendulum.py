@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: b7c50862552b1a6d0420793054bd8f74688e20d75dd3539a63714b9dbcc1e19c
+# source-sha256: c2169dc7531c7e82931a7d50514c152a029c4172c479a3b500f8c1026d813f6c
 # content-sha256: 6b0ab5086ff958a8c77d53a914036e5cf0c33b7fa326baa2713367345480e10f
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate spherical_pendulum`
-# source-sha256: 9c6232580ebc5272570f6f453328ad83f5eb6c35087fea942fedbcceb3ac43ae
+# source-sha256: 05753d027c8c97322300ac08846551bd57291e558ee87e17d1219ad9f50d633d
 # content-sha256: d3e377b3c9a4a329c5bbb2581c2dda445c141fc1cf184a99aab84a42269ca313
 """Generated CasADi artefact of model 'spherical_pendulum': point-mass spherical pendulum about a fixed pivot.
 

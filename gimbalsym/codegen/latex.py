@@ -41,6 +41,26 @@ def equations_latex(defn: ModelDefinition) -> list[str]:
     return lines
 
 
+def _roles_markdown(defn: ModelDefinition) -> list[str]:
+    """The model's roles (what the tools read instead of names), one line each."""
+    r = defn.roles
+    rows = [f"| PTO | `{j.coordinate}` | " + ", ".join(
+        f"{k} `{v}`" for k, v in (("damping", j.damping), ("load resistance",
+                                                          j.load_resistance),
+                                  ("generators", j.generators)) if v) + " |" for j in r.pto]
+    rows += [f"| base motion | - | `{', '.join(b.chain)}`"
+             + (f" (channel `{b.channel}`)" if b.channel else "") + " |" for b in r.base]
+    rows += [f"| input force | `{f.coordinate}` | `{f.input}` |" for f in r.input_forces]
+    rows += [f"| {f.kind} friction | `{f.coordinate}` | "
+             + ", ".join(f"`{n}`" for n in f.parameters) + " |" for f in r.friction]
+    rows += [f"| spring | `{s.coordinate}` | " + ", ".join(f"`{n}`" for n in s.parameters)
+             + " |" for s in r.springs]
+    if not rows:
+        return []
+    return ["## Roles", "", "| role | coordinate | parameters / inputs |", "|---|---|---|",
+            *rows, ""]
+
+
 def equations_markdown(defn: ModelDefinition, stamp: str) -> str:
     eom = defn.eom
     out = [
@@ -68,6 +88,7 @@ def equations_markdown(defn: ModelDefinition, stamp: str) -> str:
             for s in defn.parameters
         ],
         "",
+        *_roles_markdown(defn),
         "## Equations of motion  $M(q)\\,\\ddot q = f(q, \\dot q, u, p)$",
         "",
     ]
