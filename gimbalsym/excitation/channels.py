@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
+from ..roles import model_roles
 
 __all__ = [
     "CHANNEL_UNITS",
@@ -95,8 +96,6 @@ class InputMap:
         """The input map of ``model`` (a numeric or linear model): the channels its roles
         declare for its base motions (:attr:`gimbalsym.roles.BaseInput.channel`, those in
         ``channels``), overridden by ``channel_map``; the one place they are combined."""
-        from ..roles import model_roles
-
         channels = tuple(channels)
         declared = getattr(model, "channel_map", None)
         if declared is None:  # a numeric model; a linear one carries its map

@@ -26,6 +26,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..excitation.waves import WAVE_FORCE_CHANNELS
+from ..roles import model_roles
 from ..validation import check_array, collect
 
 __all__ = ["DEFAULT_PTO", "SHIP_MODELS", "PowerTransfer", "default_hydrodynamics",
@@ -43,8 +44,6 @@ DEFAULT_PTO_DAMPING = 0.67
 
 def default_pto(model: Any) -> dict[str, float]:
     """:data:`DEFAULT_PTO_DAMPING` on every PTO damping of ``model`` (from its roles)."""
-    from ..roles import model_roles
-
     return {j.damping: DEFAULT_PTO_DAMPING for j in model_roles(model).pto
             if j.damping is not None}
 
