@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: aae720250228049e6a14b157164d180fdb78320fc27d05c41bd384bec5ff1e39
-# content-sha256: 10ae129ca59cfc5d379a52b5a5292fe08cd65d116dab4926c033d35fe0dec9a8
+# source-sha256: d83a5f795c6b3f88dfc009eb7a3c63fdefc2f471351ac4cb3b2f2132e23a69ed
+# content-sha256: b831833cf885e462c164bd2e7fe8f21d9d846a0c4fb04dcd7a4904b53d291909
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 
 Produced from derivations/compound_pendulum.py by gimbalsym's code generator; the
@@ -172,15 +172,18 @@ METADATA = {'name': 'compound_pendulum',
  'roles': {'pto': [{'coordinate': 'theta_p',
                     'damping': 'c_pto_theta_p',
                     'load_resistance': 'R_load_theta_p',
-                    'generators': 'n_gen_theta_p'}],
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'}],
            'base': [],
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_theta_p']},
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
                         {'coordinate': 'theta_p',
                          'kind': 'coulomb',
-                         'parameters': ['tau_c_theta_p']}],
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'}],
            'springs': []}}
 
 

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=driven_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_pendulum`
-# source-sha256: 9b31f5e92ce56a6ade491ce6da20e238440f21c54bbe08a516f916ded2f0e668
-# content-sha256: f5aa30fc4b8ad7462236b57b40e2515a7a9e4229de6a919c7b72b0281d24ee0e
+# source-sha256: 1783f0ad9161dd92f97717a33167a8439d6b1e7b785990f714b766f3ad3a53ad
+# content-sha256: 5a79a2ef9ccd4eac8ad433e995a432cacd251602bc39a7e9cbcfbb0ab3dc89e2
 """Generated CasADi artefact of model 'driven_pendulum': compound pendulum with a pivot moving in X_p, Z_p.
 
 Produced from derivations/driven_pendulum.py by gimbalsym's code generator; the
@@ -184,16 +184,19 @@ METADATA = {'name': 'driven_pendulum',
  'roles': {'pto': [{'coordinate': 'theta_p',
                     'damping': 'c_pto_theta_p',
                     'load_resistance': 'R_load_theta_p',
-                    'generators': 'n_gen_theta_p'}],
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'}],
            'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot'], 'channel': None},
                     {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot'], 'channel': None}],
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_theta_p']},
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
                         {'coordinate': 'theta_p',
                          'kind': 'coulomb',
-                         'parameters': ['tau_c_theta_p']}],
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'}],
            'springs': []}}
 
 

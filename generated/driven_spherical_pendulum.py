@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=driven_spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_spherical_pendulum`
-# source-sha256: f497905ec964d49d08779071f1daafccace159401122b93dc3a28b8bad9f3ee7
-# content-sha256: 0dcc625da0a8c7ccaa7dffc4ab6aa55fba6f3ef65c4c9722814c1baed9cc4687
+# source-sha256: 8bec011057948fe6c7a7446ff3912e9df1cb751c9d6b9a4db5706336c08073f3
+# content-sha256: ba6604313c3c5ab454f7a8d193d1e92d83653b96a5f9ae32a74aa5e857c2bf7a
 """Generated CasADi artefact of model 'driven_spherical_pendulum': spherical pendulum with a pivot moving in X_p, Y_p, Z_p.
 
 Produced from derivations/driven_spherical_pendulum.py by gimbalsym's code generator; the
@@ -97,10 +97,12 @@ METADATA = {'name': 'driven_spherical_pendulum',
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_theta_p']},
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
                         {'coordinate': 'psi_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_psi_p']}],
+                         'parameters': ['c_visc_psi_p'],
+                         'width': None}],
            'springs': []}}
 
 

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: 07d336a685edbf4d17a7c7bcfe225874995b1777e36f3022f02cac27de48344c
-# content-sha256: d56149814ef65121ff41e9dd1e5b37081e968a743db17a6cfe3e8fb81d9e3f08
+# source-sha256: e5d3490557486ae8e585c1c229fdea0648aaacb2438e63fc3bd1a7cd280b7c0a
+# content-sha256: 4055082f5a1d4680bb651ac92bdb40285fc582043bc64931efcd98e95ef98cd2
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 
 Produced from derivations/full_gimbal.py by gimbalsym's code generator; the
@@ -443,27 +443,33 @@ METADATA = {'name': 'full_gimbal',
  'roles': {'pto': [{'coordinate': 'theta_p',
                     'damping': 'c_pto_theta_p',
                     'load_resistance': 'R_load_theta_p',
-                    'generators': 'n_gen_theta_p'},
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'},
                    {'coordinate': 'phi_p',
                     'damping': 'c_pto_phi_p',
                     'load_resistance': 'R_load_phi_p',
-                    'generators': 'n_gen_phi_p'}],
+                    'generators': 'n_gen_phi_p',
+                    'gear_ratio': 'N_gear'}],
            'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot'], 'channel': None},
                     {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot'], 'channel': None},
                     {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot'], 'channel': None}],
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_theta_p']},
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
                         {'coordinate': 'theta_p',
                          'kind': 'coulomb',
-                         'parameters': ['tau_c_theta_p']},
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'},
                         {'coordinate': 'phi_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_phi_p']},
+                         'parameters': ['c_visc_phi_p'],
+                         'width': None},
                         {'coordinate': 'phi_p',
                          'kind': 'coulomb',
-                         'parameters': ['tau_c_phi_p']}],
+                         'parameters': ['tau_c_phi_p'],
+                         'width': 'friction_width'}],
            'springs': []}}
 
 

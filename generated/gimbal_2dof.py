@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate gimbal_2dof`
-# source-sha256: 0f375a302a5de59c5aacf6ab7af4c85cbdeabd612bd7c79d76d3c3c37ffc851a
-# content-sha256: 11c217bcb26ba13ec292fe2b678a310c250a68a459d41f9604ae1c1ce289a296
+# source-sha256: 39eba33f94964aac72aee1847eb540f9704dbf12db84fd2cd88c7322fd484eb2
+# content-sha256: 1cbc4f7f2a5a5dfc19df2c3da43bc11ee8c688bd6bd31249c4fcc241588c5cdf
 """Generated CasADi artefact of model 'gimbal_2dof': thesis 2-DOF gimballed pendulum (per-plane Lagrangians, eqs 5.15-5.16).
 
 Produced from derivations/gimbal_2dof.py by gimbalsym's code generator; the
@@ -271,27 +271,33 @@ METADATA = {'name': 'gimbal_2dof',
  'roles': {'pto': [{'coordinate': 'theta_p',
                     'damping': 'c_pto_theta_p',
                     'load_resistance': 'R_load_theta_p',
-                    'generators': 'n_gen_theta_p'},
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'},
                    {'coordinate': 'phi_p',
                     'damping': 'c_pto_phi_p',
                     'load_resistance': 'R_load_phi_p',
-                    'generators': 'n_gen_phi_p'}],
+                    'generators': 'n_gen_phi_p',
+                    'gear_ratio': 'N_gear'}],
            'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot'], 'channel': None},
                     {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot'], 'channel': None},
                     {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot'], 'channel': None}],
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_theta_p']},
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
                         {'coordinate': 'theta_p',
                          'kind': 'coulomb',
-                         'parameters': ['tau_c_theta_p']},
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'},
                         {'coordinate': 'phi_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_phi_p']},
+                         'parameters': ['c_visc_phi_p'],
+                         'width': None},
                         {'coordinate': 'phi_p',
                          'kind': 'coulomb',
-                         'parameters': ['tau_c_phi_p']}],
+                         'parameters': ['tau_c_phi_p'],
+                         'width': 'friction_width'}],
            'springs': []}}
 
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=ship_3dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_3dof`
-# source-sha256: 8e1e552a3724bee9e721a287e71ac2006290e393f5d1e1071c740f4451657054
+# source-sha256: c56ed1ebf38c2bde3f305e22c7eaed4f4b0f519bea33d7f7fb0078757d653496
 # content-sha256: 580b70ab18488fb252d7400ae9a06c7045050e86649d61a3e3eef56dc5141d37
 """Generated CasADi artefact of model 'ship_3dof': bare hull in heave, roll and pitch with linear hydrodynamics.
 

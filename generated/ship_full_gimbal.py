@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: bf7a8004a8884c02fa5859924d315d72016eda2a89e049715ffa012d74366562
-# content-sha256: 33a0462d305ff95a2a72b0453fd4112d366e292a7ef9c7ecd729b739e86c05b2
+# source-sha256: aa6680cf2bba781b45934d47f83d063af8e32d5637c4ec6683be039d0da96cf4
+# content-sha256: 04a16d0b02e27c5d5fd30ed6367f1e82277d553e3700837128f29ee3c259930b
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 
 Produced from derivations/ship_full_gimbal.py by gimbalsym's code generator; the
@@ -703,25 +703,31 @@ METADATA = {'name': 'ship_full_gimbal',
  'roles': {'pto': [{'coordinate': 'theta_p',
                     'damping': 'c_pto_theta_p',
                     'load_resistance': 'R_load_theta_p',
-                    'generators': 'n_gen_theta_p'},
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'},
                    {'coordinate': 'phi_p',
                     'damping': 'c_pto_phi_p',
                     'load_resistance': 'R_load_phi_p',
-                    'generators': 'n_gen_phi_p'}],
+                    'generators': 'n_gen_phi_p',
+                    'gear_ratio': 'N_gear'}],
            'base': [],
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_theta_p']},
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
                         {'coordinate': 'theta_p',
                          'kind': 'coulomb',
-                         'parameters': ['tau_c_theta_p']},
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'},
                         {'coordinate': 'phi_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_phi_p']},
+                         'parameters': ['c_visc_phi_p'],
+                         'width': None},
                         {'coordinate': 'phi_p',
                          'kind': 'coulomb',
-                         'parameters': ['tau_c_phi_p']}],
+                         'parameters': ['tau_c_phi_p'],
+                         'width': 'friction_width'}],
            'springs': []}}
 
 

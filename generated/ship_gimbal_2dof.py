@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=ship_gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_gimbal_2dof`
-# source-sha256: 111550a72871c61670bbf337819555028a9694ffb26188094a359489c67a4adb
-# content-sha256: 149a3de900326b6473308ef6103e83792e0a3128b386706684952d863debb5bb
+# source-sha256: 793c6e7ea4b72f445f9f73ccf76b14077738a1ad3ef64264ab3e6e9413d4c23c
+# content-sha256: 980237aba82c61d4216db9920e3df6d3c92c6723182917a28fc213dd68bd57c0
 """Generated CasADi artefact of model 'ship_gimbal_2dof': thesis coupled ship (heave, roll, pitch) + 2-DOF gimballed pendulum (6.1-6.15 with 5.15-5.16).
 
 Produced from derivations/ship_gimbal_2dof.py by gimbalsym's code generator; the
@@ -440,25 +440,31 @@ METADATA = {'name': 'ship_gimbal_2dof',
  'roles': {'pto': [{'coordinate': 'theta_p',
                     'damping': 'c_pto_theta_p',
                     'load_resistance': 'R_load_theta_p',
-                    'generators': 'n_gen_theta_p'},
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'},
                    {'coordinate': 'phi_p',
                     'damping': 'c_pto_phi_p',
                     'load_resistance': 'R_load_phi_p',
-                    'generators': 'n_gen_phi_p'}],
+                    'generators': 'n_gen_phi_p',
+                    'gear_ratio': 'N_gear'}],
            'base': [],
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_theta_p']},
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
                         {'coordinate': 'theta_p',
                          'kind': 'coulomb',
-                         'parameters': ['tau_c_theta_p']},
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'},
                         {'coordinate': 'phi_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_phi_p']},
+                         'parameters': ['c_visc_phi_p'],
+                         'width': None},
                         {'coordinate': 'phi_p',
                          'kind': 'coulomb',
-                         'parameters': ['tau_c_phi_p']}],
+                         'parameters': ['tau_c_phi_p'],
+                         'width': 'friction_width'}],
            'springs': []}}
 
 

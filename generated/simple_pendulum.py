@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: c2169dc7531c7e82931a7d50514c152a029c4172c479a3b500f8c1026d813f6c
-# content-sha256: 6b0ab5086ff958a8c77d53a914036e5cf0c33b7fa326baa2713367345480e10f
+# source-sha256: 51637e8f98e8647311d93812d80123891a8d020327b97391310043c8b1cdcf2d
+# content-sha256: 5d40a46ffb1b4edf0c46633c18eebaf7e8808bce0b11042843e6e99765d9eae0
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 
 Produced from derivations/simple_pendulum.py by gimbalsym's code generator; the
@@ -163,15 +163,18 @@ METADATA = {'name': 'simple_pendulum',
  'roles': {'pto': [{'coordinate': 'theta_p',
                     'damping': 'c_pto_theta_p',
                     'load_resistance': 'R_load_theta_p',
-                    'generators': 'n_gen_theta_p'}],
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'}],
            'base': [],
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_theta_p']},
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
                         {'coordinate': 'theta_p',
                          'kind': 'coulomb',
-                         'parameters': ['tau_c_theta_p']}],
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'}],
            'springs': []}}
 
 

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate spherical_pendulum`
-# source-sha256: 05753d027c8c97322300ac08846551bd57291e558ee87e17d1219ad9f50d633d
-# content-sha256: d3e377b3c9a4a329c5bbb2581c2dda445c141fc1cf184a99aab84a42269ca313
+# source-sha256: c6da5f1e043210769bbd8d2cc2f882bcb053583c9c4a0d69680bc001db425845
+# content-sha256: 911a44d91d1545f7510bd8a6c42294e64a919a00f316fbbf3ceb73014897738c
 """Generated CasADi artefact of model 'spherical_pendulum': point-mass spherical pendulum about a fixed pivot.
 
 Produced from derivations/spherical_pendulum.py by gimbalsym's code generator; the
@@ -75,10 +75,12 @@ METADATA = {'name': 'spherical_pendulum',
            'input_forces': [],
            'friction': [{'coordinate': 'theta_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_theta_p']},
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
                         {'coordinate': 'psi_p',
                          'kind': 'viscous',
-                         'parameters': ['c_visc_psi_p']}],
+                         'parameters': ['c_visc_psi_p'],
+                         'width': None}],
            'springs': []}}
 
 

@@ -44,12 +44,16 @@ class PTOJoint:
         Parameter that is the generator's load resistance [ohm] (``None``: no generator).
     generators
         Parameter counting the generators on the joint [-] (``None``: not a parameter).
+    gear_ratio
+        Parameter that is the generator's gear reduction [-] (motor turns per joint turn;
+        the motor-speed limit reads it).
     """
 
     coordinate: str
     damping: str | None = None
     load_resistance: str | None = None
     generators: str | None = None
+    gear_ratio: str | None = None
 
     def parameter(self, role: str) -> str | None:
         """The parameter of design role ``"damping"`` or ``"load_resistance"``."""
@@ -106,12 +110,14 @@ class FrictionElement:
     """A dissipative joint element (viscous or Coulomb friction) that is not the PTO.
 
     ``parameters`` is its coefficient (viscous damping [N m s/rad], Coulomb torque
-    [N m]) when that is one parameter, else empty.
+    [N m]) when that is one parameter, else empty; ``width`` the parameter that is a
+    smooth Coulomb sign's width [rad/s] (``None``: exact sign or not a parameter).
     """
 
     coordinate: str
     kind: str
     parameters: tuple[str, ...] = ()
+    width: str | None = None
 
 
 @dataclass(frozen=True)
@@ -193,6 +199,11 @@ class ModelRoles:
                 for u, s in zip(b.chain, DERIVATIVES)}
 
     @property
+    def friction_widths(self) -> tuple[str, ...]:
+        """The smooth Coulomb sign-width parameters (distinct, in order)."""
+        return tuple(dict.fromkeys(f.width for f in self.friction if f.width is not None))
+
+    @property
     def base_inputs(self) -> tuple[str, ...]:
         """Every input of a base motion (positions, velocities, accelerations)."""
         return tuple(n for b in self.base for n in b.chain)
@@ -210,8 +221,9 @@ class ModelRoles:
                     if x.coordinate not in coords]
         for j in self.pto:
             bad += [f"PTO parameter {p!r}" for p in (j.damping, j.load_resistance,
-                                                     j.generators)
+                                                     j.generators, j.gear_ratio)
                     if p is not None and p not in pars]
+        bad += [f"friction width {w!r}" for w in self.friction_widths if w not in pars]
         bad += [f"input force {f.input!r}" for f in self.input_forces if f.input not in ins]
         bad += [f"base input {n!r}" for n in self.base_inputs if n not in ins]
         if bad:
@@ -256,8 +268,9 @@ def catalogue_roles(coordinates: Sequence[str], inputs: Sequence[str],
                     parameters: Iterable[str]) -> ModelRoles:
     """Roles of an artefact written before roles existed, from the catalogue's naming.
 
-    ``c_pto_<q>`` is the linear PTO damping of ``q``, ``R_load_<q>``/``n_gen_<q>`` its
-    generator's load resistance and count, ``c_visc_<q>``/``tau_c_<q>`` its friction,
+    ``c_pto_<q>`` is the linear PTO damping of ``q``, ``R_load_<q>``/``n_gen_<q>``/
+    ``N_gear`` its generator's load resistance, count and gear ratio,
+    ``c_visc_<q>``/``tau_c_<q>`` its friction (``friction_width`` the sign width),
     and ``X_p, Y_p, Z_p`` (with ``_dot``, ``_ddot``) are pivot motions.  The one place
     this naming is read.
     """
@@ -270,9 +283,12 @@ def catalogue_roles(coordinates: Sequence[str], inputs: Sequence[str],
                   ("generators", "n_gen_"))}
         present = {k: (v if v in pars else None) for k, v in names.items()}
         if present["damping"] or present["load_resistance"]:
-            pto.append(PTOJoint(q, **present))
+            gear = "N_gear" if present["load_resistance"] and "N_gear" in pars else None
+            pto.append(PTOJoint(q, **present, gear_ratio=gear))
+    width = "friction_width" if "friction_width" in pars else None
     friction = tuple(
-        FrictionElement(q, kind, (f"{prefix}{q}",)) for q in coordinates
+        FrictionElement(q, kind, (f"{prefix}{q}",), width if kind == "coulomb" else None)
+        for q in coordinates
         for kind, prefix in (("viscous", "c_visc_"), ("coulomb", "tau_c_"))
         if f"{prefix}{q}" in pars)
     base = tuple(BaseInput(n) for n in ("X_p", "Y_p", "Z_p")

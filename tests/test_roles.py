@@ -49,15 +49,19 @@ PEND = {"m": 1.0, "l": 0.5, "g": 9.81, "b": 0.2, "c": 0.05}
 ON_X = ModelRoles(base=(BaseInput("x_c", channel="X_p"),))
 
 
-def _cart_eom():
+def _cart_eom(dry: bool = False):
+    from gimbalsym.symbolic import CoulombFriction
+
     q1, q2, xc = (sp.Function(n)(t) for n in ("q1", "q2", "x_c"))
     m1, m2, l1, l2, g, b_gen, d2 = sp.symbols("m1 m2 l1 l2 g b_gen d2", positive=True)
     arm1 = Frame.translating((xc, 0, 0), t).rotated("y", -q1)
     arm2 = arm1.translated((0, 0, -l1)).rotated("y", -q2)
     bodies = [PointMass("b1", m1, arm1, (0, 0, -l1)), PointMass("b2", m2, arm2, (0, 0, -l2))]
     L = kinetic_energy(bodies) - gravity_potential(bodies, g)
-    return gimbalsym.derive(L, [q1, q2], inputs=[xc],
-                            forces=[LinearPTO(q1, b_gen), ViscousDamping(q2, d2)])
+    forces = [LinearPTO(q1, b_gen), ViscousDamping(q2, d2)]
+    if dry:  # Coulomb friction on the elbow, smooth sign of width w_s
+        forces.append(CoulombFriction(q2, *sp.symbols("mu_2 w_s", positive=True)))
+    return gimbalsym.derive(L, [q1, q2], inputs=[xc], forces=forces)
 
 
 @pytest.fixture(scope="module")
@@ -328,3 +332,19 @@ def test_a_spring_element_is_potential_energy_and_a_role():
     sim = simulate(model, ZeroExcitation(channels=("none",)), duration=5.0, x0=[0.3, 0.0])
     a = audit(sim)
     assert a.closes and a.missing == () and np.ptp(sim.signals()["potential"]) > 0, a
+
+
+def test_a_user_coulomb_width_is_the_pto_problems_friction_width():
+    """The smooth-sign width of a user's Coulomb friction (``w_s``) is found by its role:
+    PTOProblem validates and sets it as the catalogue's ``friction_width``."""
+    from gimbalsym.symbolic import CoulombFriction
+
+    eom = _cart_eom(dry=True)
+    model = gimbalsym.generate(eom, name="cart_dry", roles=ON_X,
+                               parameters=CART | {"mu_2": 0.0, "w_s": 1e-3})
+    assert model.roles.friction_widths == ("w_s",)
+    assert CoulombFriction in {type(f) for f in eom.force_elements}
+    with pytest.raises(InputError, match="w_s \\(the model's\\) = 0.001 rad/s"):
+        PTOProblem(model, friction_width=None)
+    prob = PTOProblem(model, friction_width=0.05)
+    assert model.parameter_dict(prob.fixed_parameters)["w_s"] == 0.05

@@ -121,10 +121,12 @@ class PTOProblem:
         ipopt_options: Mapping[str, Any] | None = None,
         channel_map: Mapping[str, str] | None = None,
     ) -> None:
-        has_width = "friction_width" in model.parameters
-        width = friction_width if friction_width is not None else (
-            dict(parameters or {}).get("friction_width", model.parameters["friction_width"])
-            if has_width else None)
+        roles = model_roles(model)
+        widths = roles.friction_widths  # the smooth Coulomb sign widths (catalogue: one)
+        has_width = bool(widths)
+        given = dict(parameters or {})
+        width_of = {n: (friction_width if friction_width is not None
+                        else given.get(n, model.parameters[n])) for n in widths}
         with collect() as v:
             v.choice("pto", pto, PTO_KINDS)
             v.choice("objective", objective, OBJECTIVES)
@@ -132,18 +134,22 @@ class PTOProblem:
             v.integer("degree", degree, lower=1, upper=9)
             v.integer("n_scenarios", n_scenarios, lower=1)
             v.number("n_gen", n_gen, "-", lower=0.0, lower_inclusive=False)
-            if has_width and width is not None and isinstance(n_intervals, int) \
-                    and n_intervals >= 4:
+            if has_width and isinstance(n_intervals, int) and n_intervals >= 4:
                 lo_w, hi_w = friction_width_range(n_intervals)
-                label = "friction_width" + (" (the model's)" if friction_width is None else "")
-                v.number(label, width, "rad/s", lower=lo_w, upper=hi_w)
+                for n, width in width_of.items():
+                    if width is None:
+                        continue
+                    label = ("friction_width" if friction_width is not None else
+                             f"{n} (the model's)")
+                    v.number(label, width, "rad/s", lower=lo_w, upper=hi_w)
+                    if friction_width is not None:
+                        break  # one value for every width
             if objective == "electrical" and pto != "generator":
                 v.fail("objective='electrical' needs pto='generator' (the load power of the "
                        "datasheet generator); a linear damper has no electrical side")
         self.model = model
         self.pto, self.objective, self.limits = pto, objective, limits
         self.n_intervals, self.degree, self.n_scenarios = n_intervals, degree, n_scenarios
-        roles = model_roles(model)
         role = "load_resistance" if pto == "generator" else "damping"
         self.axes = (default_axes(model, role) or (roles.pto_axes if pto == "reactive"
                                                    else ())) if axes is None else tuple(axes)
@@ -159,8 +165,8 @@ class PTOProblem:
                              f"it with its PTO force elements (LinearPTO/DCGenerator) or "
                              f"declare them with roles= so their torque and power are outputs")
         fixed = dict(parameters or {})
-        if friction_width is not None and has_width:
-            fixed["friction_width"] = friction_width
+        if friction_width is not None:
+            fixed |= dict.fromkeys(widths, friction_width)
         for a in self.axes:
             joint = roles.pto_joint(a)
             damping = None if joint is None else joint.damping
@@ -186,7 +192,9 @@ class PTOProblem:
         #: Harvester joints (the swing-angle limit and the reported amplitudes): every
         #: coordinate but a ship-coupled model's hull motions (heave [m], roll, pitch).
         self.joints = tuple(c for c in model.coordinates if c not in SHIP_COORDINATES)
-        gear = float(defaults["N_gear"]) if "N_gear" in defaults else None
+        gears = [j.gear_ratio for a in self.axes if (j := roles.pto_joint(a)) is not None
+                 and j.gear_ratio is not None]
+        gear = float(defaults[gears[0]]) if gears else None
         self.transcription = Transcription(
             model, variables=self.variables, axes=self.axes,
             groups=constraint_groups(limits, self.joints, self.axes, gear_ratio=gear),

@@ -94,18 +94,20 @@ def roles_from_forces(eom: EquationsOfMotion, forces: Sequence[ForceElement]) ->
             input_forces.append(InputForceRole(u, name))
         elif f.category == PTO:
             d = pto.setdefault(name, {"damping": None, "load_resistance": None,
-                                      "generators": None})
+                                      "generators": None, "gear_ratio": None})
             if isinstance(f, LinearPTO):
                 d["damping"] = _parameter(f.damping)
             elif isinstance(f, DCGenerator):
                 d["load_resistance"] = _parameter(f.load_resistance)
                 d["generators"] = _parameter(f.count)
+                d["gear_ratio"] = _parameter(f.gear_ratio)
         elif isinstance(f, LinearSpring):
             springs.append(SpringElement(name, _names(f.stiffness)))
         elif isinstance(f, ViscousDamping):
             friction.append(FrictionElement(name, "viscous", _names(f.coefficient)))
         elif isinstance(f, CoulombFriction):
-            friction.append(FrictionElement(name, "coulomb", _names(f.torque)))
+            friction.append(FrictionElement(name, "coulomb", _names(f.torque),
+                                            _parameter(f.width)))
         else:
             friction.append(FrictionElement(name, type(f).__name__, ()))
     forced = {r.input for r in input_forces}
