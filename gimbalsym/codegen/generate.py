@@ -7,24 +7,33 @@ Separate steps, as in pydy's codegen: *print* (:mod:`.writer`, :mod:`.latex`),
 from __future__ import annotations
 
 import time
-from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+import warnings
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import sympy as sp
 
 from ..catalogue import MODELS, check_name
+from ..errors import InputError
 from ..files import atomic_write_text
 from ..numeric.loader import exec_artefact_body
 from ..numeric.model import ModelMetadata, NumericModel
 from ..paths import generated_dir, import_derivation
 from ..provenance import make_header, source_hash
+from ..roles import ModelRoles
 from ..specs import ParameterSpec, SignalSpec
 from ..symbolic.checks import check_parameter_names
 from ..symbolic.eom import EquationsOfMotion
+from ..symbolic.forces import ForceElement
 from ..symbolic.model import ModelDefinition, build_model
+from ..symbolic.roles import elements_for_roles, unassigned_forces
 from .latex import equations_markdown
 from .writer import artefact_body, metadata_dict
+
+
+class UnassignedForceWarning(UserWarning):
+    """A user model has generalised forces whose power no output reports."""
 
 
 @dataclass(frozen=True)
@@ -85,8 +94,15 @@ def _as_definition(
     parameters: Mapping[str, float | ParameterSpec | None] | None,
     inputs: Mapping[str, SignalSpec | str] | None,
     keep: tuple[str, ...] = (),
+    forces: Sequence[ForceElement] | None = None,
+    roles: ModelRoles | None = None,
 ) -> ModelDefinition:
     if isinstance(model, ModelDefinition):
+        if forces is not None or parameters is not None or inputs is not None:
+            raise InputError("generate(definition): forces, parameters and inputs belong to "
+                             "build_model(); give them there (or pass EquationsOfMotion)")
+        if roles is not None:
+            return replace(model, roles=model.roles.merged(roles))
         return model
     if not isinstance(model, EquationsOfMotion):
         raise TypeError("generate() takes a ModelDefinition or an EquationsOfMotion")
@@ -101,8 +117,19 @@ def _as_definition(
     for sym in model.inputs:
         v = (inputs or {}).get(sym.name)
         ins[sym.name] = v if isinstance(v, SignalSpec) else SignalSpec(sym.name, v or "", "input")
-    return build_model(name=name, description=description, eom=model, parameters=specs,
-                       inputs=ins, keep_parameters=keep)
+    elements = model.force_elements if forces is None else tuple(forces)
+    defn = build_model(name=name, description=description, eom=model, parameters=specs,
+                       inputs=ins, forces=elements, roles=roles,
+                       keep_parameters=keep)
+    covered = (*elements, *(elements_for_roles(model, roles, elements) if roles else ()))
+    loose = unassigned_forces(model, covered)
+    if loose:
+        warnings.warn(f"model {name!r}: the generalised forces on {', '.join(loose)} are not "
+                      f"force elements, so their power is in no output and an energy audit "
+                      f"will not close; derive with force elements (LinearPTO, "
+                      f"ViscousDamping, InputForce, ...) or declare their roles=",
+                      UnassignedForceWarning, stacklevel=3)
+    return defn
 
 
 def generate(
@@ -112,6 +139,8 @@ def generate(
     description: str = "user-defined model",
     parameters: Mapping[str, float | ParameterSpec | None] | None = None,
     inputs: Mapping[str, SignalSpec | str] | None = None,
+    forces: Sequence[ForceElement] | None = None,
+    roles: ModelRoles | None = None,
     compiled: bool = False,
     keep_parameters: Iterable[str] = (),
 ) -> NumericModel:
@@ -133,15 +162,23 @@ def generate(
         Parameters kept in the parameter vector although the equations do not use them.
     inputs
         Input name -> unit string or :class:`~gimbalsym.specs.SignalSpec`.
+    forces
+        Force elements whose power outputs (``tau_pto_<q>``, ``P_pto``, ``P_friction``,
+        input-force work in ``P_base``) and roles the model gets; default: the elements
+        the equations were derived with (``eom.force_elements``).
+    roles
+        Roles declared on top of the derived ones (:class:`~gimbalsym.roles.ModelRoles`),
+        e.g. ``ModelRoles(pto=(PTOJoint("q1", damping="b_gen"),))``.
     compiled
         Compile the functions to C (falls back to the CasADi VM without a compiler).
     """
     defn = _as_definition(model, name, description, parameters, inputs,
-                          tuple(keep_parameters))
+                          tuple(keep_parameters), forces, roles)
     body = artefact_body(defn)
     meta, build = exec_artefact_body(body, f"<generated {defn.name}>")
     m = NumericModel(ModelMetadata.from_dict(meta), build)
     return m.compiled() if compiled else m
 
 
-__all__ = ["generate", "metadata_dict", "regenerate", "write_artefact", "sp"]
+__all__ = ["UnassignedForceWarning", "generate", "metadata_dict", "regenerate", "sp",
+           "write_artefact"]

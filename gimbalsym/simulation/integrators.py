@@ -394,10 +394,11 @@ def simulate_batch(
 
 
 def simulate(
-    system: System,
+    system: System | object,
     excitation: Excitation,
     *,
     duration: float,
+    channel_map: Mapping[str, str] | None = None,
     parameters: np.ndarray | Mapping[str, float] | None = None,
     x0: Sequence[float] | None = None,
     method: str = "rk4",
@@ -417,11 +418,13 @@ def simulate(
     Parameters
     ----------
     system
-        The model (see :class:`~.system.System`).
+        The model (see :class:`~.system.System`), or a numeric model (``System.of``).
     excitation
-        Pivot motion.
+        Pivot motion, or e.g. a :class:`~gimbalsym.excitation.HarmonicForce`.
     duration
         Simulated time [s].
+    channel_map
+        Model input -> excitation channel (a numeric model only).
     parameters
         Parameter vector or ``{name: value}`` overrides of the model defaults.
     x0
@@ -461,6 +464,7 @@ def simulate(
         says why - when the energy audit does not close, the run reaches a singular
         state or (RK4) its estimated error is above the tolerance.
     """
+    system = System.of(system, excitation, channel_map)
     p = system.parameter_vector(parameters)
     duration = _positive("duration", duration, "s")
     dt = check_step(dt, excitation)

@@ -15,7 +15,7 @@ velocity and acceleration are all inputs, so a moving base is fully described).
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Protocol
 
 import sympy as sp
@@ -31,7 +31,8 @@ DDOT = "_ddot"
 
 
 class GeneralisedForce(Protocol):
-    """What :func:`derive` needs from a force element (see :mod:`.forces`)."""
+    """What :func:`derive` needs from a force element (see :mod:`.forces`); an element
+    may also store potential energy (``potential_energy(time)``, a spring)."""
 
     coordinate: sp.Expr
 
@@ -87,6 +88,10 @@ class EquationsOfMotion:
         Outputs that come with the derivation as ``(name, unit, description, expression)``:
         ``P_loads`` (power of the applied loads) and, with constraints, the residuals
         ``g_<k>``, their rates ``g_<k>_dot`` and the multipliers ``lambda_<k>``.
+    force_elements
+        The force elements (:mod:`.forces`) the equations were derived with, so
+        :func:`gimbalsym.generate` gives their power outputs and roles by default
+        (empty when raw generalised forces were given).
     """
 
     coordinates: tuple[sp.Symbol, ...]
@@ -105,6 +110,7 @@ class EquationsOfMotion:
     plain_map: tuple[tuple[sp.Expr, sp.Symbol], ...] = ()
     constraints: tuple[sp.Expr, ...] = ()
     extra_outputs: tuple[tuple[str, str, str, sp.Expr], ...] = ()
+    force_elements: tuple[Any, ...] = ()
 
     def __post_init__(self) -> None:
         n = len(self.coordinates)
@@ -157,6 +163,7 @@ class EquationsOfMotion:
             plain_map=self.plain_map,
             constraints=tuple(s(g) for g in self.constraints),
             extra_outputs=tuple((*o[:3], s(o[3])) for o in self.extra_outputs),
+            force_elements=tuple(_substituted(f, mapping) for f in self.force_elements),
         )
 
     def locked(self, coordinate: sp.Symbol | str, value: float | sp.Expr = 0) -> EquationsOfMotion:
@@ -207,7 +214,16 @@ class EquationsOfMotion:
             time=self.time,
             plain_map=self.plain_map,
             extra_outputs=tuple((*o[:3], s(o[3])) for o in self.extra_outputs),
+            force_elements=tuple(f for f in self.force_elements
+                                 if self.plain(f.coordinate) != self.coordinates[i]),
         )
+
+
+def _substituted(element: Any, mapping: Mapping[Any, Any]) -> Any:
+    """A force element with ``mapping`` substituted in its expressions (not its coordinate)."""
+    changes = {k: sp.sympify(v).subs(mapping) for k, v in vars(element).items()
+               if k != "coordinate" and isinstance(v, sp.Basic)}
+    return replace(element, **changes)
 
 
 def _split_energy(lagrangian: sp.Expr, velocities: Iterable[sp.Expr]) -> tuple[sp.Expr, sp.Expr]:
@@ -318,6 +334,7 @@ def derive(
     # Generalised forces (and any kinetic energy they carry, e.g. generator rotors).
     Q = {q: sp.S.Zero for q in coordinates}
     extra_T = {q: sp.S.Zero for q in coordinates}
+    extra_V = {q: sp.S.Zero for q in coordinates}  # springs' potential energy
     if isinstance(forces, Mapping):
         for q, expr in forces.items():
             if q not in Q:
@@ -333,10 +350,11 @@ def derive(
                 raise ValueError(f"force {force!r} acts on unknown coordinate {q!r}")
             Q[q] += force.generalised_force(t)
             extra_T[q] += force.kinetic_energy(t)
+            extra_V[q] += getattr(force, "potential_energy", lambda _t: 0)(t)
     if per_coordinate:
-        lagr = {q: lagr[q] + extra_T[q] for q in coordinates}
+        lagr = {q: lagr[q] + extra_T[q] - extra_V[q] for q in coordinates}
     else:
-        L = L + sum(extra_T.values())
+        L = L + sum(extra_T.values()) - sum(extra_V.values())
         lagr = {q: L for q in coordinates}
 
     # Plain symbols for coordinates, inputs and their derivatives.
@@ -414,7 +432,8 @@ def derive(
         T_split, V_split = _split_energy(L_total, velocities)
     # Kinetic energy carried by force elements (generator rotors) belongs to T either way.
     T = T_split if kinetic_energy is None else sp.sympify(kinetic_energy) + sum(extra_T.values())
-    V = V_split if potential_energy is None else sp.sympify(potential_energy)
+    V = V_split if potential_energy is None else sp.sympify(potential_energy) + sum(
+        extra_V.values())
     # The force a prescribed motion w(t) must exert is its own Euler-Lagrange residual.
     P_in = sp.S.Zero
     for w in prescribed:
@@ -487,4 +506,5 @@ def derive(
         plain_map=tuple(plain.items()),
         constraints=g_plain,
         extra_outputs=tuple(extra),
+        force_elements=() if isinstance(forces, Mapping) else tuple(forces),
     )
