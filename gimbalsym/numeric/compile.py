@@ -47,6 +47,15 @@ def find_compiler(compiler: str | None = None) -> str | None:
     return None
 
 
+def cpu_flags() -> str:
+    """The CPU's feature flags (part of a cache key of objects built ``-march=native``)."""
+    try:
+        with open("/proc/cpuinfo", encoding="ascii", errors="replace") as fh:
+            return next((line for line in fh if line.startswith("flags")), "")
+    except OSError:
+        return ""
+
+
 def file_sha256(path: Path) -> str:
     """SHA-256 (hex) of a file's bytes."""
     h = hashlib.sha256()

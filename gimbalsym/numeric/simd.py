@@ -26,10 +26,11 @@ import ctypes
 import os
 import tempfile
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -37,8 +38,10 @@ import numpy as np
 from ..errors import CompileCacheWarning, InputError
 from ..notices import notice
 from ..paths import cache_dir as default_cache_dir
+from . import kernel_index
 from .compile import (
     cached_object,
+    cpu_flags,
     find_compiler,
     load_object,
     unloadable,
@@ -46,8 +49,8 @@ from .compile import (
     warn_unloadable,
 )
 
-__all__ = ["LANES", "SimdKernel", "SimdMap", "build_kernel", "build_map", "map_source",
-           "print_function", "rk4_source"]
+__all__ = ["FLAGS", "LANES", "VECTOR_MATH_FLAGS", "SimdKernel", "SimdMap", "build_kernel",
+           "build_map", "map_of", "map_source", "print_function", "rk4_source"]
 
 Tabulated = Callable[[int, int, int], np.ndarray]
 """``(run, s0, m) -> (m, n_inputs)``: a run's tabulated stage inputs of steps ``s0 ..``."""
@@ -394,15 +397,6 @@ class SimdKernel:
         return out[:n_runs]
 
 
-def _cpu_flags() -> str:
-    """The CPU's feature flags (part of the cache key: the object is ``-march=native``)."""
-    try:
-        with open("/proc/cpuinfo", encoding="ascii", errors="replace") as fh:
-            return next((line for line in fh if line.startswith("flags")), "")
-    except OSError:
-        return ""
-
-
 def _compile(source_of, name: str, cache_dir, extra_flags: tuple[str, ...] = ()
              ) -> Path | None:
     """The cached object of the C ``source_of()``, or ``None``: silently without a
@@ -424,7 +418,7 @@ def _compile(source_of, name: str, cache_dir, extra_flags: tuple[str, ...] = ()
         c_path = Path(tmp) / f"{cname}.c"
         c_path.write_text(source, encoding="ascii")
         so, why = cached_object(cc, c_path, cname, (*FLAGS, *extra_flags), root,
-                                key_extra=_cpu_flags())
+                                key_extra=cpu_flags())
     if so is not None and (unusable := unloadable(so)) is not None:
         warn_unloadable(unusable)  # e.g. a noexec cache: the scalar path (on the VM) runs
         return None
@@ -436,26 +430,41 @@ def _compile(source_of, name: str, cache_dir, extra_flags: tuple[str, ...] = ()
 
 def build_kernel(rhs: ca.Function, grid: ca.Function | None, h: float, substeps: int, name: str,
                  *, cache_dir: str | os.PathLike[str] | None = None,
-                 vector_math: bool = False) -> SimdKernel | None:
+                 vector_math: bool = False,
+                 key: Mapping[str, Any] | None = None) -> SimdKernel | None:
     """The compiled, cached kernel of :func:`rk4_source`, or ``None`` when it cannot be
     built: no compiler or an unusable cache (no notice here: the scalar path gives it),
     a failed compilation or an operation without a batched C form (a one-line
-    :class:`CompileCacheWarning`)."""
+    :class:`CompileCacheWarning`).  With ``key`` (:func:`.kernel_index.make_key`) the kernel
+    is indexed under it (found again by :func:`.kernel_index.load`)."""
     vm = bool(vector_math) and LANES == 4
-    so = _compile(lambda: rk4_source(rhs, grid, h, substeps, vector_math=vm), name,
+    tail = kernel_index.key_source(key) if key is not None else ""
+    so = _compile(lambda: rk4_source(rhs, grid, h, substeps, vector_math=vm) + tail, name,
                   cache_dir, VECTOR_MATH_FLAGS if vm else ())
     if so is None:
         return None
+    if key is not None:
+        kernel_index.remember(key, so, cache_dir)
     n_theta = int(grid.nnz_in(1)) if grid is not None else 0
     return SimdKernel(so, int(rhs.nnz_in(0)), n_theta, int(rhs.nnz_in(2)), vm)
 
 
 def build_map(f: ca.Function, name: str, shared: tuple[int, ...] = (), *,
-              cache_dir: str | os.PathLike[str] | None = None) -> SimdMap | None:
+              cache_dir: str | os.PathLike[str] | None = None,
+              key: Mapping[str, Any] | None = None) -> SimdMap | None:
     """The compiled, cached :func:`map_source` of ``f``, or ``None`` (with a notice) as
-    :func:`build_kernel`."""
-    so = _compile(lambda: map_source(f, shared), name, cache_dir)
+    :func:`build_kernel` (``key`` likewise)."""
+    tail = kernel_index.key_source(key) if key is not None else ""
+    so = _compile(lambda: map_source(f, shared) + tail, name, cache_dir)
     if so is None:
         return None
-    return SimdMap(so, tuple(int(f.nnz_in(i)) for i in range(f.n_in())),
-                   tuple(int(f.nnz_out(i)) for i in range(f.n_out())), tuple(shared))
+    if key is not None:
+        kernel_index.remember(key, so, cache_dir)
+    return map_of(f, shared)(so)
+
+
+def map_of(f: ca.Function, shared: tuple[int, ...] = ()) -> Callable[[Path], SimdMap]:
+    """``object -> SimdMap`` of ``f``'s layout (for :func:`.kernel_index.load`)."""
+    return lambda so: SimdMap(so, tuple(int(f.nnz_in(i)) for i in range(f.n_in())),
+                              tuple(int(f.nnz_out(i)) for i in range(f.n_out())),
+                              tuple(shared))

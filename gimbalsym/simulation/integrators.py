@@ -40,6 +40,7 @@ from . import trust
 from .cvodes import MULTISTEP, _cvodes
 from .results import STEADY_WINDOW
 from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks, shared_entries
+from .run_kernels import excitation_grid, index_key, kernel_maker
 from .stability import check_rk4_step
 from .steps import (  # noqa: F401 - part of this module's interface
     DEFAULT_FIXED_STEP,
@@ -108,7 +109,10 @@ def _simd_kernel(system: System, excitation: Excitation | None, dt: float, subst
     """Cached :class:`~..numeric.simd.SimdKernel` of an excitation family (``None``:
     tabulated stage inputs; the kernel ``None``: none can be built here - the scalar
     path runs).  Without libmvec (or AVX2) the
-    ``vector_math`` kernel fails to build (one notice) and the libm one is used."""
+    ``vector_math`` kernel fails to build (one notice) and the libm one is used.  A
+    kernel built before (by any process) is found by its inputs
+    (:mod:`..numeric.kernel_index`), without generating its C."""
+    from ..numeric import kernel_index
     from ..numeric.simd import build_kernel
 
     if excitation is not None:
@@ -119,12 +123,17 @@ def _simd_kernel(system: System, excitation: Excitation | None, dt: float, subst
     if hit is not None and hit[0] is system:
         return hit[1]
     h = dt / substeps
-    rhs = folded_rhs(system, folded)
-    grid = excitation_grid(excitation, h, substeps) if excitation is not None else None
-    kernel = build_kernel(rhs, grid, h, substeps, system.model.name,
-                          vector_math=vector_math) if vector_math else None
-    if kernel is None:
-        kernel = build_kernel(rhs, grid, h, substeps, system.model.name)
+    kernel = None
+    for vm in ((True, False) if vector_math else (False,)):
+        index = index_key(system, excitation, dt, substeps, folded, vm)
+        kernel = kernel_index.load(index, kernel_maker(system, excitation, vm))
+        if kernel is None:
+            rhs = folded_rhs(system, folded)
+            grid = excitation_grid(excitation, h, substeps) if excitation is not None else None
+            kernel = build_kernel(rhs, grid, h, substeps, system.model.name, vector_math=vm,
+                                  key=index)
+        if kernel is not None:
+            break
     if len(_RUN_CACHE) > 32:
         _RUN_CACHE.clear()
         _MAP_CACHE.clear()
@@ -139,16 +148,6 @@ def _mapped(run: ca.Function, n_runs: int, n_threads: int) -> ca.Function:
         f = run.map(n_runs, "thread", n_threads)
         _MAP_CACHE[key] = f
     return f
-
-
-def excitation_grid(excitation: Excitation, h: float, substeps: int) -> ca.Function:
-    """``(t, theta) -> U`` (n_channels x (2 substeps + 1)): the channels at every RK4
-    stage time ``t + k h / 2`` of one output step (SX, common subexpressions shared)."""
-    t = ca.SX.sym("t")
-    th = ca.SX.sym("theta", excitation.theta.size)
-    U = excitation.expression_grid(t, th, 0.5 * h, 2 * substeps)
-    return ca.Function("excitation_grid", [t, th], [ca.cse(ca.horzcat(*U))],
-                       ["t", "theta"], ["U"])
 
 
 def _build_rk4_run(system: System, excitation: Excitation, dt: float, substeps: int,
@@ -224,6 +223,8 @@ def simulate_batch(
     vectorised: bool = True,
     vector_math: bool = True,
     fold_parameters: bool = True,
+    unfolded: Sequence[str] = (),
+    simd_min_runs: int = SIMD_MIN_RUNS,
     assess: bool = True,
     accuracy_sample: int = 0,
     limits: WorkLimits | None = None,
@@ -277,7 +278,11 @@ def simulate_batch(
         Fold the parameters that are the same in every run into the graph as
         constants (about 3x fewer operations when all runs share one vector; one
         compilation, about a second, per set of shared values).
-    assess
+    unfolded
+        Parameter names never folded, even when every run shares their value: inputs of
+        the compiled code, so one build serves every value (a sweep's per-frequency
+        hydrodynamic coefficients: one kernel per configuration, not per frequency;
+        the numbers are the same, IEEE operations on the same values).
         Mark every run ``"ok"`` or ``"failed"`` (:func:`.trust.assess`: energy audit,
         singular states); ``False`` leaves them ``"unchecked"``.
     accuracy_sample
@@ -330,10 +335,11 @@ def simulate_batch(
     z0 = system.initial_state(x0)
     check_rk4_step(system, dt / substeps, P, z0)
     thetas = _thetas(excitations)
-    folded = shared_entries(P) if fold_parameters else ()
+    free = {i for i, name in enumerate(system.model.parameters) if name in set(unfolded)}
+    folded = tuple(e for e in shared_entries(P) if e[0] not in free) if fold_parameters else ()
     Z0 = np.tile(z0[:, None], (1, n_runs))
     kernel = None
-    if vectorised and compiled and n_runs >= SIMD_MIN_RUNS:
+    if vectorised and compiled and n_runs >= max(1, int(simd_min_runs)):
         # fewer runs than lanes (a Chapter 6 block: 3 headings) still gain from one padded
         # group (ship_full_gimbal, 3 runs: 0.14 s vs 0.34 s of the scalar map); with libm
         # there, so the numbers are the scalar path's bit for bit
@@ -372,7 +378,8 @@ def simulate_batch(
               for r, s in enumerate(sims)]
     sample = {int(r) for r in np.argsort(vigour)[:accuracy_sample] if int(r) not in broken}
     fines = _step_doubling_errors(sims, sorted(sample), accuracy_window, n_threads=n_threads,
-                                  fold_parameters=fold_parameters, limits=limits,
+                                  fold_parameters=fold_parameters, unfolded=unfolded,
+                                  limits=limits,
                                   vectorised=vectorised, vector_math=vector_math)
     out = [trust.failed(s, broken[r]) if r in broken else
            trust.assess(fines[r][1] if report_fine else s, error_estimate=fines[r][0])
@@ -388,8 +395,9 @@ def simulate_batch(
             system, excitations, duration=duration, parameters=P.T, x0=x0, dt=dt,
             substeps=2 * substeps, n_threads=n_threads, compiled=compiled,
             vectorised=vectorised, vector_math=vector_math, fold_parameters=fold_parameters,
-            assess=True, accuracy_sample=accuracy_sample, limits=limits, nonfinite=nonfinite,
-            accuracy_window=accuracy_window, refine=int(refine) - 1, report_fine=True)
+            unfolded=unfolded, assess=True, accuracy_sample=accuracy_sample, limits=limits,
+            nonfinite=nonfinite, accuracy_window=accuracy_window, refine=int(refine) - 1,
+            report_fine=True)
     return out
 
 
@@ -495,6 +503,7 @@ def _step_doubling_errors(sims: list[Simulation], runs: list[int], window: float
                           parameters=np.stack([sims[r].p for r in runs]), x0=first.x[0],
                           dt=st["dt"], substeps=2 * int(st["substeps"]),
                           compiled=st.get("compiled", False), assess=False,
-                          accuracy_sample=0, nonfinite="flag", **run_options)
+                          accuracy_sample=0, nonfinite="flag", simd_min_runs=1,
+                          **run_options)
     return {r: (trust.measure_error(sims[r], f, window=window), f)
             for r, f in zip(runs, fine, strict=True)}

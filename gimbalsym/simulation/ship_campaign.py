@@ -1,10 +1,11 @@
 """The Chapter 6 experiment (thesis Section 6.2.4) on the coupled and one-way models.
 
 :func:`run_ship_campaign` runs one (model, configuration) over frequencies x headings,
-one batched compiled RK4 call per frequency, each frequency one part of
+one batched compiled RK4 call per frequency (one compiled kernel for every frequency of
+the configuration), :data:`PART_FREQUENCIES` consecutive frequencies one part of
 :func:`~.executor.run_parts` (here, or on a Dask cluster with ``executor``; the parts,
 their keys and the result are the same on every scheduler), resumable exactly as the
-Chapter 5 campaign (:mod:`.campaign`): finished frequencies are written atomically to
+Chapter 5 campaign (:mod:`.campaign`): finished parts are written atomically to
 ``<out>/.<stem>.parts/<key>/`` (key = everything that determines the numbers: settings,
 model, configuration, parameters, hydrodynamic data, model content hash, versions;
 checksummed), the result ``<out>/ch6_<model>_<config>.nc`` atomically at the end, under
@@ -13,7 +14,7 @@ an output lock.  Parts and result are stored stacked (:mod:`.ship_parts`: ``meas
 :func:`load_result` reads a result back as one variable per measure).  A result already
 in ``<out>`` with the same key and an intact content checksum (:func:`.store.load_result`)
 is loaded instead of recomputed, so an interrupted grid
-resumes at the pair and frequency it stopped at.
+resumes at the pair and part it stopped at.
 :func:`run_ship_grid` runs every (model, configuration) of the grid.
 Models and configurations: :mod:`.ship_configs`; settings and hydrodynamics:
 :mod:`.ship_settings`; the measures: :mod:`.ship_runs`.
@@ -42,7 +43,13 @@ from .store import load_result as load_checked
 __all__ = ["GRID", "hydro_digest", "load_result", "result_path", "run_ship_campaign",
            "run_ship_grid"]
 
-PART_FORMAT = 2  # 2: stacked parts (.ship_parts)
+PART_FORMAT = 3  # 2: stacked parts (.ship_parts); 3: PART_FREQUENCIES per part
+
+PART_FREQUENCIES = 4
+"""Frequencies per stored part (consecutive in the grid; each still its own batched call,
+so the numbers do not depend on it).  A part write costs ~50 ms of HDF5 overhead
+whatever its size: the default grid's 8 frequencies are 2 parts per configuration, not
+8, and an interrupt loses at most 3 finished frequencies."""
 
 GRID: tuple[tuple[str, str], ...] = tuple(
     (m, c) for m in MODELS for c in CONFIGURATIONS
@@ -116,7 +123,7 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
         Write :func:`result_path` and resume from its finished frequencies; ``None``:
         in memory only.
     progress
-        tqdm bar, one tick per frequency.
+        tqdm bar, one tick per part.
     histories
         Keep the state time histories (float32) on ``(frequency, heading, time)``.
     on_block
@@ -173,28 +180,39 @@ def load_result(path: str | Path) -> Any:
     return ship_parts.unstack(load_netcdf(path))
 
 
-def _ship_part(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, f: float,
-               histories: bool) -> Any:
-    """One frequency's block, stacked (a picklable task of :func:`run_parts`)."""
-    return ship_parts.stack(run_block(spec, hydro, s, (f,), histories=histories))
+def _ship_part(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
+               frequencies: tuple[float, ...], histories: bool) -> Any:
+    """One part: a block per frequency (one batched call each), stacked and joined (a
+    picklable task of :func:`run_parts`)."""
+    return ship_parts.concat([ship_parts.stack(run_block(spec, hydro, s, (f,),
+                                                         histories=histories))
+                              for f in frequencies])
 
 
 def _blocks(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, store: PartStore | None,
             progress: bool, histories: bool, on_block: Callable[[float], None] | None,
             executor: ExecutorSettings | None = None) -> list[Any]:
-    names = {f"f_{f!r}": f for f in s.frequencies_hz}  # repr: distinct frequencies, distinct parts
-    tasks = [Task(n, _ship_part, (spec, hydro, s, f, histories)) for n, f in names.items()]
+    fs = tuple(s.frequencies_hz)
+    groups = [fs[i:i + PART_FREQUENCIES] for i in range(0, len(fs), PART_FREQUENCIES)]
+    # repr: distinct frequencies, distinct parts
+    names = {"f_" + "_".join(repr(f) for f in g): g for g in groups}
+    tasks = [Task(n, _ship_part, (spec, hydro, s, g, histories)) for n, g in names.items()]
+
+    def finished(name: str) -> None:
+        for f in names[name]:
+            on_block(f)
+
     run = run_parts(tasks, store=store, settings=executor, progress=progress,
                     desc=f"{spec.model} {spec.config}", check=lambda n: _same_grid(names[n], s),
-                    on_part=None if on_block is None else lambda n: on_block(names[n]))
+                    on_part=None if on_block is None else finished)
     return list(run.blocks.values())
 
 
-def _same_grid(f: float, s: ShipCampaignSettings) -> Callable[[Any], str | None]:
+def _same_grid(fs: tuple[float, ...], s: ShipCampaignSettings) -> Callable[[Any], str | None]:
     def check(ds: Any) -> str | None:
-        if (list(ds["frequency"].values) != [f]
+        if (list(ds["frequency"].values) != list(fs)
                 or tuple(float(h) for h in ds["heading"].values) != s.headings_deg):
-            return f"its grid is not frequency {f!r} Hz x headings {s.headings_deg}"
+            return f"its grid is not frequencies {fs!r} Hz x headings {s.headings_deg}"
         return None
 
     return check

@@ -171,6 +171,15 @@ def plot_pendulum_rms(results: Mapping[tuple[str, str], Any], path: str | Path |
     return _finish(fig, path)
 
 
+def _plain_log_labels(ax: Any) -> None:
+    """Log-axis tick labels as plain text (``1e-05``), not mathtext: parsing the default
+    ``10^{-5}`` labels (pyparsing) took longer than drawing the rest of the figure."""
+    from matplotlib import ticker
+
+    ax.yaxis.set_major_formatter(ticker.LogFormatter())
+    ax.yaxis.set_minor_formatter(ticker.LogFormatter(labelOnlyBase=False))
+
+
 def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None = None) -> Any:
     """Mean generated power [W] per heading, both PTO readings: Figs 6.26-6.28."""
     import matplotlib.pyplot as plt
@@ -187,6 +196,7 @@ def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None =
         axes[0, j].set_title(f"wave heading {h:g} deg")
         axes[0, j].set_xlabel("wave frequency [Hz]")
         axes[0, j].set_yscale("log")
+        _plain_log_labels(axes[0, j])
         axes[0, j].grid(alpha=0.3)
     axes[0, 0].set_ylabel("mean power, last 30 s [W]")
     rows_legend = _legend(fig, axes)

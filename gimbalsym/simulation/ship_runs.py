@@ -175,8 +175,13 @@ def _unit(name: str) -> str:
 
 
 def _simulate(system: System, excs: list[Any], P: np.ndarray, s: ShipCampaignSettings,
-              audited: bool) -> list[Any]:
+              audited: bool, unfolded: tuple[str, ...] = ()) -> list[Any]:
     """One batched call; if a run diverges, every run alone (``None`` for the diverged).
+
+    ``unfolded``: the per-frequency (hydrodynamic) parameters, inputs of the compiled
+    code, so one kernel serves every frequency of a configuration (bit-identical to
+    folding them: the same IEEE operations on the same values, checked on the whole
+    default grid of both two-way models).
 
     A model without an energy theorem (``ship_gimbal_2dof``, the one-way runs: the audit
     cannot judge the integration) has its most vigorous run of the block step-doubled
@@ -188,9 +193,9 @@ def _simulate(system: System, excs: list[Any], P: np.ndarray, s: ShipCampaignSet
           "accuracy_sample": 0 if audited else 1, "accuracy_window": s.window,
           "refine": 0 if audited else s.refine,
           "n_threads": s.n_threads, "compiled": s.compiled, "vectorised": s.vectorised,
-          # the configuration's parameters are folded (the hydrodynamic coefficients
-          # of each frequency stay inputs): one ~1 s C build per block's shared set
-          "fold_parameters": True}
+          # the configuration's parameters are folded, the hydrodynamic coefficients
+          # of each frequency stay inputs: one ~1 s C build per configuration
+          "fold_parameters": True, "unfolded": unfolded}
     try:
         return simulate_batch(system, excs, parameters=P, **kw)
     except IntegrationError:
@@ -213,7 +218,8 @@ def run_block(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
     excs, params = _excitations(spec, hydro, s, pairs)
     P = np.array([system.parameter_vector(p) for p in params])
     audited = not spec.one_way and system.model.metadata.single_lagrangian
-    sims = _simulate(system, excs, P, s, audited)
+    unfolded = () if spec.one_way else tuple(excs[0].parameters)
+    sims = _simulate(system, excs, P, s, audited, unfolded)
     rows = []
     for (f, h), sim in zip(pairs, sims, strict=True):
         if sim is None:  # diverged: NaN measures, flagged

@@ -258,10 +258,15 @@ class System:
         if compiled and vectorised:
             simd_key = ("sampled-simd", name)
             if simd_key not in cache:
-                from ..numeric.simd import build_map
+                from ..numeric import kernel_index
+                from ..numeric.simd import FLAGS, LANES, build_map, map_of
 
-                cache[simd_key] = build_map(cache[name], f"{name}_{self.model.name}",
-                                            shared=(2,))
+                index = kernel_index.make_key(
+                    {"kind": "map", "function": name, "shared": [2], "lanes": LANES,
+                     **self.layout_key()}, FLAGS)  # found again without printing its C
+                cache[simd_key] = (kernel_index.load(index, map_of(cache[name], (2,)))
+                                   or build_map(cache[name], f"{name}_{self.model.name}",
+                                                shared=(2,), key=index))
             if cache[simd_key] is not None:
                 return cache[simd_key]([z, channels, p])
         key = ("sampled", name, bool(compiled))
@@ -283,6 +288,13 @@ class System:
                   for k in range(0, n + pad, SAMPLE_BLOCK)]
         return [np.concatenate([b[i] for b in blocks], axis=1)[:, :n]
                 for i in range(len(blocks[0]))]
+
+    def layout_key(self) -> dict[str, Any]:
+        """What this system's functions are built from, as exact JSON: the model's content
+        hash, locks, channels, channel map and energy flag (kernel index keys)."""
+        return {"model": self.model.content_hash, "locked": list(self.locked),
+                "channels": list(self.channels), "channel_map": dict(self.channel_map),
+                "energy": bool(self.energy)}
 
     def sampled_in_lanes(self, name: str) -> bool:
         """Whether :meth:`sampled` of ``name`` (compiled, vectorised) runs the SIMD map:
