@@ -7,6 +7,8 @@ Run from the repository root::
     python benchmarks/bench_commands.py --quick          # sea-simulate of 300 s, not 3 h
     python benchmarks/bench_commands.py --json bench.json
     python benchmarks/bench_commands.py --tree /path/to/baseline --no-kernel   # before
+    python benchmarks/bench_commands.py --only ship-sweep-ship_full_gimbal \
+        ship-sweep-ship_gimbal_2dof --baseline /path/to/main   # paired: this / main
     python benchmarks/bench_commands.py --only --elevation-s 1200   # the synthesis only
 
 Each command is started as a user types it (``python -m gimbalsym ...`` in a fresh
@@ -29,8 +31,11 @@ kernel the command wraps (in-process, second pass, no files):
   against ``run_campaign`` of the case in memory (no files, no plots).
 
 Printed: per command its wall and CPU figures, the kernel's, and the ratios command /
-kernel (how much of the command is not the kernel).  On a shared machine quote the
-medians and the ratios; absolute times are pessimistic.  Not a timed test.
+kernel (how much of the command is not the kernel).  With ``--baseline TREE`` every timed
+run of the command is paired with one of the same command in ``TREE`` (alternating, so
+both see the same load) and the ratios this / baseline of the medians are printed too.
+On a shared machine quote the medians and the ratios; absolute times are pessimistic.
+Not a timed test.
 """
 
 from __future__ import annotations
@@ -192,6 +197,9 @@ def main() -> None:
     ap.add_argument("--tree", type=Path, default=ROOT,
                     help="source tree the commands run (a baseline checkout; default this "
                          "one); the kernels always run this tree")
+    ap.add_argument("--baseline", type=Path, default=None, metavar="TREE",
+                    help="also time each command in TREE, paired run by run, and print "
+                         "this / baseline")
     ap.add_argument("--no-kernel", action="store_true", help="time the commands only")
     ap.add_argument("--elevation-s", type=float, default=None, metavar="T",
                     help="also time the output elevation of a T-second run: direct sum "
@@ -209,16 +217,27 @@ def main() -> None:
     for name in names:
         argv, _, simulated = table[name]
         walls, cpus, codes = [], [], []
+        base_walls, base_cpus = [], []
         with tempfile.TemporaryDirectory() as tmp:
             for i in range(a.warmup + a.runs):
                 wall, cpu, code = _run(argv, str(Path(tmp) / f"run{i}"), a.tree.resolve())
+                if a.baseline is not None:
+                    bw, bc, _ = _run(argv, str(Path(tmp) / f"base{i}"), a.baseline.resolve())
                 if i >= a.warmup:
                     walls.append(wall)
                     cpus.append(cpu)
                     codes.append(code)
+                    if a.baseline is not None:
+                        base_walls.append(bw)
+                        base_cpus.append(bc)
         row = {"command": "gimbalsym " + " ".join(argv) + " --out DIR --no-progress",
                "tree": str(a.tree), "wall_s": _stats(walls), "cpu_s": _stats(cpus),
                "exit_codes": codes}
+        if a.baseline is not None:
+            row |= {"baseline": str(a.baseline), "baseline_wall_s": _stats(base_walls),
+                    "baseline_cpu_s": _stats(base_cpus),
+                    "over_baseline_wall": statistics.median(walls) / statistics.median(base_walls),
+                    "over_baseline_cpu": statistics.median(cpus) / statistics.median(base_cpus)}
         if simulated is not None:
             row["real_time_factor"] = simulated / statistics.median(walls)
             row["real_time_factor_cpu"] = simulated / statistics.median(cpus)
@@ -228,6 +247,11 @@ def main() -> None:
               f"CPU {c['median']:.2f} s (min {c['min']:.2f}, max {c['max']:.2f}), "
               f"exit {codes}" + (f"; real time x{row['real_time_factor']:.0f}"
                                  if simulated else ""))
+        if a.baseline is not None:
+            bw, bc = row["baseline_wall_s"], row["baseline_cpu_s"]
+            print(f"  baseline [{a.baseline}]: wall {bw['median']:.2f} s, CPU "
+                  f"{bc['median']:.2f} s; this / baseline {row['over_baseline_wall']:.2f} "
+                  f"wall, {row['over_baseline_cpu']:.2f} CPU")
         if not a.no_kernel:
             kernel, kcpu = _kernel_in_child(name, a.quick)
             row |= {"kernel_wall_s": kernel, "kernel_cpu_s": kcpu,

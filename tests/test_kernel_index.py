@@ -121,3 +121,16 @@ def test_keys_are_exact_values_only():
     k1 = kernel_index.make_key({"h": 0.1 + 0.2}, simd.FLAGS)
     k2 = kernel_index.make_key({"h": 0.3}, simd.FLAGS)
     assert k1 is not None and kernel_index.digest(k1) != kernel_index.digest(k2)
+
+
+def test_an_edit_elsewhere_in_gimbalsym_is_a_miss_but_no_recompilation(run, monkeypatch):
+    cold, _ = run()
+    builds = []
+    real = comp._build
+    monkeypatch.setattr(comp, "_build", lambda *a, **k: (builds.append(a), real(*a, **k))[1])
+    kernel_index.code_digest.cache_clear()
+    monkeypatch.setattr(kernel_index, "code_digest", lambda: "0" * 64)  # "edited source"
+    again, made = run()
+    assert "rk4_source" in made  # another index key: the C is printed once ...
+    assert builds == []  # ... and found in the object cache: the same kernel, no compiler
+    _same(again, cold)

@@ -14,8 +14,9 @@ for it, so the printer is skipped when nothing changed:
 * an entry ``<cache>/compiled/index/<digest>.json`` is used only when its stored key equals
   the key (not just the file name), its object exists with the bytes the entry recorded
   (and the cache's own sidecar agrees: :func:`.compile.verify_object`), and the loaded
-  object answers :data:`KEY_SYMBOL` with the key's digest (compiled into it from the
-  key, so an entry that points at another kernel's valid object is refused).
+  object answers :data:`KEY_SYMBOL` with the digest of the key's inputs
+  (:func:`built_for`, compiled into it, so an entry that points at another kernel's valid
+  object is refused).
 
 Anything else - unreadable JSON, another key, a missing, truncated or altered object,
 a foreign object - is a miss: the kernel is printed and built as without the index
@@ -37,8 +38,8 @@ from ..paths import cache_dir as default_cache_dir
 from . import compile as _compiled
 from .compile import cpu_flags, file_sha256, load_object, verify_object
 
-__all__ = ["KEY_SYMBOL", "code_digest", "digest", "exact", "find", "key_source", "load", "make_key",
-           "remember"]
+__all__ = ["KEY_SYMBOL", "built_for", "code_digest", "digest", "exact", "find", "key_source",
+           "load", "make_key", "remember"]
 
 KEY_SYMBOL = "gimbalsym_kernel_key"
 """C function of an indexed kernel returning the digest of the key it was built for."""
@@ -104,9 +105,16 @@ def digest(key: Mapping[str, Any]) -> str:
     return hashlib.sha256(json.dumps(key, sort_keys=True).encode()).hexdigest()
 
 
+def built_for(key: Mapping[str, Any]) -> str:
+    """The digest compiled into an indexed kernel: of its key without the source hash
+    (an edit elsewhere in gimbalsym changes the index key, not the kernel's C, so the
+    object cache still holds the kernel and nothing is recompiled)."""
+    return digest({k: v for k, v in key.items() if k != "code"})
+
+
 def key_source(key: Mapping[str, Any]) -> str:
     """C of :data:`KEY_SYMBOL`, appended to an indexed kernel's source."""
-    return f'\nconst char *{KEY_SYMBOL}(void) {{ return "{digest(key)}"; }}\n'
+    return f'\nconst char *{KEY_SYMBOL}(void) {{ return "{built_for(key)}"; }}\n'
 
 
 def _root(cache_dir: str | os.PathLike[str] | None) -> Path:
@@ -128,7 +136,7 @@ def find(key: Mapping[str, Any], cache_dir: str | os.PathLike[str] | None = None
             return None
         fn = getattr(load_object(so), KEY_SYMBOL)
         fn.restype = ctypes.c_char_p
-        return so if fn() == digest(key).encode() else None
+        return so if fn() == built_for(key).encode() else None
     except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None
 

@@ -15,18 +15,8 @@ Sub-modules (each imports only numpy/scipy):
 
 from __future__ import annotations
 
-from .dispersion import (
-    deep_water_wavelength,
-    group_velocity,
-    phase_velocity,
-    regular_wave_power,
-    wavelength,
-    wavenumber,
-)
-from .encounter import encounter_frequency, encounter_spectrum
-from .sea_areas import global_sea_states, sea_area, sea_area_at
-from .spectra import Bretschneider, Jonswap, PiersonMoskowitz, TabulatedSpectrum, WaveSpectrum
-from .timeseries import realisation
+import importlib
+from typing import Any
 
 __all__ = [
     "Bretschneider",
@@ -47,3 +37,26 @@ __all__ = [
     "wavelength",
     "wavenumber",
 ]
+
+# Imported on first use (PEP 562): a command that needs only ``waves.steepness`` (every
+# regular-wave command checks it) does not pay for scipy.integrate/optimize of the spectra.
+_HOME = {"deep_water_wavelength": "dispersion", "group_velocity": "dispersion",
+         "phase_velocity": "dispersion", "regular_wave_power": "dispersion",
+         "wavelength": "dispersion", "wavenumber": "dispersion",
+         "encounter_frequency": "encounter", "encounter_spectrum": "encounter",
+         "global_sea_states": "sea_areas", "sea_area": "sea_areas", "sea_area_at": "sea_areas",
+         "Bretschneider": "spectra", "Jonswap": "spectra", "PiersonMoskowitz": "spectra",
+         "TabulatedSpectrum": "spectra", "WaveSpectrum": "spectra", "realisation": "timeseries"}
+_SUBMODULES = ("dispersion", "encounter", "sea_areas", "spectra", "timeseries")
+
+
+def __getattr__(name: str) -> Any:
+    if name in _SUBMODULES:
+        return importlib.import_module(f".{name}", __name__)
+    if name in _HOME:
+        return getattr(importlib.import_module(f".{_HOME[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_HOME, *_SUBMODULES])
