@@ -25,6 +25,7 @@ error above 0.1 % (worst 18 %) against CVODES (rtol 1e-10).  :data:`DEFAULT_SUBS
 from __future__ import annotations
 
 import math
+import threading
 from collections.abc import Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
 
@@ -75,6 +76,7 @@ map's two threads)."""
 
 _RUN_CACHE: dict[tuple, tuple] = {}
 _MAP_CACHE: dict[tuple, ca.Function] = {}
+_BUILD = threading.Lock()  # CasADi graphs are built on one thread at a time
 
 
 def _rk4_run_function(system: System, excitation: Excitation, dt: float, substeps: int,
@@ -92,11 +94,12 @@ def _rk4_run_function(system: System, excitation: Excitation, dt: float, substep
     hit = _RUN_CACHE.get(key)
     if hit is not None and hit[0] is system:
         return hit[1]
-    run = _build_rk4_run(system, excitation, dt, substeps, CHUNK_STEPS, folded)
-    if compiled:
-        from ..numeric.compile import compile_functions
+    with _BUILD:
+        run = _build_rk4_run(system, excitation, dt, substeps, CHUNK_STEPS, folded)
+        if compiled:
+            from ..numeric.compile import compile_functions
 
-        run = compile_functions({"run": run}, f"sim_{system.model.name}")[0]["run"]
+            run = compile_functions({"run": run}, f"sim_{system.model.name}")[0]["run"]
     if len(_RUN_CACHE) > 32:
         _RUN_CACHE.clear()
         _MAP_CACHE.clear()
@@ -128,10 +131,12 @@ def _simd_kernel(system: System, excitation: Excitation | None, dt: float, subst
         index = index_key(system, excitation, dt, substeps, folded, vm)
         kernel = kernel_index.load(index, kernel_maker(system, excitation, vm))
         if kernel is None:
-            rhs = folded_rhs(system, folded)
-            grid = excitation_grid(excitation, h, substeps) if excitation is not None else None
-            kernel = build_kernel(rhs, grid, h, substeps, system.model.name, vector_math=vm,
-                                  key=index)
+            with _BUILD:
+                rhs = folded_rhs(system, folded)
+                grid = (excitation_grid(excitation, h, substeps)
+                        if excitation is not None else None)
+                kernel = build_kernel(rhs, grid, h, substeps, system.model.name,
+                                      vector_math=vm, key=index)
         if kernel is not None:
             break
     if len(_RUN_CACHE) > 32:

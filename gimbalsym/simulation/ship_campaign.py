@@ -183,10 +183,27 @@ def load_result(path: str | Path) -> Any:
 def _ship_part(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
                frequencies: tuple[float, ...], histories: bool) -> Any:
     """One part: a block per frequency (one batched call each), stacked and joined (a
-    picklable task of :func:`run_parts`)."""
-    return ship_parts.concat([ship_parts.stack(run_block(spec, hydro, s, (f,),
-                                                         histories=histories))
-                              for f in frequencies])
+    picklable task of :func:`run_parts`).
+
+    The first block runs alone (it builds or finds the configuration's kernels and maps:
+    CasADi graphs are never built on two threads), the others on ``s.n_threads``
+    threads: a block is one padded SIMD group, one core, and its C runs with the GIL
+    released.  Each block is computed as alone, so the numbers do not depend on the
+    threads; nothing is written here (the caller stores the part).
+    """
+    def block(f: float) -> Any:
+        return ship_parts.stack(run_block(spec, hydro, s, (f,), histories=histories))
+
+    done = [block(frequencies[0])]
+    rest = frequencies[1:]
+    if s.n_threads > 1 and len(rest) > 1:
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(min(s.n_threads, len(rest))) as pool:
+            done += list(pool.map(block, rest))
+    else:
+        done += [block(f) for f in rest]
+    return ship_parts.concat(done)
 
 
 def _blocks(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, store: PartStore | None,

@@ -172,11 +172,11 @@ def plot_pendulum_rms(results: Mapping[tuple[str, str], Any], path: str | Path |
 
 
 def _plain_log_labels(ax: Any) -> None:
-    """Log-axis tick labels as plain text (``1e-05``), not mathtext: parsing the default
-    ``10^{-5}`` labels (pyparsing) took longer than drawing the rest of the figure."""
+    """Log-axis tick labels as plain text (``0.001``, ``1``), not mathtext: parsing the
+    default ``10^{-3}`` labels (pyparsing) took longer than drawing the rest of the figure."""
     from matplotlib import ticker
 
-    ax.yaxis.set_major_formatter(ticker.LogFormatter())
+    ax.yaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
     ax.yaxis.set_minor_formatter(ticker.LogFormatter(labelOnlyBase=False))
 
 
