@@ -170,8 +170,9 @@ def _target(path: str | os.PathLike, nbytes: int) -> Path:
     return path
 
 
-def save_netcdf(ds: Any, path: str | os.PathLike) -> Path:
-    """Save a dataset as netCDF-4 (shuffled, zlib-compressed), atomically.
+def save_netcdf(ds: Any, path: str | os.PathLike, *, compress: bool = True) -> Path:
+    """Save a dataset as netCDF-4 (shuffled, zlib-compressed; ``compress=False``: raw, for
+    a temporary file such as a sweep's part), atomically.
 
     Raises
     ------
@@ -181,7 +182,7 @@ def save_netcdf(ds: Any, path: str | os.PathLike) -> Path:
     path = _target(path, estimated_size(ds))
     # shuffle + level 1: as small as level 4 on sampled floats, at a fraction of the time
     enc = {v: {"zlib": True, "complevel": 1, "shuffle": True} for v in ds.data_vars
-           if np.issubdtype(ds[v].dtype, np.number)}
+           if compress and np.issubdtype(ds[v].dtype, np.number)}
     engine = _engine()
     return atomic_write(path, lambda p: ds.to_netcdf(p, engine=engine, encoding=enc))
 

@@ -46,7 +46,9 @@ def _finish(fig: Any, path: str | Path | None) -> Any:
     if path is None:
         return fig
     try:
-        return atomic_savefig(fig, path, format="png", dpi=100)
+        # zlib level 1: a quarter of the encoding time of the default 6, lossless
+        return atomic_savefig(fig, path, format="png", dpi=100,
+                              pil_kwargs={"compress_level": 1})
     finally:
         plt.close(fig)
 

@@ -372,10 +372,13 @@ class PartStore:
 
     def save(self, name: str, ds: Any) -> None:
         """Write part ``name`` atomically (fsync'ed) with its key and checksums, its
-        variables stacked (:func:`stack_variables`: a few HDF5 variables, cheap)."""
+        variables stacked (:func:`stack_variables`: a few HDF5 variables, cheap), not
+        compressed (a part lives until the result is written; zlib of a Chapter 6 part's
+        histories cost more than the rest of its write)."""
         from .results import save_netcdf
 
-        save_netcdf(stamp(stack_variables(ds), part_key(self.key, name)), self.path(name))
+        save_netcdf(stamp(stack_variables(ds), part_key(self.key, name)), self.path(name),
+                    compress=False)
 
     def discard(self) -> None:
         """Remove every part (after the result has been written)."""
