@@ -214,6 +214,26 @@ def test_interrupted_campaign_resumes_bit_identically(tmp_path, hydro):
         np.testing.assert_array_equal(ds[v].values, fresh[v].values)
 
 
+def test_parts_of_several_frequencies_on_threads_equal_blocks_of_one(tmp_path, hydro):
+    # 5 frequencies: parts of 4 and 1 (ship_campaign.PART_FREQUENCIES), the blocks of a
+    # part after its first on two threads; every number as each frequency's block alone
+    from dataclasses import replace
+
+    s = quick(frequencies_hz=(0.7, 0.8, 0.9, 1.0, 1.1), headings_deg=(180.0, 165.0, 150.0),
+              duration=3.0, window=1.0, n_threads=2)
+    args = ("ship_gimbal_2dof", "pto_thesis")
+    done = []
+    ds = run_ship_campaign(*args, settings=s, hydro=hydro, out_dir=tmp_path, progress=False,
+                           on_block=done.append)
+    assert done == list(s.frequencies_hz)
+    serial = replace(s, n_threads=1)
+    for f in s.frequencies_hz:
+        one = run_block(run_spec(*args), hydro, serial, (f,))
+        for v in ("tf_roll", "rms_theta_p", "mean_P_thesis", "accuracy_estimate", "theta_p"):
+            assert (ds[v].sel(frequency=f).values.tobytes()
+                    == one[v].sel(frequency=f).values.tobytes()), (f, v)
+
+
 def test_block_of_many_frequencies_equals_blocks_of_one(hydro):
     s = quick(frequencies_hz=(0.7, 1.0), duration=3.0, window=1.0)
     spec = run_spec("ship_full_gimbal", "pto")
