@@ -18,9 +18,9 @@ from gimbalsym.simulation.ship_settings import ShipCampaignSettings, hydrodynami
 
 SETTINGS = ShipCampaignSettings(frequencies_hz=(0.8,), duration=2.0, window=1.0,
                                 hydro_source="analytic")
-# step-doubled (no energy theorem): the batch kernel, the lone fine run's kernel and the
-# sampled outputs' map are all indexed
-SPEC = ("ship_gimbal_2dof", "pto_thesis")
+# judged by its energy audit (no step-doubling run on the scalar function): the batch
+# kernel and the sampled outputs' and singularity maps are all indexed
+SPEC = ("ship_full_gimbal", "pto")
 
 
 @pytest.fixture(scope="module")
@@ -75,8 +75,8 @@ def _same(a, b):
 def test_a_warm_run_generates_no_code(built, run, tmp_path):
     _, cold, made = built
     assert "rk4_source" in made and "map_source" in made  # built: C printed
-    assert len(_entries(tmp_path)) >= 3  # batch kernel, fine-run kernel, outputs map
-    assert np.isfinite(cold["accuracy_estimate"].values).any()  # the trust check ran
+    assert len(_entries(tmp_path)) >= 2  # batch kernel, outputs map
+    assert np.isfinite(cold["energy_closure"].values).all()  # the trust check ran
     warm, made = run()
     assert made == []  # no C source printed, no CasADi code generation
     _same(warm, cold)

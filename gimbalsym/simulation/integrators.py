@@ -229,7 +229,6 @@ def simulate_batch(
     vector_math: bool = True,
     fold_parameters: bool = True,
     unfolded: Sequence[str] = (),
-    simd_min_runs: int = SIMD_MIN_RUNS,
     assess: bool = True,
     accuracy_sample: int = 0,
     limits: WorkLimits | None = None,
@@ -288,6 +287,7 @@ def simulate_batch(
         the compiled code, so one build serves every value (a sweep's per-frequency
         hydrodynamic coefficients: one kernel per configuration, not per frequency;
         the numbers are the same, IEEE operations on the same values).
+    assess
         Mark every run ``"ok"`` or ``"failed"`` (:func:`.trust.assess`: energy audit,
         singular states); ``False`` leaves them ``"unchecked"``.
     accuracy_sample
@@ -344,7 +344,7 @@ def simulate_batch(
     folded = tuple(e for e in shared_entries(P) if e[0] not in free) if fold_parameters else ()
     Z0 = np.tile(z0[:, None], (1, n_runs))
     kernel = None
-    if vectorised and compiled and n_runs >= max(1, int(simd_min_runs)):
+    if vectorised and compiled and n_runs >= SIMD_MIN_RUNS:
         # fewer runs than lanes (a Chapter 6 block: 3 headings) still gain from one padded
         # group (ship_full_gimbal, 3 runs: 0.14 s vs 0.34 s of the scalar map); with libm
         # there, so the numbers are the scalar path's bit for bit
@@ -508,7 +508,6 @@ def _step_doubling_errors(sims: list[Simulation], runs: list[int], window: float
                           parameters=np.stack([sims[r].p for r in runs]), x0=first.x[0],
                           dt=st["dt"], substeps=2 * int(st["substeps"]),
                           compiled=st.get("compiled", False), assess=False,
-                          accuracy_sample=0, nonfinite="flag", simd_min_runs=1,
-                          **run_options)
+                          accuracy_sample=0, nonfinite="flag", **run_options)
     return {r: (trust.measure_error(sims[r], f, window=window), f)
             for r, f in zip(runs, fine, strict=True)}
