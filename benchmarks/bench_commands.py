@@ -164,8 +164,10 @@ def _run(argv: list[str], out: str, tree: Path) -> tuple[float, float, int]:
     env = os.environ | {"PYTHONPATH": str(tree),
                         "GIMBALSYM_GENERATED_DIR": str(tree / "generated")}
     t0 = time.perf_counter()
+    # cwd: ``-m`` puts the working directory first on sys.path, before PYTHONPATH, so
+    # from anywhere else the tree's own package would not be the one imported
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            env=env)
+                            env=env, cwd=tree)
     _, status, usage = os.wait4(proc.pid, 0)
     wall = time.perf_counter() - t0
     proc.returncode = os.waitstatus_to_exitcode(status)
