@@ -289,6 +289,7 @@ def test_codesign_of_a_user_pendulum_equals_the_catalogue_one():
     ``J_piv``, PTO ``b``) co-designs as ``driven_pendulum`` with the same values and
     its friction off: same length, mass, damping and power."""
     from gimbalsym.pto.codesign import PendulumParameters, codesign
+    from gimbalsym.pto.limits import DEFAULT_LIMITS
 
     dp = gimbalsym.load_model("driven_pendulum")
     d = dp.parameters
@@ -301,7 +302,9 @@ def test_codesign_of_a_user_pendulum_equals_the_catalogue_one():
         eom, name="user_pendulum", roles=ModelRoles(base=(BaseInput("x_b", channel="X_p"),)),
         parameters={"M_bob": d["m_p"], "L_arm": d["l_p"], "J_piv": d["I_p"], "g": d["g"],
                     "b": 0.0})
-    kw = {"band_hz": [0.6, 0.7], "amplitude": 0.01, "beam": 2.0, "n_intervals": 20}
+    # the same (prototype) limits for both: a user model gets none by default (issue 20 §5)
+    kw = {"band_hz": [0.6, 0.7], "amplitude": 0.01, "beam": 2.0, "n_intervals": 20,
+          "limits": DEFAULT_LIMITS}
     got = codesign(user, design=PendulumParameters(length="L_arm", mass="M_bob",
                                                    inertia="J_piv"), **kw)
     ref = codesign(dp, parameters={"tau_c_theta_p": 0.0}, **kw)
