@@ -5,7 +5,7 @@ the same run and prints the ratios: the overhead of one worker against this proc
 speed-up and the scaling efficiency ``t_1 / (2 t_2)`` from 1 to 2 workers, and the
 machine load (``os.getloadavg``) before and after (the 2 cores are shared: read the
 ratios, not the absolute times).  The clusters are the ones ``--workers N`` starts
-(:func:`gimbalsym.simulation.executor.local_cluster`); one worker with Dask's default
+(:func:`gimbalsym.runner.executor.local_cluster`); one worker with Dask's default
 settings (its profiler on, ``MALLOC_TRIM_THRESHOLD_`` set) is timed too, as the baseline
 of that configuration.
 """
@@ -29,7 +29,7 @@ def measure(run: Callable[[Any], Any], warm: Callable[[Any], Any],
     """
     import distributed
 
-    from gimbalsym.simulation.executor import ExecutorSettings, local_cluster
+    from gimbalsym.runner.executor import ExecutorSettings, local_cluster
 
     def plain(n: int) -> Any:
         return distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,

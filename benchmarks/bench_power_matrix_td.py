@@ -9,7 +9,7 @@ hydrodynamics (``--hydro-source capytaine``: the Queen Mary model's cached BEM, 
 issue's grid: 10 H_s (0.01 ... 0.05 m) x 10 T_z (0.6 ... 2.0 s) model-scale cells, 5
 seeds, 3-hour averaging windows (10800 s), through the public
 :func:`gimbalsym.harvest.nonlinear_matrix.time_domain_matrix` on a local Dask cluster
-(:func:`gimbalsym.simulation.executor.local_cluster`) of ``--workers`` processes
+(:func:`gimbalsym.runner.executor.local_cluster`) of ``--workers`` processes
 (0 = this process, no Dask).  Reported per worker count, in one run: wall time of the
 matrix (cluster start-up, memory realisation and the compile/load warm-up reported
 separately), cells/s, and the 1 -> 2 worker efficiency ``t1 / (2 t2)``; the results of
@@ -82,7 +82,7 @@ def main() -> None:
     from gimbalsym.harvest.hydro_source import harvest_hydrodynamics, harvest_omega
     from gimbalsym.harvest.nonlinear_matrix import memory_fit_error
     from gimbalsym.harvest.timedomain import TimeDomainSettings, harvest_memory
-    from gimbalsym.simulation.executor import ExecutorSettings, session
+    from gimbalsym.runner.executor import ExecutorSettings, session
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cells", type=int, default=100, help="cells of the 10 x 10 grid "

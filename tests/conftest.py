@@ -43,7 +43,7 @@ def cluster():
     """The ``LocalCluster`` ``--workers 2`` starts (``executor.local_cluster``: 2 worker
     processes, one thread each) and a client."""
     distributed = pytest.importorskip("distributed")
-    from gimbalsym.simulation.executor import local_cluster
+    from gimbalsym.runner.executor import local_cluster
 
     with local_cluster(2) as c, distributed.Client(c) as client:
         yield c, client
@@ -52,7 +52,7 @@ def cluster():
 @pytest.fixture(scope="module")
 def on_cluster(cluster):
     """:class:`ExecutorSettings` pointing at :func:`cluster`'s scheduler."""
-    from gimbalsym.simulation.executor import ExecutorSettings
+    from gimbalsym.runner.executor import ExecutorSettings
 
     return ExecutorSettings(scheduler=cluster[0].scheduler_address)
 

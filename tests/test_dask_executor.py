@@ -21,9 +21,9 @@ import xarray as xr  # noqa: E402
 
 from gimbalsym.errors import InputError  # noqa: E402
 from gimbalsym.harvest import default_hydrodynamics, sweep_transfer  # noqa: E402
+from gimbalsym.runner.executor import ExecutorSettings, SchedulerError  # noqa: E402
+from gimbalsym.runner.store import output_lock  # noqa: E402
 from gimbalsym.simulation import campaign as cp  # noqa: E402
-from gimbalsym.simulation.executor import ExecutorSettings, SchedulerError  # noqa: E402
-from gimbalsym.simulation.store import output_lock  # noqa: E402
 
 FREQS = (0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.15)
 SETTINGS = cp.CampaignSettings(frequencies_hz=FREQS, headings_deg=(0.0, 45.0), duration=31.0)
@@ -166,7 +166,7 @@ def _worker_settings() -> tuple[bool, str | None, str | None]:
 
 def test_local_cluster_workers_run_without_profiler_and_malloc_trim():
     # measured: with Dask's defaults a part costs 1.1-1.3x its CPU here (docs/scale_out.md)
-    from gimbalsym.simulation.executor import local_cluster
+    from gimbalsym.runner.executor import local_cluster
 
     with local_cluster(1) as c, distributed.Client(c) as client:
         settings = client.submit(_worker_settings, pure=False).result()

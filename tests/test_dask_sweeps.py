@@ -21,7 +21,8 @@ import xarray as xr  # noqa: E402
 
 from gimbalsym.cli import main  # noqa: E402
 from gimbalsym.harvest import default_hydrodynamics, sweep_transfer  # noqa: E402
-from gimbalsym.simulation.executor import ExecutorSettings, SchedulerError  # noqa: E402
+from gimbalsym.runner.executor import ExecutorSettings, SchedulerError  # noqa: E402
+from gimbalsym.runner.store import output_lock  # noqa: E402
 from gimbalsym.simulation.ship_campaign import (  # noqa: E402
     RUN_KEY_ATTR,
     load_result,
@@ -30,7 +31,6 @@ from gimbalsym.simulation.ship_campaign import (  # noqa: E402
     run_ship_grid,
 )
 from gimbalsym.simulation.ship_settings import ShipCampaignSettings  # noqa: E402
-from gimbalsym.simulation.store import output_lock  # noqa: E402
 
 SHIP = ShipCampaignSettings(frequencies_hz=(0.8, 0.9), headings_deg=(165.0,), duration=6.0,
                             window=3.0, hydro_source="analytic", compiled=False)

@@ -276,11 +276,11 @@ def test_sphinx_roles_become_cross_references_in_every_docstring():
     left = {p: m.group(0) for p, d in docs.items()
             if (m := re.search(r":[a-z]+:`|^\s*\.\. math::", d, re.M))}
     assert left == {}
-    executor = docs["gimbalsym.simulation.executor"]
-    # `:func:`run_parts`` (same module), `:class:`~gimbalsym.simulation.store.PartStore``
-    assert ('<autoref identifier="gimbalsym.simulation.executor.run_parts" optional>'
+    executor = docs["gimbalsym.runner.executor"]
+    # `:func:`run_parts`` (same module), `:class:`~gimbalsym.runner.store.PartStore``
+    assert ('<autoref identifier="gimbalsym.runner.executor.run_parts" optional>'
             "<code>run_parts()</code></autoref>") in executor
-    assert ('<autoref identifier="gimbalsym.simulation.store.PartStore" optional>'
+    assert ('<autoref identifier="gimbalsym.runner.store.PartStore" optional>'
             "<code>PartStore</code></autoref>") in executor
     bem = docs["gimbalsym.hydro.bem"]
     assert "`capytaine.BEMSolver`" in bem  # outside the package: a code span

@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 
 from gimbalsym.cli import build_parser, main
-from gimbalsym.simulation.results import load_netcdf
+from gimbalsym.runner.netcdf import load_netcdf
 
 HERE = Path(__file__).parent
 ANALYTIC = ["--hydro-source", "analytic"]
@@ -193,7 +193,7 @@ def _parts(out: Path) -> list[Path]:
 
 
 def _keep_parts(monkeypatch):
-    from gimbalsym.simulation.store import PartStore
+    from gimbalsym.runner.store import PartStore
 
     monkeypatch.setattr(PartStore, "discard", lambda self: None)
     monkeypatch.setattr(shutil, "rmtree", lambda *a, **k: None)

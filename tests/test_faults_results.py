@@ -27,9 +27,9 @@ import numpy as np
 import pytest
 
 from gimbalsym.cli import main
-from gimbalsym.simulation.results import load_netcdf, save_netcdf
+from gimbalsym.runner.netcdf import load_netcdf, save_netcdf
+from gimbalsym.runner.store import PartStore, load_result, seal
 from gimbalsym.simulation.ship_campaign import load_result as load_ch6
-from gimbalsym.simulation.store import PartStore, load_result, seal
 
 HERE = Path(__file__).parent
 SHIP_SWEEP = ["ship-sweep", "--model", "ship_gimbal_2dof", "--config", "pto", "--freq-hz",

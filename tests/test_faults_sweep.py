@@ -16,9 +16,9 @@ import pytest
 
 from gimbalsym.errors import InsufficientSpaceError, OutputLockedError, SweepPartWarning
 from gimbalsym.provenance import content_hash, parse_header
+from gimbalsym.runner import store
+from gimbalsym.runner.netcdf import load_netcdf, save_netcdf
 from gimbalsym.simulation import campaign as cp
-from gimbalsym.simulation import store
-from gimbalsym.simulation.results import load_netcdf, save_netcdf
 
 FREQS = (0.9, 1.2, 1.3)
 SMALL = {"frequencies_hz": FREQS, "headings_deg": (0.0, 45.0), "duration": 6.0,
@@ -238,7 +238,7 @@ def hook(f_hz):
     if len(n) == after:
         os.kill(os.getpid(), sig)
 if after == 0:  # killed while a part is being written
-    import gimbalsym.simulation.store as st
+    import gimbalsym.runner.store as st
     real = st.PartStore.save
     def save(self, name, ds):
         import gimbalsym.simulation.results as r

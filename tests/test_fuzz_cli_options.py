@@ -178,7 +178,7 @@ def _warm_imports() -> None:
 
     for name in ("casadi", "xarray", "scipy.signal", "gimbalsym.harvest",
                  "gimbalsym.harvest.timedomain", "gimbalsym.simulation.ship_campaign",
-                 "gimbalsym.simulation.campaign", "gimbalsym.simulation.executor"):
+                 "gimbalsym.simulation.campaign", "gimbalsym.runner.executor"):
         importlib.import_module(name)
     from gimbalsym.numeric.loader import load_model
 

@@ -26,7 +26,7 @@ from gimbalsym.harvest.nonlinear_area import time_domain_area_harvest
 from gimbalsym.harvest.nonlinear_matrix import compare_irregular
 from gimbalsym.harvest.timedomain import TimeDomainSettings, harvest_memory
 from gimbalsym.harvest.transfer import power_transfer
-from gimbalsym.simulation.store import output_lock
+from gimbalsym.runner.store import output_lock
 from gimbalsym.waves.sea_areas import sea_area
 
 MODEL = "ship_gimbal_2dof"

@@ -32,7 +32,7 @@ from gimbalsym.harvest.timedomain import (
     harvest_memory,
     sea_of_cell,
 )
-from gimbalsym.simulation.store import output_lock
+from gimbalsym.runner.store import output_lock
 
 MODEL = "ship_gimbal_2dof"
 QUICK = TimeDomainSettings(seeds=(0, 1), duration_s=60.0, transient_s=20.0)
@@ -146,7 +146,7 @@ def test_a_rerun_in_a_new_process_resumes_every_part(tmp_path):
         from gimbalsym.harvest import default_hydrodynamics
         from gimbalsym.harvest.nonlinear_matrix import time_domain_matrix
         from gimbalsym.harvest.timedomain import TimeDomainSettings
-        from gimbalsym.simulation.store import output_lock
+        from gimbalsym.runner.store import output_lock
         warnings.simplefilter("ignore")
         hydro = default_hydrodynamics(omega_min=1.0, omega_max=25.0, n_omega=49)
         result = {str(tmp_path / "td.nc")!r}

@@ -270,8 +270,8 @@ def test_sweep_finds_the_one_dof_campaigns_in_its_out_dir(tmp_path):
     import json
 
     from gimbalsym.cli.sweep import one_dof_references
+    from gimbalsym.runner.netcdf import save_netcdf
     from gimbalsym.simulation.campaign import get_case, result_path
-    from gimbalsym.simulation.results import save_netcdf
 
     ds = _campaign()
     settings = {"frequencies_hz": [0.8, 0.9, 1.0], "amplitude": 0.01, "duration": 60.0,

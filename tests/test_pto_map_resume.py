@@ -17,7 +17,7 @@ import xarray as xr
 
 import gimbalsym.pto.maps as maps
 from gimbalsym.cli import _interrupt, main
-from gimbalsym.simulation.store import output_lock
+from gimbalsym.runner.store import output_lock
 
 ARGV = ["optimise-pto", "--model", "driven_pendulum", "--map", "--freq-hz", "0.8", "1.0",
         "--base-angle-deg", "0", "45", "--no-progress"]

@@ -1,5 +1,5 @@
 """Dask and Capytaine speak in one line each: the main-guard error, no port notice, one
-mesh-resolution note per BEM run (gimbalsym.simulation.main_guard, executor.local_cluster,
+mesh-resolution note per BEM run (gimbalsym.runner.main_guard, executor.local_cluster,
 gimbalsym.hydro.resolution_note)."""
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ def _script(tmp_path: Path, body: str, timeout: float = 180.0) -> subprocess.Com
 
 def test_main_guard_is_found_from_the_scripts_source(tmp_path):
     run = _script(tmp_path, """\
-        from gimbalsym.simulation.main_guard import unguarded_main_line
+        from gimbalsym.runner.main_guard import unguarded_main_line
 
         def probe():
             return unguarded_main_line()
@@ -58,7 +58,7 @@ def test_main_guard_is_found_from_the_scripts_source(tmp_path):
 def test_unguarded_local_cluster_fails_in_one_line_before_spawning(tmp_path):
     pytest.importorskip("distributed")
     run = _script(tmp_path, """\
-        from gimbalsym.simulation.executor import ExecutorSettings, session
+        from gimbalsym.runner.executor import ExecutorSettings, session
 
         with session(ExecutorSettings(workers=2)):
             print("started")
@@ -78,7 +78,7 @@ def test_local_cluster_prints_nothing_when_port_8787_is_taken(tmp_path):
         import socket
         import warnings
 
-        from gimbalsym.simulation.executor import local_cluster
+        from gimbalsym.runner.executor import local_cluster
 
         if __name__ == "__main__":
             warnings.simplefilter("error", UserWarning)  # the port notice is one

@@ -13,7 +13,7 @@ import pytest
 
 from gimbalsym.cli import main
 from gimbalsym.errors import SchedulerError
-from gimbalsym.simulation.executor import probe_scheduler, scheduler_address
+from gimbalsym.runner.executor import probe_scheduler, scheduler_address
 
 pytest.importorskip("distributed")
 

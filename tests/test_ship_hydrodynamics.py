@@ -195,7 +195,7 @@ def test_capytaine_takes_an_executor_on_a_cache_miss(tmp_path):
     """``ship-sweep --workers`` passes ``executor=`` into the BEM solve and the A_inf solve
     (a merge once sent it to ``BEMProblem`` and the command ended in a traceback)."""
     pytest.importorskip("capytaine")
-    from gimbalsym.simulation.executor import ExecutorSettings
+    from gimbalsym.runner.executor import ExecutorSettings
 
     hydro = from_capytaine(get_ship("hms_queen_mary_model"), omega=[4.0, 6.0],
                            heading_deg=[180.0], panel_size=0.2, cache_dir=tmp_path,

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import gimbalsym
+from gimbalsym.runner import netcdf
 from gimbalsym.simulation import HarmonicExcitation, System, simulate
 from gimbalsym.simulation import results as R
 
@@ -38,8 +39,8 @@ def test_dataset_content_and_units(sim):
 
 def test_netcdf_and_csv_roundtrip(sim, tmp_path):
     ds = sim.to_dataset()
-    nc = R.save_netcdf(ds, tmp_path / "run.nc")
-    back = R.load_netcdf(nc)
+    nc = netcdf.save_netcdf(ds, tmp_path / "run.nc")
+    back = netcdf.load_netcdf(nc)
     np.testing.assert_array_equal(back["theta_p"].values, ds["theta_p"].values)
     assert back.attrs["model"] == "full_gimbal"
     csv = R.save_csv(ds, tmp_path / "run.csv")

@@ -21,8 +21,8 @@ def add_executor_options(parser: argparse.ArgumentParser) -> None:
 
 
 def executor_from_args(args: argparse.Namespace) -> Any:
-    """:class:`~gimbalsym.simulation.executor.ExecutorSettings` of the options (or None)."""
-    from ..simulation.executor import ExecutorSettings
+    """:class:`~gimbalsym.runner.executor.ExecutorSettings` of the options (or None)."""
+    from ..runner.executor import ExecutorSettings
 
     if args.workers is None and args.scheduler is None:
         return None
@@ -42,7 +42,7 @@ def run_guarded(fn: Any, args: argparse.Namespace) -> int:
     and exit code 3.
     """
     from ..errors import StorageError
-    from ..simulation.executor import SchedulerError, session
+    from ..runner.executor import SchedulerError, session
 
     try:
         with session(executor_from_args(args)) as ex:

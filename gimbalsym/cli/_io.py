@@ -154,7 +154,7 @@ def write_resumable(final: Path | None, compute: Callable[[Path | None], tuple[A
     """``compute(result) -> (dataset, run)`` of a resumable sweep, written to ``final``.
 
     With ``final``: its directory is created, ``compute`` runs under the result's
-    :func:`~gimbalsym.simulation.store.output_lock` with its parts beside it, the
+    :func:`~gimbalsym.runner.store.output_lock` with its parts beside it, the
     dataset is saved atomically and the finished parts are removed; temporaries a killed
     writer left in the directory are removed first (only those whose writing process is
     gone).  Without: nothing is written (``compute(None)``).
@@ -162,8 +162,8 @@ def write_resumable(final: Path | None, compute: Callable[[Path | None], tuple[A
     if final is None:
         return compute(None)
     from ..files import remove_stale_temporaries
-    from ..simulation.results import save_netcdf
-    from ..simulation.store import output_lock
+    from ..runner.netcdf import save_netcdf
+    from ..runner.store import output_lock
 
     final.parent.mkdir(parents=True, exist_ok=True)
     with output_lock(final):

@@ -1,6 +1,6 @@
 """Status lines on stderr for commands without a per-part progress bar.
 
-Sweeps tick a tqdm bar per part (:mod:`gimbalsym.simulation.executor`); a single run or an
+Sweeps tick a tqdm bar per part (:mod:`gimbalsym.runner.executor`); a single run or an
 assessment has no parts to count, so it says what it is doing and, at the end, how long it
 took.  Nothing is printed with ``--no-progress``; stdout (the results, or the ``--json``
 document) is never touched.

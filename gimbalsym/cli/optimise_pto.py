@@ -191,7 +191,7 @@ def _problem_options(args: argparse.Namespace, overrides: dict[str, float]) -> d
 
 
 def _atomic_netcdf(ds, path: Path) -> None:
-    from ..simulation.results import save_netcdf
+    from ..runner.netcdf import save_netcdf
 
     save_netcdf(ds, path)
 
@@ -237,7 +237,7 @@ def _compute_map(args: argparse.Namespace, overrides: dict[str, float], out: Pat
         optimise_map,
         plot_map,
     )
-    from ..simulation.store import output_lock, remove_stale_temporaries
+    from ..runner.store import output_lock, remove_stale_temporaries
     from . import _interrupt
     from ._io import make_dir
 
@@ -324,7 +324,7 @@ def _save_result(res, curves, path: Path) -> None:
     optimum as attributes (written without xarray: see ``save_netcdf_arrays``)."""
     import numpy as np
 
-    from ..simulation.results import save_netcdf_arrays
+    from ..runner.netcdf import save_netcdf_arrays
 
     data: dict[str, Any] = {}
     for axis, c in curves.items():

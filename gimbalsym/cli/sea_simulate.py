@@ -206,7 +206,7 @@ def _sea(args: argparse.Namespace, kind: str) -> tuple[dict[str, Any], dict[str,
 
 def run(args: argparse.Namespace) -> int:
     from ..files import atomic_savefig
-    from ..simulation.results import save_netcdf
+    from ..runner.netcdf import save_netcdf
     from ._io import check_out_dir, check_out_file, dumps, make_dir
     from ._notice import note
 

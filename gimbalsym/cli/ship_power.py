@@ -206,7 +206,7 @@ def run(args: argparse.Namespace) -> int:
         stem = f"ship_power_{ship.name}".replace(" ", "_").replace("(", "").replace(")", "")
         stem = stem.replace("=", "").replace("@", "_")
         if sweep_ds is not None:
-            from ..simulation.results import save_netcdf
+            from ..runner.netcdf import save_netcdf
 
             target = out / f"ship_power_sweep_{args.sweep}.nc"
             save_netcdf(sweep_ds, target)

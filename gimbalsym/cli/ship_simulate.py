@@ -113,7 +113,7 @@ def run(args: argparse.Namespace) -> int:
     import sys
 
     from ..errors import IntegrationError
-    from ..simulation.results import save_netcdf
+    from ..runner.netcdf import save_netcdf
     from ..simulation.ship_campaign import run_ship_campaign
     from ..simulation.ship_configs import run_spec
 

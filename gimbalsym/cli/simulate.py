@@ -237,11 +237,12 @@ def _check(args: argparse.Namespace) -> tuple[Any, Any, Any, Any, Any]:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ..runner.netcdf import save_netcdf
     from ..simulation import simulate
     from ..simulation.audit import audit
     from ..simulation.campaign import thesis_power, thesis_power_factor
     from ..simulation.integrators import DEFAULT_REFINE, DEFAULT_SUBSTEPS
-    from ..simulation.results import STEADY_WINDOW, save_csv, save_netcdf, steady_state
+    from ..simulation.results import STEADY_WINDOW, save_csv, steady_state
     from . import _interrupt
     from ._io import make_dir, print_json
     from ._progress import Status

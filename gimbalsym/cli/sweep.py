@@ -138,9 +138,9 @@ def one_dof_references(out, case, ds, pto_mode: str, overrides) -> dict[str, Any
     same settings (:func:`~gimbalsym.simulation.plots.matching_reference`) and no ``--set``
     are used; nothing is run.
     """
+    from ..runner.netcdf import load_netcdf
     from ..simulation.campaign import result_path
     from ..simulation.plots import matching_reference
-    from ..simulation.results import load_netcdf
 
     if out is None or case.locked is not None or overrides:
         return {}

@@ -87,7 +87,7 @@ def harvest_hydrodynamics(source: str, *, ship: str, omega: Sequence[float],
         the analytic data cover 0-360 deg in 15 deg steps).
     executor
         Where the BEM's wave frequencies are solved
-        (:class:`~gimbalsym.simulation.executor.ExecutorSettings`; default here).  Cached in
+        (:class:`~gimbalsym.runner.executor.ExecutorSettings`; default here).  Cached in
         ``$GIMBALSYM_CACHE_DIR/hydro``.
     """
     from ..hydro.coefficients import from_analytic, from_capytaine

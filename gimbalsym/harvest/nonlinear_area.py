@@ -5,7 +5,7 @@ area's scatter is that one cell with probability 1, Froude-scaled to the model
 (``H_s / R``, ``T_z / sqrt(R)``); a heading distribution spreads it over the headings
 with their weights.  The time-domain cells the areas need (distinct sea states x
 headings) run once each through :func:`~.nonlinear_matrix.time_domain_cells` (resumable
-parts of :func:`~gimbalsym.simulation.executor.run_parts`, here or on Dask), and
+parts of :func:`~gimbalsym.runner.executor.run_parts`, here or on Dask), and
 
     E[P]_area = sum_headings w_h P_td(cell of the area, h)          [W],
     E[P]_route = sum_areas w_a E[P]_area                            [W].
@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError, SpectrumRangeWarning
-from ..simulation.executor import ExecutorSettings, PartRun
+from ..runner.executor import ExecutorSettings, PartRun
 from ..validation import check_choice, check_number
 from .matrix import (
     SPECTRUM_KINDS,

@@ -2,7 +2,7 @@
 
 The (H_s, period) cells are resumable parts (:func:`~.timedomain.cells_block`: all
 seeds of :func:`cells_per_part` cells, so that their runs fill whole SIMD groups), run
-through :func:`~gimbalsym.simulation.executor.run_parts` here or on a Dask cluster; the
+through :func:`~gimbalsym.runner.executor.run_parts` here or on a Dask cluster; the
 parts are keyed by everything that determines them (model content hash, the
 hydrodynamic data's checksum, the memory's fit inputs - never a hash of fitted floats -,
 the cells, the settings, parameters, versions).  The result holds, on ``hs`` [m] x ``period`` [s]:
@@ -37,7 +37,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError, SpectrumRangeWarning
-from ..simulation.executor import ExecutorSettings, PartRun, Task, run_parts
+from ..runner.executor import ExecutorSettings, PartRun, Task, run_parts
 from ..validation import check_array, check_choice, check_number
 from .matrix import (
     _OUTSIDE_WARN,
@@ -127,7 +127,7 @@ def time_domain_cells(model_name: str, hydrodynamics: Any, *,
 
     The one path of every time-domain harvest (:func:`time_domain_matrix`, the sea-area
     harvest of :mod:`.nonlinear_area`): all seeds of :func:`cells_per_part` cells are
-    one resumable part of :func:`~gimbalsym.simulation.executor.run_parts`; arguments as
+    one resumable part of :func:`~gimbalsym.runner.executor.run_parts`; arguments as
     :func:`time_domain_matrix`.  Warns (:class:`SpectrumRangeWarning`) when more than 1 %
     of a cell's wave variance lies outside the data.
 
@@ -139,8 +139,8 @@ def time_domain_cells(model_name: str, hydrodynamics: Any, *,
         which cells were computed now.
     """
     from ..numeric.loader import load_model
+    from ..runner.store import PartStore
     from ..simulation.cummins import cummins_model
-    from ..simulation.store import PartStore
 
     model = check_choice("model", model_name, SHIP_MODELS)
     kind = check_choice("period_kind", period_kind, PERIOD_KINDS)

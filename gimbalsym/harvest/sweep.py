@@ -1,7 +1,7 @@
 """The power-transfer sweep as resumable parts, here or on a Dask cluster.
 
 The transfer function is computed in chunks of frequencies (one task each, all
-headings); finished chunks are kept in a :class:`~gimbalsym.simulation.store.PartStore`
+headings); finished chunks are kept in a :class:`~gimbalsym.runner.store.PartStore`
 beside the result, keyed by everything that determines them (model content hash, the
 hydrodynamic data's checksum, frequencies, headings, parameters, versions), so a run on
 one machine resumes on a cluster and vice versa.
@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
-from ..simulation.executor import ExecutorSettings, PartRun, Task, run_parts
+from ..runner.executor import ExecutorSettings, PartRun, Task, run_parts
 from ..validation import check_array, check_integer
 from .transfer import DEFAULT_PTO, PowerTransfer, from_dataset, transfer_block
 
@@ -68,7 +68,7 @@ def sweep_transfer(model_name: str, hydrodynamics: Any, *, omega: Sequence[float
         Frequencies per task (>= 1).
     result
         The result file the parts belong to (parts in ``.<stem>.parts/`` beside it;
-        the caller holds its :func:`~gimbalsym.simulation.store.output_lock`).  ``None``:
+        the caller holds its :func:`~gimbalsym.runner.store.output_lock`).  ``None``:
         nothing is written.
     executor
         Where the chunks run (default: this process).
@@ -79,7 +79,7 @@ def sweep_transfer(model_name: str, hydrodynamics: Any, *, omega: Sequence[float
     """
     import xarray as xr
 
-    from ..simulation.store import PartStore
+    from ..runner.store import PartStore
 
     w = hydrodynamics.omega if omega is None else omega
     w = check_array("omega", w, "rad/s", lower=0.0, lower_inclusive=False)

@@ -69,7 +69,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
     import xarray as xr
 
-    from ..simulation.executor import ExecutorSettings
+    from ..runner.executor import ExecutorSettings
 
 __all__ = ["RIGID_BODY_DOFS", "BEMProblem", "Progress", "default_panel_size",
            "rao_per_wave_slope", "roll_natural_frequency", "solve", "solve_ship_raos"]
@@ -107,7 +107,7 @@ def solve(
         frequency (all its problems).  Not called on a cache hit.
     executor : ExecutorSettings or None
         Where the wave frequencies are solved, each one part of
-        :func:`~gimbalsym.simulation.executor.run_parts` (default: here; a Dask cluster
+        :func:`~gimbalsym.runner.executor.run_parts` (default: here; a Dask cluster
         or a local process pool gives the same numbers; not part of the cache key).
 
     Returns
@@ -207,13 +207,13 @@ def _solve_problems(body: ShipBody, problem: BEMProblem, progress: Progress | No
 
     One frequency's problems share the influence matrices, so a part per frequency is as
     fast as one batch while reporting progress after each frequency; the parts run
-    through :func:`~gimbalsym.simulation.executor.run_parts` (here or on a cluster).
+    through :func:`~gimbalsym.runner.executor.run_parts` (here or on a cluster).
     """
     cpt = require_capytaine()
     import xarray as xr
     from capytaine.io.xarray import assemble_dataset, problems_from_dataset
 
-    from ..simulation.executor import Task, run_parts
+    from ..runner.executor import Task, run_parts
 
     test_matrix = xr.Dataset(
         coords={

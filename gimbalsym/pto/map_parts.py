@@ -1,9 +1,9 @@
 """The resumable parts of a PTO map: one heading column as a dataset, and its run key.
 
 :func:`~gimbalsym.pto.maps.optimise_map` solves a frequency x heading grid one heading
-column at a time (one task of :func:`~gimbalsym.simulation.executor.run_parts`); with a
+column at a time (one task of :func:`~gimbalsym.runner.executor.run_parts`); with a
 result file each finished column is kept in a
-:class:`~gimbalsym.simulation.store.PartStore` beside it, keyed by :func:`map_record`
+:class:`~gimbalsym.runner.store.PartStore` beside it, keyed by :func:`map_record`
 (everything that determines the numbers: model content hash, grid, amplitude, problem
 options incl. ``--set`` parameters and limits, warm start, gimbalsym and CasADi
 versions), so an interrupted map resumes at the column it stopped at, on any scheduler.

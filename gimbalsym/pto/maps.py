@@ -13,7 +13,7 @@ import numpy as np
 
 from ..experiment import FREQUENCIES_HZ as TABLE_5_2_FREQUENCIES_HZ
 from ..experiment import HEADINGS_DEG as TABLE_5_2_HEADINGS_DEG
-from ..simulation.executor import ExecutorSettings, Task, run_parts
+from ..runner.executor import ExecutorSettings, Task, run_parts
 from ..validation import collect
 from .checkplot import CheckCurve, check_curves, plot_check_curves
 from .limits import NO_LIMITS, Limits
@@ -93,7 +93,7 @@ def _solve_heading(args) -> Any:
     """Worker: one heading column, frequencies in order with optional warm starts.
 
     Returns the column as a dataset (:func:`~.map_parts.column_dataset`), the part a
-    :class:`~gimbalsym.simulation.store.PartStore` keeps.
+    :class:`~gimbalsym.runner.store.PartStore` keeps.
     """
     (model_name, kwargs, freqs, heading, amplitude, warm) = args
     from ..numeric.loader import load_model
@@ -115,13 +115,13 @@ def _solve_heading(args) -> Any:
 def map_store(result: str | Path, model_name: str, *, amplitude: float,
               frequency_hz: Sequence[float], heading_deg: Sequence[float], warm_start: bool,
               problem_options: Mapping[str, Any]) -> Any:
-    """The :class:`~gimbalsym.simulation.store.PartStore` of a map written to ``result``.
+    """The :class:`~gimbalsym.runner.store.PartStore` of a map written to ``result``.
 
     Its key covers everything that determines the numbers (:func:`~.map_parts.map_record`);
     the arguments are those of :func:`optimise_map` (not yet prepared: nothing is written).
     """
     from ..numeric.loader import load_model
-    from ..simulation.store import PartStore
+    from ..runner.store import PartStore
 
     kwargs = dict(problem_options)
     kwargs.setdefault("limits", Limits())
@@ -149,7 +149,7 @@ def optimise_map(
     One :class:`PTOProblem` is built per worker and re-solved for every point; along
     each heading the frequencies are solved in order, each warm-started from the
     previous optimum when ``warm_start``.  Each heading column is one part of
-    :func:`~gimbalsym.simulation.executor.run_parts`: here, in ``n_jobs`` local
+    :func:`~gimbalsym.runner.executor.run_parts`: here, in ``n_jobs`` local
     processes, or on a Dask cluster (``executor``), with the same numbers everywhere.
 
     Parameters
@@ -176,7 +176,7 @@ def optimise_map(
     result
         The result file the map will be written to: each finished heading column is
         kept as a part beside it (:func:`map_store`; the caller holds its
-        :func:`~gimbalsym.simulation.store.output_lock`, writes the result and then
+        :func:`~gimbalsym.runner.store.output_lock`, writes the result and then
         discards the parts), and columns a previous run of the same key finished are
         not recomputed.  ``None``: nothing is written.
     on_part

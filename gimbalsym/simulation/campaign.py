@@ -38,7 +38,7 @@ call per frequency), writes each finished frequency atomically to a parts direct
 and resumes from there after an interruption; the final netCDF file is written
 atomically and the parts are removed.  The parts are keyed by everything that determines
 them (settings including the PTO mode, case, model content hash, parameters, gimbalsym
-and CasADi versions; see :mod:`.store` for the integrity checks, the output lock and
+and CasADi versions; see :mod:`gimbalsym.runner.store` for the integrity checks, the output lock and
 the free-space check), and a thesis-mode run writes its own file
 ``<case>_<model>_thesis.nc``: runs of different modes never resume into each other.
 """
@@ -56,6 +56,9 @@ import numpy as np
 from ..errors import InputError
 from ..excitation import HarmonicExcitation
 from ..experiment import AMPLITUDE_M, FREQUENCIES_HZ, HEADINGS_DEG
+from ..runner.executor import ExecutorSettings, Task, run_parts
+from ..runner.netcdf import save_netcdf
+from ..runner.store import PartStore, output_lock, record_key, remove_stale_temporaries, seal
 from ..validation import collect
 from .audit import audit
 from .cases import (  # noqa: F401 - part of the campaign interface
@@ -68,7 +71,6 @@ from .cases import (  # noqa: F401 - part of the campaign interface
     check_pto_mode,
     get_case,
 )
-from .executor import ExecutorSettings, Task, run_parts
 from .integrators import (
     DEFAULT_REFINE,
     DEFAULT_SUBSTEPS,
@@ -76,9 +78,8 @@ from .integrators import (
     check_step,
     simulate_batch,
 )
-from .results import STEADY_WINDOW, save_netcdf, steady_state
+from .results import STEADY_WINDOW, steady_state
 from .steps import WorkLimits, check_substeps
-from .store import PartStore, output_lock, record_key, remove_stale_temporaries, seal
 from .system import System
 from .thesis_pto import thesis_power, thesis_power_factor  # noqa: F401 - public here too
 from .trust import dataset_summary
@@ -348,7 +349,7 @@ def run_campaign(
         :class:`~.steps.WorkLimits` of each frequency's batch (default
         :data:`~.steps.DEFAULT_LIMITS`; not part of the parts key: it changes no result).
     executor
-        Run the frequencies on a Dask cluster (:mod:`.executor`; default: here).  The
+        Run the frequencies on a Dask cluster (:mod:`~runner.executor`; default: here).  The
         parts, their keys and the result are the same on every scheduler.
 
     Returns

@@ -19,9 +19,9 @@ from typing import Any
 
 import numpy as np
 
+from ..runner.store import load_result
 from .campaign import CampaignSettings, get_case, result_path, run_campaign
 from .steps import WorkLimits
-from .store import load_result
 
 TOLERANCE = 0.05
 """Relative difference below which the models "agree"."""

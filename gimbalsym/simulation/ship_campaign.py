@@ -2,7 +2,7 @@
 
 :func:`run_ship_campaign` runs one (model, configuration) over frequencies x headings,
 one batched compiled RK4 call per frequency, each frequency one part of
-:func:`~.executor.run_parts` (here, or on a Dask cluster with ``executor``; the parts,
+:func:`~runner.executor.run_parts` (here, or on a Dask cluster with ``executor``; the parts,
 their keys and the result are the same on every scheduler), resumable exactly as the
 Chapter 5 campaign (:mod:`.campaign`): finished frequencies are written atomically to
 ``<out>/.<stem>.parts/<key>/`` (key = everything that determines the numbers: settings,
@@ -11,7 +11,7 @@ checksummed), the result ``<out>/ch6_<model>_<config>.nc`` atomically at the end
 an output lock.  Parts and result are stored stacked (:mod:`.ship_parts`: ``measures`` on
 ``(frequency, heading, measure)``, ``histories`` on ``(frequency, heading, state, time)``;
 :func:`load_result` reads a result back as one variable per measure).  A result already
-in ``<out>`` with the same key and an intact content checksum (:func:`.store.load_result`)
+in ``<out>`` with the same key and an intact content checksum (:func:`~runner.store.load_result`)
 is loaded instead of recomputed, so an interrupted grid
 resumes at the pair and frequency it stopped at.
 :func:`run_ship_grid` runs every (model, configuration) of the grid.
@@ -30,14 +30,14 @@ from typing import Any
 
 import numpy as np
 
+from ..runner.executor import ExecutorSettings, Task, run_parts, session
+from ..runner.netcdf import save_netcdf
+from ..runner.store import PartStore, output_lock, record_key, remove_stale_temporaries, seal
+from ..runner.store import load_result as load_checked
 from . import ship_parts
-from .executor import ExecutorSettings, Task, run_parts, session
-from .results import save_netcdf
 from .ship_configs import CONFIGURATIONS, MODELS, ONE_WAY, RunSpec, run_spec
 from .ship_runs import run_block, spec_system
 from .ship_settings import ShipCampaignSettings, check_inside, hydrodynamics
-from .store import PartStore, output_lock, record_key, remove_stale_temporaries, seal
-from .store import load_result as load_checked
 
 __all__ = ["GRID", "hydro_digest", "load_result", "result_path", "run_ship_campaign",
            "run_ship_grid"]
@@ -125,7 +125,7 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
         Model parameter overrides on top of the configuration's and the hydrodynamics'
         (``--set``; checked against the model's parameter specs).
     executor
-        Run the frequencies on a Dask cluster (:mod:`.executor`; default: here).
+        Run the frequencies on a Dask cluster (:mod:`gimbalsym.runner.executor`; default: here).
 
     Returns
     -------
@@ -168,7 +168,7 @@ RUN_KEY_ATTR = "gimbalsym_run_key"
 def load_result(path: str | Path) -> Any:
     """A result file ``ch6_<model>_<config>.nc`` (stacked, :mod:`.ship_parts`) as the
     dataset :func:`run_ship_campaign` returns: one variable per measure and per state."""
-    from .results import load_netcdf
+    from ..runner.netcdf import load_netcdf
 
     return ship_parts.unstack(load_netcdf(path))
 

@@ -191,7 +191,7 @@ def hydrodynamics(settings: ShipCampaignSettings, *, frequencies_hz: Any = None,
     requested frequencies/headings; runs outside it are refused by :func:`check_inside`.
     Capytaine results are cached (``$GIMBALSYM_CACHE_DIR/hydro``); a BEM solve runs its
     wave frequencies where ``executor``
-    (:class:`~gimbalsym.simulation.executor.ExecutorSettings`) says (default: here).
+    (:class:`~gimbalsym.runner.executor.ExecutorSettings`) says (default: here).
     """
     from ..hydro.coefficients import from_analytic, from_capytaine
     from ..ship.catalogue import get_ship

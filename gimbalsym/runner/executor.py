@@ -3,7 +3,7 @@
 A sweep is a set of named parts (one frequency of the Chapter 5 grid, one chunk of a
 power-matrix transfer function ...), each computed by a picklable top-level function
 ``fn(*args) -> xarray.Dataset``.  :func:`run_parts` skips the parts a
-:class:`~gimbalsym.simulation.store.PartStore` already holds (the same keys on every
+:class:`~gimbalsym.runner.store.PartStore` already holds (the same keys on every
 scheduler, so a sweep resumes across schedulers), computes the rest here or on a
 cluster and writes each finished part from *this* process only, atomically, as it
 arrives: a worker never writes the output, so a lost worker cannot corrupt it, and
@@ -337,7 +337,7 @@ def run_parts(
     tasks
         The sweep's parts.
     store
-        :class:`~gimbalsym.simulation.store.PartStore` (prepared, inside the output
+        :class:`~gimbalsym.runner.store.PartStore` (prepared, inside the output
         lock) or ``None`` (nothing is written).
     settings
         :class:`ExecutorSettings` (default: this process).

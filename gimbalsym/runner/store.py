@@ -247,7 +247,7 @@ def seal_problem(ds: Any) -> str | None:
 
 def _read(path: Path) -> tuple[Any, str | None]:
     """``(dataset, None)``, or ``(None, reason)`` when the file cannot be read."""
-    from .results import load_netcdf
+    from .netcdf import load_netcdf
 
     try:
         return load_netcdf(path), None
@@ -373,7 +373,7 @@ class PartStore:
     def save(self, name: str, ds: Any) -> None:
         """Write part ``name`` atomically (fsync'ed) with its key and checksums, its
         variables stacked (:func:`stack_variables`: a few HDF5 variables, cheap)."""
-        from .results import save_netcdf
+        from .netcdf import save_netcdf
 
         save_netcdf(stamp(stack_variables(ds), part_key(self.key, name)), self.path(name))
 
