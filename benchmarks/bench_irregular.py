@@ -58,9 +58,9 @@ import _flops  # noqa: E402
 
 
 def _setup(cache: str):
-    from gimbalsym.hydro.coefficients import from_capytaine
     from gimbalsym.hydro.memory import radiation_memory
     from gimbalsym.ship.catalogue import get_ship
+    from gimbalsym.ship.hydrodynamics import from_capytaine
 
     logging.disable(logging.WARNING)
     hydro = from_capytaine(get_ship("hms_queen_mary_model"), omega=np.arange(0.5, 12.001, 0.5),

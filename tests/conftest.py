@@ -66,8 +66,8 @@ COARSE_HEADINGS = (150.0, 180.0)
 @pytest.fixture(scope="session")
 def coarse_hydro(tmp_path_factory):
     """Capytaine on the HMS Queen Mary model, panel 0.12 m, A_inf solved (cached per session)."""
-    from gimbalsym.hydro.coefficients import from_capytaine
     from gimbalsym.ship.catalogue import get_ship
+    from gimbalsym.ship.hydrodynamics import from_capytaine
 
     cache = tmp_path_factory.getbasetemp() / "bem_cummins"
     cache.mkdir(exist_ok=True)

@@ -57,8 +57,8 @@ def test_every_catalogue_model_simulates(name):
 
 def _wave_forces():
     from gimbalsym.excitation.waves import RegularWaveForces
-    from gimbalsym.hydro.coefficients import from_analytic
     from gimbalsym.ship.catalogue import get_ship
+    from gimbalsym.ship.hydrodynamics import from_analytic
 
     hydro = from_analytic(get_ship("hms_queen_mary_model"), omega=2 * np.pi * np.array([0.7, 0.9]),
                           heading_deg=[150.0, 180.0])

@@ -90,8 +90,8 @@ def test_equal_energy_components_share_the_variance():
 
 
 def test_directional_spreading_keeps_the_variance_and_makes_head_seas_roll():
-    from gimbalsym.hydro.coefficients import from_analytic
     from gimbalsym.ship.catalogue import get_ship
+    from gimbalsym.ship.hydrodynamics import from_analytic
 
     # spreading needs every heading (0-180 deg and mirror images): the analytic source
     hydro = from_analytic(get_ship("hms_queen_mary_model"), omega=OMEGA,

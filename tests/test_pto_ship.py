@@ -29,11 +29,11 @@ import pytest
 import gimbalsym
 from gimbalsym.errors import InputError
 from gimbalsym.excitation.waves import RegularWaveForces
-from gimbalsym.hydro.coefficients import from_analytic
 from gimbalsym.linear.floquet import periodic_orbit
 from gimbalsym.linear.ship_pto import optimal_pto_damping
 from gimbalsym.pto import NO_LIMITS, PTOProblem, Scenario
 from gimbalsym.ship.catalogue import get_ship
+from gimbalsym.ship.hydrodynamics import from_analytic
 
 #: Coulomb-free (the linear optimum drops Coulomb friction): like for like.
 NO_FRICTION = {"tau_c_theta_p": 0.0, "tau_c_phi_p": 0.0}

@@ -22,9 +22,9 @@ from gimbalsym.errors import InputError
 from gimbalsym.excitation import PIVOT_CHANNELS
 from gimbalsym.excitation.ship import ShipMotionExcitation
 from gimbalsym.excitation.waves import WAVE_FORCE_CHANNELS, RegularWaveForces
-from gimbalsym.hydro.coefficients import from_analytic, from_capytaine
 from gimbalsym.ship.analytic import analytic_raos
 from gimbalsym.ship.catalogue import get_ship
+from gimbalsym.ship.hydrodynamics import from_analytic, from_capytaine
 from gimbalsym.simulation.integrators import simulate_batch
 from gimbalsym.simulation.system import System
 

@@ -13,8 +13,6 @@ from gimbalsym.errors import InputError
 from gimbalsym.hydro.coefficients import (
     CSV_COLUMNS,
     ShipHydrodynamics,
-    from_analytic,
-    from_capytaine,
     from_csv,
     from_dataset,
     viscous_roll_damping,
@@ -22,6 +20,7 @@ from gimbalsym.hydro.coefficients import (
 from gimbalsym.paths import import_derivation
 from gimbalsym.ship.analytic import analytic_raos
 from gimbalsym.ship.catalogue import get_ship
+from gimbalsym.ship.hydrodynamics import from_analytic, from_capytaine
 from gimbalsym.ship.responses import heading_to_wave_direction
 
 SHIP = get_ship("hms_queen_mary_model")

@@ -19,7 +19,6 @@ from scipy.optimize import brentq
 
 import gimbalsym
 from gimbalsym.errors import ConvergenceError, InputError
-from gimbalsym.hydro.coefficients import from_analytic
 from gimbalsym.linear import linearise
 from gimbalsym.linear.ship_modes import (
     harvester_mass_sweep,
@@ -28,6 +27,7 @@ from gimbalsym.linear.ship_modes import (
     ship_modes,
 )
 from gimbalsym.ship.catalogue import get_ship
+from gimbalsym.ship.hydrodynamics import from_analytic
 
 SHIP = get_ship("hms_queen_mary_model")
 F_HZ = np.round(np.arange(0.4, 2.0001, 0.1), 10)

@@ -17,10 +17,10 @@ import pytest
 
 import gimbalsym
 from gimbalsym.errors import InputError
-from gimbalsym.hydro.coefficients import from_analytic
 from gimbalsym.linear.ship_pto import nonlinear_power_curve, optimal_pto_damping
 from gimbalsym.pto import OneDOFPendulum
 from gimbalsym.ship.catalogue import get_ship
+from gimbalsym.ship.hydrodynamics import from_analytic
 
 SHIP = get_ship("hms_queen_mary_model")
 HEADINGS = [150.0, 165.0, 180.0]

@@ -19,10 +19,10 @@ import pytest
 import gimbalsym
 from gimbalsym.errors import InputError
 from gimbalsym.excitation.waves import WAVE_FORCE_CHANNELS, RegularWaveForces
-from gimbalsym.hydro.coefficients import from_analytic
 from gimbalsym.linear.ship_modes import hydro_parameters, ship_linearisation
 from gimbalsym.linear.ship_response import ship_second_order, wave_response
 from gimbalsym.ship.catalogue import get_ship
+from gimbalsym.ship.hydrodynamics import from_analytic
 from gimbalsym.simulation.integrators import simulate_batch
 from gimbalsym.simulation.system import System
 

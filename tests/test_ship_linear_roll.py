@@ -13,9 +13,9 @@ import pytest
 
 import gimbalsym
 from gimbalsym.errors import InputError
-from gimbalsym.hydro.coefficients import from_analytic
 from gimbalsym.linear.ship_roll import plot_roll_damping, roll_damping
 from gimbalsym.ship.catalogue import get_ship
+from gimbalsym.ship.hydrodynamics import from_analytic
 
 SHIP = get_ship("hms_queen_mary_model")
 GRID_HZ = np.round(np.arange(0.5, 1.2001, 0.1), 10)

@@ -90,8 +90,8 @@ def harvest_hydrodynamics(source: str, *, ship: str, omega: Sequence[float],
         (:class:`~gimbalsym.runner.executor.ExecutorSettings`; default here).  Cached in
         ``$GIMBALSYM_CACHE_DIR/hydro``.
     """
-    from ..hydro.coefficients import from_analytic, from_capytaine
     from ..ship.catalogue import get_ship
+    from ..ship.hydrodynamics import from_analytic, from_capytaine
     from ..simulation.ship_settings import SHIP_PANEL_SIZE, resolve_hydro_source
 
     src = resolve_hydro_source(source)

@@ -53,8 +53,8 @@ def default_hydrodynamics(*, omega_min: float = 0.5, omega_max: float = 25.0,
     n_omega
         Number of frequencies.
     """
-    from ..hydro.coefficients import from_analytic
     from ..ship.catalogue import get_ship
+    from ..ship.hydrodynamics import from_analytic
 
     with collect() as v:
         lo = v.number("omega_min", omega_min, "rad/s", lower=0.0, lower_inclusive=False)

@@ -24,7 +24,7 @@ Conventions (Capytaine's)
   measured from +x towards +y: :math:`\beta = 0` following seas, :math:`\pi` head seas,
   :math:`\pi/2` beam seas from starboard.  The thesis heading :math:`\mu` (eq. 3.29, with
   y to port) is :math:`\beta = -\mu`; convert with
-  :func:`gimbalsym.ship.headings.heading_to_wave_direction` (amplitudes of the symmetric
+  :func:`gimbalsym.waves.headings.heading_to_wave_direction` (amplitudes of the symmetric
   hulls are the same either way, the signs of sway, roll and yaw are not).
 * Complex amplitudes use Capytaine's :math:`e^{-i\omega t}` convention, phases relative to
   the incident wave elevation at the origin.  ``rao`` is per metre of wave amplitude: m/m for

@@ -20,11 +20,13 @@ heading, interpolating linearly inside the data and refusing anything outside it
 :meth:`ShipHydrodynamics.rao` solves ``[-omega^2 (M + A) + i omega B + C] xi = F`` for the
 frequency-domain RAO of the bare hull (same convention; m/m, rad/m).
 
-Sources: :func:`from_capytaine` (BEM on the parametric hull, cached by
-:func:`gimbalsym.hydro.bem.solve_ship_raos`), :func:`from_analytic` (the closed forms of
-:mod:`gimbalsym.ship.analytic`) and :func:`from_csv` (tables; columns in
-:data:`CSV_COLUMNS`).  Roll viscous damping: ``b44_v = 2 xi44 sqrt(c44 (I44 + a44))``
-(Table 6.3, ``xi44`` = the ship's ``roll_damping_ratio``).
+Sources here: :func:`from_dataset` (a :func:`~gimbalsym.hydro.bem.solve_ship_raos`
+dataset), :func:`from_csv` (tables; columns in :data:`CSV_COLUMNS`) and :func:`from_point`.
+The sources of a ship's particulars are one floor up, in :mod:`gimbalsym.ship.hydrodynamics`:
+``from_capytaine`` (BEM on its parametric hull, cached) and ``from_analytic`` (the closed
+forms of :mod:`gimbalsym.ship.analytic`).  Roll viscous damping:
+``b44_v = 2 xi44 sqrt(c44 (I44 + a44))`` (Table 6.3, ``xi44`` = the ship's
+``roll_damping_ratio``).
 """
 
 from __future__ import annotations
@@ -38,17 +40,15 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..constants import G
 from ..errors import InputError
 from ..validation import check_number
+from ..waves.headings import heading_to_wave_direction
 
 if TYPE_CHECKING:  # pragma: no cover
     import xarray as xr
 
-    from ..ship.particulars import Ship
-
-__all__ = ["CSV_COLUMNS", "DOFS", "HydroPoint", "ShipHydrodynamics", "from_analytic",
-           "from_capytaine", "from_csv", "from_dataset", "from_point", "viscous_roll_damping"]
+__all__ = ["CSV_COLUMNS", "DOFS", "HydroPoint", "ShipHydrodynamics", "from_csv", "from_dataset",
+           "from_point", "viscous_roll_damping"]
 
 #: Degrees of freedom, in matrix order.
 DOFS: tuple[str, str, str] = ("heave", "roll", "pitch")
@@ -339,59 +339,6 @@ def _headings(heading_deg: ArrayLike) -> NDArray[np.float64]:
     return h
 
 
-def from_analytic(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
-                  g: float = G) -> ShipHydrodynamics:
-    """The coefficients of the analytic RAO source (:mod:`gimbalsym.ship.analytic`).
-
-    Heave and pitch: displacement-equivalent box strips (Froude-Krylov excitation,
-    Haskind damping, semicircle added mass), uncoupled; roll: Appendix B.2 with
-    ``a44 = roll_added_inertia_ratio I44``, total damping from the damping ratio and
-    wave-slope excitation ``F4 = c44 k sin(mu)``.  Zero speed only.
-    """
-    from scipy import special
-
-    from ..ship.responses import heading_to_wave_direction
-    from ..ship.roll import roll_added_inertia, roll_restoring_coefficient
-
-    if ship.speed != 0.0:
-        raise InputError(f"speed = {ship.speed:g} m/s is out of range; the hydrodynamic "
-                         "coefficients are zero-speed only; valid range [0, 0] m/s")
-    w = _grid("omega", omega, "rad/s")
-    h = _headings(heading_deg)
-    beta = heading_to_wave_direction(h)
-    rho, L, d, V = ship.rho, ship.length_wl, ship.draft, ship.volume
-    be = V / (L * d)
-    k = w**2 / g
-    cb, sb = np.cos(beta)[None, :], np.sin(beta)[None, :]
-    kk = k[:, None]
-    att, tr = np.exp(-kk * d), special.spherical_jn(0, kk * be * sb / 2.0)
-    half = kk * L * cb / 2.0
-    f3 = rho * g * att * L * be * special.spherical_jn(0, half) * tr
-    f5 = -1j * rho * g * att * be * (L**2 / 2.0) * special.spherical_jn(1, half) * tr
-    x = kk * d
-    z_moment = -(-np.expm1(-x) - x * np.exp(-x)) / kk**2
-    z_area = d * (-np.expm1(-x) / x)
-    f5 = f5 - 2j * np.sin(half) * rho * g * be * tr * (z_moment - (ship.vcg - d) * z_area)
-    c44 = roll_restoring_coefficient(ship, g=g)
-    f4 = 1j * kk * sb * c44 + 0 * f3
-    # Capytaine-like e^{-i omega t} amplitudes above -> thesis convention (conjugate)
-    F = np.conj(np.stack([f3, f4, f5], axis=-1))
-    amp = 2.0 * np.sin(k * be / 2.0) * np.exp(-k * d)
-    a33 = rho * np.pi * be**2 / 8.0 * L
-    b33 = rho * g**2 * amp**2 / w**3 * L
-    lever = L**2 / 12.0
-    a44 = roll_added_inertia(ship)
-    A, B = np.zeros((w.size, 3, 3)), np.zeros((w.size, 3, 3))
-    A[:, 0, 0], A[:, 1, 1], A[:, 2, 2] = a33, a44, lever * a33
-    B[:, 0, 0], B[:, 2, 2] = b33, lever * b33
-    B[:, 1, 1] = viscous_roll_damping(c44=c44, i44=ship.ixx, a44=a44,
-                                      ratio=ship.roll_damping_ratio)
-    C = np.diag([rho * g * L * be, c44, rho * g * (L**3 * be / 12.0 + V * (d / 2.0 - ship.vcg))])
-    M = np.diag([ship.mass, ship.ixx, ship.iyy])
-    return ShipHydrodynamics(omega=w, heading_deg=h, added_mass=A, damping=B, restoring=C,
-                             inertia=M, excitation=F, source="analytic")
-
-
 def from_dataset(ds: xr.Dataset, *, heading_deg: ArrayLike, viscous_b44: float = 0.0
                  ) -> ShipHydrodynamics:
     """Convert a :func:`~gimbalsym.hydro.bem.solve_ship_raos` dataset (Heave, Roll, Pitch).
@@ -400,8 +347,6 @@ def from_dataset(ds: xr.Dataset, *, heading_deg: ArrayLike, viscous_b44: float =
     (``beta = -mu``); the excitation is conjugated to the thesis convention; the
     dataset's ``additional_damping`` (viscous roll) is included, plus ``viscous_b44``.
     """
-    from ..ship.responses import heading_to_wave_direction
-
     names = ["Heave", "Roll", "Pitch"]
     h = _headings(heading_deg)
     beta = heading_to_wave_direction(h)
@@ -432,60 +377,3 @@ def from_dataset(ds: xr.Dataset, *, heading_deg: ArrayLike, viscous_b44: float =
                             added_mass=A, damping=B, restoring=C, inertia=M, excitation=F,
                             source="capytaine")
     return out.with_viscous_roll_damping(viscous_b44) if viscous_b44 else out
-
-
-def from_capytaine(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
-                   panel_size: float | None = None, cache_dir: str | Path | None = None,
-                   roll_restoring: str = "particulars", g: float = G, **kwargs: Any
-                   ) -> ShipHydrodynamics:
-    """Capytaine on the parametric hull of ``ship`` (cached), heave-roll-pitch restrained.
-
-    Surge, sway and yaw are restrained (``free_floating=False``), as the thesis's tow post
-    does (Section 6.2.4).  ``roll_restoring="particulars"`` (default) takes
-    ``c44 = rho g V GM_T`` from the ship's particulars, as the thesis does for roll
-    (Section 6.1.3: roll "estimation based on the ship's hydrostatic property"); the
-    parametric hull of the Queen Mary model cannot reach its GM_T = 0.274 m at VCG = 0.112 m
-    (its range is about [-0.014, 0.093] m).  ``"bem"`` keeps the panelled hull's value.
-    The viscous roll damping ``2 xi44 sqrt(c44 (I44 + a44))`` (Table 6.3, ``xi44`` = the
-    ship's ``roll_damping_ratio``) is added to the radiation damping at every frequency,
-    with ``a44`` at the data frequency nearest the roll natural frequency.  Zero speed only.
-    The infinite-frequency added mass is solved too (Capytaine at ``omega = inf``,
-    :func:`gimbalsym.hydro.limits.solve_added_mass_inf`, cached) and kept as
-    :attr:`ShipHydrodynamics.added_mass_inf`.
-    """
-    from ..ship.responses import heading_to_wave_direction
-    from ..ship.roll import roll_restoring_coefficient
-    from ..validation import check_choice
-    from .bem import solve_ship_raos
-    from .limits import solve_added_mass_inf
-    from .problem import BEMProblem
-
-    check_choice("roll_restoring", roll_restoring, ("particulars", "bem"))
-    if ship.speed != 0.0:
-        raise InputError(f"speed = {ship.speed:g} m/s is out of range; the BEM coefficients "
-                         "are zero-speed only; valid range [0, 0] m/s")
-    w = _grid("omega", omega, "rad/s")
-    h = _headings(heading_deg)
-    solver_options = {k: kwargs[k] for k in ("use_cache", "progress", "executor")
-                      if k in kwargs}
-    problem_options = dict(
-        length=ship.length_wl, beam=ship.beam, draft=ship.draft,
-        block_coefficient=ship.block_coefficient, vcg=ship.vcg, kxx=ship.kxx, kyy=ship.kyy,
-        kzz=ship.kzz, omega=w, wave_direction=np.unique(heading_to_wave_direction(h)),
-        panel_size=panel_size, rho=ship.rho, g=g, dofs=("Heave", "Roll", "Pitch"),
-        free_floating=False, **{k: v for k, v in kwargs.items() if k not in solver_options})
-    ds = solve_ship_raos(cache_dir=cache_dir, **solver_options, **problem_options)
-    a_inf = solve_added_mass_inf(BEMProblem(**problem_options), cache_dir=cache_dir,
-                                 use_cache=solver_options.get("use_cache", True))
-    hydro = replace(from_dataset(ds, heading_deg=h), added_mass_inf=a_inf)
-    if roll_restoring == "particulars":
-        C = np.array(hydro.restoring)
-        C[1, 1] = roll_restoring_coefficient(ship, g=g)
-        hydro = replace(hydro, restoring=C, source="capytaine+particulars_c44")
-    c44, i44 = float(hydro.restoring[1, 1]), float(hydro.inertia[1, 1])
-    a44 = hydro.added_mass[:, 1, 1]
-    w_roll = np.sqrt(c44 / (i44 + a44))  # per data frequency
-    k = int(np.argmin(np.abs(hydro.omega - w_roll)))
-    b_v = viscous_roll_damping(c44=c44, i44=i44, a44=float(a44[k]),
-                               ratio=ship.roll_damping_ratio)
-    return hydro.with_viscous_roll_damping(b_v)

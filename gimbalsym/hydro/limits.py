@@ -9,7 +9,7 @@ result in the same netCDF cache and with the same integrity checks
 (:mod:`gimbalsym.hydro.cache`); the cache key is the problem's inputs plus
 ``"omega": "inf"`` (a file of the finite-frequency data can never be taken for it).
 
-:func:`gimbalsym.hydro.coefficients.from_capytaine` stores the result as
+:func:`gimbalsym.ship.hydrodynamics.from_capytaine` stores the result as
 ``ShipHydrodynamics.added_mass_inf``; :func:`gimbalsym.hydro.memory.radiation_memory` uses
 it and still reports the fitted value beside it.
 """

@@ -19,7 +19,7 @@ import math
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -29,10 +29,26 @@ from ..errors import InputError
 from ..validation import check_number, collect
 from .hull import HullForm
 
-if TYPE_CHECKING:  # pragma: no cover
-    from ..ship.particulars import Ship
+__all__ = ["BEMProblem", "ShipParticulars", "default_panel_size"]
 
-__all__ = ["BEMProblem", "default_panel_size"]
+
+class ShipParticulars(Protocol):
+    """What :meth:`BEMProblem.from_ship` reads of a ship [m, kg/m^3, m/s].
+
+    :class:`gimbalsym.ship.particulars.Ship` (one floor up) is one; hydro does not import it.
+    """
+
+    length_wl: float
+    beam: float
+    draft: float
+    block_coefficient: float
+    vcg: float
+    kxx: float
+    kyy: float
+    kzz: float
+    rho: float
+    speed: float
+    gm_t: float
 
 #: Default panel size = min(length / _LENGTH_PANELS, shortest wavelength / _WAVELENGTH_PANELS).
 _LENGTH_PANELS = 40.0
@@ -275,16 +291,16 @@ class BEMProblem:
 
     # -- construction and transformations (each returns a new problem) -------------------
     @classmethod
-    def from_ship(cls, ship: Ship, *, omega: Sequence[float] | np.ndarray | float,
+    def from_ship(cls, ship: ShipParticulars, *, omega: Sequence[float] | np.ndarray | float,
                   wave_direction: Sequence[float] | np.ndarray | float,
                   match_gm: bool = False, **options: Any) -> BEMProblem:
         """Problem of a :class:`~gimbalsym.ship.particulars.Ship` at zero speed.
 
         Parameters
         ----------
-        ship : Ship
-            Its waterline length, beam, draft, C_B, VCG, radii of gyration and water
-            density are used.
+        ship : ShipParticulars
+            E.g. a :class:`~gimbalsym.ship.particulars.Ship`: its waterline length, beam,
+            draft, C_B, VCG, radii of gyration and water density are used.
         omega : array_like
             Wave angular frequencies, rad/s.
         wave_direction : array_like

@@ -9,7 +9,8 @@ Section 6.2 (model tests).  One concept per module:
 * :mod:`.catalogue` -- the thesis ships (Tables 4.1-4.3, 6.1-6.3) by name;
 * :mod:`.roll` -- roll from hydrostatics (Appendix B.2);
 * :mod:`.analytic` -- closed-form heave/pitch (Froude-Krylov box strips) + roll;
-* :mod:`.headings` -- thesis heading mu <-> Capytaine wave direction beta (Eq. 3.29);
+* :mod:`gimbalsym.waves.headings` -- thesis heading mu <-> Capytaine wave direction beta
+  (Eq. 3.29), one floor below;
 * :mod:`.raos` -- the RAO container (Capytaine conventions) and its port-starboard mirror;
 * :mod:`.interpolation` -- RAOs at other frequencies and directions;
 * :mod:`.transfer` -- thesis transfer functions (Eqs. 3.45-3.50);
@@ -50,8 +51,8 @@ _EXPORTS = {
     "roll_rao": "roll",
     "analytic_raos": "analytic",
     "DOF_NAMES": "raos",
-    "heading_to_wave_direction": "headings",
-    "wave_direction_to_heading": "headings",
+    "heading_to_wave_direction": "responses",
+    "wave_direction_to_heading": "responses",
     "make_raos": "raos",
     "transfer_functions": "transfer",
     "raos_at": "interpolation",

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .headings import heading_to_wave_direction
+from ..waves.headings import heading_to_wave_direction
 from .raos import DOF_NAMES, canonical_dof
 
 __all__ = ["CSV_SUFFIXES", "Table", "grid_rows", "omega_from", "read_long_csv"]

@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..constants import G
 from ..validation import check_array
-from .headings import TWO_PI, heading_to_wave_direction
+from ..waves.headings import TWO_PI, heading_to_wave_direction
 from .raos import RAO_DIMS, ROTATIONS, canonical_dof, mirror_raos, validate_raos
 
 if TYPE_CHECKING:  # pragma: no cover

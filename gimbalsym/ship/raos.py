@@ -10,7 +10,7 @@
   m/m for translations, rad/m for rotations.
 
 A non-index coordinate ``heading_deg`` (on ``wave_direction``) gives the thesis heading
-(:mod:`.headings`).
+(:mod:`gimbalsym.waves.headings`).
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..dofs import RIGID_BODY_DOFS, ROTATIONS, TRANSLATIONS
-from .headings import TWO_PI, wave_direction_to_heading
+from ..waves.headings import TWO_PI, wave_direction_to_heading
 
 if TYPE_CHECKING:  # pragma: no cover
     import xarray as xr

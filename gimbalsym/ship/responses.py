@@ -2,7 +2,8 @@
 
 The public face of four small modules, one concept each:
 
-* :mod:`.headings` -- thesis heading ``mu`` <-> Capytaine wave direction ``beta = -mu``;
+* :mod:`gimbalsym.waves.headings` (one floor below) -- thesis heading ``mu`` <-> Capytaine
+  wave direction ``beta = -mu``;
 * :mod:`.raos` -- the RAO container (Capytaine's conventions), DOF labels, port-starboard
   mirror;
 * :mod:`.interpolation` -- :func:`raos_at`, linear in frequency, periodic in direction;
@@ -13,7 +14,7 @@ File import and export are :mod:`.rao_io`.
 
 from __future__ import annotations
 
-from .headings import heading_to_wave_direction, unique_directions, wave_direction_to_heading
+from ..waves.headings import heading_to_wave_direction, unique_directions, wave_direction_to_heading
 from .interpolation import raos_at
 from .raos import (
     DOF_NAMES,

@@ -193,8 +193,8 @@ def hydrodynamics(settings: ShipCampaignSettings, *, frequencies_hz: Any = None,
     wave frequencies where ``executor``
     (:class:`~gimbalsym.runner.executor.ExecutorSettings`) says (default: here).
     """
-    from ..hydro.coefficients import from_analytic, from_capytaine
     from ..ship.catalogue import get_ship
+    from ..ship.hydrodynamics import from_analytic, from_capytaine
 
     ship = get_ship(settings.ship)
     f = np.union1d(FREQUENCIES_HZ, frequencies_hz if frequencies_hz is not None

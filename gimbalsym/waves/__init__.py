@@ -9,6 +9,7 @@ Sub-modules (each imports only numpy/scipy):
 * :mod:`~gimbalsym.waves.dispersion` -- dispersion relation, celerity, group velocity, power
 * :mod:`~gimbalsym.waves.spectra` -- Bretschneider/ITTC, JONSWAP, tabulated spectra
 * :mod:`~gimbalsym.waves.encounter` -- encounter frequency and (folded) encounter spectrum
+* :mod:`~gimbalsym.waves.headings` -- thesis heading mu <-> Capytaine wave direction beta
 * :mod:`~gimbalsym.waves.timeseries` -- random-phase elevation and slope time series
 * :mod:`~gimbalsym.waves.sea_areas` -- the 104 sea areas of the global wave statistics
 """
