@@ -9,7 +9,7 @@ Checks that cannot be faked:
   at the lower bound ``c = 0`` (165 deg: the pitch axis swinging freely pumps the roll
   axis) is checked one-sided, against a step into the feasible side;
 * at small amplitude it is the linear optimum ``c = |Z_th|`` of
-  :func:`gimbalsym.linear.ship_pto.optimal_pto_damping` (the linear model is exact
+  :func:`gimbalsym.pto.ship_pto.optimal_pto_damping` (the linear model is exact
   there);
 * the verified optimum is on a stable orbit (the multi-start rule; 165 deg: found by
   the further base starts, 180 deg: by the restarts along the unstable Floquet
@@ -30,8 +30,8 @@ import gimbalsym
 from gimbalsym.errors import InputError
 from gimbalsym.excitation.waves import RegularWaveForces
 from gimbalsym.linear.floquet import periodic_orbit
-from gimbalsym.linear.ship_pto import optimal_pto_damping
 from gimbalsym.pto import NO_LIMITS, PTOProblem, Scenario
+from gimbalsym.pto.ship_pto import optimal_pto_damping
 from gimbalsym.ship.catalogue import get_ship
 from gimbalsym.ship.hydrodynamics import from_analytic
 

@@ -1,4 +1,4 @@
-"""Optimal PTO damping on the moving ship (gimbalsym.linear.ship_pto).
+"""Optimal PTO damping on the moving ship (gimbalsym.pto.ship_pto).
 
 * the per-axis Thevenin optimum ``c = |Z_th|`` = a direct maximisation of the total power,
   and it is a maximum of each axis's power;
@@ -17,8 +17,8 @@ import pytest
 
 import gimbalsym
 from gimbalsym.errors import InputError
-from gimbalsym.linear.ship_pto import nonlinear_power_curve, optimal_pto_damping
 from gimbalsym.pto import OneDOFPendulum
+from gimbalsym.pto.ship_pto import nonlinear_power_curve, optimal_pto_damping
 from gimbalsym.ship.catalogue import get_ship
 from gimbalsym.ship.hydrodynamics import from_analytic
 

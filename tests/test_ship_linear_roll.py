@@ -1,4 +1,4 @@
-"""Roll with the harvester: bare vs locked vs free vs PTO (gimbalsym.linear.ship_roll).
+"""Roll with the harvester: bare vs locked vs free vs PTO (gimbalsym.pto.ship_roll).
 
 * full model locked = bare hull exactly; PTO 0 = free, PTO -> infinity = locked;
 * the roll change is a ratio of transverse-plane transfer functions: heading-independent;
@@ -13,7 +13,7 @@ import pytest
 
 import gimbalsym
 from gimbalsym.errors import InputError
-from gimbalsym.linear.ship_roll import plot_roll_damping, roll_damping
+from gimbalsym.pto.ship_roll import plot_roll_damping, roll_damping
 from gimbalsym.ship.catalogue import get_ship
 from gimbalsym.ship.hydrodynamics import from_analytic
 
@@ -85,7 +85,7 @@ def test_bad_input(hydro, full):
 
 def test_the_pto_adds_almost_no_damping_at_the_roll_resonance():
     from gimbalsym.linear.ship_modes import ship_modes
-    from gimbalsym.linear.ship_pto import optimal_pto_damping
+    from gimbalsym.pto.ship_pto import optimal_pto_damping
 
     hydro = from_analytic(SHIP, omega=2 * np.pi * np.arange(0.4, 2.0001, 0.1),
                           heading_deg=[150.0, 165.0, 180.0])  # the modes reach 1.8 Hz

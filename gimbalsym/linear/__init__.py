@@ -9,8 +9,8 @@
   monodromy matrix and Floquet multipliers;
 - ship-coupled models (issue 9 section 4): :mod:`.ship_modes` (coupled modes, each at
   its own hydrodynamic frequency), :mod:`.ship_response` (linear response to regular
-  waves), :mod:`.ship_pto` (optimal PTO damping on the moving ship), :mod:`.ship_roll`
-  (roll bare / locked / free / with PTO).
+  waves); the PTO design on them is one floor up (:mod:`gimbalsym.pto.ship_pto`,
+  :mod:`gimbalsym.pto.ship_roll`).
 
 Importing this package is light (numpy and casadi only; matplotlib inside the
 plotting functions).
@@ -39,25 +39,15 @@ from .linearise import (
     tilt_sweep,
 )
 from .ship_modes import ShipModes, harvester_mass_sweep, ship_modes
-from .ship_pto import (
-    NonlinearPowerCurve,
-    ShipPTOOptimum,
-    nonlinear_power_curve,
-    optimal_pto_damping,
-)
 from .ship_response import SecondOrderShip, ShipWaveResponse, ship_second_order, wave_response
-from .ship_roll import RollDamping, plot_roll_damping, roll_damping
 
 __all__ = [
     "FrequencyResponse",
     "LinearModel",
     "Modes",
-    "NonlinearPowerCurve",
     "PeriodicOrbit",
-    "RollDamping",
     "SecondOrderShip",
     "ShipModes",
-    "ShipPTOOptimum",
     "ShipWaveResponse",
     "SpectralResponse",
     "TiltSweep",
@@ -69,13 +59,9 @@ __all__ = [
     "harvester_mass_sweep",
     "linearise",
     "modes",
-    "nonlinear_power_curve",
-    "optimal_pto_damping",
     "periodic_orbit",
-    "plot_roll_damping",
     "plot_tilt_sweep",
     "plot_validity",
-    "roll_damping",
     "ship_modes",
     "ship_second_order",
     "spectral_response",

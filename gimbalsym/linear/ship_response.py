@@ -12,7 +12,7 @@ The response per metre of wave amplitude is ``Q = Z^{-1} E F`` with the impedanc
 e^{i omega t})``: for the bare hull ``Q`` is ``ShipHydrodynamics.rao``).  A linear PTO
 ``c_pto_j`` on joint ``j`` is the damping ``D_jj`` it adds; its mean power is
 ``P_j = c_j omega^2 |zeta_a Q_j|^2 / 2``.  Because ``c`` enters only ``D``, the PTO
-design (:mod:`.ship_pto`) works on one linearisation per frequency.
+design (:mod:`gimbalsym.pto.ship_pto`) works on one linearisation per frequency.
 """
 
 from __future__ import annotations

@@ -10,7 +10,10 @@
 - :mod:`.maps` - the Table 5.2 grid; :mod:`.checkplot` - power-versus-design check
   curves on both sides of an optimum;
 - :mod:`.spectral` - one constant damping per axis for a base-motion spectrum;
-- :mod:`.codesign` - pendulum length/mass and damping for a frequency band (Section 7.3).
+- :mod:`.codesign` - pendulum length/mass and damping for a frequency band (Section 7.3);
+- on the moving ship (issue 9 section 4): :mod:`.ship_pto` (optimal linear PTO damping
+  of each axis, nonlinear check curve), :mod:`.ship_roll` (roll bare / locked / free /
+  with PTO).
 
 Importing this package is light; matplotlib and tqdm are imported inside functions.
 """
@@ -29,6 +32,13 @@ from .optimise import optimise_pto
 from .problem import FRICTION_WIDTH_RANGE, PTOProblem
 from .result import ConstraintReport, PTOOptimum
 from .scenario import Scenario
+from .ship_pto import (
+    NonlinearPowerCurve,
+    ShipPTOOptimum,
+    nonlinear_power_curve,
+    optimal_pto_damping,
+)
+from .ship_roll import RollDamping, plot_roll_damping, roll_damping
 
 __all__ = [
     "DEFAULT_LIMITS",
@@ -39,10 +49,17 @@ __all__ = [
     "DesignVariable",
     "GeneratorMap",
     "Limits",
+    "NonlinearPowerCurve",
     "OneDOFPendulum",
     "PTOOptimum",
     "PTOProblem",
     "ResistiveOptimum",
+    "RollDamping",
     "Scenario",
+    "ShipPTOOptimum",
+    "nonlinear_power_curve",
+    "optimal_pto_damping",
     "optimise_pto",
+    "plot_roll_damping",
+    "roll_damping",
 ]

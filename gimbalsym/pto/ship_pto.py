@@ -1,6 +1,6 @@
 r"""Optimal PTO damping of each gimbal axis on the moving ship (issue 9, section 4).
 
-Linear optimum.  With the second-order model of :mod:`.ship_response` at the wave
+Linear optimum.  With the second-order model of :mod:`gimbalsym.linear.ship_response` at the wave
 frequency, a resistive PTO ``c_j`` on joint ``j`` sees the rest of the system (ship,
 water, the other joint and its PTO) as a Thevenin source: with ``V_j^0`` the joint rate
 without the PTO and ``Y_jj = i omega (Z^{-1})_{jj}`` the driving-point mobility,
@@ -36,10 +36,12 @@ from typing import Any
 import numpy as np
 
 from ..errors import ConvergenceError, InputError, PeriodicOrbitError
+from ..linear.floquet import periodic_orbit
+from ..linear.ship_modes import _check_hydro, _check_ship_model
+from ..linear.ship_response import SecondOrderShip, ship_second_order
 from ..numeric.model import NumericModel
 from ..validation import check_array, check_integer, check_number
-from .ship_modes import _check_hydro, _check_ship_model
-from .ship_response import SecondOrderShip, ship_second_order
+from .analytic import OneDOFPendulum
 
 __all__ = ["NonlinearPowerCurve", "ShipPTOOptimum", "nonlinear_power_curve",
            "optimal_pto_damping"]
@@ -133,8 +135,6 @@ def _thevenin(so: SecondOrderShip, F: np.ndarray, c: Mapping[str, float], j: str
 
 
 def _fixed_base(so: SecondOrderShip, j: str) -> float:
-    from ..pto.analytic import OneDOFPendulum
-
     i = so.coordinates.index(j)
     pend = OneDOFPendulum(inertia=float(so.M[i, i]), stiffness=float(so.K[i, i]),
                           intrinsic_damping=float(so.D[i, i]), forcing=1.0)
@@ -340,7 +340,6 @@ def nonlinear_power_curve(
         ``cos = 0`` singularity at swings near 90 deg).
     """
     from ..excitation.waves import RegularWaveForces
-    from .floquet import periodic_orbit
 
     if axis not in optimum.damping or optimum.damping[axis] is None:
         raise InputError(f"axis {axis!r} has no optimum here; excited axes: "

@@ -9,7 +9,7 @@ linear roll RAO [rad/m] of
 * ``locked``: the coupled model with the joints held (full model: = bare exactly);
 * ``free``: joints free, no PTO (no Coulomb friction: the linear model drops it);
 * ``pto``: joints with the PTO at its linear optimum of each frequency
-  (:func:`~gimbalsym.linear.ship_pto.optimal_pto_damping`) or at given dampings.
+  (:func:`~gimbalsym.pto.ship_pto.optimal_pto_damping`) or at given dampings.
 
 :func:`plot_roll_damping` draws them against frequency per heading.
 """
@@ -24,11 +24,11 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
+from ..linear.ship_modes import _check_hydro, _check_ship_model
+from ..linear.ship_response import wave_response
 from ..numeric.model import NumericModel
 from ..validation import check_array
-from .ship_modes import _check_hydro, _check_ship_model
 from .ship_pto import optimal_pto_damping
-from .ship_response import wave_response
 
 __all__ = ["CONFIGURATIONS", "RollDamping", "plot_roll_damping", "roll_damping"]
 
