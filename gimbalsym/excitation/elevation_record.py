@@ -57,6 +57,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import InputError
+from ..ship.netcdf_io import NC_SUFFIXES, open_netcdf
 from ..validation import check_number
 from .base import as_times
 from .record_units import split_header, to_si
@@ -150,8 +151,6 @@ def _csv_record(path: Path, column: str | None) -> ElevationRecord:
 
 
 def _netcdf_record(path: Path, column: str | None) -> ElevationRecord:
-    from ..ship.netcdf_io import open_netcdf
-
     try:
         ds = open_netcdf(path)
     except ValueError as exc:
@@ -194,8 +193,6 @@ def load_elevation_record(path: str | Path, *, column: str | None = None) -> Ele
     s); an unknown unit is refused.  A record beyond breaking
     (:func:`gimbalsym.waves.steepness.check_hs_tp`) is refused.
     """
-    from ..ship.netcdf_io import NC_SUFFIXES
-
     p = Path(path)
     if not p.is_file():
         raise InputError(f"elevation record {p} does not exist")

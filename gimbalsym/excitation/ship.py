@@ -27,7 +27,9 @@ import numpy as np
 
 from ..constants import G
 from ..errors import InputError
+from ..ship.responses import raos_at
 from ..validation import collect
+from ..waves.headings import wave_direction_to_heading
 from .channels import PIVOT_CHANNELS
 from .waves import PhasorExcitation
 
@@ -123,8 +125,6 @@ class ShipMotionExcitation(PhasorExcitation):
 
         Frequencies outside the container are refused (no extrapolation).
         """
-        from ..ship.responses import raos_at
-
         with collect() as v:
             f = v.number("frequency_hz", frequency_hz, "Hz", lower=0.0, lower_inclusive=False)
             a = v.number("wave_amplitude_m", wave_amplitude, "m", lower=0.0)
@@ -136,8 +136,6 @@ class ShipMotionExcitation(PhasorExcitation):
                              f"[{grid.min() / (2 * math.pi):g}, {grid.max() / (2 * math.pi):g}]"
                              f" Hz (the RAO data)")
         # headings: port-starboard mirror images are data too; nothing outside them
-        from ..ship.responses import wave_direction_to_heading
-
         folded = wave_direction_to_heading(np.asarray(raos["wave_direction"].values))
         folded = np.minimum(folded, 360.0 - folded)
         want = min(h % 360.0, 360.0 - h % 360.0)

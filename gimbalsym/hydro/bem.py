@@ -55,6 +55,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..dofs import RIGID_BODY_DOFS
 from ..errors import HydroCacheWarning
+from ..runner.executor import ExecutorSettings, Task, run_parts
 from . import cache as _cache
 from .adapters import capytaine_version, require_capytaine
 from .body import ShipBody, build_body
@@ -68,8 +69,6 @@ if TYPE_CHECKING:  # pragma: no cover
     import os
 
     import xarray as xr
-
-    from ..runner.executor import ExecutorSettings
 
 __all__ = ["RIGID_BODY_DOFS", "BEMProblem", "Progress", "default_panel_size",
            "rao_per_wave_slope", "roll_natural_frequency", "solve", "solve_ship_raos"]
@@ -212,8 +211,6 @@ def _solve_problems(body: ShipBody, problem: BEMProblem, progress: Progress | No
     cpt = require_capytaine()
     import xarray as xr
     from capytaine.io.xarray import assemble_dataset, problems_from_dataset
-
-    from ..runner.executor import Task, run_parts
 
     test_matrix = xr.Dataset(
         coords={

@@ -43,6 +43,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
+from ..linear.frequency_response import harmonic_input_phasor
+from ..linear.linearise import linearise
 from ..prototype import MAXON_DCX22L, GeneratorDatasheet
 from ..validation import check_number
 
@@ -187,8 +189,6 @@ class OneDOFPendulum:
             acceleration *along the heading*.
         """
         from ..excitation import HarmonicExcitation
-        from ..linear.frequency_response import harmonic_input_phasor
-        from ..linear.linearise import linearise
 
         coord = model.coordinates[0] if coordinate is None else coordinate
         pv = dict(parameters or {})

@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..linear.floquet import periodic_orbit, settled_trajectory
 from .design import DesignVariable
 from .guess import initial_point
 from .result import PTOOptimum
@@ -301,8 +302,6 @@ def _settled_start(problem: PTOProblem, scenarios: Sequence[Any], design: np.nda
     orbit a real harvester settles on), sampled at the mesh points: that motion itself
     (``newton=False``: 20 plain CVODES periods) or the periodic orbit its shooting Newton
     converges to (several sensitivity periods more); ``None`` if that Newton fails."""
-    from ..linear.floquet import periodic_orbit, settled_trajectory
-
     tr = problem.transcription
     pvec = tr.parameter_vector(design, problem.fixed_for(scenarios))
     xs = []
@@ -326,8 +325,6 @@ def _settled_start(problem: PTOProblem, scenarios: Sequence[Any], design: np.nda
 
 def _shoot(problem: PTOProblem, scenarios: Sequence[Any], w: np.ndarray, value: float
            ) -> ShootingCheck:
-    from ..linear.floquet import periodic_orbit
-
     tr, model = problem.transcription, problem.model
     design = w[:tr.n_design]
     pvec = tr.parameter_vector(design, problem.fixed_for(scenarios))

@@ -7,6 +7,8 @@ from typing import Any
 
 import numpy as np
 
+from ..linear.frequency_response import harmonic_input_phasor
+from ..linear.linearise import linearise
 from .design import pto_parameter
 from .scenario import Scenario
 from .transcription import Transcription
@@ -38,9 +40,6 @@ def linear_guess(tr: Transcription, scenario: Scenario, pvec: np.ndarray, *,
     X, U
         States ``(n_x, N (d + 1))``; torques ``(n_axes, N d)`` (reactive) or ``None``.
     """
-    from ..linear.frequency_response import harmonic_input_phasor
-    from ..linear.linearise import linearise
-
     m: Any = tr.model
     pvd = m.parameter_dict(pvec)
     if tr.reactive:

@@ -43,6 +43,7 @@ from typing import Any
 
 import numpy as np
 
+from ..linear.floquet import settled_trajectory
 from .result import PTOOptimum
 
 __all__ = ["KICK_SIZE", "MAX_KICK_DEPTH", "START_FACTORS", "TIE_RTOL", "best_stable",
@@ -109,8 +110,6 @@ def kick_starts(problem: Any, result: PTOOptimum, orbits: tuple[Any, ...]) -> li
     unstable Floquet direction, evolved by CVODES, sampled at the collocation points;
     the design is the optimum's."""
     from scipy.interpolate import CubicSpline
-
-    from ..linear.floquet import settled_trajectory
 
     tr, m = problem.transcription, problem.model
     p = np.array(result.parameters)

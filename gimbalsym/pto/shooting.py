@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from ..linear.floquet import periodic_orbit
 from .result import PTOOptimum
 
 __all__ = ["objective_output", "verify", "verify_orbits"]
@@ -34,8 +35,6 @@ def verify_orbits(problem: Any, result: PTOOptimum) -> tuple[PTOOptimum, tuple[A
     """
     if result.pto == "reactive":
         return result, ()
-    from ..linear.floquet import periodic_orbit
-
     total, wsum = 0.0, 0.0
     stab, mult = None, None
     orbits = []
