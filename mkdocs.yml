@@ -62,6 +62,7 @@ validation:
   anchors: warn
 nav:
   - Home: index.md
+  - Architecture: architecture.md
   - Guides:
       - Command line: cli.md
       - The full gimbal: full_gimbal.md
