@@ -106,9 +106,9 @@ def test_unstable_optimum_is_untrusted_exit_1(monkeypatch, capsys):
 
     import numpy as np
 
-    import gimbalsym.linear.floquet as floquet
+    import gimbalsym.pto.shooting as shooting  # where the verification looks the orbit up
 
-    real = floquet.periodic_orbit
+    real = shooting.periodic_orbit
     calls = []
 
     def unstable(*a, **k):
@@ -116,7 +116,7 @@ def test_unstable_optimum_is_untrusted_exit_1(monkeypatch, capsys):
         calls.append(orb)
         return replace(orb, multipliers=orb.multipliers * 1.5 / np.abs(orb.multipliers).max())
 
-    monkeypatch.setattr(floquet, "periodic_orbit", unstable)
+    monkeypatch.setattr(shooting, "periodic_orbit", unstable)
     rc = main(["optimise-pto", "--model", "driven_pendulum", "--freq-hz", "0.8",
                "--amplitude-m", "0.01", "--starts", "1", "--json"])
     cap = capsys.readouterr()
