@@ -241,7 +241,7 @@ if after == 0:  # killed while a part is being written
     import gimbalsym.runner.store as st
     real = st.PartStore.save
     def save(self, name, ds):
-        import gimbalsym.simulation.results as r
+        import gimbalsym.runner.netcdf as r
         real_w = r.atomic_write
         def w(path, writer):
             def half(p):
