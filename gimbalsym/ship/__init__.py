@@ -19,6 +19,8 @@ Section 6.2 (model tests).  One concept per module:
   from hydrodynamic coefficients (Eq. 3.38);
 * :mod:`.rao_io` -- public import and export of RAOs and hydrodynamic coefficients;
 * :mod:`.sources` -- RAO sources: analytic (default), Capytaine BEM adapter, file;
+* :mod:`.hydrodynamics` -- the ship's frequency-domain coefficients
+  (:class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics`): closed forms or Capytaine;
 * :mod:`.model_tests` -- swing and decay tests (Eqs. 6.16-6.19, 5.23);
 * :mod:`.power` -- motion mechanical power, capture width, efficiency, power spectra and
   sea-state power (Eqs. 4.1-4.11);
