@@ -124,9 +124,9 @@ def test_no_page_shows_literal_sphinx_roles(site):
         assert not literal.search(html), (page, literal.search(html).group(0))
         links += html.count('class="autorefs autorefs-internal"')
     assert links > 500  # the roles became links to the documented objects
-    executor = (root / "api" / "gimbalsym.simulation" / "index.html").read_text()
+    executor = (root / "api" / "gimbalsym.runner" / "index.html").read_text()
     assert re.search(r'<a class="autorefs autorefs-internal"[^>]*href="[^"]*'
-                     r'#gimbalsym\.simulation\.executor\.run_parts"><code>run_parts\(\)</code>',
+                     r'#gimbalsym\.runner\.executor\.run_parts"><code>run_parts\(\)</code>',
                      executor)
 
 
