@@ -65,6 +65,7 @@ nav:
   - Architecture: architecture.md
   - Guides:
       - Command line: cli.md
+      - Your own model: own_models.md
       - The full gimbal: full_gimbal.md
       - Waves and sea states: waves.md
       - Ship power: ship_power.md
@@ -73,11 +74,13 @@ nav:
       - 2-DOF vs full gimbal: comparison.md
       - PTO design: pto_design.md
       - Ship-coupled pendulums: ship_coupled.md
+      - "Harvesters on a ship: composition": composition.md
       - Irregular seas: irregular_seas.md
       - Ship design (Chapter 7): ship_design.md
       - Linear analysis on the ship: ship_linear.md
       - Harvest in irregular seas: harvest.md
       - Sweeps on a Dask cluster: scale_out.md
+      - "Own models: loads, constraints, gravity": loads_constraints.md
       - Thesis errata: ERRATA.md
   - Notebooks:
       - Chapter 4 ship power: notebooks/chapter4_ship_power.ipynb

@@ -54,7 +54,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
             "beyond RK4's stability limit."
         ),
     )
-    opt.add_model(parser)
+    opt.add_model(parser, user=True)
     opt.add_freq(parser, many=False,
                  note="required for models driven by the pivot; none for --x0-only models")
     opt.add_base_angle(parser, many=False, default=0.0)
@@ -112,9 +112,6 @@ def build_system(args: argparse.Namespace):
     from ..simulation import campaign as cp
     from ..simulation.system import System
 
-    known = gimbalsym.list_models()
-    if args.model not in known:
-        raise ValueError(f"unknown model {args.model!r}; valid models are {', '.join(known)}")
     _refuse_wave_driven(gimbalsym.load_model(args.model))
     mode = pto_mode(args)
     if args.plane is not None and args.model != "driven_pendulum":
@@ -242,7 +239,7 @@ def run(args: argparse.Namespace) -> int:
     from ..simulation.audit import audit
     from ..simulation.campaign import thesis_power, thesis_power_factor
     from ..simulation.integrators import DEFAULT_REFINE, DEFAULT_SUBSTEPS
-    from ..simulation.results import STEADY_WINDOW, save_csv, steady_state
+    from ..simulation.results import save_csv, steady_state, steady_window
     from . import _interrupt
     from ._io import make_dir, print_json
     from ._progress import Status
@@ -303,7 +300,7 @@ def run(args: argparse.Namespace) -> int:
             "accuracy_estimate": sim.error_estimate,
             "trusted": untrusted is None, "files": files})
     else:
-        _print_text(system, exc, args, sim, ss, a, files, STEADY_WINDOW)
+        _print_text(system, exc, args, sim, ss, a, files, steady_window(sim))
     if untrusted:
         print(f"gimbalsym simulate: result cannot be trusted: {untrusted}", file=sys.stderr)
         return 1

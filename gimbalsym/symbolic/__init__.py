@@ -3,10 +3,13 @@
 Importing this package imports sympy; the numeric side never does.
 """
 
-from .bodies import Frame, PointMass, RigidBody, inertia_tensor, rotation_matrix
+from .bodies import Frame, PointMass, RigidBody, gravity_vector, inertia_tensor, rotation_matrix
+from .compose import Harvester, HarvesterParts, Mount, ShipParts, compose, on_pivot
+from .constraints import HolonomicConstraints
 from .eom import EquationsOfMotion, derive
 from .forces import CoulombFriction, DCGenerator, LinearPTO, ViscousDamping
 from .functions import SmoothSign
+from .loads import FrameTorque, PointLoad
 from .model import (
     Constraint,
     ModelDefinition,
@@ -22,19 +25,29 @@ __all__ = [
     "CoulombFriction",
     "DCGenerator",
     "EquationsOfMotion",
+    "Harvester",
+    "HarvesterParts",
     "Frame",
+    "FrameTorque",
+    "HolonomicConstraints",
     "LinearPTO",
     "ModelDefinition",
+    "Mount",
     "Output",
+    "PointLoad",
     "PointMass",
     "RigidBody",
     "RigidBodyLagrangian",
+    "ShipParts",
     "Singularity",
     "SmoothSign",
     "ViscousDamping",
     "build_model",
+    "compose",
     "derive",
+    "gravity_vector",
     "inertia_tensor",
+    "on_pivot",
     "pivot_inputs",
     "rotation_matrix",
 ]

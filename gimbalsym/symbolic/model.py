@@ -15,6 +15,7 @@ from dataclasses import dataclass, field, replace
 import sympy as sp
 
 from ..specs import ParameterSpec, SignalSpec
+from .checks import check_parameter_names
 from .eom import EquationsOfMotion
 from .forces import PTO, ForceElement
 from .simplify import simplify_expression
@@ -109,7 +110,8 @@ def force_outputs(eom: EquationsOfMotion, forces: Sequence[ForceElement]) -> lis
     ``tau_pto_<q>`` (PTO torque on the joint), ``P_pto_<q>`` (mechanical PTO
     power), ``P_elec_<q>``/``P_load_<q>`` (electrical, generators only),
     ``P_friction_<q>`` (friction dissipation), their totals, and ``P_base`` (power
-    delivered by the prescribed base motion) when the model has prescribed inputs.
+    delivered by the prescribed base motion and any applied loads) when the model has
+    prescribed inputs or loads.
     """
     t = eom.time
     per: dict[str, dict[str, sp.Expr]] = {}
@@ -142,11 +144,12 @@ def force_outputs(eom: EquationsOfMotion, forces: Sequence[ForceElement]) -> lis
     for key, expr in totals.items():
         unit, desc = meta[key]
         outs.append(Output(SignalSpec(key, unit, f"{desc} (all joints)"), expr))
-    if eom.input_power != 0:
-        outs.append(
-            Output(SignalSpec("P_base", "W", "power delivered by the prescribed motion"),
-                   eom.input_power)
-        )
+    # Applied loads (derive(loads=...)) are inputs of work too: the audit counts them here.
+    loads = [o[3] for o in eom.extra_outputs if o[0] == "P_loads"]
+    if eom.input_power != 0 or loads:
+        desc = "power delivered by the prescribed motion" + (
+            " and the applied loads (P_loads)" if loads else "")
+        outs.append(Output(SignalSpec("P_base", "W", desc), eom.input_power + sum(loads)))
     return outs
 
 
@@ -167,10 +170,12 @@ def build_model(
 ) -> ModelDefinition:
     """Assemble a :class:`ModelDefinition`, ordering specs as the equations need them.
 
-    ``parameters`` may contain specs for symbols that dropped out of the
-    equations (for instance a locked joint's damping); those are ignored unless named
-    in ``keep_parameters`` (parameters that describe the model but do not enter its
-    dynamics, e.g. an inertia component about an axis the body never turns about).
+    ``parameters`` needs one spec per parameter of the equations, and a spec for a
+    symbol the equations do not use (for instance a locked joint's damping) is an error
+    unless named in ``keep_parameters`` (parameters that describe the model but do not
+    enter its dynamics, e.g. an inertia component about an axis the body never turns
+    about): the rule of :func:`~.checks.check_parameter_names`, shared with
+    :func:`gimbalsym.generate`.
     """
     # Parameters that only appear in constraints/outputs (e.g. inertia components that do
     # not enter the dynamics) still belong to the model's parameter vector.
@@ -183,9 +188,7 @@ def build_model(
     if extra:
         eom = replace(eom, parameters=tuple(sorted({*eom.parameters, *extra},
                                                    key=lambda x: x.name)))
-    missing = [p.name for p in eom.parameters if p.name not in parameters]
-    if missing:
-        raise ValueError(f"model {name!r}: no parameter spec for {missing}")
+    check_parameter_names(name, [p.name for p in eom.parameters], parameters)  # one rule
     inputs = dict(inputs or {})
     missing_u = [u.name for u in eom.inputs if u.name not in inputs]
     if missing_u:
@@ -196,7 +199,8 @@ def build_model(
         eom=eom,
         parameters=tuple(parameters[p.name] for p in eom.parameters),
         inputs=tuple(inputs[u.name] for u in eom.inputs),
-        outputs=tuple(force_outputs(eom, forces)) + tuple(outputs),
+        outputs=tuple(force_outputs(eom, forces)) + tuple(outputs) + tuple(
+            Output(SignalSpec(nm, unit, desc), e) for nm, unit, desc, e in eom.extra_outputs),
         constraints=tuple(constraints),
         singularities=tuple(singularities),
         references=references,
