@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=compound_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate compound_pendulum`
-# source-sha256: 71e47c6ef89a2c95648b434aacf672de2e97f74db5bcae5b746b78b72f3da4ad
-# content-sha256: a73c1f955169ae0f3a76411f564cb927f6156441d93ce2ea43322959c4227597
+# source-sha256: c59974363b61972eeaa74bdf4f39dec64a211f5c49bf52b46b1e9e643e9e459d
+# content-sha256: b831833cf885e462c164bd2e7fe8f21d9d846a0c4fb04dcd7a4904b53d291909
 """Generated CasADi artefact of model 'compound_pendulum': compound pendulum about a fixed pivot.
 
 Produced from derivations/compound_pendulum.py by gimbalsym's code generator; the
@@ -168,7 +168,23 @@ METADATA = {'name': 'compound_pendulum',
  'singularities': [],
  'single_lagrangian': True,
  'references': 'D.10-D.11',
- 'notes': []}
+ 'notes': [],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'}],
+           'base': [],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

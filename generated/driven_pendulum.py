@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=driven_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_pendulum`
-# source-sha256: 21c24aee02f98ab9a6b32559a6a1d718ada5efa5d424381a7cd92a538ba2463e
-# content-sha256: 6ca9e53dc12887310feba728aa3d8af5947a1d98dfd41f7c26953b86a2950be6
+# source-sha256: 908dba316f28b5ad7e78e0a47e07bec4fbedd57a4a87a75715a7ae69b1dd5e0a
+# content-sha256: 5a79a2ef9ccd4eac8ad433e995a432cacd251602bc39a7e9cbcfbb0ab3dc89e2
 """Generated CasADi artefact of model 'driven_pendulum': compound pendulum with a pivot moving in X_p, Z_p.
 
 Produced from derivations/driven_pendulum.py by gimbalsym's code generator; the
@@ -180,7 +180,24 @@ METADATA = {'name': 'driven_pendulum',
  'singularities': [],
  'single_lagrangian': True,
  'references': 'D.13-D.19',
- 'notes': []}
+ 'notes': [],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'}],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot'], 'channel': None},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot'], 'channel': None}],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=driven_spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_spherical_pendulum`
-# source-sha256: 92b7d43e8947d26882cf686260f0911886672a02cb5e09b6df7dc1d5387aa04c
-# content-sha256: 7f1e5cfdbc95f0747526146038ca93e3a2ff0068a1eebb1bb6cd73145c898571
+# source-sha256: 6672cc2953d4140bf585d3b7e5b17fde443c6a14a429a1a650527cd74791d2dd
+# content-sha256: ba6604313c3c5ab454f7a8d193d1e92d83653b96a5f9ae32a74aa5e857c2bf7a
 """Generated CasADi artefact of model 'driven_spherical_pendulum': spherical pendulum with a pivot moving in X_p, Y_p, Z_p.
 
 Produced from derivations/driven_spherical_pendulum.py by gimbalsym's code generator; the
@@ -89,7 +89,21 @@ METADATA = {'name': 'driven_spherical_pendulum',
  'singularities': ['sin(theta_p) = 0: azimuth psi_p undefined at the pole'],
  'single_lagrangian': True,
  'references': 'E.20-E.35',
- 'notes': []}
+ 'notes': [],
+ 'roles': {'pto': [],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot'], 'channel': None},
+                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot'], 'channel': None},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot'], 'channel': None}],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
+                        {'coordinate': 'psi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_psi_p'],
+                         'width': None}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

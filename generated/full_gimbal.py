@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate full_gimbal`
-# source-sha256: 5e9599eb2b18bf36ede8f7ff2372110fc826308d4c20ba52b82a3290a763e20b
-# content-sha256: 97252dcee37e79989a0546d864f2899f51e80bdbc4f5de4d0425b8abf2541c73
+# source-sha256: 0bb7a37f5d448dff635b085b81d66e19aa1c97801b77ab51e25527f9d667d446
+# content-sha256: 4055082f5a1d4680bb651ac92bdb40285fc582043bc64931efcd98e95ef98cd2
 """Generated CasADi artefact of model 'full_gimbal': two rigid bodies on a 2-axis universal joint, 3-D pivot motion.
 
 Produced from derivations/full_gimbal.py by gimbalsym's code generator; the
@@ -439,7 +439,38 @@ METADATA = {'name': 'full_gimbal',
  'single_lagrangian': True,
  'references': 'beyond the thesis (Section 5.3 says it could not be derived)',
  'notes': ['x_outer, Iyy_outer, Izz_outer, Ixy_outer, Ixz_outer do not enter the dynamics: the '
-           'outer body only turns about x_p.']}
+           'outer body only turns about x_p.'],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'},
+                   {'coordinate': 'phi_p',
+                    'damping': 'c_pto_phi_p',
+                    'load_resistance': 'R_load_phi_p',
+                    'generators': 'n_gen_phi_p',
+                    'gear_ratio': 'N_gear'}],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot'], 'channel': None},
+                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot'], 'channel': None},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot'], 'channel': None}],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'},
+                        {'coordinate': 'phi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_phi_p'],
+                         'width': None},
+                        {'coordinate': 'phi_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_phi_p'],
+                         'width': 'friction_width'}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate gimbal_2dof`
-# source-sha256: 713cf0108c6b2233957bd5539b76f52a669a213d3a4756b7734a7f1a02f437cc
-# content-sha256: 66251438ed08a8c3fd3bc7349ec9edde5d5d58bd7c32de7cd1f67e5b863b2d62
+# source-sha256: 227cebf0301de471b76bd55cf2d4654390882931ce2662698587981b40a39831
+# content-sha256: 1cbc4f7f2a5a5dfc19df2c3da43bc11ee8c688bd6bd31249c4fcc241588c5cdf
 """Generated CasADi artefact of model 'gimbal_2dof': thesis 2-DOF gimballed pendulum (per-plane Lagrangians, eqs 5.15-5.16).
 
 Produced from derivations/gimbal_2dof.py by gimbalsym's code generator; the
@@ -267,7 +267,38 @@ METADATA = {'name': 'gimbal_2dof',
                    'cos(theta_p) = 0: the phi_p equation (5.16) is singular'],
  'single_lagrangian': False,
  'references': '5.7-5.17',
- 'notes': ['No single Lagrangian: energy is not conserved even without damping.']}
+ 'notes': ['No single Lagrangian: energy is not conserved even without damping.'],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'},
+                   {'coordinate': 'phi_p',
+                    'damping': 'c_pto_phi_p',
+                    'load_resistance': 'R_load_phi_p',
+                    'generators': 'n_gen_phi_p',
+                    'gear_ratio': 'N_gear'}],
+           'base': [{'name': 'X_p', 'chain': ['X_p', 'X_p_dot', 'X_p_ddot'], 'channel': None},
+                    {'name': 'Y_p', 'chain': ['Y_p', 'Y_p_dot', 'Y_p_ddot'], 'channel': None},
+                    {'name': 'Z_p', 'chain': ['Z_p', 'Z_p_dot', 'Z_p_ddot'], 'channel': None}],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'},
+                        {'coordinate': 'phi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_phi_p'],
+                         'width': None},
+                        {'coordinate': 'phi_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_phi_p'],
+                         'width': 'friction_width'}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=ship_full_gimbal gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_full_gimbal`
-# source-sha256: d05834e05de8756d6f3d15beb039d457bd1b078e2f4557ee65037bfdef8c4e10
-# content-sha256: 5e6e5a0700984cddc5302c629a13133873c0a182e688f646dfa07274c52f90f6
+# source-sha256: 606b33e22d02bb1c139a443758b71a6b318ded75c7003b62d39e6364258a6096
+# content-sha256: 04a16d0b02e27c5d5fd30ed6367f1e82277d553e3700837128f29ee3c259930b
 """Generated CasADi artefact of model 'ship_full_gimbal': ship rigid body + the two full_gimbal bodies in one Lagrangian, wave-driven.
 
 Produced from derivations/ship_full_gimbal.py by gimbalsym's code generator; the
@@ -699,7 +699,36 @@ METADATA = {'name': 'ship_full_gimbal',
  'notes': ['m_ship, I44, I55, I66 and c33..c55 describe the complete ship with the harvester '
            'locked at rest; the hull is that ship minus the frozen bodies.',
            'Joint angles theta_p, phi_p are relative to the ship; joint losses and PTOs act on '
-           'the relative rates.']}
+           'the relative rates.'],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'},
+                   {'coordinate': 'phi_p',
+                    'damping': 'c_pto_phi_p',
+                    'load_resistance': 'R_load_phi_p',
+                    'generators': 'n_gen_phi_p',
+                    'gear_ratio': 'N_gear'}],
+           'base': [],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'},
+                        {'coordinate': 'phi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_phi_p'],
+                         'width': None},
+                        {'coordinate': 'phi_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_phi_p'],
+                         'width': 'friction_width'}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=ship_gimbal_2dof gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate ship_gimbal_2dof`
-# source-sha256: c1e1e134919464bcbca0a71eb0b900e9ead9223b82a3d7979201c6c69296d8d7
-# content-sha256: b036993a73532ff098d1379e55f46084f9dfdf62a324b54d7deb08d964847f30
+# source-sha256: 04f2ed6cfdec38d4d1ff70d1bf653fdcfab75bca2ef44ab35182ae6049d448d9
+# content-sha256: 980237aba82c61d4216db9920e3df6d3c92c6723182917a28fc213dd68bd57c0
 """Generated CasADi artefact of model 'ship_gimbal_2dof': thesis coupled ship (heave, roll, pitch) + 2-DOF gimballed pendulum (6.1-6.15 with 5.15-5.16).
 
 Produced from derivations/ship_gimbal_2dof.py by gimbalsym's code generator; the
@@ -436,7 +436,36 @@ METADATA = {'name': 'ship_gimbal_2dof',
  'references': '6.1-6.15, 5.15-5.16',
  'notes': ['Per-coordinate Lagrangians (thesis Section 6.1): no energy theorem.',
            "Feedback = moments of the pendulum's pivot forces at its mass point (6.4-6.5), "
-           'static weight removed; no heave feedback, no joint-torque reaction.']}
+           'static weight removed; no heave feedback, no joint-torque reaction.'],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'},
+                   {'coordinate': 'phi_p',
+                    'damping': 'c_pto_phi_p',
+                    'load_resistance': 'R_load_phi_p',
+                    'generators': 'n_gen_phi_p',
+                    'gear_ratio': 'N_gear'}],
+           'base': [],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'},
+                        {'coordinate': 'phi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_phi_p'],
+                         'width': None},
+                        {'coordinate': 'phi_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_phi_p'],
+                         'width': 'friction_width'}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: 87a8b4c40da1a0c8765d1ce4ea1d2a21e4e278f3aff577d881931e3ff3ed4aa5
-# content-sha256: 790d5986adc0f2c55cdc1c6b5558e71cb2231de6de5e78407c0685c0e30e4bc9
+# source-sha256: 71ed93815317401b01ff530efb56cd45276f0aa9490cc500f70fe17a99bedb89
+# content-sha256: 5d40a46ffb1b4edf0c46633c18eebaf7e8808bce0b11042843e6e99765d9eae0
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 
 Produced from derivations/simple_pendulum.py by gimbalsym's code generator; the
@@ -159,7 +159,23 @@ METADATA = {'name': 'simple_pendulum',
  'singularities': [],
  'single_lagrangian': True,
  'references': 'D.1-D.9',
- 'notes': []}
+ 'notes': [],
+ 'roles': {'pto': [{'coordinate': 'theta_p',
+                    'damping': 'c_pto_theta_p',
+                    'load_resistance': 'R_load_theta_p',
+                    'generators': 'n_gen_theta_p',
+                    'gear_ratio': 'N_gear'}],
+           'base': [],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
+                        {'coordinate': 'theta_p',
+                         'kind': 'coulomb',
+                         'parameters': ['tau_c_theta_p'],
+                         'width': 'friction_width'}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

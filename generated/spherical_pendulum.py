@@ -1,7 +1,7 @@
 # gimbalsym-artefact model=spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate spherical_pendulum`
-# source-sha256: 4107fd92f780ec218374f0ba88efca79b0070baaaf5ce0caa33cfff95eac0d0b
-# content-sha256: 37018e796259231f161cd31e174e570e2c8cf02620f11dc9549bad0fb4010767
+# source-sha256: 707bf1b14f3beee7c35724a28ca22e8eb007b1dabf734ae4c014519f7232d45c
+# content-sha256: 911a44d91d1545f7510bd8a6c42294e64a919a00f316fbbf3ceb73014897738c
 """Generated CasADi artefact of model 'spherical_pendulum': point-mass spherical pendulum about a fixed pivot.
 
 Produced from derivations/spherical_pendulum.py by gimbalsym's code generator; the
@@ -69,7 +69,19 @@ METADATA = {'name': 'spherical_pendulum',
  'singularities': ['sin(theta_p) = 0: azimuth psi_p undefined at the pole'],
  'single_lagrangian': True,
  'references': 'E.1-E.19',
- 'notes': []}
+ 'notes': [],
+ 'roles': {'pto': [],
+           'base': [],
+           'input_forces': [],
+           'friction': [{'coordinate': 'theta_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_theta_p'],
+                         'width': None},
+                        {'coordinate': 'psi_p',
+                         'kind': 'viscous',
+                         'parameters': ['c_visc_psi_p'],
+                         'width': None}],
+           'springs': []}}
 
 
 def build(q, qd, qdd, u, p):

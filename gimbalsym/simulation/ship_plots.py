@@ -46,7 +46,9 @@ def _finish(fig: Any, path: str | Path | None) -> Any:
     if path is None:
         return fig
     try:
-        return atomic_savefig(fig, path, format="png", dpi=100)
+        # zlib level 1: a quarter of the encoding time of the default 6, lossless
+        return atomic_savefig(fig, path, format="png", dpi=100,
+                              pil_kwargs={"compress_level": 1})
     finally:
         plt.close(fig)
 
@@ -171,6 +173,15 @@ def plot_pendulum_rms(results: Mapping[tuple[str, str], Any], path: str | Path |
     return _finish(fig, path)
 
 
+def _plain_log_labels(ax: Any) -> None:
+    """Log-axis tick labels as plain text (``0.001``, ``1``), not mathtext: parsing the
+    default ``10^{-3}`` labels (pyparsing) took longer than drawing the rest of the figure."""
+    from matplotlib import ticker
+
+    ax.yaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.yaxis.set_minor_formatter(ticker.LogFormatter(labelOnlyBase=False))
+
+
 def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None = None) -> Any:
     """Mean generated power [W] per heading, both PTO readings: Figs 6.26-6.28."""
     import matplotlib.pyplot as plt
@@ -187,6 +198,7 @@ def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None =
         axes[0, j].set_title(f"wave heading {h:g} deg")
         axes[0, j].set_xlabel("wave frequency [Hz]")
         axes[0, j].set_yscale("log")
+        _plain_log_labels(axes[0, j])
         axes[0, j].grid(alpha=0.3)
     axes[0, 0].set_ylabel("mean power, last 30 s [W]")
     rows_legend = _legend(fig, axes)

@@ -78,7 +78,8 @@ class System:
     channel_map
         Model input name -> excitation channel for inputs whose name is not a channel
         (e.g. ``gimbalsym.excitation.follow("X", "X_p")`` for a user model whose pivot
-        input is ``X``).  Default: each input is driven by the channel of its name.
+        input is ``X``).  Default: the channels the model's roles declare for its base
+        motions, else each input is driven by the channel of its name.
     channels
         The channel set of the excitations this system will be driven by (default the
         nine pivot channels; wave-force or ship-motion families bring their own).
@@ -111,7 +112,7 @@ class System:
                              f"{m.coordinates}")
         object.__setattr__(self, "locked", locked)
         check_choice("undriven", self.undriven, ("raise", "warn"))
-        imap = InputMap(m.inputs, tuple(self.channels), dict(self.channel_map))
+        imap = InputMap.for_model(m, tuple(self.channels), dict(self.channel_map))
         object.__setattr__(self, "channels", imap.channels)
         object.__setattr__(self, "channel_map", imap.channel_map)
         object.__setattr__(self, "input_map", imap)
@@ -121,6 +122,19 @@ class System:
             warnings.warn(f"inputs {', '.join(imap.undriven)} of model {m.name!r} are driven "
                           f"by no excitation channel and stay zero", stacklevel=3)
         object.__setattr__(self, "_fns", self._build_functions())
+
+    @classmethod
+    def of(cls, model: Any, excitation: Excitation,
+           channel_map: Mapping[str, str] | None = None) -> System:
+        """``model`` itself if it is a :class:`System` (then without ``channel_map``),
+        else ``System(model, channels=excitation.channels, channel_map=channel_map)``."""
+        if isinstance(model, System):
+            if channel_map:
+                raise InputError("channel_map belongs to the System (System(model, "
+                                 "channel_map=...)) when simulate() is given one")
+            return model
+        return cls(model, channels=tuple(excitation.channels),
+                   channel_map=dict(channel_map or {}))
 
     # -- layout ----------------------------------------------------------------------
     @property
@@ -146,8 +160,17 @@ class System:
 
     @property
     def missing_powers(self) -> tuple[str, ...]:
-        """Those of :data:`POWER_OUTPUTS` the model lacks (their integrals stay zero)."""
-        return tuple(o for o in POWER_OUTPUTS if o not in self.model.outputs)
+        """Those of :data:`POWER_OUTPUTS` the model's roles call for but it lacks (their
+        integrals stay zero); every absent one for a model without declared roles."""
+        m = self.model
+        roles = getattr(m.metadata, "roles", None)
+        absent = tuple(o for o in POWER_OUTPUTS if o not in m.outputs)
+        if roles is None:
+            return absent
+        need = {"P_base": bool(roles.base or roles.input_forces), "P_pto": bool(roles.pto),
+                "P_friction": bool(roles.friction),
+                "P_elec": any(j.load_resistance for j in roles.pto)}
+        return tuple(o for o in absent if need[o])
 
     def selection(self) -> np.ndarray:
         """Matrix ``S`` (n_u x n_channels) with ``u = S @ channels``."""
@@ -258,10 +281,15 @@ class System:
         if compiled and vectorised:
             simd_key = ("sampled-simd", name)
             if simd_key not in cache:
-                from ..numeric.simd import build_map
+                from ..numeric import kernel_index
+                from ..numeric.simd import FLAGS, LANES, build_map, map_of
 
-                cache[simd_key] = build_map(cache[name], f"{name}_{self.model.name}",
-                                            shared=(2,))
+                index = kernel_index.make_key(
+                    {"kind": "map", "function": name, "shared": [2], "lanes": LANES,
+                     **self.layout_key()}, FLAGS)  # found again without printing its C
+                cache[simd_key] = (kernel_index.load(index, map_of(cache[name], (2,)))
+                                   or build_map(cache[name], f"{name}_{self.model.name}",
+                                                shared=(2,), key=index))
             if cache[simd_key] is not None:
                 return cache[simd_key]([z, channels, p])
         key = ("sampled", name, bool(compiled))
@@ -283,6 +311,13 @@ class System:
                   for k in range(0, n + pad, SAMPLE_BLOCK)]
         return [np.concatenate([b[i] for b in blocks], axis=1)[:, :n]
                 for i in range(len(blocks[0]))]
+
+    def layout_key(self) -> dict[str, Any]:
+        """What this system's functions are built from, as exact JSON: the model's content
+        hash, locks, channels, channel map and energy flag (kernel index keys)."""
+        return {"model": self.model.content_hash, "locked": list(self.locked),
+                "channels": list(self.channels), "channel_map": dict(self.channel_map),
+                "energy": bool(self.energy)}
 
     def sampled_in_lanes(self, name: str) -> bool:
         """Whether :meth:`sampled` of ``name`` (compiled, vectorised) runs the SIMD map:

@@ -7,7 +7,14 @@ from .bodies import Frame, PointMass, RigidBody, gravity_vector, inertia_tensor,
 from .compose import Harvester, HarvesterParts, Mount, ShipParts, compose, on_pivot
 from .constraints import HolonomicConstraints
 from .eom import EquationsOfMotion, derive
-from .forces import CoulombFriction, DCGenerator, LinearPTO, ViscousDamping
+from .forces import (
+    CoulombFriction,
+    DCGenerator,
+    InputForce,
+    LinearPTO,
+    LinearSpring,
+    ViscousDamping,
+)
 from .functions import SmoothSign
 from .loads import FrameTorque, PointLoad
 from .model import (
@@ -30,7 +37,9 @@ __all__ = [
     "Frame",
     "FrameTorque",
     "HolonomicConstraints",
+    "InputForce",
     "LinearPTO",
+    "LinearSpring",
     "ModelDefinition",
     "Mount",
     "Output",

@@ -20,6 +20,8 @@ from .functions import SmoothSign
 
 FRICTION = "friction"
 PTO = "pto"
+INPUT = "input"
+SPRING = "spring"
 
 
 def _speed(coordinate: sp.Expr, time: sp.Symbol) -> sp.Expr:
@@ -38,6 +40,10 @@ class ForceElement:
         raise NotImplementedError
 
     def kinetic_energy(self, time: sp.Symbol) -> sp.Expr:
+        return sp.S.Zero
+
+    def potential_energy(self, time: sp.Symbol) -> sp.Expr:
+        """Potential energy [J] the element stores (springs; it enters the Lagrangian)."""
         return sp.S.Zero
 
     def absorbed_power(self, time: sp.Symbol) -> sp.Expr:
@@ -92,6 +98,41 @@ class LinearPTO(ForceElement):
 
     def generalised_force(self, time):
         return -self.damping * _speed(self.coordinate, time)
+
+
+@dataclass(frozen=True)
+class InputForce(ForceElement):
+    """An input that is a generalised force on one coordinate, ``Q = u`` [N or N*m].
+
+    ``force`` is the input symbol (give it to :func:`~gimbalsym.symbolic.derive` in
+    ``inputs`` too).  Its work ``u qd`` is power delivered to the system: it is part of
+    the model's ``P_base`` output, so the energy audit of a force-driven run closes.
+    """
+
+    force: sp.Expr = sp.S.Zero
+    category = INPUT
+
+    def generalised_force(self, time):
+        return self.force
+
+
+@dataclass(frozen=True)
+class LinearSpring(ForceElement):
+    """A joint spring ``V = k (q - q0)^2 / 2`` (``k`` [N*m/rad], rest angle ``q0``).
+
+    Conservative: it enters the Lagrangian as potential energy (so ``V`` and the energy
+    audit include it) and exerts no separate generalised force.
+    """
+
+    stiffness: sp.Expr = sp.S.Zero
+    rest: sp.Expr = sp.S.Zero
+    category = SPRING
+
+    def generalised_force(self, time):
+        return sp.S.Zero
+
+    def potential_energy(self, time):
+        return sp.Rational(1, 2) * self.stiffness * (self.coordinate - self.rest) ** 2
 
 
 RPM_PER_RAD_S = sp.Integer(30) / sp.pi  # 60 / (2 pi): rpm per rad/s, kept exact

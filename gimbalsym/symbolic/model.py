@@ -14,10 +14,12 @@ from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
+from ..roles import ModelRoles
 from ..specs import ParameterSpec, SignalSpec
 from .checks import check_parameter_names
 from .eom import EquationsOfMotion
-from .forces import PTO, ForceElement
+from .forces import INPUT, PTO, SPRING, ForceElement
+from .roles import elements_for_roles, roles_from_forces
 from .simplify import simplify_expression
 
 
@@ -63,6 +65,10 @@ class ModelDefinition:
         See :class:`Output`, :class:`Constraint`, :class:`Singularity`.
     references
         Thesis equations reproduced (free text).
+    roles
+        What the coordinates, inputs and parameters are (PTO joints, base motions,
+        input forces, friction): :class:`~gimbalsym.roles.ModelRoles`, read by every
+        tool instead of the names.
     """
 
     name: str
@@ -75,6 +81,7 @@ class ModelDefinition:
     singularities: tuple[Singularity, ...] = ()
     references: str = ""
     notes: tuple[str, ...] = field(default_factory=tuple)
+    roles: ModelRoles = field(default_factory=ModelRoles)
 
     def __post_init__(self) -> None:
         if not self.name.isidentifier():
@@ -98,6 +105,8 @@ class ModelDefinition:
             extra = o.expression.free_symbols - allowed
             if extra:
                 raise ValueError(f"output {o.spec.name!r} uses unknown symbols {extra}")
+        self.roles.check(model=self.name, coordinates=[q.name for q in self.eom.coordinates],
+                         inputs=got_u, parameters=got)
 
 
 def _coordinate_name(eom: EquationsOfMotion, coordinate: sp.Expr) -> str:
@@ -110,12 +119,19 @@ def force_outputs(eom: EquationsOfMotion, forces: Sequence[ForceElement]) -> lis
     ``tau_pto_<q>`` (PTO torque on the joint), ``P_pto_<q>`` (mechanical PTO
     power), ``P_elec_<q>``/``P_load_<q>`` (electrical, generators only),
     ``P_friction_<q>`` (friction dissipation), their totals, and ``P_base`` (power
-    delivered by the prescribed base motion and any applied loads) when the model has
-    prescribed inputs or loads.
+    delivered by the prescribed base motion, the input forces'
+    :class:`~.forces.InputForce` work ``u qd`` and any applied loads) when the model has
+    any of them.
     """
     t = eom.time
     per: dict[str, dict[str, sp.Expr]] = {}
+    input_work = sp.S.Zero
     for f in forces:
+        if f.category == INPUT:
+            input_work += -f.absorbed_power(t)
+            continue
+        if f.category == SPRING:  # conservative: its energy is part of V
+            continue
         q = _coordinate_name(eom, f.coordinate)
         d = per.setdefault(q, {})
         kind = "pto" if f.category == PTO else "friction"
@@ -146,10 +162,14 @@ def force_outputs(eom: EquationsOfMotion, forces: Sequence[ForceElement]) -> lis
         outs.append(Output(SignalSpec(key, unit, f"{desc} (all joints)"), expr))
     # Applied loads (derive(loads=...)) are inputs of work too: the audit counts them here.
     loads = [o[3] for o in eom.extra_outputs if o[0] == "P_loads"]
-    if eom.input_power != 0 or loads:
-        desc = "power delivered by the prescribed motion" + (
-            " and the applied loads (P_loads)" if loads else "")
-        outs.append(Output(SignalSpec("P_base", "W", desc), eom.input_power + sum(loads)))
+    if eom.input_power != 0 or input_work != 0 or loads:
+        what = ("the prescribed motion"
+                + (" and the input forces" if input_work != 0 else "")
+                + (" and the applied loads (P_loads)" if loads else ""))
+        outs.append(
+            Output(SignalSpec("P_base", "W", f"power delivered by {what}"),
+                   eom.input_power + simplify_expression(eom.plain(input_work)) + sum(loads))
+        )
     return outs
 
 
@@ -167,8 +187,14 @@ def build_model(
     references: str = "",
     notes: Sequence[str] = (),
     keep_parameters: Sequence[str] = (),
+    roles: ModelRoles | None = None,
 ) -> ModelDefinition:
     """Assemble a :class:`ModelDefinition`, ordering specs as the equations need them.
+
+    ``forces`` are the force elements whose power outputs and roles the model gets
+    (``tau_pto_<q>``, ``P_pto``, ``P_friction``, input-force work in ``P_base``; see
+    :func:`force_outputs` and :func:`~.roles.roles_from_forces`); ``roles`` adds or
+    overrides roles explicitly (e.g. a PTO whose damping is written as a raw force).
 
     ``parameters`` needs one spec per parameter of the equations, and a spec for a
     symbol the equations do not use (for instance a locked joint's damping) is an error
@@ -193,6 +219,9 @@ def build_model(
     missing_u = [u.name for u in eom.inputs if u.name not in inputs]
     if missing_u:
         raise ValueError(f"model {name!r}: no input spec for {missing_u}")
+    if roles is not None:  # declared roles of raw forces get their power outputs too
+        forces = (*forces, *elements_for_roles(eom, roles, forces))
+    derived = roles_from_forces(eom, forces)
     return ModelDefinition(
         name=name,
         description=description,
@@ -205,6 +234,7 @@ def build_model(
         singularities=tuple(singularities),
         references=references,
         notes=tuple(notes),
+        roles=derived if roles is None else derived.merged(roles),
     )
 
 
