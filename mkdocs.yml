@@ -62,6 +62,7 @@ validation:
   anchors: warn
 nav:
   - Home: index.md
+  - Architecture: architecture.md
   - Guides:
       - Command line: cli.md
       - Your own model: own_models.md

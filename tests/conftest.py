@@ -43,7 +43,7 @@ def cluster():
     """The ``LocalCluster`` ``--workers 2`` starts (``executor.local_cluster``: 2 worker
     processes, one thread each) and a client."""
     distributed = pytest.importorskip("distributed")
-    from gimbalsym.simulation.executor import local_cluster
+    from gimbalsym.runner.executor import local_cluster
 
     with local_cluster(2) as c, distributed.Client(c) as client:
         yield c, client
@@ -52,7 +52,7 @@ def cluster():
 @pytest.fixture(scope="module")
 def on_cluster(cluster):
     """:class:`ExecutorSettings` pointing at :func:`cluster`'s scheduler."""
-    from gimbalsym.simulation.executor import ExecutorSettings
+    from gimbalsym.runner.executor import ExecutorSettings
 
     return ExecutorSettings(scheduler=cluster[0].scheduler_address)
 
@@ -66,8 +66,8 @@ COARSE_HEADINGS = (150.0, 180.0)
 @pytest.fixture(scope="session")
 def coarse_hydro(tmp_path_factory):
     """Capytaine on the HMS Queen Mary model, panel 0.12 m, A_inf solved (cached per session)."""
-    from gimbalsym.hydro.coefficients import from_capytaine
     from gimbalsym.ship.catalogue import get_ship
+    from gimbalsym.ship.hydrodynamics import from_capytaine
 
     cache = tmp_path_factory.getbasetemp() / "bem_cummins"
     cache.mkdir(exist_ok=True)

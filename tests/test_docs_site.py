@@ -124,9 +124,9 @@ def test_no_page_shows_literal_sphinx_roles(site):
         assert not literal.search(html), (page, literal.search(html).group(0))
         links += html.count('class="autorefs autorefs-internal"')
     assert links > 500  # the roles became links to the documented objects
-    executor = (root / "api" / "gimbalsym.simulation" / "index.html").read_text()
+    executor = (root / "api" / "gimbalsym.runner" / "index.html").read_text()
     assert re.search(r'<a class="autorefs autorefs-internal"[^>]*href="[^"]*'
-                     r'#gimbalsym\.simulation\.executor\.run_parts"><code>run_parts\(\)</code>',
+                     r'#gimbalsym\.runner\.executor\.run_parts"><code>run_parts\(\)</code>',
                      executor)
 
 
@@ -276,11 +276,11 @@ def test_sphinx_roles_become_cross_references_in_every_docstring():
     left = {p: m.group(0) for p, d in docs.items()
             if (m := re.search(r":[a-z]+:`|^\s*\.\. math::", d, re.M))}
     assert left == {}
-    executor = docs["gimbalsym.simulation.executor"]
-    # `:func:`run_parts`` (same module), `:class:`~gimbalsym.simulation.store.PartStore``
-    assert ('<autoref identifier="gimbalsym.simulation.executor.run_parts" optional>'
+    executor = docs["gimbalsym.runner.executor"]
+    # `:func:`run_parts`` (same module), `:class:`~gimbalsym.runner.store.PartStore``
+    assert ('<autoref identifier="gimbalsym.runner.executor.run_parts" optional>'
             "<code>run_parts()</code></autoref>") in executor
-    assert ('<autoref identifier="gimbalsym.simulation.store.PartStore" optional>'
+    assert ('<autoref identifier="gimbalsym.runner.store.PartStore" optional>'
             "<code>PartStore</code></autoref>") in executor
     bem = docs["gimbalsym.hydro.bem"]
     assert "`capytaine.BEMSolver`" in bem  # outside the package: a code span

@@ -9,7 +9,7 @@ Checks that cannot be faked:
   at the lower bound ``c = 0`` (165 deg: the pitch axis swinging freely pumps the roll
   axis) is checked one-sided, against a step into the feasible side;
 * at small amplitude it is the linear optimum ``c = |Z_th|`` of
-  :func:`gimbalsym.linear.ship_pto.optimal_pto_damping` (the linear model is exact
+  :func:`gimbalsym.pto.ship_pto.optimal_pto_damping` (the linear model is exact
   there);
 * the verified optimum is on a stable orbit (the multi-start rule; 165 deg: found by
   the further base starts, 180 deg: by the restarts along the unstable Floquet
@@ -29,11 +29,11 @@ import pytest
 import gimbalsym
 from gimbalsym.errors import InputError
 from gimbalsym.excitation.waves import RegularWaveForces
-from gimbalsym.hydro.coefficients import from_analytic
 from gimbalsym.linear.floquet import periodic_orbit
-from gimbalsym.linear.ship_pto import optimal_pto_damping
 from gimbalsym.pto import NO_LIMITS, PTOProblem, Scenario
+from gimbalsym.pto.ship_pto import optimal_pto_damping
 from gimbalsym.ship.catalogue import get_ship
+from gimbalsym.ship.hydrodynamics import from_analytic
 
 #: Coulomb-free (the linear optimum drops Coulomb friction): like for like.
 NO_FRICTION = {"tau_c_theta_p": 0.0, "tau_c_phi_p": 0.0}

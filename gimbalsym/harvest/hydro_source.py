@@ -87,11 +87,11 @@ def harvest_hydrodynamics(source: str, *, ship: str, omega: Sequence[float],
         the analytic data cover 0-360 deg in 15 deg steps).
     executor
         Where the BEM's wave frequencies are solved
-        (:class:`~gimbalsym.simulation.executor.ExecutorSettings`; default here).  Cached in
+        (:class:`~gimbalsym.runner.executor.ExecutorSettings`; default here).  Cached in
         ``$GIMBALSYM_CACHE_DIR/hydro``.
     """
-    from ..hydro.coefficients import from_analytic, from_capytaine
     from ..ship.catalogue import get_ship
+    from ..ship.hydrodynamics import from_analytic, from_capytaine
     from ..simulation.ship_settings import SHIP_PANEL_SIZE, resolve_hydro_source
 
     src = resolve_hydro_source(source)

@@ -24,7 +24,7 @@ Conventions (Capytaine's)
   measured from +x towards +y: :math:`\beta = 0` following seas, :math:`\pi` head seas,
   :math:`\pi/2` beam seas from starboard.  The thesis heading :math:`\mu` (eq. 3.29, with
   y to port) is :math:`\beta = -\mu`; convert with
-  :func:`gimbalsym.ship.headings.heading_to_wave_direction` (amplitudes of the symmetric
+  :func:`gimbalsym.waves.headings.heading_to_wave_direction` (amplitudes of the symmetric
   hulls are the same either way, the signs of sway, roll and yaw are not).
 * Complex amplitudes use Capytaine's :math:`e^{-i\omega t}` convention, phases relative to
   the incident wave elevation at the origin.  ``rao`` is per metre of wave amplitude: m/m for
@@ -55,6 +55,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..dofs import RIGID_BODY_DOFS
 from ..errors import HydroCacheWarning
+from ..runner.executor import ExecutorSettings, Task, run_parts
 from . import cache as _cache
 from .adapters import capytaine_version, require_capytaine
 from .body import ShipBody, build_body
@@ -68,8 +69,6 @@ if TYPE_CHECKING:  # pragma: no cover
     import os
 
     import xarray as xr
-
-    from ..simulation.executor import ExecutorSettings
 
 __all__ = ["RIGID_BODY_DOFS", "BEMProblem", "Progress", "default_panel_size",
            "rao_per_wave_slope", "roll_natural_frequency", "solve", "solve_ship_raos"]
@@ -107,7 +106,7 @@ def solve(
         frequency (all its problems).  Not called on a cache hit.
     executor : ExecutorSettings or None
         Where the wave frequencies are solved, each one part of
-        :func:`~gimbalsym.simulation.executor.run_parts` (default: here; a Dask cluster
+        :func:`~gimbalsym.runner.executor.run_parts` (default: here; a Dask cluster
         or a local process pool gives the same numbers; not part of the cache key).
 
     Returns
@@ -207,13 +206,11 @@ def _solve_problems(body: ShipBody, problem: BEMProblem, progress: Progress | No
 
     One frequency's problems share the influence matrices, so a part per frequency is as
     fast as one batch while reporting progress after each frequency; the parts run
-    through :func:`~gimbalsym.simulation.executor.run_parts` (here or on a cluster).
+    through :func:`~gimbalsym.runner.executor.run_parts` (here or on a cluster).
     """
     cpt = require_capytaine()
     import xarray as xr
     from capytaine.io.xarray import assemble_dataset, problems_from_dataset
-
-    from ..simulation.executor import Task, run_parts
 
     test_matrix = xr.Dataset(
         coords={

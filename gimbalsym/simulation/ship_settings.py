@@ -191,10 +191,10 @@ def hydrodynamics(settings: ShipCampaignSettings, *, frequencies_hz: Any = None,
     requested frequencies/headings; runs outside it are refused by :func:`check_inside`.
     Capytaine results are cached (``$GIMBALSYM_CACHE_DIR/hydro``); a BEM solve runs its
     wave frequencies where ``executor``
-    (:class:`~gimbalsym.simulation.executor.ExecutorSettings`) says (default: here).
+    (:class:`~gimbalsym.runner.executor.ExecutorSettings`) says (default: here).
     """
-    from ..hydro.coefficients import from_analytic, from_capytaine
     from ..ship.catalogue import get_ship
+    from ..ship.hydrodynamics import from_analytic, from_capytaine
 
     ship = get_ship(settings.ship)
     f = np.union1d(FREQUENCIES_HZ, frequencies_hz if frequencies_hz is not None

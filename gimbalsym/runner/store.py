@@ -247,7 +247,7 @@ def seal_problem(ds: Any) -> str | None:
 
 def _read(path: Path) -> tuple[Any, str | None]:
     """``(dataset, None)``, or ``(None, reason)`` when the file cannot be read."""
-    from .results import load_netcdf
+    from .netcdf import load_netcdf
 
     try:
         return load_netcdf(path), None
@@ -375,7 +375,7 @@ class PartStore:
         variables stacked (:func:`stack_variables`: a few HDF5 variables, cheap), not
         compressed (a part lives until the result is written; zlib of a Chapter 6 part's
         histories cost more than the rest of its write)."""
-        from .results import save_netcdf
+        from .netcdf import save_netcdf
 
         save_netcdf(stamp(stack_variables(ds), part_key(self.key, name)), self.path(name),
                     compress=False)
