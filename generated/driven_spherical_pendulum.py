@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_spherical_pendulum`
-# source-sha256: 6672cc2953d4140bf585d3b7e5b17fde443c6a14a429a1a650527cd74791d2dd
+# source-sha256: 699e25594821c3df0c49230d0df7e0aa23434ab07695ef8bc6fa6583892dea9f
 # content-sha256: ba6604313c3c5ab454f7a8d193d1e92d83653b96a5f9ae32a74aa5e857c2bf7a
 """Generated CasADi artefact of model 'driven_spherical_pendulum': spherical pendulum with a pivot moving in X_p, Y_p, Z_p.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=simple_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate simple_pendulum`
-# source-sha256: 71ed93815317401b01ff530efb56cd45276f0aa9490cc500f70fe17a99bedb89
+# source-sha256: 76f8a8b736866473e7b0fbf480f45f0398d9d3b9ec9bec20a3440931449a40b1
 # content-sha256: 5d40a46ffb1b4edf0c46633c18eebaf7e8808bce0b11042843e6e99765d9eae0
 """Generated CasADi artefact of model 'simple_pendulum': point-mass pendulum about a fixed pivot.
 

@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=spherical_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate spherical_pendulum`
-# source-sha256: 707bf1b14f3beee7c35724a28ca22e8eb007b1dabf734ae4c014519f7232d45c
+# source-sha256: a9d3d822ab835f4844b3b4d95cd5f5dfe644e42e114b00c599d9aa78e5835a47
 # content-sha256: 911a44d91d1545f7510bd8a6c42294e64a919a00f316fbbf3ceb73014897738c
 """Generated CasADi artefact of model 'spherical_pendulum': point-mass spherical pendulum about a fixed pivot.
 

@@ -92,3 +92,7 @@ class SchedulerError(GimbalsymError, OSError):
 
 class SpectrumRangeWarning(GimbalsymWarning):
     """Part of a sea state's variance lies outside the hydrodynamic data range."""
+
+
+class UnassignedForceWarning(GimbalsymWarning):
+    """A user model has generalised forces whose power no output reports."""

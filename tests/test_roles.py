@@ -19,8 +19,7 @@ import sympy as sp
 from scipy.optimize import minimize_scalar
 
 import gimbalsym
-from gimbalsym.codegen.generate import UnassignedForceWarning
-from gimbalsym.errors import InputError
+from gimbalsym.errors import InputError, UnassignedForceWarning
 from gimbalsym.excitation import HarmonicExcitation, HarmonicForce, follow
 from gimbalsym.excitation.records import excitation_from_record
 from gimbalsym.linear import linearise

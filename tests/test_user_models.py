@@ -9,7 +9,7 @@ import sympy as sp
 from sympy.physics import mechanics as me
 
 import gimbalsym
-from gimbalsym.codegen.generate import UnassignedForceWarning
+from gimbalsym.errors import UnassignedForceWarning
 from gimbalsym.roles import InputForceRole, ModelRoles
 from gimbalsym.symbolic import Frame, LinearPTO, PointMass, RigidBody, inertia_tensor
 from gimbalsym.symbolic.bodies import gravity_potential, kinetic_energy

@@ -15,7 +15,7 @@ from pathlib import Path
 import sympy as sp
 
 from ..catalogue import MODELS, check_name
-from ..errors import InputError
+from ..errors import InputError, UnassignedForceWarning
 from ..files import atomic_write_text
 from ..numeric.loader import exec_artefact_body
 from ..numeric.model import ModelMetadata, NumericModel
@@ -30,10 +30,6 @@ from ..symbolic.model import ModelDefinition, build_model
 from ..symbolic.roles import elements_for_roles, unassigned_forces
 from .latex import equations_markdown
 from .writer import artefact_body, metadata_dict
-
-
-class UnassignedForceWarning(UserWarning):
-    """A user model has generalised forces whose power no output reports."""
 
 
 @dataclass(frozen=True)
