@@ -1,6 +1,6 @@
 # gimbalsym-artefact model=driven_pendulum gimbalsym=0.1.0 casadi=3.8
 # DO NOT EDIT: regenerate with `gimbalsym regenerate driven_pendulum`
-# source-sha256: 7c286db411aadab93057e07170dd4cd2829c1040ebe17d98740fec4bf906481d
+# source-sha256: c907f31ce057b913771bbfd9ab839498934ca93b704afcf127572118c671137e
 # content-sha256: 5a79a2ef9ccd4eac8ad433e995a432cacd251602bc39a7e9cbcfbb0ab3dc89e2
 """Generated CasADi artefact of model 'driven_pendulum': compound pendulum with a pivot moving in X_p, Z_p.
 

@@ -27,17 +27,19 @@ from __future__ import annotations
 import math
 import threading
 from collections.abc import Mapping, Sequence
-from concurrent.futures import ThreadPoolExecutor
 
 import casadi as ca
 import numpy as np
 
-from ..errors import InputError, IntegrationError
+from ..errors import IntegrationError
 from ..excitation import Excitation
 from ..numeric.buffers import call_buffered  # noqa: F401 - part of this module's interface
 from ..numeric.simd import LANES as SIMD_LANES
 from ..validation import check_choice, check_integer
 from . import trust
+from .batch_inputs import parameter_matrix as _parameter_matrix
+from .batch_inputs import signals_in_threads as _signals_in_threads
+from .batch_inputs import thetas as _thetas
 from .cvodes import MULTISTEP, _cvodes
 from .results import STEADY_WINDOW
 from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks, shared_entries
@@ -176,42 +178,6 @@ def _build_rk4_run(system: System, excitation: Excitation, dt: float, substeps: 
     Z = step.mapaccum("accum", n_steps)(zm, tg, ca.repmat(thm, 1, n_steps),
                                         ca.repmat(pm, 1, n_steps))
     return ca.Function("run", [zm, tg, thm, pm], [Z], ["z0", "tgrid", "theta", "p"], ["Z"])
-
-
-def _parameter_matrix(system: System, parameters, n_runs: int) -> np.ndarray:
-    """``(n_p, n_runs)`` validated parameters: each run's vector through the model's specs."""
-    if parameters is None or isinstance(parameters, Mapping):
-        return np.tile(system.parameter_vector(parameters)[:, None], (1, n_runs))
-    arr = np.asarray(parameters)
-    n_p = system.model.n_p
-    if arr.ndim == 1:
-        return np.tile(system.parameter_vector(arr)[:, None], (1, n_runs))
-    if arr.shape != (n_runs, n_p):
-        raise InputError(f"parameters must be one vector of {n_p} entries or one per run "
-                         f"({n_runs}), got shape {arr.shape}")
-    return np.stack([system.parameter_vector(row) for row in arr], axis=1)
-
-
-def _thetas(excitations: Sequence[Excitation]) -> np.ndarray:
-    fam = {e.family for e in excitations}
-    if len(fam) != 1:
-        raise ValueError(f"a batch needs excitations of one family, got {sorted(map(str, fam))}")
-    if excitations[0].theta.size == 0:
-        return np.zeros((0, len(excitations)))
-    return np.stack([e.theta for e in excitations], axis=1)
-
-
-def _signals_in_threads(system: System, sims: list[Simulation], n_threads: int) -> None:
-    """Every run's :meth:`~.trajectory.Simulation.signals` (cached on the run, read by the
-    trust checks and the measures) on ``n_threads`` threads when the outputs run in the
-    SIMD map (thread-safe C, GIL released); serially otherwise."""
-    if not sims:
-        return
-    sims[0].signals()  # builds (or loads) the map once, before any thread
-    if n_threads < 2 or len(sims) < 2 or not system.sampled_in_lanes("outputs"):
-        return
-    with ThreadPoolExecutor(min(n_threads, len(sims) - 1)) as pool:
-        list(pool.map(Simulation.signals, sims[1:]))
 
 
 def simulate_batch(

@@ -20,8 +20,9 @@ from ..errors import InputError, IntegrationError
 from ..excitation import Excitation
 from ..numeric.simd import LANES as SIMD_LANES
 from ..validation import check_choice, check_integer
+from .batch_inputs import parameter_matrix as _parameter_matrix
 from .coulomb_rk4 import SCHEMES, coulomb_joints, coulomb_substeps
-from .integrators import _parameter_matrix, _simd_kernel
+from .integrators import _simd_kernel
 from .rk4_step import CHUNK_STEPS, folded_rhs, rk4_substeps, run_chunks
 from .stability import check_rk4_step
 from .steps import _n_steps, _positive, _raise_if_nonfinite, check_step

@@ -14,39 +14,21 @@ velocity and acceleration are all inputs, so a moving base is fully described).
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, replace
-from typing import Any, Protocol
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
 
 import sympy as sp
 
 from .checks import check_mass_matrix, check_time
 from .constraints import HolonomicConstraints, as_constraints, eliminate, reduce_constraints
+from .eom_terms import GeneralisedForce, _name, _split_energy, _substituted  # noqa: F401
 from .loads import load_forces
 from .simplify import simplify_expression, simplify_matrix
 from .tmt import RigidBodyLagrangian, body_terms
 
 DOT = "_dot"
 DDOT = "_ddot"
-
-
-class GeneralisedForce(Protocol):
-    """What :func:`derive` needs from a force element (see :mod:`.forces`); an element
-    may also store potential energy (``potential_energy(time)``, a spring)."""
-
-    coordinate: sp.Expr
-
-    def generalised_force(self, time: sp.Symbol) -> sp.Expr: ...
-
-    def kinetic_energy(self, time: sp.Symbol) -> sp.Expr: ...
-
-
-def _name(f: sp.Expr) -> str:
-    if isinstance(f, sp.Symbol):
-        return f.name
-    if isinstance(f, sp.core.function.AppliedUndef):
-        return type(f).__name__
-    raise TypeError(f"expected a function of time such as theta(t), got {f!r}")
 
 
 @dataclass(frozen=True)
@@ -217,25 +199,6 @@ class EquationsOfMotion:
             force_elements=tuple(f for f in self.force_elements
                                  if self.plain(f.coordinate) != self.coordinates[i]),
         )
-
-
-def _substituted(element: Any, mapping: Mapping[Any, Any]) -> Any:
-    """A force element with ``mapping`` substituted in its expressions (not its coordinate)."""
-    changes = {k: sp.sympify(v).subs(mapping) for k, v in vars(element).items()
-               if k != "coordinate" and isinstance(v, sp.Basic)}
-    return replace(element, **changes)
-
-
-def _split_energy(lagrangian: sp.Expr, velocities: Iterable[sp.Expr]) -> tuple[sp.Expr, sp.Expr]:
-    """Split ``L = T - V``: terms with a velocity are kinetic, the rest is ``-V``."""
-    vel = set(velocities)
-    T, V = sp.S.Zero, sp.S.Zero
-    for term in sp.Add.make_args(sp.expand(lagrangian)):
-        if term.atoms(sp.Derivative) & vel:
-            T += term
-        else:
-            V -= term
-    return T, V
 
 
 def derive(

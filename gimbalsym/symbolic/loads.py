@@ -95,7 +95,7 @@ class _Load:
         return -self.power(time)
 
     def kinetic_energy(self, time: sp.Symbol) -> sp.Expr:
-        """A load carries no kinetic energy (the :class:`~.eom.GeneralisedForce` protocol)."""
+        """A load carries no kinetic energy (the :class:`~.eom_terms.GeneralisedForce` protocol)."""
         return sp.S.Zero
 
     def substituted(self, replacements: dict) -> _Load:
