@@ -54,9 +54,10 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         help="ship-coupled models: wave amplitude zeta_a [m] (> 0; default "
                              "0.035, Chapter 6)")
     opt.add_hydro_source(parser, what="ship-coupled models: ")
-    parser.add_argument("--max-angle-deg", type=float, default=60.0, metavar="DEG",
-                        help="swing-angle limit [deg] (default 60; 0 = none; valid range "
-                             "[0, 180])")
+    parser.add_argument("--max-angle-deg", type=float, default=None, metavar="DEG",
+                        help="swing-angle limit [deg] (0 = none; valid range [0, 180]; "
+                             "default: a catalogue model gets the thesis prototype's 60 deg "
+                             "and Appendix F generator limits, your own model none)")
     parser.add_argument("--no-generator-limits", action="store_true",
                         help="drop the Appendix F speed and torque limits")
     parser.add_argument("--objective", choices=("mechanical", "electrical"),
@@ -96,10 +97,18 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
 
 
 def _limits(args: argparse.Namespace):
+    """The PTO limits the options ask for, or ``None`` for the one rule of
+    :func:`gimbalsym.pto.limits.resolve_limits` (catalogue model: the thesis prototype's;
+    your own model: none).  An explicit ``--max-angle-deg`` on your own model limits the
+    swing only: the Appendix F generator limits are the prototype's hardware."""
+    from ..catalogue import MODELS
     from ..pto import Limits
 
-    ang = args.max_angle_deg if args.max_angle_deg > 0 else None
-    if args.no_generator_limits:
+    if args.max_angle_deg is None and not args.no_generator_limits:
+        return None
+    ang = 60.0 if args.max_angle_deg is None else args.max_angle_deg
+    ang = ang if ang > 0 else None
+    if args.no_generator_limits or args.model not in MODELS:
         return Limits(max_angle_deg=ang, max_motor_speed_rpm=None, max_peak_torque=None,
                       max_rms_torque=None)
     return Limits(max_angle_deg=ang)
@@ -116,7 +125,8 @@ def _check(args: argparse.Namespace) -> tuple[Any, dict[str, float], Path | None
     from ._io import check_out_dir
 
     with collect() as v:
-        v.number("--max-angle-deg", args.max_angle_deg, "deg", lower=0.0, upper=180.0)
+        if args.max_angle_deg is not None:
+            v.number("--max-angle-deg", args.max_angle_deg, "deg", lower=0.0, upper=180.0)
         n = v.integer("--intervals", args.intervals, lower=4, upper=400)
         # the NLP's own range (one definition: gimbalsym.pto.problem.friction_width_range)
         lo, hi = friction_width_range(n if n is not None else 40)
