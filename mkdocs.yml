@@ -85,4 +85,5 @@ nav:
       - PTO design: notebooks/pto_design.ipynb
       - Chapter 6 ship-coupled: notebooks/chapter6_ship_coupled.ipynb
       - Irregular seas: notebooks/irregular_seas.ipynb
+      - Your own model: notebooks/your_own_model.ipynb
   # API reference: appended by docs/hooks/site.py (one page per package).

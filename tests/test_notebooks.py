@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 import nbclient
@@ -29,7 +30,7 @@ def run_notebook(path: Path, workdir: Path, monkeypatch) -> str:
 def test_all_notebooks_exist():
     assert {p.stem for p in NOTEBOOKS} == {
         "chapter4_ship_power", "chapter5_gimbal_experiments", "chapter6_ship_coupled",
-        "pto_design", "irregular_seas"}
+        "pto_design", "irregular_seas", "your_own_model"}
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
@@ -87,3 +88,50 @@ def test_chapter6_notebook_runs(tmp_path, monkeypatch):
                         monkeypatch)
     assert "hydrodynamics: analytic" in text and "free / bare" in text
     assert "mean power at 0.9 Hz" in text and "mean_P_thesis" in text
+
+
+def _numbers(pattern: str, text: str) -> list[float]:
+    return [float(x) for x in re.findall(pattern, text)]
+
+
+def test_your_own_model_notebook_runs(tmp_path, monkeypatch):
+    """The tutorial's user model (a double pendulum on a moving deck, PTO at the upper joint)
+    through every tool: its printed physics, not just that it ran."""
+    text = run_notebook(ROOT / "notebooks" / "your_own_model.ipynb", tmp_path, monkeypatch)
+    # derivation equals sympy.physics.mechanics.LagrangesMethod symbolically
+    assert "symbolically identical: True" in text
+    # undamped: energy conserved to the integrator's accuracy
+    (drift,) = _numbers(r"max \|E - E0\| = \S+ J = (\S+) of the", text)
+    assert drift < 1e-8
+    # every run trusted, every audit closing
+    assert "UNTRUSTED" not in text and "does NOT close" not in text
+    assert text.count("trusted; energy audit closes") == 3
+    assert re.search(r"damping sweep: (\d+) runs, \1 trusted", text)
+    # linearisation = the analytic double pendulum
+    rel = _numbers(r"mode theta_\d: linearise \S+ Hz, analytic \S+ Hz, relative difference (\S+)",
+                   text)
+    assert len(rel) == 2 and max(rel) < 1e-6
+    # the optimum: stable, verified by shooting, harvested by a simulation at that damping
+    m = re.search(r"optimum: b_gen = (\S+) N m s/rad, mean P_pto (\S+) mW; Solve_Succeeded, "
+                  r"stability stable, verified by shooting (\S+) mW; untrusted: no", text)
+    assert m, "the optimum is not stable, verified and trusted"
+    b_opt, p_opt, p_shoot = map(float, m.groups())
+    assert abs(p_shoot - p_opt) < 1e-4 * p_opt
+    m = re.search(r"simulation at b_gen = \S+: mean P_pto (\S+) mW, optimiser \S+ mW, "
+                  r"relative difference (\S+)", text)
+    assert m
+    p_sim, rel_sim = map(float, m.groups())
+    assert rel_sim < 1e-3 and abs(p_sim - p_opt) < 1e-3 * p_opt
+    assert "= 1 x the optimum" in text  # the damping sweep peaks at the optimiser's damping
+    neighbours = _numbers(r"neighbours (\S+) and (\S+) of it", text)
+    assert len(neighbours) == 2 and max(neighbours) < 1.0
+    # the command line on the notebook's own file: all exit 0, the same physics
+    assert text.count("-> exit 0") == 3
+    assert "- theta_1: 0.66843 Hz" in text and "- theta_2: 1.31434 Hz" in text
+    (b_cli,) = _numbers(r"damping theta_1: (\S+) N m s/rad", text)
+    assert abs(b_cli - b_opt) < 1e-4 * b_opt
+    assert "periodic orbit: stable" in text
+    assert (tmp_path / "generated" / "harvester.define.py").is_file()
+    figures = sorted(p.name for p in tmp_path.glob("your_own_model_*.png"))
+    assert figures == ["your_own_model_free_swing.png", "your_own_model_power_vs_damping.png",
+                       "your_own_model_time_history.png"], figures
