@@ -123,8 +123,8 @@ def test_your_own_model_notebook_runs(tmp_path, monkeypatch):
     p_sim, rel_sim = map(float, m.groups())
     assert rel_sim < 1e-3 and abs(p_sim - p_opt) < 1e-3 * p_opt
     assert "= 1 x the optimum" in text  # the damping sweep peaks at the optimiser's damping
-    neighbours = _numbers(r"neighbours (\S+) and (\S+) of it", text)
-    assert len(neighbours) == 2 and max(neighbours) < 1.0
+    m = re.search(r"neighbours (\S+) and (\S+) of it", text)
+    assert m and max(map(float, m.groups())) < 1.0
     # the command line on the notebook's own file: all exit 0, the same physics
     assert text.count("-> exit 0") == 3
     assert "- theta_1: 0.66843 Hz" in text and "- theta_2: 1.31434 Hz" in text
