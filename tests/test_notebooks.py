@@ -131,6 +131,8 @@ def test_your_own_model_notebook_runs(tmp_path, monkeypatch):
     (b_cli,) = _numbers(r"damping theta_1: (\S+) N m s/rad", text)
     assert abs(b_cli - b_opt) < 1e-4 * b_opt
     assert "periodic orbit: stable" in text
+    # explicit limits, and both routes say which applied (a user model gets none by default)
+    assert text.count("limits as given: swing 45 deg") == 2
     assert (tmp_path / "generated" / "harvester.define.py").is_file()
     figures = sorted(p.name for p in tmp_path.glob("your_own_model_*.png"))
     assert figures == ["your_own_model_free_swing.png", "your_own_model_power_vs_damping.png",
