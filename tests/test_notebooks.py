@@ -127,7 +127,11 @@ def test_your_own_model_notebook_runs(tmp_path, monkeypatch):
     assert m and max(map(float, m.groups())) < 1.0
     # the command line on the notebook's own file: all exit 0, the same physics
     assert text.count("-> exit 0") == 3
-    assert "- theta_1: 0.66843 Hz" in text and "- theta_2: 1.31434 Hz" in text
+    analytic = _numbers(r"mode theta_\d: linearise \S+ Hz, analytic (\S+) Hz", text)
+    shown = _numbers(r"- theta_\d: (\S+) Hz", text)  # `gimbalsym show`, 5 decimals
+    assert len(shown) == 2 and max(abs(a - b) for a, b in zip(shown, analytic)) <= 5e-6
+    (p_cli,) = _numbers(r"total mean P_pto (\S+) mW", text)  # `gimbalsym simulate`
+    assert abs(p_cli - p_sim) < 1e-5 * p_sim
     (b_cli,) = _numbers(r"damping theta_1: (\S+) N m s/rad", text)
     assert abs(b_cli - b_opt) < 1e-4 * b_opt
     assert "periodic orbit: stable" in text
