@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import ast
 import dataclasses
+import functools
 import inspect
 import subprocess
 import sys
@@ -17,14 +18,15 @@ from gimbalsym import errors, paths
 PKG = Path(gimbalsym.__file__).resolve().parent
 
 
+@functools.cache
+def _parsed() -> tuple[tuple[str, ast.Module], ...]:
+    """Every module of the package, parsed once for the whole file (the trees are only read)."""
+    return tuple((p.relative_to(PKG).as_posix(), ast.parse(p.read_text(encoding="utf-8")))
+                 for p in sorted(PKG.rglob("*.py")))
+
+
 def _modules(*, skip: tuple[str, ...] = ()) -> list[tuple[str, ast.Module]]:
-    out = []
-    for p in sorted(PKG.rglob("*.py")):
-        rel = p.relative_to(PKG).as_posix()
-        if rel.startswith(skip):
-            continue
-        out.append((rel, ast.parse(p.read_text(encoding="utf-8"))))
-    return out
+    return [(rel, tree) for rel, tree in _parsed() if not rel.startswith(skip)]
 
 
 def test_face_exposes_the_real_functions():
@@ -113,7 +115,8 @@ def _raised_names() -> set[str]:
 def test_every_exception_in_errors_is_raised_or_a_base_of_one():
     classes = [c for c in vars(errors).values() if isinstance(c, type)
                and issubclass(c, BaseException) and c.__module__ == errors.__name__]
-    raised = {c for c in classes if c.__name__ in _raised_names()}
+    names = _raised_names()
+    raised = {c for c in classes if c.__name__ in names}
     bases = {b for c in raised for b in c.__mro__}
     unused = [c.__name__ for c in classes if c not in bases]
     assert not unused, unused
@@ -181,10 +184,12 @@ def test_physical_constants_are_defined_once():
 
 def _import_graph() -> dict[str, set[str]]:
     """Module -> modules it imports anywhere (top level, functions, TYPE_CHECKING)."""
-    files = {}
-    for p in PKG.rglob("*.py"):
+    files, trees = {}, {}
+    for rel, tree in _parsed():
+        p = PKG / rel
         parts = [x for x in p.relative_to(PKG).with_suffix("").parts if x != "__init__"]
         files[".".join(["gimbalsym", *parts])] = p
+        trees[p] = tree
 
     def resolve(name: str) -> str | None:
         while name and name not in files:
@@ -194,7 +199,7 @@ def _import_graph() -> dict[str, set[str]]:
     graph: dict[str, set[str]] = {m: set() for m in files}
     for m, p in files.items():
         base = m if p.name == "__init__.py" else m.rpartition(".")[0]
-        for node in ast.walk(ast.parse(p.read_text(encoding="utf-8"))):
+        for node in ast.walk(trees[p]):
             targets: list[str] = []
             if isinstance(node, ast.Import):
                 targets = [a.name for a in node.names]
