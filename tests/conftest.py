@@ -1,12 +1,25 @@
-"""Shared fixtures and helpers of the gimbalsym test suite."""
+"""Shared fixtures and helpers of the gimbalsym test suite.
+
+The suite runs on every core (``-n auto --dist loadfile`` in pyproject.toml, pytest-xdist):
+one test file is one unit of work, so a module fixture is built once, on one worker.
+``python -m pytest -n 0`` runs it in one process.
+"""
 
 from __future__ import annotations
 
+import contextlib
+import os
 from pathlib import Path
 
-import casadi as ca
-import numpy as np
-import pytest
+# One BLAS/OpenMP thread per test process, set before numpy is imported: the xdist workers
+# and every subprocess a test starts inherit it, so N workers on N cores do not each start a
+# thread per core.  No result depends on it (test_hydro_memory_physics compares thread counts).
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import casadi as ca  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -37,6 +50,43 @@ def repo() -> Path:
     return REPO
 
 
+# -- running on several workers (pytest-xdist) ------------------------------------------
+def pytest_collection_modifyitems(config, items):
+    """On an xdist worker, the files holding a ``slow`` test first (stable otherwise): the
+    longest units of work start first, so the workers finish together."""
+    if not hasattr(config, "workerinput"):
+        return
+    slow = {item.path for item in items if item.get_closest_marker("slow")}
+    items.sort(key=lambda item: item.path not in slow)
+
+
+def shared_dir(tmp_path_factory, name: str) -> Path:
+    """``name`` in the temporary root of this run, the same folder for every xdist worker
+    (each worker's ``getbasetemp()`` is a sub-folder of it)."""
+    root = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        root = root.parent
+    d = root / name
+    d.mkdir(exist_ok=True)
+    return d
+
+
+@contextlib.contextmanager
+def exclusive(directory: Path):
+    """Hold an exclusive lock on ``directory`` (a lock file in it) across processes."""
+    try:
+        import fcntl
+    except ImportError:  # not POSIX: no lock, each worker may compute its own copy
+        yield
+        return
+    with open(directory / ".lock", "w") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
 # -- a real Dask cluster (tests/test_dask_*.py) ------------------------------------------
 @pytest.fixture(scope="module")
 def cluster():
@@ -64,15 +114,22 @@ COARSE_HEADINGS = (150.0, 180.0)
 
 
 @pytest.fixture(scope="session")
-def coarse_hydro(tmp_path_factory):
-    """Capytaine on the HMS Queen Mary model, panel 0.12 m, A_inf solved (cached per session)."""
+def coarse_hydro_cache(tmp_path_factory) -> Path:
+    """The BEM cache of :func:`coarse_hydro`: one for the run, shared by the xdist workers."""
+    return shared_dir(tmp_path_factory, "bem_cummins")
+
+
+@pytest.fixture(scope="session")
+def coarse_hydro(coarse_hydro_cache):
+    """Capytaine on the HMS Queen Mary model, panel 0.12 m, A_inf solved (cached per run)."""
     from gimbalsym.hydro.coefficients import from_capytaine
     from gimbalsym.ship.catalogue import get_ship
 
-    cache = tmp_path_factory.getbasetemp() / "bem_cummins"
-    cache.mkdir(exist_ok=True)
-    return from_capytaine(get_ship("hms_queen_mary_model"), omega=COARSE_OMEGA,
-                          heading_deg=list(COARSE_HEADINGS), panel_size=0.12, cache_dir=cache)
+    cache = coarse_hydro_cache
+    with exclusive(cache):  # the first worker solves, the others read its cache
+        return from_capytaine(get_ship("hms_queen_mary_model"), omega=COARSE_OMEGA,
+                              heading_deg=list(COARSE_HEADINGS), panel_size=0.12,
+                              cache_dir=cache)
 
 
 @pytest.fixture

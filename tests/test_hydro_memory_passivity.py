@@ -46,7 +46,7 @@ def unconstrained(coarse_hydro):
 
 
 # ------------------------------------------------------------------ A_inf solved
-def test_added_mass_inf_is_solved_and_cached(coarse_hydro, tmp_path_factory):
+def test_added_mass_inf_is_solved_and_cached(coarse_hydro, coarse_hydro_cache):
     from gimbalsym.hydro.limits import solve_added_mass_inf
     from gimbalsym.hydro.problem import BEMProblem
     from gimbalsym.ship.catalogue import get_ship
@@ -57,8 +57,7 @@ def test_added_mass_inf_is_solved_and_cached(coarse_hydro, tmp_path_factory):
     assert np.all(np.diag(a_inf) > 0.0)
     # symmetric hull: no heave-roll / roll-pitch coupling, heave-pitch tiny
     assert abs(a_inf[0, 1]) + abs(a_inf[1, 2]) < 1e-9 * a_inf[0, 0]
-    cache = tmp_path_factory.getbasetemp() / "bem_cummins"
-    files = sorted(p.name.split("_")[1] for p in cache.glob("ship_*.nc"))
+    files = sorted(p.name.split("_")[1] for p in coarse_hydro_cache.glob("ship_*.nc"))
     assert files == ["ainf", "rao"]  # its own cache entry beside the finite-frequency data
     ship = get_ship("hms_queen_mary_model")
     problem = BEMProblem(length=ship.length_wl, beam=ship.beam, draft=ship.draft,

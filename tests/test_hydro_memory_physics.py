@@ -142,12 +142,15 @@ def test_fit_is_bit_reproducible_in_process_and_across_processes(case, tmp_path)
         print("".join(np.ascontiguousarray(x, dtype=float).tobytes().hex()
                       for x in (*m.matrices(), m.added_mass_inf)))
     """)
-    # one process as here, one with single-threaded BLAS (as a Dask worker's nanny sets it:
-    # a BLAS product's bits depended on its thread count for the analytic data)
-    single = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}
+    # one process with multi-threaded BLAS, one single-threaded (as a Dask worker's nanny
+    # sets it, and tests/conftest.py for the suite): a BLAS product's bits depended on its
+    # thread count for the analytic data
+    blas = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+    multi = {k: str(max(2, os.cpu_count() or 1)) for k in blas}
+    single = {k: "1" for k in blas}
     outs = {subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
                            check=True, env=os.environ | extra).stdout.strip()
-            for extra in ({}, single)}
+            for extra in (multi, single)}
     assert outs == here
 
 
