@@ -53,6 +53,7 @@ def _hashes_in_fresh_interpreter(seed: str) -> dict[str, str]:
     return json.loads(run.stdout.strip().splitlines()[-1])
 
 
+@pytest.mark.slow
 def test_derivation_is_independent_of_the_hash_seed():
     """Set iteration order changes with PYTHONHASHSEED; the printed equations must not."""
     first, second = _hashes_in_fresh_interpreter("1"), _hashes_in_fresh_interpreter("12345")

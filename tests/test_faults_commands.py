@@ -81,6 +81,9 @@ def _faults() -> list[tuple[str, str, str]]:
 
 FAULTS = _faults()
 
+#: every test here shares the module fixtures (about 12 + 30 runs of the commands)
+pytestmark = pytest.mark.slow
+
 
 def test_every_writing_command_is_covered():
     parser = build_parser()

@@ -40,6 +40,7 @@ def test_notebook_committed_without_outputs(path):
             assert not cell.outputs and cell.execution_count is None
 
 
+@pytest.mark.slow
 def test_chapter4_notebook_runs(tmp_path, monkeypatch):
     text = run_notebook(ROOT / "notebooks" / "chapter4_ship_power.ipynb", tmp_path, monkeypatch)
     figures = sorted(p.name for p in tmp_path.glob("fig_4_*.png"))

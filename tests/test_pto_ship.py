@@ -70,6 +70,7 @@ def _orbit_power(model, res, exc, design):
     return orb.mean_outputs["P_pto"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("heading", [165.0, 180.0])
 def test_nlp_optimum_is_the_brute_force_maximum_at_chapter_6(setup, hydro, heading):
     m, prob = setup
