@@ -157,14 +157,41 @@ def test_readme_first_command_on_a_fresh_venv(tmp_path):
     t_venv = time.perf_counter() - t0
     env = venv_env(venv_dir, tmp_path / "cache")
 
-    t0 = time.perf_counter()
-    r = subprocess.run(["bash", "-c", command], cwd=src, env=env, capture_output=True,
-                       text=True, timeout=1500)
-    t_cmd = time.perf_counter() - t0
+    # The README's test command: its install half resolves in the same fresh venv.  A dry run
+    # (resolution only) -- installing the whole test stack would double this test, and
+    # running the suite from inside the suite would recurse.  It mostly waits on the package
+    # index, so it runs beside the first command: from its own copy of the sources (two builds
+    # in one tree would share its egg-info), and from nothing (--ignore-installed: it must
+    # not read the site-packages the first command is installing into), as on a fresh venv.
+    test_install = readme_setup_commands()[1].split("&&")[0].strip()
+    assert test_install == 'pip install ".[test]"'
+    src_test = tmp_path / "gimbalsym-clone-test-extra"
+    copy_tracked_files(src_test)
+    dry_run = test_install.replace("pip install", "pip install --dry-run --ignore-installed")
+    t_dry = time.perf_counter()
+    dry_out, dry_err = tmp_path / "dry-run.out", tmp_path / "dry-run.err"
+    with open(dry_out, "w") as out, open(dry_err, "w") as err:  # no pipe to fill meanwhile
+        dry = subprocess.Popen(["bash", "-c", dry_run], cwd=src_test, env=env, stdout=out,
+                               stderr=err, stdin=subprocess.DEVNULL)
+    try:
+        t0 = time.perf_counter()
+        r = subprocess.run(["bash", "-c", command], cwd=src, env=env, capture_output=True,
+                           text=True, timeout=1500)
+        t_cmd = time.perf_counter() - t0
+        dry.wait(timeout=900)
+    finally:
+        if dry.poll() is None:
+            dry.kill()
+            dry.wait()
+    t_dry = time.perf_counter() - t_dry
     print(f"fresh venv {t_venv:.1f} s; README command {t_cmd:.1f} s: {command}")
     assert r.returncode == 0, (r.stdout[-3000:], r.stderr[-3000:])
     assert "Traceback" not in r.stderr
     _check_sweep_outputs(src / "results", r.stdout)
+    print(f"dry run of `{test_install}` (beside it): {t_dry:.1f} s")
+    assert dry.returncode == 0, dry_err.read_text()[-3000:]
+    dry_out = dry_out.read_text()
+    assert "Would install" in dry_out and "pytest" in dry_out and "mkdocs" in dry_out
 
     # The install is the real thing: gimbalsym comes from the venv's site-packages, with no
     # system site packages behind it, and regenerate refuses to touch those copies.
@@ -182,18 +209,6 @@ def test_readme_first_command_on_a_fresh_venv(tmp_path):
     assert r.returncode == 3 and "pip install -e ." in r.stderr, (r.stdout, r.stderr)
     assert _snapshot(generated) == before
     assert _snapshot(src / "generated") == _snapshot(REPO / "generated")
-
-    # The README's test command: its install half resolves in the same fresh venv.  A dry run
-    # (resolution only, ~1 min) -- installing the whole test stack would double this test, and
-    # running the suite from inside the suite would recurse.
-    test_install = readme_setup_commands()[1].split("&&")[0].strip()
-    assert test_install == 'pip install ".[test]"'
-    t0 = time.perf_counter()
-    r = subprocess.run(["bash", "-c", test_install.replace("pip install", "pip install --dry-run")],
-                       cwd=src, env=env, capture_output=True, text=True, timeout=900)
-    print(f"dry run of `{test_install}`: {time.perf_counter() - t0:.1f} s")
-    assert r.returncode == 0, r.stderr[-3000:]
-    assert "Would install" in r.stdout and "pytest" in r.stdout and "mkdocs" in r.stdout
 
 
 @pytest.mark.parametrize("pytest_exit", [0, 1, 5])
