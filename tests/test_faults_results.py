@@ -291,6 +291,7 @@ def _same_numbers(a: dict, b: dict) -> None:
             assert v == pytest.approx(b[k], rel=1e-9, abs=1e-12), k
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("argv", [SEA, SHIP], ids=["sea-simulate", "ship-simulate"])
 def test_an_unloadable_cache_falls_back_to_the_vm_with_one_note(argv, tmp_path):
     """Was: exit 3 "failed to map segment" (a noexec cache): the loader raises as there."""

@@ -136,6 +136,7 @@ def test_interrupted_write_leaves_no_partial_file(tmp_path, monkeypatch, counted
     assert not np.array_equal(ds["rao"].values, good["rao"].values)
 
 
+@pytest.mark.slow
 def test_every_input_is_in_the_key(tmp_path, counted):
     base = solve_ship_raos(**SMALL, cache_dir=tmp_path)
     variants = [

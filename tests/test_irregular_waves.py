@@ -65,6 +65,7 @@ def test_elevation_is_the_timeseries_realisation():
     assert sea.variance == pytest.approx(SEA.variance, rel=1e-3)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("spectrum", [SEA, Jonswap.from_zero_crossing_period(0.04, 1.2)],
                          ids=["bretschneider", "jonswap"])
 def test_welch_spectrum_of_the_elevation_recovers_the_input(spectrum):
