@@ -58,7 +58,10 @@ def test_ship_grid_on_the_cluster_equals_one_machine_bit_for_bit(tmp_path, on_cl
 
 
 def test_ship_grid_rerun_computes_only_the_missing_frequency(tmp_path, on_cluster,
-                                                              ship_reference):
+                                                              ship_reference, monkeypatch):
+    from gimbalsym.simulation import ship_campaign
+
+    monkeypatch.setattr(ship_campaign, "PART_FREQUENCIES", 1)  # a part per frequency
     seen: list[float] = []
 
     def stop_after_one(f):

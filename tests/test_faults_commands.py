@@ -225,6 +225,10 @@ def _decoded(path: Path) -> object:
 def test_damaged_parts_are_noticed_and_recomputed(cmd, references, tmp_path, monkeypatch,
                                                   capsys):
     ref_code, ref_files = references[cmd]
+    if cmd == "ship-sweep":  # one frequency per part: the two frequencies give two parts
+        from gimbalsym.simulation import ship_campaign
+
+        monkeypatch.setattr(ship_campaign, "PART_FREQUENCIES", 1)
     for damage in DAMAGES:
         out = tmp_path / damage
         with monkeypatch.context() as mp:

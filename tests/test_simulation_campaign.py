@@ -104,7 +104,7 @@ def test_simulate_cli_cvodes_adams(capsys):
      r"shorter than the 30 s averaging window"),
     (["simulate", "--model", "full_gimbal", "--freq-hz", "1", "--dt", "0.5"],
      r"dt = 0.5 s is too coarse"),
-    (["simulate", "--model", "nope", "--freq-hz", "1"], r"unknown model 'nope'; valid models"),
+    (["simulate", "--model", "nope", "--freq-hz", "1"], r"unknown model 'nope'; available models"),
     (["simulate", "--model", "full_gimbal", "--freq-hz", "1", "--multistep", "adams"],
      r"--multistep adams applies to --method cvodes, not --method rk4"),
     (["sweep", "--case", "C9", "--model", "full_gimbal"], "unknown case 'C9'"),
