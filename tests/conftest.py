@@ -87,6 +87,34 @@ def exclusive(directory: Path):
             fcntl.flock(fh, fcntl.LOCK_UN)
 
 
+# -- the notebooks, executed once (tests/test_notebooks.py, tests/test_docs_site.py) ------
+@pytest.fixture(scope="session")
+def executed_notebooks(tmp_path_factory) -> Path:
+    """Every notebook executed once for the run, by the documentation build's own code
+    (``execute_all`` of docs/hooks/site.py: inline figures, a fresh compile cache, as on a new
+    machine) with the short settings: ``DIR/notebooks/<name>.ipynb`` and each one's working
+    directory ``DIR/run-<stem>/``.  One execution serves the notebook tests and the site."""
+    import importlib.util
+    import shutil
+
+    d = shared_dir(tmp_path_factory, "executed_notebooks")
+    with exclusive(d):  # the first worker executes, the others read its results
+        if not (d / "done").is_file():
+            for old in d.iterdir():  # an earlier attempt that failed
+                if old.name != ".lock":
+                    shutil.rmtree(old) if old.is_dir() else old.unlink()
+            spec = importlib.util.spec_from_file_location("_docs_site_hook",
+                                                          REPO / "docs" / "hooks" / "site.py")
+            hook = importlib.util.module_from_spec(spec)
+            spec.loader.exec_module(hook)
+            with pytest.MonkeyPatch.context() as mp:
+                mp.setenv("GIMBALSYM_NOTEBOOK_QUICK", "1")
+                mp.setenv("GIMBALSYM_CACHE_DIR", str(d / "gimbalsym-cache"))
+                hook.execute_all(sorted((REPO / "notebooks").glob("*.ipynb")), d)
+            (d / "done").touch()
+    return d
+
+
 # -- a real Dask cluster (tests/test_dask_*.py) ------------------------------------------
 @pytest.fixture(scope="module")
 def cluster():

@@ -2,8 +2,10 @@
 
 API reference from the docstrings, every docs/ page, and the notebooks executed and rendered
 with their figures inline, the maths as MathML, nothing loaded from the network and every
-internal link resolving.  The notebooks run with their short settings, as in
-tests/test_notebooks.py (a plain ``mkdocs build`` runs their full settings).
+internal link resolving.  The notebooks run with their short settings, executed once for the
+suite by the build's own code (``executed_notebooks`` in conftest.py, shared with
+tests/test_notebooks.py) and handed to the build (a plain ``mkdocs build`` runs their full
+settings).
 """
 
 from __future__ import annotations
@@ -20,10 +22,11 @@ REPO = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope="module")
-def site(tmp_path_factory) -> tuple[Path, str]:
+def site(tmp_path_factory, executed_notebooks) -> tuple[Path, str]:
     out = tmp_path_factory.mktemp("site")
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     env |= {"GIMBALSYM_NOTEBOOK_QUICK": "1", "NO_MKDOCS_2_WARNING": "1",
+            "GIMBALSYM_DOCS_EXECUTED": str(executed_notebooks),
             "GIMBALSYM_CACHE_DIR": str(out.parent / "gimbalsym-cache")}
     r = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--clean",
                         "-f", str(REPO / "mkdocs.yml"), "-d", str(out / "site")],

@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
-import nbclient
 import nbformat
 import pytest
 
@@ -14,17 +12,14 @@ ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 
 
-def run_notebook(path: Path, workdir: Path, monkeypatch) -> str:
-    """Execute ``path`` in ``workdir`` with the quick settings; return its text output."""
-    monkeypatch.setenv("PYTHONPATH", os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]))
-    monkeypatch.setenv("MPLBACKEND", "Agg")
-    monkeypatch.setenv("GIMBALSYM_NOTEBOOK_QUICK", "1")
-    nb = nbformat.read(path, as_version=4)
-    client = nbclient.NotebookClient(nb, timeout=120, kernel_name="python3",
-                                     resources={"metadata": {"path": str(workdir)}})
-    client.execute()
-    return "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code"
+def run_notebook(executed: Path, stem: str) -> tuple[str, Path]:
+    """The text output of notebook ``stem`` run top to bottom with the quick settings, and
+    its working directory (``executed_notebooks`` of conftest.py runs each once for the
+    suite, the documentation build's way)."""
+    nb = nbformat.read(executed / "notebooks" / f"{stem}.ipynb", as_version=4)
+    text = "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code"
                    for o in c.outputs)
+    return text, executed / f"run-{stem}"
 
 
 def test_all_notebooks_exist():
@@ -42,16 +37,15 @@ def test_notebook_committed_without_outputs(path):
 
 
 @pytest.mark.slow
-def test_chapter4_notebook_runs(tmp_path, monkeypatch):
-    text = run_notebook(ROOT / "notebooks" / "chapter4_ship_power.ipynb", tmp_path, monkeypatch)
-    figures = sorted(p.name for p in tmp_path.glob("fig_4_*.png"))
+def test_chapter4_notebook_runs(executed_notebooks):
+    text, workdir = run_notebook(executed_notebooks, "chapter4_ship_power")
+    figures = sorted(p.name for p in workdir.glob("fig_4_*.png"))
     assert len(figures) == 7, figures
     assert "R^-3.5" in text and "mu =  90.0 deg" in text
 
 
-def test_chapter5_notebook_runs(tmp_path, monkeypatch):
-    text = run_notebook(ROOT / "notebooks" / "chapter5_gimbal_experiments.ipynb", tmp_path,
-                        monkeypatch)
+def test_chapter5_notebook_runs(executed_notebooks):
+    text, _ = run_notebook(executed_notebooks, "chapter5_gimbal_experiments")
     assert "coulomb tau_c" in text
 
 
@@ -78,15 +72,14 @@ def test_chapter5_notebook_defaults_to_the_full_table_5_2_settings(monkeypatch):
     assert "report_markdown(cmp)[" not in report  # the whole report, never a slice
 
 
-def test_pto_design_notebook_runs(tmp_path, monkeypatch):
-    text = run_notebook(ROOT / "notebooks" / "pto_design.ipynb", tmp_path, monkeypatch)
+def test_pto_design_notebook_runs(executed_notebooks):
+    text, _ = run_notebook(executed_notebooks, "pto_design")
     assert "complex conjugate: P_max" in text
     assert "periodic orbit:" in text and "Figure 7.6" in text
 
 
-def test_chapter6_notebook_runs(tmp_path, monkeypatch):
-    text = run_notebook(ROOT / "notebooks" / "chapter6_ship_coupled.ipynb", tmp_path,
-                        monkeypatch)
+def test_chapter6_notebook_runs(executed_notebooks):
+    text, _ = run_notebook(executed_notebooks, "chapter6_ship_coupled")
     assert "hydrodynamics: analytic" in text and "free / bare" in text
     assert "mean power at 0.9 Hz" in text and "mean_P_thesis" in text
 
@@ -95,10 +88,10 @@ def _numbers(pattern: str, text: str) -> list[float]:
     return [float(x) for x in re.findall(pattern, text)]
 
 
-def test_your_own_model_notebook_runs(tmp_path, monkeypatch):
+def test_your_own_model_notebook_runs(executed_notebooks):
     """The tutorial's user model (a double pendulum on a moving deck, PTO at the upper joint)
     through every tool: its printed physics, not just that it ran."""
-    text = run_notebook(ROOT / "notebooks" / "your_own_model.ipynb", tmp_path, monkeypatch)
+    text, tmp_path = run_notebook(executed_notebooks, "your_own_model")
     # derivation equals sympy.physics.mechanics.LagrangesMethod symbolically
     assert "symbolically identical: True" in text
     # undamped: energy conserved to the integrator's accuracy

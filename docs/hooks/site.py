@@ -8,7 +8,9 @@
   embedded, and handed to mkdocs-jupyter, which renders them with their outputs.  A failing
   cell fails the build.  The notebooks run their full settings (the published site);
   ``GIMBALSYM_NOTEBOOK_QUICK=1`` in the environment selects their short ones, as the test
-  suite does.
+  suite does.  ``GIMBALSYM_DOCS_EXECUTED=DIR`` hands over notebooks :func:`execute_all`
+  already executed into ``DIR`` instead (the test suite executes them once for its notebook
+  tests and this build).
 
 docs/hooks/maths.py renders the maths to MathML and docs/hooks/sphinx_roles.py (a griffe
 extension, mkdocs.yml) turns the docstrings' Sphinx roles into cross-references.
@@ -70,6 +72,15 @@ def _execute(path: Path, out_dir: Path) -> Path:
     return target
 
 
+def execute_all(paths: list[Path], out_dir: Path) -> list[Path]:
+    """Execute ``paths`` into ``out_dir/notebooks/`` (working directories ``out_dir/run-*``),
+    one kernel per core at a time; a failing cell raises."""
+    # One kernel per core at a time: the build mostly waits on the notebooks' computations.
+    jobs = int(os.environ.get("GIMBALSYM_DOCS_JOBS") or os.cpu_count() or 1)
+    with ThreadPoolExecutor(max_workers=max(1, min(len(paths), jobs))) as pool:
+        return list(pool.map(lambda path: _execute(path, out_dir), paths))  # re-raises
+
+
 def on_config(config):
     nav = config.get("nav")
     if nav is not None:  # the API section is appended here, so it lists every package
@@ -81,13 +92,18 @@ def on_config(config):
 def on_files(files: Files, config) -> Files:
     for package in api_packages():
         files.append(File.generated(config, f"api/{package}.md", content=_api_page(package)))
-    out_dir = Path(tempfile.mkdtemp(prefix="gimbalsym-docs-"))
-    _tmp.append(out_dir)
     paths = sorted((REPO / "notebooks").glob("*.ipynb"))
-    # One kernel per core at a time: the build mostly waits on the notebooks' computations.
-    jobs = int(os.environ.get("GIMBALSYM_DOCS_JOBS") or os.cpu_count() or 1)
-    with ThreadPoolExecutor(max_workers=max(1, min(len(paths), jobs))) as pool:
-        list(pool.map(lambda path: _execute(path, out_dir), paths))  # re-raises a failure
+    given = os.environ.get("GIMBALSYM_DOCS_EXECUTED")
+    if given:
+        out_dir = Path(given)
+        missing = [p.name for p in paths if not (out_dir / "notebooks" / p.name).is_file()]
+        if missing:
+            raise FileNotFoundError(f"GIMBALSYM_DOCS_EXECUTED={given}: no executed "
+                                    f"{', '.join(missing)} in its notebooks/ folder")
+    else:
+        out_dir = Path(tempfile.mkdtemp(prefix="gimbalsym-docs-"))
+        _tmp.append(out_dir)
+        execute_all(paths, out_dir)
     for path in paths:
         # A real file under a temporary src_dir (mkdocs-jupyter wraps it and reads its path).
         files.append(File(f"notebooks/{path.name}", src_dir=str(out_dir),
