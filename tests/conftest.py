@@ -91,9 +91,10 @@ def exclusive(directory: Path):
 @pytest.fixture(scope="session")
 def executed_notebooks(tmp_path_factory) -> Path:
     """Every notebook executed once for the run, by the documentation build's own code
-    (``execute_all`` of docs/hooks/site.py: inline figures, a fresh compile cache, as on a new
-    machine) with the short settings: ``DIR/notebooks/<name>.ipynb`` and each one's working
-    directory ``DIR/run-<stem>/``.  One execution serves the notebook tests and the site."""
+    (``execute_all`` of docs/hooks/site.py: inline figures) with the short settings:
+    ``DIR/notebooks/<name>.ipynb`` and each one's working directory ``DIR/run-<stem>/``.  One
+    execution serves the notebook tests and the site.  It uses the run's compile cache, as the
+    rest of the suite does (a cold cache is tested by test_faults_compile and test_install)."""
     import importlib.util
     import shutil
 
@@ -109,7 +110,6 @@ def executed_notebooks(tmp_path_factory) -> Path:
             spec.loader.exec_module(hook)
             with pytest.MonkeyPatch.context() as mp:
                 mp.setenv("GIMBALSYM_NOTEBOOK_QUICK", "1")
-                mp.setenv("GIMBALSYM_CACHE_DIR", str(d / "gimbalsym-cache"))
                 hook.execute_all(sorted((REPO / "notebooks").glob("*.ipynb")), d)
             (d / "done").touch()
     return d
