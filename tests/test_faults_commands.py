@@ -127,6 +127,15 @@ def _run(capsys, cmd: str, out: Path) -> tuple[int, str]:
 def cache(tmp_path_factory):
     """One compiled-code and solver cache for the module (and its subprocesses)."""
     d = tmp_path_factory.mktemp("cache")
+    # Seeded with a copy of the run's compiled code (the faults here are in the commands and
+    # in this private copy, not in a cold compile: test_faults_compile and test_install
+    # start cold), so the module does not spend a minute of gcc on code the run has built.
+    from gimbalsym.paths import cache_dir as user_cache
+
+    src = user_cache() / "compiled"
+    if src.is_dir():
+        shutil.copytree(src, d / "compiled", ignore=shutil.ignore_patterns(".*", "*.tmp"),
+                        dirs_exist_ok=True)
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv("GIMBALSYM_CACHE_DIR", str(d))
         yield d
