@@ -126,7 +126,9 @@ def plot_transfer(results: Mapping[tuple[str, str], Any], path: str | Path | Non
     heads = _headings(results)
     rows = (("tf_heave", "heave Z_a/zeta_a [m/m]"), ("tf_pitch", "pitch Theta_a/(k zeta_a)"),
             ("tf_roll", "roll Phi_a/(k zeta_a)"))
-    fig, axes = plt.subplots(3, len(heads), figsize=(4.2 * len(heads), 9.5), squeeze=False)
+    # one frequency axis per column (its labels drawn once, at the bottom)
+    fig, axes = plt.subplots(3, len(heads), figsize=(4.2 * len(heads), 9.5), squeeze=False,
+                             sharex="col")
     for (m, c), ds in results.items():
         if ds.attrs.get("coupling") == "one-way" and c != "free":
             continue  # one-way ship motion is the bare hull's; draw it once
@@ -152,7 +154,8 @@ def plot_pendulum_rms(results: Mapping[tuple[str, str], Any], path: str | Path |
     import matplotlib.pyplot as plt
 
     heads = _headings(results)
-    fig, axes = plt.subplots(2, len(heads), figsize=(4.2 * len(heads), 7), squeeze=False)
+    fig, axes = plt.subplots(2, len(heads), figsize=(4.2 * len(heads), 7), squeeze=False,
+                             sharex="col")
     for (m, c), ds in results.items():
         if c not in ("free", "pto", "pto_thesis"):
             continue
