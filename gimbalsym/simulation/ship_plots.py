@@ -255,25 +255,14 @@ def plot_history(ds: Any, path: str | Path | None = None, *, frequency_hz: float
 def write_plots(results: Mapping[tuple[str, str], Any], out_dir: str | Path, *,
                 history: tuple[str, str] = ("ship_full_gimbal", "pto_thesis"),
                 frequency_hz: float = 0.9, heading_deg: float = 165.0) -> list[Path]:
-    """The four figures of :data:`PLOT_FILES` into ``out_dir``, each drawn in its own
-    forked process at once (:func:`~gimbalsym.runner.forked.run_forked`: matplotlib is
-    not thread-safe, and the figures are independent); each file is written atomically."""
-    import matplotlib.pyplot  # noqa: F401 - imported once here, not in every child
-
-    from ..runner.forked import run_forked
-
+    """The four figures of :data:`PLOT_FILES` into ``out_dir``."""
     out = Path(out_dir)
-    jobs = [lambda: plot_transfer(results, out / PLOT_FILES[0]),
-            lambda: plot_pendulum_rms(results, out / PLOT_FILES[1]),
-            lambda: plot_power(results, out / PLOT_FILES[2])]
+    paths = [plot_transfer(results, out / PLOT_FILES[0]),
+             plot_pendulum_rms(results, out / PLOT_FILES[1]),
+             plot_power(results, out / PLOT_FILES[2])]
     key = history if history in results else next(
         (k for k in results if "theta_p" in results[k] and k[1] != "bare"), None)
     if key is not None and "time" in results[key].coords:
-        ds = results[key]
-        # the longest figure first: it starts before the others
-        jobs.insert(0, lambda: plot_history(ds, out / PLOT_FILES[3],
-                                            frequency_hz=frequency_hz,
-                                            heading_deg=heading_deg))
-        paths = run_forked(jobs)
-        return paths[1:] + paths[:1]
-    return run_forked(jobs)
+        paths.append(plot_history(results[key], out / PLOT_FILES[3],
+                                  frequency_hz=frequency_hz, heading_deg=heading_deg))
+    return paths
