@@ -1,11 +1,12 @@
-"""notebooks/irregular_seas.ipynb runs top to bottom (quick settings)."""
+"""notebooks/irregular_seas.ipynb runs top to bottom (quick settings; executed once per run by
+``executed_notebooks`` of conftest.py, as the docs site reads it)."""
 
 from __future__ import annotations
 
-from test_notebooks import ROOT, run_notebook
+from test_notebooks import run_notebook
 
 
-def test_irregular_seas_notebook_runs(tmp_path, monkeypatch):
-    text = run_notebook(ROOT / "notebooks" / "irregular_seas.ipynb", tmp_path, monkeypatch)
+def test_irregular_seas_notebook_runs(executed_notebooks):
+    text, _ = run_notebook(executed_notebooks, "irregular_seas")
     assert "power matrix:" in text and "route harvest:" in text
     assert "x 4" in text and "nonlinear" in text
