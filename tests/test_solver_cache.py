@@ -41,6 +41,29 @@ def test_stored_then_loaded_with_identical_iterates(tmp_path):
     assert loaded.get_function("nlp_jac_g").n_out() == 2
 
 
+@pytest.mark.parametrize("when", ["after-read", "before-read"])
+def test_an_entry_evicted_by_another_process_is_not_fatal(tmp_path, monkeypatch, when):
+    """Workers share one cache: another process may evict an entry while this one loads it
+    (a FileNotFoundError from os.utime crashed a PTO solve under pytest-xdist)."""
+    fresh = _solve(ca.nlpsol("s", "ipopt", _nlp(), OPTS))
+    sc.cached_nlpsol("s", "ipopt", _nlp(), OPTS, cache_dir=tmp_path, min_build_s=0)
+    real_read = sc._read
+
+    def evicting_read(path):
+        if when == "before-read":
+            path.unlink()
+            return real_read(path)
+        solver = real_read(path)
+        path.unlink()
+        return solver
+
+    monkeypatch.setattr(sc, "_read", evicting_read)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # neither a crash nor a damaged-entry notice
+        got = sc.cached_nlpsol("s", "ipopt", _nlp(), OPTS, cache_dir=tmp_path, min_build_s=0)
+    assert np.array_equal(_solve(got), fresh)
+
+
 def test_key_follows_problem_and_options():
     base = sc.nlpsol_key("ipopt", _nlp(), OPTS)
     assert sc.nlpsol_key("ipopt", _nlp(), dict(OPTS)) == base

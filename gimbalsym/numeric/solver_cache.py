@@ -32,6 +32,7 @@ cache must not hold; the graph's text compresses ~8x (zlib level 1, measured 38 
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
@@ -98,6 +99,8 @@ def _read(path: Path) -> ca.Function:
     if path.name.endswith(_ZSUFFIX):
         text = zlib.decompress(path.read_bytes()).decode("utf-8", "surrogateescape")
         return ca.Function.deserialize(text)
+    if not path.exists():  # CasADi says RuntimeError for a missing file
+        raise FileNotFoundError(path)
     return ca.Function.load(str(path))
 
 
@@ -107,10 +110,15 @@ def _load(path: Path) -> ca.Function | None:
     if verify_object(path):
         try:
             solver = _read(path)
+        except FileNotFoundError:  # evicted by another process since it was verified: a miss
+            return None
         except (RuntimeError, zlib.error):
             reason = "cannot be loaded by this CasADi"
         else:
-            os.utime(path)  # most recently used
+            # most recently used; another process may have evicted it since it was read
+            # (the solver in hand is intact: verified and deserialised)
+            with contextlib.suppress(FileNotFoundError):
+                os.utime(path)
             return solver
     elif sidecar(path).exists():
         reason = "fails its integrity check (truncated or modified)"
