@@ -65,7 +65,11 @@ def add_common(parser: argparse.ArgumentParser, *, default_duration: float = 60.
     shared.add_progress(parser)
 
 
-def settings_from(args: argparse.Namespace, *, frequencies: Any, headings: Any) -> Any:
+def settings_from(args: argparse.Namespace, *, frequencies: Any, headings: Any,
+                  underway: tuple[float, tuple[str, ...], str] | None = None) -> Any:
+    """The :class:`~gimbalsym.simulation.ship_settings.ShipCampaignSettings` of the options;
+    ``underway``: ``(speed [m/s], DOF set, restoring)`` of
+    :func:`._ship_underway.check_underway` (default at rest on the tow post)."""
     from ..excitation.ship import THESIS_PIVOT
     from ..simulation.integrators import DEFAULT_REFINE
     from ..simulation.ship_settings import SHIP_SUBSTEPS, ShipCampaignSettings
@@ -81,16 +85,19 @@ def settings_from(args: argparse.Namespace, *, frequencies: Any, headings: Any) 
         pivot=tuple(args.pivot_m) if args.pivot_m else THESIS_PIVOT,
         hydro_source=args.hydro_source, n_threads=args.threads, compiled=not args.vm,
         # the default step adapts where its estimate fails; a chosen step is kept
-        refine=DEFAULT_REFINE if (args.dt_s, args.substeps) == (0.01, SHIP_SUBSTEPS) else 0)
+        refine=DEFAULT_REFINE if (args.dt_s, args.substeps) == (0.01, SHIP_SUBSTEPS) else 0,
+        **({} if underway is None else dict(zip(("speed", "dofs", "restoring"), underway,
+                                                strict=True))))
 
 
 def check_runs(args: argparse.Namespace, *, pairs: Any, frequencies: Any,
-               headings: Any) -> Any:
+               headings: Any, underway: tuple[float, tuple[str, ...], str] | None = None
+               ) -> Any:
     """The ship commands' cross-option rules, before any work (:func:`._options.check_args`
     has checked every option's range); returns the settings.
 
-    The frequencies and headings inside the hydrodynamic data (the Section 6.2.4 grid,
-    0.5-1.2 Hz, 150-180 deg, whatever the source), each wave within the breaking limit
+    The frequencies inside the hydrodynamic data (the Section 6.2.4 grid, 0.5-1.2 Hz,
+    whatever the source; any heading 0-360 deg, solved for), each wave within the breaking limit
     (:func:`gimbalsym.waves.steepness.check_regular_wave`), ``--set`` against every
     (model, configuration)'s parameter specs, and the integrators' work and memory
     estimate of the runs.
@@ -100,23 +107,25 @@ def check_runs(args: argparse.Namespace, *, pairs: Any, frequencies: Any,
     from ..numeric.loader import load_model
     from ..simulation.ship_campaign import spec_system
     from ..simulation.ship_configs import run_spec
+    from ..simulation.ship_dofs import restoring_parameters
     from ..waves.steepness import check_regular_wave
 
-    s = settings_from(args, frequencies=frequencies, headings=headings)
+    s = settings_from(args, frequencies=frequencies, headings=headings, underway=underway)
     with collect() as v:
         for f in s.frequencies_hz:
             if not FREQUENCIES_HZ[0] - 1e-9 <= f <= FREQUENCIES_HZ[-1] + 1e-9:
                 v.fail(f"--freq-hz = {f:g} Hz is outside the hydrodynamic data; valid range "
                        f"[{FREQUENCIES_HZ[0]:g}, {FREQUENCIES_HZ[-1]:g}] Hz")
-        for h in s.headings_deg:
-            if not min(HEADINGS_DEG) <= h <= max(HEADINGS_DEG):
-                v.fail(f"--wave-heading-deg = {h:g} deg is outside the hydrodynamic data; "
-                       f"valid range [{min(HEADINGS_DEG):g}, {max(HEADINGS_DEG):g}] deg")
     for f in s.frequencies_hz:
         check_regular_wave(amplitude_m=s.wave_amplitude, frequency_hz=f)
     n = s.duration / s.dt
     for model, config in pairs:
         spec = run_spec(model, config)
+        try:  # the horizontal restoring the model can carry
+            restoring_parameters(load_model(spec.catalogue), dofs=s.dofs,
+                                 restoring=s.restoring, speed=s.speed, ship=s.ship)
+        except InputError as exc:
+            raise InputError(f"--restoring {s.restoring}: {exc}") from None
         overrides = overrides_for(args, model)
         if overrides:
             spec = replace(spec, parameters={**spec.parameters, **overrides})

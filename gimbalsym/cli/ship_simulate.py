@@ -21,6 +21,7 @@ from typing import Any
 from ..dofs import HULL_COORDINATES
 from ..errors import IntegrationError
 from . import _ship_options as opt
+from . import _ship_underway as uw
 from ._ship_options import CONFIGURATIONS, MODELS
 
 
@@ -49,12 +50,14 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         help="wave frequency [Hz] (inside the hydrodynamic data, 0.5-1.2 Hz)")
     parser.add_argument("--wave-heading-deg", dest="wave_heading_deg", type=float,
                         default=180.0, metavar="H",
-                        help="ship heading relative to the waves [deg] (180 = head seas; "
-                             "inside the data, 150-180; default 180)")
+                        help="ship heading relative to the waves [deg], [0, 360) (180 = head "
+                             "seas, 0 following; default 180; headings outside the thesis's "
+                             "150-180 are solved for)")
     parser.add_argument("--out", default=None, metavar="DIR",
                         help="write the run (measures + time histories, netCDF) into DIR "
                              "(nothing is written without it)")
     opt.add_common(parser)
+    uw.add_underway(parser, six_dof=True)
     parser.set_defaults(handler=run, check=check,
                         user_models="lenient")
     return parser
@@ -64,9 +67,13 @@ def check(args: argparse.Namespace) -> None:
     """``ship-simulate``'s cross-option rules (:func:`._ship_options.check_runs`)."""
     from ..simulation.ship_configs import check_combination
 
-    check_combination(args.model, args.config)
-    opt.check_runs(args, pairs=[(args.model, args.config)], frequencies=[args.freq_hz],
-                   headings=[args.wave_heading_deg])
+    under = uw.check_underway(args, models=[args.model])
+    model = uw.campaign_model(args.model, under[1])
+    check_combination(model, args.config)
+    uw.check_encounter(args, speed=under[0], frequencies_hz=[args.freq_hz],
+                       headings_deg=[args.wave_heading_deg], window_s=args.window_s)
+    opt.check_runs(args, pairs=[(model, args.config)], frequencies=[args.freq_hz],
+                   headings=[args.wave_heading_deg], underway=under)
 
 
 def summary(ds: Any) -> dict[str, Any]:
@@ -76,7 +83,12 @@ def summary(ds: Any) -> dict[str, Any]:
         "model": ds.attrs["model"], "config": ds.attrs["config"],
         "coupling": ds.attrs["coupling"], "pto_reading": ds.attrs["pto_reading"],
         "hydro_source": ds.attrs["hydro_source"], "freq_hz": float(point["frequency"]),
-        "wave_heading_deg": float(point["heading"]), "integrator": ds.attrs["integrator"]}
+        "wave_heading_deg": float(point["heading"]), "integrator": ds.attrs["integrator"],
+        "speed_m_s": float(ds.attrs.get("speed_m_s", 0.0)),
+        "dofs": ds.attrs.get("dofs", "heave,roll,pitch"),
+        "restoring": ds.attrs.get("restoring", "tow-post")}
+    if doc["speed_m_s"]:  # the wave is met at the encounter frequency
+        doc["omega_e_rad_s"] = float(ds.attrs["omega_e_rad_s"])
     measures = {}
     for name, var in point.data_vars.items():
         if var.ndim:
@@ -122,9 +134,12 @@ def run(args: argparse.Namespace) -> int:
     from ..simulation.ship_campaign import run_ship_campaign
     from ..simulation.ship_configs import run_spec
 
-    spec = run_spec(args.model, args.config)
-    s = opt.settings_from(args, frequencies=[args.freq_hz], headings=[args.wave_heading_deg])
-    overrides = opt.overrides_for(args, args.model)
+    under = uw.check_underway(args, models=[args.model])
+    model = uw.campaign_model(args.model, under[1])
+    spec = run_spec(model, args.config)
+    s = opt.settings_from(args, frequencies=[args.freq_hz], headings=[args.wave_heading_deg],
+                          underway=under)
+    overrides = opt.overrides_for(args, model)
     out = None
     if args.out is not None:
         out = Path(args.out)
@@ -137,18 +152,25 @@ def run(args: argparse.Namespace) -> int:
     status = Status("ship-simulate", enabled=not args.no_progress)
     # the first run of a model also builds (or loads) its compiled functions
     status(f"simulating {args.duration_s:g} s of {spec.model} {args.config} at "
-           f"{args.freq_hz:g} Hz, wave heading {args.wave_heading_deg:g} deg")
+           f"{args.freq_hz:g} Hz, wave heading {args.wave_heading_deg:g} deg, speed "
+           f"{s.speed:g} m/s")
     try:
-        ds = run_ship_campaign(args.model, args.config, settings=s, progress=False,
+        ds = run_ship_campaign(model, args.config, settings=s, progress=False,
                                parameters=overrides, histories=out is not None)
     except IntegrationError as exc:
         print(f"gimbalsym ship-simulate: error: {' '.join(str(exc).split())}", file=sys.stderr)
         return opt.EXIT_UNTRUSTED
     status.done("simulated")
+    ds.attrs.update(uw.underway_attrs(*under))
+    if s.speed:
+        from ..simulation.ship_settings import encounter_omegas
+
+        ds.attrs["omega_e_rad_s"] = float(encounter_omegas(s)[0])
     doc = summary(ds)
     if out is not None:
+        at = "" if s.speed == 0.0 else f"_{s.speed:g}m_s"
         name = (f"ship_simulate_{spec.model}_{args.config}_{args.freq_hz:g}Hz_"
-                f"{args.wave_heading_deg:g}deg.nc")
+                f"{args.wave_heading_deg:g}deg{at}.nc")
         try:
             doc["written"] = [str(save_netcdf(ds, out / name))]
         except OSError as exc:
@@ -170,6 +192,10 @@ def _print_text(doc: dict[str, Any], zeta: float) -> None:
     print(f"{doc['model']} {doc['config']} ({doc['coupling']}, {doc['hydro_source']}): "
           f"{doc['freq_hz']:g} Hz, wave heading {doc['wave_heading_deg']:g} deg, "
           f"zeta_a = {zeta:g} m")
+    met = (f", met at omega_e = {doc['omega_e_rad_s']:.4g} rad/s" if doc["speed_m_s"]
+           else "")
+    print(f"  speed {doc['speed_m_s']:g} m/s{met}; DOFs {doc['dofs']}, restoring "
+          f"{doc['restoring']}")
     if "tf_heave_m_per_m" not in m:
         print("  diverged: no measures")
         return

@@ -22,6 +22,7 @@ from ..dofs import HULL_COORDINATES
 from ..errors import InputError, IntegrationError
 from . import _options as shared
 from . import _ship_options as opt
+from . import _ship_underway as uw
 from ._ship_options import CONFIGURATIONS, FREQUENCIES_HZ, HEADINGS_DEG, MODELS
 from .ship_simulate import _trusted
 
@@ -56,13 +57,15 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         help="wave frequencies [Hz] (default 0.5 ... 1.2 step 0.1)")
     parser.add_argument("--wave-heading-deg", dest="wave_heading_deg", type=float, nargs="+",
                         default=list(HEADINGS_DEG), metavar="H",
-                        help="headings relative to the waves [deg] (default 180 165 150)")
+                        help="headings relative to the waves [deg], [0, 360) (0 following, "
+                             "90 beam, 180 head; default 180 165 150; others are solved for)")
     parser.add_argument("--out", default=None, metavar="DIR",
                         help="write netCDF files and plots into DIR (nothing is written "
                              "without it)")
     parser.add_argument("--no-plots", dest="no_plots", action="store_true",
                         help="write the netCDF files only")
     opt.add_common(parser)
+    uw.add_underway(parser, six_dof=True)
     shared.add_executor_options(parser)
     parser.set_defaults(handler=lambda a: shared.run_guarded(run, a), check=check,
                         user_models="lenient")
@@ -76,14 +79,25 @@ def check(args: argparse.Namespace) -> None:
         if dup:
             raise InputError(f"{name} lists {', '.join(dup)} more than once; give each "
                              "value once")
-    opt.check_runs(args, pairs=_pairs(list(args.model), list(args.config)),
-                   frequencies=args.freq_hz, headings=args.wave_heading_deg)
+    under = uw.check_underway(args, models=list(args.model))
+    uw.check_encounter(args, speed=under[0], frequencies_hz=args.freq_hz,
+                       headings_deg=args.wave_heading_deg, window_s=args.window_s)
+    opt.check_runs(args, pairs=_pairs(_models(args, under), list(args.config)),
+                   frequencies=args.freq_hz, headings=args.wave_heading_deg, underway=under)
+
+
+def _models(args: argparse.Namespace, under: tuple[float, tuple[str, ...], str]
+            ) -> list[str]:
+    """The library models of ``--model`` in the ``--dofs`` set (six-DOF forms beyond
+    three)."""
+    return [uw.campaign_model(m, under[1]) for m in args.model]
 
 
 def _pairs(models: list[str], configs: list[str]) -> list[tuple[str, str]]:
     from ..simulation.ship_configs import (
         MODELS,
         ONE_WAY,
+        SIX_DOF_MODELS,
         USER_CONFIGURATIONS,
         check_combination,
     )
@@ -93,7 +107,7 @@ def _pairs(models: list[str], configs: list[str]) -> list[tuple[str, str]]:
         for c in configs:
             if m in ONE_WAY and c in ("bare", "locked"):
                 continue
-            if m not in MODELS and c not in USER_CONFIGURATIONS \
+            if m not in (*MODELS, *SIX_DOF_MODELS) and c not in USER_CONFIGURATIONS \
                     and any(x in USER_CONFIGURATIONS for x in configs):
                 continue  # a user model runs free and locked (refused if it is only these)
             check_combination(m, c)
@@ -107,8 +121,10 @@ def run(args: argparse.Namespace) -> int:
     from ..simulation.ship_campaign import result_path, run_ship_campaign
     from ..simulation.ship_settings import check_inside, hydrodynamics
 
-    pairs = _pairs(list(args.model), list(args.config))
-    s = opt.settings_from(args, frequencies=args.freq_hz, headings=args.wave_heading_deg)
+    under = uw.check_underway(args, models=list(args.model))
+    pairs = _pairs(_models(args, under), list(args.config))
+    s = opt.settings_from(args, frequencies=args.freq_hz, headings=args.wave_heading_deg,
+                          underway=under)
     out = Path(args.out) if args.out is not None else None
     if out is not None:
         try:
@@ -134,7 +150,8 @@ def run(args: argparse.Namespace) -> int:
                if out is not None else [])
     from ..simulation.ship_configs import MODELS
 
-    # the Chapter 6 figures compare the catalogue's models (a user model's data: its file)
+    # the Chapter 6 figures compare the catalogue's three-DOF models at rest or at one
+    # speed (a user model's data: its file)
     figures = {k: v for k, v in results.items() if k[0] in MODELS}
     if out is not None and not args.no_plots and figures:
         import matplotlib
@@ -149,6 +166,7 @@ def run(args: argparse.Namespace) -> int:
     untrusted = {f"{m} {c}": why for (m, c), ds in results.items() if (why := _trusted(ds))}
     doc = {"hydro_source": hydro.source, "freq_hz": list(s.frequencies_hz),
            "wave_heading_deg": list(s.headings_deg), "wave_amplitude_m": s.wave_amplitude,
+           **uw.underway_attrs(s.speed, s.dofs, s.restoring),
            "written": written, "untrusted": untrusted, "runs": []}
     for (m, c), ds in results.items():
         entry: dict[str, Any] = {"model": ds.attrs["model"], "config": c,
@@ -165,7 +183,8 @@ def run(args: argparse.Namespace) -> int:
         print(opt.dumps(doc))
     else:
         print(f"{len(pairs)} (model, configuration) pairs x {len(s.frequencies_hz)} "
-              f"frequencies x {len(s.headings_deg)} headings, hydrodynamics {hydro.source}")
+              f"frequencies x {len(s.headings_deg)} headings, hydrodynamics {hydro.source}, "
+              f"speed {s.speed:g} m/s, DOFs {','.join(s.dofs)}, restoring {s.restoring}")
         _print_table(doc["runs"])
         for p in written:
             print(f"  wrote {p}")

@@ -97,6 +97,8 @@ def _attrs(spec: RunSpec, s: ShipCampaignSettings, hydro: Any) -> dict[str, Any]
             "description": spec.description, "pto_reading": spec.pto_reading or "none",
             "pto_model": reading, "hydro_source": hydro.source,
             "settings": json.dumps(s.as_dict()), "parameters": json.dumps(spec.parameters),
+            # the ship under way: frequencies are wave frequencies, met at omega_e
+            "speed_m_s": s.speed, "dofs": ",".join(s.dofs), "restoring": s.restoring,
             "integrator": f"RK4, output step {s.dt:g} s, internal step {s.dt / s.substeps:g} s",
             "transfer_functions": "tf_heave = Z_a/zeta_a [m/m]; tf_roll = Phi_a/(k zeta_a), "
                                   "tf_pitch = Theta_a/(k zeta_a) [-], k = omega^2/g",

@@ -42,7 +42,8 @@ from ..prototype import full_gimbal_parameters, gimbal_2dof_parameters
 from ..roles import model_roles
 from ..user_models import is_user_model, portable_reference
 
-__all__ = ["CONFIGURATIONS", "MODELS", "PENDULUM", "SHIP", "USER_CONFIGURATIONS", "RunSpec",
+__all__ = ["CONFIGURATIONS", "MODELS", "PENDULUM", "SHIP", "SIX_DOF_MODELS",
+           "USER_CONFIGURATIONS", "RunSpec",
            "check_combination", "run_spec", "ship_model_problem", "user_spec"]
 
 MODELS: tuple[str, ...] = ("ship_gimbal_2dof", "ship_full_gimbal", "gimbal_2dof", "full_gimbal")
@@ -68,16 +69,23 @@ MASSLESS = 1e-9
 _MASS_LIKE = ("m_theta_p", "I_theta_p", "tau_c_theta_p", "m_phi_p", "I_phi_p", "tau_c_phi_p")
 
 
+SIX_DOF_MODELS: tuple[str, ...] = ("ship_full_gimbal_6dof",)
+"""Two-way models of the ship free in six DOFs (:mod:`.ship_dofs`: the DOFs outside the
+settings' set are locked); ``bare`` runs ``ship_6dof``.  Not part of the Chapter 6 grid."""
+
+_BARE = {"ship_full_gimbal": "ship_3dof", "ship_full_gimbal_6dof": "ship_6dof"}
+
+
 def _is_user(model: str) -> bool:
     return is_user_model(model)
 
 
 def check_combination(model: str, config: str) -> None:
     """``InputError`` naming the valid models/configurations (one line)."""
-    if model not in MODELS and _is_user(model):
+    if model not in MODELS and model not in SIX_DOF_MODELS and _is_user(model):
         user_spec(model, config)
         return
-    if model not in MODELS:
+    if model not in MODELS and model not in SIX_DOF_MODELS:
         raise InputError(f"model = {model!r} is not a Chapter 6 model; valid models are "
                          f"{', '.join(MODELS)}, or a user model path/to/file.py:FUNCTION "
                          f"composed on the catalogue ship (docs/composition.md)")
@@ -184,13 +192,13 @@ def user_spec(model: str, config: str) -> RunSpec:
 
 def run_spec(model: str, config: str) -> RunSpec:
     """The :class:`RunSpec` of ``model`` in ``config`` (module docstring)."""
-    if model not in MODELS and _is_user(model):
+    if model not in MODELS and model not in SIX_DOF_MODELS and _is_user(model):
         return user_spec(model, config)
     check_combination(model, config)
     one_way = model in ONE_WAY
     if config == "bare":
-        if model == "ship_full_gimbal":
-            return RunSpec(model, config, "ship_3dof", (), {}, False, "")
+        if model in _BARE:
+            return RunSpec(model, config, _BARE[model], (), {}, False, "")
         params = {k: v * MASSLESS for k, v in
                   _pendulum_parameters(model, pto=False).items() if k in _MASS_LIKE}
         return RunSpec(model, config, model, PENDULUM, params, False, "")

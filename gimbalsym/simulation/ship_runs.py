@@ -40,6 +40,7 @@ from .audit import audit
 from .integrators import simulate_batch
 from .results import _mean, _window, steady_state
 from .ship_configs import PENDULUM, SHIP, RunSpec
+from .ship_dofs import locked_dofs, restoring_parameters
 from .ship_settings import ShipCampaignSettings
 from .speed_audit import speed_audit
 from .system import System
@@ -50,8 +51,12 @@ __all__ = ["run_block", "spec_system"]
 _DEG = {"z_s": False, "phi_s": True, "theta_s": True}
 
 
-def spec_system(spec: RunSpec, *, energy: bool = True) -> System:
+def spec_system(spec: RunSpec, *, energy: bool = True,
+                dofs: tuple[str, ...] | None = None) -> System:
     """The :class:`System` of a run spec (wave-force channels, or pivot channels one-way).
+
+    ``dofs``: the settings' DOF set; a six-DOF model's horizontal DOFs outside it are
+    locked (:mod:`.ship_dofs`).
 
     One per (catalogue model, locks, coupling, energy) in a process: a System is
     immutable, and building its CasADi functions (~40 ms) once per frequency block was a
@@ -59,13 +64,16 @@ def spec_system(spec: RunSpec, *, energy: bool = True) -> System:
     """
     # keyed on the loaded model (load_model's own cache is keyed on the artefact's stamp):
     # a regenerated artefact gets a new System
-    return _system(load_model(spec.catalogue), tuple(spec.locked), bool(spec.one_way),
-                   bool(energy))
+    model = load_model(spec.catalogue)
+    extra = () if dofs is None else locked_dofs(model, dofs)
+    return _system(model, (*extra, *spec.locked), bool(spec.one_way), bool(energy))
 
 
 @functools.lru_cache(maxsize=32)
 def _system(model: Any, locked: tuple[str, ...], one_way: bool, energy: bool) -> System:
-    channels = PIVOT_CHANNELS if one_way else WAVE_FORCE_CHANNELS
+    # the wave forces of the model's DOFs: F3-F5, or F1-F6 on a six-DOF ship
+    channels = PIVOT_CHANNELS if one_way else (
+        WAVE_FORCE_CHANNELS if len(model.inputs) == 3 else tuple(model.inputs))
     return System(model, locked=locked, channels=channels, energy=energy)
 
 
@@ -73,6 +81,8 @@ def _excitations(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
                  pairs: list[tuple[float, float]]) -> tuple[list[Any], list[dict[str, float]]]:
     excs, params = [], []
     pivot = dict(zip(("x_pp", "y_pp", "z_pp"), s.pivot, strict=True))
+    restoring = restoring_parameters(load_model(spec.catalogue), dofs=s.dofs,
+                                     restoring=s.restoring, speed=s.speed, ship=s.ship)
     for f, h in pairs:
         if spec.one_way:
             excs.append(ShipMotionExcitation.from_hydrodynamics(
@@ -85,9 +95,9 @@ def _excitations(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
             excs.append(e)
             # the catalogue's harvesters at the settings' pivot; a user model's mounts
             # at its own (the pivots are its parameters)
-            extra = pivot if spec.catalogue in ("ship_gimbal_2dof", "ship_full_gimbal") \
-                else {}
-            params.append({**e.parameters, **extra, **spec.parameters})
+            extra = pivot if spec.catalogue in ("ship_gimbal_2dof", "ship_full_gimbal",
+                                                "ship_full_gimbal_6dof") else {}
+            params.append({**e.parameters, **extra, **restoring, **spec.parameters})
     return excs, params
 
 
@@ -180,10 +190,11 @@ def _unit(name: str) -> str:
         return "deg"
     if name.startswith("mean_P"):
         return "W"
+    linear = any(q in name for q in ("x_s", "y_s", "z_s"))  # surge, sway, heave
     if name.endswith("_dot"):
-        return "rad/s" if not name.startswith("rms_z_s") else "m/s"
+        return "m/s" if linear else "rad/s"
     if name.startswith(("rms_", "peak_", "avg_peak_")):
-        return "m" if "z_s" in name else "rad"
+        return "m" if linear else "rad"
     if name in ("wave_work", "hull_losses", "joint_losses", "harvest", "electrical",
                 "delta_energy", "energy_residual", "hull_damping", "speed_work"):
         return "J"
@@ -240,7 +251,7 @@ def run_block(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
     (its headings' runs sampled, refined and given vector math as one call of their
     own would), still in one batched call: a sweep's part, whatever its size.
     """
-    system = spec_system(spec)
+    system = spec_system(spec, dofs=s.dofs)
     pairs = [(f, h) for f in frequencies_hz for h in s.headings_deg]
     excs, params = _excitations(spec, hydro, s, pairs)
     P = np.array([system.parameter_vector(p) for p in params])
@@ -273,7 +284,8 @@ def run_block(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
     if histories:
         m = system.model
         for i, name in enumerate(m.states):
-            unit = ("m/s" if name == "z_s_dot" else "m" if name == "z_s" else
+            unit = ("m/s" if name in ("x_s_dot", "y_s_dot", "z_s_dot") else
+                    "m" if name in ("x_s", "y_s", "z_s") else
                     "rad/s" if name.endswith("_dot") else "rad")
             n_t = len(t)
             x = np.stack([sim.x[:, i] if sim is not None else np.full(n_t, np.nan)

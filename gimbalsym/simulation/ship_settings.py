@@ -15,15 +15,18 @@ import numpy as np
 
 from ..errors import InputError
 from ..excitation.ship import THESIS_PIVOT
+from ..hydro.dof_sets import DOFS
 from ..ship.catalogue import get_ship, ship_names
 from ..ship.hydrodynamics import from_analytic, from_capytaine
 from ..validation import check_choice, collect
+from ..waves.encounter import encounter_frequency
 from .integrators import DEFAULT_REFINE, check_step
 from .results import STEADY_WINDOW
+from .ship_dofs import RESTORINGS, check_dof_set
 
-__all__ = ["FREQUENCIES_HZ", "HEADINGS_DEG", "HYDRO_SOURCES", "WAVE_AMPLITUDE",
-           "SHIP_PANEL_SIZE", "ShipCampaignSettings", "check_pivot", "hydrodynamics",
-           "resolve_hydro_source"]
+__all__ = ["FREQUENCIES_HZ", "HEADINGS_DEG", "HYDRO_SOURCES", "RESTORINGS", "WAVE_AMPLITUDE",
+           "SHIP_PANEL_SIZE", "ShipCampaignSettings", "check_pivot", "encounter_omegas",
+           "hydrodynamics", "resolve_hydro_source"]
 
 FREQUENCIES_HZ: tuple[float, ...] = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2)
 """Section 6.2.4 wave frequencies [Hz]."""
@@ -86,6 +89,16 @@ class ShipCampaignSettings:
         Integrate the runs of a block in SIMD groups (:mod:`gimbalsym.numeric.simd`,
         default, with ``compiled``); ``False`` runs the scalar compiled path.  Does not
         change the numbers (tested to 1e-12 relative; bit-identical as measured).
+    speed
+        Ship speed ``U`` [m/s] (>= 0; default 0, at rest as the thesis).  Under way the
+        frequencies are *wave* frequencies, met at the encounter frequency
+        ``|omega - k U cos mu|`` (docs/under_way.md).
+    dofs
+        The ship's rigid-body DOF set (:data:`~gimbalsym.hydro.dof_sets.ALL_DOFS` names,
+        matrix order; default heave, roll, pitch: the thesis's tow post holds the rest).
+    restoring
+        Horizontal restoring of the DOFs surge, sway, yaw (:data:`RESTORINGS`; default
+        ``"tow-post"``, the thesis's).
     """
 
     frequencies_hz: tuple[float, ...] = field(default=FREQUENCIES_HZ, kw_only=True)
@@ -103,6 +116,9 @@ class ShipCampaignSettings:
     refine: int = field(default=DEFAULT_REFINE, kw_only=True)
     compiled: bool = field(default=True, kw_only=True)
     vectorised: bool = field(default=True, kw_only=True)
+    speed: float = field(default=0.0, kw_only=True)
+    dofs: tuple[str, ...] = field(default=DOFS, kw_only=True)
+    restoring: str = field(default="tow-post", kw_only=True)
 
     def __post_init__(self) -> None:
         with collect() as v:
@@ -122,14 +138,22 @@ class ShipCampaignSettings:
                              lower_inclusive=False)
             thr = v.integer("threads", self.n_threads, lower=1)
             v.integer("refine", self.refine, lower=0, upper=10)
+            speed = v.number("speed_m_s", self.speed, "m/s", lower=0.0)
+            v.choice("restoring", self.restoring, RESTORINGS)
             if not freqs or not heads:
                 v.fail("freq_hz and wave_heading_deg need at least one value each")
         pivot = tuple(float(x) for x in self.pivot)
         if len(pivot) != 3:
             raise InputError(f"pivot must be (x_pp, y_pp, z_pp) [m], got {self.pivot!r}")
         check_pivot(self.ship, pivot)
-        check_step(dt, [_Periodic(f) for f in freqs])
-        for name, val in (("frequencies_hz", freqs), ("headings_deg", heads),
+        dofs = check_dof_set(self.dofs, self.restoring)
+        # the step resolves the forcing the ship meets: the encounter frequency under way
+        met = freqs if not speed else tuple(
+            float(w) / (2 * math.pi) for w in encounter_omegas(
+                self, frequencies_hz=freqs, headings_deg=heads))
+        check_step(dt, [_Periodic(f) for f in met])
+        for name, val in (("speed", speed), ("dofs", dofs), ("frequencies_hz", freqs),
+                          ("headings_deg", heads),
                           ("wave_amplitude", amp), ("window", win), ("duration", dur),
                           ("dt", dt), ("substeps", sub), ("panel_size", panel),
                           ("n_threads", thr), ("pivot", pivot),
@@ -141,11 +165,19 @@ class ShipCampaignSettings:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}
 
     def record(self) -> dict[str, Any]:
-        """What determines the numbers (without ``n_threads``)."""
+        """What determines the numbers (without ``n_threads``).
+
+        The ship at rest on the thesis's tow post in heave, roll and pitch records no
+        speed, DOF set or restoring (its resume keys are those of before they existed);
+        any other value is part of the record, so results never mix.
+        """
         rec = self.as_dict()
         rec.pop("n_threads")
         rec.pop("compiled")
         rec.pop("vectorised")
+        if (self.speed, self.dofs, self.restoring) == (0.0, DOFS, "tow-post"):
+            for k in ("speed", "dofs", "restoring"):
+                rec.pop(k)
         return rec
 
 
@@ -200,11 +232,30 @@ def hydrodynamics(settings: ShipCampaignSettings, *, frequencies_hz: Any = None,
     h = np.union1d(HEADINGS_DEG, headings_deg if headings_deg is not None
                    else settings.headings_deg)
     f = f[(f >= FREQUENCIES_HZ[0] - 1e-12) & (f <= FREQUENCIES_HZ[-1] + 1e-12)]
-    h = h[(h >= min(HEADINGS_DEG)) & (h <= max(HEADINGS_DEG))]
+    w = 2 * np.pi * f
+    if settings.speed != 0.0:
+        # under way the radiation data are read at the encounter frequencies: the grid
+        # holds them too (exact there, no interpolation), the excitation at the waves'
+        ship = ship.replace(speed=settings.speed)
+        w = np.union1d(w, encounter_omegas(settings, frequencies_hz=f, headings_deg=h))
+    kw: dict[str, Any] = {} if settings.dofs == DOFS else {"dofs": settings.dofs}
     if resolve_hydro_source(settings.hydro_source) == "capytaine":
-        return from_capytaine(ship, omega=2 * np.pi * f, heading_deg=h,
-                              panel_size=settings.panel_size, executor=executor)
-    return from_analytic(ship, omega=2 * np.pi * f, heading_deg=h)
+        return from_capytaine(ship, omega=w, heading_deg=h, panel_size=settings.panel_size,
+                              executor=executor, **kw)
+    return from_analytic(ship, omega=w, heading_deg=h, **kw)
+
+
+def encounter_omegas(settings: ShipCampaignSettings, *, frequencies_hz: Any = None,
+                     headings_deg: Any = None) -> np.ndarray:
+    """Encounter frequencies ``|omega - k U cos mu|`` [rad/s] of every (frequency,
+    heading) of the settings (or of the given ones), sorted, distinct; the wave
+    frequencies at rest."""
+    f = np.asarray(settings.frequencies_hz if frequencies_hz is None else frequencies_hz,
+                   dtype=float)
+    h = settings.headings_deg if headings_deg is None else headings_deg
+    return np.unique(np.concatenate([
+        np.atleast_1d(encounter_frequency(2 * np.pi * f, speed=settings.speed,
+                                          heading_deg=float(mu) % 360.0)) for mu in h]))
 
 
 def check_inside(hydro: Any, settings: ShipCampaignSettings) -> None:
