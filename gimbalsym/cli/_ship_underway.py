@@ -83,12 +83,13 @@ def campaign_model(model: str, dofs: tuple[str, ...]) -> str:
     return model if dofs == DOFS else SIX_DOF[model]
 
 
-def check_underway(args: argparse.Namespace, *, models: Sequence[str],
-                   hydro_source: str | None = None) -> tuple[float, tuple[str, ...], str]:
+def check_underway(args: argparse.Namespace, *, models: Sequence[str], six_dof: bool = True
+                   ) -> tuple[float, tuple[str, ...], str]:
     """``(speed [m/s], DOF set, restoring)`` of the options, or a one-line ``InputError``.
 
     ``models``: the ``--model`` values the DOF set must suit (the three-DOF set only for
-    every model but :data:`SIX_DOF`'s).  The speed's Froude number must be inside the
+    every model but :data:`SIX_DOF`'s; ``six_dof=False``: for every model, the command
+    runs heave-roll-pitch only).  The speed's Froude number must be inside the
     ``--hydro-source``'s trusted range, and the library's hydrodynamics must take the DOF
     set at that speed (its own refusal, passed through).
     """
@@ -101,9 +102,11 @@ def check_underway(args: argparse.Namespace, *, models: Sequence[str],
     dofs = dofs_from_args(args)
     restoring = str(getattr(args, "restoring", "tow-post"))
     for m in models:
-        if dofs != DOFS and m not in SIX_DOF:
-            raise InputError(f"--dofs {','.join(dofs)} is not a DOF set of {m}; valid sets: "
-                             f"{_valid_sets(m)}")
+        if dofs != DOFS and (m not in SIX_DOF or not six_dof):
+            valid = _valid_sets(m) if six_dof else (
+                f"{','.join(DOFS)} only (this command's ship is heave-roll-pitch)")
+            raise InputError(f"--dofs {','.join(dofs)} is not a DOF set of {m} here; valid "
+                             f"sets: {valid}")
     for option, value, rest in (("--dofs", ",".join(dofs), "tow-post"),
                                 ("--restoring", restoring, restoring)):
         try:

@@ -29,6 +29,7 @@ from typing import Any
 
 from ..errors import InputError
 from . import _options as opt
+from . import _ship_underway as uw
 from ._io import check_out_dir, check_out_file, dumps, make_dir
 from ._options import check_set, parse_set
 from ._ship_options import EXIT_UNTRUSTED
@@ -82,7 +83,15 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     sea.add_argument("--record-column", dest="record_column", default=None, metavar="NAME",
                      help="elevation column / variable of the record (default: the second "
                           "CSV column, the first 1-D netCDF variable)")
+    sea.add_argument("--record-frame", dest="record_frame", choices=("fixed", "ship"),
+                     default="fixed",
+                     help="where the record was measured: fixed (default: a buoy or tank "
+                          "probe the ship passes at the record's start; under way each FFT "
+                          "component is met at its encounter frequency) or ship (on the "
+                          "moving hull: already encountered; head, bow, beam seas only "
+                          "under way). The same at rest")
     opt.add_wave_heading(parser, default=180.0)
+    uw.add_underway(parser, six_dof=False)
     opt.add_irregular_run(parser, duration_default=None,
                           duration_what="averaging window after the transient [s] (a "
                                         "spectrum sea: its repeat period, default 60; a "
@@ -120,6 +129,13 @@ def check(args: argparse.Namespace) -> None:
     if args.record_column is not None and not args.record_column.strip():
         raise InputError("--record-column is empty; give the elevation column's name")
     model, _ = _model_and_set(args)
+    args.underway = uw.check_underway(args, models=[model], six_dof=False)
+    if args.underway[0] and args.model_kind == "base":
+        raise InputError(f"{uw.speed_option(args)}: --model {args.model} is driven through "
+                         f"pivot inputs (one-way) and runs at rest only; valid: speed 0, or "
+                         f"a model composed on the catalogue ship (two-way)")
+    if args.record_frame != "fixed" and kind != "record":
+        raise InputError("--record-frame needs --elevation-record")
     if kind == "record" and args.model_kind == "base":
         raise InputError(f"--elevation-record drives a ship-coupled model through its wave "
                          f"forces; --model {args.model} is driven through pivot inputs (the "
@@ -231,8 +247,10 @@ def _sea(args: argparse.Namespace, kind: str) -> tuple[dict[str, Any], dict[str,
     from ..waves.steepness import check_sea_state
 
     if kind == "record":
-        rec = load_elevation_record(args.elevation_record, column=args.record_column)
-        return {"record": rec}, {"record_column": args.record_column or ""}
+        rec = load_elevation_record(args.elevation_record, column=args.record_column,
+                                    frame=args.record_frame)
+        return {"record": rec}, {"record_column": args.record_column or "",
+                                 "record_frame": args.record_frame}
     seed = 0 if args.seed is None else args.seed
     if kind == "sea area":
         a = sea_area(args.sea_area)
@@ -273,7 +291,15 @@ def run(args: argparse.Namespace) -> int:
     sea, extra = args.sea if hasattr(args, "sea") else _sea(args, kind)  # read by check
     duration = args.duration_s if args.duration_s is not None else (
         None if kind == "record" else 60.0)
-    hydro = hydro_from_args(args, [h], None)[0]
+    speed, dofs, restoring = getattr(args, "underway", None) or uw.check_underway(
+        args, models=[model], six_dof=False)
+    hydro = hydro_from_args(args, [h], None, speed=speed)[0]
+    run_kw: dict[str, Any] = {}
+    if speed:  # the Cummins memory with the forward-speed terms (docs/under_way.md)
+        from ..simulation.memory_underway import underway_memory
+
+        run_kw["memory"] = underway_memory(
+            hydro, viscous_damping=[0.0, float(hydro.damping[0, 1, 1]), 0.0])
     from ._progress import Status
 
     status = Status("sea-simulate", enabled=not args.no_progress)
@@ -287,9 +313,11 @@ def run(args: argparse.Namespace) -> int:
         warnings.simplefilter("always")
         ds = runner(model, hydro, heading_deg=h, transient_s=args.transient_s, dt_s=dt,
                     substeps=substeps, coulomb=args.coulomb, parameters=params,
-                    duration_s=duration, scheme=args.scheme, **sea)
+                    duration_s=duration, scheme=args.scheme, **sea, **run_kw)
     status.done("simulated")
-    ds.attrs.update(extra)
+    ds.attrs.update(extra | uw.underway_attrs(speed, dofs, restoring))
+    if speed and (kind != "record" or args.record_frame == "fixed"):
+        _eta_at_ship(ds, sea, h, speed)
     notes = list(dict.fromkeys(" ".join(str(w.message).split()) for w in caught))
     outside = float(ds.attrs.get("variance_outside", 0.0))
     if outside > 0.01:
@@ -326,6 +354,23 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _eta_at_ship(ds: Any, sea: dict[str, Any], heading: float, speed: float) -> None:
+    """Under way: ``eta`` is the elevation the ship meets (the sea, or a fixed-point
+    record, encountered along its track), not the one at the fixed point."""
+    from ..excitation.record_underway import elevation_at_ship, record_components
+    from ..harvest.timedomain import sea_of_cell
+
+    t = ds["time"].values
+    if "record" in sea:
+        comps = record_components(sea["record"])
+        t = t + float(ds.attrs["record_offset_s"]) - float(sea["record"].t[0])
+    else:
+        comps = sea_of_cell(sea["spectrum"], float(ds.attrs["duration_s"]), seed=sea["seed"])
+    ds["eta"] = ("time", elevation_at_ship(comps, t, heading_deg=heading, speed=speed),
+                 {"units": "m", "long_name": "wave elevation met at the moving ship's "
+                                             "origin"})
+
+
 def _summary(ds: Any, notes: list[str], files: list[str]) -> dict[str, Any]:
     """The unit-suffixed JSON document of a run."""
     a = ds.attrs
@@ -335,7 +380,8 @@ def _summary(ds: Any, notes: list[str], files: list[str]) -> dict[str, Any]:
         if k in a:
             doc[k] = str(a[k])
     for k in ("hs_m", "tz_s", "te_s", "seed", "sea_area", "length_ratio", "record",
-              "record_column", "components", "record_offset_s", "spectrum_shape"):
+              "record_column", "record_frame", "components", "record_offset_s",
+              "spectrum_shape", "speed_m_s", "dofs", "restoring"):
         if k in a:
             doc[k] = a[k].item() if hasattr(a[k], "item") else a[k]
     doc |= {"duration_s": float(a["duration_s"]), "transient_s": float(a["transient_s"]),

@@ -49,7 +49,7 @@ from __future__ import annotations
 
 import csv
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -66,6 +66,7 @@ from ..validation import check_number
 from ..waves.steepness import check_hs_tp, record_sea_state
 from .base import as_times
 from .irregular_waves import excitation_per_metre
+from .record_underway import FRAMES, record_forces_under_way
 from .record_units import split_header, to_si
 from .sampled import SampledExcitation
 
@@ -90,13 +91,21 @@ class ElevationRecord:
         Wave elevation ``eta`` [m], one value per time.
     source
         Where it came from (file name).
+    frame
+        Where it was measured: ``"fixed"`` (default: a fixed point, the sea in absolute
+        wave frequency) or ``"ship"`` (on the moving ship: already encountered).  At rest
+        the two are the same; under way see :mod:`.record_underway`.
     """
 
     t: NDArray[np.float64]
     elevation: NDArray[np.float64]
     source: str = ""
+    frame: str = "fixed"
 
     def __post_init__(self) -> None:
+        if self.frame not in FRAMES:
+            raise InputError(f"frame = {self.frame!r} is not valid; valid {list(FRAMES)} "
+                             "(where the record was measured)")
         t = as_times(self.t)
         eta = np.asarray(self.elevation, dtype=float).ravel()
         if t.size < 8:
@@ -185,7 +194,8 @@ def _checked(record: ElevationRecord) -> ElevationRecord:
     return record
 
 
-def load_elevation_record(path: str | Path, *, column: str | None = None) -> ElevationRecord:
+def load_elevation_record(path: str | Path, *, column: str | None = None,
+                          frame: str = "fixed") -> ElevationRecord:
     """Read an elevation record [m] over time [s] from ``.csv`` or netCDF (``.nc``).
 
     CSV: first column time, elevation the column named ``column`` (header names without
@@ -193,15 +203,18 @@ def load_elevation_record(path: str | Path, *, column: str | None = None) -> Ele
     1-D variable) over its time coordinate.  Units (CSV ``name [unit]`` headers, netCDF
     ``units`` attributes) are converted to SI by :mod:`.record_units` (none given: m and
     s); an unknown unit is refused.  A record beyond breaking
-    (:func:`gimbalsym.waves.steepness.check_hs_tp`) is refused.
+    (:func:`gimbalsym.waves.steepness.check_hs_tp`) is refused.  ``frame``: where it was
+    measured (:attr:`ElevationRecord.frame`).
     """
+    if frame not in FRAMES:
+        raise InputError(f"frame = {frame!r} is not valid; valid {list(FRAMES)}")
     p = Path(path)
     if not p.is_file():
         raise InputError(f"elevation record {p} does not exist")
     if p.suffix.lower() == ".csv":
-        return _checked(_csv_record(p, column))
+        return _checked(replace(_csv_record(p, column), frame=frame))
     if p.suffix.lower() in NC_SUFFIXES:
-        return _checked(_netcdf_record(p, column))
+        return _checked(replace(_netcdf_record(p, column), frame=frame))
     raise InputError(f"elevation record {p}: unknown format {p.suffix!r}; valid "
                      f"['.csv', {', '.join(sorted(NC_SUFFIXES))}]")
 
@@ -326,8 +339,12 @@ class ElevationRecordForces(SampledExcitation):
 
 def elevation_record_forces(hydro: ShipHydrodynamics, record: ElevationRecord, *,
                             heading_deg: float, half_length_s: float = HALF_LENGTH,
-                            ramp: float | None = None) -> ElevationRecordForces:
+                            ramp: float | None = None) -> Any:
     """Wave forces of ``record`` on the ship at ``heading_deg`` [deg] (module docstring).
+
+    Under way (``hydro.speed > 0``) the record is met by the moving ship as its
+    :attr:`~ElevationRecord.frame` says (:func:`.record_underway.record_forces_under_way`:
+    a sum of encountered components, no kernel; ``half_length_s`` and ``ramp`` unused).
 
     Raises
     ------
@@ -338,12 +355,11 @@ def elevation_record_forces(hydro: ShipHydrodynamics, record: ElevationRecord, *
 
     if not isinstance(hydro, ShipHydrodynamics):
         raise InputError(f"hydro must be a ShipHydrodynamics, got {type(hydro).__name__}")
-    if hydro.speed != 0.0:  # the kernel maps wave, not encounter, frequencies
-        raise InputError(f"speed = {hydro.speed:g} m/s is out of range for elevation-record "
-                         "forces (records under way are not mapped to wave frequencies yet); "
-                         "valid range [0, 0] m/s")
     if not isinstance(record, ElevationRecord):
         raise InputError(f"record must be an ElevationRecord, got {type(record).__name__}")
+    if hydro.speed != 0.0:  # the kernel maps wave frequencies; under way: encountered
+        return record_forces_under_way(hydro, record, heading_deg=heading_deg,
+                                       frame=record.frame)
     h = check_number("wave_heading_deg", heading_deg, "deg")
     tau, kernel = excitation_kernel(hydro, heading_deg=h, dt=record.dt,
                                     half_length_s=half_length_s, ramp=ramp)

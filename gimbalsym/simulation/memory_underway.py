@@ -131,6 +131,19 @@ class UnderwayMemory:
         return self.memory.order + 2 * self.heave.order
 
     @property
+    def pairs(self) -> Any:
+        """The zero-speed memory's fitted pairs: the speed parts are exact transforms of
+        them (no fit of their own), so their fit errors are the memory's."""
+        return self.memory.pairs
+
+    def response_error(self) -> float:
+        """The zero-speed realisation's response error against the zero-speed data
+        (:meth:`~gimbalsym.hydro.memory.RadiationMemory.response_error`), or the dropped
+        integrator ``H(0)/(iω)`` of the speed parts if larger [-]: what the harvest's trust
+        rule reads (``harvest.nonlinear_matrix.memory_trust``)."""
+        return max(self.memory.response_error(), self.dropped_integrator)
+
+    @property
     def state_names(self) -> tuple[str, ...]:
         n = self.heave.order
         return (self.memory.state_names + tuple(f"mu33_theta_{k}" for k in range(n))
