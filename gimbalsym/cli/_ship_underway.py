@@ -83,15 +83,16 @@ def campaign_model(model: str, dofs: tuple[str, ...]) -> str:
     return model if dofs == DOFS else SIX_DOF[model]
 
 
-def check_underway(args: argparse.Namespace, *, models: Sequence[str], six_dof: bool = True
-                   ) -> tuple[float, tuple[str, ...], str]:
+def check_underway(args: argparse.Namespace, *, models: Sequence[str], six_dof: bool = True,
+                   froude: bool = True) -> tuple[float, tuple[str, ...], str]:
     """``(speed [m/s], DOF set, restoring)`` of the options, or a one-line ``InputError``.
 
     ``models``: the ``--model`` values the DOF set must suit (the three-DOF set only for
     every model but :data:`SIX_DOF`'s; ``six_dof=False``: for every model, the command
     runs heave-roll-pitch only).  The speed's Froude number must be inside the
-    ``--hydro-source``'s trusted range, and the library's hydrodynamics must take the DOF
-    set at that speed (its own refusal, passed through).
+    ``--hydro-source``'s trusted range (``froude=False``: the command checks its own
+    source's), and the library's hydrodynamics must take the DOF set at that speed (its
+    own refusal, passed through).
     """
     from ..ship.catalogue import get_ship
     from ..ship.hydrodynamics import from_analytic
@@ -113,8 +114,9 @@ def check_underway(args: argparse.Namespace, *, models: Sequence[str], six_dof: 
             check_dof_set(dofs, rest)
         except InputError as exc:
             raise InputError(f"{option} {value}: {exc}") from None
-    if speed != 0.0:
+    if speed != 0.0 and froude:
         check_speeds(args, [speed])
+    if speed != 0.0 and dofs != DOFS:
         try:  # the library's rule for the DOF set under way (its data, either source)
             from_analytic(get_ship(args.ship).replace(speed=speed), omega=[1.0],
                           heading_deg=[180.0], dofs=dofs)

@@ -19,8 +19,9 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ..validation import check_integer, check_number
+from ..validation import check_integer
 from . import _options as opt
+from . import _ship_underway as uw
 from ._io import check_out_dir, make_dir, print_json
 
 _SWEEPS = ("headings", "scales", "seastates")
@@ -63,7 +64,8 @@ def add_parser(sub: Any) -> None:
         help="scale the ship so that the reference L_WL is FRACTION x lambda of "
         "the min/mean/max sea state (Tables 4.2-4.3)",
     )
-    p.add_argument("--speed", type=float, default=None, help="ship speed U in m/s (default 0)")
+    uw.add_underway(p, six_dof=False)
+    opt._alias(p, "--speed", "--speed-m-s", dest="speed_m_s", type=float)
     p.add_argument(
         "--rao-source",
         nargs="+",
@@ -95,7 +97,24 @@ def add_parser(sub: Any) -> None:
     opt.add_progress(p)
     opt.add_json(p)
     p.add_argument("--cache-dir", type=Path, default=None, help="BEM cache directory")
-    p.set_defaults(handler=run)  # fmt: skip
+    p.set_defaults(handler=run, check=check)  # fmt: skip
+
+
+def check(args: argparse.Namespace) -> None:
+    """The ship under way (:func:`._ship_underway.check_underway`): the Chapter 4 RAOs are
+    heave-roll-pitch (no horizontal restoring to choose) and strip theory's speed range,
+    Froude number <= 0.4 on the (scaled) ship's L_WL."""
+    from ..errors import InputError
+    from ..ship.stf import STF_FROUDE_MAX, check_froude
+
+    speed, _, _ = uw.check_underway(args, models=["ship-power"], six_dof=False, froude=False)
+    if speed:
+        length = _ship(args).length_wl
+        try:
+            check_froude(speed=speed, length=length, limit=STF_FROUDE_MAX,
+                         source="Chapter 4 strip-theory RAO")
+        except InputError as exc:
+            raise InputError(f"{uw.speed_option(args)}: {exc}") from None
 
 
 def _rao_source(values: list[str]) -> tuple[str, str | None]:
@@ -122,8 +141,9 @@ def _ship(args: argparse.Namespace) -> Any:
         ship = ship.scaled(thesis_dimension_ratio(sea_state=sea, fraction=args.fraction))
     elif args.scale is not None:
         ship = ship.scaled(args.scale)
-    if args.speed is not None:
-        ship = ship.replace(speed=args.speed)
+    speed = uw.speed_from_args(args)
+    if speed:
+        ship = ship.replace(speed=speed)
     return ship
 
 
@@ -160,13 +180,12 @@ def run(args: argparse.Namespace) -> int:
     from ..ship.sweeps import assess_ship, heading_sweep, scale_sweep, sea_state_sweep
     from ._progress import Status
 
+    under = uw.check_underway(args, models=["ship-power"], six_dof=False, froude=False)
     source, path = _rao_source(args.rao_source)
     if args.heading_step <= 0 or args.heading_step > 90:
         raise ValueError(f"--heading-step must be in (0, 90] deg, got {args.heading_step}")
     heading = opt.check_angle("--wave-heading-deg", args.wave_heading_deg)
     check_integer("--n-omega", args.n_omega, lower=10, upper=100_000)
-    if args.speed is not None:
-        check_number("--speed", args.speed, "m/s", lower=0.0)
     if path is not None and not Path(path).is_file():
         raise FileNotFoundError(2, "RAO file not found", path)
     ship = _ship(args)
@@ -209,6 +228,7 @@ def run(args: argparse.Namespace) -> int:
             from ..runner.netcdf import save_netcdf
 
             target = out / f"ship_power_sweep_{args.sweep}.nc"
+            sweep_ds.attrs.update(uw.underway_attrs(*under))
             save_netcdf(sweep_ds, target)
             files.append(str(target))
     if out is not None and not args.no_plots:
@@ -239,6 +259,7 @@ def run(args: argparse.Namespace) -> int:
             "sea_state": result.sea_state,
             "wave_heading_deg": heading,
             "rao_source": source,
+            **uw.underway_attrs(*under),
             "power_w": _si_keys(summary),
             "power_vs_heading": _si_keys(result.to_dict()),
             "files": files,
@@ -260,6 +281,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"sea state  : {result.sea_state}")
     print(f"heading    : {heading:g} deg to the waves (0 following, 90 beam, 180 head)")
     print(f"RAO source : {source}{'' if path is None else ' ' + path}")
+    print(f"speed      : {under[0]:g} m/s ({','.join(under[1])}, {under[2]})")
     print(f"{'DOF':<8}{'peak [W]':>16}{'average [W]':>16}")
     for dof in result.dofs:
         print(
