@@ -30,9 +30,8 @@ def run(capsys, *argv):
       "--wave-amplitude-m", "-0.1"],
      "--wave-amplitude-m = -0.1 m is out of range; valid range [0, 100] m"),
     (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "0.9",
-      "--wave-heading-deg", "90"],
-     "--wave-heading-deg = 90 deg is outside the hydrodynamic data; valid range [150, 180] "
-     "deg"),
+      "--wave-heading-deg", "360"],  # any heading [0, 360) is solved for (issue 19)
+     "--wave-heading-deg = 360 deg is out of range; valid range [0, 360) deg"),
     (["--model", "ship_full_gimbal", "--config", "free", "--freq-hz", "0.9",
       "--pivot-m", "-0.141", "0", "2.5"],
      "z_pp = 2.5 m is outside the hull's bounding box of hms_queen_mary_model; valid range"),
