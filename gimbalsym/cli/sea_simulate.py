@@ -136,6 +136,13 @@ def check(args: argparse.Namespace) -> None:
                          f"a model composed on the catalogue ship (two-way)")
     if args.record_frame != "fixed" and kind != "record":
         raise InputError("--record-frame needs --elevation-record")
+    if kind == "record" and args.record_frame == "ship":
+        from ..excitation.record_underway import check_ship_frame
+
+        try:
+            check_ship_frame(speed=args.underway[0], heading_deg=args.wave_heading_deg)
+        except InputError as exc:
+            raise InputError(f"--record-frame ship: {exc}") from None
     if kind == "record" and args.model_kind == "base":
         raise InputError(f"--elevation-record drives a ship-coupled model through its wave "
                          f"forces; --model {args.model} is driven through pivot inputs (the "

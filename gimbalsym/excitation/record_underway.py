@@ -51,8 +51,8 @@ from .irregular_waves import (
     irregular_wave_forces,
 )
 
-__all__ = ["FRAMES", "RecordForcesUnderWay", "elevation_at_ship", "record_components",
-           "record_forces_under_way"]
+__all__ = ["FRAMES", "RecordForcesUnderWay", "check_ship_frame", "elevation_at_ship",
+           "record_components", "record_forces_under_way"]
 
 FRAMES: tuple[str, str] = ("fixed", "ship")
 """Where an elevation record was measured: at a fixed point, or on the moving ship."""
@@ -94,15 +94,21 @@ def record_components(record: Any) -> SeaComponents:
                          period_s=n * dt, spacing="record", seed=0)
 
 
+def check_ship_frame(*, speed: float, heading_deg: float) -> None:
+    """One-line ``InputError`` for a ship-frame record the ship meets ambiguously: under
+    way in following or quartering seas (``U cos mu > 0``)."""
+    if speed * math.cos(math.radians(heading_deg)) > 1e-12:
+        raise InputError(f"a record taken on the ship at speed {speed:g} m/s in following "
+                         f"or quartering seas (wave_heading_deg = {heading_deg:g}) is met by "
+                         f"up to three wave frequencies per encounter frequency, with "
+                         f"different forces; valid headings for a ship-frame record "
+                         f"[90, 270] deg, or a record at a fixed point (frame 'fixed')")
+
+
 def _ship_frame(hydro: Any, sea: SeaComponents, heading: float) -> PhasorSum:
     """Forces of a ship-frame record's components (at encounter frequencies)."""
     U = float(hydro.speed)
-    if U * math.cos(math.radians(heading)) > 1e-12:
-        raise InputError(f"a record taken on the ship at speed {U:g} m/s in following or "
-                         f"quartering seas (wave_heading_deg = {heading:g}) is met by up to "
-                         f"three wave frequencies per encounter frequency, with different "
-                         f"forces; valid headings for a ship-frame record [90, 270] deg, or "
-                         f"a record at a fixed point (frame 'fixed')")
+    check_ship_frame(speed=U, heading_deg=heading)
     w = wave_frequencies(sea.omega, speed=U, heading_deg=heading % 360.0)[0]
     lo, hi = float(hydro.omega[0]), float(hydro.omega[-1])
     keep = (w >= lo * (1 - 1e-12)) & (w <= hi * (1 + 1e-12))

@@ -80,7 +80,17 @@ def check_dof_set(dofs: Any, restoring: str) -> tuple[str, ...]:
 
 
 def locked_dofs(model: Any, dofs: tuple[str, ...]) -> tuple[str, ...]:
-    """Coordinates of ``model`` (a numeric model) of the horizontal DOFs outside ``dofs``."""
+    """Coordinates of ``model`` (a numeric model) of the horizontal DOFs outside ``dofs``.
+
+    A six-DOF model runs on six-DOF data (:func:`~.ship_settings.hydrodynamics` gives
+    them for a set beyond heave, roll, pitch); with the heave-roll-pitch set it is its
+    three-DOF model, which is what runs (one-line ``InputError`` naming it).
+    """
+    if dofs == DOFS and any(q in model.coordinates for q in HORIZONTAL.values()):
+        three = {v: k for k, v in SIX_DOF.items()}.get(model.name, "ship_3dof")
+        raise InputError(f"model {model.name!r} is the ship free in six DOFs; with dofs "
+                         f"{','.join(DOFS)} run {three!r} (the same model, surge, sway and "
+                         f"yaw locked), or give dofs beyond heave, roll, pitch")
     return tuple(q for d, q in HORIZONTAL.items() if d not in dofs and q in model.coordinates)
 
 

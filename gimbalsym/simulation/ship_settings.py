@@ -15,7 +15,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..excitation.ship import THESIS_PIVOT
-from ..hydro.dof_sets import DOFS
+from ..hydro.dof_sets import ALL_DOFS, DOFS
 from ..ship.catalogue import get_ship, ship_names
 from ..ship.hydrodynamics import from_analytic, from_capytaine
 from ..validation import check_choice, collect
@@ -238,7 +238,8 @@ def hydrodynamics(settings: ShipCampaignSettings, *, frequencies_hz: Any = None,
         # holds them too (exact there, no interpolation), the excitation at the waves'
         ship = ship.replace(speed=settings.speed)
         w = np.union1d(w, encounter_omegas(settings, frequencies_hz=f, headings_deg=h))
-    kw: dict[str, Any] = {} if settings.dofs == DOFS else {"dofs": settings.dofs}
+    # the six-DOF models take six-DOF data (their DOFs outside the set are locked)
+    kw: dict[str, Any] = {} if settings.dofs == DOFS else {"dofs": ALL_DOFS}
     if resolve_hydro_source(settings.hydro_source) == "capytaine":
         return from_capytaine(ship, omega=w, heading_deg=h, panel_size=settings.panel_size,
                               executor=executor, **kw)
