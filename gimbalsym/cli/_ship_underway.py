@@ -13,11 +13,13 @@ terms exist) passed through in one line.
 from __future__ import annotations
 
 import argparse
+import math
 from collections.abc import Sequence
 from typing import Any
 
 from ..errors import InputError
 from ._ship_options import add_speed, speed_from_args, speed_option
+from .power_matrix import check_speeds
 
 __all__ = ["RESTORINGS", "add_underway", "campaign_model", "check_underway",
            "dofs_from_args", "underway_attrs"]
@@ -97,7 +99,6 @@ def check_underway(args: argparse.Namespace, *, models: Sequence[str], six_dof: 
     from ..ship.catalogue import get_ship
     from ..ship.hydrodynamics import from_analytic
     from ..simulation.ship_dofs import check_dof_set
-    from .power_matrix import check_speeds
 
     speed = speed_from_args(args)
     dofs = dofs_from_args(args)
@@ -130,8 +131,6 @@ def check_encounter(args: argparse.Namespace, *, speed: float, frequencies_hz: A
                     headings_deg: Any, window_s: float) -> None:
     """Every regular wave met inside the ``--hydro-source``'s frequency range and at least
     once per period of the steady-state window (one line naming the wave)."""
-    import math
-
     from ..harvest.hydro_source import ANALYTIC_OMEGA_MAX, BEM_OMEGA_MAX
     from ..simulation.ship_settings import resolve_hydro_source
     from ..waves.encounter import encounter_frequency

@@ -19,6 +19,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from ..errors import InputError
 from ..validation import check_integer
 from . import _options as opt
 from . import _ship_underway as uw
@@ -104,7 +105,6 @@ def check(args: argparse.Namespace) -> None:
     """The ship under way (:func:`._ship_underway.check_underway`): the Chapter 4 RAOs are
     heave-roll-pitch (no horizontal restoring to choose) and strip theory's speed range,
     Froude number <= 0.4 on the (scaled) ship's L_WL."""
-    from ..errors import InputError
     from ..ship.stf import STF_FROUDE_MAX, check_froude
 
     speed, _, _ = uw.check_underway(args, models=["ship-power"], six_dof=False, froude=False)
