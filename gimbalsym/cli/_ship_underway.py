@@ -86,7 +86,8 @@ def campaign_model(model: str, dofs: tuple[str, ...]) -> str:
 
 
 def check_underway(args: argparse.Namespace, *, models: Sequence[str], six_dof: bool = True,
-                   froude: bool = True) -> tuple[float, tuple[str, ...], str]:
+                   froude: bool = True, length_ratio: float = 1.0
+                   ) -> tuple[float, tuple[str, ...], str]:
     """``(speed [m/s], DOF set, restoring)`` of the options, or a one-line ``InputError``.
 
     ``models``: the ``--model`` values the DOF set must suit (the three-DOF set only for
@@ -94,13 +95,14 @@ def check_underway(args: argparse.Namespace, *, models: Sequence[str], six_dof: 
     runs heave-roll-pitch only).  The speed's Froude number must be inside the
     ``--hydro-source``'s trusted range (``froude=False``: the command checks its own
     source's), and the library's hydrodynamics must take the DOF set at that speed (its
-    own refusal, passed through).
+    own refusal, passed through).  ``length_ratio`` R: the speed given is the full-size
+    ship's, the model runs at ``U / sqrt(R)`` (Froude scaling), which is returned.
     """
     from ..ship.catalogue import get_ship
     from ..ship.hydrodynamics import from_analytic
     from ..simulation.ship_dofs import check_dof_set
 
-    speed = speed_from_args(args)
+    speed = speed_from_args(args) / math.sqrt(length_ratio)
     dofs = dofs_from_args(args)
     restoring = str(getattr(args, "restoring", "tow-post"))
     for m in models:
@@ -153,6 +155,38 @@ def check_encounter(args: argparse.Namespace, *, speed: float, frequencies_hz: A
                 raise InputError(f"{where}, less than one period in the {window_s:g} s "
                                  f"steady-state window; valid range [{low:.4g}, {top:g}] "
                                  f"rad/s")
+
+
+def check_irregular_step(args: argparse.Namespace, *, speed: float, heading_deg: float
+                         ) -> None:
+    """Under way an irregular sea's components inside the data (up to ``--omega-max``) are
+    met up to a higher encounter frequency (head seas): the output step must resolve it,
+    before any work (one line naming ``--dt-s`` and what to lower)."""
+    import numpy as np
+
+    from ..constants import G
+    from ..harvest.hydro_source import harvest_omega
+    from ..simulation.ship_settings import resolve_hydro_source
+    from ..simulation.steps import MIN_STEPS_PER_PERIOD
+    from ..waves.encounter import encounter_frequency
+    from ._options import irregular_step
+
+    if speed == 0.0:
+        return
+    w = harvest_omega(resolve_hydro_source(args.hydro_source), omega_min=args.omega_min,
+                      omega_max=args.omega_max, n_omega=args.n_omega)
+    a = speed * math.cos(math.radians(heading_deg)) / G  # omega_e = omega - a omega^2
+    grid = [w[0], w[-1]] + ([1.0 / (2.0 * a)] if a > 0 and w[0] < 1 / (2 * a) < w[-1] else [])
+    we = float(np.max(encounter_frequency(np.array(grid), speed=speed,
+                                          heading_deg=float(heading_deg) % 360.0)))
+    dt, _ = irregular_step(args)
+    limit = 2.0 * math.pi / (MIN_STEPS_PER_PERIOD * we)
+    if dt > limit * (1 + 1e-12):
+        raise InputError(f"--dt-s {dt:g} s is too coarse under way: the sea's components up "
+                         f"to {w[-1]:g} rad/s are met up to {we:.4g} rad/s "
+                         f"({speed_option(args)}, heading {heading_deg:g} deg); valid range "
+                         f"(0, {limit:.4g}] s ({MIN_STEPS_PER_PERIOD} steps per period), or a "
+                         f"lower --omega-max")
 
 
 def underway_attrs(speed: float, dofs: tuple[str, ...], restoring: str) -> dict[str, Any]:

@@ -129,7 +129,8 @@ def check(args: argparse.Namespace) -> None:
     if args.record_column is not None and not args.record_column.strip():
         raise InputError("--record-column is empty; give the elevation column's name")
     model, _ = _model_and_set(args)
-    args.underway = uw.check_underway(args, models=[model], six_dof=False)
+    args.underway = uw.check_underway(args, models=[model], six_dof=False,
+                                      length_ratio=_speed_ratio(args, kind))
     if args.underway[0] and args.model_kind == "base":
         raise InputError(f"{uw.speed_option(args)}: --model {args.model} is driven through "
                          f"pivot inputs (one-way) and runs at rest only; valid: speed 0, or "
@@ -148,6 +149,7 @@ def check(args: argparse.Namespace) -> None:
                          f"forces; --model {args.model} is driven through pivot inputs (the "
                          f"hull's motion): give a spectrum (--hs-m) or --sea-area sea")
     check_omega_grid(args)
+    uw.check_irregular_step(args, speed=args.underway[0], heading_deg=args.wave_heading_deg)
     args.sea = _sea(args, kind)  # read once: the record, or the spectrum of the sea
     rec = args.sea[0].get("record")
     span = None if rec is None or args.duration_s is not None else float(np.ptp(rec.t))
@@ -221,6 +223,12 @@ def _model_and_set(args: argparse.Namespace) -> tuple[str, dict[str, float]]:
             f"ship (it lacks {problem}) nor driven through pivot inputs (no base-motion "
             f"roles): the sea has nothing to drive it with")
     return args.model, overrides
+
+
+def _speed_ratio(args: argparse.Namespace, kind: str) -> float:
+    """Froude scale of the speed: a sea area's sea and the ship's speed are the full-size
+    ship's (``--length-ratio``); a spectrum or a record is the model's own."""
+    return float(args.length_ratio) if kind == "sea area" else 1.0
 
 
 def _sea_kind(args: argparse.Namespace) -> str:
@@ -299,7 +307,7 @@ def run(args: argparse.Namespace) -> int:
     duration = args.duration_s if args.duration_s is not None else (
         None if kind == "record" else 60.0)
     speed, dofs, restoring = getattr(args, "underway", None) or uw.check_underway(
-        args, models=[model], six_dof=False)
+        args, models=[model], six_dof=False, length_ratio=_speed_ratio(args, kind))
     hydro = hydro_from_args(args, [h], None, speed=speed)[0]
     run_kw: dict[str, Any] = {}
     if speed:  # the Cummins memory with the forward-speed terms (docs/under_way.md)

@@ -76,6 +76,13 @@ BAD = [
       "--hydro-source", "analytic"], "--record-frame needs --elevation-record"),
     (["sea-simulate", "--hs-m", "0.02", "--tz-s", "1", "--speed-kn", "9",
       "--hydro-source", "analytic"], "Froude number"),
+    # a sea area's speed is the full-size ship's: 20 kn at R = 40 is Fn 0.33 on the model,
+    # whose head-sea encounter frequencies (up to 129 rad/s) the 0.02 s step cannot resolve
+    (["sea-simulate", "--sea-area", "16", "--length-ratio", "40", "--speed-kn", "20",
+      "--hydro-source", "analytic"], "--dt-s 0.02 s is too coarse under way: the sea's "
+                                     "components up to 25 rad/s are met up to 128.6 rad/s"),
+    (["sea-simulate", "--sea-area", "16", "--speed-kn", "20", "--hydro-source", "analytic"],
+     "Froude number"),
 ]
 
 
