@@ -342,14 +342,23 @@ def test_ship_sweep_block_under_way_measures_at_the_encounter_frequency(hydro):
     assert np.isfinite(float(pto["speed_work"].squeeze())) and float(pto["harvest"].squeeze()) > 0.0
 
 
-def test_elevation_records_refuse_data_under_way(hydro):
+def test_elevation_records_are_met_at_the_encounter_frequency(hydro):
+    """A regular wave recorded at a fixed point (on an FFT bin of the record) is met under
+    way as RegularWaveForces of that wave (issue 19 §3; more in
+    tests/excitation/test_record_underway.py); on the ship in following seas it is refused."""
     from gimbalsym.excitation.elevation_record import ElevationRecord, elevation_record_forces
 
-    t = np.arange(0.0, 200.0, 0.05)
-    rec = ElevationRecord(t, 0.01 * np.cos(3.0 * t))
-    with pytest.raises(InputError, match=r"speed = 0.98.* m/s is out of range for "
-                                         r"elevation-record forces"):
-        elevation_record_forces(hydro, rec, heading_deg=180.0)
+    t = np.arange(4000) * 0.05
+    w = 2 * math.pi * 96 / 200.0
+    rec = ElevationRecord(t, ZETA * np.cos(w * t))
+    exc = elevation_record_forces(hydro, rec, heading_deg=180.0)
+    ref = RegularWaveForces(hydrodynamics=hydro, frequency_hz=w / (2 * math.pi),
+                            heading_deg=180.0, wave_amplitude=ZETA)
+    s = np.linspace(0.0, 100.0, 1001)
+    assert np.max(np.abs(exc.values(s) - ref.values(s))) <= 1e-9 * np.max(np.abs(ref.values(s)))
+    with pytest.raises(InputError, match="following or quartering seas"):
+        elevation_record_forces(hydro, ElevationRecord(t, ZETA * np.cos(w * t), frame="ship"),
+                                heading_deg=0.0)
 
 
 @pytest.mark.parametrize("bad", ["fast", float("nan"), -1.0, True])
