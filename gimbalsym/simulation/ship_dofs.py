@@ -30,7 +30,7 @@ from ..ship.resistance import FRESH_WATER, queen_mary_model_hull
 from ..ship.restoring import Mooring, ThrustBalance, TowPost
 
 __all__ = ["HORIZONTAL", "RESTORINGS", "SIX_DOF", "check_dof_set", "locked_dofs",
-           "restoring_parameters", "valid_dof_sets"]
+           "restoring_parameters"]
 
 RESTORINGS: tuple[str, ...] = ("tow-post", "mooring", "autopilot")
 """Horizontal restoring of a ship free in surge, sway or yaw: the thesis's tow post
@@ -48,15 +48,6 @@ hull's heave-roll-pitch RAO) or user models composed on ``ship_3dof``."""
 
 #: Ships whose hull form the resistance (thrust balance) is known for.
 _HULLS = {"hms_queen_mary_model": queen_mary_model_hull}
-
-
-def valid_dof_sets(model: str) -> str:
-    """The DOF sets ``model`` takes, as text for a one-line error."""
-    three = ",".join(DOFS)
-    if model in SIX_DOF or model in SIX_DOF.values():
-        return (f"{three} (the tow post), or any set of {','.join(ALL_DOFS)} containing "
-                f"heave, roll and pitch, e.g. {','.join(ALL_DOFS)}")
-    return f"{three} only"
 
 
 def check_dof_set(dofs: Any, restoring: str) -> tuple[str, ...]:
