@@ -18,6 +18,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from ..errors import InputError
+from ._options import irregular_step
 from ._ship_options import add_speed, speed_from_args, speed_option
 from .power_matrix import check_speeds
 
@@ -170,7 +171,6 @@ def check_irregular_step(args: argparse.Namespace, *, speed: float, heading_deg:
     from ..simulation.ship_settings import resolve_hydro_source
     from ..simulation.steps import MIN_STEPS_PER_PERIOD
     from ..waves.encounter import encounter_frequency
-    from ._options import irregular_step
 
     if speed == 0.0:
         return
