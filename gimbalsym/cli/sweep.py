@@ -168,6 +168,7 @@ def run(args: argparse.Namespace) -> int:
 
     import numpy as np
 
+    from ..runner.campaign_engine import finished_parts
     from ..simulation import campaign as cp
     # every check before any work: case, model, settings, overrides, output, work
     case = cp.sweep_case(args.case, args.model)
@@ -185,10 +186,8 @@ def run(args: argparse.Namespace) -> int:
     path = None if out is None else cp.result_path(out, case, model, args.pto_mode)
     if path is not None:
         # the parts of these very settings (others are recomputed, not resumed)
-        store = cp.PartStore(path, cp.part_record(case, model, settings, params,
-                                                  system))
-        done = store.finished()
-        parts = store.dir
+        done, parts = finished_parts(cp.campaign_of(case, model, settings, params, system),
+                                     path)
         if done:
             print(f"resuming the sweep: {done} finished frequencies found in {parts}",
                   file=sys.stderr)

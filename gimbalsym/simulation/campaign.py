@@ -34,7 +34,9 @@ and ``full_gimbal`` with the other axis locked, or on ``driven_pendulum`` with t
 plane's ``m, l, I, tau_c`` (the phi_p plane's excitation ``Y_p`` drives its ``X_p``).
 
 :func:`run_campaign` runs a case one frequency at a time (one batched, compiled RK4
-call per frequency), writes each finished frequency atomically to a parts directory,
+call per frequency) through the one campaign engine of the experiment commands
+(:mod:`gimbalsym.runner.campaign_engine`, :func:`campaign_of` describes the case's
+campaign): it writes each finished frequency atomically to a parts directory,
 and resumes from there after an interruption; the final netCDF file is written
 atomically and the parts are removed.  The parts are keyed by everything that determines
 them (settings including the PTO mode, case, model content hash, parameters, gimbalsym
@@ -60,9 +62,9 @@ from ..excitation import HarmonicExcitation
 from ..experiment import AMPLITUDE_M, FREQUENCIES_HZ, HEADINGS_DEG
 from ..numeric.loader import source_stamp
 from ..provenance import __version__
-from ..runner.executor import ExecutorSettings, Task, run_parts
-from ..runner.netcdf import save_netcdf
-from ..runner.store import PartStore, output_lock, record_key, remove_stale_temporaries, seal
+from ..runner import campaign_engine as engine
+from ..runner.executor import ExecutorSettings
+from ..runner.store import record_key
 from ..user_models import portable_reference
 from ..validation import collect
 from .audit import audit
@@ -390,27 +392,29 @@ def run_campaign(
     s = settings or CampaignSettings()
     system, params = case_system(case, model, pto_mode=s.pto_mode)
     params = params | dict(parameters or {})
-    if out_dir is None:
-        blocks = _run_blocks(system, params, case, model, s, None, progress, on_block,
-                             limits, executor)
-        return _merge(blocks, case, model, s, params)
-    final = result_path(out_dir, case, model, s.pto_mode)
-    with output_lock(final):
-        store = PartStore(final, part_record(case, model, s, params, system))
-        remove_stale_temporaries(final.parent, [final.name] + [final.stem + x
-                                                               for x in PLOT_SUFFIXES],
-                                 store.root)
-        store.prepare()
-        blocks = _run_blocks(system, params, case, model, s, store, progress, on_block,
-                             limits, executor)
-        ds = _merge(blocks, case, model, s, params)
-        save_netcdf(seal(ds), final)  # checksummed: `compare` reuses it
-        store.discard()
-    return ds
+    final = None if out_dir is None else result_path(out_dir, case, model, s.pto_mode)
+    return engine.run_campaign(campaign_of(case, model, s, params, system, limits),
+                               final=final, progress=progress, on_value=on_block,
+                               executor=executor)
 
 
-def _part_name(f_hz: float) -> str:
-    return f"f_{f_hz!r}"  # repr: two distinct frequencies never share a part
+def campaign_of(case: Case, model: str, s: CampaignSettings, params: dict[str, float],
+                system: System, limits: WorkLimits | None = None) -> engine.Campaign:
+    """The :class:`~gimbalsym.runner.campaign_engine.Campaign` of one case on one model:
+    a part per frequency, all headings in one batched call (here every part reuses
+    ``system`` and its compiled integrator; on a Dask cluster a worker rebuilds it from
+    the model's portable reference)."""
+    label = f"{case.name} {model_label(model)}" + (
+        "" if s.pto_mode == "connected" else f" ({s.pto_mode})")
+    return engine.Campaign(
+        label=label, axis="frequency", values=s.frequencies_hz,
+        whole=(("heading", s.headings_deg),),
+        work=lambda g: (_frequency_block, (system, params, case, model, g[0], s, limits)),
+        remote_work=lambda g: (_campaign_part, (case, portable_reference(model), g[0], s,
+                                                params, limits, system.model.content_hash)),
+        assemble=lambda blocks: _merge(blocks, case, model, s, params),
+        record=lambda: part_record(case, model, s, params, system),
+        beside=PLOT_SUFFIXES)
 
 
 def _campaign_part(case: Case, model: str, f_hz: float, s: CampaignSettings,
@@ -430,40 +434,6 @@ def _campaign_part(case: Case, model: str, f_hz: float, s: CampaignSettings,
         raise InputError(f"model {model!r} changed while the sweep ran (its artefact is "
                          f"not the one the sweep started with); run the sweep again")
     return _frequency_block(system, params, case, model, f_hz, s, limits)
-
-
-def _run_blocks(system: System, params: dict[str, float], case: Case, model: str,
-                s: CampaignSettings, store: PartStore | None, progress: bool,
-                on_block: Callable[[float], None] | None,
-                limits: WorkLimits | None = None,
-                executor: ExecutorSettings | None = None) -> list[Any]:
-    names = {_part_name(f): f for f in s.frequencies_hz}
-    desc = f"{case.name} {model_label(model)}" + (
-        "" if s.pto_mode == "connected" else f" ({s.pto_mode})")
-    if executor is not None and executor.distributed:
-        # picklable tasks that rebuild the system on the worker
-        ref = portable_reference(model)
-        tasks = [Task(n, _campaign_part, (case, ref, f, s, params, limits,
-                                          system.model.content_hash))
-                 for n, f in names.items()]
-    else:  # here: every part reuses this system (and its compiled integrator)
-        tasks = [Task(n, _frequency_block, (system, params, case, model, f, s, limits))
-                 for n, f in names.items()]
-    run = run_parts(tasks, store=store, settings=executor, progress=progress, desc=desc,
-                    check=lambda n: _same_grid(names[n], s),
-                    on_part=None if on_block is None else lambda n: on_block(names[n]))
-    return list(run.blocks.values())
-
-
-def _same_grid(f_hz: float, s: CampaignSettings) -> Callable[[Any], str | None]:
-    def check(ds) -> str | None:
-        f = ds["frequency"].values if "frequency" in ds.coords else []
-        h = ds["heading"].values if "heading" in ds.coords else []
-        if list(f) != [f_hz] or tuple(float(x) for x in h) != s.headings_deg:
-            return f"its grid is not frequency {f_hz!r} Hz x headings {s.headings_deg}"
-        return None
-
-    return check
 
 
 def _merge(blocks: list[Any], case: Case, model: str, s: CampaignSettings,

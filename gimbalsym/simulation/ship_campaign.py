@@ -5,8 +5,10 @@
 :func:`~runner.executor.run_parts`, one batched compiled RK4 call each (one compiled
 kernel for every frequency of the configuration; each frequency's numbers its block's
 alone, bit for bit) (here, or on a Dask cluster with ``executor``; the parts,
-their keys and the result are the same on every scheduler), resumable exactly as the
-Chapter 5 campaign (:mod:`.campaign`): finished parts are written atomically to
+their keys and the result are the same on every scheduler), through the one campaign
+engine of the experiment commands, as the Chapter 5 campaign (:mod:`.campaign`;
+:func:`campaign_of` describes the pair's campaign,
+:mod:`gimbalsym.runner.campaign_engine` runs it): finished parts are written atomically to
 ``<out>/.<stem>.parts/<key>/`` (key = everything that determines the numbers: settings,
 model, configuration, parameters, hydrodynamic data, model content hash, versions;
 checksummed), the result ``<out>/ch6_<model>_<config>.nc`` atomically at the end, under
@@ -35,17 +37,17 @@ import numpy as np
 
 from ..numeric.loader import load_model
 from ..provenance import __version__
-from ..runner.executor import ExecutorSettings, Task, run_parts, session
-from ..runner.netcdf import load_netcdf, save_netcdf
-from ..runner.store import PartStore, output_lock, record_key, remove_stale_temporaries, seal
-from ..runner.store import load_result as load_checked
+from ..runner import campaign_engine as engine
+from ..runner.executor import ExecutorSettings, session
+from ..runner.netcdf import load_netcdf
+from ..runner.store import record_key
 from . import ship_parts
 from .ship_configs import CONFIGURATIONS, MODELS, ONE_WAY, RunSpec, run_spec
 from .ship_runs import run_block, spec_system
 from .ship_settings import ShipCampaignSettings, check_inside, hydrodynamics
 
-__all__ = ["GRID", "hydro_digest", "load_result", "result_path", "run_ship_campaign",
-           "run_ship_grid"]
+__all__ = ["GRID", "campaign_of", "hydro_digest", "load_result", "result_path",
+           "run_ship_campaign", "run_ship_grid"]
 
 PART_FORMAT = 3  # 2: stacked parts (.ship_parts); 3: PART_FREQUENCIES per part
 
@@ -149,31 +151,38 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
     s = settings or ShipCampaignSettings()
     hydro = hydro if hydro is not None else hydrodynamics(s)
     check_inside(hydro, s)
-    if out_dir is None:
-        blocks = _blocks(spec, hydro, s, None, progress, histories, on_block, executor)
-        return _merge(blocks, spec, s, hydro)
-    final = result_path(out_dir, spec.model, config)  # a user model's own name
-    with output_lock(final):
+    final = None if out_dir is None else result_path(out_dir, spec.model, config)
+    return engine.run_campaign(campaign_of(spec, s, hydro, histories), final=final,
+                               progress=progress, on_value=on_block, executor=executor)
+
+
+def campaign_of(spec: RunSpec, s: ShipCampaignSettings, hydro: Any,
+                histories: bool = True) -> engine.Campaign:
+    """The :class:`~gimbalsym.runner.campaign_engine.Campaign` of one (model,
+    configuration): :data:`PART_FREQUENCIES` frequencies a part (one batched call), every
+    heading in each; stored stacked (:mod:`.ship_parts`), returned a variable per
+    measure; a finished result of the same key is reused."""
+
+    def record() -> dict[str, Any]:
         # the model's own hash: a System (CasADi functions, ~30 ms) only to read it
         # was 0.16 s of a warm five-configuration sweep
         model_hash = load_model(spec.catalogue).content_hash
-        rec = _record(spec, s, hydro, model_hash) | {"histories": bool(histories)}
-        store = PartStore(final, rec)
-        done = load_checked(final, lambda d: None if d.attrs.get(RUN_KEY_ATTR) == store.key
-                            and "measures" in d else "it belongs to another run")
-        if done is not None:
-            return ship_parts.unstack(done)
-        remove_stale_temporaries(final.parent, [final.name], store.root)
-        store.prepare()
-        blocks = _blocks(spec, hydro, s, store, progress, histories, on_block, executor)
+        return _record(spec, s, hydro, model_hash) | {"histories": bool(histories)}
+
+    def assemble(blocks: list[Any]) -> Any:
         stacked = ship_parts.concat(blocks)  # the file: a few stacked variables (cheap)
-        stacked.attrs.update(_attrs(spec, s, hydro) | {RUN_KEY_ATTR: store.key})
-        save_netcdf(seal(stacked), final)
-        store.discard()
-    return ship_parts.unstack(stacked)
+        stacked.attrs.update(_attrs(spec, s, hydro))
+        return stacked
+
+    return engine.Campaign(
+        label=f"{spec.model} {spec.config}", axis="frequency",
+        values=tuple(s.frequencies_hz), whole=(("heading", tuple(s.headings_deg)),),
+        work=lambda g: (_ship_part, (spec, hydro, s, g, histories)),
+        assemble=assemble, view=ship_parts.unstack, record=record,
+        part_size=PART_FREQUENCIES, reuse_result=True)
 
 
-RUN_KEY_ATTR = "gimbalsym_run_key"
+RUN_KEY_ATTR = engine.RUN_KEY_ATTR
 
 
 def load_result(path: str | Path) -> Any:
@@ -185,7 +194,7 @@ def load_result(path: str | Path) -> Any:
 def _ship_part(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
                frequencies: tuple[float, ...], histories: bool) -> Any:
     """One part: one batched call of its frequencies, stacked (a picklable task of
-    :func:`run_parts`).
+    :func:`~gimbalsym.runner.executor.run_parts`).
 
     Each frequency's numbers are its block's alone (``run_block(separate=True)``), so
     they do not depend on the part size or on ``s.n_threads`` (the kernel's SIMD groups
@@ -193,41 +202,6 @@ def _ship_part(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
     """
     return ship_parts.stack(run_block(spec, hydro, s, frequencies, histories=histories,
                                       separate=True))
-
-
-def _blocks(spec: RunSpec, hydro: Any, s: ShipCampaignSettings, store: PartStore | None,
-            progress: bool, histories: bool, on_block: Callable[[float], None] | None,
-            executor: ExecutorSettings | None = None) -> list[Any]:
-    fs = tuple(s.frequencies_hz)
-    groups = [fs[i:i + PART_FREQUENCIES] for i in range(0, len(fs), PART_FREQUENCIES)]
-    # repr: distinct frequencies, distinct parts
-    names = {"f_" + "_".join(repr(f) for f in g): g for g in groups}
-    tasks = [Task(n, _ship_part, (spec, hydro, s, g, histories)) for n, g in names.items()]
-
-    def finished(name: str) -> None:
-        for f in names[name]:
-            on_block(f)
-
-    run = run_parts(tasks, store=store, settings=executor, progress=progress,
-                    desc=f"{spec.model} {spec.config}", check=lambda n: _same_grid(names[n], s),
-                    on_part=None if on_block is None else finished)
-    return list(run.blocks.values())
-
-
-def _same_grid(fs: tuple[float, ...], s: ShipCampaignSettings) -> Callable[[Any], str | None]:
-    def check(ds: Any) -> str | None:
-        if (list(ds["frequency"].values) != list(fs)
-                or tuple(float(h) for h in ds["heading"].values) != s.headings_deg):
-            return f"its grid is not frequencies {fs!r} Hz x headings {s.headings_deg}"
-        return None
-
-    return check
-
-
-def _merge(blocks: list[Any], spec: RunSpec, s: ShipCampaignSettings, hydro: Any) -> Any:
-    ds = ship_parts.merge(blocks)
-    ds.attrs.update(_attrs(spec, s, hydro))
-    return ds
 
 
 def run_ship_grid(pairs: Sequence[tuple[str, str]] = GRID, *,

@@ -86,7 +86,7 @@ def test_an_intact_result_is_reused_silently(ship_sweep, tmp_path, capsys, monke
     shutil.copy(src / RESULT, tmp_path / RESULT)
     from gimbalsym.simulation import ship_campaign
 
-    monkeypatch.setattr(ship_campaign, "_blocks", lambda *a, **k: pytest.fail("recomputed"))
+    monkeypatch.setattr(ship_campaign, "_ship_part", lambda *a, **k: pytest.fail("recomputed"))
     assert main([*SHIP_SWEEP, "--out", str(tmp_path)]) == 0
     out, err = capsys.readouterr()
     assert err == "" and json.loads(out)["runs"] == doc["runs"]
