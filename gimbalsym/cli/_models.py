@@ -21,19 +21,10 @@ USER_MODEL_HELP = ("catalogue or entry-point model name (see `gimbalsym models`)
                    "file.py alone = its define())")
 
 USER_MODEL_COMMANDS = ("show", "regenerate", "simulate", "optimise-pto", "sweep",
-                       "ship-simulate", "ship-sweep", "sea-simulate", "identify")
+                       "ship-simulate", "ship-sweep", "sea-simulate", "power-matrix",
+                       "harvest", "identify")
 """Sub-commands that take user models."""
 
-CATALOGUE_ONLY = {
-    "power-matrix": "the linear ship-pendulum transfer of the thesis's ship models (their "
-                    "pendulum axes theta_p/phi_p, generator parameters and hydrodynamic "
-                    "mode labels)",
-    "harvest": "the linear ship-pendulum transfer of the thesis's ship models (their "
-               "pendulum axes theta_p/phi_p, generator parameters and hydrodynamic mode "
-               "labels)",
-}
-"""What the commands that take only catalogue models read from them (their one-line
-refusal names it)."""
 
 
 def prepare_model(text: str, *, command: str, quiet: bool = False,
@@ -94,8 +85,6 @@ def resolve_args(args: argparse.Namespace) -> None:
     values = value if isinstance(value, list | tuple) else [value]
     for v in values:
         if isinstance(v, str) and is_file_reference(v):
-            what = CATALOGUE_ONLY.get(args.command)
-            reads = f" (it reads {what}, which a user model does not declare)" if what else ""
             raise InputError(
                 f"--model {v}: `gimbalsym {args.command}` runs the catalogue's own models "
-                f"only{reads}; user models run on {', '.join(USER_MODEL_COMMANDS)}")
+                f"only; user models run on {', '.join(USER_MODEL_COMMANDS)}")

@@ -13,12 +13,11 @@ import argparse
 from typing import Any
 
 from ..errors import InputError
-from ..harvest import SHIP_MODELS
 from ..harvest.hydro_source import harvest_omega
 from ..harvest.matrix import steep_grid
+from ..harvest.transfer import ship_coupled
 from ..numeric.loader import load_model
 from ..simulation.ship_settings import resolve_hydro_source
-from ..validation import check_choice
 from ._options import check_set, irregular_step, parse_set, work_limits
 
 __all__ = ["check_grid", "check_irregular_work", "check_model_set", "check_omega_grid"]
@@ -29,10 +28,15 @@ fits have 6-12; the estimate is of the order of the real use, not a bound)."""
 
 
 def check_model_set(args: argparse.Namespace) -> tuple[str, dict[str, float]]:
-    """``--model`` (a ship-coupled model) and its ``--set`` overrides, checked against
-    the model's parameter names and specs (one line naming the parameter)."""
+    """``--model`` (a ship-coupled model: a catalogue one or a user model composed on the
+    catalogue ship, :func:`~gimbalsym.harvest.transfer.ship_coupled`) and its ``--set``
+    overrides, checked against the model's parameter names and specs (one line naming
+    the parameter, or what a user model lacks)."""
 
-    model = check_choice("--model", args.model, SHIP_MODELS)
+    try:
+        model = ship_coupled(args.model)
+    except InputError as exc:
+        raise InputError(f"--{exc}" if str(exc).startswith("model = ") else str(exc)) from None
     overrides = parse_set(args.set)
     check_set(load_model(model), overrides)
     return model, overrides

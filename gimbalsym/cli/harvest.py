@@ -44,6 +44,7 @@ from .power_matrix import (
     finite,
     hydro_from_args,
     model_and_set,
+    model_fields,
     profile_transfers,
     transfer_from_args,
 )
@@ -131,7 +132,8 @@ def _run(args: argparse.Namespace) -> int:
 
         return run_time_domain_harvest(args, dist, executor=executor_from_args(args))
     model_and_set(args)  # bad input fails before any work (a BEM solve)
-    final = None if args.out is None else Path(args.out) / f"harvest_{args.model}.nc"
+    names = model_fields(args)
+    final = None if args.out is None else Path(args.out) / f"harvest_{names['model']}.nc"
     under_way = bool(args.profile) or speed_from_args(args) != 0.0
     profile = profile_from_args(args, dist.heading_deg) if under_way else None
     hydro = (None if under_way
@@ -173,7 +175,7 @@ def _run(args: argparse.Namespace) -> int:
     areas = [int(a) for a in ds["area"].values]
     power = [finite(v) for v in ds["power"].values]
     if args.json:
-        print(json.dumps({"model": args.model, "hydro_source": ds.attrs["hydro_source"],
+        print(json.dumps({**names, "hydro_source": ds.attrs["hydro_source"],
                           "sea_area": areas, "power_w": power,
                           "route_power_w": finite(route),
                           "wave_heading_deg": list(dist.heading_deg if profile is None
@@ -189,7 +191,7 @@ def _run(args: argparse.Namespace) -> int:
     else:
         at = ("at rest" if profile is None else
               f"under way, {len(profile.weights)} speed-heading cells")
-        print(f"expected mean harvest of {args.model} (linear spectral, "
+        print(f"expected mean harvest of {names['model']} (linear spectral, "
               f"{ds.attrs['hydro_source']} hydrodynamics, {at})")
         for a, p, hs, tz in zip(areas, power, ds["hs"].values, ds["tz"].values, strict=True):
             print(f"  area {a:3d} (Hs {hs:g} m, Tz {tz:g} s): {p:.4g} W")

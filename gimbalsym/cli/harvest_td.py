@@ -23,7 +23,7 @@ from ..harvest.plots import plot_area_harvest
 from ._io import write_resumable
 from ._notice import note, one_line
 from ._options import time_domain_settings
-from .power_matrix import finite, hydro_from_args, model_and_set
+from .power_matrix import finite, hydro_from_args, model_and_set, model_fields
 
 __all__ = ["run_time_domain_harvest"]
 
@@ -38,7 +38,9 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
     model, parameters = model_and_set(args)  # bad input fails before any work
     settings = time_domain_settings(args)
     route_weights(len(args.sea_area), args.area_weight)
-    final = None if args.out is None else Path(args.out) / f"harvest_time_domain_{model}.nc"
+    names = model_fields(args)
+    final = (None if args.out is None
+             else Path(args.out) / f"harvest_time_domain_{names['model']}.nc")
     hydro, omega = hydro_from_args(args, headings.heading_deg, executor)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
@@ -65,7 +67,7 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
 
     if args.json:
         print(json.dumps({
-            "model": model, "method": "time domain (Cummins)",
+            **names, "method": "time domain (Cummins)",
             "hydro_source": ds.attrs["hydro_source"], "sea_area": areas,
             "power_w": col("power_time_domain"), "ci_half_width_w": col("power_ci_half_width"),
             "power_linear_w": col("power_linear"),
@@ -86,7 +88,7 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
             "computed_parts": len(run.computed), "parts": len(run.blocks),
             "notes": notes, "files": files}, indent=2))
     else:
-        print(f"expected mean harvest of {model}: time domain (Cummins, "
+        print(f"expected mean harvest of {names['model']}: time domain (Cummins, "
               f"{ds.sizes['seed']} seeds, {100 * settings.level:g} % interval) / its linear "
               "limit (realised Cummins model, same seas) [W]")
         for k, a in enumerate(areas):

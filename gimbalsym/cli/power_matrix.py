@@ -58,8 +58,11 @@ def add_set_option(parser: argparse.ArgumentParser) -> None:
 
 def add_common(parser: argparse.ArgumentParser) -> None:
     """Model, hydrodynamic grid, PTO overrides, execution and output options."""
-    parser.add_argument("--model", default="ship_gimbal_2dof", metavar="NAME",
-                        help="ship_gimbal_2dof or ship_full_gimbal (default ship_gimbal_2dof)")
+    parser.add_argument("--model", default="ship_gimbal_2dof", metavar="MODEL",
+                        help="ship_gimbal_2dof, ship_full_gimbal or a user model "
+                             "path/to/file.py:FUNCTION composed on the catalogue ship "
+                             "(default ship_gimbal_2dof)")
+    parser.set_defaults(user_models="lenient")  # the model check names the valid ones
     add_hydro_data(parser)
     parser.add_argument("--chunk", type=int, default=8, metavar="N",
                         help="frequencies per task (default 8)")
@@ -129,6 +132,14 @@ def model_and_set(args: argparse.Namespace) -> tuple[str, dict[str, float]]:
     from ._sea_checks import check_model_set
 
     return check_model_set(args)
+
+
+def model_fields(args: argparse.Namespace) -> dict[str, str]:
+    """``model`` (the name results are filed under) and, for a user model,
+    ``model_reference`` (:func:`gimbalsym.harvest.transfer.model_attrs`)."""
+    from ..harvest.transfer import model_attrs
+
+    return model_attrs(args.model)
 
 
 def periods_of(args: argparse.Namespace) -> tuple[str, list[float]]:
@@ -217,7 +228,8 @@ def _run(args: argparse.Namespace) -> int:
                                executor=executor)
 
     model_and_set(args)  # bad input fails before any work (a BEM solve)
-    final = None if args.out is None else Path(args.out) / f"power_matrix_{args.model}.nc"
+    names = model_fields(args)
+    final = None if args.out is None else Path(args.out) / f"power_matrix_{names['model']}.nc"
     speed = speed_from_args(args)
     profile = profile_from_args(args, [h]) if args.profile else None
     hydro = (None if profile is not None
@@ -255,7 +267,7 @@ def _run(args: argparse.Namespace) -> int:
              if profile else f"at heading {h:g} deg, speed {speed:g} m/s")
     if args.json:
         print(json.dumps({
-            "model": args.model, "wave_heading_deg": None if profile else h,
+            **names, "wave_heading_deg": None if profile else h,
             "speed_m_s": list(profile.speed_m_s) if profile else speed,
             "profile_heading_deg": list(profile.heading_deg) if profile else None,
             "profile_weight": list(profile.weights) if profile else None,
@@ -267,7 +279,7 @@ def _run(args: argparse.Namespace) -> int:
             "computed_parts": len(run.computed), "parts": len(run.blocks),
             "notes": notes, "files": files}, indent=2))
     else:
-        print(f"power matrix of {args.model} {where} (linear spectral, "
+        print(f"power matrix of {names['model']} {where} (linear spectral, "
               f"{ds.attrs['hydro_source']} hydrodynamics), mean harvested power [W]")
         print(f"  Hs [m] \\ {kind} [s]" + "".join(f"{t:>10g}" for t in ds["period"].values))
         for i, hs in enumerate(ds["hs"].values):

@@ -18,6 +18,7 @@ from typing import Any
 from ..errors import SpectrumRangeWarning
 from ..harvest.nonlinear_matrix import time_domain_matrix
 from ..harvest.plots import plot_time_domain_matrix
+from ..harvest.transfer import model_attrs
 from ._io import write_resumable
 from ._notice import note, one_line
 from ._options import time_domain_settings
@@ -40,8 +41,9 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
     """
 
     settings = time_domain_settings(args)
+    names = model_attrs(args.model)
     final = (None if args.out is None
-             else Path(args.out) / f"power_matrix_time_domain_{args.model}.nc")
+             else Path(args.out) / f"power_matrix_time_domain_{names['model']}.nc")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
         ds, run = write_resumable(final, lambda result: time_domain_matrix(
@@ -64,7 +66,7 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
     real = ds["power_linear_realised"].values
     if args.json:
         print(json.dumps({
-            "model": args.model, "wave_heading_deg": h, "period_kind": kind,
+            **names, "wave_heading_deg": h, "period_kind": kind,
             "method": "time domain (Cummins)", "hydro_source": ds.attrs["hydro_source"],
             "hs_m": [float(x) for x in ds["hs"].values],
             f"{kind}_s": [float(x) for x in ds["period"].values],
@@ -79,7 +81,7 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
             "trust_reason": ds.attrs["trust_reason"], "computed_parts": len(run.computed),
             "parts": len(run.blocks), "notes": notes, "files": files}, indent=2))
     else:
-        print(f"power matrix of {args.model} at heading {h:g} deg ({ds.attrs['hydro_source']} "
+        print(f"power matrix of {names['model']} at heading {h:g} deg ({ds.attrs['hydro_source']} "
               f"hydrodynamics), time domain (Cummins, "
               f"{ds.sizes['seed']} seeds, {100 * settings.level:g} % interval) / its linear "
               "limit (realised Cummins model, same seas) [W]")

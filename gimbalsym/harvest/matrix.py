@@ -27,7 +27,7 @@ from ..validation import check_array, check_choice, check_number
 from ..waves.sea_areas import SeaArea, sea_area
 from ..waves.spectra import Bretschneider, Jonswap
 from ..waves.steepness import check_hs_tp, steep_cells
-from .transfer import PowerTransfer
+from .transfer import PowerTransfer, model_attrs
 
 __all__ = ["PERIOD_KINDS", "SPECTRUM_KINDS", "HeadingDistribution", "SpectrumRangeWarning",
            "area_harvest", "area_states", "cell_coords", "power_matrix", "route_harvest",
@@ -208,7 +208,7 @@ def power_matrix(pt: PowerTransfer, *, hs_m: Sequence[float], period_s: Sequence
                 "heading": ("heading", pt.heading_deg, {"units": "deg",
                                                         "long_name": "wave heading (180 = head "
                                                         "seas)"})},
-        attrs={"model": pt.model_name, "output": pt.output, "period_kind": period_kind,
+        attrs=model_attrs(pt.model_name) | {"output": pt.output, "period_kind": period_kind,
                "spectrum": spectrum, "method": "linear frequency domain about rest",
                "speed_m_s": float(pt.speed),
                "source": "gimbalsym.harvest"})
@@ -259,7 +259,7 @@ def area_harvest(pt: PowerTransfer, areas: Sequence[Any], *,
          "variance_outside": (("area",), np.array(outside), {"units": "-"})},
         coords={"area": ("area", num, {"long_name": "Appendix A sea area"}),
                 "corner": ("corner", ["top_left", "bottom_right"])},
-        attrs={"model": pt.model_name, "output": pt.output, "spectrum": spectrum,
+        attrs=model_attrs(pt.model_name) | {"output": pt.output, "spectrum": spectrum,
                "length_ratio": r, "speed_m_s": float(pt.speed),
                "headings_deg": json.dumps(list(headings.heading_deg)),
                "heading_weights": json.dumps(list(headings.weights)),

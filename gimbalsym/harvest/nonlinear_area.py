@@ -49,7 +49,7 @@ from .nonlinear_matrix import (
     time_domain_variables,
 )
 from .timedomain import TimeDomainSettings
-from .transfer import power_transfer
+from .transfer import model_attrs, power_transfer
 
 __all__ = ["time_domain_area_harvest"]
 
@@ -85,7 +85,7 @@ def time_domain_area_harvest(model_name: str, hydrodynamics: Any, areas: Sequenc
     area_weight
         Occurrence weights of the areas on the route (default equal; normalised).
     parameters
-        Harvester overrides on top of :data:`~.transfer.DEFAULT_PTO`.
+        Harvester overrides on top of :func:`~.transfer.harvester_defaults`.
     memory
         The ship's radiation memory (default :func:`~.timedomain.harvest_memory`).
     result
@@ -161,7 +161,7 @@ def time_domain_area_harvest(model_name: str, hydrodynamics: Any, areas: Sequenc
                                 {"long_name": "seed of the random phases"}))
     ds["hs"].attrs["long_name"] = "mean significant wave height of the area (full scale)"
     ds["tz"].attrs["long_name"] = "mean zero-crossing period of the area (full scale)"
-    ds.attrs = {"model": model_name, "output": "P_pto", "spectrum": spec,
+    ds.attrs = model_attrs(model_name) | {"output": "P_pto", "spectrum": spec,
                 "length_ratio": r, "headings_deg": json.dumps(hd),
                 "heading_weights": json.dumps(list(headings.weights)),
                 "cells": len(cells)} | time_domain_attrs(settings, mem)

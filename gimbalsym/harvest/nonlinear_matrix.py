@@ -67,7 +67,7 @@ from .timedomain import (
     harvest_memory,
     sea_of_cell,
 )
-from .transfer import SHIP_MODELS, default_pto, power_transfer
+from .transfer import harvester_defaults, model_attrs, power_transfer, ship_coupled
 
 __all__ = ["MIN_PARTS", "PART_FORMAT", "cells_per_part", "compare_irregular",
            "memory_checksum", "memory_fit_error", "memory_trust", "realised_cell_power",
@@ -142,7 +142,7 @@ def time_domain_cells(model_name: str, hydrodynamics: Any, *,
         which cells were computed now.
     """
 
-    model = check_choice("model", model_name, SHIP_MODELS)
+    model = ship_coupled(model_name)
     kind = check_choice("period_kind", period_kind, PERIOD_KINDS)
     spec = check_choice("spectrum", spectrum, SPECTRUM_KINDS)
     if not isinstance(settings, TimeDomainSettings):
@@ -167,8 +167,9 @@ def time_domain_cells(model_name: str, hydrodynamics: Any, *,
             hydro_checksum(mem.hydrodynamics) != hydro_checksum(hydrodynamics):
         raise InputError("memory was realised from other hydrodynamic data than "
                          "hydrodynamics; give the memory of the same data")
-    pv = default_pto(load_model(model)) | {k: float(v) for k, v in (parameters or {}).items()}
-    cummins_parameters(cummins_model(load_model(model), mem), pv, settings.coulomb)  # check
+    pv = harvester_defaults(model) | {k: float(v) for k, v in (parameters or {}).items()}
+    cummins_parameters(cummins_model(load_model(model), mem), pv, settings.coulomb,
+                       defaults={})  # check
     g = cells_per_part(len(cells), len(settings.seeds))
     tasks = [Task(f"cells{k:05d}-{min(k + g, len(cells)) - 1:05d}", cells_block,
                   (model, mem, tuple(cells[k:k + g]), settings, pv, kind, spec))
@@ -317,7 +318,8 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
     Parameters
     ----------
     model_name
-        ``"ship_gimbal_2dof"`` or ``"ship_full_gimbal"``.
+        ``"ship_gimbal_2dof"``, ``"ship_full_gimbal"`` or a user model composed on the
+        catalogue ship (:func:`~.transfer.ship_coupled`).
     hydrodynamics
         :class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics` of the ship.
     hs_m, period_s, period_kind, spectrum
@@ -327,7 +329,7 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
     settings
         Seeds, averaging window, transient, step (:class:`~.timedomain.TimeDomainSettings`).
     parameters
-        Harvester overrides on top of :func:`~.transfer.default_pto`.
+        Harvester overrides on top of :func:`~.transfer.harvester_defaults`.
     memory
         The ship's :class:`~gimbalsym.hydro.memory.RadiationMemory` (default
         :func:`~.timedomain.harvest_memory` of ``hydrodynamics``).
@@ -387,7 +389,7 @@ def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[fl
         coords=cell_coords(hs, tp, kind) | {
                 "seed": ("seed", np.array(settings.seeds, dtype=np.int64),
                          {"long_name": "seed of the random phases"})},
-        attrs={"model": model, "output": "P_pto", "heading_deg": h, "period_kind": kind,
+        attrs=model_attrs(model) | {"output": "P_pto", "heading_deg": h, "period_kind": kind,
                "spectrum": spec} | time_domain_attrs(settings, mem))
     return ds, run
 

@@ -44,7 +44,7 @@ from ..validation import check_number, collect
 from ..waves.steepness import check_sea_state
 from .nonlinear_matrix import memory_fit_error, memory_trust
 from .timedomain import check_whole_steps, cummins_parameters, harvest_memory, sea_of_cell
-from .transfer import SHIP_MODELS, default_pto
+from .transfer import SHIP_MODELS, harvester_defaults
 
 __all__ = ["AUDIT_TRUST", "MOTIONS", "sea_run"]
 
@@ -114,7 +114,7 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
     coulomb
         Keep the joints' Coulomb friction (default in the harvest: dropped).
     parameters
-        Harvester overrides on top of :data:`~.transfer.DEFAULT_PTO`.
+        Harvester overrides on top of :func:`~.transfer.harvester_defaults`.
     spectrum, seed
         A :class:`~gimbalsym.waves.spectra.WaveSpectrum` and the integer seed of its phases.
     record
@@ -165,10 +165,9 @@ def sea_run(model_name: str, hydrodynamics: Any, *, heading_deg: float, transien
                              f"it lacks {problem}")
     model = cummins_model(base, mem)
     system = System(model, channels=WAVE_INPUTS, energy=True)
-    pv = cummins_parameters(model, parameters, bool(coulomb))
-    if user:  # the model as its author defined it: no default PTO damping
-
-        pv = {k: x for k, x in pv.items() if k in parameters or k not in default_pto(model)}
+    # a user model as its author defined it: no default PTO damping
+    pv = cummins_parameters(model, parameters, bool(coulomb),
+                            defaults=harvester_defaults(model_name))
     p = system.parameter_vector(pv)
     motions = MOTIONS if not user else {
         c: ("m" if c in ("x_s", "y_s", "z_s") else "rad") for c in model.coordinates}

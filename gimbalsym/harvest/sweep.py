@@ -24,7 +24,13 @@ from ..provenance import __version__
 from ..runner.executor import ExecutorSettings, PartRun, Task, run_parts
 from ..runner.store import PartStore
 from ..validation import check_array, check_integer
-from .transfer import DEFAULT_PTO, PowerTransfer, check_underway_cover, from_dataset, transfer_block
+from .transfer import (
+    PowerTransfer,
+    check_underway_cover,
+    from_dataset,
+    harvester_defaults,
+    transfer_block,
+)
 
 __all__ = ["PART_FORMAT", "hydro_checksum", "sweep_transfer"]
 
@@ -87,7 +93,8 @@ def sweep_transfer(model_name: str, hydrodynamics: Any, *, omega: Sequence[float
     h = check_array("wave_heading_deg", heading_deg, "deg", lower=0.0, upper=360.0,
                     unique=True)
     n = check_integer("chunk", chunk, lower=1, upper=100000)
-    pv = {k: float(v) for k, v in (dict(DEFAULT_PTO) | dict(parameters or {})).items()}
+    pv = {k: float(v) for k, v in (harvester_defaults(model_name)
+                                   | dict(parameters or {})).items()}
     if hydrodynamics.speed == 0.0:
         for k in hydrodynamics.at(float(w[0]), float(h[0])).parameters:
             pv.pop(k, None)  # the ship's coefficients come from the data

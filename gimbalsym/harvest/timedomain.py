@@ -43,7 +43,7 @@ from ..simulation.irregular_power import seed_excitations, window_powers
 from ..simulation.system import System
 from ..validation import check_integer, collect
 from .matrix import sea_state_density
-from .transfer import PowerTransfer, default_pto
+from .transfer import PowerTransfer, default_pto, harvester_defaults
 
 __all__ = ["TimeDomainSettings", "cells_block", "check_whole_steps", "cummins_parameters",
            "cummins_transfer", "harvest_memory", "sea_of_cell"]
@@ -127,12 +127,14 @@ def harvest_memory(hydrodynamics: Any) -> Any:
                             viscous_damping=[0.0, float(hydrodynamics.damping[0, 1, 1]), 0.0])
 
 
-def cummins_parameters(model: Any, parameters: Mapping[str, float], coulomb: bool
-                       ) -> dict[str, float]:
-    """:func:`~.transfer.default_pto` + ``parameters`` for a Cummins model (its Coulomb
-    torques, ``tau_c_*``, = 0 unless ``coulomb``); names the memory fixes (``a_ij``,
-    radiation ``b_ij``) are refused."""
-    pv = default_pto(model) | {k: float(v) for k, v in parameters.items()}
+def cummins_parameters(model: Any, parameters: Mapping[str, float], coulomb: bool, *,
+                       defaults: Mapping[str, float] | None = None) -> dict[str, float]:
+    """``defaults`` (default :func:`~.transfer.default_pto`; a run of a named model:
+    :func:`~.transfer.harvester_defaults`) + ``parameters`` for a Cummins model (its
+    Coulomb torques, ``tau_c_*``, = 0 unless ``coulomb``); names the memory fixes
+    (``a_ij``, radiation ``b_ij``) are refused."""
+    base = default_pto(model) if defaults is None else dict(defaults)
+    pv = base | {k: float(v) for k, v in parameters.items()}
     bad = sorted(k for k in pv if k not in model.parameters)
     if bad:
         raise InputError(f"parameter {bad[0]} is not a parameter of {model.name} (the "
@@ -161,7 +163,8 @@ def cummins_transfer(model_name: str, memory: Any, *, omega: Sequence[float],
 
 
     model = cummins_model(load_model(model_name), memory)
-    p = model.parameter_vector(cummins_parameters(model, parameters, False))
+    p = model.parameter_vector(cummins_parameters(
+        model, parameters, False, defaults=harvester_defaults(model_name)))
     x, u = ca.SX.sym("x", model.n_x), ca.SX.sym("u", model.n_u)
     y = model.output(x, u, p)[model.outputs.index("P_pto")]
     fn = ca.Function("lin", [x, u], [model.jac_x(x, u, p), model.jac_u(x, u, p),
@@ -221,7 +224,8 @@ def cells_block(model_name: str, memory: Any,
     if driven:
         model = cummins_model(load_model(model_name), memory)
         system = System(model, channels=WAVE_INPUTS, energy=True)
-        p = system.parameter_vector(cummins_parameters(model, parameters, settings.coulomb))
+        p = system.parameter_vector(cummins_parameters(
+            model, parameters, settings.coulomb, defaults=harvester_defaults(model_name)))
         per[driven] = window_powers(system, excs, duration=settings.duration_s,
                                     transient=settings.transient_s, dt=settings.dt_s,
                                     substeps=settings.substeps,

@@ -41,11 +41,16 @@ from ..numeric.loader import load_model
 from ..roles import model_roles
 from ..ship.catalogue import get_ship
 from ..ship.hydrodynamics import from_analytic
+from ..simulation.cases import model_label
+from ..simulation.ship_configs import ship_model_problem
+from ..user_models import is_user_model
 from ..validation import check_array, check_number, collect
 from ..waves.encounter import encounter_frequency
 
 __all__ = ["DEFAULT_PTO", "SHIP_MODELS", "PowerTransfer", "check_underway_cover",
-           "default_hydrodynamics", "power_transfer", "transfer_block"]
+           "default_hydrodynamics", "harvester_defaults", "model_attrs", "power_transfer",
+           "ship_coupled",
+           "transfer_block"]
 
 #: Catalogue models driven by the wave forces that carry a harvester.
 SHIP_MODELS: tuple[str, ...] = ("ship_gimbal_2dof", "ship_full_gimbal")
@@ -66,6 +71,53 @@ def default_pto(model: Any) -> dict[str, float]:
 #: :func:`default_pto` of the ship models (both have PTOs on ``theta_p`` and ``phi_p``).
 DEFAULT_PTO: Mapping[str, float] = MappingProxyType({"c_pto_theta_p": DEFAULT_PTO_DAMPING,
                                                      "c_pto_phi_p": DEFAULT_PTO_DAMPING})
+
+
+def harvester_defaults(model_name: str) -> dict[str, float]:
+    """The harvester setting every harvest of ``model_name`` starts from (its overrides go
+    on top): :func:`default_pto` of a catalogue model; nothing for a user model, which
+    runs as its author defined it (its own parameter defaults: no thesis-prototype PTO
+    setting on a user's hardware unless asked)."""
+    return {} if is_user_model(model_name) else default_pto(load_model(model_name))
+
+
+def model_attrs(model_name: str) -> dict[str, str]:
+    """The model attributes of a harvest result: ``model``, the name it is filed and
+    titled under (a user model's own name, not its file path:
+    :func:`~gimbalsym.simulation.cases.model_label`), and for a user model its reference
+    ``model_reference`` (the file a worker or a reader loads it from)."""
+    label = model_label(model_name)
+    return {"model": label} | ({"model_reference": model_name} if label != model_name else {})
+
+
+def ship_coupled(model_name: str) -> str:
+    """``model_name`` if the ship's wave forces act on it: a catalogue ship model
+    (:data:`SHIP_MODELS`) or a user model composed on the catalogue ship
+    (:func:`~gimbalsym.simulation.ship_configs.ship_model_problem`).
+
+    Raises
+    ------
+    InputError
+        One line: an unknown name (naming the valid ones), or what a user model lacks
+        (a base-driven one: that it is driven through pivot inputs).
+    """
+    if not is_user_model(model_name):
+        if model_name in SHIP_MODELS:
+            return model_name
+        raise InputError(f"model = {model_name!r} is not valid; choose one of "
+                         f"{', '.join(map(repr, SHIP_MODELS))} or a user model "
+                         f"path/to/file.py:FUNCTION composed on the catalogue ship")
+    m = load_model(model_name)
+    problem = ship_model_problem(m)
+    if problem is None:
+        return model_name
+    how = (" (it is driven through pivot inputs, not by the waves: `gimbalsym sea-simulate` "
+           "carries it one-way on the bare hull)") if model_roles(m).base else ""
+    raise InputError(f"model {m.name!r} ({model_name}) is not a ship-coupled model{how}: it "
+                     f"lacks {problem}; a harvest needs the ship's wave forces acting on the "
+                     f"harvester: compose it on the catalogue ship (gimbalsym.symbolic."
+                     f"compose(catalogue_ship('ship_3dof'), [Mount(...)]), "
+                     f"docs/composition.md)")
 
 
 def default_hydrodynamics(*, omega_min: float = 0.5, omega_max: float = 25.0,
@@ -178,7 +230,8 @@ def transfer_block(model_name: str, hydrodynamics: Any, omega: Sequence[float],
     missing = [c for c in WAVE_FORCE_CHANNELS if c not in model.inputs]
     if missing:
         raise InputError(f"model = {model_name!r} is not driven by the wave forces "
-                         f"{WAVE_FORCE_CHANNELS}; valid: {', '.join(SHIP_MODELS)}")
+                         f"{WAVE_FORCE_CHANNELS}; valid: {', '.join(SHIP_MODELS)} or a user "
+                         f"model composed on the catalogue ship")
     w = np.asarray(omega, dtype=float)
     h = np.asarray(heading_deg, dtype=float)
     if hydrodynamics.speed != 0.0:
@@ -244,7 +297,8 @@ def power_transfer(model_name: str, hydrodynamics: Any, *, omega: Sequence[float
     Parameters
     ----------
     model_name
-        ``"ship_gimbal_2dof"`` or ``"ship_full_gimbal"``.
+        ``"ship_gimbal_2dof"``, ``"ship_full_gimbal"`` or a user model composed on the
+        catalogue ship (:func:`ship_coupled`).
     hydrodynamics
         :class:`~gimbalsym.hydro.coefficients.ShipHydrodynamics` (sets the ship's
         ``a, b, c`` coefficients and inertia at each frequency; its ``speed`` is the
@@ -254,8 +308,8 @@ def power_transfer(model_name: str, hydrodynamics: Any, *, omega: Sequence[float
     heading_deg
         Headings [deg].
     parameters
-        Overrides of the harvester's parameters on top of :func:`default_pto` (the
-        ship's come from the data).
+        Overrides of the harvester's parameters on top of :func:`harvester_defaults`
+        (the ship's come from the data).
     output
         Power output to average.
     """
@@ -265,7 +319,7 @@ def power_transfer(model_name: str, hydrodynamics: Any, *, omega: Sequence[float
         raise InputError("omega must be an increasing grid of at least 2 frequencies [rad/s]")
     h = check_array("wave_heading_deg", np.atleast_1d(heading_deg), "deg")
 
-    pv = default_pto(load_model(model_name)) | dict(parameters or {})
+    pv = harvester_defaults(model_name) | dict(parameters or {})
     if hydrodynamics.speed != 0.0:
         check_underway_cover(hydrodynamics, w, h.ravel())
     ds = transfer_block(model_name, hydrodynamics, w, h.ravel(), pv, output)

@@ -200,12 +200,15 @@ def test_a_missing_file_or_bad_function_name_is_one_line_exit_2(tmp_path, capsys
         assert message in line and ref.rpartition("/")[2].split(":")[0] in line
 
 
-def test_catalogue_only_commands_refuse_a_model_file(model_file, capsys):
-    code, _, err = run(["power-matrix", "--model", str(model_file)], capsys)
-    assert code == 2
-    (line,) = err.strip().splitlines()
-    assert "catalogue's own models" in line and "sweep" in line and "ship-sweep" in line
-    assert "theta_p/phi_p" in line  # what it reads from a catalogue model
+def test_power_matrix_refuses_a_base_driven_model_file_naming_why(model_file, capsys):
+    # power-matrix takes user models composed on the catalogue ship; this double
+    # pendulum is driven through pivot inputs (tests/cli/test_user_models_harvest.py)
+    code, out, err = run(["power-matrix", "--model", str(model_file), "--no-progress"],
+                         capsys)
+    assert code == 2 and out == "" and "Traceback" not in err
+    line = err.strip().splitlines()[-1]
+    assert "not a ship-coupled model" in line and "driven through pivot inputs" in line
+    assert "z_s, phi_s, theta_s" in line and "compose" in line
 
 
 def test_sweep_of_a_user_model_takes_no_table_5_2_case(model_file, capsys):
