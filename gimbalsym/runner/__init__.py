@@ -8,6 +8,8 @@ PTO maps, harvest transfer functions and power matrices); it imports no other ro
 - :mod:`.store` - :class:`~.store.PartStore`: durable parts and sealed results (keys,
   checksums, the output lock, stale-file cleanup, free space);
 - :mod:`.netcdf` - the netCDF-4 result files, written atomically;
+- :mod:`.campaign_engine` - one resumable campaign (a grid swept part by part into one
+  sealed result, under its lock): the engine of ``gimbalsym sweep`` and ``ship-sweep``;
 - :mod:`.dask_process`, :mod:`.main_guard` - quiet local Dask processes and the
   ``if __name__ == "__main__":`` check of a script that starts them.
 
