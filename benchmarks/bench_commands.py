@@ -28,7 +28,17 @@ kernel the command wraps (in-process, second pass, no files):
   configuration over all 24 (frequency, heading) runs without histories (the unit of
   ``bench_ship_campaign.py``);
 * ``sweep-B3``: the README's ``gimbalsym sweep --case B3 --model full_gimbal --out DIR``
-  against ``run_campaign`` of the case in memory (no files, no plots).
+  against ``run_campaign`` of the case in memory (no files, no plots);
+* ``optimise-pto``: the single point ``gimbalsym optimise-pto --model full_gimbal --freq-hz
+  0.9 --base-angle-deg 45 --amplitude-m 0.01 --out DIR`` (default starts, the Floquet
+  check, check curves, netCDF and plot) against its IPOPT solve in process
+  (``PTOProblem.solve(verify=True, n_starts=2)``, the solver loaded, second pass).
+
+Warm means what a user's install has after one run: the compiled C and the BEM in the
+cache, and Python's bytecode of both trees (written to a ``PYTHONPYCACHEPREFIX`` inside
+the run's temporary directory, not into the trees; ``PYTHONDONTWRITEBYTECODE`` is
+dropped for the commands: a pip-installed package carries its bytecode, and compiling
+~400 modules from source was ~0.3 s of every command here).
 
 Printed: per command its wall and CPU figures, the kernel's, and the ratios command /
 kernel (how much of the command is not the kernel).  With ``--baseline TREE`` every timed
@@ -55,6 +65,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 SEA_ARGS = ["--hs-m", "0.03", "--tz-s", "1"]
+PTO_ARGS = ["--model", "full_gimbal", "--freq-hz", "0.9", "--base-angle-deg", "45",
+            "--amplitude-m", "0.01"]
 
 
 def commands(quick: bool) -> dict[str, tuple[list[str], Callable[[], float], float | None]]:
@@ -70,6 +82,7 @@ def commands(quick: bool) -> dict[str, tuple[list[str], Callable[[], float], flo
                                         lambda: _ship_kernel("ship_full_gimbal"), None),
         "sweep-B3": (["sweep", "--case", "B3", "--model", "full_gimbal"], _sweep_kernel,
                      None),
+        "optimise-pto": (["optimise-pto", *PTO_ARGS], _pto_kernel, None),
     }
 
 
@@ -134,6 +147,23 @@ def _sweep_kernel() -> tuple[float, float]:
     return _timed(once)
 
 
+def _pto_kernel() -> tuple[float, float]:
+    """The single point's NLP in process: the README optimum (two base starts, the
+    Floquet check), the problem built and the solver loaded by a first pass."""
+    os.environ.setdefault("OMP_NUM_THREADS", "1")  # as the command sets it
+    import gimbalsym
+    from gimbalsym.pto import PTOProblem, Scenario
+
+    prob = PTOProblem(gimbalsym.load_model("full_gimbal"))
+    sc = Scenario(frequency_hz=0.9, amplitude=0.01, heading_deg=45.0)
+
+    def once() -> None:
+        prob.solve(sc, verify=True, n_starts=2)
+
+    once()
+    return _timed(once)
+
+
 def elevation_synthesis(duration: float) -> dict[str, float]:
     """CPU seconds of the output elevation of a ``sea-simulate`` run of ``duration`` [s]
     (``--hs-m 0.03 --tz-s 1``, 20 s transient, 0.02 s output step): the direct sum the
@@ -158,11 +188,17 @@ def elevation_synthesis(duration: float) -> dict[str, float]:
             "max_rel_difference": float(np.max(np.abs(fft - direct)) / np.max(np.abs(direct)))}
 
 
-def _run(argv: list[str], out: str, tree: Path) -> tuple[float, float, int]:
-    """(wall s, CPU s, exit code) of one ``python -m gimbalsym`` process of ``tree``."""
+def _run(argv: list[str], out: str, tree: Path, pycache: Path | None
+         ) -> tuple[float, float, int]:
+    """(wall s, CPU s, exit code) of one ``python -m gimbalsym`` process of ``tree``, its
+    bytecode cached under ``pycache`` (module docstring: warm; ``None``: the caller's
+    environment as it is)."""
     cmd = [sys.executable, "-m", "gimbalsym", *argv, "--out", out, "--no-progress"]
-    env = os.environ | {"PYTHONPATH": str(tree),
-                        "GIMBALSYM_GENERATED_DIR": str(tree / "generated")}
+    env = {k: v for k, v in os.environ.items()
+           if pycache is None or k != "PYTHONDONTWRITEBYTECODE"}
+    env |= {"PYTHONPATH": str(tree), "GIMBALSYM_GENERATED_DIR": str(tree / "generated")}
+    if pycache is not None:
+        env["PYTHONPYCACHEPREFIX"] = str(pycache)
     t0 = time.perf_counter()
     # cwd: ``-m`` puts the working directory first on sys.path, before PYTHONPATH, so
     # from anywhere else the tree's own package would not be the one imported
@@ -203,6 +239,9 @@ def main() -> None:
                     help="also time each command in TREE, paired run by run, and print "
                          "this / baseline")
     ap.add_argument("--no-kernel", action="store_true", help="time the commands only")
+    ap.add_argument("--no-bytecode-cache", action="store_true",
+                    help="run the commands in the caller's environment as it is (with "
+                         "PYTHONDONTWRITEBYTECODE=1: every module compiled each run)")
     ap.add_argument("--elevation-s", type=float, default=None, metavar="T",
                     help="also time the output elevation of a T-second run: direct sum "
                          "(before) against the inverse FFT (now)")
@@ -225,10 +264,14 @@ def main() -> None:
         walls, cpus, codes = [], [], []
         base_walls, base_cpus = [], []
         with tempfile.TemporaryDirectory() as tmp:
+            # the full source path below it: the trees apart
+            pycache = None if a.no_bytecode_cache else Path(tmp) / "pycache"
             for i in range(a.warmup + a.runs):
-                wall, cpu, code = _run(argv, str(Path(tmp) / f"run{i}"), a.tree.resolve())
+                wall, cpu, code = _run(argv, str(Path(tmp) / f"run{i}"), a.tree.resolve(),
+                                       pycache)
                 if a.baseline is not None:
-                    bw, bc, _ = _run(argv, str(Path(tmp) / f"base{i}"), a.baseline.resolve())
+                    bw, bc, _ = _run(argv, str(Path(tmp) / f"base{i}"),
+                                     a.baseline.resolve(), pycache)
                 if i >= a.warmup:
                     walls.append(wall)
                     cpus.append(cpu)

@@ -105,6 +105,19 @@ def _flow(model: NumericModel, excitation: Excitation, channel_map: tuple, rtol:
     return mono, step, traj
 
 
+def shooting_functions(model: NumericModel, excitation: Excitation, *,
+                       channel_map: Mapping[str, str] | None = None, rtol: float = 1e-10,
+                       atol: float = 1e-12, n_grid: int = 200
+                       ) -> tuple[ca.Function, ca.Function, ca.Function]:
+    """The CVODES functions :func:`periodic_orbit` shoots with (the same arguments):
+    ``(x0, p) -> (x(T), monodromy, period-mean outputs)``, ``(x0, p) -> (x(T), period-mean
+    outputs)`` and ``(x0, p) ->`` the period sampled; built once per (model, excitation,
+    tolerances, grid) in a process.  Building them makes new CasADi expressions: a caller
+    that shoots on a worker thread builds them first, on its own thread."""
+    cmap = tuple(sorted(dict(channel_map or {}).items()))
+    return _flow(model, excitation, cmap, float(rtol), float(atol), int(n_grid))
+
+
 @dataclass(frozen=True)
 class PeriodicOrbit:
     """A periodic steady state and its Floquet stability.
@@ -269,8 +282,8 @@ def periodic_orbit(
             raise InputError(f"parameter vector must have {model.n_p} entries, got {p.size}")
     else:
         p = model.parameter_vector(dict(parameters or {}))
-    cmap = tuple(sorted(dict(channel_map or {}).items()))
-    mono, step, traj = _flow(model, excitation, cmap, float(rtol), float(atol), int(n_grid))
+    mono, step, traj = shooting_functions(model, excitation, channel_map=channel_map,
+                                          rtol=rtol, atol=atol, n_grid=n_grid)
     x = np.zeros(model.n_x) if x_guess is None else np.asarray(x_guess, dtype=float).ravel()
     if x.size != model.n_x:
         raise ValueError(f"x_guess must have {model.n_x} entries, got {x.size}")

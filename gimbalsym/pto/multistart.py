@@ -37,7 +37,8 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import Future
 from dataclasses import replace
 from typing import Any
 
@@ -136,9 +137,15 @@ def kick_starts(problem: Any, result: PTOOptimum, orbits: tuple[Any, ...]) -> li
 
 def best_stable(problem: Any, scenarios: tuple[Any, ...], base: list[PTOOptimum], *,
                 t0: float, progress: Callable[[str], None] | None = None,
-                reserve: Iterator[Callable[[], PTOOptimum]] | None = None) -> PTOOptimum:
+                reserve: Iterator[Callable[[], PTOOptimum]] | None = None,
+                checked_early: Sequence[tuple[PTOOptimum, Future]] = ()) -> PTOOptimum:
     """Steps 2-5 of the rule over the base starts' optima ``base`` (see the module);
-    ``reserve`` yields the solves of the remaining base starts, in order."""
+    ``reserve`` yields the solves of the remaining base starts, in order.
+
+    ``checked_early``: optima of ``base`` whose :func:`verify_orbits` was started ahead
+    (on another thread) with its future; the rule reads the future when it comes to
+    check that very optimum, so the checks, their order and the answer are those
+    without it (a check the rule never reaches is left unread)."""
 
     say = progress or (lambda _msg: None)
     iters = sum(r.iterations for r in base)
@@ -173,7 +180,8 @@ def best_stable(problem: Any, scenarios: tuple[Any, ...], base: list[PTOOptimum]
         i = open_[_first_best([pool[k] for k in open_])]
         say(f"checking the optimum {pool[i].power:.6g} W by CVODES shooting (Floquet "
             "stability) ...")
-        v, orbits = verify_orbits(problem, pool[i])
+        ahead = next((f for r, f in checked_early if r is pool[i]), None)
+        v, orbits = ahead.result() if ahead is not None else verify_orbits(problem, pool[i])
         checked[i] = v
         if v.stability == "stable":
             best = v

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import replace
 from types import MappingProxyType
 from typing import Any
@@ -33,6 +34,7 @@ from .multistart import START_FACTORS, best_power, best_stable
 from .postprocess import assemble_result
 from .result import FEAS_TOL, PTOOptimum
 from .scenario import Scenario, as_scenario, excitation_family
+from .shooting import prepare_orbits, verify_orbits
 from .shooting import verify as _verify
 from .transcription import Transcription
 
@@ -329,17 +331,28 @@ class PTOProblem:
         say = progress or (lambda _msg: None)
         t0 = time.perf_counter()
         cands = []
-        for k, fac in enumerate(START_FACTORS[:n_starts]):
-            r = self._solve_once(scs, self._scaled(initial, fac),
-                                 warm_start if k == 0 else None)
-            cands.append(r)
-            say(f"start {k + 1}/{n_starts} (initial design x {fac:g}): {r.power:.6g} W, "
-                f"{r.iterations} IPOPT iterations" + ("" if r.success else f" ({r.status})"))
         # reactive control: no model parameter to re-simulate (verify is a no-op)
-        if verify and self.pto != "reactive" and any(r.feasible for r in cands):
-            reserve = ((lambda f=f: self._solve_once(scs, self._scaled(initial, f), None))
-                       for f in START_FACTORS[n_starts:])
-            return best_stable(self, scs, cands, t0=t0, progress=progress, reserve=reserve)
+        checking = verify and self.pto != "reactive"
+        with ThreadPoolExecutor(1, thread_name_prefix="gimbalsym-shooting") as shooter:
+            early: list[tuple[PTOOptimum, Future]] = []
+            for k, fac in enumerate(START_FACTORS[:n_starts]):
+                r = self._solve_once(scs, self._scaled(initial, fac),
+                                     warm_start if k == 0 else None)
+                cands.append(r)
+                say(f"start {k + 1}/{n_starts} (initial design x {fac:g}): {r.power:.6g} W, "
+                    f"{r.iterations} IPOPT iterations"
+                    + ("" if r.success else f" ({r.status})"))
+                if checking and k == 0 < n_starts - 1 and r.success and r.feasible:
+                    # the first optimum's CVODES check, worked out while the next start
+                    # solves (CasADi's calls release the GIL): the rule below reads it
+                    # if and when it checks that optimum, so the answer is the same
+                    prepare_orbits(self, r)  # its CasADi functions built on this thread
+                    early.append((r, shooter.submit(verify_orbits, self, r)))
+            if checking and any(r.feasible for r in cands):
+                reserve = ((lambda f=f: self._solve_once(scs, self._scaled(initial, f), None))
+                           for f in START_FACTORS[n_starts:])
+                return best_stable(self, scs, cands, t0=t0, progress=progress,
+                                   reserve=reserve, checked_early=early)
         res = best_power(cands)
         return replace(res, iterations=sum(r.iterations for r in cands),
                        solve_time=time.perf_counter() - t0)

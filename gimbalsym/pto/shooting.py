@@ -7,10 +7,10 @@ from typing import Any
 
 import numpy as np
 
-from ..linear.floquet import periodic_orbit
+from ..linear.floquet import periodic_orbit, shooting_functions
 from .result import PTOOptimum
 
-__all__ = ["objective_output", "verify", "verify_orbits"]
+__all__ = ["objective_output", "prepare_orbits", "verify", "verify_orbits"]
 
 
 def objective_output(objective: str) -> str:
@@ -22,6 +22,15 @@ def verify(problem: Any, result: PTOOptimum) -> PTOOptimum:
     """Re-simulate the optimum by CVODES shooting; add stability and verified power
     (:func:`verify_orbits` without the orbits)."""
     return verify_orbits(problem, result)[0]
+
+
+def prepare_orbits(problem: Any, result: PTOOptimum) -> None:
+    """Build the CVODES functions :func:`verify_orbits` of ``result`` shoots with (cached
+    per model and excitation), so that it can then run on a worker thread: building them
+    makes new CasADi expressions, which must not race another thread's."""
+    if result.pto != "reactive":
+        for sc in result.scenarios:
+            shooting_functions(problem.model, sc.excitation)
 
 
 def verify_orbits(problem: Any, result: PTOOptimum) -> tuple[PTOOptimum, tuple[Any, ...]]:

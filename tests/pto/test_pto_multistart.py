@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import replace
 
 import numpy as np
@@ -13,9 +14,11 @@ from gimbalsym.pto.multistart import (
     KICK_SIZE,
     START_FACTORS,
     best_power,
+    best_stable,
     kick_periods,
     same_optimum,
 )
+from gimbalsym.pto.shooting import prepare_orbits, verify_orbits
 
 README_POINT = Scenario(frequency_hz=0.9, amplitude=0.01, heading_deg=45.0)
 
@@ -79,3 +82,37 @@ def test_kick_periods_grow_with_a_weaker_instability():
     assert kick_periods(1.5) == 10 + int(np.ceil(np.log(1 / KICK_SIZE) / np.log(1.5)))
     assert kick_periods(1.05) > kick_periods(1.2) > kick_periods(2.0) >= 11
     assert kick_periods(1.0 + 1e-9) == 60
+
+
+def test_a_check_on_another_thread_is_the_check_here(gimbal):
+    """The first optimum's CVODES check runs on a worker thread while the next start's
+    IPOPT solve runs here (``solve(verify=True)``): the same orbit, bit for bit, as the
+    check made alone."""
+    r = gimbal.solve(README_POINT, verify=False, n_starts=1)
+    prepare_orbits(gimbal, r)
+    with ThreadPoolExecutor(1) as ex:
+        future = ex.submit(verify_orbits, gimbal, r)
+        gimbal.solve(README_POINT, initial=gimbal._scaled(None, START_FACTORS[1]),
+                     verify=False, n_starts=1)  # what the main thread does meanwhile
+        early, early_orbits = future.result()
+    alone, orbits = verify_orbits(gimbal, r)
+    assert early.stability == alone.stability == "stable"
+    assert early.verified_power == alone.verified_power  # bit for bit
+    np.testing.assert_array_equal(early.multipliers, alone.multipliers)
+    np.testing.assert_array_equal(early_orbits[0].x0, orbits[0].x0)
+
+
+def test_the_rule_reads_an_early_check_only_for_its_own_optimum(gimbal):
+    """``best_stable`` takes an early check when it checks that very optimum, and never
+    reads one of another (a future that is never read cannot change the answer)."""
+    r = gimbal.solve(README_POINT, verify=False, n_starts=1)
+    marked = replace(verify_orbits(gimbal, r)[0], verified_power=-1.0)  # recognisable
+    ours, other = Future(), Future()
+    ours.set_result((marked, ()))
+    other.set_exception(AssertionError("an early check of another optimum was read"))
+    twin = replace(r)  # equal values, another object: its check is not r's
+    out = best_stable(gimbal, (README_POINT,), [r], t0=0.0,
+                      checked_early=[(twin, other), (r, ours)])
+    assert out.stability == "stable" and out.verified_power == -1.0
+    out = best_stable(gimbal, (README_POINT,), [r], t0=0.0, checked_early=[(twin, other)])
+    assert out.verified_power == pytest.approx(r.power, rel=1e-3)  # checked here
