@@ -21,6 +21,7 @@ from collections.abc import Sequence
 from .. import __version__
 from ..errors import ArtefactError, GimbalsymError
 from . import _interrupt
+from ._collector import command_collector, freeze_imported
 from ._io import route_library_logs
 from ._options import check_args
 
@@ -85,13 +86,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     # From the first moment the CLI controls; as a process (argv None), a Ctrl-C after the
     # command has ended is ignored, so that it cannot turn its exit code into death by
     # SIGINT during the interpreter's shutdown.
-    with _interrupt.handling(ignore_after=argv is None):
+    with _interrupt.handling(ignore_after=argv is None), command_collector():
         try:
             args = build_parser().parse_args(argv)
             prog = f"gimbalsym {args.command}"
             from ._notice import as_notes
 
             check_args(args)  # the one validation step: before any work, load or write
+            freeze_imported()  # what checking imported lives as long as the process
             with as_notes(prog):
                 code = int(args.handler(args) or 0)
             if not _interrupt.requested():

@@ -22,6 +22,7 @@ from ..dofs import HULL_COORDINATES
 from ..errors import InputError, IntegrationError
 from . import _options as shared
 from . import _ship_options as opt
+from ._io import prefetch
 from ._ship_options import CONFIGURATIONS, FREQUENCIES_HZ, HEADINGS_DEG, MODELS
 from .ship_simulate import _trusted
 
@@ -115,6 +116,10 @@ def run(args: argparse.Namespace) -> int:
             out.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             return opt.environment_error("ship-sweep", exc)
+    if out is not None and not args.no_plots:
+        # the figures' matplotlib (~0.5 s), imported while the compiled integrations run
+        # (they release the GIL) instead of after them
+        prefetch(("gimbalsym.simulation.ship_plots",))
     executor = shared.executor_from_args(args)  # the cluster run_guarded reached
     hydro = hydrodynamics(s, executor=executor)  # a BEM solve runs there too
     check_inside(hydro, s)

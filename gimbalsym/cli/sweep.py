@@ -19,7 +19,7 @@ from typing import Any
 from ..errors import InputError
 from . import _interrupt
 from . import _options as opt
-from ._io import check_out_dir, print_json
+from ._io import check_out_dir, prefetch, print_json
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -193,6 +193,8 @@ def run(args: argparse.Namespace) -> int:
             print(f"resuming the sweep: {done} finished frequencies found in {parts}",
                   file=sys.stderr)
 
+    if path is not None and not args.no_plots:
+        prefetch(("gimbalsym.simulation.plots",))  # imported while the runs integrate
     label = cp.model_label(model)
     ds = cp.run_campaign(case, model, settings=settings, out_dir=out,
                          progress=not args.no_progress, on_block=_interrupt.check,

@@ -44,26 +44,33 @@ def rk4_amplification(z: np.ndarray) -> np.ndarray:
     return np.abs(1.0 + z + z**2 / 2.0 + z**3 / 6.0 + z**4 / 24.0)
 
 
-def largest_stable_step(eigenvalues: np.ndarray) -> float:
-    """Largest ``h`` [s] with ``|R(h lambda)| <= 1`` for every eigenvalue [1/s] (``inf``
-    when none limits it: zero or purely growing modes, which no step makes stable).
+def stable_steps(eigenvalues: np.ndarray) -> np.ndarray:
+    """Largest ``h`` [s] with ``|R(h lambda)| <= 1``, per eigenvalue [1/s] (``inf`` where
+    none limits it: zero or purely growing modes, which no step makes stable).
 
     The region of RK4 is star-shaped from the origin along every ray into the left half
-    plane that it meets, so each eigenvalue's limit is one bisection on its ray.
+    plane that it meets, so each eigenvalue's limit is one bisection on its ray (all
+    eigenvalues bisected together: 60 halvings of ``[0, 8 / |lambda|]``).
     """
-    best = np.inf
-    for v in np.asarray(eigenvalues, dtype=complex).ravel():
-        if not abs(v) > 0.0 or v.real > 1e-9 * abs(v):
-            continue  # a rigid-body or growing mode of the model itself: no step limits it
-        v = complex(min(v.real, 0.0), v.imag)  # round-off off the imaginary axis
-        lo, hi = 0.0, 8.0 / abs(v)  # |z| = 8 is outside the region on every ray
-        if rk4_amplification(v * hi) <= 1.0:
-            continue
-        for _ in range(60):
-            mid = 0.5 * (lo + hi)
-            lo, hi = (mid, hi) if rk4_amplification(v * mid) <= 1.0 else (lo, mid)
-        best = min(best, lo)
-    return best
+    v = np.asarray(eigenvalues, dtype=complex).ravel()
+    mag = np.abs(v)
+    # a rigid-body or growing mode of the model itself: no step limits it
+    limited = (mag > 0.0) & ~(v.real > 1e-9 * mag)
+    v = np.where(limited, np.minimum(v.real, 0.0) + 1j * v.imag, -1.0)  # round-off off
+    mag = np.abs(v)  # the imaginary axis, and a placeholder where nothing limits
+    lo, hi = np.zeros(v.size), 8.0 / mag  # |z| = 8 is outside the region on every ray
+    limited &= rk4_amplification(v * hi) > 1.0
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        inside = rk4_amplification(v * mid) <= 1.0
+        lo, hi = np.where(inside, mid, lo), np.where(inside, hi, mid)
+    return np.where(limited, lo, np.inf)
+
+
+def largest_stable_step(eigenvalues: np.ndarray) -> float:
+    """Largest ``h`` [s] with ``|R(h lambda)| <= 1`` for every eigenvalue [1/s] (``inf``
+    when none limits it): the smallest of :func:`stable_steps`."""
+    return float(np.min(stable_steps(eigenvalues), initial=np.inf))
 
 
 def _coulomb_free(system: System, p: np.ndarray) -> np.ndarray:
@@ -155,17 +162,17 @@ def check_rk4_step(system: System, h: float, parameters: Iterable[np.ndarray] | 
     P = np.asarray(parameters, dtype=float)
     cols = [P] if P.ndim == 1 else [P[:, j] for j in range(P.shape[1])]
     seen: set[bytes] = set()
-    limit, worst, worst_p = np.inf, 0j, None
+    modes: list[tuple[complex, np.ndarray]] = []  # (eigenvalue, its parameter vector)
     for p in cols:
         key = p.tobytes()
-        if key in seen:
-            continue
-        seen.add(key)
-        lam = linear_eigenvalues(system, p, z0)
-        for v in lam:
-            step = largest_stable_step(np.array([v]))
-            if step < limit:
-                limit, worst, worst_p = step, complex(v), p
+        if key not in seen:
+            seen.add(key)
+            modes += [(complex(v), p) for v in linear_eigenvalues(system, p, z0)]
+    steps = stable_steps(np.array([v for v, _ in modes], dtype=complex))
+    limit, worst, worst_p = np.inf, 0j, None
+    for (v, p), step in zip(modes, steps, strict=True):
+        if step < limit:  # the first of equal limits names the mode
+            limit, worst, worst_p = float(step), v, p
     accepted = STABILITY_MARGIN * limit
     if h > accepted * (1.0 + 1e-12):
         where = _source(system, worst, worst_p, z0)
