@@ -31,19 +31,22 @@ __all__ = ["concat", "merge", "stack", "unstack"]
 
 def stack(block: Any) -> Any:
     """The stored (stacked) form of a block dataset of :func:`~.ship_runs.run_block`."""
-    meas = [k for k in block.data_vars if block[k].dims == ("frequency", "heading")]
-    states = [k for k in block.data_vars if block[k].dims == ("frequency", "heading", "time")]
+    # the variables themselves: ``block[k]`` builds a DataArray per access (~0.1 ms each,
+    # ~150 per part)
+    var = {k: block.variables[k] for k in block.data_vars}
+    meas = [k for k, v in var.items() if v.dims == ("frequency", "heading")]
+    states = [k for k, v in var.items() if v.dims == ("frequency", "heading", "time")]
     data: dict[str, Any] = {
         "measures": (("frequency", "heading", "measure"),
-                     np.stack([block[k].values for k in meas], axis=-1)),
-        "measure_units": (("measure",), np.array([block[k].attrs.get("units", "")
+                     np.stack([var[k].values for k in meas], axis=-1)),
+        "measure_units": (("measure",), np.array([var[k].attrs.get("units", "")
                                                   for k in meas], dtype=str))}
     coords: dict[str, Any] = {"frequency": block["frequency"], "heading": block["heading"],
                               "measure": ("measure", np.array(meas, dtype=str))}
     if states:
         data["histories"] = (("frequency", "heading", "state", "time"),
-                             np.stack([block[k].values for k in states], axis=2))
-        data["state_units"] = (("state",), np.array([block[k].attrs["units"] for k in states],
+                             np.stack([var[k].values for k in states], axis=2))
+        data["state_units"] = (("state",), np.array([var[k].attrs["units"] for k in states],
                                                     dtype=str))
         coords |= {"state": ("state", np.array(states, dtype=str)), "time": block["time"]}
     return xr.Dataset(data, coords=coords)
