@@ -1,4 +1,4 @@
-"""Receding-horizon (MPC) PTO control in irregular seas, against the non-causal optimum.
+"""The non-causal optimum of an irregular realisation, and the reference (nonlinear) MPC.
 
 At every control step ``h`` the controller solves the free-torque problem over the
 prediction horizon ``H`` (the wave known over it: the excitation of the realisation):
@@ -36,7 +36,7 @@ from .control_sim import _lagrange
 from .limits import search_domain
 from .transcription import collocation_coefficients
 
-__all__ = ["MPCResult", "noncausal_optimum", "receding_horizon"]
+__all__ = ["MPCResult", "noncausal_optimum", "receding_horizon_nlp"]
 
 
 @dataclass(frozen=True)
@@ -233,14 +233,16 @@ def noncausal_optimum(model: Any, excitation: IrregularExcitation, *, step_s: fl
                      X[:, ::d + 1].T)
 
 
-def receding_horizon(model: Any, excitation: IrregularExcitation, *, horizon_s: float,
+def receding_horizon_nlp(model: Any, excitation: IrregularExcitation, *, horizon_s: float,
                      step_s: float, duration_s: float, x0: Any = None,
                      limits: ControlLimits | None = None,
                      generator: Generator = IDEAL_GENERATOR,
                      axes: Sequence[str] | None = None,
                      parameters: Mapping[str, float] | None = None,
                      friction_width: float = 0.05, degree: int = 3) -> MPCResult:
-    """Run the receding-horizon controller on the plant for ``duration_s``.
+    """The reference MPC: one IPOPT solve of the nonlinear collocation per step.
+
+    (The fast MPC is :func:`gimbalsym.pto.mpc_qp.receding_horizon`.)
 
     Parameters
     ----------
