@@ -36,7 +36,7 @@ _COMMAND_MODULES: tuple[str, ...] = (
     "simulate",
     "compare",
     "ship_power",
-    "optimise_pto",
+    "optimise_pto", "control_simulate",
     "ship_simulate", "ship_sweep", "power_matrix", "harvest", "sea_simulate",
     "retrofit", "identify",
 )

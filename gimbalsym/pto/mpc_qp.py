@@ -50,9 +50,10 @@ from .mpc import MPCResult, _setup
 
 __all__ = ["QP_SOLVERS", "linear_prediction", "receding_horizon"]
 
-QP_SOLVERS = ("qpoases", "daqp", "osqp", "qrqp")
-"""``casadi.conic`` (qpsol) plugins the MPC can use (``qpoases``, the default, and
-``qrqp``, CasADi's own, ship with CasADi)."""
+QP_SOLVERS = ("daqp", "qpoases", "osqp", "qrqp")
+"""``casadi.conic`` (qpsol) plugins the MPC can use (``daqp``, the default - a dense
+active-set solver, silent - and ``qrqp``, CasADi's own, ship with CasADi; qpOASES
+prints its banner on stdout)."""
 
 _PENALTY = 10.0
 """Soft-bound L1 weight per unit of the largest (torque bound, K q_max) [-]."""
@@ -275,7 +276,7 @@ def receding_horizon(model: Any, excitation: IrregularExcitation, *, horizon_s: 
                      axes: Sequence[str] | None = None,
                      parameters: Mapping[str, float] | None = None,
                      friction_width: float = 0.05, substeps: int = 4,
-                     solver: str = "qpoases", chunk: int = 2000,
+                     solver: str = "daqp", chunk: int = 2000,
                      loss_damping: float = 0.03,
                      progress: Any = None) -> MPCResult:
     """Run the receding-horizon controller (module docstring) on the nonlinear plant.

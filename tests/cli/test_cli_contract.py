@@ -126,7 +126,7 @@ def test_one_set_of_option_names():
         assert not {"--base-angle-deg", "--heading", "--heading-deg", "--freq"} & opts, cmd
     for cmd in ("ship-simulate", "ship-sweep"):
         assert {"--freq-hz", "--wave-amplitude-m", "--duration-s", "--dt-s"} <= _options(cmd)
-    assert len(_COMMAND_MODULES) == 16
+    assert len(_COMMAND_MODULES) == 17
 
 
 def test_version_and_deprecated_alias(capsys):

@@ -43,6 +43,7 @@ BASE: dict[str, dict[str, list[str]]] = {
     "compare": {"--case": ["B3"], "--no-progress": []},
     "ship-power": {},
     "optimise-pto": {"--model": ["driven_pendulum"], "--freq-hz": ["0.8"], "--no-verify": []},
+    "control-simulate": {"--horizon-s": ["1"], "--no-progress": []},
     "ship-simulate": {"--model": ["ship_gimbal_2dof"], "--config": ["free"],
                       "--freq-hz": ["0.9"], "--no-progress": []},
     "ship-sweep": {"--model": ["ship_gimbal_2dof"], "--config": ["free"],

@@ -14,6 +14,9 @@ from gimbalsym.pto import NO_LIMITS, OneDOFPendulum, PTOProblem, Scenario
 from gimbalsym.pto.analytic import linear_one_dof_model
 from gimbalsym.pto.control import ControlLimits, Generator
 from gimbalsym.pto.control_nlp import ControlProblem
+from gimbalsym.pto.mpc import noncausal_optimum, receding_horizon_nlp
+from gimbalsym.pto.mpc_qp import receding_horizon
+from gimbalsym.pto.spectral import random_phase_realisation
 
 CH5 = Scenario(frequency_hz=0.9, amplitude=0.01, heading_deg=45.0)  # thesis Chapter 5
 PROTOTYPE = ControlLimits(max_torque=0.9, max_angle=math.radians(60.0),
@@ -197,31 +200,67 @@ def test_bad_input_is_refused_in_one_line():
         ControlProblem(m).solve(Scenario(frequency_hz=0.9, amplitude=0.0))
 
 
-def test_mpc_approaches_the_noncausal_optimum_as_the_horizon_grows():
-    """driven_pendulum in a seeded 8-component irregular base motion (repeat period
-    14.6 s), prototype generator and limits: the receding-horizon controller's steady
-    (second-period) net power grows with the prediction horizon towards, and stays
-    below, the non-causal periodic optimum of the same realisation."""
-    from gimbalsym.pto.mpc import noncausal_optimum, receding_horizon
-    from gimbalsym.pto.spectral import random_phase_realisation
-
-    m = gimbalsym.load_model("driven_pendulum")
+def _sea(psd):
+    """A seeded 8-component white base acceleration over 0.7-1.3 x the natural frequency
+    of driven_pendulum (repeat period 14.6 s)."""
     wn = 2 * math.pi * 0.914
-    exc = random_phase_realisation(lambda w: np.full_like(w, 0.05), omega_min=0.7 * wn,
-                                   omega_max=1.3 * wn, n_components=8, seed=1).excitation()
+    return random_phase_realisation(lambda w: np.full_like(w, psd), omega_min=0.7 * wn,
+                                    omega_max=1.3 * wn, n_components=8, seed=1).excitation()
+
+
+def test_fast_mpc_approaches_the_noncausal_optimum():
+    """Where its prediction model holds (viscous joint, no Coulomb, ideal generator,
+    swings ~30 deg), the compiled QP MPC's steady (second-period) power rises with the
+    horizon to within 3 % of the non-causal periodic optimum of the same realisation,
+    and never above it; the run is deterministic."""
+    m = gimbalsym.load_model("driven_pendulum")
+    exc, par = _sea(0.005), {"tau_c_theta_p": 0.0, "c_visc_theta_p": 0.02}
+    T = exc.period_s
+    lim = ControlLimits(max_torque=0.9, max_angle=math.radians(60.0))
+    nc = noncausal_optimum(m, exc, step_s=0.05, limits=lim, parameters=par)
+    steady = {}
+    for H in (0.2, 3.0):
+        r = receding_horizon(m, exc, horizon_s=H, step_s=0.1, duration_s=2 * T,
+                             limits=lim, parameters=par)
+        steady[H] = r.mean_after(T)[0]
+        assert np.degrees(np.abs(r.x[:, 0]).max()) <= 60.0 + 1.0  # the soft swing limit
+    assert 0 < steady[0.2] < 0.9 * steady[3.0]
+    assert 0.97 * nc.net_power < steady[3.0] <= nc.net_power
+    again = receding_horizon(m, exc, horizon_s=3.0, step_s=0.1, duration_s=2 * T,
+                             limits=lim, parameters=par)
+    assert again.mean_after(T)[0] == steady[3.0]
+
+
+def test_reference_nlp_mpc_approaches_the_noncausal_optimum():
+    """The nonlinear (IPOPT) MPC in a sea whose swings reach the 60 deg limit, prototype
+    generator and Coulomb friction: a 6 s horizon reaches 90 % of the non-causal optimum;
+    the QP MPC's linear prediction stays below both (docs/control.md)."""
+    m = gimbalsym.load_model("driven_pendulum")
+    exc = _sea(0.05)
     T = exc.period_s
     gen = Generator.from_datasheet()
     lim = ControlLimits(max_torque=0.9, max_angle=math.radians(60.0))
     nc = noncausal_optimum(m, exc, step_s=0.15, limits=lim, generator=gen)
-    steady = []
-    for H in (1.5, 6.0):
-        r = receding_horizon(m, exc, horizon_s=H, step_s=T / 97, duration_s=2 * T,
+    r = receding_horizon_nlp(m, exc, horizon_s=6.0, step_s=T / 97, duration_s=2 * T,
                              limits=lim, generator=gen)
-        steady.append(r.mean_after(T)[0])
-    assert 0 < steady[0] < steady[1] <= nc.net_power * 1.01
-    assert steady[1] > 0.9 * nc.net_power  # 6 s (5.5 wave periods) is long enough here
-    with pytest.raises(InputError, match="horizon_s"):
-        receding_horizon(m, exc, horizon_s=3 * T, step_s=0.15, duration_s=T)
+    assert 0.9 * nc.net_power < r.mean_after(T)[0] <= nc.net_power * 1.01
+    q = receding_horizon(m, exc, horizon_s=6.0, step_s=0.1, duration_s=2 * T, limits=lim,
+                         generator=gen)
+    assert 0 < q.mean_after(T)[0] < r.mean_after(T)[0]
+
+
+def test_mpc_bad_input_is_refused_in_one_line():
+    m = gimbalsym.load_model("driven_pendulum")
+    exc = _sea(0.005)
+    T = exc.period_s
+    for f in (receding_horizon, receding_horizon_nlp):
+        with pytest.raises(InputError, match="horizon_s"):  # longer than the record
+            f(m, exc, horizon_s=3 * T, step_s=0.15, duration_s=T)
+    with pytest.raises(InputError, match="power_flow"):
+        receding_horizon(m, exc, horizon_s=1.0, step_s=0.1, duration_s=T,
+                         limits=ControlLimits(power_flow="passive"))
+    with pytest.raises(InputError, match="IrregularExcitation"):
+        receding_horizon(m, CH5, horizon_s=1.0, step_s=0.1, duration_s=T)
 
 
 def test_declutching_optimum_does_not_depend_on_round_off():
