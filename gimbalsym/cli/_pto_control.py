@@ -19,7 +19,8 @@ from ._io import make_dir, print_json
 
 __all__ = ["CONTROL_CHOICES", "add_control_options", "check_control_options", "run_control"]
 
-CONTROL_CHOICES = ("damping", "spring-damper", "saturated", "declutch", "reactive", "optimal")
+CONTROL_CHOICES = ("damping", "spring-damper", "saturated", "declutch", "latch", "reactive",
+                   "optimal")
 """``damping``: today's constant-damping optimisation; ``reactive``: the free periodic
 torque with reactive power flow; ``optimal``: the free torque with passive flow."""
 
@@ -34,6 +35,7 @@ def add_control_options(parser: argparse.ArgumentParser) -> None:
         help="PTO control: damping (default: one constant damping per axis, as ever), "
              "spring-damper (tau = -c qd - k q), saturated (velocity feedback saturating "
              "at the torque limit), declutch (a damper engaged for a duty cycle), "
+             "latch (a brake holds the joint for a duty cycle at its turning points), "
              "reactive (free periodic torque, power may flow back) or optimal (free "
              "periodic torque, passive power flow); all but damping maximise the net "
              "electrical power and are compared with the damper")

@@ -15,6 +15,11 @@ exerts on the joint, so the mechanical power it takes is ``P_m = -tau qd``):
     a damper engaged for a fraction ``delta`` of each half period around the phase
     ``phi`` of ``2 W t`` (a duty-cycle parametrisation of declutching control):
     ``tau = -c qd s(t)``, ``s = (1 + tanh((cos(2 W t - phi) - cos(pi delta)) / 0.05)) / 2``;
+``latch``
+    latching: a brake (a damper of :data:`LATCH_BRAKE` times the joint's critical
+    damping, not harvested) holds the joint for a fraction ``delta`` of each half period
+    around the phase ``phi`` (the same window as ``declutch``), the PTO a damper ``c``
+    (``tau = -c qd``) the rest of the time and while latched;
 ``optimal``
     a free periodic torque history (non-causal: the bound every controller is below).
 
@@ -38,17 +43,21 @@ from ..errors import InputError
 from ..prototype import MAXON_DCX22L, GeneratorDatasheet
 from ..validation import check_choice, collect
 
-__all__ = ["CONTROLLERS", "DECLUTCH_WIDTH", "IDEAL_GENERATOR", "POWER_FLOWS", "ControlLimits",
-           "Generator", "check_controller", "controller_parameter_names",
-           "controller_torque", "saturation"]
+__all__ = ["CONTROLLERS", "DECLUTCH_WIDTH", "IDEAL_GENERATOR", "LATCH_BRAKE", "POWER_FLOWS",
+           "ControlLimits", "Generator", "brake_torque", "check_controller",
+           "controller_parameter_names", "controller_torque", "saturation"]
 
-CONTROLLERS = ("damping", "spring-damper", "saturated", "declutch", "optimal")
+CONTROLLERS = ("damping", "spring-damper", "saturated", "declutch", "latch", "optimal")
 """Controller kinds (module docstring)."""
 POWER_FLOWS = ("passive", "reactive")
 """``passive``: ``P_m = -tau qd >= 0`` at every instant on every axis; ``reactive``:
 power may flow back into the joint."""
 DECLUTCH_WIDTH = 0.05
-"""Smoothing of the declutching switch (in units of ``cos``) [-]."""
+"""Smoothing of the declutching and latching switch (in units of ``cos``) [-]."""
+LATCH_BRAKE = 10.0
+"""The latching brake's damping in units of the joint's critical damping
+``2 sqrt(K M)`` [-]: it holds the joint to a creep of ``K q / c_brake`` (the pendulum's
+gravity torque over the brake: ~3 % of the swing over a 0.2 s latch at 0.9 Hz)."""
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -214,10 +223,24 @@ def controller_torque(kind: str, params: Any, q: Any, qd: Any, t: Any, omega: An
         return -c * qd - params[1] * q
     if kind == "saturated":
         return -torque_bound * saturation(c * qd / torque_bound)
-    delta, phi = params[1], params[2]
-    s = 0.5 * (1 + ca.tanh((ca.cos(2 * omega * t - phi) - ca.cos(ca.pi * delta))
-                           / DECLUTCH_WIDTH))
-    return -c * qd * s
+    if kind == "latch":
+        return -c * qd
+    return -c * qd * _window(params[1], params[2], t, omega)
+
+
+def _window(delta: Any, phi: Any, t: Any, omega: Any) -> Any:
+    """1 for a fraction ``delta`` of each half period around the phase ``phi`` of
+    ``2 omega t``, else 0 (smoothed by :data:`DECLUTCH_WIDTH`)."""
+    return 0.5 * (1 + ca.tanh((ca.cos(2 * omega * t - phi) - ca.cos(ca.pi * delta))
+                              / DECLUTCH_WIDTH))
+
+
+def brake_torque(kind: str, params: Any, qd: Any, t: Any, omega: Any, *, brake: float) -> Any:
+    """The latching brake's torque [N m] on one axis (0 but for ``latch``): a damper
+    ``brake`` [N m s/rad] in the latch window (not harvested: its power is lost)."""
+    if kind != "latch":
+        return 0 * qd
+    return -brake * qd * _window(params[1], params[2], t, omega)
 
 
 def controller_parameter_names(kind: str) -> tuple[tuple[str, str], ...]:
@@ -226,6 +249,7 @@ def controller_parameter_names(kind: str) -> tuple[tuple[str, str], ...]:
             "spring-damper": (("c", "N m s/rad"), ("k", "N m/rad")),
             "saturated": (("c", "N m s/rad"),),
             "declutch": (("c", "N m s/rad"), ("duty", "-"), ("phase", "rad")),
+            "latch": (("c", "N m s/rad"), ("duty", "-"), ("phase", "rad")),
             "optimal": ()}[kind]
 
 

@@ -42,8 +42,10 @@ from ..roles import model_roles
 from ..validation import check_integer, check_number
 from .control import (
     IDEAL_GENERATOR,
+    LATCH_BRAKE,
     ControlLimits,
     Generator,
+    brake_torque,
     check_controller,
     controller_parameter_names,
     controller_torque,
@@ -149,6 +151,16 @@ class ControlProblem:
         defaults = model.parameter_dict(model.parameter_vector(fixed))
         self._defaults = defaults
         self.torque_bound = limits.torque_bound(generator)
+        self.brake = np.zeros(len(self.axes))  # the latching brake [N m s/rad] per axis
+        if controller == "latch":
+            stiff = _stiffness_inertia(model, defaults)
+            for a_i, a in enumerate(self.axes):
+                K, M = stiff[a]
+                if K <= 0:
+                    raise InputError(f"controller 'latch' cannot take axis {a!r} of model "
+                                     f"{model.name!r}: it has no restoring stiffness at rest "
+                                     f"(K = {K:.3g} N m/rad) for the brake to hold against")
+                self.brake[a_i] = LATCH_BRAKE * 2 * math.sqrt(K * M)
         self._build()
         self._bounds(defaults)
         self._solver: Any = None
@@ -196,9 +208,12 @@ class ControlProblem:
                 torque_bound=self.torque_bound) for a_i, qi in enumerate(rows)])
         QD = ca.vertcat(*[Xc[nq + qi, :] for qi in rows])
         PM = -TQ * QD  # mechanical power into the PTO [W], (na, n_col)
+        BR = ca.vertcat(*[brake_torque(kind, theta_c[a_i * npa:(a_i + 1) * npa], QD[a_i, :],
+                                       t, omega, brake=float(self.brake[a_i]))
+                          for a_i in range(na)]) if U is None else 0 * TQ
         u = ca.mtimes(self._select, expression(t, theta))
         point = self.point_function().map(n_col)
-        XD, OUT = point(Xc, u, pfix, TQ)
+        XD, OUT = point(Xc, u, pfix, TQ + BR)  # the latching brake acts, is not harvested
         g = [ca.vec(ca.mtimes(X, ca.DM(Cbig)) - (T / N) * XD), ca.vec(ca.mtimes(X, ca.DM(Ebig)))]
         lbg = [np.zeros(g[0].shape[0] + g[1].shape[0])]
         ubg = [lbg[0].copy()]
@@ -259,7 +274,8 @@ class ControlProblem:
                 lo, hi, x0 = {"c": (0.0, cmax[a], INITIAL_DAMPING),
                               "k": ((-0.95 * k_a, 10 * k_a, 0.0) if k_a > 0
                                     else (0.0, 100.0, 0.0)),
-                              "duty": (0.05, 1.0, 0.5),
+                              "duty": ((0.02, 0.8, 0.3) if self.controller == "latch"
+                                       else (0.05, 1.0, 0.5)),
                               "phase": (-1.5 * math.pi, 1.5 * math.pi, 0.0)}[name]
                 if name == "k" and lim.power_flow == "passive":
                     # q qd changes sign at every turning point, where c qd = 0: a PTO spring
@@ -407,6 +423,8 @@ class ControlProblem:
                 if initial and name in initial:
                     params[i] = float(initial[name])
             w0 = np.clip(self._guess(sc, pfix, c0, params), self.lbw, self.ubw)
+            if self.controller == "latch":
+                self._latch_at_turning_points(w0, sc, initial)
             p1 = self.nlp_parameters(sc)
             jscale = max(abs(float(self.post(w0, p1)[0])), 1e-6)
             pn = self.nlp_parameters(sc, jscale)
@@ -468,6 +486,22 @@ class ControlProblem:
             if res.untrusted_reason is None or self.controller == "optimal":
                 return replace(res, iterations=iters, solve_time=time.perf_counter() - t0)
         return replace(first, iterations=iters, solve_time=time.perf_counter() - t0)
+
+    def _latch_at_turning_points(self, w0: np.ndarray, sc: Scenario,
+                                 initial: Mapping[str, float] | None) -> None:
+        """The start's latch phase at the turning points of its linear response: ``q ~
+        cos(W t + psi)`` stops where ``2 W t = -2 psi`` (in place, unless ``initial``)."""
+        m, N, d = self.model, self.n_intervals, self.degree
+        X = w0[self.n_c:self.n_c + m.n_x * self.n_pts].reshape((m.n_x, -1), order="F")
+        tk = np.array([(k + self.tau[j]) * sc.period / N for k in range(N)
+                       for j in range(d + 1)])
+        for a in self.axes:
+            name = f"phase[{a}]"
+            if initial and name in initial:
+                continue
+            q = X[m.coordinates.index(a)]
+            psi = float(np.angle(np.sum(q * np.exp(-1j * sc.omega * tk))))
+            w0[self.parameter_names.index(name)] = math.remainder(-2 * psi, 2 * math.pi)
 
     def violation(self, w: np.ndarray, pnlp: np.ndarray) -> float:
         """Largest violation of the constraints and bounds at ``w``."""

@@ -213,7 +213,8 @@ def assemble(problem: Any, sc: Scenario, w: np.ndarray, *, success: bool, status
     X.setflags(write=False)
     return ControlResult(
         model_name=m.name, controller=pr.controller,
-        # damping, saturated, declutching (and k = 0) are passive by construction
+        # damping, saturated, declutching, latching (and k = 0) are passive by
+        # construction
         power_flow=(lim.power_flow if pr.controller in ("optimal", "spring-damper")
                     else "passive"),
         generator=gen.describe(), limits=lim.describe(), scenario=sc,

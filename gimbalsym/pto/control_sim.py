@@ -20,7 +20,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from .control import controller_torque
+from .control import brake_torque, controller_torque
 from .control_result import VERIFY_RTOL, ControlResult
 
 __all__ = ["shooting_function", "verify_control"]
@@ -46,8 +46,8 @@ def shooting_function(problem: Any) -> tuple[ca.Function, ca.Function]:
     ``P = [p_fixed, theta, W, controller parameters, vec(U)]``.
 
     Quadratures (time integrals over the period): per axis ``P_m``, the shaft power
-    ``eta max(P_m, 0) + min(P_m, 0) / eta``, ``max(-P_m, 0)``; then the copper loss and
-    the model's ``P_base``, ``P_friction``, ``P_pto``.
+    ``eta max(P_m, 0) + min(P_m, 0) / eta``, ``max(-P_m, 0)``; then the copper loss,
+    the model's ``P_base``, ``P_friction``, ``P_pto`` and the latching brake's power.
     """
     pr, m, gen = problem, problem.model, problem.generator
     na, d, N, nq = len(pr.axes), pr.degree, pr.n_intervals, m.n_q
@@ -67,12 +67,16 @@ def shooting_function(problem: Any) -> tuple[ca.Function, ca.Function]:
                                             x[qi], x[nq + qi], t, omega,
                                             torque_bound=pr.torque_bound)
                           for a_i, qi in enumerate(rows)])
-    xd, out = pr.point_function()(x, u, pfix, tq)
+    br = ca.vertcat(*[brake_torque(pr.controller, cpar[a_i * npa:(a_i + 1) * npa], x[nq + qi],
+                                   t, omega, brake=float(pr.brake[a_i]))
+                      for a_i, qi in enumerate(rows)])
+    xd, out = pr.point_function()(x, u, pfix, tq + br)
     pm = ca.vertcat(*[-tq[a_i] * x[nq + qi] for a_i, qi in enumerate(rows)])
+    brake = -ca.dot(br, ca.vertcat(*[x[nq + qi] for qi in rows]))  # lost in the brake
     eta = gen.efficiency
     shaft = eta * ca.fmax(pm, 0) + ca.fmin(pm, 0) / eta
     copper = gen.joint_resistance * ca.sumsqr(tq)
-    quad = ca.vertcat(pm, shaft, ca.fmax(-pm, 0), copper, out)
+    quad = ca.vertcat(pm, shaft, ca.fmax(-pm, 0), copper, out, brake)
     par = ca.vertcat(pfix, theta, omega, cpar, ca.vec(uk), t0, h)
     F = ca.integrator("control_interval", "cvodes",
                       {"x": x, "t": s, "p": par, "ode": h * xd, "quad": h * quad}, 0.0, 1.0,
@@ -129,7 +133,7 @@ def verify_control(problem: Any, result: ControlResult, *, max_iter: int = 12
     q = np.asarray(q).ravel() / sc.period
     na = len(pr.axes)
     mech, shaft, back = q[:na].sum(), q[na:2 * na].sum(), q[2 * na:3 * na].sum()
-    copper, base, friction, pto_model = q[3 * na:3 * na + 4]
+    copper, base, friction, pto_model, brake = q[3 * na:3 * na + 5]
     net = float(shaft - copper)
     mu = np.linalg.eigvals(np.asarray(jac(x, P)))
     rho = float(np.abs(mu).max())
@@ -137,8 +141,8 @@ def verify_control(problem: Any, result: ControlResult, *, max_iter: int = 12
     audit = MappingProxyType({
         "base": float(base), "friction": float(friction), "model_pto": float(pto_model),
         "mechanical": float(mech), "net": net, "copper": float(copper),
-        "gear": float(mech - shaft), "back": float(back),
-        "residual": float(base - friction - pto_model - mech)})
+        "gear": float(mech - shaft), "back": float(back), "brake": float(brake),
+        "residual": float(base - friction - pto_model - mech - brake)})
     why = None
     scale = max(abs(result.net_power), 1e-12)
     if abs(net - result.net_power) > VERIFY_RTOL * scale:

@@ -140,6 +140,32 @@ def test_free_optimum_is_never_below_a_causal_controller():
     assert powers["optimal"] >= powers["declutch"]
 
 
+def test_latching_holds_the_joint_at_its_turning_points():
+    """driven_pendulum at 0.8 Hz (below its 0.914 Hz resonance), prototype generator and
+    limits: the latching brake holds the joint where it stops (|qd| small at the latch
+    window's centre), the swing grows to the 60 deg limit and the net power to many
+    times the damper's; the time domain confirms it on a stable orbit and the energy
+    audit closes with the brake's loss in it."""
+    m = gimbalsym.load_model("driven_pendulum")
+    sc = Scenario(frequency_hz=0.8, amplitude=0.01)
+    gen = Generator.from_datasheet()
+    lim = ControlLimits(max_torque=0.9, max_angle=math.radians(60.0), power_flow="passive")
+    damper = ControlProblem(m, controller="damping", limits=lim, generator=gen).solve(sc)
+    latch = ControlProblem(m, controller="latch", limits=lim, generator=gen).solve(sc)
+    _confirmed(latch)
+    assert latch.stability == "stable"
+    assert latch.net_power > 5 * damper.net_power
+    assert "max_angle[theta_p]" in latch.binding
+    a = latch.audit
+    assert a["brake"] > 0 and abs(a["residual"]) < 1e-6 * a["base"]
+    w, phi = 2 * math.pi * 0.8, latch.parameters["phase[theta_p]"]
+    t_c = (phi / (2 * w)) % (sc.period / 2)  # the window's centre (each half period)
+    qd = np.asarray(latch.x)[:, 1]
+    for tc in (t_c, t_c + sc.period / 2):
+        k = int(np.argmin(np.abs(np.asarray(latch.t) - tc)))
+        assert abs(qd[k]) < 0.1 * np.abs(qd).max()
+
+
 def test_binding_limits_are_met_and_relaxing_them_raises_the_optimum():
     """driven_pendulum at 0.8 Hz, prototype generator (copper loss bounds the free
     optimum): torque and swing limits below the free optimum's peaks bind, are met to
