@@ -11,7 +11,9 @@
   curves on both sides of an optimum;
 - :mod:`.spectral` - one constant damping per axis for a base-motion spectrum;
 - :mod:`.control_nlp` - PTO control beyond constant damping (spring-damper, saturated,
-  declutching, the free periodic torque) for the net electrical power (issue 21);
+  declutching, latching, the free periodic torque) for the net electrical power (issue
+  21); :mod:`.mpc_qp` - receding-horizon control in irregular seas (:mod:`.mpc`: the
+  non-causal optimum and the IPOPT reference MPC);
 - :mod:`.codesign` - pendulum length/mass and damping for a frequency band (Section 7.3);
 - :mod:`.impedance` - the linear optimum of every PTO joint by impedance matching
   (Thevenin, ``c = |Z_th|``) for any model and excitation, and its nonlinear check curve;
