@@ -27,6 +27,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import gimbalsym
+
 from ..errors import InputError
 from ..validation import check_number, collect
 from . import _options as opt
@@ -94,8 +96,6 @@ def _check(args: argparse.Namespace) -> tuple[Any, Any, dict[str, float], Path |
     """Every input check before any work: ``(model, realisation, overrides, out)``."""
     import numpy as np
 
-    import gimbalsym
-
     from ..pto.mpc_qp import linear_prediction
     from ..pto.spectral import random_phase_realisation
     from ..roles import model_roles
@@ -106,7 +106,7 @@ def _check(args: argparse.Namespace) -> tuple[Any, Any, dict[str, float], Path |
         v.number("--accel-psd", args.accel_psd, "(m/s^2)^2 s/rad", lower=0.0,
                  lower_inclusive=False, upper=1e6)
         v.number("--max-torque-nm", args.max_torque_nm, "N m", lower=0.0,
-                 lower_inclusive=False)
+                 lower_inclusive=False, upper=1e6)
         v.number("--max-angle-deg", args.max_angle_deg, "deg", lower=0.0, upper=180.0,
                  lower_inclusive=False, upper_inclusive=False)
         v.integer("--n-omega", args.n_omega, lower=1, upper=100000)
