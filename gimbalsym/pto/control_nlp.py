@@ -360,7 +360,7 @@ class ControlProblem:
         return self._solver
 
     def shooting(self) -> Any:
-        """The closed-loop one-period map and its Jacobian (built once;
+        """The closed-loop one-period map, its quadratures and Jacobian (built once;
         :func:`~.control_sim.shooting_function`)."""
         if self._shooting is None:
             self._shooting = shooting_function(self)

@@ -41,8 +41,8 @@ def _lagrange(tau: np.ndarray, s: Any) -> list[Any]:
     return out
 
 
-def shooting_function(problem: Any) -> tuple[ca.Function, ca.Function]:
-    """``(x0, P) -> (x(T), quadratures)`` over one period and its ``d x(T) / d x0``,
+def shooting_function(problem: Any) -> ca.Function:
+    """``(x0, P) -> (x(T), quadratures, d x(T) / d x0)`` over one period,
     ``P = [p_fixed, theta, W, controller parameters, vec(U)]``.
 
     Quadratures (time integrals over the period): per axis ``P_m``, the shaft power
@@ -90,9 +90,9 @@ def shooting_function(problem: Any) -> tuple[ca.Function, ca.Function]:
         res = F(x0=xk, p=ca.vertcat(P[:m.n_p + pr.n_theta + 1 + pr.n_c],
                                     ca.vec(U[:, k * d:(k + 1) * d]), k * T / N, T / N))
         xk, q = res["xf"], q + res["qf"]
-    shoot = ca.Function("control_shoot", [X0, P], [xk, q])
-    jac = ca.Function("control_monodromy", [X0, P], [ca.jacobian(xk, X0)])
-    return shoot, jac
+    # one call gives the end state, the quadratures and the monodromy matrix (one
+    # integration with its forward sensitivities, not one without and one with)
+    return ca.Function("control_shoot", [X0, P], [xk, q, ca.jacobian(xk, X0)])
 
 
 def verify_control(problem: Any, result: ControlResult, *, max_iter: int = 12
@@ -104,7 +104,7 @@ def verify_control(problem: Any, result: ControlResult, *, max_iter: int = 12
     controller's orbit is unstable (not a steady state the device can run in).
     """
     pr, m = problem, problem.model
-    shoot, jac = pr.shooting()
+    shoot = pr.shooting()
     sc = result.scenario
     P = np.concatenate([result.parameter_vector, sc.theta, [sc.omega],
                         list(result.parameters.values()),
@@ -114,14 +114,13 @@ def verify_control(problem: Any, result: ControlResult, *, max_iter: int = 12
     converged = False
     for _ in range(max_iter):
         try:
-            xT = np.asarray(shoot(x, P)[0]).ravel()
+            xT, q, M = (np.asarray(v) for v in shoot(x, P))
         except RuntimeError:
             break
-        r = xT - x
+        r = xT.ravel() - x
         if np.max(np.abs(r)) < 1e-10 * max(1.0, float(np.max(np.abs(x)))):
-            converged = True
+            converged = True  # q and M are those of the orbit through x
             break
-        M = np.asarray(jac(x, P))
         try:
             x = x - np.linalg.solve(M - np.eye(m.n_x), r)
         except np.linalg.LinAlgError:
@@ -129,13 +128,12 @@ def verify_control(problem: Any, result: ControlResult, *, max_iter: int = 12
     if not converged:
         return replace(result, untrusted_reason="the time-domain (CVODES shooting) periodic "
                        "orbit of the optimised controller was not found")
-    _, q = shoot(x, P)
-    q = np.asarray(q).ravel() / sc.period
+    q = q.ravel() / sc.period
     na = len(pr.axes)
     mech, shaft, back = q[:na].sum(), q[na:2 * na].sum(), q[2 * na:3 * na].sum()
     copper, base, friction, pto_model, brake = q[3 * na:3 * na + 5]
     net = float(shaft - copper)
-    mu = np.linalg.eigvals(np.asarray(jac(x, P)))
+    mu = np.linalg.eigvals(M)
     rho = float(np.abs(mu).max())
     stability = "stable" if rho < 1 - 1e-6 else "unstable" if rho > 1 + 1e-6 else "marginal"
     audit = MappingProxyType({
