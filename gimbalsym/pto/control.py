@@ -29,11 +29,15 @@ flowing in (``P+``) and out (``P-``) of the joint, copper loss ``R i^2`` with th
 current ``i = tau / (n N k_t)`` of each of the ``n`` generators (ideal gear ratio
 ``N``).  So reactive power costs something both ways: the net electrical power is
 ``P_net = eta P+ - P-/eta - n R i^2``.
+
+:func:`controlled_point` is the model with the controller's torques on its PTO joints
+(the NLP's, the time-domain check's and the MPC's dynamics).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -45,7 +49,8 @@ from ..validation import check_choice, collect
 
 __all__ = ["CONTROLLERS", "DECLUTCH_WIDTH", "IDEAL_GENERATOR", "LATCH_BRAKE", "POWER_FLOWS",
            "ControlLimits", "Generator", "brake_torque", "check_controller",
-           "controller_parameter_names", "controller_torque", "saturation"]
+           "controlled_point", "controller_parameter_names", "controller_torque",
+           "saturation"]
 
 CONTROLLERS = ("damping", "spring-damper", "saturated", "declutch", "latch", "optimal")
 """Controller kinds (module docstring)."""
@@ -264,3 +269,25 @@ def check_controller(kind: str, limits: ControlLimits, generator: Generator) -> 
         raise InputError("controller 'saturated' saturates at the torque limit, and none "
                          "is set: give max_torque [N m] (CLI --max-torque-nm) or "
                          "max_current [A] with a generator")
+
+
+def controlled_point(model: Any, axes: Sequence[str]) -> ca.Function:
+    """``(x, u, p, tau) -> (xdot, [P_base, P_friction, P_pto])``: the model with the PTO
+    torques ``tau`` on ``axes`` added (``qdd += M^-1 tau``) and its power outputs at the
+    controlled accelerations (the base's work rate contains ``qdd``; 0 where the model
+    lacks an output)."""
+    m = model
+    x, u, p = ca.SX.sym("x", m.n_x), ca.SX.sym("u", m.n_u), ca.SX.sym("p", m.n_p)
+    tq = ca.SX.sym("tq", len(axes))
+    tau_full = ca.SX.zeros(m.n_q)
+    for a_i, a in enumerate(axes):
+        tau_full[m.coordinates.index(a)] = tq[a_i]
+    xd = m.ode(x, u, p) + ca.vertcat(ca.SX.zeros(m.n_q),
+                                     ca.solve(m.mass_matrix(x, u, p), tau_full))
+    ex = m.expressions([x[i] for i in range(m.n_q)], [x[m.n_q + i] for i in range(m.n_q)],
+                       [xd[m.n_q + i] for i in range(m.n_q)],
+                       [u[i] for i in range(m.n_u)], [p[i] for i in range(m.n_p)])
+    y, outs = ex["outputs"], list(m.outputs)
+    out = ca.vertcat(*[y[outs.index(k)] if k in outs else ca.SX(0.0)
+                       for k in ("P_base", "P_friction", "P_pto")])
+    return ca.Function("control_point", [x, u, p, tq], [xd, out])

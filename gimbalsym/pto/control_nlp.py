@@ -47,6 +47,7 @@ from .control import (
     Generator,
     brake_torque,
     check_controller,
+    controlled_point,
     controller_parameter_names,
     controller_torque,
 )
@@ -62,28 +63,6 @@ __all__ = ["INITIAL_DAMPING", "ControlProblem", "controlled_point"]
 
 INITIAL_DAMPING = 0.1
 """Damping [N m s/rad] of the start's linear response (scaled by the start factors)."""
-
-
-def controlled_point(model: NumericModel, axes: Sequence[str]) -> ca.Function:
-    """``(x, u, p, tau) -> (xdot, [P_base, P_friction, P_pto])``: the model with the PTO
-    torques ``tau`` on ``axes`` added (``qdd += M^-1 tau``) and its power outputs at the
-    controlled accelerations (the base's work rate contains ``qdd``; 0 where the model
-    lacks an output)."""
-    m = model
-    x, u, p = ca.SX.sym("x", m.n_x), ca.SX.sym("u", m.n_u), ca.SX.sym("p", m.n_p)
-    tq = ca.SX.sym("tq", len(axes))
-    tau_full = ca.SX.zeros(m.n_q)
-    for a_i, a in enumerate(axes):
-        tau_full[m.coordinates.index(a)] = tq[a_i]
-    xd = m.ode(x, u, p) + ca.vertcat(ca.SX.zeros(m.n_q),
-                                     ca.solve(m.mass_matrix(x, u, p), tau_full))
-    ex = m.expressions([x[i] for i in range(m.n_q)], [x[m.n_q + i] for i in range(m.n_q)],
-                       [xd[m.n_q + i] for i in range(m.n_q)],
-                       [u[i] for i in range(m.n_u)], [p[i] for i in range(m.n_p)])
-    y, outs = ex["outputs"], list(m.outputs)
-    out = ca.vertcat(*[y[outs.index(k)] if k in outs else ca.SX(0.0)
-                       for k in ("P_base", "P_friction", "P_pto")])
-    return ca.Function("control_point", [x, u, p, tq], [xd, out])
 
 
 def _same(a: tuple, b: tuple) -> bool:

@@ -30,8 +30,7 @@ from ..excitation.harmonic import HarmonicExcitation
 from ..excitation.irregular import IrregularExcitation
 from ..roles import model_roles
 from ..validation import check_number
-from .control import IDEAL_GENERATOR, ControlLimits, Generator
-from .control_nlp import controlled_point
+from .control import IDEAL_GENERATOR, ControlLimits, Generator, controlled_point
 from .control_sim import _lagrange
 from .limits import search_domain
 from .transcription import collocation_coefficients

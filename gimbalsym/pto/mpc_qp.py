@@ -44,8 +44,7 @@ from ..excitation.harmonic import HarmonicExcitation
 from ..excitation.irregular import IrregularExcitation
 from ..roles import model_roles
 from ..validation import check_choice, check_integer, check_number
-from .control import IDEAL_GENERATOR, ControlLimits, Generator
-from .control_nlp import controlled_point
+from .control import IDEAL_GENERATOR, ControlLimits, Generator, controlled_point
 from .mpc import MPCResult, _setup
 
 __all__ = ["QP_SOLVERS", "linear_prediction", "receding_horizon"]
