@@ -45,3 +45,12 @@ def test_infeasible_limits_and_bad_combinations_exit_2(capsys):
         assert main([*POINT, *extra]) == 2
         err = capsys.readouterr().err
         assert msg in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_latching_through_the_command_is_confirmed_in_the_time_domain(capsys):
+    rc = main([*POINT, "--control", "latch", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert rc == 0 and out["trusted"] and out["control"] == "latch"
+    assert out["net_power_w"] > 5 * out["damping_reference"]["net_power_w"]
+    assert abs(out["verified_power_w"] - out["net_power_w"]) < 0.01 * out["net_power_w"]
+    assert out["audit_w"]["brake"] > 0  # the brake's loss is in the energy audit
