@@ -14,14 +14,16 @@ the wave prediction ``D_j`` the exact step response to each excitation phasor (t
 realisation's components), so a whole horizon's prediction is a fixed matrix times
 ``[x0, cos(w t0), sin(w t0)]``.  Over ``n`` steps the energy the PTO takes,
 ``-sum tau[k] (q[k+1] - q[k])`` (exact for a held torque), is quadratic in the torques:
-the plan maximises ``eta`` times it minus the copper loss ``h R_j sum tau^2`` (the
-return flow's extra gear loss ``(1/eta - eta) P-`` is not in the plan; the plant
-accounts it exactly) - a strictly convex QP (the linear plant is passive) with the
-torque limit as bounds and the angle and speed limits as soft state bounds (exact
-L1 penalty plus a small quadratic one: always feasible).
+the plan maximises a concave lower bound of the net energy ``a E - b |E|`` (``a, b =
+(1/eta +- eta)/2``; ``|E| <= (h tau^2/c0 + c0 dq^2/h)/2``) minus the copper loss
+``h R_j sum tau^2`` (the plant accounts the gear split exactly) - a strictly convex QP
+(the linear plant is passive) with the torque limit as bounds and the angle and speed
+limits as soft state bounds (exact L1 penalty plus a small quadratic one: always
+feasible).
 
-**One compiled call.**  One control step - the QP (``casadi.conic``, warm-started from
-the previous plan shifted by one step), the first torque applied to the *nonlinear*
+**One compiled call.**  One control step - the plan (the unconstrained optimum, a
+matrix product, when it meets every bound; else the QP, ``casadi.conic``, warm-started
+from the previous plan shifted by one step), the first torque applied to the *nonlinear*
 plant over the step (classical RK4, ``substeps`` per step, with the energy quadratures:
 net electrical with the exact gear split, mechanical, returned) - is one CasADi
 function; ``mapaccum`` chains ``chunk`` steps into one call, and Python loops over the
@@ -276,7 +278,7 @@ def receding_horizon(model: Any, excitation: IrregularExcitation, *, horizon_s: 
                      parameters: Mapping[str, float] | None = None,
                      friction_width: float = 0.05, substeps: int = 4,
                      solver: str = "daqp", chunk: int = 2000,
-                     loss_damping: float = 0.03,
+                     loss_damping: float = 0.1,
                      progress: Any = None) -> MPCResult:
     """Run the receding-horizon controller (module docstring) on the nonlinear plant.
 
@@ -304,6 +306,10 @@ def receding_horizon(model: Any, excitation: IrregularExcitation, *, horizon_s: 
         Control steps per compiled call (1-100000).
     progress
         Called with the fraction done after each chunk (or ``None``).
+    loss_damping
+        ``c0`` [N m s/rad] (> 0) of the plan's gear-loss bound (module docstring): the
+        bound is exact for a damper ``c0``; 0.1 was the best of 0.003-0.1 on
+        driven_pendulum's prototype (docs/control.md).
     """
     h = check_number("step_s", step_s, "s", lower=0.0, lower_inclusive=False)
     dur = check_number("duration_s", duration_s, "s", lower=h)
