@@ -42,9 +42,12 @@ from ..roles import model_roles
 from ..validation import check_integer, check_number
 from .control import (
     IDEAL_GENERATOR,
+    LATCH_BRAKE,
     ControlLimits,
     Generator,
+    brake_torque,
     check_controller,
+    controlled_point,
     controller_parameter_names,
     controller_torque,
 )
@@ -60,28 +63,6 @@ __all__ = ["INITIAL_DAMPING", "ControlProblem", "controlled_point"]
 
 INITIAL_DAMPING = 0.1
 """Damping [N m s/rad] of the start's linear response (scaled by the start factors)."""
-
-
-def controlled_point(model: NumericModel, axes: Sequence[str]) -> ca.Function:
-    """``(x, u, p, tau) -> (xdot, [P_base, P_friction, P_pto])``: the model with the PTO
-    torques ``tau`` on ``axes`` added (``qdd += M^-1 tau``) and its power outputs at the
-    controlled accelerations (the base's work rate contains ``qdd``; 0 where the model
-    lacks an output)."""
-    m = model
-    x, u, p = ca.SX.sym("x", m.n_x), ca.SX.sym("u", m.n_u), ca.SX.sym("p", m.n_p)
-    tq = ca.SX.sym("tq", len(axes))
-    tau_full = ca.SX.zeros(m.n_q)
-    for a_i, a in enumerate(axes):
-        tau_full[m.coordinates.index(a)] = tq[a_i]
-    xd = m.ode(x, u, p) + ca.vertcat(ca.SX.zeros(m.n_q),
-                                     ca.solve(m.mass_matrix(x, u, p), tau_full))
-    ex = m.expressions([x[i] for i in range(m.n_q)], [x[m.n_q + i] for i in range(m.n_q)],
-                       [xd[m.n_q + i] for i in range(m.n_q)],
-                       [u[i] for i in range(m.n_u)], [p[i] for i in range(m.n_p)])
-    y, outs = ex["outputs"], list(m.outputs)
-    out = ca.vertcat(*[y[outs.index(k)] if k in outs else ca.SX(0.0)
-                       for k in ("P_base", "P_friction", "P_pto")])
-    return ca.Function("control_point", [x, u, p, tq], [xd, out])
 
 
 def _same(a: tuple, b: tuple) -> bool:
@@ -149,6 +130,16 @@ class ControlProblem:
         defaults = model.parameter_dict(model.parameter_vector(fixed))
         self._defaults = defaults
         self.torque_bound = limits.torque_bound(generator)
+        self.brake = np.zeros(len(self.axes))  # the latching brake [N m s/rad] per axis
+        if controller == "latch":
+            stiff = _stiffness_inertia(model, defaults)
+            for a_i, a in enumerate(self.axes):
+                K, M = stiff[a]
+                if K <= 0:
+                    raise InputError(f"controller 'latch' cannot take axis {a!r} of model "
+                                     f"{model.name!r}: it has no restoring stiffness at rest "
+                                     f"(K = {K:.3g} N m/rad) for the brake to hold against")
+                self.brake[a_i] = LATCH_BRAKE * 2 * math.sqrt(K * M)
         self._build()
         self._bounds(defaults)
         self._solver: Any = None
@@ -196,9 +187,12 @@ class ControlProblem:
                 torque_bound=self.torque_bound) for a_i, qi in enumerate(rows)])
         QD = ca.vertcat(*[Xc[nq + qi, :] for qi in rows])
         PM = -TQ * QD  # mechanical power into the PTO [W], (na, n_col)
+        BR = ca.vertcat(*[brake_torque(kind, theta_c[a_i * npa:(a_i + 1) * npa], QD[a_i, :],
+                                       t, omega, brake=float(self.brake[a_i]))
+                          for a_i in range(na)]) if U is None else 0 * TQ
         u = ca.mtimes(self._select, expression(t, theta))
         point = self.point_function().map(n_col)
-        XD, OUT = point(Xc, u, pfix, TQ)
+        XD, OUT = point(Xc, u, pfix, TQ + BR)  # the latching brake acts, is not harvested
         g = [ca.vec(ca.mtimes(X, ca.DM(Cbig)) - (T / N) * XD), ca.vec(ca.mtimes(X, ca.DM(Ebig)))]
         lbg = [np.zeros(g[0].shape[0] + g[1].shape[0])]
         ubg = [lbg[0].copy()]
@@ -259,7 +253,8 @@ class ControlProblem:
                 lo, hi, x0 = {"c": (0.0, cmax[a], INITIAL_DAMPING),
                               "k": ((-0.95 * k_a, 10 * k_a, 0.0) if k_a > 0
                                     else (0.0, 100.0, 0.0)),
-                              "duty": (0.05, 1.0, 0.5),
+                              "duty": ((0.02, 0.8, 0.3) if self.controller == "latch"
+                                       else (0.05, 1.0, 0.5)),
                               "phase": (-1.5 * math.pi, 1.5 * math.pi, 0.0)}[name]
                 if name == "k" and lim.power_flow == "passive":
                     # q qd changes sign at every turning point, where c qd = 0: a PTO spring
@@ -344,7 +339,7 @@ class ControlProblem:
         return self._solver
 
     def shooting(self) -> Any:
-        """The closed-loop one-period map and its Jacobian (built once;
+        """The closed-loop one-period map, its quadratures and Jacobian (built once;
         :func:`~.control_sim.shooting_function`)."""
         if self._shooting is None:
             self._shooting = shooting_function(self)
@@ -407,6 +402,8 @@ class ControlProblem:
                 if initial and name in initial:
                     params[i] = float(initial[name])
             w0 = np.clip(self._guess(sc, pfix, c0, params), self.lbw, self.ubw)
+            if self.controller == "latch":
+                self._latch_at_turning_points(w0, sc, initial)
             p1 = self.nlp_parameters(sc)
             jscale = max(abs(float(self.post(w0, p1)[0])), 1e-6)
             pn = self.nlp_parameters(sc, jscale)
@@ -468,6 +465,22 @@ class ControlProblem:
             if res.untrusted_reason is None or self.controller == "optimal":
                 return replace(res, iterations=iters, solve_time=time.perf_counter() - t0)
         return replace(first, iterations=iters, solve_time=time.perf_counter() - t0)
+
+    def _latch_at_turning_points(self, w0: np.ndarray, sc: Scenario,
+                                 initial: Mapping[str, float] | None) -> None:
+        """The start's latch phase at the turning points of its linear response: ``q ~
+        cos(W t + psi)`` stops where ``2 W t = -2 psi`` (in place, unless ``initial``)."""
+        m, N, d = self.model, self.n_intervals, self.degree
+        X = w0[self.n_c:self.n_c + m.n_x * self.n_pts].reshape((m.n_x, -1), order="F")
+        tk = np.array([(k + self.tau[j]) * sc.period / N for k in range(N)
+                       for j in range(d + 1)])
+        for a in self.axes:
+            name = f"phase[{a}]"
+            if initial and name in initial:
+                continue
+            q = X[m.coordinates.index(a)]
+            psi = float(np.angle(np.sum(q * np.exp(-1j * sc.omega * tk))))
+            w0[self.parameter_names.index(name)] = math.remainder(-2 * psi, 2 * math.pi)
 
     def violation(self, w: np.ndarray, pnlp: np.ndarray) -> float:
         """Largest violation of the constraints and bounds at ``w``."""
