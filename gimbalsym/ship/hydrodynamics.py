@@ -75,7 +75,9 @@ def from_analytic(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
     default heave, roll, pitch): the closed forms of :mod:`gimbalsym.ship.horizontal`
     (Lamb's spheroid surge added mass, flat-plate strips in sway and yaw, Froude-Krylov
     excitation of the same box with the long-wave diffraction factor, Newman's relation
-    for the damping; no sway-roll coupling ``a24``), at zero speed only.
+    for the damping; no sway-roll coupling ``a24``); under way with the STF sway-yaw
+    terms on them (computed on all six DOFs, so a yaw-only set still sees the sway
+    strips; surge has none in strip theory).
     """
     if ship.speed != 0.0:
         check_froude(speed=ship.speed, length=ship.length_wl, limit=STF_FROUDE_MAX,
@@ -113,21 +115,22 @@ def from_analytic(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
     C = np.diag([rho * g * L * be, c44, rho * g * (L**3 * be / 12.0 + V * (d / 2.0 - ship.vcg))])
     M = np.diag([ship.mass, ship.ixx, ship.iyy])
     dof_set = check_dofs(dofs)
-    _check_speed_dofs(ship.speed, dof_set)
-    if ship.speed != 0.0:
-        A, B = stf_coefficients(A, B, omega_e=w, speed=ship.speed)
+    source = "analytic+stf" if ship.speed else "analytic"
     if dof_set == DOFS:
+        if ship.speed != 0.0:
+            A, B = stf_coefficients(A, B, omega_e=w, speed=ship.speed)
         return ShipHydrodynamics(omega=w, heading_deg=h, added_mass=A, damping=B,
-                                 restoring=C, inertia=M, excitation=F,
-                                 source="analytic+stf" if ship.speed else "analytic",
+                                 restoring=C, inertia=M, excitation=F, source=source,
                                  speed=ship.speed)
     A6, B6, C6, M6, F6 = _with_horizontal(ship, w, beta, g, A, B, C, M, F, be)
+    if ship.speed != 0.0:  # all six: the yaw terms read the sway strips even if sway is held
+        A6, B6 = stf_coefficients(A6, B6, omega_e=w, speed=ship.speed, dofs=ALL_DOFS)
     keep = [ALL_DOFS.index(x) for x in dof_set]
     ix = np.ix_(keep, keep)
     return ShipHydrodynamics(omega=w, heading_deg=h, added_mass=A6[:, keep][:, :, keep],
                              damping=B6[:, keep][:, :, keep], restoring=C6[ix],
-                             inertia=M6[ix], excitation=F6[:, :, keep], source="analytic",
-                             dofs=dof_set)
+                             inertia=M6[ix], excitation=F6[:, :, keep], source=source,
+                             dofs=dof_set, speed=ship.speed)
 
 
 def _with_horizontal(ship, w, beta, g, A, B, C, M, F, be):
@@ -164,14 +167,6 @@ def _with_horizontal(ship, w, beta, g, A, B, C, M, F, be):
     for i, j in ((0, "1"), (1, "2"), (5, "6")):
         F6[:, :, i] = np.conj(f[j])  # Capytaine-like amplitudes -> thesis convention
     return A6, B6, C6, M6, F6
-
-
-def _check_speed_dofs(speed: float, dofs: tuple[str, ...]) -> None:
-    """The forward-speed terms are heave-roll-pitch only (no sway-yaw STF terms yet)."""
-    if speed != 0.0 and dofs != DOFS:
-        raise InputError(f"dofs = {dofs!r} at speed = {speed:g} m/s: the forward-speed terms "
-                         f"of surge, sway and yaw are not implemented; valid dofs under way "
-                         f"{DOFS!r} (or speed 0)")
 
 
 def from_capytaine(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
@@ -217,7 +212,6 @@ def from_capytaine(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
     if "roll" not in d:
         raise InputError(f"dofs = {d!r} must contain roll (the roll restoring and viscous "
                          f"roll damping of from_capytaine act on it)")
-    _check_speed_dofs(ship.speed, d)
     r = d.index("roll")
     if ship.speed != 0.0:
         check_froude(speed=ship.speed, length=ship.length_wl,
@@ -244,7 +238,7 @@ def from_capytaine(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
                     speed=ship.speed)
     if stf and ship.speed != 0.0:
         A, B = stf_coefficients(hydro.added_mass, hydro.damping, omega_e=hydro.omega,
-                                speed=ship.speed)
+                                speed=ship.speed, dofs=d)
         hydro = replace(hydro, added_mass=A, damping=B, source="capytaine+stf")
     if roll_restoring == "particulars":
         C = np.array(hydro.restoring)
@@ -260,18 +254,20 @@ def from_capytaine(ship: Ship, *, omega: ArrayLike, heading_deg: ArrayLike,
 
 
 def underway_hydrodynamics(ship: Ship, *, speeds: ArrayLike, omega: ArrayLike,
-                           heading_deg: ArrayLike, source: str = "analytic", **kwargs: Any
+                           heading_deg: ArrayLike, source: str = "analytic",
+                           dofs: Sequence[str] = DOFS, **kwargs: Any
                            ) -> UnderwayHydrodynamics:
-    """The ship's coefficients at each of ``speeds`` [m/s] (``source`` ``"analytic"`` or
-    ``"capytaine"``; ``kwargs`` to :func:`from_capytaine`), keyed by speed."""
+    """The ship's coefficients in ``dofs`` at each of ``speeds`` [m/s] (``source``
+    ``"analytic"`` or ``"capytaine"``; ``kwargs`` to :func:`from_capytaine`), keyed by
+    speed."""
     check_choice("source", source, ("analytic", "capytaine"))
     us = check_array("speeds", speeds, "m/s", lower=0.0, unique=True)
     if source == "analytic":
         if kwargs:
             raise InputError(f"unexpected options for the analytic source: {sorted(kwargs)}")
         return UnderwayHydrodynamics(tuple(
-            from_analytic(ship.replace(speed=float(u)), omega=omega, heading_deg=heading_deg)
-            for u in us))
+            from_analytic(ship.replace(speed=float(u)), omega=omega, heading_deg=heading_deg,
+                          dofs=dofs) for u in us))
     return UnderwayHydrodynamics(tuple(
         from_capytaine(ship.replace(speed=float(u)), omega=omega, heading_deg=heading_deg,
-                       **kwargs) for u in us))
+                       dofs=dofs, **kwargs) for u in us))
