@@ -48,6 +48,7 @@ from numpy.typing import NDArray
 
 from ..errors import InputError
 from ..hydro.coefficients import _TOL, _weights
+from ..hydro.dof_sets import _numbers
 from ..validation import check_array, check_choice, check_integer, check_number
 from ..waves.encounter import encounter_frequency
 from ..waves.timeseries import component_frequencies
@@ -383,18 +384,23 @@ def _mirrored(hydro: ShipHydrodynamics, heading: float) -> tuple[float, bool]:
                      f"[{lo:g}, {hi:g}] deg or its mirror image (the hydrodynamic data)")
 
 
+def _mirror_sign(dofs: tuple[str, ...]) -> NDArray:
+    """Port-starboard mirror image: sway, roll and yaw change sign."""
+    return np.array([-1.0 if d in ("sway", "roll", "yaw") else 1.0 for d in dofs])
+
+
 def excitation_per_metre(hydro: ShipHydrodynamics, omega: float, heading: float) -> NDArray:
     """Excitation per metre at one frequency and heading, using the mirror image."""
     h, mirror = _mirrored(hydro, heading)
     x = np.array(hydro.at(omega, h).excitation)
     if mirror:
-        x[1] = -x[1]  # port-starboard mirror image: roll moment changes sign
+        x = x * _mirror_sign(tuple(hydro.dofs))
     return x
 
 
 def excitation_table(hydro: ShipHydrodynamics, omega: Any, heading: float) -> NDArray:
     """:func:`excitation_per_metre` at every ``omega`` [rad/s] (one heading [deg]),
-    ``(n, 3)`` complex: the same interpolation arithmetic as
+    ``(n, k)`` complex (``k`` DOFs of the data): the same interpolation arithmetic as
     :meth:`~gimbalsym.hydro.coefficients.ShipHydrodynamics.at`, vectorised (equal bit
     for bit), for the thousands of components of a long equal-spacing sea."""
 
@@ -416,17 +422,19 @@ def excitation_table(hydro: ShipHydrodynamics, omega: Any, heading: float) -> ND
     x = ((1 - wi) * ((1 - wj) * F[i0, j0] + wj * F[i0, j1])
          + wi * ((1 - wj) * F[i1, j0] + wj * F[i1, j1])).astype(complex)
     if mirror:
-        x[:, 1] = -x[:, 1]  # port-starboard mirror image: roll moment changes sign
+        x = x * _mirror_sign(tuple(hydro.dofs))[None, :]
     return x
 
 
 def irregular_wave_forces(hydro: ShipHydrodynamics, sea: SeaComponents, *,
                           heading_deg: float) -> PhasorSum:
-    """Channels ``F3`` [N], ``F4``, ``F5`` [N*m] of ``sea`` on the ship at ``heading_deg``."""
+    """Channels ``F3`` [N], ``F4``, ``F5`` [N*m] of ``sea`` on the ship at ``heading_deg``
+    (six-DOF data: ``F1 ... F6`` of the data's DOFs)."""
     h = check_number("wave_heading_deg", heading_deg, "deg")
     part = _in_range(sea, hydro)
     rel = h - np.asarray(part.direction_deg, dtype=float)
-    X = np.empty((part.omega.size, 3), dtype=complex)
+    dofs = tuple(hydro.dofs)
+    X = np.empty((part.omega.size, len(dofs)), dtype=complex)
     for r in np.unique(rel):  # one heading per spreading direction
         at = rel == r
         X[at] = excitation_table(hydro, part.omega[at], float(r))
@@ -436,8 +444,9 @@ def irregular_wave_forces(hydro: ShipHydrodynamics, sea: SeaComponents, *,
         S, w, ph = encountered(S, part.omega, part.phase, part.direction_deg,
                                heading_deg=h, speed=hydro.speed)
         period = None  # the encounter frequencies are no longer on one grid
-    return PhasorSum(channels=WAVE_FORCE_CHANNELS, phasors=S, omega=w, phase=ph,
-                     period_s=period, units={"F3": "N", "F4": "N*m", "F5": "N*m"})
+    channels = tuple(f"F{n}" for n in _numbers(dofs))
+    return PhasorSum(channels=channels, phasors=S, omega=w, phase=ph, period_s=period,
+                     units={c: "N" if c in ("F1", "F2", "F3") else "N*m" for c in channels})
 
 
 def irregular_ship_motion(hydro: ShipHydrodynamics, sea: SeaComponents, *,

@@ -7,14 +7,17 @@ equation::
     (M + A∞) q̈ + ∫_0^t K(t-τ) q̇(τ) dτ + B_v q̇ + C q = F_wave(t),
     K_ij(t) = (2/π) ∫ (B_ij(ω) - B_v,ij) cos(ω t) dω,
 
-as ``ż = A_r z + B_r q̇``, ``μ = C_r z`` (``μ`` the 3-vector of memory forces), so that the
-coupled models can carry ``z`` in their state vector (:mod:`gimbalsym.simulation.cummins`).
+as ``ż = A_r z + B_r q̇``, ``μ = C_r z`` (``μ`` the vector of memory forces, one per DOF of
+the data: heave-roll-pitch, or any DOF set of :mod:`~gimbalsym.hydro.dof_sets` up to all
+six), so that the coupled models can carry ``z`` in their state vector
+(:mod:`gimbalsym.simulation.cummins`).
 ``B_v`` is the viscous part of the damping (Table 6.3's roll damping), which is not
 radiation and stays an instantaneous damping.
 
 Per DOF pair ``ij`` with radiation damping (heave 33, roll 44, pitch 55 and the couplings
-35, 53; a pair whose damping is below ``negligible`` of its diagonal scale is left out and
-reported):
+35, 53; in six DOFs every pair of :func:`memory_pairs`: the diagonal and the couplings of a
+port-starboard symmetric hull, surge-heave-pitch and sway-roll-yaw; a pair whose damping
+is below ``negligible`` of its diagonal scale is left out and reported):
 
 1. the data-consistent kernel ``K_ij(t)`` (:func:`~gimbalsym.hydro.memory_fit.data_kernel`:
    ``B`` 0 at ω = 0, linear between the data, ``B_N (ω_N/ω)^4`` above the last frequency,
@@ -57,7 +60,8 @@ from scipy.linalg import block_diag
 
 from ..errors import InputError, PassivityCorrectionWarning
 from ..validation import check_integer, check_number
-from .coefficients import ShipHydrodynamics
+from .coefficients import DOFS, ShipHydrodynamics
+from .dof_sets import _entry, _numbers, _pairs
 from .memory_fit import (
     Refined,
     data_kernel,
@@ -72,7 +76,8 @@ from .passivity import PassivityResult, check_grid
 from .passivity_matrix import MatrixPassivityResult
 from .radiation import KernelRealisation, realisations
 
-__all__ = ["FIT_FORMAT", "FIT_TRUST", "PAIRS", "PairMemory", "RadiationMemory", "radiation_memory"]
+__all__ = ["FIT_FORMAT", "FIT_TRUST", "PAIRS", "PairMemory", "RadiationMemory", "memory_pairs",
+           "radiation_memory"]
 
 #: DOF pairs (row = force, column = motion; 0 heave, 1 roll, 2 pitch) that may carry memory.
 PAIRS: tuple[tuple[int, int], ...] = ((0, 0), (1, 1), (2, 2), (0, 2), (2, 0))
@@ -81,14 +86,25 @@ FIT_FORMAT = 2
 FIT_TRUST: float = 0.05
 """Largest relative fit error [-] of a realisation (any pair's damping or added mass)
 for which results of the time-domain (Cummins) model are called trustworthy."""
-_NAMES = {0: "3", 1: "4", 2: "5"}
+_NUMBERS = "345"  # Journee & Massie numbers of the default DOFs (heave, roll, pitch)
 #: The residues are fitted (and the kernel error reported) on ``dt / FINE``.
 FINE = 4
 
 
-def pair_name(i: int, j: int) -> str:
-    """``"33"``, ``"35"`` ... (Journée & Massie numbering)."""
-    return _NAMES[i] + _NAMES[j]
+def pair_name(i: int, j: int, numbers: str = _NUMBERS) -> str:
+    """``"33"``, ``"35"`` ... (Journée & Massie numbering; ``numbers`` of the DOF set)."""
+    return numbers[i] + numbers[j]
+
+
+def memory_pairs(dofs: tuple[str, ...]) -> tuple[tuple[int, int], ...]:
+    """Matrix entries that may carry memory in data of ``dofs``: :data:`PAIRS` for heave,
+    roll, pitch; else the diagonal, then the symmetric hull's couplings
+    (:func:`~gimbalsym.hydro.dof_sets.csv_columns` order)."""
+    if tuple(dofs) == DOFS:
+        return PAIRS
+    entries = [_entry(ij, dofs) for ij in _pairs(dofs)]
+    return tuple(sorted(e for e in entries if e[0] == e[1])) + tuple(
+        e for e in entries if e[0] != e[1])
 
 
 @dataclass(frozen=True)
@@ -98,7 +114,8 @@ class PairMemory:
     Attributes
     ----------
     pair
-        ``(row, column)``: force DOF, motion DOF (0 heave, 1 roll, 2 pitch).
+        ``(row, column)``: force DOF, motion DOF (matrix indices of the data's DOFs; 0
+        heave, 1 roll, 2 pitch by default).
     realisation
         State space ``(a, b, c)`` with ``c (iω - a)^{-1} b ≈ K̂(ω)``, in real modal form;
         its ``fit_error`` is the delivered kernel's relative L2 error against the
@@ -135,10 +152,11 @@ class PairMemory:
     unconstrained_damping_error: float = math.nan
     unconstrained_added_mass_error: float = math.nan
     unconstrained_kernel_error: float = math.nan
+    numbers: str = _NUMBERS
 
     @property
     def name(self) -> str:
-        return pair_name(*self.pair)
+        return pair_name(*self.pair, self.numbers)
 
     @property
     def order(self) -> int:
@@ -158,10 +176,10 @@ class RadiationMemory:
     neglected
         ``{pair name: max |B_rad| relative to the diagonal scale}`` of pairs left out.
     added_mass_inf
-        ``A∞`` (3×3) [kg, kg*m, kg*m^2] (fitted or given; pairs without memory take the
-        data's highest-frequency value).
+        ``A∞`` (k×k, ``k`` DOFs of the data) [kg, kg*m, kg*m^2] (fitted or given; pairs
+        without memory take the data's highest-frequency value).
     viscous_damping
-        ``B_v`` (3×3), kept as instantaneous damping.
+        ``B_v`` (k×k), kept as instantaneous damping.
     matrix_passivity
         The matrix passivity check / correction of each block of coupled DOFs
         (empty with ``passive=False``).
@@ -186,16 +204,25 @@ class RadiationMemory:
         return sum(p.order for p in self.pairs)
 
     @property
+    def dofs(self) -> tuple[str, ...]:
+        """The DOFs of the data (the memory forces' and motions' order)."""
+        return tuple(self.hydrodynamics.dofs)
+
+    @property
+    def n_dof(self) -> int:
+        return len(self.hydrodynamics.dofs)
+
+    @property
     def state_names(self) -> tuple[str, ...]:
         return tuple(f"mu{p.name}_{k}" for p in self.pairs for k in range(p.order))
 
     def matrices(self) -> tuple[NDArray, NDArray, NDArray]:
-        """``(A_r, B_r, C_r)``: ``(n, n)``, ``(n, 3)`` and ``(3, n)``."""
-        n = self.order
+        """``(A_r, B_r, C_r)``: ``(n, n)``, ``(n, k)`` and ``(k, n)`` (``k`` DOFs)."""
+        n, k = self.order, self.n_dof
         if n == 0:
-            return np.zeros((0, 0)), np.zeros((0, 3)), np.zeros((3, 0))
+            return np.zeros((0, 0)), np.zeros((0, k)), np.zeros((k, 0))
         a = block_diag(*[p.realisation.a for p in self.pairs])
-        b, c = np.zeros((n, 3)), np.zeros((3, n))
+        b, c = np.zeros((n, k)), np.zeros((k, n))
         k = 0
         for p in self.pairs:
             i, j = p.pair
@@ -205,9 +232,9 @@ class RadiationMemory:
         return a, b, c
 
     def frequency_response(self, omega: ArrayLike) -> NDArray[np.complex128]:
-        """Realised ``K̂(ω)`` (``(n_ω, 3, 3)``) = ``B_rad(ω) + iω (A(ω) - A∞)``."""
+        """Realised ``K̂(ω)`` (``(n_ω, k, k)``) = ``B_rad(ω) + iω (A(ω) - A∞)``."""
         w = np.atleast_1d(np.asarray(omega, dtype=float))
-        out = np.zeros((w.size, 3, 3), dtype=complex)
+        out = np.zeros((w.size, self.n_dof, self.n_dof), dtype=complex)
         for p in self.pairs:
             out[:, p.pair[0], p.pair[1]] = p.realisation.frequency_response(w)
         return out
@@ -263,14 +290,18 @@ class RadiationMemory:
                                   float(self.hydrodynamics.omega[-1])],
             "pairs": {p.name: _pair_report(p) for p in self.pairs},
             "neglected": dict(self.neglected),
-            "matrix_passivity": {block_name(m.dofs): _matrix_report(m)
+            "matrix_passivity": {block_name(m.dofs, _numbers_of(self.dofs)): _matrix_report(m)
                                  for m in self.matrix_passivity},
         }
 
 
-def block_name(dofs: tuple[int, ...]) -> str:
+def block_name(dofs: tuple[int, ...], numbers: str = _NUMBERS) -> str:
     """``"35"`` for the heave-pitch block, ``"4"`` for roll alone."""
-    return "".join(_NAMES[d] for d in dofs)
+    return "".join(numbers[d] for d in dofs)
+
+
+def _numbers_of(dofs: tuple[str, ...]) -> str:
+    return "".join(_numbers(tuple(dofs)))
 
 
 def _matrix_report(m: MatrixPassivityResult) -> dict[str, object]:
@@ -320,7 +351,8 @@ def _notice_corrections(pairs: list[PairMemory],
              f"{p.passivity.worst_omega:.3g} rad/s; fit error B {p.unconstrained_damping_error:.2%}"
              f" -> {p.damping_error:.2%}, A {p.unconstrained_added_mass_error:.2%} -> "
              f"{p.added_mass_error:.2%})" for p in done if p.passivity is not None]
-    parts += [f"matrix {block_name(m.dofs)} (min eigenvalue {_share(m.margin_before)} -> "
+    numbers = pairs[0].numbers if pairs else _NUMBERS
+    parts += [f"matrix {block_name(m.dofs, numbers)} (min eigenvalue {_share(m.margin_before)} -> "
               f"{_share(m.margin_after)} of peak, at {m.worst_omega:.3g} rad/s; fit residual "
               f"{m.residual_before:.2%} -> {m.residual_after:.2%})" for m in fixed]
     warnings.warn("radiation memory made passive: " + "; ".join(parts),
@@ -377,10 +409,10 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
     hydro
         Frequency-domain data; its ``damping`` includes ``viscous_damping``.
     viscous_damping
-        ``B_v`` [kg/s, kg*m/s, kg*m^2/s], 3×3 or the 3 diagonal entries (default zeros);
-        e.g. ``[0, b44_visc, 0]`` for Table 6.3's roll damping.
+        ``B_v`` [kg/s, kg*m/s, kg*m^2/s], k×k or the k diagonal entries (``k`` DOFs of
+        the data; default zeros); e.g. ``[0, b44_visc, 0]`` for Table 6.3's roll damping.
     added_mass_inf
-        ``A∞`` (3×3) [kg, kg*m, kg*m^2]; default: the data's solved ``A∞``
+        ``A∞`` (k×k) [kg, kg*m, kg*m^2]; default: the data's solved ``A∞``
         (``hydro.added_mass_inf``, Capytaine at ω = ∞) if it has one, else fitted.  The
         fitted value is reported beside a solved or given one.
     dt, t_max
@@ -404,18 +436,18 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
         raise InputError(f"speed = {hydro.speed:g} m/s is out of range for the radiation "
                          "memory (under way: gimbalsym.simulation.memory_underway."
                          "underway_memory); valid range [0, 0] m/s")
-    if tuple(hydro.dofs) != ("heave", "roll", "pitch"):
-        raise InputError(f"the radiation memory takes heave-roll-pitch data; hydro.dofs = "
-                         f"{tuple(hydro.dofs)!r} (a six-DOF memory is not implemented)")
+    dofs = tuple(hydro.dofs)
+    nd, numbers = len(dofs), _numbers_of(dofs)
     w = np.asarray(hydro.omega, dtype=float)
     if w.size < 8:
         raise InputError(f"the radiation memory needs at least 8 data frequencies, got "
                          f"{w.size}")
-    bv = np.zeros((3, 3)) if viscous_damping is None else np.asarray(viscous_damping, float)
-    if bv.shape == (3,):
+    bv = np.zeros((nd, nd)) if viscous_damping is None else np.asarray(viscous_damping, float)
+    if bv.shape == (nd,):
         bv = np.diag(bv)
-    if bv.shape != (3, 3) or not np.all(np.isfinite(bv)):
-        raise InputError(f"viscous_damping must be 3 or 3x3 finite values, got shape {bv.shape}")
+    if bv.shape != (nd, nd) or not np.all(np.isfinite(bv)):
+        raise InputError(f"viscous_damping must be {nd} or {nd}x{nd} finite values (dofs "
+                         f"{dofs!r}), got shape {bv.shape}")
     ainf_given, ainf_source = None, "fitted"
     if not isinstance(passive, bool):
         raise InputError(f"passive = {passive!r} is not valid; choose True or False")
@@ -424,13 +456,13 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
     elif added_mass_inf is not None:
         ainf_source = "given"
         ainf_given = np.asarray(added_mass_inf, dtype=float)
-        if ainf_given.shape != (3, 3) or not np.all(np.isfinite(ainf_given)):
-            raise InputError(f"added_mass_inf must be 3x3 finite values, got shape "
-                             f"{ainf_given.shape}")
+        if ainf_given.shape != (nd, nd) or not np.all(np.isfinite(ainf_given)):
+            raise InputError(f"added_mass_inf must be {nd}x{nd} finite values (dofs "
+                             f"{dofs!r}), got shape {ainf_given.shape}")
     step = math.pi / (4.0 * w[-1]) if dt is None else check_number(
         "dt", dt, "s", lower=0.0, lower_inclusive=False)
     brad = np.asarray(hydro.damping) - bv[None]
-    diag = np.array([np.max(np.abs(brad[:, i, i])) for i in range(3)])
+    diag = np.array([np.max(np.abs(brad[:, i, i])) for i in range(nd)])
     if t_max is None:
         # default length: 40 / (frequency of the largest diagonal damping), <= 400 samples
         k = int(np.argmax(diag))
@@ -445,12 +477,12 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
     A_inf = np.array(hydro.added_mass[-1])
     refs: dict[tuple[int, int], tuple[Refined, NDArray]] = {}
     neglected: dict[str, float] = {}
-    for i, j in PAIRS:
+    for i, j in memory_pairs(dofs):
         b = brad[:, i, j]
         size = float(np.max(np.abs(b)))
         scale = math.sqrt(max(diag[i] * diag[j], 0.0)) or 1.0
         if size <= negligible * scale:
-            neglected[pair_name(i, j)] = size / scale
+            neglected[pair_name(i, j, numbers)] = size / scale
             if ainf_given is not None:
                 A_inf[i, j] = ainf_given[i, j]
             continue
@@ -479,7 +511,8 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
             added_mass_inf_fitted=fitted, added_mass_inf_source=ainf_source,
             passivity=ref.passivity, unconstrained_damping_error=d_free,
             unconstrained_added_mass_error=a_free,
-            unconstrained_kernel_error=kernel_error(ref.unconstrained, fine, kf)))
+            unconstrained_kernel_error=kernel_error(ref.unconstrained, fine, kf),
+            numbers=numbers))
     _notice_corrections(pairs, matrix)
     A_inf.setflags(write=False)
     bv.setflags(write=False)

@@ -90,10 +90,10 @@ def modal_matrices(memory: Any) -> tuple[NDArray, NDArray, NDArray]:
     """``(A_r, B_r, C_r)`` of :meth:`~gimbalsym.hydro.memory.RadiationMemory.matrices`
     with every pair in its modal form (:func:`modal_realisation`), same state layout
     (one block of states per pair, in the order of ``memory.pairs``)."""
-    n = memory.order
+    n, nd = memory.order, len(memory.hydrodynamics.dofs)
     if n == 0:
         return memory.matrices()
-    A, B, C = np.zeros((n, n)), np.zeros((n, 3)), np.zeros((3, n))
+    A, B, C = np.zeros((n, n)), np.zeros((n, nd)), np.zeros((nd, n))
     k = 0
     for pm in memory.pairs:
         r = pm.realisation

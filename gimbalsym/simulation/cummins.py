@@ -2,7 +2,9 @@
 
 :func:`cummins_model` composes a ship-coupled catalogue model (``ship_3dof``,
 ``ship_gimbal_2dof``, ``ship_full_gimbal``: inputs ``F3, F4, F5`` acting on ``z_s, phi_s,
-theta_s``) with a :class:`~gimbalsym.hydro.memory.RadiationMemory` into one
+theta_s``; ``ship_6dof``, ``ship_full_gimbal_6dof`` and composed six-DOF ships: ``F1 ...
+F6`` on ``x_s ... psi_s``, the DOFs of the memory's data) with a
+:class:`~gimbalsym.hydro.memory.RadiationMemory` into one
 :class:`CumminsModel`, a :class:`~gimbalsym.numeric.model.NumericModel` whose state is
 ``x = [q, qd, z]``::
 
@@ -34,8 +36,9 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from ..dofs import SHIP_COORDINATES
+from ..dofs import HULL_COORDINATES, SHIP_COORDINATES
 from ..errors import InputError
+from ..hydro.dof_sets import ALL_DOFS, _c_pairs, _entry, _inertia_names, _numbers, _pairs
 from ..hydro.memory import RadiationMemory
 from ..hydro.modal_form import modal_matrices
 from ..numeric.compile import compile_functions
@@ -46,8 +49,13 @@ from .memory_underway import UnderwayMemory
 __all__ = ["CumminsModel", "cummins_model", "SHIP_COORDINATES", "WAVE_INPUTS"]
 
 WAVE_INPUTS: tuple[str, str, str] = ("F3", "F4", "F5")
-_FIXED = ("a33", "a35", "a53", "a44", "a55", "b33", "b35", "b53", "b55")
-_IDX = {"3": 0, "4": 1, "5": 2}
+
+
+def _layout(dofs: tuple[str, ...]) -> tuple[list[str], list[str], tuple[str, ...]]:
+    """Coordinates, wave inputs and the fixed added-mass/damping names of ``dofs``."""
+    coords = [HULL_COORDINATES[ALL_DOFS.index(d)] for d in dofs]
+    inputs = [f"F{n}" for n in _numbers(dofs)]
+    return coords, inputs, tuple(f"{k}{ij}" for k in "ab" for ij in _pairs(dofs))
 
 
 class CumminsModel(NumericModel):
@@ -91,12 +99,13 @@ class CumminsModel(NumericModel):
                             memory_states=self.memory_states, backend=backend, vm=vm)
 
 
-def _fixed_values(memory: RadiationMemory | UnderwayMemory) -> dict[str, float]:
+def _fixed_values(memory: RadiationMemory | UnderwayMemory, fixed: tuple[str, ...],
+                  dofs: tuple[str, ...]) -> dict[str, float]:
     out = {}
     damping = (memory.instantaneous_damping if isinstance(memory, UnderwayMemory)
                else memory.viscous_damping)
-    for name in _FIXED:
-        i, j = _IDX[name[1]], _IDX[name[2]]
+    for name in fixed:
+        i, j = _entry(name[1:], dofs)
         mat = memory.added_mass_inf if name[0] == "a" else damping
         out[name] = float(mat[i, j])
     return out
@@ -118,20 +127,25 @@ def cummins_model(base: NumericModel, memory: RadiationMemory | UnderwayMemory
                          f"{type(memory).__name__}")
     under_way = isinstance(memory, UnderwayMemory)
     m = base.traceable()
-    missing = [c for c in SHIP_COORDINATES if c not in m.coordinates] + \
-        [u for u in WAVE_INPUTS if u not in m.inputs] + \
-        [p for p in (*_FIXED, "b44") if p not in m.parameters]
-    if missing:
-        raise InputError(f"model {m.name!r} is not a ship-coupled model: it lacks {missing}")
     hydro = memory.hydrodynamics
-    fixed = _fixed_values(memory)
-    defaults = {"m_ship": float(hydro.inertia[0, 0]), "I44": float(hydro.inertia[1, 1]),
-                "I55": float(hydro.inertia[2, 2]),
-                "b44": float(_viscous(memory)[1, 1])}
-    for n in ("c33", "c35", "c53", "c44", "c55"):
-        defaults[n] = float(hydro.restoring[_IDX[n[1]], _IDX[n[2]]])
+    dofs = tuple(hydro.dofs)
+    coords, wave_inputs, fixed_names = _layout(dofs)
+    missing = [c for c in coords if c not in m.coordinates] + \
+        [u for u in wave_inputs if u not in m.inputs] + \
+        [p for p in (*fixed_names, "b44") if p not in m.parameters]
+    if "roll" not in dofs:
+        missing.append("roll in the memory's DOFs")
+    if missing:
+        raise InputError(f"model {m.name!r} is not a ship-coupled model of the memory's DOFs "
+                         f"{dofs!r}: it lacks {missing}")
+    fixed = _fixed_values(memory, fixed_names, dofs)
+    r = dofs.index("roll")
+    defaults = {n: float(hydro.inertia[k, k]) for n, k in _inertia_names(dofs)}
+    defaults["b44"] = float(_viscous(memory)[r, r])
+    for n in _c_pairs(dofs):
+        defaults[f"c{n}"] = float(hydro.restoring[_entry(n, dofs)])
     specs = [replace(s, default=defaults[s.name]) if s.name in defaults else s
-             for s in m.metadata.parameters if s.name not in _FIXED]
+             for s in m.metadata.parameters if s.name not in fixed_names]
     specs = [replace(s, description="viscous roll damping only (radiation is in the memory)")
              if s.name == "b44" else s for s in specs]
     names = [s.name for s in specs]
@@ -149,22 +163,26 @@ def cummins_model(base: NumericModel, memory: RadiationMemory | UnderwayMemory
                        "memory states in the state vector.",) + ((
                        f"Under way at U = {memory.speed:g} m/s: b35 = -b53 = U A33-infinity, "
                        "the STF speed memory (heave kernel driven by pitch and heave "
-                       "displacement) and C55 - U^2 A33-infinity with the memory forces.",)
+                       "displacement) and C55 - U^2 A33-infinity with the memory forces"
+                       + ("; sway-yaw likewise (b26 = -b62 = -U A22-infinity, sway and "
+                          "sway-roll kernels driven by yaw, sway and roll displacement, C66 "
+                          "- U^2 A22-infinity)." if "yaw" in dofs and "sway" in dofs
+                          else "."),)
                        if under_way else ()))
     # same transfer function, fewer operations; under way the inputs are [qd; q] (ship)
     ar, br, cr = memory.matrices() if under_way else modal_matrices(memory)
-    n, nr = m.n_q, memory.order
+    n, nr, nd = m.n_q, memory.order, len(dofs)
     x = ca.SX.sym("x", 2 * n + nr)
     u = ca.SX.sym("u", m.n_u)
     p = ca.SX.sym("p", len(specs))
     # the base model's parameter vector: ours in order, the fixed ones as constants
     given = {nm: p[k] for k, nm in enumerate(names)}
     pb = ca.vertcat(*[given[s] if s in given else fixed[s] for s in m.parameters])
-    iq = [m.coordinates.index(c) for c in SHIP_COORDINATES]
-    iu = [m.inputs.index(c) for c in WAVE_INPUTS]
+    iq = [m.coordinates.index(c) for c in coords]
+    iu = [m.inputs.index(c) for c in wave_inputs]
     xm, zr = x[:2 * n], x[2 * n:]
     qd_ship = ca.vertcat(*[x[n + i] for i in iq])
-    mu = ca.mtimes(ca.DM(cr), zr) if nr else ca.SX.zeros(3, 1)
+    mu = ca.mtimes(ca.DM(cr), zr) if nr else ca.SX.zeros(nd, 1)
     if under_way:  # the speed-dependent restoring -U^2 A33inf in pitch, with the memory
         mu = mu + ca.mtimes(ca.DM(memory.restoring_increment),
                             ca.vertcat(*[x[i] for i in iq]))
