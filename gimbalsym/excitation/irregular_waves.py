@@ -315,12 +315,26 @@ class PhasorSum(Excitation):
         """Channels at ``t0 + j step``, ``j = 0 .. n-1`` (``(n, channels)``).
 
         One inverse FFT per channel when the sum repeats (equal-spacing seas, see
-        :func:`periodic_sum_on_grid`), else :meth:`values`.
+        :func:`periodic_sum_on_grid`); else (e.g. a sea met under way) blocks of ``m``
+        times ``t0 + (a m + b) step`` with ``e^{iw t} = e^{iw (t0 + a m step)} e^{iw b
+        step}``: two exact exponentials per value (no accumulated rotation), ``~sqrt(n)``
+        complex exponentials per component instead of ``n``; equal to :meth:`values`
+        to a few ulp.
         """
         step = check_number("step", step, "s", lower=0.0, lower_inclusive=False)
         n = check_integer("n", n, lower=1)
         grid = periodic_sum_on_grid(self._S, self._p, self._w, self._period, t0, step, n)
-        return self.values(t0 + step * np.arange(n)) if grid is None else grid
+        return self._blocked(float(t0), step, n) if grid is None else grid
+
+    def _blocked(self, t0: float, step: float, n: int) -> np.ndarray:
+        m = max(1, min(n, int(math.sqrt(n)), 2_000_000 // self.n_components))
+        inner = np.exp(1j * np.outer(step * np.arange(m), self._w))  # e^{iw b step}
+        out = np.empty((n, len(self.channels)))
+        for a in range(0, n, m):
+            k = min(m, n - a)
+            head = np.exp(1j * (self._w * (t0 + a * step) + self._p))
+            out[a:a + k] = ((inner[:k] * head[None, :]) @ self._S.T).real
+        return out
 
     def _sum(self, re, im, c, s):
         return ca.vertcat(*[ca.dot(a, c) - ca.dot(b, s) for a, b in zip(re, im, strict=True)])
