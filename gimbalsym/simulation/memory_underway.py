@@ -61,7 +61,7 @@ from ..errors import InputError
 from ..hydro.coefficients import ShipHydrodynamics
 from ..hydro.dof_sets import _numbers
 from ..hydro.memory import RadiationMemory, radiation_memory
-from ..hydro.modal_form import modal_matrices
+from ..hydro.modal_form import modal_matrices, modal_realisation
 from ..hydro.radiation import KernelRealisation
 from ..ship.stf import stf_increments
 
@@ -227,10 +227,12 @@ class UnderwayMemory:
         s = n0
         for ch in self.channels:
             h, sl = ch.realisation, slice(s, s + ch.order)
-            A[sl, sl] = h.a
-            B[sl, k + ch.drive] = h.b  # driven by a displacement
+            # modal form as the zero-speed part (a similarity: c a^-1 -> gamma Lambda^-1)
+            a, b, c, _ = modal_realisation(h.a, h.b, h.c, self.hydrodynamics.omega)
+            A[sl, sl] = a
+            B[sl, k + ch.drive] = b  # driven by a displacement
             for row, gain, integrated in ch.outputs:
-                C[row, sl] += gain * (np.linalg.solve(h.a.T, h.c) if integrated else h.c)
+                C[row, sl] += gain * (np.linalg.solve(a.T, c) if integrated else c)
             s += ch.order
         return A, B, C
 
