@@ -50,7 +50,6 @@ consistency (``A(ω)`` against ``A∞ - (1/ω)∫K sin ωt dt``).
 from __future__ import annotations
 
 import math
-import warnings
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -58,7 +57,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import block_diag
 
-from ..errors import InputError, PassivityCorrectionWarning
+from ..errors import InputError
 from ..validation import check_integer, check_number
 from .coefficients import DOFS, ShipHydrodynamics
 from .dof_sets import _entry, _numbers, _pairs
@@ -72,6 +71,7 @@ from .memory_fit import (
     kramers_kronig,
     matrix_passive,
 )
+from .memory_report import block_name, matrix_report, notice_corrections, pair_report
 from .passivity import PassivityResult, check_grid
 from .passivity_matrix import MatrixPassivityResult
 from .radiation import KernelRealisation, realisations
@@ -94,17 +94,6 @@ FINE = 4
 def pair_name(i: int, j: int, numbers: str = _NUMBERS) -> str:
     """``"33"``, ``"35"`` ... (Journée & Massie numbering; ``numbers`` of the DOF set)."""
     return numbers[i] + numbers[j]
-
-
-def memory_pairs(dofs: tuple[str, ...]) -> tuple[tuple[int, int], ...]:
-    """Matrix entries that may carry memory in data of ``dofs``: :data:`PAIRS` for heave,
-    roll, pitch; else the diagonal, then the symmetric hull's couplings
-    (:func:`~gimbalsym.hydro.dof_sets.csv_columns` order)."""
-    if tuple(dofs) == DOFS:
-        return PAIRS
-    entries = [_entry(ij, dofs) for ij in _pairs(dofs)]
-    return tuple(sorted(e for e in entries if e[0] == e[1])) + tuple(
-        e for e in entries if e[0] != e[1])
 
 
 @dataclass(frozen=True)
@@ -288,75 +277,25 @@ class RadiationMemory:
             "passivity_margin": self.passivity_margin(),
             "omega_range_rad_s": [float(self.hydrodynamics.omega[0]),
                                   float(self.hydrodynamics.omega[-1])],
-            "pairs": {p.name: _pair_report(p) for p in self.pairs},
+            "pairs": {p.name: pair_report(p) for p in self.pairs},
             "neglected": dict(self.neglected),
-            "matrix_passivity": {block_name(m.dofs, _numbers_of(self.dofs)): _matrix_report(m)
+            "matrix_passivity": {block_name(m.dofs, _numbers_of(self.dofs)): matrix_report(m)
                                  for m in self.matrix_passivity},
         }
-
-
-def block_name(dofs: tuple[int, ...], numbers: str = _NUMBERS) -> str:
-    """``"35"`` for the heave-pitch block, ``"4"`` for roll alone."""
-    return "".join(numbers[d] for d in dofs)
 
 
 def _numbers_of(dofs: tuple[str, ...]) -> str:
     return "".join(_numbers(tuple(dofs)))
 
 
-def _matrix_report(m: MatrixPassivityResult) -> dict[str, object]:
-    return {"corrected": m.corrected, "margin_before": m.margin_before,
-            "margin_after": m.margin_after, "asymptote_margin_before": m.asymptote_before,
-            "asymptote_margin_after": m.asymptote_after, "worst_omega_rad_s": m.worst_omega,
-            "relative_change_of_c": m.relative_change,
-            "fit_residual_before": m.residual_before, "fit_residual_after": m.residual_after,
-            "relative_change_of_fit": m.fit_change,
-            "rounds": m.rounds}
-
-
-def _pair_report(p: PairMemory) -> dict[str, object]:
-    out: dict[str, object] = {
-        "order": p.order, "kernel_fit_error": p.realisation.fit_error,
-        "damping_error": p.damping_error, "added_mass_error": p.added_mass_error,
-        "kramers_kronig_error": p.kramers_kronig_error, "added_mass_inf": p.added_mass_inf,
-        "added_mass_inf_source": p.added_mass_inf_source,
-        "added_mass_inf_fitted": p.added_mass_inf_fitted,
-        "added_mass_inf_fitted_minus_used_relative":
-            (p.added_mass_inf_fitted - p.added_mass_inf) / max(abs(p.added_mass_inf), 1e-300),
-        "unconstrained_damping_error": p.unconstrained_damping_error,
-        "unconstrained_added_mass_error": p.unconstrained_added_mass_error,
-        "unconstrained_kernel_error": p.unconstrained_kernel_error}
-    if p.passivity is not None:
-        out["passivity"] = {"corrected": p.passivity.corrected,
-                            "margin_before": p.passivity.margin_before,
-                            "margin_after": p.passivity.margin_after,
-                            "worst_omega_rad_s": p.passivity.worst_omega,
-                            "relative_change_of_c": p.passivity.relative_change}
-    return out
-
-
-def _share(x: float) -> str:
-    """A signed fraction as a percentage, or in e-notation when it rounds to 0.00 %."""
-    return f"{x:+.2%}" if abs(x) >= 5e-5 else f"{x:+.1e}"
-
-
-def _notice_corrections(pairs: list[PairMemory],
-                        matrix: tuple[MatrixPassivityResult, ...]) -> None:
-    """One line naming the pairs / blocks whose realisation was made passive."""
-    done = [p for p in pairs if p.passivity is not None and p.passivity.corrected]
-    fixed = [m for m in matrix if m.corrected]
-    if not done and not fixed:
-        return
-    parts = [f"{p.name} (min B {p.passivity.margin_before:+.2%} of peak at "
-             f"{p.passivity.worst_omega:.3g} rad/s; fit error B {p.unconstrained_damping_error:.2%}"
-             f" -> {p.damping_error:.2%}, A {p.unconstrained_added_mass_error:.2%} -> "
-             f"{p.added_mass_error:.2%})" for p in done if p.passivity is not None]
-    numbers = pairs[0].numbers if pairs else _NUMBERS
-    parts += [f"matrix {block_name(m.dofs, numbers)} (min eigenvalue {_share(m.margin_before)} -> "
-              f"{_share(m.margin_after)} of peak, at {m.worst_omega:.3g} rad/s; fit residual "
-              f"{m.residual_before:.2%} -> {m.residual_after:.2%})" for m in fixed]
-    warnings.warn("radiation memory made passive: " + "; ".join(parts),
-                  PassivityCorrectionWarning, stacklevel=3)
+def memory_pairs(dofs: tuple[str, ...]) -> tuple[tuple[int, int], ...]:
+    """Entries that may carry memory in data of ``dofs``: :data:`PAIRS` (heave, roll,
+    pitch), else the diagonal, then the symmetric hull's couplings."""
+    if tuple(dofs) == DOFS:
+        return PAIRS
+    entries = [_entry(ij, dofs) for ij in _pairs(dofs)]
+    return tuple(sorted(e for e in entries if e[0] == e[1])) + tuple(
+        e for e in entries if e[0] != e[1])
 
 
 def _better(best: tuple[float, Refined] | None, real: Any, fine: NDArray, kf: NDArray,
@@ -513,7 +452,7 @@ def radiation_memory(hydro: ShipHydrodynamics, *, viscous_damping: ArrayLike | N
             unconstrained_added_mass_error=a_free,
             unconstrained_kernel_error=kernel_error(ref.unconstrained, fine, kf),
             numbers=numbers))
-    _notice_corrections(pairs, matrix)
+    notice_corrections(pairs, matrix)
     A_inf.setflags(write=False)
     bv.setflags(write=False)
     inputs: dict[str, object] = {

@@ -76,6 +76,7 @@ _EXPORTS = {
     "underway_hydrodynamics": "hydrodynamics",
     "froude_number": "stf",
     "stf_coefficients": "stf",
+    "stf_increments": "stf",
     "load_underway": "underway_io",
     "save_underway": "underway_io",
     "ship_raos": "sources",

@@ -13,6 +13,7 @@
   head seas (nothing excites sway, roll or yaw of the symmetric hull): steady at omega_e,
   its heave, pitch and pendulum equal ``ship_full_gimbal``'s on the three-DOF memory
   under way (the pendulum swings in the x-z plane: free in surge it would move the hull).
+* The energy audit of the moving six-DOF ship closes with the speed terms' work.
 * Free in yaw with only the soft default mooring the ship under way is directionally
   unstable (the Munk moment ``-U^2 A22inf`` exceeds the yaw spring): the model says so
   (a growing mode), as physics requires.
@@ -34,8 +35,9 @@ from gimbalsym.hydro.coefficients import ALL_DOFS, DOFS
 from gimbalsym.ship.catalogue import get_ship
 from gimbalsym.ship.hydrodynamics import from_analytic
 from gimbalsym.ship.stf import stf_coefficients
+from gimbalsym.simulation.audit import audit
 from gimbalsym.simulation.cummins import cummins_model
-from gimbalsym.simulation.integrators import simulate_batch
+from gimbalsym.simulation.integrators import simulate, simulate_batch
 from gimbalsym.simulation.memory_underway import underway_memory
 from gimbalsym.simulation.ship_runs import harmonics
 from gimbalsym.simulation.system import System
@@ -213,3 +215,21 @@ def test_full_gimbal_six_dof_under_way_on_the_tow_post_is_the_three_dof_model(
     f = np.fft.rfftfreq(t.size, t[1] - t[0]) * 2 * math.pi
     spec = np.abs(np.fft.rfft((th - th.mean()) * np.hanning(t.size)))
     assert abs(f[int(np.argmax(spec))] - e6.omega) <= f[1]
+
+
+def test_energy_audit_of_the_six_dof_ship_under_way_closes_with_the_speed_work(
+        hydro, memory):
+    # wave work = energy + radiated (passive zero-speed memory + the non-passive speed
+    # terms, P_speed) + hull, restoring (the course-keeping dampers); measured 2.9e-7
+    model = cummins_model(gimbalsym.load_model("ship_6dof"), memory)
+    e = RegularWaveForces(hydrodynamics=hydro, frequency_hz=4.0 / (2 * math.pi),
+                          heading_deg=135.0, wave_amplitude=0.01)
+    sim = simulate(System(model, channels=e.channels), e, duration=30.0,
+                   parameters=model.parameter_vector(HOLD), method="cvodes", rtol=1e-10,
+                   atol=1e-12, dt=0.005)
+    assert abs(audit(sim).relative_closure) < 5e-6
+    sig = sim.signals()
+    work = {k: float(np.trapezoid(np.asarray(sig[k]).ravel(), sim.t))
+            for k in ("P_radiated", "P_speed", "P_restoring")}
+    assert work["P_radiated"] - work["P_speed"] > 0.0  # the zero-speed memory is passive
+    assert work["P_speed"] < 0.0 < work["P_restoring"], work  # the steady flow feeds it
