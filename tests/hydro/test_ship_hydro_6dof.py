@@ -10,6 +10,8 @@ damping it must reproduce.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -23,6 +25,7 @@ from gimbalsym.hydro.coefficients import (
     from_point,
 )
 from gimbalsym.hydro.hydro_tables import from_csv
+from gimbalsym.hydro.memory import memory_pairs, radiation_memory
 from gimbalsym.ship.analytic import equivalent_box_breadth
 from gimbalsym.ship.catalogue import get_ship
 from gimbalsym.ship.horizontal import box_froude_krylov, haskind_damping, lamb_k1
@@ -174,8 +177,23 @@ def test_capytaine_six_dof_heave_roll_pitch_block_is_the_three_dof_solve(tmp_pat
     assert 0.3 < a22 / A[1, 1] < 3.0
 
 
-def test_the_radiation_memory_refuses_six_dof_data(six):
-    from gimbalsym.hydro.memory import radiation_memory
-
-    with pytest.raises(InputError, match="heave-roll-pitch data"):
-        radiation_memory(six)
+def test_the_radiation_memory_of_six_dof_data_at_rest():
+    # every pair of the symmetric hull that has damping gets memory; the heave-roll-pitch
+    # block is the three-DOF memory's (same sampling); the memory forces are six-vectors
+    w = np.linspace(1.0, 16.0, 31)
+    fit = {"dt": np.pi / 64, "t_max": 20.0}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the passivity-correction notice
+        six = radiation_memory(from_analytic(SHIP, omega=w, heading_deg=[90.0],
+                                             dofs=ALL_DOFS), **fit)
+        three = radiation_memory(from_analytic(SHIP, omega=w, heading_deg=[90.0]), **fit)
+    assert {p.name for p in six.pairs} == {"11", "22", "33", "44", "55", "66"}
+    assert set(six.neglected) == {"13", "15", "24", "26", "31", "35", "42", "46", "51",
+                                  "53", "62", "64"}  # the strips' couplings are zero
+    assert len(memory_pairs(ALL_DOFS)) == 18 and six.matrices()[2].shape[0] == 6
+    K6, K3 = six.frequency_response(w), three.frequency_response(w)
+    np.testing.assert_array_equal(K6[:, HRP][:, :, HRP], K3)
+    assert six.stable and six.passivity_margin() >= 0.0
+    with pytest.raises(InputError, match="viscous_damping must be 6 or 6x6"):
+        radiation_memory(from_analytic(SHIP, omega=w, heading_deg=[90.0], dofs=ALL_DOFS),
+                         viscous_damping=[0.0, 1.0, 0.0])
