@@ -9,6 +9,8 @@
   ``Z(omega_e)^-1 F`` (the realised impedance plus the restoring, solved in numpy,
   independent of the CasADi model) within 1 % / 2 deg in all six DOFs.
 * An irregular sea at speed is the superposition of its encountered components.
+* The constant-coefficient route (coefficients at omega_e): the time domain of
+  ``ship_6dof`` at 135 deg is the data's own RAO under way within 1 % / 2 deg.
 * ``ship_full_gimbal_6dof`` under way on the tow post (stiff surge, sway and yaw springs),
   head seas (nothing excites sway, roll or yaw of the symmetric hull): steady at omega_e,
   its heave, pitch and pendulum equal ``ship_full_gimbal``'s on the three-DOF memory
@@ -233,3 +235,32 @@ def test_energy_audit_of_the_six_dof_ship_under_way_closes_with_the_speed_work(
             for k in ("P_radiated", "P_speed", "P_restoring")}
     assert work["P_radiated"] - work["P_speed"] > 0.0  # the zero-speed memory is passive
     assert work["P_speed"] < 0.0 < work["P_restoring"], work  # the steady flow feeds it
+
+
+def test_constant_coefficient_six_dof_run_under_way_is_the_data_rao(hydro):
+    # the regular-wave route (coefficients at omega_e, RegularWaveForces.parameters):
+    # the time domain of ship_6dof at 135 deg equals the data's own RAO under way
+    # (-omega_e^2 (M + A) + i omega_e B + C + springs)^-1 F within 1 % / 2 deg
+    model = gimbalsym.load_model("ship_6dof")
+    e = RegularWaveForces(hydrodynamics=hydro, frequency_hz=4.0 / (2 * math.pi),
+                          heading_deg=135.0, wave_amplitude=0.01)
+    p = model.parameter_vector({**{k: v for k, v in e.parameters.items()
+                                   if k in model.parameters}, **HOLD})
+    J = np.asarray(model.jac_x(np.zeros(model.n_x), np.zeros(model.n_u), p))
+    assert float(np.max(np.linalg.eigvals(J).real)) < -0.1
+    system = System(model, channels=e.channels, energy=False)
+    sim = simulate_batch(system, [e], duration=80.0, dt=0.01, substeps=4,
+                         parameters=p[None])[0]
+    sel = sim.t >= 40.0
+    got = harmonics(sim.t[sel], sim.x[sel][:, :6], e.omega)
+    we = e.omega
+    A = np.array([[np.interp(we, GRID, hydro.added_mass[:, i, j]) for j in range(6)]
+                  for i in range(6)])
+    B = np.array([[np.interp(we, GRID, hydro.damping[:, i, j]) for j in range(6)]
+                  for i in range(6)])
+    Z = -we**2 * (hydro.inertia + A) + 1j * we * B + hydro.restoring + _hold_impedance(we)
+    want = np.linalg.solve(Z, 0.01 * e.point.excitation)
+    assert abs(A[1, 5] + A[5, 1]) < 1e-12 * abs(A[1, 5])  # STF antisymmetric a26 = -a62
+    for d in range(6):
+        assert abs(abs(got[d] / want[d]) - 1.0) < 0.01, (model.coordinates[d], got, want)
+        assert abs(math.degrees(np.angle(got[d] / want[d]))) < 2.0, model.coordinates[d]
