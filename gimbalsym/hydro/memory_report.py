@@ -8,13 +8,11 @@ the :class:`~gimbalsym.errors.PassivityCorrectionWarning` line naming the pairs 
 from __future__ import annotations
 
 import warnings
-from typing import TYPE_CHECKING
+from collections.abc import Sequence
+from typing import Any
 
 from ..errors import PassivityCorrectionWarning
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .memory import PairMemory
-    from .passivity_matrix import MatrixPassivityResult
+from .passivity_matrix import MatrixPassivityResult
 
 __all__ = ["block_name", "matrix_report", "notice_corrections", "pair_report"]
 
@@ -36,7 +34,7 @@ def matrix_report(m: MatrixPassivityResult) -> dict[str, object]:
             "rounds": m.rounds}
 
 
-def pair_report(p: PairMemory) -> dict[str, object]:
+def pair_report(p: Any) -> dict[str, object]:  # p: memory.PairMemory (no import circle)
     out: dict[str, object] = {
         "order": p.order, "kernel_fit_error": p.realisation.fit_error,
         "damping_error": p.damping_error, "added_mass_error": p.added_mass_error,
@@ -62,7 +60,7 @@ def _share(x: float) -> str:
     return f"{x:+.2%}" if abs(x) >= 5e-5 else f"{x:+.1e}"
 
 
-def notice_corrections(pairs: list[PairMemory],
+def notice_corrections(pairs: Sequence[Any],
                         matrix: tuple[MatrixPassivityResult, ...]) -> None:
     """One line naming the pairs / blocks whose realisation was made passive."""
     done = [p for p in pairs if p.passivity is not None and p.passivity.corrected]
