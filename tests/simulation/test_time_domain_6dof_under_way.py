@@ -16,6 +16,9 @@
   its heave, pitch and pendulum equal ``ship_full_gimbal``'s on the three-DOF memory
   under way (the pendulum swings in the x-z plane: free in surge it would move the hull).
 * The energy audit of the moving six-DOF ship closes with the speed terms' work.
+* Against the Capytaine + STF data's RAO (slow, BEM): heave and pitch within 1 %, all six
+  within 2.5 % / 2 deg, and no worse under way than at rest (the lateral zero-speed fit
+  is the limit).
 * Free in yaw with only the soft default mooring the ship under way is directionally
   unstable (the Munk moment ``-U^2 A22inf`` exceeds the yaw spring): the model says so
   (a growing mode), as physics requires.
@@ -34,8 +37,9 @@ from gimbalsym.constants import G
 from gimbalsym.excitation.irregular_waves import SeaComponents, irregular_wave_forces
 from gimbalsym.excitation.waves import RegularWaveForces
 from gimbalsym.hydro.coefficients import ALL_DOFS, DOFS
+from gimbalsym.hydro.memory import radiation_memory
 from gimbalsym.ship.catalogue import get_ship
-from gimbalsym.ship.hydrodynamics import from_analytic
+from gimbalsym.ship.hydrodynamics import from_analytic, from_capytaine
 from gimbalsym.ship.stf import stf_coefficients
 from gimbalsym.simulation.audit import audit
 from gimbalsym.simulation.cummins import cummins_model
@@ -264,3 +268,42 @@ def test_constant_coefficient_six_dof_run_under_way_is_the_data_rao(hydro):
     for d in range(6):
         assert abs(abs(got[d] / want[d]) - 1.0) < 0.01, (model.coordinates[d], got, want)
         assert abs(math.degrees(np.angle(got[d] / want[d]))) < 2.0, model.coordinates[d]
+
+
+def _data_response(hydro, e) -> np.ndarray:
+    """The data's own RAO under way with the springs: ``Z_data(omega_e)^-1 F``."""
+    we, w = e.omega, np.asarray(hydro.omega)
+    A = np.array([[np.interp(we, w, hydro.added_mass[:, i, j]) for j in range(6)]
+                  for i in range(6)])
+    B = np.array([[np.interp(we, w, hydro.damping[:, i, j]) for j in range(6)]
+                  for i in range(6)])
+    Z = -we**2 * (hydro.inertia + A) + 1j * we * B + hydro.restoring + _hold_impedance(we)
+    return np.linalg.solve(Z, 0.01 * e.point.excitation)
+
+
+@pytest.mark.slow
+def test_cummins_six_dof_under_way_against_the_capytaine_stf_rao(tmp_path_factory):
+    # Kramers-Kronig consistent BEM data: the whole chain against the data's RAO at 135
+    # deg, at rest and under way.  The speed memory is an exact transform, so under way
+    # it is no worse than the zero-speed fit; the lateral (sway-roll-yaw, with Capytaine's
+    # a24) fit limits both (measured: 2.1 % / 0.9 deg at rest, 1.4 % / 0.5 deg at Fn 0.2)
+    pytest.importorskip("capytaine")
+    kw = dict(omega=np.linspace(1.0, 16.0, 31), heading_deg=[135.0], panel_size=0.2,
+              cache_dir=tmp_path_factory.mktemp("bem6"), dofs=ALL_DOFS)
+    worst = {}
+    for speed, build in ((0.0, radiation_memory), (U, underway_memory)):
+        hydro = from_capytaine(SHIP.replace(speed=speed), **kw)
+        model = cummins_model(gimbalsym.load_model("ship_6dof"), _quiet(build, hydro))
+        e = RegularWaveForces(hydrodynamics=hydro, frequency_hz=4.0 / (2 * math.pi),
+                              heading_deg=135.0, wave_amplitude=0.01)
+        sim = simulate_batch(System(model, channels=e.channels, energy=False), [e],
+                             duration=160.0, dt=0.01, substeps=4,
+                             parameters=model.parameter_vector(HOLD)[None])[0]
+        sel = sim.t >= 100.0
+        ratio = harmonics(sim.t[sel], sim.x[sel][:, :6], e.omega) / _data_response(hydro, e)
+        worst[speed] = (float(np.max(np.abs(np.abs(ratio) - 1.0))),
+                        float(np.max(np.abs(np.degrees(np.angle(ratio))))))
+        # heave and pitch as in three DOFs (1 %, 2 deg)
+        assert np.all(np.abs(np.abs(ratio[[2, 4]]) - 1.0) < 0.01), (speed, ratio)
+    assert worst[U][0] < 0.025 and worst[U][1] < 2.0, worst
+    assert worst[U][0] <= worst[0.0][0] + 0.005, worst
