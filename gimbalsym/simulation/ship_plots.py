@@ -19,8 +19,12 @@ from matplotlib import ticker
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from ..constants import KNOT
 from ..files import atomic_savefig
 from ..numeric.loader import load_model
+from ..ship.catalogue import get_ship
+from ..ship.stf import froude_number
+from ..waves.encounter import encounter_frequency
 from .thesis_pto import thesis_power_factor
 
 __all__ = ["PLOT_FILES", "plot_history", "plot_pendulum_rms", "plot_power", "plot_transfer",
@@ -108,19 +112,64 @@ def _legend(fig: Any, axes: Any) -> int:
 
 
 def _layout(fig: Any, nrows: int, ncols: int, *, title_lines: int, legend_rows: int,
-            right_in: float = 0.2, panel_titles: bool = True) -> None:
+            right_in: float = 0.2, panel_titles: bool = True, top_axis: bool = False) -> None:
     """Fixed margins [in] around a grid of panels (tick labels, axis labels, titles, the
     legend below).  Not ``layout="constrained"``: that measures every tick label's extent
     several times per figure and was most of the time of writing these plots; these
-    panels' labels are short, so fixed room is enough."""
+    panels' labels are short, so fixed room is enough.  ``top_axis``: room for the
+    encounter-frequency axis above the first row (:func:`_encounter_axis`)."""
     w, h = fig.get_size_inches()
     left, gap_w, gap_h = 0.8, 0.8, 0.45
-    top = 0.2 + 0.25 * title_lines + (0.3 if panel_titles else 0.0)
+    top = 0.2 + 0.25 * title_lines + (0.3 if panel_titles else 0.0) + 0.45 * top_axis
     bottom = 0.55 + (0.22 * legend_rows + 0.15 if legend_rows else 0.0)
     aw = (w - left - right_in - (ncols - 1) * gap_w) / ncols
     ah = (h - top - bottom - (nrows - 1) * gap_h) / nrows
     fig.subplots_adjust(left=left / w, right=1 - right_in / w, top=1 - top / h,
                         bottom=bottom / h, wspace=gap_w / aw, hspace=gap_h / ah)
+
+
+def _speed(ds: Any) -> float:
+    """The ship speed of a run [m/s] (0 at rest, and for files written before speeds)."""
+    return float(ds.attrs.get("speed_m_s", 0.0))
+
+
+def _under_way(ds: Any) -> str:
+    """``""`` at rest; under way, a title line with the speed in kn and m/s and the
+    Froude number on the ship's waterline length."""
+    U = _speed(ds)
+    if U == 0.0:
+        return ""
+    ship = get_ship(json.loads(ds.attrs.get("settings", "{}")).get("ship",
+                                                                   "hms_queen_mary_model"))
+    fn = froude_number(speed=U, length=ship.length_wl)
+    return f"\nunder way at {U / KNOT:.3g} kn ({U:.3g} m/s), Fn = {fn:.3f}"
+
+
+def _encounter_axis(ax: Any, speed: float, heading_deg: float) -> None:
+    """Label the wave-frequency ticks of ``ax`` with their encounter frequencies on a top
+    axis (eq. 3.27, |omega_e|).  Tick labels, not a secondary scale: in following seas
+    omega_e(omega) is not monotonic, so no inverse exists."""
+    lo, hi = ax.get_xlim()
+    ticks = np.array([v for v in ax.get_xticks() if lo <= v <= hi and v >= 0.0])
+    fe = encounter_frequency(2 * np.pi * ticks, speed=speed, heading_deg=heading_deg) / (
+        2 * np.pi)
+    top = ax.twiny()
+    top.set_xlim(lo, hi)
+    top.set_xticks(ticks, [f"{v:.2f}" for v in fe])
+    top.set_xlabel("encounter frequency [Hz]")
+
+
+def _under_way_axes(results: Mapping[tuple[str, str], Any], axes: Any,
+                    heads: list[float]) -> tuple[float, str]:
+    """Under way: the encounter-frequency axis above each column's first panel; returns
+    the speed [m/s] and the title line of :func:`_under_way` (0 and ``""`` at rest,
+    where nothing is drawn)."""
+    ds = next(iter(results.values()))
+    speed = _speed(ds)
+    if speed != 0.0:
+        for j, h in enumerate(heads):
+            _encounter_axis(axes[0, j], speed, h)
+    return speed, _under_way(ds)
 
 
 def _headings(results: Mapping[tuple[str, str], Any]) -> list[float]:
@@ -155,9 +204,11 @@ def plot_transfer(results: Mapping[tuple[str, str], Any], path: str | Path | Non
             axes[i, j].grid(alpha=0.3)
             _symmetry_floor(axes[i, j], var, h)
         axes[-1, j].set_xlabel("wave frequency [Hz]")
+    speed, under = _under_way_axes(results, axes, heads)
     rows_legend = _legend(fig, axes)
-    fig.suptitle("Ship motion transfer functions (cf. thesis Figs 6.8-6.16)")
-    _layout(fig, 3, len(heads), title_lines=1, legend_rows=rows_legend)
+    fig.suptitle("Ship motion transfer functions (cf. thesis Figs 6.8-6.16)" + under)
+    _layout(fig, 3, len(heads), title_lines=1 + bool(under), legend_rows=rows_legend,
+            top_axis=bool(speed))
     return _finish(fig, path)
 
 
@@ -181,9 +232,11 @@ def plot_pendulum_rms(results: Mapping[tuple[str, str], Any], path: str | Path |
         for ax in axes[:, j]:
             ax.grid(alpha=0.3)
         _symmetry_floor(axes[1, j], "rms_phi_p", h)
+    speed, under = _under_way_axes(results, axes, heads)
     rows_legend = _legend(fig, axes)
-    fig.suptitle("Pendulum RMS without / with PTO (cf. thesis Figs 6.20-6.25)")
-    _layout(fig, 2, len(heads), title_lines=1, legend_rows=rows_legend)
+    fig.suptitle("Pendulum RMS without / with PTO (cf. thesis Figs 6.20-6.25)" + under)
+    _layout(fig, 2, len(heads), title_lines=1 + bool(under), legend_rows=rows_legend,
+            top_axis=bool(speed))
     return _finish(fig, path)
 
 
@@ -214,10 +267,12 @@ def plot_power(results: Mapping[tuple[str, str], Any], path: str | Path | None =
         _plain_log_labels(axes[0, j])
         axes[0, j].grid(alpha=0.3)
     axes[0, 0].set_ylabel("mean power, last 30 s [W]")
+    speed, under = _under_way_axes(results, axes, heads)
     rows_legend = _legend(fig, axes)
     fig.suptitle("Mean generated power: P_elec (connected) and P_thesis (eqs 5.18-5.19)"
-                 + _THESIS_READING)
-    _layout(fig, 1, len(heads), title_lines=2, legend_rows=rows_legend)
+                 + _THESIS_READING + under)
+    _layout(fig, 1, len(heads), title_lines=2 + bool(under), legend_rows=rows_legend,
+            top_axis=bool(speed))
     return _finish(fig, path)
 
 
@@ -245,12 +300,16 @@ def plot_history(ds: Any, path: str | Path | None = None, *, frequency_hz: float
         # beside the panel: loc="best" scans every sample of the long histories
         ax.legend(fontsize=LEGEND_FONTSIZE, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     thesis = ds.attrs.get("config") == "pto_thesis"
+    f, h, under = float(sel["frequency"]), float(sel["heading"]), _under_way(ds)
+    if under:  # the wave met at its encounter frequency
+        fe = encounter_frequency(2 * np.pi * f, speed=_speed(ds), heading_deg=h) / (2 * np.pi)
+        under += f", encounter frequency {float(fe):.3g} Hz"
     fig.suptitle(f"{ds.attrs.get('model')} {ds.attrs.get('config')}: "
-                 f"{float(sel['frequency']):g} Hz, wave heading {float(sel['heading']):g} deg "
-                 "(cf. thesis Figs 6.29-6.30)" + (_THESIS_READING if thesis else ""),
+                 f"{f:g} Hz, wave heading {h:g} deg "
+                 "(cf. thesis Figs 6.29-6.30)" + (_THESIS_READING if thesis else "") + under,
                  fontsize=10)  # the long second line fits the width
-    _layout(fig, 2, 1, title_lines=2 if thesis else 1, legend_rows=0, right_in=1.2,
-            panel_titles=False)
+    _layout(fig, 2, 1, title_lines=(2 if thesis else 1) + bool(under), legend_rows=0,
+            right_in=1.2, panel_titles=False)
     return _finish(fig, path)
 
 

@@ -347,3 +347,62 @@ def test_ch6_history_of_another_model_shows_a_moving_pendulum(monkeypatch, tmp_p
         results = {("ship_gimbal_2dof", c): ds(c) for c in configs}
         sp.write_plots(results, tmp_path)
         assert [d.attrs["config"] for d in drawn] == [expected]
+
+
+def test_ch6_figures_under_way_name_the_speed_and_the_encounter_frequency():
+    """Under way the wave-frequency ticks carry their encounter frequencies
+    |omega - omega^2 U cos(mu) / g| (deep water, eq. 3.27) on a top axis, and the titles
+    give the speed in kn and m/s and the Froude number U / sqrt(g L_wl); in following seas
+    the mapping folds (not monotonic) and the labels still follow it tick by tick."""
+    import json
+    import math
+
+    import matplotlib.pyplot as plt
+
+    from gimbalsym.ship.catalogue import get_ship
+    from gimbalsym.simulation import ship_plots as sp
+
+    U, g = 2.0, 9.80665
+    ds = _ch6("pto", 0.02).assign_coords(heading=[0.0, 150.0])
+    ds.attrs |= {"speed_m_s": U, "settings": json.dumps({"ship": "hms_queen_mary_model"})}
+    fn = U / math.sqrt(g * get_ship("hms_queen_mary_model").length_wl)
+    for draw, panels in ((sp.plot_transfer, 6), (sp.plot_pendulum_rms, 4),
+                         (sp.plot_power, 2)):
+        fig = draw({("ship_full_gimbal", "pto"): ds})
+        title = fig._suptitle.get_text()
+        assert f"{U / 0.514444:.3g} kn ({U:.3g} m/s), Fn = {fn:.3f}" in title
+        tops = fig.axes[panels:]
+        assert len(tops) == 2  # one encounter axis per heading column
+        labels = {}
+        for top, mu in zip(tops, (0.0, 150.0), strict=True):
+            assert top.get_xlabel() == "encounter frequency [Hz]"
+            w = 2 * np.pi * top.get_xticks()
+            want = np.abs(w - w**2 * U * math.cos(math.radians(mu)) / g) / (2 * np.pi)
+            labels[mu] = [float(t.get_text()) for t in top.get_xticklabels()]
+            assert labels[mu] == pytest.approx(want, abs=0.006)
+        # following seas at 2 m/s: the ship overtakes the waves above 0.39 Hz, omega_e
+        # passes zero inside the band and the labels fold; oblique head seas: increasing
+        assert np.any(np.diff(labels[0.0]) > 0) and np.any(np.diff(labels[0.0]) < 0)
+        assert np.all(np.diff(labels[150.0]) > 0)
+        plt.close(fig)
+    fig = sp.plot_history(ds.assign_coords(time=[0.0, 1.0]).assign(
+        theta_p=(("frequency", "heading", "time"), np.zeros((3, 2, 2))),
+        theta_p_dot=(("frequency", "heading", "time"), np.ones((3, 2, 2)))),
+        frequency_hz=0.9, heading_deg=150.0)
+    w = 2 * np.pi * 0.9
+    fe = abs(w - w**2 * U * math.cos(math.radians(150.0)) / g) / (2 * np.pi)
+    assert f"encounter frequency {fe:.3g} Hz" in fig._suptitle.get_text()
+    plt.close(fig)
+
+
+def test_ch6_figures_at_rest_have_no_encounter_axis():
+    import matplotlib.pyplot as plt
+
+    from gimbalsym.simulation import ship_plots as sp
+
+    ds = _ch6("pto", 0.02)
+    ds.attrs["speed_m_s"] = 0.0
+    fig = sp.plot_transfer({("ship_full_gimbal", "pto"): ds})
+    assert len(fig.axes) == 6
+    assert fig._suptitle.get_text() == "Ship motion transfer functions (cf. thesis Figs 6.8-6.16)"
+    plt.close(fig)
