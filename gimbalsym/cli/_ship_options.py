@@ -107,7 +107,7 @@ def check_runs(args: argparse.Namespace, *, pairs: Any, frequencies: Any,
     from ..numeric.loader import load_model
     from ..simulation.ship_campaign import spec_system
     from ..simulation.ship_configs import run_spec
-    from ..simulation.ship_dofs import restoring_parameters
+    from ..simulation.ship_dofs import autopilot_spec, base_catalogue, restoring_parameters
     from ..waves.steepness import check_regular_wave
 
     s = settings_from(args, frequencies=frequencies, headings=headings, underway=underway)
@@ -120,7 +120,11 @@ def check_runs(args: argparse.Namespace, *, pairs: Any, frequencies: Any,
         check_regular_wave(amplitude_m=s.wave_amplitude, frequency_hz=f)
     n = s.duration / s.dt
     for model, config in pairs:
-        spec = run_spec(model, config)
+        spec = autopilot_spec(run_spec(model, config), s.restoring)
+        if spec.catalogue.endswith(":define"):  # the autopilot's model: built once
+            from ..simulation.ship_autopilot import ensure_autopilot_model
+
+            ensure_autopilot_model(base_catalogue(spec.catalogue))
         try:  # the horizontal restoring the model can carry
             restoring_parameters(load_model(spec.catalogue), dofs=s.dofs,
                                  restoring=s.restoring, speed=s.speed, ship=s.ship)

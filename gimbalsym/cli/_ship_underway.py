@@ -53,7 +53,8 @@ def add_underway(parser: argparse.ArgumentParser, *, six_dof: bool) -> None:
     restoring = ("horizontal restoring of surge, sway, yaw in --dofs: tow-post (default, "
                  "the thesis's post 0.25 m forward of the CG as stiff springs k11_r = k22_r "
                  "= 5e4 N/m, k66_r = 1e4 N m/rad), mooring (soft springs 20 N/m, 5 N m/rad "
-                 "and dampers), autopilot (needs a model with a rudder); its parameters "
+                 "and dampers), autopilot (yaw free: a PD rudder, rate-limited; the model composed "
+                 "with it is built once into the cache); their parameters "
                  "with --set k11_r=... (docs/ship_6dof.md)" if six_dof else
                  "horizontal restoring: tow-post only here (default: the thesis's post holds "
                  "surge, sway and yaw of the heave-roll-pitch ship); recorded in the output")

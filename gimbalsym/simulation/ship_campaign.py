@@ -41,6 +41,7 @@ from ..runner.store import PartStore, output_lock, record_key, remove_stale_temp
 from ..runner.store import load_result as load_checked
 from . import ship_parts
 from .ship_configs import CONFIGURATIONS, MODELS, ONE_WAY, RunSpec, run_spec
+from .ship_dofs import autopilot_spec
 from .ship_runs import run_block, spec_system
 from .ship_settings import ShipCampaignSettings, check_inside, hydrodynamics
 
@@ -144,11 +145,11 @@ def run_ship_campaign(model: str, config: str, *, settings: ShipCampaignSettings
         Measures on ``(frequency, heading)`` (:mod:`.ship_runs`), attributes naming the
         model, configuration, PTO reading and hydrodynamic source.
     """
-    spec = run_spec(model, config)
+    s = settings or ShipCampaignSettings()
+    spec = autopilot_spec(run_spec(model, config), s.restoring)
     if parameters:
         spec = replace(spec, parameters={**spec.parameters, **dict(parameters)})
         spec_system(spec).parameter_vector(spec.parameters)  # the runs' System
-    s = settings or ShipCampaignSettings()
     hydro = hydro if hydro is not None else hydrodynamics(s)
     check_inside(hydro, s)
     if out_dir is None:

@@ -40,7 +40,7 @@ from .audit import audit
 from .integrators import simulate_batch
 from .results import _mean, _window, steady_state
 from .ship_configs import PENDULUM, SHIP, RunSpec
-from .ship_dofs import locked_dofs, restoring_parameters
+from .ship_dofs import base_catalogue, locked_dofs, restoring_parameters
 from .ship_settings import ShipCampaignSettings
 from .speed_audit import speed_audit
 from .system import System
@@ -95,8 +95,8 @@ def _excitations(spec: RunSpec, hydro: Any, s: ShipCampaignSettings,
             excs.append(e)
             # the catalogue's harvesters at the settings' pivot; a user model's mounts
             # at its own (the pivots are its parameters)
-            extra = pivot if spec.catalogue in ("ship_gimbal_2dof", "ship_full_gimbal",
-                                                "ship_full_gimbal_6dof") else {}
+            extra = pivot if base_catalogue(spec.catalogue) in (
+                "ship_gimbal_2dof", "ship_full_gimbal", "ship_full_gimbal_6dof") else {}
             params.append({**e.parameters, **extra, **restoring, **spec.parameters})
     return excs, params
 

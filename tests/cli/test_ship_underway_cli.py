@@ -54,7 +54,8 @@ BAD = [
                                                  "DOF set"),
     ([*SIM, "--restoring", "mooring"], "--restoring mooring: restoring = 'mooring' needs "
                                        "surge, sway or yaw"),
-    ([*SIM, "--dofs", SIX, "--restoring", "autopilot"], "needs a rudder coordinate delta_r"),
+    ([*SIM, "--dofs", "surge,sway,heave,roll,pitch", "--restoring", "autopilot"],
+     "--restoring autopilot: restoring = 'autopilot' keeps the course: it needs yaw"),
     (["ship-simulate", "--model", "ship_gimbal_2dof", "--config", "pto", "--freq-hz", "0.7",
       "--dofs", SIX, *QUICK], f"--dofs {SIX} is not a DOF set of ship_gimbal_2dof"),
     ([*SIM[:-len(QUICK)], "--hydro-source", "capytaine", "--freq-hz", "1.2",
@@ -287,3 +288,21 @@ def test_six_dof_ship_at_rest_on_the_tow_post_and_moored(capsys):
         assert post[k] == pytest.approx(three[k], rel=2e-2), k
     assert "rms_y_s_m" not in three
     assert moored["rms_y_s_m"] > 2 * post["rms_y_s_m"] > 0.0  # soft springs sway more
+
+
+def test_six_dof_ship_on_the_autopilot(capsys):
+    """--restoring autopilot runs the six-DOF ship composed with the rudder (bare hull at
+    rest, bow-quartering 0.5 Hz wave): trusted (the audit closes), the rudder moves within
+    its rate limit and the yaw RMS is below the unrestrained ship's (--set N_delta=0)."""
+    base = ["ship-simulate", "--model", "ship_full_gimbal", "--config", "bare", "--freq-hz",
+            "0.5", "--wave-heading-deg", "135", "--dofs", SIX, "--restoring", "autopilot",
+            "--json", *QUICK[:2], "--duration-s", "20", "--window-s", "10", *QUICK[6:]]
+    runs = {}
+    for name, extra in (("pilot", []), ("free", ["--set", "N_delta=0"])):
+        assert main([*base, *extra]) == 0
+        runs[name] = json.loads(capsys.readouterr().out)
+        assert runs[name]["trusted"] is True and runs[name]["restoring"] == "autopilot"
+    pilot, free = runs["pilot"]["measures"], runs["free"]["measures"]
+    assert 0.0 < pilot["rms_psi_s_rad"] < 0.9 * free["rms_psi_s_rad"]
+    assert pilot["rms_delta_r_rad"] > 0.0
+    assert pilot["rms_delta_r_dot_rad_s"] < 0.3  # the default rate limit r_max_delta
