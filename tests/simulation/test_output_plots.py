@@ -303,7 +303,8 @@ def test_ship_simulate_text_names_the_wave_heading(capsys):
 
     doc = {"model": "ship_full_gimbal", "config": "pto", "coupling": "two-way",
            "hydro_source": "capytaine", "freq_hz": 0.9, "wave_heading_deg": 165.0,
-           "pto_reading": "elec", "measures": {}}
+           "pto_reading": "elec", "measures": {}, "speed_m_s": 0.0,  # as summary() gives
+           "dofs": "heave,roll,pitch", "restoring": "tow-post"}
     _print_text(doc, 0.035)
     first = capsys.readouterr().out.splitlines()[0]
     assert "wave heading 165 deg" in first and "mu" not in first
