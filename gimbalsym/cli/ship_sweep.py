@@ -244,7 +244,8 @@ def _print_table(runs: list[dict[str, Any]]) -> None:
             ("max_rms_theta_p_deg", "RMS th_p deg", "{:.3g}"),
             ("max_rms_phi_p_deg", "RMS ph_p deg", "{:.3g}"), ("max_mean_P", "mean P mW", "{:.3g}"),
             ("max_energy_closure", "closure", "{:.1e}"))
-    print(f"  {'model':<18}{'config':<11}" + "".join(f"{h:>22}" for _, h, _ in cols))
+    w = max([18, *(len(r["model"]) + 2 for r in runs)])  # ship_full_gimbal_6dof is 21
+    print(f"  {'model':<{w}}{'config':<11}" + "".join(f"{h:>22}" for _, h, _ in cols))
     for r in runs:
         kr = r["key_results"]
         cells = []
@@ -256,5 +257,5 @@ def _print_table(runs: list[dict[str, Any]]) -> None:
             value = hit["value"] * (1e3 if key == "max_mean_P" else 1.0)
             where = f"{hit['freq_hz']:g}/{hit['wave_heading_deg']:g}"
             cells.append(f"{fmt.format(value) + ' (' + where + ')':>22}")
-        print(f"  {r['model']:<18}{r['config']:<11}" + "".join(cells))
+        print(f"  {r['model']:<{w}}{r['config']:<11}" + "".join(cells))
     print("  (peak over the grid; in brackets its frequency [Hz] / wave heading [deg])")
