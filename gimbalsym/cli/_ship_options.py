@@ -120,8 +120,9 @@ def check_runs(args: argparse.Namespace, *, pairs: Any, frequencies: Any,
         check_regular_wave(amplitude_m=s.wave_amplitude, frequency_hz=f)
     n = s.duration / s.dt
     for model, config in pairs:
-        spec = autopilot_spec(run_spec(model, config), s.restoring)
-        if spec.catalogue.endswith(":define"):  # the autopilot's model: built once
+        plain = run_spec(model, config)
+        spec = autopilot_spec(plain, s.restoring)
+        if spec.catalogue != plain.catalogue:  # the autopilot's composed model: built once
             from ..simulation.ship_autopilot import ensure_autopilot_model
 
             ensure_autopilot_model(base_catalogue(spec.catalogue))
