@@ -242,11 +242,17 @@ def test_damaged_parts_are_noticed_and_recomputed(cmd, references, tmp_path, mon
         from gimbalsym.simulation import ship_campaign
 
         monkeypatch.setattr(ship_campaign, "PART_FREQUENCIES", 1)
+    # One run keeps its parts; each damage starts from a copy of them at the run's own path
+    # (the command is deterministic: the copy is what a fresh run would leave).
+    out, pristine = tmp_path / "run", tmp_path / "pristine"
+    with monkeypatch.context() as mp:
+        _keep_parts(mp)
+        assert _run(capsys, cmd, out)[0] == ref_code
+    shutil.copytree(out, pristine)
     for damage in DAMAGES:
-        out = tmp_path / damage
-        with monkeypatch.context() as mp:
-            _keep_parts(mp)
-            assert _run(capsys, cmd, out)[0] == ref_code
+        if out.exists():
+            shutil.rmtree(out)
+        shutil.copytree(pristine, out)
         parts = _parts(out)
         assert len(parts) >= 2, parts
         for p in out.iterdir():  # the delivered files go: the parts alone are resumed

@@ -6,6 +6,7 @@ import os
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -22,26 +23,34 @@ from gimbalsym.numeric import loader
 from gimbalsym.paths import generated_dir
 
 
-def test_checked_in_artefacts_match_a_fresh_regeneration(tmp_path, repo):
-    regenerate(directory=tmp_path)
+@pytest.fixture(scope="module")
+def fresh(tmp_path_factory) -> Path:
+    """Every catalogue model regenerated in this process (its own hash seed), once."""
+    out = tmp_path_factory.mktemp("fresh")
+    regenerate(directory=out)
+    return out
+
+
+def test_checked_in_artefacts_match_a_fresh_regeneration(fresh, repo):
     checked_in = repo / "generated"
     names = sorted(p.name for p in checked_in.iterdir() if p.suffix in (".py", ".md"))
-    fresh = sorted(p.name for p in tmp_path.iterdir() if p.suffix in (".py", ".md"))
-    assert names == fresh
-    stale = [n for n in names if (checked_in / n).read_bytes() != (tmp_path / n).read_bytes()]
+    fresh_names = sorted(p.name for p in fresh.iterdir() if p.suffix in (".py", ".md"))
+    assert names == fresh_names
+    stale = [n for n in names if (checked_in / n).read_bytes() != (fresh / n).read_bytes()]
     assert not stale, f"generated/ drifted from the derivations: {stale}; run gimbalsym regenerate"
 
 
-def test_regeneration_is_byte_identical_across_hash_seeds(tmp_path, repo):
-    outs = []
-    for seed in ("1", "2"):
-        out = tmp_path / seed
-        env = os.environ | {"PYTHONHASHSEED": seed}
-        subprocess.run([sys.executable, "-m", "gimbalsym", "regenerate", "gimbal_2dof",
-                        "full_gimbal", "--out", str(out)], check=True, env=env, cwd=repo,
-                       capture_output=True)
-        outs.append({p.name: p.read_bytes() for p in out.iterdir() if p.suffix == ".py"})
-    assert outs[0] == outs[1]
+def test_regeneration_is_byte_identical_across_hash_seeds(fresh, tmp_path, repo):
+    # a fresh interpreter under a fixed hash seed, other than this process's (random
+    # unless PYTHONHASHSEED is set), against this process's regeneration
+    seed = "2" if os.environ.get("PYTHONHASHSEED") == "1" else "1"
+    out = tmp_path / seed
+    env = os.environ | {"PYTHONHASHSEED": seed}
+    models = ("gimbal_2dof", "full_gimbal")
+    subprocess.run([sys.executable, "-m", "gimbalsym", "regenerate", *models,
+                    "--out", str(out)], check=True, env=env, cwd=repo, capture_output=True)
+    for name in (f"{m}.py" for m in models):
+        assert (out / name).read_bytes() == (fresh / name).read_bytes(), name
 
 
 @pytest.fixture

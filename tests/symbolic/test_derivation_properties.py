@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -23,10 +24,15 @@ def _fingerprint(eom) -> tuple[str, str]:
     return sp.srepr(eom.mass_matrix), sp.srepr(eom.forcing)
 
 
+@functools.cache
+def _derived(name: str):
+    """``name``'s equations derived once in this process (this module's first derivation)."""
+    return import_derivation(name).define().eom
+
+
 @pytest.mark.parametrize("name", list(MODELS))
 def test_deriving_twice_gives_identical_srepr(name):
-    mod = import_derivation(name)
-    a, b = mod.define().eom, mod.define().eom
+    a, b = _derived(name), import_derivation(name).define().eom
     assert _fingerprint(a) == _fingerprint(b)
     assert sp.srepr(a.generalised_forces) == sp.srepr(b.generalised_forces)
     assert a.parameters == b.parameters
@@ -60,8 +66,8 @@ def test_derivation_is_independent_of_the_hash_seed():
     assert set(first) == set(MODELS)
     assert first == second
     here = {}
-    for name in MODELS:
-        e = import_derivation(name).define().eom
+    for name in MODELS:  # this process's own hash seed (a third one)
+        e = _derived(name)
         text = sp.srepr(e.mass_matrix) + "|" + sp.srepr(e.forcing)
         here[name] = hashlib.sha256(text.encode()).hexdigest()
     assert here == first
