@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import shutil
 from pathlib import Path
 
 # One BLAS/OpenMP thread per test process, set before numpy is imported: the xdist workers
@@ -20,6 +21,8 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import casadi as ca  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+
+from gimbalsym.paths import cache_dir as user_cache_dir  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -69,6 +72,20 @@ def shared_dir(tmp_path_factory, name: str) -> Path:
     d = root / name
     d.mkdir(exist_ok=True)
     return d
+
+
+def seed_compiled_objects(cache: Path) -> None:
+    """Copy the run's compiled objects (not the kernel index) into the cache ``cache``.
+
+    A test that builds its own cache to see what a cold or damaged run does still prints
+    and looks up every kernel (no index entry is copied), but an object the run has
+    already built is found instead of recompiled: a minute of gcc on code the run has
+    built is not what those tests prove (test_faults_compile and test_install compile
+    cold)."""
+    src = user_cache_dir() / "compiled"
+    if src.is_dir():
+        shutil.copytree(src, cache / "compiled", dirs_exist_ok=True,
+                        ignore=shutil.ignore_patterns(".*", "*.tmp", "index"))
 
 
 @contextlib.contextmanager

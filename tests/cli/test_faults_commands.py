@@ -26,6 +26,7 @@ import pytest
 
 from gimbalsym.cli import build_parser, main
 from gimbalsym.runner.netcdf import load_netcdf
+from tests.conftest import seed_compiled_objects
 
 HERE = Path(__file__).parent
 ANALYTIC = ["--hydro-source", "analytic"]
@@ -134,12 +135,7 @@ def cache(tmp_path_factory):
     # Seeded with a copy of the run's compiled code (the faults here are in the commands and
     # in this private copy, not in a cold compile: test_faults_compile and test_install
     # start cold), so the module does not spend a minute of gcc on code the run has built.
-    from gimbalsym.paths import cache_dir as user_cache
-
-    src = user_cache() / "compiled"
-    if src.is_dir():
-        shutil.copytree(src, d / "compiled", ignore=shutil.ignore_patterns(".*", "*.tmp"),
-                        dirs_exist_ok=True)
+    seed_compiled_objects(d)
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv("GIMBALSYM_CACHE_DIR", str(d))
         yield d

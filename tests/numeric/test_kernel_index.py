@@ -15,6 +15,7 @@ from gimbalsym.numeric import kernel_index, simd
 from gimbalsym.simulation import integrators, ship_runs
 from gimbalsym.simulation.ship_configs import run_spec
 from gimbalsym.simulation.ship_settings import ShipCampaignSettings, hydrodynamics
+from tests.conftest import seed_compiled_objects
 
 SETTINGS = ShipCampaignSettings(frequencies_hz=(0.8,), duration=2.0, window=1.0,
                                 hydro_source="analytic")
@@ -27,6 +28,7 @@ SPEC = ("ship_full_gimbal", "pto")
 def built(tmp_path_factory):
     """A compiled-code cache holding this block's kernels and index (built once)."""
     root = tmp_path_factory.mktemp("kernels")
+    seed_compiled_objects(root)  # no index: every kernel is printed and looked up
     with pytest.MonkeyPatch.context() as mp:
         block, made = _runner(root, mp)()
     return root, block, made

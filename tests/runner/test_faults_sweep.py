@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -65,13 +66,39 @@ def reference(settings, tmp_path_factory):
     return load_netcdf(cp.result_path(out, CASE, MODEL))
 
 
-def _interrupted(settings, out, n=1):
-    with pytest.raises(Stop):
-        cp.run_campaign(CASE, MODEL, settings=settings, out_dir=out, progress=False,
-                        on_block=_stop_after(n))
-    parts = sorted(out.glob(f".{CASE}_{MODEL}.parts/*/f_*.nc"))
-    assert len(parts) == n
-    return parts
+def _parts(out):
+    return sorted(out.glob(f".{CASE}_{MODEL}.parts/*/f_*.nc"))
+
+
+@pytest.fixture(scope="module")
+def stopped(settings, tmp_path_factory):
+    """``stopped(n)``: the folder of a sweep stopped after ``n`` parts, run once per ``n``
+    for the module (the sweep is deterministic: each test works on a copy of it)."""
+    runs = {}
+
+    def run(n):
+        if n not in runs:
+            out = tmp_path_factory.mktemp(f"stopped-{n}")
+            with pytest.raises(Stop):
+                cp.run_campaign(CASE, MODEL, settings=settings, out_dir=out, progress=False,
+                                on_block=_stop_after(n))
+            runs[n] = out
+        return runs[n]
+
+    return run
+
+
+@pytest.fixture
+def interrupted(stopped):
+    """``interrupted(out, n)``: ``out`` holds a sweep stopped after ``n`` parts (a copy of
+    :func:`stopped`'s); its parts."""
+    def copy(out, n=1):
+        shutil.copytree(stopped(n), out, dirs_exist_ok=True)
+        parts = _parts(out)
+        assert len(parts) == n
+        return parts
+
+    return copy
 
 
 def _resume(settings, out):
@@ -82,8 +109,8 @@ def _resume(settings, out):
     return load_netcdf(cp.result_path(out, CASE, MODEL)), notes
 
 
-def test_resume_is_bitwise_identical(settings, reference, tmp_path):
-    _interrupted(settings, tmp_path, 2)
+def test_resume_is_bitwise_identical(settings, reference, tmp_path, interrupted):
+    interrupted(tmp_path, 2)
     ds, notes = _resume(settings, tmp_path)
     assert notes == []
     assert_bitwise_equal(ds, reference)
@@ -94,9 +121,9 @@ def test_resume_is_bitwise_identical(settings, reference, tmp_path):
 
 
 def test_part_of_another_model_artefact_is_recomputed(settings, reference, tmp_path,
-                                                      monkeypatch, repo):
+                                                      monkeypatch, repo, interrupted):
     """Regenerating the model between interrupt and resume: no old part is merged."""
-    _interrupted(settings, tmp_path, 2)
+    interrupted(tmp_path, 2)
     gen = tmp_path / "generated"
     gen.mkdir()
     for f in (repo / "generated").glob("*.py"):
@@ -116,8 +143,9 @@ def test_part_of_another_model_artefact_is_recomputed(settings, reference, tmp_p
 
 
 @pytest.mark.parametrize("damage", ["truncate", "empty", "garbage", "alter", "restamp_other"])
-def test_damaged_part_is_recomputed_with_a_notice(settings, reference, tmp_path, damage):
-    (part,) = _interrupted(settings, tmp_path, 1)
+def test_damaged_part_is_recomputed_with_a_notice(settings, reference, tmp_path, damage,
+                                                  interrupted):
+    (part,) = interrupted(tmp_path, 1)
     data = part.read_bytes()
     if damage == "truncate":
         part.write_bytes(data[: len(data) // 2])
@@ -143,8 +171,8 @@ def test_damaged_part_is_recomputed_with_a_notice(settings, reference, tmp_path,
     assert_bitwise_equal(ds, reference)
 
 
-def test_stale_temporaries_are_removed(settings, reference, tmp_path):
-    _interrupted(settings, tmp_path, 1)
+def test_stale_temporaries_are_removed(settings, reference, tmp_path, interrupted):
+    interrupted(tmp_path, 1)
     key_dir = next(tmp_path.glob(f".{CASE}_{MODEL}.parts/*"))
     stale = [tmp_path / f".{CASE}_{MODEL}.nc.abc123.tmp",
              tmp_path / f".{CASE}_{MODEL}_rms.png.x1y2.tmp",
