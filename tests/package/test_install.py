@@ -85,6 +85,18 @@ def test_readme_setup_section_has_the_main_job_and_the_test_command():
     assert commands[1] == 'pip install ".[test]" && python -m pytest'
 
 
+def test_the_suite_runs_on_every_core_and_prints_its_slowest_tests():
+    """Issue 17: the README's ``python -m pytest`` runs the whole suite on every core and
+    ends with its slowest durations (pyproject.toml's addopts)."""
+    config = (REPO / "pyproject.toml").read_text(encoding="utf-8")  # (no tomllib on 3.10)
+    section = config[config.index("[tool.pytest.ini_options]"):]
+    addopts = re.search(r'^addopts = "(.*)"$', section, flags=re.M).group(1).split()
+    durations = [int(a.split("=")[1]) for a in addopts if a.startswith("--durations=")]
+    assert len(durations) == 1 and durations[0] >= 10, addopts
+    assert addopts[addopts.index("-n") + 1] == "auto" and "--dist" in addopts
+    assert not [a for a in addopts if a in ("-m", "-k", "--deselect", "--ignore")]
+
+
 def test_regenerate_acts_on_the_source_tree(monkeypatch):
     from gimbalsym import paths
 
