@@ -10,6 +10,9 @@ from __future__ import annotations
 import contextlib
 import os
 import shutil
+import subprocess
+import sys
+import warnings
 from pathlib import Path
 
 # One BLAS/OpenMP thread per test process, set before numpy is imported: the xdist workers
@@ -22,6 +25,7 @@ import casadi as ca  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
+from gimbalsym.cli import main  # noqa: E402
 from gimbalsym.paths import cache_dir as user_cache_dir  # noqa: E402
 
 REPO = Path(__file__).resolve().parent.parent
@@ -46,6 +50,29 @@ def integrate(model, x0, p, t_grid, *, u=None, rtol=1e-13, atol=1e-13) -> np.nda
                         "nonlinear_solver_iteration": "functional"})
     xs = np.asarray(F(x0=x0, p=p)["xf"]).T
     return np.vstack([np.asarray(x0, float), xs])
+
+
+def cli_in_process(capsys, *argv: str) -> subprocess.CompletedProcess:
+    """``gimbalsym ARGV`` run in this process, as ``python -m gimbalsym`` would print it:
+    its exit code, stdout and stderr, with any warning written to stderr under Python's
+    default filters (not recorded by pytest), as a fresh interpreter shows it.  For tests
+    of a command's output, not of the process boundary (start-up, signals, imports)."""
+    capsys.readouterr()
+    with warnings.catch_warnings():
+        warnings.resetwarnings()
+        for action, category in (("ignore", DeprecationWarning),
+                                 ("ignore", PendingDeprecationWarning),
+                                 ("ignore", ImportWarning), ("ignore", ResourceWarning)):
+            warnings.filterwarnings(action, category=category)
+        warnings.showwarning = lambda message, category, filename, lineno, file=None, \
+            line=None: sys.stderr.write(warnings.formatwarning(message, category, filename,
+                                                               lineno, line))
+        try:
+            code = main(list(argv))
+        except SystemExit as exc:  # argparse usage errors
+            code = exc.code
+    cap = capsys.readouterr()
+    return subprocess.CompletedProcess(["gimbalsym", *argv], code, cap.out, cap.err)
 
 
 @pytest.fixture(scope="session")

@@ -4,9 +4,6 @@ CLI speed options."""
 from __future__ import annotations
 
 import dataclasses
-import os
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -25,6 +22,7 @@ from gimbalsym.ship.catalogue import get_ship
 from gimbalsym.ship.hydrodynamics import from_analytic
 from gimbalsym.waves.encounter import encounter_frequency, encounter_spectrum, wave_frequencies
 from gimbalsym.waves.spectra import Bretschneider
+from tests.conftest import cli_in_process as _cli
 
 MODEL = "ship_gimbal_2dof"
 SHIP = get_ship("hms_queen_mary_model")
@@ -149,9 +147,6 @@ def test_profile_weights_and_weighted_sum(rest, tmp_path):
             load_profile(tmp_path / "bad.toml")
 
 
-def _cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "gimbalsym", *args], capture_output=True,
-                          text=True, env=os.environ.copy(), timeout=300)
 
 
 @pytest.mark.parametrize("extra, match", [
@@ -160,19 +155,19 @@ def _cli(*args: str) -> subprocess.CompletedProcess:
     (["--speed-kn", "1", "--time-domain"], "the time-domain harvest is at rest only"),
     (["--speed-kn", "1", "--speed-m-s", "1"], "not allowed with"),
 ])
-def test_cli_bad_speed(extra, match):
-    r = _cli("power-matrix", "--hydro-source", "analytic", "--hs-m", "0.02", "--tz-s", "1",
-             *extra)
+def test_cli_bad_speed(extra, match, capsys):
+    r = _cli(capsys, "power-matrix", "--hydro-source", "analytic", "--hs-m", "0.02",
+             "--tz-s", "1", *extra)
     assert r.returncode == 2, r.stderr
     assert match in r.stderr and len(r.stderr.strip().splitlines()) == 1
 
 
-def test_cli_profile_bad_file(tmp_path):
+def test_cli_profile_bad_file(tmp_path, capsys):
     (tmp_path / "p.txt").write_text("x")
-    r = _cli("harvest", "--hydro-source", "analytic", "--sea-area", "16", "--profile",
+    r = _cli(capsys, "harvest", "--hydro-source", "analytic", "--sea-area", "16", "--profile",
              str(tmp_path / "p.txt"))
     assert r.returncode == 2 and "valid: .toml, .csv" in r.stderr
-    r = _cli("harvest", "--hydro-source", "analytic", "--sea-area", "16", "--profile",
+    r = _cli(capsys, "harvest", "--hydro-source", "analytic", "--sea-area", "16", "--profile",
              str(tmp_path / "missing.toml"))
     assert r.returncode == 2 and "cannot read" in r.stderr
 
@@ -207,18 +202,19 @@ def test_service_speed_table_like_for_like():
     assert tuned_pendulum_length(wave_frequency_hz=0.9, speed_m_s=0.5, heading_deg=0) > at_rest
 
 
-def test_cli_uncovered_heading_and_profile_json(tmp_path):
+def test_cli_uncovered_heading_and_profile_json(tmp_path, capsys):
     """No wave of the grid met inside the data: exit 2 naming the heading and the range;
     power-matrix --profile prints the profile-averaged matrix."""
-    r = _cli("power-matrix", "--hydro-source", "analytic", "--speed-kn", "3",
+    r = _cli(capsys, "power-matrix", "--hydro-source", "analytic", "--speed-kn", "3",
              "--omega-min", "20", "--omega-max", "25", "--n-omega", "3", "--hs-m", "0.02",
              "--tz-s", "1", "--no-progress")
     assert r.returncode == 2, r.stderr
     assert "heading 180 deg" in r.stderr and "valid range [20, 25] rad/s" in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
     (tmp_path / "p.csv").write_text("speed_m_s,heading_deg,weight\n0,180,1\n0.3,90,1\n")
-    r = _cli("power-matrix", "--hydro-source", "analytic", "--profile", str(tmp_path / "p.csv"),
-             "--n-omega", "12", "--hs-m", "0.02", "--tz-s", "1", "--no-progress", "--json")
+    r = _cli(capsys, "power-matrix", "--hydro-source", "analytic", "--profile",
+             str(tmp_path / "p.csv"), "--n-omega", "12", "--hs-m", "0.02", "--tz-s", "1",
+             "--no-progress", "--json")
     assert r.returncode == 0, r.stderr
     import json
 
@@ -236,8 +232,8 @@ def test_resume_key_has_the_speed(rest):
     assert hydro_checksum(dataclasses.replace(rest, speed=0.0)) == hydro_checksum(rest)
 
 
-def test_cli_harvest_time_domain_refuses_speed():
-    r = _cli("harvest", "--hydro-source", "analytic", "--sea-area", "16", "--speed-kn", "2",
+def test_cli_harvest_time_domain_refuses_speed(capsys):
+    r = _cli(capsys, "harvest", "--hydro-source", "analytic", "--sea-area", "16", "--speed-kn", "2",
              "--time-domain")
     assert r.returncode == 2 and "at rest only" in r.stderr
 
