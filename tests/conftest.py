@@ -101,18 +101,20 @@ def shared_dir(tmp_path_factory, name: str) -> Path:
     return d
 
 
-def seed_compiled_objects(cache: Path) -> None:
-    """Copy the run's compiled objects (not the kernel index) into the cache ``cache``.
+def seed_compiled_objects(cache: Path, *, index: bool = False) -> None:
+    """Copy the run's compiled objects into the cache ``cache`` (its kernel index too
+    with ``index=True``).
 
     A test that builds its own cache to see what a cold or damaged run does still prints
-    and looks up every kernel (no index entry is copied), but an object the run has
+    and looks up every kernel when no index entry is copied, but an object the run has
     already built is found instead of recompiled: a minute of gcc on code the run has
     built is not what those tests prove (test_faults_compile and test_install compile
     cold)."""
     src = user_cache_dir() / "compiled"
+    skip = (".*", "*.tmp") if index else (".*", "*.tmp", "index")
     if src.is_dir():
         shutil.copytree(src, cache / "compiled", dirs_exist_ok=True,
-                        ignore=shutil.ignore_patterns(".*", "*.tmp", "index"))
+                        ignore=shutil.ignore_patterns(*skip))
 
 
 @contextlib.contextmanager

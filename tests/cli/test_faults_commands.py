@@ -135,7 +135,7 @@ def cache(tmp_path_factory):
     # Seeded with a copy of the run's compiled code (the faults here are in the commands and
     # in this private copy, not in a cold compile: test_faults_compile and test_install
     # start cold), so the module does not spend a minute of gcc on code the run has built.
-    seed_compiled_objects(d)
+    seed_compiled_objects(d, index=True)
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv("GIMBALSYM_CACHE_DIR", str(d))
         yield d

@@ -129,8 +129,8 @@ def _bytes(memory) -> str:
 
 
 def test_fit_is_bit_reproducible_in_process_and_across_processes(case, tmp_path):
-    hydro, _ = case
-    here = {_bytes(_quiet(hydro)) for _ in range(5)}
+    hydro, fitted = case
+    here = {_bytes(fitted)} | {_bytes(_quiet(hydro)) for _ in range(4)}  # 5 fits here
     assert len(here) == 1
     data = tmp_path / "hydro.pkl"
     data.write_bytes(pickle.dumps(hydro))
