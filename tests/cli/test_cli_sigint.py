@@ -10,8 +10,6 @@ from pathlib import Path
 
 import pytest
 
-from tests.conftest import cli_in_process
-
 SWEEP = ["sweep", "--case", "B3", "--model", "full_gimbal", "--freq-hz", "0.8", "0.9", "1.0",
          "--base-angle-deg", "0", "45", "--duration-s", "30", "--no-plots"]
 
@@ -69,7 +67,7 @@ def _assert_clean(code: int, err: str, out: Path) -> None:
 
 
 @pytest.mark.slow
-def test_sigint_at_several_points_then_resume(tmp_path, capsys):
+def test_sigint_at_several_points_then_resume(tmp_path):
     out = tmp_path / "r"
     err = tmp_path / "stderr.txt"
     argv = [*SWEEP, "--out", str(out)]
@@ -87,11 +85,13 @@ def test_sigint_at_several_points_then_resume(tmp_path, capsys):
         code, text = _interrupt(proc, err)
         _assert_clean(code, text, out)
     # the interrupted sweep resumes and finishes; the result equals an uninterrupted run
-    # (both in this process: the signals were the subprocesses' part)
-    done = cli_in_process(capsys, *argv, "--no-progress")
+    done = subprocess.run([sys.executable, "-m", "gimbalsym", *argv, "--no-progress"],
+                          capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     fresh = tmp_path / "fresh"
-    ref = cli_in_process(capsys, *SWEEP, "--out", str(fresh), "--no-progress")
+    ref = subprocess.run([sys.executable, "-m", "gimbalsym", *SWEEP, "--out", str(fresh),
+                          "--no-progress"],
+                         capture_output=True, text=True, timeout=300)
     assert ref.returncode == 0, ref.stderr
     import xarray as xr
 
