@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import functools
 import hashlib
 import json
 import os
@@ -24,15 +23,23 @@ def _fingerprint(eom) -> tuple[str, str]:
     return sp.srepr(eom.mass_matrix), sp.srepr(eom.forcing)
 
 
-@functools.cache
-def _derived(name: str):
-    """``name``'s equations derived once in this process (this module's first derivation)."""
-    return import_derivation(name).define().eom
+@pytest.fixture(scope="module")
+def derived():
+    """``derived(name)``: ``name``'s equations derived once in this process for the module
+    (its first derivation; freed with the module)."""
+    eoms = {}
+
+    def first(name: str):
+        if name not in eoms:
+            eoms[name] = import_derivation(name).define().eom
+        return eoms[name]
+
+    return first
 
 
 @pytest.mark.parametrize("name", list(MODELS))
-def test_deriving_twice_gives_identical_srepr(name):
-    a, b = _derived(name), import_derivation(name).define().eom
+def test_deriving_twice_gives_identical_srepr(name, derived):
+    a, b = derived(name), import_derivation(name).define().eom
     assert _fingerprint(a) == _fingerprint(b)
     assert sp.srepr(a.generalised_forces) == sp.srepr(b.generalised_forces)
     assert a.parameters == b.parameters
@@ -60,14 +67,14 @@ def _hashes_in_fresh_interpreter(seed: str) -> dict[str, str]:
 
 
 @pytest.mark.slow
-def test_derivation_is_independent_of_the_hash_seed():
+def test_derivation_is_independent_of_the_hash_seed(derived):
     """Set iteration order changes with PYTHONHASHSEED; the printed equations must not."""
     first, second = _hashes_in_fresh_interpreter("1"), _hashes_in_fresh_interpreter("12345")
     assert set(first) == set(MODELS)
     assert first == second
     here = {}
     for name in MODELS:  # this process's own hash seed (a third one)
-        e = _derived(name)
+        e = derived(name)
         text = sp.srepr(e.mass_matrix) + "|" + sp.srepr(e.forcing)
         here[name] = hashlib.sha256(text.encode()).hexdigest()
     assert here == first
