@@ -19,7 +19,7 @@ from typing import Any
 from ..errors import InputError
 from . import _interrupt
 from . import _options as opt
-from ._io import check_out_dir, print_json
+from ._io import check_out_dir, prefetch, print_json
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -168,6 +168,7 @@ def run(args: argparse.Namespace) -> int:
 
     import numpy as np
 
+    from ..runner.campaign_engine import finished_parts
     from ..simulation import campaign as cp
     # every check before any work: case, model, settings, overrides, output, work
     case = cp.sweep_case(args.case, args.model)
@@ -185,14 +186,14 @@ def run(args: argparse.Namespace) -> int:
     path = None if out is None else cp.result_path(out, case, model, args.pto_mode)
     if path is not None:
         # the parts of these very settings (others are recomputed, not resumed)
-        store = cp.PartStore(path, cp.part_record(case, model, settings, params,
-                                                  system))
-        done = store.finished()
-        parts = store.dir
+        done, parts = finished_parts(cp.campaign_of(case, model, settings, params, system),
+                                     path)
         if done:
             print(f"resuming the sweep: {done} finished frequencies found in {parts}",
                   file=sys.stderr)
 
+    if path is not None and not args.no_plots:
+        prefetch(("gimbalsym.simulation.plots",))  # imported while the runs integrate
     label = cp.model_label(model)
     ds = cp.run_campaign(case, model, settings=settings, out_dir=out,
                          progress=not args.no_progress, on_block=_interrupt.check,

@@ -20,7 +20,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from .control import controller_torque
+from .control import brake_torque, controller_torque
 from .control_result import VERIFY_RTOL, ControlResult
 
 __all__ = ["shooting_function", "verify_control"]
@@ -41,13 +41,13 @@ def _lagrange(tau: np.ndarray, s: Any) -> list[Any]:
     return out
 
 
-def shooting_function(problem: Any) -> tuple[ca.Function, ca.Function]:
-    """``(x0, P) -> (x(T), quadratures)`` over one period and its ``d x(T) / d x0``,
+def shooting_function(problem: Any) -> ca.Function:
+    """``(x0, P) -> (x(T), quadratures, d x(T) / d x0)`` over one period,
     ``P = [p_fixed, theta, W, controller parameters, vec(U)]``.
 
     Quadratures (time integrals over the period): per axis ``P_m``, the shaft power
-    ``eta max(P_m, 0) + min(P_m, 0) / eta``, ``max(-P_m, 0)``; then the copper loss and
-    the model's ``P_base``, ``P_friction``, ``P_pto``.
+    ``eta max(P_m, 0) + min(P_m, 0) / eta``, ``max(-P_m, 0)``; then the copper loss,
+    the model's ``P_base``, ``P_friction``, ``P_pto`` and the latching brake's power.
     """
     pr, m, gen = problem, problem.model, problem.generator
     na, d, N, nq = len(pr.axes), pr.degree, pr.n_intervals, m.n_q
@@ -67,12 +67,16 @@ def shooting_function(problem: Any) -> tuple[ca.Function, ca.Function]:
                                             x[qi], x[nq + qi], t, omega,
                                             torque_bound=pr.torque_bound)
                           for a_i, qi in enumerate(rows)])
-    xd, out = pr.point_function()(x, u, pfix, tq)
+    br = ca.vertcat(*[brake_torque(pr.controller, cpar[a_i * npa:(a_i + 1) * npa], x[nq + qi],
+                                   t, omega, brake=float(pr.brake[a_i]))
+                      for a_i, qi in enumerate(rows)])
+    xd, out = pr.point_function()(x, u, pfix, tq + br)
     pm = ca.vertcat(*[-tq[a_i] * x[nq + qi] for a_i, qi in enumerate(rows)])
+    brake = -ca.dot(br, ca.vertcat(*[x[nq + qi] for qi in rows]))  # lost in the brake
     eta = gen.efficiency
     shaft = eta * ca.fmax(pm, 0) + ca.fmin(pm, 0) / eta
     copper = gen.joint_resistance * ca.sumsqr(tq)
-    quad = ca.vertcat(pm, shaft, ca.fmax(-pm, 0), copper, out)
+    quad = ca.vertcat(pm, shaft, ca.fmax(-pm, 0), copper, out, brake)
     par = ca.vertcat(pfix, theta, omega, cpar, ca.vec(uk), t0, h)
     F = ca.integrator("control_interval", "cvodes",
                       {"x": x, "t": s, "p": par, "ode": h * xd, "quad": h * quad}, 0.0, 1.0,
@@ -86,9 +90,9 @@ def shooting_function(problem: Any) -> tuple[ca.Function, ca.Function]:
         res = F(x0=xk, p=ca.vertcat(P[:m.n_p + pr.n_theta + 1 + pr.n_c],
                                     ca.vec(U[:, k * d:(k + 1) * d]), k * T / N, T / N))
         xk, q = res["xf"], q + res["qf"]
-    shoot = ca.Function("control_shoot", [X0, P], [xk, q])
-    jac = ca.Function("control_monodromy", [X0, P], [ca.jacobian(xk, X0)])
-    return shoot, jac
+    # one call gives the end state, the quadratures and the monodromy matrix (one
+    # integration with its forward sensitivities, not one without and one with)
+    return ca.Function("control_shoot", [X0, P], [xk, q, ca.jacobian(xk, X0)])
 
 
 def verify_control(problem: Any, result: ControlResult, *, max_iter: int = 12
@@ -100,7 +104,7 @@ def verify_control(problem: Any, result: ControlResult, *, max_iter: int = 12
     controller's orbit is unstable (not a steady state the device can run in).
     """
     pr, m = problem, problem.model
-    shoot, jac = pr.shooting()
+    shoot = pr.shooting()
     sc = result.scenario
     P = np.concatenate([result.parameter_vector, sc.theta, [sc.omega],
                         list(result.parameters.values()),
@@ -110,14 +114,13 @@ def verify_control(problem: Any, result: ControlResult, *, max_iter: int = 12
     converged = False
     for _ in range(max_iter):
         try:
-            xT = np.asarray(shoot(x, P)[0]).ravel()
+            xT, q, M = (np.asarray(v) for v in shoot(x, P))
         except RuntimeError:
             break
-        r = xT - x
+        r = xT.ravel() - x
         if np.max(np.abs(r)) < 1e-10 * max(1.0, float(np.max(np.abs(x)))):
-            converged = True
+            converged = True  # q and M are those of the orbit through x
             break
-        M = np.asarray(jac(x, P))
         try:
             x = x - np.linalg.solve(M - np.eye(m.n_x), r)
         except np.linalg.LinAlgError:
@@ -125,20 +128,19 @@ def verify_control(problem: Any, result: ControlResult, *, max_iter: int = 12
     if not converged:
         return replace(result, untrusted_reason="the time-domain (CVODES shooting) periodic "
                        "orbit of the optimised controller was not found")
-    _, q = shoot(x, P)
-    q = np.asarray(q).ravel() / sc.period
+    q = q.ravel() / sc.period
     na = len(pr.axes)
     mech, shaft, back = q[:na].sum(), q[na:2 * na].sum(), q[2 * na:3 * na].sum()
-    copper, base, friction, pto_model = q[3 * na:3 * na + 4]
+    copper, base, friction, pto_model, brake = q[3 * na:3 * na + 5]
     net = float(shaft - copper)
-    mu = np.linalg.eigvals(np.asarray(jac(x, P)))
+    mu = np.linalg.eigvals(M)
     rho = float(np.abs(mu).max())
     stability = "stable" if rho < 1 - 1e-6 else "unstable" if rho > 1 + 1e-6 else "marginal"
     audit = MappingProxyType({
         "base": float(base), "friction": float(friction), "model_pto": float(pto_model),
         "mechanical": float(mech), "net": net, "copper": float(copper),
-        "gear": float(mech - shaft), "back": float(back),
-        "residual": float(base - friction - pto_model - mech)})
+        "gear": float(mech - shaft), "back": float(back), "brake": float(brake),
+        "residual": float(base - friction - pto_model - mech - brake)})
     why = None
     scale = max(abs(result.net_power), 1e-12)
     if abs(net - result.net_power) > VERIFY_RTOL * scale:
