@@ -58,6 +58,8 @@ WRITERS: dict[str, list[str]] = {
     "sea-simulate": ["sea-simulate", "--hs-m", "0.02", "--tz-s", "1", "--duration-s", "30",
                      "--transient-s", "10", "--no-progress", *ANALYTIC, "--n-omega", "23",
                      "--omega-min", "1", "--omega-max", "12"],
+    "control-simulate": ["control-simulate", "--horizon-s", "1", "--duration-s", "8",
+                         "--transient-s", "2"],
     # a seeded synthetic decay of simple_pendulum (tests/identify's record, noise 2 mrad)
     "identify": ["identify", "--model", "simple_pendulum", "--data",
                  str(HERE / "data" / "pendulum_decay.csv"), "--fit", "c_visc_theta_p",
