@@ -26,6 +26,7 @@ import pytest
 
 from gimbalsym.cli import build_parser, main
 from gimbalsym.runner.netcdf import load_netcdf
+from tests.conftest import seed_compiled_objects
 
 HERE = Path(__file__).parent
 ANALYTIC = ["--hydro-source", "analytic"]
@@ -57,6 +58,8 @@ WRITERS: dict[str, list[str]] = {
     "sea-simulate": ["sea-simulate", "--hs-m", "0.02", "--tz-s", "1", "--duration-s", "30",
                      "--transient-s", "10", "--no-progress", *ANALYTIC, "--n-omega", "23",
                      "--omega-min", "1", "--omega-max", "12"],
+    "control-simulate": ["control-simulate", "--horizon-s", "1", "--duration-s", "8",
+                         "--transient-s", "2"],
     # a seeded synthetic decay of simple_pendulum (tests/identify's record, noise 2 mrad)
     "identify": ["identify", "--model", "simple_pendulum", "--data",
                  str(HERE / "data" / "pendulum_decay.csv"), "--fit", "c_visc_theta_p",
@@ -134,12 +137,7 @@ def cache(tmp_path_factory):
     # Seeded with a copy of the run's compiled code (the faults here are in the commands and
     # in this private copy, not in a cold compile: test_faults_compile and test_install
     # start cold), so the module does not spend a minute of gcc on code the run has built.
-    from gimbalsym.paths import cache_dir as user_cache
-
-    src = user_cache() / "compiled"
-    if src.is_dir():
-        shutil.copytree(src, d / "compiled", ignore=shutil.ignore_patterns(".*", "*.tmp"),
-                        dirs_exist_ok=True)
+    seed_compiled_objects(d, index=True)
     with pytest.MonkeyPatch.context() as mp:
         mp.setenv("GIMBALSYM_CACHE_DIR", str(d))
         yield d
@@ -242,11 +240,17 @@ def test_damaged_parts_are_noticed_and_recomputed(cmd, references, tmp_path, mon
         from gimbalsym.simulation import ship_campaign
 
         monkeypatch.setattr(ship_campaign, "PART_FREQUENCIES", 1)
+    # One run keeps its parts; each damage starts from a copy of them at the run's own path
+    # (the command is deterministic: the copy is what a fresh run would leave).
+    out, pristine = tmp_path / "run", tmp_path / "pristine"
+    with monkeypatch.context() as mp:
+        _keep_parts(mp)
+        assert _run(capsys, cmd, out)[0] == ref_code
+    shutil.copytree(out, pristine)
     for damage in DAMAGES:
-        out = tmp_path / damage
-        with monkeypatch.context() as mp:
-            _keep_parts(mp)
-            assert _run(capsys, cmd, out)[0] == ref_code
+        if out.exists():
+            shutil.rmtree(out)
+        shutil.copytree(pristine, out)
         parts = _parts(out)
         assert len(parts) >= 2, parts
         for p in out.iterdir():  # the delivered files go: the parts alone are resumed
