@@ -252,8 +252,10 @@ def run(args: argparse.Namespace) -> int:
         make_dir(out)
         stem = f"control_simulate_{model.name}_{args.controller}"
         nc_path, png = out / f"{stem}.nc", out / f"{stem}.png"
-        _save(r, summary, nc_path)
-        _plot(r, model, summary, png)
+        # the files hold results only: wall time differs run to run (stdout/JSON give it)
+        results = {k: v for k, v in summary.items() if k not in ("wall_s", "real_time_factor")}
+        _save(r, results, nc_path)
+        _plot(r, model, results, png)
         files = [str(nc_path), str(png)]
     if args.json:
         print_json(summary | {"files": files})
