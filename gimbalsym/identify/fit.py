@@ -4,9 +4,11 @@ multiple shooting with CasADi and IPOPT.
 Each record is cut into shooting intervals of ``interval`` samples.  The state at the
 start of every interval is a decision variable; inside an interval the model's generated
 ``ode`` is integrated by fixed-step RK4 (``substeps`` steps per sample, measured inputs
-interpolated linearly between samples) as one CasADi ``mapaccum``, and the intervals are
-one ``map``: there is no Python loop over time in the objective, and IPOPT gets exact
-first and second derivatives by algorithmic differentiation of the generated functions.
+interpolated linearly between samples) together with its forward sensitivities as one
+CasADi ``mapaccum``, and the intervals are one ``map`` (:mod:`.shooting`): there is no
+Python loop over time, and IPOPT gets exact first derivatives and the Gauss-Newton
+Hessian (:mod:`.nlp`).  After IPOPT one Gauss-Newton step on the whole records polishes
+the estimate.
 Continuity between intervals is an equality constraint; the parameters are bounded by
 their :class:`~gimbalsym.specs.ParameterSpec` ranges.
 
@@ -31,7 +33,10 @@ import numpy as np
 from ..errors import InputError
 from ..validation import check_choice, check_integer, check_positive
 from .data import MeasuredRecord, check_record
+from .nlp import problem
 from .result import FitResult, assemble
+from .shooting import build_steps, record_graphs, single_shooting
+from .uncertainty import gauss_newton_step
 
 __all__ = ["FitResult", "fit"]
 
@@ -44,45 +49,6 @@ class _Layout:
     measured: tuple[str, ...]
     data: np.ndarray  # n_y x N
     n_samples: int
-
-
-def _step(model, dt: float, substeps: int) -> ca.Function:
-    """RK4 over one sample ``(x, p, u0, u1) -> x(t + dt)``, inputs linear in time."""
-    ode = model.traceable().ode
-    x, p = ca.SX.sym("x", model.n_x), ca.SX.sym("p", model.n_p)
-    u0, u1 = ca.SX.sym("u0", model.n_u), ca.SX.sym("u1", model.n_u)
-    h = dt / substeps
-    xk = x
-    for i in range(substeps):  # unrolled substeps of one sample (symbolic, not time)
-        ua = u0 + (u1 - u0) * (i / substeps)
-        um = u0 + (u1 - u0) * ((i + 0.5) / substeps)
-        ub = u0 + (u1 - u0) * ((i + 1) / substeps)
-        k1 = ode(xk, ua, p)
-        k2 = ode(xk + h / 2 * k1, um, p)
-        k3 = ode(xk + h / 2 * k2, um, p)
-        k4 = ode(xk + h * k3, ub, p)
-        xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return ca.Function("step", [x, p, u0, u1], [xk])
-
-
-def _segment(step: ca.Function, n: int, n_p: int) -> ca.Function:
-    """``(x0, p, U0, U1) -> X`` (states after each of ``n`` samples, ``n_x x n``)."""
-    acc = step.mapaccum("acc", n)
-    x0 = ca.MX.sym("x0", step.size1_in(0))
-    p = ca.MX.sym("p", n_p)
-    U0 = ca.MX.sym("U0", step.size1_in(2), n)
-    U1 = ca.MX.sym("U1", step.size1_in(2), n)
-    return ca.Function(f"seg{n}", [x0, p, U0, U1], [acc(x0, ca.repmat(p, 1, n), U0, U1)])
-
-
-def _observe(model, measured: Sequence[str]) -> ca.Function:
-    """``(x, u, p) -> y`` of the measured channels (states or outputs)."""
-    fn = model.traceable()
-    x, u, p = ca.SX.sym("x", model.n_x), ca.SX.sym("u", model.n_u), ca.SX.sym("p", model.n_p)
-    y_all = fn.output(x, u, p)
-    ys = [x[model.states.index(c)] if c in model.states else y_all[model.outputs.index(c)]
-          for c in measured]
-    return ca.Function("obs", [x, u, p], [ca.vertcat(*ys)])
 
 
 def _layout(model, rec: MeasuredRecord, absent_inputs: str) -> _Layout:
@@ -184,58 +150,32 @@ def fit(model, records: MeasuredRecord | Sequence[MeasuredRecord], fit_names: Se
                       (abs(s.upper) if s.upper not in (None, math.inf) and s.upper > 0 else 1.0)
                       for i, s in zip(idx, specs)])
     layouts = [_layout(model, r, absent_inputs) for r in recs]
-    nodes_guess, w_syms, residual_terms, gaps = [], [], [], []
+    steps_cache: dict = {}
+
+    def steps_of(rec, lay):
+        key = (rec.dt, lay.measured)
+        if key not in steps_cache:
+            steps_cache[key] = build_steps(model, dt=rec.dt, substeps=substeps,
+                                           measured=lay.measured, p0=p0, idx=idx,
+                                           scale=scale)
+        return steps_cache[key]
+
     theta = ca.MX.sym("theta", len(idx))
-    pfull = ca.MX(ca.DM(p0))
-    for j, i in enumerate(idx):
-        pfull[i] = theta[j] * scale[j]
-    weights_sym = []
+    nodes_guess, node_syms, weights_sym, graphs = [], [], [], []
     for r, (rec, lay) in enumerate(zip(recs, layouts)):
-        N = lay.n_samples
-        M = (N - 1) // interval
-        R = (N - 1) - M * interval
-        node_idx = np.arange(M + 1) * interval
-        X = ca.MX.sym(f"X{r}", model.n_x, M + 1)
-        w_syms.append(ca.vec(X))
+        node_idx = np.arange((lay.n_samples - 1) // interval + 1) * interval
+        X = ca.MX.sym(f"X{r}", model.n_x, node_idx.size)
+        node_syms.append(X)
         nodes_guess.append(_node_guess(model, rec, node_idx))
-        step = _step(model, rec.dt, substeps)
-        U0, U1 = lay.inputs[:, :-1], lay.inputs[:, 1:]
-        parts = [X[:, 0]]
-        if M:
-            seg = _segment(step, interval, model.n_p).map(M)
-            Xs = seg(X[:, :M], pfull, ca.DM(U0[:, :M * interval]),
-                     ca.DM(U1[:, :M * interval]))
-            gaps.append(ca.vec(Xs[:, interval - 1::interval] - X[:, 1:]))
-            parts.append(Xs)
-        if R:
-            tail = _segment(step, R, model.n_p)
-            parts.append(tail(X[:, M], pfull, ca.DM(U0[:, M * interval:]),
-                              ca.DM(U1[:, M * interval:])))
-        Xall = ca.horzcat(*parts)
-        obs = _observe(model, lay.measured).map(N)
         wsym = ca.MX.sym(f"w{r}", len(lay.measured))
         weights_sym.append(wsym)
-        E = (obs(Xall, ca.DM(lay.inputs), pfull) - ca.DM(lay.data)) * ca.repmat(wsym, 1, N)
-        residual_terms.append(ca.vec(E))
-    w = ca.vertcat(theta, *w_syms)
-    res = ca.vertcat(*residual_terms)
-    nlp = {"x": w, "p": ca.vertcat(*weights_sym), "f": 0.5 * ca.sumsqr(res),
-           "g": ca.vertcat(*gaps) if gaps else ca.MX(0, 1)}
-    opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
-            "ipopt.max_iter": max_iter, "ipopt.tol": 1e-10}
-    if hessian == "gauss-newton":
-        # J^T J of the residuals (the constraints' curvature left out): no second
-        # derivatives of the RK4 maps, exact first derivatives
-        lam_f, lam_g = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", nlp["g"].shape[0])
-        Jw = ca.jacobian(res, w)
-        opts["hess_lag"] = ca.Function(
-            "hess_lag", [w, nlp["p"], lam_f, lam_g], [ca.triu(lam_f * (Jw.T @ Jw))],
-            ["x", "p", "lam:f", "lam:g"], ["triu:hess:gamma:x:x"])
-    solver = ca.nlpsol("identify", "ipopt", nlp, opts)
+        graphs.append(record_graphs(steps_of(rec, lay), X, theta, lay.inputs, lay.data, wsym,
+                                    interval))
+    prob = problem(theta, node_syms, weights_sym, graphs, hessian=hessian, max_iter=max_iter)
+    solver, res_fn = prob.solver, prob.residuals
     lbw, ubw = _bounds(specs, scale, model, nodes_guess, x0s)
     w0 = np.concatenate([p0[idx] / scale] + [g.ravel(order="F") for g in nodes_guess])
     sigma = [_initial_sigma(lay, noise) for lay in layouts]
-    res_fn = ca.Function("res", [w, nlp["p"]], [res])
     sol, stats = _solve(solver, w0, lbw, ubw, sigma)
     if noise is None:
         # one channel: the weight does not move the optimum, only s^2 -> 1
@@ -245,44 +185,45 @@ def fit(model, records: MeasuredRecord | Sequence[MeasuredRecord], fit_names: Se
     theta_opt = sol[:len(idx)]
     x0_opt = [sol[len(idx) + sum(g.size for g in nodes_guess[:r]):][:model.n_x]
               for r in range(len(recs))]
-    J, e = _single_shooting(model, recs, layouts, substeps, idx, scale, p0, theta_opt,
-                            x0_opt, x0s, sigma)
+    J, e = _single_shooting(model, recs, layouts, steps_of, theta_opt, x0_opt, x0s, sigma)
+    # IPOPT's "acceptable" stop leaves up to ~0.01 standard errors; one Gauss-Newton step
+    # on the whole records takes the estimate to where round-off in IPOPT's path no
+    # longer shows (kept only if it lowers the residual)
+    step = gauss_newton_step(J, e)
+    k = len(idx)
+    theta_new = np.clip(theta_opt + step[:k], lbw[:k], ubw[:k])
+    x0_new, col = [], k
+    for x0, known in zip(x0_opt, x0s):
+        x0_new.append(x0 if known is not None else x0 + step[col:col + model.n_x])
+        col += model.n_x if known is None else 0
+    J2, e2 = _single_shooting(model, recs, layouts, steps_of, theta_new, x0_new, x0s, sigma)
+    if np.all(np.isfinite(e2)) and float(e2 @ e2) <= float(e @ e):
+        theta_opt, x0_opt, J, e = theta_new, x0_new, J2, e2
     return assemble(model=model, records=recs, measured=[lay.measured for lay in layouts],
                     fit_names=tuple(fit_names), scale=scale, p0=p0, idx=idx,
                     theta=theta_opt, x0=x0_opt, x0_known=x0s, J=J, residuals=e,
                     sigma=sigma, stats=stats)
 
 
-def _single_shooting(model, recs, layouts, substeps, idx, scale, p0, theta_opt, x0_opt, x0s,
-                     sigma):
+def _single_shooting(model, recs, layouts, steps_of, theta_opt, x0_opt, x0s, sigma):
     """Weighted residuals of the whole records simulated from their initial states, and
     their exact Jacobian in ``theta`` and the estimated initial states (the reduced
     Jacobian of the multiple-shooting problem at a feasible point)."""
-    theta = ca.MX.sym("theta", len(idx))
-    pfull = ca.MX(ca.DM(p0))
-    for j, i in enumerate(idx):
-        pfull[i] = theta[j] * scale[j]
-    free, terms = [], []
-    for r, (rec, lay) in enumerate(zip(recs, layouts)):
-        x0 = ca.MX.sym(f"x0_{r}", model.n_x)
-        if x0s[r] is None:
-            free.append((x0, x0_opt[r]))
-            x0v = x0
-        else:
-            x0v = ca.DM(np.asarray(x0s[r], dtype=float))
-        N = lay.n_samples
-        seg = _segment(_step(model, rec.dt, substeps), N - 1, model.n_p)
-        Xall = ca.horzcat(x0v, seg(x0v, pfull, ca.DM(lay.inputs[:, :-1]),
-                                   ca.DM(lay.inputs[:, 1:])))
-        obs = _observe(model, lay.measured).map(N)
-        E = (obs(Xall, ca.DM(lay.inputs), pfull) - ca.DM(lay.data)) / ca.repmat(
-            ca.DM(sigma[r]), 1, N)
-        terms.append(ca.vec(E))
-    v = ca.vertcat(theta, *[f[0] for f in free])
-    e = ca.vertcat(*terms)
-    fn = ca.Function("ss", [v], [e, ca.jacobian(e, v)])
-    e_val, J_val = fn(np.concatenate([theta_opt] + [f[1] for f in free]))
-    return np.asarray(J_val), np.asarray(e_val).ravel()
+    es, rows = [], []
+    n_free = sum(x is None for x in x0s)
+    col = len(theta_opt)
+    for rec, lay, x0, known, s in zip(recs, layouts, x0_opt, x0s, sigma):
+        start = np.asarray(known if known is not None else x0, dtype=float)
+        e, Jr = single_shooting(steps_of(rec, lay), start, theta_opt, lay.inputs, lay.data,
+                                1.0 / np.asarray(s))
+        block = np.zeros((e.size, len(theta_opt) + model.n_x * n_free))
+        block[:, :len(theta_opt)] = Jr[:, model.n_x:]
+        if known is None:
+            block[:, col:col + model.n_x] = Jr[:, :model.n_x]
+            col += model.n_x
+        es.append(e)
+        rows.append(block)
+    return np.vstack(rows), np.concatenate(es)
 
 
 def _residual_sigmas(res_fn, sol, layouts, sigma):

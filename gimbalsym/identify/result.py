@@ -16,8 +16,15 @@ from .uncertainty import (
     covariance,
     identifiability,
     interval95,
+    step_left,
     whiteness,
 )
+
+STEP_TOL = 0.01
+"""A fit has converged when the Gauss-Newton step left is below this many standard
+errors (and IPOPT stopped at an optimal or acceptable point)."""
+
+_STOPPED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 
 __all__ = ["FitResult", "assemble"]
 
@@ -53,7 +60,10 @@ class FitResult:
     whiteness
         Ljung-Box test of every residual channel.
     converged, status, iterations
-        IPOPT's verdict.
+        Converged: IPOPT stopped at an optimal or acceptable point and the Gauss-Newton
+        step left is below :data:`STEP_TOL` standard errors; IPOPT's status and count.
+    step_left
+        That step, in standard errors [-].
     trusted, reasons
         ``True`` when converged, identifiable and white; else the reasons it is not.
     residuals
@@ -78,6 +88,7 @@ class FitResult:
     trusted: bool
     reasons: tuple[str, ...]
     residuals: tuple[np.ndarray, ...] = ()
+    step_left: float = 0.0
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready summary (infinite bounds as ``None``)."""
@@ -100,7 +111,8 @@ class FitResult:
             "whiteness": [{"record": w.record, "channel": w.channel, "p_value": w.p_value,
                            "lags": w.lags, "white": w.white} for w in self.whiteness],
             "converged": self.converged, "status": self.status,
-            "iterations": self.iterations, "trusted": self.trusted,
+            "iterations": self.iterations, "step_left": num(self.step_left),
+            "trusted": self.trusted,
             "reasons": list(self.reasons),
         }
 
@@ -137,10 +149,13 @@ def assemble(*, model: Any, records: Sequence[Any], measured: Sequence[tuple[str
         raw.append(_readonly(block * np.asarray(sig)[:, None]))
         series += [(rec.source, c, block[i]) for i, c in enumerate(chans)]
     white = whiteness(series)
-    converged = bool(stats.get("success", False))
+    left = step_left(J, residuals, C)
+    status = str(stats.get("return_status"))
+    converged = status in _STOPPED and left < STEP_TOL
     reasons = []
     if not converged:
-        reasons.append(f"the optimiser did not converge ({stats.get('return_status')})")
+        reasons.append(f"the optimiser did not converge ({status}; the Gauss-Newton step "
+                       f"left is {left:.2g} standard errors, valid below {STEP_TOL})")
     reasons += [c.describe() for c in ident.combinations]
     reasons += [f"residuals of {w.channel} in {w.record} are not white (Ljung-Box p = "
                 f"{w.p_value:.2g} over {w.lags} lags)" for w in white if not w.white]
@@ -152,8 +167,8 @@ def assemble(*, model: Any, records: Sequence[Any], measured: Sequence[tuple[str
         noise=tuple(MappingProxyType(dict(zip(ch, map(float, s))))
                     for ch, s in zip(measured, sigma)),
         residual_variance=s2, identifiability=ident, whiteness=white, converged=converged,
-        status=str(stats.get("return_status")), iterations=int(stats.get("iter_count", 0)),
-        trusted=not reasons, reasons=tuple(reasons), residuals=tuple(raw))
+        status=status, iterations=int(stats.get("iter_count", 0)),
+        trusted=not reasons, reasons=tuple(reasons), residuals=tuple(raw), step_left=left)
 
 
 def _readonly(a: np.ndarray) -> np.ndarray:

@@ -24,7 +24,7 @@ import numpy as np
 from scipy.special import gammaincc  # chi2.sf without importing scipy.stats
 
 __all__ = ["RANK_RTOL", "WHITENESS_ALPHA", "Combination", "Identifiability", "Whiteness",
-           "covariance", "identifiability", "ljung_box"]
+           "covariance", "gauss_newton_step", "identifiability", "ljung_box", "step_left"]
 
 RANK_RTOL = 1e-6
 """Singular values of the unit-column Jacobian below this fraction of the largest count as
@@ -97,7 +97,8 @@ def identifiability(J: np.ndarray, names: Sequence[str], scales: np.ndarray
     norms = np.linalg.norm(Jr, axis=0)
     zero = norms == 0.0
     Jn = Jr / np.where(zero, 1.0, norms)
-    sv, vt = np.linalg.svd(Jn, full_matrices=True)[1:]
+    # all right-singular vectors, without the (n x n) left ones of a tall Jacobian
+    sv, vt = np.linalg.svd(Jn, full_matrices=Jn.shape[0] < Jn.shape[1])[1:]
     sv = np.concatenate([sv, np.zeros(len(names) - sv.size)])
     smax = sv[0] if sv.size and sv[0] > 0 else 1.0
     small = sv <= RANK_RTOL * smax
@@ -123,6 +124,23 @@ def covariance(J: np.ndarray, r: np.ndarray) -> tuple[np.ndarray, float]:
     keep = sv > RANK_RTOL * (sv[0] if sv.size else 1.0)
     inv = (vt[keep].T / sv[keep] ** 2) @ vt[keep]
     return s2 * inv, s2
+
+
+def gauss_newton_step(J: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """The least-squares step ``-J^+ r`` (the undetermined directions left out)."""
+    u, sv, vt = np.linalg.svd(J, full_matrices=False)
+    keep = sv > RANK_RTOL * (sv[0] if sv.size else 1.0)
+    return -(vt[keep].T / sv[keep]) @ (u[:, keep].T @ r)
+
+
+def step_left(J: np.ndarray, r: np.ndarray, C: np.ndarray) -> float:
+    """The Gauss-Newton step ``-(J^T J)^+ J^T r`` still left at a point, in standard
+    errors (the largest over the columns with a finite, nonzero one) [-]: a converged
+    least-squares fit has moved to well within its own uncertainty (< 0.01)."""
+    step = gauss_newton_step(J, r)
+    se = np.sqrt(np.clip(np.diag(C), 0.0, None))
+    ok = se > 0
+    return float(np.max(np.abs(step[ok]) / se[ok])) if np.any(ok) else 0.0
 
 
 def interval95(value: float, std: float) -> tuple[float, float]:
