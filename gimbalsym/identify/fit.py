@@ -14,8 +14,9 @@ their :class:`~gimbalsym.specs.ParameterSpec` ranges.
 
 The objective is ``1/2 sum ((y_model - y_measured) / sigma_c)^2`` over every measured
 channel ``c``.  ``sigma_c`` is the channel's noise level if given, else estimated: the
-fit is solved with ``sigma_c`` the channel's RMS and, when there is more than one
-channel, solved again (warm) with ``sigma_c`` the RMS residual of the first solution.
+fit is solved with ``sigma_c`` read from the record's third differences (robustly) and,
+when there is more than one channel, solved again (warm) with ``sigma_c`` the RMS
+residual of the first solution.
 The start is deterministic: the parameters from ``guess`` or the model defaults, the
 shooting nodes from the measured states (velocities of measured coordinates by central
 differences, unmeasured states zero).
@@ -178,27 +179,38 @@ def fit(model, records: MeasuredRecord | Sequence[MeasuredRecord], fit_names: Se
     sigma = [_initial_sigma(lay, noise) for lay in layouts]
     sol, stats = _solve(solver, w0, lbw, ubw, sigma)
     if noise is None:
-        # one channel: the weight does not move the optimum, only s^2 -> 1
-        sigma = _residual_sigmas(res_fn, sol, layouts, sigma)
-        if sum(len(lay.measured) for lay in layouts) > 1:
+        new = _residual_sigmas(res_fn, sol, layouts, sigma)
+        # the channels' relative weights moved by more than 20 %: solve again, warm;
+        # else the Gauss-Newton polish below takes the optimum the small way (one
+        # channel: the weight does not move the optimum at all, only s^2 -> 1)
+        rel = np.concatenate([n / s for n, s in zip(new, sigma)])
+        sigma = new
+        if rel.max() > 1.2 * rel.min():
             sol, stats = _solve(solver, sol, lbw, ubw, sigma)
-    theta_opt = sol[:len(idx)]
-    x0_opt = [sol[len(idx) + sum(g.size for g in nodes_guess[:r]):][:model.n_x]
+    k = len(idx)
+    theta_opt = sol[:k]
+    x0_opt = [sol[k + sum(g.size for g in nodes_guess[:r]):][:model.n_x]
               for r in range(len(recs))]
     J, e = _single_shooting(model, recs, layouts, steps_of, theta_opt, x0_opt, x0s, sigma)
-    # IPOPT's "acceptable" stop leaves up to ~0.01 standard errors; one Gauss-Newton step
-    # on the whole records takes the estimate to where round-off in IPOPT's path no
-    # longer shows (kept only if it lowers the residual)
-    step = gauss_newton_step(J, e)
-    k = len(idx)
-    theta_new = np.clip(theta_opt + step[:k], lbw[:k], ubw[:k])
-    x0_new, col = [], k
-    for x0, known in zip(x0_opt, x0s):
-        x0_new.append(x0 if known is not None else x0 + step[col:col + model.n_x])
-        col += model.n_x if known is None else 0
-    J2, e2 = _single_shooting(model, recs, layouts, steps_of, theta_new, x0_new, x0s, sigma)
-    if np.all(np.isfinite(e2)) and float(e2 @ e2) <= float(e @ e):
+    # IPOPT's "acceptable" stop leaves up to ~0.01 standard errors (and reweighted
+    # channels a little more); Gauss-Newton steps on the whole records take the estimate
+    # to where round-off in IPOPT's path no longer shows (each kept only if it lowers
+    # the residual; at most three)
+    for _ in range(3):
+        step = gauss_newton_step(J, e)
+        theta_new = np.clip(theta_opt + step[:k], lbw[:k], ubw[:k])
+        x0_new, col = [], k
+        for x0, known in zip(x0_opt, x0s):
+            x0_new.append(x0 if known is not None else x0 + step[col:col + model.n_x])
+            col += model.n_x if known is None else 0
+        J2, e2 = _single_shooting(model, recs, layouts, steps_of, theta_new, x0_new, x0s,
+                                  sigma)
+        gain = float(e @ e) - float(e2 @ e2)
+        if not (np.all(np.isfinite(e2)) and gain >= 0.0):
+            break
         theta_opt, x0_opt, J, e = theta_new, x0_new, J2, e2
+        if gain < 1e-10 * float(e @ e):  # a step of ~1e-3 standard errors
+            break
     return assemble(model=model, records=recs, measured=[lay.measured for lay in layouts],
                     fit_names=tuple(fit_names), scale=scale, p0=p0, idx=idx,
                     theta=theta_opt, x0=x0_opt, x0_known=x0s, J=J, residuals=e,
@@ -263,8 +275,17 @@ def _initial_sigma(lay: _Layout, noise: Mapping[str, float] | None) -> np.ndarra
         if missing:
             raise InputError(f"noise gives no level for channel(s) {missing}")
         return np.array([check_positive(f"noise[{c}]", noise[c]) for c in lay.measured])
+    # The noise read from the record itself: third differences remove a smooth signal
+    # (its O(dt^3) part is far below the noise at the sampling rates of a tank or a
+    # trial) and leave white noise of variance 20 sigma^2; the median absolute deviation
+    # ignores the few samples a fast transient spoils.  Weighting the first solve by
+    # it, not by the signal's size, keeps the objective near N / 2: IPOPT's barrier and
+    # filter misbehave on an objective of order 1e-2 (they cycled, 300 iterations).
+    d3 = np.diff(lay.data, n=3, axis=1)
+    mad = 1.4826 * np.median(np.abs(d3 - np.median(d3, axis=1, keepdims=True)), axis=1)
     rms = np.sqrt(np.mean(lay.data**2, axis=1))
-    return np.where(rms > 0, rms, 1.0)
+    sigma = np.maximum(mad / math.sqrt(20.0), 1e-6 * rms)
+    return np.where(sigma > 0, sigma, 1.0)
 
 
 def _solve(solver, w0, lbw, ubw, sigma):
