@@ -13,6 +13,7 @@ import argparse
 from pathlib import Path
 from typing import Any
 
+from ..errors import InputError
 from . import _options as opt
 from ._io import dumps, make_dir, print_json
 
@@ -41,6 +42,11 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser.add_argument("--inputs", nargs="+", default=[], metavar="NAME",
                         help="record channels that are measured model inputs (the "
                              "excitation)")
+    parser.add_argument("--resample", nargs="?", const=True, default=None, type=float,
+                        metavar="DT",
+                        help="put records with non-uniform time on a uniform grid (step "
+                             "DT [s], default the median step) by linear interpolation; "
+                             "without it a non-uniform record is refused (exit 2)")
     parser.add_argument("--absent-inputs", dest="absent_inputs", choices=("error", "zero"),
                         default="error",
                         help="model inputs not in the record: refuse (default) or hold at "
@@ -49,7 +55,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
                         metavar="K", help="samples per shooting interval (default 20)")
     opt.add_substeps(parser, default=2)
     opt.add_set(parser)
-    opt.add_out(parser, what="directory for identify.json and the residual CSV files")
+    opt.add_out(parser, what="directory for identify.json, the residual CSV files and "
+                             "residuals.png (residuals, autocorrelation, spectra)")
     opt.add_json(parser)
     parser.set_defaults(handler=run)
     return parser
@@ -82,11 +89,14 @@ def run(args: argparse.Namespace) -> int:
 
     from ..files import atomic_write_text
     from ..identify import fit, read_record
+    from ..identify.plots import RESIDUAL_PLOT, plot_residuals
     from ..numeric.loader import load_model
 
     model = load_model(args.model)
     guess = opt.check_set(model, opt.parse_set(args.set))
-    records = [read_record(p, inputs=args.inputs) for p in args.data]
+    if args.resample is not None and args.resample is not True and not args.resample > 0:
+        raise InputError(f"--resample {args.resample}: the step must be > 0 s")
+    records = [read_record(p, inputs=args.inputs, resample=args.resample) for p in args.data]
     result = fit(model, records, args.fit, guess=guess, interval=args.shooting_interval,
                  substeps=args.substeps, absent_inputs=args.absent_inputs)
     summary = _summary(result, model)
@@ -98,6 +108,7 @@ def run(args: argparse.Namespace) -> int:
             head = ",".join(["time [s]"] + [f"{c} [{rec.units[c]}]" for c in rec.measured])
             body = "\n".join(",".join(f"{v:.10g}" for v in row) for row in cols)
             atomic_write_text(out / f"residuals_{k}.csv", head + "\n" + body + "\n")
+        plot_residuals(result, records, out / RESIDUAL_PLOT)
     if args.json:
         print_json(summary)
     else:

@@ -34,8 +34,10 @@ import xarray as xr
 from ..errors import InputError
 from ..excitation.record_units import split_header
 from ..files import atomic_write_text
+from ..validation import check_positive
 
-__all__ = ["MeasuredRecord", "check_record", "read_record", "write_csv"]
+__all__ = ["MAX_GAP", "MeasuredRecord", "check_record", "read_record", "resample",
+           "write_csv"]
 
 # Unit -> (SI unit, factor); the SI units themselves map to factor 1.
 _CONVERSIONS = {"deg": ("rad", math.pi / 180.0), "deg/s": ("rad/s", math.pi / 180.0),
@@ -51,6 +53,22 @@ def _si(name: str, unit: Any) -> tuple[str, float]:
                          "(CSV header) or a 'units' attribute (netCDF)")
     unit = unit.strip()
     return _CONVERSIONS.get(unit, (unit, 1.0))
+
+
+def _checked_time(time: Any, what: str) -> np.ndarray:
+    """``time`` as floats: at least 8 samples, finite, strictly increasing."""
+    t = np.array(time, dtype=float).ravel()
+    if t.size < _MIN_SAMPLES:
+        raise InputError(f"{what}: needs at least {_MIN_SAMPLES} samples, got {t.size}")
+    if not np.all(np.isfinite(t)):
+        raise InputError(f"{what}: time has NaN or infinite values at sample "
+                         f"{int(np.flatnonzero(~np.isfinite(t))[0])}")
+    step = np.diff(t)
+    if np.any(step <= 0.0):
+        k = int(np.flatnonzero(step <= 0.0)[0])
+        raise InputError(f"{what}: time is not increasing at sample {k + 1} "
+                         f"(t = {t[k + 1]:.6g} s after {t[k]:.6g} s)")
+    return t
 
 
 @dataclass(frozen=True)
@@ -85,24 +103,15 @@ class MeasuredRecord:
 
     def __post_init__(self) -> None:
         what = f"record {self.source}"
-        t = np.array(self.time, dtype=float).ravel()
-        if t.size < _MIN_SAMPLES:
-            raise InputError(f"{what}: needs at least {_MIN_SAMPLES} samples, got {t.size}")
-        if not np.all(np.isfinite(t)):
-            raise InputError(f"{what}: time has NaN or infinite values at sample "
-                             f"{int(np.flatnonzero(~np.isfinite(t))[0])}")
+        t = _checked_time(self.time, what)
         step = np.diff(t)
-        if np.any(step <= 0.0):
-            k = int(np.flatnonzero(step <= 0.0)[0])
-            raise InputError(f"{what}: time is not increasing at sample {k + 1} "
-                             f"(t = {t[k + 1]:.6g} s after {t[k]:.6g} s)")
         dt = float(np.median(step))
         bad = np.flatnonzero(np.abs(step - dt) > _UNIFORM_RTOL * dt)
         if bad.size:
             k = int(bad[0])
             raise InputError(f"{what}: time is not uniformly sampled (step {step[k]:.6g} s at "
                              f"t = {t[k]:.6g} s, the record's step is {dt:.6g} s); resample "
-                             "it first")
+                             "it (resample=..., CLI --resample) or give a uniform record")
         if not self.channels:
             raise InputError(f"{what}: has no channels")
         chans, units = {}, {}
@@ -156,7 +165,73 @@ class MeasuredRecord:
                    source=source)
 
 
-def _read_csv(path: Path, inputs: Sequence[str]) -> MeasuredRecord:
+MAX_GAP = 2.0
+"""Resampling refuses a gap between samples longer than this many target steps: it would
+invent the motion in between."""
+
+
+def resample(time: Sequence[float] | np.ndarray, channels: Mapping[str, Any],
+             units: Mapping[str, Any], *, dt: float | None = None, inputs: Sequence[str] = (),
+             source: str = "arrays") -> MeasuredRecord:
+    """A :class:`MeasuredRecord` on the uniform grid ``t0 + k dt`` from samples at
+    increasing but non-uniform times, by **linear interpolation** of every channel
+    (``numpy.interp``; no smoothing, so the noise stays white where the record was dense).
+
+    Parameters
+    ----------
+    time
+        Sample times [s], strictly increasing.
+    channels, units
+        Channel name -> values, and -> unit (as :class:`MeasuredRecord`).
+    dt
+        Target step [s]; default the median step of ``time``.
+
+    Raises
+    ------
+    InputError
+        Non-finite or non-increasing time, NaN values, a gap longer than
+        :data:`MAX_GAP` steps, or fewer than 8 samples on the grid.
+    """
+    what = f"record {source}"
+    t = _checked_time(time, what)
+    step = np.diff(t)
+    if dt is None:
+        dt = float(np.median(step))
+    else:
+        dt = check_positive("resample dt", dt, "s")
+    if np.any(step > MAX_GAP * dt):
+        k = int(np.argmax(step))
+        raise InputError(f"{what}: gap of {step[k]:.6g} s at t = {t[k]:.6g} s; resampling "
+                         f"bridges at most {MAX_GAP:g} steps of {dt:.6g} s (split the record)")
+    grid = t[0] + dt * np.arange(int(math.floor((t[-1] - t[0]) / dt * (1 + 1e-12))) + 1)
+    out = {}
+    for name, values in channels.items():
+        v = np.array(values, dtype=float).ravel()
+        if v.size != t.size:
+            raise InputError(f"{what}: channel {name!r} has {v.size} values for "
+                             f"{t.size} times")
+        if not np.all(np.isfinite(v)):
+            k = int(np.flatnonzero(~np.isfinite(v))[0])
+            raise InputError(f"{what}: channel {name!r} is NaN or infinite at t = "
+                             f"{t[k]:.6g} s (sample {k})")
+        out[name] = np.interp(grid, t, v)
+    return MeasuredRecord(time=grid, channels=out, units=dict(units), inputs=tuple(inputs),
+                          source=source)
+
+
+def _make(t: np.ndarray, channels: Mapping[str, Any], units: Mapping[str, Any],
+          inputs: Sequence[str], source: str, step: float | bool | None) -> MeasuredRecord:
+    """The record as read, or resampled (``step``: ``True`` the median step, a number
+    the step [s], ``None``/``False`` as read)."""
+    if step is None or step is False:
+        return MeasuredRecord(time=t, channels=channels, units=units, inputs=tuple(inputs),
+                              source=source)
+    return resample(t, channels, units, dt=None if step is True else step, inputs=inputs,
+                    source=source)
+
+
+def _read_csv(path: Path, inputs: Sequence[str], step: float | bool | None
+              ) -> MeasuredRecord:
     with path.open(newline="", encoding="utf-8") as fh:
         rows = [r for r in csv.reader(fh) if r]
     if len(rows) < 2:
@@ -177,14 +252,12 @@ def _read_csv(path: Path, inputs: Sequence[str]) -> MeasuredRecord:
     unit, factor = _si(tname, tunit)
     if unit != "s":
         raise InputError(f"record {path}: time unit {tunit!r} is not s or ms")
-    return MeasuredRecord(time=data[:, 0] * factor,
-                          channels={n: data[:, k + 1] for k, (n, _) in enumerate(chans)},
-                          units={n: u for n, u in chans if u is not None},
-                          inputs=tuple(inputs), source=path.name)
+    return _make(data[:, 0] * factor, {n: data[:, k + 1] for k, (n, _) in enumerate(chans)},
+                 {n: u for n, u in chans if u is not None}, inputs, path.name, step)
 
 
-def _read_netcdf(path: Path, inputs: Sequence[str]) -> MeasuredRecord:
-
+def _read_netcdf(path: Path, inputs: Sequence[str], step: float | bool | None
+                 ) -> MeasuredRecord:
     try:
         ds = xr.open_dataset(path)
     except (OSError, ValueError) as exc:
@@ -200,23 +273,25 @@ def _read_netcdf(path: Path, inputs: Sequence[str]) -> MeasuredRecord:
             raise InputError(f"record {path}: time unit {time.attrs.get('units')!r} is not "
                              "s or ms")
         names = [v for v in ds.data_vars if ds[v].dims == ("time",)]
-        return MeasuredRecord(time=np.asarray(time.values, dtype=float) * factor,
-                              channels={n: np.asarray(ds[n].values) for n in names},
-                              units={n: ds[n].attrs.get("units") for n in names
-                                     if ds[n].attrs.get("units") is not None},
-                              inputs=tuple(inputs), source=path.name)
+        return _make(np.asarray(time.values, dtype=float) * factor,
+                     {n: np.asarray(ds[n].values) for n in names},
+                     {n: ds[n].attrs.get("units") for n in names
+                      if ds[n].attrs.get("units") is not None}, inputs, path.name, step)
 
 
-def read_record(path: str | Path, *, inputs: Sequence[str] = ()) -> MeasuredRecord:
+def read_record(path: str | Path, *, inputs: Sequence[str] = (),
+                resample: float | bool | None = None) -> MeasuredRecord:
     """Read a :class:`MeasuredRecord` from ``.csv`` or netCDF (``.nc``); see the module
-    docstring for the layouts.  ``inputs`` names the channels that are measured inputs."""
+    docstring for the layouts.  ``inputs`` names the channels that are measured inputs.
+    ``resample``: ``True`` (the median step) or a step [s] puts a non-uniform record on a
+    uniform grid by linear interpolation (:func:`resample`); default: refused."""
     p = Path(path)
     if not p.is_file():
         raise InputError(f"record {p} does not exist")
     if p.suffix.lower() == ".csv":
-        return _read_csv(p, inputs)
+        return _read_csv(p, inputs, resample)
     if p.suffix.lower() in {".nc", ".nc4", ".netcdf", ".cdf", ".h5"}:
-        return _read_netcdf(p, inputs)
+        return _read_netcdf(p, inputs, resample)
     raise InputError(f"record {p}: unknown format {p.suffix!r}; valid ['.csv', '.nc']")
 
 
