@@ -97,4 +97,5 @@ nav:
       - Irregular seas: notebooks/irregular_seas.ipynb
       - Your own model: notebooks/your_own_model.ipynb
       - Ship under way: notebooks/ship_under_way.ipynb
+      - Identifying the prototype: notebooks/identification.ipynb
   # API reference: appended by docs/hooks/site.py (one page per package).

@@ -69,7 +69,8 @@ def plot_residuals(result: FitResult, records: Sequence[MeasuredRecord],
             state = "white" if test.white else "NOT white"
             ax_a.set_title(f"Ljung-Box p = {test.p_value:.2g} ({state})", fontsize=9)
         f, psd = welch(e, fs=1.0 / rec.dt, nperseg=min(256, e.size))
-        ax_f.semilogy(f[1:], psd[1:], lw=0.8, color="C2", label="residual (Welch)")
+        # DC and Nyquist bins left out: one-sided, they hold half the density
+        ax_f.semilogy(f[1:-1], psd[1:-1], lw=0.8, color="C2", label="residual (Welch)")
         ax_f.axhline(2 * sigma**2 * rec.dt, color="k", lw=0.8, ls="--",
                      label="white noise of sigma")
         ax_f.set(xlabel="frequency [Hz]", ylabel=f"PSD [{unit}^2/Hz]")

@@ -26,7 +26,7 @@ def test_all_notebooks_exist():
     assert {p.stem for p in NOTEBOOKS} == {
         "chapter4_ship_power", "chapter5_gimbal_experiments", "chapter6_ship_coupled",
         "pto_design", "irregular_seas", "your_own_model", "optimal_control",
-        "ship_under_way"}
+        "ship_under_way", "identification"}
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
