@@ -125,6 +125,28 @@ def test_table_5_1_coulomb_friction_is_recovered_from_a_decay(pendulum):
     assert abs(est - 0.01743) < 4 * se and abs(est / 0.01743 - 1) < 0.02
 
 
+def test_table_5_1_friction_of_both_planes_from_a_gimbal_decay():
+    """A free decay of ``full_gimbal`` (CVODES, both planes displaced, the catalogue's
+    smooth sign 0.001 rad/s) with Table 5.1's torques, 0.01743 N*m (theta_p) and 0.02561
+    N*m (phi_p), gives both back from a start at 0.01 N*m."""
+    from gimbalsym.simulation import ZeroExcitation, simulate
+
+    model = gimbalsym.load_model("full_gimbal")
+    table = {"tau_c_theta_p": 0.01743, "tau_c_phi_p": 0.02561}
+    sim = simulate(model, ZeroExcitation(), duration=6.0, parameters=table,
+                   x0=[0.3, -0.25, 0.0, 0.0], method="cvodes", dt=0.01, rtol=1e-10,
+                   atol=1e-12)
+    rng = np.random.default_rng(51)
+    rec = MeasuredRecord.from_arrays(sim.t, {
+        c: (sim.x[:, k] + rng.normal(0.0, 0.001, sim.t.size), "rad")
+        for k, c in enumerate(model.coordinates)}, source="gimbal decay")
+    r = fit(model, rec, list(table), guess=dict.fromkeys(table, 0.01), absent_inputs="zero")
+    assert r.trusted, r.reasons
+    for name, value in table.items():
+        assert abs(r.estimates[name] - value) < 4 * r.standard_errors[name], name
+        assert r.estimates[name] == pytest.approx(value, rel=0.01)
+
+
 def test_wrong_friction_model_is_untrusted(pendulum):
     """Fitting viscous damping to a Coulomb decay leaves coloured residuals: untrusted."""
     t = np.arange(0.0, 6.0, 0.01)
