@@ -20,7 +20,6 @@ from typing import Any
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
-from scipy.signal import welch
 
 from ..files import atomic_savefig
 from .data import MeasuredRecord
@@ -29,6 +28,18 @@ from .result import FitResult
 __all__ = ["RESIDUAL_PLOT", "plot_residuals"]
 
 RESIDUAL_PLOT = "residuals.png"
+
+
+def _welch(e: np.ndarray, dt: float, nperseg: int = 256) -> tuple[np.ndarray, np.ndarray]:
+    """One-sided PSD [unit^2/Hz] by Welch's method: Hann windows of ``nperseg`` samples,
+    half overlap, each segment's mean removed (``scipy.signal.welch``'s defaults; written
+    out because importing scipy.signal costs more than the whole figure)."""
+    n = min(nperseg, e.size)
+    win = np.hanning(n + 1)[:-1]  # periodic Hann, as scipy's "hann"
+    starts = range(0, e.size - n + 1, max(1, n // 2))
+    segs = np.array([e[k:k + n] - e[k:k + n].mean() for k in starts]) * win
+    psd = np.mean(np.abs(np.fft.rfft(segs, axis=1)) ** 2, axis=0) * (2.0 * dt / (win @ win))
+    return np.fft.rfftfreq(n, dt), psd
 
 
 def _acf(e: np.ndarray, lags: int) -> np.ndarray:
@@ -68,7 +79,7 @@ def plot_residuals(result: FitResult, records: Sequence[MeasuredRecord],
         if test is not None:
             state = "white" if test.white else "NOT white"
             ax_a.set_title(f"Ljung-Box p = {test.p_value:.2g} ({state})", fontsize=9)
-        f, psd = welch(e, fs=1.0 / rec.dt, nperseg=min(256, e.size))
+        f, psd = _welch(e, rec.dt)
         # DC and Nyquist bins left out: one-sided, they hold half the density
         ax_f.semilogy(f[1:-1], psd[1:-1], lw=0.8, color="C2", label="residual (Welch)")
         ax_f.axhline(2 * sigma**2 * rec.dt, color="k", lw=0.8, ls="--",

@@ -127,3 +127,16 @@ def test_bad_options_exit_2(tmp_path, pendulum, capsys):
         assert code == 2 and len(err) == 1 and match in err[0], err
     with pytest.raises(InputError, match="resample dt"):
         read_record(path, resample=-1.0)
+
+
+def test_residual_spectrum_is_welchs_and_white_noise_sits_on_its_level():
+    from scipy.signal import welch
+
+    from gimbalsym.identify.plots import _welch
+
+    e = np.random.default_rng(5).normal(0.0, 0.003, 20_000)
+    f, psd = _welch(e, 0.01)
+    f_ref, psd_ref = welch(e, fs=100.0, nperseg=256)
+    assert np.allclose(f, f_ref) and np.allclose(psd[1:-1], psd_ref[1:-1], rtol=1e-12)
+    # white noise of variance sigma^2: one-sided density 2 sigma^2 dt (Parseval)
+    assert np.mean(psd[1:-1]) == pytest.approx(2 * 0.003**2 * 0.01, rel=0.03)
