@@ -137,6 +137,7 @@ def fit(model, records: MeasuredRecord | Sequence[MeasuredRecord], fit_names: Se
     check_choice("hessian", hessian, ("gauss-newton", "exact"))
     interval = check_integer("interval", interval, lower=1)
     substeps = check_integer("substeps", substeps, lower=1)
+    max_iter = check_integer("max_iter", max_iter, lower=1)
     guess = dict(guess or {})
     _check_names(model, list(fit_names), guess)
     p0 = model.parameter_vector(guess)
