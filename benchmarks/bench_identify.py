@@ -49,7 +49,7 @@ sys.path.insert(0, str(ROOT))
 
 import gimbalsym  # noqa: E402
 from gimbalsym.identify import MeasuredRecord, fit, write_csv  # noqa: E402
-from gimbalsym.identify.shooting import build_steps  # noqa: E402
+from gimbalsym.identify.shooting import build_steps, input_stencil  # noqa: E402
 from gimbalsym.simulation import HarmonicExcitation, simulate  # noqa: E402
 
 TRUTH = {"c_visc_theta_p": 0.01, "c_visc_phi_p": 0.015, "tau_c_theta_p": 0.01743,
@@ -80,13 +80,12 @@ def scipy_baseline(model, rec: MeasuredRecord, guess: dict) -> dict:
                         idx=idx, scale=scale)
     N = rec.time.size
     acc = steps.step.mapaccum("ss", N - 1)
-    U = np.vstack([rec.channels[n] for n in model.inputs])
+    UU = input_stencil(np.vstack([rec.channels[n] for n in model.inputs]))
     Y = np.vstack([rec.channels[c] for c in model.coordinates])
     k = len(idx)
 
     def residual(z):
-        X = np.asarray(acc(z[k:], np.repeat(z[:k, None], N - 1, axis=1), U[:, :-1],
-                           U[:, 1:]))
+        X = np.asarray(acc(z[k:], np.repeat(z[:k, None], N - 1, axis=1), UU))
         X = np.hstack([z[k:, None], X])
         return ((X[:model.n_q] - Y) / NOISE).ravel()
 

@@ -1,7 +1,8 @@
 """Multiple-shooting residuals of one record and their exact derivatives, as CasADi graphs.
 
 The state ``x`` is carried through a record by fixed-step RK4 (``substeps`` steps per
-sample, inputs linear between samples) together with its forward sensitivity
+sample, the measured inputs between samples on the Catmull-Rom cubic through the four
+nearest samples) together with its forward sensitivity
 ``S = dx / d(x_node, theta)`` (``n_x x (n_x + k)``): one sample's step maps
 ``(x, S) -> (x+, A S + [0 | B])`` with ``A = dx+/dx`` and ``B = dx+/dtheta`` differentiated
 symbolically (SX) once.  The weighted residual of each sample and its Jacobian
@@ -21,18 +22,41 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-__all__ = ["RecordGraphs", "Steps", "build_steps", "record_graphs", "single_shooting"]
+__all__ = ["RecordGraphs", "Steps", "build_steps", "input_stencil", "record_graphs",
+           "single_shooting"]
 
 
 @dataclass(frozen=True)
 class Steps:
     """One sample's step of a model, plain and with sensitivities, and the observation."""
 
-    step: ca.Function  # (x, theta, u0, u1) -> x+
-    sens: ca.Function  # (x, S, theta, u0, u1, d1, w) -> (x+, S+, e+, Je+^T)
+    step: ca.Function  # (x, theta, uu) -> x+
+    sens: ca.Function  # (x, S, theta, uu, d1, w) -> (x+, S+, e+, Je+^T)
     obs: ca.Function  # (x, S, theta, u, d, w) -> (e, Je^T)
     n_x: int
     n_s: int
+
+
+def input_stencil(U: np.ndarray) -> np.ndarray:
+    """The inputs each step interpolates, ``(4 n_u) x (N - 1)``: samples ``k - 1, k,
+    k + 1, k + 2`` stacked for the step from sample ``k`` (the ends extended linearly)."""
+    U = np.asarray(U, dtype=float)
+    if U.shape[1] < 2:
+        return np.zeros((4 * U.shape[0], 0))
+    Up = np.hstack([2 * U[:, :1] - U[:, 1:2], U, 2 * U[:, -1:] - U[:, -2:-1]])
+    n = U.shape[1] - 1
+    return np.vstack([Up[:, j:j + n] for j in range(4)])
+
+
+def _catmull_rom(uu: ca.SX, nu: int, tau: float) -> ca.SX:
+    """The inputs at the fraction ``tau`` of a sample step: the cubic (Catmull-Rom)
+    through samples ``k - 1 .. k + 2``, error O(dt^3) where a straight line between
+    ``k`` and ``k + 1`` errs by O(dt^2) - for a 0.9 Hz pivot acceleration at 100 Hz the
+    chord falls 3e-4 short of the arc, enough to bias a 60 s fit by 4 standard errors."""
+    a, b, c, d = (uu[j * nu:(j + 1) * nu] for j in range(4))
+    t2, t3 = tau * tau, tau**3
+    return 0.5 * (2 * b + (c - a) * tau + (2 * a - 5 * b + 4 * c - d) * t2
+                  + (3 * b - a - 3 * c + d) * t3)
 
 
 def _pfull(p0: np.ndarray, idx: Sequence[int], scale: np.ndarray, theta: ca.SX) -> ca.SX:
@@ -49,20 +73,21 @@ def build_steps(model, *, dt: float, substeps: int, measured: Sequence[str], p0:
     nx, nu, k = model.n_x, model.n_u, len(idx)
     ns = nx + k
     x, theta = ca.SX.sym("x", nx), ca.SX.sym("theta", k)
-    u0, u1 = ca.SX.sym("u0", nu), ca.SX.sym("u1", nu)
+    uu = ca.SX.sym("uu", 4 * nu)  # the inputs at samples k-1, k, k+1, k+2
+    u1 = uu[2 * nu:3 * nu]
     p = _pfull(p0, idx, scale, theta)
     h = dt / substeps
     xk = x
     for i in range(substeps):  # unrolled substeps of one sample (symbolic, not time)
-        ua = u0 + (u1 - u0) * (i / substeps)
-        um = u0 + (u1 - u0) * ((i + 0.5) / substeps)
-        ub = u0 + (u1 - u0) * ((i + 1) / substeps)
+        ua = _catmull_rom(uu, nu, i / substeps)
+        um = _catmull_rom(uu, nu, (i + 0.5) / substeps)
+        ub = _catmull_rom(uu, nu, (i + 1) / substeps)
         k1 = fn.ode(xk, ua, p)
         k2 = fn.ode(xk + h / 2 * k1, um, p)
         k3 = fn.ode(xk + h / 2 * k2, um, p)
         k4 = fn.ode(xk + h * k3, ub, p)
         xk = xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    step = ca.Function("step", [x, theta, u0, u1], [xk])
+    step = ca.Function("step", [x, theta, uu], [xk])
 
     u, d = ca.SX.sym("u", nu), ca.SX.sym("d", len(measured))
     w = ca.SX.sym("w", len(measured))
@@ -79,7 +104,7 @@ def build_steps(model, *, dt: float, substeps: int, measured: Sequence[str], p0:
     S1 = AB[:, :nx] @ S + ca.horzcat(ca.SX(nx, nx), AB[:, nx:])
     d1 = ca.SX.sym("d1", len(measured))
     e1, JeT1 = obs(xk, S1, theta, u1, d1, w)
-    sens = ca.Function("sens", [x, S, theta, u0, u1, d1, w], [xk, S1, e1, JeT1])
+    sens = ca.Function("sens", [x, S, theta, uu, d1, w], [xk, S1, e1, JeT1])
     return Steps(step, sens, obs, nx, ns)
 
 
@@ -104,20 +129,20 @@ class RecordGraphs:
 
 
 def _interval(steps: Steps, n: int, n_y: int) -> tuple[ca.Function, ca.Function]:
-    """Plain ``(x0, theta, U0, U1) -> X`` and sensitivity ``(x0, theta, U0, U1, D, w) ->
+    """Plain ``(x0, theta, UU) -> X`` and sensitivity ``(x0, theta, UU, D, w) ->
     (x_end, S_end, E, JeT)`` over ``n`` samples from a node (``S0 = [I | 0]``)."""
     nx, ns = steps.n_x, steps.n_s
     k = ns - nx
-    nu = steps.step.size1_in(2)
+    nuu = steps.step.size1_in(2)
     x0, theta = ca.MX.sym("x0", nx), ca.MX.sym("theta", k)
-    U0, U1 = ca.MX.sym("U0", nu, n), ca.MX.sym("U1", nu, n)
+    UU = ca.MX.sym("UU", nuu, n)
     D, w = ca.MX.sym("D", n_y, n), ca.MX.sym("w", n_y)
-    X = steps.step.mapaccum("acc", n)(x0, ca.repmat(theta, 1, n), U0, U1)
-    plain = ca.Function(f"int{n}", [x0, theta, U0, U1], [X])
+    X = steps.step.mapaccum("acc", n)(x0, ca.repmat(theta, 1, n), UU)
+    plain = ca.Function(f"int{n}", [x0, theta, UU], [X])
     S0 = ca.DM.eye(nx) if k == 0 else ca.horzcat(ca.DM.eye(nx), ca.DM(nx, k))
     Xs, Ss, E, JeT = steps.sens.mapaccum("sacc", n, 2)(
-        x0, S0, ca.repmat(theta, 1, n), U0, U1, D, ca.repmat(w, 1, n))
-    sens = ca.Function(f"sint{n}", [x0, theta, U0, U1, D, w],
+        x0, S0, ca.repmat(theta, 1, n), UU, D, ca.repmat(w, 1, n))
+    sens = ca.Function(f"sint{n}", [x0, theta, UU, D, w],
                        [Xs[:, -1], Ss[:, -ns:], E, JeT])
     return plain, sens
 
@@ -130,7 +155,7 @@ def record_graphs(steps: Steps, nodes: ca.MX, theta: ca.MX, U: np.ndarray, data:
     n_y, N = data.shape
     M = (N - 1) // interval
     R = (N - 1) - M * interval
-    U0, U1 = ca.DM(U[:, :-1]), ca.DM(U[:, 1:])
+    UU = ca.DM(input_stencil(U))
     D1 = ca.DM(data[:, 1:])
     e0, JeT0 = steps.obs(nodes[:, 0], ca.horzcat(ca.DM.eye(nx), ca.DM(nx, ns - nx)), theta,
                          ca.DM(U[:, 0]), ca.DM(data[:, 0]), w)
@@ -143,13 +168,12 @@ def record_graphs(steps: Steps, nodes: ca.MX, theta: ca.MX, U: np.ndarray, data:
         K = interval
         plain, sens = _interval(steps, K, n_y)
         cols = slice(0, M * K)
-        Xp = plain.map(M)(nodes[:, :M], theta, U0[:, cols], U1[:, cols])
+        Xp = plain.map(M)(nodes[:, :M], theta, UU[:, cols])
         obs_plain = _weighted_obs(steps, M * K)
         plain_parts.append(ca.vec(obs_plain(Xp, theta, U[:, 1:M * K + 1], D1[:, cols],
                                             wmat(M * K))))
         gaps_plain.append(ca.vec(Xp[:, K - 1::K] - nodes[:, 1:M + 1]))
-        xe, Se, E, JeT = sens.map(M)(nodes[:, :M], theta, U0[:, cols], U1[:, cols],
-                                     D1[:, cols], w)
+        xe, Se, E, JeT = sens.map(M)(nodes[:, :M], theta, UU[:, cols], D1[:, cols], w)
         e_parts.append(ca.vec(E))
         Jt_parts.append(JeT[nx:, :].T)
         Jx_blocks += [b.T for b in ca.horzsplit(JeT[:nx, :], n_y * K)]
@@ -162,10 +186,10 @@ def record_graphs(steps: Steps, nodes: ca.MX, theta: ca.MX, U: np.ndarray, data:
     if R:
         plain, sens = _interval(steps, R, n_y)
         cols = slice(M * interval, N - 1)
-        Xp = plain(nodes[:, M], theta, U0[:, cols], U1[:, cols])
+        Xp = plain(nodes[:, M], theta, UU[:, cols])
         plain_parts.append(ca.vec(_weighted_obs(steps, R)(
             Xp, theta, U[:, M * interval + 1:], D1[:, cols], wmat(R))))
-        _, _, E, JeT = sens(nodes[:, M], theta, U0[:, cols], U1[:, cols], D1[:, cols], w)
+        _, _, E, JeT = sens(nodes[:, M], theta, UU[:, cols], D1[:, cols], w)
         e_parts.append(ca.vec(E))
         Jt_parts.append(JeT[nx:, :].T)
         Jx_blocks.append(JeT[:nx, :].T)
@@ -203,8 +227,8 @@ def single_shooting(steps: Steps, x0: np.ndarray, theta: np.ndarray, U: np.ndarr
     parts_e, parts_J = [np.asarray(e0).ravel()], [np.asarray(JeT0).T]
     if N > 1:
         acc = steps.sens.mapaccum("ss", N - 1, 2)
-        _, _, E, JeT = acc(x0, S0, np.repeat(theta[:, None], N - 1, axis=1), U[:, :-1],
-                           U[:, 1:], data[:, 1:], np.repeat(w[:, None], N - 1, axis=1))
+        _, _, E, JeT = acc(x0, S0, np.repeat(theta[:, None], N - 1, axis=1),
+                           input_stencil(U), data[:, 1:], np.repeat(w[:, None], N - 1, axis=1))
         parts_e.append(np.asarray(E).ravel(order="F"))
         parts_J.append(np.asarray(JeT).T)
     return np.concatenate(parts_e), np.vstack(parts_J)

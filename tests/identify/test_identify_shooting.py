@@ -9,7 +9,12 @@ import pytest
 
 import gimbalsym
 from gimbalsym.identify import MeasuredRecord, fit
-from gimbalsym.identify.shooting import build_steps, record_graphs, single_shooting
+from gimbalsym.identify.shooting import (
+    build_steps,
+    input_stencil,
+    record_graphs,
+    single_shooting,
+)
 
 
 @pytest.mark.parametrize("n_samples, interval", [(47, 10), (41, 10), (9, 20)])
@@ -43,7 +48,7 @@ def test_sensitivities_equal_algorithmic_differentiation(n_samples, interval):
     # the single-shooting Jacobian of the whole record, in (x0, theta), likewise
     x0, theta = ca.MX.sym("x0", 4), ca.MX.sym("theta", 3)
     acc = steps.step.mapaccum("acc", n_samples - 1)
-    Xs = ca.horzcat(x0, acc(x0, ca.repmat(theta, 1, n_samples - 1), U[:, :-1], U[:, 1:]))
+    Xs = ca.horzcat(x0, acc(x0, ca.repmat(theta, 1, n_samples - 1), input_stencil(U)))
     E = ca.vec((Xs[:2, :] - data) * ca.repmat(ca.DM([1.0, 2.0]), 1, n_samples))
     ref = ca.Function("ref", [x0, theta], [E, ca.jacobian(E, ca.vertcat(x0, theta))])
     e_ref, J_ref = ref(w0[3:7], w0[:3])
@@ -61,3 +66,20 @@ def test_an_optimiser_stopped_early_is_not_converged():
             max_iter=1)
     assert not r.converged and not r.trusted
     assert any("did not converge (Maximum_Iterations_Exceeded" in s for s in r.reasons)
+
+
+def test_inputs_between_samples_follow_the_cubic_through_four_samples():
+    """The stencil's cubic reproduces a cubic polynomial exactly (Catmull-Rom is exact to
+    second order and its tangents are central differences: a quadratic is exact) and a
+    0.9 Hz sine at 100 Hz to ~1e-5 of its amplitude, where the chord errs by 4e-4."""
+    from gimbalsym.identify.shooting import _catmull_rom
+
+    t = np.arange(0.0, 0.2, 0.01)
+    for f, tol in ((lambda s: 2.0 - 3.0 * s + 40.0 * s**2, 1e-12),
+                   (lambda s: np.sin(2 * np.pi * 0.9 * s), 2e-5)):
+        UU = input_stencil(f(t)[None, :])
+        uu = ca.SX.sym("uu", 4)
+        g = ca.Function("g", [uu], [_catmull_rom(uu, 1, 0.5)])
+        mid = np.asarray(g.map(UU.shape[1])(UU)).ravel()
+        exact = f(t[:-1] + 0.005)
+        assert np.abs(mid[1:-1] - exact[1:-1]).max() < tol
