@@ -25,9 +25,9 @@ Measured in one run, one process, wall clock, warm imports and model load:
    differences, ``x_scale="jac"``) on the single-shooting residual of the same RK4 (the
    same CasADi step as ``mapaccum``, evaluated numerically), the same start and bounds.
 
-Reported: the times, the ratio baseline / fit, iterations and function evaluations, the
-estimates against the truth (in the fit's standard errors).  On a shared machine quote
-the ratio; absolute times are pessimistic.
+Reported: the wall and CPU times (this process's), the ratios baseline / fit, iterations
+and function evaluations, the estimates against the truth (in the fit's standard
+errors).  On a shared machine quote the ratios; absolute times are pessimistic.
 """
 
 from __future__ import annotations
@@ -92,11 +92,11 @@ def scipy_baseline(model, rec: MeasuredRecord, guess: dict) -> dict:
     x0 = np.concatenate([Y[:, 0], np.gradient(Y, rec.dt, axis=1)[:, 0]])
     z0 = np.concatenate([p0[idx] / scale, x0])
     lo = np.concatenate([[0.0, 0.0, 0.0, 0.0, -np.inf], np.full(model.n_x, -np.inf)])
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     sol = least_squares(residual, z0, jac="2-point", bounds=(lo, np.inf), method="trf",
                         x_scale="jac")
-    wall = time.perf_counter() - t0
-    return {"wall_s": wall, "nfev": int(sol.nfev), "status": int(sol.status),
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    return {"wall_s": wall, "cpu_s": cpu, "nfev": int(sol.nfev), "status": int(sol.status),
             "cost": float(sol.cost),
             "estimates": dict(zip(names, map(float, sol.x[:k] * scale)))}
 
@@ -125,14 +125,15 @@ def main(argv=None) -> None:
     rec = record(model, args.duration)
     guess = {**FIXED, **{n: (v * 1.2 if n != "z_pend" else v * 0.9)
                          for n, v in TRUTH.items()}}
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     r = fit(model, rec, list(TRUTH), guess=guess, noise={"theta_p": NOISE, "phi_p": NOISE})
-    t_fit = time.perf_counter() - t0
+    t_fit, c_fit = time.perf_counter() - t0, time.process_time() - c0
     print(f"fit: {t_fit:.2f} s, {r.iterations} iterations, {r.status}", file=sys.stderr,
           flush=True)
     out = {"duration_s": args.duration, "samples": int(rec.time.size),
            "load_average_1min": os.getloadavg()[0], "cpu_count": os.cpu_count(),
-           "fit_wall_s": t_fit, "fit_iterations": r.iterations, "fit_status": r.status,
+           "fit_wall_s": t_fit, "fit_cpu_s": c_fit, "fit_iterations": r.iterations,
+           "fit_status": r.status,
            "fit_trusted": r.trusted, "fit_reasons": list(r.reasons), "truth": TRUTH,
            "fit": dict(r.estimates), "fit_std": dict(r.standard_errors),
            "fit_error_in_std": {n: (r.estimates[n] - v) / r.standard_errors[n]
@@ -149,6 +150,7 @@ def main(argv=None) -> None:
     print(f"scipy: {base['wall_s']:.2f} s, {base['nfev']} evaluations", file=sys.stderr,
           flush=True)
     out.update(scipy=base, ratio_scipy_over_fit=base["wall_s"] / t_fit,
+               ratio_cpu_scipy_over_fit=base["cpu_s"] / c_fit,
                scipy_error_in_fit_std={n: (base["estimates"][n] - v) / r.standard_errors[n]
                                        for n, v in TRUTH.items()})
     text = json.dumps(out, indent=2)

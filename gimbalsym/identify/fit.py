@@ -4,8 +4,8 @@ multiple shooting with CasADi and IPOPT.
 Each record is cut into shooting intervals of ``interval`` samples.  The state at the
 start of every interval is a decision variable; inside an interval the model's generated
 ``ode`` is integrated by fixed-step RK4 (``substeps`` steps per sample, measured inputs
-interpolated linearly between samples) together with its forward sensitivities as one
-CasADi ``mapaccum``, and the intervals are one ``map`` (:mod:`.shooting`): there is no
+between samples on the cubic through the four nearest) with its forward sensitivities as
+one CasADi ``mapaccum``, and the intervals are one ``map`` (:mod:`.shooting`): there is no
 Python loop over time, and IPOPT gets exact first derivatives and the Gauss-Newton
 Hessian (:mod:`.nlp`).  After IPOPT one Gauss-Newton step on the whole records polishes
 the estimate.
