@@ -222,14 +222,12 @@ def speed_option(args: argparse.Namespace) -> str:
     return f"--profile {args.profile}" if getattr(args, "profile", None) else ""
 
 
-def refuse_time_domain_under_way(args: argparse.Namespace) -> None:
-    """The time-domain harvest is at rest: a speed or a profile is refused (exit 2)."""
-    if getattr(args, "time_domain", False) and (speed_from_args(args) != 0.0
-                                                or getattr(args, "profile", None)):
+def refuse_time_domain_profile(args: argparse.Namespace) -> None:
+    """The time-domain harvest runs at one speed: ``--profile`` is refused (exit 2)."""
+    if getattr(args, "time_domain", False) and getattr(args, "profile", None):
         raise InputError(f"{speed_option(args)} with --time-domain: the time-domain harvest "
-                         "is at rest only (its Cummins radiation memory is not fitted under "
-                         "way); valid: speed 0, or drop --time-domain for the linear harvest "
-                         "under way")
+                         "runs at one speed; valid: --speed-kn V or --speed-m-s U, or drop "
+                         "--time-domain for the linear harvest over a profile")
 
 
 def profile_from_args(args: argparse.Namespace, headings: Any) -> Any:

@@ -35,7 +35,7 @@ from ._options import (
 from ._ship_options import (
     add_speed,
     profile_from_args,
-    refuse_time_domain_under_way,
+    refuse_time_domain_profile,
     speed_from_args,
 )
 from .power_matrix import (
@@ -86,9 +86,9 @@ def check(args: argparse.Namespace) -> None:
     from ..harvest.matrix import route_weights, sea_state_density
     from ..waves.sea_areas import sea_area
     from ..waves.steepness import check_sea_state
-    from ._sea_checks import check_irregular_work, check_omega_grid
+    from ._sea_checks import check_irregular_step, check_irregular_work, check_omega_grid
 
-    refuse_time_domain_under_way(args)
+    refuse_time_domain_profile(args)
     model, _ = model_and_set(args)
     check_omega_grid(args)
     try:
@@ -110,6 +110,9 @@ def check(args: argparse.Namespace) -> None:
     time_domain_settings(args)  # its options are checked with or without --time-domain
     if args.time_domain:
         check_irregular_work(args, model, runs=1)
+        for h in args.wave_heading_deg:  # the model's speed (Froude-scaled)
+            check_irregular_step(args, speed=speed_from_args(args) / args.length_ratio**0.5,
+                                 heading_deg=h)
 
 
 def _run(args: argparse.Namespace) -> int:

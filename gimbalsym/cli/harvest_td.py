@@ -23,6 +23,7 @@ from ..harvest.plots import plot_area_harvest
 from ._io import write_resumable
 from ._notice import note, one_line
 from ._options import time_domain_settings
+from ._ship_options import speed_from_args
 from .power_matrix import finite, hydro_from_args, model_and_set, model_fields
 
 __all__ = ["run_time_domain_harvest"]
@@ -41,7 +42,9 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
     names = model_fields(args)
     final = (None if args.out is None
              else Path(args.out) / f"harvest_time_domain_{names['model']}.nc")
-    hydro, omega = hydro_from_args(args, headings.heading_deg, executor)
+    # the model's speed: the full-size ship's, Froude-scaled (U / sqrt(R))
+    speed = speed_from_args(args) / float(args.length_ratio) ** 0.5
+    hydro, omega = hydro_from_args(args, headings.heading_deg, executor, speed=speed)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", SpectrumRangeWarning)
         ds, run = write_resumable(final, lambda result: time_domain_area_harvest(

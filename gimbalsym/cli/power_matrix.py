@@ -39,7 +39,7 @@ from ._options import (
 from ._ship_options import (
     add_speed,
     profile_from_args,
-    refuse_time_domain_under_way,
+    refuse_time_domain_profile,
     speed_from_args,
     speed_option,
 )
@@ -154,9 +154,14 @@ def check(args: argparse.Namespace) -> None:
     has checked every option's range): the model's ``--set``, the hydrodynamic grid, the
     grid's steepness (every cell beyond breaking: refused; some: left blank by the matrix) and the
     time-domain settings with their work estimate."""
-    from ._sea_checks import check_grid, check_irregular_work, check_omega_grid
+    from ._sea_checks import (
+        check_grid,
+        check_irregular_step,
+        check_irregular_work,
+        check_omega_grid,
+    )
 
-    refuse_time_domain_under_way(args)
+    refuse_time_domain_profile(args)
     model, _ = model_and_set(args)
     check_omega_grid(args)
     check_speeds(args, profile_from_args(args, [args.wave_heading_deg]).speeds())
@@ -165,6 +170,8 @@ def check(args: argparse.Namespace) -> None:
     time_domain_settings(args)  # its options are checked with or without --time-domain
     if args.time_domain:
         check_irregular_work(args, model, runs=1)
+        check_irregular_step(args, speed=speed_from_args(args),
+                             heading_deg=args.wave_heading_deg)
 
 
 def transfer_from_args(args: argparse.Namespace, headings: tuple[float, ...],
@@ -224,7 +231,8 @@ def _run(args: argparse.Namespace) -> int:
         model, params = model_and_set(args)  # bad input fails before any work
         executor = executor_from_args(args)
         return run_time_domain(args, h, kind, periods, model=model, parameters=params,
-                               hydrodynamics=hydro_from_args(args, [h], executor),
+                               hydrodynamics=hydro_from_args(args, [h], executor,
+                                                             speed=speed_from_args(args)),
                                executor=executor)
 
     model_and_set(args)  # bad input fails before any work (a BEM solve)

@@ -66,7 +66,8 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
     real = ds["power_linear_realised"].values
     if args.json:
         print(json.dumps({
-            **names, "wave_heading_deg": h, "period_kind": kind,
+            **names, "wave_heading_deg": h, "speed_m_s": float(ds.attrs["speed_m_s"]),
+            "period_kind": kind,
             "method": "time domain (Cummins)", "hydro_source": ds.attrs["hydro_source"],
             "hs_m": [float(x) for x in ds["hs"].values],
             f"{kind}_s": [float(x) for x in ds["period"].values],
@@ -81,7 +82,8 @@ def run_time_domain(args: argparse.Namespace, h: float, kind: str, periods: Any,
             "trust_reason": ds.attrs["trust_reason"], "computed_parts": len(run.computed),
             "parts": len(run.blocks), "notes": notes, "files": files}, indent=2))
     else:
-        print(f"power matrix of {names['model']} at heading {h:g} deg ({ds.attrs['hydro_source']} "
+        print(f"power matrix of {names['model']} at heading {h:g} deg, speed "
+              f"{float(ds.attrs['speed_m_s']):g} m/s ({ds.attrs['hydro_source']} "
               f"hydrodynamics), time domain (Cummins, "
               f"{ds.sizes['seed']} seeds, {100 * settings.level:g} % interval) / its linear "
               "limit (realised Cummins model, same seas) [W]")

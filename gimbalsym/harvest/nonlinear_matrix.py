@@ -39,6 +39,7 @@ import numpy as np
 import xarray as xr
 
 from ..errors import InputError, SpectrumRangeWarning
+from ..excitation.irregular_waves import excitation_table
 from ..hydro.memory import FIT_TRUST as MEMORY_FIT_TRUST
 from ..numeric.loader import load_model
 from ..numeric.simd import LANES
@@ -65,6 +66,7 @@ from .timedomain import (
     cummins_parameters,
     cummins_transfer,
     harvest_memory,
+    memory_inputs,
     sea_of_cell,
 )
 from .transfer import harvester_defaults, model_attrs, power_transfer, ship_coupled
@@ -108,7 +110,9 @@ def _record(model_name: str, memory: Any, cells: Sequence[tuple[float, float, fl
             "hydro_sha256": hydro_checksum(memory.hydrodynamics),
             # the memory's inputs, not a hash of its fitted floats (issue 18): the key
             # depends only on what the user gave
-            "memory_inputs": dict(memory.inputs),
+            # (under way with the speed: parts of other speeds never mix; at rest the key
+            # is unchanged, so old parts resume)
+            "memory_inputs": memory_inputs(memory),
             "cells": [[repr(float(x)) for x in c] for c in cells],
             "period_kind": period_kind, "spectrum": spectrum,
             "settings": {k: (list(v) if isinstance(v, tuple) else v)
@@ -154,7 +158,8 @@ def time_domain_cells(model_name: str, hydrodynamics: Any, *,
               check_number("wave_heading_deg", c, "deg", lower=0.0, upper=360.0))
              for a, b, c in cells]
     for h in sorted({c[2] for c in cells}):
-        hydrodynamics.at(float(hydrodynamics.omega[0]), h)  # heading inside the data
+        # heading inside the data (the excitation's grid: also under way)
+        excitation_table(hydrodynamics, [float(hydrodynamics.omega[0])], h)
     for t in sorted({c[1] for c in cells}):  # every sea resolves its spectrum (any H_s)
         _, sp = sea_state_density(np.ones(1), 1.0, t, period_kind=kind, spectrum=spec)
         try:
@@ -301,7 +306,8 @@ def time_domain_attrs(settings: TimeDomainSettings, memory: Any) -> dict[str, An
             "memory_order": int(memory.order),
             "memory_max_fit_error": memory_fit_error(memory),
             "trusted": int(trusted), "trust_reason": reason,
-            "hydro_source": str(memory.hydrodynamics.source), "source": "gimbalsym.harvest"}
+            "hydro_source": str(memory.hydrodynamics.source),
+            "speed_m_s": float(memory.hydrodynamics.speed), "source": "gimbalsym.harvest"}
 
 
 def time_domain_matrix(model_name: str, hydrodynamics: Any, *, hs_m: Sequence[float],

@@ -40,13 +40,15 @@ from ..numeric.loader import load_model
 from ..roles import model_roles
 from ..simulation.cummins import WAVE_INPUTS, cummins_model
 from ..simulation.irregular_power import seed_excitations, window_powers
+from ..simulation.memory_underway import underway_memory
 from ..simulation.system import System
 from ..validation import check_integer, collect
+from ..waves.encounter import encounter_frequency
 from .matrix import sea_state_density
 from .transfer import PowerTransfer, default_pto, harvester_defaults
 
 __all__ = ["TimeDomainSettings", "cells_block", "check_whole_steps", "cummins_parameters",
-           "cummins_transfer", "harvest_memory", "sea_of_cell"]
+           "cummins_transfer", "harvest_memory", "memory_inputs", "sea_of_cell"]
 
 
 _TRANSFER_CHUNK = 1024
@@ -121,10 +123,23 @@ def harvest_memory(hydrodynamics: Any) -> Any:
     The data's roll damping at its lowest frequency is taken as viscous (instantaneous;
     for the analytic source it is all of it, Table 6.3's damping ratio), the rest of the
     damping as radiation (:func:`~gimbalsym.hydro.memory.radiation_memory` defaults).
+    Under way (``hydrodynamics.speed > 0``) the memory with the forward-speed terms
+    (:func:`~gimbalsym.simulation.memory_underway.underway_memory`, as ``sea-simulate``).
     """
 
-    return radiation_memory(hydrodynamics,
-                            viscous_damping=[0.0, float(hydrodynamics.damping[0, 1, 1]), 0.0])
+    viscous = [0.0, float(hydrodynamics.damping[0, 1, 1]), 0.0]
+    if float(hydrodynamics.speed) != 0.0:
+        return underway_memory(hydrodynamics, viscous_damping=viscous)
+    return radiation_memory(hydrodynamics, viscous_damping=viscous)
+
+
+def memory_inputs(memory: Any) -> dict[str, Any]:
+    """What determines ``memory`` (its fit inputs, and under way the speed [m/s]): part of
+    the resume key, never a hash of fitted floats."""
+    inner = getattr(memory, "memory", None)  # an UnderwayMemory wraps the zero-speed one
+    if inner is None:
+        return dict(memory.inputs)
+    return dict(inner.inputs) | {"speed_m_s": repr(float(memory.speed))}
 
 
 def cummins_parameters(model: Any, parameters: Mapping[str, float], coulomb: bool, *,
@@ -158,7 +173,10 @@ def cummins_transfer(model_name: str, memory: Any, *, omega: Sequence[float],
     """Linear ``P_1`` [W/m^2] of the Cummins model (memory states included) about rest.
 
     The linear counterpart of :func:`cells_block` on the same (realised) ship: the
-    Coulomb torques are dropped; excitation per metre from the memory's data.
+    Coulomb torques are dropped; excitation per metre from the memory's data at the wave
+    frequency ``omega``.  Under way (the data's ``speed`` U > 0) the response is at the
+    signed encounter frequency ``omega - k U cos mu`` of each wave (a following wave the
+    ship overtakes: the same real force, ``e^{i omega_e t}`` with ``omega_e < 0``).
     """
 
 
@@ -179,7 +197,15 @@ def cummins_transfer(model_name: str, memory: Any, *, omega: Sequence[float],
     for s in range(0, w.size, _TRANSFER_CHUNK):  # frequencies batched (bounded memory)
         ws = w[s:s + _TRANSFER_CHUNK]
         U = np.stack([excitation_table(hydro, ws, float(hj))[:, col] for hj in h], axis=2)
-        X = np.linalg.solve(1j * ws[:, None, None] * eye - A, B @ U)
+        if float(hydro.speed) == 0.0:
+            X = np.linalg.solve(1j * ws[:, None, None] * eye - A, B @ U)
+        else:  # one encounter frequency per wave and heading
+            we = np.stack([encounter_frequency(ws, speed=float(hydro.speed),
+                                               heading_deg=float(hj) % 360.0, signed=True)
+                           for hj in h], axis=1)
+            X = np.stack([np.linalg.solve(1j * we[:, j, None, None] * eye - A,
+                                          B @ U[:, :, j, None])[..., 0]
+                          for j in range(h.size)], axis=2)
         Z = np.concatenate([X, U], axis=1)
         out[s:s + ws.size] = 0.25 * np.einsum("wih,ij,wjh->wh", Z.conj(), H, Z).real
     for a in (w, h, out):

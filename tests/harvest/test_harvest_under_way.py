@@ -157,7 +157,7 @@ def _cli(*args: str) -> subprocess.CompletedProcess:
 @pytest.mark.parametrize("extra, match", [
     (["--speed-kn", "-1"], "--speed-kn = -1 knot is out of range; valid range"),
     (["--speed-m-s", "3"], "Froude number Fn = 0.6104"),
-    (["--speed-kn", "1", "--time-domain"], "the time-domain harvest is at rest only"),
+    (["--profile", "p.toml", "--time-domain"], "the time-domain harvest runs at one speed"),
     (["--speed-kn", "1", "--speed-m-s", "1"], "not allowed with"),
 ])
 def test_cli_bad_speed(extra, match):
@@ -236,10 +236,15 @@ def test_resume_key_has_the_speed(rest):
     assert hydro_checksum(dataclasses.replace(rest, speed=0.0)) == hydro_checksum(rest)
 
 
-def test_cli_harvest_time_domain_refuses_speed():
-    r = _cli("harvest", "--hydro-source", "analytic", "--sea-area", "16", "--speed-kn", "2",
-             "--time-domain")
-    assert r.returncode == 2 and "at rest only" in r.stderr
+def test_cli_harvest_time_domain_refuses_a_profile_and_a_coarse_step_under_way():
+    r = _cli("harvest", "--hydro-source", "analytic", "--sea-area", "16", "--profile",
+             "p.toml", "--time-domain")
+    assert r.returncode == 2 and "runs at one speed" in r.stderr
+    # head seas at 1 m/s meet the 25 rad/s components at ~89 rad/s: 0.05 s is too coarse
+    r = _cli("harvest", "--hydro-source", "analytic", "--sea-area", "16", "--speed-m-s",
+             "1", "--time-domain", "--dt-s", "0.05")
+    assert r.returncode == 2 and "--dt-s 0.05 s is too coarse under way" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
 
 
 def test_following_seas_fold_harvest_equals_encounter_spectrum_integral():
