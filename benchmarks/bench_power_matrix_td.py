@@ -23,8 +23,20 @@ archive`` of the previous commit, with its own ``GIMBALSYM_CACHE_DIR``) in a
 subprocess, worker count by worker count, and prints the ratios.  The machine is
 shared: absolute times are pessimistic; read the ratios.
 
+``--speed-kn V`` (issue 19 §4) times the same reduced job at rest and at the model speed
+V [knot] in this process, one after the other in the same run, each at two windows
+(``--duration-s`` D and D/4): under way the encountered components are no longer on one
+frequency grid, so the forces are a direct sum (``O(samples x components)``, both
+``~D``: quadratic in D) instead of one inverse FFT; the CPU time per cell is fitted as
+``b D + c D^2`` from the two windows (at rest ``b D`` from the longer) and extrapolated to the issue's 100 x 5 x 3 h on 2
+cores (printed as an extrapolation).  Under way the step is ``--dt-s-under-way``
+(``power-matrix`` refuses a step that does not resolve the highest encounter frequency
+of the data's components with 10 steps per period).
+
     python benchmarks/bench_power_matrix_td.py --cells 32 --duration-s 300  # estimate
     python benchmarks/bench_power_matrix_td.py                              # the full job
+    python benchmarks/bench_power_matrix_td.py --hydro-source analytic --cells 4 \
+        --seeds 2 --duration-s 240 --speed-kn 0.5                        # under way
 """
 
 from __future__ import annotations
@@ -100,7 +112,15 @@ def main() -> None:
                     help="hydrodynamic data (default capytaine, the CLI's default)")
     ap.add_argument("--baseline-cache", default=None, metavar="DIR",
                     help="GIMBALSYM_CACHE_DIR of the baseline (default: a temporary one)")
+    ap.add_argument("--speed-kn", type=float, default=None, metavar="V",
+                    help="also time the job at this model speed [knot] against at rest "
+                         "(this process; extrapolated to the full matrix on 2 cores)")
+    ap.add_argument("--dt-s-under-way", type=float, default=0.01, metavar="DT",
+                    help="RK4 output step under way [s] (default 0.01)")
     a = ap.parse_args()
+    if a.speed_kn is not None:
+        _under_way(a)
+        return
     if a.baseline_src:
         _side_by_side(a)
         return
@@ -152,6 +172,55 @@ def main() -> None:
             json.dump({"cells": len(cells), "seeds": a.seeds, "duration_s": a.duration_s,
                        "transient_s": a.transient_s, "runs": rows,
                        "efficiency_1_to_2": eff}, fh, indent=2)
+
+
+def _cpu_per_cell(cells, hydro, memory, settings) -> float:
+    """Process CPU time [s] per cell of ``cells`` in this process (no Dask)."""
+    t0 = time.process_time()
+    _matrix(cells, hydro, memory, settings, None)
+    return (time.process_time() - t0) / len(cells)
+
+
+def _under_way(a: argparse.Namespace) -> None:
+    """At rest and at ``--speed-kn``, same cells, same run: CPU per cell at D and D/4,
+    fitted ``b D + c D^2`` and extrapolated to 100 cells x 5 seeds x 3 h on 2 cores."""
+    from gimbalsym.constants import KNOT
+    from gimbalsym.harvest.hydro_source import harvest_hydrodynamics, harvest_omega
+    from gimbalsym.harvest.timedomain import TimeDomainSettings, harvest_memory
+
+    cells = _subset(a.cells)
+    omega = harvest_omega(a.hydro_source, omega_min=1.0, omega_max=None, n_omega=97)
+    windows = (a.duration_s / 4.0, a.duration_s)
+    fits = {}
+    for label, speed, dt in (("at rest", 0.0, 0.02),
+                             (f"{a.speed_kn:g} kn", a.speed_kn * KNOT, a.dt_s_under_way)):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            hydro = harvest_hydrodynamics(a.hydro_source, ship="hms_queen_mary_model",
+                                          omega=omega, heading_deg=[180.0], speed=speed)
+            memory = harvest_memory(hydro)
+        _matrix(cells[:1], hydro, memory, TimeDomainSettings(  # compile/load warm-up
+            seeds=(0, 1), duration_s=20.0, transient_s=0.0, dt_s=dt), None)
+        cpu = []
+        for d in windows:
+            st = TimeDomainSettings(seeds=tuple(range(a.seeds)), duration_s=d,
+                                    transient_s=a.transient_s, dt_s=dt)
+            cpu.append(_cpu_per_cell(cells, hydro, memory, st) / a.seeds)  # per seed
+        full = FULL_DURATION_S + a.transient_s
+        if speed == 0.0:  # one inverse FFT per channel: linear in D (the longer window)
+            b, c = cpu[1] / (windows[1] + a.transient_s), 0.0
+        else:  # per-seed CPU = b D + c D^2 through the two windows (D with the transient)
+            x = np.array([[w + a.transient_s, (w + a.transient_s) ** 2] for w in windows])
+            b, c = np.linalg.solve(x, np.array(cpu))
+        per_seed = b * full + c * full**2
+        fits[label] = per_seed
+        print(f"{label}: dt {dt:g} s, memory order {memory.order}; CPU per seed-run "
+              f"{cpu[0]:.2f} s (D = {windows[0]:g} s), {cpu[1]:.2f} s (D = {windows[1]:g} "
+              f"s); fit {b:.3g} D + {c:.3g} D^2 s -> 3 h run {per_seed:.0f} s; "
+              f"EXTRAPOLATED 100 cells x 5 seeds x 3 h on 2 cores: "
+              f"{100 * 5 * per_seed / 2 / 60:.1f} min (goal <= 15 min)", flush=True)
+    rest, moving = fits.values()
+    print(f"under way / at rest, per 3 h run (extrapolated): {moving / rest:.1f}x")
 
 
 def _side_by_side(a: argparse.Namespace) -> None:
