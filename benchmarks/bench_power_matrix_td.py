@@ -28,10 +28,10 @@ V [knot] in this process, one after the other in the same run, each at two windo
 (``--duration-s`` D and D/4): under way the encountered components are no longer on one
 frequency grid, so the forces are a direct sum (``O(samples x components)``, both
 ``~D``: quadratic in D) instead of one inverse FFT; the CPU time per cell is fitted as
-``b D + c D^2`` from the two windows (at rest ``b D`` from the longer) and extrapolated to the issue's 100 x 5 x 3 h on 2
-cores (printed as an extrapolation).  Under way the step is ``--dt-s-under-way``
-(``power-matrix`` refuses a step that does not resolve the highest encounter frequency
-of the data's components with 10 steps per period).
+``b D + c D^2`` from the two windows (at rest ``b D`` from the longer) and extrapolated
+to the issue's 100 x 5 x 3 h on 2 cores (printed as an extrapolation).  Under way the
+step is ``--dt-s-under-way`` (``power-matrix`` refuses a step that does not resolve the
+highest encounter frequency of the data's components with 10 steps per period).
 
     python benchmarks/bench_power_matrix_td.py --cells 32 --duration-s 300  # estimate
     python benchmarks/bench_power_matrix_td.py                              # the full job

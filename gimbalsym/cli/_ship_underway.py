@@ -18,7 +18,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from ..errors import InputError
-from ._sea_checks import check_irregular_step  # noqa: F401 - sea-simulate's, one place
+from ._encounter_step import check_irregular_step  # noqa: F401 - sea-simulate's
 from ._ship_options import add_speed, speed_from_args, speed_option
 from .power_matrix import check_speeds
 

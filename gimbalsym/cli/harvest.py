@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import InputError
+from ._encounter_step import check_irregular_step
 from ._io import write_resumable
 from ._options import (
     add_length_ratio,
@@ -86,7 +87,7 @@ def check(args: argparse.Namespace) -> None:
     from ..harvest.matrix import route_weights, sea_state_density
     from ..waves.sea_areas import sea_area
     from ..waves.steepness import check_sea_state
-    from ._sea_checks import check_irregular_step, check_irregular_work, check_omega_grid
+    from ._sea_checks import check_irregular_work, check_omega_grid
 
     refuse_time_domain_profile(args)
     model, _ = model_and_set(args)

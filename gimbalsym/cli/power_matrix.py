@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import InputError
+from ._encounter_step import check_irregular_step
 from ._io import write_resumable
 from ._options import (
     add_executor_options,
@@ -154,12 +155,7 @@ def check(args: argparse.Namespace) -> None:
     has checked every option's range): the model's ``--set``, the hydrodynamic grid, the
     grid's steepness (every cell beyond breaking: refused; some: left blank by the matrix) and the
     time-domain settings with their work estimate."""
-    from ._sea_checks import (
-        check_grid,
-        check_irregular_step,
-        check_irregular_work,
-        check_omega_grid,
-    )
+    from ._sea_checks import check_grid, check_irregular_work, check_omega_grid
 
     refuse_time_domain_profile(args)
     model, _ = model_and_set(args)
