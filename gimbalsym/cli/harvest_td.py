@@ -71,6 +71,7 @@ def run_time_domain_harvest(args: argparse.Namespace, headings: Any, *, executor
     if args.json:
         print(json.dumps({
             **names, "method": "time domain (Cummins)",
+            "speed_m_s": float(ds.attrs["speed_m_s"]),  # the model's (U / sqrt(R))
             "hydro_source": ds.attrs["hydro_source"], "sea_area": areas,
             "power_w": col("power_time_domain"), "ci_half_width_w": col("power_ci_half_width"),
             "power_linear_w": col("power_linear"),
