@@ -42,11 +42,11 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser.add_argument("--inputs", nargs="+", default=[], metavar="NAME",
                         help="record channels that are measured model inputs (the "
                              "excitation)")
-    parser.add_argument("--resample", nargs="?", const=True, default=None, type=float,
-                        metavar="DT",
+    parser.add_argument("--resample", default=None, metavar="DT|median",
                         help="put records with non-uniform time on a uniform grid (step "
-                             "DT [s], default the median step) by linear interpolation; "
-                             "without it a non-uniform record is refused (exit 2)")
+                             "DT [s] in (0, 10], or 'median': the record's median step) by "
+                             "linear interpolation; without it a non-uniform record is "
+                             "refused (exit 2)")
     parser.add_argument("--absent-inputs", dest="absent_inputs", choices=("error", "zero"),
                         default="error",
                         help="model inputs not in the record: refuse (default) or hold at "
@@ -83,6 +83,26 @@ def _text(result: Any, model: Any) -> str:
     return "\n".join(lines)
 
 
+#: The largest resampling step [s]: beyond it no pendulum or ship motion is resolved.
+MAX_RESAMPLE_STEP_S = 10.0
+
+
+def _resample_step(text: str | None) -> float | bool | None:
+    """``--resample``: None (off), True (the median step) or the step [s]."""
+    if text is None:
+        return None
+    if text.strip().lower() == "median":
+        return True
+    try:
+        dt = float(text)
+    except ValueError:
+        dt = float("nan")
+    if not 0.0 < dt <= MAX_RESAMPLE_STEP_S:  # NaN and inf fail here too
+        raise InputError(f"--resample = {text} is out of range; valid: a step in "
+                         f"(0, {MAX_RESAMPLE_STEP_S:g}] s or 'median'")
+    return dt
+
+
 def run(args: argparse.Namespace) -> int:
 
     import numpy as np
@@ -92,11 +112,10 @@ def run(args: argparse.Namespace) -> int:
     from ..identify.plots import RESIDUAL_PLOT, plot_residuals
     from ..numeric.loader import load_model
 
+    resample = _resample_step(args.resample)
     model = load_model(args.model)
     guess = opt.check_set(model, opt.parse_set(args.set))
-    if args.resample is not None and args.resample is not True and not args.resample > 0:
-        raise InputError(f"--resample {args.resample}: the step must be > 0 s")
-    records = [read_record(p, inputs=args.inputs, resample=args.resample) for p in args.data]
+    records = [read_record(p, inputs=args.inputs, resample=resample) for p in args.data]
     result = fit(model, records, args.fit, guess=guess, interval=args.shooting_interval,
                  substeps=args.substeps, absent_inputs=args.absent_inputs)
     summary = _summary(result, model)

@@ -62,7 +62,7 @@ def test_jittered_record_refused_then_fitted_when_resampled(tmp_path, pendulum, 
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "not uniformly sampled" in err[0] and "--resample" in err[0]
     out = tmp_path / "res"
-    code = main([*args, "--resample", "--out", str(out), "--json"])
+    code = main([*args, "--resample", "median", "--out", str(out), "--json"])
     doc = json.loads(capsys.readouterr().out)
     lo, hi = doc["parameters"]["c_visc_theta_p"]["ci95"]
     assert code == 0 and lo < 0.02 < hi, doc["reasons"]
@@ -119,7 +119,7 @@ def test_bad_options_exit_2(tmp_path, pendulum, capsys):
     t = np.arange(0.0, 3.0, 0.01)
     path = write_csv(MeasuredRecord.from_arrays(t, {"theta_p": (_decay(pendulum, t), "rad")}),
                      tmp_path / "ok.csv")
-    for extra, match in ((["--resample", "-0.01"], "must be > 0"),
+    for extra, match in ((["--resample", "-0.01"], "--resample = -0.01 is out of range"),
                          (["--fit", "L_p"], "no parameter")):
         args = ["identify", "--model", "simple_pendulum", "--data", str(path), "--fit", "l_p"]
         code = main(args[:-2] + extra if extra[0] == "--fit" else args + extra)
