@@ -47,6 +47,19 @@ _UNIFORM_RTOL = 1e-6
 _MIN_SAMPLES = 8
 
 
+def _channel_values(what: str, name: str, values: Any, t: np.ndarray) -> np.ndarray:
+    """Channel ``name``'s samples as a float array, one per time, all finite; one-line
+    ``InputError`` otherwise (``what`` names the record)."""
+    v = np.array(values, dtype=float).ravel()
+    if v.size != t.size:
+        raise InputError(f"{what}: channel {name!r} has {v.size} values for {t.size} times")
+    if not np.all(np.isfinite(v)):
+        k = int(np.flatnonzero(~np.isfinite(v))[0])
+        raise InputError(f"{what}: channel {name!r} is NaN or infinite at t = {t[k]:.6g} s "
+                         f"(sample {k})")
+    return v
+
+
 def _si(name: str, unit: Any) -> tuple[str, float]:
     if not isinstance(unit, str) or not unit.strip():
         raise InputError(f"record channel {name!r} has no unit; give it as 'name [unit]' "
@@ -119,14 +132,7 @@ class MeasuredRecord:
             if name not in self.units:
                 raise InputError(f"record channel {name!r} has no unit")
             unit, factor = _si(name, self.units[name])
-            v = np.array(values, dtype=float).ravel() * factor
-            if v.size != t.size:
-                raise InputError(f"{what}: channel {name!r} has {v.size} values for "
-                                 f"{t.size} times")
-            if not np.all(np.isfinite(v)):
-                k = int(np.flatnonzero(~np.isfinite(v))[0])
-                raise InputError(f"{what}: channel {name!r} is NaN or infinite at t = "
-                                 f"{t[k]:.6g} s (sample {k})")
+            v = _channel_values(what, name, values, t) * factor
             v.setflags(write=False)
             chans[name], units[name] = v, unit
         missing = [n for n in self.inputs if n not in chans]
@@ -206,15 +212,7 @@ def resample(time: Sequence[float] | np.ndarray, channels: Mapping[str, Any],
     grid = t[0] + dt * np.arange(int(math.floor((t[-1] - t[0]) / dt * (1 + 1e-12))) + 1)
     out = {}
     for name, values in channels.items():
-        v = np.array(values, dtype=float).ravel()
-        if v.size != t.size:
-            raise InputError(f"{what}: channel {name!r} has {v.size} values for "
-                             f"{t.size} times")
-        if not np.all(np.isfinite(v)):
-            k = int(np.flatnonzero(~np.isfinite(v))[0])
-            raise InputError(f"{what}: channel {name!r} is NaN or infinite at t = "
-                             f"{t[k]:.6g} s (sample {k})")
-        out[name] = np.interp(grid, t, v)
+        out[name] = np.interp(grid, t, _channel_values(what, name, values, t))
     return MeasuredRecord(time=grid, channels=out, units=dict(units), inputs=tuple(inputs),
                           source=source)
 
