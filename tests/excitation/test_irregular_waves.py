@@ -71,8 +71,9 @@ def test_elevation_is_the_timeseries_realisation():
 def test_welch_spectrum_of_the_elevation_recovers_the_input(spectrum):
     T, dt = 1200.0, 0.2
     sea = discretise_sea(spectrum, seed=3, duration=T)
-    t = np.arange(0.0, T, dt)
-    w, S, lo, hi = welch_band(sea.elevation(t), 1 / dt, 512)
+    n = int(round(T / dt))
+    # the record's FFT synthesis (equal to the direct sum to 1e-13: tests/cli/test_command_paths.py)
+    w, S, lo, hi = welch_band(sea.elevation_on_grid(0.0, dt, n), 1 / dt, 512)
     want = spectrum.density(w)
     band = want > 0.05 * want.max()
     inside = (S[band] >= lo * want[band]) & (S[band] <= hi * want[band])
