@@ -228,6 +228,14 @@ class RadiationMemory:
             out[:, p.pair[0], p.pair[1]] = p.realisation.frequency_response(w)
         return out
 
+    def coefficients(self, omega: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Realised added mass ``A∞ + Im K̂(ω) / ω`` [kg, kg m, kg m^2] and damping
+        ``B_visc + Re K̂(ω)`` [kg/s, kg m/s, kg m^2/s], each ``(n_ω, k, k)`` (``ω > 0``)."""
+        w = np.atleast_1d(np.asarray(omega, dtype=float))
+        K = self.frequency_response(w)
+        return (self.added_mass_inf[None] + K.imag / w[:, None, None],
+                self.viscous_damping[None] + K.real)
+
     @property
     def stable(self) -> bool:
         return all(p.realisation.stable for p in self.pairs)

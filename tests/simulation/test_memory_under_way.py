@@ -62,9 +62,7 @@ def test_realised_impedance_is_the_stf_transform_of_the_realised_zero_speed_memo
         hydro, memory):
     w = np.linspace(1.5, 15.0, 12)
     mem = memory.memory
-    K = mem.frequency_response(w)
-    A0 = mem.added_mass_inf[None] + K.imag / w[:, None, None]
-    B0 = mem.viscous_damping[None] + K.real
+    A0, B0 = mem.coefficients(w)
     AU, BU = stf_coefficients(A0, B0, omega_e=w, speed=U)
     want = -(w * w)[:, None, None] * (hydro.inertia + AU) + 1j * w[:, None, None] * BU \
         + hydro.restoring

@@ -96,9 +96,7 @@ def test_six_dof_memory_under_way_is_the_stf_transform_and_restrains_to_three_do
         hydro, memory):
     w = np.linspace(1.5, 15.0, 12)
     mem = memory.memory
-    K = mem.frequency_response(w)
-    A0 = mem.added_mass_inf[None] + K.imag / w[:, None, None]
-    B0 = mem.viscous_damping[None] + K.real
+    A0, B0 = mem.coefficients(w)
     AU, BU = stf_coefficients(A0, B0, omega_e=w, speed=U, dofs=ALL_DOFS)
     w2, iw = (w * w)[:, None, None], 1j * w[:, None, None]
     want = -w2 * (hydro.inertia + AU) + iw * BU + hydro.restoring
