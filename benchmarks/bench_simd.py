@@ -21,13 +21,15 @@ import argparse
 import json
 import os
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 os.environ.setdefault("GIMBALSYM_CACHE_DIR", str(Path.home() / ".cache" / "gimbalsym"))
+
+from _timing import best_time  # noqa: E402
 
 from gimbalsym.numeric.simd import LANES, build_kernel  # noqa: E402
 from gimbalsym.simulation.integrators import (  # noqa: E402
@@ -40,15 +42,6 @@ from gimbalsym.simulation.rk4_step import CHUNK_STEPS, folded_rhs, shared_entrie
 from gimbalsym.simulation.ship_configs import run_spec  # noqa: E402
 from gimbalsym.simulation.ship_runs import _excitations, spec_system  # noqa: E402
 from gimbalsym.simulation.ship_settings import ShipCampaignSettings, hydrodynamics  # noqa: E402
-
-
-def _best(fn, repeats: int) -> float:
-    best = np.inf
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
 
 
 def main() -> None:
@@ -97,9 +90,9 @@ def main() -> None:
                 for r in range(n))
     t_scalar, t_simd, t_fast = np.inf, np.inf, np.inf
     for _ in range(args.repeats):  # alternate, so load changes hit all
-        t_scalar = min(t_scalar, _best(run_scalar, 1))
-        t_simd = min(t_simd, _best(run_simd, 1))
-        t_fast = min(t_fast, _best(run_fast, 1))
+        t_scalar = min(t_scalar, best_time(run_scalar, 1))
+        t_simd = min(t_simd, best_time(run_simd, 1))
+        t_fast = min(t_fast, best_time(run_fast, 1))
     per = n * CHUNK_STEPS
     report = {"model": "ship_full_gimbal (energy, pto block, folded)", "runs": n,
               "steps": CHUNK_STEPS, "lanes": LANES, "substeps": s.substeps,

@@ -19,20 +19,14 @@ from __future__ import annotations
 
 import argparse
 import math
-import time
+import sys
 import warnings
+from pathlib import Path
 
 import numpy as np
 
-
-def _best(fn, repeat: int) -> float:
-    fn()  # warm: compiled kernels cached
-    best = math.inf
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _timing import best_time  # noqa: E402
 
 
 def main() -> None:
@@ -83,10 +77,12 @@ def main() -> None:
             system, [irregular_wave_forces(hydro, sea, heading_deg=45.0)], duration=T,
             parameters=p, dt=0.01, substeps=4)
 
-    t_reg0, t_reg1 = _best(regular(rest), args.repeat), _best(regular(way), args.repeat)
+    t_reg0 = best_time(regular(rest), args.repeat, warm=True)
+    t_reg1 = best_time(regular(way), args.repeat, warm=True)
     m0, run0 = irregular(rest, radiation_memory(rest))
     m1, run1 = irregular(way, underway_memory(way))
-    t_irr0, t_irr1 = _best(run0, args.repeat), _best(run1, args.repeat)
+    t_irr0 = best_time(run0, args.repeat, warm=True)
+    t_irr1 = best_time(run1, args.repeat, warm=True)
     print(f"| run ({T:g} s) | at rest [s] | under way [s] | ratio | states rest / way |")
     print("|---|---|---|---|---|")
     print(f"| regular, 6 waves, constant coefficients | {t_reg0:.3f} | {t_reg1:.3f} | "
