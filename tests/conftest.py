@@ -254,3 +254,36 @@ def define():
                        eom=eom, parameters=specs, inputs=inputs, forces=forces,
                        roles=ModelRoles(base=(BaseInput("x_c", channel="X_p"),)))
 '''
+
+
+_BOB_SHIP_SOURCE = '''\
+import sympy as sp
+
+from gimbalsym.composition import catalogue_ship
+from gimbalsym.specs import nonnegative, positive
+from gimbalsym.symbolic import Harvester, HarvesterParts, LinearPTO, Mount, PointMass, compose
+
+
+def bob_on_a_LABEL_hinge(pivot):
+    a = sp.Function("a", real=True)(pivot.time)
+    m, l, c = (sp.Symbol(n, real=True) for n in ("m", "l", "c"))
+    bob = PointMass("bob", m, pivot.rotated("AXIS", a), (0, 0, -l))
+    return HarvesterParts(
+        coordinates=(a,), bodies=(bob,), forces=(LinearPTO(a, c),),
+        parameters={"m": positive("m", "kg", "bob mass", 0.5),
+                    "l": positive("l", "m", "arm length", 0.25),
+                    "c": nonnegative("c", "N*m*s/rad", "PTO damping", 0.05),
+                    "g": positive("g", "m/s^2", "gravitational acceleration", 9.81)})
+
+
+def define():
+    return compose(catalogue_ship("ship_3dof"),
+                   [Mount(Harvester("LABEL_bob", bob_on_a_LABEL_hinge), (-0.5, 0.0, 0.3))],
+                   name="LABEL_bob_ship")
+'''
+
+
+def bob_ship_source(axis: str, label: str) -> str:
+    """A user's model file: a PTO-damped bob on a hinge about ship ``axis`` ("x" roll,
+    "y" pitch), composed on the catalogue's three-DOF ship as ``<label>_bob_ship``."""
+    return _BOB_SHIP_SOURCE.replace("AXIS", axis).replace("LABEL", label)

@@ -19,7 +19,7 @@ import pytest
 import xarray as xr
 
 from gimbalsym.cli import main
-from tests.conftest import CART_1LINK_SOURCE
+from tests.conftest import CART_1LINK_SOURCE, bob_ship_source
 
 pytest.importorskip("capytaine")
 
@@ -41,31 +41,7 @@ def free():
                        eom=eom, parameters=specs, forces=forces)
 '''
 
-SHIP = '''\
-import sympy as sp
-
-from gimbalsym.composition import catalogue_ship
-from gimbalsym.specs import nonnegative, positive
-from gimbalsym.symbolic import Harvester, HarvesterParts, LinearPTO, Mount, PointMass, compose
-
-
-def bob_on_a_pitch_hinge(pivot):
-    a = sp.Function("a", real=True)(pivot.time)
-    m, l, c = (sp.Symbol(n, real=True) for n in ("m", "l", "c"))
-    bob = PointMass("bob", m, pivot.rotated("y", a), (0, 0, -l))
-    return HarvesterParts(
-        coordinates=(a,), bodies=(bob,), forces=(LinearPTO(a, c),),
-        parameters={"m": positive("m", "kg", "bob mass", 0.5),
-                    "l": positive("l", "m", "arm length", 0.25),
-                    "c": nonnegative("c", "N*m*s/rad", "PTO damping", 0.05),
-                    "g": positive("g", "m/s^2", "gravitational acceleration", 9.81)})
-
-
-def define():
-    return compose(catalogue_ship("ship_3dof"),
-                   [Mount(Harvester("pitch_bob", bob_on_a_pitch_hinge), (-0.5, 0.0, 0.3))],
-                   name="pitch_bob_ship")
-'''
+SHIP = bob_ship_source("y", "pitch")
 
 ANALYTIC = ["--hydro-source", "analytic", "--omega-min", "1", "--omega-max", "12",
             "--n-omega", "23"]

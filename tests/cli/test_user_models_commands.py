@@ -34,6 +34,7 @@ import pytest
 import xarray as xr
 
 from gimbalsym.cli import main
+from tests.conftest import bob_ship_source
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -134,31 +135,7 @@ def define():
     return build_model(name="double_compound_pto", description="double compound pendulum",
                        eom=eom, parameters=specs, inputs=pivot_inputs(("X_p",)), forces=forces)
 ''',
-    "ship": '''\
-import sympy as sp
-
-from gimbalsym.composition import catalogue_ship
-from gimbalsym.specs import nonnegative, positive
-from gimbalsym.symbolic import Harvester, HarvesterParts, LinearPTO, Mount, PointMass, compose
-
-
-def bob_on_a_roll_hinge(pivot):
-    a = sp.Function("a", real=True)(pivot.time)
-    m, l, c = (sp.Symbol(n, real=True) for n in ("m", "l", "c"))
-    bob = PointMass("bob", m, pivot.rotated("x", a), (0, 0, -l))
-    return HarvesterParts(
-        coordinates=(a,), bodies=(bob,), forces=(LinearPTO(a, c),),
-        parameters={"m": positive("m", "kg", "bob mass", 0.5),
-                    "l": positive("l", "m", "arm length", 0.25),
-                    "c": nonnegative("c", "N*m*s/rad", "PTO damping", 0.05),
-                    "g": positive("g", "m/s^2", "gravitational acceleration", 9.81)})
-
-
-def define():
-    return compose(catalogue_ship("ship_3dof"),
-                   [Mount(Harvester("roll_bob", bob_on_a_roll_hinge), (-0.5, 0.0, 0.3))],
-                   name="roll_bob_ship")
-''',
+    "ship": bob_ship_source("x", "roll"),
 }
 
 # the wave grid of the ship runs: two frequencies, one heading, short runs (analytic
